@@ -99,11 +99,19 @@ int run_port(const PortArgs& args) {
   if (inputs.input_error) return finish(kExitUsage);
   const auto& sources = inputs.sources;
 
-  // Where each port goes; refuse before any work to overwrite a source with its own port.
+  // Where each port goes; refused before any work: a port onto its own source, or two ports
+  // onto one file (a/X.vert and b/X.vert into one --out-dir).
   std::vector<std::string> destinations(sources.size());
+  std::map<std::string, std::size_t> taken;
   for (std::size_t i = 0; i < sources.size(); ++i) {
     if (!args.output.empty()) destinations[i] = args.output;
     else if (!args.out_dir.empty()) destinations[i] = (fs::path(args.out_dir) / fs::path(sources[i].path).filename()).string();
+    if (!destinations[i].empty() && !taken.emplace(destinations[i], i).second) {
+      diags.error(destinations[i], 0, 0, "usage",
+                  fmt::format("both {} and {} would be ported to this file", sources[taken[destinations[i]]].path,
+                              sources[i].path));
+      return finish(kExitUsage);
+    }
     std::error_code ec;
     if (!destinations[i].empty() && fs::equivalent(destinations[i], sources[i].path, ec)) {
       diags.error(destinations[i], 0, 0, "usage", "the port would overwrite its own source; choose another -o or --out-dir");
@@ -140,7 +148,7 @@ int run_port(const PortArgs& args) {
   }
   if (diags.has_errors()) return finish(kExitFindings);
 
-  // The third check: the driver itself, in children (the CLI never makes a GL context).
+  // The last check: the driver itself, in children (the CLI never makes a GL context).
   runner::IsolationLimits limits;
   limits.timeout_seconds = 20.0;
   limits.requests_per_child = requests.size();  // one context per child serves every program

@@ -129,6 +129,7 @@ std::optional<ShaderInterface> check_port(const SourceFile& source, const Shader
     }
   }
   bool ok = result.facts.has_value();
+  const auto errors_before = diags.count(Severity::Error);
   for (const auto& d : result.diagnostics.items()) {
     if (d.severity != Severity::Error || inherited.count(d.rule)) continue;
     // The ported text is not on disk yet: name its line, and the source file as the culprit.
@@ -136,7 +137,11 @@ std::optional<ShaderInterface> check_port(const SourceFile& source, const Shader
                 fmt::format("the {} port, line {}: {} [{}]", to_string(target), d.line, d.message, d.rule));
     ok = false;
   }
-  if (!ok) return std::nullopt;
+  if (!ok) {
+    if (diags.count(Severity::Error) == errors_before)  // refused without an error line: still say so
+      diags.error(source.path, 0, 0, "port-lint", fmt::format("glslang does not compile the {} port", to_string(target)));
+    return std::nullopt;
+  }
   const auto errors = diags.count(Severity::Error);
   compare(source, original, result.facts->interface, target, frag_color, diags);
   if (diags.count(Severity::Error) != errors) return std::nullopt;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <exception>
 #include <map>
+#include <set>
 #include <string>
 
 #include <spirv_cross/spirv_glsl.hpp>
@@ -88,6 +89,51 @@ std::string restore_frag_color(const std::string& text) {
   return out;
 }
 
+// SPIR-V has one reduced precision (RelaxedPrecision), so SPIRV-Cross writes lowp as mediump.
+// Global declarations the source made lowp (samplers, by ES's default, among them) get their
+// lowp back: `uniform mediump sampler2D u_Sampler;` becomes `uniform lowp sampler2D u_Sampler;`.
+std::string restore_lowp(const std::string& text, const std::set<std::string>& lowp) {
+  if (lowp.empty()) return text;
+  const auto tokens = tokenize(text);
+  struct Edit {
+    std::size_t offset, length;
+    std::string_view replacement;
+  };
+  std::vector<Edit> edits;
+  int depth = 0;
+  std::size_t start = 0;  // first token of the statement at depth 0
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const Token& t = tokens[i];
+    if (t.in_directive || t.kind == Token::Kind::Comment) {
+      start = i + 1;
+      continue;
+    }
+    if (t.text == "{") ++depth;
+    if (t.text == "}") --depth, start = i + 1;
+    if (depth != 0 || t.text != ";") continue;
+    // [layout(...)] storage [precision] type name [array] ;
+    std::size_t name = i - 1;
+    if (tokens[name].text == "]") {
+      while (name > start && tokens[name].text != "[") --name;
+      --name;
+    }
+    if (name <= start + 1 || !lowp.count(std::string(tokens[name].text))) {
+      start = i + 1;
+      continue;
+    }
+    const Token& before = tokens[name - 1];
+    const Token& qualifier = tokens[name - 2];
+    if (qualifier.text == "mediump" || qualifier.text == "highp")
+      edits.push_back({qualifier.offset, qualifier.text.size(), "lowp"});
+    else if (qualifier.text != "lowp")
+      edits.push_back({before.offset, 0, "lowp "});
+    start = i + 1;
+  }
+  std::string out = text;
+  for (auto it = edits.rbegin(); it != edits.rend(); ++it) out.replace(it->offset, it->length, it->replacement);
+  return out;
+}
+
 }  // namespace
 
 std::optional<std::string> cross_compile(CrossInput input, Diagnostics& diags) {
@@ -105,8 +151,9 @@ std::optional<std::string> cross_compile(CrossInput input, Diagnostics& diags) {
     options.separate_shader_objects = false;  // else 4.50 varyings keep locations and link by them
     options.enable_420pack_extension = false;
     options.emit_line_directives = false;
-    // The source's defaults, so the port states the same ones (ES 1.00's fragment defaults: no
-    // float precision, which the front end has insisted on by now; mediump int).
+    // The source's default statements, so the port states the same ones. Where the source has
+    // none: mediump (for float, the ES 1.00 front end has already refused a fragment shader
+    // that uses floats without one; for int, it is ES 1.00's fragment default).
     options.fragment.default_float_precision = precision_of(input.default_float, Options::Mediump);
     options.fragment.default_int_precision = precision_of(input.default_int, Options::Mediump);
     compiler.set_common_options(options);
@@ -130,6 +177,13 @@ std::optional<std::string> cross_compile(CrossInput input, Diagnostics& diags) {
     for (const std::string& line : input.header) compiler.add_header_line(line);
     std::string text = compiler.compile();
     if (legacy && fragment && input.interface->writes_frag_color) text = restore_frag_color(text);
+    if (options.es) {
+      std::set<std::string> lowp;
+      for (const auto& v : input.interface->variables) {
+        if (v.precision == "lowp") lowp.insert(v.name);
+      }
+      text = restore_lowp(text, lowp);
+    }
     return text;
   } catch (const std::exception& e) {
     diags.error(input.source->path, 0, 0, "port-cross",

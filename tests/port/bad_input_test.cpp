@@ -92,6 +92,15 @@ TEST(PortBadInput, RefusesToOverwriteItsSource) {
   EXPECT_EQ(read_file(dir + "/LightedCube.vert"), before);
 }
 
+TEST(PortBadInput, TwoPortsOntoOneFile) {
+  const std::string dir = make_temp_dir();
+  const CliRun run = run_cli({"port", "shaders/LightedCube.vert", "tests/port/inputs/../../../shaders/LightedCube.vert",
+                              "--target", "glsl330", "--out-dir", dir});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("would be ported to this file [usage]"), std::string::npos) << run.err;
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
 TEST(PortBadInput, UnreadableInput) {
   const CliRun run = run_cli({"port", "shaders/NoSuchShader.vert", "--target", "glsl330"});
   EXPECT_EQ(run.exit_code, 2);

@@ -145,3 +145,33 @@ TEST(PortPrecision, HighpStaysHighp) {
 
 }  // namespace
 }  // namespace shadecheck::test
+
+namespace shadecheck::test {
+namespace {
+
+// SPIR-V knows one reduced precision; lowp comes back from the source's declarations, on ES
+// targets. The extension the shader needs stays on ES 1.00 and goes where the target has it built in.
+TEST(PortPrecision, LowpAndNeededExtensionsSurvive) {
+  Diagnostics diags;
+  auto source = validator::load_source(std::string(SHADECHECK_SOURCE_DIR) + "/tests/port/inputs/textured.frag",
+                                       std::nullopt, diags);
+  ASSERT_TRUE(source.has_value());
+  for (const auto target : all_targets()) {
+    SCOPED_TRACE(std::string(validator::to_string(target)));
+    validator::PortOptions options;
+    options.target = target;
+    const auto port = validator::port_shader(*source, options, diags);
+    ASSERT_TRUE(port.has_value());
+    const bool es = validator::is_es(target);
+    EXPECT_EQ(port->text.find("uniform lowp sampler2D u_Sampler;") != std::string::npos, es) << port->text;
+    EXPECT_EQ(port->text.find("uniform lowp vec4 u_Tint;") != std::string::npos, es) << port->text;
+    EXPECT_EQ(port->text.find("#extension GL_OES_standard_derivatives : require") != std::string::npos,
+              target == PortTarget::Essl100)
+        << port->text;
+    EXPECT_EQ(reflect_port(*port).find(validator::Storage::Uniform, "u_Sampler")->precision, es ? "lowp" : "");
+  }
+  EXPECT_FALSE(diags.has_errors());
+}
+
+}  // namespace
+}  // namespace shadecheck::test
