@@ -36,6 +36,7 @@ if(SHADECHECK_TESTS)
 endif()
 option(SHADECHECK_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 if(SHADECHECK_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  enable_testing()  # the fuzz smoke tests (fuzz/CMakeLists.txt), also when SHADECHECK_TESTS is off
   add_subdirectory(fuzz)
 endif()
 if(SHADECHECK_BENCH)

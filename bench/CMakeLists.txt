@@ -28,3 +28,12 @@ if(benchmark_FOUND AND TARGET shadecheck_tradeoff)
   target_compile_definitions(tradeoff_bench PRIVATE SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   shadecheck_target_warnings(tradeoff_bench)
 endif()
+
+# check_bench: the backend's steady frame against the reference + comparison of the same frame
+# (check::judge_frame), per chapter program and backend, interleaved in one process per backend.
+if(TARGET shadecheck_extremes)
+  add_executable(check_bench check_bench.cpp)
+  target_link_libraries(check_bench PRIVATE shadecheck_extremes shadecheck_check fmt::fmt)
+  target_compile_definitions(check_bench PRIVATE SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  shadecheck_target_warnings(check_bench)
+endif()

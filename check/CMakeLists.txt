@@ -1,9 +1,15 @@
 add_library(shadecheck_check
   plan.cpp
   compare.cpp
+  compare_pass.cpp
   verdict.cpp
   judge_frame.cpp
   conformance.cpp
+  port_compare.cpp
+  port_run.cpp
+  parallel_run.cpp
+  outcome_wire.cpp
+  shard.cpp
   report_json.cpp
   report_markdown.cpp
   report_junit.cpp

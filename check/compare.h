@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "reference/evaluate.h"
+#include "reference/frame_reference.h"
 #include "reference/tolerance.h"
 #include "runner/draw_request.h"
 
@@ -21,6 +22,10 @@ struct ErrorStats {
   double max_ulp = 0.0;          // |observed - exact| in ULPs of fp32 at the exact value
   double max_8bit_steps = 0.0;   // |observed - exact| * 255
   std::size_t beyond_bound = 0;  // values whose error exceeds the derived bound in any channel
+  // Values with a channel whose derived bound is infinite or NaN: the error analysis cannot bound
+  // them (a magnitude beyond the precision's range, a divisor its error could make zero), so
+  // they are not within tolerance whatever their error; the verdict says "unbounded".
+  std::size_t unbounded = 0;
   double max_abs_error() const;  // over the four channels
 };
 
@@ -52,6 +57,28 @@ inline constexpr float kCoverageSentinelAlpha = -1.0F;
 Comparison compare_frame(const runner::FrameResult& frame, const reference::ReferenceImage& exact,
                          const reference::ReferenceImage& model, const reference::ToleranceImage& bounds,
                          bool per_fragment, const std::vector<reference::VertexTolerance>* vertex_bounds = nullptr);
+
+// What the one-pass comparison leaves behind besides its figures (any may be null): the bound of
+// every pixel as reference::tolerance() writes it, the exact image as RGBA floats and the error
+// image of error_image(), both row 0 at the bottom, for the report.
+struct FrameImages {
+  reference::ToleranceImage* bounds = nullptr;
+  std::vector<float>* reference_rgba = nullptr;
+  std::vector<float>* error = nullptr;
+};
+
+// The pixels' figures of compare_frame() above given evaluate()'s exact and modelled images and
+// tolerance()'s bounds, from one pass over the rows of `reference` (prepared for this frame) on
+// up to `threads` threads; the vertex outputs are compare_vertices()'. The threads take rows in
+// a fixed pattern and their figures are merged in a fixed order, so a run is reproducible; the
+// means may differ from the sequential sum in the last bits.
+Comparison compare_pixels(const runner::FrameResult& frame, const reference::FrameReference& reference,
+                          const FrameImages& images, unsigned threads);
+
+// The captured vertex outputs against the reference's `exact` ones, judged against `bounds` when
+// given (measured only otherwise), into out.vertices and out.vertex_values_compared.
+void compare_vertices(const runner::FrameResult& frame, const std::vector<reference::VertexOutput>& exact,
+                      bool per_fragment, const std::vector<reference::VertexTolerance>* bounds, Comparison& out);
 
 // A per-pixel error image (max over RGB of |backend - exact|), for the heatmap; row 0 at the bottom.
 std::vector<float> error_image(const runner::FrameResult& frame, const reference::ReferenceImage& exact);

@@ -1,13 +1,17 @@
 // `shadecheck check`: every program under a directory, on each backend, against the reference.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "check/compare.h"
 #include "check/plan.h"
+#include "check/port_compare.h"
+#include "check/shard.h"
 #include "check/verdict.h"
 #include "reference/evaluate.h"
 #include "reference/precision.h"
@@ -16,9 +20,24 @@
 
 namespace shadecheck::check {
 
+struct ProgramRun;
+
+// How far a check has got: called after each judged run (check/parallel_run.h).
+struct CheckProgress {
+  std::size_t done = 0, total = 0;
+  const ProgramRun& latest;
+};
+
 struct CheckOptions {
   std::vector<runner::BackendKind> backends{runner::BackendKind::Llvmpipe};
   double timeout_seconds = 5.0;
+  std::size_t jobs = 1;       // worker processes drawing at once; 0: one per core (check/parallel_run.h)
+  std::optional<Shard> shard;  // only this slice of the programs (check/shard.h)
+  // From a judging thread, one call at a time; the results do not depend on it.
+  std::function<void(const CheckProgress&)> progress;
+  // `--port TARGET`: run each program's port to this target instead of the program itself
+  // (check/port_run.h).
+  std::optional<validator::PortTarget> port;
 };
 
 // One program on one backend.
@@ -32,14 +51,18 @@ struct ProgramRun {
   Diagnostics diagnostics;
   reference::PrecisionModel fragment_model = reference::PrecisionModel::Fp32;  // what the backend computes in
   std::string declared_fragment_precision;                                      // what the shader declares
-  double backend_frame_ms = 0.0;      // steady frame: clear + draw + finish
+  double backend_frame_ms = 0.0;      // steady frame: clear + draw + glFinish (not the readback)
   double backend_first_frame_ms = 0.0;
-  double reference_ms = 0.0;          // exact + precision-model evaluation + tolerance
-  double reference_exact_ms = 0.0, reference_model_ms = 0.0, tolerance_ms = 0.0;
-  double compare_ms = 0.0;
+  // The reference and the comparison: reference_ms + compare_ms (docs/check.md, Performance).
+  double reference_ms = 0.0;          // setup + pass
+  double reference_setup_ms = 0.0;    // vertex stages (exact, model, bounds) and coverage
+  double reference_pass_ms = 0.0;     // per pixel exact, model, bound and comparison, fused, on all cores
+  double compare_ms = 0.0;            // the vertex outputs' comparison
   // For the report's images; row 0 at the bottom.
   int width = 0, height = 0;
   std::vector<float> backend_rgba, reference_rgba, error;
+  // With `check --port`: the port's side of the run (everything above is then the port's).
+  std::optional<PortRun> port;
 };
 
 struct CheckResult {
@@ -47,6 +70,7 @@ struct CheckResult {
   Diagnostics diagnostics;  // scene and shader problems found before running
   bool input_error = false; // something could not be checked at all: exit 2
   double wall_seconds = 0.0;
+  std::optional<ShardInfo> shard;  // when options.shard was given
 };
 
 CheckResult run_check(const std::filesystem::path& dir, const CheckOptions& options);
@@ -54,9 +78,8 @@ CheckResult run_check(const std::filesystem::path& dir, const CheckOptions& opti
 // The reference's buffers, kept from frame to frame so that a frame costs its arithmetic and
 // not the first touch of fresh memory.
 struct ReferenceBuffers {
-  reference::Evaluator exact;
-  reference::Evaluator modeled;
-  reference::ToleranceImage bounds;
+  reference::FrameReference frame;
+  reference::ToleranceImage bounds;  // every pixel's bound, as reference::tolerance() gives it
 };
 
 // What the reference makes of one frame the backend drew (no processes; tests call it with

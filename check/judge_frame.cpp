@@ -1,6 +1,7 @@
 // The reference's side of one program on one backend: evaluate, bound, compare, judge.
+#include <algorithm>
 #include <chrono>
-#include <future>
+#include <thread>
 
 #include "check/conformance.h"
 #include "reference/tolerance.h"
@@ -75,17 +76,8 @@ std::optional<std::string> diagnose(const ProgramPlan& plan, const runner::Frame
   return best;
 }
 
-std::vector<float> rgba_of(const reference::ReferenceImage& image) {
-  std::vector<float> out;
-  out.reserve(image.pixels.size() * 4);
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      const auto& p = image.at(x, y);
-      for (int c = 0; c < 4; ++c) out.push_back(static_cast<float>(p.rgba[c]));
-    }
-  }
-  return out;
-}
+// Threads for the one pass over a frame: every core (the pass's rows are independent).
+unsigned pass_threads() { return std::clamp(std::thread::hardware_concurrency(), 1U, 16U); }
 
 }  // namespace
 
@@ -97,49 +89,44 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   run.fragment_model = effective_model(declared_fragment_precision, info.fragment);
   run.backend_frame_ms = frame.frame_ms;
   run.backend_first_frame_ms = frame.first_frame_ms;
-
-  const auto start = std::chrono::steady_clock::now();
-  const auto host = reference::host_matrices(s);
-  reference::EvaluationOptions exact_options;
-  exact_options.raster = raster_for(info, s.width, s.height);
-  reference::EvaluationOptions model_options = exact_options;
-  model_options.vertex_precision = PrecisionModel::Fp32;  // the chapter's vertex shaders are highp
-  model_options.fragment_precision = run.fragment_model;
-  // The precision-model evaluation is independent of the exact one and of the bounds: it runs
-  // on the second core meanwhile. (No thread outlives this function, so the next fork is safe.)
-  auto modeled_future = std::async(std::launch::async, [&] {
-    const auto model_start = std::chrono::steady_clock::now();
-    const auto& image = buffers.modeled.evaluate(s, plan.request.mesh, host, model_options);
-    run.reference_model_ms = ms_since(model_start);
-    return &image;
-  });
-  const auto& exact = buffers.exact.evaluate(s, plan.request.mesh, host, exact_options);
-  run.reference_exact_ms = ms_since(start);
-  reference::ToleranceOptions tol_options;
-  tol_options.vertex = {PrecisionModel::Fp32, reference::DeclaredPrecision::Highp};
-  tol_options.fragment = {run.fragment_model, declared_from(declared_fragment_precision)};
-  const auto tolerance_start = std::chrono::steady_clock::now();
-  reference::tolerance(s, plan.request.mesh, host, exact, tol_options, buffers.bounds);
-  const auto& bounds = buffers.bounds;
-  run.tolerance_ms = ms_since(tolerance_start);
-  const auto& modeled = *modeled_future.get();
-  run.reference_ms = ms_since(start);
-
-  const auto compare_start = std::chrono::steady_clock::now();
-  const auto vertex_bounds = reference::vertex_tolerance(s, plan.request.mesh, host, exact, tol_options);
-  run.comparison = compare_frame(frame, exact, modeled, bounds, per_fragment, &vertex_bounds);
-  run.compare_ms = ms_since(compare_start);
-
-  std::optional<std::string> diagnosis;
-  if (run.comparison.coverage_mismatches > 0 || run.comparison.pixels.beyond_bound > 0) {
-    diagnosis = diagnose(plan, frame, exact_options, bounds, per_fragment);
-  }
-  run.judgement = judge(run.comparison, diagnosis);
   run.width = s.width;
   run.height = s.height;
+  // The report's images are written by the pass; their storage is the report's, made up front.
+  const std::size_t pixels = static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height);
+  run.reference_rgba.resize(pixels * 4);
+  run.error.resize(pixels);
+
+  // Reference and comparison: one pass (reference/frame_reference.h, check/compare_pass.cpp).
+  const auto start = std::chrono::steady_clock::now();
+  reference::FrameSetup setup;
+  setup.raster = raster_for(info, s.width, s.height);
+  setup.vertex_model = PrecisionModel::Fp32;  // the chapter's vertex shaders are highp
+  setup.fragment_model = run.fragment_model;
+  setup.tolerance.vertex = {PrecisionModel::Fp32, reference::DeclaredPrecision::Highp};
+  setup.tolerance.fragment = {run.fragment_model, declared_from(declared_fragment_precision)};
+  const auto host = reference::host_matrices(s);
+  buffers.frame.prepare(s, plan.request.mesh, host, setup);
+  run.reference_setup_ms = ms_since(start);
+  const auto pass_start = std::chrono::steady_clock::now();
+  // No thread of the pass outlives it, so a caller may fork afterwards.
+  run.comparison =
+      compare_pixels(frame, buffers.frame, FrameImages{&buffers.bounds, &run.reference_rgba, &run.error}, pass_threads());
+  run.reference_pass_ms = ms_since(pass_start);
+  run.reference_ms = ms_since(start);
+  const auto compare_start = std::chrono::steady_clock::now();
+  compare_vertices(frame, buffers.frame.exact_vertices(), per_fragment, &buffers.frame.vertex_bounds(), run.comparison);
+  run.compare_ms = ms_since(compare_start);
+  const auto& c = run.comparison;
+
+  // The diagnosis only for a failure: it re-evaluates the scene under five other models.
+  std::optional<std::string> diagnosis;
+  if (c.coverage_mismatches > 0 || c.pixels.beyond_bound > 0) {
+    reference::EvaluationOptions exact_options;
+    exact_options.raster = setup.raster;
+    diagnosis = diagnose(plan, frame, exact_options, buffers.bounds, per_fragment);
+  }
+  run.judgement = judge(run.comparison, diagnosis);
   run.backend_rgba = frame.rgba;
-  run.reference_rgba = rgba_of(exact);
-  run.error = error_image(frame, exact);
 }
 
 }  // namespace shadecheck::check

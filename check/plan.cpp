@@ -3,8 +3,8 @@
 #include <set>
 
 #include <fmt/format.h>
-#include <glm/gtc/matrix_inverse.hpp>
 
+#include "reference/lighting.h"
 #include "scene/mesh.h"
 #include "validator/tokens.h"
 
@@ -42,7 +42,9 @@ std::optional<UniformValue> uniform_for(const scene::Scene& s, const std::string
   const glm::dmat4 model = scene::model_matrix(s);
   if (semantic == "mvp_matrix") return matrix_value(scene::projection_matrix(s) * scene::view_matrix(s) * model, type);
   if (semantic == "model_matrix") return matrix_value(model, type);
-  if (semantic == "normal_matrix") return matrix_value(glm::inverseTranspose(model), type);
+  // In the form the scene's host computes it (the inverse transpose, or the cofactor form), with
+  // the very function the reference evaluates, so both sides start from the same matrix.
+  if (semantic == "normal_matrix") return matrix_value(reference::normal_matrix_in_form(model, s.model.normal_matrix_form), type);
   if (semantic == "light_color") return colour_value(s.light.color, type);
   if (semantic == "light_direction") {
     if (s.light.kind != scene::LightKind::Directional) { why_not = "the scene's light is a point light"; return std::nullopt; }
@@ -79,8 +81,11 @@ std::string as_es100(std::string source) {
 
 scene::Mesh scene_mesh(const scene::Scene& s) {
   const glm::vec4 colour(s.base_color);
-  if (s.geometry.shape == scene::Shape::Sphere) return scene::make_sphere(s.geometry.divisions, colour);
-  return scene::make_cube(static_cast<float>(s.geometry.half_size), colour);
+  scene::Mesh mesh = s.geometry.shape == scene::Shape::Sphere
+                         ? scene::make_sphere(s.geometry.divisions, colour)
+                         : scene::make_cube(static_cast<float>(s.geometry.half_size), colour);
+  scene::apply_mesh_options(s, mesh);  // [mesh]: the normals the scene asks for
+  return mesh;
 }
 
 std::optional<ProgramPlan> plan_program(const scene::Scene& s, const validator::ProgramInterface& interface,

@@ -26,7 +26,8 @@ nlohmann::json stats_json(const ErrorStats& s) {
           {"p99_abs_error_rgba", channels(s.p99_abs)},
           {"max_ulp_error", number(s.max_ulp)},
           {"max_8bit_steps", number(s.max_8bit_steps)},
-          {"beyond_bound", s.beyond_bound}};
+          {"beyond_bound", s.beyond_bound},
+          {"unbounded", s.unbounded}};
 }
 
 nlohmann::json precision_json(const runner::StagePrecision& p) {
@@ -48,6 +49,37 @@ nlohmann::json info_json(const runner::BackendInfo& info) {
           {"fragment_precision", precision_json(info.fragment)}};
 }
 
+nlohmann::json judgement_json(const Judgement& j) {
+  return {{"verdict", to_string(j.verdict)}, {"reason", j.reason}};
+}
+
+// `check --port`: which port ran where, and how it compares with the original on the same backend.
+nlohmann::json port_json(const PortRun& p) {
+  nlohmann::json j = {{"target", validator::to_string(p.target)},
+                      {"ported", p.ported},
+                      {"context", p.context},
+                      {"vs_reference", judgement_json(p.vs_reference)},
+                      {"original", judgement_json(p.original)},
+                      {"vs_original", nullptr}};
+  if (p.vs_original) {
+    const auto& v = *p.vs_original;
+    j["vs_original"] = {{"matches", v.matches()},
+                        {"pixels_compared", v.pixels_compared},
+                        {"coverage_mismatches", v.coverage_mismatches},
+                        {"beyond_bound", v.beyond_bound},
+                        {"max_abs_error", number(v.max_abs())},
+                        {"max_abs_error_rgba", channels(v.max_abs_rgba)},
+                        {"max_8bit_steps", number(v.max_8bit_steps)},
+                        {"max_bound_rgba", channels(v.max_bound)},
+                        {"worst", {{"x", v.worst.x}, {"y", v.worst.y}, {"channel", v.worst.channel},
+                                   {"port", number(v.worst.observed)}, {"original", number(v.worst.exact)},
+                                   {"bound", number(v.worst.bound)}}},
+                        {"vertex_values_compared", v.vertex_values_compared},
+                        {"vertex_max_abs_error", number(v.vertex_max_abs)}};
+  }
+  return j;
+}
+
 nlohmann::json run_json(const ProgramRun& run) {
   const auto& c = run.comparison;
   nlohmann::json j = {
@@ -59,6 +91,7 @@ nlohmann::json run_json(const ProgramRun& run) {
       {"pixels_compared", c.pixels_compared},
       {"coverage_mismatches", c.coverage_mismatches},
       {"pixels_out_of_tolerance", c.pixels.beyond_bound},
+      {"pixels_unbounded", c.pixels.unbounded},
       {"max_abs_error", number(c.pixels.max_abs_error())},
       {"max_ulp_error", number(c.pixels.max_ulp)},
       {"pixels", stats_json(c.pixels)},
@@ -71,13 +104,14 @@ nlohmann::json run_json(const ProgramRun& run) {
        {{"backend_frame", run.backend_frame_ms},
         {"backend_first_frame", run.backend_first_frame_ms},
         {"reference", run.reference_ms},
-        {"reference_exact", run.reference_exact_ms},
-        {"reference_precision_model", run.reference_model_ms},
-        {"tolerance", run.tolerance_ms},
-        {"comparison", run.compare_ms}}},
+        {"reference_setup", run.reference_setup_ms},
+        {"reference_pass", run.reference_pass_ms},
+        {"comparison", run.compare_ms},
+        {"reference_and_comparison", run.reference_ms + run.compare_ms}}},
       {"diagnostics", to_json(run.diagnostics, 0)["diagnostics"]},
   };
   if (run.info) j["run"] = info_json(*run.info);
+  if (run.port) j["port"] = port_json(*run.port);
   return j;
 }
 
@@ -90,14 +124,18 @@ nlohmann::json check_json(const CheckResult& result) {
     results.push_back(run_json(run));
     passed += run.judgement.verdict == Verdict::Pass ? 1 : 0;
   }
-  return {{"results", results},
-          {"summary",
-           {{"runs", result.runs.size()},
-            {"passed", passed},
-            {"failed", static_cast<int>(result.runs.size()) - passed},
-            {"input_errors", result.input_error},
-            {"wall_seconds", result.wall_seconds}}},
-          {"diagnostics", to_json(result.diagnostics, 0)["diagnostics"]}};
+  nlohmann::json j = {{"results", results},
+                      {"summary",
+                       {{"runs", result.runs.size()},
+                        {"passed", passed},
+                        {"failed", static_cast<int>(result.runs.size()) - passed},
+                        {"input_errors", result.input_error},
+                        {"wall_seconds", result.wall_seconds}}},
+                      {"diagnostics", to_json(result.diagnostics, 0)["diagnostics"]}};
+  for (const auto& run : result.runs) {
+    if (run.port) j["summary"]["port"] = validator::to_string(run.port->target);  // one target per check
+  }
+  return j;
 }
 
 }  // namespace shadecheck::check

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "check/port_run.h"
 #include "report/render.h"
 
 namespace shadecheck::check {
@@ -46,24 +47,43 @@ std::string program_of_scene_file(const std::string& file) {
   return name.empty() ? "shadecheck" : name;
 }
 
+// "llvmpipe", or with `check --port` "llvmpipe glsl330 port": each port run is its own case.
+std::string case_name(const ProgramRun& run) {
+  if (!run.port) return std::string(runner::to_string(run.backend));
+  return fmt::format("{} {} port", runner::to_string(run.backend), validator::to_string(run.port->target));
+}
+
 std::string run_case(const ProgramRun& run) {
   std::string xml = fmt::format("    <testcase classname=\"{}\" name=\"{}\" file=\"{}\" time=\"{:.3f}\"", xml_escape(run.program),
-                                xml_escape(runner::to_string(run.backend)), xml_escape(run.scene_file), run_seconds(run));
+                                xml_escape(case_name(run)), xml_escape(run.scene_file), run_seconds(run));
   const bool failed = is_failure(run.judgement.verdict);
-  if (!failed && run.diagnostics.empty()) return xml + "/>\n";
+  if (!failed && run.diagnostics.empty() && !run.port) return xml + "/>\n";
   xml += ">\n";
+  // The port's figures against the original travel with the case, passing or not.
+  const std::string port_line = run.port ? port_summary(run) + "\n" : "";
+  if (run.port) {
+    xml += fmt::format("      <properties>\n        <property name=\"port\" value=\"{}\"/>\n", validator::to_string(run.port->target));
+    if (run.port->vs_original) {
+      xml += fmt::format("        <property name=\"port_vs_original_max_abs_error\" value=\"{:.3e}\"/>\n"
+                         "        <property name=\"port_vs_original_beyond_bound\" value=\"{}\"/>\n",
+                         run.port->vs_original->max_abs(),
+                         run.port->vs_original->beyond_bound + run.port->vs_original->coverage_mismatches);
+    }
+    xml += "      </properties>\n";
+  }
   if (failed) {
     const auto& c = run.comparison;
     const std::string details =
-        fmt::format("{}\npixels compared {}, out of tolerance {}, coverage mismatches {}, max abs error {:.3e}\n",
+        fmt::format("{}\npixels compared {}, out of tolerance {}, coverage mismatches {}, max abs error {:.3e}\n{}",
                     run.judgement.reason, c.pixels_compared, c.pixels.beyond_bound, c.coverage_mismatches,
-                    c.pixels.max_abs_error());
+                    c.pixels.max_abs_error(), port_line);
     xml += fmt::format("      <failure type=\"{}\" message=\"{}\">{}</failure>\n", xml_escape(to_string(run.judgement.verdict)),
                        xml_escape(run.judgement.reason.empty() ? to_string(run.judgement.verdict) : run.judgement.reason),
                        xml_escape(details));
   }
-  if (!run.diagnostics.empty()) {
-    xml += fmt::format("      <system-out>{}</system-out>\n", xml_escape(diagnostics_text(run.diagnostics)));
+  if (!run.diagnostics.empty() || (!failed && run.port)) {
+    xml += fmt::format("      <system-out>{}</system-out>\n",
+                       xml_escape((failed ? "" : port_line) + diagnostics_text(run.diagnostics)));
   }
   return xml + "    </testcase>\n";
 }

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +18,7 @@
 namespace shadecheck::check {
 
 std::string image_stem(const ProgramRun& run) {
+  if (run.port) return fmt::format("{}.{}.{}", run.program, runner::to_string(run.backend), validator::to_string(run.port->target));
   return fmt::format("{}.{}", run.program, runner::to_string(run.backend));
 }
 
@@ -54,6 +56,48 @@ std::string what_ran(const CheckResult& result) {
   return out.str();
 }
 
+bool has_ports(const CheckResult& result) {
+  return std::any_of(result.runs.begin(), result.runs.end(), [](const ProgramRun& r) { return r.port.has_value(); });
+}
+
+// The port column: the target and how the port's image compares with the original's.
+std::string port_cell(const ProgramRun& run) {
+  const auto& p = *run.port;
+  const std::string target(validator::to_string(p.target));
+  if (!p.ported) return target + ": not made";
+  if (!p.vs_original) return target + ": not compared";
+  const auto& v = *p.vs_original;
+  return fmt::format("{}: {} vs original, max diff {:.3g}, {} beyond bound", target, v.matches() ? "matches" : "**differs**",
+                     v.max_abs(), v.beyond_bound + v.coverage_mismatches);
+}
+
+// The port's paragraph in a run's section.
+std::string port_paragraph(const ProgramRun& run) {
+  const auto& p = *run.port;
+  const std::string target(validator::to_string(p.target));
+  if (!p.ported) return fmt::format("The {} port could not be made, so nothing ran.\n\n", target);
+  std::string text = fmt::format("The {} port ran in its target's context ({}). Against the reference: **{}**. The "
+                                 "original on the same backend: **{}**.",
+                                 target, p.context.empty() ? "none was made" : p.context, to_string(p.vs_reference.verdict),
+                                 to_string(p.original.verdict));
+  if (p.vs_original) {
+    const auto& v = *p.vs_original;
+    text += fmt::format(" Port against original: {} pixels compared, {} coverage mismatches, {} beyond the bound (the "
+                        "larger of the two programs' derived bounds, at most {:.3g}); largest difference {:.3g} "
+                        "({:.2f} 8-bit steps); vertex outputs: {} values, largest difference {:.3g}.",
+                        v.pixels_compared, v.coverage_mismatches, v.beyond_bound,
+                        std::max({v.max_bound[0], v.max_bound[1], v.max_bound[2]}), v.max_abs(), v.max_8bit_steps,
+                        v.vertex_values_compared, v.vertex_max_abs);
+  }
+  return text + "\n\n";
+}
+
+// Pixels beyond their bound, and those no finite bound covers (never within tolerance).
+std::string beyond_cell(const Comparison& c) {
+  if (c.pixels.unbounded == 0) return std::to_string(c.pixels.beyond_bound);
+  return fmt::format("{} (+{} unbounded)", c.pixels.beyond_bound, c.pixels.unbounded);
+}
+
 std::string markdown(const CheckResult& result) {
   std::ostringstream md;
   int passed = 0;
@@ -62,28 +106,42 @@ std::string markdown(const CheckResult& result) {
   md << fmt::format("{} of {} program runs pass; the check took {:.2f} s.\n\n", passed, result.runs.size(), result.wall_seconds);
   md << "## What was run\n\n" << what_ran(result) << "\n";
   md << "## Results\n\n";
-  md << "| program | backend | verdict | pixels | coverage mismatches | beyond bound | max abs error | max ULP | 8-bit steps "
+  // With --port every row is a port's run, and the port column says how it compares with the original.
+  const bool ports = has_ports(result);
+  if (ports) {
+    md << "Each row is a program's port, drawn in a context of its target's version; its figures are the port's "
+          "against the exact reference, and the port column compares its image with the original's on the same "
+          "backend.\n\n";
+  }
+  md << "| program | backend | " << (ports ? "port | " : "")
+     << "verdict | pixels | coverage mismatches | beyond bound | max abs error | max ULP | 8-bit steps "
         "| max bound | backend first frame ms | backend frame ms | reference ms | compare ms |\n";
-  md << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  md << "|---|---|" << (ports ? "---|" : "") << "---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& r : result.runs) {
     const auto& c = r.comparison;
     const double bound = std::max({c.max_bound[0], c.max_bound[1], c.max_bound[2]});
-    md << fmt::format("| [{}](#{}) | {} | **{}** | {} | {} | {} | {:.3g} | {:.3g} | {:.2f} | {:.3g} | {:.2f} | {:.2f} | {:.2f} | "
+    md << fmt::format("| [{}](#{}) | {} | {}**{}** | {} | {} | {} | {:.3g} | {:.3g} | {:.2f} | {:.3g} | {:.2f} | {:.2f} | {:.2f} | "
                       "{:.2f} |\n",
-                      r.program, image_stem(r), runner::to_string(r.backend), to_string(r.judgement.verdict),
-                      c.pixels_compared, c.coverage_mismatches, c.pixels.beyond_bound, c.pixels.max_abs_error(),
+                      r.program, image_stem(r), runner::to_string(r.backend), r.port ? port_cell(r) + " | " : "",
+                      to_string(r.judgement.verdict),
+                      c.pixels_compared, c.coverage_mismatches, beyond_cell(c), c.pixels.max_abs_error(),
                       c.pixels.max_ulp, c.pixels.max_8bit_steps, bound, r.backend_first_frame_ms, r.backend_frame_ms,
                       r.reference_ms, r.compare_ms);
   }
   md << "\nThe backend's first frame includes llvmpipe compiling the shader variant; its steady frame is a second "
-        "draw of the same program. The reference's time covers the exact evaluation, the evaluation in the backend's "
-        "precision (on a second thread) and the per-pixel bounds.\n\n";
+        "draw of the same program (clear, draw, glFinish; not the readback). The reference's time is one pass, on "
+        "every core, that evaluates each pixel exactly and in the backend's precision, derives its bound and compares "
+        "the backend's pixel with them; the compare time is the vertex outputs' comparison. Pixels whose bound is "
+        "infinite or NaN are counted as unbounded: they are never within tolerance.\n\n";
   md << "Errors are |backend - exact| per channel, the exact answer being the reference evaluated in double. "
         "Bounds are derived per pixel from per-operation error bounds (docs/check.md).\n\n";
   for (const auto& r : result.runs) {
-    md << fmt::format("<a id=\"{}\"></a>\n### {} on {}: {}\n\n", image_stem(r), r.program, runner::to_string(r.backend),
+    const std::string title =
+        r.port ? fmt::format("{} ({} port)", r.program, validator::to_string(r.port->target)) : r.program;
+    md << fmt::format("<a id=\"{}\"></a>\n### {} on {}: {}\n\n", image_stem(r), title, runner::to_string(r.backend),
                       to_string(r.judgement.verdict));
     if (!r.judgement.reason.empty()) md << r.judgement.reason << "\n\n";
+    if (r.port) md << port_paragraph(r);
     md << fmt::format("Fragment precision declared {}, evaluated by the backend as {}. The backend is at most {:.3g} from "
                       "exact; the reference evaluated in {} alone is at most {:.3g} from exact, so precision {} the "
                       "distance. Vertex outputs: {} compared, max error {:.3g}.\n\n",

@@ -10,11 +10,14 @@ std::string_view to_string(Verdict verdict) {
     case Verdict::FailTolerance: return "fail-tolerance";
     case Verdict::FailCoverage: return "fail-coverage";
     case Verdict::FailVertex: return "fail-vertex";
+    case Verdict::Unbounded: return "unbounded";
     case Verdict::BackendError: return "backend-error";
     case Verdict::Timeout: return "timeout";
     case Verdict::Crashed: return "crashed";
     case Verdict::OutOfMemory: return "out-of-memory";
     case Verdict::InvalidProgram: return "invalid-program";
+    case Verdict::PortFailed: return "port-failed";
+    case Verdict::FailVsOriginal: return "fail-vs-original";
   }
   return "fail";
 }
@@ -58,6 +61,15 @@ Judgement judge(const Comparison& c, const std::optional<std::string>& diagnosis
     return {Verdict::FailVertex,
             fmt::format("{} of {} vertices leave the vertex stage with outputs beyond the bound (max error {:.2e}).{}",
                         c.vertices.beyond_bound, c.vertices.count, c.vertices.max_abs_error(), hint)};
+  }
+  if (c.pixels.unbounded > 0 || c.vertices.unbounded > 0) {
+    const bool pixels = c.pixels.unbounded > 0;
+    return {Verdict::Unbounded,
+            fmt::format("{} of {} {} have no finite derived bound (the error analysis overflows the declared "
+                        "precision's range or divides by a value its error could make zero there), so they cannot "
+                        "be judged; every other {} is within its bound.{}",
+                        pixels ? c.pixels.unbounded : c.vertices.unbounded, pixels ? c.pixels.count : c.vertices.count,
+                        pixels ? "pixels" : "vertices", pixels ? "pixel" : "vertex", hint)};
   }
   return {Verdict::Pass, ""};
 }

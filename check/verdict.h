@@ -9,7 +9,13 @@
 namespace shadecheck::check {
 
 // "pass", or the kind of failure.
-enum class Verdict { Pass, FailTolerance, FailCoverage, FailVertex, BackendError, Timeout, Crashed, OutOfMemory, InvalidProgram };
+// PortFailed and FailVsOriginal come from `check --port` only: the port could not be made
+// (validator/port.h refused it), or it drew an image that the reference accepts but that differs
+// from the original's beyond the derived bound (check/port_compare.h).
+// Unbounded: every value with a finite bound is within it, but some bound is infinite or NaN, so
+// those values cannot be judged: not a pass.
+enum class Verdict { Pass, FailTolerance, FailCoverage, FailVertex, Unbounded, BackendError, Timeout, Crashed, OutOfMemory,
+                     InvalidProgram, PortFailed, FailVsOriginal };
 
 std::string_view to_string(Verdict verdict);
 bool is_failure(Verdict verdict);

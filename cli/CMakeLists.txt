@@ -2,6 +2,7 @@ add_executable(shadecheck
   main.cpp
   app.cpp
   version.cpp
+  progress.cpp
   inputs.cpp
   lint_command.cpp
   compile_command.cpp

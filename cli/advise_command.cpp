@@ -1,7 +1,6 @@
 // `shadecheck advise --scene FILE --max-error E`: the cheapest configuration of the scene's
 // picture whose error is within E, read off the Pareto front of a sweep (docs/tradeoff.md).
 // Exit 0 with an answer, 1 when no configuration reaches E, 2 on bad input.
-#include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -10,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "report/render.h"
 #include "scene/scene_reader.h"
 #include "tradeoff/report.h"
@@ -30,11 +30,6 @@ struct AdviseArgs {
   int frames = 15;
   bool no_port = false;
 };
-
-bool wants_progress() {
-  const char* ci = std::getenv("CI");
-  return isatty(STDERR_FILENO) == 1 && (ci == nullptr || std::string_view(ci) != "true");
-}
 
 std::optional<std::vector<tradeoff::Point>> read_results(const std::string& path) {
   std::ifstream in(path);
@@ -84,14 +79,12 @@ int run_advise_command(const AdviseArgs& args) {
     if (!args.divisions.empty()) options.divisions = args.divisions;
     options.timed_frames = args.frames;
     options.ported = !args.no_port;
-    if (wants_progress()) {
-      options.progress = [](const tradeoff::Progress& p) {
-        std::cerr << fmt::format("\r\033[K[{:>3}/{}] {:5.1f} s  {}", p.done, p.total, p.elapsed_seconds, p.current)
-                  << std::flush;
-      };
+    ProgressLine progress(wants_progress(), std::cerr);
+    if (progress.enabled()) {
+      options.progress = [&progress](const tradeoff::Progress& p) { progress.update(p.done, p.total, p.current); };
     }
     auto result = tradeoff::run_sweep(options);
-    if (options.progress) std::cerr << "\r\033[K";
+    progress.finish();
     render_text(result.diagnostics, std::cerr);
     if (result.input_error) return kExitUsage;
     points = std::move(result.points);

@@ -15,7 +15,8 @@ std::string respell(std::string_view word) {
 int run(int argc, char** argv) {
   CLI::App app{"shadecheck: lint, compile, port and numerically check GLSL ES shaders", "shadecheck"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", version_text());
+  // Asked only when --version is given: finding the running Mesa starts a child process.
+  app.set_version_flag("--version", std::function<std::string()>(version_text));
   int exit_code = kExitOk;
   add_lint_command(app, exit_code);
   add_compile_command(app, exit_code);

@@ -6,9 +6,11 @@
 #include <fmt/format.h>
 
 #include "check/conformance.h"
+#include "check/port_run.h"
 #include "check/report_junit.h"
 #include "check/report_writer.h"
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "report/atomic_file.h"
 #include "report/render.h"
 
@@ -23,6 +25,9 @@ struct CheckArgs {
   std::string report;
   std::string junit;
   double timeout = 5.0;
+  std::size_t jobs = 1;
+  std::string shard;
+  std::string port;  // a port target: run the programs' ports instead (check/port_run.h)
 };
 
 std::vector<runner::BackendKind> backends_for(const std::string& name) {
@@ -37,6 +42,7 @@ void print_runs(const check::CheckResult& result) {
     std::cerr << fmt::format("{:<32} {:<9} {:<15} {:>7} px  max err {:.2e}  beyond bound {}\n", r.program,
                              runner::to_string(r.backend), to_string(r.judgement.verdict), c.pixels_compared,
                              c.pixels.max_abs_error(), c.pixels.beyond_bound);
+    if (r.port) std::cerr << "    " << check::port_summary(r) << "\n";
     if (!r.judgement.reason.empty()) std::cerr << "    " << r.judgement.reason << "\n";
     render_text(r.diagnostics, std::cerr);
   }
@@ -61,11 +67,28 @@ int run_check_command(const CheckArgs& args) {
   check::CheckOptions options;
   options.backends = backends_for(args.backend);
   options.timeout_seconds = args.timeout;
-  check::CheckResult result = check::run_check(args.dir, options);
+  options.jobs = args.jobs;
+  std::string shard_error;
+  if (!args.shard.empty()) options.shard = check::parse_shard(args.shard, shard_error);  // checked when parsed
+  ProgressLine progress(wants_progress(), std::cerr);
+  if (progress.enabled()) {
+    options.progress = [&progress](const check::CheckProgress& p) {
+      progress.update(p.done, p.total, fmt::format("{} on {}", p.latest.program, runner::to_string(p.latest.backend)));
+    };
+  }
+  if (!args.port.empty()) options.port = validator::port_target_from_name(args.port);  // checked when parsed
+  check::CheckResult result = options.port ? check::run_port_check(args.dir, options) : check::run_check(args.dir, options);
+  progress.finish();
   print_runs(result);
   render_text(result.diagnostics, std::cerr);
   Diagnostics output;
-  if (!args.json.empty()) write_file_atomically(args.json, check::check_json(result).dump(2) + "\n", output);
+  if (!args.json.empty()) {
+    auto json = check::check_json(result);
+    std::vector<std::string> backends;
+    for (const auto kind : options.backends) backends.emplace_back(runner::to_string(kind));
+    if (result.shard) json["shard"] = check::shard_json(*result.shard, backends);  // for `shadecheck merge`
+    write_file_atomically(args.json, json.dump(2) + "\n", output);
+  }
   if (!args.junit.empty()) write_file_atomically(args.junit, check::junit_xml(result), output);
   if (!args.report.empty() && check::write_report(result, args.report, output)) {
     std::cerr << "report: " << (std::filesystem::path(args.report) / "index.md").string() << "\n";
@@ -92,6 +115,29 @@ void add_check_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--report", args->report, "Write the Markdown report with images into this directory");
   cmd->add_option("--timeout", args->timeout, "Seconds each program may run on a backend (default 5)")
       ->check(CLI::Range(0.1, 3600.0));
+  cmd->add_option("--jobs,-j", args->jobs,
+                  "Programs drawn at once, each in its own process (default 1; 0: one per core). The results are "
+                  "the same for any number")
+      ->check(CLI::Range(0, 1024));
+  cmd->add_option("--shard", args->shard,
+                  "Check only slice K of N (K/N, 1 <= K <= N): every N-th program in file-name order; "
+                  "`shadecheck merge` combines the slices' --json files")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            std::string error;
+            return check::parse_shard(text, error) ? std::string() : error;
+          },
+          "K/N"));
+  cmd->add_option("--port", args->port,
+                  "Run each program's port to this target instead (glsl120|glsl330|glsl450|essl100|essl300), in a "
+                  "context of its version, and compare it with the reference and with the original")
+      ->check(CLI::Validator(
+          [](std::string& name) {
+            return validator::port_target_from_name(name)
+                       ? std::string()
+                       : fmt::format("unknown target '{}'; choose {}", name, validator::port_target_names());
+          },
+          "TARGET"));
   cmd->callback([args, &exit_code] { exit_code = run_check_command(*args); });
 }
 

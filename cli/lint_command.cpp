@@ -3,6 +3,7 @@
 
 #include "cli/commands.h"
 #include "cli/inputs.h"
+#include "cli/progress.h"
 #include "report/codequality.h"
 #include "report/github_annotations.h"
 #include "report/render.h"
@@ -30,10 +31,13 @@ int run_lint(const LintArgs& args) {
   options.target = *validator::target_from_name(args.target);
   options.disabled_rules = std::set<std::string>(args.disabled.begin(), args.disabled.end());
   std::vector<validator::LintResult> results;
+  ProgressLine progress(wants_progress(), std::cerr);  // a few ms a file: it matters for hundreds
   for (const auto& source : inputs.sources) {
+    progress.update(results.size(), inputs.sources.size(), source.path);
     results.push_back(validator::lint_shader(source, options));
     diags.append(results.back().diagnostics);
   }
+  progress.finish();
   if (args.link) {
     for (const auto& pair : pair_programs(inputs.sources, diags, inputs.input_error)) {
       diags.append(validator::lint_program(results[pair.vertex], results[pair.fragment], inputs.sources[pair.vertex],

@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
@@ -88,7 +89,8 @@ std::string run_key(const json& r) {
 // without repeats, anything else is taken from the first file that has it.
 void merge_extra(json& merged, const json& input) {
   for (const auto& [key, value] : input.items()) {
-    if (key == "results" || key == "summary" || key == "diagnostics" || key == "merged_from") continue;
+    if (key == "results" || key == "summary" || key == "diagnostics" || key == "merged_from" || key == "shard")
+      continue;
     if (!merged.contains(key)) {
       merged[key] = value;
     } else if (merged[key].is_array() && value.is_array()) {
@@ -99,12 +101,81 @@ void merge_extra(json& merged, const json& input) {
   }
 }
 
+// What `check --shard K/N --json` records (check/shard.h); nullopt for an unsharded file.
+struct ShardMark {
+  std::size_t index = 0, count = 0;
+  std::string set_digest;
+  std::string backends;  // joined: the shards of one backend list form one set
+};
+
+std::optional<ShardMark> shard_mark(const json& j, const std::string& path, Diagnostics& diags) {
+  if (!j.contains("shard")) return std::nullopt;
+  const json& s = j["shard"];
+  const bool shaped = s.is_object() && s.contains("index") && s["index"].is_number_unsigned() &&
+                      s.contains("count") && s["count"].is_number_unsigned() && s.contains("set_digest") &&
+                      s["set_digest"].is_string() && s.contains("backends") && s["backends"].is_array();
+  if (!shaped || s["index"].get<std::size_t>() == 0 || s["index"].get<std::size_t>() > s["count"].get<std::size_t>()) {
+    diags.error(path, 0, 0, "input", "its \"shard\" is not the {index, count, set_digest, backends} `check --shard` writes");
+    return std::nullopt;
+  }
+  ShardMark mark{s["index"].get<std::size_t>(), s["count"].get<std::size_t>(), s["set_digest"].get<std::string>(), ""};
+  for (const auto& b : s["backends"]) mark.backends += (mark.backends.empty() ? "" : ",") + b.get<std::string>();
+  return mark;
+}
+
+// Shards of one backend list must be one program set cut into N, each slice exactly once.
+void check_shards(const std::vector<json>& inputs, const std::vector<std::string>& files, Diagnostics& diags) {
+  std::map<std::string, std::map<std::size_t, std::string>> slices;  // backends -> index -> file
+  std::map<std::string, std::pair<ShardMark, std::string>> first;     // backends -> its first shard and file
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const auto mark = shard_mark(inputs[i], files[i], diags);
+    if (!mark) continue;
+    const std::string of = mark->backends.empty() ? "no backend" : mark->backends;
+    const auto [it, fresh] = first.emplace(mark->backends, std::make_pair(*mark, files[i]));
+    const ShardMark& seen = it->second.first;
+    if (!fresh && seen.count != mark->count) {
+      diags.error(files[i], 0, 0, "input",
+                  fmt::format("is shard {}/{} but {} is shard {}/{} ({}): the shards of one check must all be cut "
+                              "into the same N",
+                              mark->index, mark->count, it->second.second, seen.index, seen.count, of));
+      continue;
+    }
+    if (!fresh && seen.set_digest != mark->set_digest) {
+      diags.error(files[i], 0, 0, "input",
+                  fmt::format("shard {}/{} was cut from a different set of programs than {} ({}): run every shard "
+                              "on the same commit and directory",
+                              mark->index, mark->count, it->second.second, of));
+      continue;
+    }
+    const auto [slot, added] = slices[mark->backends].emplace(mark->index, files[i]);
+    if (!added) {
+      diags.error(files[i], 0, 0, "input",
+                  fmt::format("shard {}/{} ({}) is given twice: here and in {}", mark->index, mark->count, of,
+                              slot->second));
+    }
+  }
+  for (const auto& [backends, by_index] : slices) {
+    const ShardMark& mark = first.at(backends).first;
+    std::vector<std::string> missing, given;
+    for (std::size_t k = 1; k <= mark.count; ++k) {
+      (by_index.count(k) ? given : missing).push_back(fmt::format("{}/{}", k, mark.count));
+    }
+    if (missing.empty()) continue;
+    diags.error("", 0, 0, "input",
+                fmt::format("{} {} ({}) {} missing: given {}; the merged result would leave programs out",
+                            missing.size() == 1 ? "shard" : "shards", fmt::join(missing, ", "),
+                            backends.empty() ? "no backend" : backends, missing.size() == 1 ? "is" : "are",
+                            fmt::join(given, ", ")));
+  }
+}
+
 int run_merge(const MergeArgs& args) {
   Diagnostics diags;
   std::vector<json> inputs;
   for (const auto& file : args.files) {
     if (auto j = read_check_result(file, diags)) inputs.push_back(std::move(*j));
   }
+  check_shards(inputs, args.files, diags);
   if (diags.has_errors()) {
     render_text(diags, std::cerr);
     return kExitUsage;

@@ -1,6 +1,5 @@
 // `shadecheck tradeoff [--scene FILE]... [--json FILE] [--report DIR]`: speed against accuracy
 // over the point-lit sphere and cube (docs/tradeoff.md).
-#include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -9,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "report/atomic_file.h"
 #include "report/render.h"
 #include "tradeoff/report.h"
@@ -31,12 +31,6 @@ struct TradeoffArgs {
   std::string cost = "wall";
 };
 
-// A progress line only where a person watches: a terminal, and not a CI log.
-bool wants_progress() {
-  const char* ci = std::getenv("CI");
-  return isatty(STDERR_FILENO) == 1 && (ci == nullptr || std::string_view(ci) != "true");
-}
-
 int run_tradeoff_command(const TradeoffArgs& args) {
   tradeoff::SweepOptions options;
   for (const auto& s : args.scenes) options.scenes.emplace_back(s);
@@ -58,14 +52,12 @@ int run_tradeoff_command(const TradeoffArgs& args) {
   options.timed_frames = args.frames;
   options.timeout_seconds = args.timeout;
   options.ported = !args.no_port;
-  if (wants_progress()) {
-    options.progress = [](const tradeoff::Progress& p) {
-      std::cerr << fmt::format("\r\033[K[{:>3}/{}] {:5.1f} s  {}", p.done, p.total, p.elapsed_seconds, p.current)
-                << std::flush;
-    };
+  ProgressLine progress(wants_progress(), std::cerr);
+  if (progress.enabled()) {
+    options.progress = [&progress](const tradeoff::Progress& p) { progress.update(p.done, p.total, p.current); };
   }
   tradeoff::SweepResult result = tradeoff::run_sweep(options);
-  if (options.progress) std::cerr << "\r\033[K";
+  progress.finish();
   const auto cost = *tradeoff::cost_metric_from_string(args.cost);
   tradeoff::mark_fronts(result.points, cost);
   tradeoff::print_points(result.points, std::cout);

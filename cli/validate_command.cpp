@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "cli/inputs.h"
 #include "report/codequality.h"
 #include "report/github_annotations.h"
@@ -79,11 +80,17 @@ int run_validate(const ValidateArgs& args) {
   LoadedInputs inputs = load_inputs(files, "", diags);
   const validator::LintOptions options;
   std::vector<validator::LintResult> lint;
-  for (const auto& s : inputs.sources) lint.push_back(validator::lint_shader(s, options));
+  ProgressLine progress(wants_progress(), std::cerr);
+  for (const auto& s : inputs.sources) {
+    progress.update(lint.size(), inputs.sources.size(), "lint " + s.path);
+    lint.push_back(validator::lint_shader(s, options));
+  }
+  progress.finish();
   const auto pairs = pair_programs(inputs.sources, diags, inputs.input_error);
   int failed = 0;
   std::vector<ProgramOutcome> outcomes;
   for (const auto& pair : pairs) {
+    progress.update(outcomes.size(), pairs.size(), "SPIR-V " + inputs.sources[pair.vertex].path);
     Diagnostics program;
     for (std::size_t i : {pair.vertex, pair.fragment}) {
       program.append(lint[i].diagnostics);
@@ -94,10 +101,12 @@ int run_validate(const ValidateArgs& args) {
     const bool ok = !program.has_errors() && !(args.werror && program.count(Severity::Warning) > 0);
     failed += ok ? 0 : 1;
     const auto name = std::filesystem::path(inputs.sources[pair.vertex].path).stem().string();
+    progress.finish();  // the program's own line starts on a clean line
     if (text) std::cerr << fmt::format("{:<34} {}  ({})\n", name, ok ? "ok  " : "FAIL", counts(program));
     outcomes.push_back({name, ok, program.count(Severity::Error), program.count(Severity::Warning)});
     diags.append(program);
   }
+  progress.finish();
   emit(args, diags, static_cast<int>(files.size()), outcomes);
   if (text) std::cerr << fmt::format("{} programs: {} passed lint and SPIR-V validation, {} failed\n", pairs.size(),
                            pairs.size() - static_cast<std::size_t>(failed), failed);

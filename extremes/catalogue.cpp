@@ -61,6 +61,7 @@ std::optional<HostChange> host_change(std::string_view name) {
   if (name == "none") return HostChange::None;
   if (name == "camera-relative") return HostChange::CameraRelative;
   if (name == "cofactor-normal-matrix") return HostChange::CofactorNormalMatrix;
+  if (name == "unit-normals") return HostChange::UnitNormals;
   return std::nullopt;
 }
 
@@ -92,7 +93,7 @@ std::optional<RobustVariant> read_robust(EntryReader& entry, const toml::node& n
   }
   if (const auto host = robust.text("host", false)) {
     if (const auto change = host_change(*host)) variant.host = *change;
-    else robust.error(*table->get("host"), fmt::format("{}.host: expected \"camera-relative\" or \"cofactor-normal-matrix\", got \"{}\"", where, *host));
+    else robust.error(*table->get("host"), fmt::format("{}.host: expected \"camera-relative\", \"cofactor-normal-matrix\" or \"unit-normals\", got \"{}\"", where, *host));
   }
   if (variant.scene.empty() && variant.host == HostChange::None) {
     robust.error(*table, fmt::format("{}: names neither a scene nor a host change, so there is nothing to run", where));
@@ -152,6 +153,7 @@ std::string_view to_string(HostChange change) {
     case HostChange::None: return "none";
     case HostChange::CameraRelative: return "camera-relative";
     case HostChange::CofactorNormalMatrix: return "cofactor-normal-matrix";
+    case HostChange::UnitNormals: return "unit-normals";
   }
   return "none";
 }

@@ -17,9 +17,11 @@ enum class HostChange {
   None,
   CameraRelative,        // positions relative to the eye: the model matrix, the light, the eye at 0
   CofactorNormalMatrix,  // u_NormalMatrix in the cofactor form instead of the inverse transpose
+  UnitNormals,           // every normal normalised in double before upload ([mesh] normalize_normals)
 };
 
-std::string_view to_string(HostChange change);  // "none", "camera-relative", "cofactor-normal-matrix"
+// "none", "camera-relative", "cofactor-normal-matrix", "unit-normals"
+std::string_view to_string(HostChange change);
 
 struct RobustVariant {
   std::string change;           // what to change, as advice a person can act on

@@ -105,7 +105,8 @@ std::vector<unsigned char> depth_ambiguous_pixels(const reference::ReferenceImag
 
 PixelCensus take_census(const runner::FrameResult& frame, const reference::ReferenceImage& exact,
                         const reference::ToleranceImage& bounds, const ReferenceStability& stability,
-                        const std::vector<unsigned char>& depth_ambiguous) {
+                        const std::vector<unsigned char>& depth_ambiguous,
+                        const std::vector<unsigned char>& clipped_coverage) {
   PixelCensus c;
   double worst_ratio = -1.0;
   for (int y = 0; y < exact.height; ++y) {
@@ -121,6 +122,17 @@ PixelCensus take_census(const runner::FrameResult& frame, const reference::Refer
         if ((depth & kAtDepthLimit) != 0) {
           ++c.depth_tie;
           ++c.undefined_differing;
+          continue;
+        }
+        // The draw module clips at the viewport and snaps the new vertices; the reference's
+        // rasterizer does not (viewport_clip.h). Where that alone explains the pixel, the backend
+        // rasterised what GL ES 2.0 sections 2.13 and 3.5.1 ask of the clipped polygon.
+        if (at < clipped_coverage.size() && (clipped_coverage[at] != 0) == b.has_value()) {
+          ++c.viewport_clip_coverage;
+          if (c.clip_x < 0) {
+            c.clip_x = x;
+            c.clip_y = y;
+          }
           continue;
         }
         if (c.coverage_mismatches++ == 0) {

@@ -25,10 +25,12 @@ std::vector<unsigned char> depth_ambiguous_pixels(const reference::ReferenceImag
                                                   reference::RasterizerOptions raster);
 
 // `exact` and `bounds` are the reference of the program's own formulation (what judge_frame
-// compared against); `stability` marks the pixels where the reference is unstable.
+// compared against); `stability` marks the pixels where the reference is unstable;
+// `clipped_coverage` is viewport_clipped_coverage of the same clip positions (viewport_clip.h).
 PixelCensus take_census(const runner::FrameResult& frame, const reference::ReferenceImage& exact,
                         const reference::ToleranceImage& bounds, const ReferenceStability& stability,
-                        const std::vector<unsigned char>& depth_ambiguous);
+                        const std::vector<unsigned char>& depth_ambiguous,
+                        const std::vector<unsigned char>& clipped_coverage);
 
 ErrorFigures error_figures(const runner::FrameResult& frame, const reference::ReferenceImage& stable);
 ErrorFigures error_figures(const reference::ReferenceImage& model, const reference::ReferenceImage& stable);

@@ -3,8 +3,6 @@
 #include <fmt/format.h>
 
 #include "check/compare.h"
-#include "reference/lighting.h"
-#include "scene/mesh.h"
 #include "scene/scene_reader.h"
 #include "validator/reflect.h"
 
@@ -22,19 +20,6 @@ std::string fragment_precision(const validator::ShaderInterface& fragment) {
     if (v.precision == "mediump" || v.precision == "lowp") return v.precision;
   }
   return "highp";
-}
-
-// The host's u_NormalMatrix upload when it computes the cofactor form: the same uniform, the
-// same shape (mat4 or mat3), only the matrix differs. plan_program uploads the inverse transpose.
-void upload_cofactor_normal_matrix(check::ProgramPlan& plan) {
-  const glm::dmat4 c = reference::scaled_cofactor_normal_matrix(scene::model_matrix(plan.scene));
-  for (const auto& [name, semantic] : plan.scene.bindings) {
-    if (semantic != "normal_matrix") continue;
-    auto it = plan.request.uniforms.find(name);
-    if (it == plan.request.uniforms.end()) continue;
-    it->second = it->second.type == runner::UniformValue::Type::Mat3 ? runner::UniformValue::of(glm::mat3(glm::dmat3(c)))
-                                                                    : runner::UniformValue::of(glm::mat4(c));
-  }
 }
 
 }  // namespace
@@ -62,6 +47,7 @@ scene::Scene with_host_change(scene::Scene s, HostChange change) {
     case HostChange::None: return s;
     case HostChange::CameraRelative: return camera_relative(std::move(s));
     case HostChange::CofactorNormalMatrix: return with_cofactor_normal_matrix(std::move(s));
+    case HostChange::UnitNormals: s.mesh.normalize_normals = true; return s;
   }
   return s;
 }
@@ -79,10 +65,8 @@ std::optional<PreparedProgram> prepare_program(const std::filesystem::path& scen
   if (!vs_iface || !fs_iface) return std::nullopt;
   auto plan = check::plan_program(*scene, validator::combine(*vs_iface, *fs_iface), vs->text, fs->text, diags);
   if (!plan) return std::nullopt;
-  // What plan_program does not know about: the [mesh] options and the host's normal matrix form.
-  // The reference evaluates plan.request.mesh and plan.scene, so both sides see the change.
-  scene::apply_mesh_options(plan->scene, plan->request.mesh);
-  if (plan->scene.model.normal_matrix_form == scene::NormalMatrixForm::Cofactor) upload_cofactor_normal_matrix(*plan);
+  // plan_program applies the [mesh] options and uploads the normal matrix in the scene's form, as
+  // `shadecheck check` does; the reference evaluates plan.request.mesh and plan.scene.
   // Coverage is read off the backend's alpha: the clear writes a value no fragment does.
   plan->request.clear_color[3] = check::kCoverageSentinelAlpha;
   return PreparedProgram{std::move(*plan), fragment_precision(*fs_iface)};

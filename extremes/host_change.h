@@ -1,6 +1,6 @@
 // Preparing one extreme scene for a run: the scene read, the host's change applied in double,
-// the program bound (check::plan_program), the [mesh] options and the host's uploads applied to
-// the draw request, so that the backend and the reference see the same inputs.
+// the program bound by check::plan_program (which applies the [mesh] options and the scene's
+// normal-matrix form, as `shadecheck check` does), so that backend and reference see the same inputs.
 #pragma once
 
 #include <filesystem>

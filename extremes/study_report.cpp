@@ -2,7 +2,10 @@
 // reference's stability, the robust change with its error before and after, and per backend
 // what it drew, what the reference computed and a heatmap of the difference.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -34,6 +37,34 @@ std::string stem_of(const std::string& label, runner::BackendKind backend) {
   return s + "." + std::string(runner::to_string(backend));
 }
 
+// Where the backend's output is not finite, in any channel: NaN cyan, +infinity yellow, -infinity
+// blue; every other pixel as the canvas shows it at a quarter of its brightness. to_display
+// clamps infinity into range, where it would pass for a bright colour.
+Rgba8Image nonfinite_image(const std::vector<float>& rgba, int width, int height) {
+  Rgba8Image img = to_display(rgba, width, height);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4;
+      const std::size_t o = (static_cast<std::size_t>(height - 1 - y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4;
+      bool nan = false, plus = false, minus = false;
+      for (std::size_t c = 0; c < 4; ++c) {
+        nan = nan || std::isnan(rgba[i + c]);
+        plus = plus || rgba[i + c] == std::numeric_limits<float>::infinity();
+        minus = minus || rgba[i + c] == -std::numeric_limits<float>::infinity();
+      }
+      std::array<std::uint8_t, 3> colour{static_cast<std::uint8_t>(img.pixels[o] / 4), static_cast<std::uint8_t>(img.pixels[o + 1] / 4),
+                                         static_cast<std::uint8_t>(img.pixels[o + 2] / 4)};
+      if (nan) colour = {0, 255, 255};
+      else if (plus) colour = {255, 255, 0};
+      else if (minus) colour = {0, 0, 255};
+      for (std::size_t c = 0; c < 3; ++c) img.pixels[o + c] = colour[c];
+    }
+  }
+  return img;
+}
+
+bool has_nonfinite(const BackendOutcome& b) { return b.census.nan + b.census.inf > 0; }
+
 void write_images(const ProgramResult& p, const std::filesystem::path& dir, Diagnostics& diags) {
   for (const auto& b : p.backends) {
     const auto& run = b.run;
@@ -42,6 +73,7 @@ void write_images(const ProgramResult& p, const std::filesystem::path& dir, Diag
     write_png(dir / (stem + ".backend.png"), to_display(run.backend_rgba, run.width, run.height), diags);
     write_png(dir / (stem + ".reference.png"), to_display(run.reference_rgba, run.width, run.height), diags);
     write_png(dir / (stem + ".error.png"), heatmap(run.error, run.width, run.height, heatmap_scale(run.error)), diags);
+    if (has_nonfinite(b)) write_png(dir / (stem + ".nonfinite.png"), nonfinite_image(run.backend_rgba, run.width, run.height), diags);
   }
 }
 
@@ -69,6 +101,11 @@ void program_section(std::ostringstream& md, const ProgramResult& p) {
                       "coverage)\n\n",
                       runner::to_string(b.backend), to_string(b.verdict), p.label, heatmap_scale(b.run.error));
     md << fmt::format("![]({0}.backend.png) ![]({0}.reference.png) ![]({0}.error.png)\n", stem);
+    if (has_nonfinite(b)) {
+      md << fmt::format("\nNot finite in the backend's output: NaN at {} pixels (cyan), infinity at {} (yellow +inf, "
+                        "blue -inf); the rest dimmed.\n\n![]({}.nonfinite.png)\n",
+                        b.census.nan, b.census.inf, stem);
+    }
   }
 }
 

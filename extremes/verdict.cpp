@@ -44,6 +44,11 @@ std::string output_counts(const PixelCensus& c) {
   if (c.inf) parts.push_back(fmt::format("infinity in {}", c.inf));
   if (c.above_one) parts.push_back(fmt::format("{} above 1", c.above_one));
   if (c.below_zero) parts.push_back(fmt::format("{} below 0", c.below_zero));
+  if (c.viewport_clip_coverage) {
+    parts.push_back(fmt::format("{} pixels covered as the draw module's viewport clipping predicts and the reference's "
+                                "guard-band rasterizer does not (the first at ({}, {}))",
+                                c.viewport_clip_coverage, c.clip_x, c.clip_y));
+  }
   return join(parts, ", ");
 }
 
@@ -81,8 +86,15 @@ std::string backend_summary(const BackendOutcome& b) {
     case Verdict::Conforms:
     case Verdict::ReferenceUnstable: break;
   }
-  return fmt::format("{}: {} pixels, max error {:.3g} within the derived bound (largest {:.3g}){}", name, c.compared,
-                     c.max_error_defined, c.max_bound_defined, tail);
+  // Pixels the bound does not constrain can still conform: say how many, so "within the bound"
+  // is not read as covering them.
+  const std::size_t unconstrained = c.no_value + c.vacuous_bound + c.depth_tie + c.unstable;
+  const std::string rest = unconstrained == 0 ? ""
+      : fmt::format("; the other {} have no defined result ({}) and agree with the exact value to within half an "
+                    "8-bit step",
+                    unconstrained, undefined_causes(c));
+  return fmt::format("{}: {} pixels, max error {:.3g} within the derived bound (largest {:.3g}) at the {} defined{}{}",
+                     name, c.compared, c.max_error_defined, c.max_bound_defined, c.defined, rest, tail);
 }
 
 std::string figures_text(const ErrorFigures& f) {

@@ -43,3 +43,31 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/validator/port.h)
   shadecheck_add_fuzzer(fuzz_port LIBS shadecheck_validator)
 endif()
 shadecheck_add_fuzzer(fuzz_scene LIBS shadecheck_scene)
+
+# ctest in build-fuzz (never in the default build, which needs no clang): for each target, the
+# inputs of fixed faults (fuzz/regressions/TARGET) replayed once each, and a 5-second fuzz
+# smoke from the committed seeds, label "fuzz". scripts/fuzz.sh is the longer run.
+set(SHADECHECK_FUZZ_SMOKE_SECONDS 5 CACHE STRING "Seconds of fuzzing per target in the ctest smoke")
+foreach(target lint compile port scene)
+  if(NOT TARGET fuzz_${target})
+    continue()
+  endif()
+  set(dict ${PROJECT_SOURCE_DIR}/fuzz/dict/glsl.dict)
+  if(target STREQUAL "scene")
+    set(dict ${PROJECT_SOURCE_DIR}/fuzz/dict/toml.dict)
+  endif()
+  set(env "ASAN_OPTIONS=detect_leaks=1" "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  file(GLOB regressions LIST_DIRECTORIES false CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fuzz/regressions/${target}/*)
+  list(FILTER regressions EXCLUDE REGEX "\\.md$")
+  if(regressions)
+    add_test(NAME fuzz_${target}_regressions COMMAND fuzz_${target} -runs=1 ${regressions})
+    set_tests_properties(fuzz_${target}_regressions PROPERTIES LABELS fuzz ENVIRONMENT "${env}" TIMEOUT 300)
+  endif()
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/smoke/${target})
+  file(MAKE_DIRECTORY ${work}/corpus ${work}/artifacts)
+  add_test(NAME fuzz_${target}_smoke
+           COMMAND fuzz_${target} -max_total_time=${SHADECHECK_FUZZ_SMOKE_SECONDS} -timeout=25 -rss_limit_mb=2560
+                   -max_len=8192 -dict=${dict} -artifact_prefix=${work}/artifacts/ -print_final_stats=1
+                   ${work}/corpus ${PROJECT_SOURCE_DIR}/fuzz/corpus/${target})
+  set_tests_properties(fuzz_${target}_smoke PROPERTIES LABELS fuzz ENVIRONMENT "${env}" TIMEOUT 300)
+endforeach()

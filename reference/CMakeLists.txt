@@ -3,8 +3,10 @@
 add_library(shadecheck_reference
   analytic_sphere.cpp
   evaluate.cpp
+  frame_reference.cpp
   host.cpp
   lighting.cpp
+  propagation.cpp
   rasterizer.cpp
   tolerance.cpp
 )

@@ -2,6 +2,7 @@
 
 #include <type_traits>
 
+#include "reference/stage_inputs.h"
 #include "reference/stages.h"
 
 namespace shadecheck::reference {
@@ -33,43 +34,9 @@ void flip_rows(ReferenceImage& image) {
 
 namespace {
 
-// A host double as the stage sees it: Exact keeps it; otherwise glUniform* stores a float,
-// which the stage then reads in its own type (fp16 for mediump on llvmpipe).
-template <class T>
-T upload(double x) {
-  if constexpr (std::is_same_v<T, double>) {
-    return x;
-  } else {
-    return to<T>(static_cast<double>(static_cast<float>(x)));
-  }
-}
-
-template <class T>
-Vec4<T> attribute(const glm::dvec4& v) {
-  return {to<T>(v.x), to<T>(v.y), to<T>(v.z), to<T>(v.w)};
-}
-
-// Varying interpolation: Mesa interpolates in fp32 whatever the fragment shader's precision; the
-// fragment stage then reads the value in its own type. Exact interpolates in double.
-template <class TF, class TV>
-TF interpolate(const std::array<double, 3>& b, const TV& v0, const TV& v1, const TV& v2) {
-  using I = std::conditional_t<std::is_same_v<TF, double>, double, float>;
-  const I b0 = static_cast<I>(b[0]), b1 = static_cast<I>(b[1]), b2 = static_cast<I>(b[2]);
-  const I r = (b0 * static_cast<I>(as_double(v0)) + b1 * static_cast<I>(as_double(v1))) +
-              b2 * static_cast<I>(as_double(v2));
-  return to<TF>(static_cast<double>(r));
-}
-
-template <class TF, class TV>
-Vec3<TF> interpolate(const std::array<double, 3>& b, const Vec3<TV>& a, const Vec3<TV>& c, const Vec3<TV>& d) {
-  return {interpolate<TF>(b, a.x, c.x, d.x), interpolate<TF>(b, a.y, c.y, d.y), interpolate<TF>(b, a.z, c.z, d.z)};
-}
-
-template <class TF, class TV>
-Vec4<TF> interpolate(const std::array<double, 3>& b, const Vec4<TV>& a, const Vec4<TV>& c, const Vec4<TV>& d) {
-  return {interpolate<TF>(b, a.x, c.x, d.x), interpolate<TF>(b, a.y, c.y, d.y), interpolate<TF>(b, a.z, c.z, d.z),
-          interpolate<TF>(b, a.w, c.w, d.w)};
-}
+using detail::attribute;
+using detail::interpolate;
+using detail::upload;
 
 template <class TV, class TF>
 void evaluate_in(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host,

@@ -72,7 +72,10 @@ class Reader {
       return {};
     }
     std::vector<float> values(n);
-    std::memcpy(values.data(), in_.data() + pos_ - n * sizeof(float), n * sizeof(float));
+    // An empty vector's data() may be null, and memcpy's pointers must not be, even for 0 bytes
+    // (UBSan: "null pointer passed as argument 1"; an empty list is what a frame without
+    // vertex outputs or timed frames sends).
+    if (n > 0) std::memcpy(values.data(), in_.data() + pos_ - n * sizeof(float), n * sizeof(float));
     return values;
   }
   std::vector<double> doubles() {
@@ -82,7 +85,10 @@ class Reader {
       return {};
     }
     std::vector<double> values(n);
-    std::memcpy(values.data(), in_.data() + pos_ - n * sizeof(double), n * sizeof(double));
+    // An empty vector's data() may be null, and memcpy's pointers must not be, even for 0 bytes
+    // (UBSan: "null pointer passed as argument 1"; an empty list is what a frame without
+    // vertex outputs or timed frames sends).
+    if (n > 0) std::memcpy(values.data(), in_.data() + pos_ - n * sizeof(double), n * sizeof(double));
     return values;
   }
   template <typename E>

@@ -3,6 +3,8 @@
 #include <dirent.h>
 #include <fcntl.h>
 #include <malloc.h>
+#include <sys/mman.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -107,7 +109,8 @@ void apply_limits(const IsolationLimits& limits) {
 
 char* volatile g_hoard = nullptr;  // volatile, so the test allocations are not optimised away
 
-// SHADECHECK_TEST_CHILD_FAULT=abort|segv|oom|truncate[:index]: see run_isolated in isolated_run.h.
+// SHADECHECK_TEST_CHILD_FAULT=abort|segv|oom|truncate|heap-overflow[:index]: see run_isolated in
+// isolated_run.h (heap-overflow only in an AddressSanitizer build).
 void inject_test_fault(std::size_t index) {
   const char* spec = std::getenv("SHADECHECK_TEST_CHILD_FAULT");
   if (spec == nullptr) return;
@@ -117,8 +120,22 @@ void inject_test_fault(std::size_t index) {
   const std::string_view fault = text.substr(0, colon);
   if (fault == "abort") std::abort();
   if (fault == "segv") {
-    int* volatile target = nullptr;  // volatile: a visible null store would compile to a trap (SIGILL)
-    *target = 1;
+    // A store to a page mapped without access: a real segmentation fault, which UBSan does not
+    // turn into a "store to null pointer" report first (as it would a null store in the asan
+    // preset), and which the compiler cannot fold into a trap (SIGILL).
+    void* page = mmap(nullptr, 4096, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (page != MAP_FAILED) {
+      int* volatile target = static_cast<int*>(page);
+      *target = 1;
+    }
+    std::raise(SIGSEGV);  // no mapping to be had: the same signal all the same
+  }
+  if constexpr (kAddressSanitizerBuild) {
+    if (fault == "heap-overflow") {  // a memory error in the child: ASan reports it and exits 1
+      char* volatile block = new char[16];
+      block[16] = 1;
+      delete[] block;
+    }
   }
   if (fault == "truncate") {  // half a message, then a clean exit: what a torn write looks like
     const std::string message = wire::encode_result(Diagnostics{}, std::nullopt);
@@ -138,6 +155,10 @@ void inject_test_fault(std::size_t index) {
 }
 
 }  // namespace
+
+void die_with_parent(pid_t parent) {
+  if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent) _exit(kExitSetupFailed);
+}
 
 void run_child(BackendKind kind, const std::vector<DrawRequest>& requests, std::size_t first, std::size_t count,
                const IsolationLimits& limits, const ChildEnvironment& environment, int read_fd, int write_fd) {

@@ -187,6 +187,9 @@ std::string exit_reason(int code) {
     case detail::kExitSetupFailed: return " (it could not set up its file descriptors)";
     case detail::kExitUncaught: return " (an unexpected C++ exception)";
     case detail::kExitPipeLost: return " (it could not send its results)";
+    // AddressSanitizer and UndefinedBehaviorSanitizer end a process with status 1 after their
+    // report, which the child wrote to its stderr (the caller's): say where to look.
+    case 1: return kAddressSanitizerBuild ? " (in this sanitizer build: see the sanitizer's report on stderr)" : "";
     default: return "";
   }
 }
@@ -254,6 +257,7 @@ std::vector<IsolatedResult> run_child(BackendKind kind, const std::vector<DrawRe
   // program the caller starts meanwhile, which would hold its end open and delay EOF.
   if (pipe2(fds, O_CLOEXEC) != 0) return failed("pipe2");
   const auto forked = Clock::now();
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
     auto out = failed("fork");
@@ -261,7 +265,10 @@ std::vector<IsolatedResult> run_child(BackendKind kind, const std::vector<DrawRe
     close(fds[1]);
     return out;
   }
-  if (pid == 0) detail::run_child(kind, requests, first, count, limits, environment, fds[0], fds[1]);
+  if (pid == 0) {
+    detail::die_with_parent(parent);  // a killed caller leaves no child running
+    detail::run_child(kind, requests, first, count, limits, environment, fds[0], fds[1]);
+  }
   close(fds[1]);  // else our own copy of the write end would keep EOF from ever arriving
   ChildRun run(kind, limits, forked);
   run.collect(pid, fds[0]);
@@ -278,13 +285,19 @@ std::vector<IsolatedResult> run_isolated(BackendKind kind, const std::vector<Dra
 
 std::vector<IsolatedResult> run_isolated(BackendKind kind, const std::vector<DrawRequest>& requests,
                                          const IsolationLimits& limits, const ChildEnvironment& environment) {
+  return run_isolated_range(kind, requests, 0, requests.size(), limits, environment);
+}
+
+std::vector<IsolatedResult> run_isolated_range(BackendKind kind, const std::vector<DrawRequest>& requests,
+                                               std::size_t first, std::size_t count, const IsolationLimits& limits,
+                                               const ChildEnvironment& environment) {
   const std::size_t per_child = std::max<std::size_t>(limits.requests_per_child, 1);
+  const std::size_t end = first + std::min(count, requests.size() - std::min(first, requests.size()));
   std::vector<IsolatedResult> results;
-  results.reserve(requests.size());
-  while (results.size() < requests.size()) {
-    const std::size_t first = results.size();
-    for (IsolatedResult& r :
-         run_child(kind, requests, first, std::min(per_child, requests.size() - first), limits, environment))
+  results.reserve(end - std::min(first, end));
+  while (first + results.size() < end) {
+    const std::size_t next = first + results.size();
+    for (IsolatedResult& r : run_child(kind, requests, next, std::min(per_child, end - next), limits, environment))
       results.push_back(std::move(r));
   }
   return results;

@@ -22,14 +22,30 @@
 
 namespace shadecheck::runner {
 
+// Whether this code is built with AddressSanitizer (g++ defines __SANITIZE_ADDRESS__, clang
+// answers __has_feature). Under ASan a failed allocation ends the process with ASan's report
+// (exit status 1) instead of reaching the new-handler, so it is Crashed, not OutOfMemory.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kAddressSanitizerBuild = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool kAddressSanitizerBuild = true;
+#else
+inline constexpr bool kAddressSanitizerBuild = false;
+#endif
+#else
+inline constexpr bool kAddressSanitizerBuild = false;
+#endif
+
 struct IsolationLimits {
   // Wall clock per request, counted from the fork for a child's first request (so it covers
   // make_backend, whose canaries take 0.1 to 0.2 s on llvmpipe, 0.3 to 0.5 s on softpipe) and
   // from the previous result for the others.
   double timeout_seconds = 5.0;
-  // RLIMIT_AS of the child; 0 leaves it unlimited (needed under AddressSanitizer, which
-  // reserves terabytes of address space up front).
-  std::size_t address_space_bytes = 4ull << 30;
+  // RLIMIT_AS of the child; 0 leaves it unlimited. 0 by default in an AddressSanitizer build
+  // (the asan preset, docs/sanitizers.md): ASan reserves terabytes of address space up front,
+  // and a fork of it under any such limit fails its first fresh mapping.
+  std::size_t address_space_bytes = kAddressSanitizerBuild ? 0 : 4ull << 30;
   // 1: a child per request, so nothing one shader does can touch another's result. More lets
   // one child (one make_backend, which is most of a child's cost) draw up to that many in
   // turn; a fault still costs only the request it hit, and the requests after it go to a
@@ -74,7 +90,8 @@ struct IsolatedResult {
 // kernel's OOM killer, is reported as Crashed and says so.
 //
 // Test hook: the children honour SHADECHECK_TEST_CHILD_FAULT=abort|segv|oom|truncate[:index]
-// (truncate: send half a message, then exit 0). The fault comes after make_backend and before
+// (truncate: send half a message, then exit 0), and in an AddressSanitizer build also
+// heap-overflow (a one-byte heap overflow, which ASan reports). The fault comes after make_backend and before
 // the draw, where Mesa compiles the shaders, in every request or only the index-th (0-based).
 // It exists so the fault tests can provoke real faults without a crashing driver; nothing else
 // sets it.
@@ -90,5 +107,12 @@ using ChildEnvironment = std::vector<std::pair<std::string, std::string>>;
 
 std::vector<IsolatedResult> run_isolated(BackendKind kind, const std::vector<DrawRequest>& requests,
                                          const IsolationLimits& limits, const ChildEnvironment& environment);
+
+// The same for requests[first, first + count) only, one result each, in order: how several
+// callers share one request list (check --jobs), each child seeing the index it would have had
+// in a run over the whole list (the test fault hook's index means the same either way).
+std::vector<IsolatedResult> run_isolated_range(BackendKind kind, const std::vector<DrawRequest>& requests,
+                                               std::size_t first, std::size_t count, const IsolationLimits& limits,
+                                               const ChildEnvironment& environment = {});
 
 }  // namespace shadecheck::runner

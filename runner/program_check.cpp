@@ -1,8 +1,9 @@
 // compile_and_link: a child process per batch of requests makes one OSMesa context per
-// (profile, version) asked for, compiles and links each request in it, and streams back one
-// Info message (the context's version strings) and one Result message (the driver's log, and
-// an empty frame for "it linked") per request, in runner/frame_codec.h's wire format. The
-// parent reads them under a deadline per request, as run_isolated does.
+// (profile, version) asked for, compiles and links (or draws) each request in it, and streams
+// back one Info message (the context's version strings; for a draw, its whole BackendInfo) and
+// one Result message (the driver's log, and an empty frame for "it linked", or the drawn frame)
+// per request, in runner/frame_codec.h's wire format. The parent reads them under a deadline
+// per request, as run_isolated does.
 #include "runner/program_check.h"
 
 #include <fcntl.h>
@@ -27,6 +28,7 @@
 
 #include "runner/frame_codec.h"
 #include "runner/gl/gl_api.h"
+#include "runner/gl/gl_backend.h"
 #include "runner/gl/gl_program.h"
 #include "runner/isolated_child.h"
 
@@ -106,11 +108,21 @@ class Contexts {
     return &made.api;
   }
 
+  // The whole BackendInfo of the current context (canaries included, a few tens of
+  // milliseconds), measured at the first draw in it and kept; its canary warnings with it.
+  const BackendInfo& measured(const ProgramCheckRequest& r, const gl::Api& api, BackendKind kind,
+                              Diagnostics& canary_diags) {
+    Made& made = made_.at(std::make_tuple(r.profile, r.major_version, r.minor_version));
+    if (!made.measured) made.measured = gl::query_info(api, kind, canary_diags);
+    return *made.measured;
+  }
+
  private:
   struct Made {
     OSMesaContext context = nullptr;  // never destroyed: the child _exits, which is faster and safer
     gl::Api api;
     std::string missing;
+    std::optional<BackendInfo> measured;
   };
   std::map<std::tuple<GlProfile, int, int>, Made> made_;
   std::array<unsigned char, 4> buffer_{};  // 1x1 RGBA: never drawn into
@@ -164,6 +176,15 @@ bool check_program(const gl::Api& api, const ProgramCheckRequest& r, Diagnostics
       info.kind = kind;
       Diagnostics diags;
       const gl::Api* api = contexts.current(requests[i], info, diags);
+      if (requests[i].draw) {
+        Diagnostics canary_diags;
+        if (api != nullptr) info = contexts.measured(requests[i], *api, kind, canary_diags);
+        send(wire::encode_info(info, canary_diags));
+        std::optional<FrameResult> frame;
+        if (api != nullptr) frame = gl::draw(*api, *requests[i].draw, diags);
+        send(wire::encode_result(diags, frame));
+        continue;
+      }
       send(wire::encode_info(info, Diagnostics{}));
       const bool ok = api != nullptr && check_program(*api, requests[i], diags);
       send(wire::encode_result(diags, ok ? std::optional<FrameResult>(FrameResult{}) : std::nullopt));
@@ -190,13 +211,17 @@ std::vector<ProgramCheckResult> run_batch(BackendKind kind, const std::vector<Pr
   };
   int fds[2] = {-1, -1};
   if (pipe2(fds, O_CLOEXEC) != 0) return fault(RunStatus::Failed, "backend-isolation", "pipe2 failed");
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
     close(fds[0]);
     close(fds[1]);
     return fault(RunStatus::Failed, "backend-isolation", std::string("fork failed: ") + std::strerror(errno));
   }
-  if (pid == 0) run_child(kind, requests, first, count, limits, fds[0], fds[1]);
+  if (pid == 0) {
+    detail::die_with_parent(parent);  // a killed caller leaves no child running
+    run_child(kind, requests, first, count, limits, fds[0], fds[1]);
+  }
   close(fds[1]);
 
   const double timeout = std::clamp(limits.timeout_seconds, 0.0, 86400.0);
@@ -206,6 +231,7 @@ std::vector<ProgramCheckResult> run_batch(BackendKind kind, const std::vector<Pr
   auto deadline = deadline_after(Clock::now());
   std::string buffer, garbled;
   std::optional<BackendInfo> info;
+  Diagnostics info_diags;  // the canaries' warnings, which belong to the request they came with
   bool timed_out = false, out_of_memory_marker = false;
   std::string chunk(1 << 16, '\0');
   while (garbled.empty() && results.size() < count) {
@@ -229,13 +255,19 @@ std::vector<ProgramCheckResult> run_batch(BackendKind kind, const std::vector<Pr
       } else if (m.kind == wire::MessageKind::Info) {
         auto decoded = wire::decode_info(m.payload);
         if (!decoded) garbled = "its context-info message does not decode";
-        else info = std::move(decoded->info);
+        else info = std::move(decoded->info), info_diags = std::move(decoded->diagnostics);
       } else if (auto decoded = wire::decode_result(m.payload)) {
         ProgramCheckResult& r = results.emplace_back();
         r.status = decoded->frame ? RunStatus::Ok : RunStatus::Failed;
-        r.diagnostics = std::move(decoded->diagnostics);
+        r.diagnostics = std::move(info_diags);
+        r.diagnostics.append(decoded->diagnostics);
         if (info) std::tie(r.gl_version, r.glsl_version, r.renderer) = std::tie(info->version, info->shading_language_version, info->renderer);
+        if (requests[first + results.size() - 1].draw) {
+          r.frame = std::move(decoded->frame);
+          r.info = info;
+        }
         info.reset();
+        info_diags = Diagnostics{};
         deadline = deadline_after(Clock::now());
       } else {
         garbled = "its result message does not decode";

@@ -1,6 +1,7 @@
-// Compiling and linking a program on the driver without drawing it: the proof that a ported
-// shader (validator/port.h) is accepted by a real GL implementation in a context of the
-// version it targets (core profile for GLSL 3.30 and 4.50), not only by glslang.
+// Compiling and linking a program on the driver, and drawing it, in a context of a chosen
+// profile and version: the proof that a ported shader (validator/port.h) is accepted by a real
+// GL implementation in a context of the version it targets (core profile for GLSL 3.30 and
+// 4.50), not only by glslang, and (`check --port`) that it draws there what its source draws.
 //
 // Like run_isolated (runner/isolated_run.h), every context lives in a child process: a process
 // can use only one OSMesa Gallium driver, the caller must never make a GL context itself, and
@@ -8,6 +9,7 @@
 // from a process that has made no GL context and runs no other threads at the time.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,6 +35,11 @@ struct ProgramCheckRequest {
   std::string fragment_source;
   std::string vertex_file;    // labels the driver's messages
   std::string fragment_file;
+  // When set, the program is drawn instead, exactly as run_isolated draws a request, but in
+  // this context: the draw's own sources and file labels are used (the four fields above are
+  // not), and the result carries the frame and the context's BackendInfo, its precision
+  // canaries measured in that context.
+  std::optional<DrawRequest> draw;
 };
 
 struct ProgramCheckResult {
@@ -43,6 +50,10 @@ struct ProgramCheckResult {
   std::string gl_version;    // GL_VERSION of the context that compiled it
   std::string glsl_version;  // GL_SHADING_LANGUAGE_VERSION
   std::string renderer;      // GL_RENDERER ("llvmpipe (LLVM 15.0.6, 256 bits)")
+  // For a request with a draw: the frame (exactly when Ok) and what the context measured
+  // (when the child got as far as making it).
+  std::optional<FrameResult> frame;
+  std::optional<BackendInfo> info;
   // The driver's compile log per stage ("backend-compile", at the file's line), its link log
   // ("backend-link"), "backend-context" when the context could not be made, and the fault
   // rules of run_isolated ("backend-timeout", "backend-crashed", "backend-out-of-memory").

@@ -50,6 +50,7 @@ void read_mesh(TableReader& table, Scene& scene) {
   // Finite, but zero, denormal (1e-40 is one in fp32) and huge (1e30) are all allowed: those
   // are the cases this exists for.
   if (const auto scale = table.number("normal_scale", Need::Optional)) scene.mesh.normal_scale = *scale;
+  if (const auto normalize = table.boolean("normalize_normals", Need::Optional)) scene.mesh.normalize_normals = *normalize;
 }
 
 void read_uniforms(TableReader& table, Scene& scene) {

@@ -66,8 +66,13 @@ Mesh make_sphere(int divisions, glm::vec4 color) {
 
 void apply_mesh_options(const Scene& scene, Mesh& mesh) {
   const double k = scene.mesh.normal_scale;
-  if (k == 1.0) return;
-  for (glm::vec3& n : mesh.normals) n = glm::vec3(glm::dvec3(n) * k);
+  if (k == 1.0 && !scene.mesh.normalize_normals) return;
+  for (glm::vec3& n : mesh.normals) {
+    glm::dvec3 v = glm::dvec3(n) * k;  // 1e-40 and 1e30 are ordinary doubles
+    const double length = glm::length(v);
+    if (scene.mesh.normalize_normals && length > 0.0) v /= length;
+    n = glm::vec3(v);
+  }
 }
 
 }  // namespace shadecheck::scene

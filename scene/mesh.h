@@ -25,7 +25,8 @@ Mesh make_sphere(int divisions, glm::vec4 color);
 
 // A scene's [mesh] options applied to the harness mesh it draws: each normal scaled by
 // normal_scale in double and stored as float (so 1e-40 becomes an fp32 denormal, 1e30 stays
-// finite). A no-op for the defaults.
+// finite), then, with normalize_normals, normalised in double as a careful host would. A no-op
+// for the defaults.
 struct Scene;
 void apply_mesh_options(const Scene& scene, Mesh& mesh);
 

@@ -24,7 +24,8 @@ enum class BaseColorSource { Attribute, Shader };
 // How the host computes u_NormalMatrix: the chapter's inverse transpose of the model matrix, or
 // the cofactor form (det(M) times the inverse transpose, computed without the division and
 // scaled to a largest entry of 1), which stays finite and usable where M is singular or nearly
-// so. Only code sets it (the extremes study's host-side variant); no scene file key does.
+// so. [lighting] normal_matrix_form = "cofactor" asks for it; the extremes study's host-side
+// variant sets it in code.
 enum class NormalMatrixForm { InverseTranspose, Cofactor };
 
 struct Geometry {
@@ -60,6 +61,9 @@ struct LightingModel {
 // [mesh]: changes to the harness mesh the extremes catalogue needs (the chapter never makes them).
 struct MeshOptions {
   double normal_scale = 1.0;  // every normal multiplied by it (in double, then stored as float)
+  // The host normalises every normal in double after the scale, before upload: what a robust
+  // host does, so that the shader never sees a denormal or a huge normal. A zero one stays zero.
+  bool normalize_normals = false;
 };
 
 struct Camera {

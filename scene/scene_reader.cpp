@@ -24,12 +24,23 @@ std::string program_name(const std::filesystem::path& path) {
   return name;
 }
 
+// A scene is a page of TOML (the largest in the repository is under 3 KB); the same limit as a
+// shader's (docs/limits.md), taken from the file system before anything is read, so that a huge
+// or endless file (a FIFO, /dev/zero) is refused without being read or parsed.
+constexpr std::uintmax_t kMaxSceneBytes = 1 << 20;
+
 std::optional<std::string> read_text(const std::filesystem::path& path, const detail::ReadContext& ctx) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   std::string problem;
   if (!std::filesystem::exists(status)) problem = "no such file";
   else if (std::filesystem::is_directory(status)) problem = "is a directory";
+  else if (!std::filesystem::is_regular_file(status)) problem = "not a regular file";
+  else if (const auto bytes = std::filesystem::file_size(path, ec); !ec && bytes > kMaxSceneBytes) {
+    ctx.error({}, "scene-too-large",
+              fmt::format("scene file is {} bytes, over the limit of {} bytes for a scene", bytes, kMaxSceneBytes));
+    return std::nullopt;
+  }
   std::ifstream in(path, std::ios::binary);
   if (problem.empty() && !in) problem = "cannot be opened for reading";
   std::ostringstream text;

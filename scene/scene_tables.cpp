@@ -20,9 +20,9 @@ constexpr std::array<Keys, 2> kModelKeys{"steps", "singular"};
 constexpr std::array<Keys, 3> kViewKeys{"eye", "center", "up"};
 constexpr std::array<Keys, 3> kProjectionKeys{"fovy", "near", "far"};
 constexpr std::array<Keys, 3> kCanvasKeys{"width", "height", "clear_color"};
-constexpr std::array<Keys, 3> kLightingKeys{"evaluation", "normal_matrix", "normalize"};
+constexpr std::array<Keys, 4> kLightingKeys{"evaluation", "normal_matrix", "normalize", "normal_matrix_form"};
 constexpr std::array<Keys, 3> kAnimationKeys{"axis", "degrees_per_second", "angle"};
-constexpr std::array<Keys, 1> kMeshKeys{"normal_scale"};
+constexpr std::array<Keys, 2> kMeshKeys{"normal_scale", "normalize_normals"};
 constexpr std::array<Keys, 4> kUniformKeys{"light_color", "light_direction", "light_position", "ambient_light"};
 
 constexpr std::array<TableSpec, 15> kTables{{
@@ -146,13 +146,20 @@ void read_lighting(TableReader& table, Scene& scene) {
   if (const auto evaluation = table.choice("evaluation", Need::Required, kEvaluations)) {
     scene.model.evaluation = *evaluation == 0 ? Evaluation::PerVertex : Evaluation::PerFragment;
   }
-  if (const auto normal_matrix = table.boolean("normal_matrix", Need::Required)) {
-    scene.model.uses_normal_matrix = *normal_matrix;
-  }
+  const auto normal_matrix = table.boolean("normal_matrix", Need::Required);
+  if (normal_matrix) scene.model.uses_normal_matrix = *normal_matrix;
   // Which normalize the program's shaders call: GLSL's built-in, or the extremes study's robust one.
   static constexpr std::array<std::string_view, 2> kNormalizes{"builtin", "robust"};
   if (const auto normalize = table.choice("normalize", Need::Optional, kNormalizes)) {
     scene.model.robust_normalize = *normalize == 1;
+  }
+  // How the host computes u_NormalMatrix: the chapter's inverse transpose, or the cofactor form
+  // that stays finite for a singular model matrix (the extremes catalogue's host-side change).
+  static constexpr std::array<std::string_view, 2> kForms{"inverse-transpose", "cofactor"};
+  if (normal_matrix && !*normal_matrix) {
+    table.inapplicable("normal_matrix_form", "the program uses no normal matrix (normal_matrix = false)");
+  } else if (const auto form = table.choice("normal_matrix_form", Need::Optional, kForms)) {
+    scene.model.normal_matrix_form = *form == 1 ? NormalMatrixForm::Cofactor : NormalMatrixForm::InverseTranspose;
   }
 }
 

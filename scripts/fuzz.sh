@@ -46,7 +46,27 @@ seed() {
   done
 }
 
+# What the fuzz build needs: the libraries every build links (scripts/setup.sh's PACKAGES list,
+# read from that file so the two cannot drift apart) and the fuzz build's own clang-14 and
+# libclang-rt-14-dev (libFuzzer, the sanitizer runtimes). clang is installed here, not by
+# scripts/setup.sh: the default build and CI need no clang.
+install_fuzz_packages() {
+  local PACKAGES=() missing=()
+  eval "$(sed -n '/^PACKAGES=(/,/^)/p' scripts/setup.sh)"
+  for p in "${PACKAGES[@]}" clang-14 libclang-rt-14-dev; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [[ ${#missing[@]} -eq 0 ]] && return 0
+  echo "fuzz.sh: installing ${missing[*]}" >&2
+  local sudo=""
+  [[ $(id -u) -ne 0 ]] && sudo=sudo
+  $sudo apt-get update -qq &&
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null ||
+    { echo "fuzz.sh: could not install ${missing[*]}" >&2; exit 2; }
+}
+
 build_fuzzers() {
+  install_fuzz_packages
   if [[ ! -f $build/CMakeCache.txt ]]; then
     CC=${CC:-clang-14} CXX=${CXX:-clang++-14} cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DSHADECHECK_FUZZ=ON -DSHADECHECK_TESTS=OFF -DSHADECHECK_BENCH=OFF > "$build.configure.log" 2>&1 ||

@@ -22,6 +22,9 @@ struct BoundAttribute {
 bool bind_inputs(const Api& api, GLuint program, const DrawRequest& request,
                  std::vector<BoundAttribute>& attributes, Diagnostics& diagnostics);
 
+// Whether the current context is a core-profile one (GL 3.2 and later; false before).
+bool is_core_profile(const Api& api);
+
 // Creates and binds a framebuffer object with an RGBA32F colour renderbuffer (and a 24-bit
 // depth one when asked), checks completeness, and sets the fixed state every draw relies on:
 // viewport, no dithering/multisampling/blending/scissor/stencil/culling, no colour clamping.

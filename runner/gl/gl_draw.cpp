@@ -3,6 +3,7 @@
 #include <time.h>
 
 #include <chrono>
+#include <cstdio>
 
 #include "runner/gl/gl_backend.h"
 
@@ -216,6 +217,17 @@ bool capture(const Api& api, Objects& objects, GLuint program, std::size_t verte
 
 }  // namespace
 
+bool is_core_profile(const Api& api) {
+  // GL_CONTEXT_PROFILE_MASK exists from 3.2 on; asking an older context would raise an error.
+  const auto* version = reinterpret_cast<const char*>(api.GetString(GL_VERSION));
+  int major = 0, minor = 0;
+  if (version == nullptr || std::sscanf(version, "%d.%d", &major, &minor) != 2) return false;
+  if (major * 10 + minor < 32) return false;
+  GLint mask = 0;
+  api.GetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
+  return (mask & GL_CONTEXT_CORE_PROFILE_BIT) != 0;
+}
+
 bool make_float_target(const Api& api, Objects& objects, int width, int height, bool with_depth,
                        Diagnostics& diagnostics) {
   GLint max_size = 0;
@@ -251,9 +263,13 @@ bool make_float_target(const Api& api, Objects& objects, int width, int height, 
     api.Disable(cap);
   api.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   // The raw float output, unclamped, is what the verifier compares; the canvas clamp is its model.
+  // Core profiles have only the read clamp (the other two were removed in 3.1 and raise
+  // GL_INVALID_ENUM there); their fragment outputs are never clamped anyway.
   api.ClampColor(GL_CLAMP_READ_COLOR, GL_FALSE);
-  api.ClampColor(GL_CLAMP_FRAGMENT_COLOR, GL_FALSE);
-  api.ClampColor(GL_CLAMP_VERTEX_COLOR, GL_FALSE);
+  if (!is_core_profile(api)) {
+    api.ClampColor(GL_CLAMP_FRAGMENT_COLOR, GL_FALSE);
+    api.ClampColor(GL_CLAMP_VERTEX_COLOR, GL_FALSE);
+  }
   api.PixelStorei(GL_PACK_ALIGNMENT, 4);
   return check(api, diagnostics, "setting framebuffer state");
 }

@@ -1,6 +1,9 @@
 // The verifier on literal 2x2 buffers: no GL, no files.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "check/compare.h"
 #include "check/verdict.h"
 
@@ -104,6 +107,49 @@ TEST(CompareFrame, P99IsNeverUnderstated) {
   const auto c = compare_frame(frame, exact, exact, bounds, false);
   EXPECT_GE(c.pixels.p99_abs[0], 0.0989 - 1e-6);
   EXPECT_LE(c.pixels.p99_abs[0], 0.0999 * (1 + 1.0 / 32) + 1e-6);
+}
+
+TEST(CompareFrame, AnInfiniteOrNanBoundIsNotWithinTolerance) {
+  // A bound the error analysis could not make finite cannot vouch for any error, however small.
+  Fixture f;
+  f.bounds.bound[0] = glm::dvec4(1e-3, std::numeric_limits<double>::infinity(), 1e-3, 1e-3);
+  f.bounds.bound[1] = glm::dvec4(std::nan(""));
+  const auto c = f.compare();
+  EXPECT_EQ(c.pixels.unbounded, 2u);
+  EXPECT_EQ(c.pixels.beyond_bound, 0u);
+  const auto j = judge(c, std::nullopt);
+  EXPECT_EQ(j.verdict, Verdict::Unbounded);
+  EXPECT_EQ(to_string(j.verdict), "unbounded");
+  EXPECT_TRUE(is_failure(j.verdict));
+  EXPECT_NE(j.reason.find("2 of 3 pixels have no finite derived bound"), std::string::npos) << j.reason;
+}
+
+TEST(CompareFrame, AnErrorBeyondAFiniteBoundOutranksUnboundedPixels) {
+  Fixture f;
+  f.bounds.bound[0] = glm::dvec4(std::numeric_limits<double>::infinity());
+  f.set(1, 0, {0.6F, 0.25F, 0.0F, 1.0F});
+  const auto c = f.compare();
+  EXPECT_EQ(c.pixels.unbounded, 1u);
+  EXPECT_EQ(c.pixels.beyond_bound, 1u);
+  EXPECT_EQ(judge(c, std::nullopt).verdict, Verdict::FailTolerance);
+}
+
+TEST(CompareFrame, VerticesWithoutBoundsAreMeasuredNotUnbounded) {
+  Fixture f;
+  runner::CapturedVarying v;
+  v.name = "v_Color";
+  v.components = 4;
+  v.values = {0.5F, 0.25F, 0.0F, 1.0F};
+  f.frame.varyings.push_back(v);
+  f.exact.vertices.resize(1);
+  f.exact.vertices[0].color = glm::dvec4(0.5, 0.25, 0.0, 1.0);
+  Comparison c = f.compare();
+  EXPECT_EQ(c.vertices.count, 1u);
+  EXPECT_EQ(c.vertices.unbounded, 0u);
+  const std::vector<reference::VertexTolerance> infinite(1, {glm::dvec4(std::numeric_limits<double>::infinity()), {}, {}});
+  compare_vertices(f.frame, f.exact.vertices, false, &infinite, c);
+  EXPECT_EQ(c.vertices.unbounded, 1u);
+  EXPECT_EQ(judge(c, std::nullopt).verdict, Verdict::Unbounded);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 # The CI formats, the merge command, --version and the installed CMake package, each against its
 # consumer's format: SARIF 2.1.0, GitLab Code Quality, JUnit XML, GitHub workflow commands.
 set(ci_sources ../e2e/run_cli.cpp sarif_test.cpp codequality_test.cpp annotations_test.cpp merge_test.cpp
-               version_test.cpp)
+               version_test.cpp program_set.cpp jobs_test.cpp shard_cli_test.cpp)
 set(ci_libs shadecheck_report nlohmann_json::nlohmann_json)
 # JUnit XML is checked by parsing it as a consumer would (Debian: libpugixml-dev).
 find_package(pugixml CONFIG QUIET)
@@ -15,6 +15,12 @@ shadecheck_add_unit_test(ci_tests SOURCES ${ci_sources} LIBS ${ci_libs})
 target_include_directories(ci_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../e2e)
 target_compile_definitions(ci_tests PRIVATE SHADECHECK_CLI="$<TARGET_FILE:shadecheck>")
 add_dependencies(ci_tests shadecheck)
+
+# --shard and --jobs' partitions, the workers' wire record, the progress line's decision.
+shadecheck_add_unit_test(ci_unit_tests
+  SOURCES shard_test.cpp outcome_wire_test.cpp progress_test.cpp ${PROJECT_SOURCE_DIR}/cli/progress.cpp
+  LIBS shadecheck_check fmt::fmt)
+target_include_directories(ci_unit_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
 # Installs this build into a temporary prefix and builds tests/consumer against it.
 add_test(NAME ci.installed_package_consumer

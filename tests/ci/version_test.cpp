@@ -22,8 +22,12 @@ TEST(Version, EveryLibraryBuiltAgainstAndRunsWith) {
     EXPECT_NE(line.find("runs with"), std::string::npos) << lib << ": " << line;
   }
   EXPECT_NE(line_of(run.out, "glslang").find("runs with 12."), std::string::npos);
-  EXPECT_NE(line_of(run.out, "SPIRV-Cross").find("no run-time version API"), std::string::npos);
-  EXPECT_NE(line_of(run.out, "Mesa").find("see check reports (GL_VERSION)"), std::string::npos);
+  EXPECT_NE(line_of(run.out, "SPIRV-Cross").find("runs with the same (static"), std::string::npos);
+  // The running Mesa, asked of a context in a child process: "runs with 22.3.6 (GL_VERSION ...".
+  const std::string mesa = line_of(run.out, "Mesa");
+  EXPECT_NE(mesa.find("runs with 2"), std::string::npos) << mesa;
+  EXPECT_NE(mesa.find("(GL_VERSION \""), std::string::npos) << mesa;
+  EXPECT_NE(mesa.find("GL_RENDERER \"llvmpipe"), std::string::npos) << mesa;
 }
 
 }  // namespace

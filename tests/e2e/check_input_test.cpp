@@ -1,5 +1,7 @@
 // Bad input to `check`: a clear message naming the file and field, exit 2, the rest still checked.
 #include <filesystem>
+#include <set>
+#include <string_view>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -70,6 +72,122 @@ TEST_F(CheckInput, NanInAMatrix) {
   EXPECT_NE(run.err.find("Broken.scene.toml"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("model.steps"), std::string::npos) << run.err;
   expect_good_program_still_checked();
+}
+
+// One scene with a wrong value of every kind the reader knows, and one that is not TOML at all:
+// each error is reported with its file, field and rule; the good program is still checked, and
+// the JSON carries the errors beside its result.
+TEST_F(CheckInput, ASceneWithEveryKindOfWrongValue) {
+  write_file(dir + "/Wrong.scene.toml", R"(colour = 1
+[program]
+name = "Wrong"
+vertex = "LightedCube.vert"
+fragment = "missing.frag"
+
+[geometry]
+shape = "cube"
+half_size = "big"
+divisions = 12
+
+[material]
+color = [1.0, 0.0, 0.0, 1.5]
+source = "texture"
+
+[light]
+kind = "directional"
+color = [1.0, 1.0]
+direction = [0.0, 0.0, 0.0]
+normalize = true
+
+[model]
+steps = [ { translate = [nan, 0.0, 0.0] }, { scale = [0.0, 1.0, 1.0] } ]
+
+[view]
+eye = [3.0, 3.0, 7.0]
+center = [3.0, 3.0, 7.0]
+up = [0.0, 1.0, inf]
+
+[projection]
+fovy = 180.0
+near = 1.0
+far = 100.0
+
+[canvas]
+width = 400.5
+height = 100000
+
+[lighting]
+evaluation = "per-vertex"
+
+[bindings]
+u_A = "light_color"
+u_B = "light_color"
+)");
+  write_file(dir + "/Unparsable.scene.toml", "[program\nname = \"x\"\n");
+  const auto run = check();
+  EXPECT_EQ(run.exit_code, 2);
+  // Each message as "FILE:LINE:COLUMN: error: FIELD: PROBLEM [RULE]" (docs/scene-format.md).
+  const std::string wrong = dir + "/Wrong.scene.toml:";
+  for (const char* expected : {
+           "1:1: error: colour: unknown key",
+           "5:12: error: program.fragment: shader file 'missing.frag' not found",
+           "9:13: error: geometry.half_size: expected a number, got a string [scene-wrong-type]",
+           "10:13: error: geometry.divisions: only a sphere has divisions [scene-inapplicable-key]",
+           "13:9: error: material.color: component 3 must be in 0..1, got 1.5 [scene-out-of-range]",
+           "14:10: error: material.source: expected \"attribute\" or \"shader\", got \"texture\" [scene-invalid-value]",
+           "18:9: error: light.color: expected 3 numbers, got 2 [scene-vector-length]",
+           "19:13: error: light.direction: must not be zero length [scene-zero-length]",
+           "error: model.steps[0].translate[0]: expected a finite number, got nan [scene-non-finite]",
+           "error: model.steps[1].scale: factors must be non-zero [scene-out-of-range]",
+           "error: view.up[2]: expected a finite number, got inf [scene-non-finite]",
+           "error: view.center: must differ from view.eye (no viewing direction) [scene-degenerate-view]",
+           "error: projection.fovy: must be in (0, 180) degrees, got 180 [scene-out-of-range]",
+           "error: canvas.width: expected an integer, got a floating-point number [scene-wrong-type]",
+           "error: canvas.height: must be in 1..4096, got 100000 [scene-out-of-range]",
+           "error: missing required field 'lighting.normal_matrix' [scene-missing-field]",
+           "error: bindings.u_B: semantic 'light_color' is already bound to 'u_A' [scene-duplicate-binding]",
+       }) {
+    const std::string_view text(expected);
+    const std::string want = text.starts_with("error:") ? std::string(text) : wrong + std::string(text);
+    EXPECT_NE(run.err.find(want), std::string::npos) << want << "\n" << run.err;
+  }
+  EXPECT_NE(run.err.find(dir + "/Unparsable.scene.toml:1:9: error: not a valid TOML file"), std::string::npos)
+      << run.err;
+  EXPECT_EQ(run.err.find("internal error"), std::string::npos) << run.err;
+  expect_good_program_still_checked();
+  // The JSON is whole: every error of both files is in it, beside the good program's result.
+  const auto j = nlohmann::json::parse(read_file(dir + "/out.json"));
+  std::set<std::string> rules;
+  for (const auto& d : j["diagnostics"]) rules.insert(d["rule"].get<std::string>());
+  for (const char* rule : {"scene-parse", "scene-unknown-key", "scene-shader-not-found", "scene-wrong-type",
+                           "scene-inapplicable-key", "scene-out-of-range", "scene-invalid-value", "scene-vector-length",
+                           "scene-zero-length", "scene-non-finite", "scene-degenerate-view", "scene-missing-field",
+                           "scene-duplicate-binding"}) {
+    EXPECT_TRUE(rules.contains(rule)) << rule << "\n" << j["diagnostics"].dump(1);
+  }
+  EXPECT_EQ(j["summary"]["runs"], 1);
+  EXPECT_EQ(j["summary"]["input_errors"], true);
+}
+
+// An oversized shader and an oversized scene are refused before they are read (docs/limits.md),
+// each with the size and the limit; the good program is still checked and the report is whole.
+TEST_F(CheckInput, OversizedShaderAndScene) {
+  write_file(dir + "/Huge.vert", read_file(dir + "/LightedCube.vert") + "//" + std::string(2 << 20, 'x') + "\n");
+  add_broken("Huge", "vertex = \"LightedCube.vert\"", "vertex = \"Huge.vert\"");
+  write_file(dir + "/Big.scene.toml", read_file(dir + "/LightedCube.scene.toml") + "#" + std::string(2 << 20, 'y') + "\n");
+  const auto run = run_cli({"check", dir, "--backend", "llvmpipe", "--json", dir + "/out.json", "--report",
+                            dir + "/report"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("Huge.vert: error: file is 2098022 bytes, over the limit of 1048576 bytes for a shader "
+                         "[input]"),
+            std::string::npos)
+      << run.err;
+  EXPECT_NE(run.err.find("Big.scene.toml: error: scene file is 2098880 bytes, over the limit of 1048576 bytes "
+                         "for a scene [scene-too-large]"),
+            std::string::npos)
+      << run.err;
+  expect_good_program_still_checked();
+  EXPECT_NE(read_file(dir + "/report/index.md").find("LightedCube"), std::string::npos);
 }
 
 TEST_F(CheckInput, ShaderTheBackendRejects) {

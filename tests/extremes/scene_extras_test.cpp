@@ -74,6 +74,24 @@ TEST(SceneExtras, MeshNormalScaleReachesTheMeshAsFloat) {
   EXPECT_NE(rules(bad).find("scene-non-finite mesh.normal_scale"), std::string::npos) << rules(bad);
 }
 
+TEST(SceneExtras, MeshNormalizeNormalsIsTheHostsUnitNormals) {
+  for (const char* scale : {"1e-40", "1e30", "3.5"}) {
+    Diagnostics diags;
+    const auto s = read_with(std::string("[mesh]\nnormal_scale = ") + scale + "\nnormalize_normals = true\n", diags);
+    ASSERT_TRUE(s) << rules(diags);
+    Mesh mesh = make_cube(1.0F, glm::vec4(1.0F));
+    apply_mesh_options(*s, mesh);
+    EXPECT_EQ(mesh.normals[0], glm::vec3(0.0F, 0.0F, 1.0F)) << scale;  // scaled, then normalised in double
+    EXPECT_EQ(mesh.normals[4], glm::vec3(1.0F, 0.0F, 0.0F)) << scale;
+  }
+  Diagnostics diags;
+  const auto zero = read_with("[mesh]\nnormal_scale = 0.0\nnormalize_normals = true\n", diags);
+  ASSERT_TRUE(zero) << rules(diags);
+  Mesh mesh = make_cube(1.0F, glm::vec4(1.0F));
+  apply_mesh_options(*zero, mesh);
+  EXPECT_EQ(mesh.normals[0], glm::vec3(0.0F));  // no direction to restore
+}
+
 TEST(SceneExtras, ASingularModelNeedsItsOwnKey) {
   Diagnostics refused;
   EXPECT_FALSE(read_with("[model]\nsteps = [{ scale = [1.0, 1.0, 0.0] }]\n", refused));

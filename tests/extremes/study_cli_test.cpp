@@ -136,6 +136,10 @@ void nan_and_infinity_in_the_output_are_counted_and_shown() {
   EXPECT_TRUE(fs::exists(report + "/uniform_nan.llvmpipe.backend.png"));
   EXPECT_TRUE(fs::exists(report + "/uniform_nan.softpipe.error.png"));
   EXPECT_TRUE(fs::exists(report + "/uniform_nan_robust.llvmpipe.backend.png"));
+  // The NaN and infinity maps: only where the output has them.
+  EXPECT_TRUE(fs::exists(report + "/uniform_nan.llvmpipe.nonfinite.png"));
+  EXPECT_TRUE(fs::exists(report + "/uniform_inf_ambient.softpipe.nonfinite.png"));
+  EXPECT_FALSE(fs::exists(report + "/model_mirror.llvmpipe.nonfinite.png"));
   EXPECT_NE(read_file(report + "/index.md").find("## uniform_nan"), std::string::npos);
 }
 
@@ -147,6 +151,19 @@ void the_robust_normalize_keeps_huge_normals() {
     EXPECT_GT(number(c["backends"][i]["vs_stable_reference"]["max_abs_error"]), 0.5);
     EXPECT_LT(number(c["robust"]["backends"][i]["vs_stable_reference"]["max_abs_error"]), 1e-5);
   }
+}
+
+// Every pixel whose coverage differs from the reference's is explained: the depth limits, or the
+// draw module's clipping at the viewport (model_nonuniform's silhouette runs off the canvas).
+void every_coverage_difference_is_explained() {
+  for (const auto& c : study().j["cases"]) {
+    for (const auto& b : c["backends"]) EXPECT_EQ(b["coverage_mismatches"], 0) << c["name"] << " on " << b["backend"];
+  }
+  const auto& c = find_case("model_nonuniform");
+  EXPECT_EQ(c["verdict"], "conforms") << c["reason"];
+  std::size_t clipped = 0;
+  for (const auto& b : c["backends"]) clipped += b["viewport_clip_coverage"].get<std::size_t>();
+  EXPECT_GE(clipped, 1u);
 }
 
 TEST(Extremes, TheWholeCatalogue) {
@@ -178,6 +195,10 @@ TEST(Extremes, TheWholeCatalogue) {
     SCOPED_TRACE("the_robust_normalize_keeps_huge_normals");
     the_robust_normalize_keeps_huge_normals();
   }
+  {
+    SCOPED_TRACE("every_coverage_difference_is_explained");
+    every_coverage_difference_is_explained();
+  }
 }
 
 TEST(Extremes, ACaseThatFailsToRunSaysWhyAndTheOthersGoOn) {
@@ -194,6 +215,25 @@ TEST(Extremes, ACaseThatFailsToRunSaysWhyAndTheOthersGoOn) {
   ASSERT_EQ(j["cases"].size(), 2u);
   EXPECT_EQ(j["cases"][0]["verdict"], "finding");
   EXPECT_NE(j["cases"][0]["reason"].get<std::string>().find("crashed"), std::string::npos) << j["cases"][0]["reason"];
+  EXPECT_EQ(j["cases"][1]["verdict"], "conforms") << j["cases"][1]["reason"];
+}
+
+TEST(Extremes, ACaseThatHangsTimesOutAndTheOthersGoOn) {
+  const std::string dir = make_temp_dir();
+  const std::string root = std::string(SHADECHECK_SOURCE_DIR);
+  // tests/check_cases/looping: a fragment shader that keeps llvmpipe busy for seconds.
+  write_file(dir + "/catalogue.toml",
+             "[[case]]\nname = \"hangs\"\ncovers = \"a shader that does not finish\"\nscene = \"" + root +
+                 "/tests/check_cases/looping/looping.scene.toml\"\n\n"
+                 "[[case]]\nname = \"runs\"\ncovers = \"the next case\"\nscene = \"" + root +
+                 "/shaders/extremes/model_mirror.scene.toml\"\n");
+  const CliRun run = run_cli({"extremes", dir, "--backend", "llvmpipe", "--timeout", "1", "--json", dir + "/out.json"});
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  const json j = json::parse(read_file(dir + "/out.json"));
+  ASSERT_EQ(j["cases"].size(), 2u);
+  EXPECT_EQ(j["cases"][0]["verdict"], "finding");
+  EXPECT_FALSE(j["cases"][0]["backends"][0]["ran"].get<bool>());
+  EXPECT_NE(j["cases"][0]["reason"].get<std::string>().find("time"), std::string::npos) << j["cases"][0]["reason"];
   EXPECT_EQ(j["cases"][1]["verdict"], "conforms") << j["cases"][1]["reason"];
 }
 

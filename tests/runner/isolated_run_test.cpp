@@ -60,7 +60,16 @@ void expect_nothing_left_over(int descriptors_before) {
   EXPECT_EQ(open_descriptors(), descriptors_before);
 }
 
-IsolatedResult run_one(BackendKind kind, const DrawRequest& request, const IsolationLimits& limits = {}) {
+// The default limits, but in an AddressSanitizer build (the asan preset) with 60 s instead of 5 s
+// per request: there make_backend alone (LLVM compiling the canaries through ASan's allocator)
+// can take several seconds on a loaded machine, and a timeout is not what these tests are about.
+IsolationLimits test_limits() {
+  IsolationLimits limits;
+  if constexpr (kAddressSanitizerBuild) limits.timeout_seconds = 60.0;
+  return limits;
+}
+
+IsolatedResult run_one(BackendKind kind, const DrawRequest& request, const IsolationLimits& limits = test_limits()) {
   auto results = run_isolated(kind, {request}, limits);
   EXPECT_EQ(results.size(), 1u);
   return std::move(results.at(0));
@@ -143,7 +152,7 @@ TEST(RunIsolated, EndlessLoopTimesOut) {
       "  for (int i = 0; i < 1000; i++)\n    for (int j = 0; j < 1000; j++)\n"
       "      for (int k = 0; k < 1000; k++) acc += sin(acc);\n  gl_FragColor = vec4(acc);\n}\n");
   const int descriptors = open_descriptors();
-  const auto r = run_one(BackendKind::Llvmpipe, request, IsolationLimits{1.0, 4ull << 30, 1});
+  const auto r = run_one(BackendKind::Llvmpipe, request, IsolationLimits{1.0, IsolationLimits{}.address_space_bytes, 1});
   expect_nothing_left_over(descriptors);
   EXPECT_EQ(r.status, RunStatus::Timeout) << dump(r.diagnostics);
   EXPECT_TRUE(has(r.diagnostics, Severity::Error, "backend-timeout", "1 s")) << dump(r.diagnostics);
@@ -174,8 +183,32 @@ TEST(RunIsolated, FailedAllocationIsOutOfMemory) {
   REQUIRE_NO_GL_CONTEXT();
   const ScopedFault fault("oom");
   const auto r = run_one(BackendKind::Llvmpipe, testing::cube_request(kHalfColour));
+  if constexpr (kAddressSanitizerBuild) {
+    // ASan's operator new reports a failed allocation and ends the process (status 1) without
+    // reaching the new-handler, and its children run without an address-space limit
+    // (docs/sanitizers.md): a crash, not out-of-memory, but never a lost result.
+    EXPECT_EQ(r.status, RunStatus::Crashed) << dump(r.diagnostics);
+    EXPECT_TRUE(has(r.diagnostics, Severity::Error, "backend-crashed", "exited with status 1")) << dump(r.diagnostics);
+    return;
+  }
   EXPECT_EQ(r.status, RunStatus::OutOfMemory) << dump(r.diagnostics);
   EXPECT_TRUE(has(r.diagnostics, Severity::Error, "backend-out-of-memory", "4096 MiB")) << dump(r.diagnostics);
+}
+
+// A sanitizer report in a child is not lost: the child's stderr is the caller's, so the report
+// reaches it, and the status it exits with makes the draw Crashed, saying where to look.
+TEST(RunIsolated, ASanitizerReportInAChildIsCrashedAndShown) {
+  if constexpr (!kAddressSanitizerBuild) GTEST_SKIP() << "needs the asan preset (docs/sanitizers.md)";
+  REQUIRE_NO_GL_CONTEXT();
+  const ScopedFault fault("heap-overflow");
+  ::testing::internal::CaptureStderr();
+  const auto r = run_one(BackendKind::Llvmpipe, testing::cube_request(kHalfColour));
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(r.status, RunStatus::Crashed) << dump(r.diagnostics);
+  EXPECT_TRUE(has(r.diagnostics, Severity::Error, "backend-crashed", "see the sanitizer's report on stderr"))
+      << dump(r.diagnostics);
+  EXPECT_NE(err.find("ERROR: AddressSanitizer: heap-buffer-overflow"), std::string::npos) << err;
+  EXPECT_NE(err.find("runner/isolated_child.cpp"), std::string::npos) << err;  // with the child's stack
 }
 
 TEST(RunIsolated, TruncatedResultsAreCrashed) {
@@ -191,7 +224,7 @@ TEST(RunIsolated, OneCrashLeavesTheOtherResults) {
   const ScopedFault fault("segv:1");
   const auto request = testing::cube_request(kHalfColour);
   const int descriptors = open_descriptors();
-  const auto results = run_isolated(BackendKind::Llvmpipe, {request, request, request});
+  const auto results = run_isolated(BackendKind::Llvmpipe, {request, request, request}, test_limits());
   expect_nothing_left_over(descriptors);
   ASSERT_EQ(results.size(), 3u);
   EXPECT_EQ(results[0].status, RunStatus::Ok) << dump(results[0].diagnostics);
@@ -204,7 +237,7 @@ TEST(RunIsolated, SharedChildStillConfinesACrash) {
   REQUIRE_NO_GL_CONTEXT();
   const ScopedFault fault("segv:1");
   const std::vector<DrawRequest> requests(4, testing::cube_request(kHalfColour));
-  IsolationLimits limits;
+  IsolationLimits limits = test_limits();
   limits.requests_per_child = 4;
   const auto results = run_isolated(BackendKind::Llvmpipe, requests, limits);
   ASSERT_EQ(results.size(), 4u);
@@ -226,7 +259,7 @@ TEST(RunIsolated, RequestsPerChildTiming) {
   const std::vector<DrawRequest> requests(count, testing::cube_request(kHalfColour));
   for (BackendKind kind : {BackendKind::Llvmpipe, BackendKind::Softpipe}) {
     for (std::size_t per_child : {std::size_t{1}, count}) {
-      IsolationLimits limits;
+      IsolationLimits limits = test_limits();
       limits.requests_per_child = per_child;
       const auto start = std::chrono::steady_clock::now();
       const auto results = run_isolated(kind, requests, limits);

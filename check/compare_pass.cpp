@@ -1,0 +1,188 @@
+// The one-pass comparison: the reference's answers for a row, consumed while they are in cache,
+// rows shared among threads. Same figures as compare_frame() over whole images (compare.cpp).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <system_error>
+#include <thread>
+
+#include "check/compare.h"
+#include "check/error_stats.h"
+
+namespace shadecheck::check {
+
+namespace {
+
+using detail::StatsBuilder;
+using reference::PixelAnswer;
+
+// Rows go to threads in blocks of this many, round robin: the drawn part of a frame is a band
+// in the middle, which halves would split unevenly.
+constexpr int kRowsPerBlock = 8;
+
+double max_channel(const glm::dvec4& v) { return std::max({v.x, v.y, v.z, v.w}); }
+
+// One thread's part of the figures. Indices are positions in scan order (rows from the bottom,
+// then x, then channel), so that merged ties go where a single sequential scan would put them.
+struct Share {
+  StatsBuilder vs_exact{true}, vs_model{false}, model_exact{false};
+  std::size_t compared = 0, mismatches = 0;
+  std::array<double, 4> signed_sum{};
+  double worst_ratio = -1.0;
+  std::size_t worst_index = std::numeric_limits<std::size_t>::max();
+  WorstPixel worst;
+  glm::dvec4 max_bound{0.0};
+  double largest_bound = -1.0;
+  std::size_t largest_index = std::numeric_limits<std::size_t>::max();
+  glm::ivec2 largest_pixel{-1, -1};
+  std::vector<PixelAnswer> row;
+};
+
+struct Pass {
+  const runner::FrameResult& frame;
+  const reference::FrameReference& reference;
+  const FrameImages& images;
+  unsigned threads;
+
+  void run(Share& share, unsigned thread) const {
+    const int width = reference.width(), height = reference.height();
+    const auto w = static_cast<std::size_t>(width);
+    share.row.resize(w);
+    for (int block = static_cast<int>(thread); block * kRowsPerBlock < height; block += static_cast<int>(threads)) {
+      const int last = std::min(height, (block + 1) * kRowsPerBlock);
+      for (int y = block * kRowsPerBlock; y < last; ++y) {
+        reference.row(y, share.row);
+        const std::size_t first = static_cast<std::size_t>(y) * w;
+        const float* backend_row = frame.rgba.data() + first * 4;
+        glm::dvec4* bound_row = images.bounds ? images.bounds->bound.data() + first : nullptr;
+        float* rgba_row = images.reference_rgba ? images.reference_rgba->data() + first * 4 : nullptr;
+        float* error_row = images.error ? images.error->data() + first : nullptr;
+        for (std::size_t x = 0; x < w; ++x) {
+          const PixelAnswer& a = share.row[x];
+          if (bound_row) bound_row[x] = a.bound;
+          if (rgba_row)
+            for (std::size_t c = 0; c < 4; ++c) rgba_row[4 * x + c] = static_cast<float>(a.exact[static_cast<int>(c)]);
+          const float* backend = backend_row + 4 * x;
+          const std::size_t index = first + x;
+          if (a.covered) {  // the bounds' figures cover what the reference draws, as tolerance() does
+            share.max_bound = glm::max(share.max_bound, a.bound);
+            if (max_channel(a.bound) > share.largest_bound) {
+              share.largest_bound = max_channel(a.bound);
+              share.largest_index = index;
+              share.largest_pixel = glm::ivec2(static_cast<int>(x), y);
+            }
+          }
+          float error = 0.0F;
+          if ((backend[3] != kCoverageSentinelAlpha) != a.covered) {
+            ++share.mismatches;
+            error = std::numeric_limits<float>::infinity();  // the heatmap's coverage colour
+          } else if (a.covered) {
+            judge_pixel(share, a, backend, static_cast<int>(x), y, index);
+            for (int c = 0; c < 3; ++c)
+              error = std::max(error, static_cast<float>(std::fabs(backend[c] - a.exact[c])));
+          }
+          if (error_row) error_row[x] = error;
+        }
+      }
+    }
+  }
+
+  static void judge_pixel(Share& s, const PixelAnswer& a, const float* backend, int x, int y, std::size_t index) {
+    ++s.compared;
+    for (int c = 0; c < 4; ++c) {
+      const double observed = backend[c];
+      const double exact = a.exact[c], bound = a.bound[c];
+      s.vs_exact.add(c, observed, exact, bound);
+      s.vs_model.add(c, observed, a.modeled[c], bound);
+      s.model_exact.add(c, a.modeled[c], exact, bound);
+      s.signed_sum[static_cast<std::size_t>(c)] += observed - exact;
+      const double err = std::fabs(observed - exact);
+      const double ratio = std::isnan(err) ? std::numeric_limits<double>::infinity() : err / std::max(bound, 1e-30);
+      if (ratio > s.worst_ratio) {
+        s.worst_ratio = ratio;
+        s.worst_index = index * 4 + static_cast<std::size_t>(c);
+        s.worst = {x, y, c, observed, exact, bound};
+      }
+    }
+    s.vs_exact.end_value();
+    s.vs_model.end_value();
+    s.model_exact.end_value();
+  }
+};
+
+void merge(Share& into, const Share& from) {
+  into.vs_exact.merge(from.vs_exact);
+  into.vs_model.merge(from.vs_model);
+  into.model_exact.merge(from.model_exact);
+  into.compared += from.compared;
+  into.mismatches += from.mismatches;
+  for (std::size_t c = 0; c < 4; ++c) into.signed_sum[c] += from.signed_sum[c];
+  if (from.worst_ratio > into.worst_ratio || (from.worst_ratio == into.worst_ratio && from.worst_index < into.worst_index)) {
+    into.worst_ratio = from.worst_ratio;
+    into.worst_index = from.worst_index;
+    into.worst = from.worst;
+  }
+  into.max_bound = glm::max(into.max_bound, from.max_bound);
+  if (from.largest_bound > into.largest_bound ||
+      (from.largest_bound == into.largest_bound && from.largest_index < into.largest_index)) {
+    into.largest_bound = from.largest_bound;
+    into.largest_index = from.largest_index;
+    into.largest_pixel = from.largest_pixel;
+  }
+}
+
+}  // namespace
+
+Comparison compare_pixels(const runner::FrameResult& frame, const reference::FrameReference& reference,
+                          const FrameImages& images, unsigned threads) {
+  Comparison out;
+  const std::size_t pixels = static_cast<std::size_t>(reference.width()) * static_cast<std::size_t>(reference.height());
+  if (frame.width != reference.width() || frame.height != reference.height() || frame.rgba.size() < pixels * 4) {
+    out.coverage_mismatches = pixels;  // a frame of another size matches nothing
+    return out;
+  }
+  if (images.bounds) {
+    images.bounds->width = reference.width();
+    images.bounds->height = reference.height();
+    images.bounds->rows = reference::RowOrder::BottomUp;
+    images.bounds->bound.resize(pixels);  // every entry is written by the pass
+  }
+  if (images.reference_rgba) images.reference_rgba->resize(pixels * 4);
+  if (images.error) images.error->resize(pixels);
+
+  threads = std::max(1U, threads);
+  std::vector<Share> shares(threads);
+  const Pass pass{frame, reference, images, threads};
+  std::vector<std::thread> workers;
+  std::vector<unsigned> inline_shares;
+  for (unsigned t = 1; t < threads; ++t) {
+    try {
+      workers.emplace_back([&pass, &shares, t] { pass.run(shares[t], t); });
+    } catch (const std::system_error&) {
+      inline_shares.push_back(t);  // no thread to be had: this one does that share too
+    }
+  }
+  pass.run(shares[0], 0);
+  for (unsigned t : inline_shares) pass.run(shares[t], t);
+  for (std::thread& w : workers) w.join();
+  for (unsigned t = 1; t < threads; ++t) merge(shares[0], shares[t]);
+
+  const Share& s = shares[0];
+  out.pixels_compared = s.compared;
+  out.coverage_mismatches = s.mismatches;
+  out.pixels = s.vs_exact.finish();
+  out.pixels_vs_model = s.vs_model.finish();
+  out.model_vs_exact = s.model_exact.finish();
+  out.worst = s.worst;
+  for (std::size_t c = 0; c < 4; ++c) {
+    out.mean_signed[c] = s.compared ? s.signed_sum[c] / static_cast<double>(s.compared) : 0.0;
+    out.max_bound[c] = s.max_bound[static_cast<int>(c)];
+  }
+  if (images.bounds) {
+    images.bounds->max_bound = s.max_bound;
+    images.bounds->worst_pixel = s.largest_pixel;
+  }
+  return out;
+}
+
+}  // namespace shadecheck::check

@@ -1,0 +1,123 @@
+// StatsBuilder: accumulates ErrorStats one value (pixel or vertex) at a time, channel by channel,
+// without allocating per value, and merges with another builder (one per thread).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+
+#include "check/compare.h"
+
+namespace shadecheck::check::detail {
+
+// |observed - exact| in ULPs of fp32 at the exact value: 2^(e - 23) for a normal fp32 exponent
+// e, the subnormal spacing 2^-149 below. Powers of two are built from their bits, so the division
+// is an exact scaling (what ldexp(1, ilogb(a) - 23) gave, without the library calls).
+inline double ulps32(double err, double exact) {
+  const double a = std::fabs(exact);
+  if (!(a >= 0x1p-126)) return err * 0x1p149;
+  if (std::isinf(a)) return err / a;
+  const int e = static_cast<int>((std::bit_cast<std::uint64_t>(a) >> 52) & 0x7FF) - 1023;
+  return err * std::bit_cast<double>(static_cast<std::uint64_t>(1023 + 23 - e) << 52);
+}
+
+class StatsBuilder {
+ public:
+  // `detailed`: the 99th percentile, ULPs and 8-bit steps too. `judged`: against bounds (values
+  // without bounds are measured only).
+  explicit StatsBuilder(bool detailed, bool judged = true) : detailed_(detailed), judged_(judged) {
+    if (detailed_) histogram_ = std::make_unique<Histogram>();
+  }
+
+  void add(int channel, double observed, double exact, double bound) {
+    const double err = std::isnan(observed) || std::isnan(exact) ? std::numeric_limits<double>::infinity()
+                                                                  : std::fabs(observed - exact);
+    const auto c = static_cast<std::size_t>(channel);
+    sum_[c] += err;
+    ++n_[c];
+    stats_.max_abs[c] = std::max(stats_.max_abs[c], err);
+    if (detailed_) {
+      ++(*histogram_)[c][bin_of(err)];
+      if (err > 0.0) stats_.max_ulp = std::max(stats_.max_ulp, ulps32(err, exact));
+    }
+    if (!judged_) return;
+    if (!(bound < std::numeric_limits<double>::infinity())) unbounded_ = true;  // inf or NaN
+    else if (err > bound) over_ = true;
+  }
+  // Call once per value after its channels.
+  void end_value() {
+    ++stats_.count;
+    if (over_) ++stats_.beyond_bound;
+    if (unbounded_) ++stats_.unbounded;
+    over_ = unbounded_ = false;
+  }
+  // Adds `other`'s values to this builder's.
+  void merge(const StatsBuilder& other) {
+    stats_.count += other.stats_.count;
+    stats_.beyond_bound += other.stats_.beyond_bound;
+    stats_.unbounded += other.stats_.unbounded;
+    stats_.max_ulp = std::max(stats_.max_ulp, other.stats_.max_ulp);
+    for (std::size_t c = 0; c < 4; ++c) {
+      sum_[c] += other.sum_[c];
+      n_[c] += other.n_[c];
+      stats_.max_abs[c] = std::max(stats_.max_abs[c], other.stats_.max_abs[c]);
+      if (detailed_ && other.detailed_)
+        for (std::size_t b = 0; b < kBins; ++b) (*histogram_)[c][b] += (*other.histogram_)[c][b];
+    }
+  }
+  ErrorStats finish() const {
+    ErrorStats s = stats_;
+    for (std::size_t c = 0; c < 4; ++c) {
+      if (n_[c] == 0) continue;
+      s.mean_abs[c] = sum_[c] / static_cast<double>(n_[c]);
+      if (detailed_) s.p99_abs[c] = std::min(percentile(c, 0.99), s.max_abs[c]);
+    }
+    // max(err * 255) over the values is (max err) * 255: rounding is monotone.
+    if (detailed_) s.max_8bit_steps = s.max_abs_error() * 255.0;
+    return s;
+  }
+
+ private:
+  // The 99th percentile comes from a histogram with 32 bins per octave (reported as its bin's
+  // upper edge: never under-stated, over-stated by at most 1/32).
+  static constexpr int kMinExponent = -60, kMaxExponent = 20, kPerOctave = 32;
+  static constexpr std::size_t kBins = (kMaxExponent - kMinExponent) * kPerOctave + 2;  // + zero, + overflow
+  using Histogram = std::array<std::array<std::uint32_t, kBins>, 4>;
+
+  // err = 1.f * 2^E: octave E, and the fraction's top five bits split it into 32 equal bins.
+  static std::size_t bin_of(double err) {
+    if (!(err > 0x1p-60)) return 0;
+    if (!(err < 0x1p20)) return kBins - 1;
+    const auto bits = std::bit_cast<std::uint64_t>(err);
+    const auto octave = static_cast<std::size_t>(static_cast<int>(bits >> 52) - 1023 - kMinExponent);
+    return 1 + octave * kPerOctave + static_cast<std::size_t>((bits >> 47) & 31U);
+  }
+  static double upper_edge(std::size_t bin) {
+    if (bin == 0) return std::ldexp(1.0, kMinExponent);
+    if (bin == kBins - 1) return std::numeric_limits<double>::infinity();
+    const std::size_t octave = (bin - 1) / kPerOctave, within = (bin - 1) % kPerOctave;
+    return std::ldexp(1.0 + static_cast<double>(within + 1) / kPerOctave, kMinExponent + static_cast<int>(octave));
+  }
+  double percentile(std::size_t c, double q) const {
+    const auto target = static_cast<std::size_t>(std::ceil(q * static_cast<double>(n_[c])));
+    std::size_t seen = 0;
+    for (std::size_t b = 0; b < kBins; ++b) {
+      seen += (*histogram_)[c][b];
+      if (seen >= target) return b == 0 ? 0.0 : upper_edge(b);
+    }
+    return stats_.max_abs[c];
+  }
+
+  ErrorStats stats_;
+  std::unique_ptr<Histogram> histogram_;
+  std::array<double, 4> sum_{};
+  std::array<std::size_t, 4> n_{};
+  bool over_ = false, unbounded_ = false;
+  bool detailed_ = true, judged_ = true;
+};
+
+}  // namespace shadecheck::check::detail

@@ -1,0 +1,272 @@
+#include "check/port_run.h"
+
+#include <chrono>
+
+#include <fmt/format.h>
+
+#include "runner/program_check.h"
+#include "scene/scene_reader.h"
+#include "validator/reflect.h"
+
+namespace shadecheck::check {
+
+namespace {
+
+// The fragment stage's float precision, as `check` reads it: what its float-typed interface
+// variables carry (the default precision statement gives every undecorated one the same).
+std::string fragment_precision(const validator::ShaderInterface& fragment) {
+  for (const auto& v : fragment.variables) {
+    const bool floating = v.type.find("vec") != std::string::npos || v.type.find("float") != std::string::npos ||
+                          v.type.find("mat") != std::string::npos;
+    if (floating && (v.precision == "mediump" || v.precision == "lowp")) return v.precision;
+  }
+  return "highp";
+}
+
+std::string first_error(const Diagnostics& diags) {
+  for (const auto& d : diags.items()) {
+    if (d.severity == Severity::Error) return d.rule.empty() ? d.message : fmt::format("{} [{}]", d.message, d.rule);
+  }
+  return "no diagnostic";
+}
+
+Verdict verdict_for(runner::RunStatus status) {
+  switch (status) {
+    case runner::RunStatus::Timeout: return Verdict::Timeout;
+    case runner::RunStatus::Crashed: return Verdict::Crashed;
+    case runner::RunStatus::OutOfMemory: return Verdict::OutOfMemory;
+    default: return Verdict::BackendError;
+  }
+}
+
+std::string context_asked(validator::PortTarget target) {
+  const auto need = validator::gl_context_for(target);
+  return fmt::format("{} {}.{}", need.core ? "core" : "compatibility", need.major, need.minor);
+}
+
+// What one backend gave back for one program's port: the same shape whichever way it was drawn.
+struct PortDraw {
+  runner::RunStatus status = runner::RunStatus::Crashed;
+  std::optional<runner::FrameResult> frame;
+  std::optional<runner::BackendInfo> info;
+  Diagnostics diagnostics;
+  std::string context;
+};
+
+// OSMesa draws each port in a context of its target's version; the EGL backend has one context
+// of its own (compatibility), so there the port is drawn in that.
+std::vector<PortDraw> draw_ports(const std::vector<runner::DrawRequest>& requests, validator::PortTarget target,
+                                 runner::BackendKind backend, const runner::IsolationLimits& limits) {
+  std::vector<PortDraw> draws;
+  if (backend == runner::BackendKind::Egl) {
+    for (auto& r : runner::run_isolated(backend, requests, limits)) {
+      draws.push_back({r.status, std::move(r.frame), r.info, std::move(r.diagnostics),
+                       r.info ? "the EGL backend's own context: " + r.info->version : ""});
+    }
+    return draws;
+  }
+  const auto need = validator::gl_context_for(target);
+  std::vector<runner::ProgramCheckRequest> checks;
+  for (const auto& request : requests) {
+    runner::ProgramCheckRequest check;
+    check.profile = need.core ? runner::GlProfile::Core : runner::GlProfile::Compatibility;
+    check.major_version = need.major;
+    check.minor_version = need.minor;
+    check.draw = request;
+    checks.push_back(std::move(check));
+  }
+  for (auto& r : runner::compile_and_link(backend, checks, limits)) {
+    std::string context = context_asked(target) + " asked";
+    if (!r.gl_version.empty()) context += ": " + r.gl_version;
+    draws.push_back({r.status, std::move(r.frame), std::move(r.info), std::move(r.diagnostics), std::move(context)});
+  }
+  return draws;
+}
+
+ProgramRun run_one(const PortProgram& program, validator::PortTarget target, runner::BackendKind backend,
+                   const runner::IsolatedResult& original, PortDraw& drawn, ReferenceBuffers& original_buffers,
+                   ReferenceBuffers& port_buffers, bool& input_error) {
+  const std::string name(validator::to_string(target));
+  ProgramRun run;
+  run.program = program.plan.scene.name;
+  run.scene_file = program.plan.scene.path.string();
+  run.backend = backend;
+  PortRun port;
+  port.target = target;
+  port.ported = program.port.has_value();
+  if (!program.port) {
+    run.diagnostics = program.port_diagnostics;
+    run.judgement = {Verdict::PortFailed,
+                     fmt::format("the {} port could not be made: {}", name, first_error(program.port_diagnostics))};
+    port.vs_reference = run.judgement;
+    run.port = std::move(port);
+    return run;
+  }
+  // The original, judged as `check` judges it, into buffers of its own so that its bounds are
+  // still there for the comparison.
+  const bool original_drew = original.status == runner::RunStatus::Ok && original.frame && original.info;
+  if (original_drew) {
+    ProgramRun judged;
+    judge_frame(program.plan, *original.frame, *original.info, program.declared_fragment_precision, judged,
+                original_buffers);
+    port.original = judged.judgement;
+  } else {
+    port.original = {verdict_for(original.status), fmt::format("{}: {}", runner::to_string(original.status),
+                                                               first_error(original.diagnostics))};
+    if (original.status == runner::RunStatus::Failed) input_error = true;  // as `check` has it
+  }
+  port.context = drawn.context;
+  run.info = drawn.info;
+  run.diagnostics = std::move(drawn.diagnostics);
+  for (auto& d : run.diagnostics.items()) {
+    if (d.file.empty()) d.file = run.scene_file;  // a fault belongs to the program that had it
+  }
+  if (drawn.status == runner::RunStatus::Ok && drawn.frame && drawn.info) {
+    judge_frame(program.plan, *drawn.frame, *drawn.info, program.port_declared_fragment_precision, run, port_buffers);
+    port.vs_reference = run.judgement;
+    if (original_drew) {
+      port.vs_original = compare_with_original(*drawn.frame, *original.frame, port_buffers.bounds, original_buffers.bounds);
+    }
+    run.judgement = judge_port(port);
+  } else {
+    run.judgement = {verdict_for(drawn.status),
+                     fmt::format("the {} port did not draw in a {} context on {} ({}): {}", name, context_asked(target),
+                                 runner::to_string(backend), runner::to_string(drawn.status),
+                                 first_error(run.diagnostics))};
+    port.vs_reference = run.judgement;
+  }
+  run.port = std::move(port);
+  return run;
+}
+
+}  // namespace
+
+std::optional<PortProgram> prepare_port(const std::filesystem::path& scene_file, validator::PortTarget target,
+                                        Diagnostics& diags) {
+  auto scene = scene::read_scene(scene_file, diags);
+  if (!scene) return std::nullopt;
+  auto vs = validator::load_source(scene->vertex_shader.string(), validator::Stage::Vertex, diags);
+  auto fs = validator::load_source(scene->fragment_shader.string(), validator::Stage::Fragment, diags);
+  if (!vs || !fs) return std::nullopt;
+  auto vs_iface = validator::reflect_shader(*vs, diags);
+  auto fs_iface = validator::reflect_shader(*fs, diags);
+  if (!vs_iface || !fs_iface) return std::nullopt;
+  auto plan = plan_program(*scene, validator::combine(*vs_iface, *fs_iface), vs->text, fs->text, diags);
+  if (!plan) return std::nullopt;
+  plan->request.clear_color[3] = kCoverageSentinelAlpha;  // coverage is read off the alpha, as in `check`
+  PortProgram program{std::move(*plan), fragment_precision(*fs_iface), std::nullopt, Diagnostics{}, ""};
+  validator::PortOptions options;
+  options.target = target;
+  program.port = validator::port_program(*vs, *fs, options, program.port_diagnostics);
+  if (program.port) {
+    // Desktop GLSL has no precision qualifiers (the port dropped them) and desktop GL computes
+    // in fp32: the reference models exactly that, with no ES minimum to widen the bound.
+    program.port_declared_fragment_precision =
+        validator::is_es(target) ? fragment_precision(program.port->fragment.interface) : "none";
+  }
+  return program;
+}
+
+std::vector<ProgramRun> run_ports(const std::vector<PortProgram>& programs, validator::PortTarget target,
+                                  runner::BackendKind backend, const runner::IsolationLimits& limits,
+                                  bool& input_error) {
+  std::vector<runner::DrawRequest> originals, ports;
+  std::vector<std::size_t> port_index(programs.size(), 0);
+  for (std::size_t i = 0; i < programs.size(); ++i) {
+    const auto& p = programs[i];
+    if (!p.port) continue;  // nothing to draw: the run says why
+    originals.push_back(p.plan.request);
+    runner::DrawRequest request = p.plan.request;  // same scene, mesh, uniforms: the port keeps the names
+    request.vertex_source = p.port->vertex.text;
+    request.fragment_source = p.port->fragment.text;
+    port_index[i] = ports.size();
+    ports.push_back(std::move(request));
+  }
+  const auto original_results = runner::run_isolated(backend, originals, limits);
+  auto port_draws = draw_ports(ports, target, backend, limits);
+  std::vector<ProgramRun> runs;
+  ReferenceBuffers original_buffers, port_buffers;
+  // Both runners return one result per request; these stand in should one ever fall short.
+  runner::IsolatedResult no_original;
+  no_original.diagnostics.error("", 0, 0, "backend-crashed", "no result came back for the original");
+  for (std::size_t i = 0; i < programs.size(); ++i) {
+    const std::size_t k = port_index[i];
+    PortDraw no_port;
+    no_port.diagnostics.error("", 0, 0, "backend-crashed", "no result came back for the port");
+    const bool drawn = programs[i].port && k < port_draws.size() && k < original_results.size();
+    runs.push_back(run_one(programs[i], target, backend, drawn ? original_results[k] : no_original,
+                           drawn ? port_draws[k] : no_port, original_buffers, port_buffers, input_error));
+  }
+  return runs;
+}
+
+CheckResult run_port_check(const std::filesystem::path& dir, const CheckOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  CheckResult result;
+  std::error_code ec;
+  if (!options.port || !std::filesystem::is_directory(dir, ec)) {
+    result.diagnostics.error(dir.string(), 0, 0, "input", "not a directory of programs");
+    result.input_error = true;
+    return result;
+  }
+  auto scene_files = scene::find_scene_files(dir);
+  if (scene_files.empty()) {
+    result.diagnostics.error(dir.string(), 0, 0, "input", "no *.scene.toml files: nothing to check");
+    result.input_error = true;
+  }
+  if (options.shard) {
+    ShardInfo shard;
+    shard.shard = *options.shard;
+    shard.programs_in_set = scene_files.size();
+    shard.set_digest = program_set_digest(scene_files);
+    result.shard = std::move(shard);
+    scene_files = select_shard(std::move(scene_files), *options.shard);
+  }
+  std::vector<PortProgram> programs;
+  for (const auto& file : scene_files) {
+    if (auto p = prepare_port(file, *options.port, result.diagnostics)) programs.push_back(std::move(*p));
+    else result.input_error = true;
+  }
+  runner::IsolationLimits limits;
+  limits.timeout_seconds = options.timeout_seconds;
+  for (const auto backend : options.backends) {
+    for (auto& run : run_ports(programs, *options.port, backend, limits, result.input_error))
+      result.runs.push_back(std::move(run));
+  }
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+Judgement judge_port(const PortRun& p) {
+  const std::string target(validator::to_string(p.target));
+  if (is_failure(p.vs_reference.verdict)) {
+    std::string reason = fmt::format("the {} port, against the reference: {}", target, p.vs_reference.reason);
+    if (p.vs_original && !p.vs_original->matches()) reason += " Also " + describe_mismatch(*p.vs_original, target);
+    return {p.vs_reference.verdict, reason};
+  }
+  if (!p.vs_original) {
+    return {Verdict::BackendError,
+            fmt::format("the original did not draw on this backend ({}), so the {} port cannot be compared with it",
+                        p.original.reason, target)};
+  }
+  if (!p.vs_original->matches()) return {Verdict::FailVsOriginal, describe_mismatch(*p.vs_original, target)};
+  return {Verdict::Pass, ""};
+}
+
+std::string port_summary(const ProgramRun& run) {
+  if (!run.port) return "";
+  const auto& p = *run.port;
+  const std::string name(validator::to_string(p.target));
+  if (!p.ported) return name + " port: not made";
+  std::string line = fmt::format("{} port in {}", name, p.context.empty() ? "no context" : p.context);
+  if (p.vs_original) {
+    const auto& v = *p.vs_original;
+    line += fmt::format("; vs original: max diff {:.2e} ({:.2f} 8-bit steps), {} of {} px beyond bound, {} coverage "
+                        "mismatches",
+                        v.max_abs(), v.max_8bit_steps, v.beyond_bound, v.pixels_compared, v.coverage_mismatches);
+  }
+  line += fmt::format("; original: {}", to_string(p.original.verdict));
+  return line;
+}
+
+}  // namespace shadecheck::check

@@ -1,0 +1,155 @@
+#include "reference/frame_reference.h"
+
+#include "reference/propagation.h"
+#include "reference/stage_inputs.h"
+#include "reference/stages.h"
+
+namespace shadecheck::reference {
+
+using detail::attribute;
+using detail::interpolate;
+using detail::upload;
+
+// The non-template part: the exact stages and the bounds, which every model pair shares.
+struct FrameReference::Stages {
+  virtual ~Stages() = default;
+  virtual void prepare_model(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host) = 0;
+  virtual void row(const Rasterizer& raster, int y, std::span<PixelAnswer> out) const = 0;
+
+  const scene::Scene* scene = nullptr;
+  const scene::Mesh* mesh = nullptr;
+  detail::Program<double> exact_fragment;
+  std::vector<detail::Varyings<double>> exact_varyings;
+  std::optional<detail::Propagation> bounds;
+};
+
+namespace {
+
+// Propagation reads coverage from an image only in pixel(); FrameReference calls bound_at().
+const ReferenceImage kNoImage{};
+
+glm::dvec4 position_of(const scene::Mesh& mesh, std::size_t i) { return {glm::dvec3(mesh.positions[i]), 1.0}; }
+glm::dvec4 normal_of(const scene::Mesh& mesh, std::size_t i) {
+  return {glm::dvec3(i < mesh.normals.size() ? mesh.normals[i] : glm::vec3(0.0F)), 1.0};
+}
+
+template <class TF, class TV>
+detail::Varyings<TF> fragment_inputs(bool per_fragment, const FragmentWeights& w, const detail::Varyings<TV>& a,
+                                     const detail::Varyings<TV>& b, const detail::Varyings<TV>& c) {
+  detail::Varyings<TF> in;
+  in.color = interpolate<TF>(w.source, a.color, b.color, c.color);
+  if (per_fragment) {
+    in.world_position = interpolate<TF>(w.source, a.world_position, b.world_position, c.world_position);
+    in.normal = interpolate<TF>(w.source, a.normal, b.normal, c.normal);
+  }
+  return in;
+}
+
+// The model's stages in its number types: TV for the vertex stage, TF for the fragment stage
+// (evaluate.cpp's evaluate_in, one pixel at a time).
+template <class TV, class TF>
+struct ModelStages final : FrameReference::Stages {
+  detail::Program<TF> fragment;
+  std::vector<detail::Varyings<TV>> varyings;
+
+  void prepare_model(const scene::Scene& s, const scene::Mesh& m, const HostMatrices& host) override {
+    const auto vp = detail::program<TV>(s, host, [](double x) { return upload<TV>(x); });
+    varyings.resize(m.positions.size());
+    for (std::size_t i = 0; i < m.positions.size(); ++i)
+      varyings[i] = detail::vertex_stage(vp, attribute<TV>(position_of(m, i)), attribute<TV>(normal_of(m, i)),
+                                         attribute<TV>(detail::base_color_of(s, m, i)));
+    fragment = detail::program<TF>(s, host, [](double x) { return upload<TF>(x); });
+  }
+
+  void row(const Rasterizer& raster, int y, std::span<PixelAnswer> out) const override {
+    const auto& hits = raster.hits();
+    const auto& triangles = raster.triangles();
+    const auto& indices = mesh->indices;
+    const bool per_fragment = exact_fragment.per_fragment;
+    const std::size_t first_hit = static_cast<std::size_t>(y) * out.size();
+    for (std::size_t x = 0; x < out.size(); ++x) {
+      PixelAnswer& answer = out[x];
+      const PixelHit& hit = hits[first_hit + x];
+      if (hit.triangle < 0) {
+        answer = PixelAnswer{scene->clear_color, scene->clear_color, glm::dvec4(0.0), false};
+        continue;
+      }
+      const RasterTriangle& tri = triangles[static_cast<std::size_t>(hit.triangle)];
+      const double cx = static_cast<double>(x) + 0.5, cy = y + 0.5;
+      const FragmentWeights w = Rasterizer::weights_at(tri, cx, cy);
+      const std::size_t first = 3 * static_cast<std::size_t>(tri.source);
+      const std::size_t i0 = indices[first], i1 = indices[first + 1], i2 = indices[first + 2];
+      answer.exact = to_dvec4(detail::fragment_stage(
+          exact_fragment, fragment_inputs<double>(per_fragment, w, exact_varyings[i0], exact_varyings[i1], exact_varyings[i2])));
+      glm::dvec4 modeled = to_dvec4(detail::fragment_stage(
+          fragment, fragment_inputs<TF>(per_fragment, w, varyings[i0], varyings[i1], varyings[i2])));
+      if constexpr (!std::is_same_v<TF, double>) modeled = glm::dvec4(glm::vec4(modeled));  // the RGBA32F store
+      answer.modeled = modeled;
+      answer.bound = bounds->bound_at(tri, w, cx, cy);
+      answer.covered = true;
+    }
+  }
+};
+
+template <class TV>
+std::unique_ptr<FrameReference::Stages> stages_for_fragment(PrecisionModel fragment) {
+  switch (fragment) {
+    case PrecisionModel::Exact: return std::make_unique<ModelStages<TV, double>>();
+    case PrecisionModel::Fp32: return std::make_unique<ModelStages<TV, float>>();
+    case PrecisionModel::Fp16: return std::make_unique<ModelStages<TV, Half>>();
+  }
+  return nullptr;
+}
+
+std::unique_ptr<FrameReference::Stages> stages_for(PrecisionModel vertex, PrecisionModel fragment) {
+  switch (vertex) {
+    case PrecisionModel::Exact: return stages_for_fragment<double>(fragment);
+    case PrecisionModel::Fp32: return stages_for_fragment<float>(fragment);
+    case PrecisionModel::Fp16: return stages_for_fragment<Half>(fragment);
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+FrameReference::FrameReference() : raster_(RasterizerOptions{}) {}
+FrameReference::~FrameReference() = default;
+
+void FrameReference::prepare(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host,
+                             const FrameSetup& setup) {
+  width_ = scene.width;
+  height_ = scene.height;
+  stages_ = stages_for(setup.vertex_model, setup.fragment_model);
+  Stages& s = *stages_;
+  s.scene = &scene;
+  s.mesh = &mesh;
+
+  // gl_Position in fp32 whatever the model (evaluate.h), so one rasterisation serves all three.
+  const Mat4<float> mvp = to_mat4<float>(host.mvp());
+  std::vector<glm::vec4> clip(mesh.positions.size());
+  const auto vp = detail::program<double>(scene, host, [](double x) { return x; });
+  s.exact_varyings.resize(mesh.positions.size());
+  exact_vertices_.resize(mesh.positions.size());
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const Vec4<float> c = mvp * attribute<float>(position_of(mesh, i));
+    clip[i] = glm::vec4(c.x, c.y, c.z, c.w);
+    const auto& v = s.exact_varyings[i] = detail::vertex_stage(
+        vp, attribute<double>(position_of(mesh, i)), attribute<double>(normal_of(mesh, i)),
+        attribute<double>(detail::base_color_of(scene, mesh, i)));
+    exact_vertices_[i] = {glm::dvec4(clip[i]), to_dvec4(v.color), to_dvec3(v.world_position), to_dvec3(v.normal)};
+  }
+  s.exact_fragment = detail::program<double>(scene, host, [](double x) { return x; });
+  s.prepare_model(scene, mesh, host);
+  s.bounds.emplace(scene, mesh, host, kNoImage, setup.tolerance, detail::SourceMask::all());
+  vertex_bounds_ = detail::captured_bounds(s.bounds->varyings());
+
+  RasterizerOptions ro = setup.raster;
+  ro.width = scene.width;
+  ro.height = scene.height;
+  raster_.reset(ro);
+  raster_.draw(clip, mesh.indices);
+}
+
+void FrameReference::row(int y, std::span<PixelAnswer> out) const { stages_->row(raster_, y, out); }
+
+}  // namespace shadecheck::reference

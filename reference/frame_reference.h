@@ -1,0 +1,75 @@
+// FrameReference: what the check needs of the reference at every pixel of one frame — the exact
+// colour, the colour in the backend's precision and the derived bound — in one pass over rows.
+//
+// evaluate() and tolerance() produce the same three answers as whole images, each rasterising
+// and weighting every pixel on its own and writing ~5 MB per image. A frame judged pixel by
+// pixel needs none of those images: FrameReference rasterises once (coverage does not depend on
+// the precision model: gl_Position is fp32 in every model), computes each fragment's weights once
+// for all three answers, and hands them out a row at a time, so the comparison can consume them
+// while they are still in cache, on as many threads as there are cores. The arithmetic is the
+// very code evaluate() and tolerance() run (stages.h, stage_inputs.h, propagation.h), so each
+// answer is bit for bit the one those functions give.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "reference/evaluate.h"
+#include "reference/tolerance.h"
+
+namespace shadecheck::reference {
+
+struct PixelAnswer {
+  glm::dvec4 exact{0.0};    // the framebuffer in double: the clear colour where nothing is drawn
+  glm::dvec4 modeled{0.0};  // the same in the precision model, stored as RGBA32F
+  glm::dvec4 bound{0.0};    // |backend - exact| <= bound per channel; zero where nothing is drawn
+  bool covered = false;
+};
+
+struct FrameSetup {
+  RasterizerOptions raster;  // width and height are taken from the scene
+  PrecisionModel vertex_model = PrecisionModel::Fp32;
+  PrecisionModel fragment_model = PrecisionModel::Fp32;
+  ToleranceOptions tolerance;
+};
+
+class FrameReference {
+ public:
+  FrameReference();
+  ~FrameReference();
+  FrameReference(const FrameReference&) = delete;
+  FrameReference& operator=(const FrameReference&) = delete;
+
+  // The vertex stages (exact, modelled, bounded) and coverage, once per frame. `scene` and
+  // `mesh` must outlive the rows read from this frame.
+  void prepare(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host, const FrameSetup& setup);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  // Row y (GL window coordinates, 0 at the bottom) into out[0 .. width). Only reads what
+  // prepare() made, so several threads may read rows at once.
+  void row(int y, std::span<PixelAnswer> out) const;
+
+  // Each mesh vertex's outputs, exact (as ReferenceImage::vertices), and their bounds as
+  // transform feedback captures them (vertex_tolerance()).
+  const std::vector<VertexOutput>& exact_vertices() const { return exact_vertices_; }
+  const std::vector<VertexTolerance>& vertex_bounds() const { return vertex_bounds_; }
+  const std::vector<RasterTriangle>& triangles() const { return raster_.triangles(); }
+  const std::vector<std::string>& messages() const { return raster_.messages(); }
+
+  // The stages in the model's number types: one implementation per (vertex, fragment) model pair.
+  struct Stages;
+
+ private:
+  int width_ = 0, height_ = 0;
+  Rasterizer raster_;
+  std::vector<VertexOutput> exact_vertices_;
+  std::vector<VertexTolerance> vertex_bounds_;
+  std::unique_ptr<Stages> stages_;
+};
+
+}  // namespace shadecheck::reference

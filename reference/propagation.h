@@ -1,0 +1,70 @@
+// The propagation of error bounds behind tolerance(): the vertex stage once per vertex in
+// BoundedValue, then any pixel on demand. tolerance.cpp uses it pixel by pixel over an image;
+// FrameReference uses it inside its one pass over a frame, with the weights it has already
+// computed for the exact and modelled evaluations. The derivation is in tolerance.h.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "reference/stages.h"
+#include "reference/tolerance.h"
+
+namespace shadecheck::reference::detail {
+
+inline constexpr double kU32 = 0x1p-24;  // fp32 unit roundoff: uploads, interpolation, the RGBA32F store
+
+// One error source at a time (breakdown) or all of them (the bound).
+struct SourceMask {
+  std::array<bool, kErrorSources> on{};
+  bool has(ErrorSource s) const { return on[static_cast<std::size_t>(s)]; }
+  static SourceMask all() {
+    SourceMask m;
+    m.on.fill(true);
+    return m;
+  }
+  static SourceMask only(ErrorSource s) {
+    SourceMask m;
+    m.on[static_cast<std::size_t>(s)] = true;
+    return m;
+  }
+};
+
+// Holds the ArithmeticBounds its BoundedValues point to, so it stays in place.
+class Propagation {
+ public:
+  // `image` supplies coverage for pixel(); bound_at() does not read it.
+  Propagation(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host,
+              const ReferenceImage& image, const ToleranceOptions& options, SourceMask mask);
+  Propagation(const Propagation&) = delete;
+  Propagation& operator=(const Propagation&) = delete;
+
+  // The bound at pixel (x, y) of `image` (zero where nothing is drawn).
+  glm::dvec4 pixel(int x, int y) const;
+  // The bound of a fragment of `tri` at window position (cx, cy), shaded with weights `w`.
+  glm::dvec4 bound_at(const RasterTriangle& tri, const FragmentWeights& w, double cx, double cy) const;
+
+  const std::vector<Varyings<BoundedValue>>& varyings() const { return varyings_; }
+
+ private:
+  static double flushable(double x, double smallest) {
+    const double a = std::fabs(x);
+    return a > 0.0 && a < smallest ? a : 0.0;
+  }
+
+  const scene::Mesh& mesh_;
+  const ReferenceImage& image_;
+  double roundings_;
+  ArithmeticBounds vertex_, fragment_;
+  double upload_vertex_u_ = 0, upload_fragment_u_ = 0, attribute_vertex_u_ = 0;
+  double interpolation_u_ = 0, read_u_ = 0, framebuffer_u_ = 0;
+  double vertex_smallest_ = 0, fragment_smallest_ = 0;
+  Program<BoundedValue> fragment_program_;
+  std::vector<Varyings<BoundedValue>> varyings_;
+};
+
+// What transform feedback captures of each vertex's outputs, bounded: the stage's error plus one
+// more fp32 rounding (the buffer stores floats).
+std::vector<VertexTolerance> captured_bounds(const std::vector<Varyings<BoundedValue>>& varyings);
+
+}  // namespace shadecheck::reference::detail

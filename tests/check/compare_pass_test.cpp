@@ -1,0 +1,200 @@
+// The one-pass comparison (FrameReference + compare_pixels) against the image-by-image path it
+// replaces in judge_frame (evaluate, tolerance, compare_frame): the same figures on chapter
+// scenes, for a backend frame with small errors, errors beyond the bound, a NaN and coverage
+// mismatches, on one thread and on three.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include "../reference/chapter_scenes.h"
+#include "check/compare.h"
+#include "reference/frame_reference.h"
+#include "reference/tolerance.h"
+
+namespace shadecheck::check {
+namespace {
+
+using reference::PrecisionModel;
+using reference::testing::ChapterScene;
+
+struct Models {
+  PrecisionModel fragment;
+  reference::RasterizerOptions raster;
+};
+
+// The modelled image as a backend might draw it: its values, nudged by a deterministic pattern
+// (within bound mostly, beyond it at a few pixels), one NaN, and two coverage mismatches.
+runner::FrameResult frame_from(const reference::ReferenceImage& model, const reference::ReferenceImage& exact) {
+  runner::FrameResult f;
+  f.width = model.width;
+  f.height = model.height;
+  f.rgba.resize(model.pixels.size() * 4);
+  int covered = 0;
+  for (int y = 0; y < model.height; ++y)
+    for (int x = 0; x < model.width; ++x) {
+      const auto& p = model.at(x, y);
+      float* out = f.rgba.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(model.width) + static_cast<std::size_t>(x)) * 4;
+      for (int c = 0; c < 4; ++c) out[c] = static_cast<float>(p.rgba[c]);
+      if (!p.covered) {
+        out[3] = kCoverageSentinelAlpha;
+        continue;
+      }
+      ++covered;
+      out[0] += static_cast<float>(((x * 7 + y * 13) % 11) - 5) * 1e-7F;
+      if (covered % 5000 == 0) out[1] += 0.05F;  // beyond any bound here
+      if (covered == 7777) out[2] = std::nanf("");
+      if (covered == 9999) out[3] = kCoverageSentinelAlpha;  // not drawn where it should be
+    }
+  f.rgba[3] = 1.0F;  // drawn in the corner, where nothing is
+  // Vertex outputs as transform feedback would capture them.
+  auto capture = [&](const char* name, int components, auto pick) {
+    runner::CapturedVarying v;
+    v.name = name;
+    v.components = components;
+    for (const auto& o : exact.vertices) {
+      const glm::dvec4 value = pick(o);
+      for (int c = 0; c < components; ++c) v.values.push_back(static_cast<float>(value[c]) * (1.0F + 3e-7F));
+    }
+    f.varyings.push_back(v);
+  };
+  capture("v_Color", 4, [](const reference::VertexOutput& o) { return o.color; });
+  capture("v_Normal", 3, [](const reference::VertexOutput& o) { return glm::dvec4(o.normal, 0.0); });
+  capture("v_Position", 3, [](const reference::VertexOutput& o) { return glm::dvec4(o.world_position, 0.0); });
+  return f;
+}
+
+void expect_same(const ErrorStats& a, const ErrorStats& b, const char* what) {
+  SCOPED_TRACE(what);
+  EXPECT_EQ(a.count, b.count);
+  EXPECT_EQ(a.beyond_bound, b.beyond_bound);
+  EXPECT_EQ(a.unbounded, b.unbounded);
+  EXPECT_EQ(a.max_ulp, b.max_ulp);
+  EXPECT_EQ(a.max_8bit_steps, b.max_8bit_steps);
+  for (std::size_t c = 0; c < 4; ++c) {
+    EXPECT_EQ(a.max_abs[c], b.max_abs[c]);
+    EXPECT_EQ(a.p99_abs[c], b.p99_abs[c]);
+    if (std::isinf(a.mean_abs[c])) EXPECT_EQ(a.mean_abs[c], b.mean_abs[c]);
+    else EXPECT_NEAR(a.mean_abs[c], b.mean_abs[c], 1e-12 * std::fabs(a.mean_abs[c]) + 1e-300);
+  }
+}
+
+void check_scene(const ChapterScene& c, const Models& m, unsigned threads) {
+  SCOPED_TRACE(c.scene.name + " on " + std::to_string(threads) + " threads, fragment " +
+               std::string(reference::to_string(m.fragment)));
+  reference::EvaluationOptions exact_options;
+  exact_options.raster = m.raster;
+  reference::EvaluationOptions model_options = exact_options;
+  model_options.vertex_precision = PrecisionModel::Fp32;
+  model_options.fragment_precision = m.fragment;
+  reference::ToleranceOptions tol;
+  tol.vertex = {PrecisionModel::Fp32, reference::DeclaredPrecision::Highp};
+  tol.fragment = {m.fragment, reference::DeclaredPrecision::Mediump};
+
+  const auto exact = reference::evaluate(c.scene, c.mesh, c.host, exact_options);
+  const auto model = reference::evaluate(c.scene, c.mesh, c.host, model_options);
+  const auto bounds = reference::tolerance(c.scene, c.mesh, c.host, exact, tol);
+  const auto vertex_bounds = reference::vertex_tolerance(c.scene, c.mesh, c.host, exact, tol);
+  const bool per_fragment = c.scene.model.evaluation == scene::Evaluation::PerFragment;
+  const auto frame = frame_from(model, exact);
+  const Comparison before = compare_frame(frame, exact, model, bounds, per_fragment, &vertex_bounds);
+
+  reference::FrameReference fr;
+  reference::FrameSetup setup;
+  setup.raster = m.raster;
+  setup.vertex_model = PrecisionModel::Fp32;
+  setup.fragment_model = m.fragment;
+  setup.tolerance = tol;
+  reference::ToleranceImage pass_bounds;
+  std::vector<float> rgba, error;
+  // Twice, as frame after frame: the second must not see the first's leftovers.
+  Comparison after;
+  for (int round = 0; round < 2; ++round) {
+    fr.prepare(c.scene, c.mesh, c.host, setup);
+    after = compare_pixels(frame, fr, FrameImages{&pass_bounds, &rgba, &error}, threads);
+    compare_vertices(frame, fr.exact_vertices(), per_fragment, &fr.vertex_bounds(), after);
+  }
+
+  EXPECT_GT(before.pixels.beyond_bound, 0u);
+  EXPECT_EQ(before.coverage_mismatches, 2u);
+  EXPECT_EQ(after.pixels_compared, before.pixels_compared);
+  EXPECT_EQ(after.coverage_mismatches, before.coverage_mismatches);
+  expect_same(after.pixels, before.pixels, "pixels");
+  expect_same(after.pixels_vs_model, before.pixels_vs_model, "pixels vs model");
+  expect_same(after.model_vs_exact, before.model_vs_exact, "model vs exact");
+  expect_same(after.vertices, before.vertices, "vertices");
+  EXPECT_EQ(after.vertex_values_compared, before.vertex_values_compared);
+  EXPECT_EQ(after.worst.x, before.worst.x);
+  EXPECT_EQ(after.worst.y, before.worst.y);
+  EXPECT_EQ(after.worst.channel, before.worst.channel);
+  EXPECT_EQ(after.worst.bound, before.worst.bound);
+  EXPECT_EQ(after.max_bound, before.max_bound);
+  for (std::size_t ch = 0; ch < 4; ++ch) {
+    if (std::isnan(before.mean_signed[ch])) EXPECT_TRUE(std::isnan(after.mean_signed[ch]));  // the NaN pixel's channel
+    else EXPECT_NEAR(after.mean_signed[ch], before.mean_signed[ch], 1e-15);
+  }
+  // The images the pass leaves: the bounds as tolerance() writes them, the report's two.
+  EXPECT_EQ(pass_bounds.bound, bounds.bound);
+  EXPECT_EQ(pass_bounds.max_bound, bounds.max_bound);
+  EXPECT_EQ(pass_bounds.worst_pixel, bounds.worst_pixel);
+  EXPECT_EQ(error, error_image(frame, exact));
+  ASSERT_EQ(rgba.size(), exact.pixels.size() * 4);
+  for (std::size_t i = 0; i < exact.pixels.size(); ++i)
+    for (int ch = 0; ch < 4; ++ch) ASSERT_EQ(rgba[i * 4 + static_cast<std::size_t>(ch)], static_cast<float>(exact.pixels[i].rgba[ch]));
+}
+
+TEST(ComparePass, SameFiguresAsTheImagePathOnChapterScenes) {
+  const auto llvmpipe = reference::llvmpipe_rasterizer(400, 400);
+  const auto softpipe = reference::softpipe_rasterizer(400, 400);
+  for (unsigned threads : {1U, 3U}) {
+    check_scene(reference::testing::lighted_cube(true), {PrecisionModel::Fp16, llvmpipe}, threads);
+    check_scene(reference::testing::point_lighted_sphere(false), {PrecisionModel::Fp32, softpipe}, threads);
+    check_scene(reference::testing::point_lighted_sphere(true), {PrecisionModel::Fp16, llvmpipe}, threads);
+    check_scene(reference::testing::point_lighted_cube(true), {PrecisionModel::Fp32, softpipe}, threads);
+  }
+}
+
+}  // namespace
+}  // namespace shadecheck::check
+
+namespace shadecheck::check {
+namespace {
+
+// The pass's cost on one thread and on all, printed (asserted only loosely: the machine is shared).
+TEST(ComparePass, OneFrameCostsMilliseconds) {
+  for (const auto& c : {reference::testing::lighted_cube(true), reference::testing::point_lighted_sphere(true)}) {
+    reference::FrameSetup setup;
+    setup.raster = reference::llvmpipe_rasterizer(400, 400);
+    setup.fragment_model = PrecisionModel::Fp16;
+    setup.tolerance.vertex = {PrecisionModel::Fp32, reference::DeclaredPrecision::Highp};
+    setup.tolerance.fragment = {PrecisionModel::Fp16, reference::DeclaredPrecision::Mediump};
+    reference::EvaluationOptions o;
+    o.raster = setup.raster;
+    const auto frame = frame_from(reference::evaluate(c.scene, c.mesh, c.host, o), reference::evaluate(c.scene, c.mesh, c.host, o));
+    reference::FrameReference fr;
+    reference::ToleranceImage bounds;
+    std::vector<float> rgba, error;
+    for (unsigned threads : {1U, std::max(1U, std::thread::hardware_concurrency())}) {
+      double best_prepare = 1e9, best_pass = 1e9;
+      for (int round = 0; round < 5; ++round) {
+        const auto start = std::chrono::steady_clock::now();
+        fr.prepare(c.scene, c.mesh, c.host, setup);
+        const auto prepared = std::chrono::steady_clock::now();
+        const auto cmp = compare_pixels(frame, fr, FrameImages{&bounds, &rgba, &error}, threads);
+        const auto passed = std::chrono::steady_clock::now();
+        EXPECT_GT(cmp.pixels_compared, 10000u);
+        best_prepare = std::min(best_prepare, std::chrono::duration<double, std::milli>(prepared - start).count());
+        best_pass = std::min(best_pass, std::chrono::duration<double, std::milli>(passed - prepared).count());
+      }
+      std::printf("%s, %u thread(s): prepare %.2f ms, pass %.2f ms (best of 5)\n", c.scene.name.c_str(), threads,
+                  best_prepare, best_pass);
+      EXPECT_LT(best_prepare + best_pass, 2000.0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace shadecheck::check

@@ -1,0 +1,60 @@
+// The documented input limits (docs/limits.md) through the CLI: at the limit the input is used,
+// one past it the command names the limit, exits 2 and goes on with the rest.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "run_cli.h"
+
+namespace shadecheck::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(InputLimits, AShaderOfExactlyOneMebibyteIsRead) {
+  const std::string dir = make_temp_dir();
+  std::string text = read_file(std::string(SHADECHECK_SOURCE_DIR) + "/shaders/LightedCube.frag");
+  text += std::string((1u << 20) - text.size() - 1, ' ') + "\n";
+  write_file(dir + "/one-mib.frag", text);
+  write_file(dir + "/huge.frag", text + " ");
+  const auto run = run_cli({"lint", dir + "/one-mib.frag", dir + "/huge.frag"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err.find("one-mib.frag"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("huge.frag: error: file is 1048577 bytes, over the limit of 1048576 bytes for a shader [input]"),
+            std::string::npos)
+      << run.err;
+}
+
+TEST(InputLimits, AtMost4096FilesACommand) {
+  std::vector<std::string> args{"lint"};
+  for (int i = 1; i <= 4097; ++i) args.push_back("f" + std::to_string(i) + ".vert");
+  const auto run = run_cli(args);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("shadecheck: error: 4097 files given; the limit is 4096 [input]"), std::string::npos) << run.err;
+  EXPECT_EQ(run.err.find("no such file"), std::string::npos) << "no file is read";
+}
+
+TEST(InputLimits, ImagesAreAtMost4096PixelsASide) {
+  const std::string dir = make_temp_dir();
+  for (const char* ext : {".vert", ".frag", ".scene.toml"})
+    fs::copy_file(fs::path(SHADECHECK_SOURCE_DIR) / "shaders" / (std::string("LightedCube") + ext),
+                  fs::path(dir) / (std::string("LightedCube") + ext));
+  std::string scene = read_file(dir + "/LightedCube.scene.toml");
+  const auto at = scene.find("width = 400");
+  ASSERT_NE(at, std::string::npos);
+  write_file(dir + "/Wide.scene.toml", std::string(scene).replace(at, 11, "width = 4097"));
+  const auto run = run_cli({"check", dir, "--backend", "llvmpipe", "--json", dir + "/out.json"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("Wide.scene.toml:"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("error: canvas.width: must be in 1..4096, got 4097 [scene-out-of-range]"), std::string::npos)
+      << run.err;
+  const auto j = nlohmann::json::parse(read_file(dir + "/out.json"));
+  ASSERT_EQ(j["results"].size(), 1u);
+  EXPECT_EQ(j["results"][0]["verdict"], "pass");
+}
+
+}  // namespace
+}  // namespace shadecheck::test
