@@ -60,7 +60,7 @@ void frame(benchmark::State& state, scene::Evaluation evaluation) {
     state.SkipWithError("the draw could not be planned");
     return;
   }
-  if (wide) tradeoff::use_wide_indices(*request, divisions);
+  request->wide_indices = wide;
   request->timed_frames = 9;
   for (auto _ : state) {
     Diagnostics drawn;

@@ -2,7 +2,6 @@
 
 #include <bit>
 #include <cmath>
-#include <limits>
 
 namespace shadecheck::extremes {
 
@@ -59,18 +58,11 @@ std::vector<glm::vec4> viewport_clip(const glm::vec4& a, const glm::vec4& b, con
 }
 
 std::vector<unsigned char> viewport_clipped_coverage(std::span<const glm::vec4> clip_positions,
-                                                     std::span<const std::uint16_t> indices,
+                                                     std::span<const std::uint32_t> indices,
                                                      const reference::RasterizerOptions& raster) {
   reference::Rasterizer rasterizer(raster);
   std::vector<glm::vec4> pieces;
-  std::vector<std::uint16_t> order;
-  // The reference draws 16-bit indices; a big mesh goes in batches, the depth buffer kept.
-  constexpr std::size_t kBatch = std::numeric_limits<std::uint16_t>::max() - 32;
-  auto flush = [&] {
-    rasterizer.draw(pieces, order);
-    pieces.clear();
-    order.clear();
-  };
+  std::vector<std::uint32_t> order;
   for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
     if (indices[t] >= clip_positions.size() || indices[t + 1] >= clip_positions.size() ||
         indices[t + 2] >= clip_positions.size())
@@ -79,13 +71,12 @@ std::vector<unsigned char> viewport_clipped_coverage(std::span<const glm::vec4> 
     // emit_poly's fan (v[i-1], v[i], v[0]): the provoking vertex last, as GL's default asks.
     for (std::size_t i = 2; i < poly.size(); ++i) {
       for (const glm::vec4& v : {poly[i - 1], poly[i], poly[0]}) {
-        order.push_back(static_cast<std::uint16_t>(pieces.size()));
+        order.push_back(static_cast<std::uint32_t>(pieces.size()));
         pieces.push_back(v);
       }
     }
-    if (pieces.size() >= kBatch) flush();
   }
-  flush();
+  rasterizer.draw(pieces, order);
   std::vector<unsigned char> covered(rasterizer.hits().size(), 0);
   for (std::size_t i = 0; i < covered.size(); ++i) covered[i] = rasterizer.hits()[i].triangle >= 0 ? 1 : 0;
   return covered;

@@ -25,7 +25,7 @@ std::vector<glm::vec4> viewport_clip(const glm::vec4& a, const glm::vec4& b, con
 // Which pixels (row 0 at the bottom, nonzero where covered) the triangles cover once clipped as
 // above and fanned as draw's emit_poly fans them, with `raster`'s coverage rule and depth test.
 std::vector<unsigned char> viewport_clipped_coverage(std::span<const glm::vec4> clip_positions,
-                                                     std::span<const std::uint16_t> indices,
+                                                     std::span<const std::uint32_t> indices,
                                                      const reference::RasterizerOptions& raster);
 
 }  // namespace shadecheck::extremes

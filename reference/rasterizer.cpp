@@ -107,7 +107,7 @@ void Rasterizer::clear() {
   hits_.assign(static_cast<std::size_t>(options_.width) * static_cast<std::size_t>(options_.height), PixelHit{});
 }
 
-void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint16_t> indices) {
+void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices) {
   const float w = static_cast<float>(options_.width), h = static_cast<float>(options_.height);
   const float guard = std::max(1.0f, 16384.0f / std::max(w, h));
   const float sx = 0.5f * w, tx = 0.5f * w, sy = 0.5f * h, ty = 0.5f * h;

@@ -106,7 +106,7 @@ class Rasterizer {
   // New options (e.g. another canvas size), then clear(); buffers are reused, not reallocated.
   void reset(const RasterizerOptions& options);
   // glDrawElements(GL_TRIANGLES): gl_Position per vertex, indices in draw order.
-  void draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint16_t> indices);
+  void draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices);
 
   const std::vector<RasterTriangle>& triangles() const { return triangles_; }
   const PixelHit& hit(int x, int y) const { return hits_[static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width) + static_cast<std::size_t>(x)]; }

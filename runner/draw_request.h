@@ -47,8 +47,8 @@ struct DrawRequest {
   std::string vertex_file;
   std::string fragment_file;
 
-  scene::Mesh mesh;  // drawn as indexed triangles with 16-bit indices, like gl.drawElements
-                     // (or with wide_indices below)
+  scene::Mesh mesh;  // drawn as indexed triangles, like gl.drawElements: with 16-bit indices
+                     // where they address the mesh, else (or with wide_indices) 32-bit ones
 
   // Shader attribute name -> mesh stream, and uniform name -> value. Exactly these are bound:
   // an active input that none supplies is an error, a supplied name the program does not use
@@ -64,10 +64,10 @@ struct DrawRequest {
   // which is always captured (first).
   std::vector<std::string> captured_varyings;
 
-  // When not empty, drawn instead of mesh.indices as 32-bit indices (GL_UNSIGNED_INT; WebGL 1
-  // needs OES_element_index_uint for it): a mesh past 65536 vertices, such as the sphere at 256
-  // divisions (66049), cannot be addressed with 16 bits. mesh.indices may then be empty.
-  std::vector<std::uint32_t> wide_indices;
+  // Draw with 32-bit indices (GL_UNSIGNED_INT; WebGL 1 needs OES_element_index_uint for it)
+  // even where 16 bits address the mesh, to time the index width apart from the mesh size. A
+  // mesh past 65536 vertices, such as the sphere at 256 divisions (66049), always draws with them.
+  bool wide_indices = false;
 
   // Steady frames to time after the two every draw times (first_frame_ms, frame_ms), for a
   // median with a spread (FrameResult::frame_times_ms). 0 times none; at most 10000.

@@ -34,7 +34,7 @@ Mesh make_cube(float half_size, glm::vec4 color) {
   }
   for (std::uint16_t face = 0; face < 6; ++face) {
     const auto base = static_cast<std::uint16_t>(face * 4);
-    for (int i : {0, 1, 2, 0, 2, 3}) mesh.indices.push_back(static_cast<std::uint16_t>(base + i));
+    for (int i : {0, 1, 2, 0, 2, 3}) mesh.indices.push_back(static_cast<std::uint32_t>(base + i));
   }
   return mesh;
 }
@@ -58,7 +58,7 @@ Mesh make_sphere(int divisions, glm::vec4 color) {
     for (int i = 0; i < divisions; ++i) {
       const int p1 = j * (divisions + 1) + i;
       const int p2 = p1 + divisions + 1;
-      for (int v : {p1, p2, p1 + 1, p1 + 1, p2, p2 + 1}) mesh.indices.push_back(static_cast<std::uint16_t>(v));
+      for (int v : {p1, p2, p1 + 1, p1 + 1, p2, p2 + 1}) mesh.indices.push_back(static_cast<std::uint32_t>(v));
     }
   }
   return mesh;

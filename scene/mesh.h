@@ -12,7 +12,7 @@ struct Mesh {
   std::vector<glm::vec3> positions;  // object space, as uploaded (float, like Float32Array)
   std::vector<glm::vec3> normals;
   std::vector<glm::vec4> colors;     // per-vertex base colour (a_Color)
-  std::vector<std::uint16_t> indices;  // triangles
+  std::vector<std::uint32_t> indices;  // triangles (the runner draws them as 16-bit where they fit)
 };
 
 // 24 vertices (four per face, per-face normals) and 36 indices, as Listing 8.1 builds it,

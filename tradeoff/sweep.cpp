@@ -26,27 +26,12 @@ struct Job {
   std::size_t program = 0;  // into the loaded programs
   check::ProgramPlan plan;
   std::string declared_precision;
-  bool judgeable = true;  // the reference can hold its mesh (16-bit indices)
 };
 
 // A chunk of jobs one child draws: one make_backend for all of them, and few enough frames
 // held at once (each is width x height x 16 bytes until it is measured).
 constexpr std::size_t kJobsPerChild = 24;
 constexpr std::size_t kFrameBytesPerChunk = std::size_t{160} << 20;
-
-// The sphere's triangles with 32-bit indices, as scene::make_sphere orders them, for meshes
-// past the 65536 vertices that 16 bits address.
-std::vector<std::uint32_t> wide_sphere_indices(int divisions) {
-  std::vector<std::uint32_t> indices;
-  const auto d = static_cast<std::uint32_t>(divisions);
-  indices.reserve(static_cast<std::size_t>(d) * d * 6);
-  for (std::uint32_t j = 0; j < d; ++j)
-    for (std::uint32_t i = 0; i < d; ++i) {
-      const std::uint32_t p1 = j * (d + 1) + i, p2 = p1 + d + 1;
-      for (std::uint32_t v : {p1, p2, p1 + 1, p1 + 1, p2, p2 + 1}) indices.push_back(v);
-    }
-  return indices;
-}
 
 std::optional<Job> make_job(const Configuration& config, std::size_t program_index,
                             const detail::LoadedProgram& program, const detail::ProgramText& text, int timed_frames,
@@ -56,16 +41,11 @@ std::optional<Job> make_job(const Configuration& config, std::size_t program_ind
   if (config.geometry == scene::Shape::Sphere) s.geometry.divisions = config.divisions;
   auto plan = check::plan_program(s, text.interface, text.vertex, text.fragment, diags);
   if (!plan) return std::nullopt;
-  Job job{config, program_index, std::move(*plan), text.declared_precision, true};
+  Job job{config, program_index, std::move(*plan), text.declared_precision};
   auto& request = job.plan.request;
   request.clear_color[3] = check::kCoverageSentinelAlpha;  // coverage is read off alpha
   request.timed_frames = std::max(timed_frames - 1, 0);  // frame_ms is one of the samples
   request.timing_budget_ms = timing_budget_ms;
-  const std::size_t vertices = request.mesh.positions.size();
-  if (vertices > 65536) {
-    use_wide_indices(request, config.divisions);
-    job.judgeable = false;
-  }
   return job;
 }
 
@@ -110,11 +90,6 @@ std::string first_error(const Diagnostics& diags) {
 bool is_port(ProgramForm form) { return form != ProgramForm::Source; }
 
 }  // namespace
-
-void use_wide_indices(runner::DrawRequest& request, int divisions) {
-  request.wide_indices = wide_sphere_indices(divisions);
-  request.mesh.indices.clear();  // past 65536 vertices make_sphere's 16-bit ones wrapped around
-}
 
 std::optional<runner::DrawRequest> plan_draw(const std::filesystem::path& scene_file, const Configuration& config,
                                              Diagnostics& diags) {
@@ -240,8 +215,7 @@ SweepResult run_sweep(const SweepOptions& options) {
       point.config = job.config;
       const auto& mesh = job.plan.request.mesh;
       point.vertices = mesh.positions.size();
-      point.triangles = (job.plan.request.wide_indices.empty() ? mesh.indices.size()
-                                                               : job.plan.request.wide_indices.size()) / 3;
+      point.triangles = mesh.indices.size() / 3;
       if (outcome.status != runner::RunStatus::Ok || !outcome.frame || !outcome.info) {
         point.failure = fmt::format("{}: {}", runner::to_string(outcome.status), first_error(outcome.diagnostics));
         result.points.push_back(std::move(point));
@@ -256,7 +230,7 @@ SweepResult run_sweep(const SweepOptions& options) {
       point.timing = frame_timing(frame);
       point.fragments = covered_pixels(frame);
       point.error = frame_error(frame, references.get(job, info));
-      if (options.judge && job.judgeable) {
+      if (options.judge) {
         check::ProgramRun run;
         check::judge_frame(job.plan, frame, info, job.declared_precision, run, buffers);
         point.verdict = std::string(check::to_string(run.judgement.verdict));

@@ -89,8 +89,7 @@ struct Point {
   std::size_t fragments = 0;  // covered pixels of the frame (after the depth test; not overdraw)
   // The conformance check's verdict for the frame against the reference of the very mesh drawn
   // (check::judge_frame): whether the backend computes the tessellated model right, apart from
-  // how far that model is from the sphere. Empty where not judged (a 32-bit-index mesh, which
-  // the reference's 16-bit meshes cannot hold).
+  // how far that model is from the sphere. Empty where not judged (options.judge off).
   std::string verdict;
   bool on_front = false;  // on the Pareto front of its study and canvas (time, max error)
 };
@@ -141,8 +140,6 @@ SweepResult run_sweep(const SweepOptions& options);
 std::optional<runner::DrawRequest> plan_draw(const std::filesystem::path& scene_file, const Configuration& config,
                                              Diagnostics& diags);
 
-// Draws the sphere's triangles with 32-bit indices (as the sweep does past 65536 vertices).
-void use_wide_indices(runner::DrawRequest& request, int divisions);
 
 // The default scenes: shaders/PointLightedSphere*.scene.toml and PointLightedCube*.scene.toml.
 std::vector<std::filesystem::path> default_scenes(const std::filesystem::path& shaders_dir);

@@ -15,8 +15,10 @@ constexpr int kMaxSize = 8192;
 constexpr std::size_t kMaxWideVertices = std::size_t{1} << 24;  // 16M: far past any harness mesh
 constexpr int kMaxTimedFrames = 10000;
 
-// The index buffer a request draws with: its 16-bit mesh indices, or its 32-bit wide ones.
+// The index buffer a request draws with: 16-bit, as WebGL 1 draws without
+// OES_element_index_uint, wherever 16 bits address the mesh and 32-bit ones are not asked for.
 struct IndexStream {
+  std::vector<std::uint16_t> narrow;  // the 16-bit copy, when drawn so
   const void* data = nullptr;
   std::size_t count = 0;
   std::size_t bytes = 0;
@@ -24,11 +26,19 @@ struct IndexStream {
 };
 
 IndexStream index_stream(const DrawRequest& request) {
-  if (!request.wide_indices.empty())
-    return {request.wide_indices.data(), request.wide_indices.size(),
-            request.wide_indices.size() * sizeof(std::uint32_t), GL_UNSIGNED_INT};
   const auto& indices = request.mesh.indices;
-  return {indices.data(), indices.size(), indices.size() * sizeof(std::uint16_t), GL_UNSIGNED_SHORT};
+  IndexStream stream;
+  stream.count = indices.size();
+  if (request.wide_indices || request.mesh.positions.size() > 65536) {
+    stream.data = indices.data();
+    stream.bytes = indices.size() * sizeof(std::uint32_t);
+    stream.type = GL_UNSIGNED_INT;
+    return stream;
+  }
+  stream.narrow.assign(indices.begin(), indices.end());  // validate() has checked every index < 65536
+  stream.data = stream.narrow.data();
+  stream.bytes = stream.narrow.size() * sizeof(std::uint16_t);
+  return stream;
 }
 
 bool validate(const DrawRequest& request, Diagnostics& diagnostics) {
@@ -41,14 +51,11 @@ bool validate(const DrawRequest& request, Diagnostics& diagnostics) {
   }
   const scene::Mesh& mesh = request.mesh;
   const std::size_t n = mesh.positions.size();
-  const bool wide = !request.wide_indices.empty();
-  const std::size_t index_count = wide ? request.wide_indices.size() : mesh.indices.size();
-  const std::size_t max_vertices = wide ? kMaxWideVertices : 65536;
-  if (n == 0 || n > max_vertices || index_count == 0 || index_count % 3 != 0) {
+  const std::size_t index_count = mesh.indices.size();
+  if (n == 0 || n > kMaxWideVertices || index_count == 0 || index_count % 3 != 0) {
     diagnostics.error("", 0, 0, "backend-mesh",
-                      "the mesh needs 1.." + std::to_string(max_vertices) +
-                          " vertices and a non-empty list of triangles" +
-                          (wide ? "" : " (more vertices need 32-bit indices: DrawRequest::wide_indices)"));
+                      "the mesh needs 1.." + std::to_string(kMaxWideVertices) +
+                          " vertices and a non-empty list of triangles");
     return false;
   }
   if (request.timed_frames < 0 || request.timed_frames > kMaxTimedFrames) {
@@ -73,13 +80,8 @@ bool validate(const DrawRequest& request, Diagnostics& diagnostics) {
     diagnostics.error("", 0, 0, "backend-mesh", "index " + std::to_string(index) + " is past the last vertex");
     return false;
   };
-  if (wide) {
-    for (std::uint32_t index : request.wide_indices)
-      if (!in_range(index)) return false;
-  } else {
-    for (std::uint16_t index : mesh.indices)
-      if (!in_range(index)) return false;
-  }
+  for (std::uint32_t index : mesh.indices)
+    if (!in_range(index)) return false;
   return ok;
 }
 

@@ -120,7 +120,7 @@ TEST(ViewportClip, KeepsInsideTrianglesAndClipsFromTheOutsideVertex) {
 TEST(ViewportClip, CoverageOfAnInsideMeshIsTheReferences) {
   // Nothing crosses the viewport: the pieces are the triangles, so the coverage is the same.
   const std::vector<glm::vec4> clip{{-0.9F, -0.8F, 0.1F, 1.0F}, {0.7F, -0.9F, 0.2F, 1.0F}, {0.1F, 0.95F, 0.3F, 1.0F}};
-  const std::vector<std::uint16_t> indices{0, 1, 2};
+  const std::vector<std::uint32_t> indices{0, 1, 2};
   const auto raster = reference::llvmpipe_rasterizer(32, 32);
   const auto covered = extremes::viewport_clipped_coverage(clip, indices, raster);
   reference::Rasterizer r(raster);

@@ -38,8 +38,8 @@ Rasterizer draw_window(CoverageRule rule, const std::vector<glm::dvec2>& points,
   RasterizerOptions o = rule == CoverageRule::EdgeFunction ? llvmpipe_rasterizer(size, size)
                                                            : softpipe_rasterizer(size, size);
   Rasterizer r(o);
-  std::vector<std::uint16_t> indices;
-  for (std::size_t i = 0; i < points.size(); ++i) indices.push_back(static_cast<std::uint16_t>(i));
+  std::vector<std::uint32_t> indices;
+  for (std::size_t i = 0; i < points.size(); ++i) indices.push_back(static_cast<std::uint32_t>(i));
   r.draw(from_window(points, size, size), indices);
   return r;
 }
@@ -140,7 +140,7 @@ TEST(ReferenceRasterizer, JitteredMeshIsWatertight) {
 struct Ground {
   std::vector<glm::vec4> clip;
   std::vector<double> t;
-  std::vector<std::uint16_t> indices = {0, 1, 2, 0, 2, 3};
+  std::vector<std::uint32_t> indices = {0, 1, 2, 0, 2, 3};
 };
 
 Ground ground(double z_near, double z_far) {
@@ -221,8 +221,8 @@ TEST(ReferenceRasterizer, DepthTestKeepsTheNearerAndTheFirstDrawnOnTies) {
   const std::vector<glm::vec4> nearer = from_window(quad, 8, 8, -0.5);
   clip.insert(clip.end(), nearer.begin(), nearer.end());
   clip.insert(clip.end(), nearer.begin(), nearer.end());  // the same depth again
-  std::vector<std::uint16_t> indices;
-  for (std::uint16_t i = 0; i < 18; ++i) indices.push_back(i);
+  std::vector<std::uint32_t> indices;
+  for (std::uint32_t i = 0; i < 18; ++i) indices.push_back(i);
   Rasterizer r(llvmpipe_rasterizer(8, 8));
   r.draw(clip, indices);
   for (const PixelHit& h : r.hits()) {
@@ -238,7 +238,7 @@ TEST(ReferenceRasterizer, BackFacesAreNotCulledAndBadInputIsReported) {
   EXPECT_GT(draw_window(CoverageRule::EdgeFunction, clockwise).hit(2, 2).fragments, 0);
   Rasterizer r(llvmpipe_rasterizer(8, 8));
   const std::vector<glm::vec4> bad = {{0, 0, 0, 1}, {NAN, 0, 0, 1}, {1, 1, 0, 1}};
-  const std::vector<std::uint16_t> indices = {0, 1, 2};
+  const std::vector<std::uint32_t> indices = {0, 1, 2};
   r.draw(bad, indices);
   ASSERT_EQ(r.messages().size(), 1u);
   EXPECT_NE(r.messages()[0].find("non-finite"), std::string::npos);

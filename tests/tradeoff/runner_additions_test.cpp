@@ -37,7 +37,7 @@ TEST(DrawRequest, TimesNothingExtraByDefault) {
   const DrawRequest request;
   EXPECT_EQ(request.timed_frames, 0);
   EXPECT_EQ(request.timing_budget_ms, 0.0);
-  EXPECT_TRUE(request.wide_indices.empty());
+  EXPECT_FALSE(request.wide_indices);
 }
 
 }  // namespace

@@ -80,16 +80,10 @@ TEST(Sweep, ErrorFallsAsDivisionsGrow) {
 
 TEST(Sweep, PerFragmentAtTheReferencesOwnTessellationIsWithinTolerance) {
   // Against the reference of the very mesh drawn (the check's verdict): the backend computes
-  // the tessellated model right at every division the reference can hold, whatever its distance
-  // from the true sphere.
+  // the tessellated model right at every division, 256 (drawn with 32-bit indices) included,
+  // whatever its distance from the true sphere.
   const auto& r = sphere_sweep();
-  for (const auto& p : r.points) {
-    if (p.config.divisions > 128) {
-      EXPECT_EQ(p.verdict, "") << "32-bit meshes are not judged";
-      continue;
-    }
-    EXPECT_EQ(p.verdict, "pass") << describe(p.config);
-  }
+  for (const auto& p : r.points) EXPECT_EQ(p.verdict, "pass") << describe(p.config);
 }
 
 TEST(Sweep, MediumpCostsAccuracyOnlyWhereTheBackendRunsItInFp16) {
