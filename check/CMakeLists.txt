@@ -1,5 +1,6 @@
 add_library(shadecheck_check
   plan.cpp
+  read_program.cpp
   compare.cpp
   compare_pass.cpp
   verdict.cpp

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "check/parallel_run.h"
+#include "check/read_program.h"
 #include "scene/scene_reader.h"
 #include "validator/reflect.h"
 
@@ -12,32 +13,10 @@ namespace shadecheck::check {
 
 namespace {
 
-// The fragment stage's float precision: what its float-typed interface variables carry (the
-// default precision statement gives every undecorated one the same).
-std::string fragment_precision(const validator::ShaderInterface& fragment) {
-  std::string found = "highp";
-  for (const auto& v : fragment.variables) {
-    if (v.type.find("vec") == std::string::npos && v.type.find("float") == std::string::npos && v.type.find("mat") == std::string::npos) continue;
-    if (v.precision == "mediump" || v.precision == "lowp") return v.precision;
-  }
-  return found;
-}
-
 std::optional<PreparedProgram> prepare(const std::filesystem::path& scene_file, Diagnostics& diags) {
-  auto scene = scene::read_scene(scene_file, diags);
-  if (!scene) return std::nullopt;
-  auto vs = validator::load_source(scene->vertex_shader.string(), validator::Stage::Vertex, diags);
-  auto fs = validator::load_source(scene->fragment_shader.string(), validator::Stage::Fragment, diags);
-  if (!vs || !fs) return std::nullopt;
-  auto vs_iface = validator::reflect_shader(*vs, diags);
-  auto fs_iface = validator::reflect_shader(*fs, diags);
-  if (!vs_iface || !fs_iface) return std::nullopt;
-  const auto program = validator::combine(*vs_iface, *fs_iface);
-  auto plan = plan_program(*scene, program, vs->text, fs->text, diags);
-  if (!plan) return std::nullopt;
-  // Coverage is read off the backend's alpha: the clear writes a value no fragment does.
-  plan->request.clear_color[3] = kCoverageSentinelAlpha;
-  return PreparedProgram{std::move(*plan), fragment_precision(*fs_iface)};
+  auto read = read_program(scene_file, diags);
+  if (!read) return std::nullopt;
+  return PreparedProgram{std::move(read->plan), std::move(read->declared_fragment_precision)};
 }
 
 }  // namespace

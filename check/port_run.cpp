@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "check/read_program.h"
 #include "runner/program_check.h"
 #include "scene/scene_reader.h"
 #include "validator/reflect.h"
@@ -11,17 +12,6 @@
 namespace shadecheck::check {
 
 namespace {
-
-// The fragment stage's float precision, as `check` reads it: what its float-typed interface
-// variables carry (the default precision statement gives every undecorated one the same).
-std::string fragment_precision(const validator::ShaderInterface& fragment) {
-  for (const auto& v : fragment.variables) {
-    const bool floating = v.type.find("vec") != std::string::npos || v.type.find("float") != std::string::npos ||
-                          v.type.find("mat") != std::string::npos;
-    if (floating && (v.precision == "mediump" || v.precision == "lowp")) return v.precision;
-  }
-  return "highp";
-}
 
 std::string first_error(const Diagnostics& diags) {
   for (const auto& d : diags.items()) {
@@ -143,21 +133,14 @@ ProgramRun run_one(const PortProgram& program, validator::PortTarget target, run
 
 std::optional<PortProgram> prepare_port(const std::filesystem::path& scene_file, validator::PortTarget target,
                                         Diagnostics& diags) {
-  auto scene = scene::read_scene(scene_file, diags);
-  if (!scene) return std::nullopt;
-  auto vs = validator::load_source(scene->vertex_shader.string(), validator::Stage::Vertex, diags);
-  auto fs = validator::load_source(scene->fragment_shader.string(), validator::Stage::Fragment, diags);
-  if (!vs || !fs) return std::nullopt;
-  auto vs_iface = validator::reflect_shader(*vs, diags);
-  auto fs_iface = validator::reflect_shader(*fs, diags);
-  if (!vs_iface || !fs_iface) return std::nullopt;
-  auto plan = plan_program(*scene, validator::combine(*vs_iface, *fs_iface), vs->text, fs->text, diags);
-  if (!plan) return std::nullopt;
-  plan->request.clear_color[3] = kCoverageSentinelAlpha;  // coverage is read off the alpha, as in `check`
-  PortProgram program{std::move(*plan), fragment_precision(*fs_iface), std::nullopt, Diagnostics{}, ""};
+  auto read = read_program(scene_file, diags);
+  if (!read) return std::nullopt;
+  const auto& vs = read->vertex;
+  const auto& fs = read->fragment;
+  PortProgram program{std::move(read->plan), read->declared_fragment_precision, std::nullopt, Diagnostics{}, ""};
   validator::PortOptions options;
   options.target = target;
-  program.port = validator::port_program(*vs, *fs, options, program.port_diagnostics);
+  program.port = validator::port_program(vs, fs, options, program.port_diagnostics);
   if (program.port) {
     // Desktop GLSL has no precision qualifiers (the port dropped them) and desktop GL computes
     // in fp32: the reference models exactly that, with no ES minimum to widen the bound.

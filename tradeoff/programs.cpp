@@ -48,14 +48,6 @@ std::optional<LoadedProgram> load(const fs::path& file, Diagnostics& diags) {
 
 }  // namespace
 
-std::string fragment_precision(const validator::ShaderInterface& fragment) {
-  for (const auto& v : fragment.variables) {
-    const bool floating = v.type.find("vec") != std::string::npos || v.type.find("float") != std::string::npos ||
-                          v.type.find("mat") != std::string::npos;
-    if (floating && (v.precision == "mediump" || v.precision == "lowp")) return v.precision;
-  }
-  return "highp";
-}
 
 std::vector<LoadedProgram> load_programs(const std::vector<fs::path>& scenes, Diagnostics& diags) {
   std::vector<fs::path> files;

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "check/read_program.h"
 #include "report/diagnostic.h"
 #include "scene/scene.h"
 #include "tradeoff/sweep.h"
@@ -48,7 +49,7 @@ struct ProgramText {
 std::optional<ProgramText> program_text(const LoadedProgram& program, std::string_view precision, ProgramForm form,
                                         Diagnostics& diags);
 
-// The fragment stage's float precision as its interface carries it.
-std::string fragment_precision(const validator::ShaderInterface& fragment);
+// The fragment stage's float precision as its interface carries it, as `check` reads it.
+using check::fragment_precision;
 
 }  // namespace shadecheck::tradeoff::detail
