@@ -1,5 +1,6 @@
 add_library(shadecheck_check
   plan.cpp
+  backend_rasterizer.cpp
   read_program.cpp
   compare.cpp
   compare_pass.cpp
@@ -11,6 +12,7 @@ add_library(shadecheck_check
   parallel_run.cpp
   outcome_wire.cpp
   shard.cpp
+  program_set.cpp
   report_json.cpp
   report_markdown.cpp
   report_junit.cpp

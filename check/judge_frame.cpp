@@ -3,6 +3,7 @@
 #include <chrono>
 #include <thread>
 
+#include "check/backend_rasterizer.h"
 #include "check/conformance.h"
 #include "reference/tolerance.h"
 
@@ -29,13 +30,6 @@ PrecisionModel effective_model(const std::string& declared, const runner::StageP
   const bool relaxed = declared == "mediump" || declared == "lowp";
   const int bits = declared == "lowp" ? measured.lowp_mantissa_bits : measured.mediump_mantissa_bits;
   return relaxed && bits > 0 && bits <= 10 ? PrecisionModel::Fp16 : PrecisionModel::Fp32;
-}
-
-reference::RasterizerOptions raster_for(const runner::BackendInfo& info, int width, int height) {
-  if (info.renderer.find("softpipe") != std::string::npos) return reference::softpipe_rasterizer(width, height);
-  auto options = reference::llvmpipe_rasterizer(width, height);
-  if (info.subpixel_bits > 0) options.subpixel_bits = info.subpixel_bits;
-  return options;
 }
 
 // Lighting models a broken program might compute instead, named as a person would say it.
@@ -99,7 +93,7 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   // Reference and comparison: one pass (reference/frame_reference.h, check/compare_pass.cpp).
   const auto start = std::chrono::steady_clock::now();
   reference::FrameSetup setup;
-  setup.raster = raster_for(info, s.width, s.height);
+  setup.raster = backend_rasterizer(info, s);
   setup.vertex_model = PrecisionModel::Fp32;  // the chapter's vertex shaders are highp
   setup.fragment_model = run.fragment_model;
   setup.tolerance.vertex = {PrecisionModel::Fp32, reference::DeclaredPrecision::Highp};

@@ -102,6 +102,7 @@ std::optional<ProgramPlan> plan_program(const scene::Scene& s, const validator::
   r.height = s.height;
   r.clear_color = {static_cast<float>(s.clear_color.r), static_cast<float>(s.clear_color.g),
                    static_cast<float>(s.clear_color.b), static_cast<float>(s.clear_color.a)};
+  r.cull_face = s.cull_face;
   const std::string file = s.path.string();
   bool ok = true;
   std::set<std::string> used_semantics;

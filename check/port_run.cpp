@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "check/program_set.h"
 #include "check/read_program.h"
 #include "runner/program_check.h"
 #include "scene/scene_reader.h"
@@ -186,27 +187,16 @@ std::vector<ProgramRun> run_ports(const std::vector<PortProgram>& programs, vali
 CheckResult run_port_check(const std::filesystem::path& dir, const CheckOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   CheckResult result;
-  std::error_code ec;
-  if (!options.port || !std::filesystem::is_directory(dir, ec)) {
-    result.diagnostics.error(dir.string(), 0, 0, "input", "not a directory of programs");
+  if (!options.port) {
+    result.diagnostics.error(dir.string(), 0, 0, "input", "no port target given");
     result.input_error = true;
     return result;
   }
-  auto scene_files = scene::find_scene_files(dir);
-  if (scene_files.empty()) {
-    result.diagnostics.error(dir.string(), 0, 0, "input", "no *.scene.toml files: nothing to check");
-    result.input_error = true;
-  }
-  if (options.shard) {
-    ShardInfo shard;
-    shard.shard = *options.shard;
-    shard.programs_in_set = scene_files.size();
-    shard.set_digest = program_set_digest(scene_files);
-    result.shard = std::move(shard);
-    scene_files = select_shard(std::move(scene_files), *options.shard);
-  }
+  ProgramSet set = program_set(dir, options.shard, result.diagnostics);
+  result.input_error = set.input_error;
+  result.shard = std::move(set.shard);
   std::vector<PortProgram> programs;
-  for (const auto& file : scene_files) {
+  for (const auto& file : set.scene_files) {
     if (auto p = prepare_port(file, *options.port, result.diagnostics)) programs.push_back(std::move(*p));
     else result.input_error = true;
   }

@@ -14,6 +14,7 @@
 #include "check/report_writer.h"
 #include "report/atomic_file.h"
 #include "report/png.h"
+#include "report/render.h"
 
 namespace shadecheck::check {
 
@@ -105,6 +106,13 @@ std::string markdown(const CheckResult& result) {
   md << "# shadecheck conformance report\n\n";
   md << fmt::format("{} of {} program runs pass; the check took {:.2f} s.\n\n", passed, result.runs.size(), result.wall_seconds);
   md << "## What was run\n\n" << what_ran(result) << "\n";
+  if (!result.diagnostics.empty()) {
+    // Before the results: a program whose scene or shader was refused has no row there.
+    md << fmt::format("## Input diagnostics\n\n{} errors and {} warnings; a program with an error was not run.\n\n",
+                      result.diagnostics.count(Severity::Error), result.diagnostics.count(Severity::Warning));
+    for (const auto& d : result.diagnostics.items()) md << "- `" << format_diagnostic(d) << "`\n";
+    md << "\n";
+  }
   md << "## Results\n\n";
   // With --port every row is a port's run, and the port column says how it compares with the original.
   const bool ports = has_ports(result);

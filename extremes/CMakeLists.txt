@@ -4,7 +4,6 @@ add_library(shadecheck_extremes
   catalogue.cpp
   host_change.cpp
   census.cpp
-  viewport_clip.cpp
   run_study.cpp
   verdict.cpp
   study_json.cpp

@@ -62,6 +62,7 @@ std::optional<HostChange> host_change(std::string_view name) {
   if (name == "camera-relative") return HostChange::CameraRelative;
   if (name == "cofactor-normal-matrix") return HostChange::CofactorNormalMatrix;
   if (name == "unit-normals") return HostChange::UnitNormals;
+  if (name == "cull-back-faces") return HostChange::CullBackFaces;
   return std::nullopt;
 }
 
@@ -93,7 +94,7 @@ std::optional<RobustVariant> read_robust(EntryReader& entry, const toml::node& n
   }
   if (const auto host = robust.text("host", false)) {
     if (const auto change = host_change(*host)) variant.host = *change;
-    else robust.error(*table->get("host"), fmt::format("{}.host: expected \"camera-relative\", \"cofactor-normal-matrix\" or \"unit-normals\", got \"{}\"", where, *host));
+    else robust.error(*table->get("host"), fmt::format("{}.host: expected \"camera-relative\", \"cofactor-normal-matrix\", \"unit-normals\" or \"cull-back-faces\", got \"{}\"", where, *host));
   }
   if (variant.scene.empty() && variant.host == HostChange::None) {
     robust.error(*table, fmt::format("{}: names neither a scene nor a host change, so there is nothing to run", where));
@@ -154,6 +155,7 @@ std::string_view to_string(HostChange change) {
     case HostChange::CameraRelative: return "camera-relative";
     case HostChange::CofactorNormalMatrix: return "cofactor-normal-matrix";
     case HostChange::UnitNormals: return "unit-normals";
+    case HostChange::CullBackFaces: return "cull-back-faces";
   }
   return "none";
 }

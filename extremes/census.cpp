@@ -74,13 +74,6 @@ bool unstable_at(const ReferenceStability& s, int x, int y) {
 
 }  // namespace
 
-reference::RasterizerOptions raster_for(const runner::BackendInfo& info, int width, int height) {
-  if (info.renderer.find("softpipe") != std::string::npos) return reference::softpipe_rasterizer(width, height);
-  auto options = reference::llvmpipe_rasterizer(width, height);
-  if (info.subpixel_bits > 0) options.subpixel_bits = info.subpixel_bits;
-  return options;
-}
-
 std::vector<unsigned char> depth_ambiguous_pixels(const reference::ReferenceImage& exact, const scene::Mesh& mesh,
                                                   reference::RasterizerOptions raster) {
   raster.width = exact.width;
@@ -105,8 +98,7 @@ std::vector<unsigned char> depth_ambiguous_pixels(const reference::ReferenceImag
 
 PixelCensus take_census(const runner::FrameResult& frame, const reference::ReferenceImage& exact,
                         const reference::ToleranceImage& bounds, const ReferenceStability& stability,
-                        const std::vector<unsigned char>& depth_ambiguous,
-                        const std::vector<unsigned char>& clipped_coverage) {
+                        const std::vector<unsigned char>& depth_ambiguous) {
   PixelCensus c;
   double worst_ratio = -1.0;
   for (int y = 0; y < exact.height; ++y) {
@@ -122,17 +114,6 @@ PixelCensus take_census(const runner::FrameResult& frame, const reference::Refer
         if ((depth & kAtDepthLimit) != 0) {
           ++c.depth_tie;
           ++c.undefined_differing;
-          continue;
-        }
-        // The draw module clips at the viewport and snaps the new vertices; the reference's
-        // rasterizer does not (viewport_clip.h). Where that alone explains the pixel, the backend
-        // rasterised what GL ES 2.0 sections 2.13 and 3.5.1 ask of the clipped polygon.
-        if (at < clipped_coverage.size() && (clipped_coverage[at] != 0) == b.has_value()) {
-          ++c.viewport_clip_coverage;
-          if (c.clip_x < 0) {
-            c.clip_x = x;
-            c.clip_y = y;
-          }
           continue;
         }
         if (c.coverage_mismatches++ == 0) {
@@ -226,6 +207,7 @@ ReferenceStability reference_stability(const check::ProgramPlan& plan) {
   const scene::Mesh& mesh = plan.request.mesh;
   auto exact_options = reference::evaluation_options(reference::PrecisionModel::Exact);
   exact_options.raster = reference::llvmpipe_rasterizer(s.width, s.height);
+  exact_options.raster.cull_face = s.cull_face;
   const scene::Scene stable = with_cofactor_normal_matrix(s);
   const auto e = reference::evaluate(s, mesh, exact_options);
   const auto st = reference::evaluate(stable, mesh, exact_options);

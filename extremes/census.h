@@ -14,9 +14,6 @@
 
 namespace shadecheck::extremes {
 
-// The coverage rules of the backend that drew a frame, as check::judge_frame picks them.
-reference::RasterizerOptions raster_for(const runner::BackendInfo& info, int width, int height);
-
 // The pixels (row 0 at the bottom) whose depth order the spec does not fix: a fragment there is
 // within kSpecDepthResolution of another, or of the clear value 1.0, or of the near plane's 0.
 // From the reference's own rasterisation of `exact`'s clip positions with `raster`'s rules.
@@ -25,12 +22,10 @@ std::vector<unsigned char> depth_ambiguous_pixels(const reference::ReferenceImag
                                                   reference::RasterizerOptions raster);
 
 // `exact` and `bounds` are the reference of the program's own formulation (what judge_frame
-// compared against); `stability` marks the pixels where the reference is unstable;
-// `clipped_coverage` is viewport_clipped_coverage of the same clip positions (viewport_clip.h).
+// compared against); `stability` marks the pixels where the reference is unstable.
 PixelCensus take_census(const runner::FrameResult& frame, const reference::ReferenceImage& exact,
                         const reference::ToleranceImage& bounds, const ReferenceStability& stability,
-                        const std::vector<unsigned char>& depth_ambiguous,
-                        const std::vector<unsigned char>& clipped_coverage);
+                        const std::vector<unsigned char>& depth_ambiguous);
 
 ErrorFigures error_figures(const runner::FrameResult& frame, const reference::ReferenceImage& stable);
 ErrorFigures error_figures(const reference::ReferenceImage& model, const reference::ReferenceImage& stable);

@@ -34,6 +34,7 @@ scene::Scene with_host_change(scene::Scene s, HostChange change) {
     case HostChange::CameraRelative: return camera_relative(std::move(s));
     case HostChange::CofactorNormalMatrix: return with_cofactor_normal_matrix(std::move(s));
     case HostChange::UnitNormals: s.mesh.normalize_normals = true; return s;
+    case HostChange::CullBackFaces: s.cull_face = scene::CullFace::Back; return s;
   }
   return s;
 }

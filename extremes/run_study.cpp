@@ -5,10 +5,10 @@
 
 #include <fmt/format.h>
 
+#include "check/backend_rasterizer.h"
 #include "extremes/census.h"
 #include "extremes/host_change.h"
 #include "extremes/study.h"
-#include "extremes/viewport_clip.h"
 #include "runner/isolated_run.h"
 
 namespace shadecheck::extremes {
@@ -66,15 +66,11 @@ struct Judge {
     check::judge_frame(plan, frame, *outcome.info, p.program.declared_fragment_precision, b.run, buffers);
     // judge_frame keeps its exact image to itself; the same evaluation again, and the stable one.
     auto options = reference::evaluation_options(reference::PrecisionModel::Exact);
-    options.raster = raster_for(*outcome.info, plan.scene.width, plan.scene.height);
+    options.raster = check::backend_rasterizer(*outcome.info, plan.scene);
     const auto host = reference::host_matrices(plan.scene);
     const auto& e = exact.evaluate(plan.scene, plan.request.mesh, host, options);
-    std::vector<glm::vec4> clip;
-    clip.reserve(e.vertices.size());
-    for (const auto& v : e.vertices) clip.emplace_back(v.clip);
     b.census = take_census(frame, e, buffers.bounds, p.result->reference,
-                           depth_ambiguous_pixels(e, plan.request.mesh, options.raster),
-                           viewport_clipped_coverage(clip, plan.request.mesh.indices, options.raster));
+                           depth_ambiguous_pixels(e, plan.request.mesh, options.raster));
     b.run.error = error_image(frame, e);
     const scene::Scene stable_scene = with_cofactor_normal_matrix(plan.scene);
     const auto& s = stable.evaluate(stable_scene, plan.request.mesh, reference::host_matrices(stable_scene), options);

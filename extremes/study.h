@@ -45,11 +45,6 @@ inline constexpr double kReferenceAgreement = 1e-6;
 struct PixelCensus {
   std::size_t compared = 0;             // covered in both images
   std::size_t coverage_mismatches = 0;  // covered in exactly one, unexplained
-  // Covered in exactly one, where the backend's coverage is that of the triangles clipped at the
-  // viewport as Mesa's draw module clips them (viewport_clip.h): no finding, a gap in the
-  // reference's model of coverage.
-  std::size_t viewport_clip_coverage = 0;
-  int clip_x = -1, clip_y = -1;         // the first of those
   std::size_t defined = 0;
   std::size_t beyond_bound = 0;         // defined pixels beyond their bound (or not finite)
   std::size_t no_value = 0;             // the exact result is NaN or infinite

@@ -35,7 +35,6 @@ json backend_json(const BackendOutcome& b) {
             {"check_verdict", b.ran ? json(check::to_string(b.run.judgement.verdict)) : json(nullptr)},
             {"pixels_compared", c.compared},
             {"coverage_mismatches", c.coverage_mismatches},
-            {"viewport_clip_coverage", c.viewport_clip_coverage},
             {"defined_pixels", c.defined},
             {"beyond_bound", c.beyond_bound},
             {"undefined_pixels",

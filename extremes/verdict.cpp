@@ -44,11 +44,6 @@ std::string output_counts(const PixelCensus& c) {
   if (c.inf) parts.push_back(fmt::format("infinity in {}", c.inf));
   if (c.above_one) parts.push_back(fmt::format("{} above 1", c.above_one));
   if (c.below_zero) parts.push_back(fmt::format("{} below 0", c.below_zero));
-  if (c.viewport_clip_coverage) {
-    parts.push_back(fmt::format("{} pixels covered as the draw module's viewport clipping predicts and the reference's "
-                                "guard-band rasterizer does not (the first at ({}, {}))",
-                                c.viewport_clip_coverage, c.clip_x, c.clip_y));
-  }
   return join(parts, ", ");
 }
 

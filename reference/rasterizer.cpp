@@ -4,6 +4,8 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "reference/clip.h"
+
 namespace shadecheck::reference {
 
 RasterizerOptions llvmpipe_rasterizer(int width, int height) {
@@ -23,53 +25,6 @@ RasterizerOptions softpipe_rasterizer(int width, int height) {
 }
 
 namespace {
-
-struct ClipVertex {
-  glm::vec4 clip;
-  std::array<double, 3> weights;
-};
-
-constexpr int kClipPlanes = 6;
-
-// Signed distance to clip plane p; the vertex is inside when it is >= 0.
-float plane_distance(const glm::vec4& c, int p, float guard) {
-  switch (p) {
-    case 0: return c.z + c.w;  // near: z >= -w
-    case 1: return c.w - c.z;  // far: z <= w
-    case 2: return guard * c.w - c.x;
-    case 3: return guard * c.w + c.x;
-    case 4: return guard * c.w - c.y;
-    default: return guard * c.w + c.y;
-  }
-}
-
-// Sutherland-Hodgman against all planes; returns the polygon's vertex count (0 if nothing left).
-int clip_polygon(std::array<ClipVertex, 16>& poly, int n, float guard) {
-  std::array<ClipVertex, 16> out;
-  for (int p = 0; p < kClipPlanes && n > 0; ++p) {
-    int m = 0;
-    for (int i = 0; i < n; ++i) {
-      const ClipVertex& a = poly[static_cast<std::size_t>(i)];
-      const ClipVertex& b = poly[static_cast<std::size_t>((i + 1) % n)];
-      const float da = plane_distance(a.clip, p, guard);
-      const float db = plane_distance(b.clip, p, guard);
-      if (da >= 0.0f) out[static_cast<std::size_t>(m++)] = a;
-      if ((da >= 0.0f) != (db >= 0.0f)) {
-        const float t = da / (da - db);
-        ClipVertex v;
-        v.clip = a.clip + t * (b.clip - a.clip);
-        for (int k = 0; k < 3; ++k) {
-          const auto kk = static_cast<std::size_t>(k);
-          v.weights[kk] = a.weights[kk] + static_cast<double>(t) * (b.weights[kk] - a.weights[kk]);
-        }
-        out[static_cast<std::size_t>(m++)] = v;
-      }
-    }
-    poly = out;
-    n = m;
-  }
-  return n;
-}
 
 std::array<glm::dvec3, 3> lambda_planes(const std::array<WindowVertex, 3>& v) {
   const double x0 = v[0].x, y0 = v[0].y, x1 = v[1].x, y1 = v[1].y, x2 = v[2].x, y2 = v[2].y;
@@ -109,7 +64,6 @@ void Rasterizer::clear() {
 
 void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices) {
   const float w = static_cast<float>(options_.width), h = static_cast<float>(options_.height);
-  const float guard = std::max(1.0f, 16384.0f / std::max(w, h));
   const float sx = 0.5f * w, tx = 0.5f * w, sy = 0.5f * h, ty = 0.5f * h;
   auto to_window = [&](const ClipVertex& c) {
     WindowVertex v;
@@ -124,8 +78,8 @@ void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const
 
   for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
     const auto source = static_cast<std::uint32_t>(t / 3);
-    std::array<ClipVertex, 16> poly;
-    bool finite = true, inside = true;
+    std::array<ClipVertex, 3> corners;
+    bool finite = true;
     for (std::size_t k = 0; k < 3; ++k) {
       const std::size_t index = indices[t + k];
       if (index >= clip_positions.size()) {
@@ -133,27 +87,38 @@ void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const
         finite = false;
         break;
       }
-      poly[k].clip = clip_positions[index];
-      poly[k].weights = {k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0};
-      for (int c = 0; c < 4; ++c) finite = finite && std::isfinite(poly[k].clip[c]);
-      for (int p = 0; p < kClipPlanes; ++p) inside = inside && plane_distance(poly[k].clip, p, guard) >= 0.0f;
+      corners[k].clip = clip_positions[index];
+      corners[k].weights = {k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0};
+      for (int c = 0; c < 4; ++c) finite = finite && std::isfinite(corners[k].clip[c]);
     }
     if (!finite) {
       messages_.push_back(fmt::format("triangle {}: non-finite clip-space position, not drawn", source));
       continue;
     }
-    const int n = inside ? 3 : clip_polygon(poly, 3, guard);
-    for (int i = 1; i + 1 < n; ++i) {
+    const ClippedPolygon poly = clip_to_view_volume(corners);
+    for (int i = 2; i < poly.count; ++i) {
       RasterTriangle tri;
       tri.source = source;
-      tri.clipped = !inside;
-      tri.v = {to_window(poly[0]), to_window(poly[static_cast<std::size_t>(i)]),
-               to_window(poly[static_cast<std::size_t>(i + 1)])};
+      tri.clipped = poly.clipped;
+      // emit_poly's fan (v[i-1], v[i], v[0]): the provoking vertex last, as GL's default asks;
+      // an unclipped triangle keeps its own order.
+      const auto at = [&](int k) { return to_window(poly.v[static_cast<std::size_t>(k)]); };
+      tri.v = poly.clipped ? std::array<WindowVertex, 3>{at(i - 1), at(i), at(0)}
+                           : std::array<WindowVertex, 3>{at(0), at(1), at(2)};
       tri.lambda = lambda_planes(tri.v);
       triangles_.push_back(tri);
       rasterize(static_cast<std::uint32_t>(triangles_.size() - 1));
     }
   }
+}
+
+bool Rasterizer::culled(bool counter_clockwise) const {
+  switch (options_.cull_face) {
+    case scene::CullFace::None: return false;
+    case scene::CullFace::Back: return !counter_clockwise;  // GL_CCW is the front face
+    case scene::CullFace::Front: return counter_clockwise;
+  }
+  return false;
 }
 
 void Rasterizer::rasterize(std::uint32_t index) {
@@ -177,7 +142,9 @@ void Rasterizer::edge_function_coverage(std::uint32_t index) {
     y[k] = static_cast<std::int64_t>(std::nearbyint((tri.v[kk].y - 0.5f) * one));
   }
   const std::int64_t area = (x[0] - x[1]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[0] - y[1]);
-  if (area == 0) return;
+  // Facing from the snapped area, as lp_setup_tri.c's triangle_ccw and triangle_cw decide it;
+  // this area is negative for a triangle counter-clockwise in GL's y-up window coordinates.
+  if (area == 0 || culled(area < 0)) return;
   if (area < 0) {
     std::swap(x[0], x[1]);
     std::swap(y[0], y[1]);
@@ -234,6 +201,13 @@ void Rasterizer::scanline_coverage(std::uint32_t index) {
   const float area = emaj.dx * ebot.dy - ebot.dx * emaj.dy;
   const float oneoverarea = 1.0f / area;
   if (!std::isfinite(oneoverarea)) return;
+  if (options_.cull_face != scene::CullFace::None) {
+    // Facing from the float determinant of the unsorted vertices, as draw's cull stage and
+    // sp_setup.c compute it: e = v0 - v2, f = v1 - v2, positive when counter-clockwise.
+    const float ex = v0->x - v2->x, ey = v0->y - v2->y, fx = v1->x - v2->x, fy = v1->y - v2->y;
+    const float det = ex * fy - ey * fx;
+    if (det == 0.0f || culled(det > 0.0f)) return;
+  }
 
   const float vmin_x = vmin->x + 0.5f, vmid_x = vmid->x + 0.5f;
   const float vmin_y = vmin->y - 0.5f, vmid_y = vmid->y - 0.5f, vmax_y = vmax->y - 0.5f;

@@ -3,11 +3,11 @@
 //
 // Pipeline (what Mesa's draw module and rasterizers do, in the same float arithmetic):
 //  1. Clip space: gl_Position as the vertex shader writes it (the caller computes it in fp32).
-//  2. Clipping against the near (z >= -w) and far (z <= w) planes, and against a guard band in
-//     x and y (|x|, |y| <= G w, with G keeping window coordinates within 2^14 pixels) so the
-//     fixed-point edge functions cannot overflow. Triangles wholly inside pass through untouched;
-//     others are clipped (Sutherland-Hodgman) and fanned, each new vertex keeping its weights over
-//     the source triangle's vertices (clip space is linear in the attributes, so this is exact).
+//  2. Clipping to the view volume -w <= x, y, z <= w with no guard band, as the draw module does
+//     it for both drivers (reference/clip.h): triangles wholly inside pass through untouched;
+//     others are clipped (Sutherland-Hodgman, in draw's plane order and float arithmetic) and
+//     fanned as draw's emit_poly fans them, each new vertex keeping its weights over the source
+//     triangle's vertices (clip space is linear in the attributes, so this is exact).
 //  3. Perspective divide by multiplying with 1/w, viewport transform x_w = x_ndc * W/2 + W/2,
 //     y_w = y_ndc * H/2 + H/2 (GL window coordinates: origin at the bottom-left, y up), and
 //     z_w = z_ndc * 0.5 + 0.5 (depth range [0, 1]), all in float.
@@ -30,7 +30,10 @@
 //       cube and sphere at 28 rotations): identical coverage, pixel for pixel.
 //  5. Depth: window z interpolated linearly in screen space at the pixel centre, quantised to the
 //     depth buffer's format, tested GL_LESS against a buffer cleared to 1.0. Triangles are drawn
-//     in index order, so at equal depth the first drawn wins. Back faces are not culled.
+//     in index order, so at equal depth the first drawn wins.
+//  6. Culling (RasterizerOptions::cull_face, GL_CCW front): decided per rasterised triangle from
+//     the signed area the driver uses, llvmpipe's snapped fixed-point one, softpipe's float one;
+//     a triangle of zero area is dropped either way.
 //
 // Pixel rows are GL's: y = 0 is the bottom row (glReadPixels order).
 #pragma once
@@ -42,6 +45,8 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+
+#include "scene/scene.h"
 
 namespace shadecheck::reference {
 
@@ -56,6 +61,7 @@ struct RasterizerOptions {
   DepthFormat depth_format = DepthFormat::Float32;
   bool fused_viewport = false;                     // x_ndc * scale + translate as one FMA
   double depth_tie_epsilon = 0x1p-18;              // depth differences below this are "near ties"
+  scene::CullFace cull_face = scene::CullFace::None;  // glCullFace, with glFrontFace(GL_CCW)
 };
 
 // Rasterizer options for the backends the project runs: llvmpipe (8 subpixel bits, edge
@@ -122,6 +128,7 @@ class Rasterizer {
   void edge_function_coverage(std::uint32_t index);
   void scanline_coverage(std::uint32_t index);
   void fragment(std::uint32_t index, int x, int y);
+  bool culled(bool counter_clockwise) const;
 
   RasterizerOptions options_;
   std::vector<RasterTriangle> triangles_;

@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "scene/mesh.h"
+#include "scene/scene.h"
 
 namespace shadecheck::runner {
 
@@ -59,6 +60,8 @@ struct DrawRequest {
   int width = 400;   // 1..8192
   int height = 400;  // 1..8192
   std::array<float, 4> clear_color{0.0F, 0.0F, 0.0F, 1.0F};  // depth is cleared to 1
+  // GL_CULL_FACE and glCullFace; the front face stays GL_CCW, GL's default.
+  scene::CullFace cull_face = scene::CullFace::None;
 
   // Vertex outputs to capture per vertex by transform feedback, in addition to gl_Position,
   // which is always captured (first).

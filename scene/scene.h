@@ -28,6 +28,11 @@ enum class BaseColorSource { Attribute, Shader };
 // variant sets it in code.
 enum class NormalMatrixForm { InverseTranspose, Cofactor };
 
+// Which faces GL culls before rasterisation (glEnable(GL_CULL_FACE) and glCullFace), with GL's
+// default front face: counter-clockwise in window coordinates. The chapter never culls; a host
+// that draws a closed mesh may, and a flattened one needs it to stay defined ([rasterization]).
+enum class CullFace { None, Back, Front };
+
 struct Geometry {
   Shape shape = Shape::Cube;
   double half_size = 1.0;  // cube: half the edge length (Listing 8.1 uses 1)
@@ -106,6 +111,7 @@ struct Scene {
   int width = 400;
   int height = 400;
   glm::dvec4 clear_color{0.0, 0.0, 0.0, 1.0};
+  CullFace cull_face = CullFace::None;
 
   // Shader interface name -> semantic ("position", "normal", "color", "mvp_matrix",
   // "model_matrix", "normal_matrix", "light_color", "light_direction", "light_position",

@@ -20,12 +20,13 @@ constexpr std::array<Keys, 2> kModelKeys{"steps", "singular"};
 constexpr std::array<Keys, 3> kViewKeys{"eye", "center", "up"};
 constexpr std::array<Keys, 3> kProjectionKeys{"fovy", "near", "far"};
 constexpr std::array<Keys, 3> kCanvasKeys{"width", "height", "clear_color"};
+constexpr std::array<Keys, 1> kRasterizationKeys{"cull_face"};
 constexpr std::array<Keys, 4> kLightingKeys{"evaluation", "normal_matrix", "normalize", "normal_matrix_form"};
 constexpr std::array<Keys, 3> kAnimationKeys{"axis", "degrees_per_second", "angle"};
 constexpr std::array<Keys, 2> kMeshKeys{"normal_scale", "normalize_normals"};
 constexpr std::array<Keys, 4> kUniformKeys{"light_color", "light_direction", "light_position", "ambient_light"};
 
-constexpr std::array<TableSpec, 15> kTables{{
+constexpr std::array<TableSpec, 16> kTables{{
     {"program", true, kProgramKeys, false, read_program},
     {"geometry", true, kGeometryKeys, false, read_geometry},
     {"material", true, kMaterialKeys, false, read_material},
@@ -35,6 +36,7 @@ constexpr std::array<TableSpec, 15> kTables{{
     {"view", true, kViewKeys, false, read_view},
     {"projection", true, kProjectionKeys, false, read_projection},
     {"canvas", true, kCanvasKeys, false, read_canvas},
+    {"rasterization", false, kRasterizationKeys, false, read_rasterization},
     {"lighting", true, kLightingKeys, false, read_lighting},
     {"animation", false, kAnimationKeys, false, read_animation},
     {"mesh", false, kMeshKeys, false, read_mesh},
@@ -139,6 +141,12 @@ void read_canvas(TableReader& table, Scene& scene) {
     check_color(table, "clear_color", std::array{clear->r, clear->g, clear->b, clear->a});
     scene.clear_color = *clear;
   }
+}
+
+void read_rasterization(TableReader& table, Scene& scene) {
+  static constexpr std::array<std::string_view, 3> kFaces{"none", "back", "front"};
+  static constexpr std::array<CullFace, 3> kCull{CullFace::None, CullFace::Back, CullFace::Front};
+  if (const auto face = table.choice("cull_face", Need::Optional, kFaces)) scene.cull_face = kCull[*face];
 }
 
 void read_lighting(TableReader& table, Scene& scene) {

@@ -31,6 +31,7 @@ void read_model(TableReader& table, Scene& scene);
 void read_view(TableReader& table, Scene& scene);
 void read_projection(TableReader& table, Scene& scene);
 void read_canvas(TableReader& table, Scene& scene);
+void read_rasterization(TableReader& table, Scene& scene);
 void read_lighting(TableReader& table, Scene& scene);
 void read_animation(TableReader& table, Scene& scene);
 void read_bindings(TableReader& table, Scene& scene);

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "check/backend_rasterizer.h"
 #include "check/conformance.h"
 #include "reference/analytic_sphere.h"
 #include "runner/isolated_run.h"
@@ -49,13 +50,6 @@ std::optional<Job> make_job(const Configuration& config, std::size_t program_ind
   return job;
 }
 
-reference::RasterizerOptions raster_for(const runner::BackendInfo& info, int size) {
-  if (info.renderer.find("softpipe") != std::string::npos) return reference::softpipe_rasterizer(size, size);
-  auto options = reference::llvmpipe_rasterizer(size, size);
-  if (info.subpixel_bits > 0) options.subpixel_bits = info.subpixel_bits;
-  return options;
-}
-
 // The exact pictures, computed once per program, canvas and (for the cube, whose reference
 // reproduces the backend's coverage) rasterizer.
 class References {
@@ -63,7 +57,7 @@ class References {
   const reference::ReferenceImage& get(const Job& job, const runner::BackendInfo& info) {
     const auto& s = job.plan.scene;
     const bool sphere = s.geometry.shape == scene::Shape::Sphere;
-    const auto raster = raster_for(info, job.config.canvas);
+    const auto raster = check::backend_rasterizer(info, s);
     const auto key = std::make_tuple(job.program, job.config.canvas,
                                      sphere ? -1 : static_cast<int>(raster.coverage) * 100 + raster.subpixel_bits);
     auto it = images_.find(key);

@@ -15,7 +15,7 @@ namespace shadecheck::runner::gl {
 
 #define SHADECHECK_GL_FUNCTIONS(X)                                                              \
   X(GetString) X(GetIntegerv) X(GetError) X(Enable) X(Disable) X(Viewport) X(ClearColor)       \
-  X(ClearDepth) X(Clear) X(DepthFunc) X(DepthMask) X(ColorMask) X(Finish) X(ReadPixels)       \
+  X(ClearDepth) X(Clear) X(CullFace) X(FrontFace) X(DepthFunc) X(DepthMask) X(ColorMask) X(Finish) X(ReadPixels)       \
   X(PixelStorei) X(DrawElements) X(DrawArrays) X(ClampColor) X(GetShaderPrecisionFormat)      \
   X(CreateShader) X(ShaderSource) X(CompileShader) X(GetShaderiv) X(GetShaderInfoLog)         \
   X(DeleteShader) X(CreateProgram) X(AttachShader) X(BindAttribLocation) X(LinkProgram) X(GetProgramiv)             \

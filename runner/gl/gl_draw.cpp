@@ -323,6 +323,13 @@ std::optional<FrameResult> draw(const Api& api, const DrawRequest& request, Diag
   api.DepthFunc(GL_LESS);
   api.DepthMask(GL_TRUE);
   api.ClearDepth(1.0);
+  if (request.cull_face == scene::CullFace::None) {
+    api.Disable(GL_CULL_FACE);
+  } else {
+    api.Enable(GL_CULL_FACE);
+    api.CullFace(request.cull_face == scene::CullFace::Back ? GL_BACK : GL_FRONT);
+    api.FrontFace(GL_CCW);
+  }
   api.ClearColor(request.clear_color[0], request.clear_color[1], request.clear_color[2], request.clear_color[3]);
 
   FrameResult result;

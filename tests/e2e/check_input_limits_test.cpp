@@ -37,6 +37,25 @@ TEST(InputLimits, AtMost4096FilesACommand) {
   EXPECT_EQ(run.err.find("no such file"), std::string::npos) << "no file is read";
 }
 
+TEST(InputLimits, AtMost4096ProgramsACheckAndShardsSplitMore) {
+  const std::string dir = make_temp_dir();
+  for (int i = 1; i <= 4097; ++i) write_file(dir + "/p" + std::to_string(i) + ".scene.toml", "# empty\n");
+  const std::string json = dir + "/out.json";
+  const auto run = run_cli({"check", dir, "--json", json});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("4097 programs to run; one command runs at most 4096 (split the set with --shard K/N) [input]"),
+            std::string::npos)
+      << run.err;
+  EXPECT_EQ(run.err.find("p1.scene.toml"), std::string::npos) << "no scene is read";
+  const auto j = nlohmann::json::parse(read_file(json));
+  EXPECT_TRUE(j["results"].empty());
+  // Half of them is within the limit: each scene is read (and refused, being empty).
+  const auto half = run_cli({"check", dir, "--shard", "1/2"});
+  EXPECT_EQ(half.exit_code, 2);
+  EXPECT_EQ(half.err.find("programs to run"), std::string::npos);
+  EXPECT_NE(half.err.find("p1.scene.toml"), std::string::npos);
+}
+
 TEST(InputLimits, ImagesAreAtMost4096PixelsASide) {
   const std::string dir = make_temp_dir();
   for (const char* ext : {".vert", ".frag", ".scene.toml"})

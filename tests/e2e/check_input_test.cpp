@@ -39,6 +39,20 @@ class CheckInput : public ::testing::Test {
   std::string dir = make_temp_dir();
 };
 
+TEST_F(CheckInput, TheReportListsTheInputErrorsBeforeTheResults) {
+  add_broken("Broken", "fovy = 30.0\n", "");
+  const auto run = run_cli({"check", dir, "--backend", "llvmpipe", "--report", dir + "/report"});
+  EXPECT_EQ(run.exit_code, 2);
+  const std::string index = read_file(dir + "/report/index.md");
+  const auto problems = index.find("## Input diagnostics");
+  ASSERT_NE(problems, std::string::npos) << index;
+  const auto error = index.find("Broken.scene.toml", problems);
+  EXPECT_NE(error, std::string::npos) << index;
+  EXPECT_NE(index.find("projection.fovy", problems), std::string::npos) << index;
+  EXPECT_LT(error, index.find("## Results"));
+  EXPECT_NE(index.find("| [LightedCube]"), std::string::npos);  // the good program still has its row
+}
+
 TEST_F(CheckInput, MissingField) {
   add_broken("Broken", "fovy = 30.0\n", "");
   const auto run = check();

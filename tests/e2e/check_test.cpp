@@ -38,6 +38,19 @@ TEST(Check, EveryChapterProgramPassesOnBothBackends) {
   }
 }
 
+// glCullFace reaches the backend and the reference's rasterizer culls the same triangles: with
+// front faces culled, or a mirrored cube with back faces culled, the far faces show, and their
+// colours differ from the near faces' (tests/check/culling_test.cpp shows that would fail).
+TEST(Check, CulledScenesPassOnBothBackends) {
+  const auto j = run_check_json({"tests/culling_cases", "--backend", "all"}, 0);
+  ASSERT_EQ(j["results"].size(), 4u);
+  for (const auto& r : j["results"]) {
+    EXPECT_EQ(r["verdict"], "pass") << r["program"] << " on " << r["backend"] << ": " << r["reason"];
+    EXPECT_EQ(r["coverage_mismatches"], 0) << r["program"];
+    EXPECT_GT(r["pixels_compared"].get<int>(), 5000) << r["program"];
+  }
+}
+
 TEST(Check, MediumpRunsAsFp16OnLlvmpipeAndTheReportSaysSo) {
   const auto j = run_check_json({"shaders", "--backend", "llvmpipe"}, 0);
   for (const auto& r : j["results"]) {

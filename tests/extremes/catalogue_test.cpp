@@ -70,7 +70,7 @@ TEST(Catalogue, ABadEntryCostsThatEntryOnly) {
   const std::string text = shown(diags);
   EXPECT_NE(text.find("extremes-catalogue: case[1]: unknown key 'colour'"), std::string::npos) << text;
   EXPECT_NE(text.find("case[1].scene: scene file 'missing.scene.toml' not found"), std::string::npos) << text;
-  EXPECT_NE(text.find("case[2].robust.host: expected \"camera-relative\", \"cofactor-normal-matrix\" or \"unit-normals\", got \"sideways\""),
+  EXPECT_NE(text.find("case[2].robust.host: expected \"camera-relative\", \"cofactor-normal-matrix\", \"unit-normals\" or \"cull-back-faces\", got \"sideways\""),
             std::string::npos) << text;
 }
 

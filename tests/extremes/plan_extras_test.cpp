@@ -1,12 +1,11 @@
 // What `shadecheck check` and the extremes study share: check::plan_program applies the scene's
 // [mesh] options and uploads the normal matrix in the form the scene's host computes it
-// ([lighting] normal_matrix_form), and the draw module's viewport clipping (extremes/viewport_clip.h).
+// ([lighting] normal_matrix_form).
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "check/plan.h"
-#include "extremes/viewport_clip.h"
 #include "reference/lighting.h"
 #include "run_cli.h"
 #include "scene/scene_reader.h"
@@ -103,34 +102,6 @@ TEST(PlanExtras, PlanUploadsTheScenesNormalMatrixFormAndMesh) {
   bool nonfinite = false;
   for (float v : q->request.uniforms.at("u_NormalMatrix").values) nonfinite = nonfinite || !std::isfinite(v);
   EXPECT_TRUE(nonfinite);  // the chapter's form of a singular matrix: what the study's E sees
-}
-
-TEST(ViewportClip, KeepsInsideTrianglesAndClipsFromTheOutsideVertex) {
-  const glm::vec4 a(-0.5F, -0.5F, 0.0F, 1.0F), b(0.5F, -0.5F, 0.0F, 1.0F), c(0.0F, 0.5F, 0.0F, 1.0F);
-  EXPECT_EQ(extremes::viewport_clip(a, b, c), (std::vector<glm::vec4>{a, b, c}));
-  // One vertex beyond x = w: a quadrilateral, its new vertices on the plane.
-  const glm::vec4 far(3.0F, 0.0F, 0.0F, 1.0F);
-  const auto quad = extremes::viewport_clip(a, far, c);
-  ASSERT_EQ(quad.size(), 4u);
-  for (const auto& v : quad) EXPECT_LE(v.x, v.w * 1.000001F);
-  EXPECT_TRUE(extremes::viewport_clip(glm::vec4(2, 0, 0, 1), glm::vec4(3, 0, 0, 1), glm::vec4(2, 1, 0, 1)).empty());
-  EXPECT_TRUE(extremes::viewport_clip(glm::vec4(NAN, 0, 0, 1), far, c).empty());  // draw discards NaN
-}
-
-TEST(ViewportClip, CoverageOfAnInsideMeshIsTheReferences) {
-  // Nothing crosses the viewport: the pieces are the triangles, so the coverage is the same.
-  const std::vector<glm::vec4> clip{{-0.9F, -0.8F, 0.1F, 1.0F}, {0.7F, -0.9F, 0.2F, 1.0F}, {0.1F, 0.95F, 0.3F, 1.0F}};
-  const std::vector<std::uint32_t> indices{0, 1, 2};
-  const auto raster = reference::llvmpipe_rasterizer(32, 32);
-  const auto covered = extremes::viewport_clipped_coverage(clip, indices, raster);
-  reference::Rasterizer r(raster);
-  r.draw(clip, indices);
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < covered.size(); ++i) {
-    EXPECT_EQ(covered[i] != 0, r.hits()[i].triangle >= 0) << i;
-    n += covered[i];
-  }
-  EXPECT_GT(n, 100u);
 }
 
 }  // namespace

@@ -121,10 +121,24 @@ void a_singular_model_matrix_has_no_inverse_transpose_but_a_cofactor_form() {
   EXPECT_EQ(c["verdict"], "reference-unstable") << c["reason"];
   EXPECT_GT(c["reference"]["exact_nonfinite_pixels"].get<int>(), 0);
   EXPECT_EQ(c["reference"]["stable_nonfinite_pixels"], 0);
-  EXPECT_EQ(c["robust"]["host"], "cofactor-normal-matrix");
+  // The robust variant: the cofactor form and back faces culled, so no depth tie is left.
+  EXPECT_EQ(c["robust"]["verdict"], "conforms") << c["robust"]["summary"];
   for (std::size_t i = 0; i < 2; ++i) {
-    EXPECT_LT(number(c["robust"]["backends"][i]["vs_stable_reference"]["mean_abs_error"]),
-              number(c["backends"][i]["vs_stable_reference"]["mean_abs_error"]) / 2);
+    EXPECT_GT(number(c["backends"][i]["vs_stable_reference"]["max_abs_error"]), 0.5);
+    EXPECT_LT(number(c["robust"]["backends"][i]["vs_stable_reference"]["max_abs_error"]), 1e-5);
+  }
+}
+
+// Culling is the robust change for the cube flattened to 1e-7: its faces no longer tie in depth.
+void culling_the_flattened_cube_leaves_no_depth_tie() {
+  const auto& c = find_case("model_scale_1e-7");
+  EXPECT_EQ(c["verdict"], "undefined") << c["reason"];
+  EXPECT_EQ(c["robust"]["host"], "cull-back-faces");
+  EXPECT_EQ(c["robust"]["verdict"], "conforms") << c["robust"]["summary"];
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_GT(c["backends"][i]["undefined_pixels"]["depth_tie"].get<int>(), 10);
+    EXPECT_EQ(c["robust"]["backends"][i]["undefined_pixels"]["depth_tie"], 0);
+    EXPECT_LT(number(c["robust"]["backends"][i]["vs_stable_reference"]["max_abs_error"]), 1e-5);
   }
 }
 
@@ -153,17 +167,16 @@ void the_robust_normalize_keeps_huge_normals() {
   }
 }
 
-// Every pixel whose coverage differs from the reference's is explained: the depth limits, or the
-// draw module's clipping at the viewport (model_nonuniform's silhouette runs off the canvas).
+// Every pixel whose coverage differs from the reference's is explained by the depth limits. The
+// reference clips at the viewport as the draw module does, so model_nonuniform, whose silhouette
+// runs off the canvas, matches the backends' coverage pixel for pixel.
 void every_coverage_difference_is_explained() {
   for (const auto& c : study().j["cases"]) {
     for (const auto& b : c["backends"]) EXPECT_EQ(b["coverage_mismatches"], 0) << c["name"] << " on " << b["backend"];
   }
   const auto& c = find_case("model_nonuniform");
   EXPECT_EQ(c["verdict"], "conforms") << c["reason"];
-  std::size_t clipped = 0;
-  for (const auto& b : c["backends"]) clipped += b["viewport_clip_coverage"].get<std::size_t>();
-  EXPECT_GE(clipped, 1u);
+  for (const auto& b : c["backends"]) EXPECT_EQ(b["check_verdict"], "pass") << b["backend"];
 }
 
 TEST(Extremes, TheWholeCatalogue) {
@@ -186,6 +199,10 @@ TEST(Extremes, TheWholeCatalogue) {
   {
     SCOPED_TRACE("a_singular_model_matrix_has_no_inverse_transpose_but_a_cofactor_form");
     a_singular_model_matrix_has_no_inverse_transpose_but_a_cofactor_form();
+  }
+  {
+    SCOPED_TRACE("culling_the_flattened_cube_leaves_no_depth_tie");
+    culling_the_flattened_cube_leaves_no_depth_tie();
   }
   {
     SCOPED_TRACE("nan_and_infinity_in_the_output_are_counted_and_shown");

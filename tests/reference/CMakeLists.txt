@@ -3,6 +3,7 @@ shadecheck_add_unit_test(reference_tests
     precision_test.cpp
     lighting_test.cpp
     rasterizer_test.cpp
+    clip_test.cpp
     evaluate_test.cpp
     tolerance_test.cpp
   LIBS shadecheck_reference

@@ -233,7 +233,7 @@ TEST(ReferenceRasterizer, DepthTestKeepsTheNearerAndTheFirstDrawnOnTies) {
   }
 }
 
-TEST(ReferenceRasterizer, BackFacesAreNotCulledAndBadInputIsReported) {
+TEST(ReferenceRasterizer, BackFacesAreNotCulledByDefaultAndBadInputIsReported) {
   const std::vector<glm::dvec2> clockwise = {{1, 1}, {1, 7}, {7, 1}};
   EXPECT_GT(draw_window(CoverageRule::EdgeFunction, clockwise).hit(2, 2).fragments, 0);
   Rasterizer r(llvmpipe_rasterizer(8, 8));
