@@ -38,6 +38,26 @@ std::array<glm::dvec3, 3> lambda_planes(const std::array<WindowVertex, 3>& v) {
           glm::dvec3(x0 * y1 - x1 * y0, y0 - y1, x1 - x0) / area};
 }
 
+// Mesa sets up window z as a plane over the triangle, dz/dx and dz/dy solved from vertex
+// differences in float and evaluated at the pixel centre in float. Each rounding is at most
+// u = 2^-24 relative; the solve loses the area's condition kappa = (|dx01 dy02| + |dx02 dy01|) /
+// |area| and its numerators' own (|dz01 dy02| + |dz02 dy01|) / |area|, and the evaluation sums
+// z0 and the slopes times at most the triangle's extent. Eight roundings on each term, times
+// kappa, bounds the lot with room to spare.
+double depth_error(const std::array<WindowVertex, 3>& v) {
+  const double u = 0x1p-24;
+  const double dx1 = v[1].x - v[0].x, dy1 = v[1].y - v[0].y, dz1 = v[1].z - v[0].z;
+  const double dx2 = v[2].x - v[0].x, dy2 = v[2].y - v[0].y, dz2 = v[2].z - v[0].z;
+  const double area = std::fabs(dx1 * dy2 - dx2 * dy1);
+  if (area == 0.0) return 0.0;
+  const double kappa = (std::fabs(dx1 * dy2) + std::fabs(dx2 * dy1)) / area;
+  const double slope_x = (std::fabs(dz1 * dy2) + std::fabs(dz2 * dy1)) / area;
+  const double slope_y = (std::fabs(dz1 * dx2) + std::fabs(dz2 * dx1)) / area;
+  const double extent = std::max({std::fabs(dx1), std::fabs(dx2), std::fabs(dy1), std::fabs(dy2)}) + 1.0;
+  const double z = std::max({std::fabs(v[0].z), std::fabs(v[1].z), std::fabs(v[2].z)});
+  return 8.0 * u * kappa * (z + (slope_x + slope_y) * extent);
+}
+
 double quantise_depth(double z, DepthFormat format) {
   switch (format) {
     case DepthFormat::Float32: return static_cast<double>(static_cast<float>(z));
@@ -106,6 +126,7 @@ void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const
       tri.v = poly.clipped ? std::array<WindowVertex, 3>{at(i - 1), at(i), at(0)}
                            : std::array<WindowVertex, 3>{at(0), at(1), at(2)};
       tri.lambda = lambda_planes(tri.v);
+      tri.depth_error = depth_error(tri.v);
       triangles_.push_back(tri);
       rasterize(static_cast<std::uint32_t>(triangles_.size() - 1));
     }
@@ -257,10 +278,35 @@ void Rasterizer::fragment(std::uint32_t index, int x, int y) {
   z = quantise_depth(z, options_.depth_format);
   const bool near_tie = h.triangle >= 0 && std::fabs(z - h.depth) <= options_.depth_tie_epsilon;
   if (near_tie) h.flags |= kDepthNearTie;
+  const auto self = static_cast<std::int32_t>(index);
+  const bool unordered = h.triangle >= 0 && h.triangle != self &&
+                         std::fabs(z - h.depth) <= tri.depth_error + triangles_[static_cast<std::size_t>(h.triangle)].depth_error;
   if (z < h.depth) {  // GL_LESS: at equal depth the first drawn stays
+    if (unordered) {
+      h.rival = h.triangle;
+      h.rival_depth = h.depth;
+    } else if (h.rival >= 0 && std::fabs(h.rival_depth - z) > tri.depth_error + triangles_[static_cast<std::size_t>(h.rival)].depth_error) {
+      h.rival = -1;
+      h.rival_depth = 1.0;
+    }
     h.depth = z;
-    h.triangle = static_cast<std::int32_t>(index);
+    h.triangle = self;
+  } else if (unordered && (h.rival < 0 || z < h.rival_depth)) {
+    h.rival = self;
+    h.rival_depth = z;
   }
+}
+
+std::size_t Rasterizer::take_rivals(std::span<const std::size_t> pixels) {
+  std::size_t taken = 0;
+  for (const std::size_t at : pixels) {
+    if (at >= hits_.size() || hits_[at].rival < 0) continue;
+    PixelHit& h = hits_[at];
+    std::swap(h.triangle, h.rival);
+    std::swap(h.depth, h.rival_depth);
+    ++taken;
+  }
+  return taken;
 }
 
 FragmentWeights Rasterizer::weights_at(const RasterTriangle& tri, double x, double y) {

@@ -83,6 +83,9 @@ struct RasterTriangle {
   // Screen-linear barycentrics: lambda_i(x, y) = lambda[i].x + lambda[i].y * x + lambda[i].z * y,
   // from the unsnapped float window coordinates (Mesa's interpolation setup uses those too).
   std::array<glm::dvec3, 3> lambda{};
+  // A bound on how far a backend's fp32 depth at a fragment of this triangle may be from the
+  // reference's: plane coefficients set up and evaluated in float (depth_error in rasterizer.cpp).
+  double depth_error = 0.0;
 };
 
 struct FragmentWeights {
@@ -98,6 +101,10 @@ enum PixelFlags : std::uint8_t {
 struct PixelHit {
   std::int32_t triangle = -1;   // index into Rasterizer::triangles(); -1: nothing drawn
   double depth = 1.0;           // quantised window z (the depth buffer's content)
+  // The nearest fragment of another triangle whose depth is within both triangles' depth_error
+  // of the winner's: which of the two passes GL_LESS is the backend's arithmetic's to decide.
+  std::int32_t rival = -1;
+  double rival_depth = 1.0;
   std::uint16_t fragments = 0;  // fragments generated here (before the depth test)
   std::uint8_t flags = 0;
 };
@@ -119,6 +126,10 @@ class Rasterizer {
   const std::vector<PixelHit>& hits() const { return hits_; }
   // Why triangles were dropped (non-finite positions, nothing left after clipping is not listed).
   const std::vector<std::string>& messages() const { return messages_; }
+
+  // At each pixel given (y * width + x) that has a rival, the rival wins instead: the other
+  // answer GL leaves a backend whose depth arithmetic cannot order the two. Returns how many.
+  std::size_t take_rivals(std::span<const std::size_t> pixels);
 
   // Weights at window position (x, y), e.g. a pixel centre (px + 0.5, py + 0.5).
   static FragmentWeights weights_at(const RasterTriangle& triangle, double x, double y);

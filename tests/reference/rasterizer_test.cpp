@@ -233,6 +233,41 @@ TEST(ReferenceRasterizer, DepthTestKeepsTheNearerAndTheFirstDrawnOnTies) {
   }
 }
 
+TEST(ReferenceRasterizer, FragmentsCloserThanTheBackendsDepthErrorAreRivals) {
+  // Two full-canvas quads: one 1e-7 nearer than the other (within fp32 depth arithmetic of the
+  // backend), then one 1e-3 nearer (clearly ordered).
+  const std::vector<glm::dvec2> quad = {{0, 0}, {8, 0}, {8, 8}, {0, 0}, {8, 8}, {0, 8}};
+  auto draw_pair = [&](double gap, bool take_rivals) {
+    std::vector<glm::vec4> clip = from_window(quad, 8, 8, 0.5);
+    const std::vector<glm::vec4> nearer = from_window(quad, 8, 8, 0.5 - gap);
+    clip.insert(clip.end(), nearer.begin(), nearer.end());
+    std::vector<std::uint32_t> indices;
+    for (std::uint32_t i = 0; i < 12; ++i) indices.push_back(i);
+    Rasterizer r(llvmpipe_rasterizer(8, 8));
+    r.draw(clip, indices);
+    if (take_rivals) {
+      std::vector<std::size_t> all(r.hits().size());
+      for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+      EXPECT_EQ(r.take_rivals(all), gap < 1e-6 ? all.size() : 0u);
+    }
+    return r;
+  };
+  const Rasterizer close = draw_pair(2e-7, false);
+  for (const PixelHit& h : close.hits()) {
+    EXPECT_EQ(close.triangles()[static_cast<std::size_t>(h.triangle)].source / 2, 1u);  // the nearer quad wins
+    ASSERT_GE(h.rival, 0);
+    EXPECT_EQ(close.triangles()[static_cast<std::size_t>(h.rival)].source / 2, 0u);
+    EXPECT_GT(h.rival_depth, h.depth);
+  }
+  const Rasterizer swapped = draw_pair(2e-7, true);
+  for (const PixelHit& h : swapped.hits()) EXPECT_EQ(swapped.triangles()[static_cast<std::size_t>(h.triangle)].source / 2, 0u);
+  const Rasterizer apart = draw_pair(1e-3, true);
+  for (const PixelHit& h : apart.hits()) {
+    EXPECT_EQ(h.rival, -1);
+    EXPECT_EQ(apart.triangles()[static_cast<std::size_t>(h.triangle)].source / 2, 1u);
+  }
+}
+
 TEST(ReferenceRasterizer, BackFacesAreNotCulledByDefaultAndBadInputIsReported) {
   const std::vector<glm::dvec2> clockwise = {{1, 1}, {1, 7}, {7, 1}};
   EXPECT_GT(draw_window(CoverageRule::EdgeFunction, clockwise).hit(2, 2).fragments, 0);
