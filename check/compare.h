@@ -46,6 +46,9 @@ struct Comparison {
   WorstPixel worst;                     // the pixel furthest beyond its bound (or the largest error)
   std::array<double, 4> mean_signed{};  // backend - exact, for telling darker from brighter
   std::array<double, 4> max_bound{};
+  // Pixels judged against the fragment the backend kept where two faces are closer in depth than
+  // its fp32 depth arithmetic can order (reference::PixelHit::rival; GL leaves the choice open).
+  std::size_t depth_order_ties = 0;
 };
 
 // The harness clears alpha to this sentinel, so that coverage can be read off the backend's

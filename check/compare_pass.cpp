@@ -6,6 +6,8 @@
 #include <system_error>
 #include <thread>
 
+#include <glm/gtc/type_ptr.hpp>
+
 #include "check/compare.h"
 #include "check/error_stats.h"
 
@@ -25,6 +27,7 @@ double max_channel(const glm::dvec4& v) { return std::max({v.x, v.y, v.z, v.w});
 // One thread's part of the figures. Indices are positions in scan order (rows from the bottom,
 // then x, then channel), so that merged ties go where a single sequential scan would put them.
 struct Share {
+  // Made detailed-and-judged, judged, judged: judge_pixel() calls add_as<> with those flags.
   StatsBuilder vs_exact{true}, vs_model{false}, model_exact{false};
   std::size_t compared = 0, mismatches = 0;
   std::array<double, 4> signed_sum{};
@@ -48,6 +51,8 @@ struct Pass {
     const int width = reference.width(), height = reference.height();
     const auto w = static_cast<std::size_t>(width);
     share.row.resize(w);
+    // Where nothing is drawn: the clear colour, a zero bound, no error (glClear is exact).
+    const glm::vec4 clear(reference.clear_color());
     for (int block = static_cast<int>(thread); block * kRowsPerBlock < height; block += static_cast<int>(threads)) {
       const int last = std::min(height, (block + 1) * kRowsPerBlock);
       for (int y = block * kRowsPerBlock; y < last; ++y) {
@@ -59,27 +64,43 @@ struct Pass {
         float* error_row = images.error ? images.error->data() + first : nullptr;
         for (std::size_t x = 0; x < w; ++x) {
           const PixelAnswer& a = share.row[x];
+          const float* backend = backend_row + 4 * x;
+          const bool drawn = backend[3] != kCoverageSentinelAlpha;
+          if (!a.covered) {
+            if (bound_row) bound_row[x] = glm::dvec4(0.0);
+            if (rgba_row)
+              for (std::size_t c = 0; c < 4; ++c) rgba_row[4 * x + c] = glm::value_ptr(clear)[c];
+            float error = 0.0F;
+            if (drawn) {
+              ++share.mismatches;
+              error = std::numeric_limits<float>::infinity();  // the heatmap's coverage colour
+            }
+            if (error_row) error_row[x] = error;
+            continue;
+          }
+          const double* exact = glm::value_ptr(a.exact);
+          const double* bound = glm::value_ptr(a.bound);
           if (bound_row) bound_row[x] = a.bound;
           if (rgba_row)
-            for (std::size_t c = 0; c < 4; ++c) rgba_row[4 * x + c] = static_cast<float>(a.exact[static_cast<int>(c)]);
-          const float* backend = backend_row + 4 * x;
+            for (std::size_t c = 0; c < 4; ++c) rgba_row[4 * x + c] = static_cast<float>(exact[c]);
           const std::size_t index = first + x;
-          if (a.covered) {  // the bounds' figures cover what the reference draws, as tolerance() does
-            share.max_bound = glm::max(share.max_bound, a.bound);
-            if (max_channel(a.bound) > share.largest_bound) {
-              share.largest_bound = max_channel(a.bound);
-              share.largest_index = index;
-              share.largest_pixel = glm::ivec2(static_cast<int>(x), y);
-            }
+          // The bounds' figures cover what the reference draws, as tolerance() does.
+          double* max_bound = glm::value_ptr(share.max_bound);
+          for (std::size_t c = 0; c < 4; ++c)  // glm::max's (m < b) ? b : m, without its calls
+            max_bound[c] = max_bound[c] < bound[c] ? bound[c] : max_bound[c];
+          if (max_channel(a.bound) > share.largest_bound) {
+            share.largest_bound = max_channel(a.bound);
+            share.largest_index = index;
+            share.largest_pixel = glm::ivec2(static_cast<int>(x), y);
           }
           float error = 0.0F;
-          if ((backend[3] != kCoverageSentinelAlpha) != a.covered) {
+          if (!drawn) {
             ++share.mismatches;
-            error = std::numeric_limits<float>::infinity();  // the heatmap's coverage colour
-          } else if (a.covered) {
+            error = std::numeric_limits<float>::infinity();
+          } else {
             judge_pixel(share, a, backend, static_cast<int>(x), y, index);
             for (int c = 0; c < 3; ++c)
-              error = std::max(error, static_cast<float>(std::fabs(backend[c] - a.exact[c])));
+              error = std::max(error, static_cast<float>(std::fabs(backend[c] - exact[c])));
           }
           if (error_row) error_row[x] = error;
         }
@@ -89,15 +110,24 @@ struct Pass {
 
   static void judge_pixel(Share& s, const PixelAnswer& a, const float* backend, int x, int y, std::size_t index) {
     ++s.compared;
+    // Channels through pointers: glm's operator[] tests the index in a switch.
+    const double* exact4 = glm::value_ptr(a.exact);
+    const double* modeled4 = glm::value_ptr(a.modeled);
+    const double* bound4 = glm::value_ptr(a.bound);
     for (int c = 0; c < 4; ++c) {
+      const auto i = static_cast<std::size_t>(c);
       const double observed = backend[c];
-      const double exact = a.exact[c], bound = a.bound[c];
-      s.vs_exact.add(c, observed, exact, bound);
-      s.vs_model.add(c, observed, a.modeled[c], bound);
-      s.model_exact.add(c, a.modeled[c], exact, bound);
+      const double exact = exact4[i], bound = bound4[i], modeled = modeled4[i];
+      s.vs_exact.add_as<true, true>(c, observed, exact, bound);
+      s.vs_model.add_as<false, true>(c, observed, modeled, bound);
+      s.model_exact.add_as<false, true>(c, modeled, exact, bound);
       s.signed_sum[static_cast<std::size_t>(c)] += observed - exact;
       const double err = std::fabs(observed - exact);
-      const double ratio = std::isnan(err) ? std::numeric_limits<double>::infinity() : err / std::max(bound, 1e-30);
+      const double scale = std::max(bound, 1e-30);
+      // Most pixels are far from the worst so far: err < worst * scale / 2 (a margin far beyond
+      // the rounding of the product) means err / scale < worst, so the division cannot win.
+      if (2.0 * err < s.worst_ratio * scale) continue;
+      const double ratio = std::isnan(err) ? std::numeric_limits<double>::infinity() : err / scale;
       if (ratio > s.worst_ratio) {
         s.worst_ratio = ratio;
         s.worst_index = index * 4 + static_cast<std::size_t>(c);

@@ -34,19 +34,28 @@ class StatsBuilder {
   }
 
   void add(int channel, double observed, double exact, double bound) {
-    const double err = std::isnan(observed) || std::isnan(exact) ? std::numeric_limits<double>::infinity()
-                                                                  : std::fabs(observed - exact);
+    if (detailed_) judged_ ? add_as<true, true>(channel, observed, exact, bound) : add_as<true, false>(channel, observed, exact, bound);
+    else judged_ ? add_as<false, true>(channel, observed, exact, bound) : add_as<false, false>(channel, observed, exact, bound);
+  }
+  // add() for a builder known to be made with these flags (the pass's inner loop: no tests of
+  // the flags at every channel).
+  template <bool Detailed, bool Judged>
+  void add_as(int channel, double observed, double exact, double bound) {
+    // A NaN on either side is an infinite error (the difference of two equal infinities stays NaN).
+    double err = std::fabs(observed - exact);
+    if (std::isnan(err) && (std::isnan(observed) || std::isnan(exact))) err = std::numeric_limits<double>::infinity();
     const auto c = static_cast<std::size_t>(channel);
     sum_[c] += err;
     ++n_[c];
     stats_.max_abs[c] = std::max(stats_.max_abs[c], err);
-    if (detailed_) {
+    if constexpr (Detailed) {
       ++(*histogram_)[c][bin_of(err)];
       if (err > 0.0) stats_.max_ulp = std::max(stats_.max_ulp, ulps32(err, exact));
     }
-    if (!judged_) return;
-    if (!(bound < std::numeric_limits<double>::infinity())) unbounded_ = true;  // inf or NaN
-    else if (err > bound) over_ = true;
+    if constexpr (Judged) {
+      if (!(bound < std::numeric_limits<double>::infinity())) unbounded_ = true;  // inf or NaN
+      else if (err > bound) over_ = true;
+    }
   }
   // Call once per value after its channels.
   void end_value() {

@@ -90,6 +90,7 @@ nlohmann::json run_json(const ProgramRun& run) {
       {"reason", run.judgement.reason},
       {"pixels_compared", c.pixels_compared},
       {"coverage_mismatches", c.coverage_mismatches},
+      {"depth_order_ties", c.depth_order_ties},
       {"pixels_out_of_tolerance", c.pixels.beyond_bound},
       {"pixels_unbounded", c.pixels.unbounded},
       {"max_abs_error", number(c.pixels.max_abs_error())},

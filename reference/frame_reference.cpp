@@ -1,8 +1,11 @@
 #include "reference/frame_reference.h"
 
+#include <glm/gtc/type_ptr.hpp>
+
 #include "reference/propagation.h"
 #include "reference/stage_inputs.h"
 #include "reference/stages.h"
+#include "reference/triangle_weights.h"
 
 namespace shadecheck::reference {
 
@@ -64,30 +67,84 @@ struct ModelStages final : FrameReference::Stages {
   void row(const Rasterizer& raster, int y, std::span<PixelAnswer> out) const override {
     const auto& hits = raster.hits();
     const auto& triangles = raster.triangles();
-    const auto& indices = mesh->indices;
-    const bool per_fragment = exact_fragment.per_fragment;
     const std::size_t first_hit = static_cast<std::size_t>(y) * out.size();
+    // A row crosses few triangles, each in a run of pixels: what a fragment reads of its
+    // triangle is gathered when the triangle changes, not at every pixel.
+    std::int32_t current = -1;
+    Triangle t;
+    const double cy = y + 0.5;
     for (std::size_t x = 0; x < out.size(); ++x) {
       PixelAnswer& answer = out[x];
-      const PixelHit& hit = hits[first_hit + x];
-      if (hit.triangle < 0) {
-        answer = PixelAnswer{scene->clear_color, scene->clear_color, glm::dvec4(0.0), false};
+      const std::int32_t hit = hits[first_hit + x].triangle;
+      if (hit < 0) {
+        answer.covered = false;
         continue;
       }
-      const RasterTriangle& tri = triangles[static_cast<std::size_t>(hit.triangle)];
-      const double cx = static_cast<double>(x) + 0.5, cy = y + 0.5;
-      const FragmentWeights w = Rasterizer::weights_at(tri, cx, cy);
-      const std::size_t first = 3 * static_cast<std::size_t>(tri.source);
-      const std::size_t i0 = indices[first], i1 = indices[first + 1], i2 = indices[first + 2];
-      answer.exact = to_dvec4(detail::fragment_stage(
-          exact_fragment, fragment_inputs<double>(per_fragment, w, exact_varyings[i0], exact_varyings[i1], exact_varyings[i2])));
-      glm::dvec4 modeled = to_dvec4(detail::fragment_stage(
-          fragment, fragment_inputs<TF>(per_fragment, w, varyings[i0], varyings[i1], varyings[i2])));
-      if constexpr (!std::is_same_v<TF, double>) modeled = glm::dvec4(glm::vec4(modeled));  // the RGBA32F store
-      answer.modeled = modeled;
-      answer.bound = bounds->bound_at(tri, w, cx, cy);
+      if (hit != current) {
+        current = hit;
+        gather(triangles[static_cast<std::size_t>(hit)], t);
+      }
+      const double cx = static_cast<double>(x) + 0.5;
+      const FragmentWeights w = t.weights.at(cx, cy);
+      if (exact_fragment.per_fragment) {
+        answer.exact = to_dvec4(detail::fragment_stage(
+            exact_fragment, fragment_inputs<double>(true, w, *t.exact_v[0], *t.exact_v[1], *t.exact_v[2])));
+        answer.modeled = stored(detail::fragment_stage(
+            fragment, fragment_inputs<TF>(true, w, *t.model_v[0], *t.model_v[1], *t.model_v[2])));
+      } else {  // the fragment stage passes v_Color through: interpolate()'s arithmetic, inlined
+        const auto& b = w.source;
+        const I b0 = static_cast<I>(b[0]), b1 = static_cast<I>(b[1]), b2 = static_cast<I>(b[2]);
+        Vec4<TF> modeled;
+        TF* m[4] = {&modeled.x, &modeled.y, &modeled.z, &modeled.w};
+        double* exact = glm::value_ptr(answer.exact);  // glm's operator[] tests the index in a switch
+        for (std::size_t c = 0; c < 4; ++c) {
+          const auto& e = t.exact_colour[c];
+          exact[c] = (b[0] * e[0] + b[1] * e[1]) + b[2] * e[2];
+          const auto& v = t.model_colour[c];
+          *m[c] = to<TF>(static_cast<double>((b0 * v[0] + b1 * v[1]) + b2 * v[2]));
+        }
+        answer.modeled = stored(modeled);
+      }
+      answer.bound = bounds->bound_at(t.bounded, w, cx, cy);
       answer.covered = true;
     }
+  }
+
+ private:
+  // interpolate<TF>'s arithmetic type: Mesa interpolates in fp32, Exact in double.
+  using I = std::conditional_t<std::is_same_v<TF, double>, double, float>;
+
+  struct Triangle {
+    detail::TriangleWeights weights;
+    const detail::Varyings<double>* exact_v[3] = {};
+    const detail::Varyings<TV>* model_v[3] = {};
+    std::array<std::array<double, 3>, 4> exact_colour{};  // per channel, per source vertex
+    std::array<std::array<I, 3>, 4> model_colour{};
+    detail::Propagation::TriangleVaryings bounded;
+  };
+
+  void gather(const RasterTriangle& tri, Triangle& t) const {
+    t.weights.gather(tri);
+    const std::size_t first = 3 * static_cast<std::size_t>(tri.source);
+    for (std::size_t k = 0; k < 3; ++k) {
+      const auto& e = *(t.exact_v[k] = &exact_varyings[mesh->indices[first + k]]);
+      const auto& m = *(t.model_v[k] = &varyings[mesh->indices[first + k]]);
+      const double ev[4] = {e.color.x, e.color.y, e.color.z, e.color.w};
+      const TV mv[4] = {m.color.x, m.color.y, m.color.z, m.color.w};
+      for (std::size_t c = 0; c < 4; ++c) {
+        t.exact_colour[c][k] = ev[c];
+        t.model_colour[c][k] = static_cast<I>(as_double(mv[c]));
+      }
+    }
+    bounds->gather(tri, t.bounded);
+  }
+
+  // The model's colour as the RGBA32F framebuffer stores it.
+  static glm::dvec4 stored(const Vec4<TF>& c) {
+    const glm::dvec4 d = to_dvec4(c);
+    if constexpr (std::is_same_v<TF, double>) return d;
+    else
+      return {static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z), static_cast<float>(d.w)};
   }
 };
 
@@ -119,6 +176,7 @@ void FrameReference::prepare(const scene::Scene& scene, const scene::Mesh& mesh,
                              const FrameSetup& setup) {
   width_ = scene.width;
   height_ = scene.height;
+  clear_color_ = scene.clear_color;
   stages_ = stages_for(setup.vertex_model, setup.fragment_model);
   Stages& s = *stages_;
   s.scene = &scene;

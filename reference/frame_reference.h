@@ -7,8 +7,10 @@
 // the precision model: gl_Position is fp32 in every model), computes each fragment's weights once
 // for all three answers, and hands them out a row at a time, so the comparison can consume them
 // while they are still in cache, on as many threads as there are cores. The arithmetic is the
-// very code evaluate() and tolerance() run (stages.h, stage_inputs.h, propagation.h), so each
-// answer is bit for bit the one those functions give.
+// code evaluate() and tolerance() run (stages.h, stage_inputs.h, propagation.h), with what a
+// fragment reads of its triangle gathered once per triangle and, for per-vertex programs, the
+// colour's interpolation written out in the same operations, so each answer is bit for bit the
+// one those functions give (tests/check/compare_pass_test.cpp).
 #pragma once
 
 #include <memory>
@@ -23,10 +25,12 @@
 
 namespace shadecheck::reference {
 
+// One fragment's answers. Where nothing is drawn row() writes only `covered` (false): there the
+// framebuffer holds FrameReference::clear_color() exactly, in every model, and the bound is zero.
 struct PixelAnswer {
-  glm::dvec4 exact{0.0};    // the framebuffer in double: the clear colour where nothing is drawn
+  glm::dvec4 exact{0.0};    // the framebuffer in double
   glm::dvec4 modeled{0.0};  // the same in the precision model, stored as RGBA32F
-  glm::dvec4 bound{0.0};    // |backend - exact| <= bound per channel; zero where nothing is drawn
+  glm::dvec4 bound{0.0};    // |backend - exact| <= bound per channel
   bool covered = false;
 };
 
@@ -50,6 +54,7 @@ class FrameReference {
 
   int width() const { return width_; }
   int height() const { return height_; }
+  const glm::dvec4& clear_color() const { return clear_color_; }
   // Row y (GL window coordinates, 0 at the bottom) into out[0 .. width). Only reads what
   // prepare() made, so several threads may read rows at once.
   void row(int y, std::span<PixelAnswer> out) const;
@@ -59,6 +64,9 @@ class FrameReference {
   const std::vector<VertexOutput>& exact_vertices() const { return exact_vertices_; }
   const std::vector<VertexTolerance>& vertex_bounds() const { return vertex_bounds_; }
   const std::vector<RasterTriangle>& triangles() const { return raster_.triangles(); }
+  // At these pixels (y * width + x) the fragment the backend's depth arithmetic may keep instead
+  // answers (Rasterizer::take_rivals): row() evaluates it from then on. Returns how many.
+  std::size_t take_rivals(std::span<const std::size_t> pixels) { return raster_.take_rivals(pixels); }
   const std::vector<std::string>& messages() const { return raster_.messages(); }
 
   // The stages in the model's number types: one implementation per (vertex, fragment) model pair.
@@ -66,6 +74,7 @@ class FrameReference {
 
  private:
   int width_ = 0, height_ = 0;
+  glm::dvec4 clear_color_{0.0};
   Rasterizer raster_;
   std::vector<VertexOutput> exact_vertices_;
   std::vector<VertexTolerance> vertex_bounds_;

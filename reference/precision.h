@@ -36,20 +36,21 @@ class Half {
 
   // Round an exact value to the nearest binary16 (ties to even), flushing subnormals. Works on
   // the double's bits: keep 10 of its 52 fraction bits, rounding the dropped 42 to nearest even
-  // (a carry into the exponent is the correct result).
+  // by adding just under half of the kept bit's weight, plus the kept bit itself (so a tie
+  // carries only from an odd mantissa), then truncating; a carry into the exponent is the correct
+  // result, and infinities stay infinite. No branch but NaN's: every operation of the fp16
+  // model rounds, so this is the model's inner loop.
   static double round(double x) {
-    if (!std::isfinite(x) || x == 0.0) return x;
+    if (std::isnan(x)) return x;
     constexpr int kDrop = 52 - kMantissaBits;
     constexpr std::uint64_t kMask = (std::uint64_t{1} << kDrop) - 1;
     constexpr std::uint64_t kHalfway = std::uint64_t{1} << (kDrop - 1);
-    std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
-    const std::uint64_t rest = bits & kMask;
-    bits &= ~kMask;
-    if (rest > kHalfway || (rest == kHalfway && ((bits >> kDrop) & 1U) != 0)) bits += std::uint64_t{1} << kDrop;
-    const double r = std::bit_cast<double>(bits);
-    if (std::fabs(r) > kMaxFinite) return std::copysign(std::numeric_limits<double>::infinity(), x);
-    if (std::fabs(r) < kMinNormal) return std::copysign(0.0, x);
-    return r;
+    const std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
+    const std::uint64_t odd = (bits >> kDrop) & 1U;
+    double r = std::bit_cast<double>((bits + (kHalfway - 1) + odd) & ~kMask);
+    const double a = std::fabs(r);
+    r = a > kMaxFinite ? std::copysign(std::numeric_limits<double>::infinity(), x) : r;
+    return a < kMinNormal ? std::copysign(0.0, x) : r;
   }
 
   explicit operator double() const { return value_; }

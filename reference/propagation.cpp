@@ -1,6 +1,7 @@
 #include "reference/propagation.h"
 
 #include <cmath>
+#include <limits>
 
 namespace shadecheck::reference::detail {
 
@@ -63,59 +64,95 @@ glm::dvec4 Propagation::pixel(int x, int y) const {
 }
 
 glm::dvec4 Propagation::bound_at(const RasterTriangle& tri, const FragmentWeights& w, double cx, double cy) const {
-  // Interpolation factors of this pixel: q_i A_i / D and their sum (see tolerance.h).
-  double d = 0.0;
-  std::array<double, 3> f{};
-  for (std::size_t i = 0; i < 3; ++i) d += static_cast<double>(tri.v[i].inv_w) * w.linear[i];
-  double f_sum = 0.0;
-  for (std::size_t i = 0; i < 3; ++i) {
-    const glm::dvec3& l = tri.lambda[i];
-    const double a = std::fabs(l.x) + std::fabs(l.y * cx) + std::fabs(l.z * cy);
-    f[i] = static_cast<double>(tri.v[i].inv_w) * a / std::fabs(d);
-    f_sum += f[i];
-  }
+  TriangleVaryings t;
+  gather(tri, t);
+  return bound_at(t, w, cx, cy);
+}
+
+void Propagation::gather(const RasterTriangle& tri, TriangleVaryings& out) const {
+  out.tri = &tri;
+  out.components = fragment_program_.per_fragment ? TriangleVaryings::kComponents : 4;
   const std::size_t first = 3 * static_cast<std::size_t>(tri.source);
   const detail::Varyings<B>* v[3] = {&varyings_[mesh_.indices[first]], &varyings_[mesh_.indices[first + 1]],
                                      &varyings_[mesh_.indices[first + 2]]};
-  auto interpolate = [&](auto pick) {
-    double value = 0.0, propagated = 0.0, sum_abs = 0.0;
-    for (std::size_t k = 0; k < 3; ++k) {
-      const B& vk = pick(*v[k]);
-      value += w.source[k] * vk.value();
-      propagated += std::fabs(w.source[k]) * vk.error();
-      sum_abs += std::fabs(w.source[k] * vk.value());
+  for (std::size_t k = 0; k < 3; ++k) {
+    const B* c[TriangleVaryings::kComponents] = {&v[k]->color.x,          &v[k]->color.y,          &v[k]->color.z,
+                                                 &v[k]->color.w,          &v[k]->world_position.x, &v[k]->world_position.y,
+                                                 &v[k]->world_position.z, &v[k]->normal.x,         &v[k]->normal.y,
+                                                 &v[k]->normal.z};
+    for (std::size_t j = 0; j < out.components; ++j) {
+      out.value[k][j] = c[j]->value();
+      out.error[k][j] = c[j]->error();
     }
-    double arithmetic = 0.0;
-    if (interpolation_u_ > 0.0) {
-      double terms = 0.0;
-      for (std::size_t i = 0; i < 3; ++i) {
-        double s = pick(*v[i]).value();  // the drawn triangle's vertex value
-        if (tri.clipped) {
-          s = 0.0;
-          for (std::size_t k = 0; k < 3; ++k) s += tri.v[i].weights[k] * pick(*v[k]).value();
-        }
-        terms += f[i] * std::fabs(s);
-      }
-      arithmetic = interpolation_u_ * (roundings_ * (terms + std::fabs(value) * f_sum) + 5.0 * std::fabs(value));
-      if (tri.clipped) arithmetic += 4.0 * interpolation_u_ * sum_abs;
-    }
-    return B::converted(B(value, propagated + arithmetic, nullptr), read_u_,
-                        read_u_ > 0.0 ? fragment_.absolute_floor : 0.0, &fragment_);
-  };
-  detail::Varyings<B> in;
-  in.color = {interpolate([](const detail::Varyings<B>& s) { return s.color.x; }),
-              interpolate([](const detail::Varyings<B>& s) { return s.color.y; }),
-              interpolate([](const detail::Varyings<B>& s) { return s.color.z; }),
-              interpolate([](const detail::Varyings<B>& s) { return s.color.w; })};
-  if (fragment_program_.per_fragment) {
-    in.world_position = {interpolate([](const detail::Varyings<B>& s) { return s.world_position.x; }),
-                         interpolate([](const detail::Varyings<B>& s) { return s.world_position.y; }),
-                         interpolate([](const detail::Varyings<B>& s) { return s.world_position.z; })};
-    in.normal = {interpolate([](const detail::Varyings<B>& s) { return s.normal.x; }),
-                 interpolate([](const detail::Varyings<B>& s) { return s.normal.y; }),
-                 interpolate([](const detail::Varyings<B>& s) { return s.normal.z; })};
   }
-  const Vec4<B> out = detail::fragment_stage(fragment_program_, in);
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < out.components; ++j) {
+      double s = out.value[i][j];  // the drawn triangle's vertex value
+      if (tri.clipped) {
+        s = 0.0;
+        for (std::size_t k = 0; k < 3; ++k) s += tri.v[i].weights[k] * out.value[k][j];
+      }
+      out.drawn[i][j] = s;
+    }
+}
+
+Propagation::Factors Propagation::factors(const RasterTriangle& tri, const FragmentWeights& w, double cx,
+                                          double cy) const {
+  // Interpolation factors of this pixel: q_i A_i / D and their sum (see tolerance.h).
+  double d = 0.0;
+  Factors out;
+  for (std::size_t i = 0; i < 3; ++i) d += static_cast<double>(tri.v[i].inv_w) * w.linear[i];
+  for (std::size_t i = 0; i < 3; ++i) {
+    const glm::dvec3& l = tri.lambda[i];
+    const double a = std::fabs(l.x) + std::fabs(l.y * cx) + std::fabs(l.z * cy);
+    out.f[i] = static_cast<double>(tri.v[i].inv_w) * a / std::fabs(d);
+    out.sum += out.f[i];
+  }
+  return out;
+}
+
+inline void Propagation::read_two(const TriangleVaryings& t, std::size_t first, const FragmentWeights& w, const Factors& f,
+                           Lanes& value, Lanes& error) const {
+  // The interpolation (see tolerance.h): the weighted vertex values, their propagated errors and
+  // the arithmetic of Mesa's plane evaluation.
+  Lanes propagated{}, sum_abs{};
+  value = Lanes{};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Lanes v = load_lanes(t.value[k].data() + first);
+    value += w.source[k] * v;
+    propagated += std::fabs(w.source[k]) * load_lanes(t.error[k].data() + first);
+    sum_abs += abs(w.source[k] * v);
+  }
+  Lanes arithmetic{};
+  if (interpolation_u_ > 0.0) {
+    Lanes terms{};
+    for (std::size_t i = 0; i < 3; ++i) terms += f.f[i] * abs(load_lanes(t.drawn[i].data() + first));
+    arithmetic = interpolation_u_ * (roundings_ * (terms + abs(value) * f.sum) + 5.0 * abs(value));
+    if (t.tri->clipped) arithmetic += 4.0 * interpolation_u_ * sum_abs;
+  }
+  // BoundedValue::converted(): the fragment stage reads the varying in its own format.
+  const Lanes interpolated = propagated + arithmetic;
+  const Lanes magnitude = abs(value) + interpolated;
+  error = interpolated + read_u_ * magnitude + (read_u_ > 0.0 ? fragment_.absolute_floor : 0.0);
+  error = magnitude > fragment_.max_finite ? broadcast(std::numeric_limits<double>::infinity()) : error;
+}
+
+glm::dvec4 Propagation::bound_at(const TriangleVaryings& t, const FragmentWeights& w, double cx, double cy) const {
+  const Factors f = factors(*t.tri, w, cx, cy);
+  Lanes value[TriangleVaryings::kComponents / 2], error[TriangleVaryings::kComponents / 2];
+  for (std::size_t pair = 0; 2 * pair < t.components; ++pair) read_two(t, 2 * pair, w, f, value[pair], error[pair]);
+  if (!fragment_program_.per_fragment) {  // the fragment stage passes v_Color through to the store
+    Lanes stored[2];
+    for (std::size_t pair = 0; pair < 2; ++pair)
+      stored[pair] = error[pair] + framebuffer_u_ * (abs(value[pair]) + error[pair]);
+    return {stored[0][0], stored[0][1], stored[1][0], stored[1][1]};
+  }
+  auto in = [&](std::size_t j) { return B(value[j / 2][j % 2], error[j / 2][j % 2], &fragment_); };
+  detail::Varyings<B> v;
+  v.color = {in(0), in(1), in(2), in(3)};
+  v.world_position = {in(4), in(5), in(6)};
+  v.normal = {in(7), in(8), in(9)};
+  const Vec4<B> out = detail::fragment_stage(fragment_program_, v);
   auto store = [this](const B& c) { return c.error() + framebuffer_u_ * c.magnitude(); };
   return {store(out.x), store(out.y), store(out.z), store(out.w)};
 }

@@ -7,6 +7,7 @@
 #include <array>
 #include <vector>
 
+#include "reference/lanes.h"
 #include "reference/stages.h"
 #include "reference/tolerance.h"
 
@@ -44,9 +45,34 @@ class Propagation {
   // The bound of a fragment of `tri` at window position (cx, cy), shaded with weights `w`.
   glm::dvec4 bound_at(const RasterTriangle& tri, const FragmentWeights& w, double cx, double cy) const;
 
+  // What bound_at() reads of one triangle's vertices, gathered once for all its fragments: per
+  // interpolated component (v_Color's four, then v_Position's and v_Normal's three), the source
+  // vertices' values and error bounds, and the drawn triangle's vertex values (for a clipped
+  // triangle, the clipper's combinations of the source values).
+  struct TriangleVaryings {
+    static constexpr std::size_t kComponents = 10;
+    const RasterTriangle* tri = nullptr;
+    std::size_t components = 4;  // 10 for per-fragment programs, which read all three varyings
+    // Per vertex, the components side by side, so that two neighbours fill a pair of lanes.
+    std::array<std::array<double, kComponents>, 3> value{}, error{}, drawn{};
+  };
+  void gather(const RasterTriangle& tri, TriangleVaryings& out) const;
+  // bound_at() with the triangle's vertices gathered: the same arithmetic, the same result.
+  glm::dvec4 bound_at(const TriangleVaryings& t, const FragmentWeights& w, double cx, double cy) const;
+
   const std::vector<Varyings<BoundedValue>>& varyings() const { return varyings_; }
 
  private:
+  struct Factors {
+    std::array<double, 3> f{};
+    double sum = 0.0;
+  };
+  Factors factors(const RasterTriangle& tri, const FragmentWeights& w, double cx, double cy) const;
+  // Components `first` and `first + 1` as the fragment stage reads them: the interpolated value
+  // and its bound, one component per lane (the scalar derivation's operations, so its bits).
+  [[gnu::always_inline]] inline void read_two(const TriangleVaryings& t, std::size_t first, const FragmentWeights& w,
+                                              const Factors& f, Lanes& value, Lanes& error) const;
+
   static double flushable(double x, double smallest) {
     const double a = std::fabs(x);
     return a > 0.0 && a < smallest ? a : 0.0;

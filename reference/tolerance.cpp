@@ -107,10 +107,20 @@ void tolerance(const scene::Scene& scene, const scene::Mesh& mesh, const HostMat
   double worst = -1.0;
   out.bound.assign(image.pixels.size(), glm::dvec4(0.0));
   const Propagation propagation(scene, mesh, host, image, options, SourceMask::all());
+  // Propagation::pixel()'s arithmetic, with each triangle's vertices gathered once per run of
+  // its pixels instead of at every pixel.
+  Propagation::TriangleVaryings gathered;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
-      if (!image.at(x, y).covered) continue;
-      const glm::dvec4 b = propagation.pixel(x, y);
+      const ReferencePixel& p = image.at(x, y);
+      if (!p.covered) continue;
+      glm::dvec4 b(0.0);
+      if (p.triangle >= 0) {
+        const RasterTriangle& tri = image.triangles[static_cast<std::size_t>(p.triangle)];
+        if (gathered.tri != &tri) propagation.gather(tri, gathered);
+        const double cx = x + 0.5, cy = y + 0.5;
+        b = propagation.bound_at(gathered, Rasterizer::weights_at(tri, cx, cy), cx, cy);
+      }
       const int row = image.rows == RowOrder::BottomUp ? y : image.height - 1 - y;
       out.bound[static_cast<std::size_t>(row) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x)] = b;
       out.max_bound = glm::max(out.max_bound, b);

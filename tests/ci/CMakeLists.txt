@@ -27,3 +27,9 @@ add_test(NAME ci.installed_package_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(ci.installed_package_consumer PROPERTIES TIMEOUT 120 LABELS "ci")
+
+# Under -fsanitize GCC 12 reports maybe-uninitialized inside libstdc++'s <regex> (std::function's
+# move in regex_automaton.h, a false positive of the instrumented code): a warning there, not an error.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  set_source_files_properties(sarif_test.cpp PROPERTIES COMPILE_OPTIONS "-Wno-error=maybe-uninitialized")
+endif()

@@ -51,6 +51,18 @@ TEST(Check, CulledScenesPassOnBothBackends) {
   }
 }
 
+// At a silhouette corner two faces are closer in depth than fp32 arithmetic orders: llvmpipe
+// keeps the face the reference's depth test rejects there, and GL allows it. Judged against the
+// face it kept, the pixel passes; the broken programs of tests/check_cases still fail everywhere.
+TEST(Check, ADepthOrderTieIsJudgedAgainstTheFaceTheBackendKept) {
+  const auto j = run_check_json({"tests/depth_tie_cases", "--backend", "llvmpipe"}, 0);
+  ASSERT_EQ(j["results"].size(), 1u);
+  const auto& r = j["results"][0];
+  EXPECT_EQ(r["verdict"], "pass") << r["reason"];
+  EXPECT_EQ(r["depth_order_ties"], 1);
+  EXPECT_EQ(r["pixels_out_of_tolerance"], 0);
+}
+
 TEST(Check, MediumpRunsAsFp16OnLlvmpipeAndTheReportSaysSo) {
   const auto j = run_check_json({"shaders", "--backend", "llvmpipe"}, 0);
   for (const auto& r : j["results"]) {

@@ -10,3 +10,9 @@ shadecheck_add_unit_test(port_tests
 target_include_directories(port_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../e2e)
 target_compile_definitions(port_tests PRIVATE SHADECHECK_CLI="$<TARGET_FILE:shadecheck>")
 add_dependencies(port_tests shadecheck)
+
+# Under -fsanitize GCC 12 reports maybe-uninitialized inside libstdc++'s <regex> (std::function's
+# move in regex_automaton.h, a false positive of the instrumented code): a warning there, not an error.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  set_source_files_properties(interface_test.cpp PROPERTIES COMPILE_OPTIONS "-Wno-error=maybe-uninitialized")
+endif()

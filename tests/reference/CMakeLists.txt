@@ -1,6 +1,7 @@
 shadecheck_add_unit_test(reference_tests
   SOURCES
     precision_test.cpp
+    half_round_test.cpp
     lighting_test.cpp
     rasterizer_test.cpp
     clip_test.cpp
