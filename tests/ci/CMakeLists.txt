@@ -22,10 +22,12 @@ shadecheck_add_unit_test(ci_unit_tests
   LIBS shadecheck_check fmt::fmt)
 target_include_directories(ci_unit_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
-# Installs this build into a temporary prefix and builds tests/consumer against it.
+# Installs this build into a temporary prefix and builds tests/consumer against it, with this
+# build's compiler and linker flags (a sanitizer build's libraries need its runtime to link).
 add_test(NAME ci.installed_package_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer "-DCONSUMER_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                 "-DCONSUMER_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(ci.installed_package_consumer PROPERTIES TIMEOUT 120 LABELS "ci")
 
 # Under -fsanitize GCC 12 reports maybe-uninitialized inside libstdc++'s <regex> (std::function's

@@ -1,4 +1,5 @@
-# cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -P consumer_test.cmake
+# cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... [-DCONSUMER_CXX_FLAGS=...]
+#       [-DCONSUMER_LINKER_FLAGS=...] -P consumer_test.cmake
 # Installs the build into WORK_DIR/prefix, then configures, builds and tests tests/consumer
 # against that prefix alone.
 foreach(var BUILD_DIR SOURCE_DIR WORK_DIR)
@@ -27,7 +28,8 @@ endforeach()
 # CMAKE_FIND_USE_PACKAGE_REGISTRY=OFF: the prefix, and nothing a developer registered, must do.
 step(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer -B ${WORK_DIR}/build
      -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
-     -DCHAPTER_SHADERS=${SOURCE_DIR}/shaders)
+     -DCHAPTER_SHADERS=${SOURCE_DIR}/shaders "-DCMAKE_CXX_FLAGS=${CONSUMER_CXX_FLAGS}"
+     "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_LINKER_FLAGS}")
 if(NOT step_output MATCHES "shadecheck from ${WORK_DIR}/prefix/")
   message(FATAL_ERROR "the consumer did not find the installed shadecheck:\n${step_output}")
 endif()

@@ -92,9 +92,12 @@ void check_program(const PortCase& c, validator::Optimization optimization) {
   expect_same_interface(vs, program->vertex);
   expect_same_interface(fs, program->fragment);
   // The program's own interface: the varyings the fragment port reads, the vertex port writes.
-  for (const auto& v : reflect_port(program->fragment).variables) {
+  // The reflections are kept: find() points into them (ASan caught a pointer into a temporary).
+  const auto fragment_interface = reflect_port(program->fragment);
+  const auto vertex_interface = reflect_port(program->vertex);
+  for (const auto& v : fragment_interface.variables) {
     if (v.storage != validator::Storage::Varying || v.name == program->fragment.frag_color || !v.statically_used) continue;
-    const auto* out = reflect_port(program->vertex).find(validator::Storage::Varying, v.name);
+    const auto* out = vertex_interface.find(validator::Storage::Varying, v.name);
     ASSERT_NE(out, nullptr) << v.name;
     EXPECT_EQ(out->type, v.type);
     EXPECT_TRUE(out->statically_written) << v.name;
