@@ -27,15 +27,6 @@ namespace {
 
 using runner::IsolatedResult;
 
-Verdict verdict_for(runner::RunStatus status) {
-  switch (status) {
-    case runner::RunStatus::Timeout: return Verdict::Timeout;
-    case runner::RunStatus::Crashed: return Verdict::Crashed;
-    case runner::RunStatus::OutOfMemory: return Verdict::OutOfMemory;
-    default: return Verdict::BackendError;
-  }
-}
-
 std::string first_error(const Diagnostics& diags) {
   for (const auto& d : diags.items()) {
     if (d.severity == Severity::Error) return d.message;

@@ -21,15 +21,6 @@ std::string first_error(const Diagnostics& diags) {
   return "no diagnostic";
 }
 
-Verdict verdict_for(runner::RunStatus status) {
-  switch (status) {
-    case runner::RunStatus::Timeout: return Verdict::Timeout;
-    case runner::RunStatus::Crashed: return Verdict::Crashed;
-    case runner::RunStatus::OutOfMemory: return Verdict::OutOfMemory;
-    default: return Verdict::BackendError;
-  }
-}
-
 std::string context_asked(validator::PortTarget target) {
   const auto need = validator::gl_context_for(target);
   return fmt::format("{} {}.{}", need.core ? "core" : "compatibility", need.major, need.minor);

@@ -4,6 +4,15 @@
 
 namespace shadecheck::check {
 
+Verdict verdict_for(runner::RunStatus status) {
+  switch (status) {
+    case runner::RunStatus::Timeout: return Verdict::Timeout;
+    case runner::RunStatus::Crashed: return Verdict::Crashed;
+    case runner::RunStatus::OutOfMemory: return Verdict::OutOfMemory;
+    default: return Verdict::BackendError;
+  }
+}
+
 std::string_view to_string(Verdict verdict) {
   switch (verdict) {
     case Verdict::Pass: return "pass";

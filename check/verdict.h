@@ -5,6 +5,7 @@
 #include <string>
 
 #include "check/compare.h"
+#include "runner/isolated_run.h"
 
 namespace shadecheck::check {
 
@@ -19,6 +20,10 @@ enum class Verdict { Pass, FailTolerance, FailCoverage, FailVertex, Unbounded, B
 
 std::string_view to_string(Verdict verdict);
 bool is_failure(Verdict verdict);
+
+// The verdict of a draw that did not give a frame: timeout, crashed, out-of-memory, or the
+// backend's error for the rest.
+Verdict verdict_for(runner::RunStatus status);
 
 struct Judgement {
   Verdict verdict = Verdict::Pass;

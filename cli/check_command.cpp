@@ -131,13 +131,7 @@ void add_check_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--port", args->port,
                   "Run each program's port to this target instead (glsl120|glsl330|glsl450|essl100|essl300), in a "
                   "context of its version, and compare it with the reference and with the original")
-      ->check(CLI::Validator(
-          [](std::string& name) {
-            return validator::port_target_from_name(name)
-                       ? std::string()
-                       : fmt::format("unknown target '{}'; choose {}", name, validator::port_target_names());
-          },
-          "TARGET"));
+      ->check(port_target_validator());
   cmd->callback([args, &exit_code] { exit_code = run_check_command(*args); });
 }
 

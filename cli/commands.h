@@ -23,6 +23,9 @@ void add_advise_command(CLI::App& app, int& exit_code);
 void add_extremes_command(CLI::App& app, int& exit_code);
 std::string version_text();
 
+// Accepts a port target's name (glsl120, ..., essl300); check --port and port share it.
+CLI::Validator port_target_validator();
+
 int run(int argc, char** argv);
 
 }  // namespace shadecheck::cli

@@ -170,6 +170,16 @@ int run_port(const PortArgs& args) {
 
 }  // namespace
 
+CLI::Validator port_target_validator() {
+  return CLI::Validator(
+      [](std::string& name) {
+        return validator::port_target_from_name(name)
+                   ? std::string()
+                   : fmt::format("unknown target '{}'; choose {}", name, validator::port_target_names());
+      },
+      "TARGET");
+}
+
 void add_port_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<PortArgs>();
   auto* cmd = app.add_subcommand("port", "Port GLSL ES 1.00 shaders to desktop GLSL or GLSL ES, checked before written");
@@ -177,13 +187,7 @@ void add_port_command(CLI::App& app, int& exit_code) {
       ->required();
   cmd->add_option("-t,--target", args->target, std::string("Target: ") + std::string(validator::port_target_names()))
       ->required()
-      ->check(CLI::Validator(
-          [](std::string& name) {
-            return validator::port_target_from_name(name)
-                       ? std::string()
-                       : fmt::format("unknown target '{}'; choose {}", name, validator::port_target_names());
-          },
-          "TARGET"));
+      ->check(port_target_validator());
   auto* output = cmd->add_option("-o,--output", args->output, "Output file (one input only); default: standard output");
   auto* out_dir = cmd->add_option("--out-dir", args->out_dir, "Directory for the ports, one per input, named as the input");
   output->excludes(out_dir);
