@@ -79,7 +79,19 @@ void Rasterizer::reset(const RasterizerOptions& options) {
 void Rasterizer::clear() {
   triangles_.clear();
   messages_.clear();
-  hits_.assign(static_cast<std::size_t>(options_.width) * static_cast<std::size_t>(options_.height), PixelHit{});
+  const std::size_t pixels = static_cast<std::size_t>(options_.width) * static_cast<std::size_t>(options_.height);
+  if (hits_.size() != pixels) {
+    hits_.assign(pixels, PixelHit{});
+  } else {  // outside the last draw's rectangle every hit is still the clear's
+    for (int y = dirty_y0_; y <= dirty_y1_ && dirty_x0_ <= dirty_x1_; ++y) {
+      const auto row = hits_.begin() + static_cast<std::ptrdiff_t>(y) * options_.width;
+      std::fill(row + dirty_x0_, row + dirty_x1_ + 1, PixelHit{});
+    }
+  }
+  dirty_x0_ = options_.width;
+  dirty_x1_ = -1;
+  dirty_y0_ = options_.height;
+  dirty_y1_ = -1;
 }
 
 void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices) {
@@ -185,13 +197,22 @@ void Rasterizer::edge_function_coverage(std::uint32_t index) {
   const auto py0 = static_cast<int>(std::max<std::int64_t>(-((-min_y) >> bits), 0));
   const auto py1 = static_cast<int>(std::min<std::int64_t>(max_y >> bits, options_.height - 1));
   for (int py = py0; py <= py1; ++py) {
-    std::int64_t e[3];
-    for (int i = 0; i < 3; ++i)
-      e[i] = c[i] - dcdx[i] * (std::int64_t{px0} << bits) + dcdy[i] * (std::int64_t{py} << bits);
-    for (int px = px0; px <= px1; ++px) {
-      if (e[0] > 0 && e[1] > 0 && e[2] > 0) fragment(index, px, py);
-      for (int i = 0; i < 3; ++i) e[i] -= dcdx[i] << bits;
+    // Along the row, edge i is e_i - step_i n at px0 + n: a linear function of n, so the pixels
+    // where all three are positive are one run, found by division instead of a test per pixel.
+    std::int64_t first = px0, last = px1;
+    for (int i = 0; i < 3 && first <= last; ++i) {
+      const std::int64_t e = c[i] - dcdx[i] * (std::int64_t{px0} << bits) + dcdy[i] * (std::int64_t{py} << bits);
+      const std::int64_t step = dcdx[i] << bits;
+      if (step > 0) {  // falling: positive while n <= (e - 1) / step
+        if (e <= 0) first = last + 1;
+        else last = std::min(last, px0 + (e - 1) / step);
+      } else if (step < 0) {  // rising: positive from n = -e / -step + 1 on
+        if (e <= 0) first = std::max(first, px0 + (-e) / (-step) + 1);
+      } else if (e <= 0) {
+        first = last + 1;
+      }
     }
+    if (first <= last) span(index, py, static_cast<int>(first), static_cast<int>(last) + 1);
   }
 }
 
@@ -251,7 +272,7 @@ void Rasterizer::scanline_coverage(std::uint32_t index) {
       int right = static_cast<int>(right_edge.sx + static_cast<float>(y) * right_edge.dxdy);
       left = std::max(left, 0);
       right = std::min(right, options_.width);
-      for (int x = left; x < right; ++x) fragment(index, x, sy + y);
+      if (left < right) span(index, sy + y, left, right);
     }
     left_edge.sx += static_cast<float>(lines) * left_edge.dxdy;
     right_edge.sx += static_cast<float>(lines) * right_edge.dxdy;
@@ -267,33 +288,48 @@ void Rasterizer::scanline_coverage(std::uint32_t index) {
   }
 }
 
-void Rasterizer::fragment(std::uint32_t index, int x, int y) {
-  PixelHit& h = hits_[static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width) + static_cast<std::size_t>(x)];
-  if (h.fragments < UINT16_MAX) ++h.fragments;
+void Rasterizer::span(std::uint32_t index, int y, int x_begin, int x_end) {
+  dirty_x0_ = std::min(dirty_x0_, x_begin);
+  dirty_x1_ = std::max(dirty_x1_, x_end - 1);
+  dirty_y0_ = std::min(dirty_y0_, y);
+  dirty_y1_ = std::max(dirty_y1_, y);
   const RasterTriangle& tri = triangles_[index];
-  const double px = x + 0.5, py = y + 0.5;
-  double z = 0.0;
-  for (std::size_t i = 0; i < 3; ++i)
-    z += (tri.lambda[i].x + tri.lambda[i].y * px + tri.lambda[i].z * py) * static_cast<double>(tri.v[i].z);
-  z = quantise_depth(z, options_.depth_format);
-  const bool near_tie = h.triangle >= 0 && std::fabs(z - h.depth) <= options_.depth_tie_epsilon;
-  if (near_tie) h.flags |= kDepthNearTie;
   const auto self = static_cast<std::int32_t>(index);
-  const bool unordered = h.triangle >= 0 && h.triangle != self &&
-                         std::fabs(z - h.depth) <= tri.depth_error + triangles_[static_cast<std::size_t>(h.triangle)].depth_error;
-  if (z < h.depth) {  // GL_LESS: at equal depth the first drawn stays
-    if (unordered) {
-      h.rival = h.triangle;
-      h.rival_depth = h.depth;
-    } else if (h.rival >= 0 && std::fabs(h.rival_depth - z) > tri.depth_error + triangles_[static_cast<std::size_t>(h.rival)].depth_error) {
-      h.rival = -1;
-      h.rival_depth = 1.0;
+  const std::array<glm::dvec3, 3> lambda = tri.lambda;
+  const double vz[3] = {static_cast<double>(tri.v[0].z), static_cast<double>(tri.v[1].z), static_cast<double>(tri.v[2].z)};
+  const double py = y + 0.5;
+  PixelHit* row = hits_.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width);
+  for (int x = x_begin; x < x_end; ++x) {
+    PixelHit& h = row[x];
+    if (h.fragments < UINT16_MAX) ++h.fragments;
+    const double px = x + 0.5;
+    double z = 0.0;
+    for (std::size_t i = 0; i < 3; ++i) z += (lambda[i].x + lambda[i].y * px + lambda[i].z * py) * vz[i];
+    z = quantise_depth(z, options_.depth_format);
+    if (h.triangle < 0) {  // the first fragment here: nothing to test against or to tie with
+      if (z < h.depth) {
+        h.depth = z;
+        h.triangle = self;
+      }
+      continue;
     }
-    h.depth = z;
-    h.triangle = self;
-  } else if (unordered && (h.rival < 0 || z < h.rival_depth)) {
-    h.rival = self;
-    h.rival_depth = z;
+    if (std::fabs(z - h.depth) <= options_.depth_tie_epsilon) h.flags |= kDepthNearTie;
+    const bool unordered = h.triangle != self && std::fabs(z - h.depth) <= tri.depth_error +
+                                                     triangles_[static_cast<std::size_t>(h.triangle)].depth_error;
+    if (z < h.depth) {  // GL_LESS: at equal depth the first drawn stays
+      if (unordered) {
+        h.rival = h.triangle;
+        h.rival_depth = h.depth;
+      } else if (h.rival >= 0 && std::fabs(h.rival_depth - z) > tri.depth_error + triangles_[static_cast<std::size_t>(h.rival)].depth_error) {
+        h.rival = -1;
+        h.rival_depth = 1.0;
+      }
+      h.depth = z;
+      h.triangle = self;
+    } else if (unordered && (h.rival < 0 || z < h.rival_depth)) {
+      h.rival = self;
+      h.rival_depth = z;
+    }
   }
 }
 

@@ -100,14 +100,16 @@ enum PixelFlags : std::uint8_t {
 
 struct PixelHit {
   std::int32_t triangle = -1;   // index into Rasterizer::triangles(); -1: nothing drawn
-  double depth = 1.0;           // quantised window z (the depth buffer's content)
   // The nearest fragment of another triangle whose depth is within both triangles' depth_error
   // of the winner's: which of the two passes GL_LESS is the backend's arithmetic's to decide.
   std::int32_t rival = -1;
+  double depth = 1.0;           // quantised window z (the depth buffer's content)
   double rival_depth = 1.0;
   std::uint16_t fragments = 0;  // fragments generated here (before the depth test)
   std::uint8_t flags = 0;
 };
+// The pass reads one per pixel and clear() rewrites them: the indices first keeps it 32 bytes.
+static_assert(sizeof(PixelHit) == 32);
 
 class Rasterizer {
  public:
@@ -138,12 +140,15 @@ class Rasterizer {
   void rasterize(std::uint32_t index);
   void edge_function_coverage(std::uint32_t index);
   void scanline_coverage(std::uint32_t index);
-  void fragment(std::uint32_t index, int x, int y);
+  // The fragments of one row, x in [x_begin, x_end): depth, depth test, rivals.
+  void span(std::uint32_t index, int y, int x_begin, int x_end);
   bool culled(bool counter_clockwise) const;
 
   RasterizerOptions options_;
   std::vector<RasterTriangle> triangles_;
   std::vector<PixelHit> hits_;
+  // The rectangle the last draw wrote, inclusive (empty when x0 > x1): clear() resets only it.
+  int dirty_x0_ = 0, dirty_x1_ = -1, dirty_y0_ = 0, dirty_y1_ = -1;
   std::vector<std::string> messages_;
 };
 
