@@ -1,31 +1,27 @@
 #include <cmath>
 
 #include "check/report_writer.h"
+#include "report/json_number.h"
 #include "report/render.h"
 
 namespace shadecheck::check {
 
 namespace {
 
-// JSON has no infinity or NaN: such figures are written as strings.
-nlohmann::json number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return v;
-}
+using report::json_number;
 
 nlohmann::json channels(const std::array<double, 4>& v) {
-  return nlohmann::json::array({number(v[0]), number(v[1]), number(v[2]), number(v[3])});
+  return nlohmann::json::array({json_number(v[0]), json_number(v[1]), json_number(v[2]), json_number(v[3])});
 }
 
 nlohmann::json stats_json(const ErrorStats& s) {
   return {{"count", s.count},
-          {"max_abs_error", number(s.max_abs_error())},
+          {"max_abs_error", json_number(s.max_abs_error())},
           {"max_abs_error_rgba", channels(s.max_abs)},
           {"mean_abs_error_rgba", channels(s.mean_abs)},
           {"p99_abs_error_rgba", channels(s.p99_abs)},
-          {"max_ulp_error", number(s.max_ulp)},
-          {"max_8bit_steps", number(s.max_8bit_steps)},
+          {"max_ulp_error", json_number(s.max_ulp)},
+          {"max_8bit_steps", json_number(s.max_8bit_steps)},
           {"beyond_bound", s.beyond_bound},
           {"unbounded", s.unbounded}};
 }
@@ -67,15 +63,15 @@ nlohmann::json port_json(const PortRun& p) {
                         {"pixels_compared", v.pixels_compared},
                         {"coverage_mismatches", v.coverage_mismatches},
                         {"beyond_bound", v.beyond_bound},
-                        {"max_abs_error", number(v.max_abs())},
+                        {"max_abs_error", json_number(v.max_abs())},
                         {"max_abs_error_rgba", channels(v.max_abs_rgba)},
-                        {"max_8bit_steps", number(v.max_8bit_steps)},
+                        {"max_8bit_steps", json_number(v.max_8bit_steps)},
                         {"max_bound_rgba", channels(v.max_bound)},
                         {"worst", {{"x", v.worst.x}, {"y", v.worst.y}, {"channel", v.worst.channel},
-                                   {"port", number(v.worst.observed)}, {"original", number(v.worst.exact)},
-                                   {"bound", number(v.worst.bound)}}},
+                                   {"port", json_number(v.worst.observed)}, {"original", json_number(v.worst.exact)},
+                                   {"bound", json_number(v.worst.bound)}}},
                         {"vertex_values_compared", v.vertex_values_compared},
-                        {"vertex_max_abs_error", number(v.vertex_max_abs)}};
+                        {"vertex_max_abs_error", json_number(v.vertex_max_abs)}};
   }
   return j;
 }
@@ -93,8 +89,8 @@ nlohmann::json run_json(const ProgramRun& run) {
       {"depth_order_ties", c.depth_order_ties},
       {"pixels_out_of_tolerance", c.pixels.beyond_bound},
       {"pixels_unbounded", c.pixels.unbounded},
-      {"max_abs_error", number(c.pixels.max_abs_error())},
-      {"max_ulp_error", number(c.pixels.max_ulp)},
+      {"max_abs_error", json_number(c.pixels.max_abs_error())},
+      {"max_ulp_error", json_number(c.pixels.max_ulp)},
       {"pixels", stats_json(c.pixels)},
       {"pixels_vs_precision_model", stats_json(c.pixels_vs_model)},
       {"precision_model_vs_exact", stats_json(c.model_vs_exact)},

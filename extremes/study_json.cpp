@@ -4,6 +4,7 @@
 
 #include "check/verdict.h"
 #include "extremes/study.h"
+#include "report/json_number.h"
 #include "report/render.h"
 
 namespace shadecheck::extremes {
@@ -12,19 +13,14 @@ namespace {
 
 using nlohmann::json;
 
-// JSON has no infinity or NaN: such figures are written as strings, as the check's JSON does.
-json number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return v;
-}
+using report::json_number;
 
 json figures_json(const ErrorFigures& f) {
   return {{"pixels_compared", f.compared},
           {"nonfinite_pixels", f.nonfinite},
           {"pixels_without_stable_value", f.no_value},
-          {"max_abs_error", number(f.max_abs_error)},
-          {"mean_abs_error", number(f.mean_abs_error)}};
+          {"max_abs_error", json_number(f.max_abs_error)},
+          {"mean_abs_error", json_number(f.mean_abs_error)}};
 }
 
 json backend_json(const BackendOutcome& b) {
@@ -47,14 +43,14 @@ json backend_json(const BackendOutcome& b) {
             {"inf_pixels", c.inf},
             {"above_one_pixels", c.above_one},
             {"below_zero_pixels", c.below_zero},
-            {"max_abs_error", number(c.max_error)},
-            {"max_abs_error_defined", number(c.max_error_defined)},
-            {"max_bound_defined", number(c.max_bound_defined)},
+            {"max_abs_error", json_number(c.max_error)},
+            {"max_abs_error_defined", json_number(c.max_error_defined)},
+            {"max_bound_defined", json_number(c.max_bound_defined)},
             {"vs_stable_reference", figures_json(b.vs_stable)}};
   if (!b.ran) j["why_not"] = b.why_not;
   if (c.beyond_bound > 0) {
     j["worst"] = {{"x", c.worst.x}, {"y", c.worst.y}, {"channel", c.worst.channel},
-                  {"observed", number(c.worst.observed)}, {"exact", number(c.worst.exact)}, {"bound", number(c.worst.bound)}};
+                  {"observed", json_number(c.worst.observed)}, {"exact", json_number(c.worst.exact)}, {"bound", json_number(c.worst.bound)}};
   }
   if (b.run.info) j["renderer"] = b.run.info->renderer;
   return j;
@@ -66,8 +62,8 @@ json reference_json(const ReferenceStability& r) {
           {"unstable_pixels", r.unstable},
           {"exact_nonfinite_pixels", r.exact_nonfinite},
           {"stable_nonfinite_pixels", r.stable_nonfinite},
-          {"max_form_difference", number(r.max_form_difference)},
-          {"max_frame_difference", number(r.max_frame_difference)},
+          {"max_form_difference", json_number(r.max_form_difference)},
+          {"max_frame_difference", json_number(r.max_frame_difference)},
           {"fp32_drift", figures_json(r.fp32_drift)},
           {"fp16_drift", figures_json(r.fp16_drift)}};
 }

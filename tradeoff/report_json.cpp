@@ -1,6 +1,7 @@
 // The sweep as JSON, and back.
 #include <cmath>
 
+#include "report/json_number.h"
 #include "tradeoff/report.h"
 
 namespace shadecheck::tradeoff {
@@ -9,19 +10,8 @@ namespace {
 
 using nlohmann::json;
 
-// Figures that are not finite are written as strings, as the check's JSON does.
-json number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return v;
-}
-
-double read_number(const json& j) {
-  if (j.is_number()) return j.get<double>();
-  if (j == "inf") return INFINITY;
-  if (j == "-inf") return -INFINITY;
-  return NAN;
-}
+using report::json_number;
+using report::read_json_number;
 
 json spirv_opt(ProgramForm form) {
   if (form == ProgramForm::Source) return nullptr;
@@ -50,19 +40,19 @@ json point_json(const Point& p) {
     j["failure"] = p.failure;
     return j;
   }
-  j["mean_abs_error"] = number(p.error.mean_abs);
-  j["max_abs_error"] = number(p.error.max_abs);
-  j["p99_abs_error"] = number(p.error.p99_abs);
-  j["share_over_one_step"] = number(p.error.share_over_one_step);
-  j["max_8bit_steps"] = number(p.error.max_abs * 255.0);
+  j["mean_abs_error"] = json_number(p.error.mean_abs);
+  j["max_abs_error"] = json_number(p.error.max_abs);
+  j["p99_abs_error"] = json_number(p.error.p99_abs);
+  j["share_over_one_step"] = json_number(p.error.share_over_one_step);
+  j["max_8bit_steps"] = json_number(p.error.max_abs * 255.0);
   j["pixels_compared"] = p.error.compared;
   j["coverage_mismatches"] = p.error.coverage_mismatches;
-  j["ms_per_frame"] = number(p.timing.median_ms);
-  j["ms_spread"] = number(p.timing.spread_ms);
-  j["ms_min"] = number(p.timing.min_ms);
-  j["ms_first_frame"] = number(p.timing.first_frame_ms);
-  j["cpu_ms_per_frame"] = number(p.timing.cpu_median_ms);
-  j["cpu_ms_spread"] = number(p.timing.cpu_spread_ms);
+  j["ms_per_frame"] = json_number(p.timing.median_ms);
+  j["ms_spread"] = json_number(p.timing.spread_ms);
+  j["ms_min"] = json_number(p.timing.min_ms);
+  j["ms_first_frame"] = json_number(p.timing.first_frame_ms);
+  j["cpu_ms_per_frame"] = json_number(p.timing.cpu_median_ms);
+  j["cpu_ms_spread"] = json_number(p.timing.cpu_spread_ms);
   j["frames_timed"] = p.timing.frames;
   j["fragments"] = p.fragments;
   j["verdict"] = p.verdict.empty() ? json(nullptr) : json(p.verdict);
@@ -78,9 +68,9 @@ json fit_json(const SlopeFit& f) {
           {"canvas", f.series.canvas},
           {"program_form", f.series.form == ProgramForm::Source ? "source" : "ported"},
           {"metric", to_string(f.metric)},
-          {"slope", number(f.slope)},
-          {"intercept", number(f.intercept)},
-          {"r2", number(f.r2)},
+          {"slope", json_number(f.slope)},
+          {"intercept", json_number(f.intercept)},
+          {"r2", json_number(f.r2)},
           {"points", f.points},
           {"first_below_one_step",
            f.first_below_one_step > 0 ? json(f.first_below_one_step) : json(nullptr)}};
@@ -162,18 +152,18 @@ std::optional<std::vector<Point>> points_from_json(const json& doc, std::string&
     if (p.measured) {
       for (const char* key : {"mean_abs_error", "max_abs_error", "p99_abs_error", "ms_per_frame"})
         if (!j.contains(key)) return bad(key);
-      p.error.mean_abs = read_number(j["mean_abs_error"]);
-      p.error.max_abs = read_number(j["max_abs_error"]);
-      p.error.p99_abs = read_number(j["p99_abs_error"]);
-      p.error.share_over_one_step = read_number(j.value("share_over_one_step", json(0.0)));
+      p.error.mean_abs = read_json_number(j["mean_abs_error"]);
+      p.error.max_abs = read_json_number(j["max_abs_error"]);
+      p.error.p99_abs = read_json_number(j["p99_abs_error"]);
+      p.error.share_over_one_step = read_json_number(j.value("share_over_one_step", json(0.0)));
       p.error.compared = j.value("pixels_compared", std::size_t{0});
       p.error.coverage_mismatches = j.value("coverage_mismatches", std::size_t{0});
-      p.timing.median_ms = read_number(j["ms_per_frame"]);
-      p.timing.spread_ms = read_number(j.value("ms_spread", json(0.0)));
-      p.timing.first_frame_ms = read_number(j.value("ms_first_frame", json(0.0)));
-      p.timing.min_ms = read_number(j.value("ms_min", json(0.0)));
-      p.timing.cpu_median_ms = read_number(j.value("cpu_ms_per_frame", json(0.0)));
-      p.timing.cpu_spread_ms = read_number(j.value("cpu_ms_spread", json(0.0)));
+      p.timing.median_ms = read_json_number(j["ms_per_frame"]);
+      p.timing.spread_ms = read_json_number(j.value("ms_spread", json(0.0)));
+      p.timing.first_frame_ms = read_json_number(j.value("ms_first_frame", json(0.0)));
+      p.timing.min_ms = read_json_number(j.value("ms_min", json(0.0)));
+      p.timing.cpu_median_ms = read_json_number(j.value("cpu_ms_per_frame", json(0.0)));
+      p.timing.cpu_spread_ms = read_json_number(j.value("cpu_ms_spread", json(0.0)));
       p.timing.frames = j.value("frames_timed", std::size_t{0});
       p.fragments = j.value("fragments", std::size_t{0});
       const json verdict = j.value("verdict", json(nullptr));
