@@ -24,7 +24,6 @@ std::string_view to_string(Verdict verdict) {
     case Verdict::Timeout: return "timeout";
     case Verdict::Crashed: return "crashed";
     case Verdict::OutOfMemory: return "out-of-memory";
-    case Verdict::InvalidProgram: return "invalid-program";
     case Verdict::PortFailed: return "port-failed";
     case Verdict::FailVsOriginal: return "fail-vs-original";
   }

@@ -16,7 +16,7 @@ namespace shadecheck::check {
 // Unbounded: every value with a finite bound is within it, but some bound is infinite or NaN, so
 // those values cannot be judged: not a pass.
 enum class Verdict { Pass, FailTolerance, FailCoverage, FailVertex, Unbounded, BackendError, Timeout, Crashed, OutOfMemory,
-                     InvalidProgram, PortFailed, FailVsOriginal };
+                     PortFailed, FailVsOriginal };
 
 std::string_view to_string(Verdict verdict);
 bool is_failure(Verdict verdict);

@@ -19,6 +19,7 @@ json figures_json(const ErrorFigures& f) {
   return {{"pixels_compared", f.compared},
           {"nonfinite_pixels", f.nonfinite},
           {"pixels_without_stable_value", f.no_value},
+          {"visibly_different", f.visibly_different},
           {"max_abs_error", json_number(f.max_abs_error)},
           {"mean_abs_error", json_number(f.mean_abs_error)}};
 }

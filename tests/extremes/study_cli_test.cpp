@@ -110,6 +110,9 @@ void translation_1e7_loses_the_colour_and_camera_relative_positions_give_it_back
     const double after = number(c["robust"]["backends"][i]["vs_stable_reference"]["max_abs_error"]);
     EXPECT_GT(before, 0.02) << c["backends"][i]["backend"];  // several 8-bit steps
     EXPECT_LT(after, before / 1000) << c["backends"][i]["backend"];
+    // Visibly: thousands of pixels more than half an 8-bit step off, and none once robust.
+    EXPECT_GT(c["backends"][i]["vs_stable_reference"]["visibly_different"].get<int>(), 1000);
+    EXPECT_EQ(c["robust"]["backends"][i]["vs_stable_reference"]["visibly_different"], 0);
   }
   // The double reference itself is stable there: world and camera-relative agree.
   EXPECT_EQ(c["reference"]["unstable_pixels"], 0);
