@@ -72,6 +72,8 @@ double quantise_depth(double z, DepthFormat format) {
 Rasterizer::Rasterizer(const RasterizerOptions& options) : options_(options) { clear(); }
 
 void Rasterizer::reset(const RasterizerOptions& options) {
+  // Another canvas shape, even of as many pixels, puts the last draw's rectangle elsewhere.
+  if (options.width != options_.width || options.height != options_.height) hits_.clear();
   options_ = options;
   clear();
 }

@@ -279,5 +279,78 @@ TEST(ReferenceRasterizer, BackFacesAreNotCulledByDefaultAndBadInputIsReported) {
   EXPECT_NE(r.messages()[0].find("non-finite"), std::string::npos);
 }
 
+// llvmpipe's rule as lp_setup_tri.c states it, one pixel at a time: snap to 1/256, orient
+// counter-clockwise, a pixel centre is inside when all three biased half-edge functions are > 0.
+bool llvmpipe_covers(const std::vector<glm::dvec2>& tri, int px, int py) {
+  std::int64_t x[3], y[3];
+  for (int k = 0; k < 3; ++k) {
+    // The window coordinate the rasterizer sees is the float it computes from clip space; these
+    // points are exact in float at multiples of 1/256 within the canvas.
+    x[k] = static_cast<std::int64_t>(std::nearbyint((tri[static_cast<std::size_t>(k)].x - 0.5) * 256.0));
+    y[k] = static_cast<std::int64_t>(std::nearbyint((tri[static_cast<std::size_t>(k)].y - 0.5) * 256.0));
+  }
+  const std::int64_t area = (x[0] - x[1]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[0] - y[1]);
+  if (area == 0) return false;
+  if (area < 0) {
+    std::swap(x[0], x[1]);
+    std::swap(y[0], y[1]);
+  }
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    const std::int64_t dcdx = y[i] - y[j], dcdy = x[i] - x[j];
+    std::int64_t c = dcdx * x[i] - dcdy * y[i];
+    if (dcdx < 0 || (dcdx == 0 && dcdy > 0)) c += 1;
+    if (c - dcdx * (std::int64_t{px} << 8) + dcdy * (std::int64_t{py} << 8) <= 0) return false;
+  }
+  return true;
+}
+
+TEST(ReferenceRasterizer, EdgeFunctionRunsAreThePixelsTheHalfEdgeTestAccepts) {
+  // The rasterizer finds each row's run by division; here every pixel is tested on its own, for
+  // triangles of every orientation, thin slivers included. Inside the canvas, so that nothing
+  // is clipped (a clipped triangle is drawn as other, snapped, triangles).
+  const int size = 32;
+  std::uint32_t state = 2024;
+  auto coordinate = [&]() {  // multiples of 1/256 in [0, 32): exact in float, in clip space too
+    state = state * 1664525u + 1013904223u;
+    return static_cast<double>(state >> 19) / 256.0;
+  };
+  int covered = 0;
+  for (int t = 0; t < 400; ++t) {
+    std::vector<glm::dvec2> tri = {{coordinate(), coordinate()}, {coordinate(), coordinate()}, {coordinate(), coordinate()}};
+    if (t % 4 == 0) tri[2] = tri[0] + (tri[1] - tri[0]) * 0.5 + glm::dvec2(0.0, 1.0 / 256.0);  // a sliver
+    if (t % 4 == 1)  // vertices on pixel centres: edges through other centres, where the fill rule decides
+      for (auto& v : tri) v = glm::floor(v / 4.0) * 4.0 + 0.5;
+    const Rasterizer r = draw_window(CoverageRule::EdgeFunction, tri, size);
+    for (int py = 0; py < size; ++py)
+      for (int px = 0; px < size; ++px) {
+        const bool expected = llvmpipe_covers(tri, px, py);
+        covered += expected;
+        ASSERT_EQ(r.hit(px, py).fragments, expected ? 1 : 0) << "triangle " << t << " pixel " << px << "," << py;
+      }
+  }
+  EXPECT_GT(covered, 10000);  // the triangles do cover pixels
+}
+
+TEST(ReferenceRasterizer, ResetToAnotherShapeOfAsManyPixelsLeavesNothingBehind) {
+  // clear() resets only the rectangle the last draw wrote: after 16 x 4 becomes 4 x 16 that
+  // rectangle is elsewhere, and no hit of the old draw may survive.
+  Rasterizer r(llvmpipe_rasterizer(16, 4));
+  r.draw(from_window({{0.0, 0.0}, {16.0, 0.0}, {16.0, 4.0}, {0.0, 0.0}, {16.0, 4.0}, {0.0, 4.0}}, 16, 4),
+         std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5});
+  ASSERT_GE(r.hit(15, 3).triangle, 0);
+  r.reset(llvmpipe_rasterizer(4, 16));
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 4; ++x) {
+      EXPECT_EQ(r.hit(x, y).triangle, -1) << x << "," << y;
+      EXPECT_EQ(r.hit(x, y).fragments, 0) << x << "," << y;
+    }
+  // And a redraw at the same shape clears what the draw before it wrote.
+  r.draw(from_window({{0.0, 0.0}, {4.0, 0.0}, {4.0, 16.0}}, 4, 16), std::vector<std::uint32_t>{0, 1, 2});
+  r.clear();
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 4; ++x) EXPECT_EQ(r.hit(x, y).fragments, 0) << x << "," << y;
+}
+
 }  // namespace
 }  // namespace shadecheck::reference
