@@ -82,11 +82,16 @@ void expect_interrupted_run_leaves_the_previous_report(int signal, const char* n
   const std::string index_before = read_file(report + "/index.md");
   const std::string json_before = read_file(json);
   ASSERT_FALSE(index_before.empty());
-  // The looping program keeps the run busy; the signal arrives half way through it.
+  // The looping program keeps the run busy; the signal arrives half way through it: once the
+  // check has forked its first child (so it is past start-up, which a sanitizer build on a busy
+  // machine can stretch beyond any fixed delay), or after 30 s at the latest.
   const std::string err = dir + "/stderr";
-  const std::string command = std::string("cd " SHADECHECK_SOURCE_DIR " && timeout --preserve-status -s ") + name +
-                              " 1.5 " SHADECHECK_CLI " check tests/check_cases/looping --backend llvmpipe --timeout 30 "
-                              "--report " + report + " --json " + json + " 2>" + err;
+  const std::string command = std::string("cd " SHADECHECK_SOURCE_DIR " && { " SHADECHECK_CLI
+                                          " check tests/check_cases/looping --backend llvmpipe --timeout 30 --report ") +
+                              report + " --json " + json + " 2>" + err +
+                              " & pid=$!; i=0; while [ $i -lt 600 ] && [ -z \"$(cat /proc/$pid/task/$pid/children "
+                              "2>/dev/null)\" ]; do sleep 0.05; i=$((i + 1)); done; sleep 0.5; kill -s " + name +
+                              " $pid; wait $pid; }";
   const int status = std::system(command.c_str());
   EXPECT_EQ(WEXITSTATUS(status), 128 + signal);
   EXPECT_NE(read_file(err).find("interrupted; nothing was written"), std::string::npos) << read_file(err);
