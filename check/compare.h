@@ -68,6 +68,7 @@ struct FrameImages {
   reference::ToleranceImage* bounds = nullptr;
   std::vector<float>* reference_rgba = nullptr;
   std::vector<float>* error = nullptr;
+  std::vector<std::size_t>* beyond = nullptr;  // the pixels (y * width + x) beyond their bound, ascending
 };
 
 // The pixels' figures of compare_frame() above given evaluate()'s exact and modelled images and

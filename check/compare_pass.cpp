@@ -38,6 +38,7 @@ struct Share {
   double largest_bound = -1.0;
   std::size_t largest_index = std::numeric_limits<std::size_t>::max();
   glm::ivec2 largest_pixel{-1, -1};
+  std::vector<std::size_t> beyond;  // pixels beyond their bound (few, or none, in a frame that passes)
   std::vector<PixelAnswer> row;
 };
 
@@ -134,7 +135,7 @@ struct Pass {
         s.worst = {x, y, c, observed, exact, bound};
       }
     }
-    s.vs_exact.end_value();
+    if (s.vs_exact.end_value()) s.beyond.push_back(index);
     s.vs_model.end_value();
     s.model_exact.end_value();
   }
@@ -152,6 +153,7 @@ void merge(Share& into, const Share& from) {
     into.worst_index = from.worst_index;
     into.worst = from.worst;
   }
+  into.beyond.insert(into.beyond.end(), from.beyond.begin(), from.beyond.end());
   into.max_bound = glm::max(into.max_bound, from.max_bound);
   if (from.largest_bound > into.largest_bound ||
       (from.largest_bound == into.largest_bound && from.largest_index < into.largest_index)) {
@@ -166,6 +168,7 @@ void merge(Share& into, const Share& from) {
 Comparison compare_pixels(const runner::FrameResult& frame, const reference::FrameReference& reference,
                           const FrameImages& images, unsigned threads) {
   Comparison out;
+  if (images.beyond) images.beyond->clear();
   const std::size_t pixels = static_cast<std::size_t>(reference.width()) * static_cast<std::size_t>(reference.height());
   if (frame.width != reference.width() || frame.height != reference.height() || frame.rgba.size() < pixels * 4) {
     out.coverage_mismatches = pixels;  // a frame of another size matches nothing
@@ -211,6 +214,10 @@ Comparison compare_pixels(const runner::FrameResult& frame, const reference::Fra
   if (images.bounds) {
     images.bounds->max_bound = s.max_bound;
     images.bounds->worst_pixel = s.largest_pixel;
+  }
+  if (images.beyond) {  // the threads took rows in blocks: back into scan order
+    *images.beyond = s.beyond;
+    std::sort(images.beyond->begin(), images.beyond->end());
   }
   return out;
 }

@@ -57,12 +57,14 @@ class StatsBuilder {
       else if (err > bound) over_ = true;
     }
   }
-  // Call once per value after its channels.
-  void end_value() {
+  // Call once per value after its channels. Returns whether the value was beyond its bound.
+  bool end_value() {
+    const bool over = over_;
     ++stats_.count;
     if (over_) ++stats_.beyond_bound;
     if (unbounded_) ++stats_.unbounded;
     over_ = unbounded_ = false;
+    return over;
   }
   // Adds `other`'s values to this builder's.
   void merge(const StatsBuilder& other) {

@@ -75,27 +75,6 @@ std::optional<std::string> diagnose(const ProgramPlan& plan, const runner::Frame
 // Threads for the one pass over a frame: every core (the pass's rows are independent).
 unsigned pass_threads() { return std::clamp(std::thread::hardware_concurrency(), 1U, 16U); }
 
-// The pixels the pass found beyond their bound, from the images it left: the backend's value
-// against the exact one (as float) and the bound. The margin keeps a pixel the pass passed,
-// by less than the float rounding of its exact value, from counting as beyond here.
-std::vector<std::size_t> pixels_beyond(const runner::FrameResult& frame, const std::vector<float>& exact_rgba,
-                                       const reference::ToleranceImage& bounds) {
-  std::vector<std::size_t> beyond;
-  for (std::size_t i = 0; i < bounds.bound.size() && 4 * i + 3 < frame.rgba.size(); ++i) {
-    const float* b = frame.rgba.data() + 4 * i;
-    const float* e = exact_rgba.data() + 4 * i;
-    if (b[3] == kCoverageSentinelAlpha) continue;
-    for (int c = 0; c < 4; ++c) {
-      const double err = std::fabs(static_cast<double>(b[c]) - static_cast<double>(e[c]));
-      if (err > bounds.bound[i][c] + 0x1p-23 * std::fabs(static_cast<double>(e[c]))) {
-        beyond.push_back(i);
-        break;
-      }
-    }
-  }
-  return beyond;
-}
-
 }  // namespace
 
 void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, const runner::BackendInfo& info,
@@ -126,18 +105,17 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   run.reference_setup_ms = ms_since(start);
   const auto pass_start = std::chrono::steady_clock::now();
   // No thread of the pass outlives it, so a caller may fork afterwards.
-  run.comparison =
-      compare_pixels(frame, buffers.frame, FrameImages{&buffers.bounds, &run.reference_rgba, &run.error}, pass_threads());
+  std::vector<std::size_t> beyond;
+  const FrameImages images{&buffers.bounds, &run.reference_rgba, &run.error, &beyond};
+  run.comparison = compare_pixels(frame, buffers.frame, images, pass_threads());
   run.reference_pass_ms = ms_since(pass_start);
   run.reference_ms = ms_since(start);
   // Where the backend is beyond the bound at a pixel whose two nearest fragments it cannot order
   // in depth, it may have kept the other one: the pass again with that one there. Only a frame
   // that would fail pays for it, and its timing stays the first pass's.
   if (run.comparison.pixels.beyond_bound > 0) {
-    const auto beyond = pixels_beyond(frame, run.reference_rgba, buffers.bounds);
     if (const std::size_t ties = buffers.frame.take_rivals(beyond); ties > 0) {
-      run.comparison = compare_pixels(frame, buffers.frame,
-                                      FrameImages{&buffers.bounds, &run.reference_rgba, &run.error}, pass_threads());
+      run.comparison = compare_pixels(frame, buffers.frame, images, pass_threads());
       run.comparison.depth_order_ties = ties;
     }
   }
