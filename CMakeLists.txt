@@ -9,6 +9,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The reference models each IEEE operation of the shaders it checks: a fused multiply-add rounds
+# once where the equations round twice. GCC contracts by default in C++, and the batch loops are
+# also compiled for x86-64-v4, which has FMA (reference/batch.h).
+add_compile_options(-ffp-contract=off)
 
 option(SHADECHECK_WERROR "Treat warnings as errors" ON)
 option(SHADECHECK_TESTS "Build the tests" ON)

@@ -2,6 +2,7 @@
 // rows shared among threads. Same figures as compare_frame() over whole images (compare.cpp).
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <system_error>
 #include <thread>
@@ -16,13 +17,16 @@ namespace shadecheck::check {
 namespace {
 
 using detail::StatsBuilder;
-using reference::PixelAnswer;
+using reference::Batch;
+using reference::BatchBits;
+using reference::BatchFloat;
+using reference::Floats16;
+using reference::kBatch;
+using reference::RowAnswers;
 
 // Rows go to threads in blocks of this many, round robin: the drawn part of a frame is a band
 // in the middle, which halves would split unevenly.
 constexpr int kRowsPerBlock = 8;
-
-double max_channel(const glm::dvec4& v) { return std::max({v.x, v.y, v.z, v.w}); }
 
 // One thread's part of the figures. Indices are positions in scan order (rows from the bottom,
 // then x, then channel), so that merged ties go where a single sequential scan would put them.
@@ -31,6 +35,7 @@ struct Share {
   StatsBuilder vs_exact{true}, vs_model{false}, model_exact{false};
   std::size_t compared = 0, mismatches = 0;
   std::array<double, 4> signed_sum{};
+  Batch signed_lanes[4]{}, max_bound_lanes[4]{};  // the batches' parts, folded in by run()
   double worst_ratio = -1.0;
   std::size_t worst_index = std::numeric_limits<std::size_t>::max();
   WorstPixel worst;
@@ -39,8 +44,102 @@ struct Share {
   std::size_t largest_index = std::numeric_limits<std::size_t>::max();
   glm::ivec2 largest_pixel{-1, -1};
   std::vector<std::size_t> beyond;  // pixels beyond their bound (few, or none, in a frame that passes)
-  std::vector<PixelAnswer> row;
+  RowAnswers row;
 };
+
+// Where one row's figures go: the frame's row and the report's images' rows.
+struct RowPointers {
+  const float* backend;
+  glm::dvec4* bound;  // each may be null: that image is not wanted
+  float* rgba;
+  float* error;
+};
+
+void update_worst(Share& s, double observed, double exact, double bound, int x, int y, int c, std::size_t index) {
+  const double err = std::fabs(observed - exact);
+  const double scale = std::max(bound, 1e-30);
+  // Most pixels are far from the worst so far: err < worst * scale / 2 (a margin far beyond
+  // the rounding of the product) means err / scale < worst, so the division cannot win.
+  if (2.0 * err < s.worst_ratio * scale) return;
+  const double ratio = std::isnan(err) ? std::numeric_limits<double>::infinity() : err / scale;
+  if (ratio > s.worst_ratio) {
+    s.worst_ratio = ratio;
+    s.worst_index = index * 4 + static_cast<std::size_t>(c);
+    s.worst = {x, y, c, observed, exact, bound};
+  }
+}
+
+void update_largest(Share& s, double largest, int x, int y, std::size_t index) {
+  if (largest > s.largest_bound) {
+    s.largest_bound = largest;
+    s.largest_index = index;
+    s.largest_pixel = glm::ivec2(x, y);
+  }
+}
+
+// One pixel the reference covers and the backend drew.
+void judge_pixel(Share& s, const RowAnswers& a, std::size_t x, const float* backend, int y, std::size_t index) {
+  ++s.compared;
+  for (int c = 0; c < 4; ++c) {
+    const auto i = static_cast<std::size_t>(c);
+    const double observed = backend[c];
+    const double exact = a.exact(i)[x], bound = a.bound(i)[x], modeled = a.modeled(i)[x];
+    s.vs_exact.add_as<true, true>(c, observed, exact, bound);
+    s.vs_model.add_as<false, true>(c, observed, modeled, bound);
+    s.model_exact.add_as<false, true>(c, modeled, exact, bound);
+    s.signed_sum[i] += observed - exact;
+    update_worst(s, observed, exact, bound, static_cast<int>(x), y, c, index);
+  }
+  if (s.vs_exact.end_value()) s.beyond.push_back(index);
+  s.vs_model.end_value();
+  s.model_exact.end_value();
+}
+
+// Any pixel, one at a time: the reference's coverage against the backend's.
+void judge_one(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t index, const RowPointers& row,
+               const glm::vec4& clear) {
+  const float* backend = row.backend + 4 * x;
+  const bool drawn = backend[3] != kCoverageSentinelAlpha;
+  if (!a.covered()[x]) {
+    if (row.bound) row.bound[x] = glm::dvec4(0.0);
+    if (row.rgba)
+      for (int c = 0; c < 4; ++c) row.rgba[4 * x + static_cast<std::size_t>(c)] = clear[c];
+    float error = 0.0F;
+    if (drawn) {
+      ++s.mismatches;
+      error = std::numeric_limits<float>::infinity();  // the heatmap's coverage colour
+    }
+    if (row.error) row.error[x] = error;
+    return;
+  }
+  const glm::dvec4 bound(a.bound(0)[x], a.bound(1)[x], a.bound(2)[x], a.bound(3)[x]);
+  if (row.bound) row.bound[x] = bound;
+  if (row.rgba)
+    for (std::size_t c = 0; c < 4; ++c) row.rgba[4 * x + c] = static_cast<float>(a.exact(c)[x]);
+  // The bounds' figures cover what the reference draws, as tolerance() does.
+  for (int c = 0; c < 4; ++c)  // glm::max's (m < b) ? b : m, without its calls
+    s.max_bound[c] = s.max_bound[c] < bound[c] ? bound[c] : s.max_bound[c];
+  update_largest(s, std::max({bound.x, bound.y, bound.z, bound.w}), static_cast<int>(x), y, index);
+  float error = 0.0F;
+  if (!drawn) {
+    ++s.mismatches;
+    error = std::numeric_limits<float>::infinity();
+  } else {
+    judge_pixel(s, a, x, backend, y, index);
+    for (std::size_t c = 0; c < 3; ++c)
+      error = std::max(error, static_cast<float>(std::fabs(backend[c] - a.exact(c)[x])));
+  }
+  if (row.error) row.error[x] = error;
+}
+
+// The batched pass, once per instruction set (reference/batch.h).
+#define SHADECHECK_BATCH_KERNEL "check/judge_batch.inc"
+#include "reference/batch_copies.inc"
+
+void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const RowPointers& row, const glm::vec4& clear) {
+  if (reference::has_x86_64_v4()) x86_64_v4::judge_row(s, a, y, first, row, clear);
+  else baseline::judge_row(s, a, y, first, row, clear);
+}
 
 struct Pass {
   const runner::FrameResult& frame;
@@ -51,7 +150,6 @@ struct Pass {
   void run(Share& share, unsigned thread) const {
     const int width = reference.width(), height = reference.height();
     const auto w = static_cast<std::size_t>(width);
-    share.row.resize(w);
     // Where nothing is drawn: the clear colour, a zero bound, no error (glClear is exact).
     const glm::vec4 clear(reference.clear_color());
     for (int block = static_cast<int>(thread); block * kRowsPerBlock < height; block += static_cast<int>(threads)) {
@@ -59,85 +157,21 @@ struct Pass {
       for (int y = block * kRowsPerBlock; y < last; ++y) {
         reference.row(y, share.row);
         const std::size_t first = static_cast<std::size_t>(y) * w;
-        const float* backend_row = frame.rgba.data() + first * 4;
-        glm::dvec4* bound_row = images.bounds ? images.bounds->bound.data() + first : nullptr;
-        float* rgba_row = images.reference_rgba ? images.reference_rgba->data() + first * 4 : nullptr;
-        float* error_row = images.error ? images.error->data() + first : nullptr;
-        for (std::size_t x = 0; x < w; ++x) {
-          const PixelAnswer& a = share.row[x];
-          const float* backend = backend_row + 4 * x;
-          const bool drawn = backend[3] != kCoverageSentinelAlpha;
-          if (!a.covered) {
-            if (bound_row) bound_row[x] = glm::dvec4(0.0);
-            if (rgba_row)
-              for (std::size_t c = 0; c < 4; ++c) rgba_row[4 * x + c] = glm::value_ptr(clear)[c];
-            float error = 0.0F;
-            if (drawn) {
-              ++share.mismatches;
-              error = std::numeric_limits<float>::infinity();  // the heatmap's coverage colour
-            }
-            if (error_row) error_row[x] = error;
-            continue;
-          }
-          const double* exact = glm::value_ptr(a.exact);
-          const double* bound = glm::value_ptr(a.bound);
-          if (bound_row) bound_row[x] = a.bound;
-          if (rgba_row)
-            for (std::size_t c = 0; c < 4; ++c) rgba_row[4 * x + c] = static_cast<float>(exact[c]);
-          const std::size_t index = first + x;
-          // The bounds' figures cover what the reference draws, as tolerance() does.
-          double* max_bound = glm::value_ptr(share.max_bound);
-          for (std::size_t c = 0; c < 4; ++c)  // glm::max's (m < b) ? b : m, without its calls
-            max_bound[c] = max_bound[c] < bound[c] ? bound[c] : max_bound[c];
-          if (max_channel(a.bound) > share.largest_bound) {
-            share.largest_bound = max_channel(a.bound);
-            share.largest_index = index;
-            share.largest_pixel = glm::ivec2(static_cast<int>(x), y);
-          }
-          float error = 0.0F;
-          if (!drawn) {
-            ++share.mismatches;
-            error = std::numeric_limits<float>::infinity();
-          } else {
-            judge_pixel(share, a, backend, static_cast<int>(x), y, index);
-            for (int c = 0; c < 3; ++c)
-              error = std::max(error, static_cast<float>(std::fabs(backend[c] - exact[c])));
-          }
-          if (error_row) error_row[x] = error;
-        }
+        const RowPointers row{frame.rgba.data() + first * 4,
+                              images.bounds ? images.bounds->bound.data() + first : nullptr,
+                              images.reference_rgba ? images.reference_rgba->data() + first * 4 : nullptr,
+                              images.error ? images.error->data() + first : nullptr};
+        judge_row(share, share.row, y, first, row, clear);
       }
     }
-  }
-
-  static void judge_pixel(Share& s, const PixelAnswer& a, const float* backend, int x, int y, std::size_t index) {
-    ++s.compared;
-    // Channels through pointers: glm's operator[] tests the index in a switch.
-    const double* exact4 = glm::value_ptr(a.exact);
-    const double* modeled4 = glm::value_ptr(a.modeled);
-    const double* bound4 = glm::value_ptr(a.bound);
-    for (int c = 0; c < 4; ++c) {
-      const auto i = static_cast<std::size_t>(c);
-      const double observed = backend[c];
-      const double exact = exact4[i], bound = bound4[i], modeled = modeled4[i];
-      s.vs_exact.add_as<true, true>(c, observed, exact, bound);
-      s.vs_model.add_as<false, true>(c, observed, modeled, bound);
-      s.model_exact.add_as<false, true>(c, modeled, exact, bound);
-      s.signed_sum[static_cast<std::size_t>(c)] += observed - exact;
-      const double err = std::fabs(observed - exact);
-      const double scale = std::max(bound, 1e-30);
-      // Most pixels are far from the worst so far: err < worst * scale / 2 (a margin far beyond
-      // the rounding of the product) means err / scale < worst, so the division cannot win.
-      if (2.0 * err < s.worst_ratio * scale) continue;
-      const double ratio = std::isnan(err) ? std::numeric_limits<double>::infinity() : err / scale;
-      if (ratio > s.worst_ratio) {
-        s.worst_ratio = ratio;
-        s.worst_index = index * 4 + static_cast<std::size_t>(c);
-        s.worst = {x, y, c, observed, exact, bound};
+    // The batches' lanes into the figures.
+    for (StatsBuilder* b : {&share.vs_exact, &share.vs_model, &share.model_exact}) b->flush_lanes();
+    for (std::size_t c = 0; c < 4; ++c)
+      for (int i = 0; i < kBatch; ++i) {
+        share.signed_sum[c] += share.signed_lanes[c][i];
+        const double b = share.max_bound_lanes[c][i];
+        share.max_bound[static_cast<int>(c)] = share.max_bound[static_cast<int>(c)] < b ? b : share.max_bound[static_cast<int>(c)];
       }
-    }
-    if (s.vs_exact.end_value()) s.beyond.push_back(index);
-    s.vs_model.end_value();
-    s.model_exact.end_value();
   }
 };
 

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "check/compare.h"
+#include "reference/batch.h"
 
 namespace shadecheck::check::detail {
 
@@ -57,6 +58,39 @@ class StatsBuilder {
       else if (err > bound) over_ = true;
     }
   }
+  // What the batched pass (check/judge_batch.inc) gathers in lanes until flush_lanes(): per
+  // channel the sum and the maximum of the errors, and the largest error in ULPs.
+  struct Lanes {
+    reference::Batch sum[4]{}, max[4]{};  // C arrays: see reference/batch.h
+    reference::Batch max_ulp{};
+  };
+  Lanes& lanes() { return lanes_; }
+  // A channel's histogram row (detailed builders), for the batched pass's counts.
+  std::uint32_t* histogram(std::size_t channel) { return (*histogram_)[channel].data(); }
+  // end_value() for `values` values at once, each with all four channels added: `beyond` of
+  // them beyond their bound, `unbounded` with a channel that has none.
+  void count_values(std::size_t values, std::size_t beyond, std::size_t unbounded) {
+    stats_.count += values;
+    stats_.beyond_bound += beyond;
+    stats_.unbounded += unbounded;
+    for (auto& n : n_) n += values;
+  }
+  // Folds what the lanes gathered into the figures (before merge() or finish()).
+  void flush_lanes() {
+    for (std::size_t c = 0; c < 4; ++c) {
+      for (int i = 0; i < reference::kBatch; ++i) {
+        sum_[c] += lanes_.sum[c][i];
+        stats_.max_abs[c] = std::max(stats_.max_abs[c], lanes_.max[c][i]);
+      }
+    }
+    for (int i = 0; i < reference::kBatch; ++i) stats_.max_ulp = std::max(stats_.max_ulp, lanes_.max_ulp[i]);
+    lanes_ = Lanes{};
+  }
+
+  // bin_of()'s histogram: 32 bins per octave from 2^-60 to 2^20, one for zero, one for overflow.
+  static constexpr int kMinExponent = -60, kMaxExponent = 20, kPerOctave = 32;
+  static constexpr std::size_t kBins = (kMaxExponent - kMinExponent) * kPerOctave + 2;
+
   // Call once per value after its channels. Returns whether the value was beyond its bound.
   bool end_value() {
     const bool over = over_;
@@ -95,8 +129,6 @@ class StatsBuilder {
  private:
   // The 99th percentile comes from a histogram with 32 bins per octave (reported as its bin's
   // upper edge: never under-stated, over-stated by at most 1/32).
-  static constexpr int kMinExponent = -60, kMaxExponent = 20, kPerOctave = 32;
-  static constexpr std::size_t kBins = (kMaxExponent - kMinExponent) * kPerOctave + 2;  // + zero, + overflow
   using Histogram = std::array<std::array<std::uint32_t, kBins>, 4>;
 
   // err = 1.f * 2^E: octave E, and the fraction's top five bits split it into 32 equal bins.
@@ -126,6 +158,7 @@ class StatsBuilder {
   ErrorStats stats_;
   std::unique_ptr<Histogram> histogram_;
   std::array<double, 4> sum_{};
+  Lanes lanes_;
   std::array<std::size_t, 4> n_{};
   bool over_ = false, unbounded_ = false;
   bool detailed_ = true, judged_ = true;

@@ -2,6 +2,7 @@
 # evaluation, tolerances). No GL header and no shader text: it evaluates the scene's model.
 add_library(shadecheck_reference
   analytic_sphere.cpp
+  batch.cpp
   clip.cpp
   evaluate.cpp
   frame_reference.cpp

@@ -1,7 +1,12 @@
 #include "reference/frame_reference.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <glm/gtc/type_ptr.hpp>
 
+#include "reference/batch.h"
 #include "reference/propagation.h"
 #include "reference/stage_inputs.h"
 #include "reference/stages.h"
@@ -17,7 +22,7 @@ using detail::upload;
 struct FrameReference::Stages {
   virtual ~Stages() = default;
   virtual void prepare_model(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host) = 0;
-  virtual void row(const Rasterizer& raster, int y, std::span<PixelAnswer> out) const = 0;
+  virtual void row(const Rasterizer& raster, int y, RowAnswers& out) const = 0;
 
   const scene::Scene* scene = nullptr;
   const scene::Mesh* mesh = nullptr;
@@ -48,6 +53,30 @@ detail::Varyings<TF> fragment_inputs(bool per_fragment, const FragmentWeights& w
   return in;
 }
 
+// How a per-vertex program's modelled colour is formed from the interpolated value: Mesa
+// interpolates in fp32 (or the Exact model in double), the fragment stage reads the value in its
+// own type (fp16: one more rounding), and RGBA32F stores it.
+enum class ColourRounding { Double, Float, FloatThenHalf };
+
+// What a per-vertex program's fragments read of their triangle, per channel, per source vertex.
+struct VertexColours {
+  std::array<std::array<double, 3>, 4> exact{};
+  std::array<std::array<double, 3>, 4> model{};  // the interpolation's operands, widened exactly
+};
+
+// The batched per-vertex fragments, once per instruction set (batch.h).
+#define SHADECHECK_BATCH_KERNEL "reference/per_vertex_batch.inc"
+#include "reference/batch_copies.inc"
+
+// A run of fragments of one triangle, x in [x0, x1) of row y, for a program whose fragment stage
+// passes v_Color through: ModelStages::row's per-fragment arithmetic, eight fragments at a time.
+void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours& colours, ColourRounding rounding,
+                    const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
+                    int x0, int x1, RowAnswers& out) {
+  if (has_x86_64_v4()) x86_64_v4::per_vertex_run(weights, colours, rounding, bounds, bounded, y, x0, x1, out);
+  else baseline::per_vertex_run(weights, colours, rounding, bounds, bounded, y, x0, x1, out);
+}
+
 // The model's stages in its number types: TV for the vertex stage, TF for the fragment stage
 // (evaluate.cpp's evaluate_in, one pixel at a time).
 template <class TV, class TF>
@@ -64,62 +93,59 @@ struct ModelStages final : FrameReference::Stages {
     fragment = detail::program<TF>(s, host, [](double x) { return upload<TF>(x); });
   }
 
-  void row(const Rasterizer& raster, int y, std::span<PixelAnswer> out) const override {
+  void row(const Rasterizer& raster, int y, RowAnswers& out) const override {
     const auto& hits = raster.hits();
     const auto& triangles = raster.triangles();
-    const std::size_t first_hit = static_cast<std::size_t>(y) * out.size();
+    const std::size_t width = static_cast<std::size_t>(raster.options().width);
+    out.resize(width);
+    const std::size_t first_hit = static_cast<std::size_t>(y) * width;
+    std::uint8_t* covered = out.covered();
     // A row crosses few triangles, each in a run of pixels: what a fragment reads of its
-    // triangle is gathered when the triangle changes, not at every pixel.
-    std::int32_t current = -1;
+    // triangle is gathered once per run, and a per-vertex program's run goes in batches.
     Triangle t;
+    std::int32_t current = -1;
     const double cy = y + 0.5;
-    for (std::size_t x = 0; x < out.size(); ++x) {
-      PixelAnswer& answer = out[x];
+    for (std::size_t x = 0; x < width;) {
       const std::int32_t hit = hits[first_hit + x].triangle;
-      if (hit < 0) {
-        answer.covered = false;
-        continue;
-      }
-      if (hit != current) {
-        current = hit;
-        gather(triangles[static_cast<std::size_t>(hit)], t);
-      }
-      const double cx = static_cast<double>(x) + 0.5;
-      const FragmentWeights w = t.weights.at(cx, cy);
-      if (exact_fragment.per_fragment) {
-        answer.exact = to_dvec4(detail::fragment_stage(
-            exact_fragment, fragment_inputs<double>(true, w, *t.exact_v[0], *t.exact_v[1], *t.exact_v[2])));
-        answer.modeled = stored(detail::fragment_stage(
-            fragment, fragment_inputs<TF>(true, w, *t.model_v[0], *t.model_v[1], *t.model_v[2])));
-      } else {  // the fragment stage passes v_Color through: interpolate()'s arithmetic, inlined
-        const auto& b = w.source;
-        const I b0 = static_cast<I>(b[0]), b1 = static_cast<I>(b[1]), b2 = static_cast<I>(b[2]);
-        Vec4<TF> modeled;
-        TF* m[4] = {&modeled.x, &modeled.y, &modeled.z, &modeled.w};
-        double* exact = glm::value_ptr(answer.exact);  // glm's operator[] tests the index in a switch
-        for (std::size_t c = 0; c < 4; ++c) {
-          const auto& e = t.exact_colour[c];
-          exact[c] = (b[0] * e[0] + b[1] * e[1]) + b[2] * e[2];
-          const auto& v = t.model_colour[c];
-          *m[c] = to<TF>(static_cast<double>((b0 * v[0] + b1 * v[1]) + b2 * v[2]));
+      std::size_t end = x + 1;
+      while (end < width && hits[first_hit + end].triangle == hit) ++end;
+      std::fill(covered + x, covered + end, hit >= 0 ? 1 : 0);
+      if (hit >= 0) {
+        if (hit != current) {
+          current = hit;
+          gather(triangles[static_cast<std::size_t>(hit)], t);
         }
-        answer.modeled = stored(modeled);
+        if (exact_fragment.per_fragment) {
+          for (std::size_t px = x; px < end; ++px) {
+            const double cx = static_cast<double>(px) + 0.5;
+            const FragmentWeights w = t.weights.at(cx, cy);
+            const glm::dvec4 exact = to_dvec4(detail::fragment_stage(
+                exact_fragment, fragment_inputs<double>(true, w, *t.exact_v[0], *t.exact_v[1], *t.exact_v[2])));
+            const glm::dvec4 modeled = stored(detail::fragment_stage(
+                fragment, fragment_inputs<TF>(true, w, *t.model_v[0], *t.model_v[1], *t.model_v[2])));
+            out.set(px, exact, modeled, bounds->bound_at(t.bounded, w, cx, cy));
+          }
+        } else {
+          per_vertex_run(t.weights, t.colours, kRounding, *bounds, t.bounded, y, static_cast<int>(x),
+                         static_cast<int>(end), out);
+        }
       }
-      answer.bound = bounds->bound_at(t.bounded, w, cx, cy);
-      answer.covered = true;
+      x = end;
     }
   }
 
  private:
   // interpolate<TF>'s arithmetic type: Mesa interpolates in fp32, Exact in double.
   using I = std::conditional_t<std::is_same_v<TF, double>, double, float>;
+  static constexpr ColourRounding kRounding = std::is_same_v<TF, double>  ? ColourRounding::Double
+                                              : std::is_same_v<TF, Half> ? ColourRounding::FloatThenHalf
+                                                                         : ColourRounding::Float;
 
   struct Triangle {
     detail::TriangleWeights weights;
     const detail::Varyings<double>* exact_v[3] = {};
     const detail::Varyings<TV>* model_v[3] = {};
-    std::array<std::array<double, 3>, 4> exact_colour{};  // per channel, per source vertex
-    std::array<std::array<I, 3>, 4> model_colour{};
+    VertexColours colours;
     detail::Propagation::TriangleVaryings bounded;
   };
 
@@ -132,8 +158,8 @@ struct ModelStages final : FrameReference::Stages {
       const double ev[4] = {e.color.x, e.color.y, e.color.z, e.color.w};
       const TV mv[4] = {m.color.x, m.color.y, m.color.z, m.color.w};
       for (std::size_t c = 0; c < 4; ++c) {
-        t.exact_colour[c][k] = ev[c];
-        t.model_colour[c][k] = static_cast<I>(as_double(mv[c]));
+        t.colours.exact[c][k] = ev[c];
+        t.colours.model[c][k] = static_cast<double>(static_cast<I>(as_double(mv[c])));
       }
     }
     bounds->gather(tri, t.bounded);
@@ -208,6 +234,6 @@ void FrameReference::prepare(const scene::Scene& scene, const scene::Mesh& mesh,
   raster_.draw(clip, mesh.indices);
 }
 
-void FrameReference::row(int y, std::span<PixelAnswer> out) const { stages_->row(raster_, y, out); }
+void FrameReference::row(int y, RowAnswers& out) const { stages_->row(raster_, y, out); }
 
 }  // namespace shadecheck::reference

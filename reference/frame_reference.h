@@ -14,6 +14,7 @@
 #pragma once
 
 #include <memory>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
@@ -25,13 +26,39 @@
 
 namespace shadecheck::reference {
 
-// One fragment's answers. Where nothing is drawn row() writes only `covered` (false): there the
-// framebuffer holds FrameReference::clear_color() exactly, in every model, and the bound is zero.
-struct PixelAnswer {
-  glm::dvec4 exact{0.0};    // the framebuffer in double
-  glm::dvec4 modeled{0.0};  // the same in the precision model, stored as RGBA32F
-  glm::dvec4 bound{0.0};    // |backend - exact| <= bound per channel
-  bool covered = false;
+// One row's answers, channel by channel (a structure of arrays, so that the comparison reads a
+// channel of eight pixels as one batch): the exact colour, the colour in the precision model as
+// RGBA32F stores it, and the derived bound, |backend - exact| <= bound per channel. Where nothing
+// is drawn row() writes only covered[x] = 0: there the framebuffer holds
+// FrameReference::clear_color() exactly, in every model, and the bound is zero.
+class RowAnswers {
+ public:
+  void resize(std::size_t width) {
+    width_ = width;
+    values_.resize(12 * width);
+    covered_.resize(width);
+  }
+  std::size_t width() const { return width_; }
+  double* exact(std::size_t channel) { return values_.data() + channel * width_; }
+  double* modeled(std::size_t channel) { return values_.data() + (4 + channel) * width_; }
+  double* bound(std::size_t channel) { return values_.data() + (8 + channel) * width_; }
+  const double* exact(std::size_t channel) const { return values_.data() + channel * width_; }
+  const double* modeled(std::size_t channel) const { return values_.data() + (4 + channel) * width_; }
+  const double* bound(std::size_t channel) const { return values_.data() + (8 + channel) * width_; }
+  std::uint8_t* covered() { return covered_.data(); }
+  const std::uint8_t* covered() const { return covered_.data(); }
+  void set(std::size_t x, const glm::dvec4& e, const glm::dvec4& m, const glm::dvec4& b) {
+    for (std::size_t c = 0; c < 4; ++c) {
+      exact(c)[x] = e[static_cast<int>(c)];
+      modeled(c)[x] = m[static_cast<int>(c)];
+      bound(c)[x] = b[static_cast<int>(c)];
+    }
+  }
+
+ private:
+  std::size_t width_ = 0;
+  std::vector<double> values_;
+  std::vector<std::uint8_t> covered_;
 };
 
 struct FrameSetup {
@@ -55,9 +82,9 @@ class FrameReference {
   int width() const { return width_; }
   int height() const { return height_; }
   const glm::dvec4& clear_color() const { return clear_color_; }
-  // Row y (GL window coordinates, 0 at the bottom) into out[0 .. width). Only reads what
-  // prepare() made, so several threads may read rows at once.
-  void row(int y, std::span<PixelAnswer> out) const;
+  // Row y (GL window coordinates, 0 at the bottom) into `out`, resized to width(). Only reads
+  // what prepare() made, so several threads may read rows at once.
+  void row(int y, RowAnswers& out) const;
 
   // Each mesh vertex's outputs, exact (as ReferenceImage::vertices), and their bounds as
   // transform feedback captures them (vertex_tolerance()).

@@ -12,6 +12,7 @@
 
 #include "../reference/chapter_scenes.h"
 #include "check/compare.h"
+#include "reference/batch.h"
 #include "reference/frame_reference.h"
 #include "reference/tolerance.h"
 
@@ -146,7 +147,7 @@ void check_scene(const ChapterScene& c, const Models& m, unsigned threads) {
     for (int ch = 0; ch < 4; ++ch) ASSERT_EQ(rgba[i * 4 + static_cast<std::size_t>(ch)], static_cast<float>(exact.pixels[i].rgba[ch]));
 }
 
-TEST(ComparePass, SameFiguresAsTheImagePathOnChapterScenes) {
+void check_chapter_scenes() {
   const auto llvmpipe = reference::llvmpipe_rasterizer(400, 400);
   const auto softpipe = reference::softpipe_rasterizer(400, 400);
   for (unsigned threads : {1U, 3U}) {
@@ -155,6 +156,16 @@ TEST(ComparePass, SameFiguresAsTheImagePathOnChapterScenes) {
     check_scene(reference::testing::point_lighted_sphere(true), {PrecisionModel::Fp16, llvmpipe}, threads);
     check_scene(reference::testing::point_lighted_cube(true), {PrecisionModel::Fp32, softpipe}, threads);
   }
+}
+
+TEST(ComparePass, SameFiguresAsTheImagePathOnChapterScenes) { check_chapter_scenes(); }
+
+// The batches' baseline copy (four SSE2 pairs), which machines without AVX-512 run: the same
+// figures. (On such a machine both tests run it.)
+TEST(ComparePass, SameFiguresWithTheBaselineBatches) {
+  reference::use_baseline_batches(true);
+  check_chapter_scenes();
+  reference::use_baseline_batches(false);
 }
 
 }  // namespace

@@ -1,0 +1,123 @@
+// The one-pass comparison's figures for eight pixels at a time (compare_pass.cpp's judge_one(),
+// lane by lane), included by compare_pass.cpp once per instruction set, after batch_ops.inc
+// (see reference/batch.h).
+// NOLINTBEGIN(misc-definitions-in-headers)
+
+// StatsBuilder::add_as<Detailed, true>() for one channel of eight values, a value per lane: sums
+// and maxima gather in the builder's lanes; `over` and `unbounded` collect per lane what
+// end_value() counts.
+template <bool Detailed>
+SHADECHECK_BATCH_INLINE void add_batch(StatsBuilder& b, std::size_t c, const Batch& observed, const Batch& exact,
+                                       const Batch& bound, BatchBits& over, BatchBits& unbounded) {
+  const Batch infinity = splat(std::numeric_limits<double>::infinity());
+  // A NaN on either side is an infinite error (then the difference is NaN, as the scalar test
+  // asks; the difference of two equal infinities stays NaN).
+  const Batch err = select(is_nan(observed) | is_nan(exact), infinity, abs(observed - exact));
+  StatsBuilder::Lanes& lanes = b.lanes();
+  lanes.sum[c] += err;
+  lanes.max[c] = select(lanes.max[c] < err, err, lanes.max[c]);
+  if constexpr (Detailed) {
+    // bin_of() lane by lane, then the counts one by one.
+    const BatchBits bits = std::bit_cast<BatchBits>(err);
+    BatchBits bin = 1 + (((bits >> 52) - 1023 - StatsBuilder::kMinExponent) * StatsBuilder::kPerOctave) + ((bits >> 47) & 31);
+    bin = (err < 0x1p20) ? bin : static_cast<std::int64_t>(StatsBuilder::kBins - 1);
+    bin = (err > 0x1p-60) ? bin : 0;
+    std::uint32_t* histogram = b.histogram(c);
+    for (int i = 0; i < kBatch; ++i) ++histogram[static_cast<std::size_t>(bin[i])];
+    // ulps32() lane by lane, its three cases selected; err / a at an infinite exact value is
+    // err * 0 (+0, or NaN where err is infinite), without a division in every lane.
+    const Batch a = abs(exact);
+    const BatchBits exponent = (std::bit_cast<BatchBits>(a) >> 52) & 0x7FF;
+    const Batch scaled = err * std::bit_cast<Batch>((1023 + 23 + 1023 - exponent) << 52);
+    Batch ulps = select(a == infinity, err * 0.0, scaled);
+    ulps = select(a >= 0x1p-126, ulps, err * 0x1p149);
+    lanes.max_ulp = select((err > 0.0) & (lanes.max_ulp < ulps), ulps, lanes.max_ulp);
+  }
+  const BatchBits no_bound = !(bound < infinity);
+  unbounded |= no_bound;
+  over |= ~no_bound & (err > bound);
+}
+
+// Lanes set in a mask.
+SHADECHECK_BATCH_INLINE std::size_t count(const BatchBits& m) {
+  std::size_t n = 0;
+  for (int i = 0; i < kBatch; ++i) n += m[i] != 0;
+  return n;
+}
+
+// Eight pixels from x on, all covered and all drawn: judge_one()'s figures, a pixel per lane.
+SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t first,
+                                         const RowPointers& row) {
+  Batch observed[4], exact[4], bound[4], modeled[4];
+  const float* backend = row.backend + 4 * x;
+  observed[0] = load_channel<0>(backend);
+  observed[1] = load_channel<1>(backend);
+  observed[2] = load_channel<2>(backend);
+  observed[3] = load_channel<3>(backend);
+  for (std::size_t c = 0; c < 4; ++c) {
+    exact[c] = load_batch(a.exact(c) + x);
+    bound[c] = load_batch(a.bound(c) + x);
+    modeled[c] = load_batch(a.modeled(c) + x);
+  }
+  BatchBits over{}, unbounded{}, model_over{}, model_unbounded{}, drift_over{}, drift_unbounded{}, worst_may_change{};
+  const Batch worst = splat(s.worst_ratio);
+  for (std::size_t c = 0; c < 4; ++c) {
+    add_batch<true>(s.vs_exact, c, observed[c], exact[c], bound[c], over, unbounded);
+    add_batch<false>(s.vs_model, c, observed[c], modeled[c], bound[c], model_over, model_unbounded);
+    add_batch<false>(s.model_exact, c, modeled[c], exact[c], bound[c], drift_over, drift_unbounded);
+    s.signed_lanes[c] += observed[c] - exact[c];
+    s.max_bound_lanes[c] = s.max_bound_lanes[c] < bound[c] ? bound[c] : s.max_bound_lanes[c];
+    const Batch scale = bound[c] < 1e-30 ? splat(1e-30) : bound[c];
+    worst_may_change |= !(2.0 * abs(observed[c] - exact[c]) < worst * scale);
+  }
+  s.compared += static_cast<std::size_t>(kBatch);
+  s.vs_exact.count_values(static_cast<std::size_t>(kBatch), count(over), count(unbounded));
+  s.vs_model.count_values(static_cast<std::size_t>(kBatch), count(model_over), count(model_unbounded));
+  s.model_exact.count_values(static_cast<std::size_t>(kBatch), count(drift_over), count(drift_unbounded));
+  // std::max({x, y, z, w}) per pixel, then the rare pixel that is the largest so far.
+  Batch largest = bound[0];
+  for (std::size_t c = 1; c < 4; ++c) largest = largest < bound[c] ? bound[c] : largest;
+  const BatchBits largest_may_change = largest > s.largest_bound;
+  if (any(over | largest_may_change | worst_may_change))
+    for (int i = 0; i < kBatch; ++i) {
+      const auto px = x + static_cast<std::size_t>(i);
+      if (over[i]) s.beyond.push_back(first + px);
+      if (largest_may_change[i]) update_largest(s, largest[i], static_cast<int>(px), y, first + px);
+      if (any(worst_may_change))  // in scan order, as judge_pixel() meets them
+        for (int c = 0; c < 4; ++c)
+          update_worst(s, observed[static_cast<std::size_t>(c)][i], exact[static_cast<std::size_t>(c)][i],
+                       bound[static_cast<std::size_t>(c)][i], static_cast<int>(px), y, c, first + px);
+    }
+  // The images: bounds as tolerance() stores them, the exact colour as floats, the heatmap's
+  // largest colour error over red, green and blue.
+  BatchFloat error{};
+  for (std::size_t c = 0; c < 3; ++c) {
+    const BatchFloat e = to_floats(abs(observed[c] - exact[c]));
+    error = error < e ? e : error;
+  }
+  if (row.bound) store_quads(glm::value_ptr(row.bound[x]), bound);
+  if (row.rgba) {
+    const BatchFloat rgba[4] = {to_floats(exact[0]), to_floats(exact[1]),
+                                to_floats(exact[2]), to_floats(exact[3])};
+    store_rgba(row.rgba + 4 * x, rgba);
+  }
+  if (row.error) std::memcpy(row.error + x, &error, sizeof error);
+}
+
+// One row: runs of pixels that are covered and drawn go in batches, the rest one by one.
+void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const RowPointers& row, const glm::vec4& clear) {
+  const std::size_t width = a.width();
+  const std::uint8_t* covered = a.covered();
+  for (std::size_t x = 0; x < width;) {
+    std::size_t end = x;
+    while (end < width && covered[end] && row.backend[4 * end + 3] != kCoverageSentinelAlpha) ++end;
+    for (; x + kBatch <= end; x += kBatch) judge_batch(s, a, x, y, first, row);
+    for (; x < end; ++x) judge_one(s, a, x, y, first + x, row, clear);
+    if (x < width) {
+      judge_one(s, a, x, y, first + x, row, clear);
+      ++x;
+    }
+  }
+}
+
+// NOLINTEND(misc-definitions-in-headers)

@@ -1,0 +1,16 @@
+// The two copies of a file's code on batches (reference/batch.h): define SHADECHECK_BATCH_KERNEL
+// as the kernel's path, then include this inside the file's anonymous namespace. The kernel's
+// functions are then baseline::f and x86_64_v4::f; the file calls the second where
+// has_x86_64_v4().
+namespace baseline {
+#include "reference/batch_ops.inc"
+#include SHADECHECK_BATCH_KERNEL
+}  // namespace baseline
+#pragma GCC push_options
+#pragma GCC target("arch=x86-64-v4")
+namespace x86_64_v4 {
+#include "reference/batch_ops.inc"
+#include SHADECHECK_BATCH_KERNEL
+}  // namespace x86_64_v4
+#pragma GCC pop_options
+#undef SHADECHECK_BATCH_KERNEL

@@ -1,0 +1,99 @@
+// The operations on batches (batch.h), included once per instruction set inside a namespace of
+// the file that uses them; no include guard, no includes (the includer has batch.h's).
+// NOLINTBEGIN(misc-definitions-in-headers)
+
+SHADECHECK_BATCH_INLINE Batch load_batch(const double* from) {
+  Batch b;
+  std::memcpy(&b, from, sizeof b);
+  return b;
+}
+SHADECHECK_BATCH_INLINE void store_batch(double* to, const Batch& b) { std::memcpy(to, &b, sizeof b); }
+// The first n lanes only (a run's tail).
+SHADECHECK_BATCH_INLINE void store_batch(double* to, const Batch& b, int n) {
+  std::memcpy(to, &b, sizeof(double) * static_cast<std::size_t>(n));
+}
+SHADECHECK_BATCH_INLINE Batch splat(double x) { return Batch{} + x; }
+SHADECHECK_BATCH_INLINE Batch abs(const Batch& x) {
+  return std::bit_cast<Batch>(std::bit_cast<BatchBits>(x) & std::numeric_limits<std::int64_t>::max());
+}
+SHADECHECK_BATCH_INLINE bool any(const BatchBits& m) {
+  std::int64_t r = 0;
+  for (int i = 0; i < kBatch; ++i) r |= m[i];
+  return r != 0;
+}
+// std::isfinite lane by lane: the exponent is not all ones.
+SHADECHECK_BATCH_INLINE BatchBits finite(const Batch& x) {
+  constexpr std::int64_t kExponent = std::int64_t{0x7FF} << 52;
+  return (std::bit_cast<BatchBits>(x) & kExponent) != kExponent;
+}
+// NaN tests and selections in integer operations: GCC turns x != x, and ?: on masks combined
+// from several comparisons, into one branch per lane in a large function.
+SHADECHECK_BATCH_INLINE BatchBits is_nan(const Batch& x) {
+  return (std::bit_cast<BatchBits>(x) & std::numeric_limits<std::int64_t>::max()) > std::int64_t{0x7FF0000000000000};
+}
+SHADECHECK_BATCH_INLINE Batch select(const BatchBits& m, const Batch& yes, const Batch& no) {
+  return std::bit_cast<Batch>((m & std::bit_cast<BatchBits>(yes)) | (~m & std::bit_cast<BatchBits>(no)));
+}
+// Lane i = first + i + 0.5: the pixel centres of a run (every sum is exact).
+SHADECHECK_BATCH_INLINE Batch centres(int first) {
+  return (static_cast<double>(first) + 0.5) + Batch{0, 1, 2, 3, 4, 5, 6, 7};
+}
+SHADECHECK_BATCH_INLINE BatchFloat to_floats(const Batch& b) { return __builtin_convertvector(b, BatchFloat); }
+SHADECHECK_BATCH_INLINE Batch to_doubles(const BatchFloat& f) { return __builtin_convertvector(f, Batch); }
+
+// Channel C of eight RGBA pixels (32 floats), as doubles: two loads and a shuffle, where lane
+// by lane insertion would stall on store forwarding.
+template <int C>
+SHADECHECK_BATCH_INLINE Batch load_channel(const float* rgba) {
+  Floats16 lo, hi;
+  std::memcpy(&lo, rgba, sizeof lo);
+  std::memcpy(&hi, rgba + 16, sizeof hi);
+  const BatchFloat c = __builtin_shufflevector(lo, hi, C, 4 + C, 8 + C, 12 + C, 16 + C, 20 + C, 24 + C, 28 + C);
+  return to_doubles(c);
+}
+// Eight RGBA pixels from four channels: rgba[4 i + c] = channel[c][i].
+SHADECHECK_BATCH_INLINE void store_rgba(float* rgba, const BatchFloat* channel) {
+  const Floats16 rg = __builtin_shufflevector(channel[0], channel[1], 0, 8, 1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15);
+  const Floats16 ba = __builtin_shufflevector(channel[2], channel[3], 0, 8, 1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15);
+  const Floats16 lo = __builtin_shufflevector(rg, ba, 0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23);
+  const Floats16 hi = __builtin_shufflevector(rg, ba, 8, 9, 24, 25, 10, 11, 26, 27, 12, 13, 28, 29, 14, 15, 30, 31);
+  std::memcpy(rgba, &lo, sizeof lo);
+  std::memcpy(rgba + 16, &hi, sizeof hi);
+}
+// Eight four-channel double pixels (as glm::dvec4 lays them out) from four channels.
+SHADECHECK_BATCH_INLINE void store_quads(double* out, const Batch* channel) {
+  using Doubles16 = double __attribute__((vector_size(128), aligned(8)));
+  const Doubles16 rg = __builtin_shufflevector(channel[0], channel[1], 0, 8, 1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15);
+  const Doubles16 ba = __builtin_shufflevector(channel[2], channel[3], 0, 8, 1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15);
+  const Batch q0 = __builtin_shufflevector(rg, ba, 0, 1, 16, 17, 2, 3, 18, 19);
+  const Batch q1 = __builtin_shufflevector(rg, ba, 4, 5, 20, 21, 6, 7, 22, 23);
+  const Batch q2 = __builtin_shufflevector(rg, ba, 8, 9, 24, 25, 10, 11, 26, 27);
+  const Batch q3 = __builtin_shufflevector(rg, ba, 12, 13, 28, 29, 14, 15, 30, 31);
+  store_batch(out, q0);
+  store_batch(out + 8, q1);
+  store_batch(out + 16, q2);
+  store_batch(out + 24, q3);
+}
+
+// Half::round lane by lane (precision.h: the same bit operations, NaN kept).
+SHADECHECK_BATCH_INLINE Batch round_half(const Batch& x) {
+  constexpr int kDrop = 52 - 10;
+  constexpr std::int64_t kMask = (std::int64_t{1} << kDrop) - 1;
+  constexpr std::int64_t kHalfway = std::int64_t{1} << (kDrop - 1);
+  const BatchBits bits = std::bit_cast<BatchBits>(x);
+  const BatchBits odd = (bits >> kDrop) & 1;
+  // Unsigned addition: a negative double's bits are a negative int64, and the carry must still
+  // run into the exponent as Half::round's uint64 addition does (two's complement wraps alike).
+  using U = std::uint64_t __attribute__((vector_size(64), aligned(8)));
+  const U sum = std::bit_cast<U>(bits) + static_cast<std::uint64_t>(kHalfway - 1) + std::bit_cast<U>(odd);
+  Batch r = std::bit_cast<Batch>(std::bit_cast<BatchBits>(sum) & ~kMask);
+  const Batch a = abs(r);
+  const Batch sign = std::bit_cast<Batch>(bits & std::numeric_limits<std::int64_t>::min());
+  const Batch inf = std::bit_cast<Batch>(std::bit_cast<BatchBits>(splat(std::numeric_limits<double>::infinity())) |
+                                         std::bit_cast<BatchBits>(sign));
+  r = a > 65504.0 ? inf : r;
+  r = a < 0x1p-14 ? sign : r;  // copysign(0, x)
+  return select(is_nan(x), x, r);
+}
+
+// NOLINTEND(misc-definitions-in-headers)

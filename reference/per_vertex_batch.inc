@@ -1,0 +1,105 @@
+// The fragments of a per-vertex program (its fragment stage passes v_Color through), eight at a
+// time: TriangleWeights::at, the colour's interpolation and Propagation::bound_at, operation for
+// operation and lane by lane, so each lane holds the scalar code's bits. Included by
+// frame_reference.cpp once per instruction set, after batch_ops.inc (see batch.h).
+// NOLINTBEGIN(misc-definitions-in-headers)
+
+// The weights of eight fragments of one row, a pixel per lane.
+struct BatchWeights {
+  Batch linear[3]{}, source[3]{};  // C arrays: a template argument would drop Batch's alignment
+};
+
+// TriangleWeights::at for the pixel centres x of row centre y.
+SHADECHECK_BATCH_INLINE BatchWeights batch_weights(const detail::TriangleWeights& t, const Batch& x, double y) {
+  BatchWeights w;
+  Batch p[3];
+  Batch sum = splat(0.0);
+  for (std::size_t i = 0; i < 3; ++i) {
+    w.linear[i] = t.a[i] + t.b[i] * x + t.c[i] * y;
+    p[i] = w.linear[i] * t.q[i];
+    sum += p[i];
+  }
+  const Batch inverse = 1.0 / sum;
+  for (std::size_t i = 0; i < 3; ++i) p[i] *= inverse;
+  for (std::size_t k = 0; k < 3; ++k) {
+    w.source[k] = splat(0.0);
+    for (std::size_t i = 0; i < 3; ++i) w.source[k] += p[i] * t.source[i][k];
+  }
+  if (t.unit_source) {
+    const BatchBits all_finite = finite(p[0]) & finite(p[1]) & finite(p[2]);
+    for (std::size_t k = 0; k < 3; ++k) w.source[k] = select(all_finite, p[k] + 0.0, w.source[k]);
+  }
+  return w;
+}
+
+// Propagation::bound_at for these fragments: factors(), read_two() and the store.
+SHADECHECK_BATCH_INLINE void colour_bounds(const detail::Propagation::ColourBounds& k,
+                                           const detail::Propagation::TriangleVaryings& t,
+                                           const detail::TriangleWeights& weights, const BatchWeights& w,
+                                           const Batch& cx, double cy, Batch* out) {
+  // factors(): the lambda_i are the weights' (a_i, b_i, c_i), q_i = 1/w_i.
+  Batch d = splat(0.0), fsum = splat(0.0);
+  Batch f[3];
+  for (std::size_t i = 0; i < 3; ++i) d += weights.q[i] * w.linear[i];
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Batch a = std::fabs(weights.a[i]) + abs(weights.b[i] * cx) + std::fabs(weights.c[i] * cy);
+    f[i] = weights.q[i] * a / abs(d);
+    fsum += f[i];
+  }
+  const Batch infinity = splat(std::numeric_limits<double>::infinity());
+  for (std::size_t j = 0; j < 4; ++j) {
+    Batch value = splat(0.0), propagated = splat(0.0), sum_abs = splat(0.0);
+    for (std::size_t v = 0; v < 3; ++v) {
+      const Batch sv = w.source[v] * t.value[v][j];
+      value += sv;
+      propagated += abs(w.source[v]) * t.error[v][j];
+      sum_abs += abs(sv);
+    }
+    Batch arithmetic = splat(0.0);
+    if (k.interpolation_u > 0.0) {
+      Batch terms = splat(0.0);
+      for (std::size_t i = 0; i < 3; ++i) terms += f[i] * std::fabs(t.drawn[i][j]);
+      arithmetic = k.interpolation_u * (k.roundings * (terms + abs(value) * fsum) + 5.0 * abs(value));
+      if (t.tri->clipped) arithmetic += 4.0 * k.interpolation_u * sum_abs;
+    }
+    const Batch interpolated = propagated + arithmetic;
+    const Batch magnitude = abs(value) + interpolated;
+    const Batch error = select(magnitude > k.max_finite, infinity, interpolated + k.read_u * magnitude + k.read_floor);
+    out[j] = error + k.framebuffer_u * (abs(value) + error);
+  }
+}
+
+// A run of fragments of one triangle, x in [x0, x1) of row y.
+void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours& colours, ColourRounding rounding,
+                    const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
+                    int x0, int x1, RowAnswers& out) {
+  const double cy = y + 0.5;
+  const detail::Propagation::ColourBounds k = bounds.colour_bounds();
+  for (int x = x0; x < x1; x += kBatch) {
+    const int lanes = std::min(kBatch, x1 - x);
+    const Batch cx = centres(x);
+    const BatchWeights w = batch_weights(weights, cx, cy);
+    const auto& b = w.source;
+    const BatchFloat b0 = to_floats(b[0]), b1 = to_floats(b[1]), b2 = to_floats(b[2]);
+    Batch bound[4];
+    colour_bounds(k, bounded, weights, w, cx, cy, bound);
+    const auto at = static_cast<std::size_t>(x);
+    for (std::size_t c = 0; c < 4; ++c) {
+      const auto& e = colours.exact[c];
+      store_batch(out.exact(c) + at, (b[0] * e[0] + b[1] * e[1]) + b[2] * e[2], lanes);
+      const auto& v = colours.model[c];
+      Batch modeled;
+      if (rounding == ColourRounding::Double) {
+        modeled = (b[0] * v[0] + b[1] * v[1]) + b[2] * v[2];
+      } else {
+        const auto f = [](double operand) { return static_cast<float>(operand); };
+        modeled = to_doubles((b0 * f(v[0]) + b1 * f(v[1])) + b2 * f(v[2]));
+        if (rounding == ColourRounding::FloatThenHalf) modeled = round_half(modeled);
+      }
+      store_batch(out.modeled(c) + at, modeled, lanes);
+      store_batch(out.bound(c) + at, bound[c], lanes);
+    }
+  }
+}
+
+// NOLINTEND(misc-definitions-in-headers)
