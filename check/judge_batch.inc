@@ -113,7 +113,17 @@ void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const Ro
     while (end < width && covered[end] && row.backend[4 * end + 3] != kCoverageSentinelAlpha) ++end;
     for (; x + kBatch <= end; x += kBatch) judge_batch(s, a, x, y, first, row);
     for (; x < end; ++x) judge_one(s, a, x, y, first + x, row, clear);
-    if (x < width) {
+    // Then the background: neither side draws, so the images hold the clear colour, a zero bound
+    // and no error, and nothing is counted.
+    while (end < width && !covered[end] && row.backend[4 * end + 3] == kCoverageSentinelAlpha) ++end;
+    if (end > x) {
+      const std::size_t n = end - x;
+      if (row.bound) std::fill(row.bound + x, row.bound + end, glm::dvec4(0.0));
+      if (row.rgba)
+        for (std::size_t px = x; px < end; ++px) std::memcpy(row.rgba + 4 * px, glm::value_ptr(clear), sizeof clear);
+      if (row.error) std::fill(row.error + x, row.error + end, 0.0F);
+      x += n;
+    } else if (x < width) {  // a coverage mismatch
       judge_one(s, a, x, y, first + x, row, clear);
       ++x;
     }

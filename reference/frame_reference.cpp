@@ -23,6 +23,8 @@ struct FrameReference::Stages {
   virtual ~Stages() = default;
   virtual void prepare_model(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host) = 0;
   virtual void row(const Rasterizer& raster, int y, RowAnswers& out) const = 0;
+  // After `bounds`: what the batched per-fragment runs read of the program.
+  virtual void prepare_batches() = 0;
 
   const scene::Scene* scene = nullptr;
   const scene::Mesh* mesh = nullptr;
@@ -64,8 +66,26 @@ struct VertexColours {
   std::array<std::array<double, 3>, 4> model{};  // the interpolation's operands, widened exactly
 };
 
-// The batched per-vertex fragments, once per instruction set (batch.h).
-#define SHADECHECK_BATCH_KERNEL "reference/per_vertex_batch.inc"
+// What a per-fragment program's batched fragments read of the program: its switches, and its
+// light's uniforms in each model as doubles (each exactly that model's value).
+struct LightValues {
+  double color[3]{}, direction[3]{}, position[3]{}, ambient[3]{};
+};
+struct PerFragmentProgram {
+  bool point_light = false, clamp_cosine = true, has_ambient = false, normalize_normal = true;
+  ColourRounding model_kind = ColourRounding::Double;
+  LightValues exact, model, bounded_value, bounded_error;
+  const ArithmeticBounds* arithmetic = nullptr;  // the bounded uniforms' and varyings'
+};
+// ... and of a triangle: its source vertices' varyings (v_Color, v_Position, v_Normal), exact and
+// as the model interpolates them (in I, widened exactly).
+struct FragmentVertices {
+  static constexpr std::size_t kComponents = 10;
+  double exact[3][kComponents]{}, model[3][kComponents]{};
+};
+
+// The batched fragments, once per instruction set (batch.h).
+#define SHADECHECK_BATCH_KERNEL "reference/fragment_batches.inc"
 #include "reference/batch_copies.inc"
 
 // A run of fragments of one triangle, x in [x0, x1) of row y, for a program whose fragment stage
@@ -75,6 +95,28 @@ void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours&
                     int x0, int x1, RowAnswers& out) {
   if (has_x86_64_v4()) x86_64_v4::per_vertex_run(weights, colours, rounding, bounds, bounded, y, x0, x1, out);
   else baseline::per_vertex_run(weights, colours, rounding, bounds, bounded, y, x0, x1, out);
+}
+
+// The same for a per-fragment program whose normalize is GLSL's.
+void per_fragment_run(const PerFragmentProgram& p, const detail::TriangleWeights& weights, const FragmentVertices& v,
+                      const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
+                      int x0, int x1, RowAnswers& out) {
+  if (has_x86_64_v4()) x86_64_v4::per_fragment_run(p, weights, v, bounds, bounded, y, x0, x1, out);
+  else baseline::per_fragment_run(p, weights, v, bounds, bounded, y, x0, x1, out);
+}
+
+// A light's uniforms as doubles.
+template <class T>
+LightValues light_values(const LightUniforms<T>& u, double (*part)(const T&)) {
+  LightValues v;
+  const Vec3<T>* from[4] = {&u.color, &u.direction, &u.position, &u.ambient};
+  double* to[4] = {v.color, v.direction, v.position, v.ambient};
+  for (std::size_t i = 0; i < 4; ++i) {
+    to[i][0] = part(from[i]->x);
+    to[i][1] = part(from[i]->y);
+    to[i][2] = part(from[i]->z);
+  }
+  return v;
 }
 
 // The model's stages in its number types: TV for the vertex stage, TF for the fragment stage
@@ -91,6 +133,25 @@ struct ModelStages final : FrameReference::Stages {
       varyings[i] = detail::vertex_stage(vp, attribute<TV>(position_of(m, i)), attribute<TV>(normal_of(m, i)),
                                          attribute<TV>(detail::base_color_of(s, m, i)));
     fragment = detail::program<TF>(s, host, [](double x) { return upload<TF>(x); });
+  }
+
+  void prepare_batches() override {
+    // The robust normalize branches per value: those programs go one fragment at a time.
+    batch_fragments = exact_fragment.per_fragment && !exact_fragment.robust_normalize &&
+                      !exact_fragment.light.robust_normalize;
+    if (!batch_fragments) return;
+    const auto& l = exact_fragment.light;
+    batched.point_light = l.kind != scene::LightKind::Directional;
+    batched.clamp_cosine = l.clamp_cosine;
+    batched.has_ambient = l.has_ambient;
+    batched.normalize_normal = exact_fragment.normalize_interpolated_normal;
+    batched.model_kind = kRounding;
+    batched.exact = light_values<double>(l, [](const double& x) { return x; });
+    batched.model = light_values<TF>(fragment.light, [](const TF& x) { return as_double(x); });
+    const auto& b = bounds->fragment_program().light;
+    batched.bounded_value = light_values<BoundedValue>(b, [](const BoundedValue& x) { return x.value(); });
+    batched.bounded_error = light_values<BoundedValue>(b, [](const BoundedValue& x) { return x.error(); });
+    batched.arithmetic = bounds->fragment_arithmetic();
   }
 
   void row(const Rasterizer& raster, int y, RowAnswers& out) const override {
@@ -115,7 +176,10 @@ struct ModelStages final : FrameReference::Stages {
           current = hit;
           gather(triangles[static_cast<std::size_t>(hit)], t);
         }
-        if (exact_fragment.per_fragment) {
+        if (batch_fragments) {
+          per_fragment_run(batched, t.weights, t.vertices, *bounds, t.bounded, y, static_cast<int>(x),
+                           static_cast<int>(end), out);
+        } else if (exact_fragment.per_fragment) {
           for (std::size_t px = x; px < end; ++px) {
             const double cx = static_cast<double>(px) + 0.5;
             const FragmentWeights w = t.weights.at(cx, cy);
@@ -146,8 +210,11 @@ struct ModelStages final : FrameReference::Stages {
     const detail::Varyings<double>* exact_v[3] = {};
     const detail::Varyings<TV>* model_v[3] = {};
     VertexColours colours;
+    FragmentVertices vertices;  // for batched per-fragment runs
     detail::Propagation::TriangleVaryings bounded;
   };
+  bool batch_fragments = false;
+  PerFragmentProgram batched;
 
   void gather(const RasterTriangle& tri, Triangle& t) const {
     t.weights.gather(tri);
@@ -160,6 +227,18 @@ struct ModelStages final : FrameReference::Stages {
       for (std::size_t c = 0; c < 4; ++c) {
         t.colours.exact[c][k] = ev[c];
         t.colours.model[c][k] = static_cast<double>(static_cast<I>(as_double(mv[c])));
+      }
+      if (batch_fragments) {
+        const double exact[FragmentVertices::kComponents] = {
+            e.color.x, e.color.y, e.color.z, e.color.w, e.world_position.x, e.world_position.y,
+            e.world_position.z, e.normal.x, e.normal.y, e.normal.z};
+        const TV model[FragmentVertices::kComponents] = {
+            m.color.x, m.color.y, m.color.z, m.color.w, m.world_position.x, m.world_position.y,
+            m.world_position.z, m.normal.x, m.normal.y, m.normal.z};
+        for (std::size_t j = 0; j < FragmentVertices::kComponents; ++j) {
+          t.vertices.exact[k][j] = exact[j];
+          t.vertices.model[k][j] = static_cast<double>(static_cast<I>(as_double(model[j])));
+        }
       }
     }
     bounds->gather(tri, t.bounded);
@@ -226,6 +305,7 @@ void FrameReference::prepare(const scene::Scene& scene, const scene::Mesh& mesh,
   s.prepare_model(scene, mesh, host);
   s.bounds.emplace(scene, mesh, host, kNoImage, setup.tolerance, detail::SourceMask::all());
   vertex_bounds_ = detail::captured_bounds(s.bounds->varyings());
+  s.prepare_batches();
 
   RasterizerOptions ro = setup.raster;
   ro.width = scene.width;

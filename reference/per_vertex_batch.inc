@@ -32,11 +32,14 @@ SHADECHECK_BATCH_INLINE BatchWeights batch_weights(const detail::TriangleWeights
   return w;
 }
 
-// Propagation::bound_at for these fragments: factors(), read_two() and the store.
-SHADECHECK_BATCH_INLINE void colour_bounds(const detail::Propagation::ColourBounds& k,
+// Propagation::bound_at's reading of the first n varying components (factors(), then
+// read_two()): each component's interpolated value and the bound on its error as the fragment
+// stage reads it.
+SHADECHECK_BATCH_INLINE void read_varyings(const detail::Propagation::ColourBounds& k,
                                            const detail::Propagation::TriangleVaryings& t,
                                            const detail::TriangleWeights& weights, const BatchWeights& w,
-                                           const Batch& cx, double cy, Batch* out) {
+                                           const Batch& cx, double cy, std::size_t n, Batch* value_out,
+                                           Batch* error_out) {
   // factors(): the lambda_i are the weights' (a_i, b_i, c_i), q_i = 1/w_i.
   Batch d = splat(0.0), fsum = splat(0.0);
   Batch f[3];
@@ -47,7 +50,7 @@ SHADECHECK_BATCH_INLINE void colour_bounds(const detail::Propagation::ColourBoun
     fsum += f[i];
   }
   const Batch infinity = splat(std::numeric_limits<double>::infinity());
-  for (std::size_t j = 0; j < 4; ++j) {
+  for (std::size_t j = 0; j < n; ++j) {
     Batch value = splat(0.0), propagated = splat(0.0), sum_abs = splat(0.0);
     for (std::size_t v = 0; v < 3; ++v) {
       const Batch sv = w.source[v] * t.value[v][j];
@@ -64,9 +67,19 @@ SHADECHECK_BATCH_INLINE void colour_bounds(const detail::Propagation::ColourBoun
     }
     const Batch interpolated = propagated + arithmetic;
     const Batch magnitude = abs(value) + interpolated;
-    const Batch error = select(magnitude > k.max_finite, infinity, interpolated + k.read_u * magnitude + k.read_floor);
-    out[j] = error + k.framebuffer_u * (abs(value) + error);
+    value_out[j] = value;
+    error_out[j] = select(magnitude > k.max_finite, infinity, interpolated + k.read_u * magnitude + k.read_floor);
   }
+}
+
+// Propagation::bound_at for these fragments of a per-vertex program: v_Color read, then stored.
+SHADECHECK_BATCH_INLINE void colour_bounds(const detail::Propagation::ColourBounds& k,
+                                           const detail::Propagation::TriangleVaryings& t,
+                                           const detail::TriangleWeights& weights, const BatchWeights& w,
+                                           const Batch& cx, double cy, Batch* out) {
+  Batch value[4], error[4];
+  read_varyings(k, t, weights, w, cx, cy, 4, value, error);
+  for (std::size_t j = 0; j < 4; ++j) out[j] = error[j] + k.framebuffer_u * (abs(value[j]) + error[j]);
 }
 
 // A run of fragments of one triangle, x in [x0, x1) of row y.

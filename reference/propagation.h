@@ -70,6 +70,10 @@ class Propagation {
             fragment_.max_finite, framebuffer_u_};
   }
 
+  // The fragment stage's uniforms as bounds, and the arithmetic its values obey.
+  const Program<BoundedValue>& fragment_program() const { return fragment_program_; }
+  const ArithmeticBounds* fragment_arithmetic() const { return &fragment_; }
+
   const std::vector<Varyings<BoundedValue>>& varyings() const { return varyings_; }
 
  private:

@@ -156,6 +156,18 @@ void check_chapter_scenes() {
     check_scene(reference::testing::point_lighted_sphere(true), {PrecisionModel::Fp16, llvmpipe}, threads);
     check_scene(reference::testing::point_lighted_cube(true), {PrecisionModel::Fp32, softpipe}, threads);
   }
+  // Per fragment, the other branches of the batched stage: a directional light, no ambient term,
+  // no clamp, the interpolated normal used as it is; in both fragment models.
+  ChapterScene directional = reference::testing::point_lighted_sphere(true);
+  directional.scene.name = "PointLightedSphere_perFragment lit directionally, unclamped, unnormalised";
+  directional.scene.light.kind = scene::LightKind::Directional;
+  directional.scene.light.direction = {0.5, 3.0, 4.0};
+  directional.scene.light.ambient.reset();
+  directional.scene.model.clamp_cosine = false;
+  directional.scene.model.normalize_interpolated_normal = false;
+  directional.host = reference::host_matrices(directional.scene);
+  check_scene(directional, {PrecisionModel::Fp16, llvmpipe}, 1);
+  check_scene(directional, {PrecisionModel::Fp32, softpipe}, 1);
 }
 
 TEST(ComparePass, SameFiguresAsTheImagePathOnChapterScenes) { check_chapter_scenes(); }

@@ -1,0 +1,257 @@
+// The fragments of a per-fragment program (Listing 8.5), eight at a time: the fragment stage of
+// stages.h and lighting.h in each model's number type, and Propagation::bound_at, operation for
+// operation and lane by lane. The number types below repeat precision.h's and bounded.h's rules
+// on batches (the templates there are compiled for the baseline, so they cannot run on these
+// types here); tests/check/compare_pass_test.cpp holds every lane to the scalar code's bits.
+// Included by frame_reference.cpp once per instruction set, after per_vertex_batch.inc. The
+// robust normalize (the extremes study's variants) branches per value and stays scalar.
+// NOLINTBEGIN(misc-definitions-in-headers)
+
+SHADECHECK_BATCH_INLINE Batch sqrt_lanes(const Batch& x) {
+  Batch r;
+  for (int i = 0; i < kBatch; ++i) r[i] = std::sqrt(x[i]);
+  return r;
+}
+SHADECHECK_BATCH_INLINE BatchFloat sqrt_lanes(const BatchFloat& x) {
+  BatchFloat r;
+  for (int i = 0; i < kBatch; ++i) r[i] = std::sqrt(x[i]);
+  return r;
+}
+
+// double: the exact model.
+struct ExactLanes {
+  Batch v;
+  static ExactLanes constant(double x) { return {splat(x)}; }
+  Batch value() const { return v; }
+};
+SHADECHECK_BATCH_INLINE ExactLanes operator+(const ExactLanes& a, const ExactLanes& b) { return {a.v + b.v}; }
+SHADECHECK_BATCH_INLINE ExactLanes operator-(const ExactLanes& a, const ExactLanes& b) { return {a.v - b.v}; }
+SHADECHECK_BATCH_INLINE ExactLanes operator*(const ExactLanes& a, const ExactLanes& b) { return {a.v * b.v}; }
+SHADECHECK_BATCH_INLINE ExactLanes gl_max(const ExactLanes& a, const ExactLanes& b) { return {select(a.v < b.v, b.v, a.v)}; }
+SHADECHECK_BATCH_INLINE ExactLanes inversesqrt(const ExactLanes& x) { return {1.0 / sqrt_lanes(x.v)}; }
+
+// float: highp (Fp32).
+struct FloatLanes {
+  BatchFloat v;
+  static FloatLanes constant(double x) { return {BatchFloat{} + static_cast<float>(x)}; }
+  Batch value() const { return to_doubles(v); }
+};
+SHADECHECK_BATCH_INLINE FloatLanes operator+(const FloatLanes& a, const FloatLanes& b) { return {a.v + b.v}; }
+SHADECHECK_BATCH_INLINE FloatLanes operator-(const FloatLanes& a, const FloatLanes& b) { return {a.v - b.v}; }
+SHADECHECK_BATCH_INLINE FloatLanes operator*(const FloatLanes& a, const FloatLanes& b) { return {a.v * b.v}; }
+SHADECHECK_BATCH_INLINE FloatLanes gl_max(const FloatLanes& a, const FloatLanes& b) { return {a.v < b.v ? b.v : a.v}; }
+SHADECHECK_BATCH_INLINE FloatLanes inversesqrt(const FloatLanes& x) { return {1.0F / sqrt_lanes(x.v)}; }
+
+// Half: each operation exact in double, rounded once to binary16.
+struct HalfLanes {
+  Batch v;
+  static HalfLanes constant(double x) { return {round_half(splat(x))}; }
+  Batch value() const { return v; }
+};
+SHADECHECK_BATCH_INLINE HalfLanes operator+(const HalfLanes& a, const HalfLanes& b) { return {round_half(a.v + b.v)}; }
+SHADECHECK_BATCH_INLINE HalfLanes operator-(const HalfLanes& a, const HalfLanes& b) { return {round_half(a.v - b.v)}; }
+SHADECHECK_BATCH_INLINE HalfLanes operator*(const HalfLanes& a, const HalfLanes& b) { return {round_half(a.v * b.v)}; }
+SHADECHECK_BATCH_INLINE HalfLanes gl_max(const HalfLanes& a, const HalfLanes& b) { return {select(a.v < b.v, b.v, a.v)}; }
+SHADECHECK_BATCH_INLINE HalfLanes inversesqrt(const HalfLanes& x) { return {round_half(1.0 / sqrt_lanes(x.v))}; }
+
+// BoundedValue: the exact value and the bound on its error; the arithmetic is one per program.
+struct BoundedLanes {
+  Batch v, e;
+  const ArithmeticBounds* a = nullptr;
+  static BoundedLanes constant(double x) { return {splat(x), splat(0.0), nullptr}; }
+  Batch magnitude() const { return abs(v) + e; }
+};
+SHADECHECK_BATCH_INLINE const ArithmeticBounds* pick(const BoundedLanes& x, const BoundedLanes& y) {
+  return x.a != nullptr ? x.a : y.a;
+}
+SHADECHECK_BATCH_INLINE BoundedLanes rounded(const Batch& value, const Batch& propagated, double ulps,
+                                             const ArithmeticBounds* a) {
+  if (a == nullptr) return {value, propagated, nullptr};
+  Batch e = propagated + 2.0 * ulps * a->unit_roundoff * (abs(value) + propagated) + a->absolute_floor;
+  e = select((abs(value) + e > a->max_finite) | is_nan(e), splat(std::numeric_limits<double>::infinity()), e);
+  return {value, e, a};
+}
+SHADECHECK_BATCH_INLINE BoundedLanes operator+(const BoundedLanes& x, const BoundedLanes& y) {
+  return rounded(x.v + y.v, x.e + y.e, 0.5, pick(x, y));
+}
+SHADECHECK_BATCH_INLINE BoundedLanes operator-(const BoundedLanes& x, const BoundedLanes& y) {
+  return rounded(x.v - y.v, x.e + y.e, 0.5, pick(x, y));
+}
+SHADECHECK_BATCH_INLINE BoundedLanes operator*(const BoundedLanes& x, const BoundedLanes& y) {
+  return rounded(x.v * y.v, abs(x.v) * y.e + abs(y.v) * x.e + x.e * y.e, 0.5, pick(x, y));
+}
+SHADECHECK_BATCH_INLINE BoundedLanes gl_max(const BoundedLanes& x, const BoundedLanes& y) {
+  return {select(x.v < y.v, y.v, x.v), select(x.e < y.e, y.e, x.e), pick(x, y)};
+}
+SHADECHECK_BATCH_INLINE BoundedLanes inversesqrt(const BoundedLanes& x) {
+  const Batch value = 1.0 / sqrt_lanes(x.v);
+  const Batch low = x.v - x.e;
+  const Batch propagated =
+      select(low > 0.0, 1.0 / sqrt_lanes(low) - value, splat(std::numeric_limits<double>::infinity()));
+  return rounded(value, propagated, x.a ? x.a->inversesqrt_ulps : 0.0, x.a);
+}
+
+template <class T>
+struct Lanes3 {
+  T x, y, z;
+};
+template <class T>
+SHADECHECK_BATCH_INLINE Lanes3<T> operator-(const Lanes3<T>& a, const Lanes3<T>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class T>
+SHADECHECK_BATCH_INLINE Lanes3<T> operator+(const Lanes3<T>& a, const Lanes3<T>& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class T>
+SHADECHECK_BATCH_INLINE Lanes3<T> operator*(const Lanes3<T>& a, const Lanes3<T>& b) {
+  return {a.x * b.x, a.y * b.y, a.z * b.z};
+}
+template <class T>
+SHADECHECK_BATCH_INLINE Lanes3<T> operator*(const Lanes3<T>& a, const T& s) {
+  return {a.x * s, a.y * s, a.z * s};
+}
+// vector.h's dot, left to right.
+template <class T>
+SHADECHECK_BATCH_INLINE T dot(const Lanes3<T>& a, const Lanes3<T>& b) {
+  return (a.x * b.x + a.y * b.y) + a.z * b.z;
+}
+// BoundedValue::dot_any_order<3>.
+SHADECHECK_BATCH_INLINE BoundedLanes dot(const Lanes3<BoundedLanes>& a, const Lanes3<BoundedLanes>& b) {
+  const BoundedLanes* x[3] = {&a.x, &a.y, &a.z};
+  const BoundedLanes* y[3] = {&b.x, &b.y, &b.z};
+  const ArithmeticBounds* arithmetic = nullptr;
+  Batch value = splat(0.0), propagated = splat(0.0), sum_abs = splat(0.0);
+  for (int i = 0; i < 3; ++i) {
+    if (arithmetic == nullptr) arithmetic = pick(*x[i], *y[i]);
+    value += x[i]->v * y[i]->v;
+    propagated += abs(x[i]->v) * y[i]->e + abs(y[i]->v) * x[i]->e + x[i]->e * y[i]->e;
+    sum_abs += x[i]->magnitude() * y[i]->magnitude();
+  }
+  if (arithmetic == nullptr) return {value, propagated, nullptr};
+  const double nu = 3 * arithmetic->unit_roundoff;
+  Batch e = propagated + nu / (1.0 - nu) * sum_abs + (2 * 3 - 1) * arithmetic->absolute_floor;
+  e = select((sum_abs > arithmetic->max_finite) | is_nan(e), splat(std::numeric_limits<double>::infinity()), e);
+  return {value, e, arithmetic};
+}
+template <class T>
+SHADECHECK_BATCH_INLINE Lanes3<T> normalize(const Lanes3<T>& v) {
+  return v * inversesqrt(dot(v, v));
+}
+
+// A light's uniforms in one model, the same in every lane.
+template <class T>
+struct LightLanes {
+  Lanes3<T> color, direction, position, ambient;
+};
+
+// fragment_stage() of a per-fragment program: normalize the interpolated normal, then
+// surface_color() (lighting.h) in the model's order of operations.
+template <class T>
+SHADECHECK_BATCH_INLINE void shade(const PerFragmentProgram& p, const LightLanes<T>& light, const T* in, T* out) {
+  const Lanes3<T> rgb{in[0], in[1], in[2]};
+  const Lanes3<T> position{in[4], in[5], in[6]};
+  Lanes3<T> normal{in[7], in[8], in[9]};
+  if (p.normalize_normal) normal = normalize(normal);
+  const Lanes3<T> l = p.point_light ? normalize(light.position - position) : light.direction;
+  const T n_dot_l = p.clamp_cosine ? gl_max(dot(l, normal), T::constant(0.0)) : dot(l, normal);
+  Lanes3<T> color = light.color * rgb * n_dot_l;
+  if (p.has_ambient) color = color + light.ambient * rgb;
+  out[0] = color.x;
+  out[1] = color.y;
+  out[2] = color.z;
+  out[3] = in[3];
+}
+
+// One light's uniforms (as doubles, each its model's value) into every lane of the model's type.
+template <class T>
+SHADECHECK_BATCH_INLINE LightLanes<T> light_lanes(const LightValues& u) {
+  auto v3 = [](const double* v) { return Lanes3<T>{T{splat(v[0])}, T{splat(v[1])}, T{splat(v[2])}}; };
+  return {v3(u.color), v3(u.direction), v3(u.position), v3(u.ambient)};
+}
+template <>
+SHADECHECK_BATCH_INLINE LightLanes<FloatLanes> light_lanes<FloatLanes>(const LightValues& u) {
+  auto v3 = [](const double* v) {
+    auto f = [](double x) { return FloatLanes::constant(x); };
+    return Lanes3<FloatLanes>{f(v[0]), f(v[1]), f(v[2])};
+  };
+  return {v3(u.color), v3(u.direction), v3(u.position), v3(u.ambient)};
+}
+SHADECHECK_BATCH_INLINE LightLanes<BoundedLanes> bounded_light_lanes(const LightValues& value, const LightValues& error,
+                                                                     const ArithmeticBounds* a) {
+  auto v3 = [a](const double* v, const double* e) {
+    return Lanes3<BoundedLanes>{BoundedLanes{splat(v[0]), splat(e[0]), a}, BoundedLanes{splat(v[1]), splat(e[1]), a},
+                                BoundedLanes{splat(v[2]), splat(e[2]), a}};
+  };
+  return {v3(value.color, error.color), v3(value.direction, error.direction), v3(value.position, error.position),
+          v3(value.ambient, error.ambient)};
+}
+
+// The interpolated varyings as the model reads them: in I (float, or double for the Exact
+// model), then in the model's type.
+template <class T>
+SHADECHECK_BATCH_INLINE void model_inputs(const BatchWeights& w, const FragmentVertices& v, T* in) {
+  if constexpr (std::is_same_v<T, ExactLanes>) {
+    for (std::size_t j = 0; j < FragmentVertices::kComponents; ++j)
+      in[j] = {(w.source[0] * v.model[0][j] + w.source[1] * v.model[1][j]) + w.source[2] * v.model[2][j]};
+  } else {
+    const BatchFloat b0 = to_floats(w.source[0]), b1 = to_floats(w.source[1]), b2 = to_floats(w.source[2]);
+    for (std::size_t j = 0; j < FragmentVertices::kComponents; ++j) {
+      const auto f = [](double operand) { return static_cast<float>(operand); };
+      const BatchFloat r = (b0 * f(v.model[0][j]) + b1 * f(v.model[1][j])) + b2 * f(v.model[2][j]);
+      if constexpr (std::is_same_v<T, FloatLanes>) in[j] = {r};
+      else in[j] = {round_half(to_doubles(r))};
+    }
+  }
+}
+
+template <class T>
+SHADECHECK_BATCH_INLINE void model_run(const PerFragmentProgram& p, const BatchWeights& w, const FragmentVertices& v,
+                                       Batch* modeled) {
+  const LightLanes<T> light = light_lanes<T>(p.model);
+  T in[FragmentVertices::kComponents], out[4];
+  model_inputs(w, v, in);
+  shade(p, light, in, out);
+  for (std::size_t c = 0; c < 4; ++c) modeled[c] = out[c].value();  // RGBA32F holds each exactly
+}
+
+// A run of fragments of one triangle, x in [x0, x1) of row y.
+void per_fragment_run(const PerFragmentProgram& p, const detail::TriangleWeights& weights, const FragmentVertices& v,
+                      const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
+                      int x0, int x1, RowAnswers& out) {
+  const double cy = y + 0.5;
+  const detail::Propagation::ColourBounds k = bounds.colour_bounds();
+  const LightLanes<ExactLanes> exact_light = light_lanes<ExactLanes>(p.exact);
+  const LightLanes<BoundedLanes> bounded_light = bounded_light_lanes(p.bounded_value, p.bounded_error, p.arithmetic);
+  constexpr std::size_t kComponents = FragmentVertices::kComponents;
+  for (int x = x0; x < x1; x += kBatch) {
+    const int lanes = std::min(kBatch, x1 - x);
+    const Batch cx = centres(x);
+    const BatchWeights w = batch_weights(weights, cx, cy);
+    const auto at = static_cast<std::size_t>(x);
+    // Exact: interpolated in double, lit in double.
+    ExactLanes exact_in[kComponents], exact_out[4];
+    for (std::size_t j = 0; j < kComponents; ++j)
+      exact_in[j] = {(w.source[0] * v.exact[0][j] + w.source[1] * v.exact[1][j]) + w.source[2] * v.exact[2][j]};
+    shade(p, exact_light, exact_in, exact_out);
+    Batch modeled[4];
+    switch (p.model_kind) {
+      case ColourRounding::Double: model_run<ExactLanes>(p, w, v, modeled); break;
+      case ColourRounding::Float: model_run<FloatLanes>(p, w, v, modeled); break;
+      case ColourRounding::FloatThenHalf: model_run<HalfLanes>(p, w, v, modeled); break;
+    }
+    // Bounded: the varyings as read_two() reads them, then the stage, then the store.
+    Batch value[kComponents], error[kComponents];
+    read_varyings(k, bounded, weights, w, cx, cy, kComponents, value, error);
+    BoundedLanes bounded_in[kComponents], bounded_out[4];
+    for (std::size_t j = 0; j < kComponents; ++j) bounded_in[j] = {value[j], error[j], p.arithmetic};
+    shade(p, bounded_light, bounded_in, bounded_out);
+    for (std::size_t c = 0; c < 4; ++c) {
+      store_batch(out.exact(c) + at, exact_out[c].v, lanes);
+      store_batch(out.modeled(c) + at, modeled[c], lanes);
+      store_batch(out.bound(c) + at, bounded_out[c].e + k.framebuffer_u * bounded_out[c].magnitude(), lanes);
+    }
+  }
+}
+
+// NOLINTEND(misc-definitions-in-headers)
