@@ -67,8 +67,12 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
     add_batch<false>(s.model_exact, c, modeled[c], exact[c], bound[c], drift_over, drift_unbounded);
     s.signed_lanes[c] += observed[c] - exact[c];
     s.max_bound_lanes[c] = s.max_bound_lanes[c] < bound[c] ? bound[c] : s.max_bound_lanes[c];
-    const Batch scale = bound[c] < 1e-30 ? splat(1e-30) : bound[c];
-    worst_may_change |= !(2.0 * abs(observed[c] - exact[c]) < worst * scale);
+    // update_worst()'s ratio, the same division: only a lane above the worst so far (or NaN)
+    // can become the worst, as the worst only grows.
+    const Batch err = abs(observed[c] - exact[c]);
+    const Batch ratio = select(is_nan(err), splat(std::numeric_limits<double>::infinity()),
+                               err / select(bound[c] < 1e-30, splat(1e-30), bound[c]));
+    worst_may_change |= ratio > worst;
   }
   s.compared += static_cast<std::size_t>(kBatch);
   s.vs_exact.count_values(static_cast<std::size_t>(kBatch), count(over), count(unbounded));
