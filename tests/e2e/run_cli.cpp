@@ -4,6 +4,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <mutex>
+#include <vector>
+#include <unistd.h>
 #include <sys/wait.h>
 
 namespace shadecheck::test {
@@ -28,9 +31,37 @@ void write_file(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
+namespace {
+// The directories make_temp_dir() made, removed when the test process exits (a run of the suite
+// makes thousands). Only by the process that made them: a forked child that exits normally must
+// not take its parent's files.
+class TempDirs {
+ public:
+  ~TempDirs() {
+    if (::getpid() != owner_) return;
+    for (const auto& d : dirs_) {
+      std::error_code ec;
+      std::filesystem::remove_all(d, ec);
+    }
+  }
+  void add(const std::string& dir) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    dirs_.push_back(dir);
+  }
+
+ private:
+  pid_t owner_ = ::getpid();
+  std::mutex mutex_;
+  std::vector<std::string> dirs_;
+};
+}  // namespace
+
 std::string make_temp_dir() {
+  static TempDirs made;
   std::string pattern = (std::filesystem::temp_directory_path() / "shadecheck-test-XXXXXX").string();
-  return ::mkdtemp(pattern.data());
+  if (::mkdtemp(pattern.data()) == nullptr) return {};
+  made.add(pattern);
+  return pattern;
 }
 
 bool updating_goldens() {
