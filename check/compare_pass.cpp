@@ -1,5 +1,6 @@
 // The one-pass comparison: the reference's answers for a row, consumed while they are in cache,
-// rows shared among threads. Same figures as compare_frame() over whole images (compare.cpp).
+// rows shared among threads, runs of pixels taken eight at a time (judge_batch.inc). Same figures
+// as compare_frame() over whole images (compare.cpp).
 #include <algorithm>
 #include <cmath>
 #include <cstring>
