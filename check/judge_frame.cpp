@@ -72,7 +72,7 @@ std::optional<std::string> diagnose(const ProgramPlan& plan, const runner::Frame
   return best;
 }
 
-// Threads for the one pass over a frame: every core (the pass's rows are independent).
+// Threads for the rasterisation and the one pass over a frame: every core (rows are independent).
 unsigned pass_threads() { return std::clamp(std::thread::hardware_concurrency(), 1U, 16U); }
 
 }  // namespace
@@ -100,6 +100,7 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   setup.fragment_model = run.fragment_model;
   setup.tolerance.vertex = {PrecisionModel::Fp32, reference::DeclaredPrecision::Highp};
   setup.tolerance.fragment = {run.fragment_model, declared_from(declared_fragment_precision)};
+  setup.threads = pass_threads();
   const auto host = reference::host_matrices(s);
   buffers.frame.prepare(s, plan.request.mesh, host, setup);
   run.reference_setup_ms = ms_since(start);

@@ -311,7 +311,7 @@ void FrameReference::prepare(const scene::Scene& scene, const scene::Mesh& mesh,
   ro.width = scene.width;
   ro.height = scene.height;
   raster_.reset(ro);
-  raster_.draw(clip, mesh.indices);
+  raster_.draw(clip, mesh.indices, setup.threads);
 }
 
 void FrameReference::row(int y, RowAnswers& out) const { stages_->row(raster_, y, out); }

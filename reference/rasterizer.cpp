@@ -2,6 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <system_error>
+#include <thread>
+#include <vector>
+
 #include <fmt/format.h>
 
 #include "reference/clip.h"
@@ -96,7 +101,8 @@ void Rasterizer::clear() {
   dirty_y1_ = -1;
 }
 
-void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices) {
+void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
+                      unsigned threads) {
   const float w = static_cast<float>(options_.width), h = static_cast<float>(options_.height);
   const float sx = 0.5f * w, tx = 0.5f * w, sy = 0.5f * h, ty = 0.5f * h;
   auto to_window = [&](const ClipVertex& c) {
@@ -142,8 +148,35 @@ void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const
       tri.lambda = lambda_planes(tri.v);
       tri.depth_error = depth_error(tri.v);
       triangles_.push_back(tri);
-      rasterize(static_cast<std::uint32_t>(triangles_.size() - 1));
     }
+  }
+
+  // Then coverage and the depth test, the rows shared among the threads.
+  threads = std::max(1U, threads);
+  std::vector<RowShare> shares(threads);
+  auto cover = [this](RowShare& rows) {
+    rows.dirty_x0 = options_.width, rows.dirty_x1 = -1, rows.dirty_y0 = options_.height, rows.dirty_y1 = -1;
+    for (std::uint32_t i = 0; i < triangles_.size(); ++i) rasterize(i, rows);
+  };
+  std::vector<std::thread> workers;
+  for (unsigned t = 0; t < threads; ++t) {
+    shares[t].thread = t;
+    shares[t].threads = threads;
+  }
+  for (unsigned t = 1; t < threads; ++t) {
+    try {
+      workers.emplace_back(cover, std::ref(shares[t]));
+    } catch (const std::system_error&) {
+      cover(shares[t]);  // no thread to be had: this one covers those rows too
+    }
+  }
+  cover(shares[0]);
+  for (std::thread& worker : workers) worker.join();
+  for (const RowShare& r : shares) {
+    dirty_x0_ = std::min(dirty_x0_, r.dirty_x0);
+    dirty_x1_ = std::max(dirty_x1_, r.dirty_x1);
+    dirty_y0_ = std::min(dirty_y0_, r.dirty_y0);
+    dirty_y1_ = std::max(dirty_y1_, r.dirty_y1);
   }
 }
 
@@ -156,17 +189,17 @@ bool Rasterizer::culled(bool counter_clockwise) const {
   return false;
 }
 
-void Rasterizer::rasterize(std::uint32_t index) {
+void Rasterizer::rasterize(std::uint32_t index, RowShare& rows) {
   if (options_.coverage == CoverageRule::EdgeFunction)
-    edge_function_coverage(index);
+    edge_function_coverage(index, rows);
   else
-    scanline_coverage(index);
+    scanline_coverage(index, rows);
 }
 
 // llvmpipe's lp_setup_tri.c: snap, orient counter-clockwise (positive fixed-point area), three
 // half-edge functions c_i - dcdx_i X + dcdy_i Y, a pixel is inside when all are > 0; the +1 bias
 // on left edges (dcdx < 0) and on horizontal edges with dcdy > 0 makes exact hits count there.
-void Rasterizer::edge_function_coverage(std::uint32_t index) {
+void Rasterizer::edge_function_coverage(std::uint32_t index, RowShare& rows) {
   const RasterTriangle& tri = triangles_[index];
   const int bits = options_.subpixel_bits;
   const float one = static_cast<float>(1 << bits);
@@ -199,6 +232,7 @@ void Rasterizer::edge_function_coverage(std::uint32_t index) {
   const auto py0 = static_cast<int>(std::max<std::int64_t>(-((-min_y) >> bits), 0));
   const auto py1 = static_cast<int>(std::min<std::int64_t>(max_y >> bits, options_.height - 1));
   for (int py = py0; py <= py1; ++py) {
+    if (!rows.has(py)) continue;
     // Along the row, edge i is e_i - step_i n at px0 + n: a linear function of n, so the pixels
     // where all three are positive are one run, found by division instead of a test per pixel.
     std::int64_t first = px0, last = px1;
@@ -214,14 +248,14 @@ void Rasterizer::edge_function_coverage(std::uint32_t index) {
         first = last + 1;
       }
     }
-    if (first <= last) span(index, py, static_cast<int>(first), static_cast<int>(last) + 1);
+    if (first <= last) span(index, py, static_cast<int>(first), static_cast<int>(last) + 1, rows);
   }
 }
 
 // softpipe's sp_setup.c, in its float arithmetic: sort by y, walk the major edge and the two
 // minor edges, one span [left, right) per row. Rows: ceil(y_min - 0.5) up to, excluding,
 // ceil(y_max - 0.5); a row's span ends are (int)(x_edge + 0.5) (truncation).
-void Rasterizer::scanline_coverage(std::uint32_t index) {
+void Rasterizer::scanline_coverage(std::uint32_t index, RowShare& rows) {
   struct Edge {
     float dx = 0, dy = 0, dxdy = 0, sx = 0, sy = 0;
     int lines = 0;
@@ -270,11 +304,12 @@ void Rasterizer::scanline_coverage(std::uint32_t index) {
     const int start = std::max(sy, 0) - sy;
     const int finish = std::min(sy + lines, options_.height) - sy;
     for (int y = start; y < finish; ++y) {
+      if (!rows.has(sy + y)) continue;
       int left = static_cast<int>(left_edge.sx + static_cast<float>(y) * left_edge.dxdy);
       int right = static_cast<int>(right_edge.sx + static_cast<float>(y) * right_edge.dxdy);
       left = std::max(left, 0);
       right = std::min(right, options_.width);
-      if (left < right) span(index, sy + y, left, right);
+      if (left < right) span(index, sy + y, left, right, rows);
     }
     left_edge.sx += static_cast<float>(lines) * left_edge.dxdy;
     right_edge.sx += static_cast<float>(lines) * right_edge.dxdy;
@@ -290,11 +325,11 @@ void Rasterizer::scanline_coverage(std::uint32_t index) {
   }
 }
 
-void Rasterizer::span(std::uint32_t index, int y, int x_begin, int x_end) {
-  dirty_x0_ = std::min(dirty_x0_, x_begin);
-  dirty_x1_ = std::max(dirty_x1_, x_end - 1);
-  dirty_y0_ = std::min(dirty_y0_, y);
-  dirty_y1_ = std::max(dirty_y1_, y);
+void Rasterizer::span(std::uint32_t index, int y, int x_begin, int x_end, RowShare& rows) {
+  rows.dirty_x0 = std::min(rows.dirty_x0, x_begin);
+  rows.dirty_x1 = std::max(rows.dirty_x1, x_end - 1);
+  rows.dirty_y0 = std::min(rows.dirty_y0, y);
+  rows.dirty_y1 = std::max(rows.dirty_y1, y);
   const RasterTriangle& tri = triangles_[index];
   const auto self = static_cast<std::int32_t>(index);
   const std::array<glm::dvec3, 3> lambda = tri.lambda;

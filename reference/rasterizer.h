@@ -121,7 +121,11 @@ class Rasterizer {
   // New options (e.g. another canvas size), then clear(); buffers are reused, not reallocated.
   void reset(const RasterizerOptions& options);
   // glDrawElements(GL_TRIANGLES): gl_Position per vertex, indices in draw order.
-  void draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices);
+  // `threads` share the rows (blocks of kRowsPerShare, round robin), each drawing every triangle
+  // in order over its rows: a pixel sees its fragments in draw order whatever the count, so the
+  // hits are the same. All threads have ended when draw returns.
+  void draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
+            unsigned threads = 1);
 
   const std::vector<RasterTriangle>& triangles() const { return triangles_; }
   const PixelHit& hit(int x, int y) const { return hits_[static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width) + static_cast<std::size_t>(x)]; }
@@ -137,11 +141,18 @@ class Rasterizer {
   static FragmentWeights weights_at(const RasterTriangle& triangle, double x, double y);
 
  private:
-  void rasterize(std::uint32_t index);
-  void edge_function_coverage(std::uint32_t index);
-  void scanline_coverage(std::uint32_t index);
+  // The rows one thread of draw() covers, and the rectangle it wrote there.
+  struct RowShare {
+    static constexpr int kRowsPerShare = 16;
+    unsigned thread = 0, threads = 1;
+    int dirty_x0, dirty_x1, dirty_y0, dirty_y1;
+    bool has(int y) const { return static_cast<unsigned>(y / kRowsPerShare) % threads == thread; }
+  };
+  void rasterize(std::uint32_t index, RowShare& rows);
+  void edge_function_coverage(std::uint32_t index, RowShare& rows);
+  void scanline_coverage(std::uint32_t index, RowShare& rows);
   // The fragments of one row, x in [x_begin, x_end): depth, depth test, rivals.
-  void span(std::uint32_t index, int y, int x_begin, int x_end);
+  void span(std::uint32_t index, int y, int x_begin, int x_end, RowShare& rows);
   bool culled(bool counter_clockwise) const;
 
   RasterizerOptions options_;

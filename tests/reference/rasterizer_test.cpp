@@ -352,5 +352,56 @@ TEST(ReferenceRasterizer, ResetToAnotherShapeOfAsManyPixelsLeavesNothingBehind) 
     for (int x = 0; x < 4; ++x) EXPECT_EQ(r.hit(x, y).fragments, 0) << x << "," << y;
 }
 
+TEST(ReferenceRasterizer, ThreadsSharingTheRowsGiveTheSameHits) {
+  // 300 overlapping triangles at random depths (so the depth test, ties and rivals all happen),
+  // some reaching past the canvas, drawn on 1, 2 and 3 threads under both coverage rules: every
+  // field of every hit the same, and a clear afterwards leaves nothing (the rectangle the threads
+  // wrote is the whole of what they wrote).
+  const int size = 96;
+  std::uint32_t state = 777;
+  auto next = [&]() {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<double>(state >> 8) / 16777216.0;
+  };
+  std::vector<glm::vec4> clip;
+  std::vector<std::uint32_t> indices;
+  for (int t = 0; t < 300; ++t) {
+    const double z = next() * 0.2 - 0.1;  // close depths: near-ties among neighbours
+    for (int k = 0; k < 3; ++k) {
+      indices.push_back(static_cast<std::uint32_t>(clip.size()));
+      clip.emplace_back(static_cast<float>(next() * 2.4 - 1.2), static_cast<float>(next() * 2.4 - 1.2),
+                        static_cast<float>(z + next() * 0.01), 1.0f);
+    }
+  }
+  for (CoverageRule rule : {CoverageRule::EdgeFunction, CoverageRule::Scanline}) {
+    const RasterizerOptions o = rule == CoverageRule::EdgeFunction ? llvmpipe_rasterizer(size, size)
+                                                                   : softpipe_rasterizer(size, size);
+    Rasterizer one(o);
+    one.draw(clip, indices, 1);
+    for (unsigned threads : {2U, 3U}) {
+      SCOPED_TRACE(std::to_string(threads) + " threads, rule " + std::to_string(static_cast<int>(rule)));
+      Rasterizer many(o);
+      many.draw(clip, indices, threads);
+      ASSERT_EQ(many.triangles().size(), one.triangles().size());
+      int rivals = 0;
+      for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+          const PixelHit &a = one.hit(x, y), &b = many.hit(x, y);
+          ASSERT_EQ(a.triangle, b.triangle) << x << "," << y;
+          ASSERT_EQ(a.rival, b.rival) << x << "," << y;
+          ASSERT_EQ(a.depth, b.depth) << x << "," << y;
+          ASSERT_EQ(a.rival_depth, b.rival_depth) << x << "," << y;
+          ASSERT_EQ(a.fragments, b.fragments) << x << "," << y;
+          ASSERT_EQ(a.flags, b.flags) << x << "," << y;
+          rivals += a.rival >= 0;
+        }
+      EXPECT_GT(rivals, 0);
+      many.clear();
+      for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) ASSERT_EQ(many.hit(x, y).fragments, 0) << x << "," << y;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace shadecheck::reference
