@@ -33,8 +33,9 @@ using BatchBits = std::int64_t __attribute__((vector_size(64), aligned(8)));  //
 using BatchFloat = float __attribute__((vector_size(32), aligned(4)));
 using Floats16 = float __attribute__((vector_size(64), aligned(4)));
 
-// Whether the x86-64-v4 copy runs: the CPU has AVX-512 F, BW, CD, DQ and VL, and the baseline
-// copy has not been asked for (tests run both copies on machines that have the first).
+// Whether the x86-64-v4 copy runs: the CPU has AVX-512 F, BW, CD, DQ and VL, the baseline copy
+// has not been asked for (tests run both copies on machines that have the first), and the build
+// is not under AddressSanitizer (batch.cpp says why).
 bool has_x86_64_v4();
 void use_baseline_batches(bool baseline);
 
