@@ -220,7 +220,7 @@ void per_fragment_run(const PerFragmentProgram& p, const detail::TriangleWeights
                       const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
                       int x0, int x1, RowAnswers& out) {
   const double cy = y + 0.5;
-  const detail::Propagation::ColourBounds k = bounds.colour_bounds();
+  const detail::Propagation::ReadAndStore k = bounds.read_and_store();
   const LightLanes<ExactLanes> exact_light = light_lanes<ExactLanes>(p.exact);
   const LightLanes<BoundedLanes> bounded_light = bounded_light_lanes(p.bounded_value, p.bounded_error, p.arithmetic);
   constexpr std::size_t kComponents = FragmentVertices::kComponents;

@@ -35,7 +35,7 @@ SHADECHECK_BATCH_INLINE BatchWeights batch_weights(const detail::TriangleWeights
 // Propagation::bound_at's reading of the first n varying components (factors(), then
 // read_two()): each component's interpolated value and the bound on its error as the fragment
 // stage reads it.
-SHADECHECK_BATCH_INLINE void read_varyings(const detail::Propagation::ColourBounds& k,
+SHADECHECK_BATCH_INLINE void read_varyings(const detail::Propagation::ReadAndStore& k,
                                            const detail::Propagation::TriangleVaryings& t,
                                            const detail::TriangleWeights& weights, const BatchWeights& w,
                                            const Batch& cx, double cy, std::size_t n, Batch* value_out,
@@ -73,7 +73,7 @@ SHADECHECK_BATCH_INLINE void read_varyings(const detail::Propagation::ColourBoun
 }
 
 // Propagation::bound_at for these fragments of a per-vertex program: v_Color read, then stored.
-SHADECHECK_BATCH_INLINE void colour_bounds(const detail::Propagation::ColourBounds& k,
+SHADECHECK_BATCH_INLINE void colour_bounds(const detail::Propagation::ReadAndStore& k,
                                            const detail::Propagation::TriangleVaryings& t,
                                            const detail::TriangleWeights& weights, const BatchWeights& w,
                                            const Batch& cx, double cy, Batch* out) {
@@ -87,7 +87,7 @@ void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours&
                     const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
                     int x0, int x1, RowAnswers& out) {
   const double cy = y + 0.5;
-  const detail::Propagation::ColourBounds k = bounds.colour_bounds();
+  const detail::Propagation::ReadAndStore k = bounds.read_and_store();
   for (int x = x0; x < x1; x += kBatch) {
     const int lanes = std::min(kBatch, x1 - x);
     const Batch cx = centres(x);

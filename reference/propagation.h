@@ -60,12 +60,13 @@ class Propagation {
   // bound_at() with the triangle's vertices gathered: the same arithmetic, the same result.
   glm::dvec4 bound_at(const TriangleVaryings& t, const FragmentWeights& w, double cx, double cy) const;
 
-  // What bound_at() applies to a program whose fragment stage passes v_Color through (per-vertex
-  // lighting), for the batched copy of its arithmetic (reference/per_vertex_batch.inc).
-  struct ColourBounds {
+  // What bound_at() applies where the fragment stage reads an interpolated varying and where the
+  // framebuffer stores the result, for the batched copies of its arithmetic
+  // (reference/per_vertex_batch.inc, reference/per_fragment_batch.inc).
+  struct ReadAndStore {
     double interpolation_u, roundings, read_u, read_floor, max_finite, framebuffer_u;
   };
-  ColourBounds colour_bounds() const {
+  ReadAndStore read_and_store() const {
     return {interpolation_u_, roundings_, read_u_, read_u_ > 0.0 ? fragment_.absolute_floor : 0.0,
             fragment_.max_finite, framebuffer_u_};
   }
