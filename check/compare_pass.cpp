@@ -21,6 +21,7 @@ using detail::StatsBuilder;
 using reference::Batch;
 using reference::BatchBits;
 using reference::BatchFloat;
+using reference::BatchInts;
 using reference::Floats16;
 using reference::kBatch;
 using reference::RowAnswers;
@@ -46,6 +47,7 @@ struct Share {
   glm::ivec2 largest_pixel{-1, -1};
   std::vector<std::size_t> beyond;  // pixels beyond their bound (few, or none, in a frame that passes)
   RowAnswers row;
+  std::vector<std::uint8_t> state;  // judge_row's, per pixel of the row
 };
 
 // Where one row's figures go: the frame's row and the report's images' rows.

@@ -38,6 +38,8 @@ struct CheckOptions {
   // `--port TARGET`: run each program's port to this target instead of the program itself
   // (check/port_run.h).
   std::optional<validator::PortTarget> port;
+  // The report's images in each ProgramRun (`--report`); without them a run keeps its figures.
+  bool images = true;
 };
 
 // One program on one backend.
@@ -80,6 +82,12 @@ CheckResult run_check(const std::filesystem::path& dir, const CheckOptions& opti
 struct ReferenceBuffers {
   reference::FrameReference frame;
   reference::ToleranceImage bounds;  // every pixel's bound, as reference::tolerance() gives it
+  // What judge_frame keeps besides the figures. `bounds` after every frame (check --port and the
+  // extremes study compare with it); without this only a frame that fails fills it, for its
+  // diagnosis: 32 bytes a pixel that nothing else reads.
+  bool keep_bounds = false;
+  // The report's images in the ProgramRun (backend_rgba, reference_rgba, error).
+  bool keep_images = true;
 };
 
 // What the reference makes of one frame the backend drew (no processes; tests call it with

@@ -67,6 +67,14 @@ class StatsBuilder {
   Lanes& lanes() { return lanes_; }
   // A channel's histogram row (detailed builders), for the batched pass's counts.
   std::uint32_t* histogram(std::size_t channel) { return (*histogram_)[channel].data(); }
+  // Room for one batch's bins of a channel (detailed builders), counted by count_pending() when
+  // the room runs out and by flush_lanes(): counted as each batch makes them, every increment
+  // waits for the store of the batch's bins, and runs of equal bins for each other.
+  std::int32_t* pending_bins(std::size_t channel) {
+    if (pending_count_[channel] + reference::kBatch > kPending) count_pending(channel);
+    return pending_[channel].data() + pending_count_[channel];
+  }
+  void add_pending(std::size_t channel) { pending_count_[channel] += reference::kBatch; }
   // end_value() for `values` values at once, each with all four channels added: `beyond` of
   // them beyond their bound, `unbounded` with a channel that has none.
   void count_values(std::size_t values, std::size_t beyond, std::size_t unbounded) {
@@ -85,6 +93,7 @@ class StatsBuilder {
     }
     for (int i = 0; i < reference::kBatch; ++i) stats_.max_ulp = std::max(stats_.max_ulp, lanes_.max_ulp[i]);
     lanes_ = Lanes{};
+    for (std::size_t c = 0; c < 4; ++c) count_pending(c);
   }
 
   // bin_of()'s histogram: 32 bins per octave from 2^-60 to 2^20, one for zero, one for overflow.
@@ -155,8 +164,18 @@ class StatsBuilder {
     return stats_.max_abs[c];
   }
 
+  void count_pending(std::size_t c) {
+    std::uint32_t* h = (*histogram_)[c].data();
+    const std::int32_t* bins = pending_[c].data();
+    for (std::size_t i = 0; i < pending_count_[c]; ++i) ++h[bins[i]];
+    pending_count_[c] = 0;
+  }
+
+  static constexpr std::size_t kPending = 512;
   ErrorStats stats_;
   std::unique_ptr<Histogram> histogram_;
+  std::array<std::array<std::int32_t, kPending>, 4> pending_{};
+  std::array<std::size_t, 4> pending_count_{};
   std::array<double, 4> sum_{};
   Lanes lanes_;
   std::array<std::size_t, 4> n_{};

@@ -22,8 +22,15 @@ SHADECHECK_BATCH_INLINE void add_batch(StatsBuilder& b, std::size_t c, const Bat
     BatchBits bin = 1 + (((bits >> 52) - 1023 - StatsBuilder::kMinExponent) * StatsBuilder::kPerOctave) + ((bits >> 47) & 31);
     bin = (err < 0x1p20) ? bin : static_cast<std::int64_t>(StatsBuilder::kBins - 1);
     bin = (err > 0x1p-60) ? bin : 0;
-    std::uint32_t* histogram = b.histogram(c);
-    for (int i = 0; i < kBatch; ++i) ++histogram[static_cast<std::size_t>(bin[i])];
+    // Eight lanes in one bin (an exact channel: every error zero) are one count of eight: lane
+    // by lane, each increment would wait for the one before at the same address.
+    if (!any(bin != bin[0])) {
+      b.histogram(c)[static_cast<std::size_t>(bin[0])] += kBatch;
+    } else {
+      const BatchInts bins = __builtin_convertvector(bin, BatchInts);
+      std::memcpy(b.pending_bins(c), &bins, sizeof bins);
+      b.add_pending(c);
+    }
     // ulps32() lane by lane, its three cases selected; err / a at an infinite exact value is
     // err * 0 (+0, or NaN where err is infinite), without a division in every lane.
     const Batch a = abs(exact);
@@ -108,28 +115,52 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
   if (row.error) std::memcpy(row.error + x, &error, sizeof error);
 }
 
-// One row: runs of pixels that are covered and drawn go in batches, the rest one by one.
-void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const RowPointers& row, const glm::vec4& clear) {
+// Row y's pixel states: 1 where the reference covers the pixel, 2 where the backend drew it.
+SHADECHECK_BATCH_INLINE void pixel_states(const RowAnswers& a, const float* backend, std::uint8_t* state) {
+  using Bytes = std::uint8_t __attribute__((vector_size(8), aligned(1)));
   const std::size_t width = a.width();
   const std::uint8_t* covered = a.covered();
+  std::size_t x = 0;
+  for (; x + kBatch <= width; x += kBatch) {
+    const BatchBits drawn = load_channel<3>(backend + 4 * x) != static_cast<double>(kCoverageSentinelAlpha);
+    Bytes c;
+    std::memcpy(&c, covered + x, sizeof c);
+    const Bytes st = c | (__builtin_convertvector(drawn, Bytes) & 2);
+    std::memcpy(state + x, &st, sizeof st);
+  }
+  for (; x < width; ++x)
+    state[x] = static_cast<std::uint8_t>(covered[x] | (backend[4 * x + 3] != kCoverageSentinelAlpha ? 2 : 0));
+}
+
+// One row, in runs of pixels in one state: covered and drawn go in batches (their tail one by
+// one), neither is the background, and the rest are coverage mismatches.
+void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const RowPointers& row, const glm::vec4& clear) {
+  constexpr std::uint8_t kCovered = 1, kDrawn = 2;
+  const std::size_t width = a.width();
+  s.state.resize(width);
+  std::uint8_t* state = s.state.data();
+  pixel_states(a, row.backend, state);
   for (std::size_t x = 0; x < width;) {
-    std::size_t end = x;
-    while (end < width && covered[end] && row.backend[4 * end + 3] != kCoverageSentinelAlpha) ++end;
-    for (; x + kBatch <= end; x += kBatch) judge_batch(s, a, x, y, first, row);
-    for (; x < end; ++x) judge_one(s, a, x, y, first + x, row, clear);
-    // Then the background: neither side draws, so the images hold the clear colour, a zero bound
-    // and no error, and nothing is counted.
-    while (end < width && !covered[end] && row.backend[4 * end + 3] == kCoverageSentinelAlpha) ++end;
-    if (end > x) {
-      const std::size_t n = end - x;
-      if (row.bound) std::fill(row.bound + x, row.bound + end, glm::dvec4(0.0));
-      if (row.rgba)
-        for (std::size_t px = x; px < end; ++px) std::memcpy(row.rgba + 4 * px, glm::value_ptr(clear), sizeof clear);
-      if (row.error) std::fill(row.error + x, row.error + end, 0.0F);
-      x += n;
-    } else if (x < width) {  // a coverage mismatch
-      judge_one(s, a, x, y, first + x, row, clear);
-      ++x;
+    const std::uint8_t here = state[x];
+    std::size_t end = x + 1;
+    const std::uint64_t pattern = here * 0x0101010101010101ULL;
+    for (std::uint64_t next; end + 8 <= width && (std::memcpy(&next, state + end, 8), next == pattern);) end += 8;
+    while (end < width && state[end] == here) ++end;
+    if (here == (kCovered | kDrawn)) {
+      for (; x + kBatch <= end; x += kBatch) judge_batch(s, a, x, y, first, row);
+      for (; x < end; ++x) judge_one(s, a, x, y, first + x, row, clear);
+    } else if (here == 0) {
+      // Neither side draws: the images hold the clear colour, a zero bound and no error, and
+      // nothing is counted.
+      if (glm::dvec4* bound = row.bound) std::fill(bound + x, bound + end, glm::dvec4(0.0));
+      if (float* rgba = row.rgba) {
+        const glm::vec4 c = clear;
+        for (std::size_t px = x; px < end; ++px) std::memcpy(rgba + 4 * px, &c, sizeof c);
+      }
+      if (float* error = row.error) std::fill(error + x, error + end, 0.0F);
+      x = end;
+    } else {
+      for (; x < end; ++x) judge_one(s, a, x, y, first + x, row, clear);
     }
   }
 }

@@ -88,9 +88,11 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   run.width = s.width;
   run.height = s.height;
   // The report's images are written by the pass; their storage is the report's, made up front.
-  const std::size_t pixels = static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height);
-  run.reference_rgba.resize(pixels * 4);
-  run.error.resize(pixels);
+  if (buffers.keep_images) {
+    const std::size_t pixels = static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height);
+    run.reference_rgba.resize(pixels * 4);
+    run.error.resize(pixels);
+  }
 
   // Reference and comparison: one pass (reference/frame_reference.h, check/compare_pass.cpp).
   const auto start = std::chrono::steady_clock::now();
@@ -107,7 +109,9 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   const auto pass_start = std::chrono::steady_clock::now();
   // No thread of the pass outlives it, so a caller may fork afterwards.
   std::vector<std::size_t> beyond;
-  const FrameImages images{&buffers.bounds, &run.reference_rgba, &run.error, &beyond};
+  const FrameImages images{buffers.keep_bounds ? &buffers.bounds : nullptr,
+                           buffers.keep_images ? &run.reference_rgba : nullptr,
+                           buffers.keep_images ? &run.error : nullptr, &beyond};
   run.comparison = compare_pixels(frame, buffers.frame, images, pass_threads());
   run.reference_pass_ms = ms_since(pass_start);
   run.reference_ms = ms_since(start);
@@ -128,12 +132,16 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   // The diagnosis only for a failure: it re-evaluates the scene under five other models.
   std::optional<std::string> diagnosis;
   if (c.coverage_mismatches > 0 || c.pixels.beyond_bound > 0) {
+    if (!buffers.keep_bounds) {  // the same pass again for the bounds alone
+      const FrameImages bounds_only{&buffers.bounds, nullptr, nullptr, nullptr};
+      compare_pixels(frame, buffers.frame, bounds_only, pass_threads());
+    }
     reference::EvaluationOptions exact_options;
     exact_options.raster = setup.raster;
     diagnosis = diagnose(plan, frame, exact_options, buffers.bounds, per_fragment);
   }
   run.judgement = judge(run.comparison, diagnosis);
-  run.backend_rgba = frame.rgba;
+  if (buffers.keep_images) run.backend_rgba = frame.rgba;
 }
 
 }  // namespace shadecheck::check

@@ -266,6 +266,7 @@ void run_programs(const std::vector<PreparedProgram>& programs, const CheckOptio
   for (std::size_t t = 0; t < count; ++t) {
     judges.emplace_back([&] {
       ReferenceBuffers buffers;  // one set per thread, reused frame after frame
+      buffers.keep_images = options.images;
       while (auto item = queue.pop()) {
         const auto& [j, outcome] = *item;
         bool input_error = false;

@@ -161,6 +161,9 @@ std::vector<ProgramRun> run_ports(const std::vector<PortProgram>& programs, vali
   auto port_draws = draw_ports(ports, target, backend, limits);
   std::vector<ProgramRun> runs;
   ReferenceBuffers original_buffers, port_buffers;
+  // compare_with_original() reads both frames' bounds; the original's run keeps its verdict only.
+  original_buffers.keep_bounds = port_buffers.keep_bounds = true;
+  original_buffers.keep_images = false;
   // Both runners return one result per request; these stand in should one ever fall short.
   runner::IsolatedResult no_original;
   no_original.diagnostics.error("", 0, 0, "backend-crashed", "no result came back for the original");

@@ -68,6 +68,7 @@ int run_check_command(const CheckArgs& args) {
   options.backends = backends_for(args.backend);
   options.timeout_seconds = args.timeout;
   options.jobs = args.jobs;
+  options.images = !args.report.empty();
   std::string shard_error;
   if (!args.shard.empty()) options.shard = check::parse_shard(args.shard, shard_error);  // checked when parsed
   ProgressLine progress(wants_progress(), std::cerr);

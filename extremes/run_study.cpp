@@ -47,6 +47,8 @@ struct Judge {
   check::ReferenceBuffers buffers;
   reference::Evaluator exact, stable;
 
+  Judge() { buffers.keep_bounds = true; }  // the census reads them
+
   BackendOutcome operator()(const Pending& p, const runner::IsolatedResult& outcome, runner::BackendKind kind) {
     BackendOutcome b;
     b.backend = kind;

@@ -31,6 +31,7 @@ inline constexpr int kBatch = 8;
 using Batch = double __attribute__((vector_size(64), aligned(8)));
 using BatchBits = std::int64_t __attribute__((vector_size(64), aligned(8)));  // comparisons give 0 or -1 per lane
 using BatchFloat = float __attribute__((vector_size(32), aligned(4)));
+using BatchInts = std::int32_t __attribute__((vector_size(32), aligned(4)));
 using Floats16 = float __attribute__((vector_size(64), aligned(4)));
 
 // Whether the x86-64-v4 copy runs: the CPU has AVX-512 F, BW, CD, DQ and VL, the baseline copy

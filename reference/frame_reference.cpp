@@ -166,10 +166,16 @@ struct ModelStages final : FrameReference::Stages {
     Triangle t;
     std::int32_t current = -1;
     const double cy = y + 0.5;
-    for (std::size_t x = 0; x < width;) {
+    // Outside the pixels the draw reached, nothing is drawn.
+    const auto [first, last] = raster.written(y);
+    const std::size_t reached_end = first < last ? static_cast<std::size_t>(last) : 0;
+    std::size_t x = first < last ? static_cast<std::size_t>(first) : width;
+    std::fill(covered, covered + x, 0);
+    std::fill(covered + reached_end, covered + width, 0);
+    while (x < reached_end) {
       const std::int32_t hit = hits[first_hit + x].triangle;
       std::size_t end = x + 1;
-      while (end < width && hits[first_hit + end].triangle == hit) ++end;
+      while (end < reached_end && hits[first_hit + end].triangle == hit) ++end;
       std::fill(covered + x, covered + end, hit >= 0 ? 1 : 0);
       if (hit >= 0) {
         if (hit != current) {

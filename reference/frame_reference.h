@@ -33,18 +33,23 @@ namespace shadecheck::reference {
 // FrameReference::clear_color() exactly, in every model, and the bound is zero.
 class RowAnswers {
  public:
+  // Each array has kPadding values past the row's end: a run's last batch is stored whole, its
+  // lanes past the run landing on pixels a later run overwrites, pixels not covered (never
+  // read), or the padding.
+  static constexpr std::size_t kPadding = 8;
   void resize(std::size_t width) {
     width_ = width;
-    values_.resize(12 * width);
+    stride_ = width + kPadding;
+    values_.resize(12 * stride_);
     covered_.resize(width);
   }
   std::size_t width() const { return width_; }
-  double* exact(std::size_t channel) { return values_.data() + channel * width_; }
-  double* modeled(std::size_t channel) { return values_.data() + (4 + channel) * width_; }
-  double* bound(std::size_t channel) { return values_.data() + (8 + channel) * width_; }
-  const double* exact(std::size_t channel) const { return values_.data() + channel * width_; }
-  const double* modeled(std::size_t channel) const { return values_.data() + (4 + channel) * width_; }
-  const double* bound(std::size_t channel) const { return values_.data() + (8 + channel) * width_; }
+  double* exact(std::size_t channel) { return values_.data() + channel * stride_; }
+  double* modeled(std::size_t channel) { return values_.data() + (4 + channel) * stride_; }
+  double* bound(std::size_t channel) { return values_.data() + (8 + channel) * stride_; }
+  const double* exact(std::size_t channel) const { return values_.data() + channel * stride_; }
+  const double* modeled(std::size_t channel) const { return values_.data() + (4 + channel) * stride_; }
+  const double* bound(std::size_t channel) const { return values_.data() + (8 + channel) * stride_; }
   std::uint8_t* covered() { return covered_.data(); }
   const std::uint8_t* covered() const { return covered_.data(); }
   void set(std::size_t x, const glm::dvec4& e, const glm::dvec4& m, const glm::dvec4& b) {
@@ -56,7 +61,7 @@ class RowAnswers {
   }
 
  private:
-  std::size_t width_ = 0;
+  std::size_t width_ = 0, stride_ = 0;
   std::vector<double> values_;
   std::vector<std::uint8_t> covered_;
 };

@@ -225,7 +225,6 @@ void per_fragment_run(const PerFragmentProgram& p, const detail::TriangleWeights
   const LightLanes<BoundedLanes> bounded_light = bounded_light_lanes(p.bounded_value, p.bounded_error, p.arithmetic);
   constexpr std::size_t kComponents = FragmentVertices::kComponents;
   for (int x = x0; x < x1; x += kBatch) {
-    const int lanes = std::min(kBatch, x1 - x);
     const Batch cx = centres(x);
     const BatchWeights w = batch_weights(weights, cx, cy);
     const auto at = static_cast<std::size_t>(x);
@@ -247,9 +246,9 @@ void per_fragment_run(const PerFragmentProgram& p, const detail::TriangleWeights
     for (std::size_t j = 0; j < kComponents; ++j) bounded_in[j] = {value[j], error[j], p.arithmetic};
     shade(p, bounded_light, bounded_in, bounded_out);
     for (std::size_t c = 0; c < 4; ++c) {
-      store_batch(out.exact(c) + at, exact_out[c].v, lanes);
-      store_batch(out.modeled(c) + at, modeled[c], lanes);
-      store_batch(out.bound(c) + at, bounded_out[c].e + k.framebuffer_u * bounded_out[c].magnitude(), lanes);
+      store_batch(out.exact(c) + at, exact_out[c].v);
+      store_batch(out.modeled(c) + at, modeled[c]);
+      store_batch(out.bound(c) + at, bounded_out[c].e + k.framebuffer_u * bounded_out[c].magnitude());
     }
   }
 }

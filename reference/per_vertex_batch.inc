@@ -89,7 +89,6 @@ void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours&
   const double cy = y + 0.5;
   const detail::Propagation::ReadAndStore k = bounds.read_and_store();
   for (int x = x0; x < x1; x += kBatch) {
-    const int lanes = std::min(kBatch, x1 - x);
     const Batch cx = centres(x);
     const BatchWeights w = batch_weights(weights, cx, cy);
     const auto& b = w.source;
@@ -99,7 +98,7 @@ void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours&
     const auto at = static_cast<std::size_t>(x);
     for (std::size_t c = 0; c < 4; ++c) {
       const auto& e = colours.exact[c];
-      store_batch(out.exact(c) + at, (b[0] * e[0] + b[1] * e[1]) + b[2] * e[2], lanes);
+      store_batch(out.exact(c) + at, (b[0] * e[0] + b[1] * e[1]) + b[2] * e[2]);
       const auto& v = colours.model[c];
       Batch modeled;
       if (rounding == ColourRounding::Double) {
@@ -109,8 +108,8 @@ void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours&
         modeled = to_doubles((b0 * f(v[0]) + b1 * f(v[1])) + b2 * f(v[2]));
         if (rounding == ColourRounding::FloatThenHalf) modeled = round_half(modeled);
       }
-      store_batch(out.modeled(c) + at, modeled, lanes);
-      store_batch(out.bound(c) + at, bound[c], lanes);
+      store_batch(out.modeled(c) + at, modeled);
+      store_batch(out.bound(c) + at, bound[c]);
     }
   }
 }

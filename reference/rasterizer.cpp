@@ -77,7 +77,7 @@ double quantise_depth(double z, DepthFormat format) {
 Rasterizer::Rasterizer(const RasterizerOptions& options) : options_(options) { clear(); }
 
 void Rasterizer::reset(const RasterizerOptions& options) {
-  // Another canvas shape, even of as many pixels, puts the last draw's rectangle elsewhere.
+  // Another canvas shape, even of as many pixels, puts the last draw's rows elsewhere.
   if (options.width != options_.width || options.height != options_.height) hits_.clear();
   options_ = options;
   clear();
@@ -87,18 +87,17 @@ void Rasterizer::clear() {
   triangles_.clear();
   messages_.clear();
   const std::size_t pixels = static_cast<std::size_t>(options_.width) * static_cast<std::size_t>(options_.height);
-  if (hits_.size() != pixels) {
+  if (hits_.size() != pixels || written_.size() != static_cast<std::size_t>(options_.height)) {
     hits_.assign(pixels, PixelHit{});
-  } else {  // outside the last draw's rectangle every hit is still the clear's
-    for (int y = dirty_y0_; y <= dirty_y1_ && dirty_x0_ <= dirty_x1_; ++y) {
-      const auto row = hits_.begin() + static_cast<std::ptrdiff_t>(y) * options_.width;
-      std::fill(row + dirty_x0_, row + dirty_x1_ + 1, PixelHit{});
-    }
+    written_.assign(static_cast<std::size_t>(options_.height), {options_.width, 0});
+    return;
   }
-  dirty_x0_ = options_.width;
-  dirty_x1_ = -1;
-  dirty_y0_ = options_.height;
-  dirty_y1_ = -1;
+  for (std::size_t y = 0; y < written_.size(); ++y) {  // elsewhere every hit is still the clear's
+    auto& [first, last] = written_[y];
+    const auto row = hits_.begin() + static_cast<std::ptrdiff_t>(y) * options_.width;
+    if (first < last) std::fill(row + first, row + last, PixelHit{});
+    written_[y] = {options_.width, 0};
+  }
 }
 
 void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
@@ -155,7 +154,6 @@ void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const
   threads = std::max(1U, threads);
   std::vector<RowShare> shares(threads);
   auto cover = [this](RowShare& rows) {
-    rows.dirty_x0 = options_.width, rows.dirty_x1 = -1, rows.dirty_y0 = options_.height, rows.dirty_y1 = -1;
     for (std::uint32_t i = 0; i < triangles_.size(); ++i) rasterize(i, rows);
   };
   std::vector<std::thread> workers;
@@ -172,12 +170,6 @@ void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const
   }
   cover(shares[0]);
   for (std::thread& worker : workers) worker.join();
-  for (const RowShare& r : shares) {
-    dirty_x0_ = std::min(dirty_x0_, r.dirty_x0);
-    dirty_x1_ = std::max(dirty_x1_, r.dirty_x1);
-    dirty_y0_ = std::min(dirty_y0_, r.dirty_y0);
-    dirty_y1_ = std::max(dirty_y1_, r.dirty_y1);
-  }
 }
 
 bool Rasterizer::culled(bool counter_clockwise) const {
@@ -248,7 +240,7 @@ void Rasterizer::edge_function_coverage(std::uint32_t index, RowShare& rows) {
         first = last + 1;
       }
     }
-    if (first <= last) span(index, py, static_cast<int>(first), static_cast<int>(last) + 1, rows);
+    if (first <= last) span(index, py, static_cast<int>(first), static_cast<int>(last) + 1);
   }
 }
 
@@ -309,7 +301,7 @@ void Rasterizer::scanline_coverage(std::uint32_t index, RowShare& rows) {
       int right = static_cast<int>(right_edge.sx + static_cast<float>(y) * right_edge.dxdy);
       left = std::max(left, 0);
       right = std::min(right, options_.width);
-      if (left < right) span(index, sy + y, left, right, rows);
+      if (left < right) span(index, sy + y, left, right);
     }
     left_edge.sx += static_cast<float>(lines) * left_edge.dxdy;
     right_edge.sx += static_cast<float>(lines) * right_edge.dxdy;
@@ -325,11 +317,10 @@ void Rasterizer::scanline_coverage(std::uint32_t index, RowShare& rows) {
   }
 }
 
-void Rasterizer::span(std::uint32_t index, int y, int x_begin, int x_end, RowShare& rows) {
-  rows.dirty_x0 = std::min(rows.dirty_x0, x_begin);
-  rows.dirty_x1 = std::max(rows.dirty_x1, x_end - 1);
-  rows.dirty_y0 = std::min(rows.dirty_y0, y);
-  rows.dirty_y1 = std::max(rows.dirty_y1, y);
+void Rasterizer::span(std::uint32_t index, int y, int x_begin, int x_end) {
+  auto& [first, last] = written_[static_cast<std::size_t>(y)];  // this thread's row: no other writes it
+  first = std::min(first, x_begin);
+  last = std::max(last, x_end);
   const RasterTriangle& tri = triangles_[index];
   const auto self = static_cast<std::int32_t>(index);
   const std::array<glm::dvec3, 3> lambda = tri.lambda;

@@ -42,6 +42,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -130,6 +131,9 @@ class Rasterizer {
   const std::vector<RasterTriangle>& triangles() const { return triangles_; }
   const PixelHit& hit(int x, int y) const { return hits_[static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width) + static_cast<std::size_t>(x)]; }
   const std::vector<PixelHit>& hits() const { return hits_; }
+  // The pixels of row y the last draw reached, [first, second): every hit outside is the clear's,
+  // so a reader of the row skips them and clear() rewrites only these.
+  std::pair<int, int> written(int y) const { return written_[static_cast<std::size_t>(y)]; }
   // Why triangles were dropped (non-finite positions, nothing left after clipping is not listed).
   const std::vector<std::string>& messages() const { return messages_; }
 
@@ -141,25 +145,23 @@ class Rasterizer {
   static FragmentWeights weights_at(const RasterTriangle& triangle, double x, double y);
 
  private:
-  // The rows one thread of draw() covers, and the rectangle it wrote there.
+  // The rows one thread of draw() covers.
   struct RowShare {
     static constexpr int kRowsPerShare = 16;
     unsigned thread = 0, threads = 1;
-    int dirty_x0, dirty_x1, dirty_y0, dirty_y1;
     bool has(int y) const { return static_cast<unsigned>(y / kRowsPerShare) % threads == thread; }
   };
   void rasterize(std::uint32_t index, RowShare& rows);
   void edge_function_coverage(std::uint32_t index, RowShare& rows);
   void scanline_coverage(std::uint32_t index, RowShare& rows);
   // The fragments of one row, x in [x_begin, x_end): depth, depth test, rivals.
-  void span(std::uint32_t index, int y, int x_begin, int x_end, RowShare& rows);
+  void span(std::uint32_t index, int y, int x_begin, int x_end);
   bool culled(bool counter_clockwise) const;
 
   RasterizerOptions options_;
   std::vector<RasterTriangle> triangles_;
   std::vector<PixelHit> hits_;
-  // The rectangle the last draw wrote, inclusive (empty when x0 > x1): clear() resets only it.
-  int dirty_x0_ = 0, dirty_x1_ = -1, dirty_y0_ = 0, dirty_y1_ = -1;
+  std::vector<std::pair<int, int>> written_;  // per row, see written(); empty: first >= second
   std::vector<std::string> messages_;
 };
 

@@ -176,6 +176,7 @@ SweepResult run_sweep(const SweepOptions& options) {
   };
   References references;
   check::ReferenceBuffers buffers;
+  buffers.keep_images = false;  // a point keeps its verdict only
   std::size_t next = 0;
   while (next < jobs.size()) {
     // A chunk: same backend and canvas, bounded in count and in frame memory.

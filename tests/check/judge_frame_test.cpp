@@ -39,5 +39,48 @@ TEST(JudgeFrame, BoundsBeyondTheDeclaredRangeMakeTheRunUnbounded) {
   EXPECT_NE(run.judgement.reason.find("no finite derived bound"), std::string::npos) << run.judgement.reason;
 }
 
+TEST(JudgeFrame, KeepsTheBoundsAndImagesItIsAskedFor) {
+  const ProgramPlan plan = plan_of(reference::testing::lighted_cube(true));
+  const auto frame = frame_of(plan, reference::softpipe_rasterizer(plan.scene.width, plan.scene.height));
+  const std::size_t pixels = static_cast<std::size_t>(plan.scene.width) * static_cast<std::size_t>(plan.scene.height);
+
+  // By default a run keeps the report's images, and a frame that passes leaves no bounds.
+  ProgramRun with_images;
+  ReferenceBuffers defaults;
+  judge_frame(plan, frame, softpipe_info(), "mediump", with_images, defaults);
+  ASSERT_EQ(with_images.judgement.verdict, Verdict::Pass) << with_images.judgement.reason;
+  EXPECT_EQ(with_images.reference_rgba.size(), pixels * 4);
+  EXPECT_EQ(with_images.error.size(), pixels);
+  EXPECT_EQ(with_images.backend_rgba, frame.rgba);
+  EXPECT_TRUE(defaults.bounds.bound.empty());
+
+  // Without images the figures are the same; with keep_bounds every pixel's bound is there.
+  ProgramRun figures_only;
+  ReferenceBuffers asked;
+  asked.keep_images = false;
+  asked.keep_bounds = true;
+  judge_frame(plan, frame, softpipe_info(), "mediump", figures_only, asked);
+  EXPECT_TRUE(figures_only.reference_rgba.empty());
+  EXPECT_TRUE(figures_only.error.empty());
+  EXPECT_TRUE(figures_only.backend_rgba.empty());
+  EXPECT_EQ(figures_only.comparison.pixels_compared, with_images.comparison.pixels_compared);
+  EXPECT_EQ(figures_only.comparison.pixels.max_abs, with_images.comparison.pixels.max_abs);
+  EXPECT_EQ(figures_only.comparison.pixels.p99_abs, with_images.comparison.pixels.p99_abs);
+  ASSERT_EQ(asked.bounds.bound.size(), pixels);
+  EXPECT_EQ(asked.bounds.max_bound, glm::dvec4(with_images.comparison.max_bound[0], with_images.comparison.max_bound[1],
+                                                with_images.comparison.max_bound[2], with_images.comparison.max_bound[3]));
+
+  // A frame that fails gets its bounds for the diagnosis even unasked: the same ones.
+  auto darker = frame;
+  for (std::size_t i = 0; i < pixels; ++i)
+    if (darker.rgba[4 * i + 3] != kCoverageSentinelAlpha) darker.rgba[4 * i] *= 0.5F;
+  ProgramRun failed;
+  ReferenceBuffers unasked;
+  judge_frame(plan, darker, softpipe_info(), "mediump", failed, unasked);
+  EXPECT_NE(failed.judgement.verdict, Verdict::Pass);
+  ASSERT_EQ(unasked.bounds.bound.size(), pixels);
+  EXPECT_EQ(unasked.bounds.bound, asked.bounds.bound);
+}
+
 }  // namespace
 }  // namespace shadecheck::check

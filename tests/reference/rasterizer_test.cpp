@@ -333,8 +333,8 @@ TEST(ReferenceRasterizer, EdgeFunctionRunsAreThePixelsTheHalfEdgeTestAccepts) {
 }
 
 TEST(ReferenceRasterizer, ResetToAnotherShapeOfAsManyPixelsLeavesNothingBehind) {
-  // clear() resets only the rectangle the last draw wrote: after 16 x 4 becomes 4 x 16 that
-  // rectangle is elsewhere, and no hit of the old draw may survive.
+  // clear() resets only the pixels the last draw wrote in each row: after 16 x 4 becomes 4 x 16
+  // those rows are elsewhere, and no hit of the old draw may survive.
   Rasterizer r(llvmpipe_rasterizer(16, 4));
   r.draw(from_window({{0.0, 0.0}, {16.0, 0.0}, {16.0, 4.0}, {0.0, 0.0}, {16.0, 4.0}, {0.0, 4.0}}, 16, 4),
          std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5});
@@ -355,8 +355,8 @@ TEST(ReferenceRasterizer, ResetToAnotherShapeOfAsManyPixelsLeavesNothingBehind) 
 TEST(ReferenceRasterizer, ThreadsSharingTheRowsGiveTheSameHits) {
   // 300 overlapping triangles at random depths (so the depth test, ties and rivals all happen),
   // some reaching past the canvas, drawn on 1, 2 and 3 threads under both coverage rules: every
-  // field of every hit the same, and a clear afterwards leaves nothing (the rectangle the threads
-  // wrote is the whole of what they wrote).
+  // field of every hit the same, every drawn pixel within its row's written() extent, and a clear
+  // afterwards leaves nothing (the extents the threads kept are the whole of what they wrote).
   const int size = 96;
   std::uint32_t state = 777;
   auto next = [&]() {
@@ -387,6 +387,11 @@ TEST(ReferenceRasterizer, ThreadsSharingTheRowsGiveTheSameHits) {
       for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
           const PixelHit &a = one.hit(x, y), &b = many.hit(x, y);
+          ASSERT_EQ(one.written(y), many.written(y)) << y;
+          const auto [first, last] = many.written(y);
+          if (x < first || x >= last) {
+            ASSERT_EQ(b.fragments, 0) << x << "," << y;
+          }
           ASSERT_EQ(a.triangle, b.triangle) << x << "," << y;
           ASSERT_EQ(a.rival, b.rival) << x << "," << y;
           ASSERT_EQ(a.depth, b.depth) << x << "," << y;
