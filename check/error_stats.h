@@ -165,6 +165,7 @@ class StatsBuilder {
   }
 
   void count_pending(std::size_t c) {
+    if (pending_count_[c] == 0) return;  // (a builder that is not detailed has no histogram)
     std::uint32_t* h = (*histogram_)[c].data();
     const std::int32_t* bins = pending_[c].data();
     for (std::size_t i = 0; i < pending_count_[c]; ++i) ++h[bins[i]];

@@ -45,12 +45,6 @@ SHADECHECK_BATCH_INLINE void add_batch(StatsBuilder& b, std::size_t c, const Bat
   over |= ~no_bound & (err > bound);
 }
 
-// Lanes set in a mask.
-SHADECHECK_BATCH_INLINE std::size_t count(const BatchBits& m) {
-  std::size_t n = 0;
-  for (int i = 0; i < kBatch; ++i) n += m[i] != 0;
-  return n;
-}
 
 // Eight pixels from x on, all covered and all drawn: judge_one()'s figures, a pixel per lane.
 SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t first,

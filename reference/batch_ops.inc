@@ -14,10 +14,18 @@ SHADECHECK_BATCH_INLINE Batch splat(double x) { return Batch{} + x; }
 SHADECHECK_BATCH_INLINE Batch abs(const Batch& x) {
   return std::bit_cast<Batch>(std::bit_cast<BatchBits>(x) & std::numeric_limits<std::int64_t>::max());
 }
-SHADECHECK_BATCH_INLINE bool any(const BatchBits& m) {
-  std::int64_t r = 0;
-  for (int i = 0; i < kBatch; ++i) r |= m[i];
-  return r != 0;
+// A mask's lanes (0 or -1) as one byte each, in one integer: GCC reduces a vector lane by lane.
+SHADECHECK_BATCH_INLINE std::uint64_t mask_bytes(const BatchBits& m) {
+  using Bytes = std::int8_t __attribute__((vector_size(8), aligned(1)));
+  const Bytes b = __builtin_convertvector(m, Bytes);
+  std::uint64_t r;
+  std::memcpy(&r, &b, sizeof r);
+  return r;
+}
+SHADECHECK_BATCH_INLINE bool any(const BatchBits& m) { return mask_bytes(m) != 0; }
+// Lanes set in a mask.
+SHADECHECK_BATCH_INLINE std::size_t count(const BatchBits& m) {
+  return static_cast<std::size_t>(std::popcount(mask_bytes(m))) / 8;
 }
 // std::isfinite lane by lane: the exponent is not all ones.
 SHADECHECK_BATCH_INLINE BatchBits finite(const Batch& x) {

@@ -78,9 +78,23 @@ Rasterizer::Rasterizer(const RasterizerOptions& options) : options_(options) { c
 
 void Rasterizer::reset(const RasterizerOptions& options) {
   // Another canvas shape, even of as many pixels, puts the last draw's rows elsewhere.
-  if (options.width != options_.width || options.height != options_.height) hits_.clear();
+  const bool same_shape = options.width == options_.width && options.height == options_.height;
   options_ = options;
-  clear();
+  if (!same_shape || hits_.empty()) {
+    hits_.clear();
+    clear();
+    return;
+  }
+  triangles_.clear();
+  messages_.clear();
+  rows_to_clear_ = true;  // by the next draw's threads, each its own rows
+}
+
+void Rasterizer::clear_row(std::size_t y) {
+  auto& [first, last] = written_[y];
+  const auto row = hits_.begin() + static_cast<std::ptrdiff_t>(y) * options_.width;
+  if (first < last) std::fill(row + first, row + last, PixelHit{});
+  written_[y] = {options_.width, 0};
 }
 
 void Rasterizer::clear() {
@@ -90,14 +104,11 @@ void Rasterizer::clear() {
   if (hits_.size() != pixels || written_.size() != static_cast<std::size_t>(options_.height)) {
     hits_.assign(pixels, PixelHit{});
     written_.assign(static_cast<std::size_t>(options_.height), {options_.width, 0});
+    rows_to_clear_ = false;
     return;
   }
-  for (std::size_t y = 0; y < written_.size(); ++y) {  // elsewhere every hit is still the clear's
-    auto& [first, last] = written_[y];
-    const auto row = hits_.begin() + static_cast<std::ptrdiff_t>(y) * options_.width;
-    if (first < last) std::fill(row + first, row + last, PixelHit{});
-    written_[y] = {options_.width, 0};
-  }
+  for (std::size_t y = 0; y < written_.size(); ++y) clear_row(y);  // elsewhere every hit is the clear's
+  rows_to_clear_ = false;
 }
 
 void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
@@ -154,6 +165,9 @@ void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const
   threads = std::max(1U, threads);
   std::vector<RowShare> shares(threads);
   auto cover = [this](RowShare& rows) {
+    if (rows_to_clear_)
+      for (int y = 0; y < options_.height; ++y)
+        if (rows.has(y)) clear_row(static_cast<std::size_t>(y));
     for (std::uint32_t i = 0; i < triangles_.size(); ++i) rasterize(i, rows);
   };
   std::vector<std::thread> workers;
@@ -170,6 +184,7 @@ void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const
   }
   cover(shares[0]);
   for (std::thread& worker : workers) worker.join();
+  rows_to_clear_ = false;
 }
 
 bool Rasterizer::culled(bool counter_clockwise) const {

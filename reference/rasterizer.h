@@ -119,7 +119,9 @@ class Rasterizer {
   const RasterizerOptions& options() const { return options_; }
   // Depth 1.0 and nothing drawn, as glClear(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT) leaves it.
   void clear();
-  // New options (e.g. another canvas size), then clear(); buffers are reused, not reallocated.
+  // New options (e.g. another canvas size) and no triangles; buffers are reused, not reallocated.
+  // At the same canvas size the hits are cleared by the next draw()'s threads, each clearing the
+  // rows it then draws: read them after draw(), or call clear().
   void reset(const RasterizerOptions& options);
   // glDrawElements(GL_TRIANGLES): gl_Position per vertex, indices in draw order.
   // `threads` share the rows (blocks of kRowsPerShare, round robin), each drawing every triangle
@@ -157,11 +159,13 @@ class Rasterizer {
   // The fragments of one row, x in [x_begin, x_end): depth, depth test, rivals.
   void span(std::uint32_t index, int y, int x_begin, int x_end);
   bool culled(bool counter_clockwise) const;
+  void clear_row(std::size_t y);
 
   RasterizerOptions options_;
   std::vector<RasterTriangle> triangles_;
   std::vector<PixelHit> hits_;
   std::vector<std::pair<int, int>> written_;  // per row, see written(); empty: first >= second
+  bool rows_to_clear_ = false;                // reset() left the last draw's rows to draw()
   std::vector<std::string> messages_;
 };
 

@@ -350,6 +350,24 @@ TEST(ReferenceRasterizer, ResetToAnotherShapeOfAsManyPixelsLeavesNothingBehind) 
   r.clear();
   for (int y = 0; y < 16; ++y)
     for (int x = 0; x < 4; ++x) EXPECT_EQ(r.hit(x, y).fragments, 0) << x << "," << y;
+  // reset() at the same shape leaves the clearing to the next draw's threads (40 rows: both of
+  // two threads have rows): a small triangle after the full quad leaves only its own pixels, as
+  // on a fresh rasterizer.
+  const auto quad = from_window({{0.0, 0.0}, {4.0, 0.0}, {4.0, 40.0}, {0.0, 0.0}, {4.0, 40.0}, {0.0, 40.0}}, 4, 40);
+  const auto small = from_window({{0.0, 0.0}, {2.0, 0.0}, {0.0, 2.0}}, 4, 40);
+  Rasterizer fresh(llvmpipe_rasterizer(4, 40)), reused(llvmpipe_rasterizer(4, 40));
+  fresh.draw(small, std::vector<std::uint32_t>{0, 1, 2});
+  for (unsigned threads : {1U, 2U}) {
+    reused.draw(quad, std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5}, threads);
+    ASSERT_GE(reused.hit(3, 39).triangle, 0);
+    reused.reset(llvmpipe_rasterizer(4, 40));
+    reused.draw(small, std::vector<std::uint32_t>{0, 1, 2}, threads);
+    for (int y = 0; y < 40; ++y)
+      for (int x = 0; x < 4; ++x) {
+        EXPECT_EQ(reused.hit(x, y).triangle, fresh.hit(x, y).triangle) << x << "," << y << ", " << threads << " threads";
+        EXPECT_EQ(reused.hit(x, y).fragments, fresh.hit(x, y).fragments) << x << "," << y << ", " << threads << " threads";
+      }
+  }
 }
 
 TEST(ReferenceRasterizer, ThreadsSharingTheRowsGiveTheSameHits) {
