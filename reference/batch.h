@@ -11,6 +11,8 @@
 // forms an FMA: a fused multiply-add rounds once where the scalar code rounds twice.
 #pragma once
 
+#include <immintrin.h>
+
 #include <bit>
 #include <cstdint>
 #include <cstring>

@@ -7,14 +7,37 @@
 // robust normalize (the extremes study's variants) branches per value and stays scalar.
 // NOLINTBEGIN(misc-definitions-in-headers)
 
+// The instruction set's square root, lane by lane: IEEE's correctly rounded one, as std::sqrt
+// (sqrtsd) gives it, NaN for a negative lane as glibc's does. Written with intrinsics: GCC keeps
+// std::sqrt per lane for errno (a branch and a scalar sqrt each, 9% of a per-fragment pass).
 SHADECHECK_BATCH_INLINE Batch sqrt_lanes(const Batch& x) {
   Batch r;
-  for (int i = 0; i < kBatch; ++i) r[i] = std::sqrt(x[i]);
+#if SHADECHECK_BATCH_AVX512
+  __m512d v;
+  std::memcpy(&v, &x, sizeof v);
+  v = _mm512_maskz_sqrt_pd(0xFF, v);  // (_mm512_sqrt_pd trips -Wmaybe-uninitialized in GCC 12)
+  std::memcpy(&r, &v, sizeof r);
+#else
+  double lanes[kBatch];
+  std::memcpy(lanes, &x, sizeof lanes);
+  for (int i = 0; i < kBatch; i += 2) _mm_storeu_pd(lanes + i, _mm_sqrt_pd(_mm_loadu_pd(lanes + i)));
+  std::memcpy(&r, lanes, sizeof r);
+#endif
   return r;
 }
 SHADECHECK_BATCH_INLINE BatchFloat sqrt_lanes(const BatchFloat& x) {
   BatchFloat r;
-  for (int i = 0; i < kBatch; ++i) r[i] = std::sqrt(x[i]);
+#if SHADECHECK_BATCH_AVX512
+  __m256 v;
+  std::memcpy(&v, &x, sizeof v);
+  v = _mm256_sqrt_ps(v);
+  std::memcpy(&r, &v, sizeof r);
+#else
+  float lanes[kBatch];
+  std::memcpy(lanes, &x, sizeof lanes);
+  for (int i = 0; i < kBatch; i += 4) _mm_storeu_ps(lanes + i, _mm_sqrt_ps(_mm_loadu_ps(lanes + i)));
+  std::memcpy(&r, lanes, sizeof r);
+#endif
   return r;
 }
 

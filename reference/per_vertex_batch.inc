@@ -6,7 +6,9 @@
 
 // The weights of eight fragments of one row, a pixel per lane.
 struct BatchWeights {
-  Batch linear[3]{}, source[3]{};  // C arrays: a template argument would drop Batch's alignment
+  // C arrays: a template argument would drop Batch's alignment. Not zeroed: batch_weights()
+  // writes every lane, and zeroing 384 bytes a batch showed in the profile.
+  Batch linear[3], source[3];
 };
 
 // TriangleWeights::at for the pixel centres x of row centre y.
