@@ -67,9 +67,9 @@ class StatsBuilder {
   Lanes& lanes() { return lanes_; }
   // A channel's histogram row (detailed builders), for the batched pass's counts.
   std::uint32_t* histogram(std::size_t channel) { return (*histogram_)[channel].data(); }
-  // Room for one batch's bins of a channel (detailed builders), counted by count_pending() when
-  // the room runs out and by flush_lanes(): counted as each batch makes them, every increment
-  // waits for the store of the batch's bins, and runs of equal bins for each other.
+  // Room for one batch's bins of a channel (detailed builders). They are counted when the room
+  // runs out and in flush_lanes(): counted as each batch makes them, every increment would wait
+  // for the store of the batch's bins, and for the increment before at the same address.
   std::int32_t* pending_bins(std::size_t channel) {
     if (pending_count_[channel] + reference::kBatch > kPending) count_pending(channel);
     return pending_[channel].data() + pending_count_[channel];
