@@ -109,7 +109,9 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
   if (row.error) std::memcpy(row.error + x, &error, sizeof error);
 }
 
-// Row y's pixel states: 1 where the reference covers the pixel, 2 where the backend drew it.
+// Row y's pixel states: kCovered where the reference covers the pixel, kDrawn where the backend
+// drew it.
+constexpr std::uint8_t kCovered = 1, kDrawn = 2;
 SHADECHECK_BATCH_INLINE void pixel_states(const RowAnswers& a, const float* backend, std::uint8_t* state) {
   using Bytes = std::uint8_t __attribute__((vector_size(8), aligned(1)));
   const std::size_t width = a.width();
@@ -119,27 +121,35 @@ SHADECHECK_BATCH_INLINE void pixel_states(const RowAnswers& a, const float* back
     const BatchBits drawn = load_channel<3>(backend + 4 * x) != static_cast<double>(kCoverageSentinelAlpha);
     Bytes c;
     std::memcpy(&c, covered + x, sizeof c);
-    const Bytes st = c | (__builtin_convertvector(drawn, Bytes) & 2);
+    const Bytes st = c | (__builtin_convertvector(drawn, Bytes) & kDrawn);
     std::memcpy(state + x, &st, sizeof st);
   }
   for (; x < width; ++x)
-    state[x] = static_cast<std::uint8_t>(covered[x] | (backend[4 * x + 3] != kCoverageSentinelAlpha ? 2 : 0));
+    state[x] = static_cast<std::uint8_t>(covered[x] | (backend[4 * x + 3] != kCoverageSentinelAlpha ? kDrawn : 0));
+}
+
+// The end of the run of pixels in state[x]'s state from x on: eight states compared at a time.
+SHADECHECK_BATCH_INLINE std::size_t run_end(const std::uint8_t* state, std::size_t x, std::size_t width) {
+  const std::uint64_t eight = state[x] * 0x0101010101010101ULL;
+  std::size_t end = x + 1;
+  for (std::uint64_t next; end + 8 <= width; end += 8) {
+    std::memcpy(&next, state + end, sizeof next);
+    if (next != eight) break;
+  }
+  while (end < width && state[end] == state[x]) ++end;
+  return end;
 }
 
 // One row, in runs of pixels in one state: covered and drawn go in batches (their tail one by
 // one), neither is the background, and the rest are coverage mismatches.
 void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const RowPointers& row, const glm::vec4& clear) {
-  constexpr std::uint8_t kCovered = 1, kDrawn = 2;
   const std::size_t width = a.width();
   s.state.resize(width);
   std::uint8_t* state = s.state.data();
   pixel_states(a, row.backend, state);
   for (std::size_t x = 0; x < width;) {
     const std::uint8_t here = state[x];
-    std::size_t end = x + 1;
-    const std::uint64_t pattern = here * 0x0101010101010101ULL;
-    for (std::uint64_t next; end + 8 <= width && (std::memcpy(&next, state + end, 8), next == pattern);) end += 8;
-    while (end < width && state[end] == here) ++end;
+    const std::size_t end = run_end(state, x, width);
     if (here == (kCovered | kDrawn)) {
       for (; x + kBatch <= end; x += kBatch) judge_batch(s, a, x, y, first, row);
       for (; x < end; ++x) judge_one(s, a, x, y, first + x, row, clear);
