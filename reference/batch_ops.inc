@@ -8,8 +8,6 @@ SHADECHECK_BATCH_INLINE Batch load_batch(const double* from) {
   return b;
 }
 SHADECHECK_BATCH_INLINE void store_batch(double* to, const Batch& b) { std::memcpy(to, &b, sizeof b); }
-// A run's last batch is stored whole (RowAnswers::kPadding).
-static_assert(RowAnswers::kPadding >= kBatch);
 SHADECHECK_BATCH_INLINE Batch splat(double x) { return Batch{} + x; }
 SHADECHECK_BATCH_INLINE Batch abs(const Batch& x) {
   return std::bit_cast<Batch>(std::bit_cast<BatchBits>(x) & std::numeric_limits<std::int64_t>::max());

@@ -1,4 +1,6 @@
 // frame_reference.cpp's batched fragments (per-vertex, then per-fragment programs), for
 // batch_copies.inc.
+// A run's last batch is stored whole (RowAnswers::kPadding).
+static_assert(RowAnswers::kPadding >= kBatch);
 #include "reference/per_vertex_batch.inc"
 #include "reference/per_fragment_batch.inc"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <functional>
 #include <system_error>
 #include <thread>
@@ -9,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "reference/batch.h"
 #include "reference/clip.h"
 
 namespace shadecheck::reference {
@@ -71,6 +73,66 @@ double quantise_depth(double z, DepthFormat format) {
   }
   return z;
 }
+
+// What span() tests a triangle's fragments with.
+struct DepthTest {
+  const RasterTriangle* triangles = nullptr;
+  std::int32_t self = -1;  // the triangle's index
+  double depth_error = 0.0, tie_epsilon = 0.0;
+  // A winner further than this from the fragment is further than both triangles' depth_error
+  // and the near-tie epsilon: the triangle's depth_error plus the largest of any triangle.
+  double plain_gap = 0.0;
+  DepthFormat format = DepthFormat::Float32;
+};
+
+// The depth plane over one row of a triangle's fragments.
+struct DepthPlane {
+  std::array<glm::dvec3, 3> lambda{};
+  double vz[3]{};
+  int y = 0;
+};
+
+// Window z at pixel x's centre, quantised to the depth buffer's format.
+double fragment_depth(const DepthPlane& p, int x, DepthFormat format) {
+  const double px = x + 0.5, py = p.y + 0.5;
+  double z = 0.0;
+  for (std::size_t i = 0; i < 3; ++i) z += (p.lambda[i].x + p.lambda[i].y * px + p.lambda[i].z * py) * p.vz[i];
+  return quantise_depth(z, format);
+}
+
+// One fragment at quantised depth z: GL_LESS against the pixel's winner, and the near ties and
+// rivals the pass needs.
+void test_fragment(PixelHit& h, double z, const DepthTest& t) {
+  if (h.fragments < UINT16_MAX) ++h.fragments;
+  if (h.triangle < 0) {  // the first fragment here: nothing to test against or to tie with
+    if (z < h.depth) {
+      h.depth = z;
+      h.triangle = t.self;
+    }
+    return;
+  }
+  const auto error_of = [&](std::int32_t i) { return t.triangles[static_cast<std::size_t>(i)].depth_error; };
+  if (std::fabs(z - h.depth) <= t.tie_epsilon) h.flags |= kDepthNearTie;
+  const bool unordered = h.triangle != t.self && std::fabs(z - h.depth) <= t.depth_error + error_of(h.triangle);
+  if (z < h.depth) {  // GL_LESS: at equal depth the first drawn stays
+    if (unordered) {
+      h.rival = h.triangle;
+      h.rival_depth = h.depth;
+    } else if (h.rival >= 0 && std::fabs(h.rival_depth - z) > t.depth_error + error_of(h.rival)) {
+      h.rival = -1;
+      h.rival_depth = 1.0;
+    }
+    h.depth = z;
+    h.triangle = t.self;
+  } else if (unordered && (h.rival < 0 || z < h.rival_depth)) {
+    h.rival = t.self;
+    h.rival_depth = z;
+  }
+}
+
+// The batched depth test, once per instruction set (batch.h).
+#define SHADECHECK_BATCH_KERNEL "reference/depth_batch.inc"
+#include "reference/batch_copies.inc"
 
 }  // namespace
 
@@ -160,6 +222,9 @@ void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const
       triangles_.push_back(tri);
     }
   }
+
+  largest_depth_error_ = 0.0;
+  for (const RasterTriangle& tri : triangles_) largest_depth_error_ = std::max(largest_depth_error_, tri.depth_error);
 
   // Then coverage and the depth test, the rows shared among the threads.
   threads = std::max(1U, threads);
@@ -337,43 +402,24 @@ void Rasterizer::span(std::uint32_t index, int y, int x_begin, int x_end) {
   first = std::min(first, x_begin);
   last = std::max(last, x_end);
   const RasterTriangle& tri = triangles_[index];
-  const auto self = static_cast<std::int32_t>(index);
-  const std::array<glm::dvec3, 3> lambda = tri.lambda;
-  const double vz[3] = {static_cast<double>(tri.v[0].z), static_cast<double>(tri.v[1].z), static_cast<double>(tri.v[2].z)};
-  const double py = y + 0.5;
+  DepthTest t;
+  t.triangles = triangles_.data();
+  t.self = static_cast<std::int32_t>(index);
+  t.depth_error = tri.depth_error;
+  t.tie_epsilon = options_.depth_tie_epsilon;
+  t.plain_gap = std::max(options_.depth_tie_epsilon, tri.depth_error + largest_depth_error_);
+  t.format = options_.depth_format;
+  DepthPlane plane;
+  plane.lambda = tri.lambda;
+  for (std::size_t i = 0; i < 3; ++i) plane.vz[i] = static_cast<double>(tri.v[i].z);
+  plane.y = y;
   PixelHit* row = hits_.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width);
-  for (int x = x_begin; x < x_end; ++x) {
-    PixelHit& h = row[x];
-    if (h.fragments < UINT16_MAX) ++h.fragments;
-    const double px = x + 0.5;
-    double z = 0.0;
-    for (std::size_t i = 0; i < 3; ++i) z += (lambda[i].x + lambda[i].y * px + lambda[i].z * py) * vz[i];
-    z = quantise_depth(z, options_.depth_format);
-    if (h.triangle < 0) {  // the first fragment here: nothing to test against or to tie with
-      if (z < h.depth) {
-        h.depth = z;
-        h.triangle = self;
-      }
-      continue;
-    }
-    if (std::fabs(z - h.depth) <= options_.depth_tie_epsilon) h.flags |= kDepthNearTie;
-    const bool unordered = h.triangle != self && std::fabs(z - h.depth) <= tri.depth_error +
-                                                     triangles_[static_cast<std::size_t>(h.triangle)].depth_error;
-    if (z < h.depth) {  // GL_LESS: at equal depth the first drawn stays
-      if (unordered) {
-        h.rival = h.triangle;
-        h.rival_depth = h.depth;
-      } else if (h.rival >= 0 && std::fabs(h.rival_depth - z) > tri.depth_error + triangles_[static_cast<std::size_t>(h.rival)].depth_error) {
-        h.rival = -1;
-        h.rival_depth = 1.0;
-      }
-      h.depth = z;
-      h.triangle = self;
-    } else if (unordered && (h.rival < 0 || z < h.rival_depth)) {
-      h.rival = self;
-      h.rival_depth = z;
-    }
+  if (options_.batched_depth) {
+    if (has_x86_64_v4()) x86_64_v4::depth_span(t, plane, row, x_begin, x_end);
+    else baseline::depth_span(t, plane, row, x_begin, x_end);
+    return;
   }
+  for (int x = x_begin; x < x_end; ++x) test_fragment(row[x], fragment_depth(plane, x, t.format), t);
 }
 
 std::size_t Rasterizer::take_rivals(std::span<const std::size_t> pixels) {

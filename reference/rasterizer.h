@@ -63,6 +63,9 @@ struct RasterizerOptions {
   bool fused_viewport = false;                     // x_ndc * scale + translate as one FMA
   double depth_tie_epsilon = 0x1p-18;              // depth differences below this are "near ties"
   scene::CullFace cull_face = scene::CullFace::None;  // glCullFace, with glFrontFace(GL_CCW)
+  // The depth test eight fragments at a time where its outcome is plain (the same hits; tests
+  // compare the two).
+  bool batched_depth = true;
 };
 
 // Rasterizer options for the backends the project runs: llvmpipe (8 subpixel bits, edge
@@ -163,6 +166,7 @@ class Rasterizer {
 
   RasterizerOptions options_;
   std::vector<RasterTriangle> triangles_;
+  double largest_depth_error_ = 0.0;  // over triangles_
   std::vector<PixelHit> hits_;
   std::vector<std::pair<int, int>> written_;  // per row, see written(); empty: first >= second
   bool rows_to_clear_ = false;                // reset() left the last draw's rows to draw()

@@ -9,6 +9,7 @@
 
 #include <glm/ext/matrix_clip_space.hpp>
 
+#include "reference/batch.h"
 #include "reference/rasterizer.h"
 
 namespace shadecheck::reference {
@@ -370,9 +371,11 @@ TEST(ReferenceRasterizer, ResetToAnotherShapeOfAsManyPixelsLeavesNothingBehind) 
   }
 }
 
-TEST(ReferenceRasterizer, ThreadsSharingTheRowsGiveTheSameHits) {
+TEST(ReferenceRasterizer, ThreadsSharingTheRowsAndBatchedDepthTestsGiveTheSameHits) {
   // 300 overlapping triangles at random depths (so the depth test, ties and rivals all happen),
-  // some reaching past the canvas, drawn on 1, 2 and 3 threads under both coverage rules: every
+  // some reaching past the canvas, drawn with the scalar depth test on 1 thread and with the
+  // batched one (both copies) on 2 and 3 threads, under both coverage rules and two depth
+  // formats: every
   // field of every hit the same, every drawn pixel within its row's written() extent, and a clear
   // afterwards leaves nothing (the extents the threads kept are the whole of what they wrote).
   const int size = 96;
@@ -391,15 +394,25 @@ TEST(ReferenceRasterizer, ThreadsSharingTheRowsGiveTheSameHits) {
                         static_cast<float>(z + next() * 0.01), 1.0f);
     }
   }
-  for (CoverageRule rule : {CoverageRule::EdgeFunction, CoverageRule::Scanline}) {
-    const RasterizerOptions o = rule == CoverageRule::EdgeFunction ? llvmpipe_rasterizer(size, size)
-                                                                   : softpipe_rasterizer(size, size);
-    Rasterizer one(o);
+  for (const auto& [rule, format] : {std::pair{CoverageRule::EdgeFunction, DepthFormat::Float32},
+                                     std::pair{CoverageRule::Scanline, DepthFormat::Float32},
+                                     std::pair{CoverageRule::EdgeFunction, DepthFormat::Unorm24}}) {
+    RasterizerOptions o = rule == CoverageRule::EdgeFunction ? llvmpipe_rasterizer(size, size)
+                                                             : softpipe_rasterizer(size, size);
+    o.depth_format = format;
+    RasterizerOptions one_at_a_time = o;  // the scalar depth test, the batches' reference
+    one_at_a_time.batched_depth = false;
+    Rasterizer one(one_at_a_time);
     one.draw(clip, indices, 1);
-    for (unsigned threads : {2U, 3U}) {
-      SCOPED_TRACE(std::to_string(threads) + " threads, rule " + std::to_string(static_cast<int>(rule)));
+    // 0: the batched test on 2 and 3 threads; 1: the baseline copy of the batches on 2 threads.
+    for (const auto& [threads, baseline] : {std::pair{2U, false}, std::pair{3U, false}, std::pair{2U, true}}) {
+      SCOPED_TRACE(std::to_string(threads) + " threads, rule " + std::to_string(static_cast<int>(rule)) +
+                   ", format " + std::to_string(static_cast<int>(format)) +
+                   (baseline ? ", baseline copy" : ""));
+      use_baseline_batches(baseline);
       Rasterizer many(o);
       many.draw(clip, indices, threads);
+      use_baseline_batches(false);
       ASSERT_EQ(many.triangles().size(), one.triangles().size());
       int rivals = 0;
       for (int y = 0; y < size; ++y)
