@@ -3,11 +3,13 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "reference/evaluate.h"
 #include "reference/frame_reference.h"
+#include "reference/thread_team.h"
 #include "reference/tolerance.h"
 #include "runner/draw_request.h"
 
@@ -71,11 +73,36 @@ struct FrameImages {
   std::vector<std::size_t>* beyond = nullptr;  // the pixels (y * width + x) beyond their bound, ascending
 };
 
+namespace detail {
+struct PassShare;  // compare_pass.cpp: one thread's figures and row buffers
+}
+
 // The pixels' figures of compare_frame() above given evaluate()'s exact and modelled images and
-// tolerance()'s bounds, from one pass over the rows of `reference` (prepared for this frame) on
-// up to `threads` threads; the vertex outputs are compare_vertices()'. The threads take rows in
-// a fixed pattern and their figures are merged in a fixed order, so a run is reproducible; the
+// tolerance()'s bounds, from one pass over the rows of `reference` (prepared for this frame), on
+// the team's threads; the vertex outputs are compare_vertices()'. The threads take rows in a
+// fixed pattern and their figures are merged in a fixed order, so a run is reproducible; the
 // means may differ from the sequential sum in the last bits.
+//
+// A PixelPass keeps its threads and their buffers (rows of answers, histograms) from frame to
+// frame, so that a frame costs its arithmetic and not their allocation and first touch.
+class PixelPass {
+ public:
+  explicit PixelPass(unsigned threads = reference::ThreadTeam::cores());
+  ~PixelPass();
+  PixelPass(const PixelPass&) = delete;
+  PixelPass& operator=(const PixelPass&) = delete;
+
+  Comparison run(const runner::FrameResult& frame, const reference::FrameReference& reference,
+                 const FrameImages& images);
+  // The threads, for the frame's rasterisation too (reference::FrameSetup::team).
+  reference::ThreadTeam& team() { return team_; }
+
+ private:
+  reference::ThreadTeam team_;
+  std::vector<std::unique_ptr<detail::PassShare>> shares_;
+};
+
+// One pass on a PixelPass of `threads` made for it.
 Comparison compare_pixels(const runner::FrameResult& frame, const reference::FrameReference& reference,
                           const FrameImages& images, unsigned threads);
 

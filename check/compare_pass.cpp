@@ -5,8 +5,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <system_error>
-#include <thread>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -30,11 +28,13 @@ using reference::RowAnswers;
 // in the middle, which halves would split unevenly.
 constexpr int kRowsPerBlock = 8;
 
+}  // namespace
+
+namespace detail {
+
 // One thread's part of the figures. Indices are positions in scan order (rows from the bottom,
 // then x, then channel), so that merged ties go where a single sequential scan would put them.
-struct Share {
-  // Made detailed-and-judged, judged, judged: judge_pixel() calls add_as<> with those flags.
-  StatsBuilder vs_exact{true}, vs_model{false}, model_exact{false};
+struct PassTallies {
   std::size_t compared = 0, mismatches = 0;
   std::array<double, 4> signed_sum{};
   Batch signed_lanes[4]{}, max_bound_lanes[4]{};  // the batches' parts, folded in by run()
@@ -45,10 +45,28 @@ struct Share {
   double largest_bound = -1.0;
   std::size_t largest_index = std::numeric_limits<std::size_t>::max();
   glm::ivec2 largest_pixel{-1, -1};
+};
+
+struct PassShare : PassTallies {
+  // Made detailed-and-judged, judged, judged: judge_pixel() calls add_as<> with those flags.
+  StatsBuilder vs_exact{true}, vs_model{false}, model_exact{false};
   std::vector<std::size_t> beyond;  // pixels beyond their bound (few, or none, in a frame that passes)
   RowAnswers row;
   std::vector<std::uint8_t> state;  // judge_row's, per pixel of the row
+
+  // Ready for another pass; the buffers keep their memory.
+  void reset() {
+    static_cast<PassTallies&>(*this) = PassTallies{};
+    for (StatsBuilder* b : {&vs_exact, &vs_model, &model_exact}) b->clear();
+    beyond.clear();
+  }
 };
+
+}  // namespace detail
+
+namespace {
+
+using Share = detail::PassShare;
 
 // Where one row's figures go: the frame's row and the report's images' rows.
 struct RowPointers {
@@ -202,8 +220,17 @@ void merge(Share& into, const Share& from) {
 
 }  // namespace
 
+PixelPass::PixelPass(unsigned threads) : team_(threads) {}
+PixelPass::~PixelPass() = default;
+
 Comparison compare_pixels(const runner::FrameResult& frame, const reference::FrameReference& reference,
                           const FrameImages& images, unsigned threads) {
+  PixelPass pass(threads);
+  return pass.run(frame, reference, images);
+}
+
+Comparison PixelPass::run(const runner::FrameResult& frame, const reference::FrameReference& reference,
+                          const FrameImages& images) {
   Comparison out;
   if (images.beyond) images.beyond->clear();
   const std::size_t pixels = static_cast<std::size_t>(reference.width()) * static_cast<std::size_t>(reference.height());
@@ -220,24 +247,14 @@ Comparison compare_pixels(const runner::FrameResult& frame, const reference::Fra
   if (images.reference_rgba) images.reference_rgba->resize(pixels * 4);
   if (images.error) images.error->resize(pixels);
 
-  threads = std::max(1U, threads);
-  std::vector<Share> shares(threads);
+  const unsigned threads = team_.size();
+  while (shares_.size() < threads) shares_.push_back(std::make_unique<Share>());
+  for (unsigned t = 0; t < threads; ++t) shares_[t]->reset();
   const Pass pass{frame, reference, images, threads};
-  std::vector<std::thread> workers;
-  std::vector<unsigned> inline_shares;
-  for (unsigned t = 1; t < threads; ++t) {
-    try {
-      workers.emplace_back([&pass, &shares, t] { pass.run(shares[t], t); });
-    } catch (const std::system_error&) {
-      inline_shares.push_back(t);  // no thread to be had: this one does that share too
-    }
-  }
-  pass.run(shares[0], 0);
-  for (unsigned t : inline_shares) pass.run(shares[t], t);
-  for (std::thread& w : workers) w.join();
-  for (unsigned t = 1; t < threads; ++t) merge(shares[0], shares[t]);
+  team_.run(threads, [&](unsigned t) { pass.run(*shares_[t], t); });
+  for (unsigned t = 1; t < threads; ++t) merge(*shares_[0], *shares_[t]);
 
-  const Share& s = shares[0];
+  const Share& s = *shares_[0];
   out.pixels_compared = s.compared;
   out.coverage_mismatches = s.mismatches;
   out.pixels = s.vs_exact.finish();

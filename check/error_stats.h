@@ -109,6 +109,17 @@ class StatsBuilder {
     over_ = unbounded_ = false;
     return over;
   }
+  // No values: as made, its histogram's memory kept.
+  void clear() {
+    stats_ = ErrorStats{};
+    if (histogram_)
+      for (auto& row : *histogram_) row.fill(0);
+    pending_count_ = {};
+    sum_ = {};
+    lanes_ = Lanes{};
+    n_ = {};
+    over_ = unbounded_ = false;
+  }
   // Adds `other`'s values to this builder's.
   void merge(const StatsBuilder& other) {
     stats_.count += other.stats_.count;

@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <thread>
 #include <vector>
 
 #include "check/backend_rasterizer.h"
@@ -72,9 +71,6 @@ std::optional<std::string> diagnose(const ProgramPlan& plan, const runner::Frame
   return best;
 }
 
-// Threads for the rasterisation and the one pass over a frame: every core (rows are independent).
-unsigned pass_threads() { return std::clamp(std::thread::hardware_concurrency(), 1U, 16U); }
-
 }  // namespace
 
 void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, const runner::BackendInfo& info,
@@ -102,17 +98,17 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   setup.fragment_model = run.fragment_model;
   setup.tolerance.vertex = {PrecisionModel::Fp32, reference::DeclaredPrecision::Highp};
   setup.tolerance.fragment = {run.fragment_model, declared_from(declared_fragment_precision)};
-  setup.threads = pass_threads();
+  setup.team = &buffers.pass.team();
   const auto host = reference::host_matrices(s);
   buffers.frame.prepare(s, plan.request.mesh, host, setup);
   run.reference_setup_ms = ms_since(start);
   const auto pass_start = std::chrono::steady_clock::now();
-  // No thread of the pass outlives it, so a caller may fork afterwards.
+  // The pass's threads are kept for the next frame, and ended before any fork (thread_team.h).
   std::vector<std::size_t> beyond;
   const FrameImages images{buffers.keep_bounds ? &buffers.bounds : nullptr,
                            buffers.keep_images ? &run.reference_rgba : nullptr,
                            buffers.keep_images ? &run.error : nullptr, &beyond};
-  run.comparison = compare_pixels(frame, buffers.frame, images, pass_threads());
+  run.comparison = buffers.pass.run(frame, buffers.frame, images);
   run.reference_pass_ms = ms_since(pass_start);
   run.reference_ms = ms_since(start);
   // Where the backend is beyond the bound at a pixel whose two nearest fragments it cannot order
@@ -120,7 +116,7 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   // that would fail pays for it, and its timing stays the first pass's.
   if (run.comparison.pixels.beyond_bound > 0) {
     if (const std::size_t ties = buffers.frame.take_rivals(beyond); ties > 0) {
-      run.comparison = compare_pixels(frame, buffers.frame, images, pass_threads());
+      run.comparison = buffers.pass.run(frame, buffers.frame, images);
       run.comparison.depth_order_ties = ties;
     }
   }
@@ -134,7 +130,7 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   if (c.coverage_mismatches > 0 || c.pixels.beyond_bound > 0) {
     if (!buffers.keep_bounds) {  // the same pass again for the bounds alone
       const FrameImages bounds_only{&buffers.bounds, nullptr, nullptr, nullptr};
-      compare_pixels(frame, buffers.frame, bounds_only, pass_threads());
+      buffers.pass.run(frame, buffers.frame, bounds_only);
     }
     reference::EvaluationOptions exact_options;
     exact_options.raster = setup.raster;

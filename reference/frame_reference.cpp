@@ -317,7 +317,8 @@ void FrameReference::prepare(const scene::Scene& scene, const scene::Mesh& mesh,
   ro.width = scene.width;
   ro.height = scene.height;
   raster_.reset(ro);
-  raster_.draw(clip, mesh.indices, setup.threads);
+  if (setup.team) raster_.draw(clip, mesh.indices, *setup.team);
+  else raster_.draw(clip, mesh.indices, 1U);
 }
 
 void FrameReference::row(int y, RowAnswers& out) const { stages_->row(raster_, y, out); }

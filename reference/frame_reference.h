@@ -71,7 +71,7 @@ struct FrameSetup {
   PrecisionModel vertex_model = PrecisionModel::Fp32;
   PrecisionModel fragment_model = PrecisionModel::Fp32;
   ToleranceOptions tolerance;
-  unsigned threads = 1;  // for the rasterisation of coverage (Rasterizer::draw)
+  ThreadTeam* team = nullptr;  // for the rasterisation of coverage (Rasterizer::draw); none: one thread
 };
 
 class FrameReference {

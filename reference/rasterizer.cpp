@@ -4,8 +4,6 @@
 #include <cmath>
 #include <cstddef>
 #include <functional>
-#include <system_error>
-#include <thread>
 #include <vector>
 
 #include <fmt/format.h>
@@ -174,7 +172,7 @@ void Rasterizer::clear() {
 }
 
 void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
-                      unsigned threads) {
+                      ThreadTeam& team) {
   const float w = static_cast<float>(options_.width), h = static_cast<float>(options_.height);
   const float sx = 0.5f * w, tx = 0.5f * w, sy = 0.5f * h, ty = 0.5f * h;
   auto to_window = [&](const ClipVertex& c) {
@@ -227,29 +225,21 @@ void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const
   for (const RasterTriangle& tri : triangles_) largest_depth_error_ = std::max(largest_depth_error_, tri.depth_error);
 
   // Then coverage and the depth test, the rows shared among the threads.
-  threads = std::max(1U, threads);
-  std::vector<RowShare> shares(threads);
-  auto cover = [this](RowShare& rows) {
+  const unsigned shares = team.size();
+  team.run(shares, [this, shares](unsigned share) {
+    RowShare rows{share, shares};
     if (rows_to_clear_)
       for (int y = 0; y < options_.height; ++y)
         if (rows.has(y)) clear_row(static_cast<std::size_t>(y));
     for (std::uint32_t i = 0; i < triangles_.size(); ++i) rasterize(i, rows);
-  };
-  std::vector<std::thread> workers;
-  for (unsigned t = 0; t < threads; ++t) {
-    shares[t].thread = t;
-    shares[t].threads = threads;
-  }
-  for (unsigned t = 1; t < threads; ++t) {
-    try {
-      workers.emplace_back(cover, std::ref(shares[t]));
-    } catch (const std::system_error&) {
-      cover(shares[t]);  // no thread to be had: this one covers those rows too
-    }
-  }
-  cover(shares[0]);
-  for (std::thread& worker : workers) worker.join();
+  });
   rows_to_clear_ = false;
+}
+
+void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
+                      unsigned threads) {
+  ThreadTeam team(threads);
+  draw(clip_positions, indices, team);
 }
 
 bool Rasterizer::culled(bool counter_clockwise) const {

@@ -47,6 +47,7 @@
 
 #include <glm/glm.hpp>
 
+#include "reference/thread_team.h"
 #include "scene/scene.h"
 
 namespace shadecheck::reference {
@@ -127,9 +128,11 @@ class Rasterizer {
   // rows it then draws: read them after draw(), or call clear().
   void reset(const RasterizerOptions& options);
   // glDrawElements(GL_TRIANGLES): gl_Position per vertex, indices in draw order.
-  // `threads` share the rows (blocks of kRowsPerShare, round robin), each drawing every triangle
-  // in order over its rows: a pixel sees its fragments in draw order whatever the count, so the
-  // hits are the same. All threads have ended when draw returns.
+  // The team's threads share the rows (blocks of kRowsPerShare, round robin), each drawing every
+  // triangle in order over its rows: a pixel sees its fragments in draw order whatever the count,
+  // so the hits are the same. Every share is done when draw returns.
+  void draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices, ThreadTeam& team);
+  // The same on a team of `threads` made for this draw alone.
   void draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
             unsigned threads = 1);
 
