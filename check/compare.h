@@ -92,10 +92,9 @@ class PixelPass {
   PixelPass(const PixelPass&) = delete;
   PixelPass& operator=(const PixelPass&) = delete;
 
-  Comparison run(const runner::FrameResult& frame, const reference::FrameReference& reference,
-                 const FrameImages& images);
-  // The threads, for the frame's rasterisation too (reference::FrameSetup::team).
-  reference::ThreadTeam& team() { return team_; }
+  // Covers each block of rows of `reference` just before reading it, where its prepare()
+  // deferred that (reference::FrameSetup::defer_coverage).
+  Comparison run(const runner::FrameResult& frame, reference::FrameReference& reference, const FrameImages& images);
 
  private:
   reference::ThreadTeam team_;
@@ -103,7 +102,7 @@ class PixelPass {
 };
 
 // One pass on a PixelPass of `threads` made for it.
-Comparison compare_pixels(const runner::FrameResult& frame, const reference::FrameReference& reference,
+Comparison compare_pixels(const runner::FrameResult& frame, reference::FrameReference& reference,
                           const FrameImages& images, unsigned threads);
 
 // The captured vertex outputs against the reference's `exact` ones, judged against `bounds` when

@@ -164,7 +164,7 @@ void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const Ro
 
 struct Pass {
   const runner::FrameResult& frame;
-  const reference::FrameReference& reference;
+  reference::FrameReference& reference;
   const FrameImages& images;
   unsigned threads;
 
@@ -175,6 +175,7 @@ struct Pass {
     const glm::vec4 clear(reference.clear_color());
     for (int block = static_cast<int>(thread); block * kRowsPerBlock < height; block += static_cast<int>(threads)) {
       const int last = std::min(height, (block + 1) * kRowsPerBlock);
+      reference.cover_rows(block * kRowsPerBlock, last);
       for (int y = block * kRowsPerBlock; y < last; ++y) {
         reference.row(y, share.row);
         const std::size_t first = static_cast<std::size_t>(y) * w;
@@ -223,13 +224,13 @@ void merge(Share& into, const Share& from) {
 PixelPass::PixelPass(unsigned threads) : team_(threads) {}
 PixelPass::~PixelPass() = default;
 
-Comparison compare_pixels(const runner::FrameResult& frame, const reference::FrameReference& reference,
+Comparison compare_pixels(const runner::FrameResult& frame, reference::FrameReference& reference,
                           const FrameImages& images, unsigned threads) {
   PixelPass pass(threads);
   return pass.run(frame, reference, images);
 }
 
-Comparison PixelPass::run(const runner::FrameResult& frame, const reference::FrameReference& reference,
+Comparison PixelPass::run(const runner::FrameResult& frame, reference::FrameReference& reference,
                           const FrameImages& images) {
   Comparison out;
   if (images.beyond) images.beyond->clear();

@@ -81,7 +81,7 @@ CheckResult run_check(const std::filesystem::path& dir, const CheckOptions& opti
 // not the first touch of fresh memory.
 struct ReferenceBuffers {
   reference::FrameReference frame;
-  PixelPass pass;  // its threads rasterise the frame too
+  PixelPass pass;  // its threads, and their buffers, kept too
   reference::ToleranceImage bounds;  // every pixel's bound, as reference::tolerance() gives it
   // What judge_frame keeps besides the figures. `bounds` after every frame (check --port and the
   // extremes study compare with it); without this only a frame that fails fills it, for its

@@ -72,6 +72,9 @@ struct FrameSetup {
   PrecisionModel fragment_model = PrecisionModel::Fp32;
   ToleranceOptions tolerance;
   ThreadTeam* team = nullptr;  // for the rasterisation of coverage (Rasterizer::draw); none: one thread
+  // Leave the coverage of each row to cover_rows(), for a reader that takes the rows in blocks
+  // (check::PixelPass): the block's hits are then read while they are still in cache.
+  bool defer_coverage = false;
 };
 
 class FrameReference {
@@ -88,8 +91,12 @@ class FrameReference {
   int width() const { return width_; }
   int height() const { return height_; }
   const glm::dvec4& clear_color() const { return clear_color_; }
-  // Row y (GL window coordinates, 0 at the bottom) into `out`, resized to width(). Only reads
-  // what prepare() made, so several threads may read rows at once.
+  // Covers rows [y_begin, y_end) where prepare() deferred it (FrameSetup::defer_coverage); a
+  // covered row is left as it is. Threads may cover disjoint rows at once.
+  void cover_rows(int y_begin, int y_end) { raster_.cover_rows(y_begin, y_end); }
+  // Row y (GL window coordinates, 0 at the bottom), once covered, into `out`, resized to
+  // width(). Only reads what prepare() and cover_rows() made, so several threads may read rows
+  // at once.
   void row(int y, RowAnswers& out) const;
 
   // Each mesh vertex's outputs, exact (as ReferenceImage::vertices), and their bounds as

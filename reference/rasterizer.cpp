@@ -146,8 +146,9 @@ void Rasterizer::reset(const RasterizerOptions& options) {
     return;
   }
   triangles_.clear();
+  coverage_.clear();
   messages_.clear();
-  rows_to_clear_ = true;  // by the next draw's threads, each its own rows
+  std::fill(row_drawn_.begin(), row_drawn_.end(), kStaleRow);  // cleared by whoever covers each row
 }
 
 void Rasterizer::clear_row(std::size_t y) {
@@ -159,20 +160,20 @@ void Rasterizer::clear_row(std::size_t y) {
 
 void Rasterizer::clear() {
   triangles_.clear();
+  coverage_.clear();
   messages_.clear();
   const std::size_t pixels = static_cast<std::size_t>(options_.width) * static_cast<std::size_t>(options_.height);
-  if (hits_.size() != pixels || written_.size() != static_cast<std::size_t>(options_.height)) {
+  const auto rows = static_cast<std::size_t>(options_.height);
+  if (hits_.size() != pixels || written_.size() != rows) {
     hits_.assign(pixels, PixelHit{});
-    written_.assign(static_cast<std::size_t>(options_.height), {options_.width, 0});
-    rows_to_clear_ = false;
-    return;
+    written_.assign(rows, {options_.width, 0});
+  } else {
+    for (std::size_t y = 0; y < rows; ++y) clear_row(y);  // elsewhere every hit is the clear's
   }
-  for (std::size_t y = 0; y < written_.size(); ++y) clear_row(y);  // elsewhere every hit is the clear's
-  rows_to_clear_ = false;
+  row_drawn_.assign(rows, 0);
 }
 
-void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
-                      ThreadTeam& team) {
+void Rasterizer::add_triangles(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices) {
   const float w = static_cast<float>(options_.width), h = static_cast<float>(options_.height);
   const float sx = 0.5f * w, tx = 0.5f * w, sy = 0.5f * h, ty = 0.5f * h;
   auto to_window = [&](const ClipVertex& c) {
@@ -218,28 +219,63 @@ void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const
       tri.lambda = lambda_planes(tri.v);
       tri.depth_error = depth_error(tri.v);
       triangles_.push_back(tri);
+      coverage_.push_back(options_.coverage == CoverageRule::EdgeFunction ? edge_function_setup(tri)
+                                                                          : scanline_setup(tri));
     }
   }
-
   largest_depth_error_ = 0.0;
   for (const RasterTriangle& tri : triangles_) largest_depth_error_ = std::max(largest_depth_error_, tri.depth_error);
+}
 
-  // Then coverage and the depth test, the rows shared among the threads.
+void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
+                      ThreadTeam& team) {
+  add_triangles(clip_positions, indices);
+  // The rows shared among the threads: blocks of kRowsPerShare, round robin.
+  constexpr int kRowsPerShare = 16;
   const unsigned shares = team.size();
   team.run(shares, [this, shares](unsigned share) {
-    RowShare rows{share, shares};
-    if (rows_to_clear_)
-      for (int y = 0; y < options_.height; ++y)
-        if (rows.has(y)) clear_row(static_cast<std::size_t>(y));
-    for (std::uint32_t i = 0; i < triangles_.size(); ++i) rasterize(i, rows);
+    for (int y = static_cast<int>(share) * kRowsPerShare; y < options_.height;
+         y += static_cast<int>(shares) * kRowsPerShare)
+      cover_rows(y, std::min(y + kRowsPerShare, options_.height));
   });
-  rows_to_clear_ = false;
 }
 
 void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
                       unsigned threads) {
   ThreadTeam team(threads);
   draw(clip_positions, indices, team);
+}
+
+void Rasterizer::cover_rows(int y_begin, int y_end) {
+  y_begin = std::max(y_begin, 0);
+  y_end = std::min(y_end, options_.height);
+  const auto drawn = static_cast<std::uint32_t>(triangles_.size());
+  std::uint32_t from = drawn;
+  for (int y = y_begin; y < y_end; ++y) {
+    auto& done = row_drawn_[static_cast<std::size_t>(y)];
+    if (done == kStaleRow) {
+      clear_row(static_cast<std::size_t>(y));
+      done = 0;
+    }
+    from = std::min(from, done);
+  }
+  // Triangle by triangle in draw order, each over the block's rows: every pixel meets its
+  // fragments in draw order, however the rows are grouped.
+  for (std::uint32_t i = from; i < drawn; ++i) {
+    const TriangleCoverage& c = coverage_[i];
+    for (int y = std::max(y_begin, c.y_begin); y < std::min(y_end, c.y_end); ++y) {
+      if (row_drawn_[static_cast<std::size_t>(y)] > i) continue;
+      int first = 0, end = 0;
+      if (options_.coverage == CoverageRule::EdgeFunction) {
+        edge_function_run(c, y, first, end);
+        if (first < end) span(i, y, first, end);
+      } else {
+        for (const auto& part : c.parts)
+          if (scanline_run(part, y, first, end) && first < end) span(i, y, first, end);
+      }
+    }
+  }
+  for (int y = y_begin; y < y_end; ++y) row_drawn_[static_cast<std::size_t>(y)] = drawn;
 }
 
 bool Rasterizer::culled(bool counter_clockwise) const {
@@ -251,18 +287,11 @@ bool Rasterizer::culled(bool counter_clockwise) const {
   return false;
 }
 
-void Rasterizer::rasterize(std::uint32_t index, RowShare& rows) {
-  if (options_.coverage == CoverageRule::EdgeFunction)
-    edge_function_coverage(index, rows);
-  else
-    scanline_coverage(index, rows);
-}
-
 // llvmpipe's lp_setup_tri.c: snap, orient counter-clockwise (positive fixed-point area), three
 // half-edge functions c_i - dcdx_i X + dcdy_i Y, a pixel is inside when all are > 0; the +1 bias
 // on left edges (dcdx < 0) and on horizontal edges with dcdy > 0 makes exact hits count there.
-void Rasterizer::edge_function_coverage(std::uint32_t index, RowShare& rows) {
-  const RasterTriangle& tri = triangles_[index];
+Rasterizer::TriangleCoverage Rasterizer::edge_function_setup(const RasterTriangle& tri) const {
+  TriangleCoverage out;
   const int bits = options_.subpixel_bits;
   const float one = static_cast<float>(1 << bits);
   std::int64_t x[3], y[3];
@@ -274,55 +303,59 @@ void Rasterizer::edge_function_coverage(std::uint32_t index, RowShare& rows) {
   const std::int64_t area = (x[0] - x[1]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[0] - y[1]);
   // Facing from the snapped area, as lp_setup_tri.c's triangle_ccw and triangle_cw decide it;
   // this area is negative for a triangle counter-clockwise in GL's y-up window coordinates.
-  if (area == 0 || culled(area < 0)) return;
+  if (area == 0 || culled(area < 0)) return out;
   if (area < 0) {
     std::swap(x[0], x[1]);
     std::swap(y[0], y[1]);
   }
-  std::int64_t c[3], dcdx[3], dcdy[3];
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3;
-    dcdx[i] = y[i] - y[j];
-    dcdy[i] = x[i] - x[j];
-    c[i] = dcdx[i] * x[i] - dcdy[i] * y[i];
-    if (dcdx[i] < 0 || (dcdx[i] == 0 && dcdy[i] > 0)) c[i] += 1;
+    out.dcdx[i] = y[i] - y[j];
+    out.dcdy[i] = x[i] - x[j];
+    out.c[i] = out.dcdx[i] * x[i] - out.dcdy[i] * y[i];
+    if (out.dcdx[i] < 0 || (out.dcdx[i] == 0 && out.dcdy[i] > 0)) out.c[i] += 1;
   }
   const std::int64_t min_x = std::min({x[0], x[1], x[2]}), max_x = std::max({x[0], x[1], x[2]});
   const std::int64_t min_y = std::min({y[0], y[1], y[2]}), max_y = std::max({y[0], y[1], y[2]});
-  const auto px0 = static_cast<int>(std::max<std::int64_t>(-((-min_x) >> bits), 0));
-  const auto px1 = static_cast<int>(std::min<std::int64_t>(max_x >> bits, options_.width - 1));
-  const auto py0 = static_cast<int>(std::max<std::int64_t>(-((-min_y) >> bits), 0));
-  const auto py1 = static_cast<int>(std::min<std::int64_t>(max_y >> bits, options_.height - 1));
-  for (int py = py0; py <= py1; ++py) {
-    if (!rows.has(py)) continue;
-    // Along the row, edge i is e_i - step_i n at px0 + n: a linear function of n, so the pixels
-    // where all three are positive are one run, found by division instead of a test per pixel.
-    std::int64_t first = px0, last = px1;
-    for (int i = 0; i < 3 && first <= last; ++i) {
-      const std::int64_t e = c[i] - dcdx[i] * (std::int64_t{px0} << bits) + dcdy[i] * (std::int64_t{py} << bits);
-      const std::int64_t step = dcdx[i] << bits;
-      if (step > 0) {  // falling: positive while n <= (e - 1) / step
-        if (e <= 0) first = last + 1;
-        else last = std::min(last, px0 + (e - 1) / step);
-      } else if (step < 0) {  // rising: positive from n = -e / -step + 1 on
-        if (e <= 0) first = std::max(first, px0 + (-e) / (-step) + 1);
-      } else if (e <= 0) {
-        first = last + 1;
-      }
+  out.x_first = static_cast<int>(std::max<std::int64_t>(-((-min_x) >> bits), 0));
+  out.x_last = static_cast<int>(std::min<std::int64_t>(max_x >> bits, options_.width - 1));
+  out.y_begin = static_cast<int>(std::max<std::int64_t>(-((-min_y) >> bits), 0));
+  out.y_end = static_cast<int>(std::min<std::int64_t>(max_y >> bits, options_.height - 1)) + 1;
+  return out;
+}
+
+void Rasterizer::edge_function_run(const TriangleCoverage& t, int py, int& first_x, int& end_x) const {
+  const int bits = options_.subpixel_bits;
+  const int px0 = t.x_first;
+  // Along the row, edge i is e_i - step_i n at px0 + n: a linear function of n, so the pixels
+  // where all three are positive are one run, found by division instead of a test per pixel.
+  std::int64_t first = px0, last = t.x_last;
+  for (int i = 0; i < 3 && first <= last; ++i) {
+    const std::int64_t e = t.c[i] - t.dcdx[i] * (std::int64_t{px0} << bits) + t.dcdy[i] * (std::int64_t{py} << bits);
+    const std::int64_t step = t.dcdx[i] << bits;
+    if (step > 0) {  // falling: positive while n <= (e - 1) / step
+      if (e <= 0) first = last + 1;
+      else last = std::min(last, px0 + (e - 1) / step);
+    } else if (step < 0) {  // rising: positive from n = -e / -step + 1 on
+      if (e <= 0) first = std::max(first, px0 + (-e) / (-step) + 1);
+    } else if (e <= 0) {
+      first = last + 1;
     }
-    if (first <= last) span(index, py, static_cast<int>(first), static_cast<int>(last) + 1);
   }
+  first_x = static_cast<int>(first);
+  end_x = first <= last ? static_cast<int>(last) + 1 : static_cast<int>(first);
 }
 
 // softpipe's sp_setup.c, in its float arithmetic: sort by y, walk the major edge and the two
 // minor edges, one span [left, right) per row. Rows: ceil(y_min - 0.5) up to, excluding,
-// ceil(y_max - 0.5); a row's span ends are (int)(x_edge + 0.5) (truncation).
-void Rasterizer::scanline_coverage(std::uint32_t index, RowShare& rows) {
+// ceil(y_max - 0.5); a row's span ends are (int)(x_edge + 0.5) (truncation). Each row's ends
+// come from its edges' start and slope alone, so rows can be taken in any order.
+Rasterizer::TriangleCoverage Rasterizer::scanline_setup(const RasterTriangle& tri) const {
   struct Edge {
     float dx = 0, dy = 0, dxdy = 0, sx = 0, sy = 0;
     int lines = 0;
   };
-  const RasterTriangle& tri = triangles_[index];
+  TriangleCoverage out;
   const WindowVertex *v0 = &tri.v[0], *v1 = &tri.v[1], *v2 = &tri.v[2];
   const WindowVertex *vmin, *vmid, *vmax;
   if (v0->y <= v1->y) {
@@ -340,13 +373,13 @@ void Rasterizer::scanline_coverage(std::uint32_t index, RowShare& rows) {
   etop.dx = vmax->x - vmid->x; etop.dy = vmax->y - vmid->y;
   const float area = emaj.dx * ebot.dy - ebot.dx * emaj.dy;
   const float oneoverarea = 1.0f / area;
-  if (!std::isfinite(oneoverarea)) return;
+  if (!std::isfinite(oneoverarea)) return out;
   if (options_.cull_face != scene::CullFace::None) {
     // Facing from the float determinant of the unsorted vertices, as draw's cull stage and
     // sp_setup.c compute it: e = v0 - v2, f = v1 - v2, positive when counter-clockwise.
     const float ex = v0->x - v2->x, ey = v0->y - v2->y, fx = v1->x - v2->x, fy = v1->y - v2->y;
     const float det = ex * fy - ey * fx;
-    if (det == 0.0f || culled(det > 0.0f)) return;
+    if (det == 0.0f || culled(det > 0.0f)) return out;
   }
 
   const float vmin_x = vmin->x + 0.5f, vmid_x = vmid->x + 0.5f;
@@ -361,30 +394,44 @@ void Rasterizer::scanline_coverage(std::uint32_t index, RowShare& rows) {
   setup(etop, vmid_x, vmid_y, vmax_y);
   setup(ebot, vmin_x, vmin_y, vmid_y);
 
-  auto subtriangle = [&](Edge& left_edge, Edge& right_edge, int lines) {
-    const int sy = static_cast<int>(left_edge.sy);
-    const int start = std::max(sy, 0) - sy;
-    const int finish = std::min(sy + lines, options_.height) - sy;
-    for (int y = start; y < finish; ++y) {
-      if (!rows.has(sy + y)) continue;
-      int left = static_cast<int>(left_edge.sx + static_cast<float>(y) * left_edge.dxdy);
-      int right = static_cast<int>(right_edge.sx + static_cast<float>(y) * right_edge.dxdy);
-      left = std::max(left, 0);
-      right = std::min(right, options_.width);
-      if (left < right) span(index, sy + y, left, right);
-    }
+  // The lower part, then the upper; each moves its edges on by its lines, in float as softpipe does.
+  auto part = [&](Edge& left_edge, Edge& right_edge, int lines, TriangleCoverage::Part& p) {
+    p.sy = static_cast<int>(left_edge.sy);
+    p.lines = lines;
+    p.left_sx = left_edge.sx;
+    p.left_dxdy = left_edge.dxdy;
+    p.right_sx = right_edge.sx;
+    p.right_dxdy = right_edge.dxdy;
     left_edge.sx += static_cast<float>(lines) * left_edge.dxdy;
     right_edge.sx += static_cast<float>(lines) * right_edge.dxdy;
     left_edge.sy += static_cast<float>(lines);
     right_edge.sy += static_cast<float>(lines);
   };
   if (oneoverarea < 0.0f) {  // major edge on the left
-    subtriangle(emaj, ebot, ebot.lines);
-    subtriangle(emaj, etop, etop.lines);
+    part(emaj, ebot, ebot.lines, out.parts[0]);
+    part(emaj, etop, etop.lines, out.parts[1]);
   } else {
-    subtriangle(ebot, emaj, ebot.lines);
-    subtriangle(etop, emaj, etop.lines);
+    part(ebot, emaj, ebot.lines, out.parts[0]);
+    part(etop, emaj, etop.lines, out.parts[1]);
   }
+  out.y_begin = options_.height;
+  out.y_end = 0;
+  for (const auto& p : out.parts) {
+    if (p.lines <= 0) continue;
+    out.y_begin = std::min(out.y_begin, std::max(p.sy, 0));
+    out.y_end = std::max(out.y_end, std::min(p.sy + p.lines, options_.height));
+  }
+  return out;
+}
+
+bool Rasterizer::scanline_run(const TriangleCoverage::Part& p, int y, int& first_x, int& end_x) const {
+  const int row = y - p.sy;
+  if (row < 0 || row >= p.lines) return false;
+  const int left = static_cast<int>(p.left_sx + static_cast<float>(row) * p.left_dxdy);
+  const int right = static_cast<int>(p.right_sx + static_cast<float>(row) * p.right_dxdy);
+  first_x = std::max(left, 0);
+  end_x = std::min(right, options_.width);
+  return true;
 }
 
 void Rasterizer::span(std::uint32_t index, int y, int x_begin, int x_end) {

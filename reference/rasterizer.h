@@ -124,17 +124,23 @@ class Rasterizer {
   // Depth 1.0 and nothing drawn, as glClear(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT) leaves it.
   void clear();
   // New options (e.g. another canvas size) and no triangles; buffers are reused, not reallocated.
-  // At the same canvas size the hits are cleared by the next draw()'s threads, each clearing the
-  // rows it then draws: read them after draw(), or call clear().
+  // At the same canvas size each row's hits are cleared by whoever next covers it (cover_rows):
+  // read them after draw(), or call clear().
   void reset(const RasterizerOptions& options);
   // glDrawElements(GL_TRIANGLES): gl_Position per vertex, indices in draw order.
-  // The team's threads share the rows (blocks of kRowsPerShare, round robin), each drawing every
-  // triangle in order over its rows: a pixel sees its fragments in draw order whatever the count,
-  // so the hits are the same. Every share is done when draw returns.
+  // The team's threads share the rows (blocks of 16, round robin), each drawing every triangle
+  // in order over its rows: a pixel sees its fragments in draw order whatever the count, so the
+  // hits are the same. Every share is done when draw returns.
   void draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices, ThreadTeam& team);
   // The same on a team of `threads` made for this draw alone.
   void draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
             unsigned threads = 1);
+  // draw() in two steps, for a reader that wants each block of rows drawn just before it reads
+  // it, while the hits are in cache: the triangles' setup (clipping, window coordinates, edges),
+  // then the coverage and depth test of rows [y_begin, y_end) by every triangle added and not yet
+  // drawn there. Threads may cover disjoint rows at once; a row is read after it is covered.
+  void add_triangles(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices);
+  void cover_rows(int y_begin, int y_end);
 
   const std::vector<RasterTriangle>& triangles() const { return triangles_; }
   const PixelHit& hit(int x, int y) const { return hits_[static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width) + static_cast<std::size_t>(x)]; }
@@ -153,15 +159,23 @@ class Rasterizer {
   static FragmentWeights weights_at(const RasterTriangle& triangle, double x, double y);
 
  private:
-  // The rows one thread of draw() covers.
-  struct RowShare {
-    static constexpr int kRowsPerShare = 16;
-    unsigned thread = 0, threads = 1;
-    bool has(int y) const { return static_cast<unsigned>(y / kRowsPerShare) % threads == thread; }
+  // What a triangle's coverage of any one row needs, set up once (add_triangles).
+  struct TriangleCoverage {
+    int y_begin = 0, y_end = 0;  // the rows it may cover (none when culled or of no area)
+    // EdgeFunction: the half-edge functions and the pixel columns of the snapped bounding box.
+    std::int64_t c[3]{}, dcdx[3]{}, dcdy[3]{};
+    int x_first = 0, x_last = -1;
+    // Scanline: the lower and upper part, each a left and a right edge from row sy on.
+    struct Part {
+      int sy = 0, lines = 0;
+      float left_sx = 0, left_dxdy = 0, right_sx = 0, right_dxdy = 0;
+    } parts[2];
   };
-  void rasterize(std::uint32_t index, RowShare& rows);
-  void edge_function_coverage(std::uint32_t index, RowShare& rows);
-  void scanline_coverage(std::uint32_t index, RowShare& rows);
+  TriangleCoverage edge_function_setup(const RasterTriangle& triangle) const;
+  TriangleCoverage scanline_setup(const RasterTriangle& triangle) const;
+  // Row y's run of pixels [first, end) of a triangle (of a part of it: false if y is not its).
+  void edge_function_run(const TriangleCoverage& t, int y, int& first, int& end) const;
+  bool scanline_run(const TriangleCoverage::Part& p, int y, int& first, int& end) const;
   // The fragments of one row, x in [x_begin, x_end): depth, depth test, rivals.
   void span(std::uint32_t index, int y, int x_begin, int x_end);
   bool culled(bool counter_clockwise) const;
@@ -171,8 +185,12 @@ class Rasterizer {
   std::vector<RasterTriangle> triangles_;
   double largest_depth_error_ = 0.0;  // over triangles_
   std::vector<PixelHit> hits_;
+  std::vector<TriangleCoverage> coverage_;    // per triangle
   std::vector<std::pair<int, int>> written_;  // per row, see written(); empty: first >= second
-  bool rows_to_clear_ = false;                // reset() left the last draw's rows to draw()
+  // Per row: triangles_[0, n) are drawn into it; kStaleRow: it holds the hits of the draw before
+  // reset(), for cover_rows() to clear.
+  static constexpr std::uint32_t kStaleRow = UINT32_MAX;
+  std::vector<std::uint32_t> row_drawn_;
   std::vector<std::string> messages_;
 };
 
