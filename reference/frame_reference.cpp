@@ -318,7 +318,6 @@ void FrameReference::prepare(const scene::Scene& scene, const scene::Mesh& mesh,
   ro.height = scene.height;
   raster_.reset(ro);
   if (setup.defer_coverage) raster_.add_triangles(clip, mesh.indices);
-  else if (setup.team) raster_.draw(clip, mesh.indices, *setup.team);
   else raster_.draw(clip, mesh.indices, 1U);
 }
 

@@ -71,9 +71,9 @@ struct FrameSetup {
   PrecisionModel vertex_model = PrecisionModel::Fp32;
   PrecisionModel fragment_model = PrecisionModel::Fp32;
   ToleranceOptions tolerance;
-  ThreadTeam* team = nullptr;  // for the rasterisation of coverage (Rasterizer::draw); none: one thread
-  // Leave the coverage of each row to cover_rows(), for a reader that takes the rows in blocks
-  // (check::PixelPass): the block's hits are then read while they are still in cache.
+  // Leave the coverage of each row to cover_rows(), for a reader that takes the rows in blocks on
+  // its own threads (check::PixelPass): the block's hits are then read while they are still in
+  // cache. Otherwise prepare() covers every row, on this thread.
   bool defer_coverage = false;
 };
 
