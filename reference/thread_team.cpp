@@ -27,9 +27,9 @@ void register_fork_handler() {
   std::call_once(once, [] { pthread_atfork(&ThreadTeam::end_all_threads, nullptr, nullptr); });
 }
 
-// A frame's jobs come in quick succession (its rasterisation, then its pass): a thread that has
-// just finished one polls this long for the next before it sleeps, and so does the caller for
-// the team's last share. Sleeping and waking costs tens of microseconds on a virtual machine.
+// Waking a sleeping thread took about 55 us on the 2-core virtual machine this was measured on.
+// So a thread that has just finished a job polls this long for the next before it sleeps (a
+// failing frame runs its pass again at once), and so does the caller for the team's last share.
 constexpr auto kPoll = std::chrono::microseconds(50);
 
 // Waits until `value` differs from `seen`, polling for kPoll first; returns the new value.
