@@ -1,6 +1,6 @@
-// ThreadTeam: threads kept from job to job, so that a frame's rasterisation and its pass over
-// the rows start in microseconds instead of paying for new threads (clone, stack, the first
-// touch of their memory) twice a frame.
+// ThreadTeam: threads kept from job to job, so that a frame's pass over its rows (their
+// rasterisation and their comparison) starts in microseconds instead of paying for new threads
+// (clone, stack, the first touch of their memory) every frame.
 //
 // run(shares, job) calls job(s) once for every s in [0, shares): share 0 on the calling thread,
 // the others on the team's threads, and returns when every share has. A share without a thread
