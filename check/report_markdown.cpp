@@ -138,9 +138,11 @@ std::string markdown(const CheckResult& result) {
   }
   md << "\nThe backend's first frame includes llvmpipe compiling the shader variant; its steady frame is a second "
         "draw of the same program (clear, draw, glFinish; not the readback). The reference's time is one pass, on "
-        "every core, that evaluates each pixel exactly and in the backend's precision, derives its bound and compares "
-        "the backend's pixel with them; the compare time is the vertex outputs' comparison. Pixels whose bound is "
-        "infinite or NaN are counted as unbounded: they are never within tolerance.\n\n";
+        "every core, that rasterises each row and evaluates each pixel exactly and in the backend's precision, "
+        "derives its bound and compares the backend's pixel with them; the compare time is the vertex outputs' "
+        "comparison. All are wall times taken while the check's other draws and judgements share the cores, so "
+        "they vary from run to run; bench/check_bench measures the two sides alone (docs/check.md). Pixels whose "
+        "bound is infinite or NaN are counted as unbounded: they are never within tolerance.\n\n";
   md << "Errors are |backend - exact| per channel, the exact answer being the reference evaluated in double. "
         "Bounds are derived per pixel from per-operation error bounds (docs/check.md).\n\n";
   for (const auto& r : result.runs) {
