@@ -228,22 +228,17 @@ void Rasterizer::add_triangles(std::span<const glm::vec4> clip_positions, std::s
 }
 
 void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
-                      ThreadTeam& team) {
+                      unsigned threads) {
   add_triangles(clip_positions, indices);
   // The rows shared among the threads: blocks of kRowsPerShare, round robin.
   constexpr int kRowsPerShare = 16;
+  ThreadTeam team(threads);
   const unsigned shares = team.size();
   team.run(shares, [this, shares](unsigned share) {
     for (int y = static_cast<int>(share) * kRowsPerShare; y < options_.height;
          y += static_cast<int>(shares) * kRowsPerShare)
       cover_rows(y, std::min(y + kRowsPerShare, options_.height));
   });
-}
-
-void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
-                      unsigned threads) {
-  ThreadTeam team(threads);
-  draw(clip_positions, indices, team);
 }
 
 void Rasterizer::cover_rows(int y_begin, int y_end) {

@@ -128,11 +128,9 @@ class Rasterizer {
   // read them after draw(), or call clear().
   void reset(const RasterizerOptions& options);
   // glDrawElements(GL_TRIANGLES): gl_Position per vertex, indices in draw order.
-  // The team's threads share the rows (blocks of 16, round robin), each drawing every triangle
-  // in order over its rows: a pixel sees its fragments in draw order whatever the count, so the
-  // hits are the same. Every share is done when draw returns.
-  void draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices, ThreadTeam& team);
-  // The same on a team of `threads` made for this draw alone.
+  // `threads` share the rows (blocks of 16, round robin), each drawing every triangle in order
+  // over its rows: a pixel sees its fragments in draw order whatever the count, so the hits are
+  // the same. Every share is done when draw returns.
   void draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
             unsigned threads = 1);
   // draw() in two steps, for a reader that wants each block of rows drawn just before it reads
