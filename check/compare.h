@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -79,9 +80,10 @@ struct PassShare;  // compare_pass.cpp: one thread's figures and row buffers
 
 // The pixels' figures of compare_frame() above given evaluate()'s exact and modelled images and
 // tolerance()'s bounds, from one pass over the rows of `reference` (prepared for this frame), on
-// the team's threads; the vertex outputs are compare_vertices()'. The threads take rows in a
-// fixed pattern and their figures are merged in a fixed order, so a run is reproducible; the
-// means may differ from the sequential sum in the last bits.
+// the team's threads; the vertex outputs are compare_vertices()'. The threads take blocks of
+// rows as they come free; the sums are kept per block and added in block order, and ties go to
+// the first pixel in scan order, so a run's figures do not depend on which thread took which
+// block. The means may differ from the sequential sum in the last bits.
 //
 // A PixelPass keeps its threads and their buffers (rows of answers, histograms) from frame to
 // frame, so that a frame costs its arithmetic and not their allocation and first touch.
@@ -99,6 +101,8 @@ class PixelPass {
  private:
   reference::ThreadTeam team_;
   std::vector<std::unique_ptr<detail::PassShare>> shares_;
+  std::atomic<int> next_block_{0};                // the next block of rows a thread takes
+  std::vector<std::array<double, 16>> block_sums_;  // compare_pass.cpp's BlockSums, per block
 };
 
 // One pass on a PixelPass of `threads` made for it.

@@ -2,6 +2,7 @@
 // rows shared among threads, runs of pixels taken eight at a time (judge_batch.inc). Same figures
 // as compare_frame() over whole images (compare.cpp).
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -24,9 +25,16 @@ using reference::Floats16;
 using reference::kBatch;
 using reference::RowAnswers;
 
-// Rows go to threads in blocks of this many, round robin: the drawn part of a frame is a band
-// in the middle, which halves would split unevenly.
+// Rows go to threads in blocks of this many, each thread taking the next block not yet taken:
+// the drawn part of a frame is a band in the middle, which halves would split unevenly, and a
+// thread that wakes late (a millisecond, on a virtual machine whose other core was idle) finds
+// the blocks left, not half of the frame waiting for it.
 constexpr int kRowsPerBlock = 8;
+
+// A block's sums of errors (vs exact, vs the model, the model vs exact) and of signed errors, per
+// channel: added in block order at the end, so the means do not depend on which thread took
+// which block.
+using BlockSums = std::array<double, 16>;
 
 }  // namespace
 
@@ -162,18 +170,34 @@ void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const Ro
   else baseline::judge_row(s, a, y, first, row, clear);
 }
 
+// Moves the sums `share` gathered over one block into `out`.
+void take_sums(Share& share, BlockSums& out) {
+  for (std::size_t c = 0; c < 4; ++c) {
+    out[c] = share.vs_exact.take_sum(c);
+    out[4 + c] = share.vs_model.take_sum(c);
+    out[8 + c] = share.model_exact.take_sum(c);
+    double signed_sum = share.signed_sum[c];
+    for (int i = 0; i < kBatch; ++i) signed_sum += share.signed_lanes[c][i];
+    out[12 + c] = signed_sum;
+    share.signed_sum[c] = 0.0;
+    share.signed_lanes[c] = Batch{};
+  }
+}
+
 struct Pass {
   const runner::FrameResult& frame;
   reference::FrameReference& reference;
   const FrameImages& images;
-  unsigned threads;
+  std::atomic<int>& next_block;
+  std::vector<BlockSums>& sums;  // one per block
 
-  void run(Share& share, unsigned thread) const {
+  void run(Share& share) const {
     const int width = reference.width(), height = reference.height();
     const auto w = static_cast<std::size_t>(width);
     // Where nothing is drawn: the clear colour, a zero bound, no error (glClear is exact).
     const glm::vec4 clear(reference.clear_color());
-    for (int block = static_cast<int>(thread); block * kRowsPerBlock < height; block += static_cast<int>(threads)) {
+    for (int block = next_block.fetch_add(1, std::memory_order_relaxed); block * kRowsPerBlock < height;
+         block = next_block.fetch_add(1, std::memory_order_relaxed)) {
       const int last = std::min(height, (block + 1) * kRowsPerBlock);
       reference.cover_rows(block * kRowsPerBlock, last);
       for (int y = block * kRowsPerBlock; y < last; ++y) {
@@ -185,12 +209,12 @@ struct Pass {
                               images.error ? images.error->data() + first : nullptr};
         judge_row(share, share.row, y, first, row, clear);
       }
+      take_sums(share, sums[static_cast<std::size_t>(block)]);
     }
-    // The batches' lanes into the figures.
+    // The batches' lanes into the figures (their sums are the blocks').
     for (StatsBuilder* b : {&share.vs_exact, &share.vs_model, &share.model_exact}) b->flush_lanes();
     for (std::size_t c = 0; c < 4; ++c)
       for (int i = 0; i < kBatch; ++i) {
-        share.signed_sum[c] += share.signed_lanes[c][i];
         const double b = share.max_bound_lanes[c][i];
         share.max_bound[static_cast<int>(c)] = share.max_bound[static_cast<int>(c)] < b ? b : share.max_bound[static_cast<int>(c)];
       }
@@ -251,11 +275,21 @@ Comparison PixelPass::run(const runner::FrameResult& frame, reference::FrameRefe
   const unsigned threads = team_.size();
   while (shares_.size() < threads) shares_.push_back(std::make_unique<Share>());
   for (unsigned t = 0; t < threads; ++t) shares_[t]->reset();
-  const Pass pass{frame, reference, images, threads};
-  team_.run(threads, [&](unsigned t) { pass.run(*shares_[t], t); });
+  const auto blocks = static_cast<std::size_t>((reference.height() + kRowsPerBlock - 1) / kRowsPerBlock);
+  block_sums_.assign(blocks, BlockSums{});
+  next_block_.store(0, std::memory_order_relaxed);
+  const Pass pass{frame, reference, images, next_block_, block_sums_};
+  team_.run(threads, [&](unsigned t) { pass.run(*shares_[t]); });
   for (unsigned t = 1; t < threads; ++t) merge(*shares_[0], *shares_[t]);
+  Share& s = *shares_[0];
+  for (const BlockSums& block : block_sums_)  // in block order: see BlockSums
+    for (std::size_t c = 0; c < 4; ++c) {
+      s.vs_exact.add_sum(c, block[c]);
+      s.vs_model.add_sum(c, block[4 + c]);
+      s.model_exact.add_sum(c, block[8 + c]);
+      s.signed_sum[c] += block[12 + c];
+    }
 
-  const Share& s = *shares_[0];
   out.pixels_compared = s.compared;
   out.coverage_mismatches = s.mismatches;
   out.pixels = s.vs_exact.finish();

@@ -83,6 +83,17 @@ class StatsBuilder {
     stats_.unbounded += unbounded;
     for (auto& n : n_) n += values;
   }
+  // The sum of a channel's errors gathered since the last call (lanes folded in order), then
+  // none: the pass sums its blocks of rows apart and adds them in block order (add_sum()), so
+  // its means do not depend on which thread judged which block.
+  double take_sum(std::size_t c) {
+    double total = sum_[c];
+    for (int i = 0; i < reference::kBatch; ++i) total += lanes_.sum[c][i];
+    lanes_.sum[c] = reference::Batch{};
+    sum_[c] = 0.0;
+    return total;
+  }
+  void add_sum(std::size_t c, double sum) { sum_[c] += sum; }
   // Folds what the lanes gathered into the figures (before merge() or finish()).
   void flush_lanes() {
     for (std::size_t c = 0; c < 4; ++c) {

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <thread>
 
 #include "../reference/chapter_scenes.h"
@@ -173,6 +174,60 @@ void check_chapter_scenes() {
 }
 
 TEST(ComparePass, SameFiguresAsTheImagePathOnChapterScenes) { check_chapter_scenes(); }
+
+void expect_identical(const ErrorStats& a, const ErrorStats& b) {
+  EXPECT_EQ(a.count, b.count);
+  EXPECT_EQ(a.beyond_bound, b.beyond_bound);
+  EXPECT_EQ(a.max_ulp, b.max_ulp);
+  EXPECT_EQ(a.max_abs, b.max_abs);
+  EXPECT_EQ(a.mean_abs, b.mean_abs);
+  EXPECT_EQ(a.p99_abs, b.p99_abs);
+}
+
+// Threads take blocks of rows as they come free, so which thread judges which block changes from
+// run to run; the figures must not, to the last bit (the means included: they are summed per
+// block and added in block order).
+TEST(ComparePass, FiguresDoNotDependOnWhichThreadTookWhichBlock) {
+  const ChapterScene c = reference::testing::point_lighted_sphere(true);
+  reference::FrameSetup setup;
+  setup.raster = reference::llvmpipe_rasterizer(400, 400);
+  setup.fragment_model = PrecisionModel::Fp16;
+  setup.tolerance.vertex = {PrecisionModel::Fp32, reference::DeclaredPrecision::Highp};
+  setup.tolerance.fragment = {PrecisionModel::Fp16, reference::DeclaredPrecision::Mediump};
+  setup.defer_coverage = true;
+  reference::EvaluationOptions exact_options, model_options;
+  exact_options.raster = model_options.raster = setup.raster;
+  model_options.fragment_precision = PrecisionModel::Fp16;
+  const auto frame = frame_from(reference::evaluate(c.scene, c.mesh, c.host, model_options),
+                                reference::evaluate(c.scene, c.mesh, c.host, exact_options));
+  reference::FrameReference fr;
+  std::optional<Comparison> first;
+  for (unsigned threads : {1U, 2U, 3U, 5U}) {
+    PixelPass pass(threads);
+    for (int round = 0; round < 4; ++round) {
+      SCOPED_TRACE(std::to_string(threads) + " threads, round " + std::to_string(round));
+      fr.prepare(c.scene, c.mesh, c.host, setup);
+      const Comparison cmp = pass.run(frame, fr, FrameImages{});
+      if (!first) {
+        first = cmp;
+        continue;
+      }
+      expect_identical(cmp.pixels, first->pixels);
+      expect_identical(cmp.pixels_vs_model, first->pixels_vs_model);
+      expect_identical(cmp.model_vs_exact, first->model_vs_exact);
+      for (std::size_t ch = 0; ch < 4; ++ch)  // frame_from plants a NaN in one channel
+        EXPECT_TRUE(cmp.mean_signed[ch] == first->mean_signed[ch] ||
+                    (std::isnan(cmp.mean_signed[ch]) && std::isnan(first->mean_signed[ch])))
+            << "channel " << ch << ": " << cmp.mean_signed[ch] << " against " << first->mean_signed[ch];
+      EXPECT_EQ(cmp.worst.x, first->worst.x);
+      EXPECT_EQ(cmp.worst.y, first->worst.y);
+      EXPECT_EQ(cmp.worst.channel, first->worst.channel);
+      EXPECT_EQ(cmp.coverage_mismatches, first->coverage_mismatches);
+    }
+  }
+  ASSERT_TRUE(first);
+  EXPECT_GT(first->pixels.beyond_bound, 0u);  // frame_from's planted errors: a worst pixel to find
+}
 
 // The batches' baseline copy (four SSE2 pairs), which machines without AVX-512 run: the same
 // figures. (On such a machine both tests run it.)
