@@ -19,7 +19,10 @@ SHADECHECK_BATCH_INLINE void add_batch(StatsBuilder& b, std::size_t c, const Bat
   if constexpr (Detailed) {
     // bin_of() lane by lane, then the counts one by one.
     const BatchBits bits = std::bit_cast<BatchBits>(err);
-    BatchBits bin = 1 + (((bits >> 52) - 1023 - StatsBuilder::kMinExponent) * StatsBuilder::kPerOctave) + ((bits >> 47) & 31);
+    // bin_of()'s 1 + (exponent - 1023 - kMinExponent) * 32 + the fraction's top five bits: with
+    // the sign bit clear, bits >> 47 is exponent * 32 + those five bits.
+    static_assert(StatsBuilder::kPerOctave == 32);
+    BatchBits bin = (bits >> 47) - ((1023 + StatsBuilder::kMinExponent) * StatsBuilder::kPerOctave - 1);
     bin = (err < 0x1p20) ? bin : static_cast<std::int64_t>(StatsBuilder::kBins - 1);
     bin = (err > 0x1p-60) ? bin : 0;
     // Eight lanes in one bin (an exact channel: every error zero) are one count of eight: lane
