@@ -84,6 +84,7 @@ struct Options {
   int frames_per_draw = 3;  // steady frames timed per draw call (each call compiles the program)
   std::vector<runner::BackendKind> backends{runner::BackendKind::Llvmpipe, runner::BackendKind::Softpipe};
   bool image_path = false;
+  int steady_judges = 3;  // per round, after the measured one
 };
 
 // One backend, every program: runs in its own process (a process gets one OSMesa driver).
@@ -99,7 +100,7 @@ int bench_backend(runner::BackendKind kind, const std::vector<extremes::Prepared
   for (const auto& p : programs) {
     runner::DrawRequest request = p.plan.request;
     request.timed_frames = o.frames_per_draw;
-    std::vector<double> frame_ms, judge_ms, setup_ms, pass_ms, first_ms, frame_cpu, judge_cpu, image_ms;
+    std::vector<double> frame_ms, judge_ms, setup_ms, pass_ms, first_ms, frame_cpu, judge_cpu, image_ms, steady_ms;
     std::string verdict;
     // One run for every round, as the check keeps its buffers: its vectors keep their memory, so
     // the CPU time below is judge_frame's work, not fresh pages for the report's images.
@@ -122,6 +123,13 @@ int bench_backend(runner::BackendKind kind, const std::vector<extremes::Prepared
       for (double t : frame->frame_times_ms) frame_ms.push_back(t);
       for (double t : frame->frame_cpu_times_ms) frame_cpu.push_back(t);
       judge_cpu.push_back(judge_cpu_ms);
+      // The same frame judged again at once, as the backend's steady frames are drawn: its
+      // threads awake and its caches warm (the figures above are the check's case: the judge
+      // right after a draw and a readback).
+      for (int again = 0; again < o.steady_judges; ++again) {
+        check::judge_frame(p.plan, *frame, backend->info(), p.declared_fragment_precision, run, buffers);
+        steady_ms.push_back(run.reference_ms + run.compare_ms);
+      }
       if (o.image_path) image_ms.push_back(image_path_ms(p, *frame, run, backend->info()));
       judge_ms.push_back(run.reference_ms + run.compare_ms);
       setup_ms.push_back(run.reference_setup_ms);
@@ -130,9 +138,11 @@ int bench_backend(runner::BackendKind kind, const std::vector<extremes::Prepared
     if (frame_ms.empty()) continue;
     const double f = median(frame_ms), j = median(judge_ms);
     const double fc = median(frame_cpu), jc = median(judge_cpu);
-    std::printf("%-30s %-8s %-6s %7.2f %7.2f %8.2f %6.2f %6.2f %6.2f | %7.2f %8.2f %6.2f | %7.2f\n",
+    const double steady = median(steady_ms);
+    std::printf("%-30s %-8s %-6s %7.2f %7.2f %8.2f %6.2f %6.2f %6.2f | %7.2f %8.2f %6.2f | %7.2f %6.2f | %7.2f\n",
                 p.plan.scene.name.c_str(), std::string(runner::to_string(kind)).c_str(), verdict.c_str(),
-                median(first_ms), f, j, median(setup_ms), median(pass_ms), j / f, fc, jc, jc / fc, median(image_ms));
+                median(first_ms), f, j, median(setup_ms), median(pass_ms), j / f, fc, jc, jc / fc, steady,
+                steady_ms.empty() ? 0.0 : steady / f, median(image_ms));
     std::fflush(stdout);
   }
   return failures ? 1 : 0;
@@ -146,7 +156,7 @@ std::string load_average() {
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: check_bench [DIR] [--rounds N] [--frames N] [--backend llvmpipe|softpipe|all] [--image-path]\n");
+  std::fprintf(stderr, "usage: check_bench [DIR] [--rounds N] [--frames N] [--steady N] [--backend llvmpipe|softpipe|all] [--image-path]\n");
   return 2;
 }
 
@@ -161,6 +171,10 @@ int main(int argc, char** argv) {
       const char* v = value();
       if (v == nullptr || std::atoi(v) < 1) return usage();
       (a == "--rounds" ? o.rounds : o.frames_per_draw) = std::atoi(v);
+    } else if (a == "--steady") {
+      const char* v = value();
+      if (v == nullptr || std::atoi(v) < 0) return usage();
+      o.steady_judges = std::atoi(v);
     } else if (a == "--image-path") {
       o.image_path = true;
     } else if (a == "--backend") {
@@ -185,9 +199,10 @@ int main(int argc, char** argv) {
   if (programs.empty()) return usage();
   std::printf("load average at start: %s; %d rounds, %d steady frames per draw; %u cores\n", load_average().c_str(),
               o.rounds, o.frames_per_draw + 1, std::thread::hardware_concurrency());
-  std::printf("%-30s %-8s %-6s %7s %7s %8s %6s %6s %6s | %7s %8s %6s | %7s\n", "program", "backend", "verdict",
-              "first", "frame", "ref+cmp", "setup", "pass", "ratio", "frame", "ref+cmp", "ratio", "images");
-  std::printf("%-53s wall ms%32s CPU ms%17s wall ms\n", "", "", "");
+  std::printf("%-30s %-8s %-6s %7s %7s %8s %6s %6s %6s | %7s %8s %6s | %7s %6s | %7s\n", "program", "backend", "verdict",
+              "first", "frame", "ref+cmp", "setup", "pass", "ratio", "frame", "ref+cmp", "ratio", "steady", "ratio",
+              "images");
+  std::printf("%-53s wall ms%32s CPU ms%17s wall ms%10s wall ms\n", "", "", "", "");
   int status = 0;
   for (const auto kind : o.backends) {
     std::fflush(stdout);
@@ -201,6 +216,8 @@ int main(int argc, char** argv) {
   std::printf("load average at end: %s\n", load_average().c_str());
   std::printf("medians; frame = clear + draw + glFinish (steady, readback not included); ref+cmp = judge_frame's "
               "reference_ms + compare_ms; ratio = ref+cmp / frame; CPU = the process's CPU time (every thread); "
-              "images = the image path judge_frame took before the one pass (--image-path)\n");
+              "steady = ref+cmp of the same frame judged again at once (--steady N times a round), threads awake and "
+              "caches warm as for the backend's steady frames; images = the image path judge_frame took before the "
+              "one pass (--image-path)\n");
   return status;
 }
