@@ -15,7 +15,7 @@ SHADECHECK_BATCH_INLINE void add_batch(StatsBuilder& b, std::size_t c, const Bat
   const Batch err = select(is_nan(observed) | is_nan(exact), infinity, abs(observed - exact));
   StatsBuilder::Lanes& lanes = b.lanes();
   lanes.sum[c] += err;
-  lanes.max[c] = select(lanes.max[c] < err, err, lanes.max[c]);
+  lanes.max[c] = keep_larger(lanes.max[c], err);
   if constexpr (Detailed) {
     // bin_of() lane by lane, then the counts one by one.
     const BatchBits bits = std::bit_cast<BatchBits>(err);
@@ -41,7 +41,7 @@ SHADECHECK_BATCH_INLINE void add_batch(StatsBuilder& b, std::size_t c, const Bat
     const Batch scaled = err * std::bit_cast<Batch>((1023 + 23 + 1023 - exponent) << 52);
     Batch ulps = select(a == infinity, err * 0.0, scaled);
     ulps = select(a >= 0x1p-126, ulps, err * 0x1p149);
-    lanes.max_ulp = select((err > 0.0) & (lanes.max_ulp < ulps), ulps, lanes.max_ulp);
+    lanes.max_ulp = keep_larger(lanes.max_ulp, ulps);  // an error of 0 is 0 ULPs: the scalar test's err > 0
   }
   const BatchBits no_bound = !(bound < infinity);
   unbounded |= no_bound;
@@ -70,7 +70,7 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
     add_batch<false>(s.vs_model, c, observed[c], modeled[c], bound[c], model_over, model_unbounded);
     add_batch<false>(s.model_exact, c, modeled[c], exact[c], bound[c], drift_over, drift_unbounded);
     s.signed_lanes[c] += observed[c] - exact[c];
-    s.max_bound_lanes[c] = s.max_bound_lanes[c] < bound[c] ? bound[c] : s.max_bound_lanes[c];
+    s.max_bound_lanes[c] = keep_larger(s.max_bound_lanes[c], bound[c]);
     // update_worst()'s ratio, the same division: only a lane above the worst so far (or NaN)
     // can become the worst, as the worst only grows.
     const Batch err = abs(observed[c] - exact[c]);
@@ -84,7 +84,7 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
   s.model_exact.count_values(static_cast<std::size_t>(kBatch), count(drift_over), count(drift_unbounded));
   // std::max({x, y, z, w}) per pixel, then the rare pixel that is the largest so far.
   Batch largest = bound[0];
-  for (std::size_t c = 1; c < 4; ++c) largest = largest < bound[c] ? bound[c] : largest;
+  for (std::size_t c = 1; c < 4; ++c) largest = keep_larger(largest, bound[c]);
   const BatchBits largest_may_change = largest > s.largest_bound;
   if (any(over | largest_may_change | worst_may_change))
     for (int i = 0; i < kBatch; ++i) {
@@ -101,7 +101,7 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
   BatchFloat error{};
   for (std::size_t c = 0; c < 3; ++c) {
     const BatchFloat e = to_floats(abs(observed[c] - exact[c]));
-    error = error < e ? e : error;
+    error = keep_larger(error, e);
   }
   if (row.bound) store_quads(glm::value_ptr(row.bound[x]), bound);
   if (row.rgba) {
