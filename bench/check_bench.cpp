@@ -85,6 +85,9 @@ struct Options {
   std::vector<runner::BackendKind> backends{runner::BackendKind::Llvmpipe, runner::BackendKind::Softpipe};
   bool image_path = false;
   int steady_judges = 3;  // per round, after the measured one
+  // The pass also writes the report's images (the reference and the error), as `check --report`
+  // has it do; without a report, `check` leaves them out.
+  bool report_images = true;
 };
 
 // One backend, every program: runs in its own process (a process gets one OSMesa driver).
@@ -96,6 +99,7 @@ int bench_backend(runner::BackendKind kind, const std::vector<extremes::Prepared
     return 1;
   }
   check::ReferenceBuffers buffers;
+  buffers.keep_images = o.report_images;
   int failures = 0;
   for (const auto& p : programs) {
     runner::DrawRequest request = p.plan.request;
@@ -156,7 +160,7 @@ std::string load_average() {
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: check_bench [DIR] [--rounds N] [--frames N] [--steady N] [--backend llvmpipe|softpipe|all] [--image-path]\n");
+  std::fprintf(stderr, "usage: check_bench [DIR] [--rounds N] [--frames N] [--steady N] [--backend llvmpipe|softpipe|all] [--image-path] [--no-report-images]\n");
   return 2;
 }
 
@@ -177,6 +181,8 @@ int main(int argc, char** argv) {
       o.steady_judges = std::atoi(v);
     } else if (a == "--image-path") {
       o.image_path = true;
+    } else if (a == "--no-report-images") {
+      o.report_images = false;
     } else if (a == "--backend") {
       const char* v = value();
       if (v == nullptr) return usage();
