@@ -11,6 +11,7 @@
 
 #include "check/compare.h"
 #include "check/error_stats.h"
+#include "check/report_stores.h"
 
 namespace shadecheck::check {
 
@@ -131,20 +132,20 @@ void judge_one(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t 
   const bool drawn = backend[3] != kCoverageSentinelAlpha;
   if (!a.covered()[x]) {
     if (row.bound) row.bound[x] = glm::dvec4(0.0);
-    if (row.rgba)
-      for (int c = 0; c < 4; ++c) row.rgba[4 * x + static_cast<std::size_t>(c)] = clear[c];
+    if (row.rgba) detail::stream_pixel(row.rgba + 4 * x, clear.r, clear.g, clear.b, clear.a);
     float error = 0.0F;
     if (drawn) {
       ++s.mismatches;
       error = std::numeric_limits<float>::infinity();  // the heatmap's coverage colour
     }
-    if (row.error) row.error[x] = error;
+    if (row.error) detail::stream_float(row.error + x, error);
     return;
   }
   const glm::dvec4 bound(a.bound(0)[x], a.bound(1)[x], a.bound(2)[x], a.bound(3)[x]);
   if (row.bound) row.bound[x] = bound;
   if (row.rgba)
-    for (std::size_t c = 0; c < 4; ++c) row.rgba[4 * x + c] = static_cast<float>(a.exact(c)[x]);
+    detail::stream_pixel(row.rgba + 4 * x, static_cast<float>(a.exact(0)[x]), static_cast<float>(a.exact(1)[x]),
+                         static_cast<float>(a.exact(2)[x]), static_cast<float>(a.exact(3)[x]));
   // The bounds' figures cover what the reference draws, as tolerance() does.
   for (int c = 0; c < 4; ++c)  // glm::max's (m < b) ? b : m, without its calls
     s.max_bound[c] = s.max_bound[c] < bound[c] ? bound[c] : s.max_bound[c];
@@ -158,7 +159,7 @@ void judge_one(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t 
     for (std::size_t c = 0; c < 3; ++c)
       error = std::max(error, static_cast<float>(std::fabs(backend[c] - a.exact(c)[x])));
   }
-  if (row.error) row.error[x] = error;
+  if (row.error) detail::stream_float(row.error + x, error);
 }
 
 // The batched pass, once per instruction set (reference/batch.h).
@@ -211,6 +212,7 @@ struct Pass {
       }
       take_sums(share, sums[static_cast<std::size_t>(block)]);
     }
+    detail::finish_streams();  // the report's images, before the share ends
     // The batches' lanes into the figures (their sums are the blocks').
     for (StatsBuilder* b : {&share.vs_exact, &share.vs_model, &share.model_exact}) b->flush_lanes();
     for (std::size_t c = 0; c < 4; ++c)

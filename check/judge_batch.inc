@@ -107,9 +107,13 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
   if (row.rgba) {
     const BatchFloat rgba[4] = {to_floats(exact[0]), to_floats(exact[1]),
                                 to_floats(exact[2]), to_floats(exact[3])};
-    store_rgba(row.rgba + 4 * x, rgba);
+    stream_rgba(row.rgba + 4 * x, rgba);
   }
-  if (row.error) std::memcpy(row.error + x, &error, sizeof error);
+  if (row.error) {
+    float lanes[kBatch];
+    std::memcpy(lanes, &error, sizeof lanes);
+    detail::stream_floats(row.error + x, lanes, kBatch);
+  }
 }
 
 // Row y's pixel states: kCovered where the reference covers the pixel, kDrawn where the backend
@@ -161,10 +165,10 @@ void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const Ro
       // nothing is counted.
       if (glm::dvec4* bound = row.bound) std::fill(bound + x, bound + end, glm::dvec4(0.0));
       if (float* rgba = row.rgba) {
-        const glm::vec4 c = clear;
-        for (std::size_t px = x; px < end; ++px) std::memcpy(rgba + 4 * px, &c, sizeof c);
+        const __m128 c = _mm_setr_ps(clear.r, clear.g, clear.b, clear.a);
+        for (std::size_t px = x; px < end; ++px) detail::stream_pixel(rgba + 4 * px, c);
       }
-      if (float* error = row.error) std::fill(error + x, error + end, 0.0F);
+      if (float* error = row.error) detail::stream_fill(error + x, end - x, 0.0F);
       x = end;
     } else {
       for (; x < end; ++x) judge_one(s, a, x, y, first + x, row, clear);
