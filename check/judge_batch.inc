@@ -65,12 +65,26 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
   }
   BatchBits over{}, unbounded{}, model_over{}, model_unbounded{}, drift_over{}, drift_unbounded{}, worst_may_change{};
   const Batch worst = splat(s.worst_ratio);
+  const Batch infinity = splat(std::numeric_limits<double>::infinity());
   for (std::size_t c = 0; c < 4; ++c) {
+    s.max_bound_lanes[c] = keep_larger(s.max_bound_lanes[c], bound[c]);
+    // A channel the backend, the exact answer and the model agree on in all eight pixels (a
+    // colour channel the material leaves at zero, an alpha of one): every error is zero, so the
+    // sums, maxima and ULPs stay as they are, nothing is over its bound, and the histogram's zero
+    // bin gains eight. Only the bound's own test is left. (While the worst is still unset, a
+    // zero error can become it: then the channel goes the long way.)
+    if (s.worst_ratio >= 0.0 && all((observed[c] == exact[c]) & (modeled[c] == exact[c]))) {
+      const BatchBits no_bound = !(bound[c] < infinity);
+      unbounded |= no_bound;
+      model_unbounded |= no_bound;
+      drift_unbounded |= no_bound;
+      s.vs_exact.histogram(c)[0] += kBatch;
+      continue;
+    }
     add_batch<true>(s.vs_exact, c, observed[c], exact[c], bound[c], over, unbounded);
     add_batch<false>(s.vs_model, c, observed[c], modeled[c], bound[c], model_over, model_unbounded);
     add_batch<false>(s.model_exact, c, modeled[c], exact[c], bound[c], drift_over, drift_unbounded);
     s.signed_lanes[c] += observed[c] - exact[c];
-    s.max_bound_lanes[c] = keep_larger(s.max_bound_lanes[c], bound[c]);
     // update_worst()'s ratio, the same division: only a lane above the worst so far (or NaN)
     // can become the worst, as the worst only grows.
     const Batch err = abs(observed[c] - exact[c]);

@@ -21,6 +21,7 @@ SHADECHECK_BATCH_INLINE std::uint64_t mask_bytes(const BatchBits& m) {
   return r;
 }
 SHADECHECK_BATCH_INLINE bool any(const BatchBits& m) { return mask_bytes(m) != 0; }
+SHADECHECK_BATCH_INLINE bool all(const BatchBits& m) { return mask_bytes(m) == ~std::uint64_t{0}; }
 // Lanes set in a mask.
 SHADECHECK_BATCH_INLINE std::size_t count(const BatchBits& m) {
   return static_cast<std::size_t>(std::popcount(mask_bytes(m))) / 8;
