@@ -72,8 +72,9 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
     // colour channel the material leaves at zero, an alpha of one): every error is zero, so the
     // sums, maxima and ULPs stay as they are, nothing is over its bound, and the histogram's zero
     // bin gains eight. Only the bound's own test is left. (While the worst is still unset, a
-    // zero error can become it: then the channel goes the long way.)
-    if (s.worst_ratio >= 0.0 && all((observed[c] == exact[c]) & (modeled[c] == exact[c]))) {
+    // zero error can become it: then the channel goes the long way. So do equal infinities,
+    // whose difference is NaN.)
+    if (s.worst_ratio >= 0.0 && all((observed[c] == exact[c]) & (modeled[c] == exact[c]) & finite(exact[c]))) {
       const BatchBits no_bound = !(bound[c] < infinity);
       unbounded |= no_bound;
       model_unbounded |= no_bound;
