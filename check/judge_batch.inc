@@ -49,6 +49,21 @@ SHADECHECK_BATCH_INLINE void add_batch(StatsBuilder& b, std::size_t c, const Bat
 }
 
 
+// The report's eight RGBA pixels from four channels, rgba[4 i + c] = channel[c][i], each stored
+// around the caches (report_stores.h): `rgba` is 16-byte aligned.
+SHADECHECK_BATCH_INLINE void stream_rgba(float* rgba, const BatchFloat* channel) {
+  const Floats16 rg = __builtin_shufflevector(channel[0], channel[1], 0, 8, 1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15);
+  const Floats16 ba = __builtin_shufflevector(channel[2], channel[3], 0, 8, 1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15);
+  const Floats16 half[2] = {__builtin_shufflevector(rg, ba, 0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23),
+                            __builtin_shufflevector(rg, ba, 8, 9, 24, 25, 10, 11, 26, 27, 12, 13, 28, 29, 14, 15, 30, 31)};
+  for (int h = 0; h < 2; ++h)
+    for (int p = 0; p < 4; ++p) {
+      __m128 pixel;
+      std::memcpy(&pixel, reinterpret_cast<const float*>(&half[h]) + 4 * p, sizeof pixel);
+      detail::stream_pixel(rgba + 16 * h + 4 * p, pixel);
+    }
+}
+
 // Eight pixels from x on, all covered and all drawn: judge_one()'s figures, a pixel per lane.
 SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t first,
                                          const RowPointers& row) {

@@ -74,20 +74,6 @@ SHADECHECK_BATCH_INLINE Batch load_channel(const float* rgba) {
   const BatchFloat c = __builtin_shufflevector(lo, hi, C, 4 + C, 8 + C, 12 + C, 16 + C, 20 + C, 24 + C, 28 + C);
   return to_doubles(c);
 }
-// Eight RGBA pixels from four channels, rgba[4 i + c] = channel[c][i], stored around the caches
-// (check/report_stores.h says why): `rgba` is 16-byte aligned.
-SHADECHECK_BATCH_INLINE void stream_rgba(float* rgba, const BatchFloat* channel) {
-  const Floats16 rg = __builtin_shufflevector(channel[0], channel[1], 0, 8, 1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15);
-  const Floats16 ba = __builtin_shufflevector(channel[2], channel[3], 0, 8, 1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15);
-  const Floats16 half[2] = {__builtin_shufflevector(rg, ba, 0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23),
-                            __builtin_shufflevector(rg, ba, 8, 9, 24, 25, 10, 11, 26, 27, 12, 13, 28, 29, 14, 15, 30, 31)};
-  for (int h = 0; h < 2; ++h)
-    for (int p = 0; p < 4; ++p) {
-      __m128 pixel;
-      std::memcpy(&pixel, reinterpret_cast<const float*>(&half[h]) + 4 * p, sizeof pixel);
-      _mm_stream_ps(rgba + 16 * h + 4 * p, pixel);
-    }
-}
 // Eight four-channel double pixels (as glm::dvec4 lays them out) from four channels.
 SHADECHECK_BATCH_INLINE void store_quads(double* out, const Batch* channel) {
   using Doubles16 = double __attribute__((vector_size(128), aligned(8)));
