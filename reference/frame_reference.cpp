@@ -74,7 +74,7 @@ struct LightValues {
 struct PerFragmentProgram {
   bool point_light = false, clamp_cosine = true, has_ambient = false, normalize_normal = true;
   ColourRounding model_kind = ColourRounding::Double;
-  LightValues exact, model, bounded_value, bounded_error;
+  LightValues exact, model, bounded_error;  // the bounded uniforms' values are the exact ones
   const ArithmeticBounds* arithmetic = nullptr;  // the bounded uniforms' and varyings'
 };
 // ... and of a triangle: its source vertices' varyings (v_Color, v_Position, v_Normal), exact and
@@ -149,7 +149,6 @@ struct ModelStages final : FrameReference::Stages {
     batched.exact = light_values<double>(l, [](const double& x) { return x; });
     batched.model = light_values<TF>(fragment.light, [](const TF& x) { return as_double(x); });
     const auto& b = bounds->fragment_program().light;
-    batched.bounded_value = light_values<BoundedValue>(b, [](const BoundedValue& x) { return x.value(); });
     batched.bounded_error = light_values<BoundedValue>(b, [](const BoundedValue& x) { return x.error(); });
     batched.arithmetic = bounds->fragment_arithmetic();
   }

@@ -1,6 +1,6 @@
 // The fragments of a per-fragment program (Listing 8.5), eight at a time: the fragment stage of
-// stages.h and lighting.h in each model's number type, and Propagation::bound_at, operation for
-// operation and lane by lane. The number types below repeat precision.h's and bounded.h's rules
+// stages.h and lighting.h in the model's number type, and in BoundedLanes, which gives the exact
+// answer and Propagation::bound_at's bound at once, operation for operation and lane by lane. The number types below repeat precision.h's and bounded.h's rules
 // on batches (the templates there are compiled for the baseline, so they cannot run on these
 // types here); tests/check/compare_pass_test.cpp holds every lane to the scalar code's bits.
 // Included by frame_reference.cpp once per instruction set, after per_vertex_batch.inc. The
@@ -65,17 +65,24 @@ SHADECHECK_BATCH_INLINE FloatLanes operator*(const FloatLanes& a, const FloatLan
 SHADECHECK_BATCH_INLINE FloatLanes gl_max(const FloatLanes& a, const FloatLanes& b) { return {a.v < b.v ? b.v : a.v}; }
 SHADECHECK_BATCH_INLINE FloatLanes inversesqrt(const FloatLanes& x) { return {1.0F / sqrt_lanes(x.v)}; }
 
-// Half: each operation exact in double, rounded once to binary16.
+// Half: each operation rounded once to binary16, the values kept as floats. An operation on
+// two binary16 values in float, then rounded to binary16, is Half's exact-then-rounded result:
+// a product of two 11-bit significands is exact in float's 24 bits, and a sum or difference
+// rounded to 24 bits and then to 11 rounds as it would at once (24 >= 2 x 11 + 1, Figueroa's
+// condition for innocuous double rounding; every such result is far inside float's range).
+// inversesqrt's double arithmetic is not such an operation, so it stays in double.
 struct HalfLanes {
-  Batch v;
-  static HalfLanes constant(double x) { return {round_half(splat(x))}; }
-  Batch value() const { return v; }
+  BatchFloat v;
+  static HalfLanes constant(double x) { return {to_floats(round_half(splat(x)))}; }
+  Batch value() const { return to_doubles(v); }
 };
 SHADECHECK_BATCH_INLINE HalfLanes operator+(const HalfLanes& a, const HalfLanes& b) { return {round_half(a.v + b.v)}; }
 SHADECHECK_BATCH_INLINE HalfLanes operator-(const HalfLanes& a, const HalfLanes& b) { return {round_half(a.v - b.v)}; }
 SHADECHECK_BATCH_INLINE HalfLanes operator*(const HalfLanes& a, const HalfLanes& b) { return {round_half(a.v * b.v)}; }
-SHADECHECK_BATCH_INLINE HalfLanes gl_max(const HalfLanes& a, const HalfLanes& b) { return {select(a.v < b.v, b.v, a.v)}; }
-SHADECHECK_BATCH_INLINE HalfLanes inversesqrt(const HalfLanes& x) { return {round_half(1.0 / sqrt_lanes(x.v))}; }
+SHADECHECK_BATCH_INLINE HalfLanes gl_max(const HalfLanes& a, const HalfLanes& b) { return {a.v < b.v ? b.v : a.v}; }
+SHADECHECK_BATCH_INLINE HalfLanes inversesqrt(const HalfLanes& x) {
+  return {to_floats(round_half(1.0 / sqrt_lanes(to_doubles(x.v))))};
+}
 
 // BoundedValue: the exact value and the bound on its error; the arithmetic is one per program.
 struct BoundedLanes {
@@ -144,10 +151,12 @@ SHADECHECK_BATCH_INLINE BoundedLanes dot(const Lanes3<BoundedLanes>& a, const La
   const BoundedLanes* x[3] = {&a.x, &a.y, &a.z};
   const BoundedLanes* y[3] = {&b.x, &b.y, &b.z};
   const ArithmeticBounds* arithmetic = nullptr;
-  Batch value = splat(0.0), propagated = splat(0.0), sum_abs = splat(0.0);
+  // The value in vector.h's order, the exact evaluation's (dot_any_order's differs from it only
+  // in the sign of a zero, which no bound reads).
+  const Batch value = (a.x.v * b.x.v + a.y.v * b.y.v) + a.z.v * b.z.v;
+  Batch propagated = splat(0.0), sum_abs = splat(0.0);
   for (int i = 0; i < 3; ++i) {
     if (arithmetic == nullptr) arithmetic = pick(*x[i], *y[i]);
-    value += x[i]->v * y[i]->v;
     propagated += abs(x[i]->v) * y[i]->e + abs(y[i]->v) * x[i]->e + x[i]->e * y[i]->e;
     sum_abs += x[i]->magnitude() * y[i]->magnitude();
   }
@@ -186,18 +195,11 @@ SHADECHECK_BATCH_INLINE void shade(const PerFragmentProgram& p, const LightLanes
   out[3] = in[3];
 }
 
-// One light's uniforms (as doubles, each its model's value) into every lane of the model's type.
+// One light's uniforms (as doubles, each its model's value) into every lane of the model's type
+// (constant() leaves a model's own values as they are).
 template <class T>
 SHADECHECK_BATCH_INLINE LightLanes<T> light_lanes(const LightValues& u) {
-  auto v3 = [](const double* v) { return Lanes3<T>{T{splat(v[0])}, T{splat(v[1])}, T{splat(v[2])}}; };
-  return {v3(u.color), v3(u.direction), v3(u.position), v3(u.ambient)};
-}
-template <>
-SHADECHECK_BATCH_INLINE LightLanes<FloatLanes> light_lanes<FloatLanes>(const LightValues& u) {
-  auto v3 = [](const double* v) {
-    auto f = [](double x) { return FloatLanes::constant(x); };
-    return Lanes3<FloatLanes>{f(v[0]), f(v[1]), f(v[2])};
-  };
+  auto v3 = [](const double* v) { return Lanes3<T>{T::constant(v[0]), T::constant(v[1]), T::constant(v[2])}; };
   return {v3(u.color), v3(u.direction), v3(u.position), v3(u.ambient)};
 }
 SHADECHECK_BATCH_INLINE LightLanes<BoundedLanes> bounded_light_lanes(const LightValues& value, const LightValues& error,
@@ -223,56 +225,64 @@ SHADECHECK_BATCH_INLINE void model_inputs(const BatchWeights& w, const FragmentV
       const auto f = [](double operand) { return static_cast<float>(operand); };
       const BatchFloat r = (b0 * f(v.model[0][j]) + b1 * f(v.model[1][j])) + b2 * f(v.model[2][j]);
       if constexpr (std::is_same_v<T, FloatLanes>) in[j] = {r};
-      else in[j] = {round_half(to_doubles(r))};
+      else in[j] = {round_half(r)};
     }
   }
 }
 
+// A run of fragments of one triangle, x in [x0, x1) of row y, the model in T.
+//
+// The exact answer is the bound's own value. BoundedLanes computes its values with the exact
+// model's operations, and here it reads the exact evaluation's inputs (the varyings interpolated
+// in double, the light's exact uniforms), so its values are the exact evaluation's, bit for bit.
+// Its errors are Propagation::bound_at's: they read a value only through its magnitude, and the
+// propagation's own values (read_varyings', the bounded uniforms') are these up to the sign of a
+// zero (its sums start from +0).
 template <class T>
-SHADECHECK_BATCH_INLINE void model_run(const PerFragmentProgram& p, const BatchWeights& w, const FragmentVertices& v,
-                                       Batch* modeled) {
-  const LightLanes<T> light = light_lanes<T>(p.model);
-  T in[FragmentVertices::kComponents], out[4];
-  model_inputs(w, v, in);
-  shade(p, light, in, out);
-  for (std::size_t c = 0; c < 4; ++c) modeled[c] = out[c].value();  // RGBA32F holds each exactly
-}
-
-// A run of fragments of one triangle, x in [x0, x1) of row y.
-void per_fragment_run(const PerFragmentProgram& p, const detail::TriangleWeights& weights, const FragmentVertices& v,
-                      const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
-                      int x0, int x1, RowAnswers& out) {
+SHADECHECK_BATCH_INLINE void per_fragment_run_in(const PerFragmentProgram& p, const detail::TriangleWeights& weights,
+                                                 const FragmentVertices& v, const detail::Propagation& bounds,
+                                                 const detail::Propagation::TriangleVaryings& bounded, int y, int x0,
+                                                 int x1, RowAnswers& out) {
   const double cy = y + 0.5;
   const detail::Propagation::ReadAndStore k = bounds.read_and_store();
-  const LightLanes<ExactLanes> exact_light = light_lanes<ExactLanes>(p.exact);
-  const LightLanes<BoundedLanes> bounded_light = bounded_light_lanes(p.bounded_value, p.bounded_error, p.arithmetic);
+  const LightLanes<T> model_light = light_lanes<T>(p.model);
+  const LightLanes<BoundedLanes> bounded_light = bounded_light_lanes(p.exact, p.bounded_error, p.arithmetic);
   constexpr std::size_t kComponents = FragmentVertices::kComponents;
   for (int x = x0; x < x1; x += kBatch) {
     const Batch cx = centres(x);
     const BatchWeights w = batch_weights(weights, cx, cy);
     const auto at = static_cast<std::size_t>(x);
-    // Exact: interpolated in double, lit in double.
-    ExactLanes exact_in[kComponents], exact_out[4];
-    for (std::size_t j = 0; j < kComponents; ++j)
-      exact_in[j] = {(w.source[0] * v.exact[0][j] + w.source[1] * v.exact[1][j]) + w.source[2] * v.exact[2][j]};
-    shade(p, exact_light, exact_in, exact_out);
-    Batch modeled[4];
-    switch (p.model_kind) {
-      case ColourRounding::Double: model_run<ExactLanes>(p, w, v, modeled); break;
-      case ColourRounding::Float: model_run<FloatLanes>(p, w, v, modeled); break;
-      case ColourRounding::FloatThenHalf: model_run<HalfLanes>(p, w, v, modeled); break;
-    }
-    // Bounded: the varyings as read_two() reads them, then the stage, then the store.
+    // The model: the varyings as it interpolates and reads them, then the stage.
+    T model_in[kComponents], model_out[4];
+    model_inputs(w, v, model_in);
+    shade(p, model_light, model_in, model_out);
+    // Exact and bounded: the varyings interpolated in double, with the bounds read_two() gives
+    // them; then the stage, then the store.
     Batch value[kComponents], error[kComponents];
     read_varyings(k, bounded, weights, w, cx, cy, kComponents, value, error);
     BoundedLanes bounded_in[kComponents], bounded_out[4];
-    for (std::size_t j = 0; j < kComponents; ++j) bounded_in[j] = {value[j], error[j], p.arithmetic};
+    for (std::size_t j = 0; j < kComponents; ++j) {
+      const Batch exact = (w.source[0] * v.exact[0][j] + w.source[1] * v.exact[1][j]) + w.source[2] * v.exact[2][j];
+      bounded_in[j] = {exact, error[j], p.arithmetic};
+    }
     shade(p, bounded_light, bounded_in, bounded_out);
     for (std::size_t c = 0; c < 4; ++c) {
-      store_batch(out.exact(c) + at, exact_out[c].v);
-      store_batch(out.modeled(c) + at, modeled[c]);
+      store_batch(out.exact(c) + at, bounded_out[c].v);
+      store_batch(out.modeled(c) + at, model_out[c].value());  // RGBA32F holds each exactly
       store_batch(out.bound(c) + at, bounded_out[c].e + k.framebuffer_u * bounded_out[c].magnitude());
     }
+  }
+}
+
+void per_fragment_run(const PerFragmentProgram& p, const detail::TriangleWeights& weights, const FragmentVertices& v,
+                      const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
+                      int x0, int x1, RowAnswers& out) {
+  switch (p.model_kind) {
+    case ColourRounding::Double: per_fragment_run_in<ExactLanes>(p, weights, v, bounds, bounded, y, x0, x1, out); break;
+    case ColourRounding::Float: per_fragment_run_in<FloatLanes>(p, weights, v, bounds, bounded, y, x0, x1, out); break;
+    case ColourRounding::FloatThenHalf:
+      per_fragment_run_in<HalfLanes>(p, weights, v, bounds, bounded, y, x0, x1, out);
+      break;
   }
 }
 

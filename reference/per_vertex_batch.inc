@@ -107,8 +107,9 @@ void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours&
         modeled = (b[0] * v[0] + b[1] * v[1]) + b[2] * v[2];
       } else {
         const auto f = [](double operand) { return static_cast<float>(operand); };
-        modeled = to_doubles((b0 * f(v[0]) + b1 * f(v[1])) + b2 * f(v[2]));
-        if (rounding == ColourRounding::FloatThenHalf) modeled = round_half(modeled);
+        BatchFloat m = (b0 * f(v[0]) + b1 * f(v[1])) + b2 * f(v[2]);
+        if (rounding == ColourRounding::FloatThenHalf) m = round_half(m);
+        modeled = to_doubles(m);
       }
       store_batch(out.modeled(c) + at, modeled);
       store_batch(out.bound(c) + at, bound[c]);

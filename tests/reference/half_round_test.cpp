@@ -8,11 +8,16 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <vector>
 
+#include "reference/batch.h"
 #include "reference/precision.h"
 
 namespace shadecheck::reference {
 namespace {
+
+#define SHADECHECK_BATCH_KERNEL "tests/reference/half_lanes_kernel.inc"
+#include "reference/batch_copies.inc"
 
 // binary16 with subnormals flushed, as precision.h states it: 11 significant bits at x's own
 // exponent, ties to even, then the range.
@@ -62,6 +67,91 @@ TEST(HalfRound, AgreesWithTheSpecOnRandomValues) {
     expect_same(std::ldexp(mantissa(gen), exponent(gen)) * (i % 2 ? 1.0 : -1.0));
     if (i % 8 == 0) expect_same(std::bit_cast<double>(any_bits(gen)));
   }
+}
+
+// The batches' rounding of floats (the fp16 model's lanes keep floats: F16C's conversion in the
+// x86-64-v4 copy, Half::round through double in the baseline), held to Half::round bit for bit.
+// Every float of the binades where the flush and the overflow are decided, the ties and their
+// neighbours among them, and random bit patterns (NaN included). (All 2^32 floats agreed, in
+// both copies, when this was written; that sweep takes a quarter of a minute, too long here.)
+std::vector<float> floats_to_round() {
+  std::vector<float> in;
+  for (int e : {-16, -15, -14, 15, 16})  // [2^e, 2^(e+1)), every float, both signs
+    for (std::uint32_t m = 0; m < (1U << 23); m += (e == -15 ? 1 : 31)) {
+      const float x = std::ldexp(1.0F + static_cast<float>(m) * 0x1p-23F, e);
+      in.push_back(x);
+      in.push_back(-x);
+    }
+  std::mt19937 gen(20261214);
+  for (int i = 0; i < 1'000'000; ++i) in.push_back(std::bit_cast<float>(static_cast<std::uint32_t>(gen())));
+  for (float x : {0.0F, -0.0F, 0x1p-14F, 0x1.ffep-15F, std::nextafter(0x1.ffep-15F, 0.0F), 65504.0F, 65519.996F,
+                  65520.0F, std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN(),
+                  std::numeric_limits<float>::denorm_min()})
+    in.push_back(x);
+  while (in.size() % kBatch != 0) in.push_back(1.0F);
+  return in;
+}
+
+void expect_rounds_as_half(void (*round_floats)(const float*, float*, std::size_t)) {
+  const std::vector<float> in = floats_to_round();
+  std::vector<float> out(in.size());
+  round_floats(in.data(), out.data(), in.size());
+  std::size_t wrong = 0;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const double want = Half::round(static_cast<double>(in[i])), got = out[i];
+    const bool same = std::isnan(want) ? std::isnan(got) : std::bit_cast<std::uint64_t>(want) == std::bit_cast<std::uint64_t>(got);
+    if (!same && ++wrong <= 5) ADD_FAILURE() << std::hexfloat << in[i] << " rounds to " << got << ", not " << want;
+  }
+  EXPECT_EQ(wrong, 0U) << "of " << in.size();
+}
+
+TEST(HalfRound, FloatBatchesRoundAsHalfInTheBaselineCopy) { expect_rounds_as_half(baseline::round_floats); }
+
+TEST(HalfRound, FloatBatchesRoundAsHalfInTheX8664V4Copy) {
+  if (!has_x86_64_v4()) GTEST_SKIP() << "the CPU lacks x86-64-v4 (or the build is under AddressSanitizer)";
+  expect_rounds_as_half(x86_64_v4::round_floats);
+}
+
+// The fp16 model's lanes compute each operation of two binary16 values in float and then round
+// (reference/per_fragment_batch.inc): the same as Half's exact operation rounded once, because
+// the product of two 11-bit significands is exact in float and a sum rounded to 24 bits and then
+// to 11 rounds as it would at once. Every finite binary16 value the model holds (zero, normals)
+// against 256 drawn ones, and the infinities. (All 3.8e9 pairs agreed when this was written.)
+TEST(HalfRound, FloatArithmeticThenRoundingIsHalfArithmetic) {
+  std::vector<float> halves;
+  for (std::uint32_t exponent = 0; exponent < 31; ++exponent)
+    for (std::uint32_t m = 0; m < 1024; ++m) {
+      if (exponent == 0 && m != 0) continue;  // subnormals: the model flushes them
+      const float x = exponent == 0 ? 0.0F : std::ldexp(static_cast<float>(1024 + m), static_cast<int>(exponent) - 25);
+      halves.push_back(x);
+      halves.push_back(-x);
+    }
+  halves.push_back(std::numeric_limits<float>::infinity());
+  halves.push_back(-std::numeric_limits<float>::infinity());
+  while (halves.size() % kBatch != 0) halves.push_back(0.0F);
+  std::mt19937 gen(8);
+  std::uniform_int_distribution<std::size_t> pick(0, halves.size() - 1);
+  auto round_floats = has_x86_64_v4() ? x86_64_v4::round_floats : baseline::round_floats;
+  std::vector<float> sums(halves.size()), products(halves.size());
+  std::size_t wrong = 0;
+  for (int k = 0; k < 256; ++k) {
+    const float a = halves[pick(gen)];
+    for (std::size_t i = 0; i < halves.size(); ++i) {
+      sums[i] = a + halves[i];
+      products[i] = a * halves[i];
+    }
+    round_floats(sums.data(), sums.data(), sums.size());
+    round_floats(products.data(), products.data(), products.size());
+    for (std::size_t i = 0; i < halves.size(); ++i) {
+      const double b = halves[i];
+      for (const auto& [got, want] : {std::pair{sums[i], Half::round(a + b)}, std::pair{products[i], Half::round(a * b)}}) {
+        const bool same = std::isnan(want) ? std::isnan(got)
+                                           : std::bit_cast<std::uint64_t>(want) == std::bit_cast<std::uint64_t>(double{got});
+        if (!same && ++wrong <= 5) ADD_FAILURE() << std::hexfloat << a << " and " << b << ": " << got << ", not " << want;
+      }
+    }
+  }
+  EXPECT_EQ(wrong, 0U);
 }
 
 }  // namespace

@@ -1,0 +1,12 @@
+// half_round_test.cpp's kernel on batches: batch_ops.inc's round_half of floats over an array,
+// eight lanes at a time, in each copy (reference/batch_copies.inc). n is a multiple of eight.
+// NOLINTBEGIN(misc-definitions-in-headers)
+void round_floats(const float* in, float* out, std::size_t n) {
+  for (std::size_t i = 0; i < n; i += kBatch) {
+    BatchFloat x;
+    std::memcpy(&x, in + i, sizeof x);
+    x = round_half(x);
+    std::memcpy(out + i, &x, sizeof x);
+  }
+}
+// NOLINTEND(misc-definitions-in-headers)
