@@ -258,13 +258,12 @@ SHADECHECK_BATCH_INLINE void per_fragment_run_in(const PerFragmentProgram& p, co
     shade(p, model_light, model_in, model_out);
     // Exact and bounded: the varyings interpolated in double, with the bounds read_two() gives
     // them; then the stage, then the store.
-    Batch value[kComponents], error[kComponents];
-    read_varyings(k, bounded, weights, w, cx, cy, kComponents, value, error);
+    Batch exact[kComponents], error[kComponents];
+    for (std::size_t j = 0; j < kComponents; ++j)
+      exact[j] = (w.source[0] * v.exact[0][j] + w.source[1] * v.exact[1][j]) + w.source[2] * v.exact[2][j];
+    read_varyings(k, bounded, weights, w, cx, cy, kComponents, exact, error);
     BoundedLanes bounded_in[kComponents], bounded_out[4];
-    for (std::size_t j = 0; j < kComponents; ++j) {
-      const Batch exact = (w.source[0] * v.exact[0][j] + w.source[1] * v.exact[1][j]) + w.source[2] * v.exact[2][j];
-      bounded_in[j] = {exact, error[j], p.arithmetic};
-    }
+    for (std::size_t j = 0; j < kComponents; ++j) bounded_in[j] = {exact[j], error[j], p.arithmetic};
     shade(p, bounded_light, bounded_in, bounded_out);
     for (std::size_t c = 0; c < 4; ++c) {
       store_batch(out.exact(c) + at, bounded_out[c].v);

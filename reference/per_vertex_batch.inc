@@ -35,12 +35,14 @@ SHADECHECK_BATCH_INLINE BatchWeights batch_weights(const detail::TriangleWeights
 }
 
 // Propagation::bound_at's reading of the first n varying components (factors(), then
-// read_two()): each component's interpolated value and the bound on its error as the fragment
-// stage reads it.
+// read_two()): the bound on each component's error as the fragment stage reads it. `exact` holds
+// the components as the exact evaluation interpolates them, in double. read_two()'s own sums of
+// the propagation's vertex values are these up to the sign of a zero (they start from +0), and
+// the bound reads them only through their magnitude.
 SHADECHECK_BATCH_INLINE void read_varyings(const detail::Propagation::ReadAndStore& k,
                                            const detail::Propagation::TriangleVaryings& t,
                                            const detail::TriangleWeights& weights, const BatchWeights& w,
-                                           const Batch& cx, double cy, std::size_t n, Batch* value_out,
+                                           const Batch& cx, double cy, std::size_t n, const Batch* exact,
                                            Batch* error_out) {
   // factors(): the lambda_i are the weights' (a_i, b_i, c_i), q_i = 1/w_i.
   Batch d = splat(0.0), fsum = splat(0.0);
@@ -51,25 +53,28 @@ SHADECHECK_BATCH_INLINE void read_varyings(const detail::Propagation::ReadAndSto
     f[i] = weights.q[i] * a / abs(d);
     fsum += f[i];
   }
+  // Every term of the sums below is at least +0, so read_two()'s start from +0 changes no bit.
+  const Batch source_abs[3] = {abs(w.source[0]), abs(w.source[1]), abs(w.source[2])};
+  const bool arithmetic_on = k.interpolation_u > 0.0, clipped = t.tri->clipped;
   const Batch infinity = splat(std::numeric_limits<double>::infinity());
   for (std::size_t j = 0; j < n; ++j) {
-    Batch value = splat(0.0), propagated = splat(0.0), sum_abs = splat(0.0);
-    for (std::size_t v = 0; v < 3; ++v) {
-      const Batch sv = w.source[v] * t.value[v][j];
-      value += sv;
-      propagated += abs(w.source[v]) * t.error[v][j];
-      sum_abs += abs(sv);
-    }
+    const Batch magnitude_of_value = abs(exact[j]);
+    const Batch propagated = (source_abs[0] * t.error[0][j] + source_abs[1] * t.error[1][j]) +
+                             source_abs[2] * t.error[2][j];
     Batch arithmetic = splat(0.0);
-    if (k.interpolation_u > 0.0) {
-      Batch terms = splat(0.0);
-      for (std::size_t i = 0; i < 3; ++i) terms += f[i] * std::fabs(t.drawn[i][j]);
-      arithmetic = k.interpolation_u * (k.roundings * (terms + abs(value) * fsum) + 5.0 * abs(value));
-      if (t.tri->clipped) arithmetic += 4.0 * k.interpolation_u * sum_abs;
+    if (arithmetic_on) {
+      const Batch terms = (f[0] * std::fabs(t.drawn[0][j]) + f[1] * std::fabs(t.drawn[1][j])) +
+                          f[2] * std::fabs(t.drawn[2][j]);
+      arithmetic = k.interpolation_u * (k.roundings * (terms + magnitude_of_value * fsum) + 5.0 * magnitude_of_value);
+      if (clipped) {
+        // |w_v x_v|, as read_two() sums them
+        const Batch sum_abs = (source_abs[0] * std::fabs(t.value[0][j]) + source_abs[1] * std::fabs(t.value[1][j])) +
+                              source_abs[2] * std::fabs(t.value[2][j]);
+        arithmetic += 4.0 * k.interpolation_u * sum_abs;
+      }
     }
     const Batch interpolated = propagated + arithmetic;
-    const Batch magnitude = abs(value) + interpolated;
-    value_out[j] = value;
+    const Batch magnitude = magnitude_of_value + interpolated;
     error_out[j] = select(magnitude > k.max_finite, infinity, interpolated + k.read_u * magnitude + k.read_floor);
   }
 }
@@ -78,10 +83,10 @@ SHADECHECK_BATCH_INLINE void read_varyings(const detail::Propagation::ReadAndSto
 SHADECHECK_BATCH_INLINE void colour_bounds(const detail::Propagation::ReadAndStore& k,
                                            const detail::Propagation::TriangleVaryings& t,
                                            const detail::TriangleWeights& weights, const BatchWeights& w,
-                                           const Batch& cx, double cy, Batch* out) {
-  Batch value[4], error[4];
-  read_varyings(k, t, weights, w, cx, cy, 4, value, error);
-  for (std::size_t j = 0; j < 4; ++j) out[j] = error[j] + k.framebuffer_u * (abs(value[j]) + error[j]);
+                                           const Batch& cx, double cy, const Batch* exact, Batch* out) {
+  Batch error[4];
+  read_varyings(k, t, weights, w, cx, cy, 4, exact, error);
+  for (std::size_t j = 0; j < 4; ++j) out[j] = error[j] + k.framebuffer_u * (abs(exact[j]) + error[j]);
 }
 
 // A run of fragments of one triangle, x in [x0, x1) of row y.
@@ -95,12 +100,15 @@ void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours&
     const BatchWeights w = batch_weights(weights, cx, cy);
     const auto& b = w.source;
     const BatchFloat b0 = to_floats(b[0]), b1 = to_floats(b[1]), b2 = to_floats(b[2]);
-    Batch bound[4];
-    colour_bounds(k, bounded, weights, w, cx, cy, bound);
-    const auto at = static_cast<std::size_t>(x);
+    Batch exact[4], bound[4];
     for (std::size_t c = 0; c < 4; ++c) {
       const auto& e = colours.exact[c];
-      store_batch(out.exact(c) + at, (b[0] * e[0] + b[1] * e[1]) + b[2] * e[2]);
+      exact[c] = (b[0] * e[0] + b[1] * e[1]) + b[2] * e[2];
+    }
+    colour_bounds(k, bounded, weights, w, cx, cy, exact, bound);
+    const auto at = static_cast<std::size_t>(x);
+    for (std::size_t c = 0; c < 4; ++c) {
+      store_batch(out.exact(c) + at, exact[c]);
       const auto& v = colours.model[c];
       Batch modeled;
       if (rounding == ColourRounding::Double) {

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "chapter_scenes.h"
+#include "reference/propagation.h"
 #include "reference/tolerance.h"
 
 namespace shadecheck::reference {
@@ -150,6 +151,47 @@ TEST(ReferenceTolerance, OneFrameCostsMilliseconds) {
     std::printf("%s: evaluate %.2f ms, tolerance %.2f ms (warm)\n", c.scene.name.c_str(), best_eval, best_bound);
     EXPECT_GT(bounds.max_bound.r, 0.0);
     EXPECT_LT(best_eval + best_bound, 1000.0);
+  }
+}
+
+// The batched passes read the exact evaluation's values where Propagation reads its own
+// (reference/per_vertex_batch.inc's read_varyings, per_fragment_batch.inc's BoundedLanes): the
+// bounds read a value only by its magnitude, so the two must be the same numbers. They are the
+// same operations in double, apart from sums that start from +0, which can change only the sign
+// of a zero. Held here for every vertex's varyings and the fragment stage's light uniforms.
+TEST(ReferenceTolerance, BoundedValuesAreTheExactEvaluations) {
+  auto same = [](double exact, double bounded) {
+    return exact == bounded || (std::isnan(exact) && std::isnan(bounded));  // -0 == +0
+  };
+  auto expect_same3 = [&](const Vec3<double>& e, const Vec3<BoundedValue>& b, const char* what, std::size_t i) {
+    EXPECT_TRUE(same(e.x, b.x.value()) && same(e.y, b.y.value()) && same(e.z, b.z.value())) << what << " of vertex " << i;
+  };
+  for (const ChapterScene& c : {testing::lighted_cube(), testing::lighted_cube(true), testing::point_lighted_cube(false),
+                                testing::point_lighted_cube(true), testing::point_lighted_sphere(false),
+                                testing::point_lighted_sphere(true)}) {
+    SCOPED_TRACE(c.scene.name);
+    const ReferenceImage none;
+    const detail::Propagation bounds(c.scene, c.mesh, c.host, none, tol(PrecisionModel::Fp32, PrecisionModel::Fp16),
+                                     detail::SourceMask::all());
+    const auto exact = detail::program<double>(c.scene, c.host, [](double x) { return x; });
+    auto attribute = [](const glm::dvec4& v) { return Vec4<double>{v.x, v.y, v.z, v.w}; };
+    ASSERT_EQ(bounds.varyings().size(), c.mesh.positions.size());
+    for (std::size_t i = 0; i < c.mesh.positions.size(); ++i) {
+      const glm::dvec4 position(glm::dvec3(c.mesh.positions[i]), 1.0), normal(glm::dvec3(c.mesh.normals[i]), 1.0);
+      const auto e = detail::vertex_stage(exact, attribute(position), attribute(normal),
+                                          attribute(detail::base_color_of(c.scene, c.mesh, i)));
+      const auto& b = bounds.varyings()[i];
+      expect_same3(e.world_position, b.world_position, "v_Position", i);
+      expect_same3(e.normal, b.normal, "v_Normal", i);
+      EXPECT_TRUE(same(e.color.x, b.color.x.value()) && same(e.color.y, b.color.y.value()) &&
+                  same(e.color.z, b.color.z.value()) && same(e.color.w, b.color.w.value()))
+          << "v_Color of vertex " << i;
+    }
+    const auto& l = bounds.fragment_program().light;
+    expect_same3(exact.light.color, l.color, "u_LightColor", 0);
+    expect_same3(exact.light.direction, l.direction, "u_LightDirection", 0);
+    expect_same3(exact.light.position, l.position, "u_LightPosition", 0);
+    expect_same3(exact.light.ambient, l.ambient, "u_AmbientLight", 0);
   }
 }
 
