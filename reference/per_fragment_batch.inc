@@ -98,7 +98,10 @@ SHADECHECK_BATCH_INLINE BoundedLanes rounded(const Batch& value, const Batch& pr
                                              const ArithmeticBounds* a) {
   if (a == nullptr) return {value, propagated, nullptr};
   Batch e = propagated + 2.0 * ulps * a->unit_roundoff * (abs(value) + propagated) + a->absolute_floor;
-  e = select((abs(value) + e > a->max_finite) | is_nan(e), splat(std::numeric_limits<double>::infinity()), e);
+  // BoundedValue::rounded's (|value| + e > max_finite || isnan(e)) as one unordered test: e is NaN
+  // wherever the value is (it adds a multiple of |value|), and |value| + e, of two non-negative
+  // numbers, is NaN only then.
+  e = select(!(abs(value) + e <= a->max_finite), splat(std::numeric_limits<double>::infinity()), e);
   return {value, e, a};
 }
 SHADECHECK_BATCH_INLINE BoundedLanes operator+(const BoundedLanes& x, const BoundedLanes& y) {
@@ -163,7 +166,9 @@ SHADECHECK_BATCH_INLINE BoundedLanes dot(const Lanes3<BoundedLanes>& a, const La
   if (arithmetic == nullptr) return {value, propagated, nullptr};
   const double nu = 3 * arithmetic->unit_roundoff;
   Batch e = propagated + nu / (1.0 - nu) * sum_abs + (2 * 3 - 1) * arithmetic->absolute_floor;
-  e = select((sum_abs > arithmetic->max_finite) | is_nan(e), splat(std::numeric_limits<double>::infinity()), e);
+  // (sum_abs > max_finite || isnan(e)) as one unordered test: a NaN sum_abs makes e NaN, and
+  // a NaN e comes from an infinite or NaN operand, which makes sum_abs infinite or NaN.
+  e = select(!(sum_abs <= arithmetic->max_finite), splat(std::numeric_limits<double>::infinity()), e);
   return {value, e, arithmetic};
 }
 template <class T>
