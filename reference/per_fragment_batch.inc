@@ -70,7 +70,9 @@ SHADECHECK_BATCH_INLINE FloatLanes inversesqrt(const FloatLanes& x) { return {1.
 // a product of two 11-bit significands is exact in float's 24 bits, and a sum or difference
 // rounded to 24 bits and then to 11 rounds as it would at once (24 >= 2 x 11 + 1, Figueroa's
 // condition for innocuous double rounding; every such result is far inside float's range).
-// inversesqrt's double arithmetic is not such an operation, so it stays in double.
+// inversesqrt is not such an operation, but over the model's every value (every binary16 but the
+// subnormals) 1/sqrt in float, then rounded, gives Half's 1/sqrt in double, then rounded:
+// tests/reference/half_round_test.cpp holds all of them.
 struct HalfLanes {
   BatchFloat v;
   static HalfLanes constant(double x) { return {to_floats(round_half(splat(x)))}; }
@@ -80,9 +82,7 @@ SHADECHECK_BATCH_INLINE HalfLanes operator+(const HalfLanes& a, const HalfLanes&
 SHADECHECK_BATCH_INLINE HalfLanes operator-(const HalfLanes& a, const HalfLanes& b) { return {round_half(a.v - b.v)}; }
 SHADECHECK_BATCH_INLINE HalfLanes operator*(const HalfLanes& a, const HalfLanes& b) { return {round_half(a.v * b.v)}; }
 SHADECHECK_BATCH_INLINE HalfLanes gl_max(const HalfLanes& a, const HalfLanes& b) { return {a.v < b.v ? b.v : a.v}; }
-SHADECHECK_BATCH_INLINE HalfLanes inversesqrt(const HalfLanes& x) {
-  return {to_floats(round_half(1.0 / sqrt_lanes(to_doubles(x.v))))};
-}
+SHADECHECK_BATCH_INLINE HalfLanes inversesqrt(const HalfLanes& x) { return {round_half(1.0F / sqrt_lanes(x.v))}; }
 
 // BoundedValue: the exact value and the bound on its error; the arithmetic is one per program.
 struct BoundedLanes {

@@ -117,11 +117,13 @@ TEST(HalfRound, FloatBatchesRoundAsHalfInTheX8664V4Copy) {
 // the product of two 11-bit significands is exact in float and a sum rounded to 24 bits and then
 // to 11 rounds as it would at once. Every finite binary16 value the model holds (zero, normals)
 // against 256 drawn ones, and the infinities. (All 3.8e9 pairs agreed when this was written.)
-TEST(HalfRound, FloatArithmeticThenRoundingIsHalfArithmetic) {
+// Every value the fp16 model holds: zero, the normals and the infinities of both signs (the
+// subnormals are flushed), padded to whole batches.
+std::vector<float> model_halves() {
   std::vector<float> halves;
   for (std::uint32_t exponent = 0; exponent < 31; ++exponent)
     for (std::uint32_t m = 0; m < 1024; ++m) {
-      if (exponent == 0 && m != 0) continue;  // subnormals: the model flushes them
+      if (exponent == 0 && m != 0) continue;
       const float x = exponent == 0 ? 0.0F : std::ldexp(static_cast<float>(1024 + m), static_cast<int>(exponent) - 25);
       halves.push_back(x);
       halves.push_back(-x);
@@ -129,9 +131,18 @@ TEST(HalfRound, FloatArithmeticThenRoundingIsHalfArithmetic) {
   halves.push_back(std::numeric_limits<float>::infinity());
   halves.push_back(-std::numeric_limits<float>::infinity());
   while (halves.size() % kBatch != 0) halves.push_back(0.0F);
+  return halves;
+}
+
+void (*round_floats_here())(const float*, float*, std::size_t) {
+  return has_x86_64_v4() ? x86_64_v4::round_floats : baseline::round_floats;
+}
+
+TEST(HalfRound, FloatArithmeticThenRoundingIsHalfArithmetic) {
+  const std::vector<float> halves = model_halves();
   std::mt19937 gen(8);
   std::uniform_int_distribution<std::size_t> pick(0, halves.size() - 1);
-  auto round_floats = has_x86_64_v4() ? x86_64_v4::round_floats : baseline::round_floats;
+  auto round_floats = round_floats_here();
   std::vector<float> sums(halves.size()), products(halves.size());
   std::size_t wrong = 0;
   for (int k = 0; k < 256; ++k) {
@@ -152,6 +163,25 @@ TEST(HalfRound, FloatArithmeticThenRoundingIsHalfArithmetic) {
     }
   }
   EXPECT_EQ(wrong, 0U);
+}
+
+// inversesqrt is not one rounded operation, so the argument above does not cover it; the model's
+// values are few enough to try all. 1/sqrt in float (IEEE's square root and division, as the
+// lanes compute them), then rounded, against Half's 1/sqrt in double, then rounded: NaN for a
+// negative value, infinity at zero, zero at infinity.
+TEST(HalfRound, FloatInverseSqrtThenRoundingIsHalfsOnEveryModelValue) {
+  const std::vector<float> halves = model_halves();
+  std::vector<float> r(halves.size());
+  for (std::size_t i = 0; i < halves.size(); ++i) r[i] = 1.0F / std::sqrt(halves[i]);
+  round_floats_here()(r.data(), r.data(), r.size());
+  std::size_t wrong = 0;
+  for (std::size_t i = 0; i < halves.size(); ++i) {
+    const double want = Half::round(1.0 / std::sqrt(static_cast<double>(halves[i])));
+    const bool same = std::isnan(want) ? std::isnan(r[i])
+                                       : std::bit_cast<std::uint64_t>(want) == std::bit_cast<std::uint64_t>(double{r[i]});
+    if (!same && ++wrong <= 5) ADD_FAILURE() << std::hexfloat << halves[i] << ": " << r[i] << ", not " << want;
+  }
+  EXPECT_EQ(wrong, 0U) << "of " << halves.size();
 }
 
 }  // namespace
