@@ -79,12 +79,15 @@ void expect_same(const ErrorStats& a, const ErrorStats& b, const char* what) {
   for (std::size_t c = 0; c < 4; ++c) {
     EXPECT_EQ(a.max_abs[c], b.max_abs[c]);
     EXPECT_EQ(a.p99_abs[c], b.p99_abs[c]);
-    if (std::isinf(a.mean_abs[c])) EXPECT_EQ(a.mean_abs[c], b.mean_abs[c]);
+    if (std::isnan(a.mean_abs[c])) EXPECT_TRUE(std::isnan(b.mean_abs[c])) << "channel " << c;  // an error of NaN
+    else if (std::isinf(a.mean_abs[c])) EXPECT_EQ(a.mean_abs[c], b.mean_abs[c]);
     else EXPECT_NEAR(a.mean_abs[c], b.mean_abs[c], 1e-12 * std::fabs(a.mean_abs[c]) + 1e-300);
   }
 }
 
-void check_scene(const ChapterScene& c, const Models& m, unsigned threads) {
+// `planted_beyond`: the frame's planted errors are beyond a finite bound somewhere (not where
+// every bound is infinite).
+void check_scene(const ChapterScene& c, const Models& m, unsigned threads, bool planted_beyond = true) {
   SCOPED_TRACE(c.scene.name + " on " + std::to_string(threads) + " threads, fragment " +
                std::string(reference::to_string(m.fragment)));
   reference::EvaluationOptions exact_options;
@@ -122,7 +125,9 @@ void check_scene(const ChapterScene& c, const Models& m, unsigned threads) {
     compare_vertices(frame, fr.exact_vertices(), per_fragment, &fr.vertex_bounds(), after);
   }
 
-  EXPECT_GT(before.pixels.beyond_bound, 0u);
+  if (planted_beyond) {
+    EXPECT_GT(before.pixels.beyond_bound, 0u);
+  }
   EXPECT_EQ(before.coverage_mismatches, 2u);
   EXPECT_EQ(after.pixels_compared, before.pixels_compared);
   EXPECT_EQ(after.coverage_mismatches, before.coverage_mismatches);
@@ -174,6 +179,22 @@ void check_chapter_scenes() {
 }
 
 TEST(ComparePass, SameFiguresAsTheImagePathOnChapterScenes) { check_chapter_scenes(); }
+
+// Light beyond double's range: the exact red is infinite on the faces lit most and finite on the
+// others; the fp32 model (and the backend's frame made from it) is infinite everywhere, and NaN
+// where an infinite colour meets a zero. The batches must give the image path's figures there
+// too: infinite errors, errors of NaN (two equal infinities), NaN colours and infinite bounds.
+// (Equal infinities in all eight lanes of a batch go the long way in judge_batch.inc; the
+// shortcut would change only a mean, and here the runs' ends, judged one pixel at a time, make
+// every such mean NaN either way.)
+TEST(ComparePass, SameFiguresAsTheImagePathWhereEverythingIsInfinite) {
+  ChapterScene c = reference::testing::lighted_cube(true);
+  c.scene.name = "LightedCube_ambient lit at 1.5e308";
+  c.scene.light.color = glm::dvec3(1.5e308);
+  c.scene.light.ambient = glm::dvec3(1.5e308);
+  check_scene(c, {PrecisionModel::Fp32, reference::llvmpipe_rasterizer(400, 400)}, 1, false);
+  check_scene(c, {PrecisionModel::Fp32, reference::llvmpipe_rasterizer(400, 400)}, 3, false);
+}
 
 void expect_identical(const ErrorStats& a, const ErrorStats& b) {
   EXPECT_EQ(a.count, b.count);
