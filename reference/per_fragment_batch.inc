@@ -1,10 +1,11 @@
 // The fragments of a per-fragment program (Listing 8.5), eight at a time: the fragment stage of
 // stages.h and lighting.h in the model's number type, and in BoundedLanes, which gives the exact
-// answer and Propagation::bound_at's bound at once, operation for operation and lane by lane. The number types below repeat precision.h's and bounded.h's rules
-// on batches (the templates there are compiled for the baseline, so they cannot run on these
-// types here); tests/check/compare_pass_test.cpp holds every lane to the scalar code's bits.
-// Included by frame_reference.cpp once per instruction set, after per_vertex_batch.inc. The
-// robust normalize (the extremes study's variants) branches per value and stays scalar.
+// answer and Propagation::bound_at's bound at once, operation for operation and lane by lane.
+// The number types below repeat precision.h's and bounded.h's rules on batches (the templates
+// there are compiled for the baseline, so they cannot run on these types here);
+// tests/check/compare_pass_test.cpp holds every lane to the scalar code's bits. Included by
+// frame_reference.cpp once per instruction set, after per_vertex_batch.inc. The robust normalize
+// (the extremes study's variants) branches per value and stays scalar.
 // NOLINTBEGIN(misc-definitions-in-headers)
 
 // The instruction set's square root, lane by lane: IEEE's correctly rounded one, as std::sqrt
@@ -241,8 +242,9 @@ SHADECHECK_BATCH_INLINE void model_inputs(const BatchWeights& w, const FragmentV
 // model's operations, and here it reads the exact evaluation's inputs (the varyings interpolated
 // in double, the light's exact uniforms), so its values are the exact evaluation's, bit for bit.
 // Its errors are Propagation::bound_at's: they read a value only through its magnitude, and the
-// propagation's own values (read_varyings', the bounded uniforms') are these up to the sign of a
-// zero (its sums start from +0).
+// propagation's own values (read_two()'s sums, the bounded uniforms) are these up to the sign of
+// a zero (its sums start from +0; tests/reference/tolerance_test.cpp holds them to the exact
+// evaluation's).
 template <class T>
 SHADECHECK_BATCH_INLINE void per_fragment_run_in(const PerFragmentProgram& p, const detail::TriangleWeights& weights,
                                                  const FragmentVertices& v, const detail::Propagation& bounds,
