@@ -447,8 +447,8 @@ void Rasterizer::span(std::uint32_t index, int y, int x_begin, int x_end) {
   plane.y = y;
   PixelHit* row = hits_.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width);
   if (options_.batched_depth) {
-    if (has_x86_64_v4()) x86_64_v4::depth_span(t, plane, row, x_begin, x_end);
-    else baseline::depth_span(t, plane, row, x_begin, x_end);
+    if (has_x86_64_v4()) x86_64_v4::depth_span(t, plane, row, x_begin, x_end, options_.width);
+    else baseline::depth_span(t, plane, row, x_begin, x_end, options_.width);
     return;
   }
   for (int x = x_begin; x < x_end; ++x) test_fragment(row[x], fragment_depth(plane, x, t.format), t);
