@@ -1,6 +1,7 @@
 #include "reference/frame_reference.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -28,6 +29,7 @@ struct FrameReference::Stages {
 
   const scene::Scene* scene = nullptr;
   const scene::Mesh* mesh = nullptr;
+  std::uint64_t frame = 0;  // unique to each prepare(): the key of the threads' gathered triangles
   detail::Program<double> exact_fragment;
   std::vector<detail::Varyings<double>> exact_varyings;
   std::optional<detail::Propagation> bounds;
@@ -160,9 +162,19 @@ struct ModelStages final : FrameReference::Stages {
     out.resize(width);
     const std::size_t first_hit = static_cast<std::size_t>(y) * width;
     std::uint8_t* covered = out.covered();
-    // A row crosses few triangles, each in a run of pixels: what a fragment reads of its
-    // triangle is gathered once per run, and a per-vertex program's run goes in batches.
-    Triangle t;
+    // A row crosses few triangles, each in a run of pixels, and the next row mostly the same
+    // ones: what a fragment reads of its triangle is gathered once a frame by each thread that
+    // meets it (up to kGatheredTriangles triangles; past that, once per run), and a per-vertex
+    // program's run goes in batches.
+    Gathered& g = gathered_here();
+    if (g.frame != frame) {
+      g.frame = frame;
+      g.slot.assign(triangles.size() <= kGatheredTriangles ? triangles.size() : 0, -1);
+      g.triangles.clear();
+      g.triangles.reserve(g.slot.size());
+    }
+    Triangle scratch;
+    const Triangle* tp = nullptr;
     std::int32_t current = -1;
     const double cy = y + 0.5;
     // Outside the pixels the draw reached, nothing is drawn.
@@ -179,8 +191,19 @@ struct ModelStages final : FrameReference::Stages {
       if (hit >= 0) {
         if (hit != current) {
           current = hit;
-          gather(triangles[static_cast<std::size_t>(hit)], t);
+          const auto h = static_cast<std::size_t>(hit);
+          if (h < g.slot.size()) {
+            if (g.slot[h] < 0) {
+              g.slot[h] = static_cast<std::int32_t>(g.triangles.size());
+              gather(triangles[h], g.triangles.emplace_back());
+            }
+            tp = &g.triangles[static_cast<std::size_t>(g.slot[h])];
+          } else {
+            gather(triangles[h], scratch);
+            tp = &scratch;
+          }
         }
+        const Triangle& t = *tp;
         if (batch_fragments) {
           per_fragment_run(batched, t.weights, t.vertices, *bounds, t.bounded, y, static_cast<int>(x),
                            static_cast<int>(end), out);
@@ -220,6 +243,18 @@ struct ModelStages final : FrameReference::Stages {
   };
   bool batch_fragments = false;
   PerFragmentProgram batched;
+
+  // One thread's gathered triangles of one frame (reserved for all: a gathered one does not move).
+  static constexpr std::size_t kGatheredTriangles = 4096;
+  struct Gathered {
+    std::uint64_t frame = 0;
+    std::vector<std::int32_t> slot;  // per triangle, its index in `triangles`, or -1
+    std::vector<Triangle> triangles;
+  };
+  static Gathered& gathered_here() {
+    thread_local Gathered g;
+    return g;
+  }
 
   void gather(const RasterTriangle& tri, Triangle& t) const {
     t.weights.gather(tri);
@@ -289,6 +324,8 @@ void FrameReference::prepare(const scene::Scene& scene, const scene::Mesh& mesh,
   clear_color_ = scene.clear_color;
   stages_ = stages_for(setup.vertex_model, setup.fragment_model);
   Stages& s = *stages_;
+  static std::atomic<std::uint64_t> frames{0};
+  s.frame = frames.fetch_add(1, std::memory_order_relaxed) + 1;
   s.scene = &scene;
   s.mesh = &mesh;
 

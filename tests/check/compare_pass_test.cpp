@@ -176,6 +176,14 @@ void check_chapter_scenes() {
   directional.host = reference::host_matrices(directional.scene);
   check_scene(directional, {PrecisionModel::Fp16, llvmpipe}, 1);
   check_scene(directional, {PrecisionModel::Fp32, softpipe}, 1);
+  // A sphere of 8192 triangles: more than each thread keeps gathered for a frame, so its rows
+  // gather a triangle at every run (frame_reference.cpp), the same answers.
+  for (bool per_fragment : {false, true}) {
+    ChapterScene fine = reference::testing::point_lighted_sphere(per_fragment);
+    fine.scene.name += " of 64 divisions";
+    fine.mesh = scene::make_sphere(64, glm::vec4(1.0f));
+    check_scene(fine, {PrecisionModel::Fp16, llvmpipe}, 3);
+  }
 }
 
 TEST(ComparePass, SameFiguresAsTheImagePathOnChapterScenes) { check_chapter_scenes(); }
