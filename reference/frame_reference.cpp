@@ -173,7 +173,6 @@ struct ModelStages final : FrameReference::Stages {
       g.triangles.clear();
       g.triangles.reserve(g.slot.size());
     }
-    Triangle scratch;
     const Triangle* tp = nullptr;
     std::int32_t current = -1;
     const double cy = y + 0.5;
@@ -199,8 +198,8 @@ struct ModelStages final : FrameReference::Stages {
             }
             tp = &g.triangles[static_cast<std::size_t>(g.slot[h])];
           } else {
-            gather(triangles[h], scratch);
-            tp = &scratch;
+            gather(triangles[h], g.scratch);
+            tp = &g.scratch;
           }
         }
         const Triangle& t = *tp;
@@ -244,12 +243,15 @@ struct ModelStages final : FrameReference::Stages {
   bool batch_fragments = false;
   PerFragmentProgram batched;
 
-  // One thread's gathered triangles of one frame (reserved for all: a gathered one does not move).
+  // One thread's gathered triangles of one frame (reserved for all: a gathered one does not move),
+  // and the one a larger mesh's run gathers into (a Triangle is 1.6 KB of zeroed arrays: made
+  // once a thread, not once a row).
   static constexpr std::size_t kGatheredTriangles = 4096;
   struct Gathered {
     std::uint64_t frame = 0;
     std::vector<std::int32_t> slot;  // per triangle, its index in `triangles`, or -1
     std::vector<Triangle> triangles;
+    Triangle scratch;
   };
   static Gathered& gathered_here() {
     thread_local Gathered g;
