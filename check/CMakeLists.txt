@@ -10,6 +10,7 @@ add_library(shadecheck_check
   port_compare.cpp
   port_run.cpp
   parallel_run.cpp
+  quiet_timing.cpp
   outcome_wire.cpp
   shard.cpp
   program_set.cpp

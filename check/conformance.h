@@ -40,6 +40,9 @@ struct CheckOptions {
   std::optional<validator::PortTarget> port;
   // The report's images in each ProgramRun (`--report`); without them a run keeps its figures.
   bool images = true;
+  // `--quiet-timing`: each run's timings taken again alone, once the check is done
+  // (check/quiet_timing.h); result.timing_seconds says what that took.
+  bool quiet_timing = false;
 };
 
 // One program on one backend.
@@ -60,6 +63,9 @@ struct ProgramRun {
   double reference_setup_ms = 0.0;    // vertex stages (exact, model, bounds) and coverage
   double reference_pass_ms = 0.0;     // per pixel exact, model, bound and comparison, fused, on all cores
   double compare_ms = 0.0;            // the vertex outputs' comparison
+  // The times above were taken alone (`--quiet-timing`), not while other draws and judgements
+  // shared the cores.
+  bool timing_quiet = false;
   // For the report's images; row 0 at the bottom.
   int width = 0, height = 0;
   std::vector<float> backend_rgba, reference_rgba, error;
@@ -72,6 +78,7 @@ struct CheckResult {
   Diagnostics diagnostics;  // scene and shader problems found before running
   bool input_error = false; // something could not be checked at all: exit 2
   double wall_seconds = 0.0;
+  double timing_seconds = 0.0;  // of wall_seconds, what `--quiet-timing` took
   std::optional<ShardInfo> shard;  // when options.shard was given
 };
 

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <condition_variable>
 #include <cstring>
@@ -19,6 +20,7 @@
 #include <fmt/format.h>
 
 #include "check/outcome_wire.h"
+#include "check/quiet_timing.h"
 #include "runner/isolated_run.h"
 
 namespace shadecheck::check {
@@ -290,6 +292,12 @@ void run_programs(const std::vector<PreparedProgram>& programs, const CheckOptio
   }
   queue.close();
   for (auto& t : judges) t.join();
+  // Single-threaded again (the passes' teams end at the next fork): the draws may fork.
+  if (options.quiet_timing) {
+    const auto start = std::chrono::steady_clock::now();
+    time_runs_alone(programs, jobs, requests, limits, options.images, runs);
+    result.timing_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     result.runs.push_back(std::move(runs[j]));
     if (refused[j]) result.input_error = true;

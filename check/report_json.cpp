@@ -104,7 +104,8 @@ nlohmann::json run_json(const ProgramRun& run) {
         {"reference_setup", run.reference_setup_ms},
         {"reference_pass", run.reference_pass_ms},
         {"comparison", run.compare_ms},
-        {"reference_and_comparison", run.reference_ms + run.compare_ms}}},
+        {"reference_and_comparison", run.reference_ms + run.compare_ms},
+        {"measured_alone", run.timing_quiet}}},
       {"diagnostics", to_json(run.diagnostics, 0)["diagnostics"]},
   };
   if (run.info) j["run"] = info_json(*run.info);
@@ -127,7 +128,8 @@ nlohmann::json check_json(const CheckResult& result) {
                         {"passed", passed},
                         {"failed", static_cast<int>(result.runs.size()) - passed},
                         {"input_errors", result.input_error},
-                        {"wall_seconds", result.wall_seconds}}},
+                        {"wall_seconds", result.wall_seconds},
+                        {"timing_seconds", result.timing_seconds}}},
                       {"diagnostics", to_json(result.diagnostics, 0)["diagnostics"]}};
   for (const auto& run : result.runs) {
     if (run.port) j["summary"]["port"] = validator::to_string(run.port->target);  // one target per check

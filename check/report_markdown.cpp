@@ -104,7 +104,9 @@ std::string markdown(const CheckResult& result) {
   int passed = 0;
   for (const auto& r : result.runs) passed += r.judgement.verdict == Verdict::Pass ? 1 : 0;
   md << "# shadecheck conformance report\n\n";
-  md << fmt::format("{} of {} program runs pass; the check took {:.2f} s.\n\n", passed, result.runs.size(), result.wall_seconds);
+  md << fmt::format("{} of {} program runs pass; the check took {:.2f} s", passed, result.runs.size(), result.wall_seconds);
+  if (result.timing_seconds > 0.0) md << fmt::format(", {:.2f} s of it timing each run alone", result.timing_seconds);
+  md << ".\n\n";
   md << "## What was run\n\n" << what_ran(result) << "\n";
   if (!result.diagnostics.empty()) {
     // Before the results: a program whose scene or shader was refused has no row there.
@@ -123,26 +125,36 @@ std::string markdown(const CheckResult& result) {
   }
   md << "| program | backend | " << (ports ? "port | " : "")
      << "verdict | pixels | coverage mismatches | beyond bound | max abs error | max ULP | 8-bit steps "
-        "| max bound | backend first frame ms | backend frame ms | reference ms | compare ms |\n";
-  md << "|---|---|" << (ports ? "---|" : "") << "---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "| max bound | backend first frame ms | backend frame ms | reference ms | compare ms | (reference + compare) / frame |\n";
+  md << "|---|---|" << (ports ? "---|" : "") << "---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& r : result.runs) {
     const auto& c = r.comparison;
     const double bound = std::max({c.max_bound[0], c.max_bound[1], c.max_bound[2]});
+    const double ratio = r.backend_frame_ms > 0.0 ? (r.reference_ms + r.compare_ms) / r.backend_frame_ms : 0.0;
     md << fmt::format("| [{}](#{}) | {} | {}**{}** | {} | {} | {} | {:.3g} | {:.3g} | {:.2f} | {:.3g} | {:.2f} | {:.2f} | {:.2f} | "
-                      "{:.2f} |\n",
+                      "{:.2f} | {:.2f}x |\n",
                       r.program, image_stem(r), runner::to_string(r.backend), r.port ? port_cell(r) + " | " : "",
                       to_string(r.judgement.verdict),
                       c.pixels_compared, c.coverage_mismatches, beyond_cell(c), c.pixels.max_abs_error(),
                       c.pixels.max_ulp, c.pixels.max_8bit_steps, bound, r.backend_first_frame_ms, r.backend_frame_ms,
-                      r.reference_ms, r.compare_ms);
+                      r.reference_ms, r.compare_ms, ratio);
   }
+  bool alone = !result.runs.empty();
+  for (const auto& r : result.runs) alone = alone && r.timing_quiet;
   md << "\nThe backend's first frame includes llvmpipe compiling the shader variant; its steady frame is a second "
         "draw of the same program (clear, draw, glFinish; not the readback). The reference's time is one pass, on "
         "every core, that rasterises each row and evaluates each pixel exactly and in the backend's precision, "
         "derives its bound and compares the backend's pixel with them; the compare time is the vertex outputs' "
-        "comparison. All are wall times taken while the check's other draws and judgements share the cores, so "
-        "they vary from run to run; bench/check_bench measures the two sides alone (docs/check.md). Pixels whose "
-        "bound is infinite or NaN are counted as unbounded: they are never within tolerance.\n\n";
+        "comparison. ";
+  md << (alone ? "All are wall times taken alone (`--quiet-timing`): once the check was done, each run was drawn "
+                 "again in a process of its own and judged right after its readback, with nothing else running; "
+                 "each figure is the median round of three (the backend's frame the median of its steady frames). "
+               : "All are wall times taken while the check's other draws and judgements share the cores, so they "
+                 "vary from run to run and overstate both sides; `--quiet-timing` times each run again alone, and "
+                 "bench/check_bench measures the two sides alone (docs/check.md). ");
+  md << "The performance target is a ratio of at most 1: the reference and the comparison of a frame cost no more "
+        "than the backend's drawing of it. Pixels whose bound is infinite or NaN are counted as unbounded: they are "
+        "never within tolerance.\n\n";
   md << "Errors are |backend - exact| per channel, the exact answer being the reference evaluated in double. "
         "Bounds are derived per pixel from per-operation error bounds (docs/check.md).\n\n";
   for (const auto& r : result.runs) {

@@ -28,6 +28,7 @@ struct CheckArgs {
   std::size_t jobs = 1;
   std::string shard;
   std::string port;  // a port target: run the programs' ports instead (check/port_run.h)
+  bool quiet_timing = false;
 };
 
 std::vector<runner::BackendKind> backends_for(const std::string& name) {
@@ -69,6 +70,7 @@ int run_check_command(const CheckArgs& args) {
   options.timeout_seconds = args.timeout;
   options.jobs = args.jobs;
   options.images = !args.report.empty();
+  options.quiet_timing = args.quiet_timing;
   std::string shard_error;
   if (!args.shard.empty()) options.shard = check::parse_shard(args.shard, shard_error);  // checked when parsed
   ProgressLine progress(wants_progress(), std::cerr);
@@ -129,10 +131,15 @@ void add_check_command(CLI::App& app, int& exit_code) {
             return check::parse_shard(text, error) ? std::string() : error;
           },
           "K/N"));
-  cmd->add_option("--port", args->port,
-                  "Run each program's port to this target instead (glsl120|glsl330|glsl450|essl100|essl300), in a "
-                  "context of its version, and compare it with the reference and with the original")
-      ->check(port_target_validator());
+  auto* port = cmd->add_option("--port", args->port,
+                                "Run each program's port to this target instead (glsl120|glsl330|glsl450|essl100|"
+                                "essl300), in a context of its version, and compare it with the reference and with "
+                                "the original")
+                    ->check(port_target_validator());
+  cmd->add_flag("--quiet-timing", args->quiet_timing,
+                "Once the check is done, time each run again alone (three more draws and judgements, one run at a "
+                "time): the report's and the JSON's timings are then not contended by the check's other work")
+      ->excludes(port);
   cmd->callback([args, &exit_code] { exit_code = run_check_command(*args); });
 }
 

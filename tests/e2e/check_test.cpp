@@ -139,3 +139,47 @@ TEST(Check, JUnitHasOneTestCasePerProgramAndBackend) {
 
 }  // namespace
 }  // namespace shadecheck::test
+
+namespace shadecheck::test {
+namespace {
+
+// The JSON's results without their timings: what --quiet-timing must leave as it was.
+nlohmann::json figures_of(nlohmann::json results) {
+  for (auto& r : results) r.erase("timing_ms");
+  return results;
+}
+
+TEST(Check, QuietTimingTimesEveryRunAloneAndKeepsItsFigures) {
+  const std::string programs = make_temp_dir();
+  for (const char* ext : {".scene.toml", ".vert", ".frag"})
+    fs::copy_file(fs::path(SHADECHECK_SOURCE_DIR) / "shaders" / (std::string("LightedCube") + ext),
+                  fs::path(programs) / (std::string("LightedCube") + ext));
+  const auto contended = run_check_json({programs, "--backend", "all"}, 0);
+  const std::string report = make_temp_dir() + "/report";
+  const auto alone = run_check_json({programs, "--backend", "all", "--quiet-timing", "--report", report}, 0);
+  ASSERT_EQ(alone["results"].size(), 2u);
+  EXPECT_EQ(figures_of(alone["results"]), figures_of(contended["results"]));
+  for (const auto& r : contended["results"]) EXPECT_FALSE(r["timing_ms"]["measured_alone"].get<bool>());
+  for (const auto& r : alone["results"]) {
+    EXPECT_TRUE(r["timing_ms"]["measured_alone"].get<bool>()) << r["backend"];
+    EXPECT_GT(r["timing_ms"]["backend_frame"].get<double>(), 0.0);
+    EXPECT_GT(r["timing_ms"]["reference_and_comparison"].get<double>(), 0.0);
+  }
+  EXPECT_EQ(contended["summary"]["timing_seconds"].get<double>(), 0.0);
+  const double timing = alone["summary"]["timing_seconds"].get<double>();
+  EXPECT_GT(timing, 0.0);
+  EXPECT_LT(timing, alone["summary"]["wall_seconds"].get<double>());
+  const std::string index = read_file(report + "/index.md");
+  EXPECT_NE(index.find("s of it timing each run alone"), std::string::npos) << index;
+  EXPECT_NE(index.find("All are wall times taken alone (`--quiet-timing`)"), std::string::npos);
+  EXPECT_NE(index.find("| (reference + compare) / frame |"), std::string::npos);
+}
+
+TEST(Check, QuietTimingWithPortIsRefused) {
+  const CliRun run = run_cli({"check", "shaders", "--quiet-timing", "--port", "glsl330"});
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("--quiet-timing"), std::string::npos) << run.err;
+}
+
+}  // namespace
+}  // namespace shadecheck::test
