@@ -20,6 +20,7 @@ option(SHADECHECK_BENCH "Build the benchmarks" ON)
 
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
+include(cmake/Optimise.cmake)
 
 add_subdirectory(report)
 add_subdirectory(scene)

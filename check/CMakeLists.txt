@@ -22,3 +22,5 @@ target_include_directories(shadecheck_check PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadecheck_check PUBLIC shadecheck_runner shadecheck_reference shadecheck_scene
                       shadecheck_validator shadecheck_report fmt::fmt glm::glm Threads::Threads)
 shadecheck_target_warnings(shadecheck_check)
+# The pass's comparison (see reference/CMakeLists.txt).
+shadecheck_optimise_hot(shadecheck_check SOURCES compare_pass.cpp compare.cpp judge_frame.cpp)

@@ -26,6 +26,7 @@ struct ProgramRun;
 struct CheckProgress {
   std::size_t done = 0, total = 0;
   const ProgramRun& latest;
+  bool timing = false;  // `latest` was timed alone (--quiet-timing), after every run was judged
 };
 
 struct CheckOptions {

@@ -295,7 +295,7 @@ void run_programs(const std::vector<PreparedProgram>& programs, const CheckOptio
   // Single-threaded again (the passes' teams end at the next fork): the draws may fork.
   if (options.quiet_timing) {
     const auto start = std::chrono::steady_clock::now();
-    time_runs_alone(programs, jobs, requests, limits, options.images, runs);
+    time_runs_alone(programs, jobs, requests, limits, options, runs);
     result.timing_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   for (std::size_t j = 0; j < jobs.size(); ++j) {

@@ -21,16 +21,17 @@ struct JudgedTiming {
 
 void time_runs_alone(const std::vector<PreparedProgram>& programs, const std::vector<DrawJob>& jobs,
                      const std::vector<runner::DrawRequest>& requests, const runner::IsolationLimits& limits,
-                     bool images, std::vector<ProgramRun>& runs) {
+                     const CheckOptions& options, std::vector<ProgramRun>& runs) {
   std::vector<runner::DrawRequest> timed = requests;
   for (auto& r : timed) {
     r.timed_frames = kQuietTimedFrames;
     r.timing_budget_ms = kQuietFrameBudgetMs;
   }
   ReferenceBuffers buffers;  // reused round after round, as a judging thread of the check does
-  buffers.keep_images = images;
+  buffers.keep_images = options.images;
   for (std::size_t j = 0; j < jobs.size() && j < runs.size(); ++j) {
     ProgramRun& run = runs[j];
+    if (options.progress) options.progress(CheckProgress{j + 1, jobs.size(), run, true});
     if (!run.info || run.reference_ms <= 0.0) continue;  // no frame was judged: nothing to time
     const PreparedProgram& program = programs[jobs[j].program];
     std::vector<JudgedTiming> judged;

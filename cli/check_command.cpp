@@ -76,7 +76,9 @@ int run_check_command(const CheckArgs& args) {
   ProgressLine progress(wants_progress(), std::cerr);
   if (progress.enabled()) {
     options.progress = [&progress](const check::CheckProgress& p) {
-      progress.update(p.done, p.total, fmt::format("{} on {}", p.latest.program, runner::to_string(p.latest.backend)));
+      progress.update(p.done, p.total,
+                      fmt::format("{}{} on {}", p.timing ? "timing alone: " : "", p.latest.program,
+                                  runner::to_string(p.latest.backend)));
     };
   }
   if (!args.port.empty()) options.port = validator::port_target_from_name(args.port);  // checked when parsed
