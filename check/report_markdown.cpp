@@ -147,8 +147,9 @@ std::string markdown(const CheckResult& result) {
         "derives its bound and compares the backend's pixel with them; the compare time is the vertex outputs' "
         "comparison. ";
   md << (alone ? "All are wall times taken alone (`--quiet-timing`): once the check was done, each run was drawn "
-                 "again in a process of its own and judged right after its readback, with nothing else running; "
-                 "each figure is the median round of three (the backend's frame the median of its steady frames). "
+                 "three more times, each in a process of its own, and each frame judged with nothing else running; "
+                 "the backend's frame is the median of the three draws' steady frames, the reference's and the "
+                 "comparison's the median of nine judgements (after each draw's first, which pays for the fork). "
                : "All are wall times taken while the check's other draws and judgements share the cores, so they "
                  "vary from run to run and overstate both sides; `--quiet-timing` times each run again alone, and "
                  "bench/check_bench measures the two sides alone (docs/check.md). ");
