@@ -139,8 +139,13 @@ std::string markdown(const CheckResult& result) {
                       c.pixels.max_ulp, c.pixels.max_8bit_steps, bound, r.backend_first_frame_ms, r.backend_frame_ms,
                       r.reference_ms, r.compare_ms, ratio);
   }
-  bool alone = !result.runs.empty();
-  for (const auto& r : result.runs) alone = alone && r.timing_quiet;
+  // Taken alone when every run that has times at all (a judged frame) had them taken alone.
+  bool alone = false, contended = false;
+  for (const auto& r : result.runs) {
+    alone = alone || r.timing_quiet;
+    contended = contended || (!r.timing_quiet && r.reference_ms > 0.0);
+  }
+  alone = alone && !contended;
   md << "\nThe backend's first frame includes llvmpipe compiling the shader variant; its steady frame is a second "
         "draw of the same program (clear, draw, glFinish; not the readback). The reference's time is one pass, on "
         "every core, that rasterises each row and evaluates each pixel exactly and in the backend's precision, "

@@ -175,6 +175,28 @@ TEST(Check, QuietTimingTimesEveryRunAloneAndKeepsItsFigures) {
   EXPECT_NE(index.find("| (reference + compare) / frame |"), std::string::npos);
 }
 
+TEST(Check, QuietTimingSkipsARunThatHadNoFrame) {
+  // A program that never finishes drawing has no times to take again; the others are still
+  // timed alone, and the report says so.
+  const std::string programs = make_temp_dir();
+  for (const auto& [dir, name] : {std::pair{"shaders", "LightedCube"}, std::pair{"tests/check_cases/looping", "looping"}})
+    for (const char* ext : {".scene.toml", ".vert", ".frag"})
+      fs::copy_file(fs::path(SHADECHECK_SOURCE_DIR) / dir / (std::string(name) + ext),
+                    fs::path(programs) / (std::string(name) + ext));
+  const std::string report = make_temp_dir() + "/report";
+  const auto j = run_check_json(
+      {programs, "--backend", "llvmpipe", "--timeout", "1", "--quiet-timing", "--report", report}, 1);
+  ASSERT_EQ(j["results"].size(), 2u);
+  for (const auto& r : j["results"]) {
+    const bool looping = r["program"] == "looping";
+    EXPECT_EQ(r["timing_ms"]["measured_alone"].get<bool>(), !looping) << r["program"];
+    if (looping) {
+      EXPECT_EQ(r["verdict"], "timeout");
+    }
+  }
+  EXPECT_NE(read_file(report + "/index.md").find("All are wall times taken alone"), std::string::npos);
+}
+
 TEST(Check, QuietTimingWithPortIsRefused) {
   const CliRun run = run_cli({"check", "shaders", "--quiet-timing", "--port", "glsl330"});
   EXPECT_EQ(run.exit_code, 2) << run.err;
