@@ -170,6 +170,12 @@ bool check_program(const gl::Api& api, const ProgramCheckRequest& r, Diagnostics
   try {
     // Read by OSMesa at the first context, which this process has not made yet.
     setenv("GALLIUM_DRIVER", std::string(to_string(kind)).c_str(), 1);
+    // These children compile one source in several contexts (profiles, versions). With Mesa's
+    // disk shader cache, a source once compiled where it is valid is not compiled again where it
+    // is not: glCompileShader succeeds from the cache, and the link then fails with "vertex
+    // shader lacks `main'" (Mesa 22.3.6) instead of the compile error. Without the cache the
+    // verdict and its message do not depend on what the machine compiled before.
+    setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
     Contexts contexts;
     for (std::size_t i = first; i < first + count; ++i) {
       BackendInfo info;

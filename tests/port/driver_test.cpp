@@ -88,8 +88,9 @@ TEST(PortDriver, SoftpipeTakesAllButGlsl450) {
 }
 
 // The core context is really core: a compatibility-profile shader is refused there, and
-// accepted in the compatibility context. (Mesa takes #version 110 and 120 in both, and compiles
-// even this; its linker is what refuses.)
+// accepted in the compatibility context. (Mesa takes #version 110 and 120 in both.) The refusal
+// is the compiler's, whatever Mesa's disk shader cache holds: a warm cache used to turn it into
+// a link error ("vertex shader lacks `main'"), a cold one not. The test holds with either.
 TEST(PortDriver, CoreContextRefusesCompatibilityGlsl) {
   runner::ProgramCheckRequest r;
   r.vertex_source = "#version 150 compatibility\nvoid main() { gl_Position = gl_ModelViewMatrix * gl_Vertex; }\n";
@@ -105,8 +106,9 @@ TEST(PortDriver, CoreContextRefusesCompatibilityGlsl) {
   ASSERT_EQ(results.size(), 2u);
   EXPECT_EQ(results[0].status, runner::RunStatus::Failed);
   ASSERT_FALSE(results[0].diagnostics.empty());
-  // Mesa compiles it and refuses at link time.
-  EXPECT_EQ(results[0].diagnostics.items()[0].rule, "backend-link") << messages(results[0].diagnostics);
+  EXPECT_EQ(results[0].diagnostics.items()[0].rule, "backend-compile") << messages(results[0].diagnostics);
+  EXPECT_NE(messages(results[0].diagnostics).find("compatibility profile is not supported"), std::string::npos)
+      << messages(results[0].diagnostics);
   EXPECT_EQ(results[1].status, runner::RunStatus::Ok) << messages(results[1].diagnostics);
 }
 
