@@ -27,8 +27,9 @@ constexpr int kQuietJudgements = 3;
 
 // Times every run in `runs` (indexed as `jobs`) that was judged from a frame. Must be called
 // with no other thread running (run_isolated forks). A round whose draw fails leaves the run's
-// contended figures, and the run is not marked timing_quiet.
-// `progress`, when set, is called after each run (CheckProgress::timing set).
+// contended figures, and the run is not marked timing_quiet. options.progress, when set, is
+// called as each run's timing starts (with CheckProgress::timing set); options.images says
+// whether the judgements write the report's images, as the check's did.
 void time_runs_alone(const std::vector<PreparedProgram>& programs, const std::vector<DrawJob>& jobs,
                      const std::vector<runner::DrawRequest>& requests, const runner::IsolationLimits& limits,
                      const CheckOptions& options, std::vector<ProgramRun>& runs);
