@@ -28,13 +28,19 @@ ClipVertex towards(const ClipVertex& out, const ClipVertex& in, float t) {
 
 }  // namespace
 
+unsigned outside_planes(const glm::vec4& clip) {
+  unsigned mask = 0;
+  for (int p = 0; p < 6; ++p)
+    if (distance(clip, p) < 0.0F) mask |= 1U << p;
+  return mask;
+}
+
 ClippedPolygon clip_to_view_volume(const std::array<ClipVertex, 3>& triangle) {
   ClippedPolygon poly;
   unsigned mask = 0;  // the vertex stage's clip mask, or-ed over the three vertices
   for (std::size_t i = 0; i < 3; ++i) {
     poly.v[i] = triangle[i];
-    for (int p = 0; p < 6; ++p)
-      if (distance(triangle[i].clip, p) < 0.0F) mask |= 1U << p;
+    mask |= outside_planes(triangle[i].clip);
   }
   poly.count = 3;
   poly.clipped = mask != 0;

@@ -33,4 +33,8 @@ struct ClippedPolygon {
 // plane distance is not finite (draw discards those).
 ClippedPolygon clip_to_view_volume(const std::array<ClipVertex, 3>& triangle);
 
+// The planes a vertex is outside of, bit p for plane p in the order above: a triangle whose three
+// vertices give 0 is inside, and clip_to_view_volume() would return it as it is.
+unsigned outside_planes(const glm::vec4& clip);
+
 }  // namespace shadecheck::reference

@@ -187,8 +187,29 @@ void Rasterizer::add_triangles(std::span<const glm::vec4> clip_positions, std::s
     return v;
   };
 
+  // A vertex is shared by several triangles: its window position and the planes it is outside
+  // of, once per vertex. A triangle inside all six planes skips the clipper, which would return
+  // it as it is.
+  window_.resize(clip_positions.size());
+  outside_.resize(clip_positions.size());
+  for (std::size_t i = 0; i < clip_positions.size(); ++i) {
+    const glm::vec4& c = clip_positions[i];
+    const bool finite = std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
+    outside_[i] = finite ? outside_planes(c) : kNotFinite;
+    if (finite) window_[i] = to_window(ClipVertex{c, {}});
+  }
+
   for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
     const auto source = static_cast<std::uint32_t>(t / 3);
+    const std::size_t i0 = indices[t], i1 = indices[t + 1], i2 = indices[t + 2];
+    if (std::max({i0, i1, i2}) < clip_positions.size() && (outside_[i0] | outside_[i1] | outside_[i2]) == 0) {
+      RasterTriangle tri;
+      tri.source = source;
+      tri.v = {window_[i0], window_[i1], window_[i2]};
+      for (std::size_t k = 0; k < 3; ++k) tri.v[k].weights = {k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0};
+      add_triangle(tri);
+      continue;
+    }
     std::array<ClipVertex, 3> corners;
     bool finite = true;
     for (std::size_t k = 0; k < 3; ++k) {
@@ -216,15 +237,18 @@ void Rasterizer::add_triangles(std::span<const glm::vec4> clip_positions, std::s
       const auto at = [&](int k) { return to_window(poly.v[static_cast<std::size_t>(k)]); };
       tri.v = poly.clipped ? std::array<WindowVertex, 3>{at(i - 1), at(i), at(0)}
                            : std::array<WindowVertex, 3>{at(0), at(1), at(2)};
-      tri.lambda = lambda_planes(tri.v);
-      tri.depth_error = depth_error(tri.v);
-      triangles_.push_back(tri);
-      coverage_.push_back(options_.coverage == CoverageRule::EdgeFunction ? edge_function_setup(tri)
-                                                                          : scanline_setup(tri));
+      add_triangle(tri);
     }
   }
   largest_depth_error_ = 0.0;
   for (const RasterTriangle& tri : triangles_) largest_depth_error_ = std::max(largest_depth_error_, tri.depth_error);
+}
+
+void Rasterizer::add_triangle(RasterTriangle& tri) {
+  tri.lambda = lambda_planes(tri.v);
+  tri.depth_error = depth_error(tri.v);
+  triangles_.push_back(tri);
+  coverage_.push_back(options_.coverage == CoverageRule::EdgeFunction ? edge_function_setup(tri) : scanline_setup(tri));
 }
 
 void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,

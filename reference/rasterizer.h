@@ -178,6 +178,8 @@ class Rasterizer {
   void span(std::uint32_t index, int y, int x_begin, int x_end);
   bool culled(bool counter_clockwise) const;
   void clear_row(std::size_t y);
+  // Its barycentric planes, depth error and coverage set-up; then it is drawn in order.
+  void add_triangle(RasterTriangle& triangle);
 
   RasterizerOptions options_;
   std::vector<RasterTriangle> triangles_;
@@ -190,6 +192,11 @@ class Rasterizer {
   static constexpr std::uint32_t kStaleRow = UINT32_MAX;
   std::vector<std::uint32_t> row_drawn_;
   std::vector<std::string> messages_;
+  // add_triangles()'s per vertex: the window position, and the planes it is outside of
+  // (kNotFinite for a position that is not finite).
+  std::vector<WindowVertex> window_;
+  std::vector<unsigned> outside_;
+  static constexpr unsigned kNotFinite = ~0U;
 };
 
 }  // namespace shadecheck::reference

@@ -216,6 +216,37 @@ TEST(ReferenceRasterizer, ClipsTrianglesCrossingTheNearPlane) {
   EXPECT_GT(covered, 500);
 }
 
+// A triangle inside the view volume skips the clipper and takes its corners' window positions
+// as they were worked out once per vertex; a clipped one keeps its inside corners and converts
+// them itself. Both must give the same bits for a corner they share.
+TEST(ReferenceRasterizer, ASharedCornerIsTheSameInsideAndClippedTriangles) {
+  Rasterizer r(llvmpipe_rasterizer(64, 64));
+  const std::vector<glm::vec4> clip = {
+      {-0.53f, -0.41f, 0.17f, 1.3f}, {0.61f, -0.37f, -0.23f, 0.9f}, {0.07f, 0.59f, 0.31f, 1.1f}, {0.1f, 0.3f, -3.0f, 1.0f}};
+  const std::vector<std::uint32_t> indices = {0, 1, 2, 0, 1, 3, 0, 1, 9};  // inside, crossing the near plane, bad
+  r.draw(clip, indices);
+  ASSERT_FALSE(r.messages().empty());
+  EXPECT_NE(r.messages()[0].find("triangle 2: index 9 out of range"), std::string::npos);
+  const RasterTriangle& inside = r.triangles().front();
+  ASSERT_EQ(inside.source, 0u);
+  EXPECT_FALSE(inside.clipped);
+  int shared = 0;
+  for (const RasterTriangle& t : r.triangles()) {
+    if (t.source != 1) continue;
+    EXPECT_TRUE(t.clipped);
+    for (const WindowVertex& v : t.v)
+      for (std::size_t k = 0; k < 2; ++k) {  // corners 0 and 1 of both triangles are vertices 0 and 1
+        if (v.weights[k] != 1.0) continue;
+        ++shared;
+        EXPECT_EQ(v.x, inside.v[k].x);
+        EXPECT_EQ(v.y, inside.v[k].y);
+        EXPECT_EQ(v.z, inside.v[k].z);
+        EXPECT_EQ(v.inv_w, inside.v[k].inv_w);
+      }
+  }
+  EXPECT_GE(shared, 2);
+}
+
 TEST(ReferenceRasterizer, DepthTestKeepsTheNearerAndTheFirstDrawnOnTies) {
   const std::vector<glm::dvec2> quad = {{0, 0}, {8, 0}, {8, 8}, {0, 0}, {8, 8}, {0, 8}};
   std::vector<glm::vec4> clip = from_window(quad, 8, 8, 0.5);
