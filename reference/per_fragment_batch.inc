@@ -45,7 +45,7 @@ SHADECHECK_BATCH_INLINE BatchFloat sqrt_lanes(const BatchFloat& x) {
 // double: the exact model.
 struct ExactLanes {
   Batch v;
-  SHADECHECK_BATCH_INLINE static ExactLanes constant(double x) { return {splat(x)}; }
+  static ExactLanes constant(double x) { return {splat(x)}; }
   Batch value() const { return v; }
 };
 SHADECHECK_BATCH_INLINE ExactLanes operator+(const ExactLanes& a, const ExactLanes& b) { return {a.v + b.v}; }
@@ -57,7 +57,7 @@ SHADECHECK_BATCH_INLINE ExactLanes inversesqrt(const ExactLanes& x) { return {1.
 // float: highp (Fp32).
 struct FloatLanes {
   BatchFloat v;
-  SHADECHECK_BATCH_INLINE static FloatLanes constant(double x) { return {BatchFloat{} + static_cast<float>(x)}; }
+  static FloatLanes constant(double x) { return {BatchFloat{} + static_cast<float>(x)}; }
   Batch value() const { return to_doubles(v); }
 };
 SHADECHECK_BATCH_INLINE FloatLanes operator+(const FloatLanes& a, const FloatLanes& b) { return {a.v + b.v}; }
@@ -76,7 +76,7 @@ SHADECHECK_BATCH_INLINE FloatLanes inversesqrt(const FloatLanes& x) { return {1.
 // tests/reference/half_round_test.cpp holds all of them.
 struct HalfLanes {
   BatchFloat v;
-  SHADECHECK_BATCH_INLINE static HalfLanes constant(double x) { return {to_floats(round_half(splat(x)))}; }
+  static HalfLanes constant(double x) { return {to_floats(round_half(splat(x)))}; }
   Batch value() const { return to_doubles(v); }
 };
 SHADECHECK_BATCH_INLINE HalfLanes operator+(const HalfLanes& a, const HalfLanes& b) { return {round_half(a.v + b.v)}; }
@@ -89,7 +89,7 @@ SHADECHECK_BATCH_INLINE HalfLanes inversesqrt(const HalfLanes& x) { return {roun
 struct BoundedLanes {
   Batch v, e;
   const ArithmeticBounds* a = nullptr;
-  SHADECHECK_BATCH_INLINE static BoundedLanes constant(double x) { return {splat(x), splat(0.0), nullptr}; }
+  static BoundedLanes constant(double x) { return {splat(x), splat(0.0), nullptr}; }
   Batch magnitude() const { return abs(v) + e; }
 };
 SHADECHECK_BATCH_INLINE const ArithmeticBounds* pick(const BoundedLanes& x, const BoundedLanes& y) {
