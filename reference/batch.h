@@ -18,8 +18,10 @@
 #include <cstring>
 #include <limits>
 
-// A batch never crosses a call (every function on batches is inlined), so the ABI GCC warns
-// about for 64-byte vector arguments never applies.
+// A batch crosses a call only inside one copy (the functions on batches are inlined, or, where
+// GCC keeps one as a call, such as the model types' constant(), compiled in that copy alone), so
+// the ABI GCC warns about for 64-byte vector arguments, which differs between the instruction
+// sets, never meets a caller of the other set.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 #define SHADECHECK_BATCH_INLINE [[gnu::always_inline]] inline
