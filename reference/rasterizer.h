@@ -178,7 +178,8 @@ class Rasterizer {
   void span(std::uint32_t index, int y, int x_begin, int x_end);
   bool culled(bool counter_clockwise) const;
   void clear_row(std::size_t y);
-  // Its barycentric planes, depth error and coverage set-up; then it is drawn in order.
+  // Sets up the triangle's barycentric planes, depth error and coverage, and appends it to the
+  // triangles drawn in order.
   void add_triangle(RasterTriangle& triangle);
 
   RasterizerOptions options_;
