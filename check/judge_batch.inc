@@ -146,6 +146,29 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
   }
 }
 
+// The background's pixels of the report's images, around the caches: in the x86-64-v4 copy a
+// whole line (four pixels, sixteen floats) a store between the unaligned ends.
+SHADECHECK_BATCH_INLINE void stream_clear(float* rgba, std::size_t pixels, const glm::vec4& clear) {
+  const __m128 c = _mm_setr_ps(clear.r, clear.g, clear.b, clear.a);
+  std::size_t px = 0;
+#if SHADECHECK_BATCH_AVX512
+  for (; px < pixels && (reinterpret_cast<std::uintptr_t>(rgba + 4 * px) & 63) != 0; ++px)
+    detail::stream_pixel(rgba + 4 * px, c);
+  const __m512 line = _mm512_maskz_broadcast_f32x4(0xFFFF, c);  // (the unmasked one trips -Wmaybe-uninitialized in GCC 12)
+  for (; px + 4 <= pixels; px += 4) _mm512_stream_ps(rgba + 4 * px, line);
+#endif
+  for (; px < pixels; ++px) detail::stream_pixel(rgba + 4 * px, c);
+}
+SHADECHECK_BATCH_INLINE void stream_zeros(float* to, std::size_t n) {
+  std::size_t i = 0;
+#if SHADECHECK_BATCH_AVX512
+  for (; i < n && (reinterpret_cast<std::uintptr_t>(to + i) & 63) != 0; ++i) detail::stream_float(to + i, 0.0F);
+  const __m512 zeros = _mm512_setzero_ps();
+  for (; i + 16 <= n; i += 16) _mm512_stream_ps(to + i, zeros);
+#endif
+  detail::stream_fill(to + i, n - i, 0.0F);
+}
+
 // Row y's pixel states: kCovered where the reference covers the pixel, kDrawn where the backend
 // drew it.
 constexpr std::uint8_t kCovered = 1, kDrawn = 2;
@@ -194,11 +217,8 @@ void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const Ro
       // Neither side draws: the images hold the clear colour, a zero bound and no error, and
       // nothing is counted.
       if (glm::dvec4* bound = row.bound) std::fill(bound + x, bound + end, glm::dvec4(0.0));
-      if (float* rgba = row.rgba) {
-        const __m128 c = _mm_setr_ps(clear.r, clear.g, clear.b, clear.a);
-        for (std::size_t px = x; px < end; ++px) detail::stream_pixel(rgba + 4 * px, c);
-      }
-      if (float* error = row.error) detail::stream_fill(error + x, end - x, 0.0F);
+      if (float* rgba = row.rgba) stream_clear(rgba + 4 * x, end - x, clear);
+      if (float* error = row.error) stream_zeros(error + x, end - x);
       x = end;
     } else {
       for (; x < end; ++x) judge_one(s, a, x, y, first + x, row, clear);
