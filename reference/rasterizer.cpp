@@ -63,6 +63,9 @@ double depth_error(const std::array<WindowVertex, 3>& v) {
   return 8.0 * u * kappa * (z + (slope_x + slope_y) * extent);
 }
 
+// Corner k of a source triangle, over its three vertices.
+std::array<double, 3> corner_weights(std::size_t k) { return {k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0}; }
+
 double quantise_depth(double z, DepthFormat format) {
   switch (format) {
     case DepthFormat::Float32: return static_cast<double>(static_cast<float>(z));
@@ -206,7 +209,7 @@ void Rasterizer::add_triangles(std::span<const glm::vec4> clip_positions, std::s
       RasterTriangle tri;
       tri.source = source;
       tri.v = {window_[i0], window_[i1], window_[i2]};
-      for (std::size_t k = 0; k < 3; ++k) tri.v[k].weights = {k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0};
+      for (std::size_t k = 0; k < 3; ++k) tri.v[k].weights = corner_weights(k);
       add_triangle(tri);
       continue;
     }
@@ -220,7 +223,7 @@ void Rasterizer::add_triangles(std::span<const glm::vec4> clip_positions, std::s
         break;
       }
       corners[k].clip = clip_positions[index];
-      corners[k].weights = {k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0};
+      corners[k].weights = corner_weights(k);
       for (int c = 0; c < 4; ++c) finite = finite && std::isfinite(corners[k].clip[c]);
     }
     if (!finite) {
