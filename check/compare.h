@@ -97,6 +97,8 @@ class PixelPass {
   // Covers each block of rows of `reference` just before reading it, where its prepare()
   // deferred that (reference::FrameSetup::defer_coverage).
   Comparison run(const runner::FrameResult& frame, reference::FrameReference& reference, const FrameImages& images);
+  // Its threads, for the frame's set-up (reference::FrameSetup::team) between passes.
+  reference::ThreadTeam& team() { return team_; }
 
  private:
   reference::ThreadTeam team_;

@@ -99,6 +99,7 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   setup.tolerance.vertex = {PrecisionModel::Fp32, reference::DeclaredPrecision::Highp};
   setup.tolerance.fragment = {run.fragment_model, declared_from(declared_fragment_precision)};
   setup.defer_coverage = true;  // the pass covers each block of rows as it comes to it
+  setup.team = &buffers.pass.team();
   const auto host = reference::host_matrices(s);
   buffers.frame.prepare(s, plan.request.mesh, host, setup);
   run.reference_setup_ms = ms_since(start);

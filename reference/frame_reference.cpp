@@ -331,32 +331,44 @@ void FrameReference::prepare(const scene::Scene& scene, const scene::Mesh& mesh,
   s.scene = &scene;
   s.mesh = &mesh;
 
-  // gl_Position in fp32 whatever the model (evaluate.h), so one rasterisation serves all three.
-  const Mat4<float> mvp = to_mat4<float>(host.mvp());
-  std::vector<glm::vec4> clip(mesh.positions.size());
-  const auto vp = detail::program<double>(scene, host, [](double x) { return x; });
-  s.exact_varyings.resize(mesh.positions.size());
-  exact_vertices_.resize(mesh.positions.size());
-  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    const Vec4<float> c = mvp * attribute<float>(position_of(mesh, i));
-    clip[i] = glm::vec4(c.x, c.y, c.z, c.w);
-    const auto& v = s.exact_varyings[i] = detail::vertex_stage(
-        vp, attribute<double>(position_of(mesh, i)), attribute<double>(normal_of(mesh, i)),
-        attribute<double>(detail::base_color_of(scene, mesh, i)));
-    exact_vertices_[i] = {glm::dvec4(clip[i]), to_dvec4(v.color), to_dvec3(v.world_position), to_dvec3(v.normal)};
+  // The bounds' propagation depends on nothing the rest of the set-up makes: with a team, it
+  // runs on a second thread while this one does the rest.
+  const auto propagate = [&] {
+    s.bounds.emplace(scene, mesh, host, kNoImage, setup.tolerance, detail::SourceMask::all());
+  };
+  const auto rest = [&] {
+    // gl_Position in fp32 whatever the model (evaluate.h), so one rasterisation serves all three.
+    const Mat4<float> mvp = to_mat4<float>(host.mvp());
+    std::vector<glm::vec4> clip(mesh.positions.size());
+    const auto vp = detail::program<double>(scene, host, [](double x) { return x; });
+    s.exact_varyings.resize(mesh.positions.size());
+    exact_vertices_.resize(mesh.positions.size());
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+      const Vec4<float> c = mvp * attribute<float>(position_of(mesh, i));
+      clip[i] = glm::vec4(c.x, c.y, c.z, c.w);
+      const auto& v = s.exact_varyings[i] = detail::vertex_stage(
+          vp, attribute<double>(position_of(mesh, i)), attribute<double>(normal_of(mesh, i)),
+          attribute<double>(detail::base_color_of(scene, mesh, i)));
+      exact_vertices_[i] = {glm::dvec4(clip[i]), to_dvec4(v.color), to_dvec3(v.world_position), to_dvec3(v.normal)};
+    }
+    s.exact_fragment = detail::program<double>(scene, host, [](double x) { return x; });
+    s.prepare_model(scene, mesh, host);
+
+    RasterizerOptions ro = setup.raster;
+    ro.width = scene.width;
+    ro.height = scene.height;
+    raster_.reset(ro);
+    if (setup.defer_coverage) raster_.add_triangles(clip, mesh.indices);
+    else raster_.draw(clip, mesh.indices, 1U);
+  };
+  if (setup.team != nullptr && setup.team->size() > 1) {
+    setup.team->run(2, [&](unsigned share) { share == 0 ? rest() : propagate(); });
+  } else {
+    rest();
+    propagate();
   }
-  s.exact_fragment = detail::program<double>(scene, host, [](double x) { return x; });
-  s.prepare_model(scene, mesh, host);
-  s.bounds.emplace(scene, mesh, host, kNoImage, setup.tolerance, detail::SourceMask::all());
   vertex_bounds_ = detail::captured_bounds(s.bounds->varyings());
   s.prepare_batches();
-
-  RasterizerOptions ro = setup.raster;
-  ro.width = scene.width;
-  ro.height = scene.height;
-  raster_.reset(ro);
-  if (setup.defer_coverage) raster_.add_triangles(clip, mesh.indices);
-  else raster_.draw(clip, mesh.indices, 1U);
 }
 
 void FrameReference::row(int y, RowAnswers& out) const { stages_->row(raster_, y, out); }

@@ -22,6 +22,7 @@
 #include <glm/glm.hpp>
 
 #include "reference/evaluate.h"
+#include "reference/thread_team.h"
 #include "reference/tolerance.h"
 
 namespace shadecheck::reference {
@@ -75,6 +76,9 @@ struct FrameSetup {
   // its own threads (check::PixelPass): the block's hits are then read while they are still in
   // cache. Otherwise prepare() covers every row, on this thread.
   bool defer_coverage = false;
+  // Threads prepare() may share its work with: the bounds' propagation on a second while this
+  // one does the rest. None: all of it on this thread.
+  ThreadTeam* team = nullptr;
 };
 
 class FrameReference {

@@ -116,10 +116,13 @@ void check_scene(const ChapterScene& c, const Models& m, unsigned threads, bool 
   reference::ToleranceImage pass_bounds;
   std::vector<float> rgba, error;
   // Twice, as frame after frame: the second must not see the first's leftovers. The first is
-  // covered whole by prepare(), the second (the one judged below) by the pass, block by block.
+  // covered whole by prepare(), the second (the one judged below) by the pass, block by block,
+  // with its set-up shared between two threads where the pass has more than one.
+  reference::ThreadTeam team(2);
   Comparison after;
   for (int round = 0; round < 2; ++round) {
     setup.defer_coverage = round == 1;
+    setup.team = round == 1 && threads > 1 ? &team : nullptr;
     fr.prepare(c.scene, c.mesh, c.host, setup);
     after = compare_pixels(frame, fr, FrameImages{&pass_bounds, &rgba, &error}, threads);
     compare_vertices(frame, fr.exact_vertices(), per_fragment, &fr.vertex_bounds(), after);
