@@ -84,9 +84,9 @@ std::vector<unsigned char> depth_ambiguous_pixels(const reference::ReferenceImag
   for (const auto& v : exact.vertices) clip.emplace_back(v.clip);
   reference::Rasterizer rasterizer(raster);
   rasterizer.draw(clip, mesh.indices);
-  std::vector<unsigned char> mask(rasterizer.hits().size(), 0);
+  std::vector<unsigned char> mask(rasterizer.pixels(), 0);
   for (std::size_t i = 0; i < mask.size(); ++i) {
-    const auto& h = rasterizer.hits()[i];
+    const reference::PixelHit h = rasterizer.hit(i);
     const bool tie = (h.flags & reference::kDepthNearTie) != 0;
     // Every fragment failed GL_LESS against the clear, or the winner is within a step of 1 or 0.
     const bool at_clear = h.fragments > 0 && (h.triangle < 0 || h.depth >= 1.0 - kSpecDepthResolution);

@@ -82,7 +82,7 @@ void evaluate_in(const scene::Scene& scene, const scene::Mesh& mesh, const HostM
     for (int x = 0; x < image.width; ++x) {
       const std::size_t at = static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x);
       ReferencePixel& pixel = image.pixels[at];
-      const PixelHit& hit = raster.hits()[at];
+      const PixelHit hit = raster.hit(at);
       pixel = ReferencePixel{};
       pixel.flags = hit.flags;
       if (hit.triangle < 0) {

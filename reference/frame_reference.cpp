@@ -156,7 +156,7 @@ struct ModelStages final : FrameReference::Stages {
   }
 
   void row(const Rasterizer& raster, int y, RowAnswers& out) const override {
-    const auto& hits = raster.hits();
+    const std::int32_t* winners = raster.winners();
     const auto& triangles = raster.triangles();
     const std::size_t width = static_cast<std::size_t>(raster.options().width);
     out.resize(width);
@@ -183,9 +183,9 @@ struct ModelStages final : FrameReference::Stages {
     std::fill(covered, covered + x, 0);
     std::fill(covered + reached_end, covered + width, 0);
     while (x < reached_end) {
-      const std::int32_t hit = hits[first_hit + x].triangle;
+      const std::int32_t hit = winners[first_hit + x];
       std::size_t end = x + 1;
-      while (end < reached_end && hits[first_hit + end].triangle == hit) ++end;
+      while (end < reached_end && winners[first_hit + end] == hit) ++end;
       std::fill(covered + x, covered + end, hit >= 0 ? 1 : 0);
       if (hit >= 0) {
         if (hit != current) {

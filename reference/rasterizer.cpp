@@ -131,11 +131,48 @@ void test_fragment(PixelHit& h, double z, const DepthTest& t) {
   }
 }
 
+// test_fragment() on pixel x of a row's planes.
+void test_fragment(const HitPlanes::At& row, std::size_t x, double z, const DepthTest& t) {
+  PixelHit h = row.get(x);
+  test_fragment(h, z, t);
+  row.set(x, h);
+}
+
 // The batched depth test, once per instruction set (batch.h).
 #define SHADECHECK_BATCH_KERNEL "reference/depth_batch.inc"
 #include "reference/batch_copies.inc"
 
 }  // namespace
+
+void HitPlanes::At::set(std::size_t i, const PixelHit& h) const {
+  triangle[i] = h.triangle;
+  rival[i] = h.rival;
+  depth[i] = h.depth;
+  rival_depth[i] = h.rival_depth;
+  fragments[i] = h.fragments;
+  flags[i] = h.flags;
+}
+
+void HitPlanes::assign(std::size_t pixels) {
+  const PixelHit c{};
+  triangle_.assign(pixels, c.triangle);
+  rival_.assign(pixels, c.rival);
+  depth_.assign(pixels, c.depth);
+  rival_depth_.assign(pixels, c.rival_depth);
+  fragments_.assign(pixels, c.fragments);
+  flags_.assign(pixels, c.flags);
+}
+
+void HitPlanes::clear(std::size_t first, std::size_t end) {
+  const PixelHit c{};
+  const auto n = static_cast<std::ptrdiff_t>(end - first), f = static_cast<std::ptrdiff_t>(first);
+  std::fill_n(triangle_.begin() + f, n, c.triangle);
+  std::fill_n(rival_.begin() + f, n, c.rival);
+  std::fill_n(depth_.begin() + f, n, c.depth);
+  std::fill_n(rival_depth_.begin() + f, n, c.rival_depth);
+  std::fill_n(fragments_.begin() + f, n, c.fragments);
+  std::fill_n(flags_.begin() + f, n, c.flags);
+}
 
 Rasterizer::Rasterizer(const RasterizerOptions& options) : options_(options) { clear(); }
 
@@ -143,8 +180,8 @@ void Rasterizer::reset(const RasterizerOptions& options) {
   // Another canvas shape, even of as many pixels, puts the last draw's rows elsewhere.
   const bool same_shape = options.width == options_.width && options.height == options_.height;
   options_ = options;
-  if (!same_shape || hits_.empty()) {
-    hits_.clear();
+  if (!same_shape || hits_.size() == 0) {
+    hits_.assign(0);
     clear();
     return;
   }
@@ -156,8 +193,8 @@ void Rasterizer::reset(const RasterizerOptions& options) {
 
 void Rasterizer::clear_row(std::size_t y) {
   auto& [first, last] = written_[y];
-  const auto row = hits_.begin() + static_cast<std::ptrdiff_t>(y) * options_.width;
-  if (first < last) std::fill(row + first, row + last, PixelHit{});
+  const std::size_t row = y * static_cast<std::size_t>(options_.width);
+  if (first < last) hits_.clear(row + static_cast<std::size_t>(first), row + static_cast<std::size_t>(last));
   written_[y] = {options_.width, 0};
 }
 
@@ -168,7 +205,7 @@ void Rasterizer::clear() {
   const std::size_t pixels = static_cast<std::size_t>(options_.width) * static_cast<std::size_t>(options_.height);
   const auto rows = static_cast<std::size_t>(options_.height);
   if (hits_.size() != pixels || written_.size() != rows) {
-    hits_.assign(pixels, PixelHit{});
+    hits_.assign(pixels);
     written_.assign(rows, {options_.width, 0});
   } else {
     for (std::size_t y = 0; y < rows; ++y) clear_row(y);  // elsewhere every hit is the clear's
@@ -472,22 +509,29 @@ void Rasterizer::span(std::uint32_t index, int y, int x_begin, int x_end) {
   plane.lambda = tri.lambda;
   for (std::size_t i = 0; i < 3; ++i) plane.vz[i] = static_cast<double>(tri.v[i].z);
   plane.y = y;
-  PixelHit* row = hits_.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width);
+  const HitPlanes::At row = hits_.at(static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width));
   if (options_.batched_depth) {
     if (has_x86_64_v4()) x86_64_v4::depth_span(t, plane, row, x_begin, x_end, options_.width);
     else baseline::depth_span(t, plane, row, x_begin, x_end, options_.width);
     return;
   }
-  for (int x = x_begin; x < x_end; ++x) test_fragment(row[x], fragment_depth(plane, x, t.format), t);
+  for (int x = x_begin; x < x_end; ++x) test_fragment(row, static_cast<std::size_t>(x), fragment_depth(plane, x, t.format), t);
+}
+
+std::vector<PixelHit> Rasterizer::all_hits() const {
+  std::vector<PixelHit> out(hits_.size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = hits_.get(i);
+  return out;
 }
 
 std::size_t Rasterizer::take_rivals(std::span<const std::size_t> pixels) {
   std::size_t taken = 0;
   for (const std::size_t at : pixels) {
-    if (at >= hits_.size() || hits_[at].rival < 0) continue;
-    PixelHit& h = hits_[at];
+    if (at >= hits_.size() || hits_.get(at).rival < 0) continue;
+    PixelHit h = hits_.get(at);
     std::swap(h.triangle, h.rival);
     std::swap(h.depth, h.rival_depth);
+    hits_.at(0).set(at, h);
     ++taken;
   }
   return taken;

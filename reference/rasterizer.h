@@ -113,8 +113,39 @@ struct PixelHit {
   std::uint16_t fragments = 0;  // fragments generated here (before the depth test)
   std::uint8_t flags = 0;
 };
-// The pass reads one per pixel and clear() rewrites them: the indices first keeps it 32 bytes.
-static_assert(sizeof(PixelHit) == 32);
+
+// Every pixel's hit, y * width + x, a plane per field of PixelHit: the batched depth test reads
+// eight pixels' winners and depths as vectors, and a row's reader scans its winners alone.
+class HitPlanes {
+ public:
+  // Pointers to each plane from pixel `first` on (a row's, for its one writer).
+  struct At {
+    std::int32_t* triangle;
+    std::int32_t* rival;
+    double* depth;
+    double* rival_depth;
+    std::uint16_t* fragments;
+    std::uint8_t* flags;
+    PixelHit get(std::size_t i) const { return {triangle[i], rival[i], depth[i], rival_depth[i], fragments[i], flags[i]}; }
+    void set(std::size_t i, const PixelHit& h) const;
+  };
+
+  std::size_t size() const { return triangle_.size(); }
+  void assign(std::size_t pixels);  // every hit the clear's
+  void clear(std::size_t first, std::size_t end);
+  At at(std::size_t first) {
+    return {triangle_.data() + first, rival_.data() + first, depth_.data() + first,
+            rival_depth_.data() + first, fragments_.data() + first, flags_.data() + first};
+  }
+  PixelHit get(std::size_t i) const { return {triangle_[i], rival_[i], depth_[i], rival_depth_[i], fragments_[i], flags_[i]}; }
+  const std::int32_t* triangles() const { return triangle_.data(); }
+
+ private:
+  std::vector<std::int32_t> triangle_, rival_;
+  std::vector<double> depth_, rival_depth_;
+  std::vector<std::uint16_t> fragments_;
+  std::vector<std::uint8_t> flags_;
+};
 
 class Rasterizer {
  public:
@@ -141,8 +172,13 @@ class Rasterizer {
   void cover_rows(int y_begin, int y_end);
 
   const std::vector<RasterTriangle>& triangles() const { return triangles_; }
-  const PixelHit& hit(int x, int y) const { return hits_[static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width) + static_cast<std::size_t>(x)]; }
-  const std::vector<PixelHit>& hits() const { return hits_; }
+  PixelHit hit(int x, int y) const { return hits_.get(static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width) + static_cast<std::size_t>(x)); }
+  PixelHit hit(std::size_t pixel) const { return hits_.get(pixel); }
+  std::size_t pixels() const { return hits_.size(); }
+  // Per pixel (y * width + x), the index in triangles() of the fragment that won; -1: none.
+  const std::int32_t* winners() const { return hits_.triangles(); }
+  // Every pixel's hit, copied (for tests and studies; a reader of rows takes winners()).
+  std::vector<PixelHit> all_hits() const;
   // The pixels of row y the last draw reached, [first, second): every hit outside is the clear's,
   // so a reader of the row skips them and clear() rewrites only these.
   std::pair<int, int> written(int y) const { return written_[static_cast<std::size_t>(y)]; }
@@ -185,7 +221,7 @@ class Rasterizer {
   RasterizerOptions options_;
   std::vector<RasterTriangle> triangles_;
   double largest_depth_error_ = 0.0;  // over triangles_
-  std::vector<PixelHit> hits_;
+  HitPlanes hits_;
   std::vector<TriangleCoverage> coverage_;    // per triangle
   std::vector<std::pair<int, int>> written_;  // per row, see written(); empty: first >= second
   // Per row: triangles_[0, n) are drawn into it; kStaleRow: it holds the hits of the draw before

@@ -70,7 +70,7 @@ TEST(ViewVolumeClip, TheRasterizerDrawsOnlyInsideTheViewport) {
       }
     }
     int covered = 0;
-    for (const PixelHit& h : r.hits()) covered += h.fragments;
+    for (const PixelHit& h : r.all_hits()) covered += h.fragments;
     EXPECT_GT(covered, 32 * 16);
   }
 }
@@ -84,7 +84,7 @@ int fragments(RasterizerOptions o, scene::CullFace cull, const std::vector<glm::
   Rasterizer r(o);
   r.draw(clip, std::vector<std::uint32_t>{0, 1, 2});
   int n = 0;
-  for (const PixelHit& h : r.hits()) n += h.fragments;
+  for (const PixelHit& h : r.all_hits()) n += h.fragments;
   return n;
 }
 

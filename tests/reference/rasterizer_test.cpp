@@ -86,7 +86,7 @@ TEST(ReferenceRasterizer, SharedEdgeThroughPixelCentresCoversEachPixelOnce) {
   for (CoverageRule rule : {CoverageRule::EdgeFunction, CoverageRule::Scanline}) {
     const Rasterizer r = draw_window(rule, square);
     int covered = 0;
-    for (const PixelHit& h : r.hits()) {
+    for (const PixelHit& h : r.all_hits()) {
       EXPECT_LE(h.fragments, 1);
       covered += h.fragments;
     }
@@ -101,7 +101,7 @@ TEST(ReferenceRasterizer, FullScreenQuadCoversEveryPixelOnce) {
     const std::vector<glm::dvec2> quad = {{0, 0}, {s, 0}, {s, s}, {0, 0}, {s, s}, {0, s}};
     for (CoverageRule rule : {CoverageRule::EdgeFunction, CoverageRule::Scanline}) {
       const Rasterizer r = draw_window(rule, quad, size);
-      for (const PixelHit& h : r.hits()) ASSERT_EQ(h.fragments, 1) << "size " << size;
+      for (const PixelHit& h : r.all_hits()) ASSERT_EQ(h.fragments, 1) << "size " << size;
     }
   }
 }
@@ -257,7 +257,7 @@ TEST(ReferenceRasterizer, DepthTestKeepsTheNearerAndTheFirstDrawnOnTies) {
   for (std::uint32_t i = 0; i < 18; ++i) indices.push_back(i);
   Rasterizer r(llvmpipe_rasterizer(8, 8));
   r.draw(clip, indices);
-  for (const PixelHit& h : r.hits()) {
+  for (const PixelHit& h : r.all_hits()) {
     EXPECT_EQ(h.fragments, 3);
     EXPECT_EQ(r.triangles()[static_cast<std::size_t>(h.triangle)].source / 2, 1u);  // the second quad
     EXPECT_DOUBLE_EQ(h.depth, 0.25);
@@ -278,23 +278,23 @@ TEST(ReferenceRasterizer, FragmentsCloserThanTheBackendsDepthErrorAreRivals) {
     Rasterizer r(llvmpipe_rasterizer(8, 8));
     r.draw(clip, indices);
     if (take_rivals) {
-      std::vector<std::size_t> all(r.hits().size());
+      std::vector<std::size_t> all(r.pixels());
       for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
       EXPECT_EQ(r.take_rivals(all), gap < 1e-6 ? all.size() : 0u);
     }
     return r;
   };
   const Rasterizer close = draw_pair(2e-7, false);
-  for (const PixelHit& h : close.hits()) {
+  for (const PixelHit& h : close.all_hits()) {
     EXPECT_EQ(close.triangles()[static_cast<std::size_t>(h.triangle)].source / 2, 1u);  // the nearer quad wins
     ASSERT_GE(h.rival, 0);
     EXPECT_EQ(close.triangles()[static_cast<std::size_t>(h.rival)].source / 2, 0u);
     EXPECT_GT(h.rival_depth, h.depth);
   }
   const Rasterizer swapped = draw_pair(2e-7, true);
-  for (const PixelHit& h : swapped.hits()) EXPECT_EQ(swapped.triangles()[static_cast<std::size_t>(h.triangle)].source / 2, 0u);
+  for (const PixelHit& h : swapped.all_hits()) EXPECT_EQ(swapped.triangles()[static_cast<std::size_t>(h.triangle)].source / 2, 0u);
   const Rasterizer apart = draw_pair(1e-3, true);
-  for (const PixelHit& h : apart.hits()) {
+  for (const PixelHit& h : apart.all_hits()) {
     EXPECT_EQ(h.rival, -1);
     EXPECT_EQ(apart.triangles()[static_cast<std::size_t>(h.triangle)].source / 2, 1u);
   }
