@@ -84,6 +84,13 @@ int run_check_command(const CheckArgs& args) {
   if (!args.port.empty()) options.port = validator::port_target_from_name(args.port);  // checked when parsed
   check::CheckResult result = options.port ? check::run_port_check(args.dir, options) : check::run_check(args.dir, options);
   progress.finish();
+  if (options.port && args.jobs != 1) {
+    // Said, not silently ignored: a port's runs carry the original's frame along, which the
+    // check's worker processes do not send back.
+    result.diagnostics.warning("", 0, 0, "port-jobs",
+                               fmt::format("--jobs {} has no effect with --port: its programs are drawn one at a time",
+                                           args.jobs));
+  }
   print_runs(result);
   render_text(result.diagnostics, std::cerr);
   Diagnostics output;

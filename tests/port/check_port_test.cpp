@@ -214,7 +214,12 @@ TEST(CheckPort, EveryChapterProgramsGlsl330PortPassesOnBothBackends) {
 TEST(CheckPort, Glsl120AndEsslPortsPassOnLlvmpipe) {
   for (const std::string target : {"glsl120", "essl100", "essl300"}) {
     SCOPED_TRACE(target);
-    const auto j = run_port_check({"shaders", "--port", target, "--backend", "llvmpipe"}, 0);
+    // --jobs is no error with --port, but it does nothing there, and the check says so.
+    std::vector<std::string> args = {"shaders", "--port", target, "--backend", "llvmpipe"};
+    if (target == "glsl120") args.insert(args.end(), {"--jobs", "2"});
+    std::string err;
+    const auto j = run_port_check(args, 0, &err);
+    EXPECT_EQ(err.find("--jobs 2 has no effect with --port") != std::string::npos, target == "glsl120") << err;
     ASSERT_EQ(j["results"].size(), 9u);
     for (const auto& r : j["results"]) {
       EXPECT_EQ(r["verdict"], "pass") << r["program"] << ": " << r["reason"];
