@@ -1,6 +1,7 @@
 #include "check/quiet_timing.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace shadecheck::check {
 
@@ -16,6 +17,21 @@ struct JudgedTiming {
   double backend_first_frame_ms, reference_ms, reference_setup_ms, reference_pass_ms, compare_ms;
   double judged_ms() const { return reference_ms + compare_ms; }
 };
+
+// One round: the median of its steady frames, and its judgement of median time.
+struct Round {
+  double frame_ms;
+  JudgedTiming judged;
+  double ratio() const {  // (never NaN: the sort below needs an order)
+    return frame_ms > 0.0 ? judged.judged_ms() / frame_ms : std::numeric_limits<double>::infinity();
+  }
+};
+
+JudgedTiming middle_judgement(std::vector<JudgedTiming> judged) {
+  std::sort(judged.begin(), judged.end(),
+            [](const JudgedTiming& a, const JudgedTiming& b) { return a.judged_ms() < b.judged_ms(); });
+  return judged[judged.size() / 2];
+}
 
 }  // namespace
 
@@ -34,8 +50,7 @@ void time_runs_alone(const std::vector<PreparedProgram>& programs, const std::ve
     if (options.progress) options.progress(CheckProgress{j + 1, jobs.size(), run, true});
     if (!run.info || run.reference_ms <= 0.0) continue;  // no frame was judged: nothing to time
     const PreparedProgram& program = programs[jobs[j].program];
-    std::vector<JudgedTiming> judged;
-    std::vector<double> frames;
+    std::vector<Round> rounds;
     int round = 0;
     for (; round < kQuietRounds; ++round) {
       auto results = runner::run_isolated_range(jobs[j].backend, timed, jobs[j].program, 1, limits);
@@ -43,9 +58,10 @@ void time_runs_alone(const std::vector<PreparedProgram>& programs, const std::ve
           !results.front().info)
         break;
       const runner::FrameResult& frame = *results.front().frame;
-      if (frame.frame_times_ms.empty()) frames.push_back(frame.frame_ms);
-      frames.insert(frames.end(), frame.frame_times_ms.begin(), frame.frame_times_ms.end());
+      std::vector<double> frames = frame.frame_times_ms;
+      if (frames.empty()) frames.push_back(frame.frame_ms);
       ProgramRun scratch;  // the figures are the check's; only the times are wanted here
+      std::vector<JudgedTiming> judged;
       // The first judgement is not timed: the fork for the draw left every page this process had
       // written copy-on-write, so its stores fault page by page (10 ms and more, against a pass
       // of about 1 ms), and the pass's threads start again after a fork: costs of the isolation,
@@ -56,17 +72,19 @@ void time_runs_alone(const std::vector<PreparedProgram>& programs, const std::ve
           judged.push_back({frame.first_frame_ms, scratch.reference_ms, scratch.reference_setup_ms,
                             scratch.reference_pass_ms, scratch.compare_ms});
       }
+      rounds.push_back({median_of(frames), middle_judgement(std::move(judged))});
     }
     if (round != kQuietRounds) continue;
-    std::sort(judged.begin(), judged.end(),
-              [](const JudgedTiming& a, const JudgedTiming& b) { return a.judged_ms() < b.judged_ms(); });
-    const JudgedTiming& middle = judged[judged.size() / 2];
-    run.backend_frame_ms = median_of(frames);
-    run.backend_first_frame_ms = middle.backend_first_frame_ms;
-    run.reference_ms = middle.reference_ms;
-    run.reference_setup_ms = middle.reference_setup_ms;
-    run.reference_pass_ms = middle.reference_pass_ms;
-    run.compare_ms = middle.compare_ms;
+    // The two sides of a round are timed within a second of each other, so a slow spell of the
+    // machine (they last seconds) moves both: the round of median ratio gives both figures.
+    std::sort(rounds.begin(), rounds.end(), [](const Round& a, const Round& b) { return a.ratio() < b.ratio(); });
+    const Round& middle = rounds[rounds.size() / 2];
+    run.backend_frame_ms = middle.frame_ms;
+    run.backend_first_frame_ms = middle.judged.backend_first_frame_ms;
+    run.reference_ms = middle.judged.reference_ms;
+    run.reference_setup_ms = middle.judged.reference_setup_ms;
+    run.reference_pass_ms = middle.judged.reference_pass_ms;
+    run.compare_ms = middle.judged.compare_ms;
     run.timing_quiet = true;
   }
 }

@@ -16,14 +16,15 @@
 namespace shadecheck::check {
 
 // Rounds per run: each draws the program in a child of its own, as the check does, and judges
-// the frame it read back. The backend's figure is the median of every round's steady frames
-// (up to kQuietTimedFrames after the first two, or as many as kQuietFrameBudgetMs allows:
-// softpipe takes 20-50 ms a frame), the reference's the median of every round's judgements
-// after the first (see time_runs_alone).
+// the frame it read back kQuietJudgements times after one untimed judgement. A round's figures
+// are the median of its steady frames (up to kQuietTimedFrames after the first two, or as many
+// as kQuietFrameBudgetMs allows: softpipe takes 20-50 ms a frame) and the median of its timed
+// judgements; the run's are the round's whose ratio of the two is the median (see
+// time_runs_alone).
 constexpr int kQuietRounds = 3;
 constexpr int kQuietTimedFrames = 30;
 constexpr double kQuietFrameBudgetMs = 100.0;
-constexpr int kQuietJudgements = 3;
+constexpr int kQuietJudgements = 5;
 
 // Times every run in `runs` (indexed as `jobs`) that was judged from a frame. Must be called
 // with no other thread running (run_isolated forks). A round whose draw fails leaves the run's
