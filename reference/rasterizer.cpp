@@ -527,11 +527,12 @@ std::vector<PixelHit> Rasterizer::all_hits() const {
 std::size_t Rasterizer::take_rivals(std::span<const std::size_t> pixels) {
   std::size_t taken = 0;
   for (const std::size_t at : pixels) {
-    if (at >= hits_.size() || hits_.get(at).rival < 0) continue;
+    if (at >= hits_.size()) continue;
     PixelHit h = hits_.get(at);
+    if (h.rival < 0) continue;
     std::swap(h.triangle, h.rival);
     std::swap(h.depth, h.rival_depth);
-    hits_.at(0).set(at, h);
+    hits_.at(at).set(0, h);
     ++taken;
   }
   return taken;
