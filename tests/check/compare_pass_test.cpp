@@ -29,8 +29,11 @@ struct Models {
 };
 
 // The modelled image as a backend might draw it: its values, nudged by a deterministic pattern
-// (within bound mostly, beyond it at a few pixels), one NaN, and two coverage mismatches.
-runner::FrameResult frame_from(const reference::ReferenceImage& model, const reference::ReferenceImage& exact) {
+// (within bound mostly, beyond it at a few pixels), one NaN, and two coverage mismatches. The
+// pattern nudges red, or with `grey`, red, green and blue alike (so that a grey scene's three
+// channels stay alike in the frame, as a backend's are).
+runner::FrameResult frame_from(const reference::ReferenceImage& model, const reference::ReferenceImage& exact,
+                               bool grey = false) {
   runner::FrameResult f;
   f.width = model.width;
   f.height = model.height;
@@ -46,7 +49,8 @@ runner::FrameResult frame_from(const reference::ReferenceImage& model, const ref
         continue;
       }
       ++covered;
-      out[0] += static_cast<float>(((x * 7 + y * 13) % 11) - 5) * 1e-7F;
+      const float nudge = static_cast<float>(((x * 7 + y * 13) % 11) - 5) * 1e-7F;
+      for (int c = 0; c < (grey ? 3 : 1); ++c) out[c] += nudge;
       if (covered % 5000 == 0) out[1] += 0.05F;  // beyond any bound here
       if (covered == 7777) out[2] = std::nanf("");
       if (covered == 9999) out[3] = kCoverageSentinelAlpha;  // not drawn where it should be
@@ -86,8 +90,9 @@ void expect_same(const ErrorStats& a, const ErrorStats& b, const char* what) {
 }
 
 // `planted_beyond`: the frame's planted errors are beyond a finite bound somewhere (not where
-// every bound is infinite).
-void check_scene(const ChapterScene& c, const Models& m, unsigned threads, bool planted_beyond = true) {
+// every bound is infinite). `grey`: frame_from()'s.
+void check_scene(const ChapterScene& c, const Models& m, unsigned threads, bool planted_beyond = true,
+                 bool grey = false) {
   SCOPED_TRACE(c.scene.name + " on " + std::to_string(threads) + " threads, fragment " +
                std::string(reference::to_string(m.fragment)));
   reference::EvaluationOptions exact_options;
@@ -104,7 +109,7 @@ void check_scene(const ChapterScene& c, const Models& m, unsigned threads, bool 
   const auto bounds = reference::tolerance(c.scene, c.mesh, c.host, exact, tol);
   const auto vertex_bounds = reference::vertex_tolerance(c.scene, c.mesh, c.host, exact, tol);
   const bool per_fragment = c.scene.model.evaluation == scene::Evaluation::PerFragment;
-  const auto frame = frame_from(model, exact);
+  const auto frame = frame_from(model, exact, grey);
   const Comparison before = compare_frame(frame, exact, model, bounds, per_fragment, &vertex_bounds);
 
   reference::FrameReference fr;
@@ -166,6 +171,12 @@ void check_chapter_scenes() {
     check_scene(reference::testing::point_lighted_sphere(false), {PrecisionModel::Fp32, softpipe}, threads);
     check_scene(reference::testing::point_lighted_sphere(true), {PrecisionModel::Fp16, llvmpipe}, threads);
     check_scene(reference::testing::point_lighted_cube(true), {PrecisionModel::Fp32, softpipe}, threads);
+    // The white sphere under a grey light, its three colour channels alike in the frame too: the
+    // batches that judge red's figures for green and blue (judge_batch.inc), beside those that
+    // cannot (the planted green and blue errors).
+    for (bool per_fragment : {false, true})
+      check_scene(reference::testing::point_lighted_sphere(per_fragment), {PrecisionModel::Fp16, llvmpipe}, threads,
+                  true, true);
   }
   // Per fragment, the other branches of the batched stage: a directional light, no ambient term,
   // no clamp, the interpolated normal used as it is; in both fragment models.
