@@ -1,8 +1,11 @@
 #include "reference/frame_reference.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -66,6 +69,10 @@ enum class ColourRounding { Double, Float, FloatThenHalf };
 struct VertexColours {
   std::array<std::array<double, 3>, 4> exact{};
   std::array<std::array<double, 3>, 4> model{};  // the interpolation's operands, widened exactly
+  // Red, green and blue alike at every vertex, bit for bit, exact, modelled and bounded (a grey
+  // light on a white surface): their fragments' answers are then alike too, and a run computes
+  // red's and copies them.
+  bool alike = false;
 };
 
 // What a per-fragment program's batched fragments read of the program: its switches, and its
@@ -284,6 +291,18 @@ struct ModelStages final : FrameReference::Stages {
       }
     }
     bounds->gather(tri, t.bounded);
+    t.colours.alike = colours_alike(t.colours, t.bounded);
+  }
+
+  static bool colours_alike(const VertexColours& c, const detail::Propagation::TriangleVaryings& b) {
+    const auto same = [](double x, double y) { return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y); };
+    const auto alike = [&](double red, double green, double blue) { return same(red, green) && same(red, blue); };
+    for (std::size_t k = 0; k < 3; ++k)
+      if (!alike(c.exact[0][k], c.exact[1][k], c.exact[2][k]) || !alike(c.model[0][k], c.model[1][k], c.model[2][k]) ||
+          !alike(b.value[k][0], b.value[k][1], b.value[k][2]) || !alike(b.error[k][0], b.error[k][1], b.error[k][2]) ||
+          !alike(b.drawn[k][0], b.drawn[k][1], b.drawn[k][2]))
+        return false;
+    return true;
   }
 
   // The model's colour as the RGBA32F framebuffer stores it.

@@ -268,7 +268,7 @@ SHADECHECK_BATCH_INLINE void per_fragment_run_in(const PerFragmentProgram& p, co
     Batch exact[kComponents], error[kComponents];
     for (std::size_t j = 0; j < kComponents; ++j)
       exact[j] = (w.source[0] * v.exact[0][j] + w.source[1] * v.exact[1][j]) + w.source[2] * v.exact[2][j];
-    read_varyings(k, bounded, weights, w, cx, cy, kComponents, exact, error);
+    read_varyings(k, bounded, weights, w, cx, cy, Components<kComponents>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, exact, error);
     BoundedLanes bounded_in[kComponents], bounded_out[4];
     for (std::size_t j = 0; j < kComponents; ++j) bounded_in[j] = {exact[j], error[j], p.arithmetic};
     shade(p, bounded_light, bounded_in, bounded_out);

@@ -34,15 +34,21 @@ SHADECHECK_BATCH_INLINE BatchWeights batch_weights(const detail::TriangleWeights
   return w;
 }
 
-// Propagation::bound_at's reading of the first n varying components (factors(), then
+// The varying components a batch reads: every one, or (a per-vertex program's grey triangle)
+// v_Color's red and alpha alone.
+template <std::size_t N>
+using Components = std::array<std::size_t, N>;
+
+// Propagation::bound_at's reading of the varying components `which` (factors(), then
 // read_two()): the bound on each component's error as the fragment stage reads it. `exact` holds
 // the components as the exact evaluation interpolates them, in double. read_two()'s own sums of
 // the propagation's vertex values are these up to the sign of a zero (they start from +0), and
 // the bound reads them only through their magnitude.
+template <std::size_t N>
 SHADECHECK_BATCH_INLINE void read_varyings(const detail::Propagation::ReadAndStore& k,
                                            const detail::Propagation::TriangleVaryings& t,
                                            const detail::TriangleWeights& weights, const BatchWeights& w,
-                                           const Batch& cx, double cy, std::size_t n, const Batch* exact,
+                                           const Batch& cx, double cy, const Components<N>& which, const Batch* exact,
                                            Batch* error_out) {
   // factors(): the lambda_i are the weights' (a_i, b_i, c_i), q_i = 1/w_i.
   Batch d = splat(0.0), fsum = splat(0.0);
@@ -57,7 +63,7 @@ SHADECHECK_BATCH_INLINE void read_varyings(const detail::Propagation::ReadAndSto
   const Batch source_abs[3] = {abs(w.source[0]), abs(w.source[1]), abs(w.source[2])};
   const bool arithmetic_on = k.interpolation_u > 0.0, clipped = t.tri->clipped;
   const Batch infinity = splat(std::numeric_limits<double>::infinity());
-  for (std::size_t j = 0; j < n; ++j) {
+  for (const std::size_t j : which) {
     const Batch magnitude_of_value = abs(exact[j]);
     const Batch propagated = (source_abs[0] * t.error[0][j] + source_abs[1] * t.error[1][j]) +
                              source_abs[2] * t.error[2][j];
@@ -80,19 +86,25 @@ SHADECHECK_BATCH_INLINE void read_varyings(const detail::Propagation::ReadAndSto
 }
 
 // Propagation::bound_at for these fragments of a per-vertex program: v_Color read, then stored.
+template <std::size_t N>
 SHADECHECK_BATCH_INLINE void colour_bounds(const detail::Propagation::ReadAndStore& k,
                                            const detail::Propagation::TriangleVaryings& t,
                                            const detail::TriangleWeights& weights, const BatchWeights& w,
-                                           const Batch& cx, double cy, const Batch* exact, Batch* out) {
+                                           const Batch& cx, double cy, const Components<N>& channels,
+                                           const Batch* exact, Batch* out) {
   Batch error[4];
-  read_varyings(k, t, weights, w, cx, cy, 4, exact, error);
-  for (std::size_t j = 0; j < 4; ++j) out[j] = error[j] + k.framebuffer_u * (abs(exact[j]) + error[j]);
+  read_varyings(k, t, weights, w, cx, cy, channels, exact, error);
+  for (const std::size_t j : channels) out[j] = error[j] + k.framebuffer_u * (abs(exact[j]) + error[j]);
 }
 
-// A run of fragments of one triangle, x in [x0, x1) of row y.
-void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours& colours, ColourRounding rounding,
-                    const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
-                    int x0, int x1, RowAnswers& out) {
+// A run of fragments of one triangle, x in [x0, x1) of row y, its colour's channels `channels`;
+// those left out are red's (a grey triangle: see VertexColours::alike).
+template <std::size_t N>
+SHADECHECK_BATCH_INLINE void per_vertex_run_in(const Components<N>& channels, const detail::TriangleWeights& weights,
+                                               const VertexColours& colours, ColourRounding rounding,
+                                               const detail::Propagation& bounds,
+                                               const detail::Propagation::TriangleVaryings& bounded, int y, int x0,
+                                               int x1, RowAnswers& out) {
   const double cy = y + 0.5;
   const detail::Propagation::ReadAndStore k = bounds.read_and_store();
   for (int x = x0; x < x1; x += kBatch) {
@@ -100,29 +112,45 @@ void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours&
     const BatchWeights w = batch_weights(weights, cx, cy);
     const auto& b = w.source;
     const BatchFloat b0 = to_floats(b[0]), b1 = to_floats(b[1]), b2 = to_floats(b[2]);
-    Batch exact[4], bound[4];
-    for (std::size_t c = 0; c < 4; ++c) {
+    Batch exact[4], bound[4], modeled[4];
+    for (const std::size_t c : channels) {
       const auto& e = colours.exact[c];
       exact[c] = (b[0] * e[0] + b[1] * e[1]) + b[2] * e[2];
     }
-    colour_bounds(k, bounded, weights, w, cx, cy, exact, bound);
-    const auto at = static_cast<std::size_t>(x);
-    for (std::size_t c = 0; c < 4; ++c) {
-      store_batch(out.exact(c) + at, exact[c]);
+    colour_bounds(k, bounded, weights, w, cx, cy, channels, exact, bound);
+    for (const std::size_t c : channels) {
       const auto& v = colours.model[c];
-      Batch modeled;
       if (rounding == ColourRounding::Double) {
-        modeled = (b[0] * v[0] + b[1] * v[1]) + b[2] * v[2];
+        modeled[c] = (b[0] * v[0] + b[1] * v[1]) + b[2] * v[2];
       } else {
         const auto f = [](double operand) { return static_cast<float>(operand); };
         BatchFloat m = (b0 * f(v[0]) + b1 * f(v[1])) + b2 * f(v[2]);
         if (rounding == ColourRounding::FloatThenHalf) m = round_half(m);
-        modeled = to_doubles(m);
+        modeled[c] = to_doubles(m);
       }
-      store_batch(out.modeled(c) + at, modeled);
+    }
+    if constexpr (N < 4)
+      for (const std::size_t c : {1, 2}) {
+        exact[c] = exact[0];
+        bound[c] = bound[0];
+        modeled[c] = modeled[0];
+      }
+    const auto at = static_cast<std::size_t>(x);
+    for (std::size_t c = 0; c < 4; ++c) {
+      store_batch(out.exact(c) + at, exact[c]);
+      store_batch(out.modeled(c) + at, modeled[c]);
       store_batch(out.bound(c) + at, bound[c]);
     }
   }
+}
+
+void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours& colours, ColourRounding rounding,
+                    const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
+                    int x0, int x1, RowAnswers& out) {
+  if (colours.alike)
+    per_vertex_run_in(Components<2>{0, 3}, weights, colours, rounding, bounds, bounded, y, x0, x1, out);
+  else
+    per_vertex_run_in(Components<4>{0, 1, 2, 3}, weights, colours, rounding, bounds, bounded, y, x0, x1, out);
 }
 
 // NOLINTEND(misc-definitions-in-headers)
