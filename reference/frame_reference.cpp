@@ -85,12 +85,16 @@ struct PerFragmentProgram {
   ColourRounding model_kind = ColourRounding::Double;
   LightValues exact, model, bounded_error;  // the bounded uniforms' values are the exact ones
   const ArithmeticBounds* arithmetic = nullptr;  // the bounded uniforms' and varyings'
+  // The light's colour and ambient colour grey in every model, bit for bit: with a grey
+  // triangle (FragmentVertices::colours_alike), green and blue are red.
+  bool light_grey = false;
 };
 // ... and of a triangle: its source vertices' varyings (v_Color, v_Position, v_Normal), exact and
 // as the model interpolates them (in I, widened exactly).
 struct FragmentVertices {
   static constexpr std::size_t kComponents = 10;
   double exact[3][kComponents]{}, model[3][kComponents]{};
+  bool colours_alike = false;  // VertexColours::alike
 };
 
 // The batched fragments, once per instruction set (batch.h).
@@ -160,6 +164,9 @@ struct ModelStages final : FrameReference::Stages {
     const auto& b = bounds->fragment_program().light;
     batched.bounded_error = light_values<BoundedValue>(b, [](const BoundedValue& x) { return x.error(); });
     batched.arithmetic = bounds->fragment_arithmetic();
+    batched.light_grey = true;
+    for (const LightValues* v : {&batched.exact, &batched.model, &batched.bounded_error})
+      batched.light_grey = batched.light_grey && grey(v->color) && grey(v->ambient);
   }
 
   void row(const Rasterizer& raster, int y, RowAnswers& out) const override {
@@ -291,12 +298,17 @@ struct ModelStages final : FrameReference::Stages {
       }
     }
     bounds->gather(tri, t.bounded);
-    t.colours.alike = colours_alike(t.colours, t.bounded);
+    t.colours.alike = t.vertices.colours_alike = colours_alike(t.colours, t.bounded);
   }
 
+  static bool same_bits(double x, double y) { return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y); }
+  static bool grey(const double* rgb) { return same_bits(rgb[0], rgb[1]) && same_bits(rgb[0], rgb[2]); }
+
   static bool colours_alike(const VertexColours& c, const detail::Propagation::TriangleVaryings& b) {
-    const auto same = [](double x, double y) { return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y); };
-    const auto alike = [&](double red, double green, double blue) { return same(red, green) && same(red, blue); };
+    const auto alike = [](double red, double green, double blue) {
+      const double rgb[3] = {red, green, blue};
+      return grey(rgb);
+    };
     for (std::size_t k = 0; k < 3; ++k)
       if (!alike(c.exact[0][k], c.exact[1][k], c.exact[2][k]) || !alike(c.model[0][k], c.model[1][k], c.model[2][k]) ||
           !alike(b.value[k][0], b.value[k][1], b.value[k][2]) || !alike(b.error[k][0], b.error[k][1], b.error[k][2]) ||
