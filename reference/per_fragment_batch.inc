@@ -173,6 +173,10 @@ SHADECHECK_BATCH_INLINE BoundedLanes dot(const Lanes3<BoundedLanes>& a, const La
   return {value, e, arithmetic};
 }
 template <class T>
+SHADECHECK_BATCH_INLINE const T& part(const Lanes3<T>& v, std::size_t c) {
+  return c == 0 ? v.x : c == 1 ? v.y : v.z;
+}
+template <class T>
 SHADECHECK_BATCH_INLINE Lanes3<T> normalize(const Lanes3<T>& v) {
   return v * inversesqrt(dot(v, v));
 }
@@ -185,26 +189,21 @@ struct LightLanes {
 
 // fragment_stage() of a per-fragment program: normalize the interpolated normal, then
 // surface_color() (lighting.h) in the model's order of operations.
-// Grey: the light's colours and in[0..2] grey, so that green and blue are red's.
-template <bool Grey, class T>
+// Sharing: what the light's colours and in[0..2] share (per_fragment_run_in).
+template <ColourSharing Sharing, class T>
 SHADECHECK_BATCH_INLINE void shade(const PerFragmentProgram& p, const LightLanes<T>& light, const T* in, T* out) {
-  const Lanes3<T> rgb{in[0], in[1], in[2]};
   const Lanes3<T> position{in[4], in[5], in[6]};
   Lanes3<T> normal{in[7], in[8], in[9]};
   if (p.normalize_normal) normal = normalize(normal);
   const Lanes3<T> l = p.point_light ? normalize(light.position - position) : light.direction;
   const T n_dot_l = p.clamp_cosine ? gl_max(dot(l, normal), T::constant(0.0)) : dot(l, normal);
-  if constexpr (Grey) {
-    T red = light.color.x * rgb.x * n_dot_l;
-    if (p.has_ambient) red = red + light.ambient.x * rgb.x;
-    out[0] = out[1] = out[2] = red;
-  } else {
-    Lanes3<T> color = light.color * rgb * n_dot_l;
-    if (p.has_ambient) color = color + light.ambient * rgb;
-    out[0] = color.x;
-    out[1] = color.y;
-    out[2] = color.z;
+  // Lanes3's operations channel by channel, the shared channels left out.
+  for (const std::size_t c : shared_components<Sharing, 0>()) {
+    if (c == 3) continue;
+    out[c] = part(light.color, c) * in[c] * n_dot_l;
+    if (p.has_ambient) out[c] = out[c] + part(light.ambient, c) * in[c];
   }
+  share_colour<Sharing>(out);
   out[3] = in[3];
 }
 
@@ -245,9 +244,10 @@ SHADECHECK_BATCH_INLINE void model_inputs(const BatchWeights& w, const FragmentV
   }
 }
 
-// A run of fragments of one triangle, x in [x0, x1) of row y, the model in T. Grey: the light
-// and the triangle's v_Color grey, so that green and blue are read and lit as red is (the same
-// operations on the same bits): they are not read, and the stage computes red alone.
+// A run of fragments of one triangle, x in [x0, x1) of row y, the model in T. Sharing: what the
+// light's colours and the triangle's v_Color share. A channel that is another's bit for bit is
+// read and lit as that one is (the same operations on the same bits), so it is not read, and the
+// stage computes the other alone.
 //
 // The exact answer is the bound's own value. BoundedLanes computes its values with the exact
 // model's operations, and here it reads the exact evaluation's inputs (the varyings interpolated
@@ -256,7 +256,7 @@ SHADECHECK_BATCH_INLINE void model_inputs(const BatchWeights& w, const FragmentV
 // propagation's own values (read_two()'s sums, the bounded uniforms) are these up to the sign of
 // a zero (its sums start from +0; tests/reference/tolerance_test.cpp holds them to the exact
 // evaluation's).
-template <class T, bool Grey>
+template <class T, ColourSharing Sharing>
 SHADECHECK_BATCH_INLINE void per_fragment_run_in(const PerFragmentProgram& p, const detail::TriangleWeights& weights,
                                                  const FragmentVertices& v, const detail::Propagation& bounds,
                                                  const detail::Propagation::TriangleVaryings& bounded, int y, int x0,
@@ -266,10 +266,7 @@ SHADECHECK_BATCH_INLINE void per_fragment_run_in(const PerFragmentProgram& p, co
   const LightLanes<T> model_light = light_lanes<T>(p.model);
   const LightLanes<BoundedLanes> bounded_light = bounded_light_lanes(p.exact, p.bounded_error, p.arithmetic);
   constexpr std::size_t kComponents = FragmentVertices::kComponents;
-  constexpr auto read = [] {
-    if constexpr (Grey) return Components<kComponents - 2>{0, 3, 4, 5, 6, 7, 8, 9};
-    else return Components<kComponents>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9};
-  }();
+  constexpr auto read = shared_components<Sharing, kComponents - 4>();
   for (int x = x0; x < x1; x += kBatch) {
     const Batch cx = centres(x);
     const BatchWeights w = batch_weights(weights, cx, cy);
@@ -277,21 +274,19 @@ SHADECHECK_BATCH_INLINE void per_fragment_run_in(const PerFragmentProgram& p, co
     // The model: the varyings as it interpolates and reads them, then the stage.
     T model_in[kComponents], model_out[4];
     model_inputs(w, v, read, model_in);
-    if constexpr (Grey) model_in[1] = model_in[2] = model_in[0];
-    shade<Grey>(p, model_light, model_in, model_out);
+    share_colour<Sharing>(model_in);
+    shade<Sharing>(p, model_light, model_in, model_out);
     // Exact and bounded: the varyings interpolated in double, with the bounds read_two() gives
     // them; then the stage, then the store.
     Batch exact[kComponents], error[kComponents];
     for (const std::size_t j : read)
       exact[j] = (w.source[0] * v.exact[0][j] + w.source[1] * v.exact[1][j]) + w.source[2] * v.exact[2][j];
     read_varyings(k, bounded, weights, w, cx, cy, read, exact, error);
-    if constexpr (Grey) {
-      exact[1] = exact[2] = exact[0];
-      error[1] = error[2] = error[0];
-    }
+    share_colour<Sharing>(exact);
+    share_colour<Sharing>(error);
     BoundedLanes bounded_in[kComponents], bounded_out[4];
     for (std::size_t j = 0; j < kComponents; ++j) bounded_in[j] = {exact[j], error[j], p.arithmetic};
-    shade<Grey>(p, bounded_light, bounded_in, bounded_out);
+    shade<Sharing>(p, bounded_light, bounded_in, bounded_out);
     for (std::size_t c = 0; c < 4; ++c) {
       store_batch(out.exact(c) + at, bounded_out[c].v);
       store_batch(out.modeled(c) + at, model_out[c].value());  // RGBA32F holds each exactly
@@ -304,8 +299,17 @@ void per_fragment_run(const PerFragmentProgram& p, const detail::TriangleWeights
                       const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
                       int x0, int x1, RowAnswers& out) {
   const auto run = [&]<class T>(T) {
-    if (p.light_grey && v.colours_alike) per_fragment_run_in<T, true>(p, weights, v, bounds, bounded, y, x0, x1, out);
-    else per_fragment_run_in<T, false>(p, weights, v, bounds, bounded, y, x0, x1, out);
+    switch (std::min(p.light_sharing, v.sharing)) {  // what both share
+      case ColourSharing::None:
+        per_fragment_run_in<T, ColourSharing::None>(p, weights, v, bounds, bounded, y, x0, x1, out);
+        break;
+      case ColourSharing::BlueIsGreen:
+        per_fragment_run_in<T, ColourSharing::BlueIsGreen>(p, weights, v, bounds, bounded, y, x0, x1, out);
+        break;
+      case ColourSharing::Grey:
+        per_fragment_run_in<T, ColourSharing::Grey>(p, weights, v, bounds, bounded, y, x0, x1, out);
+        break;
+    }
   };
   switch (p.model_kind) {
     case ColourRounding::Double: run(ExactLanes{}); break;

@@ -34,10 +34,30 @@ SHADECHECK_BATCH_INLINE BatchWeights batch_weights(const detail::TriangleWeights
   return w;
 }
 
-// The varying components a batch reads: every one, or (a per-vertex program's grey triangle)
-// v_Color's red and alpha alone.
+// The varying components a batch reads: every one, or, where v_Color's channels are shared
+// (ColourSharing), not those that are another's.
 template <std::size_t N>
 using Components = std::array<std::size_t, N>;
+
+// v_Color's channels a batch reads under `sharing`, the first `rest` components after it too.
+template <ColourSharing Sharing, std::size_t Rest>
+constexpr auto shared_components() {
+  constexpr std::size_t kColour = Sharing == ColourSharing::Grey ? 2 : Sharing == ColourSharing::BlueIsGreen ? 3 : 4;
+  Components<kColour + Rest> which{};
+  std::size_t n = 0;
+  for (std::size_t j = 0; j < 4 + Rest; ++j) {
+    if (j == 2 && Sharing != ColourSharing::None) continue;
+    if (j == 1 && Sharing == ColourSharing::Grey) continue;
+    which[n++] = j;
+  }
+  return which;
+}
+// The channels left out, from those read: green and blue are red's, or blue is green's.
+template <ColourSharing Sharing, class T>
+SHADECHECK_BATCH_INLINE void share_colour(T* channel) {
+  if constexpr (Sharing == ColourSharing::Grey) channel[1] = channel[2] = channel[0];
+  else if constexpr (Sharing == ColourSharing::BlueIsGreen) channel[2] = channel[1];
+}
 
 // Propagation::bound_at's reading of the varying components `which` (factors(), then
 // read_two()): the bound on each component's error as the fragment stage reads it. `exact` holds
@@ -97,16 +117,17 @@ SHADECHECK_BATCH_INLINE void colour_bounds(const detail::Propagation::ReadAndSto
   for (const std::size_t j : channels) out[j] = error[j] + k.framebuffer_u * (abs(exact[j]) + error[j]);
 }
 
-// A run of fragments of one triangle, x in [x0, x1) of row y, its colour's channels `channels`;
-// those left out are red's (a grey triangle: see VertexColours::alike).
-template <std::size_t N>
-SHADECHECK_BATCH_INLINE void per_vertex_run_in(const Components<N>& channels, const detail::TriangleWeights& weights,
+// A run of fragments of one triangle, x in [x0, x1) of row y, its colour's channels shared as
+// VertexColours::sharing says.
+template <ColourSharing Sharing>
+SHADECHECK_BATCH_INLINE void per_vertex_run_in(const detail::TriangleWeights& weights,
                                                const VertexColours& colours, ColourRounding rounding,
                                                const detail::Propagation& bounds,
                                                const detail::Propagation::TriangleVaryings& bounded, int y, int x0,
                                                int x1, RowAnswers& out) {
   const double cy = y + 0.5;
   const detail::Propagation::ReadAndStore k = bounds.read_and_store();
+  constexpr auto channels = shared_components<Sharing, 0>();
   for (int x = x0; x < x1; x += kBatch) {
     const Batch cx = centres(x);
     const BatchWeights w = batch_weights(weights, cx, cy);
@@ -129,12 +150,9 @@ SHADECHECK_BATCH_INLINE void per_vertex_run_in(const Components<N>& channels, co
         modeled[c] = to_doubles(m);
       }
     }
-    if constexpr (N < 4)
-      for (const std::size_t c : {1, 2}) {
-        exact[c] = exact[0];
-        bound[c] = bound[0];
-        modeled[c] = modeled[0];
-      }
+    share_colour<Sharing>(exact);
+    share_colour<Sharing>(bound);
+    share_colour<Sharing>(modeled);
     const auto at = static_cast<std::size_t>(x);
     for (std::size_t c = 0; c < 4; ++c) {
       store_batch(out.exact(c) + at, exact[c]);
@@ -147,10 +165,17 @@ SHADECHECK_BATCH_INLINE void per_vertex_run_in(const Components<N>& channels, co
 void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours& colours, ColourRounding rounding,
                     const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
                     int x0, int x1, RowAnswers& out) {
-  if (colours.alike)
-    per_vertex_run_in(Components<2>{0, 3}, weights, colours, rounding, bounds, bounded, y, x0, x1, out);
-  else
-    per_vertex_run_in(Components<4>{0, 1, 2, 3}, weights, colours, rounding, bounds, bounded, y, x0, x1, out);
+  switch (colours.sharing) {
+    case ColourSharing::None:
+      per_vertex_run_in<ColourSharing::None>(weights, colours, rounding, bounds, bounded, y, x0, x1, out);
+      break;
+    case ColourSharing::BlueIsGreen:
+      per_vertex_run_in<ColourSharing::BlueIsGreen>(weights, colours, rounding, bounds, bounded, y, x0, x1, out);
+      break;
+    case ColourSharing::Grey:
+      per_vertex_run_in<ColourSharing::Grey>(weights, colours, rounding, bounds, bounded, y, x0, x1, out);
+      break;
+  }
 }
 
 // NOLINTEND(misc-definitions-in-headers)
