@@ -42,11 +42,46 @@ SHADECHECK_BATCH_INLINE BatchFloat sqrt_lanes(const BatchFloat& x) {
   return r;
 }
 
+// Sixteen floats as two batches' halves, and back.
+using Ints16 = std::int32_t __attribute__((vector_size(64), aligned(4)));
+SHADECHECK_BATCH_INLINE Floats16 join(const BatchFloat& low, const BatchFloat& high) {
+  return __builtin_shufflevector(low, high, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+}
+SHADECHECK_BATCH_INLINE BatchFloat half_of(const Floats16& v, int h) {
+  return h == 0 ? __builtin_shufflevector(v, v, 0, 1, 2, 3, 4, 5, 6, 7)
+                : __builtin_shufflevector(v, v, 8, 9, 10, 11, 12, 13, 14, 15);
+}
+SHADECHECK_BATCH_INLINE Floats16 sqrt_lanes(const Floats16& x) {
+#if SHADECHECK_BATCH_AVX512
+  return std::bit_cast<Floats16>(_mm512_maskz_sqrt_ps(0xFFFF, std::bit_cast<__m512>(x)));
+#else
+  return join(sqrt_lanes(half_of(x, 0)), sqrt_lanes(half_of(x, 1)));
+#endif
+}
+// round_half() of sixteen floats (batch_ops.inc's, the same tests).
+SHADECHECK_BATCH_INLINE Floats16 round_half(const Floats16& x) {
+#if SHADECHECK_BATCH_AVX512
+  const __m512 converted = _mm512_maskz_cvtph_ps(
+      0xFFFF, _mm512_maskz_cvtps_ph(0xFFFF, std::bit_cast<__m512>(x), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
+  const Ints16 bits = std::bit_cast<Ints16>(x);
+  const Floats16 magnitude = std::bit_cast<Floats16>(bits & std::numeric_limits<std::int32_t>::max());
+  const Floats16 sign = std::bit_cast<Floats16>(bits & std::numeric_limits<std::int32_t>::min());
+  return magnitude < 0x1.ffep-15F ? sign : std::bit_cast<Floats16>(converted);  // copysign(0, x)
+#else
+  return join(round_half(half_of(x, 0)), round_half(half_of(x, 1)));
+#endif
+}
+
+// The models' number types. kBatches: how many batches one value holds side by side. The float
+// models hold two, sixteen fragments in one register: their arithmetic's latency (the fp16
+// model's roundings, one after every operation, above all) is then spent once for both.
+
 // double: the exact model.
 struct ExactLanes {
+  static constexpr int kBatches = 1;
   Batch v;
   static ExactLanes constant(double x) { return {splat(x)}; }
-  Batch value() const { return v; }
+  SHADECHECK_BATCH_INLINE Batch value(int) const { return v; }
 };
 SHADECHECK_BATCH_INLINE ExactLanes operator+(const ExactLanes& a, const ExactLanes& b) { return {a.v + b.v}; }
 SHADECHECK_BATCH_INLINE ExactLanes operator-(const ExactLanes& a, const ExactLanes& b) { return {a.v - b.v}; }
@@ -56,9 +91,10 @@ SHADECHECK_BATCH_INLINE ExactLanes inversesqrt(const ExactLanes& x) { return {1.
 
 // float: highp (Fp32).
 struct FloatLanes {
-  BatchFloat v;
-  static FloatLanes constant(double x) { return {BatchFloat{} + static_cast<float>(x)}; }
-  Batch value() const { return to_doubles(v); }
+  static constexpr int kBatches = 2;
+  Floats16 v;
+  SHADECHECK_BATCH_INLINE static FloatLanes constant(double x) { return {Floats16{} + static_cast<float>(x)}; }
+  SHADECHECK_BATCH_INLINE Batch value(int h) const { return to_doubles(half_of(v, h)); }
 };
 SHADECHECK_BATCH_INLINE FloatLanes operator+(const FloatLanes& a, const FloatLanes& b) { return {a.v + b.v}; }
 SHADECHECK_BATCH_INLINE FloatLanes operator-(const FloatLanes& a, const FloatLanes& b) { return {a.v - b.v}; }
@@ -75,9 +111,10 @@ SHADECHECK_BATCH_INLINE FloatLanes inversesqrt(const FloatLanes& x) { return {1.
 // subnormals) 1/sqrt in float, then rounded, gives Half's 1/sqrt in double, then rounded:
 // tests/reference/half_round_test.cpp holds all of them.
 struct HalfLanes {
-  BatchFloat v;
-  static HalfLanes constant(double x) { return {to_floats(round_half(splat(x)))}; }
-  Batch value() const { return to_doubles(v); }
+  static constexpr int kBatches = 2;
+  Floats16 v;
+  SHADECHECK_BATCH_INLINE static HalfLanes constant(double x) { return {Floats16{} + to_floats(round_half(splat(x)))[0]}; }
+  SHADECHECK_BATCH_INLINE Batch value(int h) const { return to_doubles(half_of(v, h)); }
 };
 SHADECHECK_BATCH_INLINE HalfLanes operator+(const HalfLanes& a, const HalfLanes& b) { return {round_half(a.v + b.v)}; }
 SHADECHECK_BATCH_INLINE HalfLanes operator-(const HalfLanes& a, const HalfLanes& b) { return {round_half(a.v - b.v)}; }
@@ -224,20 +261,20 @@ SHADECHECK_BATCH_INLINE LightLanes<BoundedLanes> bounded_light_lanes(const Light
           v3(value.ambient, error.ambient)};
 }
 
-// The interpolated varyings as the model reads them: in I (float, or double for the Exact
-// model), then in the model's type.
-// Only the components `which`.
+// The interpolated varyings `which` as the model reads them: in I (float, or double for the
+// Exact model), then in the model's type; w holds T::kBatches batches' weights.
 template <class T, std::size_t N>
-SHADECHECK_BATCH_INLINE void model_inputs(const BatchWeights& w, const FragmentVertices& v, const Components<N>& which,
+SHADECHECK_BATCH_INLINE void model_inputs(const BatchWeights* w, const FragmentVertices& v, const Components<N>& which,
                                           T* in) {
   if constexpr (std::is_same_v<T, ExactLanes>) {
     for (const std::size_t j : which)
-      in[j] = {(w.source[0] * v.model[0][j] + w.source[1] * v.model[1][j]) + w.source[2] * v.model[2][j]};
+      in[j] = {(w[0].source[0] * v.model[0][j] + w[0].source[1] * v.model[1][j]) + w[0].source[2] * v.model[2][j]};
   } else {
-    const BatchFloat b0 = to_floats(w.source[0]), b1 = to_floats(w.source[1]), b2 = to_floats(w.source[2]);
+    Floats16 b[3];
+    for (std::size_t k = 0; k < 3; ++k) b[k] = join(to_floats(w[0].source[k]), to_floats(w[1].source[k]));
     for (const std::size_t j : which) {
       const auto f = [](double operand) { return static_cast<float>(operand); };
-      const BatchFloat r = (b0 * f(v.model[0][j]) + b1 * f(v.model[1][j])) + b2 * f(v.model[2][j]);
+      const Floats16 r = (b[0] * f(v.model[0][j]) + b[1] * f(v.model[1][j])) + b[2] * f(v.model[2][j]);
       if constexpr (std::is_same_v<T, FloatLanes>) in[j] = {r};
       else in[j] = {round_half(r)};
     }
@@ -267,30 +304,39 @@ SHADECHECK_BATCH_INLINE void per_fragment_run_in(const PerFragmentProgram& p, co
   const LightLanes<BoundedLanes> bounded_light = bounded_light_lanes(p.exact, p.bounded_error, p.arithmetic);
   constexpr std::size_t kComponents = FragmentVertices::kComponents;
   constexpr auto read = shared_components<Sharing, kComponents - 4>();
-  for (int x = x0; x < x1; x += kBatch) {
-    const Batch cx = centres(x);
-    const BatchWeights w = batch_weights(weights, cx, cy);
-    const auto at = static_cast<std::size_t>(x);
-    // The model: the varyings as it interpolates and reads them, then the stage.
+  constexpr int kBatches = T::kBatches;
+  for (int x = x0; x < x1; x += kBatch * kBatches) {
+    // The model: the varyings as it interpolates and reads them, then the stage, for kBatches
+    // batches at once (a second one past the run's end is computed and left).
+    Batch cx[kBatches];
+    BatchWeights w[kBatches];
+    for (int h = 0; h < kBatches; ++h) {
+      cx[h] = centres(x + kBatch * h);
+      w[h] = batch_weights(weights, cx[h], cy);
+    }
     T model_in[kComponents], model_out[4];
     model_inputs(w, v, read, model_in);
     share_colour<Sharing>(model_in);
     shade<Sharing>(p, model_light, model_in, model_out);
-    // Exact and bounded: the varyings interpolated in double, with the bounds read_two() gives
-    // them; then the stage, then the store.
-    Batch exact[kComponents], error[kComponents];
-    for (const std::size_t j : read)
-      exact[j] = (w.source[0] * v.exact[0][j] + w.source[1] * v.exact[1][j]) + w.source[2] * v.exact[2][j];
-    read_varyings(k, bounded, weights, w, cx, cy, read, exact, error);
-    share_colour<Sharing>(exact);
-    share_colour<Sharing>(error);
-    BoundedLanes bounded_in[kComponents], bounded_out[4];
-    for (std::size_t j = 0; j < kComponents; ++j) bounded_in[j] = {exact[j], error[j], p.arithmetic};
-    shade<Sharing>(p, bounded_light, bounded_in, bounded_out);
-    for (std::size_t c = 0; c < 4; ++c) {
-      store_batch(out.exact(c) + at, bounded_out[c].v);
-      store_batch(out.modeled(c) + at, model_out[c].value());  // RGBA32F holds each exactly
-      store_batch(out.bound(c) + at, bounded_out[c].e + k.framebuffer_u * bounded_out[c].magnitude());
+    for (int h = 0; h < kBatches && x + kBatch * h < x1; ++h) {
+      // Exact and bounded: the varyings interpolated in double, with the bounds read_two() gives
+      // them; then the stage, then the store.
+      const BatchWeights& wh = w[h];
+      Batch exact[kComponents], error[kComponents];
+      for (const std::size_t j : read)
+        exact[j] = (wh.source[0] * v.exact[0][j] + wh.source[1] * v.exact[1][j]) + wh.source[2] * v.exact[2][j];
+      read_varyings(k, bounded, weights, wh, cx[h], cy, read, exact, error);
+      share_colour<Sharing>(exact);
+      share_colour<Sharing>(error);
+      BoundedLanes bounded_in[kComponents], bounded_out[4];
+      for (std::size_t j = 0; j < kComponents; ++j) bounded_in[j] = {exact[j], error[j], p.arithmetic};
+      shade<Sharing>(p, bounded_light, bounded_in, bounded_out);
+      const auto at = static_cast<std::size_t>(x + kBatch * h);
+      for (std::size_t c = 0; c < 4; ++c) {
+        store_batch(out.exact(c) + at, bounded_out[c].v);
+        store_batch(out.modeled(c) + at, model_out[c].value(h));  // RGBA32F holds each exactly
+        store_batch(out.bound(c) + at, bounded_out[c].e + k.framebuffer_u * bounded_out[c].magnitude());
+      }
     }
   }
 }
