@@ -169,8 +169,7 @@ void HitPlanes::clear(std::size_t first, std::size_t end) {
   std::fill_n(triangle_.begin() + f, n, c.triangle);
   std::fill_n(rival_.begin() + f, n, c.rival);
   std::fill_n(depth_.begin() + f, n, c.depth);
-  std::fill_n(rival_depth_.begin() + f, n, c.rival_depth);
-  std::fill_n(fragments_.begin() + f, n, c.fragments);
+  std::fill_n(fragments_.begin() + f, n, c.fragments);  // (not rival_depth_: see get())
   std::fill_n(flags_.begin() + f, n, c.flags);
 }
 

@@ -126,7 +126,7 @@ class HitPlanes {
     double* rival_depth;
     std::uint16_t* fragments;
     std::uint8_t* flags;
-    PixelHit get(std::size_t i) const { return {triangle[i], rival[i], depth[i], rival_depth[i], fragments[i], flags[i]}; }
+    PixelHit get(std::size_t i) const { return hit(triangle, rival, depth, rival_depth, fragments, flags, i); }
     void set(std::size_t i, const PixelHit& h) const;
   };
 
@@ -137,10 +137,21 @@ class HitPlanes {
     return {triangle_.data() + first, rival_.data() + first, depth_.data() + first,
             rival_depth_.data() + first, fragments_.data() + first, flags_.data() + first};
   }
-  PixelHit get(std::size_t i) const { return {triangle_[i], rival_[i], depth_[i], rival_depth_[i], fragments_[i], flags_[i]}; }
+  PixelHit get(std::size_t i) const {
+    return hit(triangle_.data(), rival_.data(), depth_.data(), rival_depth_.data(), fragments_.data(), flags_.data(), i);
+  }
   const std::int32_t* triangles() const { return triangle_.data(); }
 
  private:
+  // A rival's depth is read only where there is a rival (test_fragment()), so the clear leaves
+  // that plane as it was, and a pixel without a rival reads the clear's 1.0.
+  static PixelHit hit(const std::int32_t* triangle, const std::int32_t* rival, const double* depth,
+                      const double* rival_depth, const std::uint16_t* fragments, const std::uint8_t* flags,
+                      std::size_t i) {
+    return {triangle[i], rival[i], depth[i], rival[i] >= 0 ? rival_depth[i] : PixelHit{}.rival_depth, fragments[i],
+            flags[i]};
+  }
+
   std::vector<std::int32_t> triangle_, rival_;
   std::vector<double> depth_, rival_depth_;
   std::vector<std::uint16_t> fragments_;
