@@ -45,6 +45,7 @@ namespace detail {
 // then x, then channel), so that merged ties go where a single sequential scan would put them.
 struct PassTallies {
   std::size_t compared = 0, mismatches = 0;
+  std::size_t batched = 0;  // values judged in batches, not yet in the builders' counts
   std::array<double, 4> signed_sum{};
   Batch signed_lanes[4]{}, max_bound_lanes[4]{};  // the batches' parts, folded in by run()
   double worst_ratio = -1.0;
@@ -213,8 +214,12 @@ struct Pass {
       take_sums(share, sums[static_cast<std::size_t>(block)]);
     }
     detail::finish_streams();  // the report's images, before the share ends
-    // The batches' lanes into the figures (their sums are the blocks').
-    for (StatsBuilder* b : {&share.vs_exact, &share.vs_model, &share.model_exact}) b->flush_lanes();
+    // The batches' lanes and counts into the figures (their sums are the blocks').
+    for (StatsBuilder* b : {&share.vs_exact, &share.vs_model, &share.model_exact}) {
+      b->flush_lanes();
+      b->count_values(share.batched, 0, 0);
+    }
+    share.batched = 0;
     for (std::size_t c = 0; c < 4; ++c)
       for (int i = 0; i < kBatch; ++i) {
         const double b = share.max_bound_lanes[c][i];

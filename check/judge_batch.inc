@@ -174,9 +174,14 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
     worst_may_change |= ratio > worst;
   }
   s.compared += static_cast<std::size_t>(kBatch);
-  s.vs_exact.count_values(static_cast<std::size_t>(kBatch), count(over), count(unbounded));
-  s.vs_model.count_values(static_cast<std::size_t>(kBatch), count(model_over), count(model_unbounded));
-  s.model_exact.count_values(static_cast<std::size_t>(kBatch), count(drift_over), count(drift_unbounded));
+  // The builders' counts of values grow by the batches' values at the end of the pass
+  // (PassTallies::batched); here only the rare value beyond its bound or without one is counted.
+  s.batched += static_cast<std::size_t>(kBatch);
+  if (any(over | unbounded | model_over | model_unbounded | drift_over | drift_unbounded)) {
+    s.vs_exact.count_values(0, count(over), count(unbounded));
+    s.vs_model.count_values(0, count(model_over), count(model_unbounded));
+    s.model_exact.count_values(0, count(drift_over), count(drift_unbounded));
+  }
   // std::max({x, y, z, w}) per pixel, then the rare pixel that is the largest so far.
   Batch largest = bound[0];
   for (std::size_t c = 1; c < 4; ++c) largest = keep_larger(largest, bound[c]);
