@@ -23,14 +23,23 @@ SHADECHECK_BATCH_INLINE BatchWeights batch_weights(const detail::TriangleWeights
   }
   const Batch inverse = 1.0 / sum;
   for (std::size_t i = 0; i < 3; ++i) p[i] *= inverse;
+  // A triangle of the mesh's own vertices (not clipped) has the unit vectors for its source
+  // weights, where the sum over them is p_k + 0.0 in every lane whose p are finite (the
+  // scalar code's shortcut): then the sums are not needed at all.
+  BatchBits all_finite{};
+  if (t.unit_source) {
+    all_finite = finite(p[0]) & finite(p[1]) & finite(p[2]);
+    if (all(all_finite)) {
+      for (std::size_t k = 0; k < 3; ++k) w.source[k] = p[k] + 0.0;
+      return w;
+    }
+  }
   for (std::size_t k = 0; k < 3; ++k) {
     w.source[k] = splat(0.0);
     for (std::size_t i = 0; i < 3; ++i) w.source[k] += p[i] * t.source[i][k];
   }
-  if (t.unit_source) {
-    const BatchBits all_finite = finite(p[0]) & finite(p[1]) & finite(p[2]);
+  if (t.unit_source)
     for (std::size_t k = 0; k < 3; ++k) w.source[k] = select(all_finite, p[k] + 0.0, w.source[k]);
-  }
   return w;
 }
 
