@@ -2,6 +2,7 @@
 
 #include <immintrin.h>
 #include <pthread.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <chrono>
@@ -48,6 +49,28 @@ std::uint32_t wait_for_change(const std::atomic<std::uint32_t>& value, std::uint
   }
 }
 
+// The CPU the team's thread `share` keeps to (thread_team.h): the share-th of `allowed` after
+// `creator`'s CPU, round and round; -1 when there is no other.
+int cpu_for(unsigned share, int creator, const cpu_set_t& allowed) {
+  const int n = CPU_COUNT(&allowed);
+  if (creator < 0 || n < 2) return -1;
+  int seen = 0;
+  const int wanted = static_cast<int>((share - 1) % static_cast<unsigned>(n - 1)) + 1;
+  for (int step = 1; step < CPU_SETSIZE; ++step) {
+    const int cpu = (creator + step) % CPU_SETSIZE;
+    if (cpu != creator && CPU_ISSET(cpu, &allowed) && ++seen == wanted) return cpu;
+  }
+  return -1;
+}
+
+void keep_to(int cpu) {
+  if (cpu < 0) return;
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(cpu, &one);
+  pthread_setaffinity_np(pthread_self(), sizeof one, &one);  // a failure leaves it free: no harm
+}
+
 }  // namespace
 
 unsigned ThreadTeam::cores() { return std::clamp(std::thread::hardware_concurrency(), 1U, 16U); }
@@ -71,9 +94,16 @@ void ThreadTeam::end_all_threads() {
 
 void ThreadTeam::start() {
   const std::uint32_t now = generation_.load(std::memory_order_relaxed);
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  const int creator = sched_getaffinity(0, sizeof allowed, &allowed) == 0 ? sched_getcpu() : -1;
   for (unsigned i = 1; i < size_; ++i) {
     try {
-      threads_.emplace_back([this, i, now] { serve(i, now); });
+      const int cpu = cpu_for(i, creator, allowed);
+      threads_.emplace_back([this, i, now, cpu] {
+        keep_to(cpu);
+        serve(i, now);
+      });
     } catch (const std::system_error&) {
       break;  // no thread to be had: the caller runs the shares that have none
     }

@@ -11,6 +11,13 @@
 // the child alike. So a caller that forks (run_isolated asks for a process without threads)
 // need not know that a team exists. (A fork while another thread is inside run() is not
 // supported: the fork would end the threads that job is waiting on.)
+//
+// Each of a team's threads keeps to one CPU of those the process may use, other than the one
+// its creator was on: left to the scheduler, a thread started just after a child process ended
+// (the check's draws are such children) was often put on its creator's CPU and woken there job
+// after job, so that a pass of two shares ran one share after the other. In the quiet timing of
+// the chapter's cubes on the 2-core VM this made 9 of 27 rounds take 1.2 ms instead of 0.6 ms
+// (every judgement of the round); kept apart, none of 18 did.
 #pragma once
 
 #include <atomic>
