@@ -85,6 +85,9 @@ struct Options {
   std::vector<runner::BackendKind> backends{runner::BackendKind::Llvmpipe, runner::BackendKind::Softpipe};
   bool image_path = false;
   int steady_judges = 3;  // per round, after the measured one
+  // Instead of the rounds: one frame judged this many times back to back, the medians printed
+  // (the measure of a change to the pass: two builds run in turn, see bench/README.md).
+  int warm_loop = 0;
   // The pass also writes the report's images (the reference and the error), as `check --report`
   // has it do; without a report, `check` leaves them out.
   bool report_images = true;
@@ -121,6 +124,18 @@ int bench_backend(runner::BackendKind kind, const std::vector<extremes::Prepared
       check::judge_frame(p.plan, *frame, backend->info(), p.declared_fragment_precision, run, buffers);
       const double judge_cpu_ms = cpu_ms() - cpu_start;
       verdict = std::string(check::to_string(run.judgement.verdict));
+      if (round < 0 && o.warm_loop > 0) {
+        std::vector<double> wall, cpu;
+        for (int i = 0; i < o.warm_loop; ++i) {
+          const double c0 = cpu_ms();
+          check::judge_frame(p.plan, *frame, backend->info(), p.declared_fragment_precision, run, buffers);
+          cpu.push_back(cpu_ms() - c0);
+          wall.push_back(run.reference_ms + run.compare_ms);
+        }
+        std::printf("warm-loop %s wall %.4f cpu %.4f\n", p.plan.scene.name.c_str(), median(wall), median(cpu));
+        std::fflush(stdout);
+        break;
+      }
       if (round < 0) continue;
       first_ms.push_back(frame->first_frame_ms);
       frame_ms.push_back(frame->frame_ms);
@@ -160,7 +175,7 @@ std::string load_average() {
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: check_bench [DIR] [--rounds N] [--frames N] [--steady N] [--backend llvmpipe|softpipe|all] [--image-path] [--no-report-images]\n");
+  std::fprintf(stderr, "usage: check_bench [DIR] [--rounds N] [--frames N] [--steady N] [--warm-loop N] [--backend llvmpipe|softpipe|all] [--image-path] [--no-report-images]\n");
   return 2;
 }
 
@@ -179,6 +194,10 @@ int main(int argc, char** argv) {
       const char* v = value();
       if (v == nullptr || std::atoi(v) < 0) return usage();
       o.steady_judges = std::atoi(v);
+    } else if (a == "--warm-loop") {
+      const char* v = value();
+      if (v == nullptr || std::atoi(v) < 1) return usage();
+      o.warm_loop = std::atoi(v);
     } else if (a == "--image-path") {
       o.image_path = true;
     } else if (a == "--no-report-images") {

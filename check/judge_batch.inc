@@ -128,7 +128,7 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
                      same_bits(modeled[0], modeled[1]) && same_bits(modeled[0], modeled[2]) &&
                      same_bits(bound[0], bound[1]) && same_bits(bound[0], bound[2]);
   bool red_judged = false;  // red went the long way, so green and blue reuse its errors
-  Batch red_err[3], red_signed;
+  Batch red_err[3]{}, red_signed{};
   if (alike) s.vs_exact.note_colours_alike();
   for (std::size_t c = 0; c < 4; ++c) {
     s.max_bound_lanes[c] = keep_larger(s.max_bound_lanes[c], bound[c]);
