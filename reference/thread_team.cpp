@@ -99,11 +99,7 @@ void ThreadTeam::start() {
   const int creator = sched_getaffinity(0, sizeof allowed, &allowed) == 0 ? sched_getcpu() : -1;
   for (unsigned i = 1; i < size_; ++i) {
     try {
-      const int cpu = cpu_for(i, creator, allowed);
-      threads_.emplace_back([this, i, now, cpu] {
-        keep_to(cpu);
-        serve(i, now);
-      });
+      threads_.emplace_back([this, i, now, creator, allowed] { serve(i, now, creator, allowed); });
     } catch (const std::system_error&) {
       break;  // no thread to be had: the caller runs the shares that have none
     }
@@ -120,10 +116,17 @@ void ThreadTeam::end_threads() {
   ending_ = false;
 }
 
-void ThreadTeam::serve(unsigned share, std::uint32_t seen) {
+void ThreadTeam::serve(unsigned share, std::uint32_t seen, int creator, cpu_set_t allowed) {
+  int cpu = cpu_for(share, creator, allowed);
+  keep_to(cpu);
   for (;;) {
     seen = wait_for_change(generation_, seen);
     if (ending_) return;
+    // The caller, which keeps to no CPU, may have come to this one: then this thread moves.
+    if (const int caller = caller_cpu_.load(std::memory_order_relaxed); cpu >= 0 && caller == cpu) {
+      cpu = cpu_for(share, caller, allowed);
+      keep_to(cpu);
+    }
     if (share < shares_) call_(job_, share);
     if (remaining_.fetch_sub(1, std::memory_order_acq_rel) == 1) remaining_.notify_one();
   }
@@ -140,6 +143,7 @@ void ThreadTeam::run_shares(unsigned shares, Call call, void* job) {
   job_ = job;
   shares_ = shares;
   remaining_.store(helpers, std::memory_order_relaxed);
+  caller_cpu_.store(sched_getcpu(), std::memory_order_relaxed);
   generation_.fetch_add(1, std::memory_order_release);
   generation_.notify_all();
   call(job, 0);

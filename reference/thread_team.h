@@ -17,8 +17,11 @@
 // (the check's draws are such children) was often put on its creator's CPU and woken there job
 // after job, so that a pass of two shares ran one share after the other. In the quiet timing of
 // the chapter's cubes on the 2-core VM this made 8 of 27 rounds take 1.2 ms instead of 0.6 ms
-// (nearly every judgement of the round); kept apart, none of 45 did.
+// (nearly every judgement of the round); kept apart, none of 45 did. The caller keeps to no CPU,
+// so where it has come to a thread's CPU when it hands out a job, that thread moves to another.
 #pragma once
+
+#include <sched.h>
 
 #include <atomic>
 #include <cstdint>
@@ -52,7 +55,7 @@ class ThreadTeam {
   void run_shares(unsigned shares, Call call, void* job);
   void start();
   void end_threads();
-  void serve(unsigned share, std::uint32_t seen);
+  void serve(unsigned share, std::uint32_t seen, int creator, cpu_set_t allowed);
 
   unsigned size_ = 1;
   std::vector<std::thread> threads_;  // share i + 1 on threads_[i]
@@ -63,6 +66,7 @@ class ThreadTeam {
   unsigned shares_ = 0;
   std::atomic<std::uint32_t> generation_{0};
   std::atomic<std::uint32_t> remaining_{0};
+  std::atomic<int> caller_cpu_{-1};  // the CPU run() was called on, for the threads (see above)
   bool ending_ = false;
 };
 
