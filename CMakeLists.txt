@@ -14,7 +14,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # also compiled for x86-64-v4, which has FMA (reference/batch.h).
 add_compile_options(-ffp-contract=off)
 
-option(SHADECHECK_WERROR "Treat warnings as errors" ON)
+option(SHADECHECK_WERROR "Treat warnings as errors (the project's CI turns it on)" OFF)
 option(SHADECHECK_TESTS "Build the tests" ON)
 option(SHADECHECK_BENCH "Build the benchmarks" ON)
 
@@ -23,6 +23,7 @@ include(cmake/Warnings.cmake)
 include(cmake/Optimise.cmake)
 
 add_subdirectory(report)
+add_subdirectory(isolation)
 add_subdirectory(scene)
 add_subdirectory(validator)
 add_subdirectory(runner)
@@ -117,13 +118,6 @@ install(DIRECTORY ${SHADECHECK_LIBRARY_DIRS}
         FILES_MATCHING PATTERN "*.h" PATTERN "gl" EXCLUDE)
 install(EXPORT shadecheckToolTargets NAMESPACE shadecheck:: DESTINATION ${SHADECHECK_INSTALL_CMAKEDIR})
 install(EXPORT shadecheckLibraryTargets NAMESPACE shadecheck:: DESTINATION ${SHADECHECK_INSTALL_CMAKEDIR})
-# The static libraries carry their private dependencies as link-only ones; the config finds
-# them again, EGL only where this build used it.
-get_target_property(SHADECHECK_RUNNER_LINKS shadecheck_runner LINK_LIBRARIES)
-set(SHADECHECK_WITH_EGL OFF)
-if("PkgConfig::SHADECHECK_EGL" IN_LIST SHADECHECK_RUNNER_LINKS)
-  set(SHADECHECK_WITH_EGL ON)
-endif()
 configure_package_config_file(cmake/shadecheckConfig.cmake.in ${PROJECT_BINARY_DIR}/shadecheckConfig.cmake
                               INSTALL_DESTINATION ${SHADECHECK_INSTALL_CMAKEDIR})
 # 0.x: a minor version may change the command line.

@@ -1,7 +1,12 @@
+#include <algorithm>
+#include <cstring>
 #include <iostream>
+#include <utility>
 
 #include "cli/commands.h"
+#include "cli/file_jobs.h"
 #include "cli/inputs.h"
+#include "report/diagnostic_wire.h"
 #include "report/atomic_file.h"
 #include "report/render.h"
 #include "validator/linter.h"
@@ -17,15 +22,16 @@ struct CompileArgs {
   std::string stage;
   bool o0 = false, o = false, os = false;
   bool disassemble = false;
+  FileJobOptions jobs;
 };
 
-int run_compile(const CompileArgs& args) {
+// What runs in the worker: the ES 1.00 front end, then SPIR-V. The result is the module's
+// bytes (empty when there is none), then the diagnostics.
+std::string compile_job(const CompileArgs& args) {
   Diagnostics diags;
   LoadedInputs inputs = load_inputs({args.file}, args.stage, diags);
-  int code = kExitOk;
-  if (inputs.input_error) {
-    code = kExitUsage;
-  } else {
+  std::string words;
+  if (!inputs.input_error) {
     const auto& source = inputs.sources.front();
     // The ES 1.00 front end first: its messages speak of the source as written.
     validator::LintOptions lint;
@@ -34,22 +40,56 @@ int run_compile(const CompileArgs& args) {
     for (const auto& d : front.items()) {
       if (d.severity == Severity::Error) diags.add(d);
     }
-    std::optional<validator::SpirvModule> module;
     if (!diags.has_errors()) {
       validator::SpirvOptions options;
       options.optimization = args.o0 ? validator::Optimization::None
                              : args.os ? validator::Optimization::Size
                                        : validator::Optimization::Performance;
-      module = validator::compile_to_spirv(source, options, diags);
-    }
-    if (!module) {
-      code = kExitFindings;
-    } else {
-      const auto* bytes = reinterpret_cast<const char*>(module->words.data());
-      if (!write_file_atomically(args.output, std::string_view(bytes, module->words.size() * 4), diags)) code = kExitUsage;
-      if (args.disassemble) std::cout << validator::disassemble(module->words);
+      if (auto module = validator::compile_to_spirv(source, options, diags)) {
+        words.assign(reinterpret_cast<const char*>(module->words.data()), module->words.size() * 4);
+      }
     }
   }
+  std::string out;
+  encode_string(words, out);
+  encode_diagnostics(diags, out);
+  return out;
+}
+
+int run_compile(const CompileArgs& args) {
+  Diagnostics diags;
+  int code = kExitOk;
+  const auto limits = worker_limits(args.jobs);
+  bool done = false;
+  isolation::run_jobs(
+      [&]() -> std::optional<std::string> { return std::exchange(done, true) ? std::nullopt : std::optional(args.file); },
+      [&](const std::string&) { return compile_job(args); },
+      [&](const std::string&, isolation::JobOutcome outcome) {
+        std::string_view payload = outcome.payload;
+        auto words = outcome.status == isolation::JobStatus::Ok ? decode_string(payload) : std::nullopt;
+        auto decoded = words ? decode_diagnostics(payload) : std::nullopt;
+        if (!decoded) {
+          diags.add(fault_diagnostic(args.file, outcome, limits));
+          code = kExitFindings;
+          return;
+        }
+        diags = std::move(*decoded);
+        const bool input_error = std::any_of(diags.items().begin(), diags.items().end(),
+                                             [](const Diagnostic& d) { return d.rule == "input"; });
+        if (input_error) {
+          code = kExitUsage;
+        } else if (words->empty()) {
+          code = kExitFindings;
+        } else {
+          if (!write_file_atomically(args.output, *words, diags)) code = kExitUsage;
+          if (args.disassemble) {
+            std::vector<std::uint32_t> module(words->size() / 4);
+            std::memcpy(module.data(), words->data(), module.size() * 4);
+            std::cout << validator::disassemble(module);
+          }
+        }
+      },
+      limits);
   render_text(diags, std::cerr);
   return code;
 }
@@ -68,6 +108,9 @@ void add_compile_command(CLI::App& app, int& exit_code) {
   o0->excludes(o, os);
   o->excludes(os);
   cmd->add_flag("--disassemble", args->disassemble, "Print the SPIR-V as text on stdout");
+  cmd->add_option("--file-timeout", args->jobs.file_timeout,
+                  "CPU seconds the file may take before it is reported as front-end-timeout (default 10)")
+      ->check(CLI::Range(0.01, 3600.0));
   cmd->callback([args, &exit_code] { exit_code = run_compile(*args); });
 }
 

@@ -15,11 +15,22 @@ struct LoadedInputs {
   bool input_error = false;  // some file could not be used: the command exits 2
 };
 
-// Refuses more than kMaxFiles files (docs/limits.md).
+// The commands that hold every file's text at once (reflect, port) refuse more than kMaxFiles
+// files (docs/limits.md); lint and validate stream and have no such limit.
 inline constexpr std::size_t kMaxFiles = 4096;
 
 LoadedInputs load_inputs(const std::vector<std::string>& paths, const std::string& stage_name,
                          Diagnostics& diags);
+
+// Reads standard input for "-": at most kMaxSourceBytes, with the stage -S gives (it is
+// required there). nullopt with an input error otherwise.
+std::optional<validator::SourceFile> read_standard_input(const std::string& stage_name, Diagnostics& diags);
+
+// The paths grouped into programs as pair_programs pairs sources (two files of two stages; else
+// A.vert with A.frag by stem), the stage taken from `forced` or the extension. Every path is in
+// exactly one group, in the order of its first member; a path with no partner is a group of one.
+std::vector<std::vector<std::string>> pair_paths(const std::vector<std::string>& paths,
+                                                 std::optional<validator::Stage> forced);
 
 struct ProgramPair {
   std::size_t vertex;

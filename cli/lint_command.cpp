@@ -1,10 +1,19 @@
+// `shadecheck lint`: every file a job in a worker process, each file's diagnostics printed in
+// the order given as soon as it and those before it are done, nothing of a finished file kept
+// but its counts.
+#include <algorithm>
 #include <iostream>
+#include <utility>
+#include <map>
 #include <set>
 
 #include "cli/commands.h"
+#include "cli/file_jobs.h"
+#include "cli/input_list.h"
 #include "cli/inputs.h"
-#include "cli/progress.h"
+#include "cli/streamed_document.h"
 #include "report/codequality.h"
+#include "report/diagnostic_wire.h"
 #include "report/github_annotations.h"
 #include "report/render.h"
 #include "report/sarif.h"
@@ -20,46 +29,218 @@ struct LintArgs {
   std::string stage;
   std::string format = "text";
   std::vector<std::string> disabled;
+  std::vector<std::string> include;
   bool link = false;
   bool werror = false;
+  FileJobOptions jobs;
 };
 
-int run_lint(const LintArgs& args) {
-  Diagnostics diags;
-  LoadedInputs inputs = load_inputs(args.files, args.stage, diags);
-  validator::LintOptions options;
-  options.target = *validator::target_from_name(args.target);
-  options.disabled_rules = std::set<std::string>(args.disabled.begin(), args.disabled.end());
-  std::vector<validator::LintResult> results;
-  ProgressLine progress(wants_progress(), std::cerr);  // a few ms a file: it matters for hundreds
-  for (const auto& source : inputs.sources) {
-    progress.update(results.size(), inputs.sources.size(), source.path);
-    results.push_back(validator::lint_shader(source, options));
-    diags.append(results.back().diagnostics);
+// A job is one file, or with --link one program: its files separated by this character,
+// which no path the user can name contains.
+constexpr char kMemberSeparator = '\x1f';
+// The first character of a job that only carries the input list's own errors.
+constexpr char kListError = '\x1e';
+
+bool is_list_error(const std::string& job) { return !job.empty() && job.front() == kListError; }
+
+std::vector<std::string> members_of(const std::string& job) {
+  std::vector<std::string> members;
+  std::size_t start = 0;
+  for (std::size_t at; (at = job.find(kMemberSeparator, start)) != std::string::npos; start = at + 1) {
+    members.push_back(job.substr(start, at - start));
   }
-  progress.finish();
-  if (args.link) {
-    for (const auto& pair : pair_programs(inputs.sources, diags, inputs.input_error)) {
-      diags.append(validator::lint_program(results[pair.vertex], results[pair.fragment], inputs.sources[pair.vertex],
-                                           inputs.sources[pair.fragment], options));
+  members.push_back(job.substr(start));
+  return members;
+}
+
+// What runs in a worker: loads and lints the job's files (and with --link checks them as a
+// program). The result is the count of files that could be read, then the diagnostics.
+class LintWork {
+ public:
+  LintWork(const LintArgs& args, std::optional<validator::SourceFile> standard_input)
+      : standard_input_(std::move(standard_input)) {
+    options_.target = *validator::target_from_name(args.target);
+    options_.disabled_rules = std::set<std::string>(args.disabled.begin(), args.disabled.end());
+    if (!args.stage.empty()) stage_ = validator::stage_from_name(args.stage);
+  }
+
+  std::string operator()(const std::string& job) const {
+    if (is_list_error(job)) return {};
+    Diagnostics diags;
+    std::vector<validator::SourceFile> sources;
+    std::vector<validator::LintResult> results;
+    for (const std::string& path : members_of(job)) {
+      std::optional<validator::SourceFile> source;
+      if (path == "-") {
+        if (standard_input_ && validator::check_source_text(standard_input_->path, standard_input_->text, diags))
+          source = standard_input_;
+      } else {
+        source = validator::load_source(path, stage_, diags);
+      }
+      if (!source) continue;
+      results.push_back(validator::lint_shader(*source, options_));
+      diags.append(results.back().diagnostics);
+      sources.push_back(std::move(*source));
+    }
+    if (sources.size() == 2) {
+      diags.append(validator::lint_program(results[0], results[1], sources[0], sources[1], options_));
+    }
+    std::string out;
+    encode_string(std::to_string(sources.size()), out);
+    encode_diagnostics(diags, out);
+    return out;
+  }
+
+ private:
+  validator::LintOptions options_;
+  std::optional<validator::Stage> stage_;
+  std::optional<validator::SourceFile> standard_input_;
+};
+
+// Writes each job's diagnostics in the chosen format as they arrive.
+class LintOutput {
+ public:
+  explicit LintOutput(const std::string& format) : format_(format) {
+    if (format_ == "json") document_.emplace(std::cout, json_skeleton(0));
+    if (format_ == "sarif") document_.emplace(std::cout, sarif_skeleton());
+    if (format_ == "codequality") document_.emplace(std::cout, nlohmann::json::array({StreamedDocument::placeholder()}));
+  }
+
+  void add(Diagnostics diags) {
+    errors_ += diags.count(Severity::Error);
+    warnings_ += diags.count(Severity::Warning);
+    for (const auto& d : diags.items()) input_error_ = input_error_ || d.rule == "input";
+    if (format_ == "json") {
+      for (const auto& d : diags.items()) document_->add(to_json(d));
+    } else if (format_ == "sarif") {
+      for (auto& result : to_sarif(diags, SHADECHECK_VERSION)["runs"][0]["results"]) {
+        // A rule outside the fixed table has no stable index in a streamed document.
+        if (result.contains("ruleIndex") && result["ruleIndex"].get<std::size_t>() >= rule_descriptions().size())
+          result.erase("ruleIndex");
+        document_->add(result);
+      }
+    } else if (format_ == "codequality") {
+      for (const auto& issue : to_codequality(diags)) document_->add(issue);
+    } else {
+      render_text(diags, std::cerr);
+    }
+    // The runner reads workflow commands from both streams; when standard output carries a
+    // document, the annotations go to standard error so that the document stays valid.
+    if (running_in_github_actions()) (format_ == "text" ? std::cout : std::cerr) << github_annotations(diags);
+  }
+
+  void finish(int files) {
+    if (format_ == "json") document_->finish(json_skeleton(files));
+    else if (format_ == "sarif") document_->finish(sarif_skeleton());
+    else if (format_ == "codequality") document_->finish(nlohmann::json::array({StreamedDocument::placeholder()}));
+    else std::cerr << summary_line(files, errors_, warnings_) << "\n";
+  }
+
+  int errors() const { return errors_; }
+  int warnings() const { return warnings_; }
+  bool input_error() const { return input_error_; }
+
+ private:
+  nlohmann::json json_skeleton(int files) const {
+    auto skeleton = to_json(Diagnostics{}, files);
+    skeleton["diagnostics"] = StreamedDocument::placeholder();
+    skeleton["summary"]["errors"] = errors_;
+    skeleton["summary"]["warnings"] = warnings_;
+    return skeleton;
+  }
+
+  static nlohmann::json sarif_skeleton() {
+    auto skeleton = to_sarif(Diagnostics{}, SHADECHECK_VERSION);
+    skeleton["runs"][0]["results"] = StreamedDocument::placeholder();
+    return skeleton;
+  }
+
+  std::string format_;
+  std::optional<StreamedDocument> document_;
+  int errors_ = 0, warnings_ = 0;
+  bool input_error_ = false;
+};
+
+// With --link every path is needed before the first job: files pair by stem across the list.
+std::vector<std::string> program_jobs(InputList& list, const LintArgs& args, Diagnostics& diags) {
+  std::vector<std::string> paths;
+  while (auto path = list.next(diags)) paths.push_back(*path);
+  std::optional<validator::Stage> forced;
+  if (!args.stage.empty()) forced = validator::stage_from_name(args.stage);
+  std::vector<std::string> jobs;
+  for (const auto& members : pair_paths(paths, forced)) {
+    std::string job = members.front();
+    for (std::size_t i = 1; i < members.size(); ++i) job += kMemberSeparator + members[i];
+    jobs.push_back(std::move(job));
+  }
+  return jobs;
+}
+
+int run_lint(const LintArgs& args) {
+  std::optional<validator::SourceFile> standard_input;
+  if (std::find(args.files.begin(), args.files.end(), "-") != args.files.end()) {
+    Diagnostics diags;
+    standard_input = read_standard_input(args.stage, diags);
+    if (!standard_input) {
+      render_text(diags, std::cerr);
+      return kExitUsage;
     }
   }
-  const int files = static_cast<int>(args.files.size());
-  if (args.format == "json") {
-    std::cout << to_json(diags, files).dump(2) << "\n";
-  } else if (args.format == "sarif") {
-    std::cout << to_sarif(diags, SHADECHECK_VERSION).dump(2) << "\n";
-  } else if (args.format == "codequality") {
-    std::cout << to_codequality(diags).dump(2) << "\n";
-  } else {
-    render_text(diags, std::cerr);
-    std::cerr << summary_line(files, diags) << "\n";
-  }
-  // The runner reads workflow commands from both streams; when standard output carries a
-  // document, the annotations go to standard error so that the document stays valid.
-  if (running_in_github_actions()) (args.format == "text" ? std::cout : std::cerr) << github_annotations(diags);
-  if (inputs.input_error) return kExitUsage;
-  if (diags.has_errors() || (args.werror && diags.count(Severity::Warning) > 0)) return kExitFindings;
+  warm_up_front_end();
+  LintOutput output(args.format);
+  Diagnostics list_diags;
+  InputList list(args.files, InputSelection{args.include});
+  std::vector<std::string> linked;
+  std::size_t next_linked = 0;
+  if (args.link) linked = program_jobs(list, args, list_diags);
+  int files = 0;
+  const LintWork work(args, standard_input);
+  const auto limits = worker_limits(args.jobs);
+  // An argument the list cannot use becomes a job of its own that carries its error, so that
+  // the error lands in order among the files' diagnostics whatever the number of workers.
+  std::optional<std::string> held;
+  isolation::run_jobs(
+      [&]() -> std::optional<std::string> {
+        if (!list_diags.empty()) {
+          std::string job(1, kListError);
+          encode_diagnostics(std::exchange(list_diags, {}), job);
+          return job;
+        }
+        if (held) return std::exchange(held, std::nullopt);
+        if (args.link) return next_linked < linked.size() ? std::optional(linked[next_linked++]) : std::nullopt;
+        auto path = list.next(list_diags);
+        if (list_diags.empty()) return path;
+        held = std::move(path);
+        std::string job(1, kListError);
+        encode_diagnostics(std::exchange(list_diags, {}), job);
+        return job;
+      },
+      [&](const std::string& job) { return work(job); },
+      [&](const std::string& job, isolation::JobOutcome outcome) {
+        if (is_list_error(job)) {
+          std::string_view encoded = std::string_view(job).substr(1);
+          output.add(decode_diagnostics(encoded).value_or(Diagnostics{}));
+          return;
+        }
+        Diagnostics diags;
+        std::string_view payload = outcome.payload;
+        const auto count = outcome.status == isolation::JobStatus::Ok ? decode_string(payload) : std::nullopt;
+        auto decoded = count ? decode_diagnostics(payload) : std::nullopt;
+        if (decoded) {
+          files += std::stoi(*count);
+          diags = std::move(*decoded);
+        } else {
+          for (const auto& member : members_of(job)) {
+            diags.add(fault_diagnostic(member == "-" ? std::string(kStandardInputName) : member, outcome, limits));
+            ++files;
+          }
+        }
+        output.add(std::move(diags));
+      },
+      limits);
+  output.finish(files);
+  if (output.input_error() || list.input_error()) return kExitUsage;
+  if (output.errors() > 0 || (args.werror && output.warnings() > 0)) return kExitFindings;
   return kExitOk;
 }
 
@@ -68,17 +249,21 @@ int run_lint(const LintArgs& args) {
 void add_lint_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<LintArgs>();
   auto* cmd = app.add_subcommand("lint", "Check shaders against GLSL ES 1.00 and the WebGL 1 rules");
-  cmd->add_option("files", args->files, "Shader files (.vert, .frag)")->required();
+  cmd->add_option("files", args->files,
+                  "Shader files (.vert, .frag), directories (searched recursively), @FILE lists, or - for standard input")
+      ->required();
   cmd->add_option("--target", args->target, "webgl1 (default), gles2 or gl")
       ->check(CLI::IsMember({"webgl1", "gles2", "gl"}));
   cmd->add_option("-S,--stage", args->stage, "Stage for every file: vert or frag")
       ->check(CLI::IsMember({"vert", "frag"}));
+  cmd->add_option("--include", args->include, "Also take a directory's files whose name matches GLOB (repeatable)");
   cmd->add_flag("--link", args->link, "Also check each vertex/fragment pair as a program");
   cmd->add_option("--format", args->format, "text (default), json, sarif (SARIF 2.1.0) or codequality (GitLab)")
       ->check(CLI::IsMember({"text", "json", "sarif", "codequality"}));
   cmd->add_option("--disable", args->disabled, "Silence a rule id (repeatable, or comma-separated)")
       ->delimiter(',');
   cmd->add_flag("--Werror", args->werror, "Exit 1 on warnings too (also spelled -Werror)");
+  add_file_job_options(cmd, args->jobs);
   cmd->callback([args, &exit_code] { exit_code = run_lint(*args); });
 }
 

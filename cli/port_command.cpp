@@ -9,7 +9,9 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/file_jobs.h"
 #include "cli/inputs.h"
+#include "report/diagnostic_wire.h"
 #include "report/atomic_file.h"
 #include "report/render.h"
 #include "runner/program_check.h"
@@ -28,6 +30,7 @@ struct PortArgs {
   std::string out_dir;
   std::string stage;
   bool o0 = false, o = false;
+  FileJobOptions jobs;
 };
 
 // What is ported together: a program (both indices) or a lone shader (one of them).
@@ -122,30 +125,68 @@ int run_port(const PortArgs& args) {
   validator::PortOptions options;
   options.target = *target;
   options.optimization = args.o ? validator::Optimization::Performance : validator::Optimization::None;
-  std::vector<std::optional<validator::PortedShader>> ports(sources.size());
+  // Each unit is ported in a worker process, so that a crash inside glslang, SPIRV-Tools or
+  // SPIRV-Cross costs that unit alone. The result is the vertex and the fragment port's text
+  // (empty where there is none), then the diagnostics.
+  std::vector<std::optional<std::string>> ports(sources.size());
   std::vector<runner::ProgramCheckRequest> requests;
   std::vector<std::string> request_files;  // a file to blame for a context-wide failure
   const auto need = validator::gl_context_for(*target);
-  for (const Unit& unit : group(sources)) {
-    runner::ProgramCheckRequest request;
-    request.profile = need.core ? runner::GlProfile::Core : runner::GlProfile::Compatibility;
-    request.major_version = need.major;
-    request.minor_version = need.minor;
-    if (unit.vertex && unit.fragment) {
-      auto program = validator::port_program(sources[*unit.vertex], sources[*unit.fragment], options, diags);
-      if (!program) continue;
-      ports[*unit.vertex] = std::move(program->vertex);
-      ports[*unit.fragment] = std::move(program->fragment);
-    } else {
-      const std::size_t i = unit.vertex ? *unit.vertex : *unit.fragment;
-      ports[i] = validator::port_shader(sources[i], options, diags);
-      if (!ports[i]) continue;
-    }
-    if (unit.vertex) request.vertex_source = ports[*unit.vertex]->text, request.vertex_file = sources[*unit.vertex].path;
-    if (unit.fragment) request.fragment_source = ports[*unit.fragment]->text, request.fragment_file = sources[*unit.fragment].path;
-    requests.push_back(std::move(request));
-    request_files.push_back(sources[unit.vertex ? *unit.vertex : *unit.fragment].path);
-  }
+  const auto units = group(sources);
+  std::size_t next = 0;
+  const auto worker = worker_limits(args.jobs);
+  warm_up_front_end();
+  isolation::run_jobs(
+      [&]() -> std::optional<std::string> {
+        return next < units.size() ? std::optional(std::to_string(next++)) : std::nullopt;
+      },
+      [&](const std::string& job) {
+        const Unit& unit = units[std::stoul(job)];
+        Diagnostics found;
+        std::string vertex, fragment;
+        if (unit.vertex && unit.fragment) {
+          if (auto program = validator::port_program(sources[*unit.vertex], sources[*unit.fragment], options, found)) {
+            vertex = std::move(program->vertex.text);
+            fragment = std::move(program->fragment.text);
+          }
+        } else if (auto port = validator::port_shader(sources[unit.vertex ? *unit.vertex : *unit.fragment], options, found)) {
+          (unit.vertex ? vertex : fragment) = std::move(port->text);
+        }
+        std::string out;
+        encode_string(vertex, out);
+        encode_string(fragment, out);
+        encode_diagnostics(found, out);
+        return out;
+      },
+      [&](const std::string& job, isolation::JobOutcome outcome) {
+        const Unit& unit = units[std::stoul(job)];
+        const std::string& blamed = sources[unit.vertex ? *unit.vertex : *unit.fragment].path;
+        std::string_view payload = outcome.payload;
+        auto vertex = outcome.status == isolation::JobStatus::Ok ? decode_string(payload) : std::nullopt;
+        auto fragment = vertex ? decode_string(payload) : std::nullopt;
+        auto found = fragment ? decode_diagnostics(payload) : std::nullopt;
+        if (!found) {
+          diags.add(fault_diagnostic(blamed, outcome, worker));
+          return;
+        }
+        diags.append(*found);
+        if ((unit.vertex && vertex->empty()) || (unit.fragment && fragment->empty())) return;
+        runner::ProgramCheckRequest request;
+        request.profile = need.core ? runner::GlProfile::Core : runner::GlProfile::Compatibility;
+        request.major_version = need.major;
+        request.minor_version = need.minor;
+        if (unit.vertex) {
+          ports[*unit.vertex] = *vertex;
+          request.vertex_source = *vertex, request.vertex_file = sources[*unit.vertex].path;
+        }
+        if (unit.fragment) {
+          ports[*unit.fragment] = *fragment;
+          request.fragment_source = *fragment, request.fragment_file = sources[*unit.fragment].path;
+        }
+        requests.push_back(std::move(request));
+        request_files.push_back(blamed);
+      },
+      worker);
   if (diags.has_errors()) return finish(kExitFindings);
 
   // The last check: the driver itself, in children (the CLI never makes a GL context).
@@ -162,8 +203,8 @@ int run_port(const PortArgs& args) {
 
   // Every check passed: now, and only now, write.
   for (std::size_t i = 0; i < sources.size(); ++i) {
-    if (destinations[i].empty()) std::cout << ports[i]->text;
-    else if (!write_file_atomically(destinations[i], ports[i]->text, diags)) return finish(kExitUsage);
+    if (destinations[i].empty()) std::cout << *ports[i];
+    else if (!write_file_atomically(destinations[i], *ports[i], diags)) return finish(kExitUsage);
   }
   return finish(kExitOk);
 }
@@ -189,6 +230,9 @@ void add_port_command(CLI::App& app, int& exit_code) {
       ->required()
       ->check(port_target_validator());
   auto* output = cmd->add_option("-o,--output", args->output, "Output file (one input only); default: standard output");
+  cmd->add_option("--file-timeout", args->jobs.file_timeout,
+                  "CPU seconds one program may take before it is reported as front-end-timeout (default 10)")
+      ->check(CLI::Range(0.01, 3600.0));
   auto* out_dir = cmd->add_option("--out-dir", args->out_dir, "Directory for the ports, one per input, named as the input");
   output->excludes(out_dir);
   cmd->add_option("-S,--stage", args->stage, "Stage of every file: vert or frag")->check(CLI::IsMember({"vert", "frag"}));

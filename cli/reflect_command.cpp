@@ -5,7 +5,11 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/file_jobs.h"
+#include "cli/input_list.h"
 #include "cli/inputs.h"
+#include "cli/streamed_document.h"
+#include "report/diagnostic_wire.h"
 #include "report/render.h"
 #include "validator/reflect.h"
 
@@ -17,6 +21,7 @@ struct ReflectArgs {
   std::vector<std::string> files;
   std::string stage;
   std::string format = "text";
+  FileJobOptions jobs;
 };
 
 nlohmann::json variable_json(const validator::InterfaceVariable& v) {
@@ -76,26 +81,75 @@ void print_text(const nlohmann::json& report) {
   }
 }
 
+// What runs in a worker: "S<i>" reflects the i-th file, "P<i>" the i-th program. The result is
+// the JSON of the shader or program (empty when reflection failed), then the diagnostics; a
+// program's own diagnostics are its shaders', already reported with them.
+std::string reflect_job(const std::string& job, const std::vector<std::string>& files,
+                        const std::vector<std::vector<std::string>>& programs, const std::string& stage_name) {
+  Diagnostics diags;
+  const auto stage = validator::stage_from_name(stage_name);
+  auto reflect = [&](const std::string& path) -> std::optional<validator::ShaderInterface> {
+    auto source = validator::load_source(path, stage, diags);
+    return source ? validator::reflect_shader(*source, diags) : std::nullopt;
+  };
+  const std::size_t index = std::stoul(job.substr(1));
+  std::string json;
+  if (job.front() == 'S') {
+    if (auto shader = reflect(files[index])) json = shader_json(*shader).dump();
+  } else {
+    auto vertex = reflect(programs[index][0]);
+    auto fragment = reflect(programs[index][1]);
+    if (vertex && fragment) json = program_json(*vertex, *fragment).dump();
+    diags = Diagnostics{};
+  }
+  std::string out;
+  encode_string(json, out);
+  encode_diagnostics(diags, out);
+  return out;
+}
+
 int run_reflect(const ReflectArgs& args) {
   Diagnostics diags;
-  LoadedInputs inputs = load_inputs(args.files, args.stage, diags);
-  std::vector<std::optional<validator::ShaderInterface>> interfaces;
+  bool input_error = false;
+  InputList list(args.files, {});
+  std::vector<std::string> files;
+  while (auto path = list.next(diags)) files.push_back(*path);
+  std::optional<validator::Stage> forced;
+  if (!args.stage.empty()) forced = validator::stage_from_name(args.stage);
+  std::vector<std::vector<std::string>> programs;
+  for (auto& group : pair_paths(files, forced)) {
+    if (group.size() == 2) programs.push_back(std::move(group));  // a lone shader is fine here
+  }
   nlohmann::json report = {{"shaders", nlohmann::json::array()}, {"programs", nlohmann::json::array()}};
-  for (const auto& source : inputs.sources) {
-    interfaces.push_back(validator::reflect_shader(source, diags));
-    if (interfaces.back()) report["shaders"].push_back(shader_json(*interfaces.back()));
-  }
-  Diagnostics pairing;  // reflect pairs what it can; a lone shader is fine here
-  bool unpaired = false;
-  for (const auto& pair : pair_programs(inputs.sources, pairing, unpaired)) {
-    if (interfaces[pair.vertex] && interfaces[pair.fragment]) {
-      report["programs"].push_back(program_json(*interfaces[pair.vertex], *interfaces[pair.fragment]));
-    }
-  }
-  if (args.format == "json") std::cout << report.dump(2) << "\n";
+  std::size_t next = 0;
+  const auto limits = worker_limits(args.jobs);
+  isolation::run_jobs(
+      [&]() -> std::optional<std::string> {
+        const std::size_t i = next++;
+        if (i < files.size()) return "S" + std::to_string(i);
+        if (i < files.size() + programs.size()) return "P" + std::to_string(i - files.size());
+        return std::nullopt;
+      },
+      [&](const std::string& job) { return reflect_job(job, files, programs, args.stage); },
+      [&](const std::string& job, isolation::JobOutcome outcome) {
+        std::string_view payload = outcome.payload;
+        auto json = outcome.status == isolation::JobStatus::Ok ? decode_string(payload) : std::nullopt;
+        auto decoded = json ? decode_diagnostics(payload) : std::nullopt;
+        const std::size_t index = std::stoul(job.substr(1));
+        if (!decoded) {
+          // A program's files were reflected on their own first; only a shader's fault is new.
+          if (job.front() == 'S') diags.add(fault_diagnostic(files[index], outcome, limits));
+          return;
+        }
+        for (const auto& d : decoded->items()) input_error = input_error || d.rule == "input";
+        diags.append(*decoded);
+        if (!json->empty()) report[job.front() == 'S' ? "shaders" : "programs"].push_back(nlohmann::json::parse(*json));
+      },
+      limits);
+  if (args.format == "json") std::cout << dump_document(report) << "\n";
   else print_text(report);
   render_text(diags, std::cerr);
-  if (inputs.input_error) return kExitUsage;
+  if (input_error || list.input_error()) return kExitUsage;
   return diags.has_errors() ? kExitFindings : kExitOk;
 }
 
@@ -104,10 +158,11 @@ int run_reflect(const ReflectArgs& args) {
 void add_reflect_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ReflectArgs>();
   auto* cmd = app.add_subcommand("reflect", "Print the active interface of shaders and programs");
-  cmd->add_option("files", args->files, "Shader files (.vert, .frag)")->required();
+  cmd->add_option("files", args->files, "Shader files (.vert, .frag), directories or @FILE lists")->required();
   cmd->add_option("-S,--stage", args->stage, "Stage for every file: vert or frag")
       ->check(CLI::IsMember({"vert", "frag"}));
   cmd->add_option("--format", args->format, "text (default) or json")->check(CLI::IsMember({"text", "json"}));
+  add_file_job_options(cmd, args->jobs);
   cmd->callback([args, &exit_code] { exit_code = run_reflect(*args); });
 }
 

@@ -6,8 +6,9 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
-#include "cli/progress.h"
+#include "cli/file_jobs.h"
 #include "cli/inputs.h"
+#include "report/diagnostic_wire.h"
 #include "report/codequality.h"
 #include "report/github_annotations.h"
 #include "report/render.h"
@@ -23,6 +24,7 @@ struct ValidateArgs {
   std::string dir = "shaders";
   std::string format = "text";
   bool werror = false;
+  FileJobOptions jobs;
 };
 
 struct ProgramOutcome {
@@ -67,6 +69,27 @@ void emit(const ValidateArgs& args, const Diagnostics& diags, int files, const s
   if (running_in_github_actions()) (args.format == "text" ? std::cout : std::cerr) << github_annotations(diags);
 }
 
+// What runs in a worker for one program: lint both stages, compile each that linted cleanly to
+// validated SPIR-V, and check the pair as a program.
+std::string validate_program(const std::string& vertex_path, const std::string& fragment_path) {
+  Diagnostics diags;
+  const validator::LintOptions options;
+  std::vector<validator::SourceFile> sources;
+  std::vector<validator::LintResult> lint;
+  for (const auto& path : {vertex_path, fragment_path}) {
+    auto source = validator::load_source(path, std::nullopt, diags);
+    if (!source) continue;
+    lint.push_back(validator::lint_shader(*source, options));
+    diags.append(lint.back().diagnostics);
+    if (!lint.back().diagnostics.has_errors()) validator::compile_to_spirv(*source, {}, diags);
+    sources.push_back(std::move(*source));
+  }
+  if (sources.size() == 2) diags.append(validator::lint_program(lint[0], lint[1], sources[0], sources[1], options));
+  std::string out;
+  encode_diagnostics(diags, out);
+  return out;
+}
+
 int run_validate(const ValidateArgs& args) {
   Diagnostics diags;
   std::error_code ec;
@@ -77,40 +100,55 @@ int run_validate(const ValidateArgs& args) {
     return kExitUsage;
   }
   const auto files = shader_files(args.dir);
-  LoadedInputs inputs = load_inputs(files, "", diags);
-  const validator::LintOptions options;
-  std::vector<validator::LintResult> lint;
-  ProgressLine progress(wants_progress(), std::cerr);
-  for (const auto& s : inputs.sources) {
-    progress.update(lint.size(), inputs.sources.size(), "lint " + s.path);
-    lint.push_back(validator::lint_shader(s, options));
+  bool input_error = false;
+  std::vector<std::vector<std::string>> programs;
+  for (auto& group : pair_paths(files, std::nullopt)) {
+    if (group.size() == 2) {
+      programs.push_back(std::move(group));
+      continue;
+    }
+    const auto stage = validator::stage_from_path(group[0]);
+    const auto stem = std::filesystem::path(group[0]).replace_extension().string();
+    const bool vertex = stage == validator::Stage::Vertex;
+    diags.error(group[0], 0, 0, "input",
+                fmt::format("no {} shader named {}.{} to make a program with", vertex ? "fragment" : "vertex", stem,
+                            vertex ? "frag" : "vert"));
+    input_error = true;
   }
-  progress.finish();
-  const auto pairs = pair_programs(inputs.sources, diags, inputs.input_error);
+  warm_up_front_end();
   int failed = 0;
   std::vector<ProgramOutcome> outcomes;
-  for (const auto& pair : pairs) {
-    progress.update(outcomes.size(), pairs.size(), "SPIR-V " + inputs.sources[pair.vertex].path);
-    Diagnostics program;
-    for (std::size_t i : {pair.vertex, pair.fragment}) {
-      program.append(lint[i].diagnostics);
-      if (!lint[i].diagnostics.has_errors()) validator::compile_to_spirv(inputs.sources[i], {}, program);
-    }
-    program.append(validator::lint_program(lint[pair.vertex], lint[pair.fragment], inputs.sources[pair.vertex],
-                                           inputs.sources[pair.fragment], options));
-    const bool ok = !program.has_errors() && !(args.werror && program.count(Severity::Warning) > 0);
-    failed += ok ? 0 : 1;
-    const auto name = std::filesystem::path(inputs.sources[pair.vertex].path).stem().string();
-    progress.finish();  // the program's own line starts on a clean line
-    if (text) std::cerr << fmt::format("{:<34} {}  ({})\n", name, ok ? "ok  " : "FAIL", counts(program));
-    outcomes.push_back({name, ok, program.count(Severity::Error), program.count(Severity::Warning)});
-    diags.append(program);
-  }
-  progress.finish();
+  std::size_t next = 0;
+  const auto limits = worker_limits(args.jobs);
+  isolation::run_jobs(
+      [&]() -> std::optional<std::string> {
+        if (next == programs.size()) return std::nullopt;
+        return std::to_string(next++);
+      },
+      [&](const std::string& job) {
+        const auto& program = programs[std::stoul(job)];
+        return validate_program(program[0], program[1]);
+      },
+      [&](const std::string& job, isolation::JobOutcome outcome) {
+        const auto& program = programs[std::stoul(job)];
+        std::string_view payload = outcome.payload;
+        auto decoded = outcome.status == isolation::JobStatus::Ok ? decode_diagnostics(payload) : std::nullopt;
+        Diagnostics result;
+        if (decoded) result = std::move(*decoded);
+        else result.add(fault_diagnostic(program[0], outcome, limits));
+        for (const auto& d : result.items()) input_error = input_error || d.rule == "input";
+        const bool ok = !result.has_errors() && !(args.werror && result.count(Severity::Warning) > 0);
+        failed += ok ? 0 : 1;
+        const auto name = std::filesystem::path(program[0]).stem().string();
+        if (text) std::cerr << fmt::format("{:<34} {}  ({})\n", name, ok ? "ok  " : "FAIL", counts(result));
+        outcomes.push_back({name, ok, result.count(Severity::Error), result.count(Severity::Warning)});
+        diags.append(result);
+      },
+      limits);
   emit(args, diags, static_cast<int>(files.size()), outcomes);
-  if (text) std::cerr << fmt::format("{} programs: {} passed lint and SPIR-V validation, {} failed\n", pairs.size(),
-                           pairs.size() - static_cast<std::size_t>(failed), failed);
-  if (inputs.input_error) return kExitUsage;
+  if (text) std::cerr << fmt::format("{} programs: {} passed lint and SPIR-V validation, {} failed\n", programs.size(),
+                           programs.size() - static_cast<std::size_t>(failed), failed);
+  if (input_error) return kExitUsage;
   return failed > 0 ? kExitFindings : kExitOk;
 }
 
@@ -123,6 +161,7 @@ void add_validate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--format", args->format, "text (default), json, sarif (SARIF 2.1.0) or codequality (GitLab)")
       ->check(CLI::IsMember({"text", "json", "sarif", "codequality"}));
   cmd->add_flag("--Werror", args->werror, "Count warnings as failures (also spelled -Werror)");
+  add_file_job_options(cmd, args->jobs);
   cmd->callback([args, &exit_code] { exit_code = run_validate(*args); });
 }
 

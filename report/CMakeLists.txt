@@ -6,6 +6,7 @@ add_library(shadecheck_report
   sarif.cpp
   codequality.cpp
   github_annotations.cpp
+  diagnostic_wire.cpp
 )
 target_include_directories(shadecheck_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadecheck_report PUBLIC nlohmann_json::nlohmann_json fmt::fmt PRIVATE PNG::PNG)

@@ -24,8 +24,11 @@ std::string plural(int n, std::string_view word) {
 }  // namespace
 
 std::string summary_line(int files, const Diagnostics& diags) {
-  return fmt::format("{} checked: {}, {}", plural(files, "file"), plural(diags.count(Severity::Error), "error"),
-                     plural(diags.count(Severity::Warning), "warning"));
+  return summary_line(files, diags.count(Severity::Error), diags.count(Severity::Warning));
+}
+
+std::string summary_line(int files, int errors, int warnings) {
+  return fmt::format("{} checked: {}, {}", plural(files, "file"), plural(errors, "error"), plural(warnings, "warning"));
 }
 
 nlohmann::json to_json(const Diagnostic& d) {

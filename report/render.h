@@ -16,6 +16,7 @@ void render_text(const Diagnostics& diags, std::ostream& out);
 
 // "3 files checked: 1 error, 2 warnings"
 std::string summary_line(int files, const Diagnostics& diags);
+std::string summary_line(int files, int errors, int warnings);
 
 nlohmann::json to_json(const Diagnostic& d);
 // {"diagnostics": [...], "summary": {"files": N, "errors": E, "warnings": W}}

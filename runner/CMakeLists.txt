@@ -15,11 +15,15 @@ add_library(shadecheck_runner
   gl/gl_draw.cpp
   gl/gl_info.cpp
   gl/gl_program.cpp
+  gl/shared_library.cpp
 )
 target_include_directories(shadecheck_runner PUBLIC ${PROJECT_SOURCE_DIR})
+# OSMesa and libEGL are opened at run time (runner/gl/shared_library.h): only their headers
+# are used at build time, so that a process that never draws never loads Mesa.
 target_link_libraries(shadecheck_runner
-  PUBLIC shadecheck_report shadecheck_scene glm::glm
-  PRIVATE PkgConfig::OSMESA)
+  PUBLIC shadecheck_report shadecheck_scene shadecheck_isolation glm::glm
+  PRIVATE ${CMAKE_DL_LIBS})
+target_include_directories(shadecheck_runner PRIVATE ${OSMESA_INCLUDE_DIRS})
 shadecheck_target_warnings(shadecheck_runner)
 # gl_api.h takes each entry point's type from its prototype; whichever file includes GL/gl.h
 # first (osmesa.h does), the prototypes must be declared.
@@ -28,7 +32,7 @@ target_compile_definitions(shadecheck_runner PRIVATE GL_GLEXT_PROTOTYPES=1)
 # The EGL backend is optional (Debian: libegl-dev); without it make_backend(Egl) reports so.
 pkg_check_modules(SHADECHECK_EGL IMPORTED_TARGET egl)
 if(SHADECHECK_EGL_FOUND)
-  target_link_libraries(shadecheck_runner PRIVATE PkgConfig::SHADECHECK_EGL)
+  target_include_directories(shadecheck_runner PRIVATE ${SHADECHECK_EGL_INCLUDE_DIRS})
   target_compile_definitions(shadecheck_runner PRIVATE SHADECHECK_HAVE_EGL=1)
 else()
   target_compile_definitions(shadecheck_runner PRIVATE SHADECHECK_HAVE_EGL=0)

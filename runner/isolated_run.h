@@ -16,26 +16,14 @@
 #include <utility>
 #include <vector>
 
+#include "isolation/sanitizer.h"
 #include "report/diagnostic.h"
 #include "runner/backend.h"
 #include "runner/draw_request.h"
 
 namespace shadecheck::runner {
 
-// Whether this code is built with AddressSanitizer (g++ defines __SANITIZE_ADDRESS__, clang
-// answers __has_feature). Under ASan a failed allocation ends the process with ASan's report
-// (exit status 1) instead of reaching the new-handler, so it is Crashed, not OutOfMemory.
-#if defined(__SANITIZE_ADDRESS__)
-inline constexpr bool kAddressSanitizerBuild = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-inline constexpr bool kAddressSanitizerBuild = true;
-#else
-inline constexpr bool kAddressSanitizerBuild = false;
-#endif
-#else
-inline constexpr bool kAddressSanitizerBuild = false;
-#endif
+using isolation::kAddressSanitizerBuild;
 
 struct IsolationLimits {
   // Wall clock per request, counted from the fork for a child's first request (so it covers

@@ -12,7 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <GL/osmesa.h>
+#include "runner/gl/osmesa_api.h"
 
 #include <algorithm>
 #include <array>
@@ -72,6 +72,8 @@ class Contexts {
   // Makes the context current; nullptr-free Api on success, with its strings in `info`.
   const gl::Api* current(const ProgramCheckRequest& r, BackendInfo& info, Diagnostics& diags) {
     const auto key = std::make_tuple(r.profile, r.major_version, r.minor_version);
+    const OsmesaApi* osmesa = osmesa_api(diags);
+    if (osmesa == nullptr) return nullptr;
     auto it = made_.find(key);
     if (it == made_.end()) {
       const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
@@ -80,16 +82,16 @@ class Contexts {
                                 OSMESA_CONTEXT_MAJOR_VERSION, r.major_version, OSMESA_CONTEXT_MINOR_VERSION,
                                 r.minor_version, 0};
       Made made;
-      made.context = OSMesaCreateContextAttribs(attributes, nullptr);
+      made.context = osmesa->CreateContextAttribs(attributes, nullptr);
       it = made_.emplace(key, std::move(made)).first;
-      if (it->second.context != nullptr && OSMesaMakeCurrent(it->second.context, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
-        it->second.missing = gl::load(it->second.api, [](const char* name) { return OSMesaGetProcAddress(name); });
+      if (it->second.context != nullptr && osmesa->MakeCurrent(it->second.context, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+        it->second.missing = gl::load(it->second.api, [osmesa](const char* name) { return osmesa->GetProcAddress(name); });
       }
     }
     Made& made = it->second;
     const std::string asked = std::string(to_string(r.profile)) + " " + std::to_string(r.major_version) + "." +
                               std::to_string(r.minor_version);
-    if (made.context == nullptr || !OSMesaMakeCurrent(made.context, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+    if (made.context == nullptr || !osmesa->MakeCurrent(made.context, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
       diags.error("", 0, 0, "backend-context", "OSMesa could not make a " + asked + " context");
       return nullptr;
     }

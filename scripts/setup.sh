@@ -25,5 +25,5 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 BUILD_TYPE="${SHADECHECK_BUILD_TYPE:-RelWithDebInfo}"
-cmake -S . -B build -DCMAKE_BUILD_TYPE="$BUILD_TYPE" >/dev/null
+cmake -S . -B build -DCMAKE_BUILD_TYPE="$BUILD_TYPE" -DSHADECHECK_WERROR=ON >/dev/null
 cmake --build build -j2

@@ -9,8 +9,8 @@
 
 namespace shadecheck::validator {
 
-std::pair<int, int> declaration_site(const SourceFile& source, const std::string& name) {
-  for (const Token& t : tokenize(source.text)) {
+std::pair<int, int> declaration_site(const std::vector<Token>& tokens, const std::string& name) {
+  for (const Token& t : tokens) {
     if (t.kind == Token::Kind::Identifier && !t.in_directive && t.text == name) return {t.line, t.column};
   }
   return {0, 0};
@@ -147,6 +147,7 @@ AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source) {
   auto* root = shader.intermediate().getTreeRoot();
   if (root == nullptr) return facts;
   // Globals come from the linker objects: every declared attribute, uniform and varying.
+  const auto tokens = tokenize(source.text);
   if (auto* sequence = root->getAsAggregate()) {
     for (auto* child : sequence->getSequence()) {
       auto* linker = child->getAsAggregate();
@@ -165,7 +166,7 @@ AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source) {
         v.precision = glsl_precision_name(symbol->getType());
         v.packing = packing_entries(symbol->getType());
         v.struct_depth = struct_depth(symbol->getType());
-        std::tie(v.line, v.column) = declaration_site(source, name);
+        std::tie(v.line, v.column) = declaration_site(tokens, name);
         facts.interface.variables.push_back(std::move(v));
       }
     }

@@ -7,6 +7,7 @@
 
 #include "validator/glslang_frontend.h"
 #include "validator/interface.h"
+#include "validator/tokens.h"
 
 namespace shadecheck::validator {
 
@@ -41,7 +42,8 @@ struct AstFacts {
 
 AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source);
 
-// Location of a global's declaration: the first time the name appears as an identifier.
-std::pair<int, int> declaration_site(const SourceFile& source, const std::string& name);
+// Location of a global's declaration: the first time the name appears as an identifier among
+// the source's tokens (validator/tokens.h).
+std::pair<int, int> declaration_site(const std::vector<Token>& tokens, const std::string& name);
 
 }  // namespace shadecheck::validator

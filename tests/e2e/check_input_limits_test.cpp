@@ -28,13 +28,20 @@ TEST(InputLimits, AShaderOfExactlyOneMebibyteIsRead) {
       << run.err;
 }
 
-TEST(InputLimits, AtMost4096FilesACommand) {
-  std::vector<std::string> args{"lint"};
+TEST(InputLimits, AtMost4096FilesAPortAndNoLimitOnLint) {
+  std::vector<std::string> args{"port", "--target", "glsl330", "--out-dir", "."};
   for (int i = 1; i <= 4097; ++i) args.push_back("f" + std::to_string(i) + ".vert");
-  const auto run = run_cli(args);
-  EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("shadecheck: error: 4097 files given; the limit is 4096 [input]"), std::string::npos) << run.err;
-  EXPECT_EQ(run.err.find("no such file"), std::string::npos) << "no file is read";
+  const auto port = run_cli(args, make_temp_dir());
+  EXPECT_EQ(port.exit_code, 2);
+  EXPECT_NE(port.err.find("shadecheck: error: 4097 files given; the limit is 4096 [input]"), std::string::npos) << port.err;
+  EXPECT_EQ(port.err.find("no such file"), std::string::npos) << "no file is read";
+  // lint streams: every missing file is reported, and the summary counts only what was checked.
+  args.assign({"lint"});
+  for (int i = 1; i <= 4097; ++i) args.push_back("f" + std::to_string(i) + ".vert");
+  const auto lint = run_cli(args, make_temp_dir());
+  EXPECT_EQ(lint.exit_code, 2);
+  EXPECT_NE(lint.err.find("f4097.vert: error: no such file [input]"), std::string::npos) << lint.err.substr(0, 300);
+  EXPECT_NE(lint.err.find("0 files checked: 4097 errors, 0 warnings"), std::string::npos);
 }
 
 TEST(InputLimits, AtMost4096ProgramsACheckAndShardsSplitMore) {

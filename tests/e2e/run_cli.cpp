@@ -70,9 +70,15 @@ bool updating_goldens() {
 }
 
 CliRun run_cli(const std::vector<std::string>& args, const std::string& cwd) {
+  std::vector<std::string> command{SHADECHECK_CLI};
+  command.insert(command.end(), args.begin(), args.end());
+  return run_command(command, cwd);
+}
+
+CliRun run_command(const std::vector<std::string>& args, const std::string& cwd) {
   static const std::string dir = make_temp_dir();
   const std::string out = dir + "/stdout", err = dir + "/stderr";
-  std::string command = "cd " + shell_quote(cwd) + " && " + shell_quote(SHADECHECK_CLI);
+  std::string command = "cd " + shell_quote(cwd) + " &&";
   for (const auto& a : args) command += " " + shell_quote(a);
   command += " >" + shell_quote(out) + " 2>" + shell_quote(err) + " </dev/null";
   const int status = std::system(command.c_str());

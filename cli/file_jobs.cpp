@@ -1,0 +1,62 @@
+#include "cli/file_jobs.h"
+
+#include <fmt/format.h>
+
+#include "validator/linter.h"
+
+namespace shadecheck::cli {
+
+void add_file_job_options(CLI::App* command, FileJobOptions& options) {
+  command->add_option("-j,--jobs", options.jobs, "Worker processes (default: one per core); the output is the same for any N")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{256}));
+  command->add_option("--file-timeout", options.file_timeout,
+                      "CPU seconds one file may take before it is reported as front-end-timeout (default 10)")
+      ->check(CLI::Range(0.01, 3600.0));
+}
+
+isolation::WorkerLimits worker_limits(const FileJobOptions& options) {
+  isolation::WorkerLimits limits;
+  limits.workers = options.jobs > 0 ? options.jobs : isolation::available_cores();
+  limits.cpu_seconds = options.file_timeout;
+  // The wall-clock limit catches a job that blocks without using CPU; it leaves room for a
+  // machine whose cores are shared with other work.
+  limits.wall_seconds = 3.0 * options.file_timeout + 5.0;
+  return limits;
+}
+
+Diagnostic fault_diagnostic(const std::string& file, const isolation::JobOutcome& outcome,
+                            const isolation::WorkerLimits& limits) {
+  Diagnostic d;
+  d.file = file;
+  switch (outcome.status) {
+    case isolation::JobStatus::Timeout:
+      d.rule = "front-end-timeout";
+      d.message = fmt::format(
+          "checking this file took more than {:g} s, the limit for one file; raise it with --file-timeout SECONDS",
+          outcome.limit_seconds);
+      break;
+    case isolation::JobStatus::OutOfMemory:
+      d.rule = "front-end-out-of-memory";
+      d.message = fmt::format("checking this file needed more than {} MiB of memory, the limit for one file",
+                              limits.address_space_bytes >> 20);
+      break;
+    default:
+      d.rule = "front-end-crash";
+      d.message = outcome.signal != 0
+                      ? fmt::format("the GLSL front end crashed on this file ({})", isolation::describe_signal(outcome.signal))
+                      : fmt::format("the GLSL front end stopped on this file (exit status {})", outcome.exit_status);
+      break;
+  }
+  return d;
+}
+
+void warm_up_front_end() {
+  const validator::SourceFile vertex{"", "attribute vec4 p;\nvoid main() { gl_Position = p; }\n",
+                                     validator::Stage::Vertex};
+  const validator::SourceFile fragment{"", "precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }\n",
+                                       validator::Stage::Fragment};
+  validator::lint_shader(vertex, {});
+  validator::lint_shader(fragment, {});
+}
+
+}  // namespace shadecheck::cli

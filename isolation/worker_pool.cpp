@@ -1,0 +1,351 @@
+#include "isolation/worker_pool.h"
+
+#include <poll.h>
+#include <sched.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <new>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "isolation/sanitizer.h"
+
+namespace shadecheck::isolation {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Exit statuses a worker uses on purpose, clear of the shell's 126..165.
+constexpr int kExitOutOfMemory = 97;
+constexpr int kExitUncaught = 99;
+constexpr int kExitPipeLost = 100;
+
+// ---- Messages: an 8-byte length, then the bytes ---------------------------------------------
+
+bool write_all(int fd, const char* data, std::size_t size) {
+  while (size > 0) {
+    // MSG_NOSIGNAL: a peer that died gives EPIPE here rather than a SIGPIPE for the process.
+    const ssize_t n = ::send(fd, data, size, MSG_NOSIGNAL);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+bool send_message(int fd, std::string_view bytes) {
+  const std::uint64_t size = bytes.size();
+  return write_all(fd, reinterpret_cast<const char*>(&size), sizeof size) && write_all(fd, bytes.data(), bytes.size());
+}
+
+// Blocking read of one whole message; false at end of file or on an error.
+bool receive_message(int fd, std::string& out) {
+  std::uint64_t size = 0;
+  auto read_exactly = [fd](char* data, std::size_t count) {
+    while (count > 0) {
+      const ssize_t n = ::read(fd, data, count);
+      if (n == 0) return false;
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        return false;
+      }
+      data += n;
+      count -= static_cast<std::size_t>(n);
+    }
+    return true;
+  };
+  if (!read_exactly(reinterpret_cast<char*>(&size), sizeof size)) return false;
+  out.resize(size);
+  return read_exactly(out.data(), out.size());
+}
+
+// ---- The worker side -----------------------------------------------------------------------
+
+void renew_cpu_limit(double seconds) {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  const double used = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                      static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
+  rlimit limit{};
+  ::getrlimit(RLIMIT_CPU, &limit);
+  rlim_t soft = static_cast<rlim_t>(std::ceil(used + seconds));
+  if (limit.rlim_max != RLIM_INFINITY && soft > limit.rlim_max) soft = limit.rlim_max;
+  limit.rlim_cur = soft;
+  ::setrlimit(RLIMIT_CPU, &limit);
+}
+
+struct TestFault {
+  std::string kind;  // segv, hang, oom
+  std::string text;
+};
+
+TestFault read_test_fault() {
+  const char* value = std::getenv("SHADECHECK_TEST_WORKER_FAULT");
+  if (value == nullptr) return {};
+  const std::string_view spec(value);
+  const auto colon = spec.find(':');
+  if (colon == std::string_view::npos) return {};
+  return {std::string(spec.substr(0, colon)), std::string(spec.substr(colon + 1))};
+}
+
+void provoke(const std::string& kind) {
+  if (kind == "segv") ::raise(SIGSEGV);
+  if (kind == "hang") {
+    volatile std::uint64_t spin = 0;
+    for (;;) spin = spin + 1;
+  }
+  if (kind == "oom") {
+    std::vector<std::vector<char>> hoard;
+    for (;;) hoard.emplace_back(std::size_t{64} << 20, 'x');
+  }
+}
+
+[[noreturn]] void worker_main(int socket, pid_t parent, const Work& work, const WorkerLimits& limits) {
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(kExitPipeLost);
+  if (limits.address_space_bytes > 0 && !kAddressSanitizerBuild) {
+    const rlimit space{limits.address_space_bytes, limits.address_space_bytes};
+    ::setrlimit(RLIMIT_AS, &space);
+  }
+  std::set_new_handler([] { ::_exit(kExitOutOfMemory); });
+  const TestFault fault = read_test_fault();
+  std::string job;
+  while (receive_message(socket, job)) {
+    renew_cpu_limit(limits.cpu_seconds);
+    if (!fault.kind.empty() && job.find(fault.text) != std::string::npos) provoke(fault.kind);
+    std::string result;
+    try {
+      result = work(job);
+    } catch (const std::bad_alloc&) {
+      ::_exit(kExitOutOfMemory);
+    } catch (...) {
+      ::_exit(kExitUncaught);
+    }
+    if (!send_message(socket, result)) ::_exit(kExitPipeLost);
+  }
+  ::_exit(0);
+}
+
+// ---- The caller's side ---------------------------------------------------------------------
+
+struct Worker {
+  pid_t pid = -1;
+  int socket = -1;
+  bool busy = false;
+  std::uint64_t job = 0;       // the sequence number of the job it is doing
+  Clock::time_point deadline;  // wall clock, while busy
+  std::string received;        // the bytes of the result so far
+};
+
+class Pool {
+ public:
+  Pool(const Work& work, const WorkerLimits& limits) : work_(work), limits_(limits) {}
+
+  ~Pool() {
+    for (Worker& w : workers_) retire(w, false);
+  }
+
+  void run(const NextJob& next, const Deliver& deliver) {
+    workers_.resize(std::max<std::size_t>(1, limits_.workers));
+    bool exhausted = false;
+    while (true) {
+      for (Worker& w : workers_) {
+        if (w.busy) continue;
+        if (exhausted || produced_ - delivered_ >= std::max<std::size_t>(1, limits_.reorder_window)) break;
+        auto job = next();
+        if (!job) {
+          exhausted = true;
+          break;
+        }
+        jobs_.emplace(produced_, std::move(*job));
+        hand_out(w, produced_++);
+      }
+      for (auto it = outcomes_.find(delivered_); it != outcomes_.end(); it = outcomes_.find(delivered_)) {
+        auto job = jobs_.extract(delivered_);
+        JobOutcome outcome = std::move(it->second);
+        outcomes_.erase(it);
+        ++delivered_;
+        deliver(job.mapped(), std::move(outcome));
+      }
+      if (exhausted && delivered_ == produced_) return;
+      wait_for_results();
+    }
+  }
+
+ private:
+  void spawn(Worker& w) {
+    int sockets[2];
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0) {
+      throw std::runtime_error(fmt::format("cannot make a worker's socket: {}", std::strerror(errno)));
+    }
+    const pid_t parent = ::getpid();
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+      ::close(sockets[0]);
+      ::close(sockets[1]);
+      throw std::runtime_error(fmt::format("cannot start a worker process: {}", std::strerror(errno)));
+    }
+    if (pid == 0) {
+      ::close(sockets[0]);
+      for (const Worker& other : workers_) {
+        if (other.socket >= 0) ::close(other.socket);
+      }
+      worker_main(sockets[1], parent, work_, limits_);
+    }
+    ::close(sockets[1]);
+    w = Worker{};
+    w.pid = pid;
+    w.socket = sockets[0];
+  }
+
+  // Gives job `seq` to `w`, starting a worker there first if none runs. A worker found dead
+  // when the job is sent had not started it: it is reaped and the job goes to a new one.
+  void hand_out(Worker& w, std::uint64_t seq) {
+    for (int attempt = 0;; ++attempt) {
+      if (w.pid < 0) spawn(w);
+      if (send_message(w.socket, jobs_.at(seq))) break;
+      retire(w, true);
+      if (attempt == 2) {
+        outcomes_[seq] = JobOutcome{JobStatus::Crashed, {}, 0, kExitPipeLost, 0.0};
+        return;
+      }
+    }
+    w.busy = true;
+    w.job = seq;
+    w.received.clear();
+    w.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                    std::chrono::duration<double>(limits_.wall_seconds));
+  }
+
+  // Closes the worker's socket and reaps it (killing it first when `kill_first`); returns its
+  // wait status.
+  int retire(Worker& w, bool kill_first) {
+    int status = 0;
+    if (w.pid < 0) return status;
+    if (kill_first) ::kill(w.pid, SIGKILL);
+    ::close(w.socket);
+    while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    w = Worker{};
+    return status;
+  }
+
+  JobOutcome classify(int status, bool killed_for_time) const {
+    JobOutcome outcome;
+    if (killed_for_time) {
+      outcome.status = JobStatus::Timeout;
+      outcome.limit_seconds = limits_.wall_seconds;
+    } else if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU) {
+      outcome.status = JobStatus::Timeout;
+      outcome.limit_seconds = limits_.cpu_seconds;
+    } else if (WIFSIGNALED(status)) {
+      outcome.signal = WTERMSIG(status);
+    } else if (WIFEXITED(status) && WEXITSTATUS(status) == kExitOutOfMemory) {
+      outcome.status = JobStatus::OutOfMemory;
+    } else if (WIFEXITED(status)) {
+      outcome.exit_status = WEXITSTATUS(status);
+    }
+    return outcome;
+  }
+
+  void lose(Worker& w, bool killed_for_time) {
+    const std::uint64_t seq = w.job;
+    const int status = retire(w, killed_for_time);
+    outcomes_[seq] = classify(status, killed_for_time);
+  }
+
+  // Reads what the busy workers send until at least one job ends or a deadline passes.
+  void wait_for_results() {
+    std::vector<pollfd> fds;
+    std::vector<Worker*> owners;
+    Clock::time_point earliest = Clock::time_point::max();
+    for (Worker& w : workers_) {
+      if (!w.busy) continue;
+      fds.push_back({w.socket, POLLIN, 0});
+      owners.push_back(&w);
+      earliest = std::min(earliest, w.deadline);
+    }
+    if (fds.empty()) return;
+    const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(earliest - Clock::now()).count();
+    const int timeout_ms = static_cast<int>(std::clamp<long long>(wait + 1, 0, 60'000));
+    if (::poll(fds.data(), fds.size(), timeout_ms) < 0 && errno != EINTR) {
+      throw std::runtime_error(fmt::format("poll on the workers failed: {}", std::strerror(errno)));
+    }
+    for (std::size_t i = 0; i < fds.size(); ++i) {
+      Worker& w = *owners[i];
+      if ((fds[i].revents & (POLLIN | POLLHUP | POLLERR)) != 0) read_from(w);
+    }
+    const auto now = Clock::now();
+    for (Worker& w : workers_) {
+      if (w.busy && now >= w.deadline) lose(w, true);
+    }
+  }
+
+  void read_from(Worker& w) {
+    char chunk[1 << 16];
+    const ssize_t n = ::read(w.socket, chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) return;
+    if (n <= 0) {
+      lose(w, false);
+      return;
+    }
+    w.received.append(chunk, static_cast<std::size_t>(n));
+    std::uint64_t size = 0;
+    if (w.received.size() < sizeof size) return;
+    std::memcpy(&size, w.received.data(), sizeof size);
+    if (w.received.size() < sizeof size + size) return;
+    JobOutcome outcome;
+    outcome.status = JobStatus::Ok;
+    outcome.payload = w.received.substr(sizeof size, size);
+    outcomes_[w.job] = std::move(outcome);
+    w.busy = false;
+    w.received.clear();
+  }
+
+  const Work& work_;
+  const WorkerLimits& limits_;
+  std::vector<Worker> workers_;
+  std::map<std::uint64_t, std::string> jobs_;
+  std::map<std::uint64_t, JobOutcome> outcomes_;
+  std::uint64_t produced_ = 0;
+  std::uint64_t delivered_ = 0;
+};
+
+}  // namespace
+
+std::size_t available_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  const long n = ::sysconf(_SC_NPROCESSORS_ONLN);
+  return n > 0 ? static_cast<std::size_t>(n) : 1;
+}
+
+void run_jobs(const NextJob& next, const Work& work, const Deliver& deliver, const WorkerLimits& limits) {
+  Pool pool(work, limits);
+  pool.run(next, deliver);
+}
+
+std::string describe_signal(int signal) {
+  const char* abbrev = ::sigabbrev_np(signal);
+  return abbrev != nullptr ? fmt::format("signal {} (SIG{})", signal, abbrev) : fmt::format("signal {}", signal);
+}
+
+}  // namespace shadecheck::isolation
