@@ -51,6 +51,12 @@ std::optional<std::string> InputList::next_from_directories(Diagnostics& diags) 
     Directory& dir = *directories_.back();
     if (dir.next == dir.entries.size()) {
       directories_.pop_back();
+      if (directories_.empty() && found_under_root_ == 0) {
+        // A directory that holds no shader is most often the wrong directory: say so rather
+        // than pass with nothing checked.
+        diags.error(root_, 0, 0, "input", "no shader files (*.vert, *.frag, or --include GLOB) in this directory");
+        input_error_ = true;
+      }
       continue;
     }
     const fs::path& path = dir.entries[dir.next++];
@@ -61,6 +67,7 @@ std::optional<std::string> InputList::next_from_directories(Diagnostics& diags) 
     if (fs::is_directory(status)) {
       open_directory(path, diags);
     } else if (selected(path)) {
+      ++found_under_root_;
       return path.string();
     }
   }
@@ -101,6 +108,8 @@ std::optional<std::string> InputList::next(Diagnostics& diags) {
     if (argument == "-") return argument;
     std::error_code ec;
     if (fs::is_directory(argument, ec)) {
+      root_ = argument;
+      found_under_root_ = 0;
       open_directory(argument, diags);
       continue;
     }

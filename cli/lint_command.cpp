@@ -2,10 +2,13 @@
 // the order given as soon as it and those before it are done, nothing of a finished file kept
 // but its counts.
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
-#include <utility>
 #include <map>
 #include <set>
+#include <utility>
+
+#include <fmt/format.h>
 
 #include "cli/commands.h"
 #include "cli/file_jobs.h"
@@ -103,7 +106,7 @@ class LintOutput {
   explicit LintOutput(const std::string& format) : format_(format) {
     if (format_ == "json") document_.emplace(std::cout, json_skeleton(0));
     if (format_ == "sarif") document_.emplace(std::cout, sarif_skeleton());
-    if (format_ == "codequality") document_.emplace(std::cout, nlohmann::json::array({StreamedDocument::placeholder()}));
+    if (format_ == "codequality") document_.emplace(std::cout, StreamedDocument::placeholder());
   }
 
   void add(Diagnostics diags) {
@@ -113,7 +116,8 @@ class LintOutput {
     if (format_ == "json") {
       for (const auto& d : diags.items()) document_->add(to_json(d));
     } else if (format_ == "sarif") {
-      for (auto& result : to_sarif(diags, SHADECHECK_VERSION)["runs"][0]["results"]) {
+      auto sarif = to_sarif(diags, SHADECHECK_VERSION);
+      for (auto& result : sarif["runs"][0]["results"]) {
         // A rule outside the fixed table has no stable index in a streamed document.
         if (result.contains("ruleIndex") && result["ruleIndex"].get<std::size_t>() >= rule_descriptions().size())
           result.erase("ruleIndex");
@@ -132,7 +136,7 @@ class LintOutput {
   void finish(int files) {
     if (format_ == "json") document_->finish(json_skeleton(files));
     else if (format_ == "sarif") document_->finish(sarif_skeleton());
-    else if (format_ == "codequality") document_->finish(nlohmann::json::array({StreamedDocument::placeholder()}));
+    else if (format_ == "codequality") document_->finish(StreamedDocument::placeholder());
     else std::cerr << summary_line(files, errors_, warnings_) << "\n";
   }
 
@@ -162,13 +166,23 @@ class LintOutput {
 };
 
 // With --link every path is needed before the first job: files pair by stem across the list.
-std::vector<std::string> program_jobs(InputList& list, const LintArgs& args, Diagnostics& diags) {
+// A file with no partner is still linted, and is an input error (in `unpaired`).
+std::vector<std::string> program_jobs(InputList& list, const LintArgs& args, Diagnostics& diags,
+                                      Diagnostics& unpaired) {
   std::vector<std::string> paths;
   while (auto path = list.next(diags)) paths.push_back(*path);
   std::optional<validator::Stage> forced;
   if (!args.stage.empty()) forced = validator::stage_from_name(args.stage);
   std::vector<std::string> jobs;
   for (const auto& members : pair_paths(paths, forced)) {
+    if (members.size() == 1) {
+      const auto stage = forced ? forced : validator::stage_from_path(members[0]);
+      const bool vertex = stage == validator::Stage::Vertex;
+      const auto stem = std::filesystem::path(members[0]).replace_extension().string();
+      unpaired.error(members[0], 0, 0, "input",
+                     fmt::format("no {} shader named {}.{} to make a program with", vertex ? "fragment" : "vertex",
+                                 stem, vertex ? "frag" : "vert"));
+    }
     std::string job = members.front();
     for (std::size_t i = 1; i < members.size(); ++i) job += kMemberSeparator + members[i];
     jobs.push_back(std::move(job));
@@ -192,7 +206,8 @@ int run_lint(const LintArgs& args) {
   InputList list(args.files, InputSelection{args.include});
   std::vector<std::string> linked;
   std::size_t next_linked = 0;
-  if (args.link) linked = program_jobs(list, args, list_diags);
+  Diagnostics unpaired;
+  if (args.link) linked = program_jobs(list, args, list_diags, unpaired);
   int files = 0;
   const LintWork work(args, standard_input);
   const auto limits = worker_limits(args.jobs);
@@ -207,7 +222,13 @@ int run_lint(const LintArgs& args) {
           return job;
         }
         if (held) return std::exchange(held, std::nullopt);
-        if (args.link) return next_linked < linked.size() ? std::optional(linked[next_linked++]) : std::nullopt;
+        if (args.link) {
+          if (next_linked < linked.size()) return linked[next_linked++];
+          if (unpaired.empty()) return std::nullopt;
+          std::string job(1, kListError);
+          encode_diagnostics(std::exchange(unpaired, {}), job);
+          return job;
+        }
         auto path = list.next(list_diags);
         if (list_diags.empty()) return path;
         held = std::move(path);

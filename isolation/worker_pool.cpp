@@ -345,7 +345,7 @@ void run_jobs(const NextJob& next, const Work& work, const Deliver& deliver, con
 
 std::string describe_signal(int signal) {
   const char* abbrev = ::sigabbrev_np(signal);
-  return abbrev != nullptr ? fmt::format("signal {} (SIG{})", signal, abbrev) : fmt::format("signal {}", signal);
+  return abbrev != nullptr ? fmt::format("signal {}, SIG{}", signal, abbrev) : fmt::format("signal {}", signal);
 }
 
 }  // namespace shadecheck::isolation

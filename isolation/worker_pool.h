@@ -67,7 +67,7 @@ using Deliver = std::function<void(const std::string& job, JobOutcome outcome)>;
 // so that tests can provoke each fault without a library that has it. Nothing else sets it.
 void run_jobs(const NextJob& next, const Work& work, const Deliver& deliver, const WorkerLimits& limits);
 
-// "signal 11 (SIGSEGV)" and the like, for messages.
+// "signal 11, SIGSEGV" and the like, for messages.
 std::string describe_signal(int signal);
 
 }  // namespace shadecheck::isolation

@@ -52,10 +52,18 @@ TEST_F(BadInput, MissingFile) {
   EXPECT_NE(run.err.find("nope.vert: error: no such file [input]"), std::string::npos) << run.err;
 }
 
-TEST_F(BadInput, DirectoryGivenAsFile) {
-  const auto run = run_cli({"lint", dir});
+TEST_F(BadInput, DirectoryWithoutShaders) {
+  const std::string empty = make_temp_dir();
+  write_file(empty + "/notes.txt", "no shader here");
+  const auto run = run_cli({"lint", empty});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("is a directory, not a shader file"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find(empty + ": error: no shader files (*.vert, *.frag, or --include GLOB) in this directory [input]"),
+            std::string::npos)
+      << run.err;
+  // compile takes one file, and a directory is not one.
+  const auto compile = run_cli({"compile", empty, "-o", empty + "/x.spv"});
+  EXPECT_EQ(compile.exit_code, 2);
+  EXPECT_NE(compile.err.find("is a directory, not a shader file"), std::string::npos) << compile.err;
 }
 
 TEST_F(BadInput, UnknownFlag) {

@@ -37,7 +37,7 @@ TEST(LintAtScale, TheRealFrontEndCrashCostsOnlyItsFile) {
   const std::string dir = crash_corpus();
   const CliRun run = run_cli({"lint", "a.frag", "b.frag", "c.frag"}, dir);
   EXPECT_EQ(run.exit_code, 1) << run.err;
-  EXPECT_NE(run.err.find("b.frag: error: the GLSL front end crashed on this file (signal 11 (SIGSEGV)) [front-end-crash]"),
+  EXPECT_NE(run.err.find("b.frag: error: the GLSL front end crashed on this file (signal 11, SIGSEGV) [front-end-crash]"),
             std::string::npos)
       << run.err;
   EXPECT_NE(run.err.find("c.frag:2:"), std::string::npos) << run.err;
