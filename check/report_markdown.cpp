@@ -1,11 +1,6 @@
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fcntl.h>
-#include <stdlib.h>
-#include <sys/stat.h>
 #include <set>
 #include <sstream>
 
@@ -194,57 +189,13 @@ std::string markdown(const CheckResult& result) {
 
 }  // namespace
 
-namespace {
-
-// Writes every file of the report into `staging`.
-bool write_report_files(const CheckResult& result, const std::filesystem::path& staging, Diagnostics& diags) {
-  const int before = diags.count(Severity::Error);
-  for (const auto& run : result.runs) write_images(run, staging, diags);
-  write_png(staging / "legend.png", heatmap_legend(256, 16), diags);
-  write_file_atomically(staging / "results.json", check_json(result).dump(2) + "\n", diags);
-  write_file_atomically(staging / "index.md", markdown(result), diags);
-  return diags.count(Severity::Error) == before;
-}
-
-}  // namespace
-
 bool write_report(const CheckResult& result, const std::filesystem::path& dir, Diagnostics& diags) {
-  // The report is built beside its final place and swapped in whole, so an interrupted or failed
-  // run leaves the previous report exactly as it was.
-  const std::filesystem::path target = dir.has_filename() ? dir : dir.parent_path();
-  const std::filesystem::path parent = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
-  std::error_code ec;
-  std::filesystem::create_directories(parent, ec);
-  // What an interrupted run left behind is removed first.
-  const std::string stale_prefix = "." + target.filename().string() + ".staging-";
-  for (const auto& entry : std::filesystem::directory_iterator(parent, ec)) {
-    if (entry.path().filename().string().starts_with(stale_prefix)) std::filesystem::remove_all(entry.path(), ec);
-  }
-  std::string pattern = (parent / ("." + target.filename().string() + ".staging-XXXXXX")).string();
-  if (::mkdtemp(pattern.data()) == nullptr) {
-    diags.error(dir.string(), 0, 0, "output", "cannot create the report directory here");
-    return false;
-  }
-  const std::filesystem::path staging(pattern);
-  if (!write_report_files(result, staging, diags)) {
-    std::filesystem::remove_all(staging, ec);
-    return false;
-  }
-  ::chmod(staging.c_str(), 0755);
-  if (std::filesystem::exists(target, ec)) {
-    // Linux swaps the two directories in one step; the old report then goes.
-    if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) != 0) {
-      diags.error(dir.string(), 0, 0, "output", std::string("cannot replace the report: ") + std::strerror(errno));
-      std::filesystem::remove_all(staging, ec);
-      return false;
-    }
-    std::filesystem::remove_all(staging, ec);
-  } else if (::rename(staging.c_str(), target.c_str()) != 0) {
-    diags.error(dir.string(), 0, 0, "output", std::string("cannot create the report: ") + std::strerror(errno));
-    std::filesystem::remove_all(staging, ec);
-    return false;
-  }
-  return true;
+  const int before = diags.count(Severity::Error);
+  for (const auto& run : result.runs) write_images(run, dir, diags);
+  write_png(dir / "legend.png", heatmap_legend(256, 16), diags);
+  write_file_atomically(dir / "results.json", check_json(result).dump(2) + "\n", diags);
+  write_file_atomically(dir / "index.md", markdown(result), diags);
+  return diags.count(Severity::Error) == before;
 }
 
 }  // namespace shadecheck::check

@@ -14,8 +14,8 @@ namespace shadecheck::check {
 nlohmann::json check_json(const CheckResult& result);
 
 // index.md, results.json and per program and backend the backend's image, the reference's and
-// an error heatmap. Every file is written atomically; index.md last, so a reader never finds
-// an index pointing at images that are not there yet.
+// an error heatmap, into the existing folder `dir`: the staging folder that write_output_dir
+// (report/output_dir.h) then swaps in whole, so the report appears whole or not at all.
 bool write_report(const CheckResult& result, const std::filesystem::path& dir, Diagnostics& diags);
 
 // "llvmpipe" / "softpipe" / "egl" and a program name as a file-name stem.

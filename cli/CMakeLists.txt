@@ -14,6 +14,7 @@ add_executable(shadecheck
   tradeoff_command.cpp
   advise_command.cpp
   extremes_command.cpp
+  report_folder.cpp
 )
 target_include_directories(shadecheck PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(shadecheck PRIVATE SHADECHECK_VERSION="${PROJECT_VERSION}")

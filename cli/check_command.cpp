@@ -11,7 +11,9 @@
 #include "check/report_writer.h"
 #include "cli/commands.h"
 #include "cli/progress.h"
+#include "cli/report_folder.h"
 #include "report/atomic_file.h"
+#include "report/output_dir.h"
 #include "report/render.h"
 
 namespace shadecheck::cli {
@@ -29,6 +31,7 @@ struct CheckArgs {
   std::string shard;
   std::string port;  // a port target: run the programs' ports instead (check/port_run.h)
   bool quiet_timing = false;
+  bool force = false;  // replace a --report folder that holds files shadecheck did not write
 };
 
 std::vector<runner::BackendKind> backends_for(const std::string& name) {
@@ -62,6 +65,9 @@ extern "C" void on_interrupt(int signal_number) {
 }
 
 int run_check_command(const CheckArgs& args) {
+  // Refused before any drawing, so that a long check does not end in an output it may not write.
+  if (!report_folder_allowed(args.report, "check --report", args.force, {{"--json", args.json}, {"--junit", args.junit}}))
+    return kExitUsage;
   g_main_process = ::getpid();
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
@@ -102,7 +108,8 @@ int run_check_command(const CheckArgs& args) {
     write_file_atomically(args.json, json.dump(2) + "\n", output);
   }
   if (!args.junit.empty()) write_file_atomically(args.junit, check::junit_xml(result), output);
-  if (!args.report.empty() && check::write_report(result, args.report, output)) {
+  const auto fill = [&](const std::filesystem::path& staging) { return check::write_report(result, staging, output); };
+  if (!args.report.empty() && write_output_dir(args.report, "check --report", args.force, fill, output)) {
     std::cerr << "report: " << (std::filesystem::path(args.report) / "index.md").string() << "\n";
   }
   render_text(output, std::cerr);
@@ -149,6 +156,8 @@ void add_check_command(CLI::App& app, int& exit_code) {
                 "Once the check is done, time each run again alone (three more draws and judgements, one run at a "
                 "time): the report's and the JSON's timings are then not contended by the check's other work")
       ->excludes(port);
+  cmd->add_flag("--force", args->force,
+                "Replace the --report folder even when it holds files shadecheck did not write (they are lost)");
   cmd->callback([args, &exit_code] { exit_code = run_check_command(*args); });
 }
 

@@ -6,8 +6,10 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/report_folder.h"
 #include "extremes/study.h"
 #include "report/atomic_file.h"
+#include "report/output_dir.h"
 #include "report/render.h"
 
 namespace shadecheck::cli {
@@ -20,6 +22,7 @@ struct ExtremesArgs {
   std::string json;
   std::string report;
   double timeout = 5.0;
+  bool force = false;  // replace a --report folder that holds files shadecheck did not write
 };
 
 void print_cases(const extremes::StudyResult& result) {
@@ -36,6 +39,7 @@ void print_cases(const extremes::StudyResult& result) {
 }
 
 int run_extremes_command(const ExtremesArgs& args) {
+  if (!report_folder_allowed(args.report, "extremes --report", args.force, {{"--json", args.json}})) return kExitUsage;
   extremes::StudyResult result;
   const auto catalogue = extremes::read_catalogue(args.dir, result.diagnostics);
   if (!catalogue) {
@@ -53,7 +57,10 @@ int run_extremes_command(const ExtremesArgs& args) {
   render_text(result.diagnostics, std::cerr);
   Diagnostics output;
   if (!args.json.empty()) write_file_atomically(args.json, extremes::study_json(result).dump(2) + "\n", output);
-  if (!args.report.empty() && extremes::write_study_report(result, args.report, output)) {
+  const auto fill = [&](const std::filesystem::path& staging) {
+    return extremes::write_study_report(result, staging, output);
+  };
+  if (!args.report.empty() && write_output_dir(args.report, "extremes --report", args.force, fill, output)) {
     std::cerr << "report: " << (std::filesystem::path(args.report) / "index.md").string() << "\n";
   }
   render_text(output, std::cerr);
@@ -86,6 +93,8 @@ void add_extremes_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--report", args->report, "Write the Markdown report with images into this directory");
   cmd->add_option("--timeout", args->timeout, "Seconds each program may run on a backend (default 5)")
       ->check(CLI::Range(0.1, 3600.0));
+  cmd->add_flag("--force", args->force,
+                "Replace the --report folder even when it holds files shadecheck did not write (they are lost)");
   cmd->callback([args, &exit_code] { exit_code = run_extremes_command(*args); });
 }
 

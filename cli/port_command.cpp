@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/inputs.h"
 #include "report/atomic_file.h"
+#include "report/output_dir.h"
 #include "report/render.h"
 #include "runner/program_check.h"
 #include "validator/port.h"
@@ -28,6 +29,7 @@ struct PortArgs {
   std::string out_dir;
   std::string stage;
   bool o0 = false, o = false;
+  bool force = false;  // overwrite files in --out-dir that an earlier port did not write
 };
 
 // What is ported together: a program (both indices) or a lone shader (one of them).
@@ -118,6 +120,12 @@ int run_port(const PortArgs& args) {
       return finish(kExitUsage);
     }
   }
+  // --out-dir shares its folder with other files: only the ports' own names are written, and a
+  // file there that no earlier port wrote is not overwritten (report/output_dir.h).
+  std::vector<std::string> names;
+  for (const auto& d : destinations) names.push_back(fs::path(d).filename().string());
+  constexpr std::string_view kCommand = "port --out-dir";
+  if (!args.out_dir.empty() && !may_write_files(args.out_dir, names, kCommand, args.force, diags)) return finish(kExitUsage);
 
   validator::PortOptions options;
   options.target = *target;
@@ -165,6 +173,7 @@ int run_port(const PortArgs& args) {
     if (destinations[i].empty()) std::cout << ports[i]->text;
     else if (!write_file_atomically(destinations[i], ports[i]->text, diags)) return finish(kExitUsage);
   }
+  if (!args.out_dir.empty() && !record_written_files(args.out_dir, names, kCommand, diags)) return finish(kExitUsage);
   return finish(kExitOk);
 }
 
@@ -191,6 +200,9 @@ void add_port_command(CLI::App& app, int& exit_code) {
   auto* output = cmd->add_option("-o,--output", args->output, "Output file (one input only); default: standard output");
   auto* out_dir = cmd->add_option("--out-dir", args->out_dir, "Directory for the ports, one per input, named as the input");
   output->excludes(out_dir);
+  cmd->add_flag("--force", args->force,
+                "Overwrite files in --out-dir that shadecheck did not write there (it never removes any)")
+      ->needs(out_dir);
   cmd->add_option("-S,--stage", args->stage, "Stage of every file: vert or frag")->check(CLI::IsMember({"vert", "frag"}));
   auto* o0 = cmd->add_flag("--O0", args->o0, "No spirv-opt: keeps the shader's locals and arithmetic (default; also -O0)");
   auto* o = cmd->add_flag("-O", args->o, "spirv-opt's performance passes first (fuses a*b+c into fma where the target has it)");

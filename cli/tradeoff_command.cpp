@@ -9,7 +9,9 @@
 
 #include "cli/commands.h"
 #include "cli/progress.h"
+#include "cli/report_folder.h"
 #include "report/atomic_file.h"
+#include "report/output_dir.h"
 #include "report/render.h"
 #include "tradeoff/report.h"
 
@@ -29,9 +31,11 @@ struct TradeoffArgs {
   bool full = false;
   bool no_port = false;
   std::string cost = "wall";
+  bool force = false;  // replace a --report folder that holds files shadecheck did not write
 };
 
 int run_tradeoff_command(const TradeoffArgs& args) {
+  if (!report_folder_allowed(args.report, "tradeoff --report", args.force, {{"--json", args.json}})) return kExitUsage;
   tradeoff::SweepOptions options;
   for (const auto& s : args.scenes) options.scenes.emplace_back(s);
   if (options.scenes.empty()) options.scenes = tradeoff::default_scenes("shaders");
@@ -73,7 +77,10 @@ int run_tradeoff_command(const TradeoffArgs& args) {
   render_text(result.diagnostics, std::cerr);
   Diagnostics output;
   if (!args.json.empty()) write_file_atomically(args.json, tradeoff::sweep_json(result).dump(2) + "\n", output);
-  if (!args.report.empty() && tradeoff::write_report(result, args.report, output, cost))
+  const auto fill = [&](const std::filesystem::path& staging) {
+    return tradeoff::write_report(result, staging, output, cost);
+  };
+  if (!args.report.empty() && write_output_dir(args.report, "tradeoff --report", args.force, fill, output))
     std::cerr << "report: " << (std::filesystem::path(args.report) / "index.md").string() << "\n";
   render_text(output, std::cerr);
   std::size_t unmeasured = 0;
@@ -115,6 +122,8 @@ void add_tradeoff_command(CLI::App& app, int& exit_code) {
                   "busy machine)")
       ->check(CLI::IsMember({"wall", "cpu"}));
   cmd->add_flag("--full", args->full, "Every canvas size (200, 400, 800) and the SPIR-V axis at every division");
+  cmd->add_flag("--force", args->force,
+                "Replace the --report folder even when it holds files shadecheck did not write (they are lost)");
   cmd->add_flag("--no-port", args->no_port, "Leave out the SPIR-V axis (ported programs, spirv-opt off and on)");
   cmd->callback([args, &exit_code] { exit_code = run_tradeoff_command(*args); });
 }

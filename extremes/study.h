@@ -145,7 +145,8 @@ void judge_case(CaseResult& result);
 // {"cases": [...], "summary": {...}, "runs_on": [...], "diagnostics": [...]} (docs/extremes.md).
 nlohmann::json study_json(const StudyResult& result);
 // index.md and, per case and backend, the backend's image, the reference's and a heatmap (NaN
-// cyan, coverage mismatches magenta). Written atomically, index.md last.
+// cyan, coverage mismatches magenta), into dir: the CLI passes the staging folder of
+// write_output_dir (report/output_dir.h), which swaps the whole report in at once.
 bool write_study_report(const StudyResult& result, const std::filesystem::path& dir, Diagnostics& diags);
 
 }  // namespace shadecheck::extremes

@@ -2,6 +2,7 @@ add_library(shadecheck_report
   diagnostic.cpp
   render.cpp
   atomic_file.cpp
+  output_dir.cpp
   png.cpp
   sarif.cpp
   codequality.cpp

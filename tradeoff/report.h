@@ -41,7 +41,8 @@ nlohmann::json sweep_json(const SweepResult& result);
 std::optional<std::vector<Point>> points_from_json(const nlohmann::json& doc, std::string& why_not);
 
 // index.md (the table, the fits, one plot per picture) and results.json under dir, and the
-// plots as tradeoff-<study>-<canvas>.png.
+// plots as tradeoff-<study>-<canvas>.png. The CLI passes the staging folder of write_output_dir
+// (report/output_dir.h), which swaps the whole report in at once.
 // The fronts and plots go by `cost` (the points' on_front marks are the caller's: mark_fronts).
 bool write_report(const SweepResult& result, const std::filesystem::path& dir, Diagnostics& diags,
                   CostMetric cost = CostMetric::Wall);
