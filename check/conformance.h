@@ -31,7 +31,9 @@ struct CheckProgress {
 
 struct CheckOptions {
   std::vector<runner::BackendKind> backends{runner::BackendKind::Llvmpipe};
-  double timeout_seconds = 5.0;
+  // Seconds each draw may take (--timeout); 0 scales each program's limit with its work
+  // (default_draw_timeout, check/plan.h).
+  double timeout_seconds = 0.0;
   std::size_t jobs = 1;       // worker processes drawing at once; 0: one per core (check/parallel_run.h)
   std::optional<Shard> shard;  // only this slice of the programs (check/shard.h)
   // From a judging thread, one call at a time; the results do not depend on it.

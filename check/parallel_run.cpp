@@ -20,6 +20,7 @@
 #include <fmt/format.h>
 
 #include "check/outcome_wire.h"
+#include "check/plan.h"
 #include "check/quiet_timing.h"
 #include "runner/isolated_run.h"
 
@@ -250,9 +251,11 @@ void run_programs(const std::vector<PreparedProgram>& programs, const CheckOptio
   const auto jobs = draw_jobs(options.backends, programs.size());
   if (jobs.empty()) return;
   std::vector<runner::DrawRequest> requests;
-  for (const auto& p : programs) requests.push_back(p.plan.request);
+  for (const auto& p : programs) {
+    requests.push_back(p.plan.request);
+    set_draw_timeout(requests.back(), options.timeout_seconds);  // each request carries its limit
+  }
   runner::IsolationLimits limits;
-  limits.timeout_seconds = options.timeout_seconds;
   const std::size_t count = std::min(worker_count(options.jobs), jobs.size());
 
   std::vector<std::pair<std::size_t, std::string>> unstarted;

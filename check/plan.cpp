@@ -1,5 +1,6 @@
 #include "check/plan.h"
 
+#include <cmath>
 #include <set>
 
 #include <fmt/format.h>
@@ -86,6 +87,28 @@ scene::Mesh scene_mesh(const scene::Scene& s) {
                          : scene::make_cube(static_cast<float>(s.geometry.half_size), colour);
   scene::apply_mesh_options(s, mesh);  // [mesh]: the normals the scene asks for
   return mesh;
+}
+
+double default_draw_timeout(const runner::DrawRequest& request) {
+  const double megapixels = static_cast<double>(request.width) * static_cast<double>(request.height) / 1e6;
+  const double million_vertices = static_cast<double>(request.mesh.positions.size()) / 1e6;
+  const double seconds = kBaseTimeoutSeconds + kTimeoutSecondsPerMegapixel * megapixels +
+                         kTimeoutSecondsPerMillionVertices * million_vertices;
+  return std::ceil(seconds * 10.0) / 10.0;  // a tenth of a second, as the message shows it
+}
+
+void set_draw_timeout(runner::DrawRequest& request, double given_seconds) {
+  if (given_seconds > 0.0) {
+    request.timeout_seconds = given_seconds;
+    request.timeout_note = "the limit --timeout set; raise it with --timeout SECONDS";
+    return;
+  }
+  request.timeout_seconds = default_draw_timeout(request);
+  const double pixels = static_cast<double>(request.width) * static_cast<double>(request.height);
+  request.timeout_note = fmt::format("the default limit for {} pixels and {} vertices; raise it with --timeout SECONDS",
+                                     pixels >= 1e6 ? fmt::format("{:.1f} million", pixels / 1e6)
+                                                   : fmt::format("{}", static_cast<long long>(pixels)),
+                                     request.mesh.positions.size());
 }
 
 std::optional<ProgramPlan> plan_program(const scene::Scene& s, const validator::ProgramInterface& interface,

@@ -27,6 +27,19 @@ std::optional<ProgramPlan> plan_program(const scene::Scene& scene, const validat
                                         std::string vertex_source, std::string fragment_source,
                                         Diagnostics& diags);
 
+// The default limit of one draw, which grows with its work: kBaseTimeoutSeconds (a child's start
+// and a small canvas with room to spare) plus kTimeoutSecondsPerMegapixel per million pixels of
+// the canvas and kTimeoutSecondsPerMillionVertices per million vertices of the mesh. The costs
+// are softpipe's, the slower backend, measured here with a margin (docs/limits.md).
+inline constexpr double kBaseTimeoutSeconds = 5.0;
+inline constexpr double kTimeoutSecondsPerMegapixel = 3.0;
+inline constexpr double kTimeoutSecondsPerMillionVertices = 40.0;
+double default_draw_timeout(const runner::DrawRequest& request);
+
+// Sets request's limit and the note its timeout message quotes: `given_seconds` when above 0
+// (the user's --timeout), else default_draw_timeout's, both naming --timeout as the way to raise it.
+void set_draw_timeout(runner::DrawRequest& request, double given_seconds);
+
 // The mesh the scene draws (the chapter's cube or the samples' sphere), in the base colour, with
 // the scene's [mesh] options applied (scene::apply_mesh_options).
 scene::Mesh scene_mesh(const scene::Scene& scene);

@@ -1,9 +1,11 @@
 #include "check/port_run.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include <fmt/format.h>
 
+#include "check/plan.h"
 #include "check/program_set.h"
 #include "check/read_program.h"
 #include "runner/program_check.h"
@@ -195,7 +197,12 @@ CheckResult run_port_check(const std::filesystem::path& dir, const CheckOptions&
     else result.input_error = true;
   }
   runner::IsolationLimits limits;
+  // The driver's compile and link of the ports takes one limit for all: the largest program's.
   limits.timeout_seconds = options.timeout_seconds;
+  for (auto& p : programs) {
+    set_draw_timeout(p.plan.request, options.timeout_seconds);
+    limits.timeout_seconds = std::max(limits.timeout_seconds, p.plan.request.timeout_seconds);
+  }
   for (const auto backend : options.backends) {
     for (auto& run : run_ports(programs, *options.port, backend, limits, result.input_error))
       result.runs.push_back(std::move(run));

@@ -26,7 +26,7 @@ struct CheckArgs {
   std::string json;
   std::string report;
   std::string junit;
-  double timeout = 5.0;
+  double timeout = 0.0;  // 0: each program's limit grows with its canvas and mesh (check/plan.h)
   std::size_t jobs = 1;
   std::string shard;
   std::string port;  // a port target: run the programs' ports instead (check/port_run.h)
@@ -132,8 +132,9 @@ void add_check_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--json", args->json, "Write the results as JSON to this file");
   cmd->add_option("--junit", args->junit, "Write JUnit XML: one test case per program and backend");
   cmd->add_option("--report", args->report, "Write the Markdown report with images into this directory");
-  cmd->add_option("--timeout", args->timeout, "Seconds each program may run on a backend (default 5)")
-      ->check(CLI::Range(0.1, 3600.0));
+  cmd->add_option("--timeout", args->timeout, "Seconds each program may run on a backend (default: 5 plus 3 per million pixels and 40 per "
+                  "million vertices)")
+      ->check(CLI::Range(0.001, 3600.0));
   cmd->add_option("--jobs,-j", args->jobs,
                   "Programs drawn at once, each in its own process (default 1; 0: one per core). The results are "
                   "the same for any number")

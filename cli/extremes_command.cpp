@@ -21,7 +21,7 @@ struct ExtremesArgs {
   std::string backend = "all";
   std::string json;
   std::string report;
-  double timeout = 5.0;
+  double timeout = 0.0;  // 0: each program's limit grows with its canvas and mesh (check/plan.h)
   bool force = false;  // replace a --report folder that holds files shadecheck did not write
 };
 
@@ -91,8 +91,9 @@ void add_extremes_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"llvmpipe", "softpipe", "all"}));
   cmd->add_option("--json", args->json, "Write the cases and their verdicts as JSON to this file");
   cmd->add_option("--report", args->report, "Write the Markdown report with images into this directory");
-  cmd->add_option("--timeout", args->timeout, "Seconds each program may run on a backend (default 5)")
-      ->check(CLI::Range(0.1, 3600.0));
+  cmd->add_option("--timeout", args->timeout, "Seconds each program may run on a backend (default: 5 plus 3 per million pixels and 40 per "
+                  "million vertices)")
+      ->check(CLI::Range(0.001, 3600.0));
   cmd->add_flag("--force", args->force,
                 "Replace the --report folder even when it holds files shadecheck did not write (they are lost)");
   cmd->callback([args, &exit_code] { exit_code = run_extremes_command(*args); });

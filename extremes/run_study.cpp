@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "check/backend_rasterizer.h"
+#include "check/plan.h"
 #include "extremes/census.h"
 #include "extremes/host_change.h"
 #include "extremes/study.h"
@@ -112,7 +113,10 @@ StudyResult run_study(const Catalogue& catalogue, const StudyOptions& options) {
   }
   std::vector<runner::DrawRequest> requests;
   requests.reserve(pending.size());
-  for (const auto& p : pending) requests.push_back(p.program.plan.request);
+  for (const auto& p : pending) {
+    requests.push_back(p.program.plan.request);
+    check::set_draw_timeout(requests.back(), options.timeout_seconds);
+  }
 
   runner::IsolationLimits limits;
   limits.timeout_seconds = options.timeout_seconds;

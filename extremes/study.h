@@ -122,7 +122,7 @@ struct CaseResult {
 
 struct StudyOptions {
   std::vector<runner::BackendKind> backends{runner::BackendKind::Llvmpipe, runner::BackendKind::Softpipe};
-  double timeout_seconds = 5.0;
+  double timeout_seconds = 0.0;  // per draw; 0 scales it with the work (check::default_draw_timeout)
   // Programs a child draws in turn (one context, one canary run): the catalogue's cases are
   // hostile only to numbers, and a fault still costs just the request it hit.
   std::size_t requests_per_child = 16;

@@ -78,6 +78,12 @@ struct DrawRequest {
   // When above 0, the timing stops early once the timed frames have taken this long in all
   // (after two of them at least), so that a slow configuration costs a bounded time.
   double timing_budget_ms = 0.0;
+
+  // Seconds this draw may take in its child, counted as IsolationLimits::timeout_seconds is;
+  // 0 takes that limit. A caller that scales the limit with the draw's work (check/plan.h) says
+  // how in timeout_note, which the timeout's message quotes, so a user learns what to raise.
+  double timeout_seconds = 0.0;
+  std::string timeout_note;
 };
 
 // One captured vertex output: `components` floats per vertex, vertices in mesh order.

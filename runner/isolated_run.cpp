@@ -44,8 +44,10 @@ double ms_between(Clock::time_point from, Clock::time_point to) {
 // arrives (each result restarts the clock for the next request), and how it ended.
 class ChildRun {
  public:
-  ChildRun(BackendKind kind, const IsolationLimits& limits, Clock::time_point forked)
-      : kind_(kind), limits_(limits), last_(forked), deadline_(deadline_after(forked)) {}
+  ChildRun(BackendKind kind, const IsolationLimits& limits, const DrawRequest* requests, std::size_t count,
+           Clock::time_point forked)
+      : kind_(kind), limits_(limits), requests_(requests), count_(count), last_(forked),
+        deadline_(deadline_after(forked)) {}
 
   // Reads until end of file or a deadline, then reaps `pid`. End of file is not the exit (a
   // child could close the pipe and carry on), so the exit is awaited under the same deadline.
@@ -56,16 +58,27 @@ class ChildRun {
   std::vector<IsolatedResult> results(std::size_t count);
 
  private:
+  // The limit of the request now running: its own, else the limits'.
+  double timeout_seconds() const {
+    const double own = done_.size() < count_ ? requests_[done_.size()].timeout_seconds : 0.0;
+    return own > 0.0 ? own : limits_.timeout_seconds;
+  }
   Clock::time_point deadline_after(Clock::time_point t) const {
     // Huge timeouts would overflow the clock's arithmetic; a day is "no timeout" in practice.
-    const double timeout = std::clamp(limits_.timeout_seconds, 0.0, 86400.0);
+    const double timeout = std::clamp(timeout_seconds(), 0.0, 86400.0);
     return t + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout));
+  }
+  std::string timeout_note() const {
+    const std::string note = done_.size() < count_ ? requests_[done_.size()].timeout_note : std::string();
+    return note.empty() ? note : " (" + note + ")";
   }
   void consume();  // decodes the complete messages at the front of buffer_
   void kill_and_reap(pid_t pid);
 
   BackendKind kind_;
   const IsolationLimits& limits_;
+  const DrawRequest* requests_;  // the child's first request; done_.size() indexes the running one
+  std::size_t count_;            // the child's requests
   std::string buffer_;  // bytes received and not yet decoded
   std::optional<BackendInfo> info_;
   Diagnostics backend_diagnostics_;  // make_backend's, given to every result of this child
@@ -201,6 +214,7 @@ std::string seconds(double s) {
 }
 
 std::vector<IsolatedResult> ChildRun::results(std::size_t count) {
+  const std::string limit = seconds(timeout_seconds()) + timeout_note();  // of the request it stopped at
   std::vector<IsolatedResult> out = std::move(done_);
   if (out.size() >= count) {
     out.resize(count);
@@ -219,7 +233,7 @@ std::vector<IsolatedResult> ChildRun::results(std::size_t count) {
   const int status = wait_status_;
   if (timed_out_)
     return fault(RunStatus::Timeout, "backend-timeout",
-                 what + " did not finish within " + seconds(limits_.timeout_seconds) + "; its process was killed");
+                 what + " did not finish within " + limit + "; its process was killed");
   if (!read_error_.empty())
     return fault(RunStatus::Crashed, "backend-crashed", "reading the results of " + what + ": " + read_error_);
   if (out_of_memory_marker_ || (WIFEXITED(status) && WEXITSTATUS(status) == detail::kExitOutOfMemory))
@@ -270,7 +284,7 @@ std::vector<IsolatedResult> run_child(BackendKind kind, const std::vector<DrawRe
     detail::run_child(kind, requests, first, count, limits, environment, fds[0], fds[1]);
   }
   close(fds[1]);  // else our own copy of the write end would keep EOF from ever arriving
-  ChildRun run(kind, limits, forked);
+  ChildRun run(kind, limits, requests.data() + first, count, forked);
   run.collect(pid, fds[0]);
   close(fds[0]);
   return run.results(count);

@@ -33,6 +33,25 @@ TEST(Plan, BindsWhatLightedCubeUses) {
   EXPECT_NE(r.vertex_source.find("#version 100"), std::string::npos);  // WebGL's dialect, explicitly
 }
 
+// The default limit grows with the canvas and the mesh, and the note says what it was made for
+// and how to raise it; a limit the user gives is taken as it is.
+TEST(Plan, TheDrawTimeoutScalesWithTheWorkUnlessGiven) {
+  runner::DrawRequest request;
+  request.width = request.height = 400;
+  request.mesh = scene::make_cube(1.0F, glm::vec4(1.0F));
+  set_draw_timeout(request, 0.0);
+  EXPECT_DOUBLE_EQ(request.timeout_seconds, 5.5);  // 5 + 3 x 0.16 Mpx + 40 x 24e-6, up to a tenth
+  EXPECT_EQ(request.timeout_note, "the default limit for 160000 pixels and 24 vertices; raise it with --timeout SECONDS");
+  request.width = request.height = 4096;
+  set_draw_timeout(request, 0.0);
+  EXPECT_DOUBLE_EQ(request.timeout_seconds, 55.4);  // 5 + 3 x 16.78 Mpx
+  EXPECT_EQ(request.timeout_note,
+            "the default limit for 16.8 million pixels and 24 vertices; raise it with --timeout SECONDS");
+  set_draw_timeout(request, 2.5);
+  EXPECT_EQ(request.timeout_seconds, 2.5);
+  EXPECT_EQ(request.timeout_note, "the limit --timeout set; raise it with --timeout SECONDS");
+}
+
 TEST(Plan, AUniformTheSceneCannotSupplyIsAnErrorNamingIt) {
   Diagnostics diags;
   auto scene = scene::read_scene(kShaders + "LightedCube_ambient.scene.toml", diags);
