@@ -8,6 +8,7 @@ add_library(shadecheck_scene
   transform_tables.cpp
   binding_tables.cpp
   extreme_tables.cpp
+  upload_tables.cpp
 )
 target_include_directories(shadecheck_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadecheck_scene PUBLIC shadecheck_report glm::glm tomlplusplus::tomlplusplus)

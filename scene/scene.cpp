@@ -1,6 +1,10 @@
 // The matrices the chapter's JavaScript computes with cuon-matrix.js, in double.
 #include "scene/scene.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>
@@ -40,7 +44,17 @@ glm::dmat4 projection_matrix(const Scene& scene) {
 
 glm::dvec3 uploaded_light_direction(const Scene& scene) {
   // Listing 8.1 lines 72-73: Vector3.normalize() before gl.uniform3fv.
-  return scene.light.normalize_direction ? glm::normalize(scene.light.direction) : scene.light.direction;
+  const glm::dvec3& d = scene.light.direction;
+  if (!scene.light.normalize_direction) return d;
+  const double length_squared = glm::dot(d, d);
+  if (std::isfinite(length_squared) && length_squared >= std::numeric_limits<double>::min()) return glm::normalize(d);
+  // A huge direction's length squared overflows (1e308 squared is inf) and a tiny one's
+  // underflows, though the direction itself is finite and has a unit vector: scaled by its
+  // largest component first, its length is between 1 and 2. Zero and non-finite directions
+  // keep what normalize makes of them.
+  const double largest = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+  if (!(largest > 0.0) || !std::isfinite(largest)) return glm::normalize(d);
+  return glm::normalize(d / largest);
 }
 
 }  // namespace shadecheck::scene

@@ -83,6 +83,7 @@ std::optional<Scene> read_document(const toml::table& document, const std::files
                                            : detail::TableReader(*table, std::string(spec.name), spec.keys, ctx);
     spec.read(reader, scene);
   }
+  if (ctx.diags->count(Severity::Error) == errors_before) detail::check_uploaded_values(document, scene, ctx);
   if (ctx.diags->count(Severity::Error) > errors_before) return std::nullopt;
   return scene;
 }

@@ -39,6 +39,10 @@ void read_provenance(TableReader& table, Scene& scene);
 void read_mesh(TableReader& table, Scene& scene);      // extreme_tables.cpp
 void read_uniforms(TableReader& table, Scene& scene);  // extreme_tables.cpp
 
+// Once every table is read without error: each value the host uploads must be finite as a float
+// (upload_tables.cpp).
+void check_uploaded_values(const toml::table& document, const Scene& scene, const ReadContext& ctx);
+
 // Colour components must lie in 0..1, as the chapter's colours do and a framebuffer stores them.
 void check_color(TableReader& table, std::string_view key, std::span<const double> components);
 
