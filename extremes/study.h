@@ -122,7 +122,7 @@ struct CaseResult {
 
 struct StudyOptions {
   std::vector<runner::BackendKind> backends{runner::BackendKind::Llvmpipe, runner::BackendKind::Softpipe};
-  double timeout_seconds = 5.0;
+  double timeout_seconds = 0.0;  // per draw; 0 scales it with the work (check::default_draw_timeout)
   // Programs a child draws in turn (one context, one canary run): the catalogue's cases are
   // hostile only to numbers, and a fault still costs just the request it hit.
   std::size_t requests_per_child = 16;
@@ -145,7 +145,8 @@ void judge_case(CaseResult& result);
 // {"cases": [...], "summary": {...}, "runs_on": [...], "diagnostics": [...]} (docs/extremes.md).
 nlohmann::json study_json(const StudyResult& result);
 // index.md and, per case and backend, the backend's image, the reference's and a heatmap (NaN
-// cyan, coverage mismatches magenta). Written atomically, index.md last.
+// cyan, coverage mismatches magenta), into dir: the CLI passes the staging folder of
+// write_output_dir (report/output_dir.h), which swaps the whole report in at once.
 bool write_study_report(const StudyResult& result, const std::filesystem::path& dir, Diagnostics& diags);
 
 }  // namespace shadecheck::extremes
