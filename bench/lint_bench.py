@@ -4,7 +4,7 @@
 Each pair runs, one after the other and in alternating order, `shadecheck lint DIR` (the default
 --jobs, one worker per core), `shadecheck lint --jobs 1 DIR` and one `glslangValidator` over the
 same files, and records the wall time and the peak resident memory of each (the largest of the
-process and every process it waited for, from wait4). It prints the medians over the pairs and
+process and every process it waited for, from GNU time). It prints the medians over the pairs and
 the ratios of the medians.
 
     bench/make_lint_corpus.py /tmp/lint-corpus --count 2000
@@ -15,17 +15,22 @@ import os
 import pathlib
 import statistics
 import subprocess
+import tempfile
 import time
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 
 def measure(argv):
-    start = time.perf_counter()
-    with open(os.devnull, "wb") as null:
-        proc = subprocess.Popen(argv, stdout=null, stderr=null)
-        _, status, usage = os.wait4(proc.pid, 0)
-    return time.perf_counter() - start, usage.ru_maxrss / 1024.0, os.waitstatus_to_exitcode(status)
+    # GNU time reports the peak of the process it runs and of every process that one waited
+    # for; taken here from wait4 instead, it would include this Python process's own pages,
+    # which a forked child keeps in its count until it execs.
+    with tempfile.NamedTemporaryFile(mode="r") as peak, open(os.devnull, "wb") as null:
+        start = time.perf_counter()
+        code = subprocess.call(["/usr/bin/time", "-f", "%M", "-o", peak.name] + argv, stdout=null, stderr=null)
+        wall = time.perf_counter() - start
+        kib = int(peak.read().split()[-1])
+    return wall, kib / 1024.0, code
 
 
 def main():

@@ -15,6 +15,8 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <deque>
+#include <iterator>
 #include <map>
 #include <new>
 #include <vector>
@@ -148,10 +150,12 @@ void provoke(const std::string& kind) {
 struct Worker {
   pid_t pid = -1;
   int socket = -1;
-  bool busy = false;
-  std::uint64_t job = 0;       // the sequence number of the job it is doing
-  Clock::time_point deadline;  // wall clock, while busy
-  std::string received;        // the bytes of the result so far
+  // The jobs sent to it, in order; the first is the one it is doing. More than one is sent so
+  // that a worker finds its next job waiting when it finishes one, instead of sleeping until the
+  // caller has read the result and answered.
+  std::deque<std::uint64_t> queue;
+  Clock::time_point deadline;  // wall clock, of the first job in the queue
+  std::string received;        // the bytes of results not yet read whole
 };
 
 class Pool {
@@ -166,17 +170,7 @@ class Pool {
     workers_.resize(std::max<std::size_t>(1, limits_.workers));
     bool exhausted = false;
     while (true) {
-      for (Worker& w : workers_) {
-        if (w.busy) continue;
-        if (exhausted || produced_ - delivered_ >= std::max<std::size_t>(1, limits_.reorder_window)) break;
-        auto job = next();
-        if (!job) {
-          exhausted = true;
-          break;
-        }
-        jobs_.emplace(produced_, std::move(*job));
-        hand_out(w, produced_++);
-      }
+      hand_out_jobs(next, exhausted);
       for (auto it = outcomes_.find(delivered_); it != outcomes_.end(); it = outcomes_.find(delivered_)) {
         auto job = jobs_.extract(delivered_);
         JobOutcome outcome = std::move(it->second);
@@ -184,12 +178,40 @@ class Pool {
         ++delivered_;
         deliver(job.mapped(), std::move(outcome));
       }
-      if (exhausted && delivered_ == produced_) return;
+      if (exhausted && requeued_.empty() && delivered_ == produced_) return;
       wait_for_results();
     }
   }
 
  private:
+  static constexpr std::size_t kQueueDepth = 2;
+
+  // Fills the workers' queues, the shortest first, from the jobs a dead worker left and then
+  // from next(), while the reorder window allows.
+  void hand_out_jobs(const NextJob& next, bool& exhausted) {
+    while (true) {
+      Worker* shortest = nullptr;
+      for (Worker& w : workers_) {
+        if (w.queue.size() < kQueueDepth && (shortest == nullptr || w.queue.size() < shortest->queue.size())) shortest = &w;
+      }
+      if (shortest == nullptr) return;
+      if (!requeued_.empty()) {
+        const std::uint64_t seq = requeued_.front();
+        requeued_.pop_front();
+        send(*shortest, seq);
+        continue;
+      }
+      if (exhausted || produced_ - delivered_ >= std::max<std::size_t>(1, limits_.reorder_window)) return;
+      auto job = next();
+      if (!job) {
+        exhausted = true;
+        return;
+      }
+      jobs_.emplace(produced_, std::move(*job));
+      send(*shortest, produced_++);
+    }
+  }
+
   void spawn(Worker& w) {
     int sockets[2];
     if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0) {
@@ -215,23 +237,35 @@ class Pool {
     w.socket = sockets[0];
   }
 
-  // Gives job `seq` to `w`, starting a worker there first if none runs. A worker found dead
-  // when the job is sent had not started it: it is reaped and the job goes to a new one.
-  void hand_out(Worker& w, std::uint64_t seq) {
-    for (int attempt = 0;; ++attempt) {
-      if (w.pid < 0) spawn(w);
-      if (send_message(w.socket, jobs_.at(seq))) break;
-      retire(w, true);
-      if (attempt == 2) {
+  void start_clock(Worker& w) {
+    w.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                    std::chrono::duration<double>(limits_.wall_seconds));
+  }
+
+  // Sends job `seq` to `w`, starting a worker there first if none runs. A worker found dead when
+  // a job is sent is handled as if it had died doing its first job.
+  void send(Worker& w, std::uint64_t seq) {
+    if (w.pid < 0) spawn(w);
+    if (!send_message(w.socket, jobs_.at(seq))) {
+      if (w.queue.empty()) {
+        // It had nothing to do, so it was not the job that killed it: try a fresh one once.
+        retire(w, true);
+        spawn(w);
+        if (send_message(w.socket, jobs_.at(seq))) {
+          w.queue.push_back(seq);
+          start_clock(w);
+          return;
+        }
+        retire(w, true);
         outcomes_[seq] = JobOutcome{JobStatus::Crashed, {}, 0, kExitPipeLost, 0.0};
         return;
       }
+      requeued_.push_front(seq);
+      lose(w, false);
+      return;
     }
-    w.busy = true;
-    w.job = seq;
-    w.received.clear();
-    w.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                    std::chrono::duration<double>(limits_.wall_seconds));
+    if (w.queue.empty()) start_clock(w);
+    w.queue.push_back(seq);
   }
 
   // Closes the worker's socket and reaps it (killing it first when `kill_first`); returns its
@@ -265,10 +299,14 @@ class Pool {
     return outcome;
   }
 
+  // The worker died, or was killed, doing the first job of its queue: that job gets the fault,
+  // and the jobs queued behind it go to other workers.
   void lose(Worker& w, bool killed_for_time) {
-    const std::uint64_t seq = w.job;
+    std::deque<std::uint64_t> queue = std::move(w.queue);
     const int status = retire(w, killed_for_time);
-    outcomes_[seq] = classify(status, killed_for_time);
+    if (queue.empty()) return;
+    outcomes_[queue.front()] = classify(status, killed_for_time);
+    requeued_.insert(requeued_.begin(), std::next(queue.begin()), queue.end());
   }
 
   // Reads what the busy workers send until at least one job ends or a deadline passes.
@@ -277,7 +315,7 @@ class Pool {
     std::vector<Worker*> owners;
     Clock::time_point earliest = Clock::time_point::max();
     for (Worker& w : workers_) {
-      if (!w.busy) continue;
+      if (w.queue.empty()) continue;
       fds.push_back({w.socket, POLLIN, 0});
       owners.push_back(&w);
       earliest = std::min(earliest, w.deadline);
@@ -289,12 +327,11 @@ class Pool {
       throw std::runtime_error(fmt::format("poll on the workers failed: {}", std::strerror(errno)));
     }
     for (std::size_t i = 0; i < fds.size(); ++i) {
-      Worker& w = *owners[i];
-      if ((fds[i].revents & (POLLIN | POLLHUP | POLLERR)) != 0) read_from(w);
+      if ((fds[i].revents & (POLLIN | POLLHUP | POLLERR)) != 0) read_from(*owners[i]);
     }
     const auto now = Clock::now();
     for (Worker& w : workers_) {
-      if (w.busy && now >= w.deadline) lose(w, true);
+      if (!w.queue.empty() && now >= w.deadline) lose(w, true);
     }
   }
 
@@ -307,16 +344,21 @@ class Pool {
       return;
     }
     w.received.append(chunk, static_cast<std::size_t>(n));
-    std::uint64_t size = 0;
-    if (w.received.size() < sizeof size) return;
-    std::memcpy(&size, w.received.data(), sizeof size);
-    if (w.received.size() < sizeof size + size) return;
-    JobOutcome outcome;
-    outcome.status = JobStatus::Ok;
-    outcome.payload = w.received.substr(sizeof size, size);
-    outcomes_[w.job] = std::move(outcome);
-    w.busy = false;
-    w.received.clear();
+    std::size_t used = 0;
+    while (!w.queue.empty()) {
+      std::uint64_t size = 0;
+      if (w.received.size() - used < sizeof size) break;
+      std::memcpy(&size, w.received.data() + used, sizeof size);
+      if (w.received.size() - used - sizeof size < size) break;
+      JobOutcome outcome;
+      outcome.status = JobStatus::Ok;
+      outcome.payload = w.received.substr(used + sizeof size, size);
+      outcomes_[w.queue.front()] = std::move(outcome);
+      w.queue.pop_front();
+      used += sizeof size + size;
+      start_clock(w);
+    }
+    w.received.erase(0, used);
   }
 
   const Work& work_;
@@ -324,6 +366,7 @@ class Pool {
   std::vector<Worker> workers_;
   std::map<std::uint64_t, std::string> jobs_;
   std::map<std::uint64_t, JobOutcome> outcomes_;
+  std::deque<std::uint64_t> requeued_;  // jobs a dead worker had queued but not started
   std::uint64_t produced_ = 0;
   std::uint64_t delivered_ = 0;
 };

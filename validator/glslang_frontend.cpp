@@ -35,7 +35,7 @@ bool is_predefined_macro(std::string_view name) {
 // and columns stay put, and warn instead.
 std::string hide_double_underscores(const SourceFile& source, Target target, Diagnostics& diags) {
   std::string text = source.text;
-  if (target == Target::GL) return text;
+  if (target == Target::GL || text.find("__") == std::string::npos) return text;
   for (const Token& t : tokenize(source.text)) {
     if (t.kind != Token::Kind::Identifier || t.in_directive || is_predefined_macro(t.text)) continue;
     const auto at = t.text.find("__");
