@@ -1,5 +1,6 @@
 add_library(shadecheck_report
   diagnostic.cpp
+  utf8.cpp
   render.cpp
   atomic_file.cpp
   png.cpp

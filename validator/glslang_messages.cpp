@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 
+#include "report/utf8.h"
 #include "validator/tokens.h"
 
 namespace shadecheck::validator {
@@ -52,33 +53,6 @@ std::string restore_underscores(std::string_view text, const std::string& origin
   std::string out(text);
   for (auto p = out.find("Z_"); p != std::string::npos; p = out.find("Z_", p + 2)) {
     if (original_line.find("__") != std::string::npos) out[p] = '_';
-  }
-  return out;
-}
-
-// glslang's scanner quotes a character outside the source character set one byte at a time
-// ("'\xd8' : unexpected token"), so a quoted token can be half of a UTF-8 sequence, and the
-// JSON, SARIF and Code Quality renderers throw on invalid UTF-8. Such bytes are shown as \xNN.
-std::string escape_invalid_utf8(std::string_view text) {
-  std::string out;
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    std::size_t length = c < 0x80 ? 1 : (c & 0xE0) == 0xC0 && c >= 0xC2 ? 2 : (c & 0xF0) == 0xE0 ? 3
-                         : (c & 0xF8) == 0xF0 && c <= 0xF4 ? 4 : 0;
-    for (std::size_t k = 1; k < length; ++k) {
-      if (i + k >= text.size() || (static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) length = 0;
-    }
-    if (length == 0) {
-      constexpr std::string_view kHex = "0123456789abcdef";
-      out += "\\x";
-      out += kHex[c >> 4];
-      out += kHex[c & 0xF];
-      length = 1;
-    } else {
-      out.append(text.substr(i, length));
-    }
-    i += length;
   }
   return out;
 }
@@ -137,6 +111,8 @@ void adapt_glslang_log(std::string_view log, const SourceFile& source, Diagnosti
     }
     const std::string rule(rule_for_glslang_message(entry));
     diags.add({severity, source.path, line, column_of_token(tokens, line, shown_tok), rule,
+               // glslang's scanner quotes a character outside the source character set one
+               // byte at a time ("'\xd8' : unexpected token"), half of a UTF-8 sequence.
                escape_invalid_utf8(message)});
   }
 }

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "report/utf8.h"
+
 namespace shadecheck::validator {
 
 std::string_view to_string(Stage stage) { return stage == Stage::Vertex ? "vertex" : "fragment"; }
@@ -23,27 +25,6 @@ std::optional<Stage> stage_from_path(const std::filesystem::path& path) {
 }
 
 namespace {
-
-// Returns the byte offset of the first invalid UTF-8 sequence, or npos.
-std::size_t first_invalid_utf8(const std::string& text) {
-  std::size_t i = 0;
-  const std::size_t n = text.size();
-  while (i < n) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    int extra = 0;
-    if (c < 0x80) extra = 0;
-    else if ((c & 0xE0) == 0xC0 && c >= 0xC2) extra = 1;
-    else if ((c & 0xF0) == 0xE0) extra = 2;
-    else if ((c & 0xF8) == 0xF0 && c <= 0xF4) extra = 3;
-    else return i;
-    for (int k = 1; k <= extra; ++k) {
-      if (i + static_cast<std::size_t>(k) >= n) return i;
-      if ((static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]) & 0xC0) != 0x80) return i;
-    }
-    i += static_cast<std::size_t>(extra) + 1;
-  }
-  return std::string::npos;
-}
 
 std::pair<int, int> line_column_of(const std::string& text, std::size_t offset) {
   int line = 1, column = 1;
@@ -71,6 +52,8 @@ bool check_source_text(const std::string& path, const std::string& text, Diagnos
     diags.error(path, line, column, "input", "file contains a NUL byte: not a text shader");
     return false;
   }
+  // Unicode's Table 3-7 (report/utf8.h): no overlong forms, surrogates, code points above
+  // U+10FFFF, stray continuation bytes or truncated sequences.
   if (const auto bad = first_invalid_utf8(text); bad != std::string::npos) {
     const auto [line, column] = line_column_of(text, bad);
     diags.error(path, line, column, "input", "file is not valid UTF-8");
