@@ -3,6 +3,7 @@
 #include "check/report_writer.h"
 #include "report/json_number.h"
 #include "report/render.h"
+#include "report/utf8.h"
 
 namespace shadecheck::check {
 
@@ -46,7 +47,7 @@ nlohmann::json info_json(const runner::BackendInfo& info) {
 }
 
 nlohmann::json judgement_json(const Judgement& j) {
-  return {{"verdict", to_string(j.verdict)}, {"reason", j.reason}};
+  return {{"verdict", to_string(j.verdict)}, {"reason", escape_invalid_utf8(j.reason)}};
 }
 
 // `check --port`: which port ran where, and how it compares with the original on the same backend.
@@ -79,11 +80,11 @@ nlohmann::json port_json(const PortRun& p) {
 nlohmann::json run_json(const ProgramRun& run) {
   const auto& c = run.comparison;
   nlohmann::json j = {
-      {"program", run.program},
-      {"scene", run.scene_file},
+      {"program", escape_invalid_utf8(run.program)},
+      {"scene", escape_invalid_utf8(run.scene_file)},
       {"backend", runner::to_string(run.backend)},
       {"verdict", to_string(run.judgement.verdict)},
-      {"reason", run.judgement.reason},
+      {"reason", escape_invalid_utf8(run.judgement.reason)},
       {"pixels_compared", c.pixels_compared},
       {"coverage_mismatches", c.coverage_mismatches},
       {"depth_order_ties", c.depth_order_ties},

@@ -6,15 +6,25 @@
 
 #include "check/port_run.h"
 #include "report/render.h"
+#include "report/utf8.h"
 
 namespace shadecheck::check {
 
 namespace {
 
-// XML 1.0 allows no control characters but tab, LF and CR, even escaped: they become '?'.
-std::string xml_escape(std::string_view s) {
+// The document is UTF-8 and XML 1.0 allows no control characters but tab, LF and CR, even
+// escaped, nor U+FFFE and U+FFFF: bytes that are not UTF-8 become \xNN (as in every other
+// format), the others '?'.
+std::string xml_escape(std::string_view raw) {
+  const std::string s = escape_invalid_utf8(raw);
   std::string out;
-  for (char c : s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    if (s.compare(i, 3, "\xEF\xBF\xBE") == 0 || s.compare(i, 3, "\xEF\xBF\xBF") == 0) {
+      out += '?';
+      i += 2;
+      continue;
+    }
     switch (c) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;
@@ -31,7 +41,7 @@ std::string xml_escape(std::string_view s) {
 
 std::string diagnostics_text(const Diagnostics& diags) {
   std::string text;
-  for (const auto& d : diags.items()) text += format_diagnostic(d) + "\n";
+  render_each(diags.items(), [&](const Diagnostic& d, std::size_t) { text += format_diagnostic(d) + "\n"; });
   return text;
 }
 

@@ -201,7 +201,7 @@ bool write_report_files(const CheckResult& result, const std::filesystem::path& 
   const int before = diags.count(Severity::Error);
   for (const auto& run : result.runs) write_images(run, staging, diags);
   write_png(staging / "legend.png", heatmap_legend(256, 16), diags);
-  write_file_atomically(staging / "results.json", check_json(result).dump(2) + "\n", diags);
+  write_file_atomically(staging / "results.json", dump_json(check_json(result), 2) + "\n", diags);
   write_file_atomically(staging / "index.md", markdown(result), diags);
   return diags.count(Severity::Error) == before;
 }

@@ -99,7 +99,7 @@ int run_check_command(const CheckArgs& args) {
     std::vector<std::string> backends;
     for (const auto kind : options.backends) backends.emplace_back(runner::to_string(kind));
     if (result.shard) json["shard"] = check::shard_json(*result.shard, backends);  // for `shadecheck merge`
-    write_file_atomically(args.json, json.dump(2) + "\n", output);
+    write_file_atomically(args.json, dump_json(json, 2) + "\n", output);
   }
   if (!args.junit.empty()) write_file_atomically(args.junit, check::junit_xml(result), output);
   if (!args.report.empty() && check::write_report(result, args.report, output)) {

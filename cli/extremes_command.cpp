@@ -52,7 +52,7 @@ int run_extremes_command(const ExtremesArgs& args) {
   print_cases(result);
   render_text(result.diagnostics, std::cerr);
   Diagnostics output;
-  if (!args.json.empty()) write_file_atomically(args.json, extremes::study_json(result).dump(2) + "\n", output);
+  if (!args.json.empty()) write_file_atomically(args.json, dump_json(extremes::study_json(result), 2) + "\n", output);
   if (!args.report.empty() && extremes::write_study_report(result, args.report, output)) {
     std::cerr << "report: " << (std::filesystem::path(args.report) / "index.md").string() << "\n";
   }

@@ -203,7 +203,7 @@ int run_merge(const MergeArgs& args) {
     }
     // Scene problems found before running may be reported by every shard; keep one of each.
     for (const auto& d : in["diagnostics"]) {
-      if (seen_diagnostics.insert(d.dump()).second) diagnostics.push_back(d);
+      if (seen_diagnostics.insert(dump_json(d, -1)).second) diagnostics.push_back(d);
     }
     const json& s = in["summary"];
     if (s.contains("input_errors") && s["input_errors"].is_boolean()) input_errors |= s["input_errors"].get<bool>();
@@ -237,7 +237,7 @@ int run_merge(const MergeArgs& args) {
   merged["diagnostics"] = diagnostics;
   merged["merged_from"] = args.files;
 
-  if (!write_file_atomically(args.json_out, merged.dump(2) + "\n", diags)) {
+  if (!write_file_atomically(args.json_out, dump_json(merged, 2) + "\n", diags)) {
     render_text(diags, std::cerr);
     return kExitUsage;
   }

@@ -92,7 +92,7 @@ int run_reflect(const ReflectArgs& args) {
       report["programs"].push_back(program_json(*interfaces[pair.vertex], *interfaces[pair.fragment]));
     }
   }
-  if (args.format == "json") std::cout << report.dump(2) << "\n";
+  if (args.format == "json") std::cout << dump_json(report, 2) << "\n";
   else print_text(report);
   render_text(diags, std::cerr);
   if (inputs.input_error) return kExitUsage;

@@ -72,7 +72,7 @@ int run_tradeoff_command(const TradeoffArgs& args) {
   }
   render_text(result.diagnostics, std::cerr);
   Diagnostics output;
-  if (!args.json.empty()) write_file_atomically(args.json, tradeoff::sweep_json(result).dump(2) + "\n", output);
+  if (!args.json.empty()) write_file_atomically(args.json, dump_json(tradeoff::sweep_json(result), 2) + "\n", output);
   if (!args.report.empty() && tradeoff::write_report(result, args.report, output, cost))
     std::cerr << "report: " << (std::filesystem::path(args.report) / "index.md").string() << "\n";
   render_text(output, std::cerr);

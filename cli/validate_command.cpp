@@ -55,11 +55,11 @@ void emit(const ValidateArgs& args, const Diagnostics& diags, int files, const s
     for (const auto& p : programs) {
       j["programs"].push_back({{"program", p.name}, {"ok", p.ok}, {"errors", p.errors}, {"warnings", p.warnings}});
     }
-    std::cout << j.dump(2) << "\n";
+    std::cout << dump_json(j, 2) << "\n";
   } else if (args.format == "sarif") {
-    std::cout << to_sarif(diags, SHADECHECK_VERSION).dump(2) << "\n";
+    std::cout << dump_json(to_sarif(diags, SHADECHECK_VERSION), 2) << "\n";
   } else if (args.format == "codequality") {
-    std::cout << to_codequality(diags).dump(2) << "\n";
+    std::cout << dump_json(to_codequality(diags), 2) << "\n";
   } else {
     render_text(diags, std::cerr);
   }

@@ -13,6 +13,7 @@
 #include "extremes/study.h"
 #include "report/atomic_file.h"
 #include "report/png.h"
+#include "report/render.h"
 
 namespace shadecheck::extremes {
 
@@ -154,7 +155,7 @@ bool write_study_report(const StudyResult& result, const std::filesystem::path& 
     write_images(c.original, dir, diags);
     if (c.robust) write_images(*c.robust, dir, diags);
   }
-  write_file_atomically(dir / "results.json", study_json(result).dump(2) + "\n", diags);
+  write_file_atomically(dir / "results.json", dump_json(study_json(result), 2) + "\n", diags);
   write_file_atomically(dir / "index.md", markdown(result), diags);  // last: it points at the rest
   return diags.count(Severity::Error) == before;
 }

@@ -16,8 +16,7 @@ std::string_view codequality_severity(Severity severity) {
 nlohmann::json to_codequality(const Diagnostics& diags) {
   const auto fingerprints = diagnostic_fingerprints(diags);
   nlohmann::json issues = nlohmann::json::array();
-  for (std::size_t i = 0; i < diags.items().size(); ++i) {
-    const Diagnostic& d = diags.items()[i];
+  render_each(diags.items(), [&](const Diagnostic& d, std::size_t i) {
     issues.push_back({{"type", "issue"},
                       {"description", d.message},
                       {"check_name", d.rule.empty() ? "shadecheck" : d.rule},
@@ -27,7 +26,7 @@ nlohmann::json to_codequality(const Diagnostics& diags) {
                       {"location",
                        {{"path", d.file.empty() ? "." : repository_path(d.file)},
                         {"lines", {{"begin", d.line > 0 ? d.line : 1}}}}}});
-  }
+  });
   return issues;
 }
 

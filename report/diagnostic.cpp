@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <tuple>
 
+#include "report/utf8.h"
+
 namespace shadecheck {
 
 std::string_view to_string(Severity severity) {
@@ -14,6 +16,19 @@ std::string_view to_string(Severity severity) {
   return "error";
 }
 
+Diagnostic renderable(const Diagnostic& d) {
+  return {d.severity, escape_invalid_utf8(d.file), d.line, d.column, escape_invalid_utf8(d.rule),
+          escape_invalid_utf8(d.message)};
+}
+
+// Only the location and a fixed sentence: the text that could not be rendered is left out.
+Diagnostic unrenderable(const Diagnostic& d, const std::exception& e) {
+  return {Severity::Error, escape_invalid_utf8(d.file), d.line, d.column, "output",
+          "a diagnostic could not be rendered in this format: " + escape_invalid_utf8(e.what())};
+}
+
+void Diagnostics::add(Diagnostic d) { items_.push_back(renderable(d)); }
+
 void Diagnostics::error(std::string file, int line, int column, std::string rule,
                         std::string message) {
   add({Severity::Error, std::move(file), line, column, std::move(rule), std::move(message)});
@@ -24,8 +39,10 @@ void Diagnostics::warning(std::string file, int line, int column, std::string ru
   add({Severity::Warning, std::move(file), line, column, std::move(rule), std::move(message)});
 }
 
+// Through add(), since other's items may have been changed through items().
 void Diagnostics::append(const Diagnostics& other) {
-  items_.insert(items_.end(), other.items_.begin(), other.items_.end());
+  items_.reserve(items_.size() + other.items_.size());
+  for (const auto& d : other.items_) add(d);
 }
 
 int Diagnostics::count(Severity severity) const {

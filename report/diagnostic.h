@@ -2,6 +2,8 @@
 // the scene reader, the runner) is adapted into it once; every output format renders it.
 #pragma once
 
+#include <cstddef>
+#include <exception>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,10 +23,21 @@ struct Diagnostic {
   std::string message; // one line, no trailing period
 };
 
+// `d` with its file, rule and message made valid UTF-8 (each bad byte as \xNN, see report/utf8.h).
+// Diagnostics::add stores every diagnostic so, and every renderer renders through it, so that a
+// diagnostic built by hand or changed through items() cannot carry invalid bytes into an output.
+Diagnostic renderable(const Diagnostic& d);
+
+// Calls render(d, index) for each diagnostic, made renderable. One whose rendering throws is
+// rendered again as an error that says so, so that one diagnostic never costs a renderer the
+// others; should that throw too, the diagnostic is left out.
+template <class Render>
+void render_each(const std::vector<Diagnostic>& items, Render&& render);
+
 // A list of diagnostics with the counts a summary needs.
 class Diagnostics {
  public:
-  void add(Diagnostic d) { items_.push_back(std::move(d)); }
+  void add(Diagnostic d);
   void error(std::string file, int line, int column, std::string rule, std::string message);
   void warning(std::string file, int line, int column, std::string rule, std::string message);
   void append(const Diagnostics& other);
@@ -40,5 +53,21 @@ class Diagnostics {
  private:
   std::vector<Diagnostic> items_;
 };
+
+Diagnostic unrenderable(const Diagnostic& d, const std::exception& e);
+
+template <class Render>
+void render_each(const std::vector<Diagnostic>& items, Render&& render) {
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    try {
+      render(renderable(items[i]), i);
+    } catch (const std::exception& e) {
+      try {
+        render(unrenderable(items[i], e), i);
+      } catch (const std::exception&) {  // nothing more can be said about it in this format
+      }
+    }
+  }
+}
 
 }  // namespace shadecheck

@@ -47,7 +47,8 @@ bool running_in_github_actions() {
   return v != nullptr && std::string_view(v) == "true";
 }
 
-std::string github_annotation(const Diagnostic& d) {
+std::string github_annotation(const Diagnostic& raw) {
+  const Diagnostic d = renderable(raw);
   std::string properties;
   auto add = [&](std::string_view key, const std::string& value) {
     properties += (properties.empty() ? " " : ",") + std::string(key) + "=" + escape_property(value);
@@ -62,7 +63,7 @@ std::string github_annotation(const Diagnostic& d) {
 
 std::string github_annotations(const Diagnostics& diags) {
   std::string out;
-  for (const auto& d : diags.items()) out += github_annotation(d) + "\n";
+  render_each(diags.items(), [&](const Diagnostic& d, std::size_t) { out += github_annotation(d) + "\n"; });
   return out;
 }
 

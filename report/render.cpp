@@ -4,17 +4,35 @@
 
 namespace shadecheck {
 
-std::string format_diagnostic(const Diagnostic& d) {
-  std::string where = d.file.empty() ? "shadecheck" : d.file;
+namespace {
+
+// The text format is one diagnostic a line: a line break (or any other control character but
+// tab, which could move a terminal's cursor) inside a part is written as \xNN.
+std::string one_line(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 0x20 && c != '\t') || u == 0x7F) out += fmt::format("\\x{:02X}", u);
+    else out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string format_diagnostic(const Diagnostic& raw) {
+  const Diagnostic d = renderable(raw);
+  std::string where = d.file.empty() ? "shadecheck" : one_line(d.file);
   if (d.line > 0) where += fmt::format(":{}", d.line);
   if (d.line > 0 && d.column > 0) where += fmt::format(":{}", d.column);
-  std::string text = fmt::format("{}: {}: {}", where, to_string(d.severity), d.message);
-  if (!d.rule.empty()) text += fmt::format(" [{}]", d.rule);
+  std::string text = fmt::format("{}: {}: {}", where, to_string(d.severity), one_line(d.message));
+  if (!d.rule.empty()) text += fmt::format(" [{}]", one_line(d.rule));
   return text;
 }
 
 void render_text(const Diagnostics& diags, std::ostream& out) {
-  for (const auto& d : diags.items()) out << format_diagnostic(d) << '\n';
+  render_each(diags.items(), [&](const Diagnostic& d, std::size_t) { out << format_diagnostic(d) + '\n'; });
 }
 
 namespace {
@@ -28,17 +46,22 @@ std::string summary_line(int files, const Diagnostics& diags) {
                      plural(diags.count(Severity::Warning), "warning"));
 }
 
-nlohmann::json to_json(const Diagnostic& d) {
+nlohmann::json to_json(const Diagnostic& raw) {
+  const Diagnostic d = renderable(raw);
   return {{"file", d.file},         {"line", d.line}, {"column", d.column},
           {"severity", to_string(d.severity)}, {"rule", d.rule}, {"message", d.message}};
 }
 
 nlohmann::json to_json(const Diagnostics& diags, int files) {
   nlohmann::json list = nlohmann::json::array();
-  for (const auto& d : diags.items()) list.push_back(to_json(d));
+  render_each(diags.items(), [&](const Diagnostic& d, std::size_t) { list.push_back(to_json(d)); });
   return {{"diagnostics", list},
           {"summary",
            {{"files", files}, {"errors", diags.count(Severity::Error)}, {"warnings", diags.count(Severity::Warning)}}}};
+}
+
+std::string dump_json(const nlohmann::json& document, int indent) {
+  return document.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 }  // namespace shadecheck

@@ -82,7 +82,9 @@ class SourceLines {
  public:
   const std::string* line(const std::string& file, int number) {
     auto [it, fresh] = files_.try_emplace(file);
-    if (fresh) {
+    std::error_code ec;
+    // Only a regular file: a FIFO or a device named by a diagnostic could block or never end.
+    if (fresh && std::filesystem::is_regular_file(file, ec)) {
       std::ifstream in(file, std::ios::binary);
       for (std::string l; std::getline(in, l);) it->second.push_back(l);
     }
@@ -166,23 +168,24 @@ nlohmann::json to_sarif(const Diagnostics& diags, std::string_view tool_version)
     index.emplace(std::string(r.id), static_cast<int>(rules.size()));
     rules.push_back(rule_json(r.id, std::string(r.text)));
   }
-  // Ids outside the table (a new scene- or backend- id) get an entry at the end.
-  for (const auto& d : diags.items()) {
-    if (d.rule.empty() || index.contains(d.rule)) continue;
-    index.emplace(d.rule, static_cast<int>(rules.size()));
-    rules.push_back(rule_json(d.rule, rule_description(d.rule)));
+  // Ids outside the table (a new scene- or backend- id) get an entry at the end, spelt as the
+  // results spell them (renderable()).
+  for (const auto& raw : diags.items()) {
+    const std::string rule = renderable(raw).rule;
+    if (rule.empty() || index.contains(rule)) continue;
+    index.emplace(rule, static_cast<int>(rules.size()));
+    rules.push_back(rule_json(rule, rule_description(rule)));
   }
 
   const auto fingerprints = diagnostic_fingerprints(diags);
   nlohmann::json results = nlohmann::json::array();
-  for (std::size_t i = 0; i < diags.items().size(); ++i) {
-    const Diagnostic& d = diags.items()[i];
+  render_each(diags.items(), [&](const Diagnostic& d, std::size_t i) {
     nlohmann::json r = {{"level", level(d.severity)},
                         {"message", {{"text", d.message}}},
                         {"partialFingerprints", {{"shadecheck/v1", fingerprints[i]}}}};
-    if (!d.rule.empty()) {
+    if (const auto at = index.find(d.rule); at != index.end()) {
       r["ruleId"] = d.rule;
-      r["ruleIndex"] = index.at(d.rule);
+      r["ruleIndex"] = at->second;
     }
     if (!d.file.empty()) {
       const std::string path = repository_path(d.file);
@@ -198,7 +201,7 @@ nlohmann::json to_sarif(const Diagnostics& diags, std::string_view tool_version)
       r["locations"] = nlohmann::json::array({{{"physicalLocation", physical}}});
     }
     results.push_back(std::move(r));
-  }
+  });
 
   nlohmann::json run = {
       {"tool",

@@ -7,6 +7,7 @@
 
 #include "report/atomic_file.h"
 #include "report/png.h"
+#include "report/render.h"
 #include "tradeoff/measure.h"
 #include "tradeoff/plot.h"
 #include "tradeoff/report.h"
@@ -92,7 +93,7 @@ bool write_report(const SweepResult& result, const std::filesystem::path& dir, D
                         to_string(m), f.slope, f.r2,
                         f.first_below_one_step > 0 ? std::to_string(f.first_below_one_step) : "never");
   ok = write_file_atomically(dir / "index.md", md.str(), diags) && ok;
-  ok = write_file_atomically(dir / "results.json", sweep_json(result).dump(2) + "\n", diags) && ok;
+  ok = write_file_atomically(dir / "results.json", dump_json(sweep_json(result), 2) + "\n", diags) && ok;
   return ok;
 }
 

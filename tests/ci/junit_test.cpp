@@ -7,6 +7,7 @@
 #include <pugixml.hpp>
 
 #include "check/report_junit.h"
+#include "report/utf8.h"
 
 namespace shadecheck::test {
 namespace {
@@ -92,6 +93,50 @@ TEST(JUnit, ControlCharactersDoNotBreakTheXml) {
   const auto doc = parse(check::junit_xml(result));
   EXPECT_STREQ(doc.child("testsuites").child("testsuite").child("testcase").child("failure").attribute("type").value(),
                "crashed");
+}
+
+// pugixml does not check the encoding or XML 1.0's Char production: the test does.
+bool is_xml_text(const std::string& xml) {
+  if (!is_valid_utf8(xml)) return false;
+  for (std::size_t i = 0; i < xml.size(); ++i) {
+    const auto c = static_cast<unsigned char>(xml[i]);
+    if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') return false;
+    if (xml.compare(i, 3, "\xEF\xBF\xBE") == 0 || xml.compare(i, 3, "\xEF\xBF\xBF") == 0) return false;
+  }
+  return true;
+}
+
+// Program names, paths, reasons and diagnostics with invalid UTF-8, XML's special characters,
+// control characters, U+FFFE and very long text: the document stays well-formed, every case in it.
+TEST(JUnit, HostileTextKeepsTheXmlWellFormed) {
+  CheckResult result;
+  const std::string special = "<a href=\"x\">&amp; 'q'</a>]]>";
+  result.runs.push_back(make_run("P\xF0\x89\x90\x96" + special, runner::BackendKind::Llvmpipe, Verdict::FailTolerance,
+                                 "reason \xFF\x01\x1B[0m \xEF\xBF\xBE " + special + std::string(100000, 'r')));
+  result.runs.back().scene_file = "dir\xC0\xAF/P.scene.toml";
+  result.runs.back().diagnostics.warning("s\xED\xA0\x80.frag", 2, 3, "backend-compile", "warn " + special + "\n\x02");
+  result.runs.push_back(make_run("Q", runner::BackendKind::Softpipe, Verdict::Pass, ""));
+  result.diagnostics.error("in\xFF.scene.toml", 1, 1, "scene-parse\xFE", special + " \xF4\x90\x80\x80");
+  result.diagnostics.items().push_back({Severity::Error, "raw\xC1.scene.toml", 0, 0, "input", "raw \xF5 bytes"});
+  const std::string xml = check::junit_xml(result);
+  EXPECT_TRUE(is_xml_text(xml));
+  const auto doc = parse(xml);
+  const auto suite = doc.child("testsuites").child("testsuite");
+  std::vector<pugi::xml_node> cases;
+  for (auto c : suite.children("testcase")) cases.push_back(c);
+  ASSERT_EQ(cases.size(), 4u);  // two runs and the two files with input errors
+  EXPECT_EQ(std::string(cases[0].attribute("classname").value()), "P\\xF0\\x89\\x90\\x96" + special);
+  EXPECT_STREQ(cases[0].attribute("file").value(), "dir\\xC0\\xAF/P.scene.toml");
+  const std::string reason = cases[0].child("failure").attribute("message").value();
+  EXPECT_EQ(reason.substr(0, 26), "reason \\xFF?" "?[0m ? <a href");  // two strings: no trigraph
+  EXPECT_NE(std::string(cases[0].child("system-out").child_value()).find("s\\xED\\xA0\\x80.frag:2:3: warning: warn <a"),
+            std::string::npos);
+  EXPECT_STREQ(cases[1].attribute("name").value(), "softpipe");
+  EXPECT_STREQ(cases[2].attribute("file").value(), "in\\xFF.scene.toml");
+  EXPECT_STREQ(cases[2].child("error").attribute("type").value(), "scene-parse\\xFE");
+  EXPECT_EQ(std::string(cases[2].child("error").attribute("message").value()), special + " \\xF4\\x90\\x80\\x80");
+  EXPECT_STREQ(cases[3].attribute("file").value(), "raw\\xC1.scene.toml");
+  EXPECT_STREQ(cases[3].child("error").attribute("message").value(), "raw \\xF5 bytes");
 }
 
 // A real check: the clamp_dropped case fails on llvmpipe, and says why.
