@@ -1,6 +1,7 @@
 add_library(shadecheck_report
   diagnostic.cpp
   utf8.cpp
+  file_kind.cpp
   render.cpp
   atomic_file.cpp
   png.cpp

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "report/file_kind.h"
 #include "scene/scene_tables.h"
 #include "scene/table_reader.h"
 
@@ -35,18 +36,23 @@ std::optional<std::string> read_text(const std::filesystem::path& path, const de
   std::string problem;
   if (!std::filesystem::exists(status)) problem = "no such file";
   else if (std::filesystem::is_directory(status)) problem = "is a directory";
-  else if (!std::filesystem::is_regular_file(status)) problem = "not a regular file";
+  else if (!std::filesystem::is_regular_file(status)) problem = not_regular_file_reason(status);
   else if (const auto bytes = std::filesystem::file_size(path, ec); !ec && bytes > kMaxSceneBytes) {
     ctx.error({}, "scene-too-large",
               fmt::format("scene file is {} bytes, over the limit of {} bytes for a scene", bytes, kMaxSceneBytes));
     return std::nullopt;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (problem.empty() && !in) problem = "cannot be opened for reading";
+  // Opened only once the status says it is a regular file: opening a FIFO blocks until a writer
+  // comes.
   std::ostringstream text;
   if (problem.empty()) {
-    text << in.rdbuf();
-    if (in.bad()) problem = "read failed";
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+      problem = "cannot be opened for reading";
+    } else {
+      text << in.rdbuf();
+      if (in.bad()) problem = "read failed";
+    }
   }
   if (!problem.empty()) {
     ctx.error({}, "scene-unreadable", fmt::format("cannot read scene file: {}", problem));
@@ -119,7 +125,9 @@ std::vector<std::filesystem::path> find_scene_files(const std::filesystem::path&
     std::error_code ec;
     for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
       std::error_code type_ec;
-      if (it->path().filename().string().ends_with(kSuffix) && it->is_regular_file(type_ec)) {
+      // Not only regular files: a FIFO or device named like a scene is listed, so that the reader
+      // refuses it by name instead of the check passing over it in silence.
+      if (it->path().filename().string().ends_with(kSuffix) && !it->is_directory(type_ec) && !type_ec) {
         files.push_back(it->path());
       }
     }

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "report/file_kind.h"
+
 namespace shadecheck::scene::detail {
 
 namespace {
@@ -49,7 +51,8 @@ constexpr std::array<TableSpec, 16> kTables{{
 // samples draw with gl.UNSIGNED_SHORT.
 constexpr int kMaxIndexableDivisions = 255;
 
-// Resolves a shader path against the scene's folder and reports it when no such file exists.
+// Resolves a shader path against the scene's folder and reports it when no such file exists or
+// it is not a regular file (a FIFO, a device), which the check would not read.
 void read_shader(TableReader& table, std::string_view key, std::filesystem::path& out) {
   const auto name = table.string(key, Need::Required);
   if (!name) return;
@@ -59,9 +62,12 @@ void read_shader(TableReader& table, std::string_view key, std::filesystem::path
   }
   out = (table.context().directory / *name).lexically_normal();
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(out, ec)) {
+  const auto status = std::filesystem::status(out, ec);
+  if (!std::filesystem::exists(status)) {
     table.error(key, "scene-shader-not-found",
                 fmt::format("shader file '{}' not found (looked for {})", *name, out.string()));
+  } else if (!std::filesystem::is_regular_file(status)) {
+    table.error(key, "scene-shader-not-found", fmt::format("shader file '{}' {}", *name, not_regular_file_reason(status)));
   }
 }
 

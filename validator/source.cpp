@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "report/file_kind.h"
 #include "report/utf8.h"
 
 namespace shadecheck::validator {
@@ -76,7 +77,7 @@ std::optional<SourceFile> load_source(const std::string& path, std::optional<Sta
     return std::nullopt;
   }
   if (!std::filesystem::is_regular_file(status)) {
-    diags.error(path, 0, 0, "input", "not a regular file");
+    diags.error(path, 0, 0, "input", not_regular_file_reason(status));
     return std::nullopt;
   }
   const auto size = std::filesystem::file_size(p, ec);

@@ -1,6 +1,6 @@
 shadecheck_add_unit_test(cli_tests
   SOURCES run_cli.cpp lint_cases_test.cpp chapter_test.cpp bad_input_test.cpp formats_test.cpp check_test.cpp
-          check_input_test.cpp check_input_limits_test.cpp check_faults_test.cpp
+          check_input_test.cpp check_input_limits_test.cpp check_faults_test.cpp hostile_input_test.cpp
   LIBS shadecheck_validator SPIRV-Tools-static nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE SHADECHECK_CLI="$<TARGET_FILE:shadecheck>")
 add_dependencies(cli_tests shadecheck)

@@ -1,5 +1,13 @@
 // validator/source: a shader that is not well-formed UTF-8 (Unicode Table 3-7) is refused with the
-// line and column of its first bad byte.
+// line and column of its first bad byte, and a path that is not a regular file is refused by kind,
+// before anything is opened.
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -72,6 +80,56 @@ TEST(SourceUtf8, TheFirstBadByteIsReported) {
   EXPECT_EQ(refusal("\xF0\x89\x90\x96 void main() {}\n"), "1:1 file is not valid UTF-8 [input]");
   EXPECT_EQ(refusal("void main() {\n  float x\xE2\x82\xAC = 1.0; \xFF \xC0\n}\n"),
             "2:21 file is not valid UTF-8 [input]");
+}
+
+class SourceFileKind : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = std::filesystem::temp_directory_path() / ("shadecheck-source-test-" + std::to_string(getpid()));
+    std::filesystem::create_directories(dir);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+  std::string load(const std::string& path) {
+    Diagnostics diags;
+    const auto source = validator::load_source(path, validator::Stage::Fragment, diags);
+    if (source) return "loaded";
+    return diags.items().size() == 1 ? diags.items()[0].message + " [" + diags.items()[0].rule + "]" : "?";
+  }
+  std::filesystem::path dir;
+};
+
+constexpr std::string_view kWhy = ", not a regular file: shadecheck reads only regular files, so that it never blocks "
+                                  "or reads without end [input]";
+
+// Were a FIFO opened, the test would block here: nothing writes to it.
+TEST_F(SourceFileKind, AFifoIsRefusedUnread) {
+  const std::string fifo = (dir / "pipe.frag").string();
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+  EXPECT_EQ(load(fifo), "is a FIFO" + std::string(kWhy));
+}
+
+TEST_F(SourceFileKind, ACharacterDeviceIsRefused) {
+  EXPECT_EQ(load("/dev/zero"), "is a character device" + std::string(kWhy));
+}
+
+TEST_F(SourceFileKind, ASocketIsRefused) {
+  const std::string path = (dir / "sock.frag").string();
+  const int fd = socket(AF_UNIX, SOCK_STREAM, 0);
+  ASSERT_GE(fd, 0);
+  sockaddr_un address{};
+  address.sun_family = AF_UNIX;
+  ASSERT_LT(path.size(), sizeof(address.sun_path));
+  std::memcpy(address.sun_path, path.c_str(), path.size() + 1);
+  ASSERT_EQ(bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof(address)), 0) << std::strerror(errno);
+  EXPECT_EQ(load(path), "is a socket" + std::string(kWhy));
+  close(fd);
+}
+
+TEST_F(SourceFileKind, ARegularFileThroughASymlinkIsRead) {
+  const auto target = dir / "real.frag";
+  { std::FILE* f = std::fopen(target.c_str(), "w"); std::fputs("void main() {}\n", f); std::fclose(f); }
+  std::filesystem::create_symlink(target, dir / "link.frag");
+  EXPECT_EQ(load((dir / "link.frag").string()), "loaded");
 }
 
 }  // namespace
