@@ -193,7 +193,7 @@ bool write_report(const CheckResult& result, const std::filesystem::path& dir, D
   const int before = diags.count(Severity::Error);
   for (const auto& run : result.runs) write_images(run, dir, diags);
   write_png(dir / "legend.png", heatmap_legend(256, 16), diags);
-  write_file_atomically(dir / "results.json", check_json(result).dump(2) + "\n", diags);
+  write_file_atomically(dir / "results.json", dump_json(check_json(result), 2) + "\n", diags);
   write_file_atomically(dir / "index.md", markdown(result), diags);
   return diags.count(Severity::Error) == before;
 }

@@ -56,7 +56,7 @@ int run_extremes_command(const ExtremesArgs& args) {
   print_cases(result);
   render_text(result.diagnostics, std::cerr);
   Diagnostics output;
-  if (!args.json.empty()) write_file_atomically(args.json, extremes::study_json(result).dump(2) + "\n", output);
+  if (!args.json.empty()) write_file_atomically(args.json, dump_json(extremes::study_json(result), 2) + "\n", output);
   const auto fill = [&](const std::filesystem::path& staging) {
     return extremes::write_study_report(result, staging, output);
   };

@@ -95,11 +95,11 @@ std::string reflect_job(const std::string& job, const std::vector<std::string>& 
   const std::size_t index = std::stoul(job.substr(1));
   std::string json;
   if (job.front() == 'S') {
-    if (auto shader = reflect(files[index])) json = shader_json(*shader).dump();
+    if (auto shader = reflect(files[index])) json = dump_json(shader_json(*shader), -1);
   } else {
     auto vertex = reflect(programs[index][0]);
     auto fragment = reflect(programs[index][1]);
-    if (vertex && fragment) json = program_json(*vertex, *fragment).dump();
+    if (vertex && fragment) json = dump_json(program_json(*vertex, *fragment), -1);
     diags = Diagnostics{};
   }
   std::string out;
@@ -146,7 +146,7 @@ int run_reflect(const ReflectArgs& args) {
         if (!json->empty()) report[job.front() == 'S' ? "shaders" : "programs"].push_back(nlohmann::json::parse(*json));
       },
       limits);
-  if (args.format == "json") std::cout << dump_document(report) << "\n";
+  if (args.format == "json") std::cout << dump_json(report, 2) << "\n";
   else print_text(report);
   render_text(diags, std::cerr);
   if (input_error || list.input_error()) return kExitUsage;

@@ -1,5 +1,7 @@
 #include "cli/streamed_document.h"
 
+#include "report/render.h"
+
 namespace shadecheck::cli {
 
 namespace {
@@ -8,17 +10,13 @@ constexpr std::string_view kMarker = "\"shadecheck-streamed-array\"";
 
 // The text before and after the placeholder in the skeleton's dump.
 std::pair<std::string, std::string> split(const nlohmann::json& skeleton) {
-  const std::string text = dump_document(skeleton);
+  const std::string text = dump_json(skeleton, 2);
   const auto at = text.find(kMarker);
   if (at == std::string::npos) return {text, ""};
   return {text.substr(0, at), text.substr(at + kMarker.size())};
 }
 
 }  // namespace
-
-std::string dump_document(const nlohmann::json& document) {
-  return document.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
-}
 
 const nlohmann::json& StreamedDocument::placeholder() {
   static const nlohmann::json value = "shadecheck-streamed-array";
@@ -35,7 +33,7 @@ StreamedDocument::StreamedDocument(std::ostream& out, const nlohmann::json& skel
 
 void StreamedDocument::add(const nlohmann::json& element) {
   const std::string inner = indent_ + "  ";
-  std::string text = dump_document(element);
+  std::string text = dump_json(element, 2);
   std::string indented = inner;
   for (char c : text) {
     indented += c;

@@ -30,7 +30,4 @@ class StreamedDocument {
   bool empty_ = true;
 };
 
-// dump(2) that never throws: text that is not valid UTF-8 is replaced, not refused.
-std::string dump_document(const nlohmann::json& document);
-
 }  // namespace shadecheck::cli

@@ -76,7 +76,7 @@ int run_tradeoff_command(const TradeoffArgs& args) {
   }
   render_text(result.diagnostics, std::cerr);
   Diagnostics output;
-  if (!args.json.empty()) write_file_atomically(args.json, tradeoff::sweep_json(result).dump(2) + "\n", output);
+  if (!args.json.empty()) write_file_atomically(args.json, dump_json(tradeoff::sweep_json(result), 2) + "\n", output);
   const auto fill = [&](const std::filesystem::path& staging) {
     return tradeoff::write_report(result, staging, output, cost);
   };
