@@ -11,11 +11,43 @@ namespace shadecheck::cli {
 
 namespace fs = std::filesystem;
 
-// One directory being searched: its entries, sorted, so that the order does not depend on the
-// file system's.
+// One directory being searched, in the sorted order of its entries' names, so that the order
+// does not depend on the file system's. The names are read a batch at a time, each batch the
+// kBatch smallest names after the last one taken, so that a directory of a hundred thousand
+// files costs a few more readings of it, not a list of them all.
 struct InputList::Directory {
-  std::vector<fs::path> entries;
+  static constexpr std::size_t kBatch = 4096;
+
+  fs::path path;
+  std::vector<std::string> batch;  // sorted
   std::size_t next = 0;
+  std::string last;                // the last name taken; empty before the first
+  bool complete = false;           // the batch holds every name left
+
+  // Reads the next batch; false with the reason in `error` when the directory cannot be read.
+  bool refill(std::error_code& error) {
+    std::vector<std::string> heap;  // a max-heap of the smallest names after `last`
+    for (fs::directory_iterator it(path, error), end; !error && it != end; it.increment(error)) {
+      std::string name = it->path().filename().string();
+      if (!last.empty() && name <= last) continue;
+      if (heap.size() == kBatch) {
+        if (name >= heap.front()) continue;
+        std::pop_heap(heap.begin(), heap.end());
+        heap.back() = std::move(name);
+      } else {
+        heap.push_back(std::move(name));
+      }
+      std::push_heap(heap.begin(), heap.end());
+    }
+    if (error) return false;
+    complete = heap.size() < kBatch;
+    std::sort_heap(heap.begin(), heap.end());
+    batch = std::move(heap);
+    next = 0;
+    return true;
+  }
+
+  bool exhausted() const { return next == batch.size() && complete; }
 };
 
 InputList::InputList(std::vector<std::string> arguments, InputSelection selection)
@@ -33,23 +65,31 @@ bool InputList::selected(const fs::path& name) const {
 
 void InputList::open_directory(const fs::path& path, Diagnostics& diags) {
   auto dir = std::make_unique<Directory>();
+  dir->path = path;
   std::error_code ec;
-  for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec)) {
-    dir->entries.push_back(it->path());
-  }
-  if (ec) {
+  if (!dir->refill(ec)) {
     diags.error(path.string(), 0, 0, "input", fmt::format("cannot read the directory: {}", ec.message()));
     input_error_ = true;
     return;
   }
-  std::sort(dir->entries.begin(), dir->entries.end());
   directories_.push_back(std::move(dir));
 }
 
 std::optional<std::string> InputList::next_from_directories(Diagnostics& diags) {
   while (!directories_.empty()) {
     Directory& dir = *directories_.back();
-    if (dir.next == dir.entries.size()) {
+    if (dir.next == dir.batch.size() && !dir.complete) {
+      std::error_code ec;
+      if (!dir.refill(ec)) {
+        diags.error(dir.path.string(), 0, 0, "input", fmt::format("cannot read the directory: {}", ec.message()));
+        input_error_ = true;
+        dir.batch.clear();
+        dir.next = 0;
+        dir.complete = true;
+      }
+      continue;
+    }
+    if (dir.exhausted()) {
       directories_.pop_back();
       if (directories_.empty() && found_under_root_ == 0) {
         // A directory that holds no shader is most often the wrong directory: say so rather
@@ -59,7 +99,8 @@ std::optional<std::string> InputList::next_from_directories(Diagnostics& diags) 
       }
       continue;
     }
-    const fs::path& path = dir.entries[dir.next++];
+    dir.last = dir.batch[dir.next++];
+    const fs::path path = dir.path / dir.last;
     std::error_code ec;
     // A link to a directory is not followed, so that a link cycle cannot make the search endless.
     const auto status = fs::symlink_status(path, ec);

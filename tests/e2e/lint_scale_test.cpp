@@ -151,11 +151,22 @@ TEST(LintAtScale, MemoryDoesNotGrowWithTheNumberOfFiles) {
     }
   };
   fill(small, 100);
-  fill(large, 3000);
+  // More than a directory's batch of names (4096), so that the search reads it twice.
+  fill(large, 5000);
   const long small_peak = peak_kib_of_lint(small);
   const long large_peak = peak_kib_of_lint(large);
-  EXPECT_LT(large_peak, small_peak * 11 / 10) << small_peak << " KiB at 100 files, " << large_peak << " KiB at 3000";
+  EXPECT_LT(large_peak, small_peak * 11 / 10) << small_peak << " KiB at 100 files, " << large_peak << " KiB at 5000";
   EXPECT_LT(large_peak, 100 * 1024);
+  const CliRun run = run_cli({"lint", "--format", "json", large});
+  const auto parsed = nlohmann::json::parse(run.out);
+  EXPECT_EQ(parsed["summary"]["files"], 5000);
+  // Each file once, in sorted order across the batches: the uniforms name the files.
+  const CliRun listed = run_cli({"reflect", "--format", "json", large});
+  const auto shaders = nlohmann::json::parse(listed.out)["shaders"];
+  ASSERT_EQ(shaders.size(), 5000u);
+  for (std::size_t i = 0; i < shaders.size(); ++i) {
+    ASSERT_EQ(shaders[i]["file"], fmt::format("{}/s{:05}.frag", large, i));
+  }
 }
 
 }  // namespace
