@@ -50,10 +50,7 @@ std::string compile_job(const CompileArgs& args) {
       }
     }
   }
-  std::string out;
-  encode_string(words, out);
-  encode_diagnostics(diags, out);
-  return out;
+  return encode_result(words, diags);
 }
 
 int run_compile(const CompileArgs& args) {
@@ -65,15 +62,14 @@ int run_compile(const CompileArgs& args) {
       [&]() -> std::optional<std::string> { return std::exchange(done, true) ? std::nullopt : std::optional(args.file); },
       [&](const std::string&) { return compile_job(args); },
       [&](const std::string&, isolation::JobOutcome outcome) {
-        std::string_view payload = outcome.payload;
-        auto words = outcome.status == isolation::JobStatus::Ok ? decode_string(payload) : std::nullopt;
-        auto decoded = words ? decode_diagnostics(payload) : std::nullopt;
+        auto decoded = outcome.status == isolation::JobStatus::Ok ? decode_result(outcome.payload) : std::nullopt;
         if (!decoded) {
           diags.add(fault_diagnostic(args.file, outcome, limits));
           code = kExitFindings;
           return;
         }
-        diags = std::move(*decoded);
+        diags = std::move(decoded->diagnostics);
+        const std::string* words = &decoded->text;
         const bool input_error = std::any_of(diags.items().begin(), diags.items().end(),
                                              [](const Diagnostic& d) { return d.rule == "input"; });
         if (input_error) {

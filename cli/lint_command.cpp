@@ -88,10 +88,7 @@ class LintWork {
     if (sources.size() == 2) {
       diags.append(validator::lint_program(results[0], results[1], sources[0], sources[1], options_));
     }
-    std::string out;
-    encode_string(std::to_string(sources.size()), out);
-    encode_diagnostics(diags, out);
-    return out;
+    return encode_result(std::to_string(sources.size()), diags);
   }
 
  private:
@@ -244,12 +241,10 @@ int run_lint(const LintArgs& args) {
           return;
         }
         Diagnostics diags;
-        std::string_view payload = outcome.payload;
-        const auto count = outcome.status == isolation::JobStatus::Ok ? decode_string(payload) : std::nullopt;
-        auto decoded = count ? decode_diagnostics(payload) : std::nullopt;
+        auto decoded = outcome.status == isolation::JobStatus::Ok ? decode_result(outcome.payload) : std::nullopt;
         if (decoded) {
-          files += std::stoi(*count);
-          diags = std::move(*decoded);
+          files += std::stoi(decoded->text);
+          diags = std::move(decoded->diagnostics);
         } else {
           for (const auto& member : members_of(job)) {
             diags.add(fault_diagnostic(member == "-" ? std::string(kStandardInputName) : member, outcome, limits));

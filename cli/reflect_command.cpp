@@ -102,10 +102,7 @@ std::string reflect_job(const std::string& job, const std::vector<std::string>& 
     if (vertex && fragment) json = dump_json(program_json(*vertex, *fragment), -1);
     diags = Diagnostics{};
   }
-  std::string out;
-  encode_string(json, out);
-  encode_diagnostics(diags, out);
-  return out;
+  return encode_result(json, diags);
 }
 
 int run_reflect(const ReflectArgs& args) {
@@ -132,18 +129,17 @@ int run_reflect(const ReflectArgs& args) {
       },
       [&](const std::string& job) { return reflect_job(job, files, programs, args.stage); },
       [&](const std::string& job, isolation::JobOutcome outcome) {
-        std::string_view payload = outcome.payload;
-        auto json = outcome.status == isolation::JobStatus::Ok ? decode_string(payload) : std::nullopt;
-        auto decoded = json ? decode_diagnostics(payload) : std::nullopt;
+        auto decoded = outcome.status == isolation::JobStatus::Ok ? decode_result(outcome.payload) : std::nullopt;
         const std::size_t index = std::stoul(job.substr(1));
         if (!decoded) {
           // A program's files were reflected on their own first; only a shader's fault is new.
           if (job.front() == 'S') diags.add(fault_diagnostic(files[index], outcome, limits));
           return;
         }
-        for (const auto& d : decoded->items()) input_error = input_error || d.rule == "input";
-        diags.append(*decoded);
-        if (!json->empty()) report[job.front() == 'S' ? "shaders" : "programs"].push_back(nlohmann::json::parse(*json));
+        for (const auto& d : decoded->diagnostics.items()) input_error = input_error || d.rule == "input";
+        diags.append(decoded->diagnostics);
+        if (!decoded->text.empty())
+          report[job.front() == 'S' ? "shaders" : "programs"].push_back(nlohmann::json::parse(decoded->text));
       },
       limits);
   if (args.format == "json") std::cout << dump_json(report, 2) << "\n";

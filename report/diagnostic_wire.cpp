@@ -35,6 +35,20 @@ std::optional<std::string> decode_string(std::string_view& in) {
   return text;
 }
 
+std::string encode_result(std::string_view text, const Diagnostics& diags) {
+  std::string out;
+  encode_string(text, out);
+  encode_diagnostics(diags, out);
+  return out;
+}
+
+std::optional<WorkerResult> decode_result(std::string_view bytes) {
+  auto text = decode_string(bytes);
+  auto diags = text ? decode_diagnostics(bytes) : std::nullopt;
+  if (!diags) return std::nullopt;
+  return WorkerResult{std::move(*text), std::move(*diags)};
+}
+
 void encode_diagnostics(const Diagnostics& diags, std::string& out) {
   put<std::uint64_t>(out, diags.items().size());
   for (const Diagnostic& d : diags.items()) {

@@ -18,6 +18,14 @@ void encode_diagnostics(const Diagnostics& diags, std::string& out);
 // are truncated or garbled.
 std::optional<Diagnostics> decode_diagnostics(std::string_view& in);
 
+// A worker's usual result: one string (a module, a document, a count), then the diagnostics.
+struct WorkerResult {
+  std::string text;
+  Diagnostics diagnostics;
+};
+std::string encode_result(std::string_view text, const Diagnostics& diags);
+std::optional<WorkerResult> decode_result(std::string_view bytes);
+
 // The same for one length-prefixed string, for the other fields of a worker's result.
 void encode_string(std::string_view text, std::string& out);
 std::optional<std::string> decode_string(std::string_view& in);
