@@ -59,6 +59,9 @@ const std::vector<RuleDescription> kRules = {
     {"backend-timeout", "the program did not finish on the GL backend in time"},
     {"backend-crashed", "the GL backend crashed on the program"},
     {"backend-out-of-memory", "the GL backend ran out of memory on the program"},
+    {"front-end-crash", "glslang, SPIRV-Tools or SPIRV-Cross crashed on the file; the other files were checked"},
+    {"front-end-timeout", "checking the file took longer than the limit for one file (--file-timeout)"},
+    {"front-end-out-of-memory", "checking the file needed more memory than the limit for one file"},
 };
 
 constexpr std::string_view kScenePrefix = "scene-", kBackendPrefix = "backend-";
