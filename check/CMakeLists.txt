@@ -14,13 +14,14 @@ add_library(shadecheck_check
   outcome_wire.cpp
   shard.cpp
   program_set.cpp
+  screen.cpp
   report_json.cpp
   report_markdown.cpp
   report_junit.cpp
 )
 target_include_directories(shadecheck_check PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadecheck_check PUBLIC shadecheck_runner shadecheck_reference shadecheck_scene
-                      shadecheck_validator shadecheck_report fmt::fmt glm::glm Threads::Threads)
+                      shadecheck_validator shadecheck_report shadecheck_isolation fmt::fmt glm::glm Threads::Threads)
 shadecheck_target_warnings(shadecheck_check)
 # The pass's comparison (see reference/CMakeLists.txt).
 shadecheck_optimise_hot(shadecheck_check SOURCES compare_pass.cpp compare.cpp judge_frame.cpp)

@@ -7,6 +7,7 @@
 #include "check/parallel_run.h"
 #include "check/program_set.h"
 #include "check/read_program.h"
+#include "check/screen.h"
 #include "validator/reflect.h"
 
 namespace shadecheck::check {
@@ -28,7 +29,15 @@ CheckResult run_check(const std::filesystem::path& dir, const CheckOptions& opti
   result.input_error = set.input_error;
   result.shard = std::move(set.shard);
   std::vector<PreparedProgram> programs;
-  for (const auto& file : set.scene_files) {
+  const auto screened = screen_scene_files(
+      set.scene_files,
+      [](const std::filesystem::path& file) {
+        Diagnostics ignored;
+        prepare(file, ignored);
+      },
+      result.diagnostics);
+  if (screened.size() < set.scene_files.size()) result.input_error = true;
+  for (const auto& file : screened) {
     if (auto p = prepare(file, result.diagnostics)) programs.push_back(std::move(*p));
     else result.input_error = true;
   }

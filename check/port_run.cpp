@@ -8,6 +8,7 @@
 #include "check/plan.h"
 #include "check/program_set.h"
 #include "check/read_program.h"
+#include "check/screen.h"
 #include "runner/program_check.h"
 #include "scene/scene_reader.h"
 #include "validator/reflect.h"
@@ -192,7 +193,16 @@ CheckResult run_port_check(const std::filesystem::path& dir, const CheckOptions&
   result.input_error = set.input_error;
   result.shard = std::move(set.shard);
   std::vector<PortProgram> programs;
-  for (const auto& file : set.scene_files) {
+  const auto target = *options.port;
+  const auto screened = screen_scene_files(
+      set.scene_files,
+      [target](const std::filesystem::path& file) {
+        Diagnostics ignored;
+        prepare_port(file, target, ignored);
+      },
+      result.diagnostics);
+  if (screened.size() < set.scene_files.size()) result.input_error = true;
+  for (const auto& file : screened) {
     if (auto p = prepare_port(file, *options.port, result.diagnostics)) programs.push_back(std::move(*p));
     else result.input_error = true;
   }

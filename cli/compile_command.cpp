@@ -64,7 +64,7 @@ int run_compile(const CompileArgs& args) {
       [&](const std::string&, isolation::JobOutcome outcome) {
         auto decoded = outcome.status == isolation::JobStatus::Ok ? decode_result(outcome.payload) : std::nullopt;
         if (!decoded) {
-          diags.add(fault_diagnostic(args.file, outcome, limits));
+          diags.add(isolation::fault_diagnostic(args.file, outcome, limits));
           code = kExitFindings;
           return;
         }

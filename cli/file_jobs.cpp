@@ -1,7 +1,5 @@
 #include "cli/file_jobs.h"
 
-#include <fmt/format.h>
-
 #include "validator/linter.h"
 
 namespace shadecheck::cli {
@@ -22,32 +20,6 @@ isolation::WorkerLimits worker_limits(const FileJobOptions& options) {
   // machine whose cores are shared with other work.
   limits.wall_seconds = 3.0 * options.file_timeout + 5.0;
   return limits;
-}
-
-Diagnostic fault_diagnostic(const std::string& file, const isolation::JobOutcome& outcome,
-                            const isolation::WorkerLimits& limits) {
-  Diagnostic d;
-  d.file = file;
-  switch (outcome.status) {
-    case isolation::JobStatus::Timeout:
-      d.rule = "front-end-timeout";
-      d.message = fmt::format(
-          "checking this file took more than {:g} s, the limit for one file; raise it with --file-timeout SECONDS",
-          outcome.limit_seconds);
-      break;
-    case isolation::JobStatus::OutOfMemory:
-      d.rule = "front-end-out-of-memory";
-      d.message = fmt::format("checking this file needed more than {} MiB of memory, the limit for one file",
-                              limits.address_space_bytes >> 20);
-      break;
-    default:
-      d.rule = "front-end-crash";
-      d.message = outcome.signal != 0
-                      ? fmt::format("the GLSL front end crashed on this file ({})", isolation::describe_signal(outcome.signal))
-                      : fmt::format("the GLSL front end stopped on this file (exit status {})", outcome.exit_status);
-      break;
-  }
-  return d;
 }
 
 void warm_up_front_end() {

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "isolation/fault_diagnostic.h"
 #include "isolation/worker_pool.h"
 #include "report/diagnostic.h"
 
@@ -22,11 +23,6 @@ struct FileJobOptions {
 void add_file_job_options(CLI::App* command, FileJobOptions& options);
 
 isolation::WorkerLimits worker_limits(const FileJobOptions& options);
-
-// The one diagnostic a file gets when its worker did not return: rule front-end-crash,
-// front-end-timeout or front-end-out-of-memory.
-Diagnostic fault_diagnostic(const std::string& file, const isolation::JobOutcome& outcome,
-                            const isolation::WorkerLimits& limits);
 
 // Runs glslang once on a small shader of each stage, so that the symbol tables it builds on
 // first use are built once, before the workers are forked, and shared by all of them.

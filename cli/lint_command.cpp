@@ -247,7 +247,7 @@ int run_lint(const LintArgs& args) {
           diags = std::move(decoded->diagnostics);
         } else {
           for (const auto& member : members_of(job)) {
-            diags.add(fault_diagnostic(member == "-" ? std::string(kStandardInputName) : member, outcome, limits));
+            diags.add(isolation::fault_diagnostic(member == "-" ? std::string(kStandardInputName) : member, outcome, limits));
             ++files;
           }
         }

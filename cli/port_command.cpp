@@ -174,7 +174,7 @@ int run_port(const PortArgs& args) {
         auto fragment = vertex ? decode_string(payload) : std::nullopt;
         auto found = fragment ? decode_diagnostics(payload) : std::nullopt;
         if (!found) {
-          diags.add(fault_diagnostic(blamed, outcome, worker));
+          diags.add(isolation::fault_diagnostic(blamed, outcome, worker));
           return;
         }
         diags.append(*found);

@@ -133,7 +133,7 @@ int run_reflect(const ReflectArgs& args) {
         const std::size_t index = std::stoul(job.substr(1));
         if (!decoded) {
           // A program's files were reflected on their own first; only a shader's fault is new.
-          if (job.front() == 'S') diags.add(fault_diagnostic(files[index], outcome, limits));
+          if (job.front() == 'S') diags.add(isolation::fault_diagnostic(files[index], outcome, limits));
           return;
         }
         for (const auto& d : decoded->diagnostics.items()) input_error = input_error || d.rule == "input";

@@ -135,7 +135,7 @@ int run_validate(const ValidateArgs& args) {
         auto decoded = outcome.status == isolation::JobStatus::Ok ? decode_diagnostics(payload) : std::nullopt;
         Diagnostics result;
         if (decoded) result = std::move(*decoded);
-        else result.add(fault_diagnostic(program[0], outcome, limits));
+        else result.add(isolation::fault_diagnostic(program[0], outcome, limits));
         for (const auto& d : result.items()) input_error = input_error || d.rule == "input";
         const bool ok = !result.has_errors() && !(args.werror && result.count(Severity::Warning) > 0);
         failed += ok ? 0 : 1;

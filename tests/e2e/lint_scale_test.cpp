@@ -171,3 +171,35 @@ TEST(LintAtScale, MemoryDoesNotGrowWithTheNumberOfFiles) {
 
 }  // namespace
 }  // namespace shadecheck::test
+
+namespace shadecheck::test {
+namespace {
+
+// The check reads each program's shaders with glslang in its own process; the shader glslang
+// crashes on must cost only its program there too.
+TEST(CheckAtScale, AFrontEndCrashCostsOnlyItsProgram) {
+  const std::string dir = make_temp_dir();
+  const std::string shaders = std::string(SHADECHECK_SOURCE_DIR) + "/shaders";
+  for (const char* file : {"LightedCube.vert", "LightedCube.frag", "LightedCube.scene.toml"}) {
+    write_file(dir + "/" + file, read_file(shaders + "/" + file));
+  }
+  std::string scene = read_file(shaders + "/LightedCube.scene.toml");
+  const auto at = scene.find("vertex = \"LightedCube.vert\"");
+  ASSERT_NE(at, std::string::npos);
+  scene.replace(at, std::string("vertex = \"LightedCube.vert\"").size(), "vertex = \"Crash.vert\"");
+  write_file(dir + "/Crash.scene.toml", scene);
+  write_file(dir + "/Crash.vert", read_file(lint_cases() + "/front-end-crash.bad.frag"));
+  const CliRun run = run_cli({"check", dir, "--backend", "softpipe", "--json", dir + "/results.json"});
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("Crash.scene.toml: error: the GLSL front end crashed on this program's shaders (signal 11, "
+                         "SIGSEGV) [front-end-crash]"),
+            std::string::npos)
+      << run.err;
+  const auto results = nlohmann::json::parse(read_file(dir + "/results.json"));
+  ASSERT_EQ(results["results"].size(), 1u) << results.dump(2).substr(0, 400);
+  EXPECT_EQ(results["results"][0]["program"], "LightedCube");
+  EXPECT_EQ(results["results"][0]["verdict"], "pass");
+}
+
+}  // namespace
+}  // namespace shadecheck::test
