@@ -1,7 +1,11 @@
 #include "validator/source.h"
 
-#include <fstream>
-#include <iterator>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -93,12 +97,31 @@ std::optional<SourceFile> load_source(const std::string& path, std::optional<Sta
                 "cannot tell the shader stage from the extension: use .vert or .frag, or -S vert|frag");
     return std::nullopt;
   }
-  std::ifstream in(p, std::ios::binary);
-  if (!in) {
-    diags.error(path, 0, 0, "input", "cannot be opened for reading");
+  // O_NONBLOCK, and the kind checked again on what was opened: a path swapped for a FIFO after
+  // the check above must not block the read.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  struct stat opened {};
+  if (fd < 0 || ::fstat(fd, &opened) != 0 || !S_ISREG(opened.st_mode)) {
+    if (fd >= 0) ::close(fd);
+    diags.error(path, 0, 0, "input", "cannot be opened for reading as a regular file");
     return std::nullopt;
   }
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Read with read(2) into a string of the file's size: reading through an ifstream's stream
+  // iterators cost a sixth of a whole lint.
+  std::string text;
+  text.resize(std::min<std::size_t>(static_cast<std::size_t>(opened.st_size), kMaxSourceBytes) + 1);
+  std::size_t done = 0;
+  while (true) {
+    // A file that grew since fstat is read on, to one byte past the limit.
+    if (done == text.size() && text.size() <= kMaxSourceBytes) text.resize(std::min(2 * text.size(), kMaxSourceBytes + 1));
+    if (done == text.size()) break;
+    const ssize_t n = ::read(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    done += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  text.resize(done);
   if (!check_source_text(path, text, diags)) return std::nullopt;
   return SourceFile{path, std::move(text), *stage};
 }
