@@ -137,7 +137,7 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
     exact_options.raster = setup.raster;
     diagnosis = diagnose(plan, frame, exact_options, buffers.bounds, per_fragment);
   }
-  run.judgement = judge(run.comparison, diagnosis);
+  run.judgement = judge(run.comparison, diagnosis, plan.scene.nothing_drawn);
   if (buffers.keep_images) run.backend_rgba = frame.rgba;
 }
 

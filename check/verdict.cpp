@@ -26,6 +26,7 @@ std::string_view to_string(Verdict verdict) {
     case Verdict::OutOfMemory: return "out-of-memory";
     case Verdict::PortFailed: return "port-failed";
     case Verdict::FailVsOriginal: return "fail-vs-original";
+    case Verdict::Empty: return "empty";
   }
   return "fail";
 }
@@ -49,7 +50,7 @@ std::string tendency(const Comparison& c) {
 
 }  // namespace
 
-Judgement judge(const Comparison& c, const std::optional<std::string>& diagnosis) {
+Judgement judge(const Comparison& c, const std::optional<std::string>& diagnosis, bool nothing_drawn) {
   const std::string hint = diagnosis ? fmt::format(" The image matches the model with {}.", *diagnosis) : "";
   if (c.coverage_mismatches > 0) {
     return {Verdict::FailCoverage,
@@ -78,6 +79,11 @@ Judgement judge(const Comparison& c, const std::optional<std::string>& diagnosis
                         "be judged; every other {} is within its bound.{}",
                         pixels ? c.pixels.unbounded : c.vertices.unbounded, pixels ? c.pixels.count : c.vertices.count,
                         pixels ? "pixels" : "vertices", pixels ? "pixel" : "vertex", hint)};
+  }
+  if (c.pixels_compared == 0 && !nothing_drawn) {
+    return {Verdict::Empty,
+            "no pixel is covered in both the backend's image and the reference's, so nothing about the program was "
+            "compared; the scene draws nothing on its canvas (say [canvas] nothing_drawn = true where that is meant)"};
   }
   return {Verdict::Pass, ""};
 }

@@ -15,8 +15,10 @@ namespace shadecheck::check {
 // from the original's beyond the derived bound (check/port_compare.h).
 // Unbounded: every value with a finite bound is within it, but some bound is infinite or NaN, so
 // those values cannot be judged: not a pass.
+// Empty: nothing was compared (no pixel covered in both images, or no vertex output), so the
+// run shows nothing about the program: not a pass, unless the scene says nothing is drawn.
 enum class Verdict { Pass, FailTolerance, FailCoverage, FailVertex, Unbounded, BackendError, Timeout, Crashed, OutOfMemory,
-                     PortFailed, FailVsOriginal };
+                     PortFailed, FailVsOriginal, Empty };
 
 std::string_view to_string(Verdict verdict);
 bool is_failure(Verdict verdict);
@@ -31,7 +33,8 @@ struct Judgement {
 };
 
 // Judges a comparison. `diagnosis`, when given, names the lighting model the backend's image
-// matches instead of the scene's ("the clamp at 0 dropped").
-Judgement judge(const Comparison& comparison, const std::optional<std::string>& diagnosis);
+// matches instead of the scene's ("the clamp at 0 dropped"). `nothing_drawn`: the scene expects
+// no pixel on screen.
+Judgement judge(const Comparison& comparison, const std::optional<std::string>& diagnosis, bool nothing_drawn = false);
 
 }  // namespace shadecheck::check

@@ -18,6 +18,7 @@
 #include <deque>
 #include <iterator>
 #include <map>
+#include <memory>
 #include <new>
 #include <vector>
 
@@ -114,8 +115,9 @@ void provoke(const std::string& kind) {
     for (;;) spin = spin + 1;
   }
   if (kind == "oom") {
-    std::vector<std::vector<char>> hoard;
-    for (;;) hoard.emplace_back(std::size_t{64} << 20, 'x');
+    // Untouched blocks: the address-space limit is met at once, with no CPU spent filling pages.
+    std::vector<std::unique_ptr<char[]>> hoard;
+    for (;;) hoard.emplace_back(new char[std::size_t{64} << 20]);
   }
 }
 

@@ -111,6 +111,9 @@ struct Scene {
   int width = 400;
   int height = 400;
   glm::dvec4 clear_color{0.0, 0.0, 0.0, 1.0};
+  // [canvas] nothing_drawn = true: the scene means the program to draw nothing on screen, so a
+  // run that compares no pixel passes instead of being `empty`.
+  bool nothing_drawn = false;
   CullFace cull_face = CullFace::None;
 
   // Shader interface name -> semantic ("position", "normal", "color", "mvp_matrix",

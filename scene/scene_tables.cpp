@@ -21,7 +21,7 @@ constexpr std::array<Keys, 1> kAmbientKeys{"color"};
 constexpr std::array<Keys, 2> kModelKeys{"steps", "singular"};
 constexpr std::array<Keys, 3> kViewKeys{"eye", "center", "up"};
 constexpr std::array<Keys, 3> kProjectionKeys{"fovy", "near", "far"};
-constexpr std::array<Keys, 3> kCanvasKeys{"width", "height", "clear_color"};
+constexpr std::array<Keys, 4> kCanvasKeys{"width", "height", "clear_color", "nothing_drawn"};
 constexpr std::array<Keys, 1> kRasterizationKeys{"cull_face"};
 constexpr std::array<Keys, 4> kLightingKeys{"evaluation", "normal_matrix", "normalize", "normal_matrix_form"};
 constexpr std::array<Keys, 3> kAnimationKeys{"axis", "degrees_per_second", "angle"};
@@ -147,6 +147,7 @@ void read_canvas(TableReader& table, Scene& scene) {
     check_color(table, "clear_color", std::array{clear->r, clear->g, clear->b, clear->a});
     scene.clear_color = *clear;
   }
+  if (const auto nothing = table.boolean("nothing_drawn", Need::Optional)) scene.nothing_drawn = *nothing;
 }
 
 void read_rasterization(TableReader& table, Scene& scene) {

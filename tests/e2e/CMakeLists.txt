@@ -1,7 +1,7 @@
 shadecheck_add_unit_test(cli_tests
   SOURCES run_cli.cpp lint_cases_test.cpp chapter_test.cpp bad_input_test.cpp formats_test.cpp check_test.cpp
           check_input_test.cpp check_input_limits_test.cpp check_faults_test.cpp lint_scale_test.cpp
-          output_dir_test.cpp check_host_values_test.cpp hostile_input_test.cpp
+          output_dir_test.cpp check_host_values_test.cpp hostile_input_test.cpp check_empty_test.cpp
   LIBS shadecheck_validator SPIRV-Tools-static nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(cli_tests PRIVATE SHADECHECK_CLI="$<TARGET_FILE:shadecheck>")
 add_dependencies(cli_tests shadecheck)

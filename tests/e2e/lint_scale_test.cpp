@@ -53,7 +53,7 @@ TEST(LintAtScale, EachWorkerFaultHasItsOwnDiagnostic) {
   }
   for (const std::string kind : {"segv", "hang", "oom"}) {
     const CliRun run = run_command({"env", "SHADECHECK_TEST_WORKER_FAULT=" + kind + ":" + kind + ".frag", SHADECHECK_CLI,
-                                "lint", "--file-timeout", "1", "ok1.frag", "segv.frag", "ok2.frag", "hang.frag",
+                                "lint", "--file-timeout", kind == "hang" ? "1" : "60", "ok1.frag", "segv.frag", "ok2.frag", "hang.frag",
                                 "oom.frag", "ok3.frag"},
                                dir);
     EXPECT_EQ(run.exit_code, 1) << kind << ": " << run.err;

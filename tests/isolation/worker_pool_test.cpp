@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -61,8 +62,8 @@ TEST(WorkerPool, AFaultCostsOnlyItsJobAndTheWorkerIsReplaced) {
       for (;;) spin = spin + 1;
     }
     if (job == "6") {
-      std::vector<std::vector<char>> hoard;
-      for (;;) hoard.emplace_back(std::size_t{64} << 20, 'x');
+      std::vector<std::unique_ptr<char[]>> hoard;
+      for (;;) hoard.emplace_back(new char[std::size_t{64} << 20]);
     }
     return std::string(1 << 20, 'a');  // a result larger than a socket's buffer
   }, limits);

@@ -23,7 +23,7 @@ TEST(SceneReaderRules, UnknownKeySuggestsTheClosest) {
       "8:1 scene-missing-field missing required field 'light.color'"}));
   dir.read(edited("width = 400", "width = 400\nborder = 1"));
   EXPECT_EQ(shown(dir.diags),
-            Lines{"22:1 scene-unknown-key canvas.border: unknown key (known keys: width, height, clear_color)"});
+            Lines{"22:1 scene-unknown-key canvas.border: unknown key (known keys: width, height, clear_color, nothing_drawn)"});
 }
 
 TEST(SceneReaderRules, UnknownTableSuggestsTheClosest) {
