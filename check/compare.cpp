@@ -44,7 +44,7 @@ Comparison compare_frame(const runner::FrameResult& frame, const reference::Refe
   Comparison out;
   StatsBuilder vs_exact(true), vs_model(false), model_exact(false);
   double worst_ratio = -1.0;
-  std::array<double, 4> signed_sum{};
+  std::array<double, 4> signed_sum{}, bound_sum{};
   for (int y = 0; y < exact.height; ++y) {
     for (int x = 0; x < exact.width; ++x) {
       const auto backend = frame.pixel(x, y);
@@ -64,6 +64,7 @@ Comparison compare_frame(const runner::FrameResult& frame, const reference::Refe
         vs_model.add(c, observed, m[c], bound[c]);
         model_exact.add(c, m[c], ref.rgba[c], bound[c]);
         signed_sum[static_cast<std::size_t>(c)] += observed - ref.rgba[c];
+        bound_sum[static_cast<std::size_t>(c)] += bound[c];
         const double err = std::fabs(observed - ref.rgba[c]);
         const double ratio = std::isnan(err) ? std::numeric_limits<double>::infinity() : err / std::max(bound[c], 1e-30);
         if (ratio > worst_ratio) {
@@ -82,6 +83,7 @@ Comparison compare_frame(const runner::FrameResult& frame, const reference::Refe
   for (std::size_t c = 0; c < 4; ++c) {
     out.mean_signed[c] = out.pixels_compared ? signed_sum[c] / static_cast<double>(out.pixels_compared) : 0.0;
     out.max_bound[c] = bounds.max_bound[static_cast<int>(c)];
+    out.mean_bound[c] = out.pixels_compared ? bound_sum[c] / static_cast<double>(out.pixels_compared) : 0.0;
   }
   compare_vertices(frame, exact.vertices, per_fragment, vertex_bounds, out);
   return out;

@@ -49,6 +49,9 @@ struct Comparison {
   WorstPixel worst;                     // the pixel furthest beyond its bound (or the largest error)
   std::array<double, 4> mean_signed{};  // backend - exact, for telling darker from brighter
   std::array<double, 4> max_bound{};
+  // The mean bound over the pixels covered in both images, per channel: how loose the tolerance
+  // is where it is applied (infinite or NaN once a compared pixel has no finite bound).
+  std::array<double, 4> mean_bound{};
   // Pixels judged against the fragment the backend kept where two faces are closer in depth than
   // its fp32 depth arithmetic can order (reference::PixelHit::rival; GL leaves the choice open).
   std::size_t depth_order_ties = 0;
@@ -104,7 +107,7 @@ class PixelPass {
   reference::ThreadTeam team_;
   std::vector<std::unique_ptr<detail::PassShare>> shares_;
   std::atomic<int> next_block_{0};                // the next block of rows a thread takes
-  std::vector<std::array<double, 16>> block_sums_;  // compare_pass.cpp's BlockSums, per block
+  std::vector<std::array<double, 20>> block_sums_;  // compare_pass.cpp's BlockSums, per block
 };
 
 // One pass on a PixelPass of `threads` made for it.

@@ -35,7 +35,7 @@ constexpr int kRowsPerBlock = 8;
 // A block's sums of errors (vs exact, vs the model, the model vs exact) and of signed errors, per
 // channel: added in block order at the end, so the means do not depend on which thread took
 // which block.
-using BlockSums = std::array<double, 16>;
+using BlockSums = std::array<double, 20>;
 
 }  // namespace
 
@@ -46,8 +46,8 @@ namespace detail {
 struct PassTallies {
   std::size_t compared = 0, mismatches = 0;
   std::size_t batched = 0;  // values judged in batches, not yet in the builders' counts
-  std::array<double, 4> signed_sum{};
-  Batch signed_lanes[4]{}, max_bound_lanes[4]{};  // the batches' parts, folded in by run()
+  std::array<double, 4> signed_sum{}, bound_sum{};
+  Batch signed_lanes[4]{}, max_bound_lanes[4]{}, bound_lanes[4]{};  // the batches' parts, folded in by run()
   double worst_ratio = -1.0;
   std::size_t worst_index = std::numeric_limits<std::size_t>::max();
   WorstPixel worst;
@@ -119,6 +119,7 @@ void judge_pixel(Share& s, const RowAnswers& a, std::size_t x, const float* back
     s.vs_model.add_as<false, true>(c, observed, modeled, bound);
     s.model_exact.add_as<false, true>(c, modeled, exact, bound);
     s.signed_sum[i] += observed - exact;
+    s.bound_sum[i] += bound;
     update_worst(s, observed, exact, bound, static_cast<int>(x), y, c, index);
   }
   if (s.vs_exact.end_value()) s.beyond.push_back(index);
@@ -183,6 +184,11 @@ void take_sums(Share& share, BlockSums& out) {
     out[12 + c] = signed_sum;
     share.signed_sum[c] = 0.0;
     share.signed_lanes[c] = Batch{};
+    double bound_sum = share.bound_sum[c];
+    for (int i = 0; i < kBatch; ++i) bound_sum += share.bound_lanes[c][i];
+    out[16 + c] = bound_sum;
+    share.bound_sum[c] = 0.0;
+    share.bound_lanes[c] = Batch{};
   }
 }
 
@@ -295,6 +301,7 @@ Comparison PixelPass::run(const runner::FrameResult& frame, reference::FrameRefe
       s.vs_model.add_sum(c, block[4 + c]);
       s.model_exact.add_sum(c, block[8 + c]);
       s.signed_sum[c] += block[12 + c];
+      s.bound_sum[c] += block[16 + c];
     }
 
   out.pixels_compared = s.compared;
@@ -306,6 +313,7 @@ Comparison PixelPass::run(const runner::FrameResult& frame, reference::FrameRefe
   for (std::size_t c = 0; c < 4; ++c) {
     out.mean_signed[c] = s.compared ? s.signed_sum[c] / static_cast<double>(s.compared) : 0.0;
     out.max_bound[c] = s.max_bound[static_cast<int>(c)];
+    out.mean_bound[c] = s.compared ? s.bound_sum[c] / static_cast<double>(s.compared) : 0.0;
   }
   if (images.bounds) {
     images.bounds->max_bound = s.max_bound;

@@ -132,6 +132,7 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
   if (alike) s.vs_exact.note_colours_alike();
   for (std::size_t c = 0; c < 4; ++c) {
     s.max_bound_lanes[c] = keep_larger(s.max_bound_lanes[c], bound[c]);
+    s.bound_lanes[c] += bound[c];
     if (red_judged && c < 3) {
       add_batch_alike(s.vs_exact, c, red_err[0]);
       add_batch_alike(s.vs_model, c, red_err[1]);

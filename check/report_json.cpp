@@ -97,6 +97,7 @@ nlohmann::json run_json(const ProgramRun& run) {
       {"precision_model_vs_exact", stats_json(c.model_vs_exact)},
       {"vertex_outputs", stats_json(c.vertices)},
       {"max_bound_rgba", channels(c.max_bound)},
+      {"mean_bound_rgba", channels(c.mean_bound)},
       {"precision", {{"fragment_declared", run.declared_fragment_precision}, {"fragment_model", reference::to_string(run.fragment_model)}}},
       {"timing_ms",
        {{"backend_frame", run.backend_frame_ms},
