@@ -1,0 +1,133 @@
+// Every verdict of the check, end to end through the CLI: a chapter program broken in one way,
+// in a folder of its own, and the verdict it must get in the JSON and on the text line.
+#include <cstdlib>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "program_copy.h"
+#include "run_cli.h"
+
+namespace shadecheck::test {
+namespace {
+
+// Checks `dir` on `backend` alone and expects `program` to get `verdict` in both outputs.
+nlohmann::json expect_verdict(const std::string& dir, const std::string& program, const std::string& backend,
+                              const std::string& verdict) {
+  const CheckRun run = check_with_json({dir, "--backend", backend}, verdict == "pass" ? 0 : 1);
+  const nlohmann::json r = result_for(run.json, program, backend);
+  if (r.is_null()) return r;
+  EXPECT_EQ(r["verdict"], verdict) << r["reason"];
+  EXPECT_TRUE(text_has_verdict(run.out + run.err, program, backend, verdict)) << run.out << run.err;
+  return r;
+}
+
+TEST(CheckVerdicts, TheChapterProgramPasses) {
+  const auto r = expect_verdict(copy_program("LightedCube"), "LightedCube", "softpipe", "pass");
+  EXPECT_EQ(r["reason"], "");
+}
+
+TEST(CheckVerdicts, AColourOnePercentDarkIsFailTolerance) {
+  const auto r = expect_verdict(copy_program("LightedCube", {scale_frag_colour("LightedCube", 0.99)}), "LightedCube",
+                                "softpipe", "fail-tolerance");
+  EXPECT_GT(r["pixels_out_of_tolerance"].get<int>(), 1000);
+  EXPECT_EQ(r["coverage_mismatches"], 0);
+  EXPECT_NE(r["reason"].get<std::string>().find("darker"), std::string::npos) << r["reason"];
+}
+
+// A vertex output beyond its bound where the image is still right: the fragment shader
+// normalises v_Normal, so doubling it changes no pixel, but the captured output is wrong.
+TEST(CheckVerdicts, AWrongVertexOutputUnderARightImageIsFailVertex) {
+  const std::string name = "PointLightedCube_perFragment";
+  const auto r = expect_verdict(
+      copy_program(name, {{".vert", "v_Normal = normalize(", "v_Normal = 2.0 * normalize("}}), name, "softpipe",
+      "fail-vertex");
+  EXPECT_EQ(r["pixels_out_of_tolerance"], 0);
+  EXPECT_EQ(r["coverage_mismatches"], 0);
+  EXPECT_GT(r["vertex_outputs"]["beyond_bound"].get<int>(), 0);
+  EXPECT_NE(r["reason"].get<std::string>().find("vertices leave the vertex stage"), std::string::npos) << r["reason"];
+}
+
+// The world position a per-fragment program hands on, its model matrix multiplied transposed
+// (a rotation by -90 degrees where the scene has +90): the MVP is right, so coverage holds.
+TEST(CheckVerdicts, AWorldPositionThroughTheTransposedModelMatrixFails) {
+  const std::string name = "PointLightedCube_perFragment";
+  const CheckRun run = check_with_json(
+      {copy_program(name, {{".vert", "vec3(u_ModelMatrix * a_Position)", "vec3(a_Position * u_ModelMatrix)"}}),
+       "--backend", "softpipe"},
+      1);
+  const auto r = result_for(run.json, name, "softpipe");
+  ASSERT_FALSE(r.is_null());
+  EXPECT_EQ(r["coverage_mismatches"], 0);
+  EXPECT_GT(r["vertex_outputs"]["beyond_bound"].get<int>(), 0);
+  EXPECT_NE(r["verdict"], "pass");
+}
+
+TEST(CheckVerdicts, ATransposedMvpIsFailCoverage) {
+  const auto r = expect_verdict(
+      copy_program("LightedCube", {{".vert", "u_MvpMatrix * a_Position", "a_Position * u_MvpMatrix"}}), "LightedCube",
+      "softpipe", "fail-coverage");
+  EXPECT_GT(r["coverage_mismatches"].get<int>(), 1000);
+}
+
+TEST(CheckVerdicts, ScaledGeometryIsFailCoverage) {
+  const auto r = expect_verdict(copy_program("LightedCube", {{".vert", "u_MvpMatrix * a_Position",
+                                                              "u_MvpMatrix * vec4(a_Position.xyz * 1.05, 1.0)"}}),
+                                "LightedCube", "llvmpipe", "fail-coverage");
+  EXPECT_GT(r["coverage_mismatches"].get<int>(), 500);
+  EXPECT_NE(r["reason"].get<std::string>().find("not the scene's"), std::string::npos) << r["reason"];
+}
+
+// The front and back faces' vertices (normal +-z) collapsed to a point outside the view volume:
+// both faces are gone, and where the front one was the backend draws nothing. (Dropping the
+// front face alone shows the unlit inside of the cube there: covered, so fail-tolerance.)
+TEST(CheckVerdicts, DroppedFacesAreFailCoverage) {
+  const auto r = expect_verdict(
+      copy_program("LightedCube", {{".vert", "  v_Color = vec4(diffuse, a_Color.a);",
+                                    "  v_Color = vec4(diffuse, a_Color.a);\n"
+                                    "  if (abs(a_Normal.z) > 0.5) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);"}}),
+      "LightedCube", "llvmpipe", "fail-coverage");
+  EXPECT_GT(r["coverage_mismatches"].get<int>(), 5000);
+}
+
+// A point light 50000 units away: the fragment shader's light vector is beyond mediump's
+// guaranteed range (2^14), so the bound is infinite there, and the run is neither a pass nor a
+// tolerance failure, whatever softpipe's fp32 computes.
+TEST(CheckVerdicts, ALightBeyondMediumpsRangeIsUnbounded) {
+  const std::string name = "PointLightedCube_perFragment";
+  const auto r = expect_verdict(copy_program(name, {{".scene.toml", "position = [0.0, 3.0, 4.0]",
+                                                     "position = [0.0, 30000.0, 40000.0]"}}),
+                                name, "softpipe", "unbounded");
+  EXPECT_GT(r["pixels_unbounded"].get<int>(), 10000);
+  EXPECT_EQ(r["pixels_out_of_tolerance"], 0);
+}
+
+TEST(CheckVerdicts, ADrawPastItsLimitIsTimeout) {
+  const CheckRun run = check_with_json({"tests/check_cases/looping", "--backend", "softpipe", "--timeout", "0.5"}, 1);
+  const auto r = result_for(run.json, "looping", "softpipe");
+  ASSERT_FALSE(r.is_null());
+  EXPECT_EQ(r["verdict"], "timeout");
+  EXPECT_TRUE(text_has_verdict(run.out + run.err, "looping", "softpipe", "timeout")) << run.err;
+}
+
+// The children's fault hook (runner/isolated_run.h) makes the first draw's child abort, or
+// allocate until its address-space limit refuses: what a driver's failed assertion and a shader
+// that exhausts memory look like to the parent.
+void expect_fault_verdict(const char* fault, const std::string& verdict) {
+  const std::string dir = copy_program("LightedCube");
+  ::setenv("SHADECHECK_TEST_CHILD_FAULT", fault, 1);
+  const CheckRun run = check_with_json({dir, "--backend", "llvmpipe"}, 1);
+  ::unsetenv("SHADECHECK_TEST_CHILD_FAULT");
+  const auto r = result_for(run.json, "LightedCube", "llvmpipe");
+  ASSERT_FALSE(r.is_null());
+  EXPECT_EQ(r["verdict"], verdict) << r.dump(1);
+  EXPECT_TRUE(text_has_verdict(run.out + run.err, "LightedCube", "llvmpipe", verdict)) << run.err;
+}
+
+TEST(CheckVerdicts, AChildThatAbortsIsCrashed) { expect_fault_verdict("abort:0", "crashed"); }
+
+TEST(CheckVerdicts, AChildOutOfMemoryIsOutOfMemory) { expect_fault_verdict("oom:0", "out-of-memory"); }
+
+}  // namespace
+}  // namespace shadecheck::test
