@@ -2,6 +2,9 @@
 // interface names and precision; the errata listing is rejected with the right diagnostic.
 #include <cstring>
 #include <filesystem>
+#include <regex>
+#include <set>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <spirv-tools/libspirv.hpp>
@@ -34,6 +37,25 @@ TEST(Chapter, EveryProgramLintsCleanAsAProgram) {
   EXPECT_EQ(run.err, "18 files checked: 0 errors, 0 warnings\n");
 }
 
+// The names of the attributes, uniforms and varyings `source` declares, one per line as the
+// chapter writes them (`uniform mat4 u_MvpMatrix;`, with an optional precision qualifier).
+std::set<std::string> declared_interface(const std::string& source) {
+  static const std::regex declaration(R"(^\s*(attribute|uniform|varying)\s+(\w+\s+)?\w+\s+(\w+)\s*;)");
+  std::set<std::string> names;
+  std::istringstream lines(source);
+  std::string line;
+  std::smatch m;
+  while (std::getline(lines, line))
+    if (std::regex_search(line, m, declaration)) names.insert(m[3].str());
+  return names;
+}
+
+TEST(Chapter, DeclaredInterfaceReadsTheChaptersDeclarations) {
+  EXPECT_EQ(declared_interface("attribute vec4 a_Position;\nuniform mediump vec3 u_Light; // c\nvarying vec4 v_Color;\n"
+                               "vec3 a_not;\n"),
+            (std::set<std::string>{"a_Position", "u_Light", "v_Color"}));
+}
+
 class ChapterShader : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ChapterShader, CompilesToValidSpirvAtEveryLevel) {
@@ -49,10 +71,12 @@ TEST_P(ChapterShader, CompilesToValidSpirvAtEveryLevel) {
     spvtools::SpirvTools tools(SPV_ENV_OPENGL_4_5);
     EXPECT_TRUE(tools.Validate(words)) << level;
     const auto facts = validator::inspect_spirv(words);
-    // Every chapter shader names at least one interface variable "u_..." or "a_..." or "v_...".
-    bool named = false;
-    for (const auto& [id, name] : facts.names) named |= name.starts_with("u_") || name.starts_with("a_") || name.starts_with("v_");
-    EXPECT_TRUE(named) << level;
+    // The SPIR-V keeps exactly the interface names the source declares (a_, u_, v_), at every
+    // level: reflection and the check's bindings look them up by name.
+    std::set<std::string> kept;
+    for (const auto& [id, name] : facts.names)
+      if (name.starts_with("u_") || name.starts_with("a_") || name.starts_with("v_")) kept.insert(name);
+    EXPECT_EQ(kept, declared_interface(read_file(std::string(SHADECHECK_SOURCE_DIR) + "/" + GetParam()))) << level;
     if (GetParam().ends_with(".frag")) {
       // Fragment shaders declare mediump: RelaxedPrecision must survive spirv-opt.
       EXPECT_FALSE(facts.relaxed_precision.empty()) << level;

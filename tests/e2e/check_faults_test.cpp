@@ -137,17 +137,30 @@ TEST(CheckFaults, AKilledRunLeavesNoChildRunningAndThePreviousReport) {
             1);
   const std::string index_before = read_file(report + "/index.md");
   const std::string json_before = read_file(json);
-  const std::string command = "cd " SHADECHECK_SOURCE_DIR " && { " SHADECHECK_CLI
-                              " check tests/check_cases/looping --backend llvmpipe --timeout 60 --report " +
-                              report + " --json " + json + " 2>/dev/null & pid=$!; sleep 2; kill -KILL $pid; wait $pid; }";
+  // The kill comes once a draw child exists (the check forks a worker, the worker a child per
+  // draw), or after 30 s at the latest; the child's pid is kept, to see it end with the run.
+  const std::string drawing = dir + "/draw-child";
+  const std::string command =
+      "cd " SHADECHECK_SOURCE_DIR " && { " SHADECHECK_CLI
+      " check tests/check_cases/looping --backend llvmpipe --timeout 60 --report " +
+      report + " --json " + json + " 2>/dev/null & pid=$!; i=0; while [ $i -lt 600 ]; do "
+      "for w in $(cat /proc/$pid/task/*/children 2>/dev/null); do "
+      "c=$(cat /proc/$w/task/*/children 2>/dev/null); [ -n \"$c\" ] && echo $c > " + drawing + "; done; "
+      "[ -s " + drawing + " ] && break; sleep 0.05; i=$((i + 1)); done; sleep 0.5; kill -KILL $pid; wait $pid; }";
   const int status = std::system(command.c_str());
   EXPECT_EQ(WEXITSTATUS(status), 128 + SIGKILL);
+  std::string child = read_file(drawing);
+  child.erase(child.find_last_not_of(" \n") + 1);
+  ASSERT_FALSE(child.empty()) << "no draw child was running when the run was killed";
+  ASSERT_EQ(child.find_first_not_of("0123456789"), std::string::npos) << child;
   int left = processes_mentioning(json);
   for (int i = 0; i < 40 && left > 0; ++i) {  // the kernel's SIGKILL to the child takes a moment
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     left = processes_mentioning(json);
   }
   EXPECT_EQ(left, 0) << "a child outlived the killed run";
+  for (int i = 0; i < 40 && fs::exists("/proc/" + child); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_FALSE(fs::exists("/proc/" + child)) << "the draw child " << child << " outlived the killed run";
   EXPECT_EQ(read_file(report + "/index.md"), index_before);
   EXPECT_EQ(read_file(json), json_before);
 }

@@ -1,5 +1,8 @@
 // The conformance check end to end: real OSMesa backends, the real reference, the real CLI.
 #include <filesystem>
+#include <set>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -26,6 +29,16 @@ nlohmann::json run_check_json(const std::vector<std::string>& extra, int expecte
 TEST(Check, EveryChapterProgramPassesOnBothBackends) {
   const auto j = run_check_json({"shaders", "--backend", "all"}, 0);
   ASSERT_EQ(j["results"].size(), 18u);
+  // Each program once on each backend: a program missing from the results is a failure.
+  std::set<std::pair<std::string, std::string>> runs, expected;
+  for (const auto& e : fs::directory_iterator(fs::path(SHADECHECK_SOURCE_DIR) / "shaders")) {
+    const std::string file = e.path().filename().string();
+    if (!file.ends_with(".scene.toml")) continue;
+    for (const char* backend : {"llvmpipe", "softpipe"})
+      expected.emplace(file.substr(0, file.size() - std::string(".scene.toml").size()), backend);
+  }
+  for (const auto& r : j["results"]) runs.emplace(r["program"].get<std::string>(), r["backend"].get<std::string>());
+  EXPECT_EQ(runs, expected);
   for (const auto& r : j["results"]) {
     EXPECT_EQ(r["verdict"], "pass") << r["program"] << " on " << r["backend"] << ": " << r["reason"];
     EXPECT_EQ(r["coverage_mismatches"], 0) << r["program"];
@@ -63,10 +76,16 @@ TEST(Check, ADepthOrderTieIsJudgedAgainstTheFaceTheBackendKept) {
   EXPECT_EQ(r["pixels_out_of_tolerance"], 0);
 }
 
+// llvmpipe runs mediump at 10 mantissa bits only with F16C; without it (or with the CPU caps
+// overridden) it runs mediump in fp32, and its own canaries say so.
 TEST(Check, MediumpRunsAsFp16OnLlvmpipeAndTheReportSaysSo) {
   const auto j = run_check_json({"shaders", "--backend", "llvmpipe"}, 0);
+  int found = 0;
   for (const auto& r : j["results"]) {
     if (r["program"] != "PointLightedSphere_perFragment") continue;
+    ++found;
+    if (r["run"]["fragment_precision"]["measured_mantissa_bits"]["mediump"] != 10)
+      GTEST_SKIP() << "llvmpipe runs mediump in fp32 on this CPU";
     EXPECT_EQ(r["precision"]["fragment_declared"], "mediump");
     EXPECT_EQ(r["precision"]["fragment_model"], "fp16");
     // fp16 arithmetic leaves errors far above fp32's, and the fp16 model's own error is of the
@@ -77,6 +96,7 @@ TEST(Check, MediumpRunsAsFp16OnLlvmpipeAndTheReportSaysSo) {
     EXPECT_GT(model, backend / 10);
     EXPECT_LT(model, backend * 10);
   }
+  EXPECT_EQ(found, 1) << "PointLightedSphere_perFragment has no llvmpipe result";
 }
 
 struct BrokenCase {
