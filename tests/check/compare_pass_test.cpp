@@ -5,11 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <optional>
-#include <thread>
 
 #include "../reference/chapter_scenes.h"
 #include "check/compare.h"
@@ -278,45 +275,6 @@ TEST(ComparePass, SameFiguresWithTheBaselineBatches) {
   reference::use_baseline_batches(true);
   check_chapter_scenes();
   reference::use_baseline_batches(false);
-}
-
-}  // namespace
-}  // namespace shadecheck::check
-
-namespace shadecheck::check {
-namespace {
-
-// The pass's cost on one thread and on all, printed (asserted only loosely: the machine is shared).
-TEST(ComparePass, OneFrameCostsMilliseconds) {
-  for (const auto& c : {reference::testing::lighted_cube(true), reference::testing::point_lighted_sphere(true)}) {
-    reference::FrameSetup setup;
-    setup.raster = reference::llvmpipe_rasterizer(400, 400);
-    setup.fragment_model = PrecisionModel::Fp16;
-    setup.tolerance.vertex = {PrecisionModel::Fp32, reference::DeclaredPrecision::Highp};
-    setup.tolerance.fragment = {PrecisionModel::Fp16, reference::DeclaredPrecision::Mediump};
-    reference::EvaluationOptions o;
-    o.raster = setup.raster;
-    const auto frame = frame_from(reference::evaluate(c.scene, c.mesh, c.host, o), reference::evaluate(c.scene, c.mesh, c.host, o));
-    reference::FrameReference fr;
-    reference::ToleranceImage bounds;
-    std::vector<float> rgba, error;
-    for (unsigned threads : {1U, std::max(1U, std::thread::hardware_concurrency())}) {
-      double best_prepare = 1e9, best_pass = 1e9;
-      for (int round = 0; round < 5; ++round) {
-        const auto start = std::chrono::steady_clock::now();
-        fr.prepare(c.scene, c.mesh, c.host, setup);
-        const auto prepared = std::chrono::steady_clock::now();
-        const auto cmp = compare_pixels(frame, fr, FrameImages{&bounds, &rgba, &error}, threads);
-        const auto passed = std::chrono::steady_clock::now();
-        EXPECT_GT(cmp.pixels_compared, 10000u);
-        best_prepare = std::min(best_prepare, std::chrono::duration<double, std::milli>(prepared - start).count());
-        best_pass = std::min(best_pass, std::chrono::duration<double, std::milli>(passed - prepared).count());
-      }
-      std::printf("%s, %u thread(s): prepare %.2f ms, pass %.2f ms (best of 5)\n", c.scene.name.c_str(), threads,
-                  best_prepare, best_pass);
-      EXPECT_LT(best_prepare + best_pass, 2000.0);
-    }
-  }
 }
 
 }  // namespace

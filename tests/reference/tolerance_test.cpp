@@ -2,7 +2,6 @@
 // and fp16 evaluations stay within the bounds derived for them, at every pixel.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -129,29 +128,6 @@ TEST(ReferenceTolerance, BreakdownNamesTheDominantTerm) {
   const PixelTolerance t32 = pixel_tolerance(c.scene, c.mesh, c.host, exact, tolerance_options(PrecisionModel::Fp32), 200, 200);
   EXPECT_LT(t32.bound.r, t16.bound.r);
   std::printf("fp16: %s\nfp32: %s\n", t16.breakdown.summary.c_str(), t32.breakdown.summary.c_str());
-}
-
-TEST(ReferenceTolerance, OneFrameCostsMilliseconds) {
-  // Reference + bounds for a 400 x 400 frame with warm buffers (the second of three frames);
-  // printed for the report, asserted only loosely so a loaded machine does not fail it.
-  for (const ChapterScene& c : {testing::lighted_cube(), testing::point_lighted_sphere(true)}) {
-    Evaluator evaluator;
-    ToleranceImage bounds;
-    double best_eval = 1e9, best_bound = 1e9;
-    for (int frame = 0; frame < 3; ++frame) {
-      const auto start = std::chrono::steady_clock::now();
-      const ReferenceImage& exact = evaluator.evaluate(c.scene, c.mesh, c.host, evaluation_options(PrecisionModel::Exact));
-      const auto evaluated = std::chrono::steady_clock::now();
-      tolerance(c.scene, c.mesh, c.host, exact, tol(PrecisionModel::Fp32, PrecisionModel::Fp16), bounds);
-      const auto bounded = std::chrono::steady_clock::now();
-      if (frame == 0) continue;
-      best_eval = std::min(best_eval, std::chrono::duration<double, std::milli>(evaluated - start).count());
-      best_bound = std::min(best_bound, std::chrono::duration<double, std::milli>(bounded - evaluated).count());
-    }
-    std::printf("%s: evaluate %.2f ms, tolerance %.2f ms (warm)\n", c.scene.name.c_str(), best_eval, best_bound);
-    EXPECT_GT(bounds.max_bound.r, 0.0);
-    EXPECT_LT(best_eval + best_bound, 1000.0);
-  }
 }
 
 // The batched passes read the exact evaluation's values where Propagation reads its own

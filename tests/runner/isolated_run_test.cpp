@@ -7,7 +7,6 @@
 #include <sys/wait.h>
 
 #include <cerrno>
-#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
@@ -251,29 +250,22 @@ TEST(RunIsolated, SharedChildStillConfinesACrash) {
   EXPECT_TRUE(has(results[1].diagnostics, Severity::Error, "backend-crashed", "SIGSEGV")) << dump(results[1].diagnostics);
 }
 
-// Prints what isolation costs: a child apiece against one child for all. Two requests by
-// default, to stay quick; SHADECHECK_ISOLATION_TIMING=1 runs the nine of a chapter's programs.
-TEST(RunIsolated, RequestsPerChildTiming) {
+// A child apiece or one child for all the requests: the same frames either way.
+TEST(RunIsolated, RequestsPerChildGiveTheSameFrames) {
   REQUIRE_NO_GL_CONTEXT();
-  const std::size_t count = std::getenv("SHADECHECK_ISOLATION_TIMING") != nullptr ? 9 : 2;
-  const std::vector<DrawRequest> requests(count, testing::cube_request(kHalfColour));
+  const std::vector<DrawRequest> requests(2, testing::cube_request(kHalfColour));
   for (BackendKind kind : {BackendKind::Llvmpipe, BackendKind::Softpipe}) {
-    for (std::size_t per_child : {std::size_t{1}, count}) {
+    std::vector<std::vector<float>> frames[2];
+    for (std::size_t per_child : {std::size_t{1}, std::size_t{2}}) {
       IsolationLimits limits = test_limits();
       limits.requests_per_child = per_child;
-      const auto start = std::chrono::steady_clock::now();
-      const auto results = run_isolated(kind, requests, limits);
-      const auto end = std::chrono::steady_clock::now();
-      const double total = std::chrono::duration<double, std::milli>(end - start).count();
-      double draw_ms = 0.0;
-      for (const IsolatedResult& r : results) {
+      for (const IsolatedResult& r : run_isolated(kind, requests, limits)) {
         ASSERT_EQ(r.status, RunStatus::Ok) << dump(r.diagnostics);
-        draw_ms += r.frame->first_frame_ms;
+        frames[per_child - 1].push_back(r.frame->rgba);
       }
-      std::cout << to_string(kind) << ", " << per_child << " request(s) per child: " << count << " cube requests in "
-                << total << " ms (first request " << results[0].wall_ms << " ms; draws "
-                << draw_ms / static_cast<double>(count) << " ms each)\n";
     }
+    ASSERT_EQ(frames[0].size(), 2u);
+    EXPECT_EQ(frames[0], frames[1]) << to_string(kind);
   }
 }
 
