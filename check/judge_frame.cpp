@@ -114,11 +114,20 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   run.reference_ms = ms_since(start);
   // Where the backend is beyond the bound at a pixel whose two nearest fragments it cannot order
   // in depth, it may have kept the other one: the pass again with that one there. Only a frame
-  // that would fail pays for it, and its timing stays the first pass's.
+  // that would fail pays for it, and its timing stays the first pass's. The rivals' answer is
+  // kept only where it explains more of the image: swapped at a pixel whose first answer was
+  // the backend's, it would make that pixel the run's worst for no mistake of the program's.
   if (run.comparison.pixels.beyond_bound > 0) {
-    if (const std::size_t ties = buffers.frame.take_rivals(beyond); ties > 0) {
-      run.comparison = buffers.pass.run(frame, buffers.frame, images);
-      run.comparison.depth_order_ties = ties;
+    const std::vector<std::size_t> first_beyond = beyond;
+    if (const std::size_t ties = buffers.frame.take_rivals(first_beyond); ties > 0) {
+      Comparison with_rivals = buffers.pass.run(frame, buffers.frame, images);
+      if (with_rivals.pixels.beyond_bound < run.comparison.pixels.beyond_bound) {
+        run.comparison = std::move(with_rivals);
+        run.comparison.depth_order_ties = ties;
+      } else {
+        buffers.frame.take_rivals(first_beyond);  // the first answers back, and the images with them
+        run.comparison = buffers.pass.run(frame, buffers.frame, images);
+      }
     }
   }
   const auto compare_start = std::chrono::steady_clock::now();

@@ -36,6 +36,15 @@ TEST(CheckVerdicts, AColourOnePercentDarkIsFailTolerance) {
   EXPECT_NE(r["reason"].get<std::string>().find("darker"), std::string::npos) << r["reason"];
 }
 
+// A colour 0.1% dark fails everywhere; the depth-order ties on the cube's edges must not make
+// the other face's colour the run's worst: its figures stay those of the mistake.
+TEST(CheckVerdicts, DepthTiesDoNotInflateTheWorstError) {
+  const std::string name = "LightedCube_animation";
+  const auto r = expect_verdict(copy_program(name, {scale_frag_colour(name, 0.999)}), name, "softpipe", "fail-tolerance");
+  EXPECT_LT(r["max_abs_error"].get<double>(), 2e-3) << r["reason"];
+  EXPECT_GT(r["max_abs_error"].get<double>(), 1e-4) << r["reason"];
+}
+
 // A vertex output beyond its bound where the image is still right: the fragment shader
 // normalises v_Normal, so doubling it changes no pixel, but the captured output is wrong.
 TEST(CheckVerdicts, AWrongVertexOutputUnderARightImageIsFailVertex) {
