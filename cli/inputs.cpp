@@ -74,33 +74,13 @@ std::vector<std::vector<std::string>> pair_paths(const std::vector<std::string>&
   return groups;
 }
 
-std::vector<ProgramPair> pair_programs(const std::vector<validator::SourceFile>& sources, Diagnostics& diags,
-                                       bool& input_error) {
-  using validator::Stage;
-  std::vector<ProgramPair> pairs;
-  if (sources.size() == 2 && sources[0].stage != sources[1].stage) {
-    const bool first_is_vertex = sources[0].stage == Stage::Vertex;
-    pairs.push_back({first_is_vertex ? 0u : 1u, first_is_vertex ? 1u : 0u});
-    return pairs;
-  }
-  std::map<std::string, std::pair<std::optional<std::size_t>, std::optional<std::size_t>>> by_stem;
-  for (std::size_t i = 0; i < sources.size(); ++i) {
-    const auto stem = std::filesystem::path(sources[i].path).replace_extension().string();
-    auto& slot = by_stem[stem];
-    (sources[i].stage == Stage::Vertex ? slot.first : slot.second) = i;
-  }
-  for (const auto& [stem, slot] : by_stem) {
-    if (slot.first && slot.second) {
-      pairs.push_back({*slot.first, *slot.second});
-    } else {
-      const auto& lone = sources[slot.first ? *slot.first : *slot.second];
-      diags.error(lone.path, 0, 0, "input",
-                  fmt::format("no {} shader named {}.{} to make a program with", slot.first ? "fragment" : "vertex",
-                              stem, slot.first ? "frag" : "vert"));
-      input_error = true;
-    }
-  }
-  return pairs;
+void report_unpaired(const std::string& path, std::optional<validator::Stage> forced, Diagnostics& diags) {
+  const auto stage = forced ? forced : validator::stage_from_path(path);
+  const bool vertex = stage == validator::Stage::Vertex;
+  const auto stem = std::filesystem::path(path).replace_extension().string();
+  diags.error(path, 0, 0, "input",
+              fmt::format("no {} shader named {}.{} to make a program with", vertex ? "fragment" : "vertex", stem,
+                          vertex ? "frag" : "vert"));
 }
 
 }  // namespace shadecheck::cli

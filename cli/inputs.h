@@ -26,20 +26,14 @@ LoadedInputs load_inputs(const std::vector<std::string>& paths, const std::strin
 // required there). nullopt with an input error otherwise.
 std::optional<validator::SourceFile> read_standard_input(const std::string& stage_name, Diagnostics& diags);
 
-// The paths grouped into programs as pair_programs pairs sources (two files of two stages; else
-// A.vert with A.frag by stem), the stage taken from `forced` or the extension. Every path is in
+// The paths grouped into programs (two files of two stages are one; otherwise A.vert goes with
+// A.frag by stem), the stage taken from `forced` or the extension. Every path is in
 // exactly one group, in the order of its first member; a path with no partner is a group of one.
 std::vector<std::vector<std::string>> pair_paths(const std::vector<std::string>& paths,
                                                  std::optional<validator::Stage> forced);
 
-struct ProgramPair {
-  std::size_t vertex;
-  std::size_t fragment;
-};
-
-// Two files: the vertex one with the fragment one. More: A.vert with A.frag by stem.
-// A file with no partner is an input error.
-std::vector<ProgramPair> pair_programs(const std::vector<validator::SourceFile>& sources, Diagnostics& diags,
-                                       bool& input_error);
+// The input error of a path pair_paths left alone: "no fragment shader named A.frag to make a
+// program with".
+void report_unpaired(const std::string& path, std::optional<validator::Stage> forced, Diagnostics& diags);
 
 }  // namespace shadecheck::cli

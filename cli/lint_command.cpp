@@ -2,13 +2,9 @@
 // the order given as soon as it and those before it are done, nothing of a finished file kept
 // but its counts.
 #include <algorithm>
-#include <filesystem>
 #include <iostream>
-#include <map>
 #include <set>
 #include <utility>
-
-#include <fmt/format.h>
 
 #include "cli/commands.h"
 #include "cli/file_jobs.h"
@@ -172,14 +168,7 @@ std::vector<std::string> program_jobs(InputList& list, const LintArgs& args, Dia
   if (!args.stage.empty()) forced = validator::stage_from_name(args.stage);
   std::vector<std::string> jobs;
   for (const auto& members : pair_paths(paths, forced)) {
-    if (members.size() == 1) {
-      const auto stage = forced ? forced : validator::stage_from_path(members[0]);
-      const bool vertex = stage == validator::Stage::Vertex;
-      const auto stem = std::filesystem::path(members[0]).replace_extension().string();
-      unpaired.error(members[0], 0, 0, "input",
-                     fmt::format("no {} shader named {}.{} to make a program with", vertex ? "fragment" : "vertex",
-                                 stem, vertex ? "frag" : "vert"));
-    }
+    if (members.size() == 1) report_unpaired(members[0], forced, unpaired);
     std::string job = members.front();
     for (std::size_t i = 1; i < members.size(); ++i) job += kMemberSeparator + members[i];
     jobs.push_back(std::move(job));

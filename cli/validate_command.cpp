@@ -107,12 +107,7 @@ int run_validate(const ValidateArgs& args) {
       programs.push_back(std::move(group));
       continue;
     }
-    const auto stage = validator::stage_from_path(group[0]);
-    const auto stem = std::filesystem::path(group[0]).replace_extension().string();
-    const bool vertex = stage == validator::Stage::Vertex;
-    diags.error(group[0], 0, 0, "input",
-                fmt::format("no {} shader named {}.{} to make a program with", vertex ? "fragment" : "vertex", stem,
-                            vertex ? "frag" : "vert"));
+    report_unpaired(group[0], std::nullopt, diags);
     input_error = true;
   }
   warm_up_front_end();
