@@ -6,6 +6,8 @@ add_library(shadecheck_check
   compare_pass.cpp
   verdict.cpp
   judge_frame.cpp
+  coverage_diagnosis.cpp
+  open_answers.cpp
   conformance.cpp
   port_compare.cpp
   port_run.cpp

@@ -55,6 +55,11 @@ struct Comparison {
   // Pixels judged against the fragment the backend kept where two faces are closer in depth than
   // its fp32 depth arithmetic can order (reference::PixelHit::rival; GL leaves the choice open).
   std::size_t depth_order_ties = 0;
+  // Pixels whose coverage, or winning face, the window positions' derived errors leave open
+  // (reference/coverage_band.h), and of those the ones judged against another answer than the
+  // reference's own because the backend's value fits that one.
+  std::size_t undecided_pixels = 0;
+  std::size_t undecided_taken = 0;
 };
 
 // The harness clears alpha to this sentinel, so that coverage can be read off the backend's
@@ -75,6 +80,7 @@ struct FrameImages {
   std::vector<float>* reference_rgba = nullptr;
   std::vector<float>* error = nullptr;
   std::vector<std::size_t>* beyond = nullptr;  // the pixels (y * width + x) beyond their bound, ascending
+  std::vector<std::size_t>* mismatched = nullptr;  // the pixels covered in one image only, ascending
 };
 
 namespace detail {

@@ -61,6 +61,7 @@ struct PassShare : PassTallies {
   // Made detailed-and-judged, judged, judged: judge_pixel() calls add_as<> with those flags.
   StatsBuilder vs_exact{true}, vs_model{false}, model_exact{false};
   std::vector<std::size_t> beyond;  // pixels beyond their bound (few, or none, in a frame that passes)
+  std::vector<std::size_t> mismatched;  // pixels covered in one image only (as few)
   RowAnswers row;
   std::vector<std::uint8_t> state;  // judge_row's, per pixel of the row
 
@@ -69,6 +70,7 @@ struct PassShare : PassTallies {
     static_cast<PassTallies&>(*this) = PassTallies{};
     for (StatsBuilder* b : {&vs_exact, &vs_model, &model_exact}) b->clear();
     beyond.clear();
+    mismatched.clear();
   }
 };
 
@@ -138,6 +140,7 @@ void judge_one(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t 
     float error = 0.0F;
     if (drawn) {
       ++s.mismatches;
+      s.mismatched.push_back(index);
       error = std::numeric_limits<float>::infinity();  // the heatmap's coverage colour
     }
     if (row.error) detail::stream_float(row.error + x, error);
@@ -155,6 +158,7 @@ void judge_one(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t 
   float error = 0.0F;
   if (!drawn) {
     ++s.mismatches;
+    s.mismatched.push_back(index);
     error = std::numeric_limits<float>::infinity();
   } else {
     judge_pixel(s, a, x, backend, y, index);
@@ -247,6 +251,7 @@ void merge(Share& into, const Share& from) {
     into.worst = from.worst;
   }
   into.beyond.insert(into.beyond.end(), from.beyond.begin(), from.beyond.end());
+  into.mismatched.insert(into.mismatched.end(), from.mismatched.begin(), from.mismatched.end());
   into.max_bound = glm::max(into.max_bound, from.max_bound);
   if (from.largest_bound > into.largest_bound ||
       (from.largest_bound == into.largest_bound && from.largest_index < into.largest_index)) {
@@ -271,6 +276,7 @@ Comparison PixelPass::run(const runner::FrameResult& frame, reference::FrameRefe
                           const FrameImages& images) {
   Comparison out;
   if (images.beyond) images.beyond->clear();
+  if (images.mismatched) images.mismatched->clear();
   const std::size_t pixels = static_cast<std::size_t>(reference.width()) * static_cast<std::size_t>(reference.height());
   if (frame.width != reference.width() || frame.height != reference.height() || frame.rgba.size() < pixels * 4) {
     out.coverage_mismatches = pixels;  // a frame of another size matches nothing
@@ -322,6 +328,10 @@ Comparison PixelPass::run(const runner::FrameResult& frame, reference::FrameRefe
   if (images.beyond) {  // the threads took rows in blocks: back into scan order
     *images.beyond = s.beyond;
     std::sort(images.beyond->begin(), images.beyond->end());
+  }
+  if (images.mismatched) {
+    *images.mismatched = s.mismatched;
+    std::sort(images.mismatched->begin(), images.mismatched->end());
   }
   return out;
 }

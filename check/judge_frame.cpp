@@ -6,6 +6,8 @@
 
 #include "check/backend_rasterizer.h"
 #include "check/conformance.h"
+#include "check/coverage_diagnosis.h"
+#include "check/open_answers.h"
 #include "reference/tolerance.h"
 
 namespace shadecheck::check {
@@ -105,31 +107,16 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   run.reference_setup_ms = ms_since(start);
   const auto pass_start = std::chrono::steady_clock::now();
   // The pass's threads are kept for the next frame, and ended before any fork (thread_team.h).
-  std::vector<std::size_t> beyond;
+  std::vector<std::size_t> beyond, mismatched;
   const FrameImages images{buffers.keep_bounds ? &buffers.bounds : nullptr,
                            buffers.keep_images ? &run.reference_rgba : nullptr,
-                           buffers.keep_images ? &run.error : nullptr, &beyond};
+                           buffers.keep_images ? &run.error : nullptr, &beyond, &mismatched};
   run.comparison = buffers.pass.run(frame, buffers.frame, images);
   run.reference_pass_ms = ms_since(pass_start);
+  // Where GL leaves the backend another answer (check/open_answers.h): finding the undecided
+  // pixels is part of every frame's cost, judging them again only of a frame that would fail.
+  run.comparison = take_open_answers(frame, buffers.frame, buffers.pass, images, std::move(run.comparison));
   run.reference_ms = ms_since(start);
-  // Where the backend is beyond the bound at a pixel whose two nearest fragments it cannot order
-  // in depth, it may have kept the other one: the pass again with that one there. Only a frame
-  // that would fail pays for it, and its timing stays the first pass's. The rivals' answer is
-  // kept only where it explains more of the image: swapped at a pixel whose first answer was
-  // the backend's, it would make that pixel the run's worst for no mistake of the program's.
-  if (run.comparison.pixels.beyond_bound > 0) {
-    const std::vector<std::size_t> first_beyond = beyond;
-    if (const std::size_t ties = buffers.frame.take_rivals(first_beyond); ties > 0) {
-      Comparison with_rivals = buffers.pass.run(frame, buffers.frame, images);
-      if (with_rivals.pixels.beyond_bound < run.comparison.pixels.beyond_bound) {
-        run.comparison = std::move(with_rivals);
-        run.comparison.depth_order_ties = ties;
-      } else {
-        buffers.frame.take_rivals(first_beyond);  // the first answers back, and the images with them
-        run.comparison = buffers.pass.run(frame, buffers.frame, images);
-      }
-    }
-  }
   const auto compare_start = std::chrono::steady_clock::now();
   compare_vertices(frame, buffers.frame.exact_vertices(), per_fragment, &buffers.frame.vertex_bounds(), run.comparison);
   run.compare_ms = ms_since(compare_start);
@@ -146,7 +133,8 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
     exact_options.raster = setup.raster;
     diagnosis = diagnose(plan, frame, exact_options, buffers.bounds, per_fragment);
   }
-  run.judgement = judge(run.comparison, diagnosis, plan.scene.nothing_drawn);
+  const std::string coverage = c.coverage_mismatches > 0 ? describe_coverage(frame, buffers.frame, mismatched) : "";
+  run.judgement = judge(run.comparison, diagnosis, plan.scene.nothing_drawn, coverage);
   if (buffers.keep_images) run.backend_rgba = frame.rgba;
 }
 

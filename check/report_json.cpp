@@ -88,6 +88,8 @@ nlohmann::json run_json(const ProgramRun& run) {
       {"pixels_compared", c.pixels_compared},
       {"coverage_mismatches", c.coverage_mismatches},
       {"depth_order_ties", c.depth_order_ties},
+      {"undecided_pixels", c.undecided_pixels},
+      {"undecided_taken", c.undecided_taken},
       {"pixels_out_of_tolerance", c.pixels.beyond_bound},
       {"pixels_unbounded", c.pixels.unbounded},
       {"max_abs_error", json_number(c.pixels.max_abs_error())},

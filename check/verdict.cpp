@@ -50,13 +50,14 @@ std::string tendency(const Comparison& c) {
 
 }  // namespace
 
-Judgement judge(const Comparison& c, const std::optional<std::string>& diagnosis, bool nothing_drawn) {
+Judgement judge(const Comparison& c, const std::optional<std::string>& diagnosis, bool nothing_drawn,
+                const std::string& coverage) {
   const std::string hint = diagnosis ? fmt::format(" The image matches the model with {}.", *diagnosis) : "";
   if (c.coverage_mismatches > 0) {
     return {Verdict::FailCoverage,
-            fmt::format("{} pixels are covered in one image but not the other: the geometry the program draws is not "
-                        "the scene's.{}",
-                        c.coverage_mismatches, hint)};
+            fmt::format("{} {} covered in one image but not the other: {}.{}", c.coverage_mismatches,
+                        c.coverage_mismatches == 1 ? "pixel is" : "pixels are",
+                        coverage.empty() ? "the geometry the program draws is not the scene's" : coverage, hint)};
   }
   if (c.pixels.beyond_bound > 0) {
     const auto& w = c.worst;

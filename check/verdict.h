@@ -34,7 +34,8 @@ struct Judgement {
 
 // Judges a comparison. `diagnosis`, when given, names the lighting model the backend's image
 // matches instead of the scene's ("the clamp at 0 dropped"). `nothing_drawn`: the scene expects
-// no pixel on screen.
-Judgement judge(const Comparison& comparison, const std::optional<std::string>& diagnosis, bool nothing_drawn = false);
+// no pixel on screen. `coverage`: what the coverage mismatches look like (describe_coverage()).
+Judgement judge(const Comparison& comparison, const std::optional<std::string>& diagnosis, bool nothing_drawn = false,
+                const std::string& coverage = "");
 
 }  // namespace shadecheck::check

@@ -4,6 +4,7 @@ add_library(shadecheck_reference
   analytic_sphere.cpp
   batch.cpp
   clip.cpp
+  coverage_band.cpp
   evaluate.cpp
   frame_reference.cpp
   host.cpp

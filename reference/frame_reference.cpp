@@ -379,13 +379,15 @@ void FrameReference::prepare(const scene::Scene& scene, const scene::Mesh& mesh,
   const auto rest = [&] {
     // gl_Position in fp32 whatever the model (evaluate.h), so one rasterisation serves all three.
     const Mat4<float> mvp = to_mat4<float>(host.mvp());
-    std::vector<glm::vec4> clip(mesh.positions.size());
+    std::vector<glm::vec4> clip(mesh.positions.size()), clip_errors(mesh.positions.size());
     const auto vp = detail::program<double>(scene, host, [](double x) { return x; });
     s.exact_varyings.resize(mesh.positions.size());
     exact_vertices_.resize(mesh.positions.size());
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-      const Vec4<float> c = mvp * attribute<float>(position_of(mesh, i));
+      const Vec4<float> position = attribute<float>(position_of(mesh, i));
+      const Vec4<float> c = mvp * position;
       clip[i] = glm::vec4(c.x, c.y, c.z, c.w);
+      clip_errors[i] = clip_position_error(mvp, position);
       const auto& v = s.exact_varyings[i] = detail::vertex_stage(
           vp, attribute<double>(position_of(mesh, i)), attribute<double>(normal_of(mesh, i)),
           attribute<double>(detail::base_color_of(scene, mesh, i)));
@@ -398,8 +400,8 @@ void FrameReference::prepare(const scene::Scene& scene, const scene::Mesh& mesh,
     ro.width = scene.width;
     ro.height = scene.height;
     raster_.reset(ro);
-    if (setup.defer_coverage) raster_.add_triangles(clip, mesh.indices);
-    else raster_.draw(clip, mesh.indices, 1U);
+    if (setup.defer_coverage) raster_.add_triangles(clip, mesh.indices, clip_errors);
+    else raster_.draw(clip, mesh.indices, 1U, clip_errors);
   };
   if (setup.team != nullptr && setup.team->size() > 1) {
     setup.team->run(2, [&](unsigned share) { share == 0 ? rest() : propagate(); });

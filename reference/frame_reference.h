@@ -21,6 +21,7 @@
 
 #include <glm/glm.hpp>
 
+#include "reference/coverage_band.h"
 #include "reference/evaluate.h"
 #include "reference/thread_team.h"
 #include "reference/tolerance.h"
@@ -111,6 +112,15 @@ class FrameReference {
   // At these pixels (y * width + x) the fragment the backend's depth arithmetic may keep instead
   // answers (Rasterizer::take_rivals): row() evaluates it from then on. Returns how many.
   std::size_t take_rivals(std::span<const std::size_t> pixels) { return raster_.take_rivals(pixels); }
+  // The pixels whose coverage, or winning fragment, the backend's window positions leave open,
+  // each with the fragments that may win it (reference/coverage_band.h). Every row must be
+  // covered, and no winner changed yet.
+  std::vector<UndecidedPixel> undecided_pixels() const { return CoverageBand::find(raster_); }
+  // Which fragment row() evaluates at a pixel (y * width + x): a triangle index, -1 for none; its
+  // depth rival (PixelHit::rival); and another one, the one row() evaluates from then on.
+  std::int32_t winner(std::size_t pixel) const { return raster_.hit(pixel).triangle; }
+  std::int32_t rival(std::size_t pixel) const { return raster_.hit(pixel).rival; }
+  void set_winner(std::size_t pixel, std::int32_t triangle) { raster_.set_winner(pixel, triangle); }
   const std::vector<std::string>& messages() const { return raster_.messages(); }
 
   // The stages in the model's number types: one implementation per (vertex, fragment) model pair.

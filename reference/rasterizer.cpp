@@ -10,6 +10,7 @@
 
 #include "reference/batch.h"
 #include "reference/clip.h"
+#include "reference/coverage_band.h"
 
 namespace shadecheck::reference {
 
@@ -212,11 +213,18 @@ void Rasterizer::clear() {
   row_drawn_.assign(rows, 0);
 }
 
-void Rasterizer::add_triangles(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices) {
+void Rasterizer::add_triangles(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
+                               std::span<const glm::vec4> clip_errors) {
   const float w = static_cast<float>(options_.width), h = static_cast<float>(options_.height);
   const float sx = 0.5f * w, tx = 0.5f * w, sy = 0.5f * h, ty = 0.5f * h;
-  auto to_window = [&](const ClipVertex& c) {
+  const bool errors = clip_errors.size() == clip_positions.size();
+  auto to_window = [&](const ClipVertex& c, const glm::vec4& clip_error) {
     WindowVertex v;
+    if (errors) {
+      const glm::vec2 e = window_error(c.clip, clip_error, {sx, sy}, {tx, ty});
+      v.error_x = e.x;
+      v.error_y = e.y;
+    }
     v.inv_w = 1.0f / c.clip.w;
     const float xn = c.clip.x * v.inv_w, yn = c.clip.y * v.inv_w, zn = c.clip.z * v.inv_w;
     v.x = options_.fused_viewport ? std::fma(xn, sx, tx) : xn * sx + tx;
@@ -235,7 +243,7 @@ void Rasterizer::add_triangles(std::span<const glm::vec4> clip_positions, std::s
     const glm::vec4& c = clip_positions[i];
     const bool finite = std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
     outside_[i] = finite ? outside_planes(c) : kNotFinite;
-    if (finite) window_[i] = to_window(ClipVertex{c, {}});
+    if (finite) window_[i] = to_window(ClipVertex{c, {}}, errors ? clip_errors[i] : glm::vec4(0.0F));
   }
 
   for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
@@ -267,13 +275,19 @@ void Rasterizer::add_triangles(std::span<const glm::vec4> clip_positions, std::s
       continue;
     }
     const ClippedPolygon poly = clip_to_view_volume(corners);
+    std::array<glm::vec4, 3> corner_errors{};
+    if (errors)
+      for (std::size_t k = 0; k < 3; ++k) corner_errors[k] = clip_errors[indices[t + k]];
     for (int i = 2; i < poly.count; ++i) {
       RasterTriangle tri;
       tri.source = source;
       tri.clipped = poly.clipped;
       // emit_poly's fan (v[i-1], v[i], v[0]): the provoking vertex last, as GL's default asks;
       // an unclipped triangle keeps its own order.
-      const auto at = [&](int k) { return to_window(poly.v[static_cast<std::size_t>(k)]); };
+      const auto at = [&](int k) {
+        const ClipVertex& c = poly.v[static_cast<std::size_t>(k)];
+        return to_window(c, clipped_position_error(c.weights, corner_errors));
+      };
       tri.v = poly.clipped ? std::array<WindowVertex, 3>{at(i - 1), at(i), at(0)}
                            : std::array<WindowVertex, 3>{at(0), at(1), at(2)};
       add_triangle(tri);
@@ -291,8 +305,8 @@ void Rasterizer::add_triangle(RasterTriangle& tri) {
 }
 
 void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
-                      unsigned threads) {
-  add_triangles(clip_positions, indices);
+                      unsigned threads, std::span<const glm::vec4> clip_errors) {
+  add_triangles(clip_positions, indices, clip_errors);
   // The rows shared among the threads: blocks of kRowsPerShare, round robin.
   constexpr int kRowsPerShare = 16;
   ThreadTeam team(threads);
@@ -349,15 +363,18 @@ bool Rasterizer::culled(bool counter_clockwise) const {
 // half-edge functions c_i - dcdx_i X + dcdy_i Y, a pixel is inside when all are > 0; the +1 bias
 // on left edges (dcdx < 0) and on horizontal edges with dcdy > 0 makes exact hits count there.
 Rasterizer::TriangleCoverage Rasterizer::edge_function_setup(const RasterTriangle& tri) const {
+  std::array<std::int64_t, 3> x{}, y{};
+  for (std::size_t k = 0; k < 3; ++k) {
+    x[k] = snap(tri.v[k].x, options_.subpixel_bits);
+    y[k] = snap(tri.v[k].y, options_.subpixel_bits);
+  }
+  return edge_function_setup(x, y);
+}
+
+Rasterizer::TriangleCoverage Rasterizer::edge_function_setup(std::array<std::int64_t, 3> x,
+                                                             std::array<std::int64_t, 3> y) const {
   TriangleCoverage out;
   const int bits = options_.subpixel_bits;
-  const float one = static_cast<float>(1 << bits);
-  std::int64_t x[3], y[3];
-  for (int k = 0; k < 3; ++k) {
-    const auto kk = static_cast<std::size_t>(k);
-    x[k] = static_cast<std::int64_t>(std::nearbyint((tri.v[kk].x - 0.5f) * one));
-    y[k] = static_cast<std::int64_t>(std::nearbyint((tri.v[kk].y - 0.5f) * one));
-  }
   const std::int64_t area = (x[0] - x[1]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[0] - y[1]);
   // Facing from the snapped area, as lp_setup_tri.c's triangle_ccw and triangle_cw decide it;
   // this area is negative for a triangle counter-clockwise in GL's y-up window coordinates.
@@ -366,8 +383,8 @@ Rasterizer::TriangleCoverage Rasterizer::edge_function_setup(const RasterTriangl
     std::swap(x[0], x[1]);
     std::swap(y[0], y[1]);
   }
-  for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::size_t j = (i + 1) % 3;
     out.dcdx[i] = y[i] - y[j];
     out.dcdy[i] = x[i] - x[j];
     out.c[i] = out.dcdx[i] * x[i] - out.dcdy[i] * y[i];
@@ -521,6 +538,29 @@ std::vector<PixelHit> Rasterizer::all_hits() const {
   std::vector<PixelHit> out(hits_.size());
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = hits_.get(i);
   return out;
+}
+
+void Rasterizer::set_winner(std::size_t pixel, std::int32_t triangle) {
+  if (pixel >= hits_.size()) return;
+  const auto width = static_cast<std::size_t>(options_.width);
+  const auto x = static_cast<int>(pixel % width);
+  const auto y = static_cast<int>(pixel / width);
+  PixelHit h = hits_.get(pixel);
+  h.triangle = triangle;
+  h.depth = triangle >= 0 ? depth_at(triangle, x, y) : PixelHit{}.depth;
+  hits_.at(pixel).set(0, h);
+  auto& [first, last] = written_[static_cast<std::size_t>(y)];
+  first = std::min(first, x);
+  last = std::max(last, x + 1);
+}
+
+double Rasterizer::depth_at(std::int32_t triangle, int x, int y) const {
+  const RasterTriangle& tri = triangles_[static_cast<std::size_t>(triangle)];
+  DepthPlane plane;
+  plane.lambda = tri.lambda;
+  for (std::size_t i = 0; i < 3; ++i) plane.vz[i] = static_cast<double>(tri.v[i].z);
+  plane.y = y;
+  return fragment_depth(plane, x, options_.depth_format);
 }
 
 std::size_t Rasterizer::take_rivals(std::span<const std::size_t> pixels) {

@@ -79,6 +79,10 @@ struct WindowVertex {
   float x = 0, y = 0, z = 0;  // window coordinates
   float inv_w = 1;            // 1 / w_clip
   std::array<double, 3> weights{};  // over the source triangle's three vertices
+  // How far the backend's window x and y may be from these (coverage_band.h): its gl_Position
+  // is within the vertex stage's bound of the reference's, and its divide and viewport
+  // transform round in their own order.
+  float error_x = 0, error_y = 0;
 };
 
 struct RasterTriangle {
@@ -158,6 +162,8 @@ class HitPlanes {
   std::vector<std::uint8_t> flags_;
 };
 
+class CoverageBand;
+
 class Rasterizer {
  public:
   explicit Rasterizer(const RasterizerOptions& options);
@@ -174,12 +180,15 @@ class Rasterizer {
   // over its rows: a pixel sees its fragments in draw order whatever the count, so the hits are
   // the same. Every share is done when draw returns.
   void draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
-            unsigned threads = 1);
+            unsigned threads = 1, std::span<const glm::vec4> clip_errors = {});
   // draw() in two steps, for a reader that wants each block of rows drawn just before it reads
   // it, while the hits are in cache: the triangles' setup (clipping, window coordinates, edges),
   // then the coverage and depth test of rows [y_begin, y_end) by every triangle added and not yet
   // drawn there. Threads may cover disjoint rows at once; a row is read after it is covered.
-  void add_triangles(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices);
+  // `clip_errors`, one per position where given, bound how far the backend's gl_Position may be
+  // from each (WindowVertex::error_x, error_y; none: the backend's are the same).
+  void add_triangles(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
+                     std::span<const glm::vec4> clip_errors = {});
   void cover_rows(int y_begin, int y_end);
 
   const std::vector<RasterTriangle>& triangles() const { return triangles_; }
@@ -199,11 +208,19 @@ class Rasterizer {
   // At each pixel given (y * width + x) that has a rival, the rival wins instead: the other
   // answer GL leaves a backend whose depth arithmetic cannot order the two. Returns how many.
   std::size_t take_rivals(std::span<const std::size_t> pixels);
+  // The fragment of triangle `triangle` (an index into triangles(); -1: none, the clear's colour)
+  // wins pixel `pixel` (y * width + x) instead, whether or not it covers it: one of the answers
+  // GL leaves the backend (coverage_band.h). Its depth is the triangle's plane there.
+  void set_winner(std::size_t pixel, std::int32_t triangle);
+  // Window z of triangle `triangle`'s plane at pixel (x, y)'s centre, quantised to the depth
+  // buffer's format.
+  double depth_at(std::int32_t triangle, int x, int y) const;
 
   // Weights at window position (x, y), e.g. a pixel centre (px + 0.5, py + 0.5).
   static FragmentWeights weights_at(const RasterTriangle& triangle, double x, double y);
 
  private:
+  friend class CoverageBand;  // reads the coverage set-up, and sets up the backend's other answers
   // What a triangle's coverage of any one row needs, set up once (add_triangles).
   struct TriangleCoverage {
     int y_begin = 0, y_end = 0;  // the rows it may cover (none when culled or of no area)
@@ -217,6 +234,8 @@ class Rasterizer {
     } parts[2];
   };
   TriangleCoverage edge_function_setup(const RasterTriangle& triangle) const;
+  // The same from vertices already snapped to the subpixel grid.
+  TriangleCoverage edge_function_setup(std::array<std::int64_t, 3> x, std::array<std::int64_t, 3> y) const;
   TriangleCoverage scanline_setup(const RasterTriangle& triangle) const;
   // Row y's run of pixels [first, end) of a triangle (of a part of it: false if y is not its).
   void edge_function_run(const TriangleCoverage& t, int y, int& first, int& end) const;

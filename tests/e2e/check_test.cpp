@@ -76,6 +76,24 @@ TEST(Check, ADepthOrderTieIsJudgedAgainstTheFaceTheBackendKept) {
   EXPECT_EQ(r["pixels_out_of_tolerance"], 0);
 }
 
+// Correct programs whose edges pass within the window positions' derived error of a pixel
+// centre: llvmpipe covers one or two pixels the reference's own rasterisation does not (or the
+// other way round), which GL allows. Each passes on both backends, and the JSON counts what was
+// taken.
+TEST(Check, UndecidedCoverageIsJudgedAsEitherAnswer) {
+  const auto j = run_check_json({"tests/undecided_coverage_cases", "--backend", "all"}, 0);
+  ASSERT_EQ(j["results"].size(), 14u);
+  std::size_t taken_on_llvmpipe = 0;
+  for (const auto& r : j["results"]) {
+    EXPECT_EQ(r["verdict"], "pass") << r["program"] << " on " << r["backend"] << ": " << r["reason"];
+    EXPECT_EQ(r["coverage_mismatches"], 0) << r["program"];
+    EXPECT_LE(r["undecided_taken"].get<std::size_t>(), r["undecided_pixels"].get<std::size_t>()) << r["program"];
+    EXPECT_LE(r["undecided_pixels"].get<std::size_t>(), 64u) << r["program"] << " on " << r["backend"];
+    if (r["backend"] == "llvmpipe") taken_on_llvmpipe += r["undecided_taken"].get<std::size_t>();
+  }
+  EXPECT_GE(taken_on_llvmpipe, 7u);
+}
+
 // llvmpipe runs mediump at 10 mantissa bits only with F16C; without it (or with the CPU caps
 // overridden) it runs mediump in fp32, and its own canaries say so.
 TEST(Check, MediumpRunsAsFp16OnLlvmpipeAndTheReportSaysSo) {
