@@ -13,7 +13,8 @@ double ErrorStats::max_abs_error() const { return *std::max_element(max_abs.begi
 using detail::StatsBuilder;
 
 void compare_vertices(const runner::FrameResult& frame, const std::vector<reference::VertexOutput>& exact,
-                      bool per_fragment, const std::vector<reference::VertexTolerance>* bounds, Comparison& out) {
+                      bool per_fragment, const std::vector<reference::VertexTolerance>* bounds, Comparison& out,
+                      const std::vector<glm::vec4>* position_bounds) {
   StatsBuilder stats(true, bounds != nullptr);
   auto add = [&](const runner::CapturedVarying* v, auto exact_of, auto bound_of, int components) {
     if (v == nullptr || v->components < components) return;
@@ -36,6 +37,18 @@ void compare_vertices(const runner::FrameResult& frame, const std::vector<refere
         [](const reference::VertexTolerance& t) { return t.color; }, 4);
   }
   out.vertices = stats.finish();
+  // gl_Position is in clip space, not a colour's or a normal's units: figures of its own.
+  if (position_bounds == nullptr) return;
+  StatsBuilder positions(true, true);
+  if (const runner::CapturedVarying* v = frame.varying("gl_Position"); v != nullptr && v->components >= 4) {
+    const std::size_t n = std::min({exact.size(), position_bounds->size(), v->values.size() / 4});
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int c = 0; c < 4; ++c)
+        positions.add(c, v->at(i, c), exact[i].clip[c], static_cast<double>((*position_bounds)[i][c]));
+      positions.end_value();
+    }
+  }
+  out.positions = positions.finish();
 }
 
 Comparison compare_frame(const runner::FrameResult& frame, const reference::ReferenceImage& exact,

@@ -45,6 +45,7 @@ struct Comparison {
   ErrorStats pixels_vs_model;           // backend vs the reference in the backend's precision
   ErrorStats model_vs_exact;            // the reference in that precision vs exact: what precision alone costs
   ErrorStats vertices;                  // captured vertex outputs vs the reference's
+  ErrorStats positions;                 // captured gl_Position vs the reference's
   std::size_t vertex_values_compared = 0;
   WorstPixel worst;                     // the pixel furthest beyond its bound (or the largest error)
   std::array<double, 4> mean_signed{};  // backend - exact, for telling darker from brighter
@@ -121,9 +122,11 @@ Comparison compare_pixels(const runner::FrameResult& frame, reference::FrameRefe
                           const FrameImages& images, unsigned threads);
 
 // The captured vertex outputs against the reference's `exact` ones, judged against `bounds` when
-// given (measured only otherwise), into out.vertices and out.vertex_values_compared.
+// given (measured only otherwise), into out.vertices and out.vertex_values_compared; the captured
+// gl_Position, where `position_bounds` are given, into out.positions.
 void compare_vertices(const runner::FrameResult& frame, const std::vector<reference::VertexOutput>& exact,
-                      bool per_fragment, const std::vector<reference::VertexTolerance>* bounds, Comparison& out);
+                      bool per_fragment, const std::vector<reference::VertexTolerance>* bounds, Comparison& out,
+                      const std::vector<glm::vec4>* position_bounds = nullptr);
 
 // A per-pixel error image (max over RGB of |backend - exact|), for the heatmap; row 0 at the bottom.
 std::vector<float> error_image(const runner::FrameResult& frame, const reference::ReferenceImage& exact);

@@ -118,7 +118,8 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   run.comparison = take_open_answers(frame, buffers.frame, buffers.pass, images, std::move(run.comparison));
   run.reference_ms = ms_since(start);
   const auto compare_start = std::chrono::steady_clock::now();
-  compare_vertices(frame, buffers.frame.exact_vertices(), per_fragment, &buffers.frame.vertex_bounds(), run.comparison);
+  compare_vertices(frame, buffers.frame.exact_vertices(), per_fragment, &buffers.frame.vertex_bounds(), run.comparison,
+                   &buffers.frame.position_bounds());
   run.compare_ms = ms_since(compare_start);
   const auto& c = run.comparison;
 

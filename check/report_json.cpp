@@ -98,6 +98,7 @@ nlohmann::json run_json(const ProgramRun& run) {
       {"pixels_vs_precision_model", stats_json(c.pixels_vs_model)},
       {"precision_model_vs_exact", stats_json(c.model_vs_exact)},
       {"vertex_outputs", stats_json(c.vertices)},
+      {"vertex_positions", stats_json(c.positions)},
       {"max_bound_rgba", channels(c.max_bound)},
       {"mean_bound_rgba", channels(c.mean_bound)},
       {"precision", {{"fragment_declared", run.declared_fragment_precision}, {"fragment_model", reference::to_string(run.fragment_model)}}},

@@ -67,6 +67,12 @@ Judgement judge(const Comparison& c, const std::optional<std::string>& diagnosis
                         c.pixels.beyond_bound, c.pixels_compared, w.x, w.y, kChannels[w.channel], w.observed, w.exact,
                         w.bound, tendency(c), hint)};
   }
+  if (c.positions.beyond_bound > 0) {
+    return {Verdict::FailVertex,
+            fmt::format("{} of {} vertices leave the vertex stage with gl_Position beyond its bound (max error {:.2e}): "
+                        "the positions the program computes are not the scene's, although the image may be.{}",
+                        c.positions.beyond_bound, c.positions.count, c.positions.max_abs_error(), hint)};
+  }
   if (c.vertices.beyond_bound > 0) {
     return {Verdict::FailVertex,
             fmt::format("{} of {} vertices leave the vertex stage with outputs beyond the bound (max error {:.2e}).{}",

@@ -379,7 +379,9 @@ void FrameReference::prepare(const scene::Scene& scene, const scene::Mesh& mesh,
   const auto rest = [&] {
     // gl_Position in fp32 whatever the model (evaluate.h), so one rasterisation serves all three.
     const Mat4<float> mvp = to_mat4<float>(host.mvp());
-    std::vector<glm::vec4> clip(mesh.positions.size()), clip_errors(mesh.positions.size());
+    std::vector<glm::vec4> clip(mesh.positions.size());
+    std::vector<glm::vec4>& clip_errors = position_bounds_;
+    clip_errors.resize(mesh.positions.size());
     const auto vp = detail::program<double>(scene, host, [](double x) { return x; });
     s.exact_varyings.resize(mesh.positions.size());
     exact_vertices_.resize(mesh.positions.size());

@@ -108,6 +108,9 @@ class FrameReference {
   // transform feedback captures them (vertex_tolerance()).
   const std::vector<VertexOutput>& exact_vertices() const { return exact_vertices_; }
   const std::vector<VertexTolerance>& vertex_bounds() const { return vertex_bounds_; }
+  // Per mesh vertex, how far the backend's gl_Position may be from exact_vertices()' clip
+  // (clip_position_error()).
+  const std::vector<glm::vec4>& position_bounds() const { return position_bounds_; }
   const std::vector<RasterTriangle>& triangles() const { return raster_.triangles(); }
   // At these pixels (y * width + x) the fragment the backend's depth arithmetic may keep instead
   // answers (Rasterizer::take_rivals): row() evaluates it from then on. Returns how many.
@@ -132,6 +135,7 @@ class FrameReference {
   Rasterizer raster_;
   std::vector<VertexOutput> exact_vertices_;
   std::vector<VertexTolerance> vertex_bounds_;
+  std::vector<glm::vec4> position_bounds_;
   std::unique_ptr<Stages> stages_;
 };
 

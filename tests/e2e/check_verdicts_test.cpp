@@ -73,6 +73,28 @@ TEST(CheckVerdicts, AWorldPositionThroughTheTransposedModelMatrixFails) {
   EXPECT_NE(r["verdict"], "pass");
 }
 
+// An MVP scaled by two draws the same image (the divide by w undoes it), and a gl_Position with
+// its depth halved keeps the cube's faces in order: the image is right, the positions are not.
+TEST(CheckVerdicts, AnMvpScaledByTwoIsFailVertex) {
+  const auto r = expect_verdict(
+      copy_program("LightedCube", {{".vert", "u_MvpMatrix * a_Position", "(2.0 * u_MvpMatrix) * a_Position"}}),
+      "LightedCube", "llvmpipe", "fail-vertex");
+  EXPECT_EQ(r["coverage_mismatches"], 0);
+  EXPECT_EQ(r["pixels_out_of_tolerance"], 0);
+  EXPECT_EQ(r["vertex_positions"]["beyond_bound"], 24);
+  EXPECT_NE(r["reason"].get<std::string>().find("gl_Position beyond its bound"), std::string::npos) << r["reason"];
+}
+
+TEST(CheckVerdicts, AGlPositionWithItsDepthHalvedIsFailVertex) {
+  const std::string name = "PointLightedCube";
+  const auto r = expect_verdict(
+      copy_program(name, {{".vert", "gl_Position = u_MvpMatrix * a_Position;",
+                           "gl_Position = u_MvpMatrix * a_Position; gl_Position.z *= 0.5;"}}),
+      name, "softpipe", "fail-vertex");
+  EXPECT_EQ(r["coverage_mismatches"], 0);
+  EXPECT_GT(r["vertex_positions"]["beyond_bound"].get<int>(), 0);
+}
+
 TEST(CheckVerdicts, ATransposedMvpIsFailCoverage) {
   const auto r = expect_verdict(
       copy_program("LightedCube", {{".vert", "u_MvpMatrix * a_Position", "a_Position * u_MvpMatrix"}}), "LightedCube",
