@@ -11,3 +11,5 @@ shadecheck_add_unit_test(tradeoff_cli_tests
 target_include_directories(tradeoff_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/e2e)
 target_compile_definitions(tradeoff_cli_tests PRIVATE SHADECHECK_CLI="$<TARGET_FILE:shadecheck>")
 add_dependencies(tradeoff_cli_tests shadecheck)
+# The plot decoded from its PNG: axes, labels and markers where the scales put the points.
+shadecheck_add_unit_test(tradeoff_plot_tests SOURCES plot_test.cpp LIBS shadecheck_tradeoff PNG::PNG)
