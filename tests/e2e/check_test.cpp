@@ -82,7 +82,7 @@ TEST(Check, ADepthOrderTieIsJudgedAgainstTheFaceTheBackendKept) {
 // taken.
 TEST(Check, UndecidedCoverageIsJudgedAsEitherAnswer) {
   const auto j = run_check_json({"tests/undecided_coverage_cases", "--backend", "all"}, 0);
-  ASSERT_EQ(j["results"].size(), 14u);
+  ASSERT_EQ(j["results"].size(), 18u);
   std::size_t taken_on_llvmpipe = 0;
   for (const auto& r : j["results"]) {
     EXPECT_EQ(r["verdict"], "pass") << r["program"] << " on " << r["backend"] << ": " << r["reason"];
@@ -91,7 +91,7 @@ TEST(Check, UndecidedCoverageIsJudgedAsEitherAnswer) {
     EXPECT_LE(r["undecided_pixels"].get<std::size_t>(), 64u) << r["program"] << " on " << r["backend"];
     if (r["backend"] == "llvmpipe") taken_on_llvmpipe += r["undecided_taken"].get<std::size_t>();
   }
-  EXPECT_GE(taken_on_llvmpipe, 7u);
+  EXPECT_GE(taken_on_llvmpipe, 9u);
 }
 
 // llvmpipe runs mediump at 10 mantissa bits only with F16C; without it (or with the CPU caps
