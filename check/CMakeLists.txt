@@ -7,6 +7,7 @@ add_library(shadecheck_check
   verdict.cpp
   judge_frame.cpp
   coverage_diagnosis.cpp
+  diagnosis.cpp
   open_answers.cpp
   conformance.cpp
   port_compare.cpp

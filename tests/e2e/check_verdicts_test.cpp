@@ -73,6 +73,28 @@ TEST(CheckVerdicts, AWorldPositionThroughTheTransposedModelMatrixFails) {
   EXPECT_NE(r["verdict"], "pass");
 }
 
+// Mistakes outside the diagnosis's list fail without a false "matches the model with" hint: a
+// wrong constant (the clamp at 0.2), a channel swapped, a squared cosine. A point light
+// computed from the wrong side gets no directional model's hint either.
+TEST(CheckVerdicts, MistakesOutsideTheDiagnosisGetNoHint) {
+  struct Case {
+    const char* program;
+    Edit edit;
+  };
+  const Case cases[] = {
+      {"LightedCube", {".vert", "max(dot(u_LightDirection, normal), 0.0)", "max(dot(u_LightDirection, normal), 0.2)"}},
+      {"LightedCube", {".vert", "v_Color = vec4(diffuse, a_Color.a)", "v_Color = vec4(diffuse.brg, a_Color.a)"}},
+      {"LightedCube", {".vert", "vec3(a_Color) * nDotL", "vec3(a_Color) * nDotL * nDotL"}},
+      {"PointLightedCube",
+       {".vert", "normalize(u_LightPosition - vec3(vertexPosition))", "normalize(vec3(vertexPosition) - u_LightPosition)"}},
+  };
+  for (const Case& c : cases) {
+    const auto r = expect_verdict(copy_program(c.program, {c.edit}), c.program, "softpipe", "fail-tolerance");
+    EXPECT_EQ(r["reason"].get<std::string>().find("matches the model"), std::string::npos) << c.edit.to << ": "
+                                                                                           << r["reason"];
+  }
+}
+
 // An MVP scaled by two draws the same image (the divide by w undoes it), and a gl_Position with
 // its depth halved keeps the cube's faces in order: the image is right, the positions are not.
 TEST(CheckVerdicts, AnMvpScaledByTwoIsFailVertex) {
