@@ -6,6 +6,7 @@ add_library(shadecheck_check
   compare_pass.cpp
   verdict.cpp
   judge_frame.cpp
+  diagnose.cpp
   conformance.cpp
   port_compare.cpp
   port_run.cpp
