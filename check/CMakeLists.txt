@@ -7,6 +7,7 @@ add_library(shadecheck_check
   verdict.cpp
   judge_frame.cpp
   diagnose.cpp
+  fidelity.cpp
   conformance.cpp
   port_compare.cpp
   port_run.cpp

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "check/fidelity.h"
 #include "check/parallel_run.h"
 #include "check/program_set.h"
 #include "check/read_program.h"
@@ -42,6 +43,7 @@ CheckResult run_check(const std::filesystem::path& dir, const CheckOptions& opti
     else result.input_error = true;
   }
   run_programs(programs, options, result);
+  if (options.strict) apply_strict(result);
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

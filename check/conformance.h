@@ -46,6 +46,9 @@ struct CheckOptions {
   // `--quiet-timing`: each run's timings taken again alone, once the check is done
   // (check/quiet_timing.h); result.timing_seconds says what that took.
   bool quiet_timing = false;
+  // `--strict`: a run whose fidelity is suspicious (check/fidelity.h) fails (fail-fidelity)
+  // instead of passing with the finding.
+  bool strict = false;
 };
 
 // One program on one backend.
@@ -55,6 +58,8 @@ struct ProgramRun {
   runner::BackendKind backend = runner::BackendKind::Llvmpipe;
   Judgement judgement;
   Comparison comparison;
+  // Only for a frame that conforms (check/fidelity.h); absent for any other run.
+  std::optional<Fidelity> fidelity;
   std::optional<runner::BackendInfo> info;
   Diagnostics diagnostics;
   reference::PrecisionModel fragment_model = reference::PrecisionModel::Fp32;  // what the backend computes in

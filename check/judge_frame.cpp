@@ -7,6 +7,7 @@
 #include "check/backend_rasterizer.h"
 #include "check/conformance.h"
 #include "check/diagnose.h"
+#include "check/fidelity.h"
 #include "reference/tolerance.h"
 
 namespace shadecheck::check {
@@ -110,6 +111,7 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
     diagnosis = diagnose(plan, frame, exact_options, buffers.bounds, per_fragment);
   }
   run.judgement = judge(run.comparison, diagnosis, plan.scene.nothing_drawn);
+  judge_fidelity(plan, frame, setup, run, buffers);  // check/fidelity.h
   if (buffers.keep_images) run.backend_rgba = frame.rgba;
 }
 

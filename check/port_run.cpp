@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "check/fidelity.h"
 #include "check/plan.h"
 #include "check/program_set.h"
 #include "check/read_program.h"
@@ -217,6 +218,7 @@ CheckResult run_port_check(const std::filesystem::path& dir, const CheckOptions&
     for (auto& run : run_ports(programs, *options.port, backend, limits, result.input_error))
       result.runs.push_back(std::move(run));
   }
+  if (options.strict) apply_strict(result);
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

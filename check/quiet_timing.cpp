@@ -14,7 +14,7 @@ double median_of(std::vector<double> values) {
 
 // One judgement's timing fields.
 struct JudgedTiming {
-  double backend_first_frame_ms, reference_ms, reference_setup_ms, reference_pass_ms, compare_ms;
+  double backend_first_frame_ms, reference_ms, reference_setup_ms, reference_pass_ms, compare_ms, fidelity_ms;
   double judged_ms() const { return reference_ms + compare_ms; }
 };
 
@@ -70,7 +70,8 @@ void time_runs_alone(const std::vector<PreparedProgram>& programs, const std::ve
         judge_frame(program.plan, frame, *results.front().info, program.declared_fragment_precision, scratch, buffers);
         if (judgement > 0)
           judged.push_back({frame.first_frame_ms, scratch.reference_ms, scratch.reference_setup_ms,
-                            scratch.reference_pass_ms, scratch.compare_ms});
+                            scratch.reference_pass_ms, scratch.compare_ms,
+                            scratch.fidelity ? scratch.fidelity->ms : 0.0});
       }
       rounds.push_back({median_of(frames), middle_judgement(std::move(judged))});
     }
@@ -85,6 +86,7 @@ void time_runs_alone(const std::vector<PreparedProgram>& programs, const std::ve
     run.reference_setup_ms = middle.judged.reference_setup_ms;
     run.reference_pass_ms = middle.judged.reference_pass_ms;
     run.compare_ms = middle.judged.compare_ms;
+    if (run.fidelity) run.fidelity->ms = middle.judged.fidelity_ms;
     run.timing_quiet = true;
   }
 }

@@ -27,6 +27,7 @@ std::string_view to_string(Verdict verdict) {
     case Verdict::PortFailed: return "port-failed";
     case Verdict::FailVsOriginal: return "fail-vs-original";
     case Verdict::Empty: return "empty";
+    case Verdict::FailFidelity: return "fail-fidelity";
   }
   return "fail";
 }

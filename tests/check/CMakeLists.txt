@@ -1,3 +1,3 @@
 shadecheck_add_unit_test(check_tests
-  SOURCES compare_test.cpp compare_pass_test.cpp judge_frame_test.cpp plan_test.cpp culling_test.cpp
+  SOURCES compare_test.cpp compare_pass_test.cpp judge_frame_test.cpp fidelity_test.cpp plan_test.cpp culling_test.cpp
   LIBS shadecheck_check)
