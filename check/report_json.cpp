@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "check/fidelity.h"
 #include "check/report_writer.h"
 #include "report/json_number.h"
 #include "report/render.h"
@@ -77,6 +78,44 @@ nlohmann::json port_json(const PortRun& p) {
   return j;
 }
 
+nlohmann::json worst_json(const WorstPixel& w) {
+  return {{"x", w.x}, {"y", w.y}, {"channel", w.channel}, {"observed", json_number(w.observed)},
+          {"exact", json_number(w.exact)}, {"bound", json_number(w.bound)}};
+}
+
+nlohmann::json optional_text(const std::optional<std::string>& text) {
+  return text ? nlohmann::json(escape_invalid_utf8(*text)) : nlohmann::json(nullptr);
+}
+
+// The image against the measured precision's own bound (check/fidelity.h); null for a run that
+// does not conform, which has no such figures.
+nlohmann::json fidelity_json(const ProgramRun& run) {
+  if (!run.fidelity) return nullptr;
+  const Fidelity& f = *run.fidelity;
+  return {{"measured_precision", reference::to_string(f.model)},
+          {"own_pass", f.own_pass},
+          {"pixels_compared", f.pixels_compared},
+          {"pixels_beyond_bound", f.pixels_beyond_bound},
+          {"bound_factor", json_number(f.bound_factor)},
+          {"worst", worst_json(f.worst)},
+          {"max_bound_rgba", channels(f.max_bound)},
+          {"suspicious", f.suspicious},
+          {"diagnosis", optional_text(f.diagnosis)}};
+}
+
+// The finding itself: null unless the run conforms but is far outside the measured precision.
+nlohmann::json suspicious_json(const ProgramRun& run) {
+  if (!run.fidelity || !run.fidelity->suspicious) return nullptr;
+  const Fidelity& f = *run.fidelity;
+  return {{"measured_precision", reference::to_string(f.model)},
+          {"declared_precision", run.declared_fragment_precision},
+          {"bound_factor", json_number(f.bound_factor)},
+          {"pixels_beyond_bound", f.pixels_beyond_bound},
+          {"pixels_compared", f.pixels_compared},
+          {"diagnosis", optional_text(f.diagnosis)},
+          {"summary", escape_invalid_utf8(suspicious_summary(run))}};
+}
+
 nlohmann::json run_json(const ProgramRun& run) {
   const auto& c = run.comparison;
   nlohmann::json j = {
@@ -99,6 +138,8 @@ nlohmann::json run_json(const ProgramRun& run) {
       {"max_bound_rgba", channels(c.max_bound)},
       {"mean_bound_rgba", channels(c.mean_bound)},
       {"precision", {{"fragment_declared", run.declared_fragment_precision}, {"fragment_model", reference::to_string(run.fragment_model)}}},
+      {"fidelity", fidelity_json(run)},
+      {"suspicious", suspicious_json(run)},
       {"timing_ms",
        {{"backend_frame", run.backend_frame_ms},
         {"backend_first_frame", run.backend_first_frame_ms},
@@ -107,6 +148,7 @@ nlohmann::json run_json(const ProgramRun& run) {
         {"reference_pass", run.reference_pass_ms},
         {"comparison", run.compare_ms},
         {"reference_and_comparison", run.reference_ms + run.compare_ms},
+        {"fidelity", run.fidelity ? run.fidelity->ms : 0.0},
         {"measured_alone", run.timing_quiet}}},
       {"diagnostics", to_json(run.diagnostics, 0)["diagnostics"]},
   };
@@ -119,16 +161,18 @@ nlohmann::json run_json(const ProgramRun& run) {
 
 nlohmann::json check_json(const CheckResult& result) {
   nlohmann::json results = nlohmann::json::array();
-  int passed = 0;
+  int passed = 0, suspicious = 0;
   for (const auto& run : result.runs) {
     results.push_back(run_json(run));
     passed += run.judgement.verdict == Verdict::Pass ? 1 : 0;
+    suspicious += run.fidelity && run.fidelity->suspicious ? 1 : 0;
   }
   nlohmann::json j = {{"results", results},
                       {"summary",
                        {{"runs", result.runs.size()},
                         {"passed", passed},
                         {"failed", static_cast<int>(result.runs.size()) - passed},
+                        {"suspicious", suspicious},
                         {"input_errors", result.input_error},
                         {"wall_seconds", result.wall_seconds},
                         {"timing_seconds", result.timing_seconds}}},

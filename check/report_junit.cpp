@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "check/fidelity.h"
 #include "check/port_run.h"
 #include "report/render.h"
 #include "report/utf8.h"
@@ -67,20 +68,29 @@ std::string run_case(const ProgramRun& run) {
   std::string xml = fmt::format("    <testcase classname=\"{}\" name=\"{}\" file=\"{}\" time=\"{:.3f}\"", xml_escape(run.program),
                                 xml_escape(case_name(run)), xml_escape(run.scene_file), run_seconds(run));
   const bool failed = is_failure(run.judgement.verdict);
-  if (!failed && run.diagnostics.empty() && !run.port) return xml + "/>\n";
+  // A pass with a suspicious finding says so, in properties a CI can read and in its output.
+  const std::string suspicious = failed ? "" : suspicious_summary(run);
+  if (!failed && run.diagnostics.empty() && !run.port && suspicious.empty()) return xml + "/>\n";
   xml += ">\n";
   // The port's figures against the original travel with the case, passing or not.
   const std::string port_line = run.port ? port_summary(run) + "\n" : "";
+  if (run.port || !suspicious.empty()) xml += "      <properties>\n";
   if (run.port) {
-    xml += fmt::format("      <properties>\n        <property name=\"port\" value=\"{}\"/>\n", validator::to_string(run.port->target));
+    xml += fmt::format("        <property name=\"port\" value=\"{}\"/>\n", validator::to_string(run.port->target));
     if (run.port->vs_original) {
       xml += fmt::format("        <property name=\"port_vs_original_max_abs_error\" value=\"{:.3e}\"/>\n"
                          "        <property name=\"port_vs_original_beyond_bound\" value=\"{}\"/>\n",
                          run.port->vs_original->max_abs(),
                          run.port->vs_original->beyond_bound + run.port->vs_original->coverage_mismatches);
     }
-    xml += "      </properties>\n";
   }
+  if (!suspicious.empty()) {
+    xml += fmt::format("        <property name=\"suspicious\" value=\"true\"/>\n"
+                       "        <property name=\"fidelity_bound_factor\" value=\"{:.3g}\"/>\n"
+                       "        <property name=\"fidelity_pixels_beyond_bound\" value=\"{}\"/>\n",
+                       run.fidelity->bound_factor, run.fidelity->pixels_beyond_bound);
+  }
+  if (run.port || !suspicious.empty()) xml += "      </properties>\n";
   if (failed) {
     const auto& c = run.comparison;
     const std::string details =
@@ -91,9 +101,10 @@ std::string run_case(const ProgramRun& run) {
                        xml_escape(run.judgement.reason.empty() ? to_string(run.judgement.verdict) : run.judgement.reason),
                        xml_escape(details));
   }
-  if (!run.diagnostics.empty() || (!failed && run.port)) {
+  if (!run.diagnostics.empty() || (!failed && (run.port || !suspicious.empty()))) {
+    const std::string suspicious_line = suspicious.empty() ? "" : "suspicious: " + suspicious + "\n";
     xml += fmt::format("      <system-out>{}</system-out>\n",
-                       xml_escape((failed ? "" : port_line) + diagnostics_text(run.diagnostics)));
+                       xml_escape((failed ? "" : port_line + suspicious_line) + diagnostics_text(run.diagnostics)));
   }
   return xml + "    </testcase>\n";
 }

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "check/fidelity.h"
 #include "check/report_writer.h"
 #include "report/atomic_file.h"
 #include "report/png.h"
@@ -94,12 +95,38 @@ std::string beyond_cell(const Comparison& c) {
   return fmt::format("{} (+{} unbounded)", c.pixels.beyond_bound, c.pixels.unbounded);
 }
 
+// "pass", or "pass, suspicious" for a run that conforms but is far outside its measured precision.
+std::string verdict_cell(const ProgramRun& run) {
+  const bool suspicious = run.fidelity && run.fidelity->suspicious && run.judgement.verdict == Verdict::Pass;
+  return fmt::format("**{}**{}", to_string(run.judgement.verdict), suspicious ? ", suspicious" : "");
+}
+
+// The run's figures against the bound of the precision the backend was measured to compute in.
+std::string fidelity_paragraph(const ProgramRun& run) {
+  if (!run.fidelity) return "";
+  const Fidelity& f = *run.fidelity;
+  const std::string model(reference::to_string(f.model));
+  if (f.suspicious) return fmt::format("**Suspicious.** {}\n\n", suspicious_summary(run));
+  if (!f.own_pass) {
+    return fmt::format("Fidelity: the bound above is already that of {}, the precision the backend was measured to "
+                       "compute in.\n\n",
+                       model);
+  }
+  return fmt::format("Fidelity: against the bound derived for {} alone, the precision the backend was measured to "
+                     "compute in, {} of {} pixels are beyond it; the largest error is {:.3g} times its bound.\n\n",
+                     model, f.pixels_beyond_bound, f.pixels_compared, f.bound_factor);
+}
+
 std::string markdown(const CheckResult& result) {
   std::ostringstream md;
   int passed = 0;
   for (const auto& r : result.runs) passed += r.judgement.verdict == Verdict::Pass ? 1 : 0;
   md << "# shadecheck conformance report\n\n";
-  md << fmt::format("{} of {} program runs pass; the check took {:.2f} s", passed, result.runs.size(), result.wall_seconds);
+  int suspicious = 0;
+  for (const auto& r : result.runs) suspicious += r.fidelity && r.fidelity->suspicious ? 1 : 0;
+  md << fmt::format("{} of {} program runs pass", passed, result.runs.size());
+  if (suspicious > 0) md << fmt::format(" ({} suspicious: see Fidelity below)", suspicious);
+  md << fmt::format("; the check took {:.2f} s", result.wall_seconds);
   if (result.timing_seconds > 0.0) md << fmt::format(", {:.2f} s of it timing each run alone", result.timing_seconds);
   md << ".\n\n";
   md << "## What was run\n\n" << what_ran(result) << "\n";
@@ -126,10 +153,10 @@ std::string markdown(const CheckResult& result) {
     const auto& c = r.comparison;
     const double bound = std::max({c.max_bound[0], c.max_bound[1], c.max_bound[2]});
     const double ratio = r.backend_frame_ms > 0.0 ? (r.reference_ms + r.compare_ms) / r.backend_frame_ms : 0.0;
-    md << fmt::format("| [{}](#{}) | {} | {}**{}** | {} | {} | {} | {:.3g} | {:.3g} | {:.2f} | {:.3g} | {:.2f} | {:.2f} | {:.2f} | "
+    md << fmt::format("| [{}](#{}) | {} | {}{} | {} | {} | {} | {:.3g} | {:.3g} | {:.2f} | {:.3g} | {:.2f} | {:.2f} | {:.2f} | "
                       "{:.2f} | {:.2f}x |\n",
                       r.program, image_stem(r), runner::to_string(r.backend), r.port ? port_cell(r) + " | " : "",
-                      to_string(r.judgement.verdict),
+                      verdict_cell(r),
                       c.pixels_compared, c.coverage_mismatches, beyond_cell(c), c.pixels.max_abs_error(),
                       c.pixels.max_ulp, c.pixels.max_8bit_steps, bound, r.backend_first_frame_ms, r.backend_frame_ms,
                       r.reference_ms, r.compare_ms, ratio);
@@ -158,11 +185,18 @@ std::string markdown(const CheckResult& result) {
         "never within tolerance.\n\n";
   md << "Errors are |backend - exact| per channel, the exact answer being the reference evaluated in double. "
         "Bounds are derived per pixel from per-operation error bounds (docs/check.md).\n\n";
+  md << "Fidelity: a run that conforms is compared again against the bound derived for the precision the backend "
+        "was measured to compute in alone, without the declared precision's minimum. A run far outside it (beyond "
+     << fmt::format("it at more than {} pixels and more than {:g}% of those compared, the worst more than {:g} times "
+                    "its bound",
+                    kSuspiciousMinPixels, 100.0 * kSuspiciousFraction, kSuspiciousFactor)
+     << ") passes with a suspicious finding; `check --strict` makes it `fail-fidelity`.\n\n";
   for (const auto& r : result.runs) {
     const std::string title =
         r.port ? fmt::format("{} ({} port)", r.program, validator::to_string(r.port->target)) : r.program;
-    md << fmt::format("<a id=\"{}\"></a>\n### {} on {}: {}\n\n", image_stem(r), title, runner::to_string(r.backend),
-                      to_string(r.judgement.verdict));
+    const bool flagged = r.fidelity && r.fidelity->suspicious && r.judgement.verdict == Verdict::Pass;
+    md << fmt::format("<a id=\"{}\"></a>\n### {} on {}: {}{}\n\n", image_stem(r), title, runner::to_string(r.backend),
+                      to_string(r.judgement.verdict), flagged ? " (suspicious)" : "");
     if (!r.judgement.reason.empty()) md << r.judgement.reason << "\n\n";
     if (r.port) md << port_paragraph(r);
     md << fmt::format("Fragment precision declared {}, evaluated by the backend as {}. The backend is at most {:.3g} from "
@@ -175,6 +209,7 @@ std::string markdown(const CheckResult& result) {
                           ? "explains"
                           : "does not explain",
                       r.comparison.vertices.count, r.comparison.vertices.max_abs_error());
+    if (r.judgement.verdict == Verdict::Pass) md << fidelity_paragraph(r);
     if (!r.backend_rgba.empty()) {
       const auto stem = image_stem(r);
       md << "| backend | reference | error |\n|---|---|---|\n";

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "check/conformance.h"
+#include "check/fidelity.h"
 #include "check/port_run.h"
 #include "check/report_junit.h"
 #include "check/report_writer.h"
@@ -31,6 +32,7 @@ struct CheckArgs {
   std::string shard;
   std::string port;  // a port target: run the programs' ports instead (check/port_run.h)
   bool quiet_timing = false;
+  bool strict = false;  // a suspicious run fails (check/fidelity.h)
   bool force = false;  // replace a --report folder that holds files shadecheck did not write
 };
 
@@ -43,11 +45,13 @@ std::vector<runner::BackendKind> backends_for(const std::string& name) {
 void print_runs(const check::CheckResult& result) {
   for (const auto& r : result.runs) {
     const auto& c = r.comparison;
-    std::cerr << fmt::format("{:<32} {:<9} {:<15} {:>7} px  max err {:.2e}  beyond bound {}\n", r.program,
+    const std::string suspicious = r.judgement.verdict == check::Verdict::Pass ? check::suspicious_summary(r) : "";
+    std::cerr << fmt::format("{:<32} {:<9} {:<15} {:>7} px  max err {:.2e}  beyond bound {}{}\n", r.program,
                              runner::to_string(r.backend), to_string(r.judgement.verdict), c.pixels_compared,
-                             c.pixels.max_abs_error(), c.pixels.beyond_bound);
+                             c.pixels.max_abs_error(), c.pixels.beyond_bound, suspicious.empty() ? "" : "  suspicious");
     if (r.port) std::cerr << "    " << check::port_summary(r) << "\n";
     if (!r.judgement.reason.empty()) std::cerr << "    " << r.judgement.reason << "\n";
+    if (!suspicious.empty()) std::cerr << "    suspicious: " << suspicious << "\n";
     render_text(r.diagnostics, std::cerr);
   }
 }
@@ -77,6 +81,7 @@ int run_check_command(const CheckArgs& args) {
   options.jobs = args.jobs;
   options.images = !args.report.empty();
   options.quiet_timing = args.quiet_timing;
+  options.strict = args.strict;
   std::string shard_error;
   if (!args.shard.empty()) options.shard = check::parse_shard(args.shard, shard_error);  // checked when parsed
   ProgressLine progress(wants_progress(), std::cerr);
@@ -113,10 +118,14 @@ int run_check_command(const CheckArgs& args) {
     std::cerr << "report: " << (std::filesystem::path(args.report) / "index.md").string() << "\n";
   }
   render_text(output, std::cerr);
-  int failed = 0;
-  for (const auto& r : result.runs) failed += check::is_failure(r.judgement.verdict) ? 1 : 0;
-  std::cerr << fmt::format("{} runs: {} passed, {} failed ({:.2f} s)\n", result.runs.size(),
-                           result.runs.size() - static_cast<std::size_t>(failed), failed, result.wall_seconds);
+  int failed = 0, suspicious = 0;
+  for (const auto& r : result.runs) {
+    failed += check::is_failure(r.judgement.verdict) ? 1 : 0;
+    suspicious += r.judgement.verdict == check::Verdict::Pass && r.fidelity && r.fidelity->suspicious ? 1 : 0;
+  }
+  std::cerr << fmt::format("{} runs: {} passed{}, {} failed ({:.2f} s)\n", result.runs.size(),
+                           result.runs.size() - static_cast<std::size_t>(failed),
+                           suspicious > 0 ? fmt::format(" ({} suspicious)", suspicious) : "", failed, result.wall_seconds);
   if (result.input_error || output.has_errors()) return kExitUsage;
   return failed > 0 ? kExitFindings : kExitOk;
 }
@@ -157,6 +166,10 @@ void add_check_command(CLI::App& app, int& exit_code) {
                 "Once the check is done, time each run again alone (three more draws and judgements, one run at a "
                 "time): the report's and the JSON's timings are then not contended by the check's other work")
       ->excludes(port);
+  cmd->add_flag("--strict", args->strict,
+                "Fail a run that conforms to the declared precision but is far outside the precision the backend "
+                "was measured to compute in (verdict fail-fidelity, exit 1); without it such a run passes with a "
+                "suspicious finding");
   cmd->add_flag("--force", args->force,
                 "Replace the --report folder even when it holds files shadecheck did not write (they are lost)");
   cmd->callback([args, &exit_code] { exit_code = run_check_command(*args); });

@@ -2,10 +2,12 @@
 // <testsuites>/<testsuite tests failures errors time>/<testcase classname name time>, a
 // <failure type message> or <error> in a test case that did not pass.
 #include <cstdlib>
+#include <map>
 
 #include <gtest/gtest.h>
 #include <pugixml.hpp>
 
+#include "check/fidelity.h"
 #include "check/report_junit.h"
 #include "report/utf8.h"
 
@@ -69,6 +71,41 @@ TEST(JUnit, OneTestCasePerProgramAndBackend) {
   EXPECT_STREQ(failure.attribute("message").value(), "17098 of 49332 pixels differ <beyond> the \"bound\" & more");
   EXPECT_NE(std::string(failure.child_value()).find("pixels compared"), std::string::npos);
   EXPECT_NE(std::string(cases[1].child("system-out").child_value()).find("[backend-compile]"), std::string::npos);
+}
+
+// A pass with a suspicious fidelity finding stays a passing case, with the finding in its
+// properties and output; --strict makes it a failure of type fail-fidelity.
+TEST(JUnit, ASuspiciousPassCarriesItsFinding) {
+  CheckResult result;
+  ProgramRun run = make_run("PointLightedSphere_perFragment", runner::BackendKind::Softpipe, Verdict::Pass, "");
+  run.declared_fragment_precision = "mediump";
+  check::Fidelity f;
+  f.own_pass = true;
+  f.pixels_compared = 49520;
+  f.pixels_beyond_bound = 37544;
+  f.bound_factor = 29.1;
+  f.worst = {221, 200, 0, 0.67494, 0.68165, 2.3e-4};
+  f.suspicious = true;
+  f.diagnosis = "normalize forgotten on the interpolated normal";
+  run.fidelity = f;
+  result.runs.push_back(run);
+  {
+    const auto c = parse(check::junit_xml(result)).child("testsuites").child("testsuite").child("testcase");
+    EXPECT_FALSE(c.child("failure"));
+    std::map<std::string, std::string> properties;
+    for (auto p : c.child("properties").children("property")) properties[p.attribute("name").value()] = p.attribute("value").value();
+    EXPECT_EQ(properties["suspicious"], "true");
+    EXPECT_EQ(properties["fidelity_bound_factor"], "29.1");
+    EXPECT_EQ(properties["fidelity_pixels_beyond_bound"], "37544");
+    EXPECT_NE(std::string(c.child("system-out").child_value()).find("suspicious: The image conforms"), std::string::npos);
+  }
+  check::apply_strict(result);
+  const auto suites = parse(check::junit_xml(result)).child("testsuites");
+  EXPECT_STREQ(suites.attribute("failures").value(), "1");
+  const auto failure = suites.child("testsuite").child("testcase").child("failure");
+  ASSERT_TRUE(failure);
+  EXPECT_STREQ(failure.attribute("type").value(), "fail-fidelity");
+  EXPECT_NE(std::string(failure.attribute("message").value()).find("normalize forgotten"), std::string::npos);
 }
 
 TEST(JUnit, InputErrorsAreErrorTestCases) {
