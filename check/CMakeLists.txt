@@ -9,6 +9,7 @@ add_library(shadecheck_check
   coverage_diagnosis.cpp
   diagnosis.cpp
   open_answers.cpp
+  fidelity.cpp
   conformance.cpp
   port_compare.cpp
   port_run.cpp

@@ -9,6 +9,7 @@
 #include "check/coverage_diagnosis.h"
 #include "check/diagnosis.h"
 #include "check/open_answers.h"
+#include "check/fidelity.h"
 #include "reference/tolerance.h"
 
 namespace shadecheck::check {
@@ -99,6 +100,7 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   }
   const std::string coverage = c.coverage_mismatches > 0 ? describe_coverage(frame, buffers.frame, mismatched) : "";
   run.judgement = judge(run.comparison, diagnosis, plan.scene.nothing_drawn, coverage);
+  judge_fidelity(plan, frame, setup, run, buffers);  // check/fidelity.h
   if (buffers.keep_images) run.backend_rgba = frame.rgba;
 }
 
