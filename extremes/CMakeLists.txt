@@ -1,4 +1,4 @@
-# The extremes study (issue 6, docs/extremes.md): a catalogue of extreme scenes run on both
+# The extremes study (docs/extremes.md): a catalogue of extreme scenes run on both
 # backends and on the reference, each given one verdict, with robust variants measured too.
 add_library(shadecheck_extremes
   catalogue.cpp

@@ -32,7 +32,7 @@ struct RobustVariant {
 
 struct Case {
   std::string name;
-  std::string covers;           // the item of issue 6 it covers
+  std::string covers;           // the extreme input it exercises, in words the report shows
   std::filesystem::path scene;  // absolute, or relative to the working directory
   std::string rule;             // the spec's rule that leaves its result undefined; may be empty
   std::optional<RobustVariant> robust;

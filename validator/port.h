@@ -40,8 +40,9 @@ int glsl_version(PortTarget target);  // 120, 330, 450, 100, 300
 inline constexpr std::string_view kPortFragColor = "fragColor";
 
 // The GL context a port is compiled and linked in (runner/program_check.h): core profile for
-// 3.30 and 4.50, as the issue asks, compatibility for 1.20 and for the ES targets, which
-// desktop Mesa compiles through ARB_ES2_compatibility / ARB_ES3_compatibility.
+// 3.30 and 4.50, so that Mesa refuses what the core profile removed; compatibility for 1.20 and
+// for the ES targets, which desktop Mesa compiles through ARB_ES2_compatibility /
+// ARB_ES3_compatibility.
 struct GlContextNeed {
   bool core = false;
   int major = 2;

@@ -1,4 +1,4 @@
-// The catalogue: at least twenty cases, every one readable and every item of issue 6 covered;
+// The catalogue: at least twenty cases, every one readable, every family of extreme input covered;
 // a bad entry costs that entry only.
 #include <algorithm>
 #include <filesystem>
@@ -38,7 +38,7 @@ TEST(Catalogue, HasAtLeastTwentyCasesAndEverySceneReads) {
   }
 }
 
-TEST(Catalogue, CoversEveryItemOfTheIssue) {
+TEST(Catalogue, CoversEveryFamilyOfExtremeInput) {
   Diagnostics diags;
   const auto catalogue = read_catalogue(kCatalogue, diags);
   ASSERT_TRUE(catalogue);

@@ -180,8 +180,8 @@ nlohmann::json run_port_check(const std::vector<std::string>& extra, int expecte
   return nlohmann::json::parse(read_file(dir + "/results.json"));
 }
 
-// The proof: every chapter program's GLSL 3.30 port, in a core context, matches the
-// reference and the original on both backends.
+// The proof by running (docs/port.md): every chapter program's GLSL 3.30 port, in a core context,
+// matches the reference and the original on both backends.
 TEST(CheckPort, EveryChapterProgramsGlsl330PortPassesOnBothBackends) {
   std::string err;
   const auto j = run_port_check({"shaders", "--port", "glsl330", "--backend", "all"}, 0, &err);

@@ -97,7 +97,7 @@ TEST(Sweep, MediumpCostsAccuracyOnlyWhereTheBackendRunsItInFp16) {
   EXPECT_GT(mediump.p99_abs, 2e-4);
 }
 
-TEST(Sweep, JsonHasEveryFieldTheIssueNames) {
+TEST(Sweep, JsonPointsHaveEveryDocumentedField) {
   const auto doc = sweep_json(sphere_sweep());
   ASSERT_TRUE(doc["points"].is_array());
   for (const auto& p : doc["points"]) {
