@@ -1,7 +1,8 @@
 // check_bench: for each chapter program on each backend, what the backend's rendering of a frame
 // costs (clear + draw + glFinish, steady state) against what the reference and the comparison of
 // that frame cost (check::judge_frame: reference_ms + compare_ms), measured side by side in one
-// process per backend, interleaved round by round. See bench/README.md.
+// process per backend. A round (--rounds N of them) is one draw of a program and one judgement of
+// its frame, so the two sides' samples alternate. See bench/README.md.
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>

@@ -124,7 +124,7 @@ StudyResult run_study(const Catalogue& catalogue, const StudyOptions& options) {
   Judge judge;
   for (const auto kind : options.backends) {
     if (requests.empty()) break;
-    // No thread of ours runs here: run_isolated forks (judge_frame's helper threads have ended).
+    // No thread of ours runs here: run_isolated forks (judge_frame's team threads have ended).
     const auto outcomes = runner::run_isolated(kind, requests, limits);
     bool recorded = false;
     for (std::size_t i = 0; i < pending.size() && i < outcomes.size(); ++i) {

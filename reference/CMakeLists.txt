@@ -18,6 +18,6 @@ target_include_directories(shadecheck_reference PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadecheck_reference PUBLIC shadecheck_scene shadecheck_report glm::glm fmt::fmt)
 shadecheck_target_warnings(shadecheck_reference)
 # The frame pass's kernels live here and in shadecheck_check: -O3 (its inlining and unrolling of
-# the batch code) took 6-12% off a frame's reference and comparison against -O2
-# (docs/check-performance.md, the ninth round). -ffp-contract=off keeps every operation IEEE's.
+# the batch code) takes 6-12% off a frame's reference and comparison against -O2 in check_bench's
+# warm loop (docs/check-performance.md). -ffp-contract=off keeps every operation IEEE's.
 shadecheck_optimise_hot(shadecheck_reference)
