@@ -46,7 +46,7 @@ double wall_ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The image path judge_frame took before the one pass, for comparison: the exact and modelled
+// The plain path the one pass must agree with, for comparison: the exact and modelled
 // images (the model on a second thread), the bound image, then compare_frame over the three.
 double image_path_ms(const extremes::PreparedProgram& p, const runner::FrameResult& frame,
                      const check::ProgramRun& run, const runner::BackendInfo& info) {
@@ -243,7 +243,7 @@ int main(int argc, char** argv) {
   std::printf("medians; frame = clear + draw + glFinish (steady, readback not included); ref+cmp = judge_frame's "
               "reference_ms + compare_ms; ratio = ref+cmp / frame; CPU = the process's CPU time (every thread); "
               "steady = ref+cmp of the same frame judged again at once (--steady N times a round), threads awake and "
-              "caches warm as for the backend's steady frames; images = the image path judge_frame took before the "
-              "one pass (--image-path)\n");
+              "caches warm as for the backend's steady frames; images = the plain path, whole images then "
+              "compare_frame (--image-path)\n");
   return status;
 }
