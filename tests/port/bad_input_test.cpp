@@ -131,8 +131,8 @@ TEST(PortBadInput, NameTheTargetCannotKeep) {
 namespace shadecheck::test {
 namespace {
 
-// FACTS.md: after spirv-opt -O, SPIRV-Cross's ES 1.00 loops can break Appendix A. The port is
-// linted again for WebGL 1, so that output is refused (exit 1, nothing written), while the
+// After spirv-opt -O, SPIRV-Cross's ES 1.00 loops can break Appendix A. The port is linted
+// again for WebGL 1, so that output is refused (exit 1, nothing written), while the
 // unoptimised port of the same shader keeps the loop's form and passes.
 TEST(PortBadInput, OptimisedLoopThatBreaksAppendixA) {
   const std::string dir = make_temp_dir();

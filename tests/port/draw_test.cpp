@@ -85,9 +85,10 @@ void draw_and_compare(runner::BackendKind kind, float es_tolerance, float deskto
     std::cout << "  " << to_string(kind) << " " << validator::to_string(target) << ": largest difference " << d << "\n";
 }
 
-// llvmpipe runs mediump at fp16 (FACTS.md). The ES ports keep mediump and the source's
-// arithmetic, so they draw the same floats; the desktop ports dropped mediump and run in fp32,
-// so they differ by the fp16 rounding of the lighting: 0.002 was measured, under one 8-bit step.
+// llvmpipe runs mediump at fp16 (its canaries measure 10 mantissa bits). The ES ports keep
+// mediump and the source's arithmetic, so they draw the same floats; the desktop ports dropped
+// mediump and run in fp32, so they differ by the fp16 rounding of the lighting: 0.002 was
+// measured, under one 8-bit step.
 TEST(PortDraw, LlvmpipeDrawsThePortsLikeTheSources) {
   draw_and_compare(runner::BackendKind::Llvmpipe, 0.0F, 1.0F / 255.0F, true);
 }
