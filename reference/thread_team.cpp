@@ -138,16 +138,16 @@ void ThreadTeam::run_shares(unsigned shares, Call call, void* job) {
     return;
   }
   if (threads_.empty()) start();
-  const auto helpers = static_cast<std::uint32_t>(threads_.size());
+  const auto team_threads = static_cast<std::uint32_t>(threads_.size());
   call_ = call;
   job_ = job;
   shares_ = shares;
-  remaining_.store(helpers, std::memory_order_relaxed);
+  remaining_.store(team_threads, std::memory_order_relaxed);
   caller_cpu_.store(sched_getcpu(), std::memory_order_relaxed);
   generation_.fetch_add(1, std::memory_order_release);
   generation_.notify_all();
   call(job, 0);
-  for (unsigned s = helpers + 1; s < shares; ++s) call(job, s);  // shares with no thread
+  for (unsigned s = team_threads + 1; s < shares; ++s) call(job, s);  // shares with no thread
   for (std::uint32_t left = remaining_.load(std::memory_order_acquire); left != 0;
        left = remaining_.load(std::memory_order_acquire))
     wait_for_change(remaining_, left);

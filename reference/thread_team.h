@@ -15,9 +15,8 @@
 // Each of a team's threads keeps to one CPU of those the process may use, other than the one
 // its creator was on: left to the scheduler, a thread started just after a child process ended
 // (the check's draws are such children) was often put on its creator's CPU and woken there job
-// after job, so that a pass of two shares ran one share after the other. In the quiet timing of
-// the chapter's cubes on the 2-core VM this made 8 of 27 rounds take 1.2 ms instead of 0.6 ms
-// (nearly every judgement of the round); kept apart, none of 45 did. The caller keeps to no CPU,
+// after job, so that a pass of two shares ran one share after the other and took twice as long.
+// The caller keeps to no CPU,
 // so where it has come to a thread's CPU when it hands out a job, that thread moves to another.
 #pragma once
 

@@ -1,5 +1,5 @@
-// The one-pass comparison (FrameReference + compare_pixels) against the image-by-image path it
-// replaces in judge_frame (evaluate, tolerance, compare_frame): the same figures on chapter
+// The one-pass comparison (FrameReference + compare_pixels) against the plain path it must agree
+// with (evaluate, tolerance, compare_frame): the same figures on chapter
 // scenes, for a backend frame with small errors, errors beyond the bound, a NaN and coverage
 // mismatches, on one thread and on three.
 #include <gtest/gtest.h>
@@ -122,9 +122,9 @@ void check_scene(const ChapterScene& c, const Models& m, unsigned threads, bool 
   // with its set-up shared between two threads where the pass has more than one.
   reference::ThreadTeam team(2);
   Comparison after;
-  for (int round = 0; round < 2; ++round) {
-    setup.defer_coverage = round == 1;
-    setup.team = round == 1 && threads > 1 ? &team : nullptr;
+  for (int repeat = 0; repeat < 2; ++repeat) {
+    setup.defer_coverage = repeat == 1;
+    setup.team = repeat == 1 && threads > 1 ? &team : nullptr;
     fr.prepare(c.scene, c.mesh, c.host, setup);
     after = compare_pixels(frame, fr, FrameImages{&pass_bounds, &rgba, &error}, threads);
     compare_vertices(frame, fr.exact_vertices(), per_fragment, &fr.vertex_bounds(), after);
@@ -244,8 +244,8 @@ TEST(ComparePass, FiguresDoNotDependOnWhichThreadTookWhichBlock) {
   std::optional<Comparison> first;
   for (unsigned threads : {1U, 2U, 3U, 5U}) {
     PixelPass pass(threads);
-    for (int round = 0; round < 4; ++round) {
-      SCOPED_TRACE(std::to_string(threads) + " threads, round " + std::to_string(round));
+    for (int repeat = 0; repeat < 4; ++repeat) {
+      SCOPED_TRACE(std::to_string(threads) + " threads, repeat " + std::to_string(repeat));
       fr.prepare(c.scene, c.mesh, c.host, setup);
       const Comparison cmp = pass.run(frame, fr, FrameImages{});
       if (!first) {
