@@ -227,10 +227,15 @@ int run_merge(const MergeArgs& args) {
   const int runs = static_cast<int>(results.size());
   const int passed = static_cast<int>(
       std::count_if(results.begin(), results.end(), [](const json& r) { return r["verdict"] == "pass"; }));
+  // A suspicious run passed, with a finding (check/fidelity.h): counted as check counts it.
+  const int suspicious = static_cast<int>(std::count_if(results.begin(), results.end(), [](const json& r) {
+    return r.contains("suspicious") && r["suspicious"].is_object();
+  }));
   merged["results"] = results;
   merged["summary"] = {{"runs", runs},
                        {"passed", passed},
                        {"failed", runs - passed},
+                       {"suspicious", suspicious},
                        {"input_errors", input_errors},
                        // The machine time the shards spent, not the elapsed time of the matrix.
                        {"wall_seconds", wall_seconds}};

@@ -53,7 +53,8 @@ TEST_F(Merge, ShardsGiveWhatOneCheckGives) {
   const json merged = json::parse(read_file(dir_ + "/merged.json"));
   const json all = json::parse(read_file(dir_ + "/all.json"));
   EXPECT_EQ(essentials(merged["results"]), essentials(all["results"]));
-  for (const char* key : {"runs", "passed", "failed", "input_errors"}) EXPECT_EQ(merged["summary"][key], all["summary"][key]) << key;
+  for (const char* key : {"runs", "passed", "failed", "suspicious", "input_errors"})
+    EXPECT_EQ(merged["summary"][key], all["summary"][key]) << key;
   const json s1 = json::parse(read_file(dir_ + "/shard1.json")), s2 = json::parse(read_file(dir_ + "/shard2.json"));
   EXPECT_DOUBLE_EQ(merged["summary"]["wall_seconds"].get<double>(),
                    s1["summary"]["wall_seconds"].get<double>() + s2["summary"]["wall_seconds"].get<double>());
