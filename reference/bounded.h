@@ -12,6 +12,9 @@
 //   dot(x, y), n terms, any summation order (and with or without FMA):
 //          e = sum(|x_i| e(y_i) + |y_i| e(x_i) + e(x_i) e(y_i)) + gamma_n sum(m(x_i) m(y_i)) + (2n-1) f
 //          where gamma_n = n u / (1 - n u): n roundings each at most u times the sum of |products|.
+//   normalize(v) = v * inversesqrt(dot(v, v)): what those rules give, or, where v's error is a
+//          sizeable part of |v|, per component the smaller of that and a bound on the
+//          normalisation itself (see normalize below)
 // One ULP of a result r is at most 2 u |r| for a normal r, hence the factors 2 * ulps.
 #pragma once
 
@@ -139,6 +142,73 @@ inline Vec4<BoundedValue> operator*(const Mat4<BoundedValue>& m, const Vec4<Boun
 }
 
 inline BoundedValue gl_abs(const BoundedValue& x) { return {std::fabs(x.value()), x.error(), x.arithmetic()}; }
+
+// Where normalize's first bound on 1/|v| is at most this part of it, it is kept as it is.
+inline constexpr double kLinearised = 0x1p-4;
+
+// GLSL normalize(v) = v * inversesqrt(dot(v, v)) under error bounds. The first bound is the rules
+// above, operation by operation. They linearise: they treat v and inversesqrt(dot(v, v)) as
+// independent, so once v's error is a sizeable part of |v| (the interpolation term of a sliver
+// triangle reaches ~0.5 on a unit normal) the interval they give dot(v, v) reaches zero and the
+// bound is infinite, though no vector within v's errors is near zero and the result is a unit
+// vector whatever the input. So where their bound on 1/|v| is more than kLinearised of it, each
+// component's bound is the smaller of theirs and a second, on the normalisation itself. Below
+// that the first is kept: to first order it is at most twice the second (e_i and sum n_j e_j
+// are each at most E, below), and the second would cost the per-fragment pass two square roots
+// and a division per normalize in every lane.
+// The second: every v' with |v'_i - v_i| <= e_i has |v' - v| <= E = |(e_i)| and |v'| >= L =
+// |(max(|v_i| - e_i, 0))|, and for nonzero vectors
+//   |v'/|v'| - v/|v||^2 = (|v' - v|^2 - (|v'| - |v|)^2) / (|v'| |v|) <= E^2 / (L |v|),
+// so each component of v'/|v'| is within d = min(E / sqrt(L |v|), 1 + |n_i|) of n_i = v_i/|v|.
+// The stage's three roundings of normalize(v') add, with u, f, ulps the stage's:
+//   dot: |v'|^2 (1 + rho), |rho| <= rho1 = gamma_3 + 5 f / L^2, which must be at most 1/2;
+//   inversesqrt: (1 + sigma) / |v'| + phi, |phi| <= f, |sigma| <= sigma1 =
+//     (1 + 2 ulps u) (1 + rho1/2 + rho1^2) - 1, as (1 + rho)^-1/2 - 1 lies within
+//     rho1/2 + rho1^2 of 0 for |rho| <= rho1 <= 1/2;
+//   the product: relative u and f, so component i is off by at most
+//     |n'_i| (sigma1 + u + sigma1 u) + (|v_i| + e_i) f (1 + u) + f, |n'_i| <= min(1, |n_i| + d).
+// The second is finite exactly where zero is outside v's errors (L > 0), the dot's rounding stays
+// short of flushing it to zero (rho1 <= 1/2) and nothing overflows: elsewhere normalize may
+// return NaN, and the bound stays the first one's, infinite. per_fragment_batch.inc repeats this
+// operation for operation, reusing 1/|v| and |n_i| from the first bound's values, as here.
+inline Vec3<BoundedValue> normalize(const Vec3<BoundedValue>& v) {
+  const BoundedValue scale = inversesqrt(dot(v, v));
+  const Vec3<BoundedValue> first = v * scale;
+  const ArithmeticBounds* a = v.x.arithmetic() != nullptr   ? v.x.arithmetic()
+                              : v.y.arithmetic() != nullptr ? v.y.arithmetic()
+                                                            : v.z.arithmetic();
+  // Exact constants, or a first bound good enough to keep.
+  if (a == nullptr || scale.error() <= kLinearised * scale.value()) return first;
+  const BoundedValue* in[3] = {&v.x, &v.y, &v.z};
+  const BoundedValue* fo[3] = {&first.x, &first.y, &first.z};
+  double e2 = 0.0, l2 = 0.0, m2 = 0.0;
+  for (const BoundedValue* c : in) {
+    const double x = std::fabs(c->value()), e = c->error();
+    const double low = x - e > 0.0 ? x - e : 0.0;
+    e2 += e * e;
+    l2 += low * low;
+    m2 += (x + e) * (x + e);
+  }
+  const double u = a->unit_roundoff, f = a->absolute_floor, k = 2.0 * a->inversesqrt_ulps * u;
+  const double inverse_least = 1.0 / std::sqrt(l2);
+  const double rho = 3.0 * u / (1.0 - 3.0 * u) + 5.0 * f * (inverse_least * inverse_least);
+  const double sigma = k + (1.0 + k) * (0.5 * rho + rho * rho);
+  const double turn = std::sqrt(e2 * scale.value() * inverse_least);
+  const bool bounded = l2 > 0.0 && rho <= 0.5 && m2 <= a->max_finite &&
+                       (1.0 + sigma) * inverse_least + f <= a->max_finite;
+  BoundedValue out[3];
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double x = std::fabs(in[i]->value()), e = in[i]->error();
+    const double n = std::fabs(fo[i]->value());  // |v_i| / |v|
+    const double d = turn < 1.0 + n ? turn : 1.0 + n;
+    const double unit = n + d < 1.0 ? n + d : 1.0;
+    double g = d + unit * (sigma + u + sigma * u) + (x + e) * f * (1.0 + u) + f;
+    g = bounded ? g : std::numeric_limits<double>::infinity();
+    // A NaN g (from a NaN or zero v) fails the test and keeps the first bound.
+    out[i] = BoundedValue(fo[i]->value(), g < fo[i]->error() ? g : fo[i]->error(), a);
+  }
+  return {out[0], out[1], out[2]};
+}
 
 // vector.h's robust_normalize under error bounds. Its branch (m <= 0) is where first-order
 // analysis would be unsound, so it is bounded apart: an exact zero stays zero when nothing can

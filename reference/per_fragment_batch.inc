@@ -217,6 +217,46 @@ template <class T>
 SHADECHECK_BATCH_INLINE Lanes3<T> normalize(const Lanes3<T>& v) {
   return v * inversesqrt(dot(v, v));
 }
+// bounded.h's normalize(Vec3<BoundedValue>): the first-order bound, or, in the lanes where that
+// linearisation is poor, per component the bound on the normalisation itself where that is
+// smaller (the derivation is there). A batch with no such lane, nearly every one, costs no more.
+SHADECHECK_BATCH_INLINE Lanes3<BoundedLanes> normalize(const Lanes3<BoundedLanes>& v) {
+  const BoundedLanes scale = inversesqrt(dot(v, v));
+  const Lanes3<BoundedLanes> first = v * scale;
+  const ArithmeticBounds* a = v.x.a != nullptr ? v.x.a : v.y.a != nullptr ? v.y.a : v.z.a;
+  if (a == nullptr) return first;
+  const BatchBits coarse = !(scale.e <= kLinearised * scale.v);
+  if (!any(coarse)) return first;
+  const BoundedLanes* in[3] = {&v.x, &v.y, &v.z};
+  const BoundedLanes* fo[3] = {&first.x, &first.y, &first.z};
+  Batch e2 = splat(0.0), l2 = splat(0.0), m2 = splat(0.0);
+  for (const BoundedLanes* c : in) {
+    const Batch x = abs(c->v), e = c->e;
+    const Batch low = select(x - e > 0.0, x - e, splat(0.0));
+    e2 += e * e;
+    l2 += low * low;
+    m2 += (x + e) * (x + e);
+  }
+  const double u = a->unit_roundoff, f = a->absolute_floor, k = 2.0 * a->inversesqrt_ulps * u;
+  const Batch inverse_least = 1.0 / sqrt_lanes(l2);
+  const Batch rho = 3.0 * u / (1.0 - 3.0 * u) + 5.0 * f * (inverse_least * inverse_least);
+  const Batch sigma = k + (1.0 + k) * (0.5 * rho + rho * rho);
+  const Batch turn = sqrt_lanes(e2 * scale.v * inverse_least);
+  const BatchBits bounded =
+      (l2 > 0.0) & (rho <= 0.5) & (m2 <= a->max_finite) & ((1.0 + sigma) * inverse_least + f <= a->max_finite);
+  Lanes3<BoundedLanes> out;
+  BoundedLanes* to[3] = {&out.x, &out.y, &out.z};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Batch x = abs(in[i]->v), e = in[i]->e;
+    const Batch n = abs(fo[i]->v);
+    const Batch d = select(turn < 1.0 + n, turn, 1.0 + n);
+    const Batch unit = select(n + d < 1.0, n + d, splat(1.0));
+    Batch g = d + unit * (sigma + u + sigma * u) + (x + e) * f * (1.0 + u) + f;
+    g = select(bounded & coarse, g, splat(std::numeric_limits<double>::infinity()));
+    *to[i] = {fo[i]->v, select(g < fo[i]->e, g, fo[i]->e), a};
+  }
+  return out;
+}
 
 // A light's uniforms in one model, the same in every lane.
 template <class T>

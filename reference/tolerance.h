@@ -6,7 +6,9 @@
 // an absolute error bound e):
 //  * Per-operation rules, as dEQP's builtin precision tests state them (FACTS): +, -, *
 //    correctly rounded (0.5 ULP: relative u, u = 2^-24 fp32, 2^-11 fp16); division 2.5 ULP;
-//    inversesqrt 2 ULP; normalize(x) = x * inversesqrt(dot(x, x)); dot accepts every summation
+//    inversesqrt 2 ULP; normalize(x) = x * inversesqrt(dot(x, x)), where x's error is a sizeable
+//    part of |x| each component's bound the smaller of those rules' and one on the normalisation
+//    itself, finite wherever zero is outside x's errors (bounded.h); dot accepts every summation
 //    order, so its rounding is bounded by gamma_n times the sum of |products|, not by one order;
 //    max and clamp are exact (and 1-Lipschitz, so they pass errors through unchanged). mat4 * vec4
 //    is four 4-term dots. One ULP of r is at most 2u|r|.

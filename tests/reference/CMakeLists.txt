@@ -8,5 +8,6 @@ shadecheck_add_unit_test(reference_tests
     clip_test.cpp
     evaluate_test.cpp
     tolerance_test.cpp
+    normalize_bound_test.cpp
   LIBS shadecheck_reference
 )
