@@ -76,17 +76,19 @@ TEST(Check, ADepthOrderTieIsJudgedAgainstTheFaceTheBackendKept) {
   EXPECT_EQ(r["pixels_out_of_tolerance"], 0);
 }
 
-// Correct programs whose edges pass within the window positions' derived error of a pixel
-// centre: llvmpipe covers one or two pixels the reference's own rasterisation does not (or the
-// other way round), which GL allows. Each passes on both backends, and the JSON counts what was
-// taken.
-TEST(Check, UndecidedCoverageIsJudgedAsEitherAnswer) {
-  const auto j = run_check_json({"tests/undecided_coverage_cases", "--backend", "all"}, 0);
-  ASSERT_EQ(j["results"].size(), 18u);
+// Correct generated programs at the edges of what the bounds decide (tests/generated_cases):
+// edges within the window positions' derived error of a pixel centre, where llvmpipe covers one
+// or two pixels the reference's own rasterisation does not (or the other way round), which GL
+// allows; and a silhouette seen edge-on, where normalize's operand has a large but far from
+// total error. Each passes on both backends, and the JSON counts what was taken.
+TEST(Check, GeneratedProgramsAtTheEdgesOfTheBoundsPass) {
+  const auto j = run_check_json({"tests/generated_cases", "--backend", "all"}, 0);
+  ASSERT_EQ(j["results"].size(), 20u);
   std::size_t taken_on_llvmpipe = 0;
   for (const auto& r : j["results"]) {
     EXPECT_EQ(r["verdict"], "pass") << r["program"] << " on " << r["backend"] << ": " << r["reason"];
     EXPECT_EQ(r["coverage_mismatches"], 0) << r["program"];
+    EXPECT_EQ(r["pixels_unbounded"], 0) << r["program"];
     EXPECT_LE(r["undecided_taken"].get<std::size_t>(), r["undecided_pixels"].get<std::size_t>()) << r["program"];
     EXPECT_LE(r["undecided_pixels"].get<std::size_t>(), 64u) << r["program"] << " on " << r["backend"];
     if (r["backend"] == "llvmpipe") taken_on_llvmpipe += r["undecided_taken"].get<std::size_t>();
