@@ -140,14 +140,13 @@ std::optional<Storage> interface_storage(const glslang::TType& type, Stage stage
 
 }  // namespace
 
-AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source) {
+AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source, const std::vector<Token>& tokens) {
   AstFacts facts;
   facts.interface.path = source.path;
   facts.interface.stage = source.stage;
   auto* root = shader.intermediate().getTreeRoot();
   if (root == nullptr) return facts;
   // Globals come from the linker objects: every declared attribute, uniform and varying.
-  const auto tokens = tokenize(source.text);
   if (auto* sequence = root->getAsAggregate()) {
     for (auto* child : sequence->getSequence()) {
       auto* linker = child->getAsAggregate();

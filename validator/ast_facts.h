@@ -40,7 +40,8 @@ struct AstFacts {
   std::vector<WriteSite> loop_index_out_args;  // loop index passed as out/inout (Appendix A 4)
 };
 
-AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source);
+// `tokens`: tokenize(source.text), where the declarations are found.
+AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source, const std::vector<Token>& tokens);
 
 // Location of a global's declaration: the first time the name appears as an identifier among
 // the source's tokens (validator/tokens.h).

@@ -33,10 +33,11 @@ bool is_predefined_macro(std::string_view name) {
 // glslang 12 rejects identifiers containing "__" in ES 1.00; GLSL ES 1.00 section 3.7 only
 // reserves them and WebGL accepts them. Replace each "__" with a same-length spelling so lines
 // and columns stay put, and warn instead.
-std::string hide_double_underscores(const SourceFile& source, Target target, Diagnostics& diags) {
+std::string hide_double_underscores(const SourceFile& source, const std::vector<Token>& tokens, Target target,
+                                    Diagnostics& diags) {
   std::string text = source.text;
   if (target == Target::GL || text.find("__") == std::string::npos) return text;
-  for (const Token& t : tokenize(source.text)) {
+  for (const Token& t : tokens) {
     if (t.kind != Token::Kind::Identifier || t.in_directive || is_predefined_macro(t.text)) continue;
     const auto at = t.text.find("__");
     if (at == std::string_view::npos) continue;
@@ -79,12 +80,12 @@ TBuiltInResource resources_for(Target target) {
 
 }  // namespace
 
-std::unique_ptr<ParsedShader> parse_shader(const SourceFile& source, const FrontEndOptions& options,
-                                           Diagnostics& diags) {
+std::unique_ptr<ParsedShader> parse_shader(const SourceFile& source, const std::vector<Token>& tokens,
+                                           const FrontEndOptions& options, Diagnostics& diags) {
   initialize_glslang();
   const EShLanguage language = source.stage == Stage::Vertex ? EShLangVertex : EShLangFragment;
   auto shader = std::make_unique<glslang::TShader>(language);
-  const std::string text = hide_double_underscores(source, options.target, diags);
+  const std::string text = hide_double_underscores(source, tokens, options.target, diags);
   const char* strings[] = {text.c_str()};
   const int lengths[] = {static_cast<int>(text.size())};
   const char* names[] = {source.path.c_str()};
@@ -95,7 +96,7 @@ std::unique_ptr<ParsedShader> parse_shader(const SourceFile& source, const Front
   const int default_version = options.target == Target::GL ? 110 : 100;
   const EProfile profile = options.target == Target::GL ? ENoProfile : EEsProfile;
   const bool ok = shader->parse(&resources, default_version, profile, false, false, messages);
-  adapt_glslang_log(shader->getInfoLog(), source, diags);
+  adapt_glslang_log(shader->getInfoLog(), source, tokens, diags);
   if (!ok) return nullptr;
   return std::make_unique<ParsedShader>(std::move(shader));
 }

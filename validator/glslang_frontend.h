@@ -3,10 +3,12 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "report/diagnostic.h"
 #include "validator/source.h"
 #include "validator/target.h"
+#include "validator/tokens.h"
 
 namespace glslang {
 class TShader;
@@ -34,9 +36,9 @@ struct FrontEndOptions {
 
 // Parses `source` as GLSL ES 1.00 (or desktop GLSL for Target::GL). All of glslang's errors and
 // warnings are added to diags (rule ids from the message kind). Returns the shader when glslang
-// accepted it, so the AST rules can run.
-std::unique_ptr<ParsedShader> parse_shader(const SourceFile& source, const FrontEndOptions& options,
-                                           Diagnostics& diags);
+// accepted it, so the AST rules can run. `tokens` are tokenize(source.text).
+std::unique_ptr<ParsedShader> parse_shader(const SourceFile& source, const std::vector<Token>& tokens,
+                                           const FrontEndOptions& options, Diagnostics& diags);
 
 // glslang keeps process-wide state; this is called once before any parse (idempotent).
 void initialize_glslang();

@@ -49,28 +49,33 @@ int column_of_token(const std::vector<Token>& tokens, int line, std::string_view
 }
 
 // Undo the "__" -> "Z_" spelling the front end used, for messages that quote identifiers.
-std::string restore_underscores(std::string_view text, const std::string& original_line) {
+std::string restore_underscores(std::string_view text, std::string_view original_line) {
   std::string out(text);
   for (auto p = out.find("Z_"); p != std::string::npos; p = out.find("Z_", p + 2)) {
-    if (original_line.find("__") != std::string::npos) out[p] = '_';
+    if (original_line.find("__") != std::string_view::npos) out[p] = '_';
   }
   return out;
+}
+
+// The text of 1-based line `line`, without its newline; empty past the end.
+std::string_view line_of(std::string_view text, int line) {
+  std::size_t start = 0;
+  for (int i = 1; i < line; ++i) {
+    start = text.find('\n', start);
+    if (start == std::string_view::npos) return {};
+    ++start;
+  }
+  return text.substr(start, text.find('\n', start) - start);
 }
 
 }  // namespace
 
 void adapt_glslang_log(std::string_view log, const SourceFile& source, Diagnostics& diags) {
-  const auto tokens = tokenize(source.text);
-  std::vector<std::string> lines;
-  {
-    std::size_t start = 0;
-    while (start <= source.text.size()) {
-      const auto end = source.text.find('\n', start);
-      lines.emplace_back(source.text.substr(start, end == std::string::npos ? std::string::npos : end - start));
-      if (end == std::string::npos) break;
-      start = end + 1;
-    }
-  }
+  if (!log.empty()) adapt_glslang_log(log, source, tokenize(source.text), diags);
+}
+
+void adapt_glslang_log(std::string_view log, const SourceFile& source, const std::vector<Token>& tokens,
+                       Diagnostics& diags) {
   std::size_t pos = 0;
   while (pos < log.size()) {
     auto end = log.find('\n', pos);
@@ -103,7 +108,7 @@ void adapt_glslang_log(std::string_view log, const SourceFile& source, Diagnosti
         entry = trim(entry.substr(close + 3));
       }
     }
-    const std::string& original = line >= 1 && line <= static_cast<int>(lines.size()) ? lines[static_cast<std::size_t>(line - 1)] : std::string();
+    const std::string_view original = line >= 1 ? line_of(source.text, line) : std::string_view();
     std::string message = restore_underscores(entry, original);
     const std::string shown_tok = restore_underscores(tok, original);
     if (!shown_tok.empty() && shown_tok != "limitation" && shown_tok != "limitations") {

@@ -174,8 +174,7 @@ class LightingTraverser : public glslang::TIntermTraverser {
   Stage stage_;
 };
 
-bool has_default_float_precision(const SourceFile& source) {
-  const auto tokens = tokenize(source.text);
+bool has_default_float_precision(const std::vector<Token>& tokens) {
   for (std::size_t i = 0; i + 2 < tokens.size(); ++i) {
     if (tokens[i].text == "precision" && tokens[i + 2].text == "float" && !tokens[i].in_directive) return true;
   }
@@ -199,9 +198,9 @@ void check_unused(const SourceFile& source, const AstFacts& facts, Diagnostics& 
 
 }  // namespace
 
-void check_lighting_rules(const SourceFile& source, const ParsedShader& shader, const AstFacts& facts,
-                          Diagnostics& diags) {
-  if (source.stage == Stage::Fragment && !has_default_float_precision(source)) {
+void check_lighting_rules(const SourceFile& source, const std::vector<Token>& tokens, const ParsedShader& shader,
+                          const AstFacts& facts, Diagnostics& diags) {
+  if (source.stage == Stage::Fragment && !has_default_float_precision(tokens)) {
     diags.warning(source.path, 1, 1, "missing-default-precision",
                   "fragment shader declares no default float precision; GLSL ES 1.00 gives fragment "
                   "shaders none (add 'precision mediump float;')");

@@ -223,7 +223,10 @@ bool check_macros(const SourceFile& source, const std::vector<Token>& tokens, Di
 }  // namespace
 
 bool check_input_limits(const SourceFile& source, Diagnostics& diags) {
-  const auto tokens = tokenize(source.text);
+  return check_input_limits(source, tokenize(source.text), diags);
+}
+
+bool check_input_limits(const SourceFile& source, const std::vector<Token>& tokens, Diagnostics& diags) {
   return check_nesting(source, tokens, diags) && check_macros(source, tokens, diags);
 }
 

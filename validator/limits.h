@@ -3,8 +3,11 @@
 // never sees it.
 #pragma once
 
+#include <vector>
+
 #include "report/diagnostic.h"
 #include "validator/source.h"
+#include "validator/tokens.h"
 
 namespace shadecheck::validator {
 
@@ -16,7 +19,9 @@ inline constexpr double kMaxMacroExpansion = 1 << 20;    // tokens after expandi
 // stack inside glslang (a 237-byte shader of five nested #defines gets there; fuzz/regressions/).
 inline constexpr double kMaxStatementTokens = 1 << 14;
 
-// Returns false (with an error, rule "limit") when the source is beyond a limit.
+// Returns false (with an error, rule "limit") when the source is beyond a limit. `tokens` are
+// tokenize(source.text), for a caller that has them already.
 bool check_input_limits(const SourceFile& source, Diagnostics& diags);
+bool check_input_limits(const SourceFile& source, const std::vector<Token>& tokens, Diagnostics& diags);
 
 }  // namespace shadecheck::validator

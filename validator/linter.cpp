@@ -31,9 +31,9 @@ std::set<std::string> rule_list(std::string_view text) {
   return rules;
 }
 
-Suppressions read_suppressions(const SourceFile& source) {
+Suppressions read_suppressions(const std::vector<Token>& tokens) {
   Suppressions s;
-  for (const Token& t : tokenize(source.text)) {
+  for (const Token& t : tokens) {
     if (t.kind != Token::Kind::Comment) continue;
     std::string_view body = t.text.substr(2);
     while (!body.empty() && body.front() == ' ') body.remove_prefix(1);
@@ -51,7 +51,13 @@ Suppressions read_suppressions(const SourceFile& source) {
 }  // namespace
 
 void apply_suppressions(const SourceFile& source, const LintOptions& options, Diagnostics& diags) {
-  const Suppressions s = read_suppressions(source);
+  apply_suppressions(source, tokenize(source.text), options, diags);
+}
+
+void apply_suppressions(const SourceFile& source, const std::vector<Token>& tokens, const LintOptions& options,
+                        Diagnostics& diags) {
+  if (diags.empty()) return;
+  const Suppressions s = read_suppressions(tokens);
   auto& items = diags.items();
   items.erase(std::remove_if(items.begin(), items.end(),
                              [&](const Diagnostic& d) {
@@ -65,17 +71,21 @@ void apply_suppressions(const SourceFile& source, const LintOptions& options, Di
 
 LintResult lint_shader(const SourceFile& source, const LintOptions& options) {
   LintResult result;
-  if (!check_input_limits(source, result.diagnostics)) return result;
-  if (options.target == Target::WebGL1) check_webgl_source_rules(source, result.diagnostics);
+  // Every rule that reads the text reads these tokens.
+  const std::vector<Token> tokens = tokenize(source.text);
+  if (!check_input_limits(source, tokens, result.diagnostics)) return result;
+  if (options.target == Target::WebGL1) check_webgl_source_rules(source, tokens, result.diagnostics);
   FrontEndOptions front;
   front.target = options.target;
-  result.shader = parse_shader(source, front, result.diagnostics);
+  result.shader = parse_shader(source, tokens, front, result.diagnostics);
   if (result.shader) {
-    result.facts = collect_facts(*result.shader, source);
+    result.facts = collect_facts(*result.shader, source, tokens);
     if (options.target == Target::WebGL1) check_webgl_ast_rules(source, *result.facts, result.diagnostics);
-    if (options.target != Target::GL) check_lighting_rules(source, *result.shader, *result.facts, result.diagnostics);
+    if (options.target != Target::GL) {
+      check_lighting_rules(source, tokens, *result.shader, *result.facts, result.diagnostics);
+    }
   }
-  apply_suppressions(source, options, result.diagnostics);
+  apply_suppressions(source, tokens, options, result.diagnostics);
   result.diagnostics.sort();
   return result;
 }

@@ -11,6 +11,7 @@
 #include "validator/glslang_frontend.h"
 #include "validator/source.h"
 #include "validator/target.h"
+#include "validator/tokens.h"
 
 namespace shadecheck::validator {
 
@@ -35,5 +36,8 @@ Diagnostics lint_program(const LintResult& vertex, const LintResult& fragment, c
 // "// shadecheck-disable-next-line RULE" for one line) or by --disable. glslang's own errors
 // (rule glsl-compile) cannot be silenced: the shader would not compile.
 void apply_suppressions(const SourceFile& source, const LintOptions& options, Diagnostics& diags);
+// The same with tokenize(source.text) made already.
+void apply_suppressions(const SourceFile& source, const std::vector<Token>& tokens, const LintOptions& options,
+                        Diagnostics& diags);
 
 }  // namespace shadecheck::validator

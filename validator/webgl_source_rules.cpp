@@ -132,8 +132,7 @@ class ConditionalGroups {
 
 }  // namespace
 
-void check_webgl_source_rules(const SourceFile& source, Diagnostics& diags) {
-  const auto tokens = tokenize(source.text);
+void check_webgl_source_rules(const SourceFile& source, const std::vector<Token>& tokens, Diagnostics& diags) {
   bool seen_code = false;
   std::set<std::string_view> reported;  // one diagnostic per name, at its first appearance
   ConditionalGroups groups;
@@ -158,18 +157,22 @@ void check_webgl_source_rules(const SourceFile& source, Diagnostics& diags) {
                                 t.text));
         seen_code = true;
         break;
-      case Token::Kind::Identifier:
+      case Token::Kind::Identifier: {
         seen_code = true;
-        if (t.in_directive || !reported.insert(t.text).second) break;  // macros: with their #define
-        if (t.text.size() > kMaxTokenLength) {
+        if (t.in_directive) break;  // macros: with their #define
+        const bool too_long = t.text.size() > kMaxTokenLength;
+        if (!too_long && !has_reserved_prefix(t.text)) break;
+        if (!reported.insert(t.text).second) break;
+        if (too_long) {
           diags.error(source.path, t.line, t.column, "webgl-identifier-length",
                       fmt::format("identifier is {} characters; WebGL 1 allows at most {}",
                                   t.text.size(), kMaxTokenLength));
-        } else if (has_reserved_prefix(t.text)) {
+        } else {
           diags.error(source.path, t.line, t.column, "webgl-reserved-prefix",
                       fmt::format("identifier '{}' uses a prefix WebGL reserves (webgl_, _webgl_)", t.text));
         }
         break;
+      }
       default:
         seen_code = true;
         break;
