@@ -1,21 +1,29 @@
 #include "validator/tokens.h"
 
 #include <array>
-#include <cctype>
 #include <cstring>
 
 namespace shadecheck::validator {
 
+namespace {
+
+// Plain range checks, as the language's character set is ASCII: <cctype>'s classes cost a call
+// into the C library for every character.
+bool is_digit(unsigned char c) { return c >= '0' && c <= '9'; }
+bool is_alpha(unsigned char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
+bool is_hex_digit(unsigned char c) { return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F'); }
+bool is_ident_start(unsigned char c) { return is_alpha(c) || c == '_'; }
+bool is_ident_char(unsigned char c) { return is_ident_start(c) || is_digit(c); }
+
+}  // namespace
+
 bool in_source_character_set(unsigned char c) {
-  if (std::isalnum(c) || c == '_') return true;
+  if (is_ident_char(c)) return true;
   if (c == ' ' || c == '\t' || c == '\v' || c == '\f' || c == '\r' || c == '\n') return true;
   return std::strchr(".+-/*%<>[](){}^|&~=!:;,?#", c) != nullptr && c != '\0';
 }
 
 namespace {
-
-bool is_ident_start(unsigned char c) { return std::isalpha(c) || c == '_'; }
-bool is_ident_char(unsigned char c) { return std::isalnum(c) || c == '_'; }
 
 // Longest first, so that "<<=" wins over "<<" and "<".
 constexpr std::array<std::string_view, 25> kMultiPunct = {
@@ -29,6 +37,8 @@ class Scanner {
 
   std::vector<Token> run() {
     std::vector<Token> tokens;
+    // A token takes four bytes or more in most shaders, so most files need one allocation.
+    tokens.reserve(text_.size() / 4 + 16);
     bool line_has_token = false;
     bool in_directive = false;
     while (pos_ < text_.size()) {
@@ -59,13 +69,13 @@ class Scanner {
       } else if (is_ident_start(c)) {
         t.kind = Token::Kind::Identifier;
         while (pos_ + len < text_.size() && is_ident_char(static_cast<unsigned char>(text_[pos_ + len]))) ++len;
-      } else if (std::isdigit(c) || (c == '.' && std::isdigit(static_cast<unsigned char>(peek(1))))) {
+      } else if (is_digit(c) || (c == '.' && is_digit(static_cast<unsigned char>(peek(1))))) {
         t.kind = Token::Kind::Number;
         len = number_length();
       } else if (in_source_character_set(c)) {
         t.kind = Token::Kind::Punct;
         for (auto p : kMultiPunct) {
-          if (text_.substr(pos_, p.size()) == p) { len = p.size(); break; }
+          if (p[0] == c && text_.substr(pos_, p.size()) == p) { len = p.size(); break; }
         }
       } else {
         t.kind = Token::Kind::Invalid;
@@ -91,16 +101,16 @@ class Scanner {
     auto at = [&](std::size_t i) { return static_cast<unsigned char>(peek(i)); };
     if (at(0) == '0' && (at(1) == 'x' || at(1) == 'X')) {
       len = 2;
-      while (std::isxdigit(at(len))) ++len;
+      while (is_hex_digit(at(len))) ++len;
       return len;
     }
-    while (std::isdigit(at(len)) || at(len) == '.') ++len;
+    while (is_digit(at(len)) || at(len) == '.') ++len;
     if (at(len) == 'e' || at(len) == 'E') {
       std::size_t e = len + 1;
       if (at(e) == '+' || at(e) == '-') ++e;
-      if (std::isdigit(at(e))) {
+      if (is_digit(at(e))) {
         len = e;
-        while (std::isdigit(at(len))) ++len;
+        while (is_digit(at(len))) ++len;
       }
     }
     return len;
