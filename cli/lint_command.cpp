@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <iostream>
 #include <set>
+#include <sstream>
 #include <utility>
 
 #include "cli/commands.h"
@@ -96,7 +97,7 @@ class LintWork {
 // Writes each job's diagnostics in the chosen format as they arrive.
 class LintOutput {
  public:
-  explicit LintOutput(const std::string& format) : format_(format) {
+  explicit LintOutput(const std::string& format) : format_(format), github_(running_in_github_actions()) {
     if (format_ == "json") document_.emplace(std::cout, json_skeleton(0));
     if (format_ == "sarif") document_.emplace(std::cout, sarif_skeleton());
     if (format_ == "codequality") document_.emplace(std::cout, StreamedDocument::placeholder());
@@ -118,12 +119,15 @@ class LintOutput {
       }
     } else if (format_ == "codequality") {
       for (const auto& issue : to_codequality(diags)) document_->add(issue);
-    } else {
-      render_text(diags, std::cerr);
+    } else if (!diags.empty()) {
+      // Standard error writes every insertion at once: one write for the file, not one a line.
+      std::ostringstream text;
+      render_text(diags, text);
+      std::cerr << text.str();
     }
     // The runner reads workflow commands from both streams; when standard output carries a
     // document, the annotations go to standard error so that the document stays valid.
-    if (running_in_github_actions()) (format_ == "text" ? std::cout : std::cerr) << github_annotations(diags);
+    if (github_) (format_ == "text" ? std::cout : std::cerr) << github_annotations(diags);
   }
 
   void finish(int files) {
@@ -154,6 +158,7 @@ class LintOutput {
 
   std::string format_;
   std::optional<StreamedDocument> document_;
+  bool github_;
   int errors_ = 0, warnings_ = 0;
   bool input_error_ = false;
 };
