@@ -54,45 +54,83 @@ bool write_all(int fd, const char* data, std::size_t size) {
 }
 
 bool send_message(int fd, std::string_view bytes) {
+  // The length and the bytes in one send: one system call a message, not two.
   const std::uint64_t size = bytes.size();
-  return write_all(fd, reinterpret_cast<const char*>(&size), sizeof size) && write_all(fd, bytes.data(), bytes.size());
+  std::string message(sizeof size + bytes.size(), '\0');
+  std::memcpy(message.data(), &size, sizeof size);
+  std::memcpy(message.data() + sizeof size, bytes.data(), bytes.size());
+  return write_all(fd, message.data(), message.size());
 }
 
-// Blocking read of one whole message; false at end of file or on an error.
-bool receive_message(int fd, std::string& out) {
+// Takes the message that starts at buffer[used] into `out` and advances `used` past it; false
+// while the buffer holds only part of it.
+bool take_message(const std::string& buffer, std::size_t& used, std::string& out) {
   std::uint64_t size = 0;
-  auto read_exactly = [fd](char* data, std::size_t count) {
-    while (count > 0) {
-      const ssize_t n = ::read(fd, data, count);
-      if (n == 0) return false;
-      if (n < 0) {
-        if (errno == EINTR) continue;
-        return false;
-      }
-      data += n;
-      count -= static_cast<std::size_t>(n);
+  if (buffer.size() - used < sizeof size) return false;
+  std::memcpy(&size, buffer.data() + used, sizeof size);
+  if (buffer.size() - used - sizeof size < size) return false;
+  out.assign(buffer, used + sizeof size, size);
+  used += sizeof size + size;
+  return true;
+}
+
+// Appends what one read(2) gives to `buffer`; false at end of file or on an error.
+bool read_some(int fd, std::string& buffer) {
+  char chunk[1 << 16];
+  while (true) {
+    const ssize_t n = ::read(fd, chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    buffer.append(chunk, static_cast<std::size_t>(n));
+    return true;
+  }
+}
+
+// The worker's end: the caller sends a job or two ahead, so one read often brings more than one.
+class MessageReader {
+ public:
+  explicit MessageReader(int fd) : fd_(fd) {}
+
+  // Blocks until a whole message has arrived; false at end of file or on an error.
+  bool next(std::string& out) {
+    while (!take_message(buffer_, used_, out)) {
+      buffer_.erase(0, used_);
+      used_ = 0;
+      if (!read_some(fd_, buffer_)) return false;
     }
     return true;
-  };
-  if (!read_exactly(reinterpret_cast<char*>(&size), sizeof size)) return false;
-  out.resize(size);
-  return read_exactly(out.data(), out.size());
-}
+  }
+
+ private:
+  int fd_;
+  std::string buffer_;
+  std::size_t used_ = 0;
+};
 
 // ---- The worker side -----------------------------------------------------------------------
 
-void renew_cpu_limit(double seconds) {
-  rusage usage{};
-  ::getrusage(RUSAGE_SELF, &usage);
-  const double used = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-                      static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
-  rlimit limit{};
-  ::getrlimit(RLIMIT_CPU, &limit);
-  rlim_t soft = static_cast<rlim_t>(std::ceil(used + seconds));
-  if (limit.rlim_max != RLIM_INFINITY && soft > limit.rlim_max) soft = limit.rlim_max;
-  limit.rlim_cur = soft;
-  ::setrlimit(RLIMIT_CPU, &limit);
-}
+// RLIMIT_CPU, renewed before each job to `seconds` past the CPU time used so far. The limit is in
+// whole seconds, so most jobs find it where it is and need no system call to set it.
+class CpuLimit {
+ public:
+  explicit CpuLimit(double seconds) : seconds_(seconds) { ::getrlimit(RLIMIT_CPU, &limit_); }
+
+  void renew() {
+    rusage usage{};
+    ::getrusage(RUSAGE_SELF, &usage);
+    const double used = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                        static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
+    rlim_t soft = static_cast<rlim_t>(std::ceil(used + seconds_));
+    if (limit_.rlim_max != RLIM_INFINITY && soft > limit_.rlim_max) soft = limit_.rlim_max;
+    if (soft == limit_.rlim_cur) return;
+    limit_.rlim_cur = soft;
+    ::setrlimit(RLIMIT_CPU, &limit_);
+  }
+
+ private:
+  double seconds_;
+  rlimit limit_{};
+};
 
 struct TestFault {
   std::string kind;  // segv, hang, oom
@@ -130,9 +168,11 @@ void provoke(const std::string& kind) {
   }
   std::set_new_handler([] { ::_exit(kExitOutOfMemory); });
   const TestFault fault = read_test_fault();
+  CpuLimit cpu_limit(limits.cpu_seconds);
+  MessageReader reader(socket);
   std::string job;
-  while (receive_message(socket, job)) {
-    renew_cpu_limit(limits.cpu_seconds);
+  while (reader.next(job)) {
+    cpu_limit.renew();
     if (!fault.kind.empty() && job.find(fault.text) != std::string::npos) provoke(fault.kind);
     std::string result;
     try {
@@ -338,26 +378,18 @@ class Pool {
   }
 
   void read_from(Worker& w) {
-    char chunk[1 << 16];
-    const ssize_t n = ::read(w.socket, chunk, sizeof chunk);
-    if (n < 0 && errno == EINTR) return;
-    if (n <= 0) {
+    if (!read_some(w.socket, w.received)) {
       lose(w, false);
       return;
     }
-    w.received.append(chunk, static_cast<std::size_t>(n));
     std::size_t used = 0;
-    while (!w.queue.empty()) {
-      std::uint64_t size = 0;
-      if (w.received.size() - used < sizeof size) break;
-      std::memcpy(&size, w.received.data() + used, sizeof size);
-      if (w.received.size() - used - sizeof size < size) break;
+    std::string payload;
+    while (!w.queue.empty() && take_message(w.received, used, payload)) {
       JobOutcome outcome;
       outcome.status = JobStatus::Ok;
-      outcome.payload = w.received.substr(used + sizeof size, size);
+      outcome.payload = std::move(payload);
       outcomes_[w.queue.front()] = std::move(outcome);
       w.queue.pop_front();
-      used += sizeof size + size;
       start_clock(w);
     }
     w.received.erase(0, used);
