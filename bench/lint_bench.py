@@ -3,9 +3,11 @@
 
 Each pair runs, one after the other and in alternating order, `shadecheck lint DIR` (the default
 --jobs, one worker per core), `shadecheck lint --jobs 1 DIR` and one `glslangValidator` over the
-same files, and records the wall time and the peak resident memory of each (the largest of the
-process and every process it waited for, from GNU time). It prints the medians over the pairs and
-the ratios of the medians.
+same files, and records the wall time, the CPU time (user and system, of the process and every
+process it waited for) and the peak resident memory of each (the largest of the process and every
+process it waited for), from GNU time. It prints the medians over the pairs, the ratios of the
+medians and the load average before and after, since on a shared machine the wall times follow
+the load.
 
     bench/make_lint_corpus.py /tmp/lint-corpus --count 2000
     bench/lint_bench.py /tmp/lint-corpus [--pairs 7] [--shadecheck build/bin/shadecheck]
@@ -25,12 +27,12 @@ def measure(argv):
     # GNU time reports the peak of the process it runs and of every process that one waited
     # for; taken here from wait4 instead, it would include this Python process's own pages,
     # which a forked child keeps in its count until it execs.
-    with tempfile.NamedTemporaryFile(mode="r") as peak, open(os.devnull, "wb") as null:
+    with tempfile.NamedTemporaryFile(mode="r") as report, open(os.devnull, "wb") as null:
         start = time.perf_counter()
-        code = subprocess.call(["/usr/bin/time", "-f", "%M", "-o", peak.name] + argv, stdout=null, stderr=null)
+        code = subprocess.call(["/usr/bin/time", "-f", "%M %U %S", "-o", report.name] + argv, stdout=null, stderr=null)
         wall = time.perf_counter() - start
-        kib = int(peak.read().split()[-1])
-    return wall, kib / 1024.0, code
+        kib, user, system = report.read().split()[-3:]
+    return wall, int(kib) / 1024.0, float(user) + float(system), code
 
 
 def main():
@@ -47,19 +49,20 @@ def main():
         "glslangValidator": [args.glslang] + files,
     }
     results = {name: [] for name in runs}
+    load_before = os.getloadavg()
     for pair in range(args.pairs):
         order = list(runs) if pair % 2 == 0 else list(reversed(runs))
         for name in order:
             results[name].append(measure(runs[name]))
-    print("%d files, %d pairs, %d cores" % (len(files), args.pairs, len(os.sched_getaffinity(0))))
-    base_time = statistics.median(r[0] for r in results["glslangValidator"])
-    base_mem = statistics.median(r[1] for r in results["glslangValidator"])
+    load_after = os.getloadavg()
+    print("%d files, %d pairs, %d cores, load average %.2f %.2f %.2f before, %.2f %.2f %.2f after"
+          % ((len(files), args.pairs, len(os.sched_getaffinity(0))) + load_before + load_after))
+    base = [statistics.median(r[i] for r in results["glslangValidator"]) for i in range(3)]
     for name, rows in results.items():
-        wall = statistics.median(r[0] for r in rows)
-        peak = statistics.median(r[1] for r in rows)
-        codes = sorted(set(r[2] for r in rows))
-        print("%-32s median %.3f s (%.2fx glslangValidator's time)  peak %.1f MB (%.2fx)  exit %s"
-              % (name, wall, wall / base_time, peak, peak / base_mem, codes))
+        wall, peak, cpu = (statistics.median(r[i] for r in rows) for i in range(3))
+        codes = sorted(set(r[3] for r in rows))
+        print("%-32s median %.3f s (%.2fx glslangValidator's time)  CPU %.2f s (%.2fx)  peak %.1f MB (%.2fx)  exit %s"
+              % (name, wall, wall / base[0], cpu, cpu / base[2], peak, peak / base[1], codes))
 
 
 if __name__ == "__main__":
