@@ -11,7 +11,7 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # The reference models each IEEE operation of the shaders it checks: a fused multiply-add rounds
 # once where the equations round twice. GCC contracts by default in C++, and the batch loops are
-# also compiled for x86-64-v4, which has FMA (reference/batch.h).
+# also compiled for x86-64-v4, which has FMA (fastpath/batch.h).
 add_compile_options(-ffp-contract=off)
 
 option(SHADECHECK_WERROR "Treat warnings as errors (the project's CI turns it on)" OFF)
@@ -23,6 +23,7 @@ include(cmake/Warnings.cmake)
 include(cmake/Optimise.cmake)
 
 add_subdirectory(report)
+add_subdirectory(fastpath)
 add_subdirectory(isolation)
 add_subdirectory(scene)
 add_subdirectory(validator)

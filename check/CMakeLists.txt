@@ -24,7 +24,7 @@ add_library(shadecheck_check
   report_junit.cpp
 )
 target_include_directories(shadecheck_check PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(shadecheck_check PUBLIC shadecheck_runner shadecheck_reference shadecheck_scene
+target_link_libraries(shadecheck_check PUBLIC shadecheck_runner shadecheck_reference shadecheck_fastpath shadecheck_scene
                       shadecheck_validator shadecheck_report shadecheck_isolation fmt::fmt glm::glm Threads::Threads)
 shadecheck_target_warnings(shadecheck_check)
 # The pass's comparison (see reference/CMakeLists.txt).

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "fastpath/thread_team.h"
 #include "reference/evaluate.h"
 #include "reference/frame_reference.h"
-#include "reference/thread_team.h"
 #include "reference/tolerance.h"
 #include "runner/draw_request.h"
 
@@ -99,7 +99,7 @@ struct PassShare;  // compare_pass.cpp: one thread's figures and row buffers
 // frame, so that a frame costs its arithmetic and not their allocation and first touch.
 class PixelPass {
  public:
-  explicit PixelPass(unsigned threads = reference::ThreadTeam::cores());
+  explicit PixelPass(unsigned threads = fastpath::ThreadTeam::cores());
   ~PixelPass();
   PixelPass(const PixelPass&) = delete;
   PixelPass& operator=(const PixelPass&) = delete;
@@ -108,10 +108,10 @@ class PixelPass {
   // deferred that (reference::FrameSetup::defer_coverage).
   Comparison run(const runner::FrameResult& frame, reference::FrameReference& reference, const FrameImages& images);
   // Its threads, for the frame's set-up (reference::FrameSetup::team) between passes.
-  reference::ThreadTeam& team() { return team_; }
+  fastpath::ThreadTeam& team() { return team_; }
 
  private:
-  reference::ThreadTeam team_;
+  fastpath::ThreadTeam team_;
   std::vector<std::unique_ptr<detail::PassShare>> shares_;
   std::atomic<int> next_block_{0};                // the next block of rows a thread takes
   std::vector<std::array<double, 20>> block_sums_;  // compare_pass.cpp's BlockSums, per block

@@ -11,19 +11,19 @@
 
 #include "check/compare.h"
 #include "check/error_stats.h"
-#include "check/report_stores.h"
+#include "fastpath/streams.h"
 
 namespace shadecheck::check {
 
 namespace {
 
 using detail::StatsBuilder;
-using reference::Batch;
-using reference::BatchBits;
-using reference::BatchFloat;
-using reference::BatchInts;
-using reference::Floats16;
-using reference::kBatch;
+using fastpath::Batch;
+using fastpath::BatchBits;
+using fastpath::BatchFloat;
+using fastpath::BatchInts;
+using fastpath::Floats16;
+using fastpath::kBatch;
 using reference::RowAnswers;
 
 // Rows go to threads in blocks of this many, each thread taking the next block not yet taken:
@@ -136,20 +136,20 @@ void judge_one(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t 
   const bool drawn = backend[3] != kCoverageSentinelAlpha;
   if (!a.covered()[x]) {
     if (row.bound) row.bound[x] = glm::dvec4(0.0);
-    if (row.rgba) detail::stream_pixel(row.rgba + 4 * x, clear.r, clear.g, clear.b, clear.a);
+    if (row.rgba) fastpath::stream_pixel(row.rgba + 4 * x, clear.r, clear.g, clear.b, clear.a);
     float error = 0.0F;
     if (drawn) {
       ++s.mismatches;
       s.mismatched.push_back(index);
       error = std::numeric_limits<float>::infinity();  // the heatmap's coverage colour
     }
-    if (row.error) detail::stream_float(row.error + x, error);
+    if (row.error) fastpath::stream_float(row.error + x, error);
     return;
   }
   const glm::dvec4 bound(a.bound(0)[x], a.bound(1)[x], a.bound(2)[x], a.bound(3)[x]);
   if (row.bound) row.bound[x] = bound;
   if (row.rgba)
-    detail::stream_pixel(row.rgba + 4 * x, static_cast<float>(a.exact(0)[x]), static_cast<float>(a.exact(1)[x]),
+    fastpath::stream_pixel(row.rgba + 4 * x, static_cast<float>(a.exact(0)[x]), static_cast<float>(a.exact(1)[x]),
                          static_cast<float>(a.exact(2)[x]), static_cast<float>(a.exact(3)[x]));
   // The bounds' figures cover what the reference draws, as tolerance() does.
   for (int c = 0; c < 4; ++c)  // glm::max's (m < b) ? b : m, without its calls
@@ -165,15 +165,15 @@ void judge_one(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t 
     for (std::size_t c = 0; c < 3; ++c)
       error = std::max(error, static_cast<float>(std::fabs(backend[c] - a.exact(c)[x])));
   }
-  if (row.error) detail::stream_float(row.error + x, error);
+  if (row.error) fastpath::stream_float(row.error + x, error);
 }
 
-// The batched pass, once per instruction set (reference/batch.h).
+// The batched pass, once per instruction set (fastpath/batch.h).
 #define SHADECHECK_BATCH_KERNEL "check/judge_batch.inc"
-#include "reference/batch_copies.inc"
+#include "fastpath/batch_copies.inc"
 
 void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const RowPointers& row, const glm::vec4& clear) {
-  if (reference::has_x86_64_v4()) x86_64_v4::judge_row(s, a, y, first, row, clear);
+  if (fastpath::has_x86_64_v4()) x86_64_v4::judge_row(s, a, y, first, row, clear);
   else baseline::judge_row(s, a, y, first, row, clear);
 }
 
@@ -223,7 +223,7 @@ struct Pass {
       }
       take_sums(share, sums[static_cast<std::size_t>(block)]);
     }
-    detail::finish_streams();  // the report's images, before the share ends
+    fastpath::finish_streams();  // the report's images, before the share ends
     // The batches' lanes and counts into the figures (their sums are the blocks').
     for (StatsBuilder* b : {&share.vs_exact, &share.vs_model, &share.model_exact}) {
       b->flush_lanes();

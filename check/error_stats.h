@@ -11,7 +11,7 @@
 #include <memory>
 
 #include "check/compare.h"
-#include "reference/batch.h"
+#include "fastpath/batch.h"
 
 namespace shadecheck::check::detail {
 
@@ -61,8 +61,8 @@ class StatsBuilder {
   // What the batched pass (check/judge_batch.inc) gathers in lanes until flush_lanes(): per
   // channel the sum and the maximum of the errors, and the largest error in ULPs.
   struct Lanes {
-    reference::Batch sum[4]{}, max[4]{};  // C arrays: see reference/batch.h
-    reference::Batch max_ulp{};
+    fastpath::Batch sum[4]{}, max[4]{};  // C arrays: see fastpath/batch.h
+    fastpath::Batch max_ulp{};
   };
   Lanes& lanes() { return lanes_; }
   // A channel's histogram row (detailed builders), for the batched pass's counts; kColoursAlike
@@ -78,10 +78,10 @@ class StatsBuilder {
   // increment would wait for the store of the batch's bins, and for the increment before at the
   // same address.
   std::int32_t* pending_bins(std::size_t channel) {
-    if (pending_count_[channel] + reference::kBatch > kPending) count_pending(channel);
+    if (pending_count_[channel] + fastpath::kBatch > kPending) count_pending(channel);
     return pending_[channel].data() + pending_count_[channel];
   }
-  void add_pending(std::size_t channel) { pending_count_[channel] += reference::kBatch; }
+  void add_pending(std::size_t channel) { pending_count_[channel] += fastpath::kBatch; }
   // end_value() for `values` values at once, each with all four channels added: `beyond` of
   // them beyond their bound, `unbounded` with a channel that has none.
   void count_values(std::size_t values, std::size_t beyond, std::size_t unbounded) {
@@ -95,8 +95,8 @@ class StatsBuilder {
   // its means do not depend on which thread judged which block.
   double take_sum(std::size_t c) {
     double total = sum_[c];
-    for (int i = 0; i < reference::kBatch; ++i) total += lanes_.sum[c][i];
-    lanes_.sum[c] = reference::Batch{};
+    for (int i = 0; i < fastpath::kBatch; ++i) total += lanes_.sum[c][i];
+    lanes_.sum[c] = fastpath::Batch{};
     sum_[c] = 0.0;
     return total;
   }
@@ -104,12 +104,12 @@ class StatsBuilder {
   // Folds what the lanes gathered into the figures (before merge() or finish()).
   void flush_lanes() {
     for (std::size_t c = 0; c < 4; ++c) {
-      for (int i = 0; i < reference::kBatch; ++i) {
+      for (int i = 0; i < fastpath::kBatch; ++i) {
         sum_[c] += lanes_.sum[c][i];
         stats_.max_abs[c] = std::max(stats_.max_abs[c], lanes_.max[c][i]);
       }
     }
-    for (int i = 0; i < reference::kBatch; ++i) stats_.max_ulp = std::max(stats_.max_ulp, lanes_.max_ulp[i]);
+    for (int i = 0; i < fastpath::kBatch; ++i) stats_.max_ulp = std::max(stats_.max_ulp, lanes_.max_ulp[i]);
     lanes_ = Lanes{};
     for (std::size_t c = 0; c < kRows; ++c) count_pending(c);
     if (colours_alike_) {

@@ -1,6 +1,6 @@
 // The one-pass comparison's figures for eight pixels at a time (compare_pass.cpp's judge_one(),
 // lane by lane), included by compare_pass.cpp once per instruction set, after batch_ops.inc
-// (see reference/batch.h).
+// (see fastpath/batch.h).
 // NOLINTBEGIN(misc-definitions-in-headers)
 
 // StatsBuilder::add_as<Detailed, true>() for one channel of eight values, a value per lane: sums
@@ -89,7 +89,7 @@ SHADECHECK_BATCH_INLINE bool same_bits(const Batch& a, const Batch& b) {
 
 
 // The report's eight RGBA pixels from four channels, rgba[4 i + c] = channel[c][i], each stored
-// around the caches (report_stores.h): `rgba` is 16-byte aligned.
+// around the caches (fastpath/streams.h): `rgba` is 16-byte aligned.
 SHADECHECK_BATCH_INLINE void stream_rgba(float* rgba, const BatchFloat* channel) {
   const Floats16 rg = __builtin_shufflevector(channel[0], channel[1], 0, 8, 1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15);
   const Floats16 ba = __builtin_shufflevector(channel[2], channel[3], 0, 8, 1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15);
@@ -99,7 +99,7 @@ SHADECHECK_BATCH_INLINE void stream_rgba(float* rgba, const BatchFloat* channel)
     for (int p = 0; p < 4; ++p) {
       __m128 pixel;
       std::memcpy(&pixel, reinterpret_cast<const float*>(&half[h]) + 4 * p, sizeof pixel);
-      detail::stream_pixel(rgba + 16 * h + 4 * p, pixel);
+      fastpath::stream_pixel(rgba + 16 * h + 4 * p, pixel);
     }
 }
 
@@ -213,7 +213,7 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
   if (row.error) {
     float lanes[kBatch];
     std::memcpy(lanes, &error, sizeof lanes);
-    detail::stream_floats(row.error + x, lanes, kBatch);
+    fastpath::stream_floats(row.error + x, lanes, kBatch);
   }
 }
 
@@ -224,20 +224,20 @@ SHADECHECK_BATCH_INLINE void stream_clear(float* rgba, std::size_t pixels, const
   std::size_t px = 0;
 #if SHADECHECK_BATCH_AVX512
   for (; px < pixels && (reinterpret_cast<std::uintptr_t>(rgba + 4 * px) & 63) != 0; ++px)
-    detail::stream_pixel(rgba + 4 * px, c);
+    fastpath::stream_pixel(rgba + 4 * px, c);
   const __m512 line = _mm512_maskz_broadcast_f32x4(0xFFFF, c);  // (the unmasked one trips -Wmaybe-uninitialized in GCC 12)
   for (; px + 4 <= pixels; px += 4) _mm512_stream_ps(rgba + 4 * px, line);
 #endif
-  for (; px < pixels; ++px) detail::stream_pixel(rgba + 4 * px, c);
+  for (; px < pixels; ++px) fastpath::stream_pixel(rgba + 4 * px, c);
 }
 SHADECHECK_BATCH_INLINE void stream_zeros(float* to, std::size_t n) {
   std::size_t i = 0;
 #if SHADECHECK_BATCH_AVX512
-  for (; i < n && (reinterpret_cast<std::uintptr_t>(to + i) & 63) != 0; ++i) detail::stream_float(to + i, 0.0F);
+  for (; i < n && (reinterpret_cast<std::uintptr_t>(to + i) & 63) != 0; ++i) fastpath::stream_float(to + i, 0.0F);
   const __m512 zeros = _mm512_setzero_ps();
   for (; i + 16 <= n; i += 16) _mm512_stream_ps(to + i, zeros);
 #endif
-  detail::stream_fill(to + i, n - i, 0.0F);
+  fastpath::stream_fill(to + i, n - i, 0.0F);
 }
 
 // Row y's pixel states: kCovered where the reference covers the pixel, kDrawn where the backend

@@ -70,7 +70,8 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   buffers.frame.prepare(s, plan.request.mesh, host, setup);
   run.reference_setup_ms = ms_since(start);
   const auto pass_start = std::chrono::steady_clock::now();
-  // The pass's threads are kept for the next frame, and ended before any fork (thread_team.h).
+  // The pass's threads are kept for the next frame, and ended before any fork
+  // (fastpath/thread_team.h).
   std::vector<std::size_t> beyond, mismatched;
   const FrameImages images{buffers.keep_bounds ? &buffers.bounds : nullptr,
                            buffers.keep_images ? &run.reference_rgba : nullptr,

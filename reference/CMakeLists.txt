@@ -2,7 +2,6 @@
 # evaluation, tolerances). No GL header and no shader text: it evaluates the scene's model.
 add_library(shadecheck_reference
   analytic_sphere.cpp
-  batch.cpp
   clip.cpp
   coverage_band.cpp
   evaluate.cpp
@@ -11,11 +10,12 @@ add_library(shadecheck_reference
   lighting.cpp
   propagation.cpp
   rasterizer.cpp
-  thread_team.cpp
   tolerance.cpp
 )
 target_include_directories(shadecheck_reference PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(shadecheck_reference PUBLIC shadecheck_scene shadecheck_report glm::glm fmt::fmt)
+# The fast path's machinery (fastpath/) sits below: the batch kernels here are compiled with its
+# lanes and copies per instruction set, and FrameSetup::team is one of its thread teams.
+target_link_libraries(shadecheck_reference PUBLIC shadecheck_fastpath shadecheck_scene shadecheck_report glm::glm fmt::fmt)
 shadecheck_target_warnings(shadecheck_reference)
 # The frame pass's kernels live here and in shadecheck_check: -O3 (its inlining and unrolling of
 # the batch code) takes 6-12% off a frame's reference and comparison against -O2 in check_bench's

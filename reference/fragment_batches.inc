@@ -2,5 +2,6 @@
 // batch_copies.inc.
 // A run's last batch is stored whole (RowAnswers::kPadding).
 static_assert(RowAnswers::kPadding >= kBatch);
+#include "reference/half_batch.inc"
 #include "reference/per_vertex_batch.inc"
 #include "reference/per_fragment_batch.inc"

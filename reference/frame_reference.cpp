@@ -10,7 +10,8 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include "reference/batch.h"
+#include "fastpath/batch.h"
+#include "fastpath/thread_team.h"
 #include "reference/propagation.h"
 #include "reference/stage_inputs.h"
 #include "reference/stages.h"
@@ -100,16 +101,16 @@ struct FragmentVertices {
   ColourSharing sharing = ColourSharing::None;  // VertexColours::sharing
 };
 
-// The batched fragments, once per instruction set (batch.h).
+// The batched fragments, once per instruction set (fastpath/batch.h).
 #define SHADECHECK_BATCH_KERNEL "reference/fragment_batches.inc"
-#include "reference/batch_copies.inc"
+#include "fastpath/batch_copies.inc"
 
 // A run of fragments of one triangle, x in [x0, x1) of row y, for a program whose fragment stage
 // passes v_Color through: ModelStages::row's per-fragment arithmetic, eight fragments at a time.
 void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours& colours, ColourRounding rounding,
                     const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
                     int x0, int x1, RowAnswers& out) {
-  if (has_x86_64_v4()) x86_64_v4::per_vertex_run(weights, colours, rounding, bounds, bounded, y, x0, x1, out);
+  if (fastpath::has_x86_64_v4()) x86_64_v4::per_vertex_run(weights, colours, rounding, bounds, bounded, y, x0, x1, out);
   else baseline::per_vertex_run(weights, colours, rounding, bounds, bounded, y, x0, x1, out);
 }
 
@@ -117,7 +118,7 @@ void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours&
 void per_fragment_run(const PerFragmentProgram& p, const detail::TriangleWeights& weights, const FragmentVertices& v,
                       const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
                       int x0, int x1, RowAnswers& out) {
-  if (has_x86_64_v4()) x86_64_v4::per_fragment_run(p, weights, v, bounds, bounded, y, x0, x1, out);
+  if (fastpath::has_x86_64_v4()) x86_64_v4::per_fragment_run(p, weights, v, bounds, bounded, y, x0, x1, out);
   else baseline::per_fragment_run(p, weights, v, bounds, bounded, y, x0, x1, out);
 }
 

@@ -23,8 +23,11 @@
 
 #include "reference/coverage_band.h"
 #include "reference/evaluate.h"
-#include "reference/thread_team.h"
 #include "reference/tolerance.h"
+
+namespace shadecheck::fastpath {
+class ThreadTeam;
+}
 
 namespace shadecheck::reference {
 
@@ -79,7 +82,7 @@ struct FrameSetup {
   bool defer_coverage = false;
   // Threads prepare() may share its work with: the bounds' propagation on a second while this
   // one does the rest. None: all of it on this thread.
-  ThreadTeam* team = nullptr;
+  fastpath::ThreadTeam* team = nullptr;
 };
 
 class FrameReference {

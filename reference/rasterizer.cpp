@@ -8,7 +8,8 @@
 
 #include <fmt/format.h>
 
-#include "reference/batch.h"
+#include "fastpath/batch.h"
+#include "fastpath/thread_team.h"
 #include "reference/clip.h"
 #include "reference/coverage_band.h"
 
@@ -139,9 +140,9 @@ void test_fragment(const HitPlanes::At& row, std::size_t x, double z, const Dept
   row.set(x, h);
 }
 
-// The batched depth test, once per instruction set (batch.h).
+// The batched depth test, once per instruction set (fastpath/batch.h).
 #define SHADECHECK_BATCH_KERNEL "reference/depth_batch.inc"
-#include "reference/batch_copies.inc"
+#include "fastpath/batch_copies.inc"
 
 }  // namespace
 
@@ -309,7 +310,7 @@ void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const
   add_triangles(clip_positions, indices, clip_errors);
   // The rows shared among the threads: blocks of kRowsPerShare, round robin.
   constexpr int kRowsPerShare = 16;
-  ThreadTeam team(threads);
+  fastpath::ThreadTeam team(threads);
   const unsigned shares = team.size();
   team.run(shares, [this, shares](unsigned share) {
     for (int y = static_cast<int>(share) * kRowsPerShare; y < options_.height;
@@ -527,7 +528,7 @@ void Rasterizer::span(std::uint32_t index, int y, int x_begin, int x_end) {
   plane.y = y;
   const HitPlanes::At row = hits_.at(static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width));
   if (options_.batched_depth) {
-    if (has_x86_64_v4()) x86_64_v4::depth_span(t, plane, row, x_begin, x_end, options_.width);
+    if (fastpath::has_x86_64_v4()) x86_64_v4::depth_span(t, plane, row, x_begin, x_end, options_.width);
     else baseline::depth_span(t, plane, row, x_begin, x_end, options_.width);
     return;
   }

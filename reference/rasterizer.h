@@ -47,7 +47,6 @@
 
 #include <glm/glm.hpp>
 
-#include "reference/thread_team.h"
 #include "scene/scene.h"
 
 namespace shadecheck::reference {

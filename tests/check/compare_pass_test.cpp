@@ -10,7 +10,7 @@
 
 #include "../reference/chapter_scenes.h"
 #include "check/compare.h"
-#include "reference/batch.h"
+#include "fastpath/batch.h"
 #include "reference/frame_reference.h"
 #include "reference/tolerance.h"
 
@@ -120,7 +120,7 @@ void check_scene(const ChapterScene& c, const Models& m, unsigned threads, bool 
   // Twice, as frame after frame: the second must not see the first's leftovers. The first is
   // covered whole by prepare(), the second (the one judged below) by the pass, block by block,
   // with its set-up shared between two threads where the pass has more than one.
-  reference::ThreadTeam team(2);
+  fastpath::ThreadTeam team(2);
   Comparison after;
   for (int repeat = 0; repeat < 2; ++repeat) {
     setup.defer_coverage = repeat == 1;
@@ -272,9 +272,9 @@ TEST(ComparePass, FiguresDoNotDependOnWhichThreadTookWhichBlock) {
 // The batches' baseline copy (four SSE2 pairs), which machines without AVX-512 run: the same
 // figures. (On such a machine both tests run it.)
 TEST(ComparePass, SameFiguresWithTheBaselineBatches) {
-  reference::use_baseline_batches(true);
+  fastpath::use_baseline_batches(true);
   check_chapter_scenes();
-  reference::use_baseline_batches(false);
+  fastpath::use_baseline_batches(false);
 }
 
 }  // namespace

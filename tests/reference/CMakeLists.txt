@@ -4,7 +4,6 @@ shadecheck_add_unit_test(reference_tests
     half_round_test.cpp
     lighting_test.cpp
     rasterizer_test.cpp
-    thread_team_test.cpp
     clip_test.cpp
     evaluate_test.cpp
     tolerance_test.cpp

@@ -1,5 +1,6 @@
-// half_round_test.cpp's kernel on batches: batch_ops.inc's round_half of floats over an array,
-// eight lanes at a time, in each copy (reference/batch_copies.inc). n is a multiple of eight.
+// half_round_test.cpp's kernel on batches: half_batch.inc's round_half of floats over an array,
+// eight lanes at a time, in each copy (fastpath/batch_copies.inc). n is a multiple of eight.
+#include "reference/half_batch.inc"
 // NOLINTBEGIN(misc-definitions-in-headers)
 void round_floats(const float* in, float* out, std::size_t n) {
   for (std::size_t i = 0; i < n; i += kBatch) {

@@ -10,14 +10,14 @@
 #include <random>
 #include <vector>
 
-#include "reference/batch.h"
+#include "fastpath/batch.h"
 #include "reference/precision.h"
 
 namespace shadecheck::reference {
 namespace {
 
 #define SHADECHECK_BATCH_KERNEL "tests/reference/half_lanes_kernel.inc"
-#include "reference/batch_copies.inc"
+#include "fastpath/batch_copies.inc"
 
 // binary16 with subnormals flushed, as precision.h states it: 11 significant bits at x's own
 // exponent, ties to even, then the range.
@@ -88,7 +88,7 @@ std::vector<float> floats_to_round() {
                   65520.0F, std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN(),
                   std::numeric_limits<float>::denorm_min()})
     in.push_back(x);
-  while (in.size() % kBatch != 0) in.push_back(1.0F);
+  while (in.size() % fastpath::kBatch != 0) in.push_back(1.0F);
   return in;
 }
 
@@ -108,7 +108,7 @@ void expect_rounds_as_half(void (*round_floats)(const float*, float*, std::size_
 TEST(HalfRound, FloatBatchesRoundAsHalfInTheBaselineCopy) { expect_rounds_as_half(baseline::round_floats); }
 
 TEST(HalfRound, FloatBatchesRoundAsHalfInTheX8664V4Copy) {
-  if (!has_x86_64_v4()) GTEST_SKIP() << "the CPU lacks x86-64-v4 (or the build is under AddressSanitizer)";
+  if (!fastpath::has_x86_64_v4()) GTEST_SKIP() << "the CPU lacks x86-64-v4 (or the build is under AddressSanitizer)";
   expect_rounds_as_half(x86_64_v4::round_floats);
 }
 
@@ -130,12 +130,12 @@ std::vector<float> model_halves() {
     }
   halves.push_back(std::numeric_limits<float>::infinity());
   halves.push_back(-std::numeric_limits<float>::infinity());
-  while (halves.size() % kBatch != 0) halves.push_back(0.0F);
+  while (halves.size() % fastpath::kBatch != 0) halves.push_back(0.0F);
   return halves;
 }
 
 void (*round_floats_here())(const float*, float*, std::size_t) {
-  return has_x86_64_v4() ? x86_64_v4::round_floats : baseline::round_floats;
+  return fastpath::has_x86_64_v4() ? x86_64_v4::round_floats : baseline::round_floats;
 }
 
 TEST(HalfRound, FloatArithmeticThenRoundingIsHalfArithmetic) {

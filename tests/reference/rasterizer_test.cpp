@@ -9,7 +9,7 @@
 
 #include <glm/ext/matrix_clip_space.hpp>
 
-#include "reference/batch.h"
+#include "fastpath/batch.h"
 #include "reference/rasterizer.h"
 
 namespace shadecheck::reference {
@@ -440,10 +440,10 @@ TEST(ReferenceRasterizer, ThreadsSharingTheRowsAndBatchedDepthTestsGiveTheSameHi
       SCOPED_TRACE(std::to_string(threads) + " threads, rule " + std::to_string(static_cast<int>(rule)) +
                    ", format " + std::to_string(static_cast<int>(format)) +
                    (baseline ? ", baseline copy" : ""));
-      use_baseline_batches(baseline);
+      fastpath::use_baseline_batches(baseline);
       Rasterizer many(o);
       many.draw(clip, indices, threads);
-      use_baseline_batches(false);
+      fastpath::use_baseline_batches(false);
       ASSERT_EQ(many.triangles().size(), one.triangles().size());
       int rivals = 0;
       for (int y = 0; y < size; ++y)

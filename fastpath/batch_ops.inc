@@ -2,6 +2,14 @@
 // the file that uses them; no include guard, no includes (the includer has batch.h's).
 // NOLINTBEGIN(misc-definitions-in-headers)
 
+// The kernels name the lane types as their own: each copy's namespace sees them unqualified.
+using ::shadecheck::fastpath::Batch;
+using ::shadecheck::fastpath::BatchBits;
+using ::shadecheck::fastpath::BatchFloat;
+using ::shadecheck::fastpath::BatchInts;
+using ::shadecheck::fastpath::Floats16;
+using ::shadecheck::fastpath::kBatch;
+
 SHADECHECK_BATCH_INLINE Batch load_batch(const double* from) {
   Batch b;
   std::memcpy(&b, from, sizeof b);
@@ -87,44 +95,6 @@ SHADECHECK_BATCH_INLINE void store_quads(double* out, const Batch* channel) {
   store_batch(out + 8, q1);
   store_batch(out + 16, q2);
   store_batch(out + 24, q3);
-}
-
-// Half::round lane by lane (precision.h: the same bit operations, NaN kept).
-SHADECHECK_BATCH_INLINE Batch round_half(const Batch& x) {
-  constexpr int kDrop = 52 - 10;
-  constexpr std::int64_t kMask = (std::int64_t{1} << kDrop) - 1;
-  constexpr std::int64_t kHalfway = std::int64_t{1} << (kDrop - 1);
-  const BatchBits bits = std::bit_cast<BatchBits>(x);
-  const BatchBits odd = (bits >> kDrop) & 1;
-  // Unsigned addition: a negative double's bits are a negative int64, and the carry must still
-  // run into the exponent as Half::round's uint64 addition does (two's complement wraps alike).
-  using U = std::uint64_t __attribute__((vector_size(64), aligned(8)));
-  const U sum = std::bit_cast<U>(bits) + static_cast<std::uint64_t>(kHalfway - 1) + std::bit_cast<U>(odd);
-  Batch r = std::bit_cast<Batch>(std::bit_cast<BatchBits>(sum) & ~kMask);
-  const Batch a = abs(r);
-  const Batch sign = std::bit_cast<Batch>(bits & std::numeric_limits<std::int64_t>::min());
-  const Batch inf = std::bit_cast<Batch>(std::bit_cast<BatchBits>(splat(std::numeric_limits<double>::infinity())) |
-                                         std::bit_cast<BatchBits>(sign));
-  r = a > 65504.0 ? inf : r;
-  r = a < 0x1p-14 ? sign : r;  // copysign(0, x)
-  return select(is_nan(x), x, r);
-}
-// The same rounding of floats, each result a float (every binary16 is one). In the x86-64-v4
-// copy F16C's conversion rounds: to nearest even, as Half::round, overflowing alike (at 65520),
-// but to binary16's subnormals below 2^-14 where the model flushes. So the flush is a test of
-// its own, on the float: below 2^-14 - 2^-26 it rounds (at 11 bits) below 2^-14; at or above,
-// to 2^-14 or more, which F16C also gives. A NaN stays NaN (quiet).
-SHADECHECK_BATCH_INLINE BatchFloat round_half(const BatchFloat& x) {
-#if SHADECHECK_BATCH_AVX512
-  const __m256 converted =
-      _mm256_cvtph_ps(_mm256_cvtps_ph(std::bit_cast<__m256>(x), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
-  const BatchInts bits = std::bit_cast<BatchInts>(x);
-  const BatchFloat magnitude = std::bit_cast<BatchFloat>(bits & std::numeric_limits<std::int32_t>::max());
-  const BatchFloat sign = std::bit_cast<BatchFloat>(bits & std::numeric_limits<std::int32_t>::min());
-  return magnitude < 0x1.ffep-15F ? sign : std::bit_cast<BatchFloat>(converted);  // copysign(0, x)
-#else
-  return to_floats(round_half(to_doubles(x)));
-#endif
 }
 
 // NOLINTEND(misc-definitions-in-headers)

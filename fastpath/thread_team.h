@@ -27,7 +27,7 @@
 #include <thread>
 #include <vector>
 
-namespace shadecheck::reference {
+namespace shadecheck::fastpath {
 
 class ThreadTeam {
  public:
@@ -69,4 +69,4 @@ class ThreadTeam {
   bool ending_ = false;
 };
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::fastpath

@@ -1,4 +1,4 @@
-#include "reference/thread_team.h"
+#include "fastpath/thread_team.h"
 
 #include <immintrin.h>
 #include <pthread.h>
@@ -9,7 +9,7 @@
 #include <mutex>
 #include <system_error>
 
-namespace shadecheck::reference {
+namespace shadecheck::fastpath {
 
 namespace {
 
@@ -153,4 +153,4 @@ void ThreadTeam::run_shares(unsigned shares, Call call, void* job) {
     wait_for_change(remaining_, left);
 }
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::fastpath

@@ -11,9 +11,9 @@
 #include <thread>
 #include <vector>
 
-#include "reference/thread_team.h"
+#include "fastpath/thread_team.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::fastpath {
 namespace {
 
 std::size_t threads_of_this_process() {
@@ -78,4 +78,4 @@ TEST(ThreadTeam, AForkFindsNoTeamThreadAndBothSidesGoOn) {
 }
 
 }  // namespace
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::fastpath

@@ -1,8 +1,8 @@
-#include "reference/batch.h"
+#include "fastpath/batch.h"
 
 #include <atomic>
 
-namespace shadecheck::reference {
+namespace shadecheck::fastpath {
 
 namespace {
 std::atomic<bool> baseline_only{false};
@@ -21,4 +21,4 @@ bool has_x86_64_v4() {
 
 void use_baseline_batches(bool baseline) { baseline_only.store(baseline, std::memory_order_relaxed); }
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::fastpath

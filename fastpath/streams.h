@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <new>
 
-namespace shadecheck::check::detail {
+namespace shadecheck::fastpath {
 
 // A std::vector<float>'s storage comes from operator new, aligned to this: every RGBA pixel of
 // the image starts 16 bytes apart from there.
@@ -45,4 +45,4 @@ inline void stream_fill(float* to, std::size_t n, float value) {
 // Makes this thread's non-temporal stores visible before what follows (the end of its share).
 inline void finish_streams() { _mm_sfence(); }
 
-}  // namespace shadecheck::check::detail
+}  // namespace shadecheck::fastpath

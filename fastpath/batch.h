@@ -26,7 +26,7 @@
 
 #define SHADECHECK_BATCH_INLINE [[gnu::always_inline]] inline
 
-namespace shadecheck::reference {
+namespace shadecheck::fastpath {
 
 // The alignment of the lane types (kept in C arrays, as a template argument drops it): a vector
 // type's natural alignment depends on the instruction set a function is compiled for, and both
@@ -44,4 +44,4 @@ using Floats16 = float __attribute__((vector_size(64), aligned(4)));
 bool has_x86_64_v4();
 void use_baseline_batches(bool baseline);
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::fastpath
