@@ -4,6 +4,7 @@ add_library(shadecheck_check
   read_program.cpp
   compare.cpp
   compare_pass.cpp
+  frame_path.cpp
   verdict.cpp
   judge_frame.cpp
   coverage_diagnosis.cpp

@@ -67,6 +67,12 @@ struct Comparison {
 // image even where a shader draws the clear colour (unlit faces are black on black).
 inline constexpr float kCoverageSentinelAlpha = -1.0F;
 
+// The order the means' sums are formed in, by PixelPass and by compare_images() alike, so that
+// the two give the same bits: per block of kSumBlockRows rows, each run of pixels covered in both
+// images in batches of kSumLanes from its start (compare.cpp says how the sums run).
+inline constexpr int kSumBlockRows = 8;
+inline constexpr std::size_t kSumLanes = 8;
+
 // `vertex_bounds` (one per mesh vertex) judge the captured vertex outputs; without them those
 // are measured but not judged.
 Comparison compare_frame(const runner::FrameResult& frame, const reference::ReferenceImage& exact,
@@ -83,6 +89,12 @@ struct FrameImages {
   std::vector<std::size_t>* beyond = nullptr;  // the pixels (y * width + x) beyond their bound, ascending
   std::vector<std::size_t>* mismatched = nullptr;  // the pixels covered in one image only, ascending
 };
+
+// compare_frame()'s pixels, and what PixelPass::run() leaves in `images` besides (the bound image
+// aside, which is `bounds`), from the whole images: the plain path (check/frame_path.h).
+Comparison compare_images(const runner::FrameResult& frame, const reference::ReferenceImage& exact,
+                          const reference::ReferenceImage& model, const reference::ToleranceImage& bounds,
+                          const FrameImages& images);
 
 namespace detail {
 struct PassShare;  // compare_pass.cpp: one thread's figures and row buffers

@@ -29,8 +29,10 @@ using reference::RowAnswers;
 // Rows go to threads in blocks of this many, each thread taking the next block not yet taken:
 // the drawn part of a frame is a band in the middle, which halves would split unevenly, and a
 // thread that wakes late (a millisecond, on a virtual machine whose other core was idle) finds
-// the blocks left, not half of the frame waiting for it.
-constexpr int kRowsPerBlock = 8;
+// the blocks left, not half of the frame waiting for it. The blocks, and the batches, are the
+// order the means' sums are formed in, which the plain path follows (compare.h).
+constexpr int kRowsPerBlock = kSumBlockRows;
+static_assert(static_cast<std::size_t>(kBatch) == kSumLanes);
 
 // A block's sums of errors (vs exact, vs the model, the model vs exact) and of signed errors, per
 // channel: added in block order at the end, so the means do not depend on which thread took

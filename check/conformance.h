@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "check/compare.h"
+#include "check/frame_path.h"
 #include "check/plan.h"
 #include "check/port_compare.h"
 #include "check/shard.h"
@@ -49,6 +50,9 @@ struct CheckOptions {
   // `--strict`: a run whose fidelity is suspicious (check/fidelity.h) fails (fail-fidelity)
   // instead of passing with the finding.
   bool strict = false;
+  // `--plain`: each frame judged by the plain path alone (check/frame_path.h), the same figures
+  // at the cost of whole images.
+  bool plain = false;
 };
 
 // One program on one backend.
@@ -104,6 +108,9 @@ struct ReferenceBuffers {
   bool keep_bounds = false;
   // The report's images in the ProgramRun (backend_rgba, reference_rgba, error).
   bool keep_images = true;
+  // Judge with the plain path (CheckOptions::plain), made on the first frame it judges.
+  bool plain = false;
+  std::optional<PlainPath> plain_path;
 };
 
 // What the reference makes of one frame the backend drew (no processes; tests call it with

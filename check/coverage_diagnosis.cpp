@@ -44,7 +44,7 @@ std::string places(const std::vector<std::size_t>& pixels, std::size_t width) {
 
 }  // namespace
 
-std::string describe_coverage(const runner::FrameResult& frame, const reference::FrameReference& reference,
+std::string describe_coverage(const runner::FrameResult& frame, const FramePath& reference,
                               const std::vector<std::size_t>& mismatched) {
   const int width = reference.width(), height = reference.height();
   const auto w = static_cast<std::size_t>(width);

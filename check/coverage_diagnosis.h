@@ -6,14 +6,14 @@
 #include <string>
 #include <vector>
 
-#include "reference/frame_reference.h"
+#include "check/frame_path.h"
 #include "runner/draw_request.h"
 
 namespace shadecheck::check {
 
 // `mismatched`: the pixels (y * width + x) covered in one image only, ascending, as the pass
 // left them for `reference`'s winners. The sentence ends without a full stop.
-std::string describe_coverage(const runner::FrameResult& frame, const reference::FrameReference& reference,
+std::string describe_coverage(const runner::FrameResult& frame, const FramePath& reference,
                               const std::vector<std::size_t>& mismatched);
 
 }  // namespace shadecheck::check

@@ -42,11 +42,25 @@ class StatsBuilder {
   // the flags at every channel).
   template <bool Detailed, bool Judged>
   void add_as(int channel, double observed, double exact, double bound) {
+    add_into<Detailed, Judged>(sum_[static_cast<std::size_t>(channel)], channel, observed, exact, bound);
+  }
+  // add() for a value the pass judges in a batch (check/judge_batch.inc), by code that judges one
+  // value at a time: its error is summed in lane `lane`, as the pass sums it, so that the sums
+  // are formed in the pass's order (compare_images()).
+  void add_in_lane(int channel, double observed, double exact, double bound, std::size_t lane) {
+    const auto c = static_cast<std::size_t>(channel);
+    double sum = lanes_.sum[c][lane];  // (a vector's lane is no object to refer to)
+    if (detailed_) judged_ ? add_into<true, true>(sum, channel, observed, exact, bound) : add_into<true, false>(sum, channel, observed, exact, bound);
+    else judged_ ? add_into<false, true>(sum, channel, observed, exact, bound) : add_into<false, false>(sum, channel, observed, exact, bound);
+    lanes_.sum[c][lane] = sum;
+  }
+  template <bool Detailed, bool Judged>
+  void add_into(double& sum, int channel, double observed, double exact, double bound) {
     // A NaN on either side is an infinite error (the difference of two equal infinities stays NaN).
     double err = std::fabs(observed - exact);
     if (std::isnan(err) && (std::isnan(observed) || std::isnan(exact))) err = std::numeric_limits<double>::infinity();
     const auto c = static_cast<std::size_t>(channel);
-    sum_[c] += err;
+    sum += err;
     ++n_[c];
     stats_.max_abs[c] = std::max(stats_.max_abs[c], err);
     if constexpr (Detailed) {

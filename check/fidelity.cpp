@@ -58,7 +58,7 @@ bool is_suspicious(std::size_t pixels_beyond_bound, std::size_t pixels_compared,
 }
 
 void judge_fidelity(const ProgramPlan& plan, const runner::FrameResult& frame, const reference::FrameSetup& setup,
-                    ProgramRun& run, ReferenceBuffers& buffers) {
+                    ProgramRun& run, FramePath& path) {
   run.fidelity.reset();
   if (run.judgement.verdict != Verdict::Pass) return;  // a failure is a finding already
   const auto start = std::chrono::steady_clock::now();
@@ -70,17 +70,16 @@ void judge_fidelity(const ProgramPlan& plan, const runner::FrameResult& frame, c
     f.own_pass = true;
     reference::FrameSetup own = setup;
     own.tolerance.fragment = {run.fragment_model, std::nullopt};
-    buffers.frame.prepare(plan.scene, plan.request.mesh, reference::host_matrices(plan.scene), own);
-    // The figures alone: the report's images and buffers.bounds stay the conformance pass's.
+    path.prepare(plan.scene, plan.request.mesh, reference::host_matrices(plan.scene), own);
+    // The figures alone: the report's images and the bound image stay the conformance pass's.
     std::vector<std::size_t> beyond, mismatched;
     const FrameImages figures{nullptr, nullptr, nullptr, &beyond, &mismatched};
     // The answers GL leaves the backend, as the conformance judgement takes them.
-    Comparison c = take_open_answers(frame, buffers.frame, buffers.pass, figures,
-                                     buffers.pass.run(frame, buffers.frame, figures));
+    Comparison c = take_open_answers(frame, path, figures, path.compare(frame, figures));
     take_figures(c, f);
     if (f.suspicious) {
       reference::ToleranceImage bounds;
-      buffers.pass.run(frame, buffers.frame, FrameImages{&bounds, nullptr, nullptr, nullptr});
+      path.compare(frame, FrameImages{&bounds, nullptr, nullptr, nullptr});
       reference::EvaluationOptions exact_options;
       exact_options.raster = setup.raster;
       f.diagnosis = diagnose(plan, frame, exact_options, bounds);

@@ -25,7 +25,7 @@
 #include <string>
 
 #include "check/conformance.h"
-#include "reference/frame_reference.h"
+#include "check/frame_path.h"
 
 namespace shadecheck::check {
 
@@ -37,10 +37,11 @@ inline constexpr double kSuspiciousFactor = 4.0;
 bool is_suspicious(std::size_t pixels_beyond_bound, std::size_t pixels_compared, double bound_factor);
 
 // Fills run.fidelity for a run whose judgement is a pass (any other run is left without one).
-// `setup` is the frame's conformance set-up; buffers.frame is prepared again when a pass of its
-// own is needed (buffers.bounds and the run's images are left as the conformance pass made them).
+// `setup` is the frame's conformance set-up; `path`, which judged it, is prepared again when a
+// pass of its own is needed (the run's images and the bound image are left as the conformance
+// judgement made them).
 void judge_fidelity(const ProgramPlan& plan, const runner::FrameResult& frame, const reference::FrameSetup& setup,
-                    ProgramRun& run, ReferenceBuffers& buffers);
+                    ProgramRun& run, FramePath& path);
 
 // One sentence on a suspicious run: how far outside the measured precision it is and what the
 // alternative models make of it. Empty for a run that is not suspicious.

@@ -56,7 +56,8 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
     run.error.resize(pixels);
   }
 
-  // Reference and comparison: one pass (reference/frame_reference.h, check/compare_pass.cpp).
+  // Reference and comparison: one pass (reference/frame_reference.h, check/compare_pass.cpp), or
+  // the plain path's images (check/frame_path.h).
   const auto start = std::chrono::steady_clock::now();
   reference::FrameSetup setup;
   setup.raster = backend_rasterizer(info, s);
@@ -66,8 +67,11 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   setup.tolerance.fragment = {run.fragment_model, declared_from(declared_fragment_precision)};
   setup.defer_coverage = true;  // the pass covers each block of rows as it comes to it
   setup.team = &buffers.pass.team();
+  FastPath fast(buffers.frame, buffers.pass);
+  if (buffers.plain && !buffers.plain_path) buffers.plain_path.emplace();
+  FramePath& path = buffers.plain ? static_cast<FramePath&>(*buffers.plain_path) : fast;
   const auto host = reference::host_matrices(s);
-  buffers.frame.prepare(s, plan.request.mesh, host, setup);
+  path.prepare(s, plan.request.mesh, host, setup);
   run.reference_setup_ms = ms_since(start);
   const auto pass_start = std::chrono::steady_clock::now();
   // The pass's threads are kept for the next frame, and ended before any fork
@@ -76,15 +80,15 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   const FrameImages images{buffers.keep_bounds ? &buffers.bounds : nullptr,
                            buffers.keep_images ? &run.reference_rgba : nullptr,
                            buffers.keep_images ? &run.error : nullptr, &beyond, &mismatched};
-  run.comparison = buffers.pass.run(frame, buffers.frame, images);
+  run.comparison = path.compare(frame, images);
   run.reference_pass_ms = ms_since(pass_start);
   // Where GL leaves the backend another answer (check/open_answers.h): finding the undecided
   // pixels is part of every frame's cost, judging them again only of a frame that would fail.
-  run.comparison = take_open_answers(frame, buffers.frame, buffers.pass, images, std::move(run.comparison));
+  run.comparison = take_open_answers(frame, path, images, std::move(run.comparison));
   run.reference_ms = ms_since(start);
   const auto compare_start = std::chrono::steady_clock::now();
-  compare_vertices(frame, buffers.frame.exact_vertices(), per_fragment, &buffers.frame.vertex_bounds(), run.comparison,
-                   &buffers.frame.position_bounds());
+  compare_vertices(frame, path.exact_vertices(), per_fragment, &path.vertex_bounds(), run.comparison,
+                   &path.position_bounds());
   run.compare_ms = ms_since(compare_start);
   const auto& c = run.comparison;
 
@@ -93,15 +97,15 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   if (c.coverage_mismatches > 0 || c.pixels.beyond_bound > 0) {
     if (!buffers.keep_bounds) {  // the same pass again for the bounds alone
       const FrameImages bounds_only{&buffers.bounds, nullptr, nullptr, nullptr};
-      buffers.pass.run(frame, buffers.frame, bounds_only);
+      path.compare(frame, bounds_only);
     }
     reference::EvaluationOptions exact_options;
     exact_options.raster = setup.raster;
     diagnosis = diagnose(plan, frame, exact_options, buffers.bounds);
   }
-  const std::string coverage = c.coverage_mismatches > 0 ? describe_coverage(frame, buffers.frame, mismatched) : "";
+  const std::string coverage = c.coverage_mismatches > 0 ? describe_coverage(frame, path, mismatched) : "";
   run.judgement = judge(run.comparison, diagnosis, plan.scene.nothing_drawn, coverage);
-  judge_fidelity(plan, frame, setup, run, buffers);  // check/fidelity.h
+  judge_fidelity(plan, frame, setup, run, path);  // check/fidelity.h
   if (buffers.keep_images) run.backend_rgba = frame.rgba;
 }
 

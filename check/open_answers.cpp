@@ -27,9 +27,9 @@ std::vector<std::size_t> disputed(const FrameImages& images) {
 
 }  // namespace
 
-Comparison take_open_answers(const runner::FrameResult& frame, reference::FrameReference& reference, PixelPass& pass,
-                             const FrameImages& images, Comparison first) {
-  const std::vector<reference::UndecidedPixel> undecided = reference.undecided_pixels();
+Comparison take_open_answers(const runner::FrameResult& frame, FramePath& path, const FrameImages& images,
+                             Comparison first) {
+  const std::vector<reference::UndecidedPixel> undecided = path.undecided_pixels();
   first.undecided_pixels = undecided.size();
   if (images.beyond == nullptr || images.mismatched == nullptr) return first;
 
@@ -37,11 +37,11 @@ Comparison take_open_answers(const runner::FrameResult& frame, reference::FrameR
   for (const std::size_t pixel : disputed(images)) {
     Dispute d;
     d.pixel = pixel;
-    d.own = reference.winner(pixel);
+    d.own = path.winner(pixel);
     const auto u = std::lower_bound(undecided.begin(), undecided.end(), pixel,
                                     [](const reference::UndecidedPixel& p, std::size_t at) { return p.pixel < at; });
     if (u != undecided.end() && u->pixel == pixel) d.others.assign(u->candidates.begin() + 1, u->candidates.end());
-    if (const std::int32_t rival = reference.rival(pixel); rival >= 0 && rival != d.own) {
+    if (const std::int32_t rival = path.rival(pixel); rival >= 0 && rival != d.own) {
       d.rival = rival;
       if (std::find(d.others.begin(), d.others.end(), rival) == d.others.end()) d.others.push_back(rival);
     }
@@ -57,11 +57,11 @@ Comparison take_open_answers(const runner::FrameResult& frame, reference::FrameR
     trying = false;
     for (Dispute& d : disputes)
       if (!d.settled) {
-        reference.set_winner(d.pixel, d.others[d.next]);
+        path.set_winner(d.pixel, d.others[d.next]);
         trying = true;
       }
     if (!trying) break;
-    c = pass.run(frame, reference, images);
+    c = path.compare(frame, images);
     judged_as_left = true;
     const std::vector<std::size_t> still = disputed(images);
     for (Dispute& d : disputes) {
@@ -69,14 +69,14 @@ Comparison take_open_answers(const runner::FrameResult& frame, reference::FrameR
       if (!std::binary_search(still.begin(), still.end(), d.pixel)) {
         d.settled = true;
       } else if (++d.next == d.others.size()) {
-        reference.set_winner(d.pixel, d.own);
+        path.set_winner(d.pixel, d.own);
         d.settled = true;
         d.next = d.others.size();  // none taken
         judged_as_left = false;
       }
     }
   }
-  if (!judged_as_left) c = pass.run(frame, reference, images);
+  if (!judged_as_left) c = path.compare(frame, images);
   c.undecided_pixels = undecided.size();
   for (const Dispute& d : disputes) {
     if (d.next >= d.others.size()) continue;

@@ -10,14 +10,14 @@
 #include <vector>
 
 #include "check/compare.h"
-#include "reference/frame_reference.h"
+#include "check/frame_path.h"
 
 namespace shadecheck::check {
 
-// `first` is the pass's judgement of `reference` with `images` (whose beyond and mismatched
-// lists it filled); every row is covered. Returns the judgement with the other answers taken,
-// and its counts of undecided pixels and of those taken.
-Comparison take_open_answers(const runner::FrameResult& frame, reference::FrameReference& reference, PixelPass& pass,
-                             const FrameImages& images, Comparison first);
+// `first` is the path's judgement of `frame` with `images` (whose beyond and mismatched lists it
+// filled), every row covered. Returns the judgement with the other answers taken, and its counts
+// of undecided pixels and of those taken.
+Comparison take_open_answers(const runner::FrameResult& frame, FramePath& path, const FrameImages& images,
+                             Comparison first);
 
 }  // namespace shadecheck::check

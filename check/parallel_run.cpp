@@ -272,6 +272,7 @@ void run_programs(const std::vector<PreparedProgram>& programs, const CheckOptio
     judges.emplace_back([&] {
       ReferenceBuffers buffers;  // one set per thread, reused frame after frame
       buffers.keep_images = options.images;
+      buffers.plain = options.plain;
       while (auto item = queue.pop()) {
         const auto& [j, outcome] = *item;
         bool input_error = false;

@@ -148,7 +148,7 @@ std::optional<PortProgram> prepare_port(const std::filesystem::path& scene_file,
 
 std::vector<ProgramRun> run_ports(const std::vector<PortProgram>& programs, validator::PortTarget target,
                                   runner::BackendKind backend, const runner::IsolationLimits& limits,
-                                  bool& input_error) {
+                                  bool& input_error, bool plain) {
   std::vector<runner::DrawRequest> originals, ports;
   std::vector<std::size_t> port_index(programs.size(), 0);
   for (std::size_t i = 0; i < programs.size(); ++i) {
@@ -168,6 +168,7 @@ std::vector<ProgramRun> run_ports(const std::vector<PortProgram>& programs, vali
   // compare_with_original() reads both frames' bounds; the original's run keeps its verdict only.
   original_buffers.keep_bounds = port_buffers.keep_bounds = true;
   original_buffers.keep_images = false;
+  original_buffers.plain = port_buffers.plain = plain;
   // Both runners return one result per request; these stand in should one ever fall short.
   runner::IsolatedResult no_original;
   no_original.diagnostics.error("", 0, 0, "backend-crashed", "no result came back for the original");
@@ -215,7 +216,7 @@ CheckResult run_port_check(const std::filesystem::path& dir, const CheckOptions&
     limits.timeout_seconds = std::max(limits.timeout_seconds, p.plan.request.timeout_seconds);
   }
   for (const auto backend : options.backends) {
-    for (auto& run : run_ports(programs, *options.port, backend, limits, result.input_error))
+    for (auto& run : run_ports(programs, *options.port, backend, limits, result.input_error, options.plain))
       result.runs.push_back(std::move(run));
   }
   if (options.strict) apply_strict(result);

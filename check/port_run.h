@@ -35,10 +35,11 @@ std::optional<PortProgram> prepare_port(const std::filesystem::path& scene_file,
 // Draws the originals and the ports on `backend` and judges each pair: one ProgramRun per
 // program, in order, carrying the port's figures and ProgramRun::port. Sets input_error when
 // the driver refuses an original (bad input, as for `check`). Call it as run_isolated asks:
-// from a process that has made no GL context and runs no other thread.
+// from a process that has made no GL context and runs no other thread. `plain`: judge by the
+// plain path (CheckOptions::plain).
 std::vector<ProgramRun> run_ports(const std::vector<PortProgram>& programs, validator::PortTarget target,
                                   runner::BackendKind backend, const runner::IsolationLimits& limits,
-                                  bool& input_error);
+                                  bool& input_error, bool plain = false);
 
 // The whole command: every program under `dir`, options.port being set. options.jobs and
 // options.progress are not used (the port runs are not parallel); options.shard is honoured.

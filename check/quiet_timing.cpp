@@ -45,6 +45,7 @@ void time_runs_alone(const std::vector<PreparedProgram>& programs, const std::ve
   }
   ReferenceBuffers buffers;  // reused round after round, as a judging thread of the check does
   buffers.keep_images = options.images;
+  buffers.plain = options.plain;
   for (std::size_t j = 0; j < jobs.size() && j < runs.size(); ++j) {
     ProgramRun& run = runs[j];
     if (options.progress) options.progress(CheckProgress{j + 1, jobs.size(), run, true});

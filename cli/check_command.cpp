@@ -33,6 +33,7 @@ struct CheckArgs {
   std::string port;  // a port target: run the programs' ports instead (check/port_run.h)
   bool quiet_timing = false;
   bool strict = false;  // a suspicious run fails (check/fidelity.h)
+  bool plain = false;   // judge by the plain path alone (check/frame_path.h)
   bool force = false;  // replace a --report folder that holds files shadecheck did not write
 };
 
@@ -82,6 +83,7 @@ int run_check_command(const CheckArgs& args) {
   options.images = !args.report.empty();
   options.quiet_timing = args.quiet_timing;
   options.strict = args.strict;
+  options.plain = args.plain;
   std::string shard_error;
   if (!args.shard.empty()) options.shard = check::parse_shard(args.shard, shard_error);  // checked when parsed
   ProgressLine progress(wants_progress(), std::cerr);
@@ -170,6 +172,9 @@ void add_check_command(CLI::App& app, int& exit_code) {
                 "Fail a run that conforms to the declared precision but is far outside the precision the backend "
                 "was measured to compute in (verdict fail-fidelity, exit 1); without it such a run passes with a "
                 "suspicious finding");
+  cmd->add_flag("--plain", args->plain,
+                "Judge each frame by the plain path alone (whole exact, modelled and bound images, then the "
+                "comparison) instead of the one-pass fast path: the same figures, slower");
   cmd->add_flag("--force", args->force,
                 "Replace the --report folder even when it holds files shadecheck did not write (they are lost)");
   cmd->callback([args, &exit_code] { exit_code = run_check_command(*args); });

@@ -2,6 +2,7 @@
 
 #include <type_traits>
 
+#include "reference/coverage_band.h"
 #include "reference/stage_inputs.h"
 #include "reference/stages.h"
 
@@ -53,11 +54,13 @@ void evaluate_in(const scene::Scene& scene, const scene::Mesh& mesh, const HostM
   std::vector<glm::vec4> clip(mesh.positions.size());
   std::vector<detail::Varyings<TV>> varyings(mesh.positions.size());
   image.vertices.resize(mesh.positions.size());
+  image.position_errors.resize(mesh.positions.size());
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     const glm::dvec4 position(glm::dvec3(mesh.positions[i]), 1.0);
     const glm::dvec4 normal(glm::dvec3(i < mesh.normals.size() ? mesh.normals[i] : glm::vec3(0.0f)), 1.0);
     const Vec4<float> c = mvp * attribute<float>(position);
     clip[i] = glm::vec4(c.x, c.y, c.z, c.w);
+    image.position_errors[i] = clip_position_error(mvp, attribute<float>(position));
     varyings[i] = detail::vertex_stage(vp, attribute<TV>(position), attribute<TV>(normal),
                                        attribute<TV>(detail::base_color_of(scene, mesh, i)));
     VertexOutput& out = image.vertices[i];
@@ -72,7 +75,8 @@ void evaluate_in(const scene::Scene& scene, const scene::Mesh& mesh, const HostM
   ro.width = scene.width;
   ro.height = scene.height;
   raster.reset(ro);
-  raster.draw(clip, mesh.indices);
+  raster.draw(clip, mesh.indices, 1, image.position_errors);
+  for (const auto& [pixel, triangle] : options.winners) raster.set_winner(pixel, triangle);
 
   // Fragment stage, only for the pixels that won the depth test.
   const detail::Program<TF> fp = detail::program<TF>(scene, host, [](double x) { return upload<TF>(x); });

@@ -53,6 +53,9 @@ struct EvaluationOptions {
   PrecisionModel vertex_precision = PrecisionModel::Exact;
   PrecisionModel fragment_precision = PrecisionModel::Exact;
   RasterizerOptions raster;  // width and height are taken from the scene
+  // Pixels (y * width + x) won by another fragment than the depth test's, the triangle's index
+  // (-1: none) after each: answers GL leaves the backend (Rasterizer::set_winner).
+  std::vector<std::pair<std::size_t, std::int32_t>> winners;
 };
 
 // One precision model for both stages, llvmpipe's coverage with `subpixel_bits`.
@@ -84,6 +87,9 @@ struct ReferenceImage {
   PrecisionModel fragment_precision = PrecisionModel::Exact;
   std::vector<ReferencePixel> pixels;      // row-major, in `rows` order
   std::vector<VertexOutput> vertices;      // one per mesh vertex
+  // Per mesh vertex, how far the backend's gl_Position may be from vertices[i].clip
+  // (clip_position_error()); the rasterizer was given them (coverage_band.h).
+  std::vector<glm::vec4> position_errors;
   std::vector<RasterTriangle> triangles;   // after clipping, in draw order
   std::vector<std::string> messages;       // from the rasterizer (dropped triangles)
 
@@ -110,6 +116,9 @@ class Evaluator {
   // The returned image stays valid until the next call.
   const ReferenceImage& evaluate(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host,
                                  const EvaluationOptions& options);
+  // The last evaluation's rasterizer, for what an image does not hold (the depth rivals, the
+  // undecided coverage: CoverageBand::find).
+  const Rasterizer& rasterizer() const { return raster_; }
 
  private:
   Rasterizer raster_;

@@ -80,9 +80,9 @@ void expect_same(const ErrorStats& a, const ErrorStats& b, const char* what) {
   for (std::size_t c = 0; c < 4; ++c) {
     EXPECT_EQ(a.max_abs[c], b.max_abs[c]);
     EXPECT_EQ(a.p99_abs[c], b.p99_abs[c]);
+    // compare_frame() sums in the pass's order (compare.h), so the means are the same bits too.
     if (std::isnan(a.mean_abs[c])) EXPECT_TRUE(std::isnan(b.mean_abs[c])) << "channel " << c;  // an error of NaN
-    else if (std::isinf(a.mean_abs[c])) EXPECT_EQ(a.mean_abs[c], b.mean_abs[c]);
-    else EXPECT_NEAR(a.mean_abs[c], b.mean_abs[c], 1e-12 * std::fabs(a.mean_abs[c]) + 1e-300);
+    else EXPECT_EQ(a.mean_abs[c], b.mean_abs[c]) << "channel " << c;
   }
 }
 
@@ -148,7 +148,9 @@ void check_scene(const ChapterScene& c, const Models& m, unsigned threads, bool 
   EXPECT_EQ(after.max_bound, before.max_bound);
   for (std::size_t ch = 0; ch < 4; ++ch) {
     if (std::isnan(before.mean_signed[ch])) EXPECT_TRUE(std::isnan(after.mean_signed[ch]));  // the NaN pixel's channel
-    else EXPECT_NEAR(after.mean_signed[ch], before.mean_signed[ch], 1e-15);
+    else EXPECT_EQ(after.mean_signed[ch], before.mean_signed[ch]) << "channel " << ch;
+    if (std::isnan(before.mean_bound[ch])) EXPECT_TRUE(std::isnan(after.mean_bound[ch]));
+    else EXPECT_EQ(after.mean_bound[ch], before.mean_bound[ch]) << "channel " << ch;
   }
   // The images the pass leaves: the bounds as tolerance() writes them, the report's two.
   EXPECT_EQ(pass_bounds.bound, bounds.bound);

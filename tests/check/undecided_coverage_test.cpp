@@ -66,9 +66,12 @@ bool on_edge(const runner::FrameResult& f, std::size_t pixel) {
   return !covered(f, pixel - 1) || !covered(f, pixel + 1);
 }
 
-ProgramRun judged(const ProgramPlan& plan, const runner::FrameResult& frame, const runner::BackendInfo& info) {
+// `plain`: by the plain path (check/frame_path.h).
+ProgramRun judged(const ProgramPlan& plan, const runner::FrameResult& frame, const runner::BackendInfo& info,
+                  bool plain = false) {
   ProgramRun run;
   ReferenceBuffers buffers;
+  buffers.plain = plain;
   judge_frame(plan, frame, info, "mediump", run, buffers);
   return run;
 }
@@ -99,7 +102,7 @@ TEST(UndecidedCoverage, TheBandIsAHandfulOfPixelsOnTheChaptersScenes) {
 }
 
 // Inside the band the other answer passes and is counted; outside it, the same change on the
-// same silhouette is a coverage failure of one pixel.
+// same silhouette is a coverage failure of one pixel. The plain path takes the same answers.
 TEST(UndecidedCoverage, EitherAnswerPassesInsideTheBandAndOnlyThere) {
   int tried = 0;
   for (const auto& s : scenarios()) {
@@ -116,10 +119,12 @@ TEST(UndecidedCoverage, EitherAnswerPassesInsideTheBandAndOnlyThere) {
     ++tried;
     const reference::UndecidedPixel& open = *open_it;
     const runner::FrameResult other = with_answer(plan, raster, frame, open.pixel, open.candidates[1]);
-    const ProgramRun inside = judged(plan, other, softpipe_info());
-    EXPECT_EQ(inside.judgement.verdict, Verdict::Pass) << s.name << ": " << inside.judgement.reason;
-    EXPECT_EQ(inside.comparison.undecided_taken, 1u) << s.name;
-    EXPECT_EQ(inside.comparison.undecided_pixels, band.size()) << s.name;
+    for (const bool plain : {false, true}) {
+      const ProgramRun inside = judged(plan, other, softpipe_info(), plain);
+      EXPECT_EQ(inside.judgement.verdict, Verdict::Pass) << s.name << ": " << inside.judgement.reason;
+      EXPECT_EQ(inside.comparison.undecided_taken, 1u) << s.name << (plain ? ", plain" : "");
+      EXPECT_EQ(inside.comparison.undecided_pixels, band.size()) << s.name << (plain ? ", plain" : "");
+    }
 
     // The first pixel on a silhouette's edge outside the band.
     const auto in_band = [&](std::size_t p) {
@@ -134,10 +139,12 @@ TEST(UndecidedCoverage, EitherAnswerPassesInsideTheBandAndOnlyThere) {
     ASSERT_NE(outside, 0u) << s.name;
     runner::FrameResult wrong = frame;
     wrong.rgba[outside * 4 + 3] = kCoverageSentinelAlpha;
-    const ProgramRun beyond = judged(plan, wrong, softpipe_info());
-    EXPECT_EQ(beyond.judgement.verdict, Verdict::FailCoverage) << s.name;
-    EXPECT_EQ(beyond.comparison.coverage_mismatches, 1u) << s.name;
-    EXPECT_EQ(beyond.comparison.undecided_taken, 0u) << s.name;
+    for (const bool plain : {false, true}) {
+      const ProgramRun beyond = judged(plan, wrong, softpipe_info(), plain);
+      EXPECT_EQ(beyond.judgement.verdict, Verdict::FailCoverage) << s.name;
+      EXPECT_EQ(beyond.comparison.coverage_mismatches, 1u) << s.name << (plain ? ", plain" : "");
+      EXPECT_EQ(beyond.comparison.undecided_taken, 0u) << s.name << (plain ? ", plain" : "");
+    }
   }
   EXPECT_GT(tried, 0) << "no chapter scene has an undecided pixel";
 }
