@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "fastpath/thread_team.h"
 #include "reference/evaluate.h"
 #include "reference/frame_reference.h"
-#include "reference/thread_team.h"
 #include "reference/tolerance.h"
 #include "runner/draw_request.h"
 
@@ -67,6 +67,12 @@ struct Comparison {
 // image even where a shader draws the clear colour (unlit faces are black on black).
 inline constexpr float kCoverageSentinelAlpha = -1.0F;
 
+// The order the means' sums are formed in, by PixelPass and by compare_images() alike, so that
+// the two give the same bits: per block of kSumBlockRows rows, each run of pixels covered in both
+// images in batches of kSumLanes from its start (compare.cpp says how the sums run).
+inline constexpr int kSumBlockRows = 8;
+inline constexpr std::size_t kSumLanes = 8;
+
 // `vertex_bounds` (one per mesh vertex) judge the captured vertex outputs; without them those
 // are measured but not judged.
 Comparison compare_frame(const runner::FrameResult& frame, const reference::ReferenceImage& exact,
@@ -84,6 +90,12 @@ struct FrameImages {
   std::vector<std::size_t>* mismatched = nullptr;  // the pixels covered in one image only, ascending
 };
 
+// compare_frame()'s pixels, and what PixelPass::run() leaves in `images` besides (the bound image
+// aside, which is `bounds`), from the whole images: the plain path (check/frame_path.h).
+Comparison compare_images(const runner::FrameResult& frame, const reference::ReferenceImage& exact,
+                          const reference::ReferenceImage& model, const reference::ToleranceImage& bounds,
+                          const FrameImages& images);
+
 namespace detail {
 struct PassShare;  // compare_pass.cpp: one thread's figures and row buffers
 }
@@ -99,7 +111,7 @@ struct PassShare;  // compare_pass.cpp: one thread's figures and row buffers
 // frame, so that a frame costs its arithmetic and not their allocation and first touch.
 class PixelPass {
  public:
-  explicit PixelPass(unsigned threads = reference::ThreadTeam::cores());
+  explicit PixelPass(unsigned threads = fastpath::ThreadTeam::cores());
   ~PixelPass();
   PixelPass(const PixelPass&) = delete;
   PixelPass& operator=(const PixelPass&) = delete;
@@ -108,10 +120,10 @@ class PixelPass {
   // deferred that (reference::FrameSetup::defer_coverage).
   Comparison run(const runner::FrameResult& frame, reference::FrameReference& reference, const FrameImages& images);
   // Its threads, for the frame's set-up (reference::FrameSetup::team) between passes.
-  reference::ThreadTeam& team() { return team_; }
+  fastpath::ThreadTeam& team() { return team_; }
 
  private:
-  reference::ThreadTeam team_;
+  fastpath::ThreadTeam team_;
   std::vector<std::unique_ptr<detail::PassShare>> shares_;
   std::atomic<int> next_block_{0};                // the next block of rows a thread takes
   std::vector<std::array<double, 20>> block_sums_;  // compare_pass.cpp's BlockSums, per block
