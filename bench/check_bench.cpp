@@ -43,7 +43,8 @@ double cpu_ms() {
 }
 
 double wall_ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 // The plain path the one pass must agree with, for comparison: the exact and modelled
@@ -64,7 +65,8 @@ double image_path_ms(const extremes::PreparedProgram& p, const runner::FrameResu
   static reference::Evaluator exact_evaluator, model_evaluator;
   static reference::ToleranceImage bounds;
   const reference::ReferenceImage* model = nullptr;
-  std::thread model_thread([&] { model = &model_evaluator.evaluate(s, p.plan.request.mesh, host, model_options); });
+  std::thread model_thread(
+      [&] { model = &model_evaluator.evaluate(s, p.plan.request.mesh, host, model_options); });
   const auto& exact = exact_evaluator.evaluate(s, p.plan.request.mesh, host, exact_options);
   reference::ToleranceOptions tol;
   tol.vertex = {PrecisionModel::Fp32, reference::DeclaredPrecision::Highp};
@@ -74,7 +76,8 @@ double image_path_ms(const extremes::PreparedProgram& p, const runner::FrameResu
   const auto vertex_bounds = reference::vertex_tolerance(s, p.plan.request.mesh, host, exact, tol);
   const bool per_fragment = s.model.evaluation == scene::Evaluation::PerFragment;
   const auto c = check::compare_frame(frame, exact, *model, bounds, per_fragment, &vertex_bounds);
-  if (c.pixels_compared != run.comparison.pixels_compared || c.pixels.max_abs != run.comparison.pixels.max_abs)
+  if (c.pixels_compared != run.comparison.pixels_compared ||
+      c.pixels.max_abs != run.comparison.pixels.max_abs)
     std::fprintf(stderr, "%s: the image path's figures differ from the pass's\n", s.name.c_str());
   return wall_ms_since(start);
 }
@@ -83,7 +86,8 @@ struct Options {
   std::filesystem::path dir = SHADECHECK_SOURCE_DIR "/shaders";
   int rounds = 15;
   int frames_per_draw = 3;  // steady frames timed per draw call (each call compiles the program)
-  std::vector<runner::BackendKind> backends{runner::BackendKind::Llvmpipe, runner::BackendKind::Softpipe};
+  std::vector<runner::BackendKind> backends{runner::BackendKind::Llvmpipe,
+                                            runner::BackendKind::Softpipe};
   bool image_path = false;
   int steady_judges = 3;  // per round, after the measured one
   // Instead of the rounds: one frame judged this many times back to back, the medians printed
@@ -95,7 +99,8 @@ struct Options {
 };
 
 // One backend, every program: runs in its own process (a process gets one OSMesa driver).
-int bench_backend(runner::BackendKind kind, const std::vector<extremes::PreparedProgram>& programs, const Options& o) {
+int bench_backend(runner::BackendKind kind, const std::vector<extremes::PreparedProgram>& programs,
+                  const Options& o) {
   Diagnostics diags;
   auto backend = runner::make_backend(kind, diags);
   if (!backend) {
@@ -108,7 +113,8 @@ int bench_backend(runner::BackendKind kind, const std::vector<extremes::Prepared
   for (const auto& p : programs) {
     runner::DrawRequest request = p.plan.request;
     request.timed_frames = o.frames_per_draw;
-    std::vector<double> frame_ms, judge_ms, setup_ms, pass_ms, first_ms, frame_cpu, judge_cpu, image_ms, steady_ms;
+    std::vector<double> frame_ms, judge_ms, setup_ms, pass_ms, first_ms, frame_cpu, judge_cpu,
+        image_ms, steady_ms;
     std::string verdict;
     // One run for every round, as the check keeps its buffers: its vectors keep their memory, so
     // the CPU time below is judge_frame's work, not fresh pages for the report's images.
@@ -117,23 +123,27 @@ int bench_backend(runner::BackendKind kind, const std::vector<extremes::Prepared
       Diagnostics d;
       const auto frame = backend->draw(request, d);
       if (!frame) {
-        std::fprintf(stderr, "%s: %s\n", p.plan.scene.name.c_str(), d.items().empty() ? "draw failed" : d.items()[0].message.c_str());
+        std::fprintf(stderr, "%s: %s\n", p.plan.scene.name.c_str(),
+                     d.items().empty() ? "draw failed" : d.items()[0].message.c_str());
         ++failures;
         break;
       }
       const double cpu_start = cpu_ms();
-      check::judge_frame(p.plan, *frame, backend->info(), p.declared_fragment_precision, run, buffers);
+      check::judge_frame(p.plan, *frame, backend->info(), p.declared_fragment_precision, run,
+                         buffers);
       const double judge_cpu_ms = cpu_ms() - cpu_start;
       verdict = std::string(check::to_string(run.judgement.verdict));
       if (round < 0 && o.warm_loop > 0) {
         std::vector<double> wall, cpu;
         for (int i = 0; i < o.warm_loop; ++i) {
           const double c0 = cpu_ms();
-          check::judge_frame(p.plan, *frame, backend->info(), p.declared_fragment_precision, run, buffers);
+          check::judge_frame(p.plan, *frame, backend->info(), p.declared_fragment_precision, run,
+                             buffers);
           cpu.push_back(cpu_ms() - c0);
           wall.push_back(run.reference_ms + run.compare_ms);
         }
-        std::printf("warm-loop %s wall %.4f cpu %.4f\n", p.plan.scene.name.c_str(), median(wall), median(cpu));
+        std::printf("warm-loop %s wall %.4f cpu %.4f\n", p.plan.scene.name.c_str(), median(wall),
+                    median(cpu));
         std::fflush(stdout);
         break;
       }
@@ -147,7 +157,8 @@ int bench_backend(runner::BackendKind kind, const std::vector<extremes::Prepared
       // threads awake and its caches warm (the figures above are the check's case: the judge
       // right after a draw and a readback).
       for (int again = 0; again < o.steady_judges; ++again) {
-        check::judge_frame(p.plan, *frame, backend->info(), p.declared_fragment_precision, run, buffers);
+        check::judge_frame(p.plan, *frame, backend->info(), p.declared_fragment_precision, run,
+                           buffers);
         steady_ms.push_back(run.reference_ms + run.compare_ms);
       }
       if (o.image_path) image_ms.push_back(image_path_ms(p, *frame, run, backend->info()));
@@ -159,10 +170,12 @@ int bench_backend(runner::BackendKind kind, const std::vector<extremes::Prepared
     const double f = median(frame_ms), j = median(judge_ms);
     const double fc = median(frame_cpu), jc = median(judge_cpu);
     const double steady = median(steady_ms);
-    std::printf("%-30s %-8s %-6s %7.2f %7.2f %8.2f %6.2f %6.2f %6.2f | %7.2f %8.2f %6.2f | %7.2f %6.2f | %7.2f\n",
-                p.plan.scene.name.c_str(), std::string(runner::to_string(kind)).c_str(), verdict.c_str(),
-                median(first_ms), f, j, median(setup_ms), median(pass_ms), j / f, fc, jc, jc / fc, steady,
-                steady_ms.empty() ? 0.0 : steady / f, median(image_ms));
+    std::printf(
+        "%-30s %-8s %-6s %7.2f %7.2f %8.2f %6.2f %6.2f %6.2f | %7.2f %8.2f %6.2f | %7.2f %6.2f | "
+        "%7.2f\n",
+        p.plan.scene.name.c_str(), std::string(runner::to_string(kind)).c_str(), verdict.c_str(),
+        median(first_ms), f, j, median(setup_ms), median(pass_ms), j / f, fc, jc, jc / fc, steady,
+        steady_ms.empty() ? 0.0 : steady / f, median(image_ms));
     std::fflush(stdout);
   }
   return failures ? 1 : 0;
@@ -176,7 +189,9 @@ std::string load_average() {
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: check_bench [DIR] [--rounds N] [--frames N] [--steady N] [--warm-loop N] [--backend llvmpipe|softpipe|all] [--image-path] [--no-report-images]\n");
+  std::fprintf(stderr,
+               "usage: check_bench [DIR] [--rounds N] [--frames N] [--steady N] [--warm-loop N] "
+               "[--backend llvmpipe|softpipe|all] [--image-path] [--no-report-images]\n");
   return 2;
 }
 
@@ -219,15 +234,18 @@ int main(int argc, char** argv) {
   std::vector<extremes::PreparedProgram> programs;
   for (const auto& file : scene::find_scene_files(o.dir)) {
     Diagnostics d;
-    if (auto p = extremes::prepare_program(file, extremes::HostChange::None, d)) programs.push_back(std::move(*p));
-    else std::fprintf(stderr, "%s: not prepared\n", file.string().c_str());
+    if (auto p = extremes::prepare_program(file, extremes::HostChange::None, d))
+      programs.push_back(std::move(*p));
+    else
+      std::fprintf(stderr, "%s: not prepared\n", file.string().c_str());
   }
   if (programs.empty()) return usage();
-  std::printf("load average at start: %s; %d rounds, %d steady frames per draw; %u cores\n", load_average().c_str(),
-              o.rounds, o.frames_per_draw + 1, std::thread::hardware_concurrency());
-  std::printf("%-30s %-8s %-6s %7s %7s %8s %6s %6s %6s | %7s %8s %6s | %7s %6s | %7s\n", "program", "backend", "verdict",
-              "first", "frame", "ref+cmp", "setup", "pass", "ratio", "frame", "ref+cmp", "ratio", "steady", "ratio",
-              "images");
+  std::printf("load average at start: %s; %d rounds, %d steady frames per draw; %u cores\n",
+              load_average().c_str(), o.rounds, o.frames_per_draw + 1,
+              std::thread::hardware_concurrency());
+  std::printf("%-30s %-8s %-6s %7s %7s %8s %6s %6s %6s | %7s %8s %6s | %7s %6s | %7s\n", "program",
+              "backend", "verdict", "first", "frame", "ref+cmp", "setup", "pass", "ratio", "frame",
+              "ref+cmp", "ratio", "steady", "ratio", "images");
   std::printf("%-53s wall ms%32s CPU ms%17s wall ms%10s wall ms\n", "", "", "", "");
   int status = 0;
   for (const auto kind : o.backends) {
@@ -240,10 +258,14 @@ int main(int argc, char** argv) {
     if (!WIFEXITED(wstatus) || WEXITSTATUS(wstatus) != 0) status = 1;
   }
   std::printf("load average at end: %s\n", load_average().c_str());
-  std::printf("medians; frame = clear + draw + glFinish (steady, readback not included); ref+cmp = judge_frame's "
-              "reference_ms + compare_ms; ratio = ref+cmp / frame; CPU = the process's CPU time (every thread); "
-              "steady = ref+cmp of the same frame judged again at once (--steady N times a round), threads awake and "
-              "caches warm as for the backend's steady frames; images = the plain path, whole images then "
-              "compare_frame (--image-path)\n");
+  std::printf(
+      "medians; frame = clear + draw + glFinish (steady, readback not included); ref+cmp = "
+      "judge_frame's "
+      "reference_ms + compare_ms; ratio = ref+cmp / frame; CPU = the process's CPU time (every "
+      "thread); "
+      "steady = ref+cmp of the same frame judged again at once (--steady N times a round), threads "
+      "awake and "
+      "caches warm as for the backend's steady frames; images = the plain path, whole images then "
+      "compare_frame (--image-path)\n");
   return status;
 }

@@ -57,7 +57,8 @@ struct ChainFile {
 std::vector<Program> load_programs(const fs::path& dir) {
   std::vector<std::string> stems;
   for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.path().extension() == ".vert" && fs::exists(fs::path(entry.path()).replace_extension(".frag")))
+    if (entry.path().extension() == ".vert" &&
+        fs::exists(fs::path(entry.path()).replace_extension(".frag")))
       stems.push_back(entry.path().stem().string());
   }
   std::sort(stems.begin(), stems.end());
@@ -142,8 +143,8 @@ std::vector<ChainFile> prepare_chain(const std::vector<Program>& programs, const
         f.spv = out + ".spv";
         f.opt = out + ".opt.spv";
         f.glsl = out + ".glsl";
-        f.cross_args = {"--version", std::to_string(sv::glsl_version(target)), sv::is_es(target) ? "--es" : "--no-es",
-                        "--no-420pack-extension"};
+        f.cross_args = {"--version", std::to_string(sv::glsl_version(target)),
+                        sv::is_es(target) ? "--es" : "--no-es", "--no-420pack-extension"};
         files.push_back(std::move(f));
       }
     }
@@ -198,12 +199,17 @@ int main(int argc, char** argv) {
   const fs::path tmp = ::mkdtemp(pattern.data());
   const auto chain = prepare_chain(programs, tmp);
   const std::size_t ports = programs.size() * 2 * kTargets.size();
-  std::cout << fmt::format("port_bench: {} programs in {}, {} targets: {} shader ports per sample\n", programs.size(),
-                           dir.string(), kTargets.size(), ports)
-            << fmt::format("  {} warm-up rounds, then {} measured rounds, interleaved a, b, a, b, ...\n", warmup, rounds)
-            << "  (a) in process: validator::port_program -O (front end, SPIR-V, SPIRV-Cross, re-lint, glslang\n"
+  std::cout << fmt::format(
+                   "port_bench: {} programs in {}, {} targets: {} shader ports per sample\n",
+                   programs.size(), dir.string(), kTargets.size(), ports)
+            << fmt::format(
+                   "  {} warm-up rounds, then {} measured rounds, interleaved a, b, a, b, ...\n",
+                   warmup, rounds)
+            << "  (a) in process: validator::port_program -O (front end, SPIR-V, SPIRV-Cross, "
+               "re-lint, glslang\n"
                "      compile, reflection and interface check, glslang link)\n"
-               "  (b) chain: glslangValidator -G --aml --amb, spirv-val, spirv-opt -O, spirv-cross per shader\n"
+               "  (b) chain: glslangValidator -G --aml --amb, spirv-val, spirv-opt -O, spirv-cross "
+               "per shader\n"
                "  both without the driver's compile and link (runner::compile_and_link)\n"
             << std::flush;
 
@@ -234,10 +240,12 @@ int main(int argc, char** argv) {
   const auto [amin, amax] = std::minmax_element(a_ms.begin(), a_ms.end());
   const auto [bmin, bmax] = std::minmax_element(b_ms.begin(), b_ms.end());
   std::cout << fmt::format("\n  ms per sample ({} ports)   median       min       max\n", ports)
-            << fmt::format("  (a) in process          {:>9.1f} {:>9.1f} {:>9.1f}\n", a, *amin, *amax)
-            << fmt::format("  (b) chain of processes  {:>9.1f} {:>9.1f} {:>9.1f}\n", b, *bmin, *bmax)
-            << fmt::format("  per shader port (median) {:.2f} ms (a), {:.2f} ms (b)\n", a / static_cast<double>(ports),
-                           b / static_cast<double>(ports))
+            << fmt::format("  (a) in process          {:>9.1f} {:>9.1f} {:>9.1f}\n", a, *amin,
+                           *amax)
+            << fmt::format("  (b) chain of processes  {:>9.1f} {:>9.1f} {:>9.1f}\n", b, *bmin,
+                           *bmax)
+            << fmt::format("  per shader port (median) {:.2f} ms (a), {:.2f} ms (b)\n",
+                           a / static_cast<double>(ports), b / static_cast<double>(ports))
             << fmt::format("in-process speed-up: {:.1f}x\n", b / a);
   return b / a >= 5.0 ? 0 : 1;
 }

@@ -1,12 +1,15 @@
 // tradeoff_bench: the timing kernels behind `shadecheck tradeoff`, under Google Benchmark.
 //
-//   Frame/<evaluation>/<divisions>/<index bits>  one frame (clear + draw + glFinish) of the point-lit
-//        sphere at 400 px, on the backend this process runs (--backend=llvmpipe|softpipe|llvmpipe-fp32;
-//        one OSMesa driver per process, so one backend per run). Manual time: each iteration is
-//        one draw whose steady frames are timed, and the median of those is the iteration's time.
-//        Index bits 16 or 32 tell the mesh's index width apart from its size.
-//   AnalyticSphere/<canvas>   the exact picture the sweep measures against (reference/analytic_sphere.h).
-//   FrameError/<canvas>       the error figures of one frame against it (tradeoff/measure.h).
+//   Frame/<evaluation>/<divisions>/<index bits>  one frame (clear + draw + glFinish) of the
+//   point-lit
+//        sphere at 400 px, on the backend this process runs
+//        (--backend=llvmpipe|softpipe|llvmpipe-fp32; one OSMesa driver per process, so one backend
+//        per run). Manual time: each iteration is one draw whose steady frames are timed, and the
+//        median of those is the iteration's time. Index bits 16 or 32 tell the mesh's index width
+//        apart from its size.
+//   AnalyticSphere/<canvas>   the exact picture the sweep measures against
+//   (reference/analytic_sphere.h). FrameError/<canvas>       the error figures of one frame against
+//   it (tradeoff/measure.h).
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -29,14 +32,16 @@ tradeoff::SweepBackend g_backend = tradeoff::SweepBackend::Llvmpipe;
 runner::Backend& backend() {
   static std::unique_ptr<runner::Backend> made = [] {
     // Before the first context, as the sweep's children do (runner/isolated_run.h).
-    if (g_backend == tradeoff::SweepBackend::LlvmpipeFp32) setenv("GALLIUM_OVERRIDE_CPU_CAPS", "sse4.1", 1);
+    if (g_backend == tradeoff::SweepBackend::LlvmpipeFp32)
+      setenv("GALLIUM_OVERRIDE_CPU_CAPS", "sse4.1", 1);
     const auto kind = g_backend == tradeoff::SweepBackend::Softpipe ? runner::BackendKind::Softpipe
-                                                                     : runner::BackendKind::Llvmpipe;
+                                                                    : runner::BackendKind::Llvmpipe;
     setenv("GALLIUM_DRIVER", std::string(runner::to_string(kind)).c_str(), 1);
     Diagnostics diags;
     auto b = runner::make_backend(kind, diags);
     if (!b) {
-      std::cerr << "tradeoff_bench: no backend: " << (diags.empty() ? "" : diags.items().front().message) << "\n";
+      std::cerr << "tradeoff_bench: no backend: "
+                << (diags.empty() ? "" : diags.items().front().message) << "\n";
       std::exit(2);
     }
     return b;
@@ -53,9 +58,10 @@ void frame(benchmark::State& state, scene::Evaluation evaluation) {
   config.precision = "mediump";
   const bool per_fragment = evaluation == scene::Evaluation::PerFragment;
   Diagnostics diags;
-  auto request = tradeoff::plan_draw(kShaders + (per_fragment ? "PointLightedSphere_perFragment.scene.toml"
-                                                              : "PointLightedSphere.scene.toml"),
-                                     config, diags);
+  auto request =
+      tradeoff::plan_draw(kShaders + (per_fragment ? "PointLightedSphere_perFragment.scene.toml"
+                                                   : "PointLightedSphere.scene.toml"),
+                          config, diags);
   if (!request) {
     state.SkipWithError("the draw could not be planned");
     return;
@@ -97,7 +103,8 @@ void frame_error(benchmark::State& state) {
   runner::FrameResult frame;  // the exact picture itself, rounded to float: every pixel is compared
   frame.width = frame.height = size;
   for (const auto& p : exact.pixels)
-    for (int c = 0; c < 4; ++c) frame.rgba.push_back(p.covered ? static_cast<float>(p.rgba[c]) : -1.0F);
+    for (int c = 0; c < 4; ++c)
+      frame.rgba.push_back(p.covered ? static_cast<float>(p.rgba[c]) : -1.0F);
   for (auto _ : state) benchmark::DoNotOptimize(tradeoff::frame_error(frame, exact));
 }
 
@@ -112,19 +119,30 @@ int main(int argc, char** argv) {
       return 2;
     }
     g_backend = *b;
-    for (int j = i; j + 1 < argc; ++j) argv[j] = argv[j + 1];  // not one of Google Benchmark's flags
+    for (int j = i; j + 1 < argc; ++j)
+      argv[j] = argv[j + 1];  // not one of Google Benchmark's flags
     --argc;
     break;
   }
-  for (const auto& [name, evaluation] : {std::pair{"Frame/per-vertex", scene::Evaluation::PerVertex},
-                                        std::pair{"Frame/per-fragment", scene::Evaluation::PerFragment}}) {
+  for (const auto& [name, evaluation] :
+       {std::pair{"Frame/per-vertex", scene::Evaluation::PerVertex},
+        std::pair{"Frame/per-fragment", scene::Evaluation::PerFragment}}) {
     auto* b = benchmark::RegisterBenchmark(name, frame, evaluation);
-    b->ArgNames({"divisions", "index_bits"})->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
+    b->ArgNames({"divisions", "index_bits"})
+        ->UseManualTime()
+        ->Iterations(3)
+        ->Unit(benchmark::kMillisecond);
     for (int d : {4, 16, 64, 128}) b->Args({d, 16})->Args({d, 32});
     b->Args({256, 32});
   }
-  benchmark::RegisterBenchmark("AnalyticSphere", analytic_sphere)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("FrameError", frame_error)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("AnalyticSphere", analytic_sphere)
+      ->Arg(200)
+      ->Arg(400)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("FrameError", frame_error)
+      ->Arg(200)
+      ->Arg(400)
+      ->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::RunSpecifiedBenchmarks();

@@ -92,8 +92,8 @@ std::optional<Options> parse_args(int argc, char** argv) {
       const auto text = value();
       const auto n = text ? parse_count(*text, arg == "--rounds" ? 1 : 0) : std::nullopt;
       if (!n) {
-        std::cerr << "validator_bench: " << arg << " needs a whole number" << (arg == "--rounds" ? " >= 1" : " >= 0")
-                  << "\n";
+        std::cerr << "validator_bench: " << arg << " needs a whole number"
+                  << (arg == "--rounds" ? " >= 1" : " >= 0") << "\n";
         return std::nullopt;
       }
       (arg == "--rounds" ? options.rounds : options.warmup) = *n;
@@ -124,7 +124,8 @@ std::vector<Shader> find_shaders(const fs::path& dir) {
       shaders.push_back({entry.path().string(), ext.string().substr(1)});
     }
   }
-  std::sort(shaders.begin(), shaders.end(), [](const Shader& a, const Shader& b) { return a.path < b.path; });
+  std::sort(shaders.begin(), shaders.end(),
+            [](const Shader& a, const Shader& b) { return a.path < b.path; });
   return shaders;
 }
 
@@ -137,7 +138,7 @@ std::string first_error(const shadecheck::Diagnostics& diags) {
 
 // (a): the in-process pipeline. Returns the first shader that failed, with why.
 std::optional<std::string> run_in_process(const std::vector<Shader>& shaders) {
-  const sv::LintOptions lint_options;  // webgl1
+  const sv::LintOptions lint_options;    // webgl1
   const sv::SpirvOptions spirv_options;  // -O
   for (const auto& shader : shaders) {
     shadecheck::Diagnostics diags;
@@ -145,7 +146,8 @@ std::optional<std::string> run_in_process(const std::vector<Shader>& shaders) {
     if (!source) return "load: " + first_error(diags);
     const auto lint = sv::lint_shader(*source, lint_options);
     if (lint.diagnostics.has_errors()) return "lint: " + first_error(lint.diagnostics);
-    if (!sv::compile_to_spirv(*source, spirv_options, diags)) return "compile: " + first_error(diags);
+    if (!sv::compile_to_spirv(*source, spirv_options, diags))
+      return "compile: " + first_error(diags);
   }
   return std::nullopt;
 }
@@ -180,12 +182,15 @@ int run_glslang(const std::string& glslang, const Shader& shader, int& spawn_err
 }
 
 // (b): one process per shader.
-std::optional<std::string> run_out_of_process(const std::string& glslang, const std::vector<Shader>& shaders) {
+std::optional<std::string> run_out_of_process(const std::string& glslang,
+                                              const std::vector<Shader>& shaders) {
   for (const auto& shader : shaders) {
     int spawn_error = 0;
     const int status = run_glslang(glslang, shader, spawn_error);
-    if (status < 0) return fmt::format("{}: cannot run {}: {}", shader.path, glslang, std::strerror(spawn_error));
-    if (status != 0) return fmt::format("{}: {} -S {} exited {}", shader.path, glslang, shader.stage, status);
+    if (status < 0)
+      return fmt::format("{}: cannot run {}: {}", shader.path, glslang, std::strerror(spawn_error));
+    if (status != 0)
+      return fmt::format("{}: {} -S {} exited {}", shader.path, glslang, shader.stage, status);
   }
   return std::nullopt;
 }
@@ -220,19 +225,23 @@ int main(int argc, char** argv) {
   }
   const auto shaders = find_shaders(options->shaders_dir);
   if (shaders.empty()) {
-    std::cerr << "validator_bench: no .vert or .frag files in " << options->shaders_dir.string() << "\n";
+    std::cerr << "validator_bench: no .vert or .frag files in " << options->shaders_dir.string()
+              << "\n";
     return 2;
   }
 
-  std::cout << fmt::format("validator_bench: {} shaders in {}\n", shaders.size(), options->shaders_dir.string())
-            << fmt::format("  {} warm-up rounds, then {} measured rounds, interleaved a, b, a, b, ...\n",
-                           options->warmup, options->rounds)
-            << "  (a) in process:     load_source + lint_shader (webgl1) + compile_to_spirv\n"
-               "                      (glslang, spirv-val, spirv-opt -O, spirv-val again) per shader\n"
-            << fmt::format("  (b) out of process: one '{} -S vert|frag FILE' process per shader\n", options->glslang)
-            << "  note: (b) does strictly less work than (a): it only validates GLSL ES 1.00 (no WebGL\n"
-               "        rules, no SPIR-V: glslang refuses to make SPIR-V from #version 100)\n"
-            << std::flush;
+  std::cout
+      << fmt::format("validator_bench: {} shaders in {}\n", shaders.size(),
+                     options->shaders_dir.string())
+      << fmt::format("  {} warm-up rounds, then {} measured rounds, interleaved a, b, a, b, ...\n",
+                     options->warmup, options->rounds)
+      << "  (a) in process:     load_source + lint_shader (webgl1) + compile_to_spirv\n"
+         "                      (glslang, spirv-val, spirv-opt -O, spirv-val again) per shader\n"
+      << fmt::format("  (b) out of process: one '{} -S vert|frag FILE' process per shader\n",
+                     options->glslang)
+      << "  note: (b) does strictly less work than (a): it only validates GLSL ES 1.00 (no WebGL\n"
+         "        rules, no SPIR-V: glslang refuses to make SPIR-V from #version 100)\n"
+      << std::flush;
 
   std::vector<double> in_process, out_of_process;
   const int total = options->warmup + options->rounds;
@@ -243,7 +252,8 @@ int main(int argc, char** argv) {
       std::cerr << "validator_bench: (a) in process failed: " << *failure << "\n";
       return 1;
     }
-    const double b = time_ms([&] { return run_out_of_process(options->glslang, shaders); }, failure);
+    const double b =
+        time_ms([&] { return run_out_of_process(options->glslang, shaders); }, failure);
     if (failure) {
       std::cerr << "validator_bench: (b) out of process failed: " << *failure << "\n";
       return 1;
@@ -256,9 +266,12 @@ int main(int argc, char** argv) {
 
   const Summary a = summarize(in_process);
   const Summary b = summarize(out_of_process);
-  std::cout << fmt::format("\n  ms per sample ({} shaders)   median       min       max\n", shaders.size())
-            << fmt::format("  (a) in process            {:>9.2f} {:>9.2f} {:>9.2f}\n", a.median, a.min, a.max)
-            << fmt::format("  (b) out of process        {:>9.2f} {:>9.2f} {:>9.2f}\n", b.median, b.min, b.max)
+  std::cout << fmt::format("\n  ms per sample ({} shaders)   median       min       max\n",
+                           shaders.size())
+            << fmt::format("  (a) in process            {:>9.2f} {:>9.2f} {:>9.2f}\n", a.median,
+                           a.min, a.max)
+            << fmt::format("  (b) out of process        {:>9.2f} {:>9.2f} {:>9.2f}\n", b.median,
+                           b.min, b.max)
             << fmt::format("  per shader (median)       {:>9.3f} ms (a), {:.3f} ms (b)\n",
                            a.median / static_cast<double>(shaders.size()),
                            b.median / static_cast<double>(shaders.size()))

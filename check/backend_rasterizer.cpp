@@ -2,7 +2,8 @@
 
 namespace shadecheck::check {
 
-reference::RasterizerOptions backend_rasterizer(const runner::BackendInfo& info, const scene::Scene& scene) {
+reference::RasterizerOptions backend_rasterizer(const runner::BackendInfo& info,
+                                                const scene::Scene& scene) {
   const bool softpipe = info.renderer.find("softpipe") != std::string::npos;
   auto options = softpipe ? reference::softpipe_rasterizer(scene.width, scene.height)
                           : reference::llvmpipe_rasterizer(scene.width, scene.height);

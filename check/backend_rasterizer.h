@@ -9,6 +9,7 @@
 namespace shadecheck::check {
 
 // For the backend `info` describes, drawing `scene` at its canvas size.
-reference::RasterizerOptions backend_rasterizer(const runner::BackendInfo& info, const scene::Scene& scene);
+reference::RasterizerOptions backend_rasterizer(const runner::BackendInfo& info,
+                                                const scene::Scene& scene);
 
 }  // namespace shadecheck::check

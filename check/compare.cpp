@@ -8,43 +8,56 @@
 
 namespace shadecheck::check {
 
-double ErrorStats::max_abs_error() const { return *std::max_element(max_abs.begin(), max_abs.end()); }
+double ErrorStats::max_abs_error() const {
+  return *std::max_element(max_abs.begin(), max_abs.end());
+}
 
 using detail::StatsBuilder;
 
-void compare_vertices(const runner::FrameResult& frame, const std::vector<reference::VertexOutput>& exact,
-                      bool per_fragment, const std::vector<reference::VertexTolerance>* bounds, Comparison& out,
+void compare_vertices(const runner::FrameResult& frame,
+                      const std::vector<reference::VertexOutput>& exact, bool per_fragment,
+                      const std::vector<reference::VertexTolerance>* bounds, Comparison& out,
                       const std::vector<glm::vec4>* position_bounds) {
   StatsBuilder stats(true, bounds != nullptr);
   auto add = [&](const runner::CapturedVarying* v, auto exact_of, auto bound_of, int components) {
     if (v == nullptr || v->components < components) return;
-    const std::size_t n = std::min(exact.size(), v->values.size() / static_cast<std::size_t>(v->components));
+    const std::size_t n =
+        std::min(exact.size(), v->values.size() / static_cast<std::size_t>(v->components));
     for (std::size_t i = 0; i < n; ++i) {
       const glm::dvec4 e = exact_of(exact[i]);
-      const glm::dvec4 b = bounds && i < bounds->size() ? bound_of((*bounds)[i]) : glm::dvec4(std::numeric_limits<double>::infinity());
+      const glm::dvec4 b = bounds && i < bounds->size()
+                               ? bound_of((*bounds)[i])
+                               : glm::dvec4(std::numeric_limits<double>::infinity());
       for (int c = 0; c < components; ++c) stats.add(c, v->at(i, c), e[c], b[c]);
       stats.end_value();
       out.vertex_values_compared += static_cast<std::size_t>(components);
     }
   };
   if (per_fragment) {
-    add(frame.varying("v_Normal"), [](const reference::VertexOutput& o) { return glm::dvec4(o.normal, 0.0); },
+    add(
+        frame.varying("v_Normal"),
+        [](const reference::VertexOutput& o) { return glm::dvec4(o.normal, 0.0); },
         [](const reference::VertexTolerance& t) { return glm::dvec4(t.normal, 0.0); }, 3);
-    add(frame.varying("v_Position"), [](const reference::VertexOutput& o) { return glm::dvec4(o.world_position, 0.0); },
+    add(
+        frame.varying("v_Position"),
+        [](const reference::VertexOutput& o) { return glm::dvec4(o.world_position, 0.0); },
         [](const reference::VertexTolerance& t) { return glm::dvec4(t.world_position, 0.0); }, 3);
   } else {
-    add(frame.varying("v_Color"), [](const reference::VertexOutput& o) { return o.color; },
+    add(
+        frame.varying("v_Color"), [](const reference::VertexOutput& o) { return o.color; },
         [](const reference::VertexTolerance& t) { return t.color; }, 4);
   }
   out.vertices = stats.finish();
   // gl_Position is in clip space, not a colour's or a normal's units: figures of its own.
   if (position_bounds == nullptr) return;
   StatsBuilder positions(true, true);
-  if (const runner::CapturedVarying* v = frame.varying("gl_Position"); v != nullptr && v->components >= 4) {
+  if (const runner::CapturedVarying* v = frame.varying("gl_Position");
+      v != nullptr && v->components >= 4) {
     const std::size_t n = std::min({exact.size(), position_bounds->size(), v->values.size() / 4});
     for (std::size_t i = 0; i < n; ++i) {
       for (int c = 0; c < 4; ++c)
-        positions.add(c, v->at(i, c), exact[i].clip[c], static_cast<double>((*position_bounds)[i][c]));
+        positions.add(c, v->at(i, c), exact[i].clip[c],
+                      static_cast<double>((*position_bounds)[i][c]));
       positions.end_value();
     }
   }
@@ -99,14 +112,15 @@ struct PassOrderSums {
 }  // namespace
 
 Comparison compare_images(const runner::FrameResult& frame, const reference::ReferenceImage& exact,
-                          const reference::ReferenceImage& model, const reference::ToleranceImage& bounds,
-                          const FrameImages& images) {
+                          const reference::ReferenceImage& model,
+                          const reference::ToleranceImage& bounds, const FrameImages& images) {
   Comparison out;
   if (images.beyond) images.beyond->clear();
   if (images.mismatched) images.mismatched->clear();
   const auto w = static_cast<std::size_t>(exact.width);
   const std::size_t pixels = w * static_cast<std::size_t>(exact.height);
-  if (frame.width != exact.width || frame.height != exact.height || frame.rgba.size() < pixels * 4) {
+  if (frame.width != exact.width || frame.height != exact.height ||
+      frame.rgba.size() < pixels * 4) {
     out.coverage_mismatches = pixels;  // a frame of another size matches nothing
     return out;
   }
@@ -142,7 +156,8 @@ Comparison compare_images(const runner::FrameResult& frame, const reference::Ref
         sums.bound_sum[ch] += bound[c];
       }
       const double err = std::fabs(observed - ref.rgba[c]);
-      const double ratio = std::isnan(err) ? std::numeric_limits<double>::infinity() : err / std::max(bound[c], 1e-30);
+      const double ratio = std::isnan(err) ? std::numeric_limits<double>::infinity()
+                                           : err / std::max(bound[c], 1e-30);
       if (ratio > worst_ratio) {
         worst_ratio = ratio;
         out.worst = {x, y, c, observed, ref.rgba[c], bound[c]};
@@ -161,26 +176,32 @@ Comparison compare_images(const runner::FrameResult& frame, const reference::Ref
     for (int x = 0; x < exact.width;) {
       const bool covered = exact.at(x, y).covered, backend_covered = drawn(x, y);
       int end = x + 1;
-      while (end < exact.width && exact.at(end, y).covered == covered && drawn(end, y) == backend_covered) ++end;
-      const int batched_end = x + (end - x) / static_cast<int>(kSumLanes) * static_cast<int>(kSumLanes);
+      while (end < exact.width && exact.at(end, y).covered == covered &&
+             drawn(end, y) == backend_covered)
+        ++end;
+      const int batched_end =
+          x + (end - x) / static_cast<int>(kSumLanes) * static_cast<int>(kSumLanes);
       for (int px = x; px < end; ++px) {
         const std::size_t index = static_cast<std::size_t>(y) * w + static_cast<std::size_t>(px);
         if (images.reference_rgba)
           for (std::size_t c = 0; c < 4; ++c)
-            (*images.reference_rgba)[4 * index + c] = static_cast<float>(exact.at(px, y).rgba[static_cast<int>(c)]);
+            (*images.reference_rgba)[4 * index + c] =
+                static_cast<float>(exact.at(px, y).rgba[static_cast<int>(c)]);
         float error = 0.0F;
         if (covered != backend_covered) {
           ++out.coverage_mismatches;
           if (images.mismatched) images.mismatched->push_back(index);
           error = std::numeric_limits<float>::infinity();  // the heatmap's coverage colour
         } else if (covered) {
-          error = judge(px, y, px < batched_end ? static_cast<std::size_t>(px - x) % kSumLanes : kSumLanes);
+          error = judge(
+              px, y, px < batched_end ? static_cast<std::size_t>(px - x) % kSumLanes : kSumLanes);
         }
         if (images.error) (*images.error)[index] = error;
       }
       x = end;
     }
-    if ((y + 1) % kSumBlockRows == 0 || y + 1 == exact.height) sums.end_block(vs_exact, vs_model, model_exact);
+    if ((y + 1) % kSumBlockRows == 0 || y + 1 == exact.height)
+      sums.end_block(vs_exact, vs_model, model_exact);
   }
   sums.finish(vs_exact, vs_model, model_exact);
   out.pixels = vs_exact.finish();
@@ -196,15 +217,18 @@ Comparison compare_images(const runner::FrameResult& frame, const reference::Ref
 }
 
 Comparison compare_frame(const runner::FrameResult& frame, const reference::ReferenceImage& exact,
-                         const reference::ReferenceImage& model, const reference::ToleranceImage& bounds,
-                         bool per_fragment, const std::vector<reference::VertexTolerance>* vertex_bounds) {
+                         const reference::ReferenceImage& model,
+                         const reference::ToleranceImage& bounds, bool per_fragment,
+                         const std::vector<reference::VertexTolerance>* vertex_bounds) {
   Comparison out = compare_images(frame, exact, model, bounds, FrameImages{});
   compare_vertices(frame, exact.vertices, per_fragment, vertex_bounds, out);
   return out;
 }
 
-std::vector<float> error_image(const runner::FrameResult& frame, const reference::ReferenceImage& exact) {
-  std::vector<float> err(static_cast<std::size_t>(exact.width) * static_cast<std::size_t>(exact.height), 0.0F);
+std::vector<float> error_image(const runner::FrameResult& frame,
+                               const reference::ReferenceImage& exact) {
+  std::vector<float> err(
+      static_cast<std::size_t>(exact.width) * static_cast<std::size_t>(exact.height), 0.0F);
   for (int y = 0; y < exact.height; ++y) {
     for (int x = 0; x < exact.width; ++x) {
       const auto backend = frame.pixel(x, y);
@@ -215,10 +239,12 @@ std::vector<float> error_image(const runner::FrameResult& frame, const reference
         e = std::numeric_limits<float>::infinity();  // shown as the coverage colour
       } else if (ref.covered) {
         for (int c = 0; c < 3; ++c) {
-          e = std::max(e, static_cast<float>(std::fabs(backend[static_cast<std::size_t>(c)] - ref.rgba[c])));
+          e = std::max(
+              e, static_cast<float>(std::fabs(backend[static_cast<std::size_t>(c)] - ref.rgba[c])));
         }
       }
-      err[static_cast<std::size_t>(y) * static_cast<std::size_t>(exact.width) + static_cast<std::size_t>(x)] = e;
+      err[static_cast<std::size_t>(y) * static_cast<std::size_t>(exact.width) +
+          static_cast<std::size_t>(x)] = e;
     }
   }
   return err;

@@ -33,7 +33,7 @@ struct ErrorStats {
 };
 
 struct WorstPixel {
-  int x = -1, y = -1;          // GL window coordinates, y from the bottom
+  int x = -1, y = -1;  // GL window coordinates, y from the bottom
   int channel = 0;
   double observed = 0.0, exact = 0.0, bound = 0.0;
 };
@@ -43,11 +43,12 @@ struct Comparison {
   std::size_t coverage_mismatches = 0;  // covered in exactly one
   ErrorStats pixels;                    // backend vs exact
   ErrorStats pixels_vs_model;           // backend vs the reference in the backend's precision
-  ErrorStats model_vs_exact;            // the reference in that precision vs exact: what precision alone costs
-  ErrorStats vertices;                  // captured vertex outputs vs the reference's
-  ErrorStats positions;                 // captured gl_Position vs the reference's
+  ErrorStats
+      model_vs_exact;    // the reference in that precision vs exact: what precision alone costs
+  ErrorStats vertices;   // captured vertex outputs vs the reference's
+  ErrorStats positions;  // captured gl_Position vs the reference's
   std::size_t vertex_values_compared = 0;
-  WorstPixel worst;                     // the pixel furthest beyond its bound (or the largest error)
+  WorstPixel worst;  // the pixel furthest beyond its bound (or the largest error)
   std::array<double, 4> mean_signed{};  // backend - exact, for telling darker from brighter
   std::array<double, 4> max_bound{};
   // The mean bound over the pixels covered in both images, per channel: how loose the tolerance
@@ -76,8 +77,9 @@ inline constexpr std::size_t kSumLanes = 8;
 // `vertex_bounds` (one per mesh vertex) judge the captured vertex outputs; without them those
 // are measured but not judged.
 Comparison compare_frame(const runner::FrameResult& frame, const reference::ReferenceImage& exact,
-                         const reference::ReferenceImage& model, const reference::ToleranceImage& bounds,
-                         bool per_fragment, const std::vector<reference::VertexTolerance>* vertex_bounds = nullptr);
+                         const reference::ReferenceImage& model,
+                         const reference::ToleranceImage& bounds, bool per_fragment,
+                         const std::vector<reference::VertexTolerance>* vertex_bounds = nullptr);
 
 // What the one-pass comparison leaves behind besides its figures (any may be null): the bound of
 // every pixel as reference::tolerance() writes it, the exact image as RGBA floats and the error
@@ -86,15 +88,17 @@ struct FrameImages {
   reference::ToleranceImage* bounds = nullptr;
   std::vector<float>* reference_rgba = nullptr;
   std::vector<float>* error = nullptr;
-  std::vector<std::size_t>* beyond = nullptr;  // the pixels (y * width + x) beyond their bound, ascending
-  std::vector<std::size_t>* mismatched = nullptr;  // the pixels covered in one image only, ascending
+  std::vector<std::size_t>* beyond =
+      nullptr;  // the pixels (y * width + x) beyond their bound, ascending
+  std::vector<std::size_t>* mismatched =
+      nullptr;  // the pixels covered in one image only, ascending
 };
 
 // compare_frame()'s pixels, and what PixelPass::run() leaves in `images` besides (the bound image
 // aside, which is `bounds`), from the whole images: the plain path (check/frame_path.h).
 Comparison compare_images(const runner::FrameResult& frame, const reference::ReferenceImage& exact,
-                          const reference::ReferenceImage& model, const reference::ToleranceImage& bounds,
-                          const FrameImages& images);
+                          const reference::ReferenceImage& model,
+                          const reference::ToleranceImage& bounds, const FrameImages& images);
 
 namespace detail {
 struct PassShare;  // compare_pass.cpp: one thread's figures and row buffers
@@ -118,14 +122,15 @@ class PixelPass {
 
   // Covers each block of rows of `reference` just before reading it, where its prepare()
   // deferred that (reference::FrameSetup::defer_coverage).
-  Comparison run(const runner::FrameResult& frame, reference::FrameReference& reference, const FrameImages& images);
+  Comparison run(const runner::FrameResult& frame, reference::FrameReference& reference,
+                 const FrameImages& images);
   // Its threads, for the frame's set-up (reference::FrameSetup::team) between passes.
   fastpath::ThreadTeam& team() { return team_; }
 
  private:
   fastpath::ThreadTeam team_;
   std::vector<std::unique_ptr<detail::PassShare>> shares_;
-  std::atomic<int> next_block_{0};                // the next block of rows a thread takes
+  std::atomic<int> next_block_{0};                  // the next block of rows a thread takes
   std::vector<std::array<double, 20>> block_sums_;  // compare_pass.cpp's BlockSums, per block
 };
 
@@ -136,11 +141,14 @@ Comparison compare_pixels(const runner::FrameResult& frame, reference::FrameRefe
 // The captured vertex outputs against the reference's `exact` ones, judged against `bounds` when
 // given (measured only otherwise), into out.vertices and out.vertex_values_compared; the captured
 // gl_Position, where `position_bounds` are given, into out.positions.
-void compare_vertices(const runner::FrameResult& frame, const std::vector<reference::VertexOutput>& exact,
-                      bool per_fragment, const std::vector<reference::VertexTolerance>* bounds, Comparison& out,
+void compare_vertices(const runner::FrameResult& frame,
+                      const std::vector<reference::VertexOutput>& exact, bool per_fragment,
+                      const std::vector<reference::VertexTolerance>* bounds, Comparison& out,
                       const std::vector<glm::vec4>* position_bounds = nullptr);
 
-// A per-pixel error image (max over RGB of |backend - exact|), for the heatmap; row 0 at the bottom.
-std::vector<float> error_image(const runner::FrameResult& frame, const reference::ReferenceImage& exact);
+// A per-pixel error image (max over RGB of |backend - exact|), for the heatmap; row 0 at the
+// bottom.
+std::vector<float> error_image(const runner::FrameResult& frame,
+                               const reference::ReferenceImage& exact);
 
 }  // namespace shadecheck::check

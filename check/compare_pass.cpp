@@ -49,7 +49,8 @@ struct PassTallies {
   std::size_t compared = 0, mismatches = 0;
   std::size_t batched = 0;  // values judged in batches, not yet in the builders' counts
   std::array<double, 4> signed_sum{}, bound_sum{};
-  Batch signed_lanes[4]{}, max_bound_lanes[4]{}, bound_lanes[4]{};  // the batches' parts, folded in by run()
+  Batch signed_lanes[4]{}, max_bound_lanes[4]{},
+      bound_lanes[4]{};  // the batches' parts, folded in by run()
   double worst_ratio = -1.0;
   std::size_t worst_index = std::numeric_limits<std::size_t>::max();
   WorstPixel worst;
@@ -62,7 +63,8 @@ struct PassTallies {
 struct PassShare : PassTallies {
   // Made detailed-and-judged, judged, judged: judge_pixel() calls add_as<> with those flags.
   StatsBuilder vs_exact{true}, vs_model{false}, model_exact{false};
-  std::vector<std::size_t> beyond;  // pixels beyond their bound (few, or none, in a frame that passes)
+  std::vector<std::size_t>
+      beyond;  // pixels beyond their bound (few, or none, in a frame that passes)
   std::vector<std::size_t> mismatched;  // pixels covered in one image only (as few)
   RowAnswers row;
   std::vector<std::uint8_t> state;  // judge_row's, per pixel of the row
@@ -90,7 +92,8 @@ struct RowPointers {
   float* error;
 };
 
-void update_worst(Share& s, double observed, double exact, double bound, int x, int y, int c, std::size_t index) {
+void update_worst(Share& s, double observed, double exact, double bound, int x, int y, int c,
+                  std::size_t index) {
   const double err = std::fabs(observed - exact);
   const double scale = std::max(bound, 1e-30);
   // Most pixels are far from the worst so far: err < worst * scale / 2 (a margin far beyond
@@ -113,7 +116,8 @@ void update_largest(Share& s, double largest, int x, int y, std::size_t index) {
 }
 
 // One pixel the reference covers and the backend drew.
-void judge_pixel(Share& s, const RowAnswers& a, std::size_t x, const float* backend, int y, std::size_t index) {
+void judge_pixel(Share& s, const RowAnswers& a, std::size_t x, const float* backend, int y,
+                 std::size_t index) {
   ++s.compared;
   for (int c = 0; c < 4; ++c) {
     const auto i = static_cast<std::size_t>(c);
@@ -132,8 +136,8 @@ void judge_pixel(Share& s, const RowAnswers& a, std::size_t x, const float* back
 }
 
 // Any pixel, one at a time: the reference's coverage against the backend's.
-void judge_one(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t index, const RowPointers& row,
-               const glm::vec4& clear) {
+void judge_one(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t index,
+               const RowPointers& row, const glm::vec4& clear) {
   const float* backend = row.backend + 4 * x;
   const bool drawn = backend[3] != kCoverageSentinelAlpha;
   if (!a.covered()[x]) {
@@ -151,8 +155,9 @@ void judge_one(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t 
   const glm::dvec4 bound(a.bound(0)[x], a.bound(1)[x], a.bound(2)[x], a.bound(3)[x]);
   if (row.bound) row.bound[x] = bound;
   if (row.rgba)
-    fastpath::stream_pixel(row.rgba + 4 * x, static_cast<float>(a.exact(0)[x]), static_cast<float>(a.exact(1)[x]),
-                         static_cast<float>(a.exact(2)[x]), static_cast<float>(a.exact(3)[x]));
+    fastpath::stream_pixel(row.rgba + 4 * x, static_cast<float>(a.exact(0)[x]),
+                           static_cast<float>(a.exact(1)[x]), static_cast<float>(a.exact(2)[x]),
+                           static_cast<float>(a.exact(3)[x]));
   // The bounds' figures cover what the reference draws, as tolerance() does.
   for (int c = 0; c < 4; ++c)  // glm::max's (m < b) ? b : m, without its calls
     s.max_bound[c] = s.max_bound[c] < bound[c] ? bound[c] : s.max_bound[c];
@@ -174,9 +179,12 @@ void judge_one(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t 
 #define SHADECHECK_BATCH_KERNEL "check/judge_batch.inc"
 #include "fastpath/batch_copies.inc"
 
-void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const RowPointers& row, const glm::vec4& clear) {
-  if (fastpath::has_x86_64_v4()) x86_64_v4::judge_row(s, a, y, first, row, clear);
-  else baseline::judge_row(s, a, y, first, row, clear);
+void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const RowPointers& row,
+               const glm::vec4& clear) {
+  if (fastpath::has_x86_64_v4())
+    x86_64_v4::judge_row(s, a, y, first, row, clear);
+  else
+    baseline::judge_row(s, a, y, first, row, clear);
 }
 
 // Moves the sums `share` gathered over one block into `out`.
@@ -210,17 +218,19 @@ struct Pass {
     const auto w = static_cast<std::size_t>(width);
     // Where nothing is drawn: the clear colour, a zero bound, no error (glClear is exact).
     const glm::vec4 clear(reference.clear_color());
-    for (int block = next_block.fetch_add(1, std::memory_order_relaxed); block * kRowsPerBlock < height;
+    for (int block = next_block.fetch_add(1, std::memory_order_relaxed);
+         block * kRowsPerBlock < height;
          block = next_block.fetch_add(1, std::memory_order_relaxed)) {
       const int last = std::min(height, (block + 1) * kRowsPerBlock);
       reference.cover_rows(block * kRowsPerBlock, last);
       for (int y = block * kRowsPerBlock; y < last; ++y) {
         reference.row(y, share.row);
         const std::size_t first = static_cast<std::size_t>(y) * w;
-        const RowPointers row{frame.rgba.data() + first * 4,
-                              images.bounds ? images.bounds->bound.data() + first : nullptr,
-                              images.reference_rgba ? images.reference_rgba->data() + first * 4 : nullptr,
-                              images.error ? images.error->data() + first : nullptr};
+        const RowPointers row{
+            frame.rgba.data() + first * 4,
+            images.bounds ? images.bounds->bound.data() + first : nullptr,
+            images.reference_rgba ? images.reference_rgba->data() + first * 4 : nullptr,
+            images.error ? images.error->data() + first : nullptr};
         judge_row(share, share.row, y, first, row, clear);
       }
       take_sums(share, sums[static_cast<std::size_t>(block)]);
@@ -235,7 +245,8 @@ struct Pass {
     for (std::size_t c = 0; c < 4; ++c)
       for (int i = 0; i < kBatch; ++i) {
         const double b = share.max_bound_lanes[c][i];
-        share.max_bound[static_cast<int>(c)] = share.max_bound[static_cast<int>(c)] < b ? b : share.max_bound[static_cast<int>(c)];
+        share.max_bound[static_cast<int>(c)] =
+            share.max_bound[static_cast<int>(c)] < b ? b : share.max_bound[static_cast<int>(c)];
       }
   }
 };
@@ -247,7 +258,8 @@ void merge(Share& into, const Share& from) {
   into.compared += from.compared;
   into.mismatches += from.mismatches;
   for (std::size_t c = 0; c < 4; ++c) into.signed_sum[c] += from.signed_sum[c];
-  if (from.worst_ratio > into.worst_ratio || (from.worst_ratio == into.worst_ratio && from.worst_index < into.worst_index)) {
+  if (from.worst_ratio > into.worst_ratio ||
+      (from.worst_ratio == into.worst_ratio && from.worst_index < into.worst_index)) {
     into.worst_ratio = from.worst_ratio;
     into.worst_index = from.worst_index;
     into.worst = from.worst;
@@ -279,8 +291,10 @@ Comparison PixelPass::run(const runner::FrameResult& frame, reference::FrameRefe
   Comparison out;
   if (images.beyond) images.beyond->clear();
   if (images.mismatched) images.mismatched->clear();
-  const std::size_t pixels = static_cast<std::size_t>(reference.width()) * static_cast<std::size_t>(reference.height());
-  if (frame.width != reference.width() || frame.height != reference.height() || frame.rgba.size() < pixels * 4) {
+  const std::size_t pixels =
+      static_cast<std::size_t>(reference.width()) * static_cast<std::size_t>(reference.height());
+  if (frame.width != reference.width() || frame.height != reference.height() ||
+      frame.rgba.size() < pixels * 4) {
     out.coverage_mismatches = pixels;  // a frame of another size matches nothing
     return out;
   }
@@ -296,7 +310,8 @@ Comparison PixelPass::run(const runner::FrameResult& frame, reference::FrameRefe
   const unsigned threads = team_.size();
   while (shares_.size() < threads) shares_.push_back(std::make_unique<Share>());
   for (unsigned t = 0; t < threads; ++t) shares_[t]->reset();
-  const auto blocks = static_cast<std::size_t>((reference.height() + kRowsPerBlock - 1) / kRowsPerBlock);
+  const auto blocks =
+      static_cast<std::size_t>((reference.height() + kRowsPerBlock - 1) / kRowsPerBlock);
   block_sums_.assign(blocks, BlockSums{});
   next_block_.store(0, std::memory_order_relaxed);
   const Pass pass{frame, reference, images, next_block_, block_sums_};

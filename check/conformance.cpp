@@ -15,7 +15,8 @@ namespace shadecheck::check {
 
 namespace {
 
-std::optional<PreparedProgram> prepare(const std::filesystem::path& scene_file, Diagnostics& diags) {
+std::optional<PreparedProgram> prepare(const std::filesystem::path& scene_file,
+                                       Diagnostics& diags) {
   auto read = read_program(scene_file, diags);
   if (!read) return std::nullopt;
   return PreparedProgram{std::move(read->plan), std::move(read->declared_fragment_precision)};
@@ -39,12 +40,15 @@ CheckResult run_check(const std::filesystem::path& dir, const CheckOptions& opti
       result.diagnostics);
   if (screened.size() < set.scene_files.size()) result.input_error = true;
   for (const auto& file : screened) {
-    if (auto p = prepare(file, result.diagnostics)) programs.push_back(std::move(*p));
-    else result.input_error = true;
+    if (auto p = prepare(file, result.diagnostics))
+      programs.push_back(std::move(*p));
+    else
+      result.input_error = true;
   }
   run_programs(programs, options, result);
   if (options.strict) apply_strict(result);
-  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

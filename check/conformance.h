@@ -35,7 +35,7 @@ struct CheckOptions {
   // Seconds each draw may take (--timeout); 0 scales each program's limit with its work
   // (default_draw_timeout, check/plan.h).
   double timeout_seconds = 0.0;
-  std::size_t jobs = 1;       // worker processes drawing at once; 0: one per core (check/parallel_run.h)
+  std::size_t jobs = 1;  // worker processes drawing at once; 0: one per core (check/parallel_run.h)
   std::optional<Shard> shard;  // only this slice of the programs (check/shard.h)
   // From a judging thread, one call at a time; the results do not depend on it.
   std::function<void(const CheckProgress&)> progress;
@@ -66,15 +66,17 @@ struct ProgramRun {
   std::optional<Fidelity> fidelity;
   std::optional<runner::BackendInfo> info;
   Diagnostics diagnostics;
-  reference::PrecisionModel fragment_model = reference::PrecisionModel::Fp32;  // what the backend computes in
-  std::string declared_fragment_precision;                                      // what the shader declares
-  double backend_frame_ms = 0.0;      // steady frame: clear + draw + glFinish (not the readback)
+  reference::PrecisionModel fragment_model =
+      reference::PrecisionModel::Fp32;      // what the backend computes in
+  std::string declared_fragment_precision;  // what the shader declares
+  double backend_frame_ms = 0.0;  // steady frame: clear + draw + glFinish (not the readback)
   double backend_first_frame_ms = 0.0;
   // The reference and the comparison: reference_ms + compare_ms (docs/check.md, Performance).
-  double reference_ms = 0.0;          // setup + pass
-  double reference_setup_ms = 0.0;    // vertex stages (exact, model, bounds) and coverage
-  double reference_pass_ms = 0.0;     // per pixel exact, model, bound and comparison, fused, on all cores
-  double compare_ms = 0.0;            // the vertex outputs' comparison
+  double reference_ms = 0.0;        // setup + pass
+  double reference_setup_ms = 0.0;  // vertex stages (exact, model, bounds) and coverage
+  double reference_pass_ms =
+      0.0;                  // per pixel exact, model, bound and comparison, fused, on all cores
+  double compare_ms = 0.0;  // the vertex outputs' comparison
   // The times above were taken alone (`--quiet-timing`), not while other draws and judgements
   // shared the cores.
   bool timing_quiet = false;
@@ -87,10 +89,10 @@ struct ProgramRun {
 
 struct CheckResult {
   std::vector<ProgramRun> runs;
-  Diagnostics diagnostics;  // scene and shader problems found before running
-  bool input_error = false; // something could not be checked at all: exit 2
+  Diagnostics diagnostics;   // scene and shader problems found before running
+  bool input_error = false;  // something could not be checked at all: exit 2
   double wall_seconds = 0.0;
-  double timing_seconds = 0.0;  // of wall_seconds, what `--quiet-timing` took
+  double timing_seconds = 0.0;     // of wall_seconds, what `--quiet-timing` took
   std::optional<ShardInfo> shard;  // when options.shard was given
 };
 
@@ -100,7 +102,7 @@ CheckResult run_check(const std::filesystem::path& dir, const CheckOptions& opti
 // not the first touch of fresh memory.
 struct ReferenceBuffers {
   reference::FrameReference frame;
-  PixelPass pass;  // its threads, and their buffers, kept too
+  PixelPass pass;                    // its threads, and their buffers, kept too
   reference::ToleranceImage bounds;  // every pixel's bound, as reference::tolerance() gives it
   // What judge_frame keeps besides the figures. `bounds` after every frame (check --port and the
   // extremes study compare with it); without this only a frame that fails fills it, for its
@@ -115,7 +117,8 @@ struct ReferenceBuffers {
 
 // What the reference makes of one frame the backend drew (no processes; tests call it with
 // frames they made themselves).
-void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, const runner::BackendInfo& info,
-                 const std::string& declared_fragment_precision, ProgramRun& run, ReferenceBuffers& buffers);
+void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame,
+                 const runner::BackendInfo& info, const std::string& declared_fragment_precision,
+                 ProgramRun& run, ReferenceBuffers& buffers);
 
 }  // namespace shadecheck::check

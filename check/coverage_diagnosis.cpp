@@ -51,8 +51,8 @@ std::string describe_coverage(const runner::FrameResult& frame, const FramePath&
   const std::size_t pixels = w * static_cast<std::size_t>(height);
   const std::string generic = "the geometry the program draws is not the scene's";
   if (frame.width != width || frame.height != height || frame.rgba.size() < pixels * 4)
-    return fmt::format("the backend's image is {}x{} where the scene's canvas is {}x{}", frame.width, frame.height,
-                       width, height);
+    return fmt::format("the backend's image is {}x{} where the scene's canvas is {}x{}",
+                       frame.width, frame.height, width, height);
   const auto drawn = [&](std::size_t p) { return frame.rgba[p * 4 + 3] != kCoverageSentinelAlpha; };
   const auto covers = [&](std::size_t p) { return reference.winner(p) >= 0; };
 
@@ -67,9 +67,11 @@ std::string describe_coverage(const runner::FrameResult& frame, const FramePath&
     }
   }
   if (backend.pixels == 0)
-    return fmt::format("the backend drew nothing, where the reference covers {} pixels", expected.pixels);
+    return fmt::format("the backend drew nothing, where the reference covers {} pixels",
+                       expected.pixels);
   if (expected.pixels == 0)
-    return fmt::format("the backend drew {} pixels, where the reference draws nothing", backend.pixels);
+    return fmt::format("the backend drew {} pixels, where the reference draws nothing",
+                       backend.pixels);
 
   // Pixels next to the reference's silhouette: a neighbour's coverage differs from the pixel's.
   const auto on_edge = [&](std::size_t p) {
@@ -78,15 +80,17 @@ std::string describe_coverage(const runner::FrameResult& frame, const FramePath&
       for (int dx = -1; dx <= 1; ++dx) {
         const int nx = x + dx, ny = y + dy;
         if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
-        if (covers(static_cast<std::size_t>(ny) * w + static_cast<std::size_t>(nx)) != covers(p)) return true;
+        if (covers(static_cast<std::size_t>(ny) * w + static_cast<std::size_t>(nx)) != covers(p))
+          return true;
       }
     return false;
   };
   if (mismatched.size() <= 16 && std::all_of(mismatched.begin(), mismatched.end(), on_edge))
-    return fmt::format("{} on the silhouette's edge, at {}: the backend's edge is within a pixel of the scene's "
-                       "there, but further than the derived error of the window positions allows",
-                       mismatched.size() == 1 ? "one pixel" : fmt::format("{} pixels", mismatched.size()),
-                       places(mismatched, w));
+    return fmt::format(
+        "{} on the silhouette's edge, at {}: the backend's edge is within a pixel of the scene's "
+        "there, but further than the derived error of the window positions allows",
+        mismatched.size() == 1 ? "one pixel" : fmt::format("{} pixels", mismatched.size()),
+        places(mismatched, w));
 
   // Faces the backend left out: most of a source triangle's pixels missing.
   std::map<std::uint32_t, std::size_t> face_missing;
@@ -105,12 +109,14 @@ std::string describe_coverage(const runner::FrameResult& frame, const FramePath&
     }
   if (!dropped.empty() && dropped_pixels * 10 >= mismatched.size() * 8) {
     std::string list;
-    for (std::size_t i = 0; i < dropped.size() && i < 6; ++i) list += fmt::format("{}{}", i == 0 ? "" : ", ", dropped[i]);
+    for (std::size_t i = 0; i < dropped.size() && i < 6; ++i)
+      list += fmt::format("{}{}", i == 0 ? "" : ", ", dropped[i]);
     if (dropped.size() > 6) list += ", ...";
-    return fmt::format("{} {} of the mesh (in index order) {} missing from the backend's image, {} pixels of the "
-                       "reference's: {}",
-                       dropped.size() == 1 ? "triangle" : "triangles", list, dropped.size() == 1 ? "is" : "are",
-                       dropped_pixels, generic);
+    return fmt::format(
+        "{} {} of the mesh (in index order) {} missing from the backend's image, {} pixels of the "
+        "reference's: {}",
+        dropped.size() == 1 ? "triangle" : "triangles", list, dropped.size() == 1 ? "is" : "are",
+        dropped_pixels, generic);
   }
 
   // A silhouette moved or resized as a whole.
@@ -119,13 +125,16 @@ std::string describe_coverage(const runner::FrameResult& frame, const FramePath&
   const double sy = static_cast<double>(backend.height()) / expected.height();
   std::string shape;
   if (std::fabs(sx - 1.0) > 0.01 || std::fabs(sy - 1.0) > 0.01)
-    shape = fmt::format("the silhouette is {:.3f} times the scene's wide and {:.3f} times as high", sx, sy);
+    shape = fmt::format("the silhouette is {:.3f} times the scene's wide and {:.3f} times as high",
+                        sx, sy);
   // A centroid over thousands of pixels moves measurably with a shift of a twentieth of a pixel.
   if (std::hypot(dx, dy) >= 0.05 && expected.pixels >= 400)
-    shape += fmt::format("{}its centre is shifted by ({:+.2f}, {:+.2f}) pixels", shape.empty() ? "" : ", and ", dx, dy);
+    shape += fmt::format("{}its centre is shifted by ({:+.2f}, {:+.2f}) pixels",
+                         shape.empty() ? "" : ", and ", dx, dy);
   if (!shape.empty()) return fmt::format("{}: {}", shape, generic);
-  return fmt::format("{} missing from the backend's image and {} drawn outside the reference's, around {}: {}",
-                     missing, mismatched.size() - missing, places(mismatched, w), generic);
+  return fmt::format(
+      "{} missing from the backend's image and {} drawn outside the reference's, around {}: {}",
+      missing, mismatched.size() - missing, places(mismatched, w), generic);
 }
 
 }  // namespace shadecheck::check

@@ -17,17 +17,22 @@ struct Variant {
   void (*apply)(scene::Scene&);
 };
 
-bool per_fragment(const scene::Scene& s) { return s.model.evaluation == scene::Evaluation::PerFragment; }
+bool per_fragment(const scene::Scene& s) {
+  return s.model.evaluation == scene::Evaluation::PerFragment;
+}
 
 const Variant kVariants[] = {
     {"the clamp at 0 dropped (dot(L, N) not passed through max(..., 0.0))",
-     [](const scene::Scene& s) { return s.model.clamp_cosine; }, [](scene::Scene& s) { s.model.clamp_cosine = false; }},
+     [](const scene::Scene& s) { return s.model.clamp_cosine; },
+     [](scene::Scene& s) { s.model.clamp_cosine = false; }},
     {"the ambient term lost (Equation 8.2 missing from the sum of Equation 8.3)",
-     [](const scene::Scene& s) { return s.light.ambient.has_value(); }, [](scene::Scene& s) { s.light.ambient.reset(); }},
+     [](const scene::Scene& s) { return s.light.ambient.has_value(); },
+     [](scene::Scene& s) { s.light.ambient.reset(); }},
     {"the normal matrix skipped (normals used untransformed)",
      [](const scene::Scene& s) { return s.model.uses_normal_matrix; },
      [](scene::Scene& s) { s.model.uses_normal_matrix = false; }},
-    {"the light direction flipped", [](const scene::Scene& s) { return s.light.kind == scene::LightKind::Directional; },
+    {"the light direction flipped",
+     [](const scene::Scene& s) { return s.light.kind == scene::LightKind::Directional; },
      [](scene::Scene& s) { s.light.direction = -s.light.direction; }},
     {"normalize forgotten on the interpolated normal",
      [](const scene::Scene& s) { return per_fragment(s) && s.model.normalize_interpolated_normal; },
@@ -38,7 +43,8 @@ const Variant kVariants[] = {
 
 std::optional<std::string> name_fits(std::vector<ModelFit> fits) {
   if (fits.empty()) return std::nullopt;
-  std::stable_sort(fits.begin(), fits.end(), [](const ModelFit& a, const ModelFit& b) { return a.beyond < b.beyond; });
+  std::stable_sort(fits.begin(), fits.end(),
+                   [](const ModelFit& a, const ModelFit& b) { return a.beyond < b.beyond; });
   // Two models fit about equally when the second leaves at most half as many pixels again
   // beyond the bound as the first (and a handful more): the image cannot tell them apart.
   if (fits.size() >= 2 && fits[1].beyond <= fits[0].beyond + fits[0].beyond / 2 + 4)

@@ -35,14 +35,19 @@ class StatsBuilder {
   }
 
   void add(int channel, double observed, double exact, double bound) {
-    if (detailed_) judged_ ? add_as<true, true>(channel, observed, exact, bound) : add_as<true, false>(channel, observed, exact, bound);
-    else judged_ ? add_as<false, true>(channel, observed, exact, bound) : add_as<false, false>(channel, observed, exact, bound);
+    if (detailed_)
+      judged_ ? add_as<true, true>(channel, observed, exact, bound)
+              : add_as<true, false>(channel, observed, exact, bound);
+    else
+      judged_ ? add_as<false, true>(channel, observed, exact, bound)
+              : add_as<false, false>(channel, observed, exact, bound);
   }
   // add() for a builder known to be made with these flags (the pass's inner loop: no tests of
   // the flags at every channel).
   template <bool Detailed, bool Judged>
   void add_as(int channel, double observed, double exact, double bound) {
-    add_into<Detailed, Judged>(sum_[static_cast<std::size_t>(channel)], channel, observed, exact, bound);
+    add_into<Detailed, Judged>(sum_[static_cast<std::size_t>(channel)], channel, observed, exact,
+                               bound);
   }
   // add() for a value the pass judges in a batch (check/judge_batch.inc), by code that judges one
   // value at a time: its error is summed in lane `lane`, as the pass sums it, so that the sums
@@ -50,15 +55,20 @@ class StatsBuilder {
   void add_in_lane(int channel, double observed, double exact, double bound, std::size_t lane) {
     const auto c = static_cast<std::size_t>(channel);
     double sum = lanes_.sum[c][lane];  // (a vector's lane is no object to refer to)
-    if (detailed_) judged_ ? add_into<true, true>(sum, channel, observed, exact, bound) : add_into<true, false>(sum, channel, observed, exact, bound);
-    else judged_ ? add_into<false, true>(sum, channel, observed, exact, bound) : add_into<false, false>(sum, channel, observed, exact, bound);
+    if (detailed_)
+      judged_ ? add_into<true, true>(sum, channel, observed, exact, bound)
+              : add_into<true, false>(sum, channel, observed, exact, bound);
+    else
+      judged_ ? add_into<false, true>(sum, channel, observed, exact, bound)
+              : add_into<false, false>(sum, channel, observed, exact, bound);
     lanes_.sum[c][lane] = sum;
   }
   template <bool Detailed, bool Judged>
   void add_into(double& sum, int channel, double observed, double exact, double bound) {
     // A NaN on either side is an infinite error (the difference of two equal infinities stays NaN).
     double err = std::fabs(observed - exact);
-    if (std::isnan(err) && (std::isnan(observed) || std::isnan(exact))) err = std::numeric_limits<double>::infinity();
+    if (std::isnan(err) && (std::isnan(observed) || std::isnan(exact)))
+      err = std::numeric_limits<double>::infinity();
     const auto c = static_cast<std::size_t>(channel);
     sum += err;
     ++n_[c];
@@ -68,8 +78,10 @@ class StatsBuilder {
       if (err > 0.0) stats_.max_ulp = std::max(stats_.max_ulp, ulps32(err, exact));
     }
     if constexpr (Judged) {
-      if (!(bound < std::numeric_limits<double>::infinity())) unbounded_ = true;  // inf or NaN
-      else if (err > bound) over_ = true;
+      if (!(bound < std::numeric_limits<double>::infinity()))
+        unbounded_ = true;  // inf or NaN
+      else if (err > bound)
+        over_ = true;
     }
   }
   // What the batched pass (check/judge_batch.inc) gathers in lanes until flush_lanes(): per
@@ -123,7 +135,8 @@ class StatsBuilder {
         stats_.max_abs[c] = std::max(stats_.max_abs[c], lanes_.max[c][i]);
       }
     }
-    for (int i = 0; i < fastpath::kBatch; ++i) stats_.max_ulp = std::max(stats_.max_ulp, lanes_.max_ulp[i]);
+    for (int i = 0; i < fastpath::kBatch; ++i)
+      stats_.max_ulp = std::max(stats_.max_ulp, lanes_.max_ulp[i]);
     lanes_ = Lanes{};
     for (std::size_t c = 0; c < kRows; ++c) count_pending(c);
     if (colours_alike_) {
@@ -197,14 +210,16 @@ class StatsBuilder {
     if (!(err > 0x1p-60)) return 0;
     if (!(err < 0x1p20)) return kBins - 1;
     const auto bits = std::bit_cast<std::uint64_t>(err);
-    const auto octave = static_cast<std::size_t>(static_cast<int>(bits >> 52) - 1023 - kMinExponent);
+    const auto octave =
+        static_cast<std::size_t>(static_cast<int>(bits >> 52) - 1023 - kMinExponent);
     return 1 + octave * kPerOctave + static_cast<std::size_t>((bits >> 47) & 31U);
   }
   static double upper_edge(std::size_t bin) {
     if (bin == 0) return std::ldexp(1.0, kMinExponent);
     if (bin == kBins - 1) return std::numeric_limits<double>::infinity();
     const std::size_t octave = (bin - 1) / kPerOctave, within = (bin - 1) % kPerOctave;
-    return std::ldexp(1.0 + static_cast<double>(within + 1) / kPerOctave, kMinExponent + static_cast<int>(octave));
+    return std::ldexp(1.0 + static_cast<double>(within + 1) / kPerOctave,
+                      kMinExponent + static_cast<int>(octave));
   }
   double percentile(std::size_t c, double q) const {
     const auto target = static_cast<std::size_t>(std::ceil(q * static_cast<double>(n_[c])));

@@ -24,9 +24,12 @@ constexpr const char* kChannels[] = {"red", "green", "blue", "alpha"};
 // precision never are, by the rule in fidelity.h.
 bool declared_adds_allowance(const std::string& declared, PrecisionModel model) {
   std::optional<DeclaredPrecision> d;
-  if (declared == "mediump") d = DeclaredPrecision::Mediump;
-  else if (declared == "lowp") d = DeclaredPrecision::Lowp;
-  else return false;
+  if (declared == "mediump")
+    d = DeclaredPrecision::Mediump;
+  else if (declared == "lowp")
+    d = DeclaredPrecision::Lowp;
+  else
+    return false;
   const auto with = reference::stage_arithmetic({model, d});
   const auto without = reference::stage_arithmetic({model, std::nullopt});
   // The declared range only ever narrows the model's (a bound beyond it is infinite, never a
@@ -51,14 +54,15 @@ void take_figures(const Comparison& c, Fidelity& f) {
 
 }  // namespace
 
-bool is_suspicious(std::size_t pixels_beyond_bound, std::size_t pixels_compared, double bound_factor) {
+bool is_suspicious(std::size_t pixels_beyond_bound, std::size_t pixels_compared,
+                   double bound_factor) {
   const double allowed = std::max(static_cast<double>(kSuspiciousMinPixels),
                                   kSuspiciousFraction * static_cast<double>(pixels_compared));
   return static_cast<double>(pixels_beyond_bound) > allowed && bound_factor > kSuspiciousFactor;
 }
 
-void judge_fidelity(const ProgramPlan& plan, const runner::FrameResult& frame, const reference::FrameSetup& setup,
-                    ProgramRun& run, FramePath& path) {
+void judge_fidelity(const ProgramPlan& plan, const runner::FrameResult& frame,
+                    const reference::FrameSetup& setup, ProgramRun& run, FramePath& path) {
   run.fidelity.reset();
   if (run.judgement.verdict != Verdict::Pass) return;  // a failure is a finding already
   const auto start = std::chrono::steady_clock::now();
@@ -85,7 +89,8 @@ void judge_fidelity(const ProgramPlan& plan, const runner::FrameResult& frame, c
       f.diagnosis = diagnose(plan, frame, exact_options, bounds);
     }
   }
-  f.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  f.ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   run.fidelity = std::move(f);
 }
 
@@ -94,20 +99,26 @@ std::string suspicious_summary(const ProgramRun& run) {
   const Fidelity& f = *run.fidelity;
   const WorstPixel& w = f.worst;
   const std::string model(reference::to_string(f.model));
-  const std::string hint = f.diagnosis ? fmt::format(" The image matches the model with {}.", *f.diagnosis)
-                                       : std::string(" No alternative lighting model explains the image.");
-  return fmt::format("The image conforms to the declared {} precision but is far outside {}, the precision the "
-                     "backend was measured to compute in: {} of {} pixels are beyond the bound derived for {}; the "
-                     "worst, at ({}, {}), is {:.3g} times its bound ({} {:.6f} where the reference has {:.6f}, bound "
-                     "{:.2e}).{}",
-                     run.declared_fragment_precision, model, f.pixels_beyond_bound, f.pixels_compared, model, w.x, w.y,
-                     f.bound_factor, kChannels[w.channel & 3], w.observed, w.exact, w.bound, hint);
+  const std::string hint = f.diagnosis
+                               ? fmt::format(" The image matches the model with {}.", *f.diagnosis)
+                               : std::string(" No alternative lighting model explains the image.");
+  return fmt::format(
+      "The image conforms to the declared {} precision but is far outside {}, the precision the "
+      "backend was measured to compute in: {} of {} pixels are beyond the bound derived for {}; "
+      "the "
+      "worst, at ({}, {}), is {:.3g} times its bound ({} {:.6f} where the reference has {:.6f}, "
+      "bound "
+      "{:.2e}).{}",
+      run.declared_fragment_precision, model, f.pixels_beyond_bound, f.pixels_compared, model, w.x,
+      w.y, f.bound_factor, kChannels[w.channel & 3], w.observed, w.exact, w.bound, hint);
 }
 
 void apply_strict(CheckResult& result) {
   for (auto& run : result.runs) {
-    if (run.judgement.verdict != Verdict::Pass || !run.fidelity || !run.fidelity->suspicious) continue;
-    run.judgement = {Verdict::FailFidelity, suspicious_summary(run) + " (--strict makes this a failure.)"};
+    if (run.judgement.verdict != Verdict::Pass || !run.fidelity || !run.fidelity->suspicious)
+      continue;
+    run.judgement = {Verdict::FailFidelity,
+                     suspicious_summary(run) + " (--strict makes this a failure.)"};
   }
 }
 

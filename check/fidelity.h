@@ -34,14 +34,15 @@ inline constexpr double kSuspiciousFraction = 1e-3;
 inline constexpr double kSuspiciousFactor = 4.0;
 
 // Whether figures this far outside the measured precision's bound make a run suspicious.
-bool is_suspicious(std::size_t pixels_beyond_bound, std::size_t pixels_compared, double bound_factor);
+bool is_suspicious(std::size_t pixels_beyond_bound, std::size_t pixels_compared,
+                   double bound_factor);
 
 // Fills run.fidelity for a run whose judgement is a pass (any other run is left without one).
 // `setup` is the frame's conformance set-up; `path`, which judged it, is prepared again when a
 // pass of its own is needed (the run's images and the bound image are left as the conformance
 // judgement made them).
-void judge_fidelity(const ProgramPlan& plan, const runner::FrameResult& frame, const reference::FrameSetup& setup,
-                    ProgramRun& run, FramePath& path);
+void judge_fidelity(const ProgramPlan& plan, const runner::FrameResult& frame,
+                    const reference::FrameSetup& setup, ProgramRun& run, FramePath& path);
 
 // One sentence on a suspicious run: how far outside the measured precision it is and what the
 // alternative models make of it. Empty for a run that is not suspicious.

@@ -4,15 +4,16 @@
 
 namespace shadecheck::check {
 
-void PlainPath::prepare(const scene::Scene& scene, const scene::Mesh& mesh, const reference::HostMatrices& host,
-                        const reference::FrameSetup& setup) {
+void PlainPath::prepare(const scene::Scene& scene, const scene::Mesh& mesh,
+                        const reference::HostMatrices& host, const reference::FrameSetup& setup) {
   scene_ = &scene;
   mesh_ = &mesh;
   host_ = host;
   tolerance_ = setup.tolerance;
   exact_options_ = {};
   exact_options_.raster = setup.raster;
-  exact_options_.raster.batched_depth = false;  // the depth test as GL states it, fragment by fragment
+  exact_options_.raster.batched_depth =
+      false;  // the depth test as GL states it, fragment by fragment
   model_options_ = exact_options_;
   model_options_.vertex_precision = setup.vertex_model;
   model_options_.fragment_precision = setup.fragment_model;
@@ -43,10 +44,13 @@ std::int32_t PlainPath::rival(std::size_t pixel) const {
 }
 
 void PlainPath::set_winner(std::size_t pixel, std::int32_t triangle) {
-  const auto at = std::lower_bound(winners_.begin(), winners_.end(), pixel,
-                                   [](const std::pair<std::size_t, std::int32_t>& w, std::size_t p) { return w.first < p; });
-  if (at != winners_.end() && at->first == pixel) at->second = triangle;
-  else winners_.insert(at, {pixel, triangle});
+  const auto at = std::lower_bound(
+      winners_.begin(), winners_.end(), pixel,
+      [](const std::pair<std::size_t, std::int32_t>& w, std::size_t p) { return w.first < p; });
+  if (at != winners_.end() && at->first == pixel)
+    at->second = triangle;
+  else
+    winners_.insert(at, {pixel, triangle});
   stale_ = true;
 }
 
@@ -55,7 +59,8 @@ Comparison PlainPath::compare(const runner::FrameResult& frame, const FrameImage
   const Comparison c = compare_images(frame, exact(), *model_image_, bounds_, images);
   const auto pixels = static_cast<std::size_t>(width()) * static_cast<std::size_t>(height());
   // The pass leaves the bound image as it was for a frame of another size.
-  const bool same_size = frame.width == width() && frame.height == height() && frame.rgba.size() >= pixels * 4;
+  const bool same_size =
+      frame.width == width() && frame.height == height() && frame.rgba.size() >= pixels * 4;
   if (images.bounds != nullptr && same_size) *images.bounds = bounds_;
   return c;
 }

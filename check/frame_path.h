@@ -29,8 +29,8 @@ class FramePath {
   virtual ~FramePath() = default;
 
   // The reference for one frame of `scene`, which, with `mesh`, must outlive the judgements.
-  virtual void prepare(const scene::Scene& scene, const scene::Mesh& mesh, const reference::HostMatrices& host,
-                       const reference::FrameSetup& setup) = 0;
+  virtual void prepare(const scene::Scene& scene, const scene::Mesh& mesh,
+                       const reference::HostMatrices& host, const reference::FrameSetup& setup) = 0;
   // Every pixel of `frame` against the reference's answers for the winners as they now are;
   // `images` as PixelPass::run fills them.
   virtual Comparison compare(const runner::FrameResult& frame, const FrameImages& images) = 0;
@@ -58,8 +58,8 @@ class FastPath final : public FramePath {
  public:
   FastPath(reference::FrameReference& frame, PixelPass& pass) : frame_(frame), pass_(pass) {}
 
-  void prepare(const scene::Scene& scene, const scene::Mesh& mesh, const reference::HostMatrices& host,
-               const reference::FrameSetup& setup) override {
+  void prepare(const scene::Scene& scene, const scene::Mesh& mesh,
+               const reference::HostMatrices& host, const reference::FrameSetup& setup) override {
     frame_.prepare(scene, mesh, host, setup);
   }
   Comparison compare(const runner::FrameResult& frame, const FrameImages& images) override {
@@ -67,14 +67,26 @@ class FastPath final : public FramePath {
   }
   int width() const override { return frame_.width(); }
   int height() const override { return frame_.height(); }
-  std::vector<reference::UndecidedPixel> undecided_pixels() const override { return frame_.undecided_pixels(); }
+  std::vector<reference::UndecidedPixel> undecided_pixels() const override {
+    return frame_.undecided_pixels();
+  }
   std::int32_t winner(std::size_t pixel) const override { return frame_.winner(pixel); }
   std::int32_t rival(std::size_t pixel) const override { return frame_.rival(pixel); }
-  void set_winner(std::size_t pixel, std::int32_t triangle) override { frame_.set_winner(pixel, triangle); }
-  const std::vector<reference::RasterTriangle>& triangles() const override { return frame_.triangles(); }
-  const std::vector<reference::VertexOutput>& exact_vertices() const override { return frame_.exact_vertices(); }
-  const std::vector<reference::VertexTolerance>& vertex_bounds() const override { return frame_.vertex_bounds(); }
-  const std::vector<glm::vec4>& position_bounds() const override { return frame_.position_bounds(); }
+  void set_winner(std::size_t pixel, std::int32_t triangle) override {
+    frame_.set_winner(pixel, triangle);
+  }
+  const std::vector<reference::RasterTriangle>& triangles() const override {
+    return frame_.triangles();
+  }
+  const std::vector<reference::VertexOutput>& exact_vertices() const override {
+    return frame_.exact_vertices();
+  }
+  const std::vector<reference::VertexTolerance>& vertex_bounds() const override {
+    return frame_.vertex_bounds();
+  }
+  const std::vector<glm::vec4>& position_bounds() const override {
+    return frame_.position_bounds();
+  }
 
  private:
   reference::FrameReference& frame_;
@@ -83,8 +95,8 @@ class FastPath final : public FramePath {
 
 class PlainPath final : public FramePath {
  public:
-  void prepare(const scene::Scene& scene, const scene::Mesh& mesh, const reference::HostMatrices& host,
-               const reference::FrameSetup& setup) override;
+  void prepare(const scene::Scene& scene, const scene::Mesh& mesh,
+               const reference::HostMatrices& host, const reference::FrameSetup& setup) override;
   Comparison compare(const runner::FrameResult& frame, const FrameImages& images) override;
   int width() const override { return exact().width; }
   int height() const override { return exact().height; }
@@ -92,9 +104,15 @@ class PlainPath final : public FramePath {
   std::int32_t winner(std::size_t pixel) const override;
   std::int32_t rival(std::size_t pixel) const override;
   void set_winner(std::size_t pixel, std::int32_t triangle) override;
-  const std::vector<reference::RasterTriangle>& triangles() const override { return exact().triangles; }
-  const std::vector<reference::VertexOutput>& exact_vertices() const override { return exact().vertices; }
-  const std::vector<reference::VertexTolerance>& vertex_bounds() const override { return vertex_bounds_; }
+  const std::vector<reference::RasterTriangle>& triangles() const override {
+    return exact().triangles;
+  }
+  const std::vector<reference::VertexOutput>& exact_vertices() const override {
+    return exact().vertices;
+  }
+  const std::vector<reference::VertexTolerance>& vertex_bounds() const override {
+    return vertex_bounds_;
+  }
   const std::vector<glm::vec4>& position_bounds() const override { return exact().position_errors; }
 
  private:

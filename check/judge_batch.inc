@@ -12,14 +12,16 @@
 // last lane of a bin, which counts all of them, writes last.)
 SHADECHECK_BATCH_INLINE void count_bins(std::uint32_t* histogram, const BatchInts& bins) {
   const __m256i index = std::bit_cast<__m256i>(bins);
-  const __m256i earlier = _mm256_conflict_epi32(index);  // lanes below with the same bin, a bit each
+  const __m256i earlier =
+      _mm256_conflict_epi32(index);  // lanes below with the same bin, a bit each
   // The number of those bits (at most seven) by the nibble table, plus this lane.
-  const __m256i table = _mm256_setr_epi8(0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4, 0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2,
-                                         3, 2, 3, 3, 4);
+  const __m256i table = _mm256_setr_epi8(0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4, 0, 1, 1, 2,
+                                         1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4);
   const __m256i low = _mm256_and_si256(earlier, _mm256_set1_epi32(15));
   const __m256i high = _mm256_srli_epi32(earlier, 4);
-  const __m256i lanes = _mm256_add_epi32(_mm256_add_epi32(_mm256_shuffle_epi8(table, low), _mm256_shuffle_epi8(table, high)),
-                                         _mm256_set1_epi32(1));
+  const __m256i lanes = _mm256_add_epi32(
+      _mm256_add_epi32(_mm256_shuffle_epi8(table, low), _mm256_shuffle_epi8(table, high)),
+      _mm256_set1_epi32(1));
   const __m256i old = _mm256_i32gather_epi32(reinterpret_cast<const int*>(histogram), index, 4);
   _mm256_i32scatter_epi32(histogram, index, _mm256_add_epi32(old, lanes), 4);
 }
@@ -27,9 +29,9 @@ SHADECHECK_BATCH_INLINE void count_bins(std::uint32_t* histogram, const BatchInt
 
 // Returns the errors. The histogram's counts go to row `counts` (c's own, or kColoursAlike).
 template <bool Detailed>
-SHADECHECK_BATCH_INLINE Batch add_batch(StatsBuilder& b, std::size_t c, const Batch& observed, const Batch& exact,
-                                        const Batch& bound, BatchBits& over, BatchBits& unbounded,
-                                        std::size_t counts = 0) {
+SHADECHECK_BATCH_INLINE Batch add_batch(StatsBuilder& b, std::size_t c, const Batch& observed,
+                                        const Batch& exact, const Batch& bound, BatchBits& over,
+                                        BatchBits& unbounded, std::size_t counts = 0) {
   const Batch infinity = splat(std::numeric_limits<double>::infinity());
   // A NaN on either side is an infinite error (then the difference is NaN, as the scalar test
   // asks; the difference of two equal infinities stays NaN).
@@ -43,7 +45,8 @@ SHADECHECK_BATCH_INLINE Batch add_batch(StatsBuilder& b, std::size_t c, const Ba
     // bin_of()'s 1 + (exponent - 1023 - kMinExponent) * 32 + the fraction's top five bits: with
     // the sign bit clear, bits >> 47 is exponent * 32 + those five bits.
     static_assert(StatsBuilder::kPerOctave == 32);
-    BatchBits bin = (bits >> 47) - ((1023 + StatsBuilder::kMinExponent) * StatsBuilder::kPerOctave - 1);
+    BatchBits bin =
+        (bits >> 47) - ((1023 + StatsBuilder::kMinExponent) * StatsBuilder::kPerOctave - 1);
     bin = (err < 0x1p20) ? bin : static_cast<std::int64_t>(StatsBuilder::kBins - 1);
     bin = (err > 0x1p-60) ? bin : 0;
     // Eight lanes in one bin (an exact channel: every error zero) are one count of eight: lane
@@ -66,7 +69,8 @@ SHADECHECK_BATCH_INLINE Batch add_batch(StatsBuilder& b, std::size_t c, const Ba
     const Batch scaled = err * std::bit_cast<Batch>((1023 + 23 + 1023 - exponent) << 52);
     Batch ulps = select(a == infinity, err * 0.0, scaled);
     ulps = select(a >= 0x1p-126, ulps, err * 0x1p149);
-    lanes.max_ulp = keep_larger(lanes.max_ulp, ulps);  // an error of 0 is 0 ULPs: the scalar test's err > 0
+    lanes.max_ulp =
+        keep_larger(lanes.max_ulp, ulps);  // an error of 0 is 0 ULPs: the scalar test's err > 0
   }
   const BatchBits no_bound = !(bound < infinity);
   unbounded |= no_bound;
@@ -87,14 +91,17 @@ SHADECHECK_BATCH_INLINE bool same_bits(const Batch& a, const Batch& b) {
   return all(std::bit_cast<BatchBits>(a) == std::bit_cast<BatchBits>(b));
 }
 
-
 // The report's eight RGBA pixels from four channels, rgba[4 i + c] = channel[c][i], each stored
 // around the caches (fastpath/streams.h): `rgba` is 16-byte aligned.
 SHADECHECK_BATCH_INLINE void stream_rgba(float* rgba, const BatchFloat* channel) {
-  const Floats16 rg = __builtin_shufflevector(channel[0], channel[1], 0, 8, 1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15);
-  const Floats16 ba = __builtin_shufflevector(channel[2], channel[3], 0, 8, 1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15);
-  const Floats16 half[2] = {__builtin_shufflevector(rg, ba, 0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23),
-                            __builtin_shufflevector(rg, ba, 8, 9, 24, 25, 10, 11, 26, 27, 12, 13, 28, 29, 14, 15, 30, 31)};
+  const Floats16 rg = __builtin_shufflevector(channel[0], channel[1], 0, 8, 1, 9, 2, 10, 3, 11, 4,
+                                              12, 5, 13, 6, 14, 7, 15);
+  const Floats16 ba = __builtin_shufflevector(channel[2], channel[3], 0, 8, 1, 9, 2, 10, 3, 11, 4,
+                                              12, 5, 13, 6, 14, 7, 15);
+  const Floats16 half[2] = {
+      __builtin_shufflevector(rg, ba, 0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23),
+      __builtin_shufflevector(rg, ba, 8, 9, 24, 25, 10, 11, 26, 27, 12, 13, 28, 29, 14, 15, 30,
+                              31)};
   for (int h = 0; h < 2; ++h)
     for (int p = 0; p < 4; ++p) {
       __m128 pixel;
@@ -104,8 +111,8 @@ SHADECHECK_BATCH_INLINE void stream_rgba(float* rgba, const BatchFloat* channel)
 }
 
 // Eight pixels from x on, all covered and all drawn: judge_one()'s figures, a pixel per lane.
-SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t first,
-                                         const RowPointers& row) {
+SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::size_t x, int y,
+                                         std::size_t first, const RowPointers& row) {
   Batch observed[4], exact[4], bound[4], modeled[4];
   const float* backend = row.backend + 4 * x;
   observed[0] = load_channel<0>(backend);
@@ -117,7 +124,8 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
     bound[c] = load_batch(a.bound(c) + x);
     modeled[c] = load_batch(a.modeled(c) + x);
   }
-  BatchBits over{}, unbounded{}, model_over{}, model_unbounded{}, drift_over{}, drift_unbounded{}, worst_may_change{};
+  BatchBits over{}, unbounded{}, model_over{}, model_unbounded{}, drift_over{}, drift_unbounded{},
+      worst_may_change{};
   const Batch worst = splat(s.worst_ratio);
   const Batch infinity = splat(std::numeric_limits<double>::infinity());
   // Red, green and blue alike in all four planes, bit for bit (a grey light on a white surface):
@@ -146,7 +154,8 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
     // bin gains eight. Only the bound's own test is left. (While the worst is still unset, a
     // zero error can become it: then the channel goes the long way. So do equal infinities,
     // whose difference is NaN.)
-    if (s.worst_ratio >= 0.0 && all((observed[c] == exact[c]) & (modeled[c] == exact[c]) & finite(exact[c]))) {
+    if (s.worst_ratio >= 0.0 &&
+        all((observed[c] == exact[c]) & (modeled[c] == exact[c]) & finite(exact[c]))) {
       const BatchBits no_bound = !(bound[c] < infinity);
       unbounded |= no_bound;
       model_unbounded |= no_bound;
@@ -155,9 +164,12 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
       continue;
     }
     const std::size_t counts = alike && c == 0 ? StatsBuilder::kColoursAlike : c;
-    const Batch err_exact = add_batch<true>(s.vs_exact, c, observed[c], exact[c], bound[c], over, unbounded, counts);
-    const Batch err_model = add_batch<false>(s.vs_model, c, observed[c], modeled[c], bound[c], model_over, model_unbounded);
-    const Batch err_drift = add_batch<false>(s.model_exact, c, modeled[c], exact[c], bound[c], drift_over, drift_unbounded);
+    const Batch err_exact =
+        add_batch<true>(s.vs_exact, c, observed[c], exact[c], bound[c], over, unbounded, counts);
+    const Batch err_model = add_batch<false>(s.vs_model, c, observed[c], modeled[c], bound[c],
+                                             model_over, model_unbounded);
+    const Batch err_drift = add_batch<false>(s.model_exact, c, modeled[c], exact[c], bound[c],
+                                             drift_over, drift_unbounded);
     const Batch signed_err = observed[c] - exact[c];
     s.signed_lanes[c] += signed_err;
     if (alike && c == 0) {
@@ -194,8 +206,9 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
       if (largest_may_change[i]) update_largest(s, largest[i], static_cast<int>(px), y, first + px);
       if (any(worst_may_change))  // in scan order, as judge_pixel() meets them
         for (int c = 0; c < 4; ++c)
-          update_worst(s, observed[static_cast<std::size_t>(c)][i], exact[static_cast<std::size_t>(c)][i],
-                       bound[static_cast<std::size_t>(c)][i], static_cast<int>(px), y, c, first + px);
+          update_worst(s, observed[static_cast<std::size_t>(c)][i],
+                       exact[static_cast<std::size_t>(c)][i], bound[static_cast<std::size_t>(c)][i],
+                       static_cast<int>(px), y, c, first + px);
     }
   // The images: bounds as tolerance() stores them, the exact colour as floats, the heatmap's
   // largest colour error over red, green and blue.
@@ -206,8 +219,8 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
   }
   if (row.bound) store_quads(glm::value_ptr(row.bound[x]), bound);
   if (row.rgba) {
-    const BatchFloat rgba[4] = {to_floats(exact[0]), to_floats(exact[1]),
-                                to_floats(exact[2]), to_floats(exact[3])};
+    const BatchFloat rgba[4] = {to_floats(exact[0]), to_floats(exact[1]), to_floats(exact[2]),
+                                to_floats(exact[3])};
     stream_rgba(row.rgba + 4 * x, rgba);
   }
   if (row.error) {
@@ -225,7 +238,8 @@ SHADECHECK_BATCH_INLINE void stream_clear(float* rgba, std::size_t pixels, const
 #if SHADECHECK_BATCH_AVX512
   for (; px < pixels && (reinterpret_cast<std::uintptr_t>(rgba + 4 * px) & 63) != 0; ++px)
     fastpath::stream_pixel(rgba + 4 * px, c);
-  const __m512 line = _mm512_maskz_broadcast_f32x4(0xFFFF, c);  // (the unmasked one trips -Wmaybe-uninitialized in GCC 12)
+  const __m512 line = _mm512_maskz_broadcast_f32x4(
+      0xFFFF, c);  // (the unmasked one trips -Wmaybe-uninitialized in GCC 12)
   for (; px + 4 <= pixels; px += 4) _mm512_stream_ps(rgba + 4 * px, line);
 #endif
   for (; px < pixels; ++px) fastpath::stream_pixel(rgba + 4 * px, c);
@@ -233,7 +247,8 @@ SHADECHECK_BATCH_INLINE void stream_clear(float* rgba, std::size_t pixels, const
 SHADECHECK_BATCH_INLINE void stream_zeros(float* to, std::size_t n) {
   std::size_t i = 0;
 #if SHADECHECK_BATCH_AVX512
-  for (; i < n && (reinterpret_cast<std::uintptr_t>(to + i) & 63) != 0; ++i) fastpath::stream_float(to + i, 0.0F);
+  for (; i < n && (reinterpret_cast<std::uintptr_t>(to + i) & 63) != 0; ++i)
+    fastpath::stream_float(to + i, 0.0F);
   const __m512 zeros = _mm512_setzero_ps();
   for (; i + 16 <= n; i += 16) _mm512_stream_ps(to + i, zeros);
 #endif
@@ -243,24 +258,28 @@ SHADECHECK_BATCH_INLINE void stream_zeros(float* to, std::size_t n) {
 // Row y's pixel states: kCovered where the reference covers the pixel, kDrawn where the backend
 // drew it.
 constexpr std::uint8_t kCovered = 1, kDrawn = 2;
-SHADECHECK_BATCH_INLINE void pixel_states(const RowAnswers& a, const float* backend, std::uint8_t* state) {
+SHADECHECK_BATCH_INLINE void pixel_states(const RowAnswers& a, const float* backend,
+                                          std::uint8_t* state) {
   using Bytes = std::uint8_t __attribute__((vector_size(8), aligned(1)));
   const std::size_t width = a.width();
   const std::uint8_t* covered = a.covered();
   std::size_t x = 0;
   for (; x + kBatch <= width; x += kBatch) {
-    const BatchBits drawn = load_channel<3>(backend + 4 * x) != static_cast<double>(kCoverageSentinelAlpha);
+    const BatchBits drawn =
+        load_channel<3>(backend + 4 * x) != static_cast<double>(kCoverageSentinelAlpha);
     Bytes c;
     std::memcpy(&c, covered + x, sizeof c);
     const Bytes st = c | (__builtin_convertvector(drawn, Bytes) & kDrawn);
     std::memcpy(state + x, &st, sizeof st);
   }
   for (; x < width; ++x)
-    state[x] = static_cast<std::uint8_t>(covered[x] | (backend[4 * x + 3] != kCoverageSentinelAlpha ? kDrawn : 0));
+    state[x] = static_cast<std::uint8_t>(
+        covered[x] | (backend[4 * x + 3] != kCoverageSentinelAlpha ? kDrawn : 0));
 }
 
 // The end of the run of pixels in state[x]'s state from x on: eight states compared at a time.
-SHADECHECK_BATCH_INLINE std::size_t run_end(const std::uint8_t* state, std::size_t x, std::size_t width) {
+SHADECHECK_BATCH_INLINE std::size_t run_end(const std::uint8_t* state, std::size_t x,
+                                            std::size_t width) {
   const std::uint64_t eight = state[x] * 0x0101010101010101ULL;
   std::size_t end = x + 1;
   for (std::uint64_t next; end + 8 <= width; end += 8) {
@@ -273,7 +292,8 @@ SHADECHECK_BATCH_INLINE std::size_t run_end(const std::uint8_t* state, std::size
 
 // One row, in runs of pixels in one state: covered and drawn go in batches (their tail one by
 // one), neither is the background, and the rest are coverage mismatches.
-void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const RowPointers& row, const glm::vec4& clear) {
+void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const RowPointers& row,
+               const glm::vec4& clear) {
   const std::size_t width = a.width();
   s.state.resize(width);
   std::uint8_t* state = s.state.data();

@@ -19,7 +19,8 @@ namespace {
 using reference::PrecisionModel;
 
 double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 std::optional<reference::DeclaredPrecision> declared_from(const std::string& p) {
@@ -31,16 +32,19 @@ std::optional<reference::DeclaredPrecision> declared_from(const std::string& p) 
 
 // The precision the backend evaluates a stage in: fp16 where it runs the declared mediump as
 // binary16 (llvmpipe with F16C measures 10 mantissa bits), fp32 otherwise.
-PrecisionModel effective_model(const std::string& declared, const runner::StagePrecision& measured) {
+PrecisionModel effective_model(const std::string& declared,
+                               const runner::StagePrecision& measured) {
   const bool relaxed = declared == "mediump" || declared == "lowp";
-  const int bits = declared == "lowp" ? measured.lowp_mantissa_bits : measured.mediump_mantissa_bits;
+  const int bits =
+      declared == "lowp" ? measured.lowp_mantissa_bits : measured.mediump_mantissa_bits;
   return relaxed && bits > 0 && bits <= 10 ? PrecisionModel::Fp16 : PrecisionModel::Fp32;
 }
 
 }  // namespace
 
-void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, const runner::BackendInfo& info,
-                 const std::string& declared_fragment_precision, ProgramRun& run, ReferenceBuffers& buffers) {
+void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame,
+                 const runner::BackendInfo& info, const std::string& declared_fragment_precision,
+                 ProgramRun& run, ReferenceBuffers& buffers) {
   const auto& s = plan.scene;
   const bool per_fragment = s.model.evaluation == scene::Evaluation::PerFragment;
   run.declared_fragment_precision = declared_fragment_precision;
@@ -51,7 +55,8 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   run.height = s.height;
   // The report's images are written by the pass; their storage is the report's, made up front.
   if (buffers.keep_images) {
-    const std::size_t pixels = static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height);
+    const std::size_t pixels =
+        static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height);
     run.reference_rgba.resize(pixels * 4);
     run.error.resize(pixels);
   }
@@ -87,8 +92,8 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
   run.comparison = take_open_answers(frame, path, images, std::move(run.comparison));
   run.reference_ms = ms_since(start);
   const auto compare_start = std::chrono::steady_clock::now();
-  compare_vertices(frame, path.exact_vertices(), per_fragment, &path.vertex_bounds(), run.comparison,
-                   &path.position_bounds());
+  compare_vertices(frame, path.exact_vertices(), per_fragment, &path.vertex_bounds(),
+                   run.comparison, &path.position_bounds());
   run.compare_ms = ms_since(compare_start);
   const auto& c = run.comparison;
 
@@ -103,7 +108,8 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame, cons
     exact_options.raster = setup.raster;
     diagnosis = diagnose(plan, frame, exact_options, buffers.bounds);
   }
-  const std::string coverage = c.coverage_mismatches > 0 ? describe_coverage(frame, path, mismatched) : "";
+  const std::string coverage =
+      c.coverage_mismatches > 0 ? describe_coverage(frame, path, mismatched) : "";
   run.judgement = judge(run.comparison, diagnosis, plan.scene.nothing_drawn, coverage);
   judge_fidelity(plan, frame, setup, run, path);  // check/fidelity.h
   if (buffers.keep_images) run.backend_rgba = frame.rgba;

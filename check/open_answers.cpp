@@ -20,15 +20,15 @@ struct Dispute {
 
 std::vector<std::size_t> disputed(const FrameImages& images) {
   std::vector<std::size_t> out;
-  std::set_union(images.beyond->begin(), images.beyond->end(), images.mismatched->begin(), images.mismatched->end(),
-                 std::back_inserter(out));
+  std::set_union(images.beyond->begin(), images.beyond->end(), images.mismatched->begin(),
+                 images.mismatched->end(), std::back_inserter(out));
   return out;
 }
 
 }  // namespace
 
-Comparison take_open_answers(const runner::FrameResult& frame, FramePath& path, const FrameImages& images,
-                             Comparison first) {
+Comparison take_open_answers(const runner::FrameResult& frame, FramePath& path,
+                             const FrameImages& images, Comparison first) {
   const std::vector<reference::UndecidedPixel> undecided = path.undecided_pixels();
   first.undecided_pixels = undecided.size();
   if (images.beyond == nullptr || images.mismatched == nullptr) return first;
@@ -38,12 +38,15 @@ Comparison take_open_answers(const runner::FrameResult& frame, FramePath& path, 
     Dispute d;
     d.pixel = pixel;
     d.own = path.winner(pixel);
-    const auto u = std::lower_bound(undecided.begin(), undecided.end(), pixel,
-                                    [](const reference::UndecidedPixel& p, std::size_t at) { return p.pixel < at; });
-    if (u != undecided.end() && u->pixel == pixel) d.others.assign(u->candidates.begin() + 1, u->candidates.end());
+    const auto u = std::lower_bound(
+        undecided.begin(), undecided.end(), pixel,
+        [](const reference::UndecidedPixel& p, std::size_t at) { return p.pixel < at; });
+    if (u != undecided.end() && u->pixel == pixel)
+      d.others.assign(u->candidates.begin() + 1, u->candidates.end());
     if (const std::int32_t rival = path.rival(pixel); rival >= 0 && rival != d.own) {
       d.rival = rival;
-      if (std::find(d.others.begin(), d.others.end(), rival) == d.others.end()) d.others.push_back(rival);
+      if (std::find(d.others.begin(), d.others.end(), rival) == d.others.end())
+        d.others.push_back(rival);
     }
     if (!d.others.empty()) disputes.push_back(std::move(d));
   }
@@ -80,8 +83,10 @@ Comparison take_open_answers(const runner::FrameResult& frame, FramePath& path, 
   c.undecided_pixels = undecided.size();
   for (const Dispute& d : disputes) {
     if (d.next >= d.others.size()) continue;
-    if (d.others[d.next] == d.rival) ++c.depth_order_ties;
-    else ++c.undecided_taken;
+    if (d.others[d.next] == d.rival)
+      ++c.depth_order_ties;
+    else
+      ++c.undecided_taken;
   }
   return c;
 }

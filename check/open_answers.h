@@ -17,7 +17,7 @@ namespace shadecheck::check {
 // `first` is the path's judgement of `frame` with `images` (whose beyond and mismatched lists it
 // filled), every row covered. Returns the judgement with the other answers taken, and its counts
 // of undecided pixels and of those taken.
-Comparison take_open_answers(const runner::FrameResult& frame, FramePath& path, const FrameImages& images,
-                             Comparison first);
+Comparison take_open_answers(const runner::FrameResult& frame, FramePath& path,
+                             const FrameImages& images, Comparison first);
 
 }  // namespace shadecheck::check

@@ -41,11 +41,12 @@ std::string encode_outcome(std::size_t job, const runner::IsolatedResult& outcom
   return record + body;
 }
 
-TakeOutcome take_outcome(std::string_view stream, std::size_t& at, std::size_t& job, runner::IsolatedResult& outcome,
-                         std::string& error) {
+TakeOutcome take_outcome(std::string_view stream, std::size_t& at, std::size_t& job,
+                         runner::IsolatedResult& outcome, std::string& error) {
   std::size_t cursor = at;
   std::uint64_t length = 0;
-  if (!get(stream, cursor, length) || stream.size() - cursor < length) return TakeOutcome::Incomplete;
+  if (!get(stream, cursor, length) || stream.size() - cursor < length)
+    return TakeOutcome::Incomplete;
   const std::string_view body = stream.substr(cursor, length);
   const auto garbled = [&](const char* why) {
     error = why;
@@ -55,8 +56,8 @@ TakeOutcome take_outcome(std::string_view stream, std::size_t& at, std::size_t& 
   std::uint64_t job_number = 0;
   std::uint8_t status = 0, has_info = 0;
   double wall_ms = 0.0;
-  if (length < kFixedBytes || !get(body, in, job_number) || !get(body, in, status) || !get(body, in, wall_ms) ||
-      !get(body, in, has_info))
+  if (length < kFixedBytes || !get(body, in, job_number) || !get(body, in, status) ||
+      !get(body, in, wall_ms) || !get(body, in, has_info))
     return garbled("a worker's record is shorter than its header");
   if (status > static_cast<std::uint8_t>(runner::RunStatus::OutOfMemory) || has_info > 1)
     return garbled("a worker's record has an unknown status");

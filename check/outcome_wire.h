@@ -20,7 +20,7 @@ enum class TakeOutcome { Outcome, Incomplete, Garbled };
 
 // Takes the record that starts at `at` in a stream still arriving and moves `at` past it.
 // Garbled: the record does not decode (the reason in `error`); nothing after it can be trusted.
-TakeOutcome take_outcome(std::string_view stream, std::size_t& at, std::size_t& job, runner::IsolatedResult& outcome,
-                         std::string& error);
+TakeOutcome take_outcome(std::string_view stream, std::size_t& at, std::size_t& job,
+                         runner::IsolatedResult& outcome, std::string& error);
 
 }  // namespace shadecheck::check

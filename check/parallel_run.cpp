@@ -38,8 +38,9 @@ std::string first_error(const Diagnostics& diags) {
 }
 
 // What the reference makes of one draw. Sets input_error when the driver refused the program.
-ProgramRun judge_outcome(const PreparedProgram& program, runner::BackendKind kind, const IsolatedResult& outcome,
-                         ReferenceBuffers& buffers, bool& input_error) {
+ProgramRun judge_outcome(const PreparedProgram& program, runner::BackendKind kind,
+                         const IsolatedResult& outcome, ReferenceBuffers& buffers,
+                         bool& input_error) {
   ProgramRun run;
   run.program = program.plan.scene.name;
   run.scene_file = program.plan.scene.path.string();
@@ -50,11 +51,13 @@ ProgramRun judge_outcome(const PreparedProgram& program, runner::BackendKind kin
     if (d.file.empty()) d.file = run.scene_file;  // a fault belongs to the program that had it
   }
   if (outcome.status == runner::RunStatus::Ok && outcome.frame && outcome.info) {
-    judge_frame(program.plan, *outcome.frame, *outcome.info, program.declared_fragment_precision, run, buffers);
+    judge_frame(program.plan, *outcome.frame, *outcome.info, program.declared_fragment_precision,
+                run, buffers);
   } else {
-    run.judgement = {verdict_for(outcome.status),
-                     fmt::format("the backend did not produce a frame ({}): {}", runner::to_string(outcome.status),
-                                 first_error(outcome.diagnostics))};
+    run.judgement = {
+        verdict_for(outcome.status),
+        fmt::format("the backend did not produce a frame ({}): {}",
+                    runner::to_string(outcome.status), first_error(outcome.diagnostics))};
     // A program the driver refuses is bad input; a hang or crash is a finding.
     input_error = outcome.status == runner::RunStatus::Failed;
   }
@@ -74,12 +77,14 @@ bool write_all(int fd, const std::string& bytes) {
 
 // A worker: draws its share in order, each through run_isolated (a child per draw, exactly as
 // an unparallel check), and streams each raw result to the parent. Never returns.
-[[noreturn]] void serve_share(const std::vector<DrawJob>& jobs, const std::vector<std::size_t>& share,
-                              const std::vector<runner::DrawRequest>& requests, const runner::IsolationLimits& limits,
-                              int write_fd) {
+[[noreturn]] void serve_share(const std::vector<DrawJob>& jobs,
+                              const std::vector<std::size_t>& share,
+                              const std::vector<runner::DrawRequest>& requests,
+                              const runner::IsolationLimits& limits, int write_fd) {
   try {
     for (const std::size_t j : share) {
-      auto results = runner::run_isolated_range(jobs[j].backend, requests, jobs[j].program, 1, limits);
+      auto results =
+          runner::run_isolated_range(jobs[j].backend, requests, jobs[j].program, 1, limits);
       if (results.empty() || !write_all(write_fd, encode_outcome(j, results.front()))) ::_exit(3);
     }
   } catch (...) {
@@ -131,7 +136,8 @@ class OutcomeQueue {
 IsolatedResult lost_outcome(const std::string& why) {
   IsolatedResult r;
   r.status = runner::RunStatus::Crashed;
-  r.diagnostics.error("", 0, 0, "backend-crashed", "the check's worker process serving this draw " + why);
+  r.diagnostics.error("", 0, 0, "backend-crashed",
+                      "the check's worker process serving this draw " + why);
   return r;
 }
 
@@ -228,7 +234,8 @@ void collect(std::vector<Worker>& workers, OutcomeQueue& queue, std::vector<bool
 
 }  // namespace
 
-std::vector<DrawJob> draw_jobs(const std::vector<runner::BackendKind>& backends, std::size_t programs) {
+std::vector<DrawJob> draw_jobs(const std::vector<runner::BackendKind>& backends,
+                               std::size_t programs) {
   std::vector<DrawJob> jobs;
   for (const auto kind : backends) {
     for (std::size_t i = 0; i < programs; ++i) jobs.push_back(DrawJob{kind, i});
@@ -247,7 +254,8 @@ std::size_t worker_count(std::size_t jobs_option) {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
-void run_programs(const std::vector<PreparedProgram>& programs, const CheckOptions& options, CheckResult& result) {
+void run_programs(const std::vector<PreparedProgram>& programs, const CheckOptions& options,
+                  CheckResult& result) {
   const auto jobs = draw_jobs(options.backends, programs.size());
   if (jobs.empty()) return;
   std::vector<runner::DrawRequest> requests;
@@ -276,7 +284,8 @@ void run_programs(const std::vector<PreparedProgram>& programs, const CheckOptio
       while (auto item = queue.pop()) {
         const auto& [j, outcome] = *item;
         bool input_error = false;
-        runs[j] = judge_outcome(programs[jobs[j].program], jobs[j].backend, outcome, buffers, input_error);
+        runs[j] = judge_outcome(programs[jobs[j].program], jobs[j].backend, outcome, buffers,
+                                input_error);
         refused[j] = input_error ? 1 : 0;
         if (options.progress) {
           std::lock_guard lock(progress_mutex);
@@ -300,7 +309,8 @@ void run_programs(const std::vector<PreparedProgram>& programs, const CheckOptio
   if (options.quiet_timing) {
     const auto start = std::chrono::steady_clock::now();
     time_runs_alone(programs, jobs, requests, limits, options, runs);
-    result.timing_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.timing_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     result.runs.push_back(std::move(runs[j]));

@@ -30,7 +30,8 @@ struct DrawJob {
   std::size_t program = 0;  // index into the programs
 };
 
-std::vector<DrawJob> draw_jobs(const std::vector<runner::BackendKind>& backends, std::size_t programs);
+std::vector<DrawJob> draw_jobs(const std::vector<runner::BackendKind>& backends,
+                               std::size_t programs);
 
 // Which jobs worker `worker` of `workers` draws: every workers-th from its own number, so each
 // worker gets a mix of backends and programs (their costs differ by 2x) and the share depends
@@ -40,7 +41,8 @@ std::vector<std::size_t> worker_share(std::size_t jobs, std::size_t worker, std:
 // options.jobs workers (0: one per core), clamped to the number of jobs. Appends one ProgramRun
 // per job to result.runs in job order and sets result.input_error when the driver refused a
 // program; calls options.progress after each judged run.
-void run_programs(const std::vector<PreparedProgram>& programs, const CheckOptions& options, CheckResult& result);
+void run_programs(const std::vector<PreparedProgram>& programs, const CheckOptions& options,
+                  CheckResult& result);
 
 // The number of workers options.jobs asks for: itself, or the cores when 0.
 std::size_t worker_count(std::size_t jobs_option);

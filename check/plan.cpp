@@ -38,25 +38,36 @@ UniformValue colour_value(const glm::dvec3& v, const std::string& type) {
 }
 
 // The value a semantic stands for in this scene, or an explanation of why there is none.
-std::optional<UniformValue> uniform_for(const scene::Scene& s, const std::string& semantic, const std::string& type,
-                                        std::string& why_not) {
+std::optional<UniformValue> uniform_for(const scene::Scene& s, const std::string& semantic,
+                                        const std::string& type, std::string& why_not) {
   const glm::dmat4 model = scene::model_matrix(s);
-  if (semantic == "mvp_matrix") return matrix_value(scene::projection_matrix(s) * scene::view_matrix(s) * model, type);
+  if (semantic == "mvp_matrix")
+    return matrix_value(scene::projection_matrix(s) * scene::view_matrix(s) * model, type);
   if (semantic == "model_matrix") return matrix_value(model, type);
   // In the form the scene's host computes it (the inverse transpose, or the cofactor form), with
   // the very function the reference evaluates, so both sides start from the same matrix.
-  if (semantic == "normal_matrix") return matrix_value(reference::normal_matrix_in_form(model, s.model.normal_matrix_form), type);
+  if (semantic == "normal_matrix")
+    return matrix_value(reference::normal_matrix_in_form(model, s.model.normal_matrix_form), type);
   if (semantic == "light_color") return colour_value(s.light.color, type);
   if (semantic == "light_direction") {
-    if (s.light.kind != scene::LightKind::Directional) { why_not = "the scene's light is a point light"; return std::nullopt; }
+    if (s.light.kind != scene::LightKind::Directional) {
+      why_not = "the scene's light is a point light";
+      return std::nullopt;
+    }
     return colour_value(scene::uploaded_light_direction(s), type);
   }
   if (semantic == "light_position") {
-    if (s.light.kind != scene::LightKind::Point) { why_not = "the scene's light is directional"; return std::nullopt; }
+    if (s.light.kind != scene::LightKind::Point) {
+      why_not = "the scene's light is directional";
+      return std::nullopt;
+    }
     return colour_value(s.light.position, type);
   }
   if (semantic == "ambient_light") {
-    if (!s.light.ambient) { why_not = "the scene has no [ambient] table"; return std::nullopt; }
+    if (!s.light.ambient) {
+      why_not = "the scene has no [ambient] table";
+      return std::nullopt;
+    }
     return colour_value(*s.light.ambient, type);
   }
   why_not = fmt::format("'{}' is not a uniform semantic", semantic);
@@ -90,7 +101,8 @@ scene::Mesh scene_mesh(const scene::Scene& s) {
 }
 
 double default_draw_timeout(const runner::DrawRequest& request) {
-  const double megapixels = static_cast<double>(request.width) * static_cast<double>(request.height) / 1e6;
+  const double megapixels =
+      static_cast<double>(request.width) * static_cast<double>(request.height) / 1e6;
   const double million_vertices = static_cast<double>(request.mesh.positions.size()) / 1e6;
   const double seconds = kBaseTimeoutSeconds + kTimeoutSecondsPerMegapixel * megapixels +
                          kTimeoutSecondsPerMillionVertices * million_vertices;
@@ -105,13 +117,15 @@ void set_draw_timeout(runner::DrawRequest& request, double given_seconds) {
   }
   request.timeout_seconds = default_draw_timeout(request);
   const double pixels = static_cast<double>(request.width) * static_cast<double>(request.height);
-  request.timeout_note = fmt::format("the default limit for {} pixels and {} vertices; raise it with --timeout SECONDS",
-                                     pixels >= 1e6 ? fmt::format("{:.1f} million", pixels / 1e6)
-                                                   : fmt::format("{}", static_cast<long long>(pixels)),
-                                     request.mesh.positions.size());
+  request.timeout_note = fmt::format(
+      "the default limit for {} pixels and {} vertices; raise it with --timeout SECONDS",
+      pixels >= 1e6 ? fmt::format("{:.1f} million", pixels / 1e6)
+                    : fmt::format("{}", static_cast<long long>(pixels)),
+      request.mesh.positions.size());
 }
 
-std::optional<ProgramPlan> plan_program(const scene::Scene& s, const validator::ProgramInterface& interface,
+std::optional<ProgramPlan> plan_program(const scene::Scene& s,
+                                        const validator::ProgramInterface& interface,
                                         std::string vertex_source, std::string fragment_source,
                                         Diagnostics& diags) {
   ProgramPlan plan{s, interface, {}};
@@ -139,9 +153,11 @@ std::optional<ProgramPlan> plan_program(const scene::Scene& s, const validator::
     if (!used) continue;
     const auto binding = s.bindings.find(v.name);
     if (binding == s.bindings.end()) {
-      diags.error(file, 0, 0, "bind-missing",
-                  fmt::format("the program uses {} '{}' but the scene binds nothing to it (add it to [bindings])",
-                              to_string(v.storage), v.name));
+      diags.error(
+          file, 0, 0, "bind-missing",
+          fmt::format(
+              "the program uses {} '{}' but the scene binds nothing to it (add it to [bindings])",
+              to_string(v.storage), v.name));
       ok = false;
       continue;
     }
@@ -151,7 +167,8 @@ std::optional<ProgramPlan> plan_program(const scene::Scene& s, const validator::
         r.attributes[v.name] = *stream;
       } else {
         diags.error(file, 0, 0, "bind-missing",
-                    fmt::format("attribute '{}' is bound to '{}', which is not a vertex stream", v.name, binding->second));
+                    fmt::format("attribute '{}' is bound to '{}', which is not a vertex stream",
+                                v.name, binding->second));
         ok = false;
       }
       continue;
@@ -161,17 +178,20 @@ std::optional<ProgramPlan> plan_program(const scene::Scene& s, const validator::
       r.uniforms[v.name] = *value;
     } else {
       diags.error(file, 0, 0, "bind-missing",
-                  fmt::format("the program uses uniform '{}' ({}) but {}", v.name, binding->second, why_not));
+                  fmt::format("the program uses uniform '{}' ({}) but {}", v.name, binding->second,
+                              why_not));
       ok = false;
     }
   }
   // Scene values the program never reads: worth a word, since the scene and shader disagree.
   if (s.light.ambient && !used_semantics.count("ambient_light")) {
-    diags.warning(file, 0, 0, "bind-unused", "the scene sets an ambient light but the program does not use it");
+    diags.warning(file, 0, 0, "bind-unused",
+                  "the scene sets an ambient light but the program does not use it");
   }
   if (!used_semantics.count("light_color")) {
     if (s.light.color != glm::dvec3(1.0)) {
-      diags.warning(file, 0, 0, "bind-unused", "the scene sets a light colour but the program does not use it");
+      diags.warning(file, 0, 0, "bind-unused",
+                    "the scene sets a light colour but the program does not use it");
     }
   }
   if (!ok) return std::nullopt;

@@ -23,7 +23,8 @@ struct ProgramPlan {
 // not use is a warning ("bind-unused"). Varyings the vertex stage writes are captured. The
 // normal matrix is uploaded in the form the scene's host computes it (LightingModel's
 // normal_matrix_form); the mesh is scene_mesh's.
-std::optional<ProgramPlan> plan_program(const scene::Scene& scene, const validator::ProgramInterface& interface,
+std::optional<ProgramPlan> plan_program(const scene::Scene& scene,
+                                        const validator::ProgramInterface& interface,
                                         std::string vertex_source, std::string fragment_source,
                                         Diagnostics& diags);
 
@@ -37,7 +38,8 @@ inline constexpr double kTimeoutSecondsPerMillionVertices = 40.0;
 double default_draw_timeout(const runner::DrawRequest& request);
 
 // Sets request's limit and the note its timeout message quotes: `given_seconds` when above 0
-// (the user's --timeout), else default_draw_timeout's, both naming --timeout as the way to raise it.
+// (the user's --timeout), else default_draw_timeout's, both naming --timeout as the way to raise
+// it.
 void set_draw_timeout(runner::DrawRequest& request, double given_seconds);
 
 // The mesh the scene draws (the chapter's cube or the samples' sphere), in the base colour, with

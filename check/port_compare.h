@@ -23,8 +23,8 @@ struct PortVsOriginal {
   std::size_t beyond_bound = 0;         // pixels differing beyond their bound in any channel
   std::array<double, 4> max_abs_rgba{};  // |port - original|, per channel
   double max_8bit_steps = 0.0;
-  std::array<double, 4> max_bound{};   // the largest bound over covered pixels, per channel
-  WorstPixel worst;                    // observed = port, exact = original
+  std::array<double, 4> max_bound{};  // the largest bound over covered pixels, per channel
+  WorstPixel worst;                   // observed = port, exact = original
   // Captured vertex outputs (gl_Position and the varyings, by name): the largest difference.
   // Reported, not judged: the pixels carry the verdict.
   std::size_t vertex_values_compared = 0;
@@ -41,8 +41,8 @@ struct PortRun {
   // The context it was drawn in: what was asked and what the driver gave ("core 3.3 asked:
   // 4.5 (Core Profile) Mesa 22.3.6"); empty when it was never drawn.
   std::string context;
-  Judgement vs_reference;                   // the port against the reference, alone
-  Judgement original;                       // the original against the reference, same backend
+  Judgement vs_reference;                     // the port against the reference, alone
+  Judgement original;                         // the original against the reference, same backend
   std::optional<PortVsOriginal> vs_original;  // when both drew
 };
 
@@ -53,7 +53,8 @@ struct PortRun {
 // source's mediump in fp16) may stand that far from it, and no further. Coverage is read off
 // the alpha sentinel (kCoverageSentinelAlpha) in both images and must match exactly. A NaN in
 // either image is beyond any bound, and a pixel whose bound is infinite or NaN is never within it.
-PortVsOriginal compare_with_original(const runner::FrameResult& port, const runner::FrameResult& original,
+PortVsOriginal compare_with_original(const runner::FrameResult& port,
+                                     const runner::FrameResult& original,
                                      const reference::ToleranceImage& port_bounds,
                                      const reference::ToleranceImage& original_bounds);
 

@@ -19,27 +19,28 @@ namespace shadecheck::check {
 
 // One program ready for a port run.
 struct PortProgram {
-  ProgramPlan plan;                         // the original's, as `check` plans it
-  std::string declared_fragment_precision;  // the original's
+  ProgramPlan plan;                              // the original's, as `check` plans it
+  std::string declared_fragment_precision;       // the original's
   std::optional<validator::PortedProgram> port;  // nullopt: it could not be ported
-  Diagnostics port_diagnostics;             // the porting's (its errors when it failed)
+  Diagnostics port_diagnostics;                  // the porting's (its errors when it failed)
   std::string port_declared_fragment_precision;  // "none" on desktop targets
 };
 
 // Reads the scene and its shaders and ports them. nullopt (errors in diags) when the scene or
 // a shader cannot be read or planned: bad input, as for `check`. A port that fails is not bad
 // input: the result has no port and says why in port_diagnostics.
-std::optional<PortProgram> prepare_port(const std::filesystem::path& scene_file, validator::PortTarget target,
-                                        Diagnostics& diags);
+std::optional<PortProgram> prepare_port(const std::filesystem::path& scene_file,
+                                        validator::PortTarget target, Diagnostics& diags);
 
 // Draws the originals and the ports on `backend` and judges each pair: one ProgramRun per
 // program, in order, carrying the port's figures and ProgramRun::port. Sets input_error when
 // the driver refuses an original (bad input, as for `check`). Call it as run_isolated asks:
 // from a process that has made no GL context and runs no other thread. `plain`: judge by the
 // plain path (CheckOptions::plain).
-std::vector<ProgramRun> run_ports(const std::vector<PortProgram>& programs, validator::PortTarget target,
-                                  runner::BackendKind backend, const runner::IsolationLimits& limits,
-                                  bool& input_error, bool plain = false);
+std::vector<ProgramRun> run_ports(const std::vector<PortProgram>& programs,
+                                  validator::PortTarget target, runner::BackendKind backend,
+                                  const runner::IsolationLimits& limits, bool& input_error,
+                                  bool plain = false);
 
 // The whole command: every program under `dir`, options.port being set. options.jobs and
 // options.progress are not used (the port runs are not parallel); options.shard is honoured.

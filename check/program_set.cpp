@@ -6,7 +6,8 @@
 
 namespace shadecheck::check {
 
-ProgramSet program_set(const std::filesystem::path& dir, const std::optional<Shard>& shard, Diagnostics& diags) {
+ProgramSet program_set(const std::filesystem::path& dir, const std::optional<Shard>& shard,
+                       Diagnostics& diags) {
   ProgramSet set;
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) {
@@ -24,9 +25,11 @@ ProgramSet program_set(const std::filesystem::path& dir, const std::optional<Sha
     set.scene_files = select_shard(std::move(set.scene_files), *shard);
   }
   if (set.scene_files.size() > kMaxPrograms) {
-    diags.error(dir.string(), 0, 0, "input",
-                fmt::format("{} programs to run; one command runs at most {} (split the set with --shard K/N)",
-                            set.scene_files.size(), kMaxPrograms));
+    diags.error(
+        dir.string(), 0, 0, "input",
+        fmt::format(
+            "{} programs to run; one command runs at most {} (split the set with --shard K/N)",
+            set.scene_files.size(), kMaxPrograms));
     set.scene_files.clear();
     set.input_error = true;
   }

@@ -24,6 +24,7 @@ struct ProgramSet {
 // Every *.scene.toml in `dir` (not its subfolders), in file-name order, then shard K/N of them.
 // Input errors, each in `diags`: `dir` is not a directory, it has no scene file, or the command
 // would run more than kMaxPrograms (then none is listed).
-ProgramSet program_set(const std::filesystem::path& dir, const std::optional<Shard>& shard, Diagnostics& diags);
+ProgramSet program_set(const std::filesystem::path& dir, const std::optional<Shard>& shard,
+                       Diagnostics& diags);
 
 }  // namespace shadecheck::check

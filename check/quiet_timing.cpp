@@ -14,7 +14,8 @@ double median_of(std::vector<double> values) {
 
 // One judgement's timing fields.
 struct JudgedTiming {
-  double backend_first_frame_ms, reference_ms, reference_setup_ms, reference_pass_ms, compare_ms, fidelity_ms;
+  double backend_first_frame_ms, reference_ms, reference_setup_ms, reference_pass_ms, compare_ms,
+      fidelity_ms;
   double judged_ms() const { return reference_ms + compare_ms; }
 };
 
@@ -28,16 +29,18 @@ struct Round {
 };
 
 JudgedTiming middle_judgement(std::vector<JudgedTiming> judged) {
-  std::sort(judged.begin(), judged.end(),
-            [](const JudgedTiming& a, const JudgedTiming& b) { return a.judged_ms() < b.judged_ms(); });
+  std::sort(judged.begin(), judged.end(), [](const JudgedTiming& a, const JudgedTiming& b) {
+    return a.judged_ms() < b.judged_ms();
+  });
   return judged[judged.size() / 2];
 }
 
 }  // namespace
 
 void time_runs_alone(const std::vector<PreparedProgram>& programs, const std::vector<DrawJob>& jobs,
-                     const std::vector<runner::DrawRequest>& requests, const runner::IsolationLimits& limits,
-                     const CheckOptions& options, std::vector<ProgramRun>& runs) {
+                     const std::vector<runner::DrawRequest>& requests,
+                     const runner::IsolationLimits& limits, const CheckOptions& options,
+                     std::vector<ProgramRun>& runs) {
   std::vector<runner::DrawRequest> timed = requests;
   for (auto& r : timed) {
     r.timed_frames = kQuietTimedFrames;
@@ -55,8 +58,8 @@ void time_runs_alone(const std::vector<PreparedProgram>& programs, const std::ve
     int round = 0;
     for (; round < kQuietRounds; ++round) {
       auto results = runner::run_isolated_range(jobs[j].backend, timed, jobs[j].program, 1, limits);
-      if (results.empty() || results.front().status != runner::RunStatus::Ok || !results.front().frame ||
-          !results.front().info)
+      if (results.empty() || results.front().status != runner::RunStatus::Ok ||
+          !results.front().frame || !results.front().info)
         break;
       const runner::FrameResult& frame = *results.front().frame;
       std::vector<double> frames = frame.frame_times_ms;
@@ -68,7 +71,8 @@ void time_runs_alone(const std::vector<PreparedProgram>& programs, const std::ve
       // of about 1 ms), and the pass's threads start again after a fork: costs of the isolation,
       // not of the reference. The backend's frames are steady ones likewise.
       for (int judgement = 0; judgement <= kQuietJudgements; ++judgement) {
-        judge_frame(program.plan, frame, *results.front().info, program.declared_fragment_precision, scratch, buffers);
+        judge_frame(program.plan, frame, *results.front().info, program.declared_fragment_precision,
+                    scratch, buffers);
         if (judgement > 0)
           judged.push_back({frame.first_frame_ms, scratch.reference_ms, scratch.reference_setup_ms,
                             scratch.reference_pass_ms, scratch.compare_ms,
@@ -79,7 +83,8 @@ void time_runs_alone(const std::vector<PreparedProgram>& programs, const std::ve
     if (round != kQuietRounds) continue;
     // The two sides of a round are timed within a second of each other, so a slow spell of the
     // machine (they last seconds) moves both: the round of median ratio gives both figures.
-    std::sort(rounds.begin(), rounds.end(), [](const Round& a, const Round& b) { return a.ratio() < b.ratio(); });
+    std::sort(rounds.begin(), rounds.end(),
+              [](const Round& a, const Round& b) { return a.ratio() < b.ratio(); });
     const Round& middle = rounds[rounds.size() / 2];
     run.backend_frame_ms = middle.frame_ms;
     run.backend_first_frame_ms = middle.judged.backend_first_frame_ms;

@@ -32,7 +32,8 @@ constexpr int kQuietJudgements = 5;
 // called as each run's timing starts (with CheckProgress::timing set); options.images says
 // whether the judgements write the report's images, as the check's did.
 void time_runs_alone(const std::vector<PreparedProgram>& programs, const std::vector<DrawJob>& jobs,
-                     const std::vector<runner::DrawRequest>& requests, const runner::IsolationLimits& limits,
-                     const CheckOptions& options, std::vector<ProgramRun>& runs);
+                     const std::vector<runner::DrawRequest>& requests,
+                     const runner::IsolationLimits& limits, const CheckOptions& options,
+                     std::vector<ProgramRun>& runs);
 
 }  // namespace shadecheck::check

@@ -13,7 +13,8 @@ namespace {
 using report::json_number;
 
 nlohmann::json channels(const std::array<double, 4>& v) {
-  return nlohmann::json::array({json_number(v[0]), json_number(v[1]), json_number(v[2]), json_number(v[3])});
+  return nlohmann::json::array(
+      {json_number(v[0]), json_number(v[1]), json_number(v[2]), json_number(v[3])});
 }
 
 nlohmann::json stats_json(const ErrorStats& s) {
@@ -30,11 +31,17 @@ nlohmann::json stats_json(const ErrorStats& s) {
 
 nlohmann::json precision_json(const runner::StagePrecision& p) {
   auto format = [](const runner::PrecisionFormat& f) {
-    return nlohmann::json{{"range_min", f.range_min}, {"range_max", f.range_max}, {"precision", f.precision}};
+    return nlohmann::json{
+        {"range_min", f.range_min}, {"range_max", f.range_max}, {"precision", f.precision}};
   };
-  return {{"reported", {{"lowp", format(p.low_float)}, {"mediump", format(p.medium_float)}, {"highp", format(p.high_float)}}},
+  return {{"reported",
+           {{"lowp", format(p.low_float)},
+            {"mediump", format(p.medium_float)},
+            {"highp", format(p.high_float)}}},
           {"measured_mantissa_bits",
-           {{"lowp", p.lowp_mantissa_bits}, {"mediump", p.mediump_mantissa_bits}, {"highp", p.highp_mantissa_bits}}}};
+           {{"lowp", p.lowp_mantissa_bits},
+            {"mediump", p.mediump_mantissa_bits},
+            {"highp", p.highp_mantissa_bits}}}};
 }
 
 nlohmann::json info_json(const runner::BackendInfo& info) {
@@ -69,9 +76,13 @@ nlohmann::json port_json(const PortRun& p) {
                         {"max_abs_error_rgba", channels(v.max_abs_rgba)},
                         {"max_8bit_steps", json_number(v.max_8bit_steps)},
                         {"max_bound_rgba", channels(v.max_bound)},
-                        {"worst", {{"x", v.worst.x}, {"y", v.worst.y}, {"channel", v.worst.channel},
-                                   {"port", json_number(v.worst.observed)}, {"original", json_number(v.worst.exact)},
-                                   {"bound", json_number(v.worst.bound)}}},
+                        {"worst",
+                         {{"x", v.worst.x},
+                          {"y", v.worst.y},
+                          {"channel", v.worst.channel},
+                          {"port", json_number(v.worst.observed)},
+                          {"original", json_number(v.worst.exact)},
+                          {"bound", json_number(v.worst.bound)}}},
                         {"vertex_values_compared", v.vertex_values_compared},
                         {"vertex_max_abs_error", json_number(v.vertex_max_abs)}};
   }
@@ -79,8 +90,12 @@ nlohmann::json port_json(const PortRun& p) {
 }
 
 nlohmann::json worst_json(const WorstPixel& w) {
-  return {{"x", w.x}, {"y", w.y}, {"channel", w.channel}, {"observed", json_number(w.observed)},
-          {"exact", json_number(w.exact)}, {"bound", json_number(w.bound)}};
+  return {{"x", w.x},
+          {"y", w.y},
+          {"channel", w.channel},
+          {"observed", json_number(w.observed)},
+          {"exact", json_number(w.exact)},
+          {"bound", json_number(w.bound)}};
 }
 
 nlohmann::json optional_text(const std::optional<std::string>& text) {
@@ -140,7 +155,9 @@ nlohmann::json run_json(const ProgramRun& run) {
       {"vertex_positions", stats_json(c.positions)},
       {"max_bound_rgba", channels(c.max_bound)},
       {"mean_bound_rgba", channels(c.mean_bound)},
-      {"precision", {{"fragment_declared", run.declared_fragment_precision}, {"fragment_model", reference::to_string(run.fragment_model)}}},
+      {"precision",
+       {{"fragment_declared", run.declared_fragment_precision},
+        {"fragment_model", reference::to_string(run.fragment_model)}}},
       {"fidelity", fidelity_json(run)},
       {"suspicious", suspicious_json(run)},
       {"timing_ms",
@@ -181,7 +198,8 @@ nlohmann::json check_json(const CheckResult& result) {
                         {"timing_seconds", result.timing_seconds}}},
                       {"diagnostics", to_json(result.diagnostics, 0)["diagnostics"]}};
   for (const auto& run : result.runs) {
-    if (run.port) j["summary"]["port"] = validator::to_string(run.port->target);  // one target per check
+    if (run.port)
+      j["summary"]["port"] = validator::to_string(run.port->target);  // one target per check
   }
   return j;
 }

@@ -27,14 +27,26 @@ std::string xml_escape(std::string_view raw) {
       continue;
     }
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
       default:
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') out += '?';
-        else out += c;
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r')
+          out += '?';
+        else
+          out += c;
     }
   }
   return out;
@@ -42,31 +54,37 @@ std::string xml_escape(std::string_view raw) {
 
 std::string diagnostics_text(const Diagnostics& diags) {
   std::string text;
-  render_each(diags.items(), [&](const Diagnostic& d, std::size_t) { text += format_diagnostic(d) + "\n"; });
+  render_each(diags.items(),
+              [&](const Diagnostic& d, std::size_t) { text += format_diagnostic(d) + "\n"; });
   return text;
 }
 
 double run_seconds(const ProgramRun& run) {
-  return (run.backend_first_frame_ms + run.backend_frame_ms + run.reference_ms + run.compare_ms) / 1000.0;
+  return (run.backend_first_frame_ms + run.backend_frame_ms + run.reference_ms + run.compare_ms) /
+         1000.0;
 }
 
 // "shaders/LightedCube.scene.toml" -> "LightedCube": the program name a scene would have given.
 std::string program_of_scene_file(const std::string& file) {
   std::string name = std::filesystem::path(file).filename().string();
   const std::string suffix = ".scene.toml";
-  if (name.size() > suffix.size() && name.ends_with(suffix)) name.resize(name.size() - suffix.size());
+  if (name.size() > suffix.size() && name.ends_with(suffix))
+    name.resize(name.size() - suffix.size());
   return name.empty() ? "shadecheck" : name;
 }
 
 // "llvmpipe", or with `check --port` "llvmpipe glsl330 port": each port run is its own case.
 std::string case_name(const ProgramRun& run) {
   if (!run.port) return std::string(runner::to_string(run.backend));
-  return fmt::format("{} {} port", runner::to_string(run.backend), validator::to_string(run.port->target));
+  return fmt::format("{} {} port", runner::to_string(run.backend),
+                     validator::to_string(run.port->target));
 }
 
 std::string run_case(const ProgramRun& run) {
-  std::string xml = fmt::format("    <testcase classname=\"{}\" name=\"{}\" file=\"{}\" time=\"{:.3f}\"", xml_escape(run.program),
-                                xml_escape(case_name(run)), xml_escape(run.scene_file), run_seconds(run));
+  std::string xml =
+      fmt::format("    <testcase classname=\"{}\" name=\"{}\" file=\"{}\" time=\"{:.3f}\"",
+                  xml_escape(run.program), xml_escape(case_name(run)), xml_escape(run.scene_file),
+                  run_seconds(run));
   const bool failed = is_failure(run.judgement.verdict);
   // A pass with a suspicious finding says so, in properties a CI can read and in its output.
   const std::string suspicious = failed ? "" : suspicious_summary(run);
@@ -76,35 +94,43 @@ std::string run_case(const ProgramRun& run) {
   const std::string port_line = run.port ? port_summary(run) + "\n" : "";
   if (run.port || !suspicious.empty()) xml += "      <properties>\n";
   if (run.port) {
-    xml += fmt::format("        <property name=\"port\" value=\"{}\"/>\n", validator::to_string(run.port->target));
+    xml += fmt::format("        <property name=\"port\" value=\"{}\"/>\n",
+                       validator::to_string(run.port->target));
     if (run.port->vs_original) {
-      xml += fmt::format("        <property name=\"port_vs_original_max_abs_error\" value=\"{:.3e}\"/>\n"
-                         "        <property name=\"port_vs_original_beyond_bound\" value=\"{}\"/>\n",
-                         run.port->vs_original->max_abs(),
-                         run.port->vs_original->beyond_bound + run.port->vs_original->coverage_mismatches);
+      xml += fmt::format(
+          "        <property name=\"port_vs_original_max_abs_error\" value=\"{:.3e}\"/>\n"
+          "        <property name=\"port_vs_original_beyond_bound\" value=\"{}\"/>\n",
+          run.port->vs_original->max_abs(),
+          run.port->vs_original->beyond_bound + run.port->vs_original->coverage_mismatches);
     }
   }
   if (!suspicious.empty()) {
-    xml += fmt::format("        <property name=\"suspicious\" value=\"true\"/>\n"
-                       "        <property name=\"fidelity_bound_factor\" value=\"{:.3g}\"/>\n"
-                       "        <property name=\"fidelity_pixels_beyond_bound\" value=\"{}\"/>\n",
-                       run.fidelity->bound_factor, run.fidelity->pixels_beyond_bound);
+    xml += fmt::format(
+        "        <property name=\"suspicious\" value=\"true\"/>\n"
+        "        <property name=\"fidelity_bound_factor\" value=\"{:.3g}\"/>\n"
+        "        <property name=\"fidelity_pixels_beyond_bound\" value=\"{}\"/>\n",
+        run.fidelity->bound_factor, run.fidelity->pixels_beyond_bound);
   }
   if (run.port || !suspicious.empty()) xml += "      </properties>\n";
   if (failed) {
     const auto& c = run.comparison;
-    const std::string details =
-        fmt::format("{}\npixels compared {}, out of tolerance {}, coverage mismatches {}, max abs error {:.3e}\n{}",
-                    run.judgement.reason, c.pixels_compared, c.pixels.beyond_bound, c.coverage_mismatches,
-                    c.pixels.max_abs_error(), port_line);
-    xml += fmt::format("      <failure type=\"{}\" message=\"{}\">{}</failure>\n", xml_escape(to_string(run.judgement.verdict)),
-                       xml_escape(run.judgement.reason.empty() ? to_string(run.judgement.verdict) : run.judgement.reason),
+    const std::string details = fmt::format(
+        "{}\npixels compared {}, out of tolerance {}, coverage mismatches {}, max abs error "
+        "{:.3e}\n{}",
+        run.judgement.reason, c.pixels_compared, c.pixels.beyond_bound, c.coverage_mismatches,
+        c.pixels.max_abs_error(), port_line);
+    xml += fmt::format("      <failure type=\"{}\" message=\"{}\">{}</failure>\n",
+                       xml_escape(to_string(run.judgement.verdict)),
+                       xml_escape(run.judgement.reason.empty() ? to_string(run.judgement.verdict)
+                                                               : run.judgement.reason),
                        xml_escape(details));
   }
   if (!run.diagnostics.empty() || (!failed && (run.port || !suspicious.empty()))) {
-    const std::string suspicious_line = suspicious.empty() ? "" : "suspicious: " + suspicious + "\n";
+    const std::string suspicious_line =
+        suspicious.empty() ? "" : "suspicious: " + suspicious + "\n";
     xml += fmt::format("      <system-out>{}</system-out>\n",
-                       xml_escape((failed ? "" : port_line + suspicious_line) + diagnostics_text(run.diagnostics)));
+                       xml_escape((failed ? "" : port_line + suspicious_line) +
+                                  diagnostics_text(run.diagnostics)));
   }
   return xml + "    </testcase>\n";
 }
@@ -135,20 +161,24 @@ std::string junit_xml(const CheckResult& result) {
         "    <testcase classname=\"{}\" name=\"input\" file=\"{}\" time=\"0.000\">\n"
         "      <error type=\"{}\" message=\"{}\">{}</error>\n"
         "    </testcase>\n",
-        xml_escape(program_of_scene_file(file)), xml_escape(file), xml_escape(first.rule), xml_escape(first.message),
-        xml_escape(diagnostics_text(diags)));
+        xml_escape(program_of_scene_file(file)), xml_escape(file), xml_escape(first.rule),
+        xml_escape(first.message), xml_escape(diagnostics_text(diags)));
   }
   const int tests = static_cast<int>(result.runs.size() + input_files.size());
   const int errors = static_cast<int>(input_files.size());
   std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  xml += fmt::format("<testsuites name=\"shadecheck check\" tests=\"{}\" failures=\"{}\" errors=\"{}\" time=\"{:.3f}\">\n",
-                     tests, failures, errors, result.wall_seconds);
   xml += fmt::format(
-      "  <testsuite name=\"shadecheck check\" tests=\"{}\" failures=\"{}\" errors=\"{}\" skipped=\"0\" time=\"{:.3f}\">\n",
+      "<testsuites name=\"shadecheck check\" tests=\"{}\" failures=\"{}\" errors=\"{}\" "
+      "time=\"{:.3f}\">\n",
+      tests, failures, errors, result.wall_seconds);
+  xml += fmt::format(
+      "  <testsuite name=\"shadecheck check\" tests=\"{}\" failures=\"{}\" errors=\"{}\" "
+      "skipped=\"0\" time=\"{:.3f}\">\n",
       tests, failures, errors, seconds);
   xml += cases;
   if (!result.diagnostics.empty()) {
-    xml += fmt::format("    <system-err>{}</system-err>\n", xml_escape(diagnostics_text(result.diagnostics)));
+    xml += fmt::format("    <system-err>{}</system-err>\n",
+                       xml_escape(diagnostics_text(result.diagnostics)));
   }
   xml += "  </testsuite>\n</testsuites>\n";
   return xml;

@@ -9,9 +9,11 @@ namespace shadecheck::check {
 
 std::vector<std::filesystem::path> screen_scene_files(
     const std::vector<std::filesystem::path>& scene_files,
-    const std::function<void(const std::filesystem::path& scene_file)>& prepare, Diagnostics& diags) {
+    const std::function<void(const std::filesystem::path& scene_file)>& prepare,
+    Diagnostics& diags) {
   isolation::WorkerLimits limits;
-  limits.workers = std::min(isolation::available_cores(), std::max<std::size_t>(1, scene_files.size()));
+  limits.workers =
+      std::min(isolation::available_cores(), std::max<std::size_t>(1, scene_files.size()));
   std::vector<std::filesystem::path> usable;
   std::size_t next = 0;
   isolation::run_jobs(
@@ -24,8 +26,11 @@ std::vector<std::filesystem::path> screen_scene_files(
       },
       [&](const std::string& job, isolation::JobOutcome outcome) {
         const auto& file = scene_files[std::stoul(job)];
-        if (outcome.status == isolation::JobStatus::Ok) usable.push_back(file);
-        else diags.add(isolation::fault_diagnostic(file.string(), outcome, limits, "this program's shaders"));
+        if (outcome.status == isolation::JobStatus::Ok)
+          usable.push_back(file);
+        else
+          diags.add(isolation::fault_diagnostic(file.string(), outcome, limits,
+                                                "this program's shaders"));
       },
       limits);
   return usable;

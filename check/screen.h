@@ -18,6 +18,7 @@ namespace shadecheck::check {
 // reports is left to the caller's own run. Precondition: the caller runs no other thread.
 std::vector<std::filesystem::path> screen_scene_files(
     const std::vector<std::filesystem::path>& scene_files,
-    const std::function<void(const std::filesystem::path& scene_file)>& prepare, Diagnostics& diags);
+    const std::function<void(const std::filesystem::path& scene_file)>& prepare,
+    Diagnostics& diags);
 
 }  // namespace shadecheck::check

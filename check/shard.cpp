@@ -30,10 +30,13 @@ void sort_by_file_name(std::vector<std::filesystem::path>& files) {
 
 std::optional<Shard> parse_shard(std::string_view text, std::string& error) {
   const auto slash = text.find('/');
-  const auto k = slash == std::string_view::npos ? std::nullopt : whole_number(text.substr(0, slash));
-  const auto n = slash == std::string_view::npos ? std::nullopt : whole_number(text.substr(slash + 1));
+  const auto k =
+      slash == std::string_view::npos ? std::nullopt : whole_number(text.substr(0, slash));
+  const auto n =
+      slash == std::string_view::npos ? std::nullopt : whole_number(text.substr(slash + 1));
   if (!k || !n) {
-    error = fmt::format("{}: expected K/N, two whole numbers such as 2/3 (the 2nd of 3 slices)", text);
+    error =
+        fmt::format("{}: expected K/N, two whole numbers such as 2/3 (the 2nd of 3 slices)", text);
     return std::nullopt;
   }
   if (*n == 0) {
@@ -49,10 +52,12 @@ std::optional<Shard> parse_shard(std::string_view text, std::string& error) {
 
 std::string to_string(const Shard& shard) { return fmt::format("{}/{}", shard.index, shard.count); }
 
-std::vector<std::filesystem::path> select_shard(std::vector<std::filesystem::path> scene_files, const Shard& shard) {
+std::vector<std::filesystem::path> select_shard(std::vector<std::filesystem::path> scene_files,
+                                                const Shard& shard) {
   sort_by_file_name(scene_files);
   std::vector<std::filesystem::path> slice;
-  for (std::size_t i = shard.index - 1; i < scene_files.size(); i += shard.count) slice.push_back(scene_files[i]);
+  for (std::size_t i = shard.index - 1; i < scene_files.size(); i += shard.count)
+    slice.push_back(scene_files[i]);
   return slice;
 }
 

@@ -38,7 +38,8 @@ nlohmann::json shard_json(const ShardInfo& info, const std::vector<std::string>&
 // The scene files shard K/N runs: the K-th of every N in file-name order (the order the check
 // runs them), so the slices are balanced to one program, each program is in exactly one, and
 // the slice does not depend on the order the directory lists its files in.
-std::vector<std::filesystem::path> select_shard(std::vector<std::filesystem::path> scene_files, const Shard& shard);
+std::vector<std::filesystem::path> select_shard(std::vector<std::filesystem::path> scene_files,
+                                                const Shard& shard);
 
 // FNV-1a over the scene files' names in file-name order.
 std::string program_set_digest(std::vector<std::filesystem::path> scene_files);

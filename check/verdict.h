@@ -21,8 +21,21 @@ namespace shadecheck::check {
 // outside the precision the backend was measured to compute in (Fidelity::suspicious).
 // Empty: nothing was compared (no pixel covered in both images, or no vertex output), so the
 // run shows nothing about the program: not a pass, unless the scene says nothing is drawn.
-enum class Verdict { Pass, FailTolerance, FailCoverage, FailVertex, Unbounded, BackendError, Timeout, Crashed, OutOfMemory,
-                     PortFailed, FailVsOriginal, Empty, FailFidelity };
+enum class Verdict {
+  Pass,
+  FailTolerance,
+  FailCoverage,
+  FailVertex,
+  Unbounded,
+  BackendError,
+  Timeout,
+  Crashed,
+  OutOfMemory,
+  PortFailed,
+  FailVsOriginal,
+  Empty,
+  FailFidelity
+};
 
 std::string_view to_string(Verdict verdict);
 bool is_failure(Verdict verdict);
@@ -48,18 +61,19 @@ struct Fidelity {
   bool own_pass = false;
   std::size_t pixels_compared = 0;
   std::size_t pixels_beyond_bound = 0;  // beyond the measured precision's bound
-  double bound_factor = 0.0;            // the largest error over its bound, over every pixel and channel
-  WorstPixel worst;                     // where that is
+  double bound_factor = 0.0;  // the largest error over its bound, over every pixel and channel
+  WorstPixel worst;           // where that is
   std::array<double, 4> max_bound{};
   bool suspicious = false;  // check/fidelity.h says when
-  std::optional<std::string> diagnosis;  // for a suspicious run: the alternative model that explains it
-  double ms = 0.0;                       // what its pass and diagnosis cost
+  std::optional<std::string>
+      diagnosis;    // for a suspicious run: the alternative model that explains it
+  double ms = 0.0;  // what its pass and diagnosis cost
 };
 
 // Judges a comparison. `diagnosis`, when given, names the lighting model the backend's image
 // matches instead of the scene's ("the clamp at 0 dropped"). `nothing_drawn`: the scene expects
 // no pixel on screen. `coverage`: what the coverage mismatches look like (describe_coverage()).
-Judgement judge(const Comparison& comparison, const std::optional<std::string>& diagnosis, bool nothing_drawn = false,
-                const std::string& coverage = "");
+Judgement judge(const Comparison& comparison, const std::optional<std::string>& diagnosis,
+                bool nothing_drawn = false, const std::string& coverage = "");
 
 }  // namespace shadecheck::check

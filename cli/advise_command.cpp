@@ -60,7 +60,8 @@ int run_advise_command(const AdviseArgs& args) {
     render_text(diags, std::cerr);
     return kExitUsage;
   }
-  if (scene->geometry.shape == scene::Shape::Sphere && scene->width != scene->height && args.canvas == 0)
+  if (scene->geometry.shape == scene::Shape::Sphere && scene->width != scene->height &&
+      args.canvas == 0)
     std::cerr << "note: the sweep draws square canvases; using the scene's width\n";
   const int canvas = args.canvas > 0 ? args.canvas : scene->width;
   std::vector<tradeoff::SweepBackend> backends;
@@ -81,7 +82,9 @@ int run_advise_command(const AdviseArgs& args) {
     options.ported = !args.no_port;
     ProgressLine progress(wants_progress(), std::cerr);
     if (progress.enabled()) {
-      options.progress = [&progress](const tradeoff::Progress& p) { progress.update(p.done, p.total, p.current); };
+      options.progress = [&progress](const tradeoff::Progress& p) {
+        progress.update(p.done, p.total, p.current);
+      };
     }
     auto result = tradeoff::run_sweep(options);
     progress.finish();
@@ -91,16 +94,18 @@ int run_advise_command(const AdviseArgs& args) {
   }
   // The scene's picture: its study (the name without _perFragment) at its canvas.
   std::string study = scene->name;
-  if (study.ends_with("_perFragment")) study.resize(study.size() - std::string_view("_perFragment").size());
+  if (study.ends_with("_perFragment"))
+    study.resize(study.size() - std::string_view("_perFragment").size());
   std::vector<std::size_t> candidates;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const auto& c = points[i].config;
-    const bool backend_ok = backends.empty() || std::count(backends.begin(), backends.end(), c.backend) > 0;
+    const bool backend_ok =
+        backends.empty() || std::count(backends.begin(), backends.end(), c.backend) > 0;
     if (c.study == study && c.canvas == canvas && backend_ok) candidates.push_back(i);
   }
   if (candidates.empty()) {
-    std::cerr << fmt::format("shadecheck: error: no configuration of {} at {} px was measured{}\n", study, canvas,
-                             args.results.empty() ? "" : " in " + args.results);
+    std::cerr << fmt::format("shadecheck: error: no configuration of {} at {} px was measured{}\n",
+                             study, canvas, args.results.empty() ? "" : " in " + args.results);
     return kExitUsage;
   }
   const auto advice = tradeoff::advise(points, candidates, *target, metric, cost);
@@ -112,28 +117,38 @@ int run_advise_command(const AdviseArgs& args) {
 
 void add_advise_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<AdviseArgs>();
-  auto* cmd = app.add_subcommand("advise", "The cheapest configuration of a scene whose error is within a target");
-  cmd->add_option("--scene", args->scene, "Scene file (its X / X_perFragment sibling is measured with it)")->required();
-  cmd->add_option("--max-error", args->max_error,
-                  "Largest error allowed: 8-bit steps (1, 0.5, 2steps) or absolute with the suffix abs (0.002abs)")
+  auto* cmd = app.add_subcommand(
+      "advise", "The cheapest configuration of a scene whose error is within a target");
+  cmd->add_option("--scene", args->scene,
+                  "Scene file (its X / X_perFragment sibling is measured with it)")
       ->required();
-  cmd->add_option("--metric", args->metric, "Which error the target bounds: max (default), p99 or mean")
+  cmd->add_option("--max-error", args->max_error,
+                  "Largest error allowed: 8-bit steps (1, 0.5, 2steps) or absolute with the suffix "
+                  "abs (0.002abs)")
+      ->required();
+  cmd->add_option("--metric", args->metric,
+                  "Which error the target bounds: max (default), p99 or mean")
       ->check(CLI::IsMember({"max", "p99", "mean"}));
   cmd->add_option("--cost", args->cost,
-                  "Which time is the cost: wall (the median frame; default) or cpu (its CPU time, steadier on a "
+                  "Which time is the cost: wall (the median frame; default) or cpu (its CPU time, "
+                  "steadier on a "
                   "busy machine)")
       ->check(CLI::IsMember({"wall", "cpu"}));
-  cmd->add_option("--results", args->results, "Advise from this `shadecheck tradeoff --json` file instead of measuring");
+  cmd->add_option("--results", args->results,
+                  "Advise from this `shadecheck tradeoff --json` file instead of measuring");
   cmd->add_option("--canvas", args->canvas, "Canvas size in pixels (default: the scene's width)")
       ->check(CLI::Range(16, 2048));
   cmd->add_option("--backend", args->backends, "Backends to choose among (default: all three)")
       ->delimiter(',')
       ->check(CLI::IsMember({"llvmpipe", "softpipe", "llvmpipe-fp32"}));
-  cmd->add_option("--divisions", args->divisions, "Sphere divisions to measure, comma-separated (default 4,...,256)")
+  cmd->add_option("--divisions", args->divisions,
+                  "Sphere divisions to measure, comma-separated (default 4,...,256)")
       ->delimiter(',')
       ->check(CLI::Range(2, 256));
-  cmd->add_option("--frames", args->frames, "Frames timed per point, at most (default 15)")->check(CLI::Range(1, 1000));
-  cmd->add_flag("--no-port", args->no_port, "Leave out the ported programs (SPIR-V, spirv-opt off and on)");
+  cmd->add_option("--frames", args->frames, "Frames timed per point, at most (default 15)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_flag("--no-port", args->no_port,
+                "Leave out the ported programs (SPIR-V, spirv-opt off and on)");
   cmd->callback([args, &exit_code] { exit_code = run_advise_command(*args); });
 }
 

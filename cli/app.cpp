@@ -13,7 +13,8 @@ std::string respell(std::string_view word) {
 }  // namespace
 
 int run(int argc, char** argv) {
-  CLI::App app{"shadecheck: lint, compile, port and numerically check GLSL ES shaders", "shadecheck"};
+  CLI::App app{"shadecheck: lint, compile, port and numerically check GLSL ES shaders",
+               "shadecheck"};
   app.require_subcommand(1);
   // Asked only when --version is given: finding the running Mesa starts a child process.
   app.set_version_flag("--version", std::function<std::string()>(version_text));
@@ -39,7 +40,8 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "shadecheck: error: " << e.what() << "\n" << "Run 'shadecheck --help' for usage.\n";
+    std::cerr << "shadecheck: error: " << e.what() << "\n"
+              << "Run 'shadecheck --help' for usage.\n";
     return kExitUsage;
   } catch (const std::exception& e) {
     // The libraries report through diagnostics; anything thrown here is a bug, said plainly.

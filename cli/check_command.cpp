@@ -34,7 +34,7 @@ struct CheckArgs {
   bool quiet_timing = false;
   bool strict = false;  // a suspicious run fails (check/fidelity.h)
   bool plain = false;   // judge by the plain path alone (check/frame_path.h)
-  bool force = false;  // replace a --report folder that holds files shadecheck did not write
+  bool force = false;   // replace a --report folder that holds files shadecheck did not write
 };
 
 std::vector<runner::BackendKind> backends_for(const std::string& name) {
@@ -46,10 +46,12 @@ std::vector<runner::BackendKind> backends_for(const std::string& name) {
 void print_runs(const check::CheckResult& result) {
   for (const auto& r : result.runs) {
     const auto& c = r.comparison;
-    const std::string suspicious = r.judgement.verdict == check::Verdict::Pass ? check::suspicious_summary(r) : "";
-    std::cerr << fmt::format("{:<32} {:<9} {:<15} {:>7} px  max err {:.2e}  beyond bound {}{}\n", r.program,
-                             runner::to_string(r.backend), to_string(r.judgement.verdict), c.pixels_compared,
-                             c.pixels.max_abs_error(), c.pixels.beyond_bound, suspicious.empty() ? "" : "  suspicious");
+    const std::string suspicious =
+        r.judgement.verdict == check::Verdict::Pass ? check::suspicious_summary(r) : "";
+    std::cerr << fmt::format(
+        "{:<32} {:<9} {:<15} {:>7} px  max err {:.2e}  beyond bound {}{}\n", r.program,
+        runner::to_string(r.backend), to_string(r.judgement.verdict), c.pixels_compared,
+        c.pixels.max_abs_error(), c.pixels.beyond_bound, suspicious.empty() ? "" : "  suspicious");
     if (r.port) std::cerr << "    " << check::port_summary(r) << "\n";
     if (!r.judgement.reason.empty()) std::cerr << "    " << r.judgement.reason << "\n";
     if (!suspicious.empty()) std::cerr << "    suspicious: " << suspicious << "\n";
@@ -59,19 +61,22 @@ void print_runs(const check::CheckResult& result) {
 
 // Every output is swapped in whole at the end, so stopping at any moment leaves the previous
 // report and JSON as they were; the handler only says so (write() is async-signal-safe).
-pid_t g_main_process = 0;  // children forked for the backends inherit the handler: only this one speaks
+pid_t g_main_process =
+    0;  // children forked for the backends inherit the handler: only this one speaks
 
 extern "C" void on_interrupt(int signal_number) {
   if (::getpid() != g_main_process) ::_exit(128 + signal_number);
   constexpr char kMessage[] =
-      "\nshadecheck: interrupted; nothing was written, the previous report and JSON are left as they were\n";
+      "\nshadecheck: interrupted; nothing was written, the previous report and JSON are left as "
+      "they were\n";
   [[maybe_unused]] const auto n = ::write(2, kMessage, sizeof kMessage - 1);
   ::_exit(128 + signal_number);
 }
 
 int run_check_command(const CheckArgs& args) {
   // Refused before any drawing, so that a long check does not end in an output it may not write.
-  if (!report_folder_allowed(args.report, "check --report", args.force, {{"--json", args.json}, {"--junit", args.junit}}))
+  if (!report_folder_allowed(args.report, "check --report", args.force,
+                             {{"--json", args.json}, {"--junit", args.junit}}))
     return kExitUsage;
   g_main_process = ::getpid();
   std::signal(SIGINT, on_interrupt);
@@ -85,7 +90,8 @@ int run_check_command(const CheckArgs& args) {
   options.strict = args.strict;
   options.plain = args.plain;
   std::string shard_error;
-  if (!args.shard.empty()) options.shard = check::parse_shard(args.shard, shard_error);  // checked when parsed
+  if (!args.shard.empty())
+    options.shard = check::parse_shard(args.shard, shard_error);  // checked when parsed
   ProgressLine progress(wants_progress(), std::cerr);
   if (progress.enabled()) {
     options.progress = [&progress](const check::CheckProgress& p) {
@@ -94,15 +100,18 @@ int run_check_command(const CheckArgs& args) {
                                   runner::to_string(p.latest.backend)));
     };
   }
-  if (!args.port.empty()) options.port = validator::port_target_from_name(args.port);  // checked when parsed
-  check::CheckResult result = options.port ? check::run_port_check(args.dir, options) : check::run_check(args.dir, options);
+  if (!args.port.empty())
+    options.port = validator::port_target_from_name(args.port);  // checked when parsed
+  check::CheckResult result =
+      options.port ? check::run_port_check(args.dir, options) : check::run_check(args.dir, options);
   progress.finish();
   if (options.port && args.jobs != 1) {
     // Said, not silently ignored: a port's runs carry the original's frame along, which the
     // check's worker processes do not send back.
-    result.diagnostics.warning("", 0, 0, "port-jobs",
-                               fmt::format("--jobs {} has no effect with --port: its programs are drawn one at a time",
-                                           args.jobs));
+    result.diagnostics.warning(
+        "", 0, 0, "port-jobs",
+        fmt::format("--jobs {} has no effect with --port: its programs are drawn one at a time",
+                    args.jobs));
   }
   print_runs(result);
   render_text(result.diagnostics, std::cerr);
@@ -111,23 +120,29 @@ int run_check_command(const CheckArgs& args) {
     auto json = check::check_json(result);
     std::vector<std::string> backends;
     for (const auto kind : options.backends) backends.emplace_back(runner::to_string(kind));
-    if (result.shard) json["shard"] = check::shard_json(*result.shard, backends);  // for `shadecheck merge`
+    if (result.shard)
+      json["shard"] = check::shard_json(*result.shard, backends);  // for `shadecheck merge`
     write_file_atomically(args.json, dump_json(json, 2) + "\n", output);
   }
   if (!args.junit.empty()) write_file_atomically(args.junit, check::junit_xml(result), output);
-  const auto fill = [&](const std::filesystem::path& staging) { return check::write_report(result, staging, output); };
-  if (!args.report.empty() && write_output_dir(args.report, "check --report", args.force, fill, output)) {
+  const auto fill = [&](const std::filesystem::path& staging) {
+    return check::write_report(result, staging, output);
+  };
+  if (!args.report.empty() &&
+      write_output_dir(args.report, "check --report", args.force, fill, output)) {
     std::cerr << "report: " << (std::filesystem::path(args.report) / "index.md").string() << "\n";
   }
   render_text(output, std::cerr);
   int failed = 0, suspicious = 0;
   for (const auto& r : result.runs) {
     failed += check::is_failure(r.judgement.verdict) ? 1 : 0;
-    suspicious += r.judgement.verdict == check::Verdict::Pass && r.fidelity && r.fidelity->suspicious ? 1 : 0;
+    suspicious +=
+        r.judgement.verdict == check::Verdict::Pass && r.fidelity && r.fidelity->suspicious ? 1 : 0;
   }
   std::cerr << fmt::format("{} runs: {} passed{}, {} failed ({:.2f} s)\n", result.runs.size(),
                            result.runs.size() - static_cast<std::size_t>(failed),
-                           suspicious > 0 ? fmt::format(" ({} suspicious)", suspicious) : "", failed, result.wall_seconds);
+                           suspicious > 0 ? fmt::format(" ({} suspicious)", suspicious) : "",
+                           failed, result.wall_seconds);
   if (result.input_error || output.has_errors()) return kExitUsage;
   return failed > 0 ? kExitFindings : kExitOk;
 }
@@ -136,47 +151,63 @@ int run_check_command(const CheckArgs& args) {
 
 void add_check_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<CheckArgs>();
-  auto* cmd = app.add_subcommand("check", "Run every program on real GL and check it against the CPU reference");
-  cmd->add_option("dir", args->dir, "Directory of programs: *.scene.toml with their shaders (default: shaders)");
-  cmd->add_option("--backend", args->backend, "llvmpipe, softpipe, egl, or all (llvmpipe and softpipe; default)")
+  auto* cmd = app.add_subcommand(
+      "check", "Run every program on real GL and check it against the CPU reference");
+  cmd->add_option("dir", args->dir,
+                  "Directory of programs: *.scene.toml with their shaders (default: shaders)");
+  cmd->add_option("--backend", args->backend,
+                  "llvmpipe, softpipe, egl, or all (llvmpipe and softpipe; default)")
       ->check(CLI::IsMember({"llvmpipe", "softpipe", "egl", "all"}));
   cmd->add_option("--json", args->json, "Write the results as JSON to this file");
   cmd->add_option("--junit", args->junit, "Write JUnit XML: one test case per program and backend");
-  cmd->add_option("--report", args->report, "Write the Markdown report with images into this directory");
-  cmd->add_option("--timeout", args->timeout, "Seconds each program may run on a backend (default: 5 plus 3 per million pixels and 40 per "
+  cmd->add_option("--report", args->report,
+                  "Write the Markdown report with images into this directory");
+  cmd->add_option("--timeout", args->timeout,
+                  "Seconds each program may run on a backend (default: 5 plus 3 per million pixels "
+                  "and 40 per "
                   "million vertices)")
       ->check(CLI::Range(0.001, 3600.0));
   cmd->add_option("--jobs,-j", args->jobs,
-                  "Programs drawn at once, each in its own process (default 1; 0: one per core). The results are "
+                  "Programs drawn at once, each in its own process (default 1; 0: one per core). "
+                  "The results are "
                   "the same for any number")
       ->check(CLI::Range(0, 1024));
-  cmd->add_option("--shard", args->shard,
-                  "Check only slice K of N (K/N, 1 <= K <= N): every N-th program in file-name order; "
-                  "`shadecheck merge` combines the slices' --json files")
+  cmd->add_option(
+         "--shard", args->shard,
+         "Check only slice K of N (K/N, 1 <= K <= N): every N-th program in file-name order; "
+         "`shadecheck merge` combines the slices' --json files")
       ->check(CLI::Validator(
           [](std::string& text) {
             std::string error;
             return check::parse_shard(text, error) ? std::string() : error;
           },
           "K/N"));
-  auto* port = cmd->add_option("--port", args->port,
-                                "Run each program's port to this target instead (glsl120|glsl330|glsl450|essl100|"
-                                "essl300), in a context of its version, and compare it with the reference and with "
-                                "the original")
-                    ->check(port_target_validator());
+  auto* port =
+      cmd->add_option(
+             "--port", args->port,
+             "Run each program's port to this target instead (glsl120|glsl330|glsl450|essl100|"
+             "essl300), in a context of its version, and compare it with the reference and with "
+             "the original")
+          ->check(port_target_validator());
   cmd->add_flag("--quiet-timing", args->quiet_timing,
-                "Once the check is done, time each run again alone (three more draws and judgements, one run at a "
-                "time): the report's and the JSON's timings are then not contended by the check's other work")
+                "Once the check is done, time each run again alone (three more draws and "
+                "judgements, one run at a "
+                "time): the report's and the JSON's timings are then not contended by the check's "
+                "other work")
       ->excludes(port);
   cmd->add_flag("--strict", args->strict,
-                "Fail a run that conforms to the declared precision but is far outside the precision the backend "
-                "was measured to compute in (verdict fail-fidelity, exit 1); without it such a run passes with a "
+                "Fail a run that conforms to the declared precision but is far outside the "
+                "precision the backend "
+                "was measured to compute in (verdict fail-fidelity, exit 1); without it such a run "
+                "passes with a "
                 "suspicious finding");
-  cmd->add_flag("--plain", args->plain,
-                "Judge each frame by the plain path alone (whole exact, modelled and bound images, then the "
-                "comparison) instead of the one-pass fast path: the same figures, slower");
+  cmd->add_flag(
+      "--plain", args->plain,
+      "Judge each frame by the plain path alone (whole exact, modelled and bound images, then the "
+      "comparison) instead of the one-pass fast path: the same figures, slower");
   cmd->add_flag("--force", args->force,
-                "Replace the --report folder even when it holds files shadecheck did not write (they are lost)");
+                "Replace the --report folder even when it holds files shadecheck did not write "
+                "(they are lost)");
   cmd->callback([args, &exit_code] { exit_code = run_check_command(*args); });
 }
 

@@ -42,7 +42,7 @@ std::string compile_job(const CompileArgs& args) {
     }
     if (!diags.has_errors()) {
       validator::SpirvOptions options;
-      options.optimization = args.o0 ? validator::Optimization::None
+      options.optimization = args.o0   ? validator::Optimization::None
                              : args.os ? validator::Optimization::Size
                                        : validator::Optimization::Performance;
       if (auto module = validator::compile_to_spirv(source, options, diags)) {
@@ -59,10 +59,13 @@ int run_compile(const CompileArgs& args) {
   const auto limits = worker_limits(args.jobs);
   bool done = false;
   isolation::run_jobs(
-      [&]() -> std::optional<std::string> { return std::exchange(done, true) ? std::nullopt : std::optional(args.file); },
+      [&]() -> std::optional<std::string> {
+        return std::exchange(done, true) ? std::nullopt : std::optional(args.file);
+      },
       [&](const std::string&) { return compile_job(args); },
       [&](const std::string&, isolation::JobOutcome outcome) {
-        auto decoded = outcome.status == isolation::JobStatus::Ok ? decode_result(outcome.payload) : std::nullopt;
+        auto decoded = outcome.status == isolation::JobStatus::Ok ? decode_result(outcome.payload)
+                                                                  : std::nullopt;
         if (!decoded) {
           diags.add(isolation::fault_diagnostic(args.file, outcome, limits));
           code = kExitFindings;
@@ -94,18 +97,21 @@ int run_compile(const CompileArgs& args) {
 
 void add_compile_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<CompileArgs>();
-  auto* cmd = app.add_subcommand("compile", "Make validated, optimised SPIR-V from a GLSL ES 1.00 shader");
+  auto* cmd =
+      app.add_subcommand("compile", "Make validated, optimised SPIR-V from a GLSL ES 1.00 shader");
   cmd->add_option("file", args->file, "Shader file (.vert, .frag)")->required();
   cmd->add_option("-o,--output", args->output, "Output .spv file")->required();
-  cmd->add_option("-S,--stage", args->stage, "Stage: vert or frag")->check(CLI::IsMember({"vert", "frag"}));
+  cmd->add_option("-S,--stage", args->stage, "Stage: vert or frag")
+      ->check(CLI::IsMember({"vert", "frag"}));
   auto* o0 = cmd->add_flag("--O0", args->o0, "No optimisation (also -O0)");
   auto* o = cmd->add_flag("-O", args->o, "Optimise for performance (default)");
   auto* os = cmd->add_flag("--Os", args->os, "Optimise for size (also -Os)");
   o0->excludes(o, os);
   o->excludes(os);
   cmd->add_flag("--disassemble", args->disassemble, "Print the SPIR-V as text on stdout");
-  cmd->add_option("--file-timeout", args->jobs.file_timeout,
-                  "CPU seconds the file may take before it is reported as front-end-timeout (default 10)")
+  cmd->add_option(
+         "--file-timeout", args->jobs.file_timeout,
+         "CPU seconds the file may take before it is reported as front-end-timeout (default 10)")
       ->check(CLI::Range(0.01, 3600.0));
   cmd->callback([args, &exit_code] { exit_code = run_compile(*args); });
 }

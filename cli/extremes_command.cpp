@@ -22,15 +22,16 @@ struct ExtremesArgs {
   std::string json;
   std::string report;
   double timeout = 0.0;  // 0: each program's limit grows with its canvas and mesh (check/plan.h)
-  bool force = false;  // replace a --report folder that holds files shadecheck did not write
+  bool force = false;    // replace a --report folder that holds files shadecheck did not write
 };
 
 void print_cases(const extremes::StudyResult& result) {
   for (const auto& c : result.cases) {
     std::string figures;
     for (const auto& b : c.original.backends) {
-      figures += b.ran ? fmt::format("  {} {:.2e}", runner::to_string(b.backend), b.census.max_error)
-                       : fmt::format("  {} did not run", runner::to_string(b.backend));
+      figures += b.ran
+                     ? fmt::format("  {} {:.2e}", runner::to_string(b.backend), b.census.max_error)
+                     : fmt::format("  {} did not run", runner::to_string(b.backend));
     }
     std::cerr << fmt::format("{:<30} {:<19}{}\n", c.spec.name, to_string(c.verdict), figures);
     std::cerr << "    " << c.reason << "\n";
@@ -39,7 +40,8 @@ void print_cases(const extremes::StudyResult& result) {
 }
 
 int run_extremes_command(const ExtremesArgs& args) {
-  if (!report_folder_allowed(args.report, "extremes --report", args.force, {{"--json", args.json}})) return kExitUsage;
+  if (!report_folder_allowed(args.report, "extremes --report", args.force, {{"--json", args.json}}))
+    return kExitUsage;
   extremes::StudyResult result;
   const auto catalogue = extremes::read_catalogue(args.dir, result.diagnostics);
   if (!catalogue) {
@@ -56,11 +58,13 @@ int run_extremes_command(const ExtremesArgs& args) {
   print_cases(result);
   render_text(result.diagnostics, std::cerr);
   Diagnostics output;
-  if (!args.json.empty()) write_file_atomically(args.json, dump_json(extremes::study_json(result), 2) + "\n", output);
+  if (!args.json.empty())
+    write_file_atomically(args.json, dump_json(extremes::study_json(result), 2) + "\n", output);
   const auto fill = [&](const std::filesystem::path& staging) {
     return extremes::write_study_report(result, staging, output);
   };
-  if (!args.report.empty() && write_output_dir(args.report, "extremes --report", args.force, fill, output)) {
+  if (!args.report.empty() &&
+      write_output_dir(args.report, "extremes --report", args.force, fill, output)) {
     std::cerr << "report: " << (std::filesystem::path(args.report) / "index.md").string() << "\n";
   }
   render_text(output, std::cerr);
@@ -72,12 +76,15 @@ int run_extremes_command(const ExtremesArgs& args) {
     for (const auto& b : c.original.backends) ran = ran && b.ran;
     not_run += ran ? 0 : 1;
   }
-  std::cerr << fmt::format("{} cases: {} conform, {} undefined, {} findings, {} reference-unstable; {} did not run ({:.2f} s)\n",
-                           result.cases.size(), counts["conforms"], counts["undefined"], counts["finding"],
-                           counts["reference-unstable"], not_run, result.wall_seconds);
+  std::cerr << fmt::format(
+      "{} cases: {} conform, {} undefined, {} findings, {} reference-unstable; {} did not run "
+      "({:.2f} s)\n",
+      result.cases.size(), counts["conforms"], counts["undefined"], counts["finding"],
+      counts["reference-unstable"], not_run, result.wall_seconds);
   // The verdicts are the study's results, whatever they are; a case that could not run, a
   // catalogue entry left out or an output not written is what the exit code reports.
-  if (output.has_errors() || catalogue_diags.has_errors() || result.cases.empty()) return kExitUsage;
+  if (output.has_errors() || catalogue_diags.has_errors() || result.cases.empty())
+    return kExitUsage;
   return not_run > 0 ? kExitFindings : kExitOk;
 }
 
@@ -85,17 +92,23 @@ int run_extremes_command(const ExtremesArgs& args) {
 
 void add_extremes_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ExtremesArgs>();
-  auto* cmd = app.add_subcommand("extremes", "Run the catalogue of extreme scenes on the backends and the reference");
-  cmd->add_option("dir", args->dir, "The catalogue: a catalogue.toml or its folder (default: shaders/extremes)");
+  auto* cmd = app.add_subcommand(
+      "extremes", "Run the catalogue of extreme scenes on the backends and the reference");
+  cmd->add_option("dir", args->dir,
+                  "The catalogue: a catalogue.toml or its folder (default: shaders/extremes)");
   cmd->add_option("--backend", args->backend, "llvmpipe, softpipe, or all (both; default)")
       ->check(CLI::IsMember({"llvmpipe", "softpipe", "all"}));
   cmd->add_option("--json", args->json, "Write the cases and their verdicts as JSON to this file");
-  cmd->add_option("--report", args->report, "Write the Markdown report with images into this directory");
-  cmd->add_option("--timeout", args->timeout, "Seconds each program may run on a backend (default: 5 plus 3 per million pixels and 40 per "
+  cmd->add_option("--report", args->report,
+                  "Write the Markdown report with images into this directory");
+  cmd->add_option("--timeout", args->timeout,
+                  "Seconds each program may run on a backend (default: 5 plus 3 per million pixels "
+                  "and 40 per "
                   "million vertices)")
       ->check(CLI::Range(0.001, 3600.0));
   cmd->add_flag("--force", args->force,
-                "Replace the --report folder even when it holds files shadecheck did not write (they are lost)");
+                "Replace the --report folder even when it holds files shadecheck did not write "
+                "(they are lost)");
   cmd->callback([args, &exit_code] { exit_code = run_extremes_command(*args); });
 }
 

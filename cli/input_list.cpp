@@ -21,8 +21,8 @@ struct InputList::Directory {
   fs::path path;
   std::vector<std::string> batch;  // sorted
   std::size_t next = 0;
-  std::string last;                // the last name taken; empty before the first
-  bool complete = false;           // the batch holds every name left
+  std::string last;       // the last name taken; empty before the first
+  bool complete = false;  // the batch holds every name left
 
   // Reads the next batch; false with the reason in `error` when the directory cannot be read.
   bool refill(std::error_code& error) {
@@ -59,8 +59,9 @@ bool InputList::selected(const fs::path& name) const {
   const auto ext = name.extension();
   if (ext == ".vert" || ext == ".frag") return true;
   const std::string file = name.filename().string();
-  return std::any_of(selection_.include.begin(), selection_.include.end(),
-                     [&](const std::string& glob) { return ::fnmatch(glob.c_str(), file.c_str(), 0) == 0; });
+  return std::any_of(
+      selection_.include.begin(), selection_.include.end(),
+      [&](const std::string& glob) { return ::fnmatch(glob.c_str(), file.c_str(), 0) == 0; });
 }
 
 void InputList::open_directory(const fs::path& path, Diagnostics& diags) {
@@ -68,7 +69,8 @@ void InputList::open_directory(const fs::path& path, Diagnostics& diags) {
   dir->path = path;
   std::error_code ec;
   if (!dir->refill(ec)) {
-    diags.error(path.string(), 0, 0, "input", fmt::format("cannot read the directory: {}", ec.message()));
+    diags.error(path.string(), 0, 0, "input",
+                fmt::format("cannot read the directory: {}", ec.message()));
     input_error_ = true;
     return;
   }
@@ -81,7 +83,8 @@ std::optional<std::string> InputList::next_from_directories(Diagnostics& diags) 
     if (dir.next == dir.batch.size() && !dir.complete) {
       std::error_code ec;
       if (!dir.refill(ec)) {
-        diags.error(dir.path.string(), 0, 0, "input", fmt::format("cannot read the directory: {}", ec.message()));
+        diags.error(dir.path.string(), 0, 0, "input",
+                    fmt::format("cannot read the directory: {}", ec.message()));
         input_error_ = true;
         dir.batch.clear();
         dir.next = 0;
@@ -94,7 +97,8 @@ std::optional<std::string> InputList::next_from_directories(Diagnostics& diags) 
       if (directories_.empty() && found_under_root_ == 0) {
         // A directory that holds no shader is most often the wrong directory: say so rather
         // than pass with nothing checked.
-        diags.error(root_, 0, 0, "input", "no shader files (*.vert, *.frag, or --include GLOB) in this directory");
+        diags.error(root_, 0, 0, "input",
+                    "no shader files (*.vert, *.frag, or --include GLOB) in this directory");
         input_error_ = true;
       }
       continue;

@@ -45,7 +45,7 @@ class InputList {
   std::unique_ptr<std::istream> list_;  // the @FILE being read
   std::string list_name_;
   std::vector<std::unique_ptr<Directory>> directories_;  // the search's path from the root
-  std::string root_;  // the directory argument being searched
+  std::string root_;                                     // the directory argument being searched
   std::size_t found_under_root_ = 0;
   bool input_error_ = false;
 };

@@ -15,7 +15,8 @@ LoadedInputs load_inputs(const std::vector<std::string>& paths, const std::strin
                          Diagnostics& diags) {
   LoadedInputs inputs;
   if (paths.size() > kMaxFiles) {
-    diags.error("", 0, 0, "input", fmt::format("{} files given; the limit is {}", paths.size(), kMaxFiles));
+    diags.error("", 0, 0, "input",
+                fmt::format("{} files given; the limit is {}", paths.size(), kMaxFiles));
     inputs.input_error = true;
     return inputs;
   }
@@ -31,11 +32,13 @@ LoadedInputs load_inputs(const std::vector<std::string>& paths, const std::strin
   return inputs;
 }
 
-std::optional<validator::SourceFile> read_standard_input(const std::string& stage_name, Diagnostics& diags) {
+std::optional<validator::SourceFile> read_standard_input(const std::string& stage_name,
+                                                         Diagnostics& diags) {
   const std::string name(kStandardInputName);
   const auto stage = validator::stage_from_name(stage_name);
   if (!stage) {
-    diags.error(name, 0, 0, "input", "standard input has no file name to tell the stage by: give -S vert or -S frag");
+    diags.error(name, 0, 0, "input",
+                "standard input has no file name to tell the stage by: give -S vert or -S frag");
     return std::nullopt;
   }
   std::string text;
@@ -51,10 +54,14 @@ std::optional<validator::SourceFile> read_standard_input(const std::string& stag
 std::vector<std::vector<std::string>> pair_paths(const std::vector<std::string>& paths,
                                                  std::optional<validator::Stage> forced) {
   using validator::Stage;
-  auto stage_of = [&](const std::string& path) { return forced ? forced : validator::stage_from_path(path); };
-  if (paths.size() == 2 && stage_of(paths[0]) && stage_of(paths[1]) && stage_of(paths[0]) != stage_of(paths[1])) {
-    return stage_of(paths[0]) == Stage::Vertex ? std::vector<std::vector<std::string>>{{paths[0], paths[1]}}
-                                               : std::vector<std::vector<std::string>>{{paths[1], paths[0]}};
+  auto stage_of = [&](const std::string& path) {
+    return forced ? forced : validator::stage_from_path(path);
+  };
+  if (paths.size() == 2 && stage_of(paths[0]) && stage_of(paths[1]) &&
+      stage_of(paths[0]) != stage_of(paths[1])) {
+    return stage_of(paths[0]) == Stage::Vertex
+               ? std::vector<std::vector<std::string>>{{paths[0], paths[1]}}
+               : std::vector<std::vector<std::string>>{{paths[1], paths[0]}};
   }
   std::vector<std::vector<std::string>> groups;
   std::map<std::string, std::size_t> group_of_stem;
@@ -62,10 +69,13 @@ std::vector<std::vector<std::string>> pair_paths(const std::vector<std::string>&
     const auto stage = stage_of(path);
     const auto stem = std::filesystem::path(path).replace_extension().string();
     auto it = stage ? group_of_stem.find(stem) : group_of_stem.end();
-    if (it != group_of_stem.end() && groups[it->second].size() == 1 && stage_of(groups[it->second][0]) != stage) {
+    if (it != group_of_stem.end() && groups[it->second].size() == 1 &&
+        stage_of(groups[it->second][0]) != stage) {
       auto& group = groups[it->second];
-      if (stage == Stage::Vertex) group.insert(group.begin(), path);
-      else group.push_back(path);
+      if (stage == Stage::Vertex)
+        group.insert(group.begin(), path);
+      else
+        group.push_back(path);
       continue;
     }
     if (stage) group_of_stem[stem] = groups.size();
@@ -74,13 +84,14 @@ std::vector<std::vector<std::string>> pair_paths(const std::vector<std::string>&
   return groups;
 }
 
-void report_unpaired(const std::string& path, std::optional<validator::Stage> forced, Diagnostics& diags) {
+void report_unpaired(const std::string& path, std::optional<validator::Stage> forced,
+                     Diagnostics& diags) {
   const auto stage = forced ? forced : validator::stage_from_path(path);
   const bool vertex = stage == validator::Stage::Vertex;
   const auto stem = std::filesystem::path(path).replace_extension().string();
   diags.error(path, 0, 0, "input",
-              fmt::format("no {} shader named {}.{} to make a program with", vertex ? "fragment" : "vertex", stem,
-                          vertex ? "frag" : "vert"));
+              fmt::format("no {} shader named {}.{} to make a program with",
+                          vertex ? "fragment" : "vertex", stem, vertex ? "frag" : "vert"));
 }
 
 }  // namespace shadecheck::cli

@@ -24,7 +24,8 @@ LoadedInputs load_inputs(const std::vector<std::string>& paths, const std::strin
 
 // Reads standard input for "-": at most kMaxSourceBytes, with the stage -S gives (it is
 // required there). nullopt with an input error otherwise.
-std::optional<validator::SourceFile> read_standard_input(const std::string& stage_name, Diagnostics& diags);
+std::optional<validator::SourceFile> read_standard_input(const std::string& stage_name,
+                                                         Diagnostics& diags);
 
 // The paths grouped into programs (two files of two stages are one; otherwise A.vert goes with
 // A.frag by stem), the stage taken from `forced` or the extension. Every path is in
@@ -34,6 +35,7 @@ std::vector<std::vector<std::string>> pair_paths(const std::vector<std::string>&
 
 // The input error of a path pair_paths left alone: "no fragment shader named A.frag to make a
 // program with".
-void report_unpaired(const std::string& path, std::optional<validator::Stage> forced, Diagnostics& diags);
+void report_unpaired(const std::string& path, std::optional<validator::Stage> forced,
+                     Diagnostics& diags);
 
 }  // namespace shadecheck::cli

@@ -46,7 +46,8 @@ bool is_list_error(const std::string& job) { return !job.empty() && job.front() 
 std::vector<std::string> members_of(const std::string& job) {
   std::vector<std::string> members;
   std::size_t start = 0;
-  for (std::size_t at; (at = job.find(kMemberSeparator, start)) != std::string::npos; start = at + 1) {
+  for (std::size_t at; (at = job.find(kMemberSeparator, start)) != std::string::npos;
+       start = at + 1) {
     members.push_back(job.substr(start, at - start));
   }
   members.push_back(job.substr(start));
@@ -72,7 +73,8 @@ class LintWork {
     for (const std::string& path : members_of(job)) {
       std::optional<validator::SourceFile> source;
       if (path == "-") {
-        if (standard_input_ && validator::check_source_text(standard_input_->path, standard_input_->text, diags))
+        if (standard_input_ &&
+            validator::check_source_text(standard_input_->path, standard_input_->text, diags))
           source = standard_input_;
       } else {
         source = validator::load_source(path, stage_, diags);
@@ -83,7 +85,8 @@ class LintWork {
       sources.push_back(std::move(*source));
     }
     if (sources.size() == 2) {
-      diags.append(validator::lint_program(results[0], results[1], sources[0], sources[1], options_));
+      diags.append(
+          validator::lint_program(results[0], results[1], sources[0], sources[1], options_));
     }
     return encode_result(std::to_string(sources.size()), diags);
   }
@@ -97,7 +100,8 @@ class LintWork {
 // Writes each job's diagnostics in the chosen format as they arrive.
 class LintOutput {
  public:
-  explicit LintOutput(const std::string& format) : format_(format), github_(running_in_github_actions()) {
+  explicit LintOutput(const std::string& format)
+      : format_(format), github_(running_in_github_actions()) {
     if (format_ == "json") document_.emplace(std::cout, json_skeleton(0));
     if (format_ == "sarif") document_.emplace(std::cout, sarif_skeleton());
     if (format_ == "codequality") document_.emplace(std::cout, StreamedDocument::placeholder());
@@ -113,7 +117,8 @@ class LintOutput {
       auto sarif = to_sarif(diags, SHADECHECK_VERSION);
       for (auto& result : sarif["runs"][0]["results"]) {
         // A rule outside the fixed table has no stable index in a streamed document.
-        if (result.contains("ruleIndex") && result["ruleIndex"].get<std::size_t>() >= rule_descriptions().size())
+        if (result.contains("ruleIndex") &&
+            result["ruleIndex"].get<std::size_t>() >= rule_descriptions().size())
           result.erase("ruleIndex");
         document_->add(result);
       }
@@ -131,10 +136,14 @@ class LintOutput {
   }
 
   void finish(int files) {
-    if (format_ == "json") document_->finish(json_skeleton(files));
-    else if (format_ == "sarif") document_->finish(sarif_skeleton());
-    else if (format_ == "codequality") document_->finish(StreamedDocument::placeholder());
-    else std::cerr << summary_line(files, errors_, warnings_) << "\n";
+    if (format_ == "json")
+      document_->finish(json_skeleton(files));
+    else if (format_ == "sarif")
+      document_->finish(sarif_skeleton());
+    else if (format_ == "codequality")
+      document_->finish(StreamedDocument::placeholder());
+    else
+      std::cerr << summary_line(files, errors_, warnings_) << "\n";
   }
 
   int errors() const { return errors_; }
@@ -235,13 +244,15 @@ int run_lint(const LintArgs& args) {
           return;
         }
         Diagnostics diags;
-        auto decoded = outcome.status == isolation::JobStatus::Ok ? decode_result(outcome.payload) : std::nullopt;
+        auto decoded = outcome.status == isolation::JobStatus::Ok ? decode_result(outcome.payload)
+                                                                  : std::nullopt;
         if (decoded) {
           files += std::stoi(decoded->text);
           diags = std::move(decoded->diagnostics);
         } else {
           for (const auto& member : members_of(job)) {
-            diags.add(isolation::fault_diagnostic(member == "-" ? std::string(kStandardInputName) : member, outcome, limits));
+            diags.add(isolation::fault_diagnostic(
+                member == "-" ? std::string(kStandardInputName) : member, outcome, limits));
             ++files;
           }
         }
@@ -258,17 +269,21 @@ int run_lint(const LintArgs& args) {
 
 void add_lint_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<LintArgs>();
-  auto* cmd = app.add_subcommand("lint", "Check shaders against GLSL ES 1.00 and the WebGL 1 rules");
+  auto* cmd =
+      app.add_subcommand("lint", "Check shaders against GLSL ES 1.00 and the WebGL 1 rules");
   cmd->add_option("files", args->files,
-                  "Shader files (.vert, .frag), directories (searched recursively), @FILE lists, or - for standard input")
+                  "Shader files (.vert, .frag), directories (searched recursively), @FILE lists, "
+                  "or - for standard input")
       ->required();
   cmd->add_option("--target", args->target, "webgl1 (default), gles2 or gl")
       ->check(CLI::IsMember({"webgl1", "gles2", "gl"}));
   cmd->add_option("-S,--stage", args->stage, "Stage for every file: vert or frag")
       ->check(CLI::IsMember({"vert", "frag"}));
-  cmd->add_option("--include", args->include, "Also take a directory's files whose name matches GLOB (repeatable)");
+  cmd->add_option("--include", args->include,
+                  "Also take a directory's files whose name matches GLOB (repeatable)");
   cmd->add_flag("--link", args->link, "Also check each vertex/fragment pair as a program");
-  cmd->add_option("--format", args->format, "text (default), json, sarif (SARIF 2.1.0) or codequality (GitLab)")
+  cmd->add_option("--format", args->format,
+                  "text (default), json, sarif (SARIF 2.1.0) or codequality (GitLab)")
       ->check(CLI::IsMember({"text", "json", "sarif", "codequality"}));
   cmd->add_option("--disable", args->disabled, "Silence a rule id (repeatable, or comma-separated)")
       ->delimiter(',');

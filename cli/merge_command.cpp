@@ -55,14 +55,16 @@ std::optional<json> read_check_result(const std::string& path, Diagnostics& diag
     return std::nullopt;
   }
   if (std::filesystem::file_size(path, ec) > kMaxInputBytes) {
-    diags.error(path, 0, 0, "input", fmt::format("larger than {} MiB: not a check result file", kMaxInputBytes >> 20));
+    diags.error(path, 0, 0, "input",
+                fmt::format("larger than {} MiB: not a check result file", kMaxInputBytes >> 20));
     return std::nullopt;
   }
   std::ifstream in(path, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   json j = json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) {
-    diags.error(path, 0, 0, "input", "not JSON: expected the file `shadecheck check --json FILE` writes");
+    diags.error(path, 0, 0, "input",
+                "not JSON: expected the file `shadecheck check --json FILE` writes");
     return std::nullopt;
   }
   if (auto problem = shape_problem(j)) {
@@ -81,21 +83,25 @@ int backend_rank(const std::string& name) {
 }
 
 std::string run_key(const json& r) {
-  const std::string scene = r.contains("scene") && r["scene"].is_string() ? r["scene"].get<std::string>() : "";
-  return r["backend"].get<std::string>() + "\x1f" + scene + "\x1f" + r["program"].get<std::string>();
+  const std::string scene =
+      r.contains("scene") && r["scene"].is_string() ? r["scene"].get<std::string>() : "";
+  return r["backend"].get<std::string>() + "\x1f" + scene + "\x1f" +
+         r["program"].get<std::string>();
 }
 
 // Keys a later check may add at the top level (for example "runs_on"): arrays are joined
 // without repeats, anything else is taken from the first file that has it.
 void merge_extra(json& merged, const json& input) {
   for (const auto& [key, value] : input.items()) {
-    if (key == "results" || key == "summary" || key == "diagnostics" || key == "merged_from" || key == "shard")
+    if (key == "results" || key == "summary" || key == "diagnostics" || key == "merged_from" ||
+        key == "shard")
       continue;
     if (!merged.contains(key)) {
       merged[key] = value;
     } else if (merged[key].is_array() && value.is_array()) {
       for (const auto& v : value) {
-        if (std::find(merged[key].begin(), merged[key].end(), v) == merged[key].end()) merged[key].push_back(v);
+        if (std::find(merged[key].begin(), merged[key].end(), v) == merged[key].end())
+          merged[key].push_back(v);
       }
     }
   }
@@ -112,21 +118,29 @@ std::optional<ShardMark> shard_mark(const json& j, const std::string& path, Diag
   if (!j.contains("shard")) return std::nullopt;
   const json& s = j["shard"];
   const bool shaped = s.is_object() && s.contains("index") && s["index"].is_number_unsigned() &&
-                      s.contains("count") && s["count"].is_number_unsigned() && s.contains("set_digest") &&
-                      s["set_digest"].is_string() && s.contains("backends") && s["backends"].is_array();
-  if (!shaped || s["index"].get<std::size_t>() == 0 || s["index"].get<std::size_t>() > s["count"].get<std::size_t>()) {
-    diags.error(path, 0, 0, "input", "its \"shard\" is not the {index, count, set_digest, backends} `check --shard` writes");
+                      s.contains("count") && s["count"].is_number_unsigned() &&
+                      s.contains("set_digest") && s["set_digest"].is_string() &&
+                      s.contains("backends") && s["backends"].is_array();
+  if (!shaped || s["index"].get<std::size_t>() == 0 ||
+      s["index"].get<std::size_t>() > s["count"].get<std::size_t>()) {
+    diags.error(
+        path, 0, 0, "input",
+        "its \"shard\" is not the {index, count, set_digest, backends} `check --shard` writes");
     return std::nullopt;
   }
-  ShardMark mark{s["index"].get<std::size_t>(), s["count"].get<std::size_t>(), s["set_digest"].get<std::string>(), ""};
-  for (const auto& b : s["backends"]) mark.backends += (mark.backends.empty() ? "" : ",") + b.get<std::string>();
+  ShardMark mark{s["index"].get<std::size_t>(), s["count"].get<std::size_t>(),
+                 s["set_digest"].get<std::string>(), ""};
+  for (const auto& b : s["backends"])
+    mark.backends += (mark.backends.empty() ? "" : ",") + b.get<std::string>();
   return mark;
 }
 
 // Shards of one backend list must be one program set cut into N, each slice exactly once.
-void check_shards(const std::vector<json>& inputs, const std::vector<std::string>& files, Diagnostics& diags) {
+void check_shards(const std::vector<json>& inputs, const std::vector<std::string>& files,
+                  Diagnostics& diags) {
   std::map<std::string, std::map<std::size_t, std::string>> slices;  // backends -> index -> file
-  std::map<std::string, std::pair<ShardMark, std::string>> first;     // backends -> its first shard and file
+  std::map<std::string, std::pair<ShardMark, std::string>>
+      first;  // backends -> its first shard and file
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const auto mark = shard_mark(inputs[i], files[i], diags);
     if (!mark) continue;
@@ -134,24 +148,28 @@ void check_shards(const std::vector<json>& inputs, const std::vector<std::string
     const auto [it, fresh] = first.emplace(mark->backends, std::make_pair(*mark, files[i]));
     const ShardMark& seen = it->second.first;
     if (!fresh && seen.count != mark->count) {
-      diags.error(files[i], 0, 0, "input",
-                  fmt::format("is shard {}/{} but {} is shard {}/{} ({}): the shards of one check must all be cut "
-                              "into the same N",
-                              mark->index, mark->count, it->second.second, seen.index, seen.count, of));
+      diags.error(
+          files[i], 0, 0, "input",
+          fmt::format(
+              "is shard {}/{} but {} is shard {}/{} ({}): the shards of one check must all be cut "
+              "into the same N",
+              mark->index, mark->count, it->second.second, seen.index, seen.count, of));
       continue;
     }
     if (!fresh && seen.set_digest != mark->set_digest) {
-      diags.error(files[i], 0, 0, "input",
-                  fmt::format("shard {}/{} was cut from a different set of programs than {} ({}): run every shard "
-                              "on the same commit and directory",
-                              mark->index, mark->count, it->second.second, of));
+      diags.error(
+          files[i], 0, 0, "input",
+          fmt::format(
+              "shard {}/{} was cut from a different set of programs than {} ({}): run every shard "
+              "on the same commit and directory",
+              mark->index, mark->count, it->second.second, of));
       continue;
     }
     const auto [slot, added] = slices[mark->backends].emplace(mark->index, files[i]);
     if (!added) {
       diags.error(files[i], 0, 0, "input",
-                  fmt::format("shard {}/{} ({}) is given twice: here and in {}", mark->index, mark->count, of,
-                              slot->second));
+                  fmt::format("shard {}/{} ({}) is given twice: here and in {}", mark->index,
+                              mark->count, of, slot->second));
     }
   }
   for (const auto& [backends, by_index] : slices) {
@@ -161,11 +179,12 @@ void check_shards(const std::vector<json>& inputs, const std::vector<std::string
       (by_index.count(k) ? given : missing).push_back(fmt::format("{}/{}", k, mark.count));
     }
     if (missing.empty()) continue;
-    diags.error("", 0, 0, "input",
-                fmt::format("{} {} ({}) {} missing: given {}; the merged result would leave programs out",
-                            missing.size() == 1 ? "shard" : "shards", fmt::join(missing, ", "),
-                            backends.empty() ? "no backend" : backends, missing.size() == 1 ? "is" : "are",
-                            fmt::join(given, ", ")));
+    diags.error(
+        "", 0, 0, "input",
+        fmt::format("{} {} ({}) {} missing: given {}; the merged result would leave programs out",
+                    missing.size() == 1 ? "shard" : "shards", fmt::join(missing, ", "),
+                    backends.empty() ? "no backend" : backends, missing.size() == 1 ? "is" : "are",
+                    fmt::join(given, ", ")));
   }
 }
 
@@ -195,8 +214,9 @@ int run_merge(const MergeArgs& args) {
       if (!fresh) {
         // The same shard given twice, or shards that overlap: the counts would be wrong.
         diags.error(args.files[i], 0, 0, "input",
-                    fmt::format("{} on {} is also in {}: each run must come from one file", r["program"].get<std::string>(),
-                                r["backend"].get<std::string>(), it->second));
+                    fmt::format("{} on {} is also in {}: each run must come from one file",
+                                r["program"].get<std::string>(), r["backend"].get<std::string>(),
+                                it->second));
         continue;
       }
       results.push_back(r);
@@ -206,8 +226,10 @@ int run_merge(const MergeArgs& args) {
       if (seen_diagnostics.insert(dump_json(d, -1)).second) diagnostics.push_back(d);
     }
     const json& s = in["summary"];
-    if (s.contains("input_errors") && s["input_errors"].is_boolean()) input_errors |= s["input_errors"].get<bool>();
-    if (s.contains("wall_seconds") && s["wall_seconds"].is_number()) wall_seconds += s["wall_seconds"].get<double>();
+    if (s.contains("input_errors") && s["input_errors"].is_boolean())
+      input_errors |= s["input_errors"].get<bool>();
+    if (s.contains("wall_seconds") && s["wall_seconds"].is_number())
+      wall_seconds += s["wall_seconds"].get<double>();
     merge_extra(merged, in);
   }
   if (diags.has_errors()) {
@@ -219,18 +241,20 @@ int run_merge(const MergeArgs& args) {
     // check orders scene files by file name (scene::find_scene_files), whatever their folder.
     auto key = [](const json& r) {
       const std::string scene = r.value("scene", std::string());
-      return std::make_tuple(backend_rank(r["backend"].get<std::string>()), r["backend"].get<std::string>(),
-                             std::filesystem::path(scene).filename().string(), scene, r["program"].get<std::string>());
+      return std::make_tuple(
+          backend_rank(r["backend"].get<std::string>()), r["backend"].get<std::string>(),
+          std::filesystem::path(scene).filename().string(), scene, r["program"].get<std::string>());
     };
     return key(a) < key(b);
   });
   const int runs = static_cast<int>(results.size());
-  const int passed = static_cast<int>(
-      std::count_if(results.begin(), results.end(), [](const json& r) { return r["verdict"] == "pass"; }));
+  const int passed = static_cast<int>(std::count_if(
+      results.begin(), results.end(), [](const json& r) { return r["verdict"] == "pass"; }));
   // A suspicious run passed, with a finding (check/fidelity.h): counted as check counts it.
-  const int suspicious = static_cast<int>(std::count_if(results.begin(), results.end(), [](const json& r) {
-    return r.contains("suspicious") && r["suspicious"].is_object();
-  }));
+  const int suspicious =
+      static_cast<int>(std::count_if(results.begin(), results.end(), [](const json& r) {
+        return r.contains("suspicious") && r["suspicious"].is_object();
+      }));
   merged["results"] = results;
   merged["summary"] = {{"runs", runs},
                        {"passed", passed},
@@ -246,8 +270,9 @@ int run_merge(const MergeArgs& args) {
     render_text(diags, std::cerr);
     return kExitUsage;
   }
-  std::cerr << fmt::format("merged {} file{} into {}: {} runs: {} passed, {} failed\n", inputs.size(),
-                           inputs.size() == 1 ? "" : "s", args.json_out, runs, passed, runs - passed);
+  std::cerr << fmt::format("merged {} file{} into {}: {} runs: {} passed, {} failed\n",
+                           inputs.size(), inputs.size() == 1 ? "" : "s", args.json_out, runs,
+                           passed, runs - passed);
   // The exit status the one check over all the shards' programs would have had.
   if (input_errors) return kExitUsage;
   return runs > passed ? kExitFindings : kExitOk;
@@ -257,8 +282,10 @@ int run_merge(const MergeArgs& args) {
 
 void add_merge_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<MergeArgs>();
-  auto* cmd = app.add_subcommand("merge", "Combine the results of several `check --json` runs (shards) into one");
-  cmd->add_option("files", args->files, "Result files written by `shadecheck check --json`")->required();
+  auto* cmd = app.add_subcommand(
+      "merge", "Combine the results of several `check --json` runs (shards) into one");
+  cmd->add_option("files", args->files, "Result files written by `shadecheck check --json`")
+      ->required();
   cmd->add_option("--json", args->json_out, "Write the combined results to this file")->required();
   cmd->callback([args, &exit_code] { exit_code = run_merge(*args); });
 }

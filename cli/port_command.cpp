@@ -72,8 +72,9 @@ void adopt_driver_diagnostics(const runner::ProgramCheckResult& result, std::str
                               const std::string& fallback_file, Diagnostics& diags) {
   for (Diagnostic d : result.diagnostics.items()) {
     const std::string where = d.line > 0 ? fmt::format(", line {}", d.line) : "";
-    d.message = fmt::format("the {} port{} in a {} context: {}", target, where,
-                            result.gl_version.empty() ? std::string("GL") : "GL " + result.gl_version, d.message);
+    d.message = fmt::format(
+        "the {} port{} in a {} context: {}", target, where,
+        result.gl_version.empty() ? std::string("GL") : "GL " + result.gl_version, d.message);
     if (d.file.empty()) d.file = fallback_file;
     d.line = 0;
     d.column = 0;
@@ -89,11 +90,15 @@ int run_port(const PortArgs& args) {
   };
   const auto target = validator::port_target_from_name(args.target);
   if (!target) {  // CLI11's check refuses it first; kept for callers that bypass it
-    diags.error("", 0, 0, "usage", fmt::format("unknown target '{}'; choose {}", args.target, validator::port_target_names()));
+    diags.error(
+        "", 0, 0, "usage",
+        fmt::format("unknown target '{}'; choose {}", args.target, validator::port_target_names()));
     return finish(kExitUsage);
   }
   if (!args.output.empty() && args.files.size() > 1) {
-    diags.error("", 0, 0, "usage", fmt::format("-o names one file but {} shaders were given; use --out-dir", args.files.size()));
+    diags.error("", 0, 0, "usage",
+                fmt::format("-o names one file but {} shaders were given; use --out-dir",
+                            args.files.size()));
     return finish(kExitUsage);
   }
   if (!args.out_dir.empty() && !fs::is_directory(args.out_dir)) {
@@ -109,17 +114,20 @@ int run_port(const PortArgs& args) {
   std::vector<std::string> destinations(sources.size());
   std::map<std::string, std::size_t> taken;
   for (std::size_t i = 0; i < sources.size(); ++i) {
-    if (!args.output.empty()) destinations[i] = args.output;
-    else if (!args.out_dir.empty()) destinations[i] = (fs::path(args.out_dir) / fs::path(sources[i].path).filename()).string();
+    if (!args.output.empty())
+      destinations[i] = args.output;
+    else if (!args.out_dir.empty())
+      destinations[i] = (fs::path(args.out_dir) / fs::path(sources[i].path).filename()).string();
     if (!destinations[i].empty() && !taken.emplace(destinations[i], i).second) {
       diags.error(destinations[i], 0, 0, "usage",
-                  fmt::format("both {} and {} would be ported to this file", sources[taken[destinations[i]]].path,
-                              sources[i].path));
+                  fmt::format("both {} and {} would be ported to this file",
+                              sources[taken[destinations[i]]].path, sources[i].path));
       return finish(kExitUsage);
     }
     std::error_code ec;
     if (!destinations[i].empty() && fs::equivalent(destinations[i], sources[i].path, ec)) {
-      diags.error(destinations[i], 0, 0, "usage", "the port would overwrite its own source; choose another -o or --out-dir");
+      diags.error(destinations[i], 0, 0, "usage",
+                  "the port would overwrite its own source; choose another -o or --out-dir");
       return finish(kExitUsage);
     }
   }
@@ -128,11 +136,13 @@ int run_port(const PortArgs& args) {
   std::vector<std::string> names;
   for (const auto& d : destinations) names.push_back(fs::path(d).filename().string());
   constexpr std::string_view kCommand = "port --out-dir";
-  if (!args.out_dir.empty() && !may_write_files(args.out_dir, names, kCommand, args.force, diags)) return finish(kExitUsage);
+  if (!args.out_dir.empty() && !may_write_files(args.out_dir, names, kCommand, args.force, diags))
+    return finish(kExitUsage);
 
   validator::PortOptions options;
   options.target = *target;
-  options.optimization = args.o ? validator::Optimization::Performance : validator::Optimization::None;
+  options.optimization =
+      args.o ? validator::Optimization::Performance : validator::Optimization::None;
   // Each unit is ported in a worker process, so that a crash inside glslang, SPIRV-Tools or
   // SPIRV-Cross costs that unit alone. The result is the vertex and the fragment port's text
   // (empty where there is none), then the diagnostics.
@@ -153,11 +163,13 @@ int run_port(const PortArgs& args) {
         Diagnostics found;
         std::string vertex, fragment;
         if (unit.vertex && unit.fragment) {
-          if (auto program = validator::port_program(sources[*unit.vertex], sources[*unit.fragment], options, found)) {
+          if (auto program = validator::port_program(sources[*unit.vertex], sources[*unit.fragment],
+                                                     options, found)) {
             vertex = std::move(program->vertex.text);
             fragment = std::move(program->fragment.text);
           }
-        } else if (auto port = validator::port_shader(sources[unit.vertex ? *unit.vertex : *unit.fragment], options, found)) {
+        } else if (auto port = validator::port_shader(
+                       sources[unit.vertex ? *unit.vertex : *unit.fragment], options, found)) {
           (unit.vertex ? vertex : fragment) = std::move(port->text);
         }
         std::string out;
@@ -170,7 +182,8 @@ int run_port(const PortArgs& args) {
         const Unit& unit = units[std::stoul(job)];
         const std::string& blamed = sources[unit.vertex ? *unit.vertex : *unit.fragment].path;
         std::string_view payload = outcome.payload;
-        auto vertex = outcome.status == isolation::JobStatus::Ok ? decode_string(payload) : std::nullopt;
+        auto vertex =
+            outcome.status == isolation::JobStatus::Ok ? decode_string(payload) : std::nullopt;
         auto fragment = vertex ? decode_string(payload) : std::nullopt;
         auto found = fragment ? decode_diagnostics(payload) : std::nullopt;
         if (!found) {
@@ -211,10 +224,13 @@ int run_port(const PortArgs& args) {
 
   // Every check passed: now, and only now, write.
   for (std::size_t i = 0; i < sources.size(); ++i) {
-    if (destinations[i].empty()) std::cout << *ports[i];
-    else if (!write_file_atomically(destinations[i], *ports[i], diags)) return finish(kExitUsage);
+    if (destinations[i].empty())
+      std::cout << *ports[i];
+    else if (!write_file_atomically(destinations[i], *ports[i], diags))
+      return finish(kExitUsage);
   }
-  if (!args.out_dir.empty() && !record_written_files(args.out_dir, names, kCommand, diags)) return finish(kExitUsage);
+  if (!args.out_dir.empty() && !record_written_files(args.out_dir, names, kCommand, diags))
+    return finish(kExitUsage);
   return finish(kExitOk);
 }
 
@@ -225,31 +241,44 @@ CLI::Validator port_target_validator() {
       [](std::string& name) {
         return validator::port_target_from_name(name)
                    ? std::string()
-                   : fmt::format("unknown target '{}'; choose {}", name, validator::port_target_names());
+                   : fmt::format("unknown target '{}'; choose {}", name,
+                                 validator::port_target_names());
       },
       "TARGET");
 }
 
 void add_port_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<PortArgs>();
-  auto* cmd = app.add_subcommand("port", "Port GLSL ES 1.00 shaders to desktop GLSL or GLSL ES, checked before written");
-  cmd->add_option("files", args->files, "Shader files (.vert, .frag); A.vert and A.frag are ported as a program")
+  auto* cmd = app.add_subcommand(
+      "port", "Port GLSL ES 1.00 shaders to desktop GLSL or GLSL ES, checked before written");
+  cmd->add_option("files", args->files,
+                  "Shader files (.vert, .frag); A.vert and A.frag are ported as a program")
       ->required();
-  cmd->add_option("-t,--target", args->target, std::string("Target: ") + std::string(validator::port_target_names()))
+  cmd->add_option("-t,--target", args->target,
+                  std::string("Target: ") + std::string(validator::port_target_names()))
       ->required()
       ->check(port_target_validator());
-  auto* output = cmd->add_option("-o,--output", args->output, "Output file (one input only); default: standard output");
-  cmd->add_option("--file-timeout", args->jobs.file_timeout,
-                  "CPU seconds one program may take before it is reported as front-end-timeout (default 10)")
+  auto* output = cmd->add_option("-o,--output", args->output,
+                                 "Output file (one input only); default: standard output");
+  cmd->add_option(
+         "--file-timeout", args->jobs.file_timeout,
+         "CPU seconds one program may take before it is reported as front-end-timeout (default 10)")
       ->check(CLI::Range(0.01, 3600.0));
-  auto* out_dir = cmd->add_option("--out-dir", args->out_dir, "Directory for the ports, one per input, named as the input");
+  auto* out_dir = cmd->add_option("--out-dir", args->out_dir,
+                                  "Directory for the ports, one per input, named as the input");
   output->excludes(out_dir);
-  cmd->add_flag("--force", args->force,
-                "Overwrite files in --out-dir that shadecheck did not write there (it never removes any)")
+  cmd->add_flag(
+         "--force", args->force,
+         "Overwrite files in --out-dir that shadecheck did not write there (it never removes any)")
       ->needs(out_dir);
-  cmd->add_option("-S,--stage", args->stage, "Stage of every file: vert or frag")->check(CLI::IsMember({"vert", "frag"}));
-  auto* o0 = cmd->add_flag("--O0", args->o0, "No spirv-opt: keeps the shader's locals and arithmetic (default; also -O0)");
-  auto* o = cmd->add_flag("-O", args->o, "spirv-opt's performance passes first (fuses a*b+c into fma where the target has it)");
+  cmd->add_option("-S,--stage", args->stage, "Stage of every file: vert or frag")
+      ->check(CLI::IsMember({"vert", "frag"}));
+  auto* o0 =
+      cmd->add_flag("--O0", args->o0,
+                    "No spirv-opt: keeps the shader's locals and arithmetic (default; also -O0)");
+  auto* o = cmd->add_flag(
+      "-O", args->o,
+      "spirv-opt's performance passes first (fuses a*b+c into fma where the target has it)");
   o0->excludes(o);
   cmd->callback([args, &exit_code] { exit_code = run_port(*args); });
 }

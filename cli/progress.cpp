@@ -25,9 +25,11 @@ ProgressLine::~ProgressLine() { finish(); }
 
 void ProgressLine::update(std::size_t done, std::size_t total, std::string_view current) {
   if (!enabled_) return;
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const int width = static_cast<int>(std::to_string(total).size());
-  out_ << fmt::format("\r\033[K[{:>{}}/{}] {:5.1f} s  {}", done, width, total, elapsed, current) << std::flush;
+  out_ << fmt::format("\r\033[K[{:>{}}/{}] {:5.1f} s  {}", done, width, total, elapsed, current)
+       << std::flush;
   shown_ = true;
 }
 

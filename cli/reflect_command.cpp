@@ -25,13 +25,14 @@ struct ReflectArgs {
 };
 
 nlohmann::json variable_json(const validator::InterfaceVariable& v) {
-  return {{"name", v.name}, {"storage", to_string(v.storage)}, {"type", v.type}, {"precision", v.precision},
-          {"used", v.statically_used}, {"line", v.line}};
+  return {{"name", v.name},           {"storage", to_string(v.storage)}, {"type", v.type},
+          {"precision", v.precision}, {"used", v.statically_used},       {"line", v.line}};
 }
 
 nlohmann::json shader_json(const validator::ShaderInterface& s) {
   nlohmann::json j = {{"file", s.path}, {"stage", to_string(s.stage)}};
-  for (auto storage : {validator::Storage::Attribute, validator::Storage::Uniform, validator::Storage::Varying}) {
+  for (auto storage :
+       {validator::Storage::Attribute, validator::Storage::Uniform, validator::Storage::Varying}) {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& v : s.variables) {
       if (v.storage == storage) list.push_back(variable_json(v));
@@ -41,7 +42,8 @@ nlohmann::json shader_json(const validator::ShaderInterface& s) {
   return j;
 }
 
-nlohmann::json program_json(const validator::ShaderInterface& vs, const validator::ShaderInterface& fs) {
+nlohmann::json program_json(const validator::ShaderInterface& vs,
+                            const validator::ShaderInterface& fs) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& p : validator::combine(vs, fs).variables) {
     nlohmann::json stages = nlohmann::json::array(), used = nlohmann::json::array();
@@ -66,17 +68,20 @@ void print_text(const nlohmann::json& report) {
       for (const auto& v : s[kind]) {
         std::cout << fmt::format("  {:<9} {:<8} {:<10} {}{}\n", v["storage"].get<std::string>(),
                                  v["precision"].get<std::string>(), v["type"].get<std::string>(),
-                                 v["name"].get<std::string>(), v["used"].get<bool>() ? "" : "  (unused)");
+                                 v["name"].get<std::string>(),
+                                 v["used"].get<bool>() ? "" : "  (unused)");
       }
     }
   }
   for (const auto& p : report["programs"]) {
-    std::cout << "program " << p["vertex"].get<std::string>() << " + " << p["fragment"].get<std::string>() << "\n";
+    std::cout << "program " << p["vertex"].get<std::string>() << " + "
+              << p["fragment"].get<std::string>() << "\n";
     for (const auto& v : p["variables"]) {
       std::string used;
       for (const auto& s : v["used_in"]) used += (used.empty() ? "" : ",") + s.get<std::string>();
-      std::cout << fmt::format("  {:<9} {:<10} {:<24} used in: {}\n", v["storage"].get<std::string>(),
-                               v["type"].get<std::string>(), v["name"].get<std::string>(), used.empty() ? "-" : used);
+      std::cout << fmt::format("  {:<9} {:<10} {:<24} used in: {}\n",
+                               v["storage"].get<std::string>(), v["type"].get<std::string>(),
+                               v["name"].get<std::string>(), used.empty() ? "-" : used);
     }
   }
 }
@@ -85,7 +90,8 @@ void print_text(const nlohmann::json& report) {
 // the JSON of the shader or program (empty when reflection failed), then the diagnostics; a
 // program's own diagnostics are its shaders', already reported with them.
 std::string reflect_job(const std::string& job, const std::vector<std::string>& files,
-                        const std::vector<std::vector<std::string>>& programs, const std::string& stage_name) {
+                        const std::vector<std::vector<std::string>>& programs,
+                        const std::string& stage_name) {
   Diagnostics diags;
   const auto stage = validator::stage_from_name(stage_name);
   auto reflect = [&](const std::string& path) -> std::optional<validator::ShaderInterface> {
@@ -117,7 +123,8 @@ int run_reflect(const ReflectArgs& args) {
   for (auto& group : pair_paths(files, forced)) {
     if (group.size() == 2) programs.push_back(std::move(group));  // a lone shader is fine here
   }
-  nlohmann::json report = {{"shaders", nlohmann::json::array()}, {"programs", nlohmann::json::array()}};
+  nlohmann::json report = {{"shaders", nlohmann::json::array()},
+                           {"programs", nlohmann::json::array()}};
   std::size_t next = 0;
   const auto limits = worker_limits(args.jobs);
   isolation::run_jobs(
@@ -129,21 +136,27 @@ int run_reflect(const ReflectArgs& args) {
       },
       [&](const std::string& job) { return reflect_job(job, files, programs, args.stage); },
       [&](const std::string& job, isolation::JobOutcome outcome) {
-        auto decoded = outcome.status == isolation::JobStatus::Ok ? decode_result(outcome.payload) : std::nullopt;
+        auto decoded = outcome.status == isolation::JobStatus::Ok ? decode_result(outcome.payload)
+                                                                  : std::nullopt;
         const std::size_t index = std::stoul(job.substr(1));
         if (!decoded) {
           // A program's files were reflected on their own first; only a shader's fault is new.
-          if (job.front() == 'S') diags.add(isolation::fault_diagnostic(files[index], outcome, limits));
+          if (job.front() == 'S')
+            diags.add(isolation::fault_diagnostic(files[index], outcome, limits));
           return;
         }
-        for (const auto& d : decoded->diagnostics.items()) input_error = input_error || d.rule == "input";
+        for (const auto& d : decoded->diagnostics.items())
+          input_error = input_error || d.rule == "input";
         diags.append(decoded->diagnostics);
         if (!decoded->text.empty())
-          report[job.front() == 'S' ? "shaders" : "programs"].push_back(nlohmann::json::parse(decoded->text));
+          report[job.front() == 'S' ? "shaders" : "programs"].push_back(
+              nlohmann::json::parse(decoded->text));
       },
       limits);
-  if (args.format == "json") std::cout << dump_json(report, 2) << "\n";
-  else print_text(report);
+  if (args.format == "json")
+    std::cout << dump_json(report, 2) << "\n";
+  else
+    print_text(report);
   render_text(diags, std::cerr);
   if (input_error || list.input_error()) return kExitUsage;
   return diags.has_errors() ? kExitFindings : kExitOk;
@@ -154,10 +167,12 @@ int run_reflect(const ReflectArgs& args) {
 void add_reflect_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ReflectArgs>();
   auto* cmd = app.add_subcommand("reflect", "Print the active interface of shaders and programs");
-  cmd->add_option("files", args->files, "Shader files (.vert, .frag), directories or @FILE lists")->required();
+  cmd->add_option("files", args->files, "Shader files (.vert, .frag), directories or @FILE lists")
+      ->required();
   cmd->add_option("-S,--stage", args->stage, "Stage for every file: vert or frag")
       ->check(CLI::IsMember({"vert", "frag"}));
-  cmd->add_option("--format", args->format, "text (default) or json")->check(CLI::IsMember({"text", "json"}));
+  cmd->add_option("--format", args->format, "text (default) or json")
+      ->check(CLI::IsMember({"text", "json"}));
   add_file_job_options(cmd, args->jobs);
   cmd->callback([args, &exit_code] { exit_code = run_reflect(*args); });
 }

@@ -15,10 +15,12 @@ bool report_folder_allowed(const std::string& report, std::string_view command, 
   Diagnostics output;
   for (const auto& [option, file] : files) {
     if (file.empty() || !is_inside(file, report)) continue;
-    output.error(file, 0, 0, "usage",
-                 fmt::format("{} names a file inside the --report folder, which the report replaces whole; name a "
-                             "file outside it (the report holds its own results.json)",
-                             option));
+    output.error(
+        file, 0, 0, "usage",
+        fmt::format(
+            "{} names a file inside the --report folder, which the report replaces whole; name a "
+            "file outside it (the report holds its own results.json)",
+            option));
   }
   may_replace_output_dir(report, command, force, output);
   render_text(output, std::cerr);

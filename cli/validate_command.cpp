@@ -37,7 +37,8 @@ std::vector<std::string> shader_files(const std::filesystem::path& dir) {
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
     const auto ext = e.path().extension();
-    if (e.is_regular_file() && (ext == ".vert" || ext == ".frag")) files.push_back(e.path().string());
+    if (e.is_regular_file() && (ext == ".vert" || ext == ".frag"))
+      files.push_back(e.path().string());
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -50,12 +51,14 @@ std::string counts(const Diagnostics& d) {
 
 // Text goes to standard error (the per-program lines were printed as they came); a document
 // format is the whole of standard output.
-void emit(const ValidateArgs& args, const Diagnostics& diags, int files, const std::vector<ProgramOutcome>& programs) {
+void emit(const ValidateArgs& args, const Diagnostics& diags, int files,
+          const std::vector<ProgramOutcome>& programs) {
   if (args.format == "json") {
     auto j = to_json(diags, files);
     j["programs"] = nlohmann::json::array();
     for (const auto& p : programs) {
-      j["programs"].push_back({{"program", p.name}, {"ok", p.ok}, {"errors", p.errors}, {"warnings", p.warnings}});
+      j["programs"].push_back(
+          {{"program", p.name}, {"ok", p.ok}, {"errors", p.errors}, {"warnings", p.warnings}});
     }
     std::cout << dump_json(j, 2) << "\n";
   } else if (args.format == "sarif") {
@@ -66,7 +69,8 @@ void emit(const ValidateArgs& args, const Diagnostics& diags, int files, const s
     render_text(diags, std::cerr);
   }
   // As in lint: annotations beside a document go to standard error, which the runner reads too.
-  if (running_in_github_actions()) (args.format == "text" ? std::cout : std::cerr) << github_annotations(diags);
+  if (running_in_github_actions())
+    (args.format == "text" ? std::cout : std::cerr) << github_annotations(diags);
 }
 
 // What runs in a worker for one program: lint both stages, compile each that linted cleanly to
@@ -84,7 +88,8 @@ std::string validate_program(const std::string& vertex_path, const std::string& 
     if (!lint.back().diagnostics.has_errors()) validator::compile_to_spirv(*source, {}, diags);
     sources.push_back(std::move(*source));
   }
-  if (sources.size() == 2) diags.append(validator::lint_program(lint[0], lint[1], sources[0], sources[1], options));
+  if (sources.size() == 2)
+    diags.append(validator::lint_program(lint[0], lint[1], sources[0], sources[1], options));
   std::string out;
   encode_diagnostics(diags, out);
   return out;
@@ -127,22 +132,30 @@ int run_validate(const ValidateArgs& args) {
       [&](const std::string& job, isolation::JobOutcome outcome) {
         const auto& program = programs[std::stoul(job)];
         std::string_view payload = outcome.payload;
-        auto decoded = outcome.status == isolation::JobStatus::Ok ? decode_diagnostics(payload) : std::nullopt;
+        auto decoded =
+            outcome.status == isolation::JobStatus::Ok ? decode_diagnostics(payload) : std::nullopt;
         Diagnostics result;
-        if (decoded) result = std::move(*decoded);
-        else result.add(isolation::fault_diagnostic(program[0], outcome, limits));
+        if (decoded)
+          result = std::move(*decoded);
+        else
+          result.add(isolation::fault_diagnostic(program[0], outcome, limits));
         for (const auto& d : result.items()) input_error = input_error || d.rule == "input";
-        const bool ok = !result.has_errors() && !(args.werror && result.count(Severity::Warning) > 0);
+        const bool ok =
+            !result.has_errors() && !(args.werror && result.count(Severity::Warning) > 0);
         failed += ok ? 0 : 1;
         const auto name = std::filesystem::path(program[0]).stem().string();
-        if (text) std::cerr << fmt::format("{:<34} {}  ({})\n", name, ok ? "ok  " : "FAIL", counts(result));
-        outcomes.push_back({name, ok, result.count(Severity::Error), result.count(Severity::Warning)});
+        if (text)
+          std::cerr << fmt::format("{:<34} {}  ({})\n", name, ok ? "ok  " : "FAIL", counts(result));
+        outcomes.push_back(
+            {name, ok, result.count(Severity::Error), result.count(Severity::Warning)});
         diags.append(result);
       },
       limits);
   emit(args, diags, static_cast<int>(files.size()), outcomes);
-  if (text) std::cerr << fmt::format("{} programs: {} passed lint and SPIR-V validation, {} failed\n", programs.size(),
-                           programs.size() - static_cast<std::size_t>(failed), failed);
+  if (text)
+    std::cerr << fmt::format("{} programs: {} passed lint and SPIR-V validation, {} failed\n",
+                             programs.size(), programs.size() - static_cast<std::size_t>(failed),
+                             failed);
   if (input_error) return kExitUsage;
   return failed > 0 ? kExitFindings : kExitOk;
 }
@@ -151,9 +164,11 @@ int run_validate(const ValidateArgs& args) {
 
 void add_validate_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ValidateArgs>();
-  auto* cmd = app.add_subcommand("validate", "Lint and compile every program (A.vert + A.frag) in a directory");
+  auto* cmd = app.add_subcommand("validate",
+                                 "Lint and compile every program (A.vert + A.frag) in a directory");
   cmd->add_option("dir", args->dir, "Directory of shaders (default: shaders)");
-  cmd->add_option("--format", args->format, "text (default), json, sarif (SARIF 2.1.0) or codequality (GitLab)")
+  cmd->add_option("--format", args->format,
+                  "text (default), json, sarif (SARIF 2.1.0) or codequality (GitLab)")
       ->check(CLI::IsMember({"text", "json", "sarif", "codequality"}));
   cmd->add_flag("--Werror", args->werror, "Count warnings as failures (also spelled -Werror)");
   add_file_job_options(cmd, args->jobs);

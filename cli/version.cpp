@@ -39,11 +39,14 @@ std::string mesa_running() {
   runner::IsolationLimits limits;
   limits.timeout_seconds = 10.0;
   const auto results = runner::compile_and_link(runner::BackendKind::Llvmpipe, {probe}, limits);
-  if (results.empty() || results.front().gl_version.empty()) return "unknown (no OSMesa context could be made)";
+  if (results.empty() || results.front().gl_version.empty())
+    return "unknown (no OSMesa context could be made)";
   const std::string& gl = results.front().gl_version;  // "4.5 (Compatibility Profile) Mesa 22.3.6"
   const auto at = gl.find("Mesa ");
-  const std::string mesa = at == std::string::npos ? "unknown" : gl.substr(at + 5, gl.find(' ', at + 5) - (at + 5));
-  return fmt::format("{} (GL_VERSION \"{}\", GL_RENDERER \"{}\")", mesa, gl, results.front().renderer);
+  const std::string mesa =
+      at == std::string::npos ? "unknown" : gl.substr(at + 5, gl.find(' ', at + 5) - (at + 5));
+  return fmt::format("{} (GL_VERSION \"{}\", GL_RENDERER \"{}\")", mesa, gl,
+                     results.front().renderer);
 }
 
 }  // namespace
@@ -53,22 +56,26 @@ std::string version_text() {
   std::string text = fmt::format("shadecheck {}\n", SHADECHECK_VERSION);
   // glslang and SPIRV-Tools are static libraries in Debian 12: "runs with" is what was linked
   // in, asked of the library itself.
-  text += fmt::format("  glslang      built against {}.{}.{}{}; runs with {}.{}.{}{} (static)\n", GLSLANG_VERSION_MAJOR,
-                      GLSLANG_VERSION_MINOR, GLSLANG_VERSION_PATCH, GLSLANG_VERSION_FLAVOR, glslang_runtime.major,
-                      glslang_runtime.minor, glslang_runtime.patch, glslang_runtime.flavor);
+  text += fmt::format("  glslang      built against {}.{}.{}{}; runs with {}.{}.{}{} (static)\n",
+                      GLSLANG_VERSION_MAJOR, GLSLANG_VERSION_MINOR, GLSLANG_VERSION_PATCH,
+                      GLSLANG_VERSION_FLAVOR, glslang_runtime.major, glslang_runtime.minor,
+                      glslang_runtime.patch, glslang_runtime.flavor);
   text += fmt::format("  SPIRV-Tools  built against package {}; runs with {} (static)\n",
                       SHADECHECK_SPIRV_TOOLS_PACKAGE_VERSION, spvSoftwareVersionString());
   // SPIRV-Cross 2021.01.15 has no version macro or function; only its package knows. Its
   // libraries are static (libspirv-cross-core.a), so what runs is what the package built.
-  text += fmt::format("  SPIRV-Cross  built against package {}; runs with the same (static; 2021.01.15 has no "
-                      "run-time version API)\n",
-                      SHADECHECK_SPIRV_CROSS_PACKAGE_VERSION);
+  text += fmt::format(
+      "  SPIRV-Cross  built against package {}; runs with the same (static; 2021.01.15 has no "
+      "run-time version API)\n",
+      SHADECHECK_SPIRV_CROSS_PACKAGE_VERSION);
   // libOSMesa is shared: a distribution update changes what runs without a rebuild.
   text += fmt::format("  Mesa         built against package {} (OSMesa {}); runs with {}\n",
-                      SHADECHECK_MESA_PACKAGE_VERSION, SHADECHECK_OSMESA_PKGCONFIG_VERSION, mesa_running());
+                      SHADECHECK_MESA_PACKAGE_VERSION, SHADECHECK_OSMESA_PKGCONFIG_VERSION,
+                      mesa_running());
   // No final newline: CLI11 adds one after the version text.
-  text += fmt::format("  GLM          built against {}.{}.{}.{}; runs with the same (header-only)",
-                      GLM_VERSION_MAJOR, GLM_VERSION_MINOR, GLM_VERSION_PATCH, GLM_VERSION_REVISION);
+  text +=
+      fmt::format("  GLM          built against {}.{}.{}.{}; runs with the same (header-only)",
+                  GLM_VERSION_MAJOR, GLM_VERSION_MINOR, GLM_VERSION_PATCH, GLM_VERSION_REVISION);
   return text;
 }
 

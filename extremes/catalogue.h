@@ -17,8 +17,8 @@ enum class HostChange {
   None,
   CameraRelative,        // positions relative to the eye: the model matrix, the light, the eye at 0
   CofactorNormalMatrix,  // u_NormalMatrix in the cofactor form instead of the inverse transpose
-  UnitNormals,           // every normal normalised in double before upload ([mesh] normalize_normals)
-  CullBackFaces,         // gl.enable(gl.CULL_FACE), gl.cullFace(gl.BACK) ([rasterization] cull_face)
+  UnitNormals,    // every normal normalised in double before upload ([mesh] normalize_normals)
+  CullBackFaces,  // gl.enable(gl.CULL_FACE), gl.cullFace(gl.BACK) ([rasterization] cull_face)
 };
 
 // "none", "camera-relative", "cofactor-normal-matrix", "unit-normals", "cull-back-faces"

@@ -14,8 +14,12 @@ namespace {
 
 using Rgba = glm::dvec4;
 
-bool finite(const Rgba& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w); }
-bool has_nan(const Rgba& v) { return std::isnan(v.x) || std::isnan(v.y) || std::isnan(v.z) || std::isnan(v.w); }
+bool finite(const Rgba& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
+}
+bool has_nan(const Rgba& v) {
+  return std::isnan(v.x) || std::isnan(v.y) || std::isnan(v.z) || std::isnan(v.w);
+}
 double max_abs_difference(const Rgba& a, const Rgba& b) {
   double d = 0.0;
   for (int c = 0; c < 4; ++c) d = std::max(d, std::fabs(a[c] - b[c]));
@@ -64,17 +68,20 @@ ErrorFigures figures(const Image& observed, const reference::ReferenceImage& sta
 }
 
 // depth_ambiguous_pixels' flags.
-constexpr unsigned char kFragmentTie = 1;   // two fragments within the spec's depth resolution
-constexpr unsigned char kAtDepthLimit = 2;  // a fragment within it of the clear value or the near plane
+constexpr unsigned char kFragmentTie = 1;  // two fragments within the spec's depth resolution
+constexpr unsigned char kAtDepthLimit =
+    2;  // a fragment within it of the clear value or the near plane
 
 bool unstable_at(const ReferenceStability& s, int x, int y) {
   if (s.unstable_mask.empty() || x >= s.width || y >= s.height) return false;
-  return s.unstable_mask[static_cast<std::size_t>(y) * static_cast<std::size_t>(s.width) + static_cast<std::size_t>(x)] != 0;
+  return s.unstable_mask[static_cast<std::size_t>(y) * static_cast<std::size_t>(s.width) +
+                         static_cast<std::size_t>(x)] != 0;
 }
 
 }  // namespace
 
-std::vector<unsigned char> depth_ambiguous_pixels(const reference::ReferenceImage& exact, const scene::Mesh& mesh,
+std::vector<unsigned char> depth_ambiguous_pixels(const reference::ReferenceImage& exact,
+                                                  const scene::Mesh& mesh,
                                                   reference::RasterizerOptions raster) {
   raster.width = exact.width;
   raster.height = exact.height;
@@ -89,15 +96,18 @@ std::vector<unsigned char> depth_ambiguous_pixels(const reference::ReferenceImag
     const reference::PixelHit h = rasterizer.hit(i);
     const bool tie = (h.flags & reference::kDepthNearTie) != 0;
     // Every fragment failed GL_LESS against the clear, or the winner is within a step of 1 or 0.
-    const bool at_clear = h.fragments > 0 && (h.triangle < 0 || h.depth >= 1.0 - kSpecDepthResolution);
+    const bool at_clear =
+        h.fragments > 0 && (h.triangle < 0 || h.depth >= 1.0 - kSpecDepthResolution);
     const bool at_near = h.triangle >= 0 && h.depth <= kSpecDepthResolution;
-    mask[i] = static_cast<unsigned char>((tie ? kFragmentTie : 0) | (at_clear || at_near ? kAtDepthLimit : 0));
+    mask[i] = static_cast<unsigned char>((tie ? kFragmentTie : 0) |
+                                         (at_clear || at_near ? kAtDepthLimit : 0));
   }
   return mask;
 }
 
 PixelCensus take_census(const runner::FrameResult& frame, const reference::ReferenceImage& exact,
-                        const reference::ToleranceImage& bounds, const ReferenceStability& stability,
+                        const reference::ToleranceImage& bounds,
+                        const ReferenceStability& stability,
                         const std::vector<unsigned char>& depth_ambiguous) {
   PixelCensus c;
   double worst_ratio = -1.0;
@@ -105,7 +115,8 @@ PixelCensus take_census(const runner::FrameResult& frame, const reference::Refer
     for (int x = 0; x < exact.width; ++x) {
       const auto b = drawn(frame, x, y);
       const auto& ref = exact.at(x, y);
-      const std::size_t at = static_cast<std::size_t>(y) * static_cast<std::size_t>(exact.width) + static_cast<std::size_t>(x);
+      const std::size_t at = static_cast<std::size_t>(y) * static_cast<std::size_t>(exact.width) +
+                             static_cast<std::size_t>(x);
       const unsigned char depth = at < depth_ambiguous.size() ? depth_ambiguous[at] : 0;
       const bool tie = depth != 0;
       if (b.has_value() != ref.covered) {
@@ -128,15 +139,24 @@ PixelCensus take_census(const runner::FrameResult& frame, const reference::Refer
       const Rgba& e = ref.rgba;
       const Rgba& t = bounds.at(x, y);
       const bool b_finite = finite(*b), e_finite = finite(e);
-      if (has_nan(*b)) ++c.nan;
-      else if (!b_finite) ++c.inf;
+      if (has_nan(*b))
+        ++c.nan;
+      else if (!b_finite)
+        ++c.inf;
       for (int ch = 0; ch < 3; ++ch) {
-        if ((*b)[ch] > 1.0) { ++c.above_one; break; }
+        if ((*b)[ch] > 1.0) {
+          ++c.above_one;
+          break;
+        }
       }
       for (int ch = 0; ch < 3; ++ch) {
-        if ((*b)[ch] < 0.0) { ++c.below_zero; break; }
+        if ((*b)[ch] < 0.0) {
+          ++c.below_zero;
+          break;
+        }
       }
-      const double err = b_finite && e_finite ? max_abs_difference(*b, e) : std::numeric_limits<double>::infinity();
+      const double err = b_finite && e_finite ? max_abs_difference(*b, e)
+                                              : std::numeric_limits<double>::infinity();
       if (b_finite && e_finite) c.max_error = std::max(c.max_error, err);
       bool beyond = !b_finite;
       for (int ch = 0; ch < 4 && !beyond; ++ch) beyond = !(std::fabs((*b)[ch] - e[ch]) <= t[ch]);
@@ -146,11 +166,14 @@ PixelCensus take_census(const runner::FrameResult& frame, const reference::Refer
       if (!e_finite) {
         ++c.no_value;
         if (b_finite) ++c.no_value_backend_finite;
-      }
-      else if (unstable_at(stability, x, y)) ++c.unstable;
-      else if (vacuous) ++c.vacuous_bound;
-      else if (beyond && tie) ++c.depth_tie;  // a tie only matters where the winner's colour differs
-      else undefined = false;
+      } else if (unstable_at(stability, x, y))
+        ++c.unstable;
+      else if (vacuous)
+        ++c.vacuous_bound;
+      else if (beyond && tie)
+        ++c.depth_tie;  // a tie only matters where the winner's colour differs
+      else
+        undefined = false;
       if (undefined) {
         if (!b_finite || !e_finite || err > kVisibleDifference) ++c.undefined_differing;
         continue;
@@ -162,7 +185,8 @@ PixelCensus take_census(const runner::FrameResult& frame, const reference::Refer
       ++c.beyond_bound;
       for (int ch = 0; ch < 4; ++ch) {
         const double d = std::fabs((*b)[ch] - e[ch]);
-        const double ratio = std::isnan(d) ? std::numeric_limits<double>::infinity() : d / std::max(t[ch], 1e-30);
+        const double ratio =
+            std::isnan(d) ? std::numeric_limits<double>::infinity() : d / std::max(t[ch], 1e-30);
         if (ratio > worst_ratio) {
           worst_ratio = ratio;
           c.worst = {x, y, ch, (*b)[ch], e[ch], t[ch]};
@@ -173,15 +197,19 @@ PixelCensus take_census(const runner::FrameResult& frame, const reference::Refer
   return c;
 }
 
-ErrorFigures error_figures(const runner::FrameResult& frame, const reference::ReferenceImage& stable) {
+ErrorFigures error_figures(const runner::FrameResult& frame,
+                           const reference::ReferenceImage& stable) {
   return figures(frame, stable);
 }
-ErrorFigures error_figures(const reference::ReferenceImage& model, const reference::ReferenceImage& stable) {
+ErrorFigures error_figures(const reference::ReferenceImage& model,
+                           const reference::ReferenceImage& stable) {
   return figures(model, stable);
 }
 
-std::vector<float> error_image(const runner::FrameResult& frame, const reference::ReferenceImage& exact) {
-  std::vector<float> err(static_cast<std::size_t>(exact.width) * static_cast<std::size_t>(exact.height), 0.0F);
+std::vector<float> error_image(const runner::FrameResult& frame,
+                               const reference::ReferenceImage& exact) {
+  std::vector<float> err(
+      static_cast<std::size_t>(exact.width) * static_cast<std::size_t>(exact.height), 0.0F);
   for (int y = 0; y < exact.height; ++y) {
     for (int x = 0; x < exact.width; ++x) {
       const auto b = drawn(frame, x, y);
@@ -193,10 +221,12 @@ std::vector<float> error_image(const runner::FrameResult& frame, const reference
         if (!finite(*b) || !finite(ref.rgba)) {
           e = std::numeric_limits<float>::quiet_NaN();
         } else {
-          for (int c = 0; c < 3; ++c) e = std::max(e, static_cast<float>(std::fabs((*b)[c] - ref.rgba[c])));
+          for (int c = 0; c < 3; ++c)
+            e = std::max(e, static_cast<float>(std::fabs((*b)[c] - ref.rgba[c])));
         }
       }
-      err[static_cast<std::size_t>(y) * static_cast<std::size_t>(exact.width) + static_cast<std::size_t>(x)] = e;
+      err[static_cast<std::size_t>(y) * static_cast<std::size_t>(exact.width) +
+          static_cast<std::size_t>(x)] = e;
     }
   }
   return err;
@@ -237,7 +267,8 @@ ReferenceStability reference_stability(const check::ProgramPlan& plan) {
       }
       if (!unstable) continue;
       ++r.unstable;
-      r.unstable_mask[static_cast<std::size_t>(y) * static_cast<std::size_t>(s.width) + static_cast<std::size_t>(x)] = 1;
+      r.unstable_mask[static_cast<std::size_t>(y) * static_cast<std::size_t>(s.width) +
+                      static_cast<std::size_t>(x)] = 1;
     }
   }
   auto model_options = reference::evaluation_options(reference::PrecisionModel::Fp32);

@@ -1,6 +1,7 @@
 // Preparing one extreme scene for a run: the scene read, the host's change applied in double,
 // the program bound by check::plan_program (which applies the [mesh] options and the scene's
-// normal-matrix form, as `shadecheck check` does), so that backend and reference see the same inputs.
+// normal-matrix form, as `shadecheck check` does), so that backend and reference see the same
+// inputs.
 #pragma once
 
 #include <filesystem>
@@ -31,7 +32,7 @@ struct PreparedProgram {
 };
 
 // Everything that goes wrong is an error in `diags`, and nullopt.
-std::optional<PreparedProgram> prepare_program(const std::filesystem::path& scene_file, HostChange change,
-                                               Diagnostics& diags);
+std::optional<PreparedProgram> prepare_program(const std::filesystem::path& scene_file,
+                                               HostChange change, Diagnostics& diags);
 
 }  // namespace shadecheck::extremes

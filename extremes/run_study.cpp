@@ -50,7 +50,8 @@ struct Judge {
 
   Judge() { buffers.keep_bounds = true; }  // the census reads them
 
-  BackendOutcome operator()(const Pending& p, const runner::IsolatedResult& outcome, runner::BackendKind kind) {
+  BackendOutcome operator()(const Pending& p, const runner::IsolatedResult& outcome,
+                            runner::BackendKind kind) {
     BackendOutcome b;
     b.backend = kind;
     b.run.program = p.result->label;
@@ -59,14 +60,16 @@ struct Judge {
     b.run.info = outcome.info;
     b.run.diagnostics = outcome.diagnostics;
     if (outcome.status != runner::RunStatus::Ok || !outcome.frame || !outcome.info) {
-      b.why_not = fmt::format("{}: {}", runner::to_string(outcome.status), first_error(outcome.diagnostics));
+      b.why_not = fmt::format("{}: {}", runner::to_string(outcome.status),
+                              first_error(outcome.diagnostics));
       b.verdict = backend_verdict(b);
       return b;
     }
     b.ran = true;
     const auto& plan = p.program.plan;
     const auto& frame = *outcome.frame;
-    check::judge_frame(plan, frame, *outcome.info, p.program.declared_fragment_precision, b.run, buffers);
+    check::judge_frame(plan, frame, *outcome.info, p.program.declared_fragment_precision, b.run,
+                       buffers);
     // judge_frame keeps its exact image to itself; the same evaluation again, and the stable one.
     auto options = reference::evaluation_options(reference::PrecisionModel::Exact);
     options.raster = check::backend_rasterizer(*outcome.info, plan.scene);
@@ -76,7 +79,8 @@ struct Judge {
                            depth_ambiguous_pixels(e, plan.request.mesh, options.raster));
     b.run.error = error_image(frame, e);
     const scene::Scene stable_scene = with_cofactor_normal_matrix(plan.scene);
-    const auto& s = stable.evaluate(stable_scene, plan.request.mesh, reference::host_matrices(stable_scene), options);
+    const auto& s = stable.evaluate(stable_scene, plan.request.mesh,
+                                    reference::host_matrices(stable_scene), options);
     b.vs_stable = error_figures(frame, s);
     b.verdict = backend_verdict(b);
     return b;
@@ -87,10 +91,14 @@ struct Judge {
 
 std::string_view to_string(Verdict verdict) {
   switch (verdict) {
-    case Verdict::Conforms: return "conforms";
-    case Verdict::Undefined: return "undefined";
-    case Verdict::Finding: return "finding";
-    case Verdict::ReferenceUnstable: return "reference-unstable";
+    case Verdict::Conforms:
+      return "conforms";
+    case Verdict::Undefined:
+      return "undefined";
+    case Verdict::Finding:
+      return "finding";
+    case Verdict::ReferenceUnstable:
+      return "reference-unstable";
   }
   return "finding";
 }
@@ -109,7 +117,8 @@ StudyResult run_study(const Catalogue& catalogue, const StudyOptions& options) {
     c.robust.emplace();
     c.robust->label = c.spec.name + " (robust)";
     const auto& variant = *c.spec.robust;
-    prepare_into(*c.robust, variant.scene.empty() ? c.spec.scene : variant.scene, variant.host, pending);
+    prepare_into(*c.robust, variant.scene.empty() ? c.spec.scene : variant.scene, variant.host,
+                 pending);
   }
   std::vector<runner::DrawRequest> requests;
   requests.reserve(pending.size());
@@ -140,7 +149,8 @@ StudyResult run_study(const Catalogue& catalogue, const StudyOptions& options) {
     if (!c.original.prepared) result.diagnostics.append(c.original.diagnostics);
     if (c.robust && !c.robust->prepared) result.diagnostics.append(c.robust->diagnostics);
   }
-  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

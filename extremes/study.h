@@ -19,12 +19,13 @@
 namespace shadecheck::extremes {
 
 enum class Verdict {
-  Conforms,           // within the derived bound wherever the spec defines the result
-  Undefined,          // differs (or has no value) only where the spec leaves the result undefined
-  Finding,            // differs beyond the derived bound where the result is defined, or did not run
+  Conforms,   // within the derived bound wherever the spec defines the result
+  Undefined,  // differs (or has no value) only where the spec leaves the result undefined
+  Finding,    // differs beyond the derived bound where the result is defined, or did not run
   ReferenceUnstable,  // the double reference disagrees with itself under an equivalent formulation
 };
-std::string_view to_string(Verdict verdict);  // "conforms", "undefined", "finding", "reference-unstable"
+std::string_view to_string(
+    Verdict verdict);  // "conforms", "undefined", "finding", "reference-unstable"
 
 // Half an 8-bit step: a difference a canvas could show.
 inline constexpr double kVisibleDifference = 0.5 / 255.0;
@@ -46,38 +47,39 @@ struct PixelCensus {
   std::size_t compared = 0;             // covered in both images
   std::size_t coverage_mismatches = 0;  // covered in exactly one, unexplained
   std::size_t defined = 0;
-  std::size_t beyond_bound = 0;         // defined pixels beyond their bound (or not finite)
-  std::size_t no_value = 0;             // the exact result is NaN or infinite
-  std::size_t vacuous_bound = 0;        // the bound is infinite or wider than the colour range
-  std::size_t depth_tie = 0;            // depth within kSpecDepthResolution of another fragment's or of 0 or 1
-  std::size_t unstable = 0;             // the reference is unstable there
+  std::size_t beyond_bound = 0;   // defined pixels beyond their bound (or not finite)
+  std::size_t no_value = 0;       // the exact result is NaN or infinite
+  std::size_t vacuous_bound = 0;  // the bound is infinite or wider than the colour range
+  std::size_t depth_tie =
+      0;                     // depth within kSpecDepthResolution of another fragment's or of 0 or 1
+  std::size_t unstable = 0;  // the reference is unstable there
   std::size_t undefined_differing = 0;  // undefined pixels where backend and exact differ visibly
   std::size_t no_value_backend_finite = 0;  // of no_value, pixels the backend gave a finite colour
-  std::size_t nan = 0, inf = 0;         // the backend's output (pixels with any such channel)
+  std::size_t nan = 0, inf = 0;             // the backend's output (pixels with any such channel)
   std::size_t above_one = 0, below_zero = 0;  // RGB a canvas would clamp
-  double max_error = 0.0;               // |backend - exact| over pixels where both are finite
+  double max_error = 0.0;                     // |backend - exact| over pixels where both are finite
   double max_error_defined = 0.0;
   double max_bound_defined = 0.0;
-  check::WorstPixel worst;              // the defined pixel furthest beyond its bound
-  int mismatch_x = -1, mismatch_y = -1; // the first coverage mismatch that is no depth tie
+  check::WorstPixel worst;               // the defined pixel furthest beyond its bound
+  int mismatch_x = -1, mismatch_y = -1;  // the first coverage mismatch that is no depth tie
   bool mismatch_backend_covered = false;
 };
 
 // A program's pixels against a stable reference.
 struct ErrorFigures {
-  std::size_t compared = 0;   // pixels where the stable reference has a finite value
-  std::size_t nonfinite = 0;  // of those, pixels left NaN or infinite
-  std::size_t no_value = 0;   // pixels where the stable reference itself is not finite
+  std::size_t compared = 0;           // pixels where the stable reference has a finite value
+  std::size_t nonfinite = 0;          // of those, pixels left NaN or infinite
+  std::size_t no_value = 0;           // pixels where the stable reference itself is not finite
   std::size_t visibly_different = 0;  // of those, finite but more than kVisibleDifference apart
-  double max_abs_error = 0.0; // over the pixels compared and finite
+  double max_abs_error = 0.0;         // over the pixels compared and finite
   double mean_abs_error = 0.0;
 };
 
 struct BackendOutcome {
   runner::BackendKind backend = runner::BackendKind::Llvmpipe;
   bool ran = false;
-  std::string why_not;   // when it did not run: the status and the first error
-  check::ProgramRun run; // judge_frame's figures and images, against the exact reference
+  std::string why_not;    // when it did not run: the status and the first error
+  check::ProgramRun run;  // judge_frame's figures and images, against the exact reference
   PixelCensus census;
   ErrorFigures vs_stable;
   Verdict verdict = Verdict::Conforms;
@@ -87,23 +89,24 @@ struct BackendOutcome {
 // matrix in double (S, the stable reference) and S in camera-relative coordinates (S').
 struct ReferenceStability {
   std::size_t compared = 0;
-  std::size_t unstable = 0;             // pixels where E, S and S' disagree (finiteness, or kReferenceAgreement)
-  std::size_t exact_nonfinite = 0;      // pixels where E is NaN or infinite
-  std::size_t stable_nonfinite = 0;     // pixels where S is
-  double max_form_difference = 0.0;     // |E - S| where both are finite
-  double max_frame_difference = 0.0;    // |S - S'| where both are finite
-  ErrorFigures fp32_drift;              // S evaluated in fp32 (both stages) against S
-  ErrorFigures fp16_drift;              // S with an fp16 fragment stage (llvmpipe's mediump) against S
+  std::size_t unstable =
+      0;  // pixels where E, S and S' disagree (finiteness, or kReferenceAgreement)
+  std::size_t exact_nonfinite = 0;    // pixels where E is NaN or infinite
+  std::size_t stable_nonfinite = 0;   // pixels where S is
+  double max_form_difference = 0.0;   // |E - S| where both are finite
+  double max_frame_difference = 0.0;  // |S - S'| where both are finite
+  ErrorFigures fp32_drift;            // S evaluated in fp32 (both stages) against S
+  ErrorFigures fp16_drift;  // S with an fp16 fragment stage (llvmpipe's mediump) against S
   int width = 0, height = 0;
   std::vector<unsigned char> unstable_mask;  // row 0 at the bottom
 };
 
 // One scene as run: a case, or its robust variant.
 struct ProgramResult {
-  std::string label;       // "normal_zero", "normal_zero (robust)"
+  std::string label;  // "normal_zero", "normal_zero (robust)"
   std::string scene_file;
   bool prepared = false;
-  std::string why_not;     // when it could not be prepared
+  std::string why_not;  // when it could not be prepared
   std::string declared_fragment_precision;
   std::vector<BackendOutcome> backends;
   ReferenceStability reference;
@@ -121,8 +124,10 @@ struct CaseResult {
 };
 
 struct StudyOptions {
-  std::vector<runner::BackendKind> backends{runner::BackendKind::Llvmpipe, runner::BackendKind::Softpipe};
-  double timeout_seconds = 0.0;  // per draw; 0 scales it with the work (check::default_draw_timeout)
+  std::vector<runner::BackendKind> backends{runner::BackendKind::Llvmpipe,
+                                            runner::BackendKind::Softpipe};
+  double timeout_seconds =
+      0.0;  // per draw; 0 scales it with the work (check::default_draw_timeout)
   // Programs a child draws in turn (one context, one canary run): the catalogue's cases are
   // hostile only to numbers, and a fault still costs just the request it hit.
   std::size_t requests_per_child = 16;
@@ -147,6 +152,7 @@ nlohmann::json study_json(const StudyResult& result);
 // index.md and, per case and backend, the backend's image, the reference's and a heatmap (NaN
 // cyan, coverage mismatches magenta), into dir: the CLI passes the staging folder of
 // write_output_dir (report/output_dir.h), which swaps the whole report in at once.
-bool write_study_report(const StudyResult& result, const std::filesystem::path& dir, Diagnostics& diags);
+bool write_study_report(const StudyResult& result, const std::filesystem::path& dir,
+                        Diagnostics& diags);
 
 }  // namespace shadecheck::extremes

@@ -26,32 +26,37 @@ json figures_json(const ErrorFigures& f) {
 
 json backend_json(const BackendOutcome& b) {
   const PixelCensus& c = b.census;
-  json j = {{"backend", runner::to_string(b.backend)},
-            {"ran", b.ran},
-            {"verdict", to_string(b.verdict)},
-            {"check_verdict", b.ran ? json(check::to_string(b.run.judgement.verdict)) : json(nullptr)},
-            {"pixels_compared", c.compared},
-            {"coverage_mismatches", c.coverage_mismatches},
-            {"defined_pixels", c.defined},
-            {"beyond_bound", c.beyond_bound},
-            {"undefined_pixels",
-             {{"no_value", c.no_value},
-              {"vacuous_bound", c.vacuous_bound},
-              {"depth_tie", c.depth_tie},
-              {"unstable_reference", c.unstable},
-              {"differing", c.undefined_differing}}},
-            {"nan_pixels", c.nan},
-            {"inf_pixels", c.inf},
-            {"above_one_pixels", c.above_one},
-            {"below_zero_pixels", c.below_zero},
-            {"max_abs_error", json_number(c.max_error)},
-            {"max_abs_error_defined", json_number(c.max_error_defined)},
-            {"max_bound_defined", json_number(c.max_bound_defined)},
-            {"vs_stable_reference", figures_json(b.vs_stable)}};
+  json j = {
+      {"backend", runner::to_string(b.backend)},
+      {"ran", b.ran},
+      {"verdict", to_string(b.verdict)},
+      {"check_verdict", b.ran ? json(check::to_string(b.run.judgement.verdict)) : json(nullptr)},
+      {"pixels_compared", c.compared},
+      {"coverage_mismatches", c.coverage_mismatches},
+      {"defined_pixels", c.defined},
+      {"beyond_bound", c.beyond_bound},
+      {"undefined_pixels",
+       {{"no_value", c.no_value},
+        {"vacuous_bound", c.vacuous_bound},
+        {"depth_tie", c.depth_tie},
+        {"unstable_reference", c.unstable},
+        {"differing", c.undefined_differing}}},
+      {"nan_pixels", c.nan},
+      {"inf_pixels", c.inf},
+      {"above_one_pixels", c.above_one},
+      {"below_zero_pixels", c.below_zero},
+      {"max_abs_error", json_number(c.max_error)},
+      {"max_abs_error_defined", json_number(c.max_error_defined)},
+      {"max_bound_defined", json_number(c.max_bound_defined)},
+      {"vs_stable_reference", figures_json(b.vs_stable)}};
   if (!b.ran) j["why_not"] = b.why_not;
   if (c.beyond_bound > 0) {
-    j["worst"] = {{"x", c.worst.x}, {"y", c.worst.y}, {"channel", c.worst.channel},
-                  {"observed", json_number(c.worst.observed)}, {"exact", json_number(c.worst.exact)}, {"bound", json_number(c.worst.bound)}};
+    j["worst"] = {{"x", c.worst.x},
+                  {"y", c.worst.y},
+                  {"channel", c.worst.channel},
+                  {"observed", json_number(c.worst.observed)},
+                  {"exact", json_number(c.worst.exact)},
+                  {"bound", json_number(c.worst.bound)}};
   }
   if (b.run.info) j["renderer"] = b.run.info->renderer;
   return j;
@@ -85,7 +90,8 @@ json program_json(const ProgramResult& p) {
 
 nlohmann::json study_json(const StudyResult& result) {
   json cases = json::array();
-  std::map<std::string, int> counts{{"conforms", 0}, {"undefined", 0}, {"finding", 0}, {"reference-unstable", 0}};
+  std::map<std::string, int> counts{
+      {"conforms", 0}, {"undefined", 0}, {"finding", 0}, {"reference-unstable", 0}};
   for (const auto& c : result.cases) {
     ++counts[std::string(to_string(c.verdict))];
     json j = {{"name", c.spec.name},
@@ -108,7 +114,9 @@ nlohmann::json study_json(const StudyResult& result) {
   }
   json runs_on = json::array();
   for (const auto& info : result.runs_on) {
-    runs_on.push_back({{"backend", runner::to_string(info.kind)}, {"renderer", info.renderer}, {"version", info.version}});
+    runs_on.push_back({{"backend", runner::to_string(info.kind)},
+                       {"renderer", info.renderer},
+                       {"version", info.version}});
   }
   json summary = {{"cases", result.cases.size()}, {"wall_seconds", result.wall_seconds}};
   for (const auto& [verdict, n] : counts) summary[verdict] = n;

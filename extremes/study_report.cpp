@@ -32,8 +32,10 @@ double heatmap_scale(const std::vector<float>& error) {
 std::string stem_of(const std::string& label, runner::BackendKind backend) {
   std::string s;
   for (char ch : label) {
-    if (ch == ' ') s += '_';
-    else if (ch != '(' && ch != ')') s += ch;
+    if (ch == ' ')
+      s += '_';
+    else if (ch != '(' && ch != ')')
+      s += ch;
   }
   return s + "." + std::string(runner::to_string(backend));
 }
@@ -45,19 +47,28 @@ Rgba8Image nonfinite_image(const std::vector<float>& rgba, int width, int height
   Rgba8Image img = to_display(rgba, width, height);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
-      const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4;
-      const std::size_t o = (static_cast<std::size_t>(height - 1 - y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4;
+      const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                             static_cast<std::size_t>(x)) *
+                            4;
+      const std::size_t o =
+          (static_cast<std::size_t>(height - 1 - y) * static_cast<std::size_t>(width) +
+           static_cast<std::size_t>(x)) *
+          4;
       bool nan = false, plus = false, minus = false;
       for (std::size_t c = 0; c < 4; ++c) {
         nan = nan || std::isnan(rgba[i + c]);
         plus = plus || rgba[i + c] == std::numeric_limits<float>::infinity();
         minus = minus || rgba[i + c] == -std::numeric_limits<float>::infinity();
       }
-      std::array<std::uint8_t, 3> colour{static_cast<std::uint8_t>(img.pixels[o] / 4), static_cast<std::uint8_t>(img.pixels[o + 1] / 4),
+      std::array<std::uint8_t, 3> colour{static_cast<std::uint8_t>(img.pixels[o] / 4),
+                                         static_cast<std::uint8_t>(img.pixels[o + 1] / 4),
                                          static_cast<std::uint8_t>(img.pixels[o + 2] / 4)};
-      if (nan) colour = {0, 255, 255};
-      else if (plus) colour = {255, 255, 0};
-      else if (minus) colour = {0, 0, 255};
+      if (nan)
+        colour = {0, 255, 255};
+      else if (plus)
+        colour = {255, 255, 0};
+      else if (minus)
+        colour = {0, 0, 255};
       for (std::size_t c = 0; c < 3; ++c) img.pixels[o + c] = colour[c];
     }
   }
@@ -71,17 +82,23 @@ void write_images(const ProgramResult& p, const std::filesystem::path& dir, Diag
     const auto& run = b.run;
     if (!b.ran || run.backend_rgba.empty()) continue;
     const auto stem = stem_of(p.label, b.backend);
-    write_png(dir / (stem + ".backend.png"), to_display(run.backend_rgba, run.width, run.height), diags);
-    write_png(dir / (stem + ".reference.png"), to_display(run.reference_rgba, run.width, run.height), diags);
-    write_png(dir / (stem + ".error.png"), heatmap(run.error, run.width, run.height, heatmap_scale(run.error)), diags);
-    if (has_nonfinite(b)) write_png(dir / (stem + ".nonfinite.png"), nonfinite_image(run.backend_rgba, run.width, run.height), diags);
+    write_png(dir / (stem + ".backend.png"), to_display(run.backend_rgba, run.width, run.height),
+              diags);
+    write_png(dir / (stem + ".reference.png"),
+              to_display(run.reference_rgba, run.width, run.height), diags);
+    write_png(dir / (stem + ".error.png"),
+              heatmap(run.error, run.width, run.height, heatmap_scale(run.error)), diags);
+    if (has_nonfinite(b))
+      write_png(dir / (stem + ".nonfinite.png"),
+                nonfinite_image(run.backend_rgba, run.width, run.height), diags);
   }
 }
 
 std::string cell(const BackendOutcome* b) {
   if (!b) return "";
   if (!b->ran) return "did not run";
-  return fmt::format("{} ({:.2g}; NaN {})", to_string(b->verdict), b->census.max_error, b->census.nan);
+  return fmt::format("{} ({:.2g}; NaN {})", to_string(b->verdict), b->census.max_error,
+                     b->census.nan);
 }
 
 const BackendOutcome* find(const ProgramResult& p, runner::BackendKind kind) {
@@ -98,14 +115,18 @@ void program_section(std::ostringstream& md, const ProgramResult& p) {
       continue;
     }
     const auto stem = stem_of(p.label, b.backend);
-    md << fmt::format("\n**{}** ({}), `{}`: backend | reference | error (black 0, white {:.3g}; cyan NaN, magenta "
-                      "coverage)\n\n",
-                      runner::to_string(b.backend), to_string(b.verdict), p.label, heatmap_scale(b.run.error));
+    md << fmt::format(
+        "\n**{}** ({}), `{}`: backend | reference | error (black 0, white {:.3g}; cyan NaN, "
+        "magenta "
+        "coverage)\n\n",
+        runner::to_string(b.backend), to_string(b.verdict), p.label, heatmap_scale(b.run.error));
     md << fmt::format("![]({0}.backend.png) ![]({0}.reference.png) ![]({0}.error.png)\n", stem);
     if (has_nonfinite(b)) {
-      md << fmt::format("\nNot finite in the backend's output: NaN at {} pixels (cyan), infinity at {} (yellow +inf, "
-                        "blue -inf); the rest dimmed.\n\n![]({}.nonfinite.png)\n",
-                        b.census.nan, b.census.inf, stem);
+      md << fmt::format(
+          "\nNot finite in the backend's output: NaN at {} pixels (cyan), infinity at {} (yellow "
+          "+inf, "
+          "blue -inf); the rest dimmed.\n\n![]({}.nonfinite.png)\n",
+          b.census.nan, b.census.inf, stem);
     }
   }
 }
@@ -114,26 +135,36 @@ std::string markdown(const StudyResult& result) {
   std::ostringstream md;
   md << "# Numerical stability at the extremes\n\n";
   for (const auto& info : result.runs_on) {
-    md << fmt::format("- **{}**: {} — {}\n", runner::to_string(info.kind), info.renderer, info.version);
+    md << fmt::format("- **{}**: {} — {}\n", runner::to_string(info.kind), info.renderer,
+                      info.version);
   }
-  md << fmt::format("\n{} cases in {:.1f} s. Verdicts: conforms (within the derived bound wherever the result is "
-                    "defined), undefined (differs only where the spec leaves the result undefined), finding (differs "
-                    "beyond the derived bound, or did not run), reference-unstable (the double reference disagrees "
-                    "with itself). Errors in parentheses are max |backend - exact|.\n\n",
-                    result.cases.size(), result.wall_seconds);
-  md << "| case | covers | verdict | llvmpipe | softpipe | robust variant |\n|---|---|---|---|---|---|\n";
+  md << fmt::format(
+      "\n{} cases in {:.1f} s. Verdicts: conforms (within the derived bound wherever the result is "
+      "defined), undefined (differs only where the spec leaves the result undefined), finding "
+      "(differs "
+      "beyond the derived bound, or did not run), reference-unstable (the double reference "
+      "disagrees "
+      "with itself). Errors in parentheses are max |backend - exact|.\n\n",
+      result.cases.size(), result.wall_seconds);
+  md << "| case | covers | verdict | llvmpipe | softpipe | robust variant "
+        "|\n|---|---|---|---|---|---|\n";
   for (const auto& c : result.cases) {
-    md << fmt::format("| [{0}](#{0}) | {1} | **{2}** | {3} | {4} | {5} |\n", c.spec.name, c.spec.covers, to_string(c.verdict),
+    md << fmt::format("| [{0}](#{0}) | {1} | **{2}** | {3} | {4} | {5} |\n", c.spec.name,
+                      c.spec.covers, to_string(c.verdict),
                       cell(find(c.original, runner::BackendKind::Llvmpipe)),
                       cell(find(c.original, runner::BackendKind::Softpipe)),
-                      c.robust_verdict ? std::string(to_string(*c.robust_verdict)) : std::string(c.robust ? "did not run" : ""));
+                      c.robust_verdict ? std::string(to_string(*c.robust_verdict))
+                                       : std::string(c.robust ? "did not run" : ""));
   }
   for (const auto& c : result.cases) {
-    md << fmt::format("\n## {}\n\n{} — **{}**. {}\n", c.spec.name, c.spec.covers, to_string(c.verdict), c.reason);
+    md << fmt::format("\n## {}\n\n{} — **{}**. {}\n", c.spec.name, c.spec.covers,
+                      to_string(c.verdict), c.reason);
     const auto& r = c.original.reference;
-    md << fmt::format("\nReference: unstable at {} of {} pixels; fp32 drifts up to {:.3g} from the stable reference "
-                      "(double, cofactor normal matrix), fp16 up to {:.3g}.\n",
-                      r.unstable, r.compared, r.fp32_drift.max_abs_error, r.fp16_drift.max_abs_error);
+    md << fmt::format(
+        "\nReference: unstable at {} of {} pixels; fp32 drifts up to {:.3g} from the stable "
+        "reference "
+        "(double, cofactor normal matrix), fp16 up to {:.3g}.\n",
+        r.unstable, r.compared, r.fp32_drift.max_abs_error, r.fp16_drift.max_abs_error);
     if (!c.robust_summary.empty()) md << "\n" << c.robust_summary << "\n";
     program_section(md, c.original);
     if (c.robust) program_section(md, *c.robust);
@@ -143,12 +174,14 @@ std::string markdown(const StudyResult& result) {
 
 }  // namespace
 
-bool write_study_report(const StudyResult& result, const std::filesystem::path& dir, Diagnostics& diags) {
+bool write_study_report(const StudyResult& result, const std::filesystem::path& dir,
+                        Diagnostics& diags) {
   const int before = diags.count(Severity::Error);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) {
-    diags.error(dir.string(), 0, 0, "output", fmt::format("cannot create the report directory: {}", ec.message()));
+    diags.error(dir.string(), 0, 0, "output",
+                fmt::format("cannot create the report directory: {}", ec.message()));
     return false;
   }
   for (const auto& c : result.cases) {

@@ -19,6 +19,8 @@ bool has_x86_64_v4() {
 #endif
 }
 
-void use_baseline_batches(bool baseline) { baseline_only.store(baseline, std::memory_order_relaxed); }
+void use_baseline_batches(bool baseline) {
+  baseline_only.store(baseline, std::memory_order_relaxed);
+}
 
 }  // namespace shadecheck::fastpath

@@ -5,9 +5,9 @@
 // The code on batches (batch_ops.inc and the kernels that use it) is compiled twice in the file
 // that uses it (batch_copies.inc): once for the baseline, where a batch is four SSE2 pairs, and
 // once inside `#pragma GCC target("arch=x86-64-v4")`, which the file calls where the CPU has
-// AVX-512 (has_x86_64_v4()). The whole text must be inside the pragma: GCC lowers a function's vector
-// comparisons for the instruction set it was defined under, so an inlined baseline helper, or
-// target_clones, leaves one branch per lane. The build passes -ffp-contract=off, so neither copy
+// AVX-512 (has_x86_64_v4()). The whole text must be inside the pragma: GCC lowers a function's
+// vector comparisons for the instruction set it was defined under, so an inlined baseline helper,
+// or target_clones, leaves one branch per lane. The build passes -ffp-contract=off, so neither copy
 // forms an FMA: a fused multiply-add rounds once where the scalar code rounds twice.
 #pragma once
 
@@ -33,7 +33,8 @@ namespace shadecheck::fastpath {
 // copies must agree on the layout of every structure holding batches (the loads are unaligned).
 inline constexpr int kBatch = 8;
 using Batch = double __attribute__((vector_size(64), aligned(8)));
-using BatchBits = std::int64_t __attribute__((vector_size(64), aligned(8)));  // comparisons give 0 or -1 per lane
+using BatchBits =
+    std::int64_t __attribute__((vector_size(64), aligned(8)));  // comparisons give 0 or -1 per lane
 using BatchFloat = float __attribute__((vector_size(32), aligned(4)));
 using BatchInts = std::int32_t __attribute__((vector_size(32), aligned(4)));
 using Floats16 = float __attribute__((vector_size(64), aligned(4)));

@@ -15,10 +15,13 @@ SHADECHECK_BATCH_INLINE Batch load_batch(const double* from) {
   std::memcpy(&b, from, sizeof b);
   return b;
 }
-SHADECHECK_BATCH_INLINE void store_batch(double* to, const Batch& b) { std::memcpy(to, &b, sizeof b); }
+SHADECHECK_BATCH_INLINE void store_batch(double* to, const Batch& b) {
+  std::memcpy(to, &b, sizeof b);
+}
 SHADECHECK_BATCH_INLINE Batch splat(double x) { return Batch{} + x; }
 SHADECHECK_BATCH_INLINE Batch abs(const Batch& x) {
-  return std::bit_cast<Batch>(std::bit_cast<BatchBits>(x) & std::numeric_limits<std::int64_t>::max());
+  return std::bit_cast<Batch>(std::bit_cast<BatchBits>(x) &
+                              std::numeric_limits<std::int64_t>::max());
 }
 // A mask's lanes (0 or -1) as one byte each, in one integer: GCC reduces a vector lane by lane.
 SHADECHECK_BATCH_INLINE std::uint64_t mask_bytes(const BatchBits& m) {
@@ -42,10 +45,12 @@ SHADECHECK_BATCH_INLINE BatchBits finite(const Batch& x) {
 // NaN tests and selections in integer operations: GCC turns x != x, and ?: on masks combined
 // from several comparisons, into one branch per lane in a large function.
 SHADECHECK_BATCH_INLINE BatchBits is_nan(const Batch& x) {
-  return (std::bit_cast<BatchBits>(x) & std::numeric_limits<std::int64_t>::max()) > std::int64_t{0x7FF0000000000000};
+  return (std::bit_cast<BatchBits>(x) & std::numeric_limits<std::int64_t>::max()) >
+         std::int64_t{0x7FF0000000000000};
 }
 SHADECHECK_BATCH_INLINE Batch select(const BatchBits& m, const Batch& yes, const Batch& no) {
-  return std::bit_cast<Batch>((m & std::bit_cast<BatchBits>(yes)) | (~m & std::bit_cast<BatchBits>(no)));
+  return std::bit_cast<Batch>((m & std::bit_cast<BatchBits>(yes)) |
+                              (~m & std::bit_cast<BatchBits>(no)));
 }
 // (m < x) ? x : m lane by lane, the running maximum's step: one instruction where the compiler
 // makes a comparison and a blend (x86's max returns its second operand on NaN and on ties, which
@@ -53,14 +58,16 @@ SHADECHECK_BATCH_INLINE Batch select(const BatchBits& m, const Batch& yes, const
 SHADECHECK_BATCH_INLINE Batch keep_larger(const Batch& m, const Batch& x) {
 #if SHADECHECK_BATCH_AVX512
   // (maskz: GCC 12's _mm512_max_pd reads an undefined vector, which -Wmaybe-uninitialized flags)
-  return std::bit_cast<Batch>(_mm512_maskz_max_pd(0xFF, std::bit_cast<__m512d>(x), std::bit_cast<__m512d>(m)));
+  return std::bit_cast<Batch>(
+      _mm512_maskz_max_pd(0xFF, std::bit_cast<__m512d>(x), std::bit_cast<__m512d>(m)));
 #else
   return m < x ? x : m;
 #endif
 }
 SHADECHECK_BATCH_INLINE BatchFloat keep_larger(const BatchFloat& m, const BatchFloat& x) {
 #if SHADECHECK_BATCH_AVX512
-  return std::bit_cast<BatchFloat>(_mm256_max_ps(std::bit_cast<__m256>(x), std::bit_cast<__m256>(m)));
+  return std::bit_cast<BatchFloat>(
+      _mm256_max_ps(std::bit_cast<__m256>(x), std::bit_cast<__m256>(m)));
 #else
   return m < x ? x : m;
 #endif
@@ -69,8 +76,12 @@ SHADECHECK_BATCH_INLINE BatchFloat keep_larger(const BatchFloat& m, const BatchF
 SHADECHECK_BATCH_INLINE Batch centres(int first) {
   return (static_cast<double>(first) + 0.5) + Batch{0, 1, 2, 3, 4, 5, 6, 7};
 }
-SHADECHECK_BATCH_INLINE BatchFloat to_floats(const Batch& b) { return __builtin_convertvector(b, BatchFloat); }
-SHADECHECK_BATCH_INLINE Batch to_doubles(const BatchFloat& f) { return __builtin_convertvector(f, Batch); }
+SHADECHECK_BATCH_INLINE BatchFloat to_floats(const Batch& b) {
+  return __builtin_convertvector(b, BatchFloat);
+}
+SHADECHECK_BATCH_INLINE Batch to_doubles(const BatchFloat& f) {
+  return __builtin_convertvector(f, Batch);
+}
 
 // Channel C of eight RGBA pixels (32 floats), as doubles: two loads and a shuffle, where lane
 // by lane insertion would stall on store forwarding.
@@ -79,14 +90,17 @@ SHADECHECK_BATCH_INLINE Batch load_channel(const float* rgba) {
   Floats16 lo, hi;
   std::memcpy(&lo, rgba, sizeof lo);
   std::memcpy(&hi, rgba + 16, sizeof hi);
-  const BatchFloat c = __builtin_shufflevector(lo, hi, C, 4 + C, 8 + C, 12 + C, 16 + C, 20 + C, 24 + C, 28 + C);
+  const BatchFloat c =
+      __builtin_shufflevector(lo, hi, C, 4 + C, 8 + C, 12 + C, 16 + C, 20 + C, 24 + C, 28 + C);
   return to_doubles(c);
 }
 // Eight four-channel double pixels (as glm::dvec4 lays them out) from four channels.
 SHADECHECK_BATCH_INLINE void store_quads(double* out, const Batch* channel) {
   using Doubles16 = double __attribute__((vector_size(128), aligned(8)));
-  const Doubles16 rg = __builtin_shufflevector(channel[0], channel[1], 0, 8, 1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15);
-  const Doubles16 ba = __builtin_shufflevector(channel[2], channel[3], 0, 8, 1, 9, 2, 10, 3, 11, 4, 12, 5, 13, 6, 14, 7, 15);
+  const Doubles16 rg = __builtin_shufflevector(channel[0], channel[1], 0, 8, 1, 9, 2, 10, 3, 11, 4,
+                                               12, 5, 13, 6, 14, 7, 15);
+  const Doubles16 ba = __builtin_shufflevector(channel[2], channel[3], 0, 8, 1, 9, 2, 10, 3, 11, 4,
+                                               12, 5, 13, 6, 14, 7, 15);
   const Batch q0 = __builtin_shufflevector(rg, ba, 0, 1, 16, 17, 2, 3, 18, 19);
   const Batch q1 = __builtin_shufflevector(rg, ba, 4, 5, 20, 21, 6, 7, 22, 23);
   const Batch q2 = __builtin_shufflevector(rg, ba, 8, 9, 24, 25, 10, 11, 26, 27);

@@ -12,7 +12,8 @@
 namespace shadecheck::fastpath {
 
 using Lanes = double __attribute__((vector_size(16)));
-using LaneBits = std::int64_t __attribute__((vector_size(16)));  // comparisons give 0 or -1 per lane
+using LaneBits =
+    std::int64_t __attribute__((vector_size(16)));  // comparisons give 0 or -1 per lane
 
 // Lanes from two consecutive doubles.
 inline Lanes load_lanes(const double* from) {
@@ -22,8 +23,9 @@ inline Lanes load_lanes(const double* from) {
 }
 inline Lanes broadcast(double x) { return Lanes{x, x}; }
 inline Lanes abs(Lanes x) {
-  return std::bit_cast<Lanes>(std::bit_cast<LaneBits>(x) & LaneBits{std::numeric_limits<std::int64_t>::max(),
-                                                                      std::numeric_limits<std::int64_t>::max()});
+  return std::bit_cast<Lanes>(
+      std::bit_cast<LaneBits>(x) &
+      LaneBits{std::numeric_limits<std::int64_t>::max(), std::numeric_limits<std::int64_t>::max()});
 }
 // std::max(a, b) lane by lane, NaN included: (a < b) ? b : a.
 inline Lanes max_lanes(Lanes a, Lanes b) { return a < b ? b : a; }

@@ -22,7 +22,9 @@ static_assert(__STDCPP_DEFAULT_NEW_ALIGNMENT__ >= 16);
 
 // One RGBA pixel (16-byte aligned).
 inline void stream_pixel(float* rgba, __m128 value) { _mm_stream_ps(rgba, value); }
-inline void stream_pixel(float* rgba, float r, float g, float b, float a) { stream_pixel(rgba, _mm_setr_ps(r, g, b, a)); }
+inline void stream_pixel(float* rgba, float r, float g, float b, float a) {
+  stream_pixel(rgba, _mm_setr_ps(r, g, b, a));
+}
 
 // One float anywhere.
 inline void stream_float(float* to, float value) {
@@ -36,7 +38,8 @@ inline void stream_floats(float* to, const float* from, std::size_t n) {
 // n copies of one float from `to` on: 16 bytes at a time between the unaligned ends.
 inline void stream_fill(float* to, std::size_t n, float value) {
   std::size_t i = 0;
-  for (; i < n && (reinterpret_cast<std::uintptr_t>(to + i) & 15) != 0; ++i) stream_float(to + i, value);
+  for (; i < n && (reinterpret_cast<std::uintptr_t>(to + i) & 15) != 0; ++i)
+    stream_float(to + i, value);
   const __m128 four = _mm_set1_ps(value);
   for (; i + 4 <= n; i += 4) _mm_stream_ps(to + i, four);
   for (; i < n; ++i) stream_float(to + i, value);

@@ -43,7 +43,8 @@ class ThreadTeam {
 
   template <class Job>
   void run(unsigned shares, Job&& job) {
-    run_shares(shares, [](void* j, unsigned s) { (*static_cast<Job*>(j))(s); }, &job);
+    run_shares(
+        shares, [](void* j, unsigned s) { (*static_cast<Job*>(j))(s); }, &job);
   }
 
   // Ends the threads of every team (the fork handler's part; also for tests).

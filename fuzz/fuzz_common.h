@@ -39,8 +39,9 @@ inline void render_all(const Diagnostics& diags) {
   const std::string quality = to_codequality(diags).dump();
   const std::string annotations = github_annotations(diags);
   if (std::getenv("SHADECHECK_FUZZ_PRINT") != nullptr) {
-    std::cerr << text.str() << json.size() << " bytes of JSON, " << sarif.size() << " of SARIF, " << quality.size()
-              << " of Code Quality, " << annotations.size() << " of annotations\n";
+    std::cerr << text.str() << json.size() << " bytes of JSON, " << sarif.size() << " of SARIF, "
+              << quality.size() << " of Code Quality, " << annotations.size()
+              << " of annotations\n";
   }
 }
 

@@ -14,7 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string text;
   if (!fuzz::usable_source(data, size, text)) return 0;
   for (const auto stage : {validator::Stage::Vertex, validator::Stage::Fragment}) {
-    const validator::SourceFile source{stage == validator::Stage::Vertex ? "fuzz.vert" : "fuzz.frag", text, stage};
+    const validator::SourceFile source{
+        stage == validator::Stage::Vertex ? "fuzz.vert" : "fuzz.frag", text, stage};
     Diagnostics diags;
     const auto module = validator::compile_to_spirv(source, validator::SpirvOptions{}, diags);
     if (module) {

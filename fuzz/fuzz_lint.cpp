@@ -13,7 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string text;
   if (!fuzz::usable_source(data, size, text)) return 0;
   for (const auto stage : {validator::Stage::Vertex, validator::Stage::Fragment}) {
-    const validator::SourceFile source{stage == validator::Stage::Vertex ? "fuzz.vert" : "fuzz.frag", text, stage};
+    const validator::SourceFile source{
+        stage == validator::Stage::Vertex ? "fuzz.vert" : "fuzz.frag", text, stage};
     for (const auto target : {validator::Target::WebGL1, validator::Target::GLES2}) {
       validator::LintOptions options;
       options.target = target;

@@ -21,7 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   validator::PortOptions options;
   options.target = kTargets[size % kTargets.size()];
   for (const auto stage : {validator::Stage::Vertex, validator::Stage::Fragment}) {
-    const validator::SourceFile source{stage == validator::Stage::Vertex ? "fuzz.vert" : "fuzz.frag", text, stage};
+    const validator::SourceFile source{
+        stage == validator::Stage::Vertex ? "fuzz.vert" : "fuzz.frag", text, stage};
     Diagnostics diags;
     const auto ported = validator::port_shader(source, options, diags);
     (void)ported;

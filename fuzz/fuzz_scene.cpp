@@ -35,7 +35,8 @@ void touch(const std::filesystem::path& path) { std::ofstream(path, std::ios::bi
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   const std::filesystem::path shm("/dev/shm");
   std::error_code ec;
-  const auto base = std::filesystem::is_directory(shm, ec) ? shm : std::filesystem::temp_directory_path();
+  const auto base =
+      std::filesystem::is_directory(shm, ec) ? shm : std::filesystem::temp_directory_path();
   g_dir = base / ("shadecheck-fuzz-scene-" + std::to_string(getpid()));
   std::filesystem::create_directories(g_dir);
   g_scene = g_dir / "fuzz.scene.toml";
@@ -43,7 +44,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   // The shader names the seed scenes use, so that they are found.
   for (const char* folder : {"shaders", "tests/check_cases"}) {
     const std::filesystem::path root = std::filesystem::path(SHADECHECK_SOURCE_DIR) / folder;
-    for (std::filesystem::recursive_directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) {
+    for (std::filesystem::recursive_directory_iterator it(root, ec), end; !ec && it != end;
+         it.increment(ec)) {
       const auto ext = it->path().extension();
       if (ext == ".vert" || ext == ".frag") touch(g_dir / it->path().filename());
     }
@@ -56,7 +58,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     std::ofstream out(g_scene, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-    if (!out) std::abort();  // /dev/shm full: not a finding, but nothing after this would mean anything
+    if (!out)
+      std::abort();  // /dev/shm full: not a finding, but nothing after this would mean anything
   }
   Diagnostics diags;
   const auto scene = scene::read_scene(g_scene, diags);  // documented never to throw

@@ -10,7 +10,7 @@ namespace shadecheck::isolation {
 
 // Rule front-end-crash, front-end-timeout or front-end-out-of-memory, about `file`; `subject`
 // is what the message says was being checked.
-Diagnostic fault_diagnostic(const std::string& file, const JobOutcome& outcome, const WorkerLimits& limits,
-                            std::string_view subject = "this file");
+Diagnostic fault_diagnostic(const std::string& file, const JobOutcome& outcome,
+                            const WorkerLimits& limits, std::string_view subject = "this file");
 
 }  // namespace shadecheck::isolation

@@ -159,7 +159,8 @@ void provoke(const std::string& kind) {
   }
 }
 
-[[noreturn]] void worker_main(int socket, pid_t parent, const Work& work, const WorkerLimits& limits) {
+[[noreturn]] void worker_main(int socket, pid_t parent, const Work& work,
+                              const WorkerLimits& limits) {
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (::getppid() != parent) ::_exit(kExitPipeLost);
   if (limits.address_space_bytes > 0 && !kAddressSanitizerBuild) {
@@ -213,7 +214,8 @@ class Pool {
     bool exhausted = false;
     while (true) {
       hand_out_jobs(next, exhausted);
-      for (auto it = outcomes_.find(delivered_); it != outcomes_.end(); it = outcomes_.find(delivered_)) {
+      for (auto it = outcomes_.find(delivered_); it != outcomes_.end();
+           it = outcomes_.find(delivered_)) {
         auto job = jobs_.extract(delivered_);
         JobOutcome outcome = std::move(it->second);
         outcomes_.erase(it);
@@ -234,7 +236,9 @@ class Pool {
     while (true) {
       Worker* shortest = nullptr;
       for (Worker& w : workers_) {
-        if (w.queue.size() < kQueueDepth && (shortest == nullptr || w.queue.size() < shortest->queue.size())) shortest = &w;
+        if (w.queue.size() < kQueueDepth &&
+            (shortest == nullptr || w.queue.size() < shortest->queue.size()))
+          shortest = &w;
       }
       if (shortest == nullptr) return;
       if (!requeued_.empty()) {
@@ -243,7 +247,8 @@ class Pool {
         send(*shortest, seq);
         continue;
       }
-      if (exhausted || produced_ - delivered_ >= std::max<std::size_t>(1, limits_.reorder_window)) return;
+      if (exhausted || produced_ - delivered_ >= std::max<std::size_t>(1, limits_.reorder_window))
+        return;
       auto job = next();
       if (!job) {
         exhausted = true;
@@ -257,14 +262,16 @@ class Pool {
   void spawn(Worker& w) {
     int sockets[2];
     if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0) {
-      throw std::runtime_error(fmt::format("cannot make a worker's socket: {}", std::strerror(errno)));
+      throw std::runtime_error(
+          fmt::format("cannot make a worker's socket: {}", std::strerror(errno)));
     }
     const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
     if (pid < 0) {
       ::close(sockets[0]);
       ::close(sockets[1]);
-      throw std::runtime_error(fmt::format("cannot start a worker process: {}", std::strerror(errno)));
+      throw std::runtime_error(
+          fmt::format("cannot start a worker process: {}", std::strerror(errno)));
     }
     if (pid == 0) {
       ::close(sockets[0]);
@@ -363,7 +370,8 @@ class Pool {
       earliest = std::min(earliest, w.deadline);
     }
     if (fds.empty()) return;
-    const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(earliest - Clock::now()).count();
+    const auto wait =
+        std::chrono::duration_cast<std::chrono::milliseconds>(earliest - Clock::now()).count();
     const int timeout_ms = static_cast<int>(std::clamp<long long>(wait + 1, 0, 60'000));
     if (::poll(fds.data(), fds.size(), timeout_ms) < 0 && errno != EINTR) {
       throw std::runtime_error(fmt::format("poll on the workers failed: {}", std::strerror(errno)));
@@ -415,14 +423,16 @@ std::size_t available_cores() {
   return n > 0 ? static_cast<std::size_t>(n) : 1;
 }
 
-void run_jobs(const NextJob& next, const Work& work, const Deliver& deliver, const WorkerLimits& limits) {
+void run_jobs(const NextJob& next, const Work& work, const Deliver& deliver,
+              const WorkerLimits& limits) {
   Pool pool(work, limits);
   pool.run(next, deliver);
 }
 
 std::string describe_signal(int signal) {
   const char* abbrev = ::sigabbrev_np(signal);
-  return abbrev != nullptr ? fmt::format("signal {}, SIG{}", signal, abbrev) : fmt::format("signal {}", signal);
+  return abbrev != nullptr ? fmt::format("signal {}, SIG{}", signal, abbrev)
+                           : fmt::format("signal {}", signal);
 }
 
 }  // namespace shadecheck::isolation

@@ -44,9 +44,9 @@ enum class JobStatus {
 
 struct JobOutcome {
   JobStatus status = JobStatus::Crashed;
-  std::string payload;   // exactly when Ok
-  int signal = 0;        // the signal that ended the worker, when Crashed by one
-  int exit_status = 0;   // the worker's exit status, when Crashed by exiting
+  std::string payload;         // exactly when Ok
+  int signal = 0;              // the signal that ended the worker, when Crashed by one
+  int exit_status = 0;         // the worker's exit status, when Crashed by exiting
   double limit_seconds = 0.0;  // the limit met, when Timeout
 };
 
@@ -65,7 +65,8 @@ using Deliver = std::function<void(const std::string& job, JobOutcome outcome)>;
 // Test hook: a worker honours SHADECHECK_TEST_WORKER_FAULT=KIND:TEXT, with KIND segv, hang
 // or oom: on a job whose description contains TEXT, it faults that way instead of working,
 // so that tests can provoke each fault without a library that has it. Nothing else sets it.
-void run_jobs(const NextJob& next, const Work& work, const Deliver& deliver, const WorkerLimits& limits);
+void run_jobs(const NextJob& next, const Work& work, const Deliver& deliver,
+              const WorkerLimits& limits);
 
 // "signal 11, SIGSEGV" and the like, for messages.
 std::string describe_signal(int signal);

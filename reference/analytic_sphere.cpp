@@ -35,7 +35,8 @@ glm::dvec3 unproject(const glm::dmat4& inverse_mvp, double x_ndc, double y_ndc, 
 
 }  // namespace
 
-ReferenceImage analytic_sphere(const scene::Scene& scene, const HostMatrices& host, int width, int height) {
+ReferenceImage analytic_sphere(const scene::Scene& scene, const HostMatrices& host, int width,
+                               int height) {
   ReferenceImage image;
   image.width = width;
   image.height = height;
@@ -48,7 +49,8 @@ ReferenceImage analytic_sphere(const scene::Scene& scene, const HostMatrices& ho
   // both of the chapter's programs approximate.
   scene::Scene lit = scene;
   lit.model.evaluation = scene::Evaluation::PerFragment;
-  const detail::Program<double> program = detail::program<double>(lit, host, [](double x) { return x; });
+  const detail::Program<double> program =
+      detail::program<double>(lit, host, [](double x) { return x; });
   const glm::dvec4 base = scene.base_color;
   const Vec4<double> a_color{base.x, base.y, base.z, base.w};
   const glm::dmat4 inverse_mvp = glm::inverse(host.mvp());
@@ -57,8 +59,9 @@ ReferenceImage analytic_sphere(const scene::Scene& scene, const HostMatrices& ho
     const double y_ndc = 2.0 * (y + 0.5) / height - 1.0;
     for (int x = 0; x < width; ++x) {
       const double x_ndc = 2.0 * (x + 0.5) / width - 1.0;
-      ReferencePixel& pixel = image.pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                                           static_cast<std::size_t>(x)];
+      ReferencePixel& pixel =
+          image.pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                       static_cast<std::size_t>(x)];
       pixel.rgba = scene.clear_color;
       const glm::dvec3 near = unproject(inverse_mvp, x_ndc, y_ndc, -1.0);
       const glm::dvec3 far = unproject(inverse_mvp, x_ndc, y_ndc, 1.0);

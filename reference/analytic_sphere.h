@@ -23,6 +23,7 @@ namespace shadecheck::reference {
 // at several sizes). Pixels hold double colours (no framebuffer rounding: this is the exact
 // answer), the clear colour where the ray misses; `triangle` is -1 everywhere and `triangles`
 // is empty. Rows bottom-up, like every ReferenceImage.
-ReferenceImage analytic_sphere(const scene::Scene& scene, const HostMatrices& host, int width, int height);
+ReferenceImage analytic_sphere(const scene::Scene& scene, const HostMatrices& host, int width,
+                               int height);
 
 }  // namespace shadecheck::reference

@@ -10,8 +10,9 @@
 //   inversesqrt(x): e = 1/sqrt(x - e(x)) - 1/sqrt(x)       + 4 u m(result) + f (2 ULP)
 //   max(x, y): e = max(e(x), e(y))  (max is 1-Lipschitz and exact)
 //   dot(x, y), n terms, any summation order (and with or without FMA):
-//          e = sum(|x_i| e(y_i) + |y_i| e(x_i) + e(x_i) e(y_i)) + gamma_n sum(m(x_i) m(y_i)) + (2n-1) f
-//          where gamma_n = n u / (1 - n u): n roundings each at most u times the sum of |products|.
+//          e = sum(|x_i| e(y_i) + |y_i| e(x_i) + e(x_i) e(y_i)) + gamma_n sum(m(x_i) m(y_i)) +
+//          (2n-1) f where gamma_n = n u / (1 - n u): n roundings each at most u times the sum of
+//          |products|.
 //   normalize(v) = v * inversesqrt(dot(v, v)): what those rules give, or, where v's error is a
 //          sizeable part of |v|, per component the smaller of that and a bound on the
 //          normalisation itself (see normalize below)
@@ -50,11 +51,13 @@ class BoundedValue {
   explicit operator double() const { return value_; }
 
   // The result of one rounding of `value` whose inputs already carry `propagated` error.
-  static BoundedValue rounded(double value, double propagated, double ulps, const ArithmeticBounds* a) {
+  static BoundedValue rounded(double value, double propagated, double ulps,
+                              const ArithmeticBounds* a) {
     if (a == nullptr) return {value, propagated, nullptr};
     double e = propagated + 2.0 * ulps * a->unit_roundoff * (std::fabs(value) + propagated) +
                a->absolute_floor;
-    if (std::fabs(value) + e > a->max_finite || std::isnan(e)) e = std::numeric_limits<double>::infinity();
+    if (std::fabs(value) + e > a->max_finite || std::isnan(e))
+      e = std::numeric_limits<double>::infinity();
     return {value, e, a};
   }
 
@@ -73,7 +76,9 @@ class BoundedValue {
   friend BoundedValue operator-(const BoundedValue& x, const BoundedValue& y) {
     return rounded(x.value_ - y.value_, x.error_ + y.error_, 0.5, pick(x, y));
   }
-  friend BoundedValue operator-(const BoundedValue& x) { return {-x.value_, x.error_, x.arithmetic_}; }
+  friend BoundedValue operator-(const BoundedValue& x) {
+    return {-x.value_, x.error_, x.arithmetic_};
+  }
   friend BoundedValue operator*(const BoundedValue& x, const BoundedValue& y) {
     const double propagated =
         std::fabs(x.value_) * y.error_ + std::fabs(y.value_) * x.error_ + x.error_ * y.error_;
@@ -82,8 +87,9 @@ class BoundedValue {
   friend BoundedValue operator/(const BoundedValue& x, const BoundedValue& y) {
     const ArithmeticBounds* a = pick(x, y);
     const double d = std::fabs(y.value_);
-    const double propagated = d > y.error_ ? (std::fabs(x.value_) * y.error_ + d * x.error_) / (d * (d - y.error_))
-                                           : std::numeric_limits<double>::infinity();
+    const double propagated =
+        d > y.error_ ? (std::fabs(x.value_) * y.error_ + d * x.error_) / (d * (d - y.error_))
+                     : std::numeric_limits<double>::infinity();
     return rounded(x.value_ / y.value_, propagated, a ? a->division_ulps : 0.0, a);
   }
   friend BoundedValue gl_max(const BoundedValue& x, const BoundedValue& y) {
@@ -92,8 +98,10 @@ class BoundedValue {
   friend BoundedValue inversesqrt(const BoundedValue& x) {
     const double value = 1.0 / std::sqrt(x.value_);
     const double low = x.value_ - x.error_;
-    const double propagated = low > 0.0 ? 1.0 / std::sqrt(low) - value : std::numeric_limits<double>::infinity();
-    return rounded(value, propagated, x.arithmetic_ ? x.arithmetic_->inversesqrt_ulps : 0.0, x.arithmetic_);
+    const double propagated =
+        low > 0.0 ? 1.0 / std::sqrt(low) - value : std::numeric_limits<double>::infinity();
+    return rounded(value, propagated, x.arithmetic_ ? x.arithmetic_->inversesqrt_ulps : 0.0,
+                   x.arithmetic_);
   }
 
   // n-term dot product under any summation order (see the header comment).
@@ -134,14 +142,19 @@ inline BoundedValue dot(const Vec3<BoundedValue>& a, const Vec3<BoundedValue>& b
 inline Vec4<BoundedValue> operator*(const Mat4<BoundedValue>& m, const Vec4<BoundedValue>& v) {
   const BoundedValue vv[4] = {v.x, v.y, v.z, v.w};
   auto row = [&](auto pick) {
-    const BoundedValue r[4] = {pick(m.columns[0]), pick(m.columns[1]), pick(m.columns[2]), pick(m.columns[3])};
+    const BoundedValue r[4] = {pick(m.columns[0]), pick(m.columns[1]), pick(m.columns[2]),
+                               pick(m.columns[3])};
     return BoundedValue::dot_any_order(r, vv);
   };
-  return {row([](const Vec4<BoundedValue>& c) { return c.x; }), row([](const Vec4<BoundedValue>& c) { return c.y; }),
-          row([](const Vec4<BoundedValue>& c) { return c.z; }), row([](const Vec4<BoundedValue>& c) { return c.w; })};
+  return {row([](const Vec4<BoundedValue>& c) { return c.x; }),
+          row([](const Vec4<BoundedValue>& c) { return c.y; }),
+          row([](const Vec4<BoundedValue>& c) { return c.z; }),
+          row([](const Vec4<BoundedValue>& c) { return c.w; })};
 }
 
-inline BoundedValue gl_abs(const BoundedValue& x) { return {std::fabs(x.value()), x.error(), x.arithmetic()}; }
+inline BoundedValue gl_abs(const BoundedValue& x) {
+  return {std::fabs(x.value()), x.error(), x.arithmetic()};
+}
 
 // Where normalize's first bound on 1/|v| is at most this part of it, it is kept as it is.
 inline constexpr double kLinearised = 0x1p-4;
@@ -227,7 +240,8 @@ inline Vec3<BoundedValue> robust_normalize(const Vec3<BoundedValue>& v) {
     return {zero, zero, zero};
   }
   if (m.value() <= m.error()) {
-    const double length = std::sqrt(v.x.value() * v.x.value() + v.y.value() * v.y.value() + v.z.value() * v.z.value());
+    const double length = std::sqrt(v.x.value() * v.x.value() + v.y.value() * v.y.value() +
+                                    v.z.value() * v.z.value());
     return {BoundedValue(v.x.value() / length, 2.0, a), BoundedValue(v.y.value() / length, 2.0, a),
             BoundedValue(v.z.value() / length, 2.0, a)};
   }

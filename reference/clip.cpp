@@ -8,7 +8,8 @@ namespace shadecheck::reference {
 namespace {
 
 // draw_context.c's plane[0..5]; a vertex is inside a plane where dot4(clip, plane) >= 0.
-constexpr float kPlanes[6][4] = {{-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {0, 0, -1, 1}};
+constexpr float kPlanes[6][4] = {{-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1},
+                                 {0, 1, 0, 1},  {0, 0, 1, 1}, {0, 0, -1, 1}};
 
 float distance(const glm::vec4& v, int plane) {
   const float* p = kPlanes[plane];
@@ -22,7 +23,8 @@ bool outside(float d) { return std::signbit(d); }
 ClipVertex towards(const ClipVertex& out, const ClipVertex& in, float t) {
   ClipVertex v;
   for (int k = 0; k < 4; ++k) v.clip[k] = out.clip[k] + t * (in.clip[k] - out.clip[k]);
-  for (std::size_t k = 0; k < 3; ++k) v.weights[k] = out.weights[k] + static_cast<double>(t) * (in.weights[k] - out.weights[k]);
+  for (std::size_t k = 0; k < 3; ++k)
+    v.weights[k] = out.weights[k] + static_cast<double>(t) * (in.weights[k] - out.weights[k]);
   return v;
 }
 
@@ -59,7 +61,8 @@ ClippedPolygon clip_to_view_volume(const std::array<ClipVertex, 3>& triangle) {
       if (!std::isfinite(d)) return {};
       if (!outside(d_prev) && m < out.size()) out[m++] = *prev;
       if (outside(d) != outside(d_prev) && m < out.size()) {
-        out[m++] = outside(d) ? towards(*v, *prev, d / (d - d_prev)) : towards(*prev, *v, d_prev / (d_prev - d));
+        out[m++] = outside(d) ? towards(*v, *prev, d / (d - d_prev))
+                              : towards(*prev, *v, d_prev / (d_prev - d));
       }
       prev = v;
       d_prev = d;

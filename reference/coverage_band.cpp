@@ -15,8 +15,10 @@ constexpr double kUnit = 0x1p-24;  // fp32's unit roundoff
 // down, above when rounding up, so that an interval of doubles becomes one of floats holding it.
 float outward(double v, bool down) {
   float f = static_cast<float>(v);
-  if (down && static_cast<double>(f) > v) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-  if (!down && static_cast<double>(f) < v) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+  if (down && static_cast<double>(f) > v)
+    f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+  if (!down && static_cast<double>(f) < v)
+    f = std::nextafter(f, std::numeric_limits<float>::infinity());
   return f;
 }
 
@@ -40,7 +42,8 @@ glm::vec4 clip_position_error(const Mat4<float>& mvp, const Vec4<float>& positio
   return {outward(e.x, false), outward(e.y, false), outward(e.z, false), outward(e.w, false)};
 }
 
-glm::vec4 clipped_position_error(const std::array<double, 3>& weights, const std::array<glm::vec4, 3>& corner_errors) {
+glm::vec4 clipped_position_error(const std::array<double, 3>& weights,
+                                 const std::array<glm::vec4, 3>& corner_errors) {
   // The new vertex is a weighted sum of the corners; the weights come from plane distances the
   // corners' errors move too, which slides the vertex along the clipped edge by at most as much
   // again for the x and y planes (the edge's other end stays where the corners put it).
@@ -50,7 +53,8 @@ glm::vec4 clipped_position_error(const std::array<double, 3>& weights, const std
   return {outward(e.x, false), outward(e.y, false), outward(e.z, false), outward(e.w, false)};
 }
 
-glm::vec2 window_error(const glm::vec4& clip, const glm::vec4& clip_error, glm::vec2 scale, glm::vec2 translate) {
+glm::vec2 window_error(const glm::vec4& clip, const glm::vec4& clip_error, glm::vec2 scale,
+                       glm::vec2 translate) {
   const double w = std::fabs(static_cast<double>(clip.w)), ew = clip_error.w;
   if (!(ew < w)) return glm::vec2(std::numeric_limits<float>::infinity());
   glm::vec2 out;
@@ -67,15 +71,16 @@ glm::vec2 window_error(const glm::vec4& clip, const glm::vec4& clip_error, glm::
 }
 
 std::int64_t snap(float window_coordinate, int subpixel_bits) {
-  return static_cast<std::int64_t>(std::nearbyint((window_coordinate - 0.5f) * static_cast<float>(1 << subpixel_bits)));
+  return static_cast<std::int64_t>(
+      std::nearbyint((window_coordinate - 0.5f) * static_cast<float>(1 << subpixel_bits)));
 }
 
 namespace {
 
 // Row y's run [first, end) of a triangle's coverage set-up; false when it has none there.
 template <class Coverage, class EdgeRun, class ScanRun>
-bool row_run(const Coverage& c, int y, int width, int& first, int& end, bool edge_function, EdgeRun edge_run,
-             ScanRun scan_run) {
+bool row_run(const Coverage& c, int y, int width, int& first, int& end, bool edge_function,
+             EdgeRun edge_run, ScanRun scan_run) {
   if (edge_function) {
     if (y < c.y_begin || y >= c.y_end) return false;
     edge_run(c, y, first, end);
@@ -95,7 +100,8 @@ bool row_run(const Coverage& c, int y, int width, int& first, int& end, bool edg
 bool CoverageBand::uncertain(const Rasterizer& raster, const RasterTriangle& tri) {
   const RasterizerOptions& o = raster.options_;
   // Where the backend's positions are the reference's, so is its coverage.
-  if (std::all_of(tri.v.begin(), tri.v.end(), [](const WindowVertex& v) { return v.error_x == 0 && v.error_y == 0; }))
+  if (std::all_of(tri.v.begin(), tri.v.end(),
+                  [](const WindowVertex& v) { return v.error_x == 0 && v.error_y == 0; }))
     return false;
   if (o.coverage == CoverageRule::EdgeFunction) {
     // A snapped coordinate is certain unless its error reaches a rounding boundary of the grid.
@@ -103,7 +109,8 @@ bool CoverageBand::uncertain(const Rasterizer& raster, const RasterTriangle& tri
     for (const WindowVertex& v : tri.v)
       for (const auto& [p, e] : {std::pair{v.x, v.error_x}, std::pair{v.y, v.error_y}}) {
         if (!(e < 0.25)) return true;
-        if (distance_to_integer((static_cast<double>(p) - 0.5) * one - 0.5) <= static_cast<double>(e) * one + 1e-3)
+        if (distance_to_integer((static_cast<double>(p) - 0.5) * one - 0.5) <=
+            static_cast<double>(e) * one + 1e-3)
           return true;
       }
     return false;
@@ -112,7 +119,8 @@ bool CoverageBand::uncertain(const Rasterizer& raster, const RasterTriangle& tri
   // where those values lie within the vertices' errors (times the edges' slopes) of an integer.
   double largest = 1.0, error = 0.0;
   for (const WindowVertex& v : tri.v) {
-    largest = std::max({largest, std::fabs(static_cast<double>(v.x)), std::fabs(static_cast<double>(v.y))});
+    largest = std::max(
+        {largest, std::fabs(static_cast<double>(v.x)), std::fabs(static_cast<double>(v.y))});
     error = std::max({error, static_cast<double>(v.error_x), static_cast<double>(v.error_y)});
   }
   const double reach = 2.0 * (error + 8.0 * kUnit * largest);
@@ -143,8 +151,10 @@ CoverageBand::Uncertain CoverageBand::spans(const Rasterizer& raster, const Rast
         const float p = a == 0 ? tri.v[k].x : tri.v[k].y;
         const double e = a == 0 ? tri.v[k].error_x : tri.v[k].error_y;
         const std::int64_t n = snap(p, o.subpixel_bits);
-        low[2 * k + a] = std::min(n, snap(outward(static_cast<double>(p) - e, true), o.subpixel_bits));
-        high[2 * k + a] = std::max(n, snap(outward(static_cast<double>(p) + e, false), o.subpixel_bits));
+        low[2 * k + a] =
+            std::min(n, snap(outward(static_cast<double>(p) - e, true), o.subpixel_bits));
+        high[2 * k + a] =
+            std::max(n, snap(outward(static_cast<double>(p) + e, false), o.subpixel_bits));
       }
     for (unsigned combo = 0; combo < 64; ++combo) {
       std::array<std::int64_t, 3> x{}, y{};
@@ -159,7 +169,8 @@ CoverageBand::Uncertain CoverageBand::spans(const Rasterizer& raster, const Rast
   } else {
     double largest = 1.0;
     for (const WindowVertex& v : tri.v)
-      largest = std::max({largest, std::fabs(static_cast<double>(v.x)), std::fabs(static_cast<double>(v.y))});
+      largest = std::max(
+          {largest, std::fabs(static_cast<double>(v.x)), std::fabs(static_cast<double>(v.y))});
     // Moving both ends of an edge by the walk's own rounding covers the rounding of its steps.
     const double slack = 8.0 * kUnit * largest;
     placements.push_back(raster.scanline_setup(tri));
@@ -184,7 +195,8 @@ CoverageBand::Uncertain CoverageBand::spans(const Rasterizer& raster, const Rast
   }
   if (y_begin >= y_end) return out;
   out.y_begin = y_begin;
-  out.rows.assign(static_cast<std::size_t>(y_end - y_begin), RowSpans{INT_MAX, INT_MIN, INT_MIN, INT_MAX});
+  out.rows.assign(static_cast<std::size_t>(y_end - y_begin),
+                  RowSpans{INT_MAX, INT_MIN, INT_MIN, INT_MAX});
   const auto edge_run = [&](const Rasterizer::TriangleCoverage& c, int y, int& f, int& e) {
     raster.edge_function_run(c, y, f, e);
   };
@@ -209,7 +221,8 @@ CoverageBand::Uncertain CoverageBand::spans(const Rasterizer& raster, const Rast
   return out;
 }
 
-int CoverageBand::covers(const Rasterizer& raster, std::size_t triangle, const Uncertain* spans, int x, int y) {
+int CoverageBand::covers(const Rasterizer& raster, std::size_t triangle, const Uncertain* spans,
+                         int x, int y) {
   if (spans != nullptr) {
     if (y < spans->y_begin || y >= spans->y_begin + static_cast<int>(spans->rows.size())) return 0;
     const RowSpans& r = spans->rows[static_cast<std::size_t>(y - spans->y_begin)];
@@ -220,8 +233,12 @@ int CoverageBand::covers(const Rasterizer& raster, std::size_t triangle, const U
   int first = 0, end = 0;
   const bool run = row_run(
       raster.coverage_[triangle], y, o.width, first, end, o.coverage == CoverageRule::EdgeFunction,
-      [&](const Rasterizer::TriangleCoverage& c, int yy, int& f, int& e) { raster.edge_function_run(c, yy, f, e); },
-      [&](const Rasterizer::TriangleCoverage::Part& p, int yy, int& f, int& e) { return raster.scanline_run(p, yy, f, e); });
+      [&](const Rasterizer::TriangleCoverage& c, int yy, int& f, int& e) {
+        raster.edge_function_run(c, yy, f, e);
+      },
+      [&](const Rasterizer::TriangleCoverage::Part& p, int yy, int& f, int& e) {
+        return raster.scanline_run(p, yy, f, e);
+      });
   return run && x >= first && x < end ? 2 : 0;
 }
 
@@ -245,7 +262,8 @@ std::vector<UndecidedPixel> CoverageBand::find(const Rasterizer& raster) {
       const RowSpans& s = u.rows[r];
       const auto add = [&](int from, int to) {
         for (int x = std::max(from, 0); x < std::min(to, width); ++x)
-          pixels.push_back(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
+          pixels.push_back(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                           static_cast<std::size_t>(x));
       };
       if (s.certain_first < s.certain_end) {
         add(s.possible_first, s.certain_first);
@@ -269,7 +287,8 @@ std::vector<UndecidedPixel> CoverageBand::find(const Rasterizer& raster) {
     const int y = static_cast<int>(pixel / static_cast<std::size_t>(width));
     fragments.clear();
     for (std::size_t j = 0; j < triangles.size(); ++j) {
-      const Uncertain* s = slot[j] >= 0 ? &uncertain_spans[static_cast<std::size_t>(slot[j])] : nullptr;
+      const Uncertain* s =
+          slot[j] >= 0 ? &uncertain_spans[static_cast<std::size_t>(slot[j])] : nullptr;
       if (const int c = covers(raster, j, s, x, y); c > 0) {
         const auto t = static_cast<std::int32_t>(j);
         fragments.push_back({t, raster.depth_at(t, x, y), c == 2});
@@ -279,15 +298,18 @@ std::vector<UndecidedPixel> CoverageBand::find(const Rasterizer& raster) {
     // planes' errors; the clear shows only where no fragment is surely there.
     const auto beaten = [&](const Fragment& f) {
       return std::any_of(fragments.begin(), fragments.end(), [&](const Fragment& g) {
-        return g.certain && g.depth < f.depth - (triangles[static_cast<std::size_t>(f.triangle)].depth_error +
-                                                 triangles[static_cast<std::size_t>(g.triangle)].depth_error);
+        return g.certain &&
+               g.depth < f.depth - (triangles[static_cast<std::size_t>(f.triangle)].depth_error +
+                                    triangles[static_cast<std::size_t>(g.triangle)].depth_error);
       });
     };
     UndecidedPixel u{pixel, {raster.hit(pixel).triangle}};
-    std::stable_sort(fragments.begin(), fragments.end(), [](const Fragment& a, const Fragment& b) { return a.depth < b.depth; });
+    std::stable_sort(fragments.begin(), fragments.end(),
+                     [](const Fragment& a, const Fragment& b) { return a.depth < b.depth; });
     for (const Fragment& f : fragments)
       if (f.triangle != u.candidates[0] && !beaten(f)) u.candidates.push_back(f.triangle);
-    const bool surely_drawn = std::any_of(fragments.begin(), fragments.end(), [](const Fragment& f) { return f.certain; });
+    const bool surely_drawn = std::any_of(fragments.begin(), fragments.end(),
+                                          [](const Fragment& f) { return f.certain; });
     if (!surely_drawn && u.candidates[0] >= 0) u.candidates.push_back(-1);
     if (u.candidates.size() >= 2) out.push_back(std::move(u));
   }

@@ -30,11 +30,13 @@ glm::vec4 clip_position_error(const Mat4<float>& mvp, const Vec4<float>& positio
 
 // A vertex the clipper makes from the source triangle's corners with `weights`: their errors,
 // weighted, and as much again for the intersection's own arithmetic.
-glm::vec4 clipped_position_error(const std::array<double, 3>& weights, const std::array<glm::vec4, 3>& corner_errors);
+glm::vec4 clipped_position_error(const std::array<double, 3>& weights,
+                                 const std::array<glm::vec4, 3>& corner_errors);
 
 // A clip-space error through the divide by w and the viewport transform x * scale + translate:
 // how far the backend's window x and y may be from the reference's.
-glm::vec2 window_error(const glm::vec4& clip, const glm::vec4& clip_error, glm::vec2 scale, glm::vec2 translate);
+glm::vec2 window_error(const glm::vec4& clip, const glm::vec4& clip_error, glm::vec2 scale,
+                       glm::vec2 translate);
 
 // llvmpipe's snapping of a window coordinate to the subpixel grid (lp_setup_tri.c), in units
 // of 1 / 2^bits of a pixel from the first pixel centre.
@@ -65,7 +67,8 @@ class CoverageBand {
   static bool uncertain(const Rasterizer& raster, const RasterTriangle& triangle);
   static Uncertain spans(const Rasterizer& raster, const RasterTriangle& triangle);
   // 0: not covered in any placement; 1: in some; 2: in every one.
-  static int covers(const Rasterizer& raster, std::size_t triangle, const Uncertain* spans, int x, int y);
+  static int covers(const Rasterizer& raster, std::size_t triangle, const Uncertain* spans, int x,
+                    int y);
 };
 
 }  // namespace shadecheck::reference

@@ -10,8 +10,8 @@
 
 // `row_end`: the row's width. A span's last batch may run past x_end (its lanes there are left as
 // they are), but not past the row.
-void depth_span(const DepthTest& t, const DepthPlane& plane, const HitPlanes::At& row, int x_begin, int x_end,
-                int row_end) {
+void depth_span(const DepthTest& t, const DepthPlane& plane, const HitPlanes::At& row, int x_begin,
+                int x_end, int row_end) {
   using Counts = std::uint16_t __attribute__((vector_size(16), aligned(2)));
   const double py = plane.y + 0.5;
   // lambda.x + lambda.y * px + lambda.z * py: the last product is the same for the whole row.
@@ -24,7 +24,8 @@ void depth_span(const DepthTest& t, const DepthPlane& plane, const HitPlanes::At
     const BatchBits valid = Batch{0, 1, 2, 3, 4, 5, 6, 7} < static_cast<double>(x_end - x);
     const Batch px = centres(x);
     Batch z = splat(0.0);
-    for (std::size_t i = 0; i < 3; ++i) z += ((plane.lambda[i].x + plane.lambda[i].y * px) + at_y[i]) * plane.vz[i];
+    for (std::size_t i = 0; i < 3; ++i)
+      z += ((plane.lambda[i].x + plane.lambda[i].y * px) + at_y[i]) * plane.vz[i];
     if (t.format == DepthFormat::Float32) {
       z = to_doubles(to_floats(z));
     } else {
@@ -38,22 +39,26 @@ void depth_span(const DepthTest& t, const DepthPlane& plane, const HitPlanes::At
     const Batch depth = load_batch(row.depth + at);
     const BatchBits plain = (winner < 0) | ((rival < 0) & (abs(z - depth) > t.plain_gap)) | ~valid;
     if (!all(plain)) {
-      for (int i = 0; i < std::min(kBatch, x_end - x); ++i) test_fragment(row, at + static_cast<std::size_t>(i), z[i], t);
+      for (int i = 0; i < std::min(kBatch, x_end - x); ++i)
+        test_fragment(row, at + static_cast<std::size_t>(i), z[i], t);
       continue;
     }
     const BatchBits wins = valid & (z < depth);
-    const BatchInts new_winner = __builtin_convertvector((wins & self) | (~wins & winner), BatchInts);
+    const BatchInts new_winner =
+        __builtin_convertvector((wins & self) | (~wins & winner), BatchInts);
     std::memcpy(row.triangle + at, &new_winner, sizeof new_winner);
     store_batch(row.depth + at, select(wins, z, depth));
     Counts counts;
     std::memcpy(&counts, row.fragments + at, sizeof counts);
     // One more in each valid lane, saturating at UINT16_MAX (a comparison's lanes are all ones).
     using Shorts = std::int16_t __attribute__((vector_size(16)));
-    const Counts more = std::bit_cast<Counts>(__builtin_convertvector(valid, Shorts) & (counts != 0xFFFF));
+    const Counts more =
+        std::bit_cast<Counts>(__builtin_convertvector(valid, Shorts) & (counts != 0xFFFF));
     counts -= more;
     std::memcpy(row.fragments + at, &counts, sizeof counts);
   }
-  for (; x < x_end; ++x) test_fragment(row, static_cast<std::size_t>(x), fragment_depth(plane, x, t.format), t);
+  for (; x < x_end; ++x)
+    test_fragment(row, static_cast<std::size_t>(x), fragment_depth(plane, x, t.format), t);
 }
 
 // NOLINTEND(misc-definitions-in-headers)

@@ -49,7 +49,8 @@ void evaluate_in(const scene::Scene& scene, const scene::Mesh& mesh, const HostM
   image.fragment_precision = options.fragment_precision;
 
   // Vertex stage, once per vertex.
-  const detail::Program<TV> vp = detail::program<TV>(scene, host, [](double x) { return upload<TV>(x); });
+  const detail::Program<TV> vp =
+      detail::program<TV>(scene, host, [](double x) { return upload<TV>(x); });
   const Mat4<float> mvp = to_mat4<float>(host.mvp());
   std::vector<glm::vec4> clip(mesh.positions.size());
   std::vector<detail::Varyings<TV>> varyings(mesh.positions.size());
@@ -57,7 +58,8 @@ void evaluate_in(const scene::Scene& scene, const scene::Mesh& mesh, const HostM
   image.position_errors.resize(mesh.positions.size());
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     const glm::dvec4 position(glm::dvec3(mesh.positions[i]), 1.0);
-    const glm::dvec4 normal(glm::dvec3(i < mesh.normals.size() ? mesh.normals[i] : glm::vec3(0.0f)), 1.0);
+    const glm::dvec4 normal(glm::dvec3(i < mesh.normals.size() ? mesh.normals[i] : glm::vec3(0.0f)),
+                            1.0);
     const Vec4<float> c = mvp * attribute<float>(position);
     clip[i] = glm::vec4(c.x, c.y, c.z, c.w);
     image.position_errors[i] = clip_position_error(mvp, attribute<float>(position));
@@ -79,12 +81,15 @@ void evaluate_in(const scene::Scene& scene, const scene::Mesh& mesh, const HostM
   for (const auto& [pixel, triangle] : options.winners) raster.set_winner(pixel, triangle);
 
   // Fragment stage, only for the pixels that won the depth test.
-  const detail::Program<TF> fp = detail::program<TF>(scene, host, [](double x) { return upload<TF>(x); });
+  const detail::Program<TF> fp =
+      detail::program<TF>(scene, host, [](double x) { return upload<TF>(x); });
   const bool to_fp32 = options.fragment_precision != PrecisionModel::Exact;
-  image.pixels.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));  // every pixel is written below
+  image.pixels.resize(static_cast<std::size_t>(image.width) *
+                      static_cast<std::size_t>(image.height));  // every pixel is written below
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
-      const std::size_t at = static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x);
+      const std::size_t at = static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
+                             static_cast<std::size_t>(x);
       ReferencePixel& pixel = image.pixels[at];
       const PixelHit hit = raster.hit(at);
       pixel = ReferencePixel{};
@@ -102,7 +107,8 @@ void evaluate_in(const scene::Scene& scene, const scene::Mesh& mesh, const HostM
       detail::Varyings<TF> in;
       in.color = interpolate<TF>(w.source, a.color, b.color, c.color);
       if (vp.per_fragment) {
-        in.world_position = interpolate<TF>(w.source, a.world_position, b.world_position, c.world_position);
+        in.world_position =
+            interpolate<TF>(w.source, a.world_position, b.world_position, c.world_position);
         in.normal = interpolate<TF>(w.source, a.normal, b.normal, c.normal);
       }
       glm::dvec4 rgba = to_dvec4(detail::fragment_stage(fp, in));
@@ -117,28 +123,34 @@ void evaluate_in(const scene::Scene& scene, const scene::Mesh& mesh, const HostM
 }
 
 template <class TV>
-void dispatch_fragment(const scene::Scene& s, const scene::Mesh& m, const HostMatrices& h, const EvaluationOptions& o,
-                       Rasterizer& r, ReferenceImage& image) {
+void dispatch_fragment(const scene::Scene& s, const scene::Mesh& m, const HostMatrices& h,
+                       const EvaluationOptions& o, Rasterizer& r, ReferenceImage& image) {
   switch (o.fragment_precision) {
-    case PrecisionModel::Exact: return evaluate_in<TV, double>(s, m, h, o, r, image);
-    case PrecisionModel::Fp32: return evaluate_in<TV, float>(s, m, h, o, r, image);
-    case PrecisionModel::Fp16: return evaluate_in<TV, Half>(s, m, h, o, r, image);
+    case PrecisionModel::Exact:
+      return evaluate_in<TV, double>(s, m, h, o, r, image);
+    case PrecisionModel::Fp32:
+      return evaluate_in<TV, float>(s, m, h, o, r, image);
+    case PrecisionModel::Fp16:
+      return evaluate_in<TV, Half>(s, m, h, o, r, image);
   }
 }
 
-void dispatch(const scene::Scene& s, const scene::Mesh& m, const HostMatrices& h, const EvaluationOptions& o,
-              Rasterizer& r, ReferenceImage& image) {
+void dispatch(const scene::Scene& s, const scene::Mesh& m, const HostMatrices& h,
+              const EvaluationOptions& o, Rasterizer& r, ReferenceImage& image) {
   switch (o.vertex_precision) {
-    case PrecisionModel::Exact: return dispatch_fragment<double>(s, m, h, o, r, image);
-    case PrecisionModel::Fp32: return dispatch_fragment<float>(s, m, h, o, r, image);
-    case PrecisionModel::Fp16: return dispatch_fragment<Half>(s, m, h, o, r, image);
+    case PrecisionModel::Exact:
+      return dispatch_fragment<double>(s, m, h, o, r, image);
+    case PrecisionModel::Fp32:
+      return dispatch_fragment<float>(s, m, h, o, r, image);
+    case PrecisionModel::Fp16:
+      return dispatch_fragment<Half>(s, m, h, o, r, image);
   }
 }
 
 }  // namespace
 
-ReferenceImage evaluate(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host,
-                        const EvaluationOptions& options) {
+ReferenceImage evaluate(const scene::Scene& scene, const scene::Mesh& mesh,
+                        const HostMatrices& host, const EvaluationOptions& options) {
   Rasterizer raster(options.raster);
   ReferenceImage image;
   dispatch(scene, mesh, host, options, raster, image);
@@ -147,7 +159,8 @@ ReferenceImage evaluate(const scene::Scene& scene, const scene::Mesh& mesh, cons
 
 Evaluator::Evaluator() : raster_(RasterizerOptions{}) {}
 
-const ReferenceImage& Evaluator::evaluate(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host,
+const ReferenceImage& Evaluator::evaluate(const scene::Scene& scene, const scene::Mesh& mesh,
+                                          const HostMatrices& host,
                                           const EvaluationOptions& options) {
   dispatch(scene, mesh, host, options, raster_, image_);
   return image_;

@@ -76,7 +76,7 @@ struct ReferencePixel {
   glm::dvec4 rgba{0.0};        // the framebuffer's content (clear colour where not covered)
   std::int32_t triangle = -1;  // index into ReferenceImage::triangles (the drawn, clipped ones)
   bool covered = false;
-  std::uint8_t flags = 0;      // PixelFlags
+  std::uint8_t flags = 0;  // PixelFlags
 };
 
 struct ReferenceImage {
@@ -85,18 +85,19 @@ struct ReferenceImage {
   RowOrder rows = RowOrder::BottomUp;
   PrecisionModel vertex_precision = PrecisionModel::Exact;
   PrecisionModel fragment_precision = PrecisionModel::Exact;
-  std::vector<ReferencePixel> pixels;      // row-major, in `rows` order
-  std::vector<VertexOutput> vertices;      // one per mesh vertex
+  std::vector<ReferencePixel> pixels;  // row-major, in `rows` order
+  std::vector<VertexOutput> vertices;  // one per mesh vertex
   // Per mesh vertex, how far the backend's gl_Position may be from vertices[i].clip
   // (clip_position_error()); the rasterizer was given them (coverage_band.h).
   std::vector<glm::vec4> position_errors;
-  std::vector<RasterTriangle> triangles;   // after clipping, in draw order
-  std::vector<std::string> messages;       // from the rasterizer (dropped triangles)
+  std::vector<RasterTriangle> triangles;  // after clipping, in draw order
+  std::vector<std::string> messages;      // from the rasterizer (dropped triangles)
 
   // (x, y) in GL window coordinates (y = 0 the bottom row), whatever the storage order.
   const ReferencePixel& at(int x, int y) const {
     const int row = rows == RowOrder::BottomUp ? y : height - 1 - y;
-    return pixels[static_cast<std::size_t>(row) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)];
+    return pixels[static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
+                  static_cast<std::size_t>(x)];
   }
   std::size_t covered_count() const;
   // The barycentrics the fragment at (x, y) was shaded with (perspective-correct, over the
@@ -104,9 +105,10 @@ struct ReferenceImage {
   std::optional<FragmentWeights> weights(int x, int y) const;
 };
 
-ReferenceImage evaluate(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host,
+ReferenceImage evaluate(const scene::Scene& scene, const scene::Mesh& mesh,
+                        const HostMatrices& host, const EvaluationOptions& options);
+ReferenceImage evaluate(const scene::Scene& scene, const scene::Mesh& mesh,
                         const EvaluationOptions& options);
-ReferenceImage evaluate(const scene::Scene& scene, const scene::Mesh& mesh, const EvaluationOptions& options);
 
 // For frame after frame (animation angles, many scenes): keeps its buffers between calls, so a
 // frame costs the arithmetic and not the first touch of ~15 MB of fresh memory.
@@ -114,8 +116,8 @@ class Evaluator {
  public:
   Evaluator();
   // The returned image stays valid until the next call.
-  const ReferenceImage& evaluate(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host,
-                                 const EvaluationOptions& options);
+  const ReferenceImage& evaluate(const scene::Scene& scene, const scene::Mesh& mesh,
+                                 const HostMatrices& host, const EvaluationOptions& options);
   // The last evaluation's rasterizer, for what an image does not hold (the depth rivals, the
   // undecided coverage: CoverageBand::find).
   const Rasterizer& rasterizer() const { return raster_; }
@@ -131,7 +133,8 @@ void flip_rows(std::span<T> pixels, int width, int height) {
   const auto w = static_cast<std::size_t>(width);
   for (int top = 0, bottom = height - 1; top < bottom; ++top, --bottom)
     for (std::size_t x = 0; x < w; ++x)
-      std::swap(pixels[static_cast<std::size_t>(top) * w + x], pixels[static_cast<std::size_t>(bottom) * w + x]);
+      std::swap(pixels[static_cast<std::size_t>(top) * w + x],
+                pixels[static_cast<std::size_t>(bottom) * w + x]);
 }
 
 // Turn the image over (BottomUp <-> TopDown); at() keeps addressing GL window coordinates.

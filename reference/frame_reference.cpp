@@ -26,7 +26,8 @@ using detail::upload;
 // The non-template part: the exact stages and the bounds, which every model pair shares.
 struct FrameReference::Stages {
   virtual ~Stages() = default;
-  virtual void prepare_model(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host) = 0;
+  virtual void prepare_model(const scene::Scene& scene, const scene::Mesh& mesh,
+                             const HostMatrices& host) = 0;
   virtual void row(const Rasterizer& raster, int y, RowAnswers& out) const = 0;
   // After `bounds`: what the batched per-fragment runs read of the program.
   virtual void prepare_batches() = 0;
@@ -44,18 +45,22 @@ namespace {
 // Propagation reads coverage from an image only in pixel(); FrameReference calls bound_at().
 const ReferenceImage kNoImage{};
 
-glm::dvec4 position_of(const scene::Mesh& mesh, std::size_t i) { return {glm::dvec3(mesh.positions[i]), 1.0}; }
+glm::dvec4 position_of(const scene::Mesh& mesh, std::size_t i) {
+  return {glm::dvec3(mesh.positions[i]), 1.0};
+}
 glm::dvec4 normal_of(const scene::Mesh& mesh, std::size_t i) {
   return {glm::dvec3(i < mesh.normals.size() ? mesh.normals[i] : glm::vec3(0.0F)), 1.0};
 }
 
 template <class TF, class TV>
-detail::Varyings<TF> fragment_inputs(bool per_fragment, const FragmentWeights& w, const detail::Varyings<TV>& a,
-                                     const detail::Varyings<TV>& b, const detail::Varyings<TV>& c) {
+detail::Varyings<TF> fragment_inputs(bool per_fragment, const FragmentWeights& w,
+                                     const detail::Varyings<TV>& a, const detail::Varyings<TV>& b,
+                                     const detail::Varyings<TV>& c) {
   detail::Varyings<TF> in;
   in.color = interpolate<TF>(w.source, a.color, b.color, c.color);
   if (per_fragment) {
-    in.world_position = interpolate<TF>(w.source, a.world_position, b.world_position, c.world_position);
+    in.world_position =
+        interpolate<TF>(w.source, a.world_position, b.world_position, c.world_position);
     in.normal = interpolate<TF>(w.source, a.normal, b.normal, c.normal);
   }
   return in;
@@ -87,7 +92,7 @@ struct LightValues {
 struct PerFragmentProgram {
   bool point_light = false, clamp_cosine = true, has_ambient = false, normalize_normal = true;
   ColourRounding model_kind = ColourRounding::Double;
-  LightValues exact, model, bounded_error;  // the bounded uniforms' values are the exact ones
+  LightValues exact, model, bounded_error;       // the bounded uniforms' values are the exact ones
   const ArithmeticBounds* arithmetic = nullptr;  // the bounded uniforms' and varyings'
   // What the light's colour and ambient colour share in every model, bit for bit: a triangle's
   // fragments share what both the light and its vertices' v_Color share.
@@ -107,19 +112,25 @@ struct FragmentVertices {
 
 // A run of fragments of one triangle, x in [x0, x1) of row y, for a program whose fragment stage
 // passes v_Color through: ModelStages::row's per-fragment arithmetic, eight fragments at a time.
-void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours& colours, ColourRounding rounding,
-                    const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
-                    int x0, int x1, RowAnswers& out) {
-  if (fastpath::has_x86_64_v4()) x86_64_v4::per_vertex_run(weights, colours, rounding, bounds, bounded, y, x0, x1, out);
-  else baseline::per_vertex_run(weights, colours, rounding, bounds, bounded, y, x0, x1, out);
+void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours& colours,
+                    ColourRounding rounding, const detail::Propagation& bounds,
+                    const detail::Propagation::TriangleVaryings& bounded, int y, int x0, int x1,
+                    RowAnswers& out) {
+  if (fastpath::has_x86_64_v4())
+    x86_64_v4::per_vertex_run(weights, colours, rounding, bounds, bounded, y, x0, x1, out);
+  else
+    baseline::per_vertex_run(weights, colours, rounding, bounds, bounded, y, x0, x1, out);
 }
 
 // The same for a per-fragment program whose normalize is GLSL's.
-void per_fragment_run(const PerFragmentProgram& p, const detail::TriangleWeights& weights, const FragmentVertices& v,
-                      const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
-                      int x0, int x1, RowAnswers& out) {
-  if (fastpath::has_x86_64_v4()) x86_64_v4::per_fragment_run(p, weights, v, bounds, bounded, y, x0, x1, out);
-  else baseline::per_fragment_run(p, weights, v, bounds, bounded, y, x0, x1, out);
+void per_fragment_run(const PerFragmentProgram& p, const detail::TriangleWeights& weights,
+                      const FragmentVertices& v, const detail::Propagation& bounds,
+                      const detail::Propagation::TriangleVaryings& bounded, int y, int x0, int x1,
+                      RowAnswers& out) {
+  if (fastpath::has_x86_64_v4())
+    x86_64_v4::per_fragment_run(p, weights, v, bounds, bounded, y, x0, x1, out);
+  else
+    baseline::per_fragment_run(p, weights, v, bounds, bounded, y, x0, x1, out);
 }
 
 // A light's uniforms as doubles.
@@ -143,12 +154,14 @@ struct ModelStages final : FrameReference::Stages {
   detail::Program<TF> fragment;
   std::vector<detail::Varyings<TV>> varyings;
 
-  void prepare_model(const scene::Scene& s, const scene::Mesh& m, const HostMatrices& host) override {
+  void prepare_model(const scene::Scene& s, const scene::Mesh& m,
+                     const HostMatrices& host) override {
     const auto vp = detail::program<TV>(s, host, [](double x) { return upload<TV>(x); });
     varyings.resize(m.positions.size());
     for (std::size_t i = 0; i < m.positions.size(); ++i)
-      varyings[i] = detail::vertex_stage(vp, attribute<TV>(position_of(m, i)), attribute<TV>(normal_of(m, i)),
-                                         attribute<TV>(detail::base_color_of(s, m, i)));
+      varyings[i] =
+          detail::vertex_stage(vp, attribute<TV>(position_of(m, i)), attribute<TV>(normal_of(m, i)),
+                               attribute<TV>(detail::base_color_of(s, m, i)));
     fragment = detail::program<TF>(s, host, [](double x) { return upload<TF>(x); });
   }
 
@@ -166,7 +179,8 @@ struct ModelStages final : FrameReference::Stages {
     batched.exact = light_values<double>(l, [](const double& x) { return x; });
     batched.model = light_values<TF>(fragment.light, [](const TF& x) { return as_double(x); });
     const auto& b = bounds->fragment_program().light;
-    batched.bounded_error = light_values<BoundedValue>(b, [](const BoundedValue& x) { return x.error(); });
+    batched.bounded_error =
+        light_values<BoundedValue>(b, [](const BoundedValue& x) { return x.error(); });
     batched.arithmetic = bounds->fragment_arithmetic();
     bool blue_is_green = true, grey = true;
     for (const LightValues* v : {&batched.exact, &batched.model, &batched.bounded_error})
@@ -174,7 +188,9 @@ struct ModelStages final : FrameReference::Stages {
         blue_is_green = blue_is_green && same_bits(rgb[1], rgb[2]);
         grey = grey && same_bits(rgb[0], rgb[1]) && same_bits(rgb[1], rgb[2]);
       }
-    batched.light_sharing = grey ? ColourSharing::Grey : blue_is_green ? ColourSharing::BlueIsGreen : ColourSharing::None;
+    batched.light_sharing = grey            ? ColourSharing::Grey
+                            : blue_is_green ? ColourSharing::BlueIsGreen
+                                            : ColourSharing::None;
   }
 
   void row(const Rasterizer& raster, int y, RowAnswers& out) const override {
@@ -226,21 +242,23 @@ struct ModelStages final : FrameReference::Stages {
         }
         const Triangle& t = *tp;
         if (batch_fragments) {
-          per_fragment_run(batched, t.weights, t.vertices, *bounds, t.bounded, y, static_cast<int>(x),
-                           static_cast<int>(end), out);
+          per_fragment_run(batched, t.weights, t.vertices, *bounds, t.bounded, y,
+                           static_cast<int>(x), static_cast<int>(end), out);
         } else if (exact_fragment.per_fragment) {
           for (std::size_t px = x; px < end; ++px) {
             const double cx = static_cast<double>(px) + 0.5;
             const FragmentWeights w = t.weights.at(cx, cy);
             const glm::dvec4 exact = to_dvec4(detail::fragment_stage(
-                exact_fragment, fragment_inputs<double>(true, w, *t.exact_v[0], *t.exact_v[1], *t.exact_v[2])));
+                exact_fragment,
+                fragment_inputs<double>(true, w, *t.exact_v[0], *t.exact_v[1], *t.exact_v[2])));
             const glm::dvec4 modeled = stored(detail::fragment_stage(
-                fragment, fragment_inputs<TF>(true, w, *t.model_v[0], *t.model_v[1], *t.model_v[2])));
+                fragment,
+                fragment_inputs<TF>(true, w, *t.model_v[0], *t.model_v[1], *t.model_v[2])));
             out.set(px, exact, modeled, bounds->bound_at(t.bounded, w, cx, cy));
           }
         } else {
-          per_vertex_run(t.weights, t.colours, kRounding, *bounds, t.bounded, y, static_cast<int>(x),
-                         static_cast<int>(end), out);
+          per_vertex_run(t.weights, t.colours, kRounding, *bounds, t.bounded, y,
+                         static_cast<int>(x), static_cast<int>(end), out);
         }
       }
       x = end;
@@ -250,9 +268,10 @@ struct ModelStages final : FrameReference::Stages {
  private:
   // interpolate<TF>'s arithmetic type: Mesa interpolates in fp32, Exact in double.
   using I = std::conditional_t<std::is_same_v<TF, double>, double, float>;
-  static constexpr ColourRounding kRounding = std::is_same_v<TF, double>  ? ColourRounding::Double
-                                              : std::is_same_v<TF, Half> ? ColourRounding::FloatThenHalf
-                                                                         : ColourRounding::Float;
+  static constexpr ColourRounding kRounding = std::is_same_v<TF, double> ? ColourRounding::Double
+                                              : std::is_same_v<TF, Half>
+                                                  ? ColourRounding::FloatThenHalf
+                                                  : ColourRounding::Float;
 
   struct Triangle {
     detail::TriangleWeights weights;
@@ -294,11 +313,11 @@ struct ModelStages final : FrameReference::Stages {
       }
       if (batch_fragments) {
         const double exact[FragmentVertices::kComponents] = {
-            e.color.x, e.color.y, e.color.z, e.color.w, e.world_position.x, e.world_position.y,
-            e.world_position.z, e.normal.x, e.normal.y, e.normal.z};
+            e.color.x,          e.color.y,          e.color.z,  e.color.w,  e.world_position.x,
+            e.world_position.y, e.world_position.z, e.normal.x, e.normal.y, e.normal.z};
         const TV model[FragmentVertices::kComponents] = {
-            m.color.x, m.color.y, m.color.z, m.color.w, m.world_position.x, m.world_position.y,
-            m.world_position.z, m.normal.x, m.normal.y, m.normal.z};
+            m.color.x,          m.color.y,          m.color.z,  m.color.w,  m.world_position.x,
+            m.world_position.y, m.world_position.z, m.normal.x, m.normal.y, m.normal.z};
         for (std::size_t j = 0; j < FragmentVertices::kComponents; ++j) {
           t.vertices.exact[k][j] = exact[j];
           t.vertices.model[k][j] = static_cast<double>(static_cast<I>(as_double(model[j])));
@@ -309,9 +328,12 @@ struct ModelStages final : FrameReference::Stages {
     t.colours.sharing = t.vertices.sharing = colour_sharing(t.colours, t.bounded);
   }
 
-  static bool same_bits(double x, double y) { return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y); }
+  static bool same_bits(double x, double y) {
+    return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+  }
 
-  static ColourSharing colour_sharing(const VertexColours& c, const detail::Propagation::TriangleVaryings& b) {
+  static ColourSharing colour_sharing(const VertexColours& c,
+                                      const detail::Propagation::TriangleVaryings& b) {
     bool blue_is_green = true, grey = true;
     for (std::size_t k = 0; k < 3; ++k) {
       const double rgb[5][3] = {{c.exact[0][k], c.exact[1][k], c.exact[2][k]},
@@ -324,33 +346,43 @@ struct ModelStages final : FrameReference::Stages {
         grey = grey && same_bits(v[0], v[1]) && same_bits(v[1], v[2]);
       }
     }
-    return grey ? ColourSharing::Grey : blue_is_green ? ColourSharing::BlueIsGreen : ColourSharing::None;
+    return grey            ? ColourSharing::Grey
+           : blue_is_green ? ColourSharing::BlueIsGreen
+                           : ColourSharing::None;
   }
 
   // The model's colour as the RGBA32F framebuffer stores it.
   static glm::dvec4 stored(const Vec4<TF>& c) {
     const glm::dvec4 d = to_dvec4(c);
-    if constexpr (std::is_same_v<TF, double>) return d;
+    if constexpr (std::is_same_v<TF, double>)
+      return d;
     else
-      return {static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z), static_cast<float>(d.w)};
+      return {static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z),
+              static_cast<float>(d.w)};
   }
 };
 
 template <class TV>
 std::unique_ptr<FrameReference::Stages> stages_for_fragment(PrecisionModel fragment) {
   switch (fragment) {
-    case PrecisionModel::Exact: return std::make_unique<ModelStages<TV, double>>();
-    case PrecisionModel::Fp32: return std::make_unique<ModelStages<TV, float>>();
-    case PrecisionModel::Fp16: return std::make_unique<ModelStages<TV, Half>>();
+    case PrecisionModel::Exact:
+      return std::make_unique<ModelStages<TV, double>>();
+    case PrecisionModel::Fp32:
+      return std::make_unique<ModelStages<TV, float>>();
+    case PrecisionModel::Fp16:
+      return std::make_unique<ModelStages<TV, Half>>();
   }
   return nullptr;
 }
 
 std::unique_ptr<FrameReference::Stages> stages_for(PrecisionModel vertex, PrecisionModel fragment) {
   switch (vertex) {
-    case PrecisionModel::Exact: return stages_for_fragment<double>(fragment);
-    case PrecisionModel::Fp32: return stages_for_fragment<float>(fragment);
-    case PrecisionModel::Fp16: return stages_for_fragment<Half>(fragment);
+    case PrecisionModel::Exact:
+      return stages_for_fragment<double>(fragment);
+    case PrecisionModel::Fp32:
+      return stages_for_fragment<float>(fragment);
+    case PrecisionModel::Fp16:
+      return stages_for_fragment<Half>(fragment);
   }
   return nullptr;
 }
@@ -360,8 +392,8 @@ std::unique_ptr<FrameReference::Stages> stages_for(PrecisionModel vertex, Precis
 FrameReference::FrameReference() : raster_(RasterizerOptions{}) {}
 FrameReference::~FrameReference() = default;
 
-void FrameReference::prepare(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host,
-                             const FrameSetup& setup) {
+void FrameReference::prepare(const scene::Scene& scene, const scene::Mesh& mesh,
+                             const HostMatrices& host, const FrameSetup& setup) {
   width_ = scene.width;
   height_ = scene.height;
   clear_color_ = scene.clear_color;
@@ -394,7 +426,8 @@ void FrameReference::prepare(const scene::Scene& scene, const scene::Mesh& mesh,
       const auto& v = s.exact_varyings[i] = detail::vertex_stage(
           vp, attribute<double>(position_of(mesh, i)), attribute<double>(normal_of(mesh, i)),
           attribute<double>(detail::base_color_of(scene, mesh, i)));
-      exact_vertices_[i] = {glm::dvec4(clip[i]), to_dvec4(v.color), to_dvec3(v.world_position), to_dvec3(v.normal)};
+      exact_vertices_[i] = {glm::dvec4(clip[i]), to_dvec4(v.color), to_dvec3(v.world_position),
+                            to_dvec3(v.normal)};
     }
     s.exact_fragment = detail::program<double>(scene, host, [](double x) { return x; });
     s.prepare_model(scene, mesh, host);
@@ -403,8 +436,10 @@ void FrameReference::prepare(const scene::Scene& scene, const scene::Mesh& mesh,
     ro.width = scene.width;
     ro.height = scene.height;
     raster_.reset(ro);
-    if (setup.defer_coverage) raster_.add_triangles(clip, mesh.indices, clip_errors);
-    else raster_.draw(clip, mesh.indices, 1U, clip_errors);
+    if (setup.defer_coverage)
+      raster_.add_triangles(clip, mesh.indices, clip_errors);
+    else
+      raster_.draw(clip, mesh.indices, 1U, clip_errors);
   };
   if (setup.team != nullptr && setup.team->size() > 1) {
     setup.team->run(2, [&](unsigned share) { share == 0 ? rest() : propagate(); });

@@ -53,8 +53,12 @@ class RowAnswers {
   double* modeled(std::size_t channel) { return values_.data() + (4 + channel) * stride_; }
   double* bound(std::size_t channel) { return values_.data() + (8 + channel) * stride_; }
   const double* exact(std::size_t channel) const { return values_.data() + channel * stride_; }
-  const double* modeled(std::size_t channel) const { return values_.data() + (4 + channel) * stride_; }
-  const double* bound(std::size_t channel) const { return values_.data() + (8 + channel) * stride_; }
+  const double* modeled(std::size_t channel) const {
+    return values_.data() + (4 + channel) * stride_;
+  }
+  const double* bound(std::size_t channel) const {
+    return values_.data() + (8 + channel) * stride_;
+  }
   std::uint8_t* covered() { return covered_.data(); }
   const std::uint8_t* covered() const { return covered_.data(); }
   void set(std::size_t x, const glm::dvec4& e, const glm::dvec4& m, const glm::dvec4& b) {
@@ -94,7 +98,8 @@ class FrameReference {
 
   // The vertex stages (exact, modelled, bounded) and coverage, once per frame. `scene` and
   // `mesh` must outlive the rows read from this frame.
-  void prepare(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host, const FrameSetup& setup);
+  void prepare(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host,
+               const FrameSetup& setup);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -117,7 +122,9 @@ class FrameReference {
   const std::vector<RasterTriangle>& triangles() const { return raster_.triangles(); }
   // At these pixels (y * width + x) the fragment the backend's depth arithmetic may keep instead
   // answers (Rasterizer::take_rivals): row() evaluates it from then on. Returns how many.
-  std::size_t take_rivals(std::span<const std::size_t> pixels) { return raster_.take_rivals(pixels); }
+  std::size_t take_rivals(std::span<const std::size_t> pixels) {
+    return raster_.take_rivals(pixels);
+  }
   // The pixels whose coverage, or winning fragment, the backend's window positions leave open,
   // each with the fragments that may win it (reference/coverage_band.h). Every row must be
   // covered, and no winner changed yet.

@@ -13,12 +13,14 @@ SHADECHECK_BATCH_INLINE Batch round_half(const Batch& x) {
   // Unsigned addition: a negative double's bits are a negative int64, and the carry must still
   // run into the exponent as Half::round's uint64 addition does (two's complement wraps alike).
   using U = std::uint64_t __attribute__((vector_size(64), aligned(8)));
-  const U sum = std::bit_cast<U>(bits) + static_cast<std::uint64_t>(kHalfway - 1) + std::bit_cast<U>(odd);
+  const U sum =
+      std::bit_cast<U>(bits) + static_cast<std::uint64_t>(kHalfway - 1) + std::bit_cast<U>(odd);
   Batch r = std::bit_cast<Batch>(std::bit_cast<BatchBits>(sum) & ~kMask);
   const Batch a = abs(r);
   const Batch sign = std::bit_cast<Batch>(bits & std::numeric_limits<std::int64_t>::min());
-  const Batch inf = std::bit_cast<Batch>(std::bit_cast<BatchBits>(splat(std::numeric_limits<double>::infinity())) |
-                                         std::bit_cast<BatchBits>(sign));
+  const Batch inf = std::bit_cast<Batch>(
+      std::bit_cast<BatchBits>(splat(std::numeric_limits<double>::infinity())) |
+      std::bit_cast<BatchBits>(sign));
   r = a > 65504.0 ? inf : r;
   r = a < 0x1p-14 ? sign : r;  // copysign(0, x)
   return select(is_nan(x), x, r);
@@ -30,11 +32,13 @@ SHADECHECK_BATCH_INLINE Batch round_half(const Batch& x) {
 // to 2^-14 or more, which F16C also gives. A NaN stays NaN (quiet).
 SHADECHECK_BATCH_INLINE BatchFloat round_half(const BatchFloat& x) {
 #if SHADECHECK_BATCH_AVX512
-  const __m256 converted =
-      _mm256_cvtph_ps(_mm256_cvtps_ph(std::bit_cast<__m256>(x), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
+  const __m256 converted = _mm256_cvtph_ps(
+      _mm256_cvtps_ph(std::bit_cast<__m256>(x), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
   const BatchInts bits = std::bit_cast<BatchInts>(x);
-  const BatchFloat magnitude = std::bit_cast<BatchFloat>(bits & std::numeric_limits<std::int32_t>::max());
-  const BatchFloat sign = std::bit_cast<BatchFloat>(bits & std::numeric_limits<std::int32_t>::min());
+  const BatchFloat magnitude =
+      std::bit_cast<BatchFloat>(bits & std::numeric_limits<std::int32_t>::max());
+  const BatchFloat sign =
+      std::bit_cast<BatchFloat>(bits & std::numeric_limits<std::int32_t>::min());
   return magnitude < 0x1.ffep-15F ? sign : std::bit_cast<BatchFloat>(converted);  // copysign(0, x)
 #else
   return to_floats(round_half(to_doubles(x)));

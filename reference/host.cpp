@@ -13,7 +13,8 @@ HostMatrices host_matrices(const scene::Scene& scene) {
   return h;
 }
 
-ReferenceImage evaluate(const scene::Scene& scene, const scene::Mesh& mesh, const EvaluationOptions& options) {
+ReferenceImage evaluate(const scene::Scene& scene, const scene::Mesh& mesh,
+                        const EvaluationOptions& options) {
   return evaluate(scene, mesh, host_matrices(scene), options);
 }
 

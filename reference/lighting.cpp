@@ -7,9 +7,12 @@ namespace shadecheck::reference {
 
 std::string_view to_string(PrecisionModel model) {
   switch (model) {
-    case PrecisionModel::Exact: return "exact";
-    case PrecisionModel::Fp32: return "fp32";
-    case PrecisionModel::Fp16: return "fp16";
+    case PrecisionModel::Exact:
+      return "exact";
+    case PrecisionModel::Fp32:
+      return "fp32";
+    case PrecisionModel::Fp16:
+      return "fp16";
   }
   return "unknown";
 }
@@ -59,7 +62,8 @@ glm::dmat4 scaled_cofactor_normal_matrix(const glm::dmat4& model) {
 }
 
 glm::dmat4 normal_matrix_in_form(const glm::dmat4& model, scene::NormalMatrixForm form) {
-  return form == scene::NormalMatrixForm::Cofactor ? scaled_cofactor_normal_matrix(model) : normal_matrix(model);
+  return form == scene::NormalMatrixForm::Cofactor ? scaled_cofactor_normal_matrix(model)
+                                                   : normal_matrix(model);
 }
 
 }  // namespace shadecheck::reference

@@ -22,7 +22,7 @@ struct LightUniforms {
   Vec3<T> position;   // u_LightPosition: world space
   bool clamp_cosine = true;  // false only for models other than the chapter's (diagnosis)
   bool has_ambient = false;
-  Vec3<T> ambient;    // u_AmbientLight
+  Vec3<T> ambient;                // u_AmbientLight
   bool robust_normalize = false;  // the extremes study's robust normalize (vector.h) for L
 };
 

@@ -21,7 +21,8 @@ SHADECHECK_BATCH_INLINE Batch sqrt_lanes(const Batch& x) {
 #else
   double lanes[kBatch];
   std::memcpy(lanes, &x, sizeof lanes);
-  for (int i = 0; i < kBatch; i += 2) _mm_storeu_pd(lanes + i, _mm_sqrt_pd(_mm_loadu_pd(lanes + i)));
+  for (int i = 0; i < kBatch; i += 2)
+    _mm_storeu_pd(lanes + i, _mm_sqrt_pd(_mm_loadu_pd(lanes + i)));
   std::memcpy(&r, lanes, sizeof r);
 #endif
   return r;
@@ -36,7 +37,8 @@ SHADECHECK_BATCH_INLINE BatchFloat sqrt_lanes(const BatchFloat& x) {
 #else
   float lanes[kBatch];
   std::memcpy(lanes, &x, sizeof lanes);
-  for (int i = 0; i < kBatch; i += 4) _mm_storeu_ps(lanes + i, _mm_sqrt_ps(_mm_loadu_ps(lanes + i)));
+  for (int i = 0; i < kBatch; i += 4)
+    _mm_storeu_ps(lanes + i, _mm_sqrt_ps(_mm_loadu_ps(lanes + i)));
   std::memcpy(&r, lanes, sizeof r);
 #endif
   return r;
@@ -62,9 +64,11 @@ SHADECHECK_BATCH_INLINE Floats16 sqrt_lanes(const Floats16& x) {
 SHADECHECK_BATCH_INLINE Floats16 round_half(const Floats16& x) {
 #if SHADECHECK_BATCH_AVX512
   const __m512 converted = _mm512_maskz_cvtph_ps(
-      0xFFFF, _mm512_maskz_cvtps_ph(0xFFFF, std::bit_cast<__m512>(x), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
+      0xFFFF, _mm512_maskz_cvtps_ph(0xFFFF, std::bit_cast<__m512>(x),
+                                    _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
   const Ints16 bits = std::bit_cast<Ints16>(x);
-  const Floats16 magnitude = std::bit_cast<Floats16>(bits & std::numeric_limits<std::int32_t>::max());
+  const Floats16 magnitude =
+      std::bit_cast<Floats16>(bits & std::numeric_limits<std::int32_t>::max());
   const Floats16 sign = std::bit_cast<Floats16>(bits & std::numeric_limits<std::int32_t>::min());
   return magnitude < 0x1.ffep-15F ? sign : std::bit_cast<Floats16>(converted);  // copysign(0, x)
 #else
@@ -83,24 +87,46 @@ struct ExactLanes {
   static ExactLanes constant(double x) { return {splat(x)}; }
   SHADECHECK_BATCH_INLINE Batch value(int) const { return v; }
 };
-SHADECHECK_BATCH_INLINE ExactLanes operator+(const ExactLanes& a, const ExactLanes& b) { return {a.v + b.v}; }
-SHADECHECK_BATCH_INLINE ExactLanes operator-(const ExactLanes& a, const ExactLanes& b) { return {a.v - b.v}; }
-SHADECHECK_BATCH_INLINE ExactLanes operator*(const ExactLanes& a, const ExactLanes& b) { return {a.v * b.v}; }
-SHADECHECK_BATCH_INLINE ExactLanes gl_max(const ExactLanes& a, const ExactLanes& b) { return {select(a.v < b.v, b.v, a.v)}; }
-SHADECHECK_BATCH_INLINE ExactLanes inversesqrt(const ExactLanes& x) { return {1.0 / sqrt_lanes(x.v)}; }
+SHADECHECK_BATCH_INLINE ExactLanes operator+(const ExactLanes& a, const ExactLanes& b) {
+  return {a.v + b.v};
+}
+SHADECHECK_BATCH_INLINE ExactLanes operator-(const ExactLanes& a, const ExactLanes& b) {
+  return {a.v - b.v};
+}
+SHADECHECK_BATCH_INLINE ExactLanes operator*(const ExactLanes& a, const ExactLanes& b) {
+  return {a.v * b.v};
+}
+SHADECHECK_BATCH_INLINE ExactLanes gl_max(const ExactLanes& a, const ExactLanes& b) {
+  return {select(a.v < b.v, b.v, a.v)};
+}
+SHADECHECK_BATCH_INLINE ExactLanes inversesqrt(const ExactLanes& x) {
+  return {1.0 / sqrt_lanes(x.v)};
+}
 
 // float: highp (Fp32).
 struct FloatLanes {
   static constexpr int kBatches = 2;
   Floats16 v;
-  SHADECHECK_BATCH_INLINE static FloatLanes constant(double x) { return {Floats16{} + static_cast<float>(x)}; }
+  SHADECHECK_BATCH_INLINE static FloatLanes constant(double x) {
+    return {Floats16{} + static_cast<float>(x)};
+  }
   SHADECHECK_BATCH_INLINE Batch value(int h) const { return to_doubles(half_of(v, h)); }
 };
-SHADECHECK_BATCH_INLINE FloatLanes operator+(const FloatLanes& a, const FloatLanes& b) { return {a.v + b.v}; }
-SHADECHECK_BATCH_INLINE FloatLanes operator-(const FloatLanes& a, const FloatLanes& b) { return {a.v - b.v}; }
-SHADECHECK_BATCH_INLINE FloatLanes operator*(const FloatLanes& a, const FloatLanes& b) { return {a.v * b.v}; }
-SHADECHECK_BATCH_INLINE FloatLanes gl_max(const FloatLanes& a, const FloatLanes& b) { return {a.v < b.v ? b.v : a.v}; }
-SHADECHECK_BATCH_INLINE FloatLanes inversesqrt(const FloatLanes& x) { return {1.0F / sqrt_lanes(x.v)}; }
+SHADECHECK_BATCH_INLINE FloatLanes operator+(const FloatLanes& a, const FloatLanes& b) {
+  return {a.v + b.v};
+}
+SHADECHECK_BATCH_INLINE FloatLanes operator-(const FloatLanes& a, const FloatLanes& b) {
+  return {a.v - b.v};
+}
+SHADECHECK_BATCH_INLINE FloatLanes operator*(const FloatLanes& a, const FloatLanes& b) {
+  return {a.v * b.v};
+}
+SHADECHECK_BATCH_INLINE FloatLanes gl_max(const FloatLanes& a, const FloatLanes& b) {
+  return {a.v < b.v ? b.v : a.v};
+}
+SHADECHECK_BATCH_INLINE FloatLanes inversesqrt(const FloatLanes& x) {
+  return {1.0F / sqrt_lanes(x.v)};
+}
 
 // Half: each operation rounded once to binary16, the values kept as floats. An operation on
 // two binary16 values in float, then rounded to binary16, is Half's exact-then-rounded result:
@@ -113,14 +139,26 @@ SHADECHECK_BATCH_INLINE FloatLanes inversesqrt(const FloatLanes& x) { return {1.
 struct HalfLanes {
   static constexpr int kBatches = 2;
   Floats16 v;
-  SHADECHECK_BATCH_INLINE static HalfLanes constant(double x) { return {Floats16{} + to_floats(round_half(splat(x)))[0]}; }
+  SHADECHECK_BATCH_INLINE static HalfLanes constant(double x) {
+    return {Floats16{} + to_floats(round_half(splat(x)))[0]};
+  }
   SHADECHECK_BATCH_INLINE Batch value(int h) const { return to_doubles(half_of(v, h)); }
 };
-SHADECHECK_BATCH_INLINE HalfLanes operator+(const HalfLanes& a, const HalfLanes& b) { return {round_half(a.v + b.v)}; }
-SHADECHECK_BATCH_INLINE HalfLanes operator-(const HalfLanes& a, const HalfLanes& b) { return {round_half(a.v - b.v)}; }
-SHADECHECK_BATCH_INLINE HalfLanes operator*(const HalfLanes& a, const HalfLanes& b) { return {round_half(a.v * b.v)}; }
-SHADECHECK_BATCH_INLINE HalfLanes gl_max(const HalfLanes& a, const HalfLanes& b) { return {a.v < b.v ? b.v : a.v}; }
-SHADECHECK_BATCH_INLINE HalfLanes inversesqrt(const HalfLanes& x) { return {round_half(1.0F / sqrt_lanes(x.v))}; }
+SHADECHECK_BATCH_INLINE HalfLanes operator+(const HalfLanes& a, const HalfLanes& b) {
+  return {round_half(a.v + b.v)};
+}
+SHADECHECK_BATCH_INLINE HalfLanes operator-(const HalfLanes& a, const HalfLanes& b) {
+  return {round_half(a.v - b.v)};
+}
+SHADECHECK_BATCH_INLINE HalfLanes operator*(const HalfLanes& a, const HalfLanes& b) {
+  return {round_half(a.v * b.v)};
+}
+SHADECHECK_BATCH_INLINE HalfLanes gl_max(const HalfLanes& a, const HalfLanes& b) {
+  return {a.v < b.v ? b.v : a.v};
+}
+SHADECHECK_BATCH_INLINE HalfLanes inversesqrt(const HalfLanes& x) {
+  return {round_half(1.0F / sqrt_lanes(x.v))};
+}
 
 // BoundedValue: the exact value and the bound on its error; the arithmetic is one per program.
 struct BoundedLanes {
@@ -132,10 +170,11 @@ struct BoundedLanes {
 SHADECHECK_BATCH_INLINE const ArithmeticBounds* pick(const BoundedLanes& x, const BoundedLanes& y) {
   return x.a != nullptr ? x.a : y.a;
 }
-SHADECHECK_BATCH_INLINE BoundedLanes rounded(const Batch& value, const Batch& propagated, double ulps,
-                                             const ArithmeticBounds* a) {
+SHADECHECK_BATCH_INLINE BoundedLanes rounded(const Batch& value, const Batch& propagated,
+                                             double ulps, const ArithmeticBounds* a) {
   if (a == nullptr) return {value, propagated, nullptr};
-  Batch e = propagated + 2.0 * ulps * a->unit_roundoff * (abs(value) + propagated) + a->absolute_floor;
+  Batch e =
+      propagated + 2.0 * ulps * a->unit_roundoff * (abs(value) + propagated) + a->absolute_floor;
   // BoundedValue::rounded's (|value| + e > max_finite || isnan(e)) as one unordered test: e is NaN
   // wherever the value is (it adds a multiple of |value|), and |value| + e, of two non-negative
   // numbers, is NaN only then.
@@ -157,8 +196,8 @@ SHADECHECK_BATCH_INLINE BoundedLanes gl_max(const BoundedLanes& x, const Bounded
 SHADECHECK_BATCH_INLINE BoundedLanes inversesqrt(const BoundedLanes& x) {
   const Batch value = 1.0 / sqrt_lanes(x.v);
   const Batch low = x.v - x.e;
-  const Batch propagated =
-      select(low > 0.0, 1.0 / sqrt_lanes(low) - value, splat(std::numeric_limits<double>::infinity()));
+  const Batch propagated = select(low > 0.0, 1.0 / sqrt_lanes(low) - value,
+                                  splat(std::numeric_limits<double>::infinity()));
   return rounded(value, propagated, x.a ? x.a->inversesqrt_ulps : 0.0, x.a);
 }
 
@@ -188,7 +227,8 @@ SHADECHECK_BATCH_INLINE T dot(const Lanes3<T>& a, const Lanes3<T>& b) {
   return (a.x * b.x + a.y * b.y) + a.z * b.z;
 }
 // BoundedValue::dot_any_order<3>.
-SHADECHECK_BATCH_INLINE BoundedLanes dot(const Lanes3<BoundedLanes>& a, const Lanes3<BoundedLanes>& b) {
+SHADECHECK_BATCH_INLINE BoundedLanes dot(const Lanes3<BoundedLanes>& a,
+                                         const Lanes3<BoundedLanes>& b) {
   const BoundedLanes* x[3] = {&a.x, &a.y, &a.z};
   const BoundedLanes* y[3] = {&b.x, &b.y, &b.z};
   const ArithmeticBounds* arithmetic = nullptr;
@@ -206,7 +246,8 @@ SHADECHECK_BATCH_INLINE BoundedLanes dot(const Lanes3<BoundedLanes>& a, const La
   Batch e = propagated + nu / (1.0 - nu) * sum_abs + (2 * 3 - 1) * arithmetic->absolute_floor;
   // (sum_abs > max_finite || isnan(e)) as one unordered test: a NaN sum_abs makes e NaN, and
   // a NaN e comes from an infinite or NaN operand, which makes sum_abs infinite or NaN.
-  e = select(!(sum_abs <= arithmetic->max_finite), splat(std::numeric_limits<double>::infinity()), e);
+  e = select(!(sum_abs <= arithmetic->max_finite), splat(std::numeric_limits<double>::infinity()),
+             e);
   return {value, e, arithmetic};
 }
 template <class T>
@@ -242,8 +283,8 @@ SHADECHECK_BATCH_INLINE Lanes3<BoundedLanes> normalize(const Lanes3<BoundedLanes
   const Batch rho = 3.0 * u / (1.0 - 3.0 * u) + 5.0 * f * (inverse_least * inverse_least);
   const Batch sigma = k + (1.0 + k) * (0.5 * rho + rho * rho);
   const Batch turn = sqrt_lanes(e2 * scale.v * inverse_least);
-  const BatchBits bounded =
-      (l2 > 0.0) & (rho <= 0.5) & (m2 <= a->max_finite) & ((1.0 + sigma) * inverse_least + f <= a->max_finite);
+  const BatchBits bounded = (l2 > 0.0) & (rho <= 0.5) & (m2 <= a->max_finite) &
+                            ((1.0 + sigma) * inverse_least + f <= a->max_finite);
   Lanes3<BoundedLanes> out;
   BoundedLanes* to[3] = {&out.x, &out.y, &out.z};
   for (std::size_t i = 0; i < 3; ++i) {
@@ -268,7 +309,8 @@ struct LightLanes {
 // surface_color() (lighting.h) in the model's order of operations.
 // Sharing: what the light's colours and in[0..2] share (per_fragment_run_in).
 template <ColourSharing Sharing, class T>
-SHADECHECK_BATCH_INLINE void shade(const PerFragmentProgram& p, const LightLanes<T>& light, const T* in, T* out) {
+SHADECHECK_BATCH_INLINE void shade(const PerFragmentProgram& p, const LightLanes<T>& light,
+                                   const T* in, T* out) {
   const Lanes3<T> position{in[4], in[5], in[6]};
   Lanes3<T> normal{in[7], in[8], in[9]};
   if (p.normalize_normal) normal = normalize(normal);
@@ -288,35 +330,44 @@ SHADECHECK_BATCH_INLINE void shade(const PerFragmentProgram& p, const LightLanes
 // (constant() leaves a model's own values as they are).
 template <class T>
 SHADECHECK_BATCH_INLINE LightLanes<T> light_lanes(const LightValues& u) {
-  auto v3 = [](const double* v) { return Lanes3<T>{T::constant(v[0]), T::constant(v[1]), T::constant(v[2])}; };
+  auto v3 = [](const double* v) {
+    return Lanes3<T>{T::constant(v[0]), T::constant(v[1]), T::constant(v[2])};
+  };
   return {v3(u.color), v3(u.direction), v3(u.position), v3(u.ambient)};
 }
-SHADECHECK_BATCH_INLINE LightLanes<BoundedLanes> bounded_light_lanes(const LightValues& value, const LightValues& error,
+SHADECHECK_BATCH_INLINE LightLanes<BoundedLanes> bounded_light_lanes(const LightValues& value,
+                                                                     const LightValues& error,
                                                                      const ArithmeticBounds* a) {
   auto v3 = [a](const double* v, const double* e) {
-    return Lanes3<BoundedLanes>{BoundedLanes{splat(v[0]), splat(e[0]), a}, BoundedLanes{splat(v[1]), splat(e[1]), a},
+    return Lanes3<BoundedLanes>{BoundedLanes{splat(v[0]), splat(e[0]), a},
+                                BoundedLanes{splat(v[1]), splat(e[1]), a},
                                 BoundedLanes{splat(v[2]), splat(e[2]), a}};
   };
-  return {v3(value.color, error.color), v3(value.direction, error.direction), v3(value.position, error.position),
-          v3(value.ambient, error.ambient)};
+  return {v3(value.color, error.color), v3(value.direction, error.direction),
+          v3(value.position, error.position), v3(value.ambient, error.ambient)};
 }
 
 // The interpolated varyings `which` as the model reads them: in I (float, or double for the
 // Exact model), then in the model's type; w holds T::kBatches batches' weights.
 template <class T, std::size_t N>
-SHADECHECK_BATCH_INLINE void model_inputs(const BatchWeights* w, const FragmentVertices& v, const Components<N>& which,
-                                          T* in) {
+SHADECHECK_BATCH_INLINE void model_inputs(const BatchWeights* w, const FragmentVertices& v,
+                                          const Components<N>& which, T* in) {
   if constexpr (std::is_same_v<T, ExactLanes>) {
     for (const std::size_t j : which)
-      in[j] = {(w[0].source[0] * v.model[0][j] + w[0].source[1] * v.model[1][j]) + w[0].source[2] * v.model[2][j]};
+      in[j] = {(w[0].source[0] * v.model[0][j] + w[0].source[1] * v.model[1][j]) +
+               w[0].source[2] * v.model[2][j]};
   } else {
     Floats16 b[3];
-    for (std::size_t k = 0; k < 3; ++k) b[k] = join(to_floats(w[0].source[k]), to_floats(w[1].source[k]));
+    for (std::size_t k = 0; k < 3; ++k)
+      b[k] = join(to_floats(w[0].source[k]), to_floats(w[1].source[k]));
     for (const std::size_t j : which) {
       const auto f = [](double operand) { return static_cast<float>(operand); };
-      const Floats16 r = (b[0] * f(v.model[0][j]) + b[1] * f(v.model[1][j])) + b[2] * f(v.model[2][j]);
-      if constexpr (std::is_same_v<T, FloatLanes>) in[j] = {r};
-      else in[j] = {round_half(r)};
+      const Floats16 r =
+          (b[0] * f(v.model[0][j]) + b[1] * f(v.model[1][j])) + b[2] * f(v.model[2][j]);
+      if constexpr (std::is_same_v<T, FloatLanes>)
+        in[j] = {r};
+      else
+        in[j] = {round_half(r)};
     }
   }
 }
@@ -334,14 +385,15 @@ SHADECHECK_BATCH_INLINE void model_inputs(const BatchWeights* w, const FragmentV
 // a zero (its sums start from +0; tests/reference/tolerance_test.cpp holds them to the exact
 // evaluation's).
 template <class T, ColourSharing Sharing>
-SHADECHECK_BATCH_INLINE void per_fragment_run_in(const PerFragmentProgram& p, const detail::TriangleWeights& weights,
-                                                 const FragmentVertices& v, const detail::Propagation& bounds,
-                                                 const detail::Propagation::TriangleVaryings& bounded, int y, int x0,
-                                                 int x1, RowAnswers& out) {
+SHADECHECK_BATCH_INLINE void per_fragment_run_in(
+    const PerFragmentProgram& p, const detail::TriangleWeights& weights, const FragmentVertices& v,
+    const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
+    int x0, int x1, RowAnswers& out) {
   const double cy = y + 0.5;
   const detail::Propagation::ReadAndStore k = bounds.read_and_store();
   const LightLanes<T> model_light = light_lanes<T>(p.model);
-  const LightLanes<BoundedLanes> bounded_light = bounded_light_lanes(p.exact, p.bounded_error, p.arithmetic);
+  const LightLanes<BoundedLanes> bounded_light =
+      bounded_light_lanes(p.exact, p.bounded_error, p.arithmetic);
   constexpr std::size_t kComponents = FragmentVertices::kComponents;
   constexpr auto read = shared_components<Sharing, kComponents - 4>();
   constexpr int kBatches = T::kBatches;
@@ -364,33 +416,38 @@ SHADECHECK_BATCH_INLINE void per_fragment_run_in(const PerFragmentProgram& p, co
       const BatchWeights& wh = w[h];
       Batch exact[kComponents], error[kComponents];
       for (const std::size_t j : read)
-        exact[j] = (wh.source[0] * v.exact[0][j] + wh.source[1] * v.exact[1][j]) + wh.source[2] * v.exact[2][j];
+        exact[j] = (wh.source[0] * v.exact[0][j] + wh.source[1] * v.exact[1][j]) +
+                   wh.source[2] * v.exact[2][j];
       read_varyings(k, bounded, weights, wh, cx[h], cy, read, exact, error);
       share_colour<Sharing>(exact);
       share_colour<Sharing>(error);
       BoundedLanes bounded_in[kComponents], bounded_out[4];
-      for (std::size_t j = 0; j < kComponents; ++j) bounded_in[j] = {exact[j], error[j], p.arithmetic};
+      for (std::size_t j = 0; j < kComponents; ++j)
+        bounded_in[j] = {exact[j], error[j], p.arithmetic};
       shade<Sharing>(p, bounded_light, bounded_in, bounded_out);
       const auto at = static_cast<std::size_t>(x + kBatch * h);
       for (std::size_t c = 0; c < 4; ++c) {
         store_batch(out.exact(c) + at, bounded_out[c].v);
         store_batch(out.modeled(c) + at, model_out[c].value(h));  // RGBA32F holds each exactly
-        store_batch(out.bound(c) + at, bounded_out[c].e + k.framebuffer_u * bounded_out[c].magnitude());
+        store_batch(out.bound(c) + at,
+                    bounded_out[c].e + k.framebuffer_u * bounded_out[c].magnitude());
       }
     }
   }
 }
 
-void per_fragment_run(const PerFragmentProgram& p, const detail::TriangleWeights& weights, const FragmentVertices& v,
-                      const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
-                      int x0, int x1, RowAnswers& out) {
+void per_fragment_run(const PerFragmentProgram& p, const detail::TriangleWeights& weights,
+                      const FragmentVertices& v, const detail::Propagation& bounds,
+                      const detail::Propagation::TriangleVaryings& bounded, int y, int x0, int x1,
+                      RowAnswers& out) {
   const auto run = [&]<class T>(T) {
     switch (std::min(p.light_sharing, v.sharing)) {  // what both share
       case ColourSharing::None:
         per_fragment_run_in<T, ColourSharing::None>(p, weights, v, bounds, bounded, y, x0, x1, out);
         break;
       case ColourSharing::BlueIsGreen:
-        per_fragment_run_in<T, ColourSharing::BlueIsGreen>(p, weights, v, bounds, bounded, y, x0, x1, out);
+        per_fragment_run_in<T, ColourSharing::BlueIsGreen>(p, weights, v, bounds, bounded, y, x0,
+                                                           x1, out);
         break;
       case ColourSharing::Grey:
         per_fragment_run_in<T, ColourSharing::Grey>(p, weights, v, bounds, bounded, y, x0, x1, out);
@@ -398,9 +455,15 @@ void per_fragment_run(const PerFragmentProgram& p, const detail::TriangleWeights
     }
   };
   switch (p.model_kind) {
-    case ColourRounding::Double: run(ExactLanes{}); break;
-    case ColourRounding::Float: run(FloatLanes{}); break;
-    case ColourRounding::FloatThenHalf: run(HalfLanes{}); break;
+    case ColourRounding::Double:
+      run(ExactLanes{});
+      break;
+    case ColourRounding::Float:
+      run(FloatLanes{});
+      break;
+    case ColourRounding::FloatThenHalf:
+      run(HalfLanes{});
+      break;
   }
 }
 

@@ -12,7 +12,8 @@ struct BatchWeights {
 };
 
 // TriangleWeights::at for the pixel centres x of row centre y.
-SHADECHECK_BATCH_INLINE BatchWeights batch_weights(const detail::TriangleWeights& t, const Batch& x, double y) {
+SHADECHECK_BATCH_INLINE BatchWeights batch_weights(const detail::TriangleWeights& t, const Batch& x,
+                                                   double y) {
   BatchWeights w;
   Batch p[3];
   Batch sum = splat(0.0);
@@ -51,7 +52,9 @@ using Components = std::array<std::size_t, N>;
 // v_Color's channels a batch reads under `sharing`, the first `rest` components after it too.
 template <ColourSharing Sharing, std::size_t Rest>
 constexpr auto shared_components() {
-  constexpr std::size_t kColour = Sharing == ColourSharing::Grey ? 2 : Sharing == ColourSharing::BlueIsGreen ? 3 : 4;
+  constexpr std::size_t kColour = Sharing == ColourSharing::Grey          ? 2
+                                  : Sharing == ColourSharing::BlueIsGreen ? 3
+                                                                          : 4;
   Components<kColour + Rest> which{};
   std::size_t n = 0;
   for (std::size_t j = 0; j < 4 + Rest; ++j) {
@@ -64,8 +67,10 @@ constexpr auto shared_components() {
 // The channels left out, from those read: green and blue are red's, or blue is green's.
 template <ColourSharing Sharing, class T>
 SHADECHECK_BATCH_INLINE void share_colour(T* channel) {
-  if constexpr (Sharing == ColourSharing::Grey) channel[1] = channel[2] = channel[0];
-  else if constexpr (Sharing == ColourSharing::BlueIsGreen) channel[2] = channel[1];
+  if constexpr (Sharing == ColourSharing::Grey)
+    channel[1] = channel[2] = channel[0];
+  else if constexpr (Sharing == ColourSharing::BlueIsGreen)
+    channel[2] = channel[1];
 }
 
 // Propagation::bound_at's reading of the varying components `which` (factors(), then
@@ -76,8 +81,9 @@ SHADECHECK_BATCH_INLINE void share_colour(T* channel) {
 template <std::size_t N>
 SHADECHECK_BATCH_INLINE void read_varyings(const detail::Propagation::ReadAndStore& k,
                                            const detail::Propagation::TriangleVaryings& t,
-                                           const detail::TriangleWeights& weights, const BatchWeights& w,
-                                           const Batch& cx, double cy, const Components<N>& which, const Batch* exact,
+                                           const detail::TriangleWeights& weights,
+                                           const BatchWeights& w, const Batch& cx, double cy,
+                                           const Components<N>& which, const Batch* exact,
                                            Batch* error_out) {
   // factors(): the lambda_i are the weights' (a_i, b_i, c_i), q_i = 1/w_i.
   Batch d = splat(0.0), fsum = splat(0.0);
@@ -100,17 +106,20 @@ SHADECHECK_BATCH_INLINE void read_varyings(const detail::Propagation::ReadAndSto
     if (arithmetic_on) {
       const Batch terms = (f[0] * std::fabs(t.drawn[0][j]) + f[1] * std::fabs(t.drawn[1][j])) +
                           f[2] * std::fabs(t.drawn[2][j]);
-      arithmetic = k.interpolation_u * (k.roundings * (terms + magnitude_of_value * fsum) + 5.0 * magnitude_of_value);
+      arithmetic = k.interpolation_u *
+                   (k.roundings * (terms + magnitude_of_value * fsum) + 5.0 * magnitude_of_value);
       if (clipped) {
         // |w_v x_v|, as read_two() sums them
-        const Batch sum_abs = (source_abs[0] * std::fabs(t.value[0][j]) + source_abs[1] * std::fabs(t.value[1][j])) +
-                              source_abs[2] * std::fabs(t.value[2][j]);
+        const Batch sum_abs =
+            (source_abs[0] * std::fabs(t.value[0][j]) + source_abs[1] * std::fabs(t.value[1][j])) +
+            source_abs[2] * std::fabs(t.value[2][j]);
         arithmetic += 4.0 * k.interpolation_u * sum_abs;
       }
     }
     const Batch interpolated = propagated + arithmetic;
     const Batch magnitude = magnitude_of_value + interpolated;
-    error_out[j] = select(magnitude > k.max_finite, infinity, interpolated + k.read_u * magnitude + k.read_floor);
+    error_out[j] = select(magnitude > k.max_finite, infinity,
+                          interpolated + k.read_u * magnitude + k.read_floor);
   }
 }
 
@@ -118,22 +127,25 @@ SHADECHECK_BATCH_INLINE void read_varyings(const detail::Propagation::ReadAndSto
 template <std::size_t N>
 SHADECHECK_BATCH_INLINE void colour_bounds(const detail::Propagation::ReadAndStore& k,
                                            const detail::Propagation::TriangleVaryings& t,
-                                           const detail::TriangleWeights& weights, const BatchWeights& w,
-                                           const Batch& cx, double cy, const Components<N>& channels,
-                                           const Batch* exact, Batch* out) {
+                                           const detail::TriangleWeights& weights,
+                                           const BatchWeights& w, const Batch& cx, double cy,
+                                           const Components<N>& channels, const Batch* exact,
+                                           Batch* out) {
   Batch error[4];
   read_varyings(k, t, weights, w, cx, cy, channels, exact, error);
-  for (const std::size_t j : channels) out[j] = error[j] + k.framebuffer_u * (abs(exact[j]) + error[j]);
+  for (const std::size_t j : channels)
+    out[j] = error[j] + k.framebuffer_u * (abs(exact[j]) + error[j]);
 }
 
 // A run of fragments of one triangle, x in [x0, x1) of row y, its colour's channels shared as
 // VertexColours::sharing says.
 template <ColourSharing Sharing>
 SHADECHECK_BATCH_INLINE void per_vertex_run_in(const detail::TriangleWeights& weights,
-                                               const VertexColours& colours, ColourRounding rounding,
+                                               const VertexColours& colours,
+                                               ColourRounding rounding,
                                                const detail::Propagation& bounds,
-                                               const detail::Propagation::TriangleVaryings& bounded, int y, int x0,
-                                               int x1, RowAnswers& out) {
+                                               const detail::Propagation::TriangleVaryings& bounded,
+                                               int y, int x0, int x1, RowAnswers& out) {
   const double cy = y + 0.5;
   const detail::Propagation::ReadAndStore k = bounds.read_and_store();
   constexpr auto channels = shared_components<Sharing, 0>();
@@ -171,18 +183,22 @@ SHADECHECK_BATCH_INLINE void per_vertex_run_in(const detail::TriangleWeights& we
   }
 }
 
-void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours& colours, ColourRounding rounding,
-                    const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
-                    int x0, int x1, RowAnswers& out) {
+void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours& colours,
+                    ColourRounding rounding, const detail::Propagation& bounds,
+                    const detail::Propagation::TriangleVaryings& bounded, int y, int x0, int x1,
+                    RowAnswers& out) {
   switch (colours.sharing) {
     case ColourSharing::None:
-      per_vertex_run_in<ColourSharing::None>(weights, colours, rounding, bounds, bounded, y, x0, x1, out);
+      per_vertex_run_in<ColourSharing::None>(weights, colours, rounding, bounds, bounded, y, x0, x1,
+                                             out);
       break;
     case ColourSharing::BlueIsGreen:
-      per_vertex_run_in<ColourSharing::BlueIsGreen>(weights, colours, rounding, bounds, bounded, y, x0, x1, out);
+      per_vertex_run_in<ColourSharing::BlueIsGreen>(weights, colours, rounding, bounds, bounded, y,
+                                                    x0, x1, out);
       break;
     case ColourSharing::Grey:
-      per_vertex_run_in<ColourSharing::Grey>(weights, colours, rounding, bounds, bounded, y, x0, x1, out);
+      per_vertex_run_in<ColourSharing::Grey>(weights, colours, rounding, bounds, bounded, y, x0, x1,
+                                             out);
       break;
   }
 }

@@ -7,8 +7,9 @@ namespace shadecheck::reference::detail {
 
 using B = BoundedValue;
 
-Propagation::Propagation(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host,
-                         const ReferenceImage& image, const ToleranceOptions& options, SourceMask mask)
+Propagation::Propagation(const scene::Scene& scene, const scene::Mesh& mesh,
+                         const HostMatrices& host, const ReferenceImage& image,
+                         const ToleranceOptions& options, SourceMask mask)
     : mesh_(mesh), image_(image), roundings_(options.interpolation_roundings) {
   const ArithmeticBounds vs = stage_arithmetic(options.vertex);
   const ArithmeticBounds fs = stage_arithmetic(options.fragment);
@@ -16,8 +17,10 @@ Propagation::Propagation(const scene::Scene& scene, const scene::Mesh& mesh, con
                             fs.absolute_floor > 0;
   vertex_ = vs;
   fragment_ = fs;
-  if (!mask.has(ErrorSource::VertexArithmetic)) vertex_.unit_roundoff = vertex_.absolute_floor = 0.0;
-  if (!mask.has(ErrorSource::FragmentArithmetic)) fragment_.unit_roundoff = fragment_.absolute_floor = 0.0;
+  if (!mask.has(ErrorSource::VertexArithmetic))
+    vertex_.unit_roundoff = vertex_.absolute_floor = 0.0;
+  if (!mask.has(ErrorSource::FragmentArithmetic))
+    fragment_.unit_roundoff = fragment_.absolute_floor = 0.0;
   // A stage coarser than fp32 rounds what enters it once more.
   const double vertex_extra = vs.unit_roundoff > kU32 ? vs.unit_roundoff : 0.0;
   const double fragment_extra = fs.unit_roundoff > kU32 ? fs.unit_roundoff : 0.0;
@@ -49,7 +52,8 @@ Propagation::Propagation(const scene::Scene& scene, const scene::Mesh& mesh, con
   varyings_.resize(mesh.positions.size());
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     const glm::dvec4 position(glm::dvec3(mesh.positions[i]), 1.0);
-    const glm::dvec4 normal(glm::dvec3(i < mesh.normals.size() ? mesh.normals[i] : glm::vec3(0.0f)), 1.0);
+    const glm::dvec4 normal(glm::dvec3(i < mesh.normals.size() ? mesh.normals[i] : glm::vec3(0.0f)),
+                            1.0);
     varyings_[i] = detail::vertex_stage(vp, attribute(position), attribute(normal),
                                         attribute(detail::base_color_of(scene, mesh, i)));
   }
@@ -63,7 +67,8 @@ glm::dvec4 Propagation::pixel(int x, int y) const {
   return bound_at(tri, Rasterizer::weights_at(tri, cx, cy), cx, cy);
 }
 
-glm::dvec4 Propagation::bound_at(const RasterTriangle& tri, const FragmentWeights& w, double cx, double cy) const {
+glm::dvec4 Propagation::bound_at(const RasterTriangle& tri, const FragmentWeights& w, double cx,
+                                 double cy) const {
   TriangleVaryings t;
   gather(tri, t);
   return bound_at(t, w, cx, cy);
@@ -73,13 +78,14 @@ void Propagation::gather(const RasterTriangle& tri, TriangleVaryings& out) const
   out.tri = &tri;
   out.components = fragment_program_.per_fragment ? TriangleVaryings::kComponents : 4;
   const std::size_t first = 3 * static_cast<std::size_t>(tri.source);
-  const detail::Varyings<B>* v[3] = {&varyings_[mesh_.indices[first]], &varyings_[mesh_.indices[first + 1]],
+  const detail::Varyings<B>* v[3] = {&varyings_[mesh_.indices[first]],
+                                     &varyings_[mesh_.indices[first + 1]],
                                      &varyings_[mesh_.indices[first + 2]]};
   for (std::size_t k = 0; k < 3; ++k) {
-    const B* c[TriangleVaryings::kComponents] = {&v[k]->color.x,          &v[k]->color.y,          &v[k]->color.z,
-                                                 &v[k]->color.w,          &v[k]->world_position.x, &v[k]->world_position.y,
-                                                 &v[k]->world_position.z, &v[k]->normal.x,         &v[k]->normal.y,
-                                                 &v[k]->normal.z};
+    const B* c[TriangleVaryings::kComponents] = {
+        &v[k]->color.x,          &v[k]->color.y,          &v[k]->color.z,          &v[k]->color.w,
+        &v[k]->world_position.x, &v[k]->world_position.y, &v[k]->world_position.z, &v[k]->normal.x,
+        &v[k]->normal.y,         &v[k]->normal.z};
     for (std::size_t j = 0; j < out.components; ++j) {
       out.value[k][j] = c[j]->value();
       out.error[k][j] = c[j]->error();
@@ -96,8 +102,8 @@ void Propagation::gather(const RasterTriangle& tri, TriangleVaryings& out) const
     }
 }
 
-Propagation::Factors Propagation::factors(const RasterTriangle& tri, const FragmentWeights& w, double cx,
-                                          double cy) const {
+Propagation::Factors Propagation::factors(const RasterTriangle& tri, const FragmentWeights& w,
+                                          double cx, double cy) const {
   // Interpolation factors of this pixel: q_i A_i / D and their sum (see tolerance.h).
   double d = 0.0;
   Factors out;
@@ -111,8 +117,9 @@ Propagation::Factors Propagation::factors(const RasterTriangle& tri, const Fragm
   return out;
 }
 
-inline void Propagation::read_two(const TriangleVaryings& t, std::size_t first, const FragmentWeights& w, const Factors& f,
-                           Lanes& value, Lanes& error) const {
+inline void Propagation::read_two(const TriangleVaryings& t, std::size_t first,
+                                  const FragmentWeights& w, const Factors& f, Lanes& value,
+                                  Lanes& error) const {
   // The interpolation (see tolerance.h): the weighted vertex values, their propagated errors and
   // the arithmetic of Mesa's plane evaluation.
   Lanes propagated{}, sum_abs{};
@@ -126,7 +133,8 @@ inline void Propagation::read_two(const TriangleVaryings& t, std::size_t first, 
   Lanes arithmetic{};
   if (interpolation_u_ > 0.0) {
     Lanes terms{};
-    for (std::size_t i = 0; i < 3; ++i) terms += f.f[i] * abs(load_lanes(t.drawn[i].data() + first));
+    for (std::size_t i = 0; i < 3; ++i)
+      terms += f.f[i] * abs(load_lanes(t.drawn[i].data() + first));
     arithmetic = interpolation_u_ * (roundings_ * (terms + abs(value) * f.sum) + 5.0 * abs(value));
     if (t.tri->clipped) arithmetic += 4.0 * interpolation_u_ * sum_abs;
   }
@@ -134,13 +142,16 @@ inline void Propagation::read_two(const TriangleVaryings& t, std::size_t first, 
   const Lanes interpolated = propagated + arithmetic;
   const Lanes magnitude = abs(value) + interpolated;
   error = interpolated + read_u_ * magnitude + (read_u_ > 0.0 ? fragment_.absolute_floor : 0.0);
-  error = magnitude > fragment_.max_finite ? broadcast(std::numeric_limits<double>::infinity()) : error;
+  error =
+      magnitude > fragment_.max_finite ? broadcast(std::numeric_limits<double>::infinity()) : error;
 }
 
-glm::dvec4 Propagation::bound_at(const TriangleVaryings& t, const FragmentWeights& w, double cx, double cy) const {
+glm::dvec4 Propagation::bound_at(const TriangleVaryings& t, const FragmentWeights& w, double cx,
+                                 double cy) const {
   const Factors f = factors(*t.tri, w, cx, cy);
   Lanes value[TriangleVaryings::kComponents / 2], error[TriangleVaryings::kComponents / 2];
-  for (std::size_t pair = 0; 2 * pair < t.components; ++pair) read_two(t, 2 * pair, w, f, value[pair], error[pair]);
+  for (std::size_t pair = 0; 2 * pair < t.components; ++pair)
+    read_two(t, 2 * pair, w, f, value[pair], error[pair]);
   if (!fragment_program_.per_fragment) {  // the fragment stage passes v_Color through to the store
     Lanes stored[2];
     for (std::size_t pair = 0; pair < 2; ++pair)
@@ -164,7 +175,8 @@ std::vector<VertexTolerance> captured_bounds(const std::vector<Varyings<B>>& var
   for (const auto& v : varyings) {
     VertexTolerance t;
     t.color = {captured(v.color.x), captured(v.color.y), captured(v.color.z), captured(v.color.w)};
-    t.world_position = {captured(v.world_position.x), captured(v.world_position.y), captured(v.world_position.z)};
+    t.world_position = {captured(v.world_position.x), captured(v.world_position.y),
+                        captured(v.world_position.z)};
     t.normal = {captured(v.normal.x), captured(v.normal.y), captured(v.normal.z)};
     out.push_back(t);
   }

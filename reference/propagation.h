@@ -13,7 +13,8 @@
 
 namespace shadecheck::reference::detail {
 
-inline constexpr double kU32 = 0x1p-24;  // fp32 unit roundoff: uploads, interpolation, the RGBA32F store
+inline constexpr double kU32 =
+    0x1p-24;  // fp32 unit roundoff: uploads, interpolation, the RGBA32F store
 
 // One error source at a time (breakdown) or all of them (the bound).
 struct SourceMask {
@@ -43,7 +44,8 @@ class Propagation {
   // The bound at pixel (x, y) of `image` (zero where nothing is drawn).
   glm::dvec4 pixel(int x, int y) const;
   // The bound of a fragment of `tri` at window position (cx, cy), shaded with weights `w`.
-  glm::dvec4 bound_at(const RasterTriangle& tri, const FragmentWeights& w, double cx, double cy) const;
+  glm::dvec4 bound_at(const RasterTriangle& tri, const FragmentWeights& w, double cx,
+                      double cy) const;
 
   // What bound_at() reads of one triangle's vertices, gathered once for all its fragments: per
   // interpolated component (v_Color's four, then v_Position's and v_Normal's three), the source
@@ -58,7 +60,8 @@ class Propagation {
   };
   void gather(const RasterTriangle& tri, TriangleVaryings& out) const;
   // bound_at() with the triangle's vertices gathered: the same arithmetic, the same result.
-  glm::dvec4 bound_at(const TriangleVaryings& t, const FragmentWeights& w, double cx, double cy) const;
+  glm::dvec4 bound_at(const TriangleVaryings& t, const FragmentWeights& w, double cx,
+                      double cy) const;
 
   // What bound_at() applies where the fragment stage reads an interpolated varying and where the
   // framebuffer stores the result, for the batched copies of its arithmetic
@@ -67,8 +70,12 @@ class Propagation {
     double interpolation_u, roundings, read_u, read_floor, max_finite, framebuffer_u;
   };
   ReadAndStore read_and_store() const {
-    return {interpolation_u_, roundings_, read_u_, read_u_ > 0.0 ? fragment_.absolute_floor : 0.0,
-            fragment_.max_finite, framebuffer_u_};
+    return {interpolation_u_,
+            roundings_,
+            read_u_,
+            read_u_ > 0.0 ? fragment_.absolute_floor : 0.0,
+            fragment_.max_finite,
+            framebuffer_u_};
   }
 
   // The fragment stage's uniforms as bounds, and the arithmetic its values obey.
@@ -85,8 +92,9 @@ class Propagation {
   Factors factors(const RasterTriangle& tri, const FragmentWeights& w, double cx, double cy) const;
   // Components `first` and `first + 1` as the fragment stage reads them: the interpolated value
   // and its bound, one component per lane (the scalar derivation's operations, so its bits).
-  [[gnu::always_inline]] inline void read_two(const TriangleVaryings& t, std::size_t first, const FragmentWeights& w,
-                                              const Factors& f, Lanes& value, Lanes& error) const;
+  [[gnu::always_inline]] inline void read_two(const TriangleVaryings& t, std::size_t first,
+                                              const FragmentWeights& w, const Factors& f,
+                                              Lanes& value, Lanes& error) const;
 
   static double flushable(double x, double smallest) {
     const double a = std::fabs(x);

@@ -60,19 +60,25 @@ double depth_error(const std::array<WindowVertex, 3>& v) {
   const double kappa = (std::fabs(dx1 * dy2) + std::fabs(dx2 * dy1)) / area;
   const double slope_x = (std::fabs(dz1 * dy2) + std::fabs(dz2 * dy1)) / area;
   const double slope_y = (std::fabs(dz1 * dx2) + std::fabs(dz2 * dx1)) / area;
-  const double extent = std::max({std::fabs(dx1), std::fabs(dx2), std::fabs(dy1), std::fabs(dy2)}) + 1.0;
+  const double extent =
+      std::max({std::fabs(dx1), std::fabs(dx2), std::fabs(dy1), std::fabs(dy2)}) + 1.0;
   const double z = std::max({std::fabs(v[0].z), std::fabs(v[1].z), std::fabs(v[2].z)});
   return 8.0 * u * kappa * (z + (slope_x + slope_y) * extent);
 }
 
 // Corner k of a source triangle, over its three vertices.
-std::array<double, 3> corner_weights(std::size_t k) { return {k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0}; }
+std::array<double, 3> corner_weights(std::size_t k) {
+  return {k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0};
+}
 
 double quantise_depth(double z, DepthFormat format) {
   switch (format) {
-    case DepthFormat::Float32: return static_cast<double>(static_cast<float>(z));
-    case DepthFormat::Unorm24: return std::nearbyint(std::clamp(z, 0.0, 1.0) * 16777215.0) / 16777215.0;
-    case DepthFormat::Unorm16: return std::nearbyint(std::clamp(z, 0.0, 1.0) * 65535.0) / 65535.0;
+    case DepthFormat::Float32:
+      return static_cast<double>(static_cast<float>(z));
+    case DepthFormat::Unorm24:
+      return std::nearbyint(std::clamp(z, 0.0, 1.0) * 16777215.0) / 16777215.0;
+    case DepthFormat::Unorm16:
+      return std::nearbyint(std::clamp(z, 0.0, 1.0) * 65535.0) / 65535.0;
   }
   return z;
 }
@@ -99,7 +105,8 @@ struct DepthPlane {
 double fragment_depth(const DepthPlane& p, int x, DepthFormat format) {
   const double px = x + 0.5, py = p.y + 0.5;
   double z = 0.0;
-  for (std::size_t i = 0; i < 3; ++i) z += (p.lambda[i].x + p.lambda[i].y * px + p.lambda[i].z * py) * p.vz[i];
+  for (std::size_t i = 0; i < 3; ++i)
+    z += (p.lambda[i].x + p.lambda[i].y * px + p.lambda[i].z * py) * p.vz[i];
   return quantise_depth(z, format);
 }
 
@@ -114,9 +121,12 @@ void test_fragment(PixelHit& h, double z, const DepthTest& t) {
     }
     return;
   }
-  const auto error_of = [&](std::int32_t i) { return t.triangles[static_cast<std::size_t>(i)].depth_error; };
+  const auto error_of = [&](std::int32_t i) {
+    return t.triangles[static_cast<std::size_t>(i)].depth_error;
+  };
   if (std::fabs(z - h.depth) <= t.tie_epsilon) h.flags |= kDepthNearTie;
-  const bool unordered = h.triangle != t.self && std::fabs(z - h.depth) <= t.depth_error + error_of(h.triangle);
+  const bool unordered =
+      h.triangle != t.self && std::fabs(z - h.depth) <= t.depth_error + error_of(h.triangle);
   if (z < h.depth) {  // GL_LESS: at equal depth the first drawn stays
     if (unordered) {
       h.rival = h.triangle;
@@ -195,7 +205,8 @@ void Rasterizer::reset(const RasterizerOptions& options) {
 void Rasterizer::clear_row(std::size_t y) {
   auto& [first, last] = written_[y];
   const std::size_t row = y * static_cast<std::size_t>(options_.width);
-  if (first < last) hits_.clear(row + static_cast<std::size_t>(first), row + static_cast<std::size_t>(last));
+  if (first < last)
+    hits_.clear(row + static_cast<std::size_t>(first), row + static_cast<std::size_t>(last));
   written_[y] = {options_.width, 0};
 }
 
@@ -203,7 +214,8 @@ void Rasterizer::clear() {
   triangles_.clear();
   coverage_.clear();
   messages_.clear();
-  const std::size_t pixels = static_cast<std::size_t>(options_.width) * static_cast<std::size_t>(options_.height);
+  const std::size_t pixels =
+      static_cast<std::size_t>(options_.width) * static_cast<std::size_t>(options_.height);
   const auto rows = static_cast<std::size_t>(options_.height);
   if (hits_.size() != pixels || written_.size() != rows) {
     hits_.assign(pixels);
@@ -214,7 +226,8 @@ void Rasterizer::clear() {
   row_drawn_.assign(rows, 0);
 }
 
-void Rasterizer::add_triangles(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
+void Rasterizer::add_triangles(std::span<const glm::vec4> clip_positions,
+                               std::span<const std::uint32_t> indices,
                                std::span<const glm::vec4> clip_errors) {
   const float w = static_cast<float>(options_.width), h = static_cast<float>(options_.height);
   const float sx = 0.5f * w, tx = 0.5f * w, sy = 0.5f * h, ty = 0.5f * h;
@@ -242,15 +255,18 @@ void Rasterizer::add_triangles(std::span<const glm::vec4> clip_positions, std::s
   outside_.resize(clip_positions.size());
   for (std::size_t i = 0; i < clip_positions.size(); ++i) {
     const glm::vec4& c = clip_positions[i];
-    const bool finite = std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
+    const bool finite =
+        std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
     outside_[i] = finite ? outside_planes(c) : kNotFinite;
-    if (finite) window_[i] = to_window(ClipVertex{c, {}}, errors ? clip_errors[i] : glm::vec4(0.0F));
+    if (finite)
+      window_[i] = to_window(ClipVertex{c, {}}, errors ? clip_errors[i] : glm::vec4(0.0F));
   }
 
   for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
     const auto source = static_cast<std::uint32_t>(t / 3);
     const std::size_t i0 = indices[t], i1 = indices[t + 1], i2 = indices[t + 2];
-    if (std::max({i0, i1, i2}) < clip_positions.size() && (outside_[i0] | outside_[i1] | outside_[i2]) == 0) {
+    if (std::max({i0, i1, i2}) < clip_positions.size() &&
+        (outside_[i0] | outside_[i1] | outside_[i2]) == 0) {
       RasterTriangle tri;
       tri.source = source;
       tri.v = {window_[i0], window_[i1], window_[i2]};
@@ -272,7 +288,8 @@ void Rasterizer::add_triangles(std::span<const glm::vec4> clip_positions, std::s
       for (int c = 0; c < 4; ++c) finite = finite && std::isfinite(corners[k].clip[c]);
     }
     if (!finite) {
-      messages_.push_back(fmt::format("triangle {}: non-finite clip-space position, not drawn", source));
+      messages_.push_back(
+          fmt::format("triangle {}: non-finite clip-space position, not drawn", source));
       continue;
     }
     const ClippedPolygon poly = clip_to_view_volume(corners);
@@ -295,18 +312,21 @@ void Rasterizer::add_triangles(std::span<const glm::vec4> clip_positions, std::s
     }
   }
   largest_depth_error_ = 0.0;
-  for (const RasterTriangle& tri : triangles_) largest_depth_error_ = std::max(largest_depth_error_, tri.depth_error);
+  for (const RasterTriangle& tri : triangles_)
+    largest_depth_error_ = std::max(largest_depth_error_, tri.depth_error);
 }
 
 void Rasterizer::add_triangle(RasterTriangle& tri) {
   tri.lambda = lambda_planes(tri.v);
   tri.depth_error = depth_error(tri.v);
   triangles_.push_back(tri);
-  coverage_.push_back(options_.coverage == CoverageRule::EdgeFunction ? edge_function_setup(tri) : scanline_setup(tri));
+  coverage_.push_back(options_.coverage == CoverageRule::EdgeFunction ? edge_function_setup(tri)
+                                                                      : scanline_setup(tri));
 }
 
-void Rasterizer::draw(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
-                      unsigned threads, std::span<const glm::vec4> clip_errors) {
+void Rasterizer::draw(std::span<const glm::vec4> clip_positions,
+                      std::span<const std::uint32_t> indices, unsigned threads,
+                      std::span<const glm::vec4> clip_errors) {
   add_triangles(clip_positions, indices, clip_errors);
   // The rows shared among the threads: blocks of kRowsPerShare, round robin.
   constexpr int kRowsPerShare = 16;
@@ -353,9 +373,12 @@ void Rasterizer::cover_rows(int y_begin, int y_end) {
 
 bool Rasterizer::culled(bool counter_clockwise) const {
   switch (options_.cull_face) {
-    case scene::CullFace::None: return false;
-    case scene::CullFace::Back: return !counter_clockwise;  // GL_CCW is the front face
-    case scene::CullFace::Front: return counter_clockwise;
+    case scene::CullFace::None:
+      return false;
+    case scene::CullFace::Back:
+      return !counter_clockwise;  // GL_CCW is the front face
+    case scene::CullFace::Front:
+      return counter_clockwise;
   }
   return false;
 }
@@ -400,18 +423,22 @@ Rasterizer::TriangleCoverage Rasterizer::edge_function_setup(std::array<std::int
   return out;
 }
 
-void Rasterizer::edge_function_run(const TriangleCoverage& t, int py, int& first_x, int& end_x) const {
+void Rasterizer::edge_function_run(const TriangleCoverage& t, int py, int& first_x,
+                                   int& end_x) const {
   const int bits = options_.subpixel_bits;
   const int px0 = t.x_first;
   // Along the row, edge i is e_i - step_i n at px0 + n: a linear function of n, so the pixels
   // where all three are positive are one run, found by division instead of a test per pixel.
   std::int64_t first = px0, last = t.x_last;
   for (int i = 0; i < 3 && first <= last; ++i) {
-    const std::int64_t e = t.c[i] - t.dcdx[i] * (std::int64_t{px0} << bits) + t.dcdy[i] * (std::int64_t{py} << bits);
+    const std::int64_t e =
+        t.c[i] - t.dcdx[i] * (std::int64_t{px0} << bits) + t.dcdy[i] * (std::int64_t{py} << bits);
     const std::int64_t step = t.dcdx[i] << bits;
     if (step > 0) {  // falling: positive while n <= (e - 1) / step
-      if (e <= 0) first = last + 1;
-      else last = std::min(last, px0 + (e - 1) / step);
+      if (e <= 0)
+        first = last + 1;
+      else
+        last = std::min(last, px0 + (e - 1) / step);
     } else if (step < 0) {  // rising: positive from n = -e / -step + 1 on
       if (e <= 0) first = std::max(first, px0 + (-e) / (-step) + 1);
     } else if (e <= 0) {
@@ -435,18 +462,41 @@ Rasterizer::TriangleCoverage Rasterizer::scanline_setup(const RasterTriangle& tr
   const WindowVertex *v0 = &tri.v[0], *v1 = &tri.v[1], *v2 = &tri.v[2];
   const WindowVertex *vmin, *vmid, *vmax;
   if (v0->y <= v1->y) {
-    if (v1->y <= v2->y) { vmin = v0; vmid = v1; vmax = v2; }
-    else if (v2->y <= v0->y) { vmin = v2; vmid = v0; vmax = v1; }
-    else { vmin = v0; vmid = v2; vmax = v1; }
+    if (v1->y <= v2->y) {
+      vmin = v0;
+      vmid = v1;
+      vmax = v2;
+    } else if (v2->y <= v0->y) {
+      vmin = v2;
+      vmid = v0;
+      vmax = v1;
+    } else {
+      vmin = v0;
+      vmid = v2;
+      vmax = v1;
+    }
   } else {
-    if (v0->y <= v2->y) { vmin = v1; vmid = v0; vmax = v2; }
-    else if (v2->y <= v1->y) { vmin = v2; vmid = v1; vmax = v0; }
-    else { vmin = v1; vmid = v2; vmax = v0; }
+    if (v0->y <= v2->y) {
+      vmin = v1;
+      vmid = v0;
+      vmax = v2;
+    } else if (v2->y <= v1->y) {
+      vmin = v2;
+      vmid = v1;
+      vmax = v0;
+    } else {
+      vmin = v1;
+      vmid = v2;
+      vmax = v0;
+    }
   }
   Edge ebot, emaj, etop;
-  ebot.dx = vmid->x - vmin->x; ebot.dy = vmid->y - vmin->y;
-  emaj.dx = vmax->x - vmin->x; emaj.dy = vmax->y - vmin->y;
-  etop.dx = vmax->x - vmid->x; etop.dy = vmax->y - vmid->y;
+  ebot.dx = vmid->x - vmin->x;
+  ebot.dy = vmid->y - vmin->y;
+  emaj.dx = vmax->x - vmin->x;
+  emaj.dy = vmax->y - vmin->y;
+  etop.dx = vmax->x - vmid->x;
+  etop.dy = vmax->y - vmid->y;
   const float area = emaj.dx * ebot.dy - ebot.dx * emaj.dy;
   const float oneoverarea = 1.0f / area;
   if (!std::isfinite(oneoverarea)) return out;
@@ -470,7 +520,8 @@ Rasterizer::TriangleCoverage Rasterizer::scanline_setup(const RasterTriangle& tr
   setup(etop, vmid_x, vmid_y, vmax_y);
   setup(ebot, vmin_x, vmin_y, vmid_y);
 
-  // The lower part, then the upper; each moves its edges on by its lines, in float as softpipe does.
+  // The lower part, then the upper; each moves its edges on by its lines, in float as softpipe
+  // does.
   auto part = [&](Edge& left_edge, Edge& right_edge, int lines, TriangleCoverage::Part& p) {
     p.sy = static_cast<int>(left_edge.sy);
     p.lines = lines;
@@ -500,7 +551,8 @@ Rasterizer::TriangleCoverage Rasterizer::scanline_setup(const RasterTriangle& tr
   return out;
 }
 
-bool Rasterizer::scanline_run(const TriangleCoverage::Part& p, int y, int& first_x, int& end_x) const {
+bool Rasterizer::scanline_run(const TriangleCoverage::Part& p, int y, int& first_x,
+                              int& end_x) const {
   const int row = y - p.sy;
   if (row < 0 || row >= p.lines) return false;
   const int left = static_cast<int>(p.left_sx + static_cast<float>(row) * p.left_dxdy);
@@ -511,7 +563,8 @@ bool Rasterizer::scanline_run(const TriangleCoverage::Part& p, int y, int& first
 }
 
 void Rasterizer::span(std::uint32_t index, int y, int x_begin, int x_end) {
-  auto& [first, last] = written_[static_cast<std::size_t>(y)];  // this thread's row: no other writes it
+  auto& [first, last] =
+      written_[static_cast<std::size_t>(y)];  // this thread's row: no other writes it
   first = std::min(first, x_begin);
   last = std::max(last, x_end);
   const RasterTriangle& tri = triangles_[index];
@@ -526,13 +579,17 @@ void Rasterizer::span(std::uint32_t index, int y, int x_begin, int x_end) {
   plane.lambda = tri.lambda;
   for (std::size_t i = 0; i < 3; ++i) plane.vz[i] = static_cast<double>(tri.v[i].z);
   plane.y = y;
-  const HitPlanes::At row = hits_.at(static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width));
+  const HitPlanes::At row =
+      hits_.at(static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width));
   if (options_.batched_depth) {
-    if (fastpath::has_x86_64_v4()) x86_64_v4::depth_span(t, plane, row, x_begin, x_end, options_.width);
-    else baseline::depth_span(t, plane, row, x_begin, x_end, options_.width);
+    if (fastpath::has_x86_64_v4())
+      x86_64_v4::depth_span(t, plane, row, x_begin, x_end, options_.width);
+    else
+      baseline::depth_span(t, plane, row, x_begin, x_end, options_.width);
     return;
   }
-  for (int x = x_begin; x < x_end; ++x) test_fragment(row, static_cast<std::size_t>(x), fragment_depth(plane, x, t.format), t);
+  for (int x = x_begin; x < x_end; ++x)
+    test_fragment(row, static_cast<std::size_t>(x), fragment_depth(plane, x, t.format), t);
 }
 
 std::vector<PixelHit> Rasterizer::all_hits() const {

@@ -57,11 +57,11 @@ enum class DepthFormat { Float32, Unorm24, Unorm16 };
 struct RasterizerOptions {
   int width = 400;
   int height = 400;
-  int subpixel_bits = 8;                           // EdgeFunction only: llvmpipe uses 8
+  int subpixel_bits = 8;  // EdgeFunction only: llvmpipe uses 8
   CoverageRule coverage = CoverageRule::EdgeFunction;
   DepthFormat depth_format = DepthFormat::Float32;
-  bool fused_viewport = false;                     // x_ndc * scale + translate as one FMA
-  double depth_tie_epsilon = 0x1p-18;              // depth differences below this are "near ties"
+  bool fused_viewport = false;         // x_ndc * scale + translate as one FMA
+  double depth_tie_epsilon = 0x1p-18;  // depth differences below this are "near ties"
   scene::CullFace cull_face = scene::CullFace::None;  // glCullFace, with glFrontFace(GL_CCW)
   // The depth test eight fragments at a time where its outcome is plain (the same hits; tests
   // compare the two).
@@ -75,8 +75,8 @@ RasterizerOptions softpipe_rasterizer(int width, int height);
 
 // A vertex after clipping, in window coordinates, with its weights over the source triangle.
 struct WindowVertex {
-  float x = 0, y = 0, z = 0;  // window coordinates
-  float inv_w = 1;            // 1 / w_clip
+  float x = 0, y = 0, z = 0;        // window coordinates
+  float inv_w = 1;                  // 1 / w_clip
   std::array<double, 3> weights{};  // over the source triangle's three vertices
   // How far the backend's window x and y may be from these (coverage_band.h): its gl_Position
   // is within the vertex stage's bound of the reference's, and its divide and viewport
@@ -107,11 +107,11 @@ enum PixelFlags : std::uint8_t {
 };
 
 struct PixelHit {
-  std::int32_t triangle = -1;   // index into Rasterizer::triangles(); -1: nothing drawn
+  std::int32_t triangle = -1;  // index into Rasterizer::triangles(); -1: nothing drawn
   // The nearest fragment of another triangle whose depth is within both triangles' depth_error
   // of the winner's: which of the two passes GL_LESS is the backend's arithmetic's to decide.
   std::int32_t rival = -1;
-  double depth = 1.0;           // quantised window z (the depth buffer's content)
+  double depth = 1.0;  // quantised window z (the depth buffer's content)
   double rival_depth = 1.0;
   std::uint16_t fragments = 0;  // fragments generated here (before the depth test)
   std::uint8_t flags = 0;
@@ -129,7 +129,9 @@ class HitPlanes {
     double* rival_depth;
     std::uint16_t* fragments;
     std::uint8_t* flags;
-    PixelHit get(std::size_t i) const { return hit(triangle, rival, depth, rival_depth, fragments, flags, i); }
+    PixelHit get(std::size_t i) const {
+      return hit(triangle, rival, depth, rival_depth, fragments, flags, i);
+    }
     void set(std::size_t i, const PixelHit& h) const;
   };
 
@@ -137,11 +139,12 @@ class HitPlanes {
   void assign(std::size_t pixels);  // every hit the clear's
   void clear(std::size_t first, std::size_t end);
   At at(std::size_t first) {
-    return {triangle_.data() + first, rival_.data() + first, depth_.data() + first,
+    return {triangle_.data() + first,    rival_.data() + first,     depth_.data() + first,
             rival_depth_.data() + first, fragments_.data() + first, flags_.data() + first};
   }
   PixelHit get(std::size_t i) const {
-    return hit(triangle_.data(), rival_.data(), depth_.data(), rival_depth_.data(), fragments_.data(), flags_.data(), i);
+    return hit(triangle_.data(), rival_.data(), depth_.data(), rival_depth_.data(),
+               fragments_.data(), flags_.data(), i);
   }
   const std::int32_t* triangles() const { return triangle_.data(); }
 
@@ -149,10 +152,11 @@ class HitPlanes {
   // A rival's depth is read only where there is a rival (test_fragment()), so the clear leaves
   // that plane as it was, and a pixel without a rival reads the clear's 1.0.
   static PixelHit hit(const std::int32_t* triangle, const std::int32_t* rival, const double* depth,
-                      const double* rival_depth, const std::uint16_t* fragments, const std::uint8_t* flags,
-                      std::size_t i) {
-    return {triangle[i], rival[i], depth[i], rival[i] >= 0 ? rival_depth[i] : PixelHit{}.rival_depth, fragments[i],
-            flags[i]};
+                      const double* rival_depth, const std::uint16_t* fragments,
+                      const std::uint8_t* flags, std::size_t i) {
+    return {triangle[i],  rival[i],
+            depth[i],     rival[i] >= 0 ? rival_depth[i] : PixelHit{}.rival_depth,
+            fragments[i], flags[i]};
   }
 
   std::vector<std::int32_t> triangle_, rival_;
@@ -186,12 +190,16 @@ class Rasterizer {
   // drawn there. Threads may cover disjoint rows at once; a row is read after it is covered.
   // `clip_errors`, one per position where given, bound how far the backend's gl_Position may be
   // from each (WindowVertex::error_x, error_y; none: the backend's are the same).
-  void add_triangles(std::span<const glm::vec4> clip_positions, std::span<const std::uint32_t> indices,
+  void add_triangles(std::span<const glm::vec4> clip_positions,
+                     std::span<const std::uint32_t> indices,
                      std::span<const glm::vec4> clip_errors = {});
   void cover_rows(int y_begin, int y_end);
 
   const std::vector<RasterTriangle>& triangles() const { return triangles_; }
-  PixelHit hit(int x, int y) const { return hits_.get(static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width) + static_cast<std::size_t>(x)); }
+  PixelHit hit(int x, int y) const {
+    return hits_.get(static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width) +
+                     static_cast<std::size_t>(x));
+  }
   PixelHit hit(std::size_t pixel) const { return hits_.get(pixel); }
   std::size_t pixels() const { return hits_.size(); }
   // Per pixel (y * width + x), the index in triangles() of the fragment that won; -1: none.
@@ -234,7 +242,8 @@ class Rasterizer {
   };
   TriangleCoverage edge_function_setup(const RasterTriangle& triangle) const;
   // The same from vertices already snapped to the subpixel grid.
-  TriangleCoverage edge_function_setup(std::array<std::int64_t, 3> x, std::array<std::int64_t, 3> y) const;
+  TriangleCoverage edge_function_setup(std::array<std::int64_t, 3> x,
+                                       std::array<std::int64_t, 3> y) const;
   TriangleCoverage scanline_setup(const RasterTriangle& triangle) const;
   // Row y's run of pixels [first, end) of a triangle (of a part of it: false if y is not its).
   void edge_function_run(const TriangleCoverage& t, int y, int& first, int& end) const;

@@ -41,14 +41,17 @@ TF interpolate(const std::array<double, 3>& b, const TV& v0, const TV& v1, const
 }
 
 template <class TF, class TV>
-Vec3<TF> interpolate(const std::array<double, 3>& b, const Vec3<TV>& a, const Vec3<TV>& c, const Vec3<TV>& d) {
-  return {interpolate<TF>(b, a.x, c.x, d.x), interpolate<TF>(b, a.y, c.y, d.y), interpolate<TF>(b, a.z, c.z, d.z)};
+Vec3<TF> interpolate(const std::array<double, 3>& b, const Vec3<TV>& a, const Vec3<TV>& c,
+                     const Vec3<TV>& d) {
+  return {interpolate<TF>(b, a.x, c.x, d.x), interpolate<TF>(b, a.y, c.y, d.y),
+          interpolate<TF>(b, a.z, c.z, d.z)};
 }
 
 template <class TF, class TV>
-Vec4<TF> interpolate(const std::array<double, 3>& b, const Vec4<TV>& a, const Vec4<TV>& c, const Vec4<TV>& d) {
-  return {interpolate<TF>(b, a.x, c.x, d.x), interpolate<TF>(b, a.y, c.y, d.y), interpolate<TF>(b, a.z, c.z, d.z),
-          interpolate<TF>(b, a.w, c.w, d.w)};
+Vec4<TF> interpolate(const std::array<double, 3>& b, const Vec4<TV>& a, const Vec4<TV>& c,
+                     const Vec4<TV>& d) {
+  return {interpolate<TF>(b, a.x, c.x, d.x), interpolate<TF>(b, a.y, c.y, d.y),
+          interpolate<TF>(b, a.z, c.z, d.z), interpolate<TF>(b, a.w, c.w, d.w)};
 }
 
 }  // namespace shadecheck::reference::detail

@@ -19,11 +19,12 @@ struct Program {
   Mat4<T> normal_matrix;
   LightUniforms<T> light;
   bool normalize_interpolated_normal = true;  // Listing 8.5 line 34
-  bool robust_normalize = false;               // the extremes study's robust variants
+  bool robust_normalize = false;              // the extremes study's robust variants
 };
 
 template <class T, class Upload>
-LightUniforms<T> light_uniforms(const scene::Scene& scene, const HostMatrices& host, Upload&& upload) {
+LightUniforms<T> light_uniforms(const scene::Scene& scene, const HostMatrices& host,
+                                Upload&& upload) {
   auto v3 = [&](const glm::dvec3& v) { return Vec3<T>{upload(v.x), upload(v.y), upload(v.z)}; };
   LightUniforms<T> u;
   u.kind = scene.light.kind;
@@ -41,14 +42,16 @@ template <class T, class Upload>
 Program<T> program(const scene::Scene& scene, const HostMatrices& host, Upload&& upload) {
   auto m4 = [&](const glm::dmat4& m) {
     Mat4<T> r;
-    for (int c = 0; c < 4; ++c) r.columns[c] = {upload(m[c].x), upload(m[c].y), upload(m[c].z), upload(m[c].w)};
+    for (int c = 0; c < 4; ++c)
+      r.columns[c] = {upload(m[c].x), upload(m[c].y), upload(m[c].z), upload(m[c].w)};
     return r;
   };
   Program<T> p;
   p.per_fragment = scene.model.evaluation == scene::Evaluation::PerFragment;
   p.model = m4(host.model);
   p.has_normal_matrix = scene.model.uses_normal_matrix;
-  if (p.has_normal_matrix) p.normal_matrix = m4(normal_matrix_in_form(host.model, scene.model.normal_matrix_form));
+  if (p.has_normal_matrix)
+    p.normal_matrix = m4(normal_matrix_in_form(host.model, scene.model.normal_matrix_form));
   p.light = light_uniforms<T>(scene, host, upload);
   p.normalize_interpolated_normal = scene.model.normalize_interpolated_normal;
   p.robust_normalize = scene.model.robust_normalize;
@@ -67,9 +70,11 @@ template <class T>
 Varyings<T> vertex_stage(const Program<T>& p, const Vec4<T>& a_position, const Vec4<T>& a_normal,
                          const Vec4<T>& a_color) {
   Varyings<T> out;
-  out.normal = vertex_normal(a_normal, p.has_normal_matrix ? &p.normal_matrix : nullptr, p.robust_normalize);
+  out.normal =
+      vertex_normal(a_normal, p.has_normal_matrix ? &p.normal_matrix : nullptr, p.robust_normalize);
   out.world_position = world_position(p.model, a_position);
-  out.color = p.per_fragment ? a_color : surface_color(p.light, out.normal, out.world_position, a_color);
+  out.color =
+      p.per_fragment ? a_color : surface_color(p.light, out.normal, out.world_position, a_color);
   return out;
 }
 
@@ -77,13 +82,15 @@ Varyings<T> vertex_stage(const Program<T>& p, const Vec4<T>& a_position, const V
 template <class T>
 Vec4<T> fragment_stage(const Program<T>& p, const Varyings<T>& in) {
   if (!p.per_fragment) return in.color;
-  const Vec3<T> normal = p.normalize_interpolated_normal ? normalize_as(in.normal, p.robust_normalize) : in.normal;
+  const Vec3<T> normal =
+      p.normalize_interpolated_normal ? normalize_as(in.normal, p.robust_normalize) : in.normal;
   return surface_color(p.light, normal, in.world_position, in.color);
 }
 
 // The vertex's attributes as the host uploads them (floats), the base colour taken from the mesh
 // or, for programs that set it in the shader, from the scene.
-inline glm::dvec4 base_color_of(const scene::Scene& scene, const scene::Mesh& mesh, std::size_t vertex) {
+inline glm::dvec4 base_color_of(const scene::Scene& scene, const scene::Mesh& mesh,
+                                std::size_t vertex) {
   if (scene.base_color_source == scene::BaseColorSource::Attribute && vertex < mesh.colors.size())
     return glm::dvec4(mesh.colors[vertex]);
   return scene.base_color;

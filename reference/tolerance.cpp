@@ -16,7 +16,8 @@ using detail::kU32;
 ArithmeticBounds model_bounds(PrecisionModel model) {
   ArithmeticBounds a;
   switch (model) {
-    case PrecisionModel::Exact: break;
+    case PrecisionModel::Exact:
+      break;
     case PrecisionModel::Fp32:
       a.unit_roundoff = kU32;
       a.absolute_floor = 0x1p-126;  // FLT_MIN: flushed denormals
@@ -81,17 +82,23 @@ ArithmeticBounds stage_arithmetic(const StagePrecision& stage) {
 
 std::string_view to_string(ErrorSource source) {
   switch (source) {
-    case ErrorSource::Inputs: return "inputs (uniform upload, attribute conversion)";
-    case ErrorSource::VertexArithmetic: return "vertex arithmetic";
-    case ErrorSource::Interpolation: return "varying interpolation arithmetic (fp32)";
-    case ErrorSource::FragmentArithmetic: return "fragment arithmetic (incl. reading varyings)";
-    case ErrorSource::Framebuffer: return "RGBA32F store";
+    case ErrorSource::Inputs:
+      return "inputs (uniform upload, attribute conversion)";
+    case ErrorSource::VertexArithmetic:
+      return "vertex arithmetic";
+    case ErrorSource::Interpolation:
+      return "varying interpolation arithmetic (fp32)";
+    case ErrorSource::FragmentArithmetic:
+      return "fragment arithmetic (incl. reading varyings)";
+    case ErrorSource::Framebuffer:
+      return "RGBA32F store";
   }
   return "unknown";
 }
 
-ToleranceImage tolerance(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host,
-                         const ReferenceImage& image, const ToleranceOptions& options) {
+ToleranceImage tolerance(const scene::Scene& scene, const scene::Mesh& mesh,
+                         const HostMatrices& host, const ReferenceImage& image,
+                         const ToleranceOptions& options) {
   ToleranceImage out;
   tolerance(scene, mesh, host, image, options, out);
   return out;
@@ -122,7 +129,8 @@ void tolerance(const scene::Scene& scene, const scene::Mesh& mesh, const HostMat
         b = propagation.bound_at(gathered, Rasterizer::weights_at(tri, cx, cy), cx, cy);
       }
       const int row = image.rows == RowOrder::BottomUp ? y : image.height - 1 - y;
-      out.bound[static_cast<std::size_t>(row) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x)] = b;
+      out.bound[static_cast<std::size_t>(row) * static_cast<std::size_t>(image.width) +
+                static_cast<std::size_t>(x)] = b;
       out.max_bound = glm::max(out.max_bound, b);
       if (max_channel(b) > worst) {
         worst = max_channel(b);
@@ -136,11 +144,13 @@ std::vector<VertexTolerance> vertex_tolerance(const scene::Scene& scene, const s
                                               const HostMatrices& host, const ReferenceImage& image,
                                               const ToleranceOptions& options) {
   // Transform feedback stores each output as fp32: one more rounding on top of the stage's.
-  return detail::captured_bounds(Propagation(scene, mesh, host, image, options, SourceMask::all()).varyings());
+  return detail::captured_bounds(
+      Propagation(scene, mesh, host, image, options, SourceMask::all()).varyings());
 }
 
-PixelTolerance pixel_tolerance(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host,
-                               const ReferenceImage& image, const ToleranceOptions& options, int x, int y) {
+PixelTolerance pixel_tolerance(const scene::Scene& scene, const scene::Mesh& mesh,
+                               const HostMatrices& host, const ReferenceImage& image,
+                               const ToleranceOptions& options, int x, int y) {
   PixelTolerance out;
   out.bound = Propagation(scene, mesh, host, image, options, SourceMask::all()).pixel(x, y);
   double largest = -1.0;
@@ -156,8 +166,9 @@ PixelTolerance pixel_tolerance(const scene::Scene& scene, const scene::Mesh& mes
     }
     terms += fmt::format("{}{} {:.2e}", s == 0 ? "" : ", ", to_string(source), m);
   }
-  out.breakdown.summary = fmt::format("bound {:.2e}, dominated by {}; by source: {}", max_channel(out.bound),
-                                      to_string(out.breakdown.dominant), terms);
+  out.breakdown.summary =
+      fmt::format("bound {:.2e}, dominated by {}; by source: {}", max_channel(out.bound),
+                  to_string(out.breakdown.dominant), terms);
   return out;
 }
 

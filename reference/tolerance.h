@@ -94,20 +94,22 @@ struct ToleranceImage {
   int width = 0;
   int height = 0;
   RowOrder rows = RowOrder::BottomUp;
-  std::vector<glm::dvec4> bound;  // per pixel, zero where nothing is drawn (the clear is exact)
-  glm::dvec4 max_bound{0.0};      // over covered pixels, per channel
-  glm::ivec2 worst_pixel{-1, -1}; // GL window coordinates of the largest bound (any channel),
-                                  // for pixel_tolerance() to explain
+  std::vector<glm::dvec4> bound;   // per pixel, zero where nothing is drawn (the clear is exact)
+  glm::dvec4 max_bound{0.0};       // over covered pixels, per channel
+  glm::ivec2 worst_pixel{-1, -1};  // GL window coordinates of the largest bound (any channel),
+                                   // for pixel_tolerance() to explain
   const glm::dvec4& at(int x, int y) const {
     const int row = rows == RowOrder::BottomUp ? y : height - 1 - y;
-    return bound[static_cast<std::size_t>(row) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)];
+    return bound[static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
+                 static_cast<std::size_t>(x)];
   }
 };
 
 // Bounds for every pixel of `image`, an evaluation of the same scene, mesh and host matrices
 // (any precision model: coverage and weights do not depend on it).
-ToleranceImage tolerance(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host,
-                         const ReferenceImage& image, const ToleranceOptions& options);
+ToleranceImage tolerance(const scene::Scene& scene, const scene::Mesh& mesh,
+                         const HostMatrices& host, const ReferenceImage& image,
+                         const ToleranceOptions& options);
 // The same into `out`, reusing its buffer from an earlier frame.
 void tolerance(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host,
                const ReferenceImage& image, const ToleranceOptions& options, ToleranceImage& out);
@@ -124,7 +126,8 @@ std::vector<VertexTolerance> vertex_tolerance(const scene::Scene& scene, const s
                                               const ToleranceOptions& options);
 
 // One pixel (GL window coordinates), with the breakdown by error source.
-PixelTolerance pixel_tolerance(const scene::Scene& scene, const scene::Mesh& mesh, const HostMatrices& host,
-                               const ReferenceImage& image, const ToleranceOptions& options, int x, int y);
+PixelTolerance pixel_tolerance(const scene::Scene& scene, const scene::Mesh& mesh,
+                               const HostMatrices& host, const ReferenceImage& image,
+                               const ToleranceOptions& options, int x, int y);
 
 }  // namespace shadecheck::reference

@@ -30,7 +30,8 @@ struct TriangleWeights {
       c[i] = tri.lambda[i].z;
       q[i] = static_cast<double>(tri.v[i].inv_w);
       source[i] = tri.v[i].weights;
-      for (std::size_t k = 0; k < 3; ++k) unit_source = unit_source && source[i][k] == (i == k ? 1.0 : 0.0);
+      for (std::size_t k = 0; k < 3; ++k)
+        unit_source = unit_source && source[i][k] == (i == k ? 1.0 : 0.0);
     }
   }
 

@@ -10,12 +10,15 @@
 
 namespace shadecheck {
 
-bool write_file_atomically(const std::filesystem::path& path, std::string_view bytes, Diagnostics& diags) {
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+bool write_file_atomically(const std::filesystem::path& path, std::string_view bytes,
+                           Diagnostics& diags) {
+  const std::filesystem::path dir =
+      path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   std::string temp = (dir / ("." + path.filename().string() + ".XXXXXX")).string();
   const int fd = ::mkstemp(temp.data());
   if (fd < 0) {
-    diags.error(path.string(), 0, 0, "output", fmt::format("cannot create a file here: {}", std::strerror(errno)));
+    diags.error(path.string(), 0, 0, "output",
+                fmt::format("cannot create a file here: {}", std::strerror(errno)));
     return false;
   }
   std::size_t done = 0;
@@ -26,7 +29,8 @@ bool write_file_atomically(const std::filesystem::path& path, std::string_view b
       const int err = errno;
       ::close(fd);
       ::unlink(temp.c_str());
-      diags.error(path.string(), 0, 0, "output", fmt::format("write failed: {}", std::strerror(err)));
+      diags.error(path.string(), 0, 0, "output",
+                  fmt::format("write failed: {}", std::strerror(err)));
       return false;
     }
     done += static_cast<std::size_t>(n);

@@ -6,9 +6,12 @@ namespace shadecheck {
 
 std::string_view codequality_severity(Severity severity) {
   switch (severity) {
-    case Severity::Note: return "info";
-    case Severity::Warning: return "minor";
-    case Severity::Error: return "major";
+    case Severity::Note:
+      return "info";
+    case Severity::Warning:
+      return "minor";
+    case Severity::Error:
+      return "major";
   }
   return "major";
 }

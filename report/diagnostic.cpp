@@ -9,21 +9,28 @@ namespace shadecheck {
 
 std::string_view to_string(Severity severity) {
   switch (severity) {
-    case Severity::Note: return "note";
-    case Severity::Warning: return "warning";
-    case Severity::Error: return "error";
+    case Severity::Note:
+      return "note";
+    case Severity::Warning:
+      return "warning";
+    case Severity::Error:
+      return "error";
   }
   return "error";
 }
 
 Diagnostic renderable(const Diagnostic& d) {
-  return {d.severity, escape_invalid_utf8(d.file), d.line, d.column, escape_invalid_utf8(d.rule),
-          escape_invalid_utf8(d.message)};
+  return {d.severity, escape_invalid_utf8(d.file), d.line,
+          d.column,   escape_invalid_utf8(d.rule), escape_invalid_utf8(d.message)};
 }
 
 // Only the location and a fixed sentence: the text that could not be rendered is left out.
 Diagnostic unrenderable(const Diagnostic& d, const std::exception& e) {
-  return {Severity::Error, escape_invalid_utf8(d.file), d.line, d.column, "output",
+  return {Severity::Error,
+          escape_invalid_utf8(d.file),
+          d.line,
+          d.column,
+          "output",
           "a diagnostic could not be rendered in this format: " + escape_invalid_utf8(e.what())};
 }
 
@@ -46,8 +53,8 @@ void Diagnostics::append(const Diagnostics& other) {
 }
 
 int Diagnostics::count(Severity severity) const {
-  return static_cast<int>(std::count_if(items_.begin(), items_.end(),
-                                        [&](const Diagnostic& d) { return d.severity == severity; }));
+  return static_cast<int>(std::count_if(
+      items_.begin(), items_.end(), [&](const Diagnostic& d) { return d.severity == severity; }));
 }
 
 void Diagnostics::sort() {

@@ -16,11 +16,11 @@ std::string_view to_string(Severity severity);
 
 struct Diagnostic {
   Severity severity = Severity::Error;
-  std::string file;    // as the user named it; empty for diagnostics about no file
-  int line = 0;        // 1-based; 0 when not known
-  int column = 0;      // 1-based; 0 when not known
-  std::string rule;    // stable rule id, e.g. "webgl-reserved-prefix"
-  std::string message; // one line, no trailing period
+  std::string file;     // as the user named it; empty for diagnostics about no file
+  int line = 0;         // 1-based; 0 when not known
+  int column = 0;       // 1-based; 0 when not known
+  std::string rule;     // stable rule id, e.g. "webgl-reserved-prefix"
+  std::string message;  // one line, no trailing period
 };
 
 // `d` with its file, rule and message made valid UTF-8 (each bad byte as \xNN, see report/utf8.h).

@@ -68,13 +68,15 @@ std::optional<Diagnostics> decode_diagnostics(std::string_view& in) {
   for (std::uint64_t i = 0; i < count; ++i) {
     std::int32_t severity = 0, line = 0, column = 0;
     if (!take(in, severity) || !take(in, line) || !take(in, column)) return std::nullopt;
-    if (severity < static_cast<std::int32_t>(Severity::Note) || severity > static_cast<std::int32_t>(Severity::Error))
+    if (severity < static_cast<std::int32_t>(Severity::Note) ||
+        severity > static_cast<std::int32_t>(Severity::Error))
       return std::nullopt;
     auto file = decode_string(in);
     auto rule = file ? decode_string(in) : std::nullopt;
     auto message = rule ? decode_string(in) : std::nullopt;
     if (!message) return std::nullopt;
-    diags.add({static_cast<Severity>(severity), std::move(*file), line, column, std::move(*rule), std::move(*message)});
+    diags.add({static_cast<Severity>(severity), std::move(*file), line, column, std::move(*rule),
+               std::move(*message)});
   }
   return diags;
 }

@@ -5,20 +5,29 @@ namespace shadecheck {
 std::string_view file_kind(const std::filesystem::file_status& status) {
   using std::filesystem::file_type;
   switch (status.type()) {
-    case file_type::regular: return "a regular file";
-    case file_type::directory: return "a directory";
-    case file_type::symlink: return "a symbolic link";
-    case file_type::block: return "a block device";
-    case file_type::character: return "a character device";
-    case file_type::fifo: return "a FIFO";
-    case file_type::socket: return "a socket";
-    default: return "a file of an unknown kind";
+    case file_type::regular:
+      return "a regular file";
+    case file_type::directory:
+      return "a directory";
+    case file_type::symlink:
+      return "a symbolic link";
+    case file_type::block:
+      return "a block device";
+    case file_type::character:
+      return "a character device";
+    case file_type::fifo:
+      return "a FIFO";
+    case file_type::socket:
+      return "a socket";
+    default:
+      return "a file of an unknown kind";
   }
 }
 
 std::string not_regular_file_reason(const std::filesystem::file_status& status) {
   return "is " + std::string(file_kind(status)) +
-         ", not a regular file: shadecheck reads only regular files, so that it never blocks or reads without end";
+         ", not a regular file: shadecheck reads only regular files, so that it never blocks or "
+         "reads without end";
 }
 
 }  // namespace shadecheck

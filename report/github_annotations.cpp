@@ -13,10 +13,14 @@ namespace {
 std::string escape_data(std::string_view s) {
   std::string out;
   for (char c : s) {
-    if (c == '%') out += "%25";
-    else if (c == '\r') out += "%0D";
-    else if (c == '\n') out += "%0A";
-    else out += c;
+    if (c == '%')
+      out += "%25";
+    else if (c == '\r')
+      out += "%0D";
+    else if (c == '\n')
+      out += "%0A";
+    else
+      out += c;
   }
   return out;
 }
@@ -24,18 +28,24 @@ std::string escape_data(std::string_view s) {
 std::string escape_property(std::string_view s) {
   std::string out;
   for (char c : escape_data(s)) {
-    if (c == ':') out += "%3A";
-    else if (c == ',') out += "%2C";
-    else out += c;
+    if (c == ':')
+      out += "%3A";
+    else if (c == ',')
+      out += "%2C";
+    else
+      out += c;
   }
   return out;
 }
 
 std::string_view command(Severity s) {
   switch (s) {
-    case Severity::Note: return "notice";
-    case Severity::Warning: return "warning";
-    case Severity::Error: return "error";
+    case Severity::Note:
+      return "notice";
+    case Severity::Warning:
+      return "warning";
+    case Severity::Error:
+      return "error";
   }
   return "error";
 }
@@ -51,7 +61,8 @@ std::string github_annotation(const Diagnostic& raw) {
   const Diagnostic d = renderable(raw);
   std::string properties;
   auto add = [&](std::string_view key, const std::string& value) {
-    properties += (properties.empty() ? " " : ",") + std::string(key) + "=" + escape_property(value);
+    properties +=
+        (properties.empty() ? " " : ",") + std::string(key) + "=" + escape_property(value);
   };
   // The runner resolves `file` against the workspace, as code scanning does: same path rule.
   if (!d.file.empty()) add("file", repository_path(d.file));
@@ -63,7 +74,8 @@ std::string github_annotation(const Diagnostic& raw) {
 
 std::string github_annotations(const Diagnostics& diags) {
   std::string out;
-  render_each(diags.items(), [&](const Diagnostic& d, std::size_t) { out += github_annotation(d) + "\n"; });
+  render_each(diags.items(),
+              [&](const Diagnostic& d, std::size_t) { out += github_annotation(d) + "\n"; });
   return out;
 }
 

@@ -39,7 +39,8 @@ fs::path normalised(const fs::path& dir) {
 std::optional<std::set<std::string>> read_marker(const fs::path& dir) {
   const fs::path path = dir / kOutputMarker;
   std::error_code ec;
-  if (!fs::is_regular_file(fs::symlink_status(path, ec)) || fs::file_size(path, ec) > kMaxMarkerBytes || ec)
+  if (!fs::is_regular_file(fs::symlink_status(path, ec)) ||
+      fs::file_size(path, ec) > kMaxMarkerBytes || ec)
     return std::nullopt;
   std::ifstream in(path, std::ios::binary);
   std::string line;
@@ -51,14 +52,18 @@ std::optional<std::set<std::string>> read_marker(const fs::path& dir) {
   return names;
 }
 
-std::string marker_text(std::string_view command, bool whole_folder, const std::set<std::string>& names) {
-  std::string text = whole_folder
-                         ? fmt::format("{}{}`: the whole folder is its output. Its next run replaces the folder whole,\n"
-                                       "# and refuses to while the folder holds anything not listed here.\n",
-                                       kHeader, command)
-                         : fmt::format("{}{}`: the files listed here. Its next run overwrites only these;\n"
-                                       "# it never removes a file, and never overwrites one not listed here.\n",
-                                       kHeader, command);
+std::string marker_text(std::string_view command, bool whole_folder,
+                        const std::set<std::string>& names) {
+  std::string text =
+      whole_folder
+          ? fmt::format(
+                "{}{}`: the whole folder is its output. Its next run replaces the folder whole,\n"
+                "# and refuses to while the folder holds anything not listed here.\n",
+                kHeader, command)
+          : fmt::format(
+                "{}{}`: the files listed here. Its next run overwrites only these;\n"
+                "# it never removes a file, and never overwrites one not listed here.\n",
+                kHeader, command);
   text += fmt::format("command: {}\n", command);
   for (const auto& name : names) text += "file: " + name + "\n";
   return text;
@@ -70,7 +75,8 @@ std::string describe_entries(const std::vector<fs::directory_entry>& entries) {
   std::vector<std::string> names;
   for (const auto& e : entries) {
     std::error_code ec;
-    names.push_back(e.path().filename().string() + (e.is_directory(ec) && !e.is_symlink(ec) ? "/" : ""));
+    names.push_back(e.path().filename().string() +
+                    (e.is_directory(ec) && !e.is_symlink(ec) ? "/" : ""));
   }
   std::sort(names.begin(), names.end());
   std::string text;
@@ -82,32 +88,37 @@ std::string describe_entries(const std::vector<fs::directory_entry>& entries) {
 // A stale staging folder of `target` left by an interrupted run: our name and our marker.
 bool is_own_staging(const fs::directory_entry& entry, const std::string& prefix) {
   std::error_code ec;
-  return entry.path().filename().string().starts_with(prefix) && entry.is_directory(ec) && !entry.is_symlink(ec) &&
-         read_marker(entry.path()).has_value();
+  return entry.path().filename().string().starts_with(prefix) && entry.is_directory(ec) &&
+         !entry.is_symlink(ec) && read_marker(entry.path()).has_value();
 }
 
 }  // namespace
 
-bool may_replace_output_dir(const fs::path& dir, std::string_view command, bool force, Diagnostics& diags) {
+bool may_replace_output_dir(const fs::path& dir, std::string_view command, bool force,
+                            Diagnostics& diags) {
   const fs::path target = normalised(dir);
   const std::string where = dir.string();
   if (!target.has_filename()) {
-    diags.error(where, 0, 0, std::string(kRule), "the root folder cannot be an output folder; name a folder inside it");
+    diags.error(where, 0, 0, std::string(kRule),
+                "the root folder cannot be an output folder; name a folder inside it");
     return false;
   }
   std::error_code ec;
   const auto status = fs::symlink_status(target, ec);
   if (!fs::exists(status)) return true;
   if (fs::is_symlink(status)) {
-    diags.error(where, 0, 0, std::string(kRule),
-                fmt::format("is a symbolic link; {} writes a folder of its own here and would replace the link, so "
-                            "name the folder itself or another one",
-                            command));
+    diags.error(
+        where, 0, 0, std::string(kRule),
+        fmt::format(
+            "is a symbolic link; {} writes a folder of its own here and would replace the link, so "
+            "name the folder itself or another one",
+            command));
     return false;
   }
   if (!fs::is_directory(status)) {
     diags.error(where, 0, 0, std::string(kRule),
-                fmt::format("is a file, not a folder; {} writes a folder here: remove the file or name another folder",
+                fmt::format("is a file, not a folder; {} writes a folder here: remove the file or "
+                            "name another folder",
                             command));
     return false;
   }
@@ -119,21 +130,25 @@ bool may_replace_output_dir(const fs::path& dir, std::string_view command, bool 
     foreign.push_back(*it);
   }
   if (ec) {
-    diags.error(where, 0, 0, std::string(kRule), fmt::format("cannot read the folder: {}", ec.message()));
+    diags.error(where, 0, 0, std::string(kRule),
+                fmt::format("cannot read the folder: {}", ec.message()));
     return false;
   }
   if (foreign.empty() || force) return true;
-  diags.error(where, 0, 0, std::string(kRule),
-              fmt::format("refusing to replace this folder: it holds {} {} that shadecheck did not write ({}), and "
-                          "{} replaces the folder whole; name a new or empty folder, or pass --force to replace it "
-                          "and everything in it",
-                          foreign.size(), foreign.size() == 1 ? "entry" : "entries", describe_entries(foreign),
-                          command));
+  diags.error(
+      where, 0, 0, std::string(kRule),
+      fmt::format(
+          "refusing to replace this folder: it holds {} {} that shadecheck did not write ({}), and "
+          "{} replaces the folder whole; name a new or empty folder, or pass --force to replace it "
+          "and everything in it",
+          foreign.size(), foreign.size() == 1 ? "entry" : "entries", describe_entries(foreign),
+          command));
   return false;
 }
 
 bool write_output_dir(const fs::path& dir, std::string_view command, bool force,
-                      const std::function<bool(const fs::path& staging)>& fill, Diagnostics& diags) {
+                      const std::function<bool(const fs::path& staging)>& fill,
+                      Diagnostics& diags) {
   if (!may_replace_output_dir(dir, command, force, diags)) return false;
   const fs::path target = normalised(dir);
   const fs::path parent = target.parent_path();
@@ -150,7 +165,8 @@ bool write_output_dir(const fs::path& dir, std::string_view command, bool force,
   }
   std::string pattern = (parent / (prefix + "XXXXXX")).string();
   if (::mkdtemp(pattern.data()) == nullptr) {
-    diags.error(where, 0, 0, "output", fmt::format("cannot create the folder here: {}", std::strerror(errno)));
+    diags.error(where, 0, 0, "output",
+                fmt::format("cannot create the folder here: {}", std::strerror(errno)));
     return false;
   }
   const fs::path staging(pattern);
@@ -159,13 +175,17 @@ bool write_output_dir(const fs::path& dir, std::string_view command, bool force,
     return false;
   };
   // The marker comes first, so that a staging folder an interrupted run leaves is known as ours.
-  if (!write_file_atomically(staging / kOutputMarker, marker_text(command, true, {}), diags) || !fill(staging))
+  if (!write_file_atomically(staging / kOutputMarker, marker_text(command, true, {}), diags) ||
+      !fill(staging))
     return abandon();
   std::set<std::string> names;
   for (const auto& entry : fs::directory_iterator(staging, ec)) {
-    if (entry.path().filename().string() != kOutputMarker) names.insert(entry.path().filename().string());
+    if (entry.path().filename().string() != kOutputMarker)
+      names.insert(entry.path().filename().string());
   }
-  if (ec || !write_file_atomically(staging / kOutputMarker, marker_text(command, true, names), diags)) return abandon();
+  if (ec ||
+      !write_file_atomically(staging / kOutputMarker, marker_text(command, true, names), diags))
+    return abandon();
   const mode_t mask = ::umask(0);
   ::umask(mask);
   ::chmod(staging.c_str(), 0777 & ~mask);  // mkdtemp makes it 0700
@@ -174,45 +194,52 @@ bool write_output_dir(const fs::path& dir, std::string_view command, bool force,
   if (fs::exists(fs::symlink_status(target, ec))) {
     // Linux swaps the two folders in one step; the old one, now at the staging name, then goes.
     if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) != 0) {
-      diags.error(where, 0, 0, "output", fmt::format("cannot replace the folder: {}", std::strerror(errno)));
+      diags.error(where, 0, 0, "output",
+                  fmt::format("cannot replace the folder: {}", std::strerror(errno)));
       return abandon();
     }
     fs::remove_all(staging, ec);
   } else if (::rename(staging.c_str(), target.c_str()) != 0) {
-    diags.error(where, 0, 0, "output", fmt::format("cannot create the folder: {}", std::strerror(errno)));
+    diags.error(where, 0, 0, "output",
+                fmt::format("cannot create the folder: {}", std::strerror(errno)));
     return abandon();
   }
   return true;
 }
 
-bool may_write_files(const fs::path& dir, const std::vector<std::string>& names, std::string_view command, bool force,
-                     Diagnostics& diags) {
+bool may_write_files(const fs::path& dir, const std::vector<std::string>& names,
+                     std::string_view command, bool force, Diagnostics& diags) {
   if (force) return true;
   const auto listed = read_marker(dir);
   bool ok = true;
   std::error_code ec;
   const fs::path marker = dir / kOutputMarker;
   if (!listed && fs::exists(fs::symlink_status(marker, ec))) {
-    diags.error(marker.string(), 0, 0, std::string(kRule),
-                fmt::format("refusing to overwrite this file: {} keeps its list of the files it wrote here, and this "
-                            "file is not one of its lists; remove it, choose another folder, or pass --force",
-                            command));
+    diags.error(
+        marker.string(), 0, 0, std::string(kRule),
+        fmt::format(
+            "refusing to overwrite this file: {} keeps its list of the files it wrote here, and "
+            "this "
+            "file is not one of its lists; remove it, choose another folder, or pass --force",
+            command));
     ok = false;
   }
   for (const auto& name : names) {
     const fs::path path = dir / name;
     if (!fs::exists(fs::symlink_status(path, ec)) || (listed && listed->count(name))) continue;
-    diags.error(path.string(), 0, 0, std::string(kRule),
-                fmt::format("refusing to overwrite this file: {} did not write it (it is not listed in {}); remove "
-                            "it, choose another folder, or pass --force to overwrite it",
-                            command, marker.string()));
+    diags.error(
+        path.string(), 0, 0, std::string(kRule),
+        fmt::format(
+            "refusing to overwrite this file: {} did not write it (it is not listed in {}); remove "
+            "it, choose another folder, or pass --force to overwrite it",
+            command, marker.string()));
     ok = false;
   }
   return ok;
 }
 
-bool record_written_files(const fs::path& dir, const std::vector<std::string>& names, std::string_view command,
-                          Diagnostics& diags) {
+bool record_written_files(const fs::path& dir, const std::vector<std::string>& names,
+                          std::string_view command, Diagnostics& diags) {
   std::set<std::string> all = read_marker(dir).value_or(std::set<std::string>{});
   all.insert(names.begin(), names.end());
   return write_file_atomically(dir / kOutputMarker, marker_text(command, false, all), diags);

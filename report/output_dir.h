@@ -21,7 +21,8 @@ inline constexpr std::string_view kOutputMarker = ".shadecheck-output";
 // empty, or every entry in it is the marker or one the marker lists. Otherwise, unless `force`,
 // an error naming the folder and what is in it. Never passes a path that is not a folder (a
 // file, a symbolic link), force or not.
-bool may_replace_output_dir(const std::filesystem::path& dir, std::string_view command, bool force, Diagnostics& diags);
+bool may_replace_output_dir(const std::filesystem::path& dir, std::string_view command, bool force,
+                            Diagnostics& diags);
 
 // Writes the folder `dir` whole: `fill` writes the files into a fresh staging folder beside it,
 // the marker is added listing them, and the staging folder is then swapped in with one rename
@@ -30,14 +31,15 @@ bool may_replace_output_dir(const std::filesystem::path& dir, std::string_view c
 // `dir` is touched but its own staging folders (".NAME.staging-*" carrying the marker), which an
 // interrupted run may have left beside it.
 bool write_output_dir(const std::filesystem::path& dir, std::string_view command, bool force,
-                      const std::function<bool(const std::filesystem::path& staging)>& fill, Diagnostics& diags);
+                      const std::function<bool(const std::filesystem::path& staging)>& fill,
+                      Diagnostics& diags);
 
 // For a command that writes single files into a folder it shares with other files (port
 // --out-dir): whether each of `names` may be written into `dir`. A name that does not exist
 // there may; one that does only if the marker in `dir` lists it (this command wrote it before)
 // or `force`. Otherwise an error naming the file.
-bool may_write_files(const std::filesystem::path& dir, const std::vector<std::string>& names, std::string_view command,
-                     bool force, Diagnostics& diags);
+bool may_write_files(const std::filesystem::path& dir, const std::vector<std::string>& names,
+                     std::string_view command, bool force, Diagnostics& diags);
 
 // Adds `names` to the marker in `dir` (creating it), so that a later run may overwrite them.
 bool record_written_files(const std::filesystem::path& dir, const std::vector<std::string>& names,

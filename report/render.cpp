@@ -13,8 +13,10 @@ std::string one_line(std::string_view s) {
   out.reserve(s.size());
   for (const char c : s) {
     const auto u = static_cast<unsigned char>(c);
-    if ((u < 0x20 && c != '\t') || u == 0x7F) out += fmt::format("\\x{:02X}", u);
-    else out += c;
+    if ((u < 0x20 && c != '\t') || u == 0x7F)
+      out += fmt::format("\\x{:02X}", u);
+    else
+      out += c;
   }
   return out;
 }
@@ -32,7 +34,8 @@ std::string format_diagnostic(const Diagnostic& raw) {
 }
 
 void render_text(const Diagnostics& diags, std::ostream& out) {
-  render_each(diags.items(), [&](const Diagnostic& d, std::size_t) { out << format_diagnostic(d) + '\n'; });
+  render_each(diags.items(),
+              [&](const Diagnostic& d, std::size_t) { out << format_diagnostic(d) + '\n'; });
 }
 
 namespace {
@@ -46,13 +49,15 @@ std::string summary_line(int files, const Diagnostics& diags) {
 }
 
 std::string summary_line(int files, int errors, int warnings) {
-  return fmt::format("{} checked: {}, {}", plural(files, "file"), plural(errors, "error"), plural(warnings, "warning"));
+  return fmt::format("{} checked: {}, {}", plural(files, "file"), plural(errors, "error"),
+                     plural(warnings, "warning"));
 }
 
 nlohmann::json to_json(const Diagnostic& raw) {
   const Diagnostic d = renderable(raw);
-  return {{"file", d.file},         {"line", d.line}, {"column", d.column},
-          {"severity", to_string(d.severity)}, {"rule", d.rule}, {"message", d.message}};
+  return {{"file", d.file},     {"line", d.line},
+          {"column", d.column}, {"severity", to_string(d.severity)},
+          {"rule", d.rule},     {"message", d.message}};
 }
 
 nlohmann::json to_json(const Diagnostics& diags, int files) {
@@ -60,7 +65,9 @@ nlohmann::json to_json(const Diagnostics& diags, int files) {
   render_each(diags.items(), [&](const Diagnostic& d, std::size_t) { list.push_back(to_json(d)); });
   return {{"diagnostics", list},
           {"summary",
-           {{"files", files}, {"errors", diags.count(Severity::Error)}, {"warnings", diags.count(Severity::Warning)}}}};
+           {{"files", files},
+            {"errors", diags.count(Severity::Error)},
+            {"warnings", diags.count(Severity::Warning)}}}};
 }
 
 std::string dump_json(const nlohmann::json& document, int indent) {

@@ -15,23 +15,32 @@ namespace {
 // From docs/rules.md (the validator's ids), docs/compile.md (spirv-*), docs/limits.md (input)
 // and the scene reader and runner (scene-*, backend-*, bind-*), which `check` reports.
 const std::vector<RuleDescription> kRules = {
-    {"glsl-compile", "glslang rejects the shader (syntax, types, undeclared names, #version placement)"},
-    {"glsl-reserved-double-underscore", "identifier contains '__', which GLSL ES 1.00 section 3.7 reserves"},
+    {"glsl-compile",
+     "glslang rejects the shader (syntax, types, undeclared names, #version placement)"},
+    {"glsl-reserved-double-underscore",
+     "identifier contains '__', which GLSL ES 1.00 section 3.7 reserves"},
     {"glsl-precision", "no precision specified (GLSL ES 1.00 section 4.5.3)"},
     {"glsl-reserved-name", "reserved built-in name (GLSL ES 1.00 section 3.8)"},
     {"appendix-a-loop", "loop not of the form GLSL ES 1.00 Appendix A section 4 allows"},
-    {"appendix-a-index", "non-constant index where GLSL ES 1.00 Appendix A section 5 requires a constant-index expression"},
+    {"appendix-a-index",
+     "non-constant index where GLSL ES 1.00 Appendix A section 5 requires a constant-index "
+     "expression"},
     {"webgl-extension-gated", "built-in used without enabling the extension it belongs to"},
     {"webgl-recursion", "recursive function (GLSL ES 1.00 section 6.1 forbids recursion)"},
     {"webgl-version", "#version other than 100, or not first (WebGL 1 takes GLSL ES 1.00 only)"},
-    {"webgl-reserved-prefix", "identifier or macro uses the webgl_ or _webgl_ prefix WebGL reserves"},
-    {"webgl-identifier-length", "identifier or macro name longer than the 256 characters WebGL 1 allows"},
+    {"webgl-reserved-prefix",
+     "identifier or macro uses the webgl_ or _webgl_ prefix WebGL reserves"},
+    {"webgl-identifier-length",
+     "identifier or macro name longer than the 256 characters WebGL 1 allows"},
     {"webgl-character-set", "character outside the GLSL ES source character set"},
     {"webgl-extension", "#extension names an extension that is not a WebGL 1 shader extension"},
     {"webgl-struct-nesting", "structure nested more than the 4 levels WebGL 1 allows"},
-    {"webgl-fragcolor-fragdata", "shader writes both gl_FragColor and gl_FragData (GLSL ES 1.00 section 7.2)"},
-    {"webgl-packing-uniforms", "uniforms do not fit the GLSL ES 1.00 Appendix A section 7 packing grid"},
-    {"webgl-packing-varyings", "varyings do not fit the GLSL ES 1.00 Appendix A section 7 packing grid"},
+    {"webgl-fragcolor-fragdata",
+     "shader writes both gl_FragColor and gl_FragData (GLSL ES 1.00 section 7.2)"},
+    {"webgl-packing-uniforms",
+     "uniforms do not fit the GLSL ES 1.00 Appendix A section 7 packing grid"},
+    {"webgl-packing-varyings",
+     "varyings do not fit the GLSL ES 1.00 Appendix A section 7 packing grid"},
     {"webgl-attribute-count", "attributes need more than the 8 slots OpenGL ES 2.0 guarantees"},
     {"missing-default-precision", "fragment shader declares no default float precision"},
     {"unclamped-dot", "lighting dot product with the normal not clamped at 0"},
@@ -42,14 +51,17 @@ const std::vector<RuleDescription> kRules = {
     {"unused-varying", "varying declared but never written or never read"},
     {"link-varying-missing", "fragment shader reads a varying the vertex shader does not declare"},
     {"link-varying-type", "varying declared with different types in the two stages"},
-    {"link-varying-unwritten", "varying the fragment shader reads is never written by the vertex shader"},
+    {"link-varying-unwritten",
+     "varying the fragment shader reads is never written by the vertex shader"},
     {"link-uniform-mismatch", "uniform declared in both stages with a different type or precision"},
-    {"spirv-glslang", "glslang's SPIR-V generation (after the lift to GLSL ES 3.10) reports a problem"},
+    {"spirv-glslang",
+     "glslang's SPIR-V generation (after the lift to GLSL ES 3.10) reports a problem"},
     {"spirv-val", "spirv-val rejects the SPIR-V module"},
     {"spirv-opt", "spirv-opt fails on the SPIR-V module"},
     {"spirv-names", "interface variable has no OpName in the SPIR-V"},
     {"spirv-precision", "mediump or lowp variable lost its RelaxedPrecision decoration"},
-    {"input", "input that cannot be used (missing, empty, over-size, binary, unknown stage, unpaired)"},
+    {"input",
+     "input that cannot be used (missing, empty, over-size, binary, unknown stage, unpaired)"},
     {"output", "output file could not be written"},
     {"bind-missing", "scene gives no value for an input the program uses"},
     {"bind-unused", "scene binds a value the program does not use"},
@@ -59,8 +71,10 @@ const std::vector<RuleDescription> kRules = {
     {"backend-timeout", "the program did not finish on the GL backend in time"},
     {"backend-crashed", "the GL backend crashed on the program"},
     {"backend-out-of-memory", "the GL backend ran out of memory on the program"},
-    {"front-end-crash", "glslang, SPIRV-Tools or SPIRV-Cross crashed on the file; the other files were checked"},
-    {"front-end-timeout", "checking the file took longer than the limit for one file (--file-timeout)"},
+    {"front-end-crash",
+     "glslang, SPIRV-Tools or SPIRV-Cross crashed on the file; the other files were checked"},
+    {"front-end-timeout",
+     "checking the file took longer than the limit for one file (--file-timeout)"},
     {"front-end-out-of-memory", "checking the file needed more memory than the limit for one file"},
 };
 
@@ -103,17 +117,22 @@ class SourceLines {
 std::string uri_encode(std::string_view path) {
   std::string out;
   for (unsigned char c : path) {
-    if (std::isalnum(c) || c == '-' || c == '.' || c == '_' || c == '~' || c == '/') out += static_cast<char>(c);
-    else out += fmt::format("%{:02X}", c);
+    if (std::isalnum(c) || c == '-' || c == '.' || c == '_' || c == '~' || c == '/')
+      out += static_cast<char>(c);
+    else
+      out += fmt::format("%{:02X}", c);
   }
   return out;
 }
 
 std::string_view level(Severity s) {
   switch (s) {
-    case Severity::Note: return "note";
-    case Severity::Warning: return "warning";
-    case Severity::Error: return "error";
+    case Severity::Note:
+      return "note";
+    case Severity::Warning:
+      return "warning";
+    case Severity::Error:
+      return "error";
   }
   return "error";
 }
@@ -130,7 +149,8 @@ std::string rule_description(std::string_view rule) {
   for (const auto& r : kRules) {
     if (r.id == rule) return std::string(r.text);
   }
-  if (rule.starts_with(kScenePrefix)) return fmt::format("scene file problem ({})", rule.substr(kScenePrefix.size()));
+  if (rule.starts_with(kScenePrefix))
+    return fmt::format("scene file problem ({})", rule.substr(kScenePrefix.size()));
   if (rule.starts_with(kBackendPrefix))
     return fmt::format("GL backend problem ({})", rule.substr(kBackendPrefix.size()));
   return fmt::format("shadecheck rule {}", rule);
@@ -156,7 +176,8 @@ std::vector<std::string> diagnostic_fingerprints(const Diagnostics& diags) {
   for (const auto& d : diags.items()) {
     const std::string* text = d.file.empty() || d.line == 0 ? nullptr : lines.line(d.file, d.line);
     // The unit separator keeps "a" + "bc" apart from "ab" + "c".
-    std::string key = d.rule + '\x1f' + repository_path(d.file) + '\x1f' + (text ? trim(*text) : d.message);
+    std::string key =
+        d.rule + '\x1f' + repository_path(d.file) + '\x1f' + (text ? trim(*text) : d.message);
     const int occurrence = seen[key]++;
     key += '\x1f' + std::to_string(occurrence);
     out.push_back(fmt::format("{:016x}", fnv1a(key)));
@@ -193,8 +214,10 @@ nlohmann::json to_sarif(const Diagnostics& diags, std::string_view tool_version)
     if (!d.file.empty()) {
       const std::string path = repository_path(d.file);
       nlohmann::json artifact = {{"uri", uri_encode(path)}};
-      if (std::filesystem::path(path).is_absolute()) artifact["uri"] = "file://" + uri_encode(path);
-      else artifact["uriBaseId"] = "%SRCROOT%";
+      if (std::filesystem::path(path).is_absolute())
+        artifact["uri"] = "file://" + uri_encode(path);
+      else
+        artifact["uriBaseId"] = "%SRCROOT%";
       nlohmann::json physical = {{"artifactLocation", artifact}};
       // SARIF regions are 1-based; a diagnostic about the whole file has none.
       if (d.line > 0) {
@@ -222,7 +245,9 @@ nlohmann::json to_sarif(const Diagnostics& diags, std::string_view tool_version)
     if (!root.ends_with('/')) root += '/';
     run["originalUriBaseIds"] = {{"%SRCROOT%", {{"uri", root}}}};
   }
-  return {{"$schema", "https://json.schemastore.org/sarif-2.1.0.json"}, {"version", "2.1.0"}, {"runs", nlohmann::json::array({run})}};
+  return {{"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
+          {"version", "2.1.0"},
+          {"runs", nlohmann::json::array({run})}};
 }
 
 }  // namespace shadecheck

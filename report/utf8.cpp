@@ -18,14 +18,22 @@ std::size_t utf8_sequence_length(std::string_view text, std::size_t offset) {
   // byte is 80..BF.
   std::size_t length = 0;
   unsigned char second_low = 0x80, second_high = 0xBF;
-  if (in(first, 0xC2, 0xDF)) length = 2;
-  else if (first == 0xE0) length = 3, second_low = 0xA0;
-  else if (in(first, 0xE1, 0xEC) || in(first, 0xEE, 0xEF)) length = 3;
-  else if (first == 0xED) length = 3, second_high = 0x9F;
-  else if (first == 0xF0) length = 4, second_low = 0x90;
-  else if (in(first, 0xF1, 0xF3)) length = 4;
-  else if (first == 0xF4) length = 4, second_high = 0x8F;
-  else return 0;  // 80..BF (a continuation byte), C0, C1, F5..FF
+  if (in(first, 0xC2, 0xDF))
+    length = 2;
+  else if (first == 0xE0)
+    length = 3, second_low = 0xA0;
+  else if (in(first, 0xE1, 0xEC) || in(first, 0xEE, 0xEF))
+    length = 3;
+  else if (first == 0xED)
+    length = 3, second_high = 0x9F;
+  else if (first == 0xF0)
+    length = 4, second_low = 0x90;
+  else if (in(first, 0xF1, 0xF3))
+    length = 4;
+  else if (first == 0xF4)
+    length = 4, second_high = 0x8F;
+  else
+    return 0;  // 80..BF (a continuation byte), C0, C1, F5..FF
   if (left < length) return 0;
   if (!in(byte(1), second_low, second_high)) return 0;
   for (std::size_t k = 2; k < length; ++k) {

@@ -16,7 +16,9 @@ std::size_t utf8_sequence_length(std::string_view text, std::size_t offset);
 
 // The byte offset of the first byte that does not start a well-formed sequence, or npos.
 std::size_t first_invalid_utf8(std::string_view text);
-inline bool is_valid_utf8(std::string_view text) { return first_invalid_utf8(text) == std::string_view::npos; }
+inline bool is_valid_utf8(std::string_view text) {
+  return first_invalid_utf8(text) == std::string_view::npos;
+}
 
 // `text` with every byte that is not part of a well-formed sequence written as \xNN (upper-case
 // hex, e.g. "\xF0"); valid text comes back unchanged.

@@ -6,9 +6,12 @@ namespace shadecheck::runner {
 
 std::string_view to_string(BackendKind kind) {
   switch (kind) {
-    case BackendKind::Llvmpipe: return "llvmpipe";
-    case BackendKind::Softpipe: return "softpipe";
-    case BackendKind::Egl: return "egl";
+    case BackendKind::Llvmpipe:
+      return "llvmpipe";
+    case BackendKind::Softpipe:
+      return "softpipe";
+    case BackendKind::Egl:
+      return "egl";
   }
   return "?";
 }

@@ -24,19 +24,28 @@ UniformValue UniformValue::of(const glm::mat4& m) { return make(Type::Mat4, m); 
 
 int component_count(UniformValue::Type type) {
   switch (type) {
-    case UniformValue::Type::Float: return 1;
-    case UniformValue::Type::Vec2: return 2;
-    case UniformValue::Type::Vec3: return 3;
-    case UniformValue::Type::Vec4: return 4;
-    case UniformValue::Type::Mat2: return 4;
-    case UniformValue::Type::Mat3: return 9;
-    case UniformValue::Type::Mat4: return 16;
+    case UniformValue::Type::Float:
+      return 1;
+    case UniformValue::Type::Vec2:
+      return 2;
+    case UniformValue::Type::Vec3:
+      return 3;
+    case UniformValue::Type::Vec4:
+      return 4;
+    case UniformValue::Type::Mat2:
+      return 4;
+    case UniformValue::Type::Mat3:
+      return 9;
+    case UniformValue::Type::Mat4:
+      return 16;
   }
   return 1;
 }
 
 std::array<float, 4> FrameResult::pixel(int x, int y) const {
-  const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4;
+  const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                         static_cast<std::size_t>(x)) *
+                        4;
   return {rgba[i], rgba[i + 1], rgba[i + 2], rgba[i + 3]};
 }
 

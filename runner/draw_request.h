@@ -57,8 +57,8 @@ struct DrawRequest {
   std::map<std::string, MeshStream> attributes;
   std::map<std::string, UniformValue> uniforms;
 
-  int width = 400;   // 1..8192
-  int height = 400;  // 1..8192
+  int width = 400;                                           // 1..8192
+  int height = 400;                                          // 1..8192
   std::array<float, 4> clear_color{0.0F, 0.0F, 0.0F, 1.0F};  // depth is cleared to 1
   // GL_CULL_FACE and glCullFace; the front face stays GL_CCW, GL's default.
   scene::CullFace cull_face = scene::CullFace::None;
@@ -89,11 +89,12 @@ struct DrawRequest {
 // One captured vertex output: `components` floats per vertex, vertices in mesh order.
 struct CapturedVarying {
   std::string name;
-  int components = 0;  // 4 for vec4, 9 for mat3, times the array size for arrays
+  int components = 0;         // 4 for vec4, 9 for mat3, times the array size for arrays
   std::vector<float> values;  // vertex_count * components
 
   float at(std::size_t vertex, int component) const {
-    return values[vertex * static_cast<std::size_t>(components) + static_cast<std::size_t>(component)];
+    return values[vertex * static_cast<std::size_t>(components) +
+                  static_cast<std::size_t>(component)];
   }
 };
 
@@ -122,7 +123,7 @@ struct FrameResult {
   // its wall time.
   std::vector<double> frame_cpu_times_ms;
 
-  std::array<float, 4> pixel(int x, int y) const;  // y counted from the bottom
+  std::array<float, 4> pixel(int x, int y) const;                 // y counted from the bottom
   const CapturedVarying* varying(const std::string& name) const;  // nullptr when not captured
 };
 

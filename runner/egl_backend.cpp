@@ -70,7 +70,8 @@ class EglBackend final : public GlBackend {
   ~EglBackend() override {
     if (display_ == EGL_NO_DISPLAY) return;
     if (context_ != EGL_NO_CONTEXT) {
-      if (egl_.GetCurrentContext() == context_) egl_.MakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      if (egl_.GetCurrentContext() == context_)
+        egl_.MakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       egl_.DestroyContext(display_, context_);
     }
     const std::lock_guard lock(g_display_mutex);
@@ -79,30 +80,42 @@ class EglBackend final : public GlBackend {
 
   bool create(Diagnostics& diagnostics) {
     const char* client = egl_.QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-    if (client == nullptr || std::string_view(client).find("EGL_MESA_platform_surfaceless") == std::string_view::npos)
+    if (client == nullptr ||
+        std::string_view(client).find("EGL_MESA_platform_surfaceless") == std::string_view::npos)
       return fail("EGL has no EGL_MESA_platform_surfaceless", diagnostics);
-    auto get_platform_display =
-        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(egl_.GetProcAddress("eglGetPlatformDisplayEXT"));
-    if (get_platform_display == nullptr) return fail("EGL has no eglGetPlatformDisplayEXT", diagnostics);
-    EGLDisplay display = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+        egl_.GetProcAddress("eglGetPlatformDisplayEXT"));
+    if (get_platform_display == nullptr)
+      return fail("EGL has no eglGetPlatformDisplayEXT", diagnostics);
+    EGLDisplay display =
+        get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     EGLint major = 0, minor = 0;
     if (display == EGL_NO_DISPLAY || !egl_.Initialize(display, &major, &minor))
-      return fail("eglInitialize failed on the surfaceless platform (" + egl_error() + ")", diagnostics);
+      return fail("eglInitialize failed on the surfaceless platform (" + egl_error() + ")",
+                  diagnostics);
     {
       const std::lock_guard lock(g_display_mutex);
       ++g_display_users;
     }
     display_ = display;
-    if (!egl_.BindAPI(EGL_OPENGL_API)) return fail("egl_.BindAPI(EGL_OPENGL_API) failed", diagnostics);
+    if (!egl_.BindAPI(EGL_OPENGL_API))
+      return fail("egl_.BindAPI(EGL_OPENGL_API) failed", diagnostics);
     // Compatibility profile, as with OSMesa: #version 100 shaders compile there.
-    const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                 EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,
+    const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                 3,
+                                 EGL_CONTEXT_MINOR_VERSION,
+                                 3,
+                                 EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                 EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,
                                  EGL_NONE};
     // EGL_KHR_no_config_context: without a surface there is nothing for a config to describe.
     context_ = egl_.CreateContext(display_, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
-    if (context_ == EGL_NO_CONTEXT) return fail("eglCreateContext failed (" + egl_error() + ")", diagnostics);
+    if (context_ == EGL_NO_CONTEXT)
+      return fail("eglCreateContext failed (" + egl_error() + ")", diagnostics);
     if (!make_current(diagnostics)) return false;
-    return initialise(BackendKind::Egl, [this](const char* name) { return egl_.GetProcAddress(name); }, diagnostics);
+    return initialise(
+        BackendKind::Egl, [this](const char* name) { return egl_.GetProcAddress(name); },
+        diagnostics);
   }
 
  protected:
@@ -149,7 +162,8 @@ std::unique_ptr<Backend> make_egl_backend(Diagnostics& diagnostics) {
 namespace shadecheck::runner {
 
 std::unique_ptr<Backend> make_egl_backend(Diagnostics& diagnostics) {
-  diagnostics.error("", 0, 0, "backend-context", "this build has no EGL backend (libegl-dev was not found)");
+  diagnostics.error("", 0, 0, "backend-context",
+                    "this build has no EGL backend (libegl-dev was not found)");
   return nullptr;
 }
 

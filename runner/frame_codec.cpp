@@ -88,7 +88,8 @@ class Reader {
     // An empty vector's data() may be null, and memcpy's pointers must not be, even for 0 bytes
     // (UBSan: "null pointer passed as argument 1"; an empty list is what a frame without
     // vertex outputs or timed frames sends).
-    if (n > 0) std::memcpy(values.data(), in_.data() + pos_ - n * sizeof(double), n * sizeof(double));
+    if (n > 0)
+      std::memcpy(values.data(), in_.data() + pos_ - n * sizeof(double), n * sizeof(double));
     return values;
   }
   template <typename E>
@@ -126,11 +127,13 @@ void get(Reader& r, PrecisionFormat& f) {
 
 void put(Writer& w, const StagePrecision& s) {
   for (const PrecisionFormat* f : {&s.low_float, &s.medium_float, &s.high_float}) put(w, *f);
-  for (int bits : {s.lowp_mantissa_bits, s.mediump_mantissa_bits, s.highp_mantissa_bits}) w.i32(bits);
+  for (int bits : {s.lowp_mantissa_bits, s.mediump_mantissa_bits, s.highp_mantissa_bits})
+    w.i32(bits);
 }
 void get(Reader& r, StagePrecision& s) {
   for (PrecisionFormat* f : {&s.low_float, &s.medium_float, &s.high_float}) get(r, *f);
-  for (int* bits : {&s.lowp_mantissa_bits, &s.mediump_mantissa_bits, &s.highp_mantissa_bits}) *bits = r.i32();
+  for (int* bits : {&s.lowp_mantissa_bits, &s.mediump_mantissa_bits, &s.highp_mantissa_bits})
+    *bits = r.i32();
 }
 
 void put(Writer& w, const Diagnostics& diagnostics) {
@@ -163,7 +166,8 @@ void get(Reader& r, Diagnostics& diagnostics) {
 std::string encode_info(const BackendInfo& info, const Diagnostics& diagnostics) {
   Writer w;
   w.i32(static_cast<int>(info.kind));
-  for (const std::string* s : {&info.renderer, &info.version, &info.vendor, &info.shading_language_version})
+  for (const std::string* s :
+       {&info.renderer, &info.version, &info.vendor, &info.shading_language_version})
     w.str(*s);
   w.i32(info.subpixel_bits);
   w.i32(info.max_renderbuffer_size);
@@ -178,8 +182,10 @@ std::string encode_result(const Diagnostics& diagnostics, const std::optional<Fr
   put(w, diagnostics);
   w.raw(static_cast<std::uint8_t>(frame.has_value()));
   if (frame) {
-    std::size_t bytes = frame->rgba.size() * sizeof(float) + 2 * frame->frame_times_ms.size() * sizeof(double) + 64;
-    for (const CapturedVarying& v : frame->varyings) bytes += v.name.size() + v.values.size() * sizeof(float) + 32;
+    std::size_t bytes =
+        frame->rgba.size() * sizeof(float) + 2 * frame->frame_times_ms.size() * sizeof(double) + 64;
+    for (const CapturedVarying& v : frame->varyings)
+      bytes += v.name.size() + v.values.size() * sizeof(float) + 32;
     w.reserve(bytes);
     w.i32(frame->width);
     w.i32(frame->height);
@@ -208,7 +214,8 @@ Take take_message(std::string_view stream, std::size_t& at, Message& message, st
   std::uint64_t length = 0;
   std::memcpy(&length, stream.data() + at + 1, sizeof(length));
   if (length > stream.size() - at - kHeaderBytes) return Take::Incomplete;
-  message = {static_cast<MessageKind>(kind), stream.substr(at + kHeaderBytes, static_cast<std::size_t>(length))};
+  message = {static_cast<MessageKind>(kind),
+             stream.substr(at + kHeaderBytes, static_cast<std::size_t>(length))};
   at += kHeaderBytes + static_cast<std::size_t>(length);
   return Take::Message;
 }
@@ -221,7 +228,8 @@ std::optional<std::vector<Message>> split_messages(std::string_view stream, std:
     const Take taken = take_message(stream, at, message, error);
     if (taken == Take::Garbled) return std::nullopt;
     if (taken == Take::Incomplete) {
-      error = "the stream ends inside a message (" + std::to_string(stream.size() - at) + " bytes left over)";
+      error = "the stream ends inside a message (" + std::to_string(stream.size() - at) +
+              " bytes left over)";
       return std::nullopt;
     }
     messages.push_back(message);
@@ -234,7 +242,9 @@ std::optional<InfoPayload> decode_info(std::string_view payload) {
   InfoPayload out;
   BackendInfo& info = out.info;
   info.kind = r.enumerator<BackendKind>(static_cast<int>(BackendKind::Egl));
-  for (std::string* s : {&info.renderer, &info.version, &info.vendor, &info.shading_language_version}) *s = r.str();
+  for (std::string* s :
+       {&info.renderer, &info.version, &info.vendor, &info.shading_language_version})
+    *s = r.str();
   info.subpixel_bits = r.i32();
   info.max_renderbuffer_size = r.i32();
   get(r, info.vertex);

@@ -45,7 +45,8 @@ void send(const std::string& message) {
 
 // The new-handler. Allocation-free and async-signal-safe on purpose: the heap is exhausted.
 [[noreturn]] void report_out_of_memory() {
-  static const char marker[wire::kHeaderBytes] = {static_cast<char>(wire::MessageKind::OutOfMemory)};
+  static const char marker[wire::kHeaderBytes] = {
+      static_cast<char>(wire::MessageKind::OutOfMemory)};
   write_all(g_result_fd, marker, sizeof marker);
   _exit(kExitOutOfMemory);
 }
@@ -84,7 +85,8 @@ void keep_only_result_pipe(int read_fd, int write_fd) {
 // A caller's crash reporter or signal mask must not swallow the child's faults: the parent
 // learns of a crash only from the signal that ended the child.
 void restore_default_signals() {
-  for (int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT, SIGTRAP, SIGSYS}) std::signal(sig, SIG_DFL);
+  for (int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT, SIGTRAP, SIGSYS})
+    std::signal(sig, SIG_DFL);
   std::signal(SIGPIPE, SIG_IGN);  // a parent that gave up reading shows as EPIPE, handled in send
   sigset_t none;
   sigemptyset(&none);
@@ -160,8 +162,9 @@ void die_with_parent(pid_t parent) {
   if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent) _exit(kExitSetupFailed);
 }
 
-void run_child(BackendKind kind, const std::vector<DrawRequest>& requests, std::size_t first, std::size_t count,
-               const IsolationLimits& limits, const ChildEnvironment& environment, int read_fd, int write_fd) {
+void run_child(BackendKind kind, const std::vector<DrawRequest>& requests, std::size_t first,
+               std::size_t count, const IsolationLimits& limits,
+               const ChildEnvironment& environment, int read_fd, int write_fd) {
   reset_malloc_tuning();
   restore_default_signals();
   keep_only_result_pipe(read_fd, write_fd);

@@ -23,11 +23,16 @@ namespace shadecheck::runner {
 
 std::string_view to_string(RunStatus status) {
   switch (status) {
-    case RunStatus::Ok: return "ok";
-    case RunStatus::Failed: return "failed";
-    case RunStatus::Timeout: return "timeout";
-    case RunStatus::Crashed: return "crashed";
-    case RunStatus::OutOfMemory: return "out-of-memory";
+    case RunStatus::Ok:
+      return "ok";
+    case RunStatus::Failed:
+      return "failed";
+    case RunStatus::Timeout:
+      return "timeout";
+    case RunStatus::Crashed:
+      return "crashed";
+    case RunStatus::OutOfMemory:
+      return "out-of-memory";
   }
   return "crashed";
 }
@@ -44,9 +49,13 @@ double ms_between(Clock::time_point from, Clock::time_point to) {
 // arrives (each result restarts the clock for the next request), and how it ended.
 class ChildRun {
  public:
-  ChildRun(BackendKind kind, const IsolationLimits& limits, const DrawRequest* requests, std::size_t count,
-           Clock::time_point forked)
-      : kind_(kind), limits_(limits), requests_(requests), count_(count), last_(forked),
+  ChildRun(BackendKind kind, const IsolationLimits& limits, const DrawRequest* requests,
+           std::size_t count, Clock::time_point forked)
+      : kind_(kind),
+        limits_(limits),
+        requests_(requests),
+        count_(count),
+        last_(forked),
         deadline_(deadline_after(forked)) {}
 
   // Reads until end of file or a deadline, then reaps `pid`. End of file is not the exit (a
@@ -69,7 +78,8 @@ class ChildRun {
     return t + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout));
   }
   std::string timeout_note() const {
-    const std::string note = done_.size() < count_ ? requests_[done_.size()].timeout_note : std::string();
+    const std::string note =
+        done_.size() < count_ ? requests_[done_.size()].timeout_note : std::string();
     return note.empty() ? note : " (" + note + ")";
   }
   void consume();  // decodes the complete messages at the front of buffer_
@@ -79,7 +89,7 @@ class ChildRun {
   const IsolationLimits& limits_;
   const DrawRequest* requests_;  // the child's first request; done_.size() indexes the running one
   std::size_t count_;            // the child's requests
-  std::string buffer_;  // bytes received and not yet decoded
+  std::string buffer_;           // bytes received and not yet decoded
   std::optional<BackendInfo> info_;
   Diagnostics backend_diagnostics_;  // make_backend's, given to every result of this child
   std::vector<IsolatedResult> done_;
@@ -137,7 +147,8 @@ void ChildRun::collect(pid_t pid, int fd) {
   fcntl(fd, F_SETPIPE_SZ, static_cast<int>(kChunk));
   std::string chunk(kChunk, '\0');
   for (;;) {
-    const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline_ - Clock::now()).count();
+    const auto left =
+        std::chrono::ceil<std::chrono::milliseconds>(deadline_ - Clock::now()).count();
     if (left <= 0) {
       timed_out_ = true;
       return kill_and_reap(pid);
@@ -181,29 +192,47 @@ void ChildRun::collect(pid_t pid, int fd) {
 
 std::string signal_name(int sig) {
   switch (sig) {
-    case SIGSEGV: return "SIGSEGV (segmentation fault)";
-    case SIGABRT: return "SIGABRT (abort)";
-    case SIGBUS: return "SIGBUS (bus error)";
-    case SIGFPE: return "SIGFPE (arithmetic exception)";
-    case SIGILL: return "SIGILL (illegal instruction)";
-    case SIGTRAP: return "SIGTRAP (trap)";
-    case SIGSYS: return "SIGSYS (bad system call)";
-    case SIGKILL: return "SIGKILL";
-    case SIGTERM: return "SIGTERM";
-    case SIGXCPU: return "SIGXCPU (CPU time limit)";
-    default: return "signal " + std::to_string(sig);
+    case SIGSEGV:
+      return "SIGSEGV (segmentation fault)";
+    case SIGABRT:
+      return "SIGABRT (abort)";
+    case SIGBUS:
+      return "SIGBUS (bus error)";
+    case SIGFPE:
+      return "SIGFPE (arithmetic exception)";
+    case SIGILL:
+      return "SIGILL (illegal instruction)";
+    case SIGTRAP:
+      return "SIGTRAP (trap)";
+    case SIGSYS:
+      return "SIGSYS (bad system call)";
+    case SIGKILL:
+      return "SIGKILL";
+    case SIGTERM:
+      return "SIGTERM";
+    case SIGXCPU:
+      return "SIGXCPU (CPU time limit)";
+    default:
+      return "signal " + std::to_string(sig);
   }
 }
 
 std::string exit_reason(int code) {
   switch (code) {
-    case detail::kExitSetupFailed: return " (it could not set up its file descriptors)";
-    case detail::kExitUncaught: return " (an unexpected C++ exception)";
-    case detail::kExitPipeLost: return " (it could not send its results)";
+    case detail::kExitSetupFailed:
+      return " (it could not set up its file descriptors)";
+    case detail::kExitUncaught:
+      return " (an unexpected C++ exception)";
+    case detail::kExitPipeLost:
+      return " (it could not send its results)";
     // AddressSanitizer and UndefinedBehaviorSanitizer end a process with status 1 after their
     // report, which the child wrote to its stderr (the caller's): say where to look.
-    case 1: return kAddressSanitizerBuild ? " (in this sanitizer build: see the sanitizer's report on stderr)" : "";
-    default: return "";
+    case 1:
+      return kAddressSanitizerBuild
+                 ? " (in this sanitizer build: see the sanitizer's report on stderr)"
+                 : "";
+    default:
+      return "";
   }
 }
 
@@ -214,7 +243,8 @@ std::string seconds(double s) {
 }
 
 std::vector<IsolatedResult> ChildRun::results(std::size_t count) {
-  const std::string limit = seconds(timeout_seconds()) + timeout_note();  // of the request it stopped at
+  const std::string limit =
+      seconds(timeout_seconds()) + timeout_note();  // of the request it stopped at
   std::vector<IsolatedResult> out = std::move(done_);
   if (out.size() >= count) {
     out.resize(count);
@@ -235,35 +265,43 @@ std::vector<IsolatedResult> ChildRun::results(std::size_t count) {
     return fault(RunStatus::Timeout, "backend-timeout",
                  what + " did not finish within " + limit + "; its process was killed");
   if (!read_error_.empty())
-    return fault(RunStatus::Crashed, "backend-crashed", "reading the results of " + what + ": " + read_error_);
-  if (out_of_memory_marker_ || (WIFEXITED(status) && WEXITSTATUS(status) == detail::kExitOutOfMemory))
+    return fault(RunStatus::Crashed, "backend-crashed",
+                 "reading the results of " + what + ": " + read_error_);
+  if (out_of_memory_marker_ ||
+      (WIFEXITED(status) && WEXITSTATUS(status) == detail::kExitOutOfMemory))
     return fault(RunStatus::OutOfMemory, "backend-out-of-memory",
                  what + " ran out of memory under its address-space limit of " +
-                     std::to_string(limits_.address_space_bytes >> 20) + " MiB; its process was stopped");
+                     std::to_string(limits_.address_space_bytes >> 20) +
+                     " MiB; its process was stopped");
   if (WIFSIGNALED(status) && !killed_) {
     const int sig = WTERMSIG(status);
-    return fault(RunStatus::Crashed, "backend-crashed",
-                 what + "'s process was killed by " + signal_name(sig) +
-                     (sig == SIGKILL ? ", not by shadecheck; the kernel's out-of-memory killer is the usual sender"
-                                     : ""));
+    return fault(
+        RunStatus::Crashed, "backend-crashed",
+        what + "'s process was killed by " + signal_name(sig) +
+            (sig == SIGKILL
+                 ? ", not by shadecheck; the kernel's out-of-memory killer is the usual sender"
+                 : ""));
   }
   if (WIFEXITED(status) && WEXITSTATUS(status) != 0)
     return fault(RunStatus::Crashed, "backend-crashed",
                  what + "'s process exited with status " + std::to_string(WEXITSTATUS(status)) +
                      exit_reason(WEXITSTATUS(status)));
-  return fault(RunStatus::Crashed, "backend-crashed",
-               what + "'s process sent incomplete or garbled results: " +
-                   (garbled_.empty() ? std::string("it exited without sending a result") : garbled_));
+  return fault(
+      RunStatus::Crashed, "backend-crashed",
+      what + "'s process sent incomplete or garbled results: " +
+          (garbled_.empty() ? std::string("it exited without sending a result") : garbled_));
 }
 
 // Forks one child for requests [first, first + count); returns between 1 and count results.
-std::vector<IsolatedResult> run_child(BackendKind kind, const std::vector<DrawRequest>& requests, std::size_t first,
-                                      std::size_t count, const IsolationLimits& limits,
+std::vector<IsolatedResult> run_child(BackendKind kind, const std::vector<DrawRequest>& requests,
+                                      std::size_t first, std::size_t count,
+                                      const IsolationLimits& limits,
                                       const ChildEnvironment& environment) {
   const auto failed = [&](const char* call) {
     IsolatedResult r;
     r.status = RunStatus::Failed;
-    r.diagnostics.error("", 0, 0, "backend-isolation", std::string(call) + " failed: " + std::strerror(errno));
+    r.diagnostics.error("", 0, 0, "backend-isolation",
+                        std::string(call) + " failed: " + std::strerror(errno));
     return std::vector<IsolatedResult>{std::move(r)};
   };
   int fds[2] = {-1, -1};
@@ -298,20 +336,25 @@ std::vector<IsolatedResult> run_isolated(BackendKind kind, const std::vector<Dra
 }
 
 std::vector<IsolatedResult> run_isolated(BackendKind kind, const std::vector<DrawRequest>& requests,
-                                         const IsolationLimits& limits, const ChildEnvironment& environment) {
+                                         const IsolationLimits& limits,
+                                         const ChildEnvironment& environment) {
   return run_isolated_range(kind, requests, 0, requests.size(), limits, environment);
 }
 
-std::vector<IsolatedResult> run_isolated_range(BackendKind kind, const std::vector<DrawRequest>& requests,
-                                               std::size_t first, std::size_t count, const IsolationLimits& limits,
+std::vector<IsolatedResult> run_isolated_range(BackendKind kind,
+                                               const std::vector<DrawRequest>& requests,
+                                               std::size_t first, std::size_t count,
+                                               const IsolationLimits& limits,
                                                const ChildEnvironment& environment) {
   const std::size_t per_child = std::max<std::size_t>(limits.requests_per_child, 1);
-  const std::size_t end = first + std::min(count, requests.size() - std::min(first, requests.size()));
+  const std::size_t end =
+      first + std::min(count, requests.size() - std::min(first, requests.size()));
   std::vector<IsolatedResult> results;
   results.reserve(end - std::min(first, end));
   while (first + results.size() < end) {
     const std::size_t next = first + results.size();
-    for (IsolatedResult& r : run_child(kind, requests, next, std::min(per_child, end - next), limits, environment))
+    for (IsolatedResult& r :
+         run_child(kind, requests, next, std::min(per_child, end - next), limits, environment))
       results.push_back(std::move(r));
   }
   return results;

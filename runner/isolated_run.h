@@ -50,7 +50,8 @@ enum class RunStatus {
   OutOfMemory,  // an allocation failed under the address-space limit (see run_isolated)
 };
 
-std::string_view to_string(RunStatus status);  // "ok", "failed", "timeout", "crashed", "out-of-memory"
+std::string_view to_string(
+    RunStatus status);  // "ok", "failed", "timeout", "crashed", "out-of-memory"
 
 struct IsolatedResult {
   RunStatus status = RunStatus::Crashed;
@@ -72,17 +73,17 @@ struct IsolatedResult {
 // returns, and none is left running.
 //
 // Out-of-memory detection covers what the C++ runtime sees: a failed operator new (in LLVM,
-// Mesa's C++ parts, this code) reaches a new-handler that reports it. Mesa's C code calls malloc and mmap
-// directly; when those fail under the limit Mesa usually dereferences NULL or aborts, which is
-// reported as Crashed (SIGSEGV, SIGABRT). A SIGKILL that the parent did not send, typically the
-// kernel's OOM killer, is reported as Crashed and says so.
+// Mesa's C++ parts, this code) reaches a new-handler that reports it. Mesa's C code calls malloc
+// and mmap directly; when those fail under the limit Mesa usually dereferences NULL or aborts,
+// which is reported as Crashed (SIGSEGV, SIGABRT). A SIGKILL that the parent did not send,
+// typically the kernel's OOM killer, is reported as Crashed and says so.
 //
 // Test hook: the children honour SHADECHECK_TEST_CHILD_FAULT=abort|segv|oom|truncate[:index]
 // (truncate: send half a message, then exit 0), and in an AddressSanitizer build also
-// heap-overflow (a one-byte heap overflow, which ASan reports). The fault comes after make_backend and before
-// the draw, where Mesa compiles the shaders, in every request or only the index-th (0-based).
-// It exists so the fault tests can provoke real faults without a crashing driver; nothing else
-// sets it.
+// heap-overflow (a one-byte heap overflow, which ASan reports). The fault comes after make_backend
+// and before the draw, where Mesa compiles the shaders, in every request or only the index-th
+// (0-based). It exists so the fault tests can provoke real faults without a crashing driver;
+// nothing else sets it.
 std::vector<IsolatedResult> run_isolated(BackendKind kind, const std::vector<DrawRequest>& requests,
                                          const IsolationLimits& limits = {});
 
@@ -94,13 +95,16 @@ std::vector<IsolatedResult> run_isolated(BackendKind kind, const std::vector<Dra
 using ChildEnvironment = std::vector<std::pair<std::string, std::string>>;
 
 std::vector<IsolatedResult> run_isolated(BackendKind kind, const std::vector<DrawRequest>& requests,
-                                         const IsolationLimits& limits, const ChildEnvironment& environment);
+                                         const IsolationLimits& limits,
+                                         const ChildEnvironment& environment);
 
 // The same for requests[first, first + count) only, one result each, in order: how several
 // callers share one request list (check --jobs), each child seeing the index it would have had
 // in a run over the whole list (the test fault hook's index means the same either way).
-std::vector<IsolatedResult> run_isolated_range(BackendKind kind, const std::vector<DrawRequest>& requests,
-                                               std::size_t first, std::size_t count, const IsolationLimits& limits,
+std::vector<IsolatedResult> run_isolated_range(BackendKind kind,
+                                               const std::vector<DrawRequest>& requests,
+                                               std::size_t first, std::size_t count,
+                                               const IsolationLimits& limits,
                                                const ChildEnvironment& environment = {});
 
 }  // namespace shadecheck::runner

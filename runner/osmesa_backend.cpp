@@ -36,9 +36,19 @@ class OsmesaBackend final : public GlBackend {
     // asking for 3.0 gets the highest the driver has (llvmpipe 4.5, softpipe 3.3). No depth
     // bits: all drawing goes to a framebuffer object; the OSMesa buffer only makes the context
     // current.
-    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
-                              OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                              OSMESA_CONTEXT_MINOR_VERSION, 0, 0};
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              0,
+                              OSMESA_STENCIL_BITS,
+                              0,
+                              OSMESA_PROFILE,
+                              OSMESA_COMPAT_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              3,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              0,
+                              0};
     context_ = api_->CreateContextAttribs(attributes, nullptr);
     if (context_ == nullptr) {
       diagnostics.error("", 0, 0, "backend-context",
@@ -46,12 +56,13 @@ class OsmesaBackend final : public GlBackend {
       return false;
     }
     if (!make_current(diagnostics)) return false;
-    if (!initialise(kind, [this](const char* name) { return api_->GetProcAddress(name); }, diagnostics))
+    if (!initialise(
+            kind, [this](const char* name) { return api_->GetProcAddress(name); }, diagnostics))
       return false;
     if (info().renderer.find(to_string(kind)) == std::string::npos) {
       diagnostics.error("", 0, 0, "backend-driver-mismatch",
-                        "asked OSMesa for " + std::string(to_string(kind)) + " but the context is '" +
-                            info().renderer + "'");
+                        "asked OSMesa for " + std::string(to_string(kind)) +
+                            " but the context is '" + info().renderer + "'");
       return false;
     }
     return true;
@@ -80,11 +91,12 @@ const OsmesaApi* osmesa_api(Diagnostics& diagnostics) {
     // The soname of Mesa's OSMesa ABI since Mesa 10 (Debian: libosmesa6).
     void* library = gl::open_shared_library("libOSMesa.so.8", failure);
     if (library == nullptr) return;
-    const bool ok = gl::load_function(library, "OSMesaCreateContextAttribs", api.CreateContextAttribs) &&
-                    gl::load_function(library, "OSMesaDestroyContext", api.DestroyContext) &&
-                    gl::load_function(library, "OSMesaMakeCurrent", api.MakeCurrent) &&
-                    gl::load_function(library, "OSMesaGetCurrentContext", api.GetCurrentContext) &&
-                    gl::load_function(library, "OSMesaGetProcAddress", api.GetProcAddress);
+    const bool ok =
+        gl::load_function(library, "OSMesaCreateContextAttribs", api.CreateContextAttribs) &&
+        gl::load_function(library, "OSMesaDestroyContext", api.DestroyContext) &&
+        gl::load_function(library, "OSMesaMakeCurrent", api.MakeCurrent) &&
+        gl::load_function(library, "OSMesaGetCurrentContext", api.GetCurrentContext) &&
+        gl::load_function(library, "OSMesaGetProcAddress", api.GetProcAddress);
     if (!ok) failure = "libOSMesa.so.8 lacks an OSMesa entry point the runner needs";
   });
   if (!failure.empty()) {
@@ -99,7 +111,8 @@ std::unique_ptr<Backend> make_osmesa_backend(BackendKind kind, Diagnostics& diag
     const std::lock_guard lock(g_driver_mutex);
     if (g_driver && *g_driver != kind) {
       diagnostics.error("", 0, 0, "backend-driver-locked",
-                        "this process already uses OSMesa with " + std::string(to_string(*g_driver)) +
+                        "this process already uses OSMesa with " +
+                            std::string(to_string(*g_driver)) +
                             "; Mesa fixes the Gallium driver at the first OSMesa context, so run " +
                             std::string(to_string(kind)) + " in a separate process");
       return nullptr;

@@ -61,7 +61,8 @@ void send(const std::string& message) {
 
 // The new-handler: no allocation, the heap is exhausted.
 [[noreturn]] void out_of_memory() {
-  static const char marker[wire::kHeaderBytes] = {static_cast<char>(wire::MessageKind::OutOfMemory)};
+  static const char marker[wire::kHeaderBytes] = {
+      static_cast<char>(wire::MessageKind::OutOfMemory)};
   [[maybe_unused]] const ssize_t n = write(kResultFd, marker, sizeof marker);
   _exit(detail::kExitOutOfMemory);
 }
@@ -76,22 +77,35 @@ class Contexts {
     if (osmesa == nullptr) return nullptr;
     auto it = made_.find(key);
     if (it == made_.end()) {
-      const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
-                                OSMESA_PROFILE,
-                                r.profile == GlProfile::Core ? OSMESA_CORE_PROFILE : OSMESA_COMPAT_PROFILE,
-                                OSMESA_CONTEXT_MAJOR_VERSION, r.major_version, OSMESA_CONTEXT_MINOR_VERSION,
-                                r.minor_version, 0};
+      const int attributes[] = {
+          OSMESA_FORMAT,
+          OSMESA_RGBA,
+          OSMESA_DEPTH_BITS,
+          0,
+          OSMESA_STENCIL_BITS,
+          0,
+          OSMESA_PROFILE,
+          r.profile == GlProfile::Core ? OSMESA_CORE_PROFILE : OSMESA_COMPAT_PROFILE,
+          OSMESA_CONTEXT_MAJOR_VERSION,
+          r.major_version,
+          OSMESA_CONTEXT_MINOR_VERSION,
+          r.minor_version,
+          0};
       Made made;
       made.context = osmesa->CreateContextAttribs(attributes, nullptr);
       it = made_.emplace(key, std::move(made)).first;
-      if (it->second.context != nullptr && osmesa->MakeCurrent(it->second.context, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
-        it->second.missing = gl::load(it->second.api, [osmesa](const char* name) { return osmesa->GetProcAddress(name); });
+      if (it->second.context != nullptr &&
+          osmesa->MakeCurrent(it->second.context, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+        it->second.missing = gl::load(
+            it->second.api, [osmesa](const char* name) { return osmesa->GetProcAddress(name); });
       }
     }
     Made& made = it->second;
-    const std::string asked = std::string(to_string(r.profile)) + " " + std::to_string(r.major_version) + "." +
+    const std::string asked = std::string(to_string(r.profile)) + " " +
+                              std::to_string(r.major_version) + "." +
                               std::to_string(r.minor_version);
-    if (made.context == nullptr || !osmesa->MakeCurrent(made.context, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+    if (made.context == nullptr ||
+        !osmesa->MakeCurrent(made.context, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
       diags.error("", 0, 0, "backend-context", "OSMesa could not make a " + asked + " context");
       return nullptr;
     }
@@ -121,7 +135,8 @@ class Contexts {
 
  private:
   struct Made {
-    OSMesaContext context = nullptr;  // never destroyed: the child _exits, which is faster and safer
+    OSMesaContext context =
+        nullptr;  // never destroyed: the child _exits, which is faster and safer
     gl::Api api;
     std::string missing;
     std::optional<BackendInfo> measured;
@@ -135,8 +150,9 @@ bool check_program(const gl::Api& api, const ProgramCheckRequest& r, Diagnostics
   gl::Objects objects(api);
   const GLuint program = objects.program();
   bool ok = true;
-  for (const auto& [source, file, type] : {std::tuple{&r.vertex_source, &r.vertex_file, GLenum{GL_VERTEX_SHADER}},
-                                           std::tuple{&r.fragment_source, &r.fragment_file, GLenum{GL_FRAGMENT_SHADER}}}) {
+  for (const auto& [source, file, type] :
+       {std::tuple{&r.vertex_source, &r.vertex_file, GLenum{GL_VERTEX_SHADER}},
+        std::tuple{&r.fragment_source, &r.fragment_file, GLenum{GL_FRAGMENT_SHADER}}}) {
     if (source->empty()) continue;
     const GLuint shader = objects.shader(type);
     if (!gl::compile(api, shader, *source, *file, diags)) ok = false;
@@ -150,14 +166,16 @@ bool check_program(const gl::Api& api, const ProgramCheckRequest& r, Diagnostics
 }
 
 // The child: everything between fork() and _exit().
-[[noreturn]] void run_child(BackendKind kind, const std::vector<ProgramCheckRequest>& requests, std::size_t first,
-                            std::size_t count, const IsolationLimits& limits, int read_fd, int write_fd) {
+[[noreturn]] void run_child(BackendKind kind, const std::vector<ProgramCheckRequest>& requests,
+                            std::size_t first, std::size_t count, const IsolationLimits& limits,
+                            int read_fd, int write_fd) {
   close(read_fd);
   if (write_fd != kResultFd && dup2(write_fd, kResultFd) < 0) _exit(detail::kExitSetupFailed);
   close_range(kResultFd + 1, ~0U, 0);  // the caller's other files are not the child's business
   const int null_fd = open("/dev/null", O_RDWR);
   if (null_fd >= 0) dup2(null_fd, STDOUT_FILENO);  // stderr stays: driver messages reach the user
-  for (int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT, SIGTRAP, SIGSYS}) std::signal(sig, SIG_DFL);
+  for (int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT, SIGTRAP, SIGSYS})
+    std::signal(sig, SIG_DFL);
   std::signal(SIGPIPE, SIG_IGN);
   sigset_t none;
   sigemptyset(&none);
@@ -195,7 +213,8 @@ bool check_program(const gl::Api& api, const ProgramCheckRequest& r, Diagnostics
       }
       send(wire::encode_info(info, Diagnostics{}));
       const bool ok = api != nullptr && check_program(*api, requests[i], diags);
-      send(wire::encode_result(diags, ok ? std::optional<FrameResult>(FrameResult{}) : std::nullopt));
+      send(wire::encode_result(diags,
+                               ok ? std::optional<FrameResult>(FrameResult{}) : std::nullopt));
     }
   } catch (const std::bad_alloc&) {
     out_of_memory();
@@ -208,8 +227,10 @@ bool check_program(const gl::Api& api, const ProgramCheckRequest& r, Diagnostics
 using Clock = std::chrono::steady_clock;
 
 // Forks one child for requests [first, first + count); returns between 1 and count results.
-std::vector<ProgramCheckResult> run_batch(BackendKind kind, const std::vector<ProgramCheckRequest>& requests,
-                                          std::size_t first, std::size_t count, const IsolationLimits& limits) {
+std::vector<ProgramCheckResult> run_batch(BackendKind kind,
+                                          const std::vector<ProgramCheckRequest>& requests,
+                                          std::size_t first, std::size_t count,
+                                          const IsolationLimits& limits) {
   std::vector<ProgramCheckResult> results;
   const auto fault = [&](RunStatus status, const std::string& rule, const std::string& message) {
     ProgramCheckResult& r = results.emplace_back();
@@ -218,13 +239,15 @@ std::vector<ProgramCheckResult> run_batch(BackendKind kind, const std::vector<Pr
     return results;
   };
   int fds[2] = {-1, -1};
-  if (pipe2(fds, O_CLOEXEC) != 0) return fault(RunStatus::Failed, "backend-isolation", "pipe2 failed");
+  if (pipe2(fds, O_CLOEXEC) != 0)
+    return fault(RunStatus::Failed, "backend-isolation", "pipe2 failed");
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
     close(fds[0]);
     close(fds[1]);
-    return fault(RunStatus::Failed, "backend-isolation", std::string("fork failed: ") + std::strerror(errno));
+    return fault(RunStatus::Failed, "backend-isolation",
+                 std::string("fork failed: ") + std::strerror(errno));
   }
   if (pid == 0) {
     detail::die_with_parent(parent);  // a killed caller leaves no child running
@@ -262,14 +285,18 @@ std::vector<ProgramCheckResult> run_batch(BackendKind kind, const std::vector<Pr
         out_of_memory_marker = true;
       } else if (m.kind == wire::MessageKind::Info) {
         auto decoded = wire::decode_info(m.payload);
-        if (!decoded) garbled = "its context-info message does not decode";
-        else info = std::move(decoded->info), info_diags = std::move(decoded->diagnostics);
+        if (!decoded)
+          garbled = "its context-info message does not decode";
+        else
+          info = std::move(decoded->info), info_diags = std::move(decoded->diagnostics);
       } else if (auto decoded = wire::decode_result(m.payload)) {
         ProgramCheckResult& r = results.emplace_back();
         r.status = decoded->frame ? RunStatus::Ok : RunStatus::Failed;
         r.diagnostics = std::move(info_diags);
         r.diagnostics.append(decoded->diagnostics);
-        if (info) std::tie(r.gl_version, r.glsl_version, r.renderer) = std::tie(info->version, info->shading_language_version, info->renderer);
+        if (info)
+          std::tie(r.gl_version, r.glsl_version, r.renderer) =
+              std::tie(info->version, info->shading_language_version, info->renderer);
         if (requests[first + results.size() - 1].draw) {
           r.frame = std::move(decoded->frame);
           r.info = info;
@@ -292,35 +319,44 @@ std::vector<ProgramCheckResult> run_batch(BackendKind kind, const std::vector<Pr
   if (finished) return results;
   const std::string what = "the " + std::string(to_string(kind)) + " compile-and-link check";
   if (timed_out)
-    return fault(RunStatus::Timeout, "backend-timeout", what + " did not finish in time; its process was killed");
-  if (out_of_memory_marker || (WIFEXITED(status) && WEXITSTATUS(status) == detail::kExitOutOfMemory))
-    return fault(RunStatus::OutOfMemory, "backend-out-of-memory", what + " ran out of memory under its limit");
-  if (!garbled.empty()) return fault(RunStatus::Crashed, "backend-crashed", what + " sent garbled results: " + garbled);
+    return fault(RunStatus::Timeout, "backend-timeout",
+                 what + " did not finish in time; its process was killed");
+  if (out_of_memory_marker ||
+      (WIFEXITED(status) && WEXITSTATUS(status) == detail::kExitOutOfMemory))
+    return fault(RunStatus::OutOfMemory, "backend-out-of-memory",
+                 what + " ran out of memory under its limit");
+  if (!garbled.empty())
+    return fault(RunStatus::Crashed, "backend-crashed", what + " sent garbled results: " + garbled);
   // Killed by us above only after EOF came early, so the status still says how the child ended.
   if (WIFSIGNALED(status) && WTERMSIG(status) != SIGKILL)
-    return fault(RunStatus::Crashed, "backend-crashed", what + "'s process was killed by signal " + std::to_string(WTERMSIG(status)));
-  return fault(RunStatus::Crashed, "backend-crashed",
-               what + "'s process ended without sending a result" +
-                   (WIFEXITED(status) ? " (exit status " + std::to_string(WEXITSTATUS(status)) + ")" : ""));
+    return fault(RunStatus::Crashed, "backend-crashed",
+                 what + "'s process was killed by signal " + std::to_string(WTERMSIG(status)));
+  return fault(
+      RunStatus::Crashed, "backend-crashed",
+      what + "'s process ended without sending a result" +
+          (WIFEXITED(status) ? " (exit status " + std::to_string(WEXITSTATUS(status)) + ")" : ""));
 }
 
 }  // namespace
 
-std::vector<ProgramCheckResult> compile_and_link(BackendKind kind, const std::vector<ProgramCheckRequest>& requests,
+std::vector<ProgramCheckResult> compile_and_link(BackendKind kind,
+                                                 const std::vector<ProgramCheckRequest>& requests,
                                                  const IsolationLimits& limits) {
   std::vector<ProgramCheckResult> results;
   if (kind == BackendKind::Egl) {
     for (std::size_t i = 0; i < requests.size(); ++i) {
       ProgramCheckResult& r = results.emplace_back();
       r.status = RunStatus::Failed;
-      r.diagnostics.error("", 0, 0, "backend-context", "compile-and-link checks run on OSMesa (llvmpipe, softpipe) only");
+      r.diagnostics.error("", 0, 0, "backend-context",
+                          "compile-and-link checks run on OSMesa (llvmpipe, softpipe) only");
     }
     return results;
   }
   const std::size_t per_child = std::max<std::size_t>(limits.requests_per_child, 1);
   while (results.size() < requests.size()) {
     const std::size_t first = results.size();
-    for (auto& r : run_batch(kind, requests, first, std::min(per_child, requests.size() - first), limits))
+    for (auto& r :
+         run_batch(kind, requests, first, std::min(per_child, requests.size() - first), limits))
       results.push_back(std::move(r));
   }
   return results;

@@ -33,7 +33,7 @@ struct ProgramCheckRequest {
   // Either stage may be empty: then the other is compiled alone and nothing is linked.
   std::string vertex_source;
   std::string fragment_source;
-  std::string vertex_file;    // labels the driver's messages
+  std::string vertex_file;  // labels the driver's messages
   std::string fragment_file;
   // When set, the program is drawn instead, exactly as run_isolated draws a request, but in
   // this context: the draw's own sources and file labels are used (the four fields above are
@@ -64,7 +64,8 @@ struct ProgramCheckResult {
 // "backend-context" error), limits.requests_per_child to a child process. One result per
 // request, in order; a fault costs only the request it hit, and the requests after it go to
 // a fresh child.
-std::vector<ProgramCheckResult> compile_and_link(BackendKind kind, const std::vector<ProgramCheckRequest>& requests,
+std::vector<ProgramCheckResult> compile_and_link(BackendKind kind,
+                                                 const std::vector<ProgramCheckRequest>& requests,
                                                  const IsolationLimits& limits = {});
 
 }  // namespace shadecheck::runner

@@ -1,4 +1,5 @@
-// [bindings] (shader interface name -> semantic) and [provenance] (field -> where its value is from).
+// [bindings] (shader interface name -> semantic) and [provenance] (field -> where its value is
+// from).
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -12,19 +13,23 @@ namespace shadecheck::scene {
 
 std::span<const std::string_view> binding_semantics() {
   static constexpr std::array<std::string_view, 10> kSemantics{
-      "position",     "normal",      "color",           "mvp_matrix",     "model_matrix",
+      "position",      "normal",      "color",           "mvp_matrix",     "model_matrix",
       "normal_matrix", "light_color", "light_direction", "light_position", "ambient_light"};
   return kSemantics;
 }
 
 const std::map<std::string, std::string>& chapter_bindings() {
   // The names Listings 8.1 to 8.5 use.
-  static const std::map<std::string, std::string> kBindings{
-      {"a_Position", "position"},         {"a_Normal", "normal"},
-      {"a_Color", "color"},               {"u_MvpMatrix", "mvp_matrix"},
-      {"u_ModelMatrix", "model_matrix"},  {"u_NormalMatrix", "normal_matrix"},
-      {"u_LightColor", "light_color"},    {"u_LightDirection", "light_direction"},
-      {"u_LightPosition", "light_position"}, {"u_AmbientLight", "ambient_light"}};
+  static const std::map<std::string, std::string> kBindings{{"a_Position", "position"},
+                                                            {"a_Normal", "normal"},
+                                                            {"a_Color", "color"},
+                                                            {"u_MvpMatrix", "mvp_matrix"},
+                                                            {"u_ModelMatrix", "model_matrix"},
+                                                            {"u_NormalMatrix", "normal_matrix"},
+                                                            {"u_LightColor", "light_color"},
+                                                            {"u_LightDirection", "light_direction"},
+                                                            {"u_LightPosition", "light_position"},
+                                                            {"u_AmbientLight", "ambient_light"}};
   return kBindings;
 }
 
@@ -55,7 +60,8 @@ bool names_field(std::string_view path, const std::vector<std::string>& paths) {
     const auto open = path.rfind('[');
     const auto digits = path.substr(open == std::string_view::npos ? 0 : open + 1);
     if (open == std::string_view::npos || digits.size() < 2 ||
-        !std::all_of(digits.begin(), digits.end() - 1, [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
+        !std::all_of(digits.begin(), digits.end() - 1,
+                     [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
       return false;
     path = path.substr(0, open);
   }
@@ -76,23 +82,25 @@ void read_bindings(TableReader& table, Scene& scene) {
     }
     const auto* semantic = node.as_string();
     if (!semantic) {
-      table.error(name, "scene-wrong-type",
-                  fmt::format("expected a semantic name (a string), got {}", describe(node.type())));
+      table.error(
+          name, "scene-wrong-type",
+          fmt::format("expected a semantic name (a string), got {}", describe(node.type())));
       continue;
     }
     const auto semantics = binding_semantics();
     if (std::find(semantics.begin(), semantics.end(), semantic->get()) == semantics.end()) {
       const std::string_view suggestion = closest_key(semantic->get(), semantics);
       table.error(name, "scene-invalid-value",
-                  suggestion.empty()
-                      ? fmt::format("unknown semantic '{}'", semantic->get())
-                      : fmt::format("unknown semantic '{}' (did you mean '{}'?)", semantic->get(), suggestion));
+                  suggestion.empty() ? fmt::format("unknown semantic '{}'", semantic->get())
+                                     : fmt::format("unknown semantic '{}' (did you mean '{}'?)",
+                                                   semantic->get(), suggestion));
       continue;
     }
     const auto [it, inserted] = by_semantic.emplace(semantic->get(), name);
     if (!inserted) {
-      table.error(name, "scene-duplicate-binding",
-                  fmt::format("semantic '{}' is already bound to '{}'", semantic->get(), it->second));
+      table.error(
+          name, "scene-duplicate-binding",
+          fmt::format("semantic '{}' is already bound to '{}'", semantic->get(), it->second));
     }
   }
   // A scene's binding replaces the chapter's name for that semantic.
@@ -113,23 +121,28 @@ void read_provenance(TableReader& table, Scene& scene) {
     const std::string field(key.str());
     if (!names_field(field, paths)) {
       const std::string_view suggestion = closest_key(field, candidates);
-      const std::string hint = suggestion.empty() ? std::string{} : fmt::format(" (did you mean '{}'?)", suggestion);
+      const std::string hint =
+          suggestion.empty() ? std::string{} : fmt::format(" (did you mean '{}'?)", suggestion);
       table.context().error(location_of(key.source()), "scene-unknown-key",
                             fmt::format("{}: names no scene field{}", table.path(field), hint));
       continue;
     }
     const auto* source = node.as_string();
     if (!source) {
-      table.error(field, "scene-wrong-type", fmt::format("expected a string, got {}", describe(node.type())));
+      table.error(field, "scene-wrong-type",
+                  fmt::format("expected a string, got {}", describe(node.type())));
       continue;
     }
     const std::string& text = source->get();
-    const bool sourced = std::any_of(kSources.begin(), kSources.end(), [&](std::string_view prefix) {
-      return text.starts_with(prefix) && text.size() > prefix.size();
-    });
+    const bool sourced =
+        std::any_of(kSources.begin(), kSources.end(), [&](std::string_view prefix) {
+          return text.starts_with(prefix) && text.size() > prefix.size();
+        });
     if (!sourced) {
-      table.error(field, "scene-invalid-value",
-                  fmt::format("expected \"chapter: ...\", \"samples: ...\" or \"chosen: ...\", got \"{}\"", text));
+      table.error(
+          field, "scene-invalid-value",
+          fmt::format("expected \"chapter: ...\", \"samples: ...\" or \"chosen: ...\", got \"{}\"",
+                      text));
       continue;
     }
     scene.provenance[field] = text;

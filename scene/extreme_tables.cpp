@@ -19,11 +19,13 @@ std::optional<glm::dvec3> any_vec3(TableReader& table, std::string_view key) {
   if (!node) return std::nullopt;
   const toml::array* array = node->as_array();
   if (!array) {
-    table.error(key, "scene-wrong-type", fmt::format("expected an array of 3 numbers, got {}", describe(node->type())));
+    table.error(key, "scene-wrong-type",
+                fmt::format("expected an array of 3 numbers, got {}", describe(node->type())));
     return std::nullopt;
   }
   if (array->size() != 3) {
-    table.error(key, "scene-vector-length", fmt::format("expected 3 numbers, got {}", array->size()));
+    table.error(key, "scene-vector-length",
+                fmt::format("expected 3 numbers, got {}", array->size()));
     return std::nullopt;
   }
   glm::dvec3 v(0.0);
@@ -36,7 +38,8 @@ std::optional<glm::dvec3> any_vec3(TableReader& table, std::string_view key) {
       v[static_cast<int>(i)] = floating->get();
     } else {
       table.context().error(location_of(element.source()), "scene-wrong-type",
-                            fmt::format("{}[{}]: expected a number, got {}", table.path(key), i, describe(element.type())));
+                            fmt::format("{}[{}]: expected a number, got {}", table.path(key), i,
+                                        describe(element.type())));
       ok = false;
     }
   }
@@ -49,8 +52,10 @@ std::optional<glm::dvec3> any_vec3(TableReader& table, std::string_view key) {
 void read_mesh(TableReader& table, Scene& scene) {
   // Finite, but zero, denormal (1e-40 is one in fp32) and huge (1e30) are all allowed: those
   // are the cases this exists for.
-  if (const auto scale = table.number("normal_scale", Need::Optional)) scene.mesh.normal_scale = *scale;
-  if (const auto normalize = table.boolean("normalize_normals", Need::Optional)) scene.mesh.normalize_normals = *normalize;
+  if (const auto scale = table.number("normal_scale", Need::Optional))
+    scene.mesh.normal_scale = *scale;
+  if (const auto normalize = table.boolean("normalize_normals", Need::Optional))
+    scene.mesh.normalize_normals = *normalize;
 }
 
 void read_uniforms(TableReader& table, Scene& scene) {
@@ -62,12 +67,18 @@ void read_uniforms(TableReader& table, Scene& scene) {
       scene.uniform_overrides.emplace_back(key);
     }
   };
-  if (point) table.inapplicable("light_direction", "a point light has no direction uniform (use light_position)");
-  else table.inapplicable("light_position", "a directional light has no position uniform (use light_direction)");
+  if (point)
+    table.inapplicable("light_direction",
+                       "a point light has no direction uniform (use light_position)");
+  else
+    table.inapplicable("light_position",
+                       "a directional light has no position uniform (use light_direction)");
   take("light_color", [&](const glm::dvec3& v) { scene.light.color = v; });
   take("ambient_light", [&](const glm::dvec3& v) { scene.light.ambient = v; });
-  if (point) take("light_position", [&](const glm::dvec3& v) { scene.light.position = v; });
-  else take("light_direction", [&](const glm::dvec3& v) { scene.light.direction = v; });
+  if (point)
+    take("light_position", [&](const glm::dvec3& v) { scene.light.position = v; });
+  else
+    take("light_direction", [&](const glm::dvec3& v) { scene.light.direction = v; });
 }
 
 }  // namespace shadecheck::scene::detail

@@ -18,7 +18,8 @@ void read_directional(TableReader& table, Light& light) {
     table.missing("direction", "a directional light needs a direction");
   } else if (const auto direction = table.vec3("direction", Need::Required)) {
     // Equation 8.4 takes a unit vector; a zero vector has no direction to normalise to.
-    if (is_zero(*direction)) table.error("direction", "scene-zero-length", "must not be zero length");
+    if (is_zero(*direction))
+      table.error("direction", "scene-zero-length", "must not be zero length");
     light.direction = *direction;
   }
   if (const auto normalize = table.boolean("normalize", Need::Optional)) {
@@ -47,8 +48,10 @@ void read_light(TableReader& table, Scene& scene) {
   static constexpr std::array<std::string_view, 2> kKinds{"directional", "point"};
   const auto kind = table.choice("kind", Need::Required, kKinds);
   if (!kind) return;  // which keys apply depends on the kind
-  if (*kind == 0) read_directional(table, scene.light);
-  else read_point(table, scene.light);
+  if (*kind == 0)
+    read_directional(table, scene.light);
+  else
+    read_point(table, scene.light);
 }
 
 void read_ambient(TableReader& table, Scene& scene) {

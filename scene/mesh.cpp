@@ -10,20 +10,17 @@ namespace shadecheck::scene {
 Mesh make_cube(float half_size, glm::vec4 color) {
   // Listing 8.1's vertex order: front, right, up, left, down, back; four vertices a face.
   static const float kVertices[] = {
-      1, 1, 1,  -1, 1, 1,  -1, -1, 1,  1, -1, 1,    // v0-v1-v2-v3 front
-      1, 1, 1,  1, -1, 1,  1, -1, -1,  1, 1, -1,    // v0-v3-v4-v5 right
-      1, 1, 1,  1, 1, -1,  -1, 1, -1,  -1, 1, 1,    // v0-v5-v6-v1 up
-      -1, 1, 1,  -1, 1, -1,  -1, -1, -1,  -1, -1, 1,  // v1-v6-v7-v2 left
-      -1, -1, -1,  1, -1, -1,  1, -1, 1,  -1, -1, 1,  // v7-v4-v3-v2 down
-      1, -1, -1,  -1, -1, -1,  -1, 1, -1,  1, 1, -1,  // v4-v7-v6-v5 back
+      1,  1,  1,  -1, 1,  1,  -1, -1, 1,  1,  -1, 1,   // v0-v1-v2-v3 front
+      1,  1,  1,  1,  -1, 1,  1,  -1, -1, 1,  1,  -1,  // v0-v3-v4-v5 right
+      1,  1,  1,  1,  1,  -1, -1, 1,  -1, -1, 1,  1,   // v0-v5-v6-v1 up
+      -1, 1,  1,  -1, 1,  -1, -1, -1, -1, -1, -1, 1,   // v1-v6-v7-v2 left
+      -1, -1, -1, 1,  -1, -1, 1,  -1, 1,  -1, -1, 1,   // v7-v4-v3-v2 down
+      1,  -1, -1, -1, -1, -1, -1, 1,  -1, 1,  1,  -1,  // v4-v7-v6-v5 back
   };
   static const float kNormals[] = {
-      0, 0, 1,   0, 0, 1,   0, 0, 1,   0, 0, 1,
-      1, 0, 0,   1, 0, 0,   1, 0, 0,   1, 0, 0,
-      0, 1, 0,   0, 1, 0,   0, 1, 0,   0, 1, 0,
-      -1, 0, 0,  -1, 0, 0,  -1, 0, 0,  -1, 0, 0,
-      0, -1, 0,  0, -1, 0,  0, -1, 0,  0, -1, 0,
-      0, 0, -1,  0, 0, -1,  0, 0, -1,  0, 0, -1,
+      0, 0,  1, 0, 0,  1, 0, 0,  1, 0, 0,  1, 1,  0, 0,  1,  0, 0,  1,  0, 0,  1,  0, 0,
+      0, 1,  0, 0, 1,  0, 0, 1,  0, 0, 1,  0, -1, 0, 0,  -1, 0, 0,  -1, 0, 0,  -1, 0, 0,
+      0, -1, 0, 0, -1, 0, 0, -1, 0, 0, -1, 0, 0,  0, -1, 0,  0, -1, 0,  0, -1, 0,  0, -1,
   };
   Mesh mesh;
   for (int v = 0; v < 24; ++v) {
@@ -58,7 +55,8 @@ Mesh make_sphere(int divisions, glm::vec4 color) {
     for (int i = 0; i < divisions; ++i) {
       const int p1 = j * (divisions + 1) + i;
       const int p2 = p1 + divisions + 1;
-      for (int v : {p1, p2, p1 + 1, p1 + 1, p2, p2 + 1}) mesh.indices.push_back(static_cast<std::uint32_t>(v));
+      for (int v : {p1, p2, p1 + 1, p1 + 1, p2, p2 + 1})
+        mesh.indices.push_back(static_cast<std::uint32_t>(v));
     }
   }
   return mesh;

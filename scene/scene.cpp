@@ -17,14 +17,19 @@ glm::dmat4 model_matrix(const Scene& scene) {
   glm::dmat4 model(1.0);
   for (const Transform& step : scene.model_transforms) {
     switch (step.kind) {
-      case Transform::Kind::Translate: model = glm::translate(model, step.vector); break;
+      case Transform::Kind::Translate:
+        model = glm::translate(model, step.vector);
+        break;
       case Transform::Kind::Rotate:
         model = glm::rotate(model, glm::radians(step.angle_degrees), step.vector);
         break;
-      case Transform::Kind::Scale: model = glm::scale(model, step.vector); break;
+      case Transform::Kind::Scale:
+        model = glm::scale(model, step.vector);
+        break;
     }
   }
-  if (scene.animation) {  // the samples' modelMatrix.setRotate(currentAngle, axis) at the checked angle
+  if (scene.animation) {  // the samples' modelMatrix.setRotate(currentAngle, axis) at the checked
+                          // angle
     model = glm::rotate(model, glm::radians(scene.animation->angle_degrees), scene.animation->axis);
   }
   return model;
@@ -36,7 +41,8 @@ glm::dmat4 view_matrix(const Scene& scene) {
 }
 
 glm::dmat4 projection_matrix(const Scene& scene) {
-  // Matrix4.setPerspective(fovy, canvas.width/canvas.height, near, far): right-handed, GL depth -1..1.
+  // Matrix4.setPerspective(fovy, canvas.width/canvas.height, near, far): right-handed, GL depth
+  // -1..1.
   const double aspect = static_cast<double>(scene.width) / static_cast<double>(scene.height);
   return glm::perspectiveRH_NO(glm::radians(scene.camera.fovy_degrees), aspect, scene.camera.near,
                                scene.camera.far);
@@ -47,7 +53,8 @@ glm::dvec3 uploaded_light_direction(const Scene& scene) {
   const glm::dvec3& d = scene.light.direction;
   if (!scene.light.normalize_direction) return d;
   const double length_squared = glm::dot(d, d);
-  if (std::isfinite(length_squared) && length_squared >= std::numeric_limits<double>::min()) return glm::normalize(d);
+  if (std::isfinite(length_squared) && length_squared >= std::numeric_limits<double>::min())
+    return glm::normalize(d);
   // A huge direction's length squared overflows (1e308 squared is inf) and a tiny one's
   // underflows, though the direction itself is finite and has a unit vector: scaled by its
   // largest component first, its length is between 1 and 2. Zero and non-finite directions

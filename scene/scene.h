@@ -43,7 +43,7 @@ struct Light {
   LightKind kind = LightKind::Directional;
   glm::dvec3 color{1.0};
   glm::dvec3 direction{0.0, 0.0, 1.0};  // directional: towards the light, world space
-  bool normalize_direction = true;       // the host normalises it before upload (Listing 8.1)
+  bool normalize_direction = true;      // the host normalises it before upload (Listing 8.1)
   glm::dvec3 position{0.0};             // point: world space
   std::optional<glm::dvec3> ambient;    // Equation 8.2 when present
 };
@@ -95,8 +95,8 @@ struct Animation {
 };
 
 struct Scene {
-  std::string name;                  // e.g. "LightedCube"
-  std::filesystem::path path;        // the scene file
+  std::string name;            // e.g. "LightedCube"
+  std::filesystem::path path;  // the scene file
   std::filesystem::path vertex_shader;
   std::filesystem::path fragment_shader;
 
@@ -126,7 +126,7 @@ struct Scene {
 
   // Optional extras for extreme cases (docs/scene-format.md, [mesh], [uniforms], model.singular).
   MeshOptions mesh;
-  bool allow_singular_model = false;           // [model] singular = true: zero scale factors allowed
+  bool allow_singular_model = false;  // [model] singular = true: zero scale factors allowed
   std::vector<std::string> uniform_overrides;  // the [uniforms] keys the file sets, in file order
 };
 

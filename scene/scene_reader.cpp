@@ -30,16 +30,21 @@ std::string program_name(const std::filesystem::path& path) {
 // or endless file (a FIFO, /dev/zero) is refused without being read or parsed.
 constexpr std::uintmax_t kMaxSceneBytes = 1 << 20;
 
-std::optional<std::string> read_text(const std::filesystem::path& path, const detail::ReadContext& ctx) {
+std::optional<std::string> read_text(const std::filesystem::path& path,
+                                     const detail::ReadContext& ctx) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   std::string problem;
-  if (!std::filesystem::exists(status)) problem = "no such file";
-  else if (std::filesystem::is_directory(status)) problem = "is a directory";
-  else if (!std::filesystem::is_regular_file(status)) problem = not_regular_file_reason(status);
+  if (!std::filesystem::exists(status))
+    problem = "no such file";
+  else if (std::filesystem::is_directory(status))
+    problem = "is a directory";
+  else if (!std::filesystem::is_regular_file(status))
+    problem = not_regular_file_reason(status);
   else if (const auto bytes = std::filesystem::file_size(path, ec); !ec && bytes > kMaxSceneBytes) {
     ctx.error({}, "scene-too-large",
-              fmt::format("scene file is {} bytes, over the limit of {} bytes for a scene", bytes, kMaxSceneBytes));
+              fmt::format("scene file is {} bytes, over the limit of {} bytes for a scene", bytes,
+                          kMaxSceneBytes));
     return std::nullopt;
   }
   // Opened only once the status says it is a regular file: opening a FIFO blocks until a writer
@@ -76,20 +81,24 @@ std::optional<Scene> read_document(const toml::table& document, const std::files
     const toml::node* node = document.get(spec.name);
     if (!node) {
       if (spec.required) {
-        ctx.error(root.where(), "scene-missing-field", fmt::format("missing required table [{}]", spec.name));
+        ctx.error(root.where(), "scene-missing-field",
+                  fmt::format("missing required table [{}]", spec.name));
       }
       continue;
     }
     const toml::table* table = node->as_table();
     if (!table) {
-      root.error(spec.name, "scene-wrong-type", fmt::format("expected a table, got {}", detail::describe(node->type())));
+      root.error(spec.name, "scene-wrong-type",
+                 fmt::format("expected a table, got {}", detail::describe(node->type())));
       continue;
     }
-    detail::TableReader reader = spec.open ? detail::TableReader(*table, std::string(spec.name), ctx)
-                                           : detail::TableReader(*table, std::string(spec.name), spec.keys, ctx);
+    detail::TableReader reader =
+        spec.open ? detail::TableReader(*table, std::string(spec.name), ctx)
+                  : detail::TableReader(*table, std::string(spec.name), spec.keys, ctx);
     spec.read(reader, scene);
   }
-  if (ctx.diags->count(Severity::Error) == errors_before) detail::check_uploaded_values(document, scene, ctx);
+  if (ctx.diags->count(Severity::Error) == errors_before)
+    detail::check_uploaded_values(document, scene, ctx);
   if (ctx.diags->count(Severity::Error) > errors_before) return std::nullopt;
   return scene;
 }
@@ -115,7 +124,8 @@ std::optional<Scene> read_scene(const std::filesystem::path& path, Diagnostics& 
   try {
     return read_scene_file(path, diags);
   } catch (const std::exception& error) {  // e.g. std::bad_alloc: no exception leaves the library
-    diags.error(path.string(), 0, 0, "scene-internal", fmt::format("scene reader failed: {}", error.what()));
+    diags.error(path.string(), 0, 0, "scene-internal",
+                fmt::format("scene reader failed: {}", error.what()));
     return std::nullopt;
   }
 }
@@ -128,7 +138,8 @@ std::vector<std::filesystem::path> find_scene_files(const std::filesystem::path&
       std::error_code type_ec;
       // Not only regular files: a FIFO or device named like a scene is listed, so that the reader
       // refuses it by name instead of the check passing over it in silence.
-      if (it->path().filename().string().ends_with(kSuffix) && !it->is_directory(type_ec) && !type_ec) {
+      if (it->path().filename().string().ends_with(kSuffix) && !it->is_directory(type_ec) &&
+          !type_ec) {
         files.push_back(it->path());
       }
     }

@@ -23,10 +23,12 @@ constexpr std::array<Keys, 3> kViewKeys{"eye", "center", "up"};
 constexpr std::array<Keys, 3> kProjectionKeys{"fovy", "near", "far"};
 constexpr std::array<Keys, 4> kCanvasKeys{"width", "height", "clear_color", "nothing_drawn"};
 constexpr std::array<Keys, 1> kRasterizationKeys{"cull_face"};
-constexpr std::array<Keys, 4> kLightingKeys{"evaluation", "normal_matrix", "normalize", "normal_matrix_form"};
+constexpr std::array<Keys, 4> kLightingKeys{"evaluation", "normal_matrix", "normalize",
+                                            "normal_matrix_form"};
 constexpr std::array<Keys, 3> kAnimationKeys{"axis", "degrees_per_second", "angle"};
 constexpr std::array<Keys, 2> kMeshKeys{"normal_scale", "normalize_normals"};
-constexpr std::array<Keys, 4> kUniformKeys{"light_color", "light_direction", "light_position", "ambient_light"};
+constexpr std::array<Keys, 4> kUniformKeys{"light_color", "light_direction", "light_position",
+                                           "ambient_light"};
 
 constexpr std::array<TableSpec, 16> kTables{{
     {"program", true, kProgramKeys, false, read_program},
@@ -42,7 +44,8 @@ constexpr std::array<TableSpec, 16> kTables{{
     {"lighting", true, kLightingKeys, false, read_lighting},
     {"animation", false, kAnimationKeys, false, read_animation},
     {"mesh", false, kMeshKeys, false, read_mesh},
-    {"uniforms", false, kUniformKeys, false, read_uniforms},  // after [light] and [ambient]: it overrides them
+    {"uniforms", false, kUniformKeys, false,
+     read_uniforms},  // after [light] and [ambient]: it overrides them
     {"bindings", false, {}, true, read_bindings},
     {"provenance", false, {}, true, read_provenance},
 }};
@@ -67,7 +70,8 @@ void read_shader(TableReader& table, std::string_view key, std::filesystem::path
     table.error(key, "scene-shader-not-found",
                 fmt::format("shader file '{}' not found (looked for {})", *name, out.string()));
   } else if (!std::filesystem::is_regular_file(status)) {
-    table.error(key, "scene-shader-not-found", fmt::format("shader file '{}' {}", *name, not_regular_file_reason(status)));
+    table.error(key, "scene-shader-not-found",
+                fmt::format("shader file '{}' {}", *name, not_regular_file_reason(status)));
   }
 }
 
@@ -78,15 +82,18 @@ std::span<const TableSpec> table_specs() { return kTables; }
 void check_color(TableReader& table, std::string_view key, std::span<const double> components) {
   for (std::size_t i = 0; i < components.size(); ++i) {
     if (components[i] >= 0.0 && components[i] <= 1.0) continue;
-    table.error(key, "scene-out-of-range",
-                fmt::format("component {} must be in 0..1, got {}", i, format_number(components[i])));
+    table.error(
+        key, "scene-out-of-range",
+        fmt::format("component {} must be in 0..1, got {}", i, format_number(components[i])));
   }
 }
 
 void read_program(TableReader& table, Scene& scene) {
   if (const auto name = table.string("name", Need::Optional)) {
-    if (name->empty()) table.error("name", "scene-invalid-value", "expected a program name, got an empty string");
-    else scene.name = *name;
+    if (name->empty())
+      table.error("name", "scene-invalid-value", "expected a program name, got an empty string");
+    else
+      scene.name = *name;
   }
   read_shader(table, "vertex", scene.vertex_shader);
   read_shader(table, "fragment", scene.fragment_shader);
@@ -100,8 +107,11 @@ void read_geometry(TableReader& table, Scene& scene) {
     scene.geometry.shape = Shape::Cube;
     table.inapplicable("divisions", "only a sphere has divisions");
     if (const auto half = table.number("half_size", Need::Optional)) {
-      if (*half > 0.0) scene.geometry.half_size = *half;
-      else table.error("half_size", "scene-out-of-range", fmt::format("must be greater than 0, got {}", format_number(*half)));
+      if (*half > 0.0)
+        scene.geometry.half_size = *half;
+      else
+        table.error("half_size", "scene-out-of-range",
+                    fmt::format("must be greater than 0, got {}", format_number(*half)));
     }
     return;
   }
@@ -110,11 +120,14 @@ void read_geometry(TableReader& table, Scene& scene) {
   const auto divisions = table.integer("divisions", Need::Optional);
   if (!divisions) return;
   if (*divisions < 3 || *divisions > 1024) {
-    table.error("divisions", "scene-out-of-range", fmt::format("must be in 3..1024, got {}", *divisions));
-  } else if (*divisions > kMaxIndexableDivisions) {
     table.error("divisions", "scene-out-of-range",
-                fmt::format("{} divisions make {} vertices, more than 16-bit indices reach (at most {} divisions)",
-                            *divisions, (*divisions + 1) * (*divisions + 1), kMaxIndexableDivisions));
+                fmt::format("must be in 3..1024, got {}", *divisions));
+  } else if (*divisions > kMaxIndexableDivisions) {
+    table.error(
+        "divisions", "scene-out-of-range",
+        fmt::format(
+            "{} divisions make {} vertices, more than 16-bit indices reach (at most {} divisions)",
+            *divisions, (*divisions + 1) * (*divisions + 1), kMaxIndexableDivisions));
   } else {
     scene.geometry.divisions = static_cast<int>(*divisions);
   }
@@ -147,13 +160,15 @@ void read_canvas(TableReader& table, Scene& scene) {
     check_color(table, "clear_color", std::array{clear->r, clear->g, clear->b, clear->a});
     scene.clear_color = *clear;
   }
-  if (const auto nothing = table.boolean("nothing_drawn", Need::Optional)) scene.nothing_drawn = *nothing;
+  if (const auto nothing = table.boolean("nothing_drawn", Need::Optional))
+    scene.nothing_drawn = *nothing;
 }
 
 void read_rasterization(TableReader& table, Scene& scene) {
   static constexpr std::array<std::string_view, 3> kFaces{"none", "back", "front"};
   static constexpr std::array<CullFace, 3> kCull{CullFace::None, CullFace::Back, CullFace::Front};
-  if (const auto face = table.choice("cull_face", Need::Optional, kFaces)) scene.cull_face = kCull[*face];
+  if (const auto face = table.choice("cull_face", Need::Optional, kFaces))
+    scene.cull_face = kCull[*face];
 }
 
 void read_lighting(TableReader& table, Scene& scene) {
@@ -163,7 +178,8 @@ void read_lighting(TableReader& table, Scene& scene) {
   }
   const auto normal_matrix = table.boolean("normal_matrix", Need::Required);
   if (normal_matrix) scene.model.uses_normal_matrix = *normal_matrix;
-  // Which normalize the program's shaders call: GLSL's built-in, or the extremes study's robust one.
+  // Which normalize the program's shaders call: GLSL's built-in, or the extremes study's robust
+  // one.
   static constexpr std::array<std::string_view, 2> kNormalizes{"builtin", "robust"};
   if (const auto normalize = table.choice("normalize", Need::Optional, kNormalizes)) {
     scene.model.robust_normalize = *normalize == 1;
@@ -172,9 +188,11 @@ void read_lighting(TableReader& table, Scene& scene) {
   // that stays finite for a singular model matrix (the extremes catalogue's host-side change).
   static constexpr std::array<std::string_view, 2> kForms{"inverse-transpose", "cofactor"};
   if (normal_matrix && !*normal_matrix) {
-    table.inapplicable("normal_matrix_form", "the program uses no normal matrix (normal_matrix = false)");
+    table.inapplicable("normal_matrix_form",
+                       "the program uses no normal matrix (normal_matrix = false)");
   } else if (const auto form = table.choice("normal_matrix_form", Need::Optional, kForms)) {
-    scene.model.normal_matrix_form = *form == 1 ? NormalMatrixForm::Cofactor : NormalMatrixForm::InverseTranspose;
+    scene.model.normal_matrix_form =
+        *form == 1 ? NormalMatrixForm::Cofactor : NormalMatrixForm::InverseTranspose;
   }
 }
 

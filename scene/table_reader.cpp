@@ -65,16 +65,26 @@ std::string_view closest_key(std::string_view word, std::span<const std::string_
 
 std::string_view describe(toml::node_type type) {
   switch (type) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a floating-point number";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::date: return "a date";
-    case toml::node_type::time: return "a time";
-    case toml::node_type::date_time: return "a date-time";
-    case toml::node_type::none: break;
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a floating-point number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    case toml::node_type::none:
+      break;
   }
   return "nothing";
 }
@@ -163,7 +173,8 @@ std::optional<std::int64_t> TableReader::integer(std::string_view key, Need need
   const toml::node* node = require(key, need);
   if (!node) return std::nullopt;
   if (const auto* i = node->as_integer()) return i->get();
-  error(key, "scene-wrong-type", fmt::format("expected an integer, got {}", describe(node->type())));
+  error(key, "scene-wrong-type",
+        fmt::format("expected an integer, got {}", describe(node->type())));
   return std::nullopt;
 }
 
@@ -195,7 +206,8 @@ std::optional<std::vector<double>> TableReader::numbers(std::string_view key, Ne
     return std::nullopt;
   }
   if (array->size() != count) {
-    error(key, "scene-vector-length", fmt::format("expected {} numbers, got {}", count, array->size()));
+    error(key, "scene-vector-length",
+          fmt::format("expected {} numbers, got {}", count, array->size()));
     return std::nullopt;
   }
   std::vector<double> values;

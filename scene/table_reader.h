@@ -1,6 +1,6 @@
 // Typed access to one table of a scene file. Every problem becomes a "scene-" diagnostic at the
-// line and column toml++ recorded, and reading goes on, so one pass reports every error in the file.
-// Internal to the scene reader: nothing outside scene/ includes it.
+// line and column toml++ recorded, and reading goes on, so one pass reports every error in the
+// file. Internal to the scene reader: nothing outside scene/ includes it.
 #pragma once
 
 #include <cstdint>
@@ -19,7 +19,7 @@
 namespace shadecheck::scene::detail {
 
 struct Location {
-  int line = 0;    // 1-based; 0 when the problem is not at any line
+  int line = 0;  // 1-based; 0 when the problem is not at any line
   int column = 0;
 };
 
@@ -27,8 +27,8 @@ Location location_of(const toml::source_region& region);
 
 // What every table reader shares: the file the diagnostics name and where they go.
 struct ReadContext {
-  std::string file;                      // the scene file as the caller named it
-  std::filesystem::path directory;       // shader paths are relative to it
+  std::string file;                 // the scene file as the caller named it
+  std::filesystem::path directory;  // shader paths are relative to it
   Diagnostics* diags = nullptr;
   void error(Location where, std::string rule, std::string message) const;
 };

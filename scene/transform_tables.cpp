@@ -18,7 +18,8 @@ constexpr std::array<std::string_view, 4> kStepKeys{"translate", "rotate", "axis
 // One model step, like one Matrix4 call: { translate = [x, y, z] },
 // { rotate = degrees, axis = [x, y, z] } or { scale = [x, y, z] }.
 std::optional<Transform> read_step(TableReader& step, bool allow_singular) {
-  const int operations = int{step.has("translate")} + int{step.has("rotate")} + int{step.has("scale")};
+  const int operations =
+      int{step.has("translate")} + int{step.has("rotate")} + int{step.has("scale")};
   if (operations != 1) {
     step.context().error(step.where(), "scene-invalid-value",
                          fmt::format("{}: expected exactly one of translate, rotate, scale, got {}",
@@ -60,7 +61,8 @@ std::optional<Transform> read_step(TableReader& step, bool allow_singular) {
 }  // namespace
 
 void read_model(TableReader& table, Scene& scene) {
-  if (const auto singular = table.boolean("singular", Need::Optional)) scene.allow_singular_model = *singular;
+  if (const auto singular = table.boolean("singular", Need::Optional))
+    scene.allow_singular_model = *singular;
   const toml::node* node = table.table().get("steps");
   if (!node) return;  // no steps: the identity, as in Listing 8.1
   const toml::array* steps = node->as_array();
@@ -74,12 +76,14 @@ void read_model(TableReader& table, Scene& scene) {
     const std::string path = fmt::format("{}[{}]", table.path("steps"), i);
     const toml::table* step_table = element.as_table();
     if (!step_table) {
-      table.context().error(location_of(element.source()), "scene-wrong-type",
-                            fmt::format("{}: expected a table, got {}", path, describe(element.type())));
+      table.context().error(
+          location_of(element.source()), "scene-wrong-type",
+          fmt::format("{}: expected a table, got {}", path, describe(element.type())));
       continue;
     }
     TableReader step(*step_table, path, kStepKeys, table.context());
-    if (const auto transform = read_step(step, scene.allow_singular_model)) scene.model_transforms.push_back(*transform);
+    if (const auto transform = read_step(step, scene.allow_singular_model))
+      scene.model_transforms.push_back(*transform);
   }
 }
 
@@ -92,7 +96,8 @@ void read_view(TableReader& table, Scene& scene) {
   if (up) scene.camera.up = *up;
   // lookAt divides by the length of (center - eye) and of up x (center - eye).
   if (eye && center && *eye == *center) {
-    table.error("center", "scene-degenerate-view", "must differ from view.eye (no viewing direction)");
+    table.error("center", "scene-degenerate-view",
+                "must differ from view.eye (no viewing direction)");
   } else if (up && is_zero(*up)) {
     table.error("up", "scene-zero-length", "must not be zero length");
   } else if (eye && center && up) {
@@ -105,20 +110,26 @@ void read_view(TableReader& table, Scene& scene) {
 
 void read_projection(TableReader& table, Scene& scene) {
   if (const auto fovy = table.number("fovy", Need::Required)) {
-    if (*fovy > 0.0 && *fovy < 180.0) scene.camera.fovy_degrees = *fovy;
-    else table.error("fovy", "scene-out-of-range", fmt::format("must be in (0, 180) degrees, got {}", format_number(*fovy)));
+    if (*fovy > 0.0 && *fovy < 180.0)
+      scene.camera.fovy_degrees = *fovy;
+    else
+      table.error("fovy", "scene-out-of-range",
+                  fmt::format("must be in (0, 180) degrees, got {}", format_number(*fovy)));
   }
   const auto near = table.number("near", Need::Required);
   if (near) {
-    if (*near > 0.0) scene.camera.near = *near;
-    else table.error("near", "scene-out-of-range", fmt::format("must be greater than 0, got {}", format_number(*near)));
+    if (*near > 0.0)
+      scene.camera.near = *near;
+    else
+      table.error("near", "scene-out-of-range",
+                  fmt::format("must be greater than 0, got {}", format_number(*near)));
   }
   if (const auto far = table.number("far", Need::Required)) {
     scene.camera.far = *far;
     if (near && *far <= *near) {
       table.error("far", "scene-out-of-range",
-                  fmt::format("must be greater than projection.near ({}), got {}", format_number(*near),
-                              format_number(*far)));
+                  fmt::format("must be greater than projection.near ({}), got {}",
+                              format_number(*near), format_number(*far)));
     }
   }
 }

@@ -35,13 +35,16 @@ bool finite_in_float(const M& m) {
 }
 
 // A vector uploaded as written: each component must be within float's range.
-void check_vector(TableReader& table, std::string_view key, const glm::dvec3& v, std::string_view uniform) {
+void check_vector(TableReader& table, std::string_view key, const glm::dvec3& v,
+                  std::string_view uniform) {
   for (int i = 0; i < 3; ++i) {
     if (std::abs(v[i]) <= kFloatMax) continue;
-    table.error(key, "scene-out-of-range",
-                fmt::format("component {} is {}, beyond float's largest value ({:.7g}): the host uploads the {} "
-                            "uniform as float, which would make it infinite",
-                            i, format_number(v[i]), kFloatMax, uniform));
+    table.error(
+        key, "scene-out-of-range",
+        fmt::format(
+            "component {} is {}, beyond float's largest value ({:.7g}): the host uploads the {} "
+            "uniform as float, which would make it infinite",
+            i, format_number(v[i]), kFloatMax, uniform));
     return;
   }
 }
@@ -53,11 +56,13 @@ void check_model(const toml::table& document, const Scene& scene, const ReadCont
   Scene partial = scene;
   partial.animation.reset();
   for (std::size_t i = 0; i < scene.model_transforms.size(); ++i) {
-    partial.model_transforms.assign(scene.model_transforms.begin(), scene.model_transforms.begin() + i + 1);
+    partial.model_transforms.assign(scene.model_transforms.begin(),
+                                    scene.model_transforms.begin() + i + 1);
     if (finite_in_float(model_matrix(partial))) continue;
     const toml::node* step = steps && i < steps->size() ? steps->get(i) : nullptr;
     ctx.error(step ? location_of(step->source()) : Location{}, "scene-out-of-range",
-              fmt::format("model.steps[{}]: with this step the model matrix is beyond float's range (largest {:.7g}); "
+              fmt::format("model.steps[{}]: with this step the model matrix is beyond float's "
+                          "range (largest {:.7g}); "
                           "the host uploads it as float, where it would not be finite",
                           i, kFloatMax));
     return;
@@ -66,7 +71,8 @@ void check_model(const toml::table& document, const Scene& scene, const ReadCont
 
 }  // namespace
 
-void check_uploaded_values(const toml::table& document, const Scene& scene, const ReadContext& ctx) {
+void check_uploaded_values(const toml::table& document, const Scene& scene,
+                           const ReadContext& ctx) {
   if (const toml::table* light = document["light"].as_table()) {
     TableReader table(*light, "light", ctx);
     if (scene.light.kind == LightKind::Directional && !overridden(scene, "light_direction"))
@@ -76,23 +82,31 @@ void check_uploaded_values(const toml::table& document, const Scene& scene, cons
   }
   const glm::dmat4 model = model_matrix(scene);
   if (!finite_in_float(model)) return check_model(document, scene, ctx);
-  if (!scene.allow_singular_model && scene.model.normal_matrix_form == NormalMatrixForm::InverseTranspose &&
+  if (!scene.allow_singular_model &&
+      scene.model.normal_matrix_form == NormalMatrixForm::InverseTranspose &&
       !finite_in_float(glm::inverseTranspose(glm::dmat3(model)))) {
-    ctx.error(location_of(document["model"].node() ? document["model"].node()->source() : toml::source_region{}),
-              "scene-out-of-range",
-              fmt::format("model: the normal matrix (the model matrix's inverse transpose) is beyond float's range "
-                          "(largest {:.7g}): a scale factor is too small for the host to upload it as float",
-                          kFloatMax));
+    ctx.error(
+        location_of(document["model"].node() ? document["model"].node()->source()
+                                             : toml::source_region{}),
+        "scene-out-of-range",
+        fmt::format(
+            "model: the normal matrix (the model matrix's inverse transpose) is beyond float's "
+            "range "
+            "(largest {:.7g}): a scale factor is too small for the host to upload it as float",
+            kFloatMax));
     return;
   }
   const glm::dmat4 mvp = projection_matrix(scene) * view_matrix(scene) * model;
   if (!finite_in_float(mvp)) {
     const toml::node* view = document["view"].node();
-    ctx.error(view ? location_of(view->source()) : Location{}, "scene-out-of-range",
-              fmt::format("view: the model-view-projection matrix is beyond float's range (largest {:.7g}), or not "
-                          "a number: the host uploads it as float, where it would not be finite; bring the eye, "
-                          "centre and model within float's range",
-                          kFloatMax));
+    ctx.error(
+        view ? location_of(view->source()) : Location{}, "scene-out-of-range",
+        fmt::format(
+            "view: the model-view-projection matrix is beyond float's range (largest {:.7g}), or "
+            "not "
+            "a number: the host uploads it as float, where it would not be finite; bring the eye, "
+            "centre and model within float's range",
+            kFloatMax));
   }
 }
 

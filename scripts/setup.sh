@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PACKAGES=(
-  cmake g++ make pkg-config
+  cmake g++ make pkg-config clang-format
   glslang-dev glslang-tools spirv-tools libspirv-cross-c-shared-dev spirv-cross
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libglm-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# Set up and build; build the CLI once more in an optimised build type with -Werror, so that a
-# warning only -O3 raises fails here; compare the chapter's figures by both paths; then run every
-# test (unit and end-to-end) with CTest.
+# Set up and build; require the repository's C++ format; build the CLI once more in an optimised
+# build type with -Werror, so that a warning only -O3 raises fails here; compare the chapter's
+# figures by both paths; then run every test (unit and end-to-end) with CTest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
+scripts/check_format.sh
 cmake -S . -B build-release -DCMAKE_BUILD_TYPE=Release -DSHADECHECK_WERROR=ON -DSHADECHECK_TESTS=OFF \
   -DSHADECHECK_BENCH=OFF >/dev/null
 cmake --build build-release -j2 --target shadecheck >/dev/null

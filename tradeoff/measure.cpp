@@ -25,7 +25,8 @@ std::size_t covered_pixels(const runner::FrameResult& frame) {
 ErrorFigures frame_error(const runner::FrameResult& frame, const reference::ReferenceImage& exact) {
   ErrorFigures figures;
   if (frame.width != exact.width || frame.height != exact.height ||
-      frame.rgba.size() != 4 * static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height)) {
+      frame.rgba.size() !=
+          4 * static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height)) {
     figures.max_abs = std::numeric_limits<double>::infinity();
     return figures;
   }
@@ -43,7 +44,8 @@ ErrorFigures frame_error(const runner::FrameResult& frame, const reference::Refe
       if (!drawn || !ref.covered) continue;
       double e = 0.0;
       for (int c = 0; c < 3; ++c) {
-        const double d = std::fabs(static_cast<double>(frame.rgba[4 * i + static_cast<std::size_t>(c)]) - ref.rgba[c]);
+        const double d = std::fabs(
+            static_cast<double>(frame.rgba[4 * i + static_cast<std::size_t>(c)]) - ref.rgba[c]);
         e = std::isnan(d) ? std::numeric_limits<double>::infinity() : std::max(e, d);
       }
       errors.push_back(e);
@@ -58,7 +60,8 @@ ErrorFigures frame_error(const runner::FrameResult& frame, const reference::Refe
   figures.mean_abs = sum / static_cast<double>(errors.size());
   figures.share_over_one_step = static_cast<double>(over) / static_cast<double>(errors.size());
   // Nearest rank: the smallest error that 99% of the pixels do not exceed.
-  const std::size_t rank = static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(errors.size())));
+  const std::size_t rank =
+      static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(errors.size())));
   const auto nth = errors.begin() + static_cast<std::ptrdiff_t>(std::max<std::size_t>(rank, 1) - 1);
   std::nth_element(errors.begin(), nth, errors.end());
   figures.p99_abs = *nth;

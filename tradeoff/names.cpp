@@ -11,9 +11,12 @@ namespace shadecheck::tradeoff {
 
 std::string_view to_string(SweepBackend backend) {
   switch (backend) {
-    case SweepBackend::Llvmpipe: return "llvmpipe";
-    case SweepBackend::Softpipe: return "softpipe";
-    case SweepBackend::LlvmpipeFp32: return "llvmpipe-fp32";
+    case SweepBackend::Llvmpipe:
+      return "llvmpipe";
+    case SweepBackend::Softpipe:
+      return "softpipe";
+    case SweepBackend::LlvmpipeFp32:
+      return "llvmpipe-fp32";
   }
   return "llvmpipe";
 }
@@ -26,9 +29,12 @@ std::optional<SweepBackend> sweep_backend_from_string(std::string_view name) {
 
 std::string_view to_string(ProgramForm form) {
   switch (form) {
-    case ProgramForm::Source: return "source";
-    case ProgramForm::PortedO0: return "ported -O0";
-    case ProgramForm::PortedO: return "ported -O";
+    case ProgramForm::Source:
+      return "source";
+    case ProgramForm::PortedO0:
+      return "ported -O0";
+    case ProgramForm::PortedO:
+      return "ported -O";
   }
   return "source";
 }
@@ -37,10 +43,13 @@ std::string_view evaluation_name(scene::Evaluation evaluation) {
   return evaluation == scene::Evaluation::PerFragment ? "per-fragment" : "per-vertex";
 }
 
-std::string_view geometry_name(scene::Shape shape) { return shape == scene::Shape::Sphere ? "sphere" : "cube"; }
+std::string_view geometry_name(scene::Shape shape) {
+  return shape == scene::Shape::Sphere ? "sphere" : "cube";
+}
 
 std::string describe(const Configuration& c) {
-  std::string text = fmt::format("{} {}, {}", evaluation_name(c.evaluation), c.precision, to_string(c.backend));
+  std::string text =
+      fmt::format("{} {}, {}", evaluation_name(c.evaluation), c.precision, to_string(c.backend));
   if (c.geometry == scene::Shape::Sphere) text += fmt::format(", {} divisions", c.divisions);
   text += fmt::format(", {} px", c.canvas);
   if (c.form != ProgramForm::Source) text += fmt::format(", {}", to_string(c.form));
@@ -53,7 +62,8 @@ std::vector<std::filesystem::path> default_scenes(const std::filesystem::path& s
   for (const auto& entry : std::filesystem::directory_iterator(shaders_dir, ec)) {
     const std::string name = entry.path().filename().string();
     if (!name.ends_with(".scene.toml")) continue;
-    if (name.starts_with("PointLightedSphere") || name.starts_with("PointLightedCube")) found.push_back(entry.path());
+    if (name.starts_with("PointLightedSphere") || name.starts_with("PointLightedCube"))
+      found.push_back(entry.path());
   }
   std::sort(found.begin(), found.end());
   return found;

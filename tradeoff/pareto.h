@@ -31,7 +31,8 @@ bool same_picture(const Configuration& a, const Configuration& b);
 
 // Indices of the measured points among `candidates` (indices into `points`) that no other
 // candidate beats on both time and error (ties on both keep the first), by ascending time.
-std::vector<std::size_t> pareto_front(const std::vector<Point>& points, const std::vector<std::size_t>& candidates,
+std::vector<std::size_t> pareto_front(const std::vector<Point>& points,
+                                      const std::vector<std::size_t>& candidates,
                                       ErrorMetric metric, CostMetric cost = CostMetric::Wall);
 
 // Sets on_front on every point: the front of its study and canvas, by max error and `cost`.

@@ -35,7 +35,8 @@ class Canvas {
   Rgba8Image& image() { return image_; }
   void set(int x, int y, Colour c) {
     if (x < 0 || y < 0 || x >= kWidth || y >= kHeight) return;
-    auto* p = &image_.pixels[(static_cast<std::size_t>(y) * kWidth + static_cast<std::size_t>(x)) * 4];
+    auto* p =
+        &image_.pixels[(static_cast<std::size_t>(y) * kWidth + static_cast<std::size_t>(x)) * 4];
     p[0] = c.r, p[1] = c.g, p[2] = c.b, p[3] = 255;
   }
   void rect(int x0, int y0, int x1, int y1, Colour c) {
@@ -48,7 +49,8 @@ class Canvas {
     const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
     int err = dx + dy, step = 0;
     for (;;) {
-      if (dash == 0 || (step / dash) % 2 == 0) rect(x0 - thick / 2, y0 - thick / 2, x0 + (thick - 1) / 2, y0 + (thick - 1) / 2, c);
+      if (dash == 0 || (step / dash) % 2 == 0)
+        rect(x0 - thick / 2, y0 - thick / 2, x0 + (thick - 1) / 2, y0 + (thick - 1) / 2, c);
       ++step;
       if (x0 == x1 && y0 == y1) break;
       const int e2 = 2 * err;
@@ -61,13 +63,15 @@ class Canvas {
     for (int y = -r - 1; y <= r + 1; ++y)
       for (int x = -r - 1; x <= r + 1; ++x) {
         const auto inside = [&](int px, int py) {
-          if (backend == SweepBackend::Llvmpipe) return std::abs(px) <= r - 1 && std::abs(py) <= r - 1;
+          if (backend == SweepBackend::Llvmpipe)
+            return std::abs(px) <= r - 1 && std::abs(py) <= r - 1;
           if (backend == SweepBackend::Softpipe) return px * px + py * py <= r * r;
           // Apex up: the half width grows from 0 at the top to r at the bottom.
           return py >= -r && py <= r && 2 * std::abs(px) <= (py + r);
         };
         if (!inside(x, y)) continue;
-        const bool edge = !inside(x - 1, y) || !inside(x + 1, y) || !inside(x, y - 1) || !inside(x, y + 1);
+        const bool edge =
+            !inside(x - 1, y) || !inside(x + 1, y) || !inside(x, y - 1) || !inside(x, y + 1);
         if (filled || edge) set(cx + x, cy + y, c);
         if (!filled && edge) set(cx + x + (x > 0 ? -1 : 1), cy + y, c);  // a 2-pixel outline
       }
@@ -116,8 +120,9 @@ void legend(Canvas& canvas, int x, int y) {
   Configuration pf_h = pf_m;
   pf_h.precision = "highp";
   int row = y;
-  for (const auto& [config, text] : {std::pair{pv, "per-vertex"}, std::pair{pf_m, "per-fragment mediump"},
-                                    std::pair{pf_h, "per-fragment highp"}}) {
+  for (const auto& [config, text] :
+       {std::pair{pv, "per-vertex"}, std::pair{pf_m, "per-fragment mediump"},
+        std::pair{pf_h, "per-fragment highp"}}) {
     canvas.rect(x, row + 2, x + 14, row + 12, series_colour(config));
     draw_text(canvas.image(), x + 22, row, text, kBlack);
     row += 24;
@@ -162,7 +167,8 @@ Rgba8Image tradeoff_plot(const std::vector<Point>& points, const std::vector<std
   }
   e_lo = std::min(e_lo, kOneStep), e_hi = std::max(e_hi, kOneStep);  // the step line always shows
   const LogAxis x = LogAxis::over(t_lo, t_hi, x0, x1);
-  const LogAxis y = LogAxis::over(e_lo, e_hi, y0, y1);  // pixels grow downwards: larger error higher
+  const LogAxis y =
+      LogAxis::over(e_lo, e_hi, y0, y1);  // pixels grow downwards: larger error higher
 
   // Grid at decades and at 2 and 5 between them, labels at decades.
   for (double d = x.lo_decade; d <= x.hi_decade; ++d) {
@@ -172,7 +178,8 @@ Rgba8Image tradeoff_plot(const std::vector<Point>& points, const std::vector<std
       canvas.line(x.at(v), y0, x.at(v), y1, kGrid);
     }
     const std::string label = decade_label(d);
-    draw_text(canvas.image(), x.at(std::pow(10.0, d)) - plot::text_width(label) / 2, y0 + 10, label, kBlack);
+    draw_text(canvas.image(), x.at(std::pow(10.0, d)) - plot::text_width(label) / 2, y0 + 10, label,
+              kBlack);
   }
   for (double d = y.lo_decade; d <= y.hi_decade; ++d) {
     for (double m : {1.0, 2.0, 5.0}) {
@@ -181,21 +188,25 @@ Rgba8Image tradeoff_plot(const std::vector<Point>& points, const std::vector<std
       canvas.line(x0, y.at(v), x1, y.at(v), kGrid);
     }
     const std::string label = decade_label(d);
-    draw_text(canvas.image(), x0 - 10 - plot::text_width(label), y.at(std::pow(10.0, d)) - 7, label, kBlack);
+    draw_text(canvas.image(), x0 - 10 - plot::text_width(label), y.at(std::pow(10.0, d)) - 7, label,
+              kBlack);
   }
   canvas.line(x0, y0, x1, y0, kBlack, 2);
   canvas.line(x0, y0, x0, y1, kBlack, 2);
   canvas.line(x0, y.at(kOneStep), x1, y.at(kOneStep), kStep, 2, 6);
   const Configuration& picture = points[shown.front()].config;
-  draw_text(canvas.image(), x0, 12, fmt::format("{} at {} px: {} abs error", picture.study, picture.canvas,
-                                                to_string(metric)), kBlack);
+  draw_text(
+      canvas.image(), x0, 12,
+      fmt::format("{} at {} px: {} abs error", picture.study, picture.canvas, to_string(metric)),
+      kBlack);
   const std::string x_title = cost == CostMetric::Cpu ? "cpu ms per frame" : "ms per frame";
-  draw_text(canvas.image(), (x0 + x1) / 2 - plot::text_width(x_title) / 2, y0 + 36, x_title, kBlack);
+  draw_text(canvas.image(), (x0 + x1) / 2 - plot::text_width(x_title) / 2, y0 + 36, x_title,
+            kBlack);
 
   for (std::size_t i : shown) {
     const Point& p = points[i];
-    canvas.marker(x.at(cost_of(p, cost)), y.at(error_of(p, metric)), p.config.backend, series_colour(p.config),
-                  p.config.form == ProgramForm::Source);
+    canvas.marker(x.at(cost_of(p, cost)), y.at(error_of(p, metric)), p.config.backend,
+                  series_colour(p.config), p.config.form == ProgramForm::Source);
   }
   const auto front = pareto_front(points, shown, metric, cost);
   for (std::size_t k = 0; k < front.size(); ++k) {

@@ -26,7 +26,8 @@ struct Colour {
 
 // A 5x7 pixel font for the labels: lower-case letters (upper case drawn as lower), digits and
 // a little punctuation; other characters draw as a box. Each glyph is scaled by `scale`.
-void draw_text(Rgba8Image& image, int x, int y, std::string_view text, Colour colour, int scale = 2);
+void draw_text(Rgba8Image& image, int x, int y, std::string_view text, Colour colour,
+               int scale = 2);
 int text_width(std::string_view text, int scale = 2);
 inline constexpr int kGlyphHeight = 7;
 

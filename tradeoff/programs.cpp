@@ -27,7 +27,8 @@ std::optional<fs::path> sibling_of(const fs::path& scene_file) {
   const std::string file = scene_file.filename().string();
   if (!file.ends_with(kSceneSuffix)) return std::nullopt;
   const std::string stem = file.substr(0, file.size() - kSceneSuffix.size());
-  const std::string other = stem.ends_with(kPerFragmentSuffix) ? study_of(stem) : stem + std::string(kPerFragmentSuffix);
+  const std::string other =
+      stem.ends_with(kPerFragmentSuffix) ? study_of(stem) : stem + std::string(kPerFragmentSuffix);
   const fs::path candidate = scene_file.parent_path() / (other + std::string(kSceneSuffix));
   std::error_code ec;
   if (fs::is_regular_file(candidate, ec)) return candidate;
@@ -38,16 +39,17 @@ std::optional<LoadedProgram> load(const fs::path& file, Diagnostics& diags) {
   auto scene = scene::read_scene(file, diags);
   if (!scene) return std::nullopt;
   auto vs = validator::load_source(scene->vertex_shader.string(), validator::Stage::Vertex, diags);
-  auto fs_source = validator::load_source(scene->fragment_shader.string(), validator::Stage::Fragment, diags);
+  auto fs_source =
+      validator::load_source(scene->fragment_shader.string(), validator::Stage::Fragment, diags);
   if (!vs || !fs_source) return std::nullopt;
   auto fs_iface = validator::reflect_shader(*fs_source, diags);
   if (!fs_iface) return std::nullopt;
-  LoadedProgram p{*scene, study_of(scene->name), std::move(*vs), std::move(*fs_source), fragment_precision(*fs_iface)};
+  LoadedProgram p{*scene, study_of(scene->name), std::move(*vs), std::move(*fs_source),
+                  fragment_precision(*fs_iface)};
   return p;
 }
 
 }  // namespace
-
 
 std::vector<LoadedProgram> load_programs(const std::vector<fs::path>& scenes, Diagnostics& diags) {
   std::vector<fs::path> files;
@@ -91,18 +93,20 @@ std::string with_float_precision(const std::string& source, std::string_view pre
   const std::string statement = "precision " + std::string(precision) + " float;\n";
   if (source.starts_with("#version")) {
     const std::size_t eol = source.find('\n');
-    if (eol != std::string::npos) return source.substr(0, eol + 1) + statement + source.substr(eol + 1);
+    if (eol != std::string::npos)
+      return source.substr(0, eol + 1) + statement + source.substr(eol + 1);
   }
   return statement + source;
 }
 
-std::optional<ProgramText> program_text(const LoadedProgram& program, std::string_view precision, ProgramForm form,
-                                        Diagnostics& diags) {
+std::optional<ProgramText> program_text(const LoadedProgram& program, std::string_view precision,
+                                        ProgramForm form, Diagnostics& diags) {
   validator::SourceFile vertex = program.vertex;
   validator::SourceFile fragment = program.fragment;
   // Only the per-fragment program computes in its fragment stage; the per-vertex one passes a
   // colour through, so its precision stays the program's own.
-  if (program.scene.model.evaluation == scene::Evaluation::PerFragment && precision != program.declared_precision)
+  if (program.scene.model.evaluation == scene::Evaluation::PerFragment &&
+      precision != program.declared_precision)
     fragment.text = with_float_precision(fragment.text, precision);
   ProgramText text;
   if (form == ProgramForm::Source) {

@@ -28,7 +28,8 @@ struct LoadedProgram {
 // Each scene and, when it exists beside it, its sibling of the other evaluation (X and
 // X_perFragment): the chapter's two programs of one picture. Duplicates are dropped. A scene or
 // shader that cannot be read is an error in diags and is left out.
-std::vector<LoadedProgram> load_programs(const std::vector<std::filesystem::path>& scenes, Diagnostics& diags);
+std::vector<LoadedProgram> load_programs(const std::vector<std::filesystem::path>& scenes,
+                                         Diagnostics& diags);
 
 // The source with every top-level `precision <q> float;` set to `precision`: the variant the
 // precision axis draws, made in memory. A shader with no such statement gets one after its
@@ -46,8 +47,8 @@ struct ProgramText {
 // The program in `precision` (per-fragment programs; a per-vertex one keeps its own) and
 // `form`: the text as written, or ported to GLSL ES 1.00 through SPIR-V with spirv-opt off or
 // on. nullopt, with the reason in diags, when the variant does not compile or the port fails.
-std::optional<ProgramText> program_text(const LoadedProgram& program, std::string_view precision, ProgramForm form,
-                                        Diagnostics& diags);
+std::optional<ProgramText> program_text(const LoadedProgram& program, std::string_view precision,
+                                        ProgramForm form, Diagnostics& diags);
 
 // The fragment stage's float precision as its interface carries it, as `check` reads it.
 using check::fragment_precision;

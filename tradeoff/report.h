@@ -33,7 +33,8 @@ std::vector<SlopeFit> fit_slopes(const std::vector<Point>& points, ErrorMetric m
 // {"machine", "backends", "points": [...], "fits": [...], "wall_seconds", "drawing_seconds",
 // "measuring_seconds"}; each
 // point has evaluation, precision, backend, geometry, divisions (null for the cube), canvas,
-// program_form, spirv_opt (null, "off", "on"), the error, time and count figures, verdict, on_front.
+// program_form, spirv_opt (null, "off", "on"), the error, time and count figures, verdict,
+// on_front.
 nlohmann::json sweep_json(const SweepResult& result);
 
 // The points of a sweep_json document, for advising without measuring again. nullopt, with

@@ -138,13 +138,18 @@ std::optional<std::vector<Point>> points_from_json(const json& doc, std::string&
     c.program = j["program"];
     c.scene_file = j.value("scene", "");
     c.precision = j["precision"];
-    c.evaluation = j["evaluation"] == "per-fragment" ? scene::Evaluation::PerFragment : scene::Evaluation::PerVertex;
+    c.evaluation = j["evaluation"] == "per-fragment" ? scene::Evaluation::PerFragment
+                                                     : scene::Evaluation::PerVertex;
     c.geometry = j["geometry"] == "sphere" ? scene::Shape::Sphere : scene::Shape::Cube;
-    c.divisions = j.contains("divisions") && j["divisions"].is_number_integer() ? j["divisions"].get<int>() : 0;
+    c.divisions = j.contains("divisions") && j["divisions"].is_number_integer()
+                      ? j["divisions"].get<int>()
+                      : 0;
     if (!j.contains("canvas") || !j["canvas"].is_number_integer()) return bad("canvas");
     c.canvas = j["canvas"];
     const json opt = j.value("spirv_opt", json(nullptr));
-    c.form = opt.is_null() ? ProgramForm::Source : opt == "on" ? ProgramForm::PortedO : ProgramForm::PortedO0;
+    c.form = opt.is_null() ? ProgramForm::Source
+             : opt == "on" ? ProgramForm::PortedO
+                           : ProgramForm::PortedO0;
     p.measured = j.value("measured", false);
     p.failure = j.value("failure", "");
     p.vertices = j.value("vertices", std::size_t{0});

@@ -35,8 +35,8 @@ constexpr std::size_t kJobsPerChild = 24;
 constexpr std::size_t kFrameBytesPerChunk = std::size_t{160} << 20;
 
 std::optional<Job> make_job(const Configuration& config, std::size_t program_index,
-                            const detail::LoadedProgram& program, const detail::ProgramText& text, int timed_frames,
-                            double timing_budget_ms, Diagnostics& diags) {
+                            const detail::LoadedProgram& program, const detail::ProgramText& text,
+                            int timed_frames, double timing_budget_ms, Diagnostics& diags) {
   scene::Scene s = program.scene;
   s.width = s.height = config.canvas;
   if (config.geometry == scene::Shape::Sphere) s.geometry.divisions = config.divisions;
@@ -45,7 +45,7 @@ std::optional<Job> make_job(const Configuration& config, std::size_t program_ind
   Job job{config, program_index, std::move(*plan), text.declared_precision};
   auto& request = job.plan.request;
   request.clear_color[3] = check::kCoverageSentinelAlpha;  // coverage is read off alpha
-  request.timed_frames = std::max(timed_frames - 1, 0);  // frame_ms is one of the samples
+  request.timed_frames = std::max(timed_frames - 1, 0);    // frame_ms is one of the samples
   request.timing_budget_ms = timing_budget_ms;
   return job;
 }
@@ -58,8 +58,9 @@ class References {
     const auto& s = job.plan.scene;
     const bool sphere = s.geometry.shape == scene::Shape::Sphere;
     const auto raster = check::backend_rasterizer(info, s);
-    const auto key = std::make_tuple(job.program, job.config.canvas,
-                                     sphere ? -1 : static_cast<int>(raster.coverage) * 100 + raster.subpixel_bits);
+    const auto key = std::make_tuple(
+        job.program, job.config.canvas,
+        sphere ? -1 : static_cast<int>(raster.coverage) * 100 + raster.subpixel_bits);
     auto it = images_.find(key);
     if (it != images_.end()) return it->second;
     const auto host = reference::host_matrices(s);
@@ -85,8 +86,8 @@ bool is_port(ProgramForm form) { return form != ProgramForm::Source; }
 
 }  // namespace
 
-std::optional<runner::DrawRequest> plan_draw(const std::filesystem::path& scene_file, const Configuration& config,
-                                             Diagnostics& diags) {
+std::optional<runner::DrawRequest> plan_draw(const std::filesystem::path& scene_file,
+                                             const Configuration& config, Diagnostics& diags) {
   for (const auto& program : detail::load_programs({scene_file}, diags)) {
     if (program.scene.path != scene_file) continue;  // the sibling came along
     const auto text = detail::program_text(program, config.precision, config.form, diags);
@@ -97,7 +98,8 @@ std::optional<runner::DrawRequest> plan_draw(const std::filesystem::path& scene_
     if (!job) return std::nullopt;
     return std::move(job->plan.request);
   }
-  if (!diags.has_errors()) diags.error(scene_file.string(), 0, 0, "input", "the scene could not be loaded");
+  if (!diags.has_errors())
+    diags.error(scene_file.string(), 0, 0, "input", "the scene could not be loaded");
   return std::nullopt;
 }
 
@@ -128,16 +130,26 @@ SweepResult run_sweep(const SweepOptions& options) {
         const bool per_fragment = program.scene.model.evaluation == scene::Evaluation::PerFragment;
         const std::vector<int> divisions = sphere ? options.divisions : std::vector<int>{0};
         const std::vector<std::string> precisions =
-            per_fragment ? options.precisions : std::vector<std::string>{program.declared_precision};
+            per_fragment ? options.precisions
+                         : std::vector<std::string>{program.declared_precision};
         for (int d : divisions)
           for (const auto& precision : precisions)
-            for (ProgramForm form : {ProgramForm::Source, ProgramForm::PortedO0, ProgramForm::PortedO}) {
-              const bool ported_here = options.ported && (!sphere || std::count(options.ported_divisions.begin(),
-                                                                                 options.ported_divisions.end(), d));
+            for (ProgramForm form :
+                 {ProgramForm::Source, ProgramForm::PortedO0, ProgramForm::PortedO}) {
+              const bool ported_here =
+                  options.ported && (!sphere || std::count(options.ported_divisions.begin(),
+                                                           options.ported_divisions.end(), d));
               if (is_port(form) && !ported_here) continue;
-              Configuration c{program.study, program.scene.name, program.scene.path.string(),
-                              program.scene.geometry.shape, program.scene.model.evaluation, precision, backend,
-                              d, canvas, form};
+              Configuration c{program.study,
+                              program.scene.name,
+                              program.scene.path.string(),
+                              program.scene.geometry.shape,
+                              program.scene.model.evaluation,
+                              precision,
+                              backend,
+                              d,
+                              canvas,
+                              form};
               auto& [made_once, text] = texts[{p, precision, form}];
               if (!made_once) {
                 made_once = true;
@@ -147,7 +159,8 @@ SweepResult run_sweep(const SweepOptions& options) {
                   // A port the port library cannot make is that point's failure, not bad input.
                   if (!is_port(form)) result.input_error = true;
                   for (auto& diag : made.items()) {
-                    if (is_port(form) && diag.severity == Severity::Error) diag.severity = Severity::Warning;
+                    if (is_port(form) && diag.severity == Severity::Error)
+                      diag.severity = Severity::Warning;
                     result.diagnostics.add(diag);
                   }
                 }
@@ -159,8 +172,8 @@ SweepResult run_sweep(const SweepOptions& options) {
                 failed_to_prepare.push_back(std::move(point));
                 continue;
               }
-              if (auto job = make_job(c, p, program, *text, options.timed_frames, options.timing_budget_ms,
-                                      result.diagnostics)) {
+              if (auto job = make_job(c, p, program, *text, options.timed_frames,
+                                      options.timing_budget_ms, result.diagnostics)) {
                 jobs.push_back(std::move(*job));
               } else {
                 result.input_error = true;
@@ -172,7 +185,8 @@ SweepResult run_sweep(const SweepOptions& options) {
   const auto report = [&](std::string current) {
     if (!options.progress) return;
     options.progress({result.points.size(), total,
-                      std::chrono::duration<double>(Clock::now() - start).count(), std::move(current)});
+                      std::chrono::duration<double>(Clock::now() - start).count(),
+                      std::move(current)});
   };
   References references;
   check::ReferenceBuffers buffers;
@@ -182,22 +196,26 @@ SweepResult run_sweep(const SweepOptions& options) {
     // A chunk: same backend and canvas, bounded in count and in frame memory.
     std::size_t end = next;
     std::size_t bytes = 0;
-    while (end < jobs.size() && end - next < kJobsPerChild && jobs[end].config.backend == jobs[next].config.backend &&
+    while (end < jobs.size() && end - next < kJobsPerChild &&
+           jobs[end].config.backend == jobs[next].config.backend &&
            jobs[end].config.canvas == jobs[next].config.canvas && bytes < kFrameBytesPerChunk) {
-      bytes += static_cast<std::size_t>(jobs[end].config.canvas) * static_cast<std::size_t>(jobs[end].config.canvas) * 16;
+      bytes += static_cast<std::size_t>(jobs[end].config.canvas) *
+               static_cast<std::size_t>(jobs[end].config.canvas) * 16;
       ++end;
     }
     const SweepBackend backend = jobs[next].config.backend;
-    report(fmt::format("{} at {} px: drawing configurations {} to {}", to_string(backend), jobs[next].config.canvas,
-                       next + 1, end));
+    report(fmt::format("{} at {} px: drawing configurations {} to {}", to_string(backend),
+                       jobs[next].config.canvas, next + 1, end));
     std::vector<runner::DrawRequest> requests;
     for (std::size_t i = next; i < end; ++i) requests.push_back(jobs[i].plan.request);
     runner::IsolationLimits limits;
     limits.timeout_seconds = options.timeout_seconds;
     limits.requests_per_child = requests.size();
     runner::ChildEnvironment environment;
-    if (backend == SweepBackend::LlvmpipeFp32) environment.emplace_back("GALLIUM_OVERRIDE_CPU_CAPS", "sse4.1");
-    const auto kind = backend == SweepBackend::Softpipe ? runner::BackendKind::Softpipe : runner::BackendKind::Llvmpipe;
+    if (backend == SweepBackend::LlvmpipeFp32)
+      environment.emplace_back("GALLIUM_OVERRIDE_CPU_CAPS", "sse4.1");
+    const auto kind = backend == SweepBackend::Softpipe ? runner::BackendKind::Softpipe
+                                                        : runner::BackendKind::Llvmpipe;
     const auto drawing = Clock::now();
     auto outcomes = runner::run_isolated(kind, requests, limits, environment);
     const auto measuring = Clock::now();
@@ -212,7 +230,8 @@ SweepResult run_sweep(const SweepOptions& options) {
       point.vertices = mesh.positions.size();
       point.triangles = mesh.indices.size() / 3;
       if (outcome.status != runner::RunStatus::Ok || !outcome.frame || !outcome.info) {
-        point.failure = fmt::format("{}: {}", runner::to_string(outcome.status), first_error(outcome.diagnostics));
+        point.failure = fmt::format("{}: {}", runner::to_string(outcome.status),
+                                    first_error(outcome.diagnostics));
         result.points.push_back(std::move(point));
         continue;
       }

@@ -35,8 +35,8 @@ enum class ProgramForm { Source, PortedO0, PortedO };
 std::string_view to_string(ProgramForm form);  // "source", "ported -O0", "ported -O"
 
 struct Configuration {
-  std::string study;       // the picture: the scene's name without "_perFragment"
-  std::string program;     // the scene's name, e.g. "PointLightedSphere_perFragment"
+  std::string study;    // the picture: the scene's name without "_perFragment"
+  std::string program;  // the scene's name, e.g. "PointLightedSphere_perFragment"
   std::string scene_file;
   scene::Shape geometry = scene::Shape::Sphere;
   scene::Evaluation evaluation = scene::Evaluation::PerVertex;
@@ -102,17 +102,18 @@ struct Progress {
 };
 
 struct SweepOptions {
-  std::vector<std::filesystem::path> scenes;  // each with its sibling (X, X_perFragment) when it exists
+  std::vector<std::filesystem::path>
+      scenes;  // each with its sibling (X, X_perFragment) when it exists
   std::vector<int> divisions{4, 8, 16, 32, 64, 128, 256};
   std::vector<int> canvases{400};
   std::vector<SweepBackend> backends{kAllBackends[0], kAllBackends[1], kAllBackends[2]};
   std::vector<std::string> precisions{"mediump", "highp"};  // for per-fragment programs
-  bool ported = true;                    // the SPIR-V axis
+  bool ported = true;                                       // the SPIR-V axis
   std::vector<int> ported_divisions{32};  // where on the sphere it runs (the cube: always)
-  int timed_frames = 15;            // at most, after the warm-up frame (the check's steady frame among them)
+  int timed_frames = 15;  // at most, after the warm-up frame (the check's steady frame among them)
   double timing_budget_ms = 150.0;  // per point: slower configurations get fewer (3 at least)
-  double timeout_seconds = 20.0;  // per configuration on a backend, context included
-  bool judge = true;              // run check::judge_frame on every frame it can
+  double timeout_seconds = 20.0;    // per configuration on a backend, context included
+  bool judge = true;                // run check::judge_frame on every frame it can
   std::function<void(const Progress&)> progress;
 };
 
@@ -129,7 +130,7 @@ struct SweepResult {
   double wall_seconds = 0.0;
   double drawing_seconds = 0.0;    // of it, waiting for the children (backend, compile, frames)
   double measuring_seconds = 0.0;  // of it, references, error figures and the check's verdicts
-  std::string machine;  // "AMD EPYC, 2 cores"
+  std::string machine;             // "AMD EPYC, 2 cores"
 };
 
 SweepResult run_sweep(const SweepOptions& options);
@@ -137,9 +138,8 @@ SweepResult run_sweep(const SweepOptions& options);
 // The draw the sweep makes for one configuration of the program in `scene_file` (its
 // divisions, canvas, precision and form; the other fields are ignored), for benchmarks and
 // tests that draw it themselves. nullopt, with the reason in diags, when it cannot be made.
-std::optional<runner::DrawRequest> plan_draw(const std::filesystem::path& scene_file, const Configuration& config,
-                                             Diagnostics& diags);
-
+std::optional<runner::DrawRequest> plan_draw(const std::filesystem::path& scene_file,
+                                             const Configuration& config, Diagnostics& diags);
 
 // The default scenes: shaders/PointLightedSphere*.scene.toml and PointLightedCube*.scene.toml.
 std::vector<std::filesystem::path> default_scenes(const std::filesystem::path& shaders_dir);

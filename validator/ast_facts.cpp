@@ -11,7 +11,8 @@ namespace shadecheck::validator {
 
 std::pair<int, int> declaration_site(const std::vector<Token>& tokens, const std::string& name) {
   for (const Token& t : tokens) {
-    if (t.kind == Token::Kind::Identifier && !t.in_directive && t.text == name) return {t.line, t.column};
+    if (t.kind == Token::Kind::Identifier && !t.in_directive && t.text == name)
+      return {t.line, t.column};
   }
   return {0, 0};
 }
@@ -20,10 +21,16 @@ namespace {
 
 bool is_assignment(glslang::TOperator op) {
   switch (op) {
-    case glslang::EOpAssign: case glslang::EOpAddAssign: case glslang::EOpSubAssign:
-    case glslang::EOpMulAssign: case glslang::EOpDivAssign: case glslang::EOpVectorTimesMatrixAssign:
-    case glslang::EOpVectorTimesScalarAssign: case glslang::EOpMatrixTimesScalarAssign:
-    case glslang::EOpMatrixTimesMatrixAssign: case glslang::EOpModAssign:
+    case glslang::EOpAssign:
+    case glslang::EOpAddAssign:
+    case glslang::EOpSubAssign:
+    case glslang::EOpMulAssign:
+    case glslang::EOpDivAssign:
+    case glslang::EOpVectorTimesMatrixAssign:
+    case glslang::EOpVectorTimesScalarAssign:
+    case glslang::EOpMatrixTimesScalarAssign:
+    case glslang::EOpMatrixTimesMatrixAssign:
+    case glslang::EOpModAssign:
       return true;
     default:
       return false;
@@ -51,7 +58,8 @@ class FactsTraverser : public glslang::TIntermTraverser {
     if (node->getOp() == glslang::EOpFunction) {
       if (visit == glslang::EvPreVisit) {
         const std::string mangled = node->getName().c_str();
-        facts_.functions.push_back({demangle(mangled), mangled, node->getLoc().line, node->getLoc().column, {}});
+        facts_.functions.push_back(
+            {demangle(mangled), mangled, node->getLoc().line, node->getLoc().column, {}});
         current_ = &facts_.functions.back();
       } else {
         current_ = nullptr;
@@ -68,7 +76,8 @@ class FactsTraverser : public glslang::TIntermTraverser {
         if (const auto* base = lvalue_base(args[i]->getAsTyped())) {
           mark_written(base);
           if (loop_indices_.count(base->getId())) {
-            facts_.loop_index_out_args.push_back({base->getName().c_str(), base->getLoc().line, base->getLoc().column});
+            facts_.loop_index_out_args.push_back(
+                {base->getName().c_str(), base->getLoc().line, base->getLoc().column});
           }
         }
       }
@@ -79,7 +88,8 @@ class FactsTraverser : public glslang::TIntermTraverser {
   bool visitLoop(glslang::TVisit, glslang::TIntermLoop* loop) override {
     // The inductive loop's index is the symbol its test compares.
     if (const auto* test = loop->getTest() ? loop->getTest()->getAsBinaryNode() : nullptr) {
-      if (const auto* index = test->getLeft()->getAsSymbolNode()) loop_indices_.insert(index->getId());
+      if (const auto* index = test->getLeft()->getAsSymbolNode())
+        loop_indices_.insert(index->getId());
     }
     return true;
   }
@@ -94,8 +104,10 @@ class FactsTraverser : public glslang::TIntermTraverser {
   bool visitUnary(glslang::TVisit visit, glslang::TIntermUnary* node) override {
     if (visit != glslang::EvPreVisit) return true;
     switch (node->getOp()) {
-      case glslang::EOpPostIncrement: case glslang::EOpPostDecrement:
-      case glslang::EOpPreIncrement: case glslang::EOpPreDecrement:
+      case glslang::EOpPostIncrement:
+      case glslang::EOpPostDecrement:
+      case glslang::EOpPreIncrement:
+      case glslang::EOpPreDecrement:
         if (const auto* base = lvalue_base(node->getOperand())) mark_written(base);
         break;
       default:
@@ -107,9 +119,11 @@ class FactsTraverser : public glslang::TIntermTraverser {
   void visitSymbol(glslang::TIntermSymbol* symbol) override {
     const std::string name = symbol->getName().c_str();
     if (auto it = globals_.find(name); it != globals_.end()) it->second->statically_used = true;
-    if (symbol->getBasicType() == glslang::EbtStruct && seen_struct_ids_.insert(symbol->getId()).second) {
-      facts_.structs.push_back({symbol->getType().getTypeName().c_str(), struct_depth(symbol->getType()),
-                                symbol->getLoc().line, symbol->getLoc().column});
+    if (symbol->getBasicType() == glslang::EbtStruct &&
+        seen_struct_ids_.insert(symbol->getId()).second) {
+      facts_.structs.push_back({symbol->getType().getTypeName().c_str(),
+                                struct_depth(symbol->getType()), symbol->getLoc().line,
+                                symbol->getLoc().column});
     }
   }
 
@@ -131,16 +145,21 @@ class FactsTraverser : public glslang::TIntermTraverser {
 
 std::optional<Storage> interface_storage(const glslang::TType& type, Stage stage) {
   switch (type.getQualifier().storage) {
-    case glslang::EvqUniform: return Storage::Uniform;
-    case glslang::EvqVaryingIn: return stage == Stage::Vertex ? Storage::Attribute : Storage::Varying;
-    case glslang::EvqVaryingOut: return Storage::Varying;
-    default: return std::nullopt;
+    case glslang::EvqUniform:
+      return Storage::Uniform;
+    case glslang::EvqVaryingIn:
+      return stage == Stage::Vertex ? Storage::Attribute : Storage::Varying;
+    case glslang::EvqVaryingOut:
+      return Storage::Varying;
+    default:
+      return std::nullopt;
   }
 }
 
 }  // namespace
 
-AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source, const std::vector<Token>& tokens) {
+AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source,
+                       const std::vector<Token>& tokens) {
   AstFacts facts;
   facts.interface.path = source.path;
   facts.interface.stage = source.stage;
@@ -175,7 +194,8 @@ AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source, con
   FactsTraverser traverser(facts, globals);
   root->traverse(&traverser);
   for (const auto& site : facts.frag_outputs) {
-    (site.name == "gl_FragColor" ? facts.interface.writes_frag_color : facts.interface.writes_frag_data) = true;
+    (site.name == "gl_FragColor" ? facts.interface.writes_frag_color
+                                 : facts.interface.writes_frag_data) = true;
   }
   return facts;
 }

@@ -35,13 +35,14 @@ struct WriteSite {
 struct AstFacts {
   ShaderInterface interface;
   std::vector<FunctionFacts> functions;
-  std::vector<StructUse> structs;          // every struct-typed variable the AST mentions
-  std::vector<WriteSite> frag_outputs;     // writes to gl_FragColor / gl_FragData, in order
+  std::vector<StructUse> structs;              // every struct-typed variable the AST mentions
+  std::vector<WriteSite> frag_outputs;         // writes to gl_FragColor / gl_FragData, in order
   std::vector<WriteSite> loop_index_out_args;  // loop index passed as out/inout (Appendix A 4)
 };
 
 // `tokens`: tokenize(source.text), where the declarations are found.
-AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source, const std::vector<Token>& tokens);
+AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source,
+                       const std::vector<Token>& tokens);
 
 // Location of a global's declaration: the first time the name appears as an identifier among
 // the source's tokens (validator/tokens.h).

@@ -33,12 +33,13 @@ bool is_predefined_macro(std::string_view name) {
 // glslang 12 rejects identifiers containing "__" in ES 1.00; GLSL ES 1.00 section 3.7 only
 // reserves them and WebGL accepts them. Replace each "__" with a same-length spelling so lines
 // and columns stay put, and warn instead.
-std::string hide_double_underscores(const SourceFile& source, const std::vector<Token>& tokens, Target target,
-                                    Diagnostics& diags) {
+std::string hide_double_underscores(const SourceFile& source, const std::vector<Token>& tokens,
+                                    Target target, Diagnostics& diags) {
   std::string text = source.text;
   if (target == Target::GL || text.find("__") == std::string::npos) return text;
   for (const Token& t : tokens) {
-    if (t.kind != Token::Kind::Identifier || t.in_directive || is_predefined_macro(t.text)) continue;
+    if (t.kind != Token::Kind::Identifier || t.in_directive || is_predefined_macro(t.text))
+      continue;
     const auto at = t.text.find("__");
     if (at == std::string_view::npos) continue;
     diags.warning(source.path, t.line, t.column, "glsl-reserved-double-underscore",
@@ -80,7 +81,8 @@ TBuiltInResource resources_for(Target target) {
 
 }  // namespace
 
-std::unique_ptr<ParsedShader> parse_shader(const SourceFile& source, const std::vector<Token>& tokens,
+std::unique_ptr<ParsedShader> parse_shader(const SourceFile& source,
+                                           const std::vector<Token>& tokens,
                                            const FrontEndOptions& options, Diagnostics& diags) {
   initialize_glslang();
   const EShLanguage language = source.stage == Stage::Vertex ? EShLangVertex : EShLangFragment;

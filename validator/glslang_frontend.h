@@ -37,7 +37,8 @@ struct FrontEndOptions {
 // Parses `source` as GLSL ES 1.00 (or desktop GLSL for Target::GL). All of glslang's errors and
 // warnings are added to diags (rule ids from the message kind). Returns the shader when glslang
 // accepted it, so the AST rules can run. `tokens` are tokenize(source.text).
-std::unique_ptr<ParsedShader> parse_shader(const SourceFile& source, const std::vector<Token>& tokens,
+std::unique_ptr<ParsedShader> parse_shader(const SourceFile& source,
+                                           const std::vector<Token>& tokens,
                                            const FrontEndOptions& options, Diagnostics& diags);
 
 // glslang keeps process-wide state; this is called once before any parse (idempotent).

@@ -74,8 +74,8 @@ void adapt_glslang_log(std::string_view log, const SourceFile& source, Diagnosti
   if (!log.empty()) adapt_glslang_log(log, source, tokenize(source.text), diags);
 }
 
-void adapt_glslang_log(std::string_view log, const SourceFile& source, const std::vector<Token>& tokens,
-                       Diagnostics& diags) {
+void adapt_glslang_log(std::string_view log, const SourceFile& source,
+                       const std::vector<Token>& tokens, Diagnostics& diags) {
   std::size_t pos = 0;
   while (pos < log.size()) {
     auto end = log.find('\n', pos);
@@ -83,9 +83,12 @@ void adapt_glslang_log(std::string_view log, const SourceFile& source, const std
     std::string_view entry = trim(log.substr(pos, end - pos));
     pos = end + 1;
     Severity severity;
-    if (entry.starts_with("ERROR: ")) severity = Severity::Error;
-    else if (entry.starts_with("WARNING: ")) severity = Severity::Warning;
-    else continue;
+    if (entry.starts_with("ERROR: "))
+      severity = Severity::Error;
+    else if (entry.starts_with("WARNING: "))
+      severity = Severity::Warning;
+    else
+      continue;
     entry.remove_prefix(severity == Severity::Error ? 7 : 9);
     // Summary lines glslang appends: not diagnostics of their own.
     if (entry.find("compilation errors.  No code generated") != std::string_view::npos) continue;

@@ -15,16 +15,28 @@ std::string element_name(const glslang::TType& type) {
     return s.dim == glslang::EsdCube ? "samplerCube" : "sampler2D";
   }
   if (type.isMatrix()) {
-    if (type.getMatrixCols() == type.getMatrixRows()) return "mat" + std::to_string(type.getMatrixCols());
-    return "mat" + std::to_string(type.getMatrixCols()) + "x" + std::to_string(type.getMatrixRows());
+    if (type.getMatrixCols() == type.getMatrixRows())
+      return "mat" + std::to_string(type.getMatrixCols());
+    return "mat" + std::to_string(type.getMatrixCols()) + "x" +
+           std::to_string(type.getMatrixRows());
   }
   std::string prefix;
   std::string scalar;
   switch (basic) {
-    case glslang::EbtFloat: prefix = ""; scalar = "float"; break;
-    case glslang::EbtInt: prefix = "i"; scalar = "int"; break;
-    case glslang::EbtBool: prefix = "b"; scalar = "bool"; break;
-    default: return type.getBasicTypeString().c_str();
+    case glslang::EbtFloat:
+      prefix = "";
+      scalar = "float";
+      break;
+    case glslang::EbtInt:
+      prefix = "i";
+      scalar = "int";
+      break;
+    case glslang::EbtBool:
+      prefix = "b";
+      scalar = "bool";
+      break;
+    default:
+      return type.getBasicTypeString().c_str();
   }
   if (type.getVectorSize() > 1) return prefix + "vec" + std::to_string(type.getVectorSize());
   return scalar;
@@ -40,17 +52,22 @@ std::string glsl_type_name(const glslang::TType& type) {
 
 std::string glsl_precision_name(const glslang::TType& type) {
   switch (type.getQualifier().precision) {
-    case glslang::EpqHigh: return "highp";
-    case glslang::EpqMedium: return "mediump";
-    case glslang::EpqLow: return "lowp";
-    default: return "";
+    case glslang::EpqHigh:
+      return "highp";
+    case glslang::EpqMedium:
+      return "mediump";
+    case glslang::EpqLow:
+      return "lowp";
+    default:
+      return "";
   }
 }
 
 int struct_depth(const glslang::TType& type) {
   if (type.getBasicType() != glslang::EbtStruct || type.getStruct() == nullptr) return 0;
   int deepest = 0;
-  for (const auto& member : *type.getStruct()) deepest = std::max(deepest, struct_depth(*member.type));
+  for (const auto& member : *type.getStruct())
+    deepest = std::max(deepest, struct_depth(*member.type));
   return deepest + 1;
 }
 

@@ -6,9 +6,12 @@ namespace shadecheck::validator {
 
 std::string_view to_string(Storage storage) {
   switch (storage) {
-    case Storage::Attribute: return "attribute";
-    case Storage::Uniform: return "uniform";
-    case Storage::Varying: return "varying";
+    case Storage::Attribute:
+      return "attribute";
+    case Storage::Uniform:
+      return "uniform";
+    case Storage::Varying:
+      return "varying";
   }
   return "uniform";
 }
@@ -24,9 +27,10 @@ ProgramInterface combine(const ShaderInterface& vertex, const ShaderInterface& f
   ProgramInterface program;
   auto merge = [&](const ShaderInterface& shader, bool is_vertex) {
     for (const auto& v : shader.variables) {
-      auto it = std::find_if(program.variables.begin(), program.variables.end(), [&](const ProgramVariable& p) {
-        return p.variable.storage == v.storage && p.variable.name == v.name;
-      });
+      auto it = std::find_if(program.variables.begin(), program.variables.end(),
+                             [&](const ProgramVariable& p) {
+                               return p.variable.storage == v.storage && p.variable.name == v.name;
+                             });
       if (it == program.variables.end()) {
         program.variables.push_back({v, false, false, false, false});
         it = std::prev(program.variables.end());

@@ -21,7 +21,7 @@ struct InterfaceVariable {
   std::string precision;  // "highp", "mediump", "lowp", or "" where the type has none (bool)
   // Packing entries (Appendix A section 7): one {rows, columns} per member, arrays multiply rows.
   std::vector<std::pair<int, int>> packing;
-  int struct_depth = 0;   // nesting depth of struct types (WebGL allows up to 4)
+  int struct_depth = 0;             // nesting depth of struct types (WebGL allows up to 4)
   bool statically_used = false;     // appears in a function body that main() can reach
   bool statically_written = false;  // assigned somewhere (varyings in the vertex stage)
   int line = 0;                     // declaration, 1-based

@@ -12,15 +12,67 @@ namespace {
 
 // Words GLSL ES 3.10 reserves or defines that a GLSL ES 1.00 shader may use as names.
 const std::set<std::string_view>& es310_names() {
-  static const std::set<std::string_view> names = {
-      "layout", "centroid", "flat", "smooth", "uint", "uvec2", "uvec3", "uvec4", "switch", "case",
-      "default", "sampler3D", "sampler2DShadow", "samplerCubeShadow", "sampler2DArray", "isampler2D",
-      "usampler2D", "coherent", "volatile", "restrict", "readonly", "writeonly", "buffer", "shared",
-      "atomic_uint", "image2D", "patch", "sample", "resource", "texture", "textureLod", "textureProj",
-      "textureSize", "texelFetch", "textureGrad", "textureOffset", "inverse", "transpose",
-      "determinant", "outerProduct", "round", "roundEven", "trunc", "modf", "isnan", "isinf", "sinh",
-      "cosh", "tanh", "asinh", "acosh", "atanh", "floatBitsToInt", "intBitsToFloat", "packHalf2x16",
-      "unpackHalf2x16", "packSnorm2x16", "packUnorm2x16", "bitfieldExtract", "findLSB", "findMSB"};
+  static const std::set<std::string_view> names = {"layout",
+                                                   "centroid",
+                                                   "flat",
+                                                   "smooth",
+                                                   "uint",
+                                                   "uvec2",
+                                                   "uvec3",
+                                                   "uvec4",
+                                                   "switch",
+                                                   "case",
+                                                   "default",
+                                                   "sampler3D",
+                                                   "sampler2DShadow",
+                                                   "samplerCubeShadow",
+                                                   "sampler2DArray",
+                                                   "isampler2D",
+                                                   "usampler2D",
+                                                   "coherent",
+                                                   "volatile",
+                                                   "restrict",
+                                                   "readonly",
+                                                   "writeonly",
+                                                   "buffer",
+                                                   "shared",
+                                                   "atomic_uint",
+                                                   "image2D",
+                                                   "patch",
+                                                   "sample",
+                                                   "resource",
+                                                   "texture",
+                                                   "textureLod",
+                                                   "textureProj",
+                                                   "textureSize",
+                                                   "texelFetch",
+                                                   "textureGrad",
+                                                   "textureOffset",
+                                                   "inverse",
+                                                   "transpose",
+                                                   "determinant",
+                                                   "outerProduct",
+                                                   "round",
+                                                   "roundEven",
+                                                   "trunc",
+                                                   "modf",
+                                                   "isnan",
+                                                   "isinf",
+                                                   "sinh",
+                                                   "cosh",
+                                                   "tanh",
+                                                   "asinh",
+                                                   "acosh",
+                                                   "atanh",
+                                                   "floatBitsToInt",
+                                                   "intBitsToFloat",
+                                                   "packHalf2x16",
+                                                   "unpackHalf2x16",
+                                                   "packSnorm2x16",
+                                                   "packUnorm2x16",
+                                                   "bitfieldExtract",
+                                                   "findLSB",
+                                                   "findMSB"};
   return names;
 }
 
@@ -28,7 +80,9 @@ const std::set<std::string_view>& es310_names() {
 std::string_view es310_builtin(std::string_view name) {
   if (name == "texture2D" || name == "textureCube") return "texture";
   if (name == "texture2DProj") return "textureProj";
-  if (name == "texture2DLod" || name == "textureCubeLod" || name == "texture2DLodEXT" || name == "textureCubeLodEXT") return "textureLod";
+  if (name == "texture2DLod" || name == "textureCubeLod" || name == "texture2DLodEXT" ||
+      name == "textureCubeLodEXT")
+    return "textureLod";
   if (name == "texture2DProjLod" || name == "texture2DProjLodEXT") return "textureProjLod";
   if (name == "texture2DGradEXT" || name == "textureCubeGradEXT") return "textureGrad";
   if (name == "gl_FragDepthEXT") return "gl_FragDepth";
@@ -65,18 +119,26 @@ LiftedSource lift_to_es310(const SourceFile& source) {
       if (word.text == "version") {
         has_version = true;
         edits.push_back({t.offset, end - t.offset, "#version 310 es"});
-      } else if (word.text == "extension" && i + 2 < tokens.size() && promoted_extension(tokens[i + 2].text)) {
+      } else if (word.text == "extension" && i + 2 < tokens.size() &&
+                 promoted_extension(tokens[i + 2].text)) {
         edits.push_back({t.offset, end - t.offset, ""});
       }
       continue;
     }
     if (t.kind != Token::Kind::Identifier) continue;
     std::string replacement;
-    if (t.text == "attribute") replacement = "in";
-    else if (t.text == "varying") replacement = fragment ? "in" : "out";
-    else if (t.text == "gl_FragColor") { replacement = kLiftedFragColor; uses_frag_color = true; }
-    else if (t.text == "gl_FragData") { replacement = kLiftedFragData; uses_frag_data = true; }
-    else if (auto b = es310_builtin(t.text); !b.empty()) replacement = b;
+    if (t.text == "attribute")
+      replacement = "in";
+    else if (t.text == "varying")
+      replacement = fragment ? "in" : "out";
+    else if (t.text == "gl_FragColor") {
+      replacement = kLiftedFragColor;
+      uses_frag_color = true;
+    } else if (t.text == "gl_FragData") {
+      replacement = kLiftedFragData;
+      uses_frag_data = true;
+    } else if (auto b = es310_builtin(t.text); !b.empty())
+      replacement = b;
     else if (!t.in_directive && es310_names().count(t.text)) {
       replacement = std::string(t.text) + "_";
       lifted.renamed[replacement] = std::string(t.text);
@@ -84,8 +146,12 @@ LiftedSource lift_to_es310(const SourceFile& source) {
     if (!replacement.empty()) edits.push_back({t.offset, t.text.size(), replacement});
   }
   std::string declarations;
-  if (uses_frag_color) declarations += "layout(location = 0) out mediump vec4 " + std::string(kLiftedFragColor) + ";\n";
-  if (uses_frag_data) declarations += "layout(location = 0) out mediump vec4 " + std::string(kLiftedFragData) + "[1];\n";
+  if (uses_frag_color)
+    declarations +=
+        "layout(location = 0) out mediump vec4 " + std::string(kLiftedFragColor) + ";\n";
+  if (uses_frag_data)
+    declarations +=
+        "layout(location = 0) out mediump vec4 " + std::string(kLiftedFragData) + "[1];\n";
   std::string out;
   out.reserve(source.text.size() + 128);
   if (!has_version) out += "#version 310 es\n" + declarations + "#line 1\n";
@@ -96,7 +162,9 @@ LiftedSource lift_to_es310(const SourceFile& source) {
     pos = e.offset + e.length;
     if (has_version && e.replacement == "#version 310 es" && !declarations.empty()) {
       // The version line keeps its number; the declarations sit between it and the next line.
-      const auto version_line = 1 + std::count(source.text.begin(), source.text.begin() + static_cast<std::ptrdiff_t>(pos), '\n');
+      const auto version_line =
+          1 + std::count(source.text.begin(),
+                         source.text.begin() + static_cast<std::ptrdiff_t>(pos), '\n');
       out += "\n" + declarations + "#line " + std::to_string(version_line + 1);
     }
   }

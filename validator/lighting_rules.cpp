@@ -17,7 +17,8 @@ namespace {
 using glslang::TIntermTyped;
 
 bool contains_word(std::string name, std::string_view word) {
-  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(name.begin(), name.end(), name.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return name.find(word) != std::string::npos;
 }
 
@@ -25,7 +26,9 @@ bool is_zero(const TIntermTyped* node) {
   const auto* c = node ? node->getAsConstantUnion() : nullptr;
   if (c == nullptr || c->getConstArray().size() < 1) return false;
   const auto& v = c->getConstArray()[0];
-  return ((v.getType() == glslang::EbtFloat || v.getType() == glslang::EbtDouble) && v.getDConst() == 0.0) || (v.getType() == glslang::EbtInt && v.getIConst() == 0);
+  return ((v.getType() == glslang::EbtFloat || v.getType() == glslang::EbtDouble) &&
+          v.getDConst() == 0.0) ||
+         (v.getType() == glslang::EbtInt && v.getIConst() == 0);
 }
 
 struct Site {
@@ -39,21 +42,32 @@ class LightingTraverser : public glslang::TIntermTraverser {
 
   // Locals: the expression last assigned, so values can be followed through temporaries.
   std::map<long long, const TIntermTyped*> definitions;
-  struct DotSite { Site at; std::optional<long long> stored_in; };
+  struct DotSite {
+    Site at;
+    std::optional<long long> stored_in;
+  };
   std::vector<DotSite> unclamped_dots;
   std::set<long long> clamped_symbols;
-  struct Unnormalised { Site at; std::string reason; };
+  struct Unnormalised {
+    Site at;
+    std::string reason;
+  };
   std::vector<Unnormalised> unnormalised;
-  struct NormalTransform { Site at; std::string matrix; };
+  struct NormalTransform {
+    Site at;
+    std::string matrix;
+  };
   std::vector<NormalTransform> normal_transforms;
   std::set<std::string> position_matrices;  // matrices that transform positions
 
   bool visitBinary(glslang::TVisit visit, glslang::TIntermBinary* node) override {
     if (visit == glslang::EvPreVisit && node->getOp() == glslang::EOpAssign) {
-      if (const auto* symbol = node->getLeft()->getAsSymbolNode()) definitions[symbol->getId()] = node->getRight();
+      if (const auto* symbol = node->getLeft()->getAsSymbolNode())
+        definitions[symbol->getId()] = node->getRight();
     }
     // glslang builds dot() as a binary node or as an aggregate, depending on its operands.
-    if (visit == glslang::EvPreVisit && node->getOp() == glslang::EOpDot) check_dot(node, node->getLeft(), node->getRight());
+    if (visit == glslang::EvPreVisit && node->getOp() == glslang::EOpDot)
+      check_dot(node, node->getLeft(), node->getRight());
     if (visit == glslang::EvPreVisit && node->getOp() == glslang::EOpMatrixTimesVector) {
       if (const auto* matrix = node->getLeft()->getAsSymbolNode()) {
         const std::string name = matrix->getName().c_str();
@@ -69,7 +83,8 @@ class LightingTraverser : public glslang::TIntermTraverser {
   bool visitAggregate(glslang::TVisit visit, glslang::TIntermAggregate* node) override {
     if (visit != glslang::EvPreVisit) return true;
     const auto& args = node->getSequence();
-    if ((node->getOp() == glslang::EOpMax && args.size() == 2) || (node->getOp() == glslang::EOpClamp && args.size() == 3)) {
+    if ((node->getOp() == glslang::EOpMax && args.size() == 2) ||
+        (node->getOp() == glslang::EOpClamp && args.size() == 3)) {
       const auto* value = args[0]->getAsTyped();
       const auto* bound = args[1]->getAsTyped();
       if (node->getOp() == glslang::EOpMax && is_zero(value)) std::swap(value, bound);
@@ -104,7 +119,9 @@ class LightingTraverser : public glslang::TIntermTraverser {
         const auto* other = args[0] == dot ? args[1]->getAsTyped() : args[0]->getAsTyped();
         if (is_zero(other)) return;
       }
-      if (agg->getOp() == glslang::EOpClamp && args.size() == 3 && args[0] == dot && is_zero(args[1]->getAsTyped())) return;
+      if (agg->getOp() == glslang::EOpClamp && args.size() == 3 && args[0] == dot &&
+          is_zero(args[1]->getAsTyped()))
+        return;
     }
     if (auto* bin = parent ? parent->getAsBinaryNode() : nullptr) {
       if (bin->getOp() == glslang::EOpAssign && bin->getRight() == dot) {
@@ -120,14 +137,17 @@ class LightingTraverser : public glslang::TIntermTraverser {
   bool mentions(const TIntermTyped* node, std::string_view word, int hops = 0) const {
     if (node == nullptr || hops > 32) return false;
     if (const auto* symbol = node->getAsSymbolNode()) {
-      if (!symbol->getType().isMatrix() && contains_word(symbol->getName().c_str(), word)) return true;
+      if (!symbol->getType().isMatrix() && contains_word(symbol->getName().c_str(), word))
+        return true;
       auto it = definitions.find(symbol->getId());
       return it != definitions.end() && mentions(it->second, word, hops + 1);
     }
     if (const auto* binary = node->getAsBinaryNode()) {
-      return mentions(binary->getLeft(), word, hops + 1) || mentions(binary->getRight(), word, hops + 1);
+      return mentions(binary->getLeft(), word, hops + 1) ||
+             mentions(binary->getRight(), word, hops + 1);
     }
-    if (const auto* unary = node->getAsUnaryNode()) return mentions(unary->getOperand(), word, hops + 1);
+    if (const auto* unary = node->getAsUnaryNode())
+      return mentions(unary->getOperand(), word, hops + 1);
     if (const auto* agg = node->getAsAggregate()) {
       for (const auto* arg : agg->getSequence()) {
         if (mentions(arg->getAsTyped(), word, hops + 1)) return true;
@@ -156,11 +176,13 @@ class LightingTraverser : public glslang::TIntermTraverser {
     if (const auto* binary = node->getAsBinaryNode()) {
       if (binary->getOp() == glslang::EOpMatrixTimesVector) {
         const auto* matrix = binary->getLeft()->getAsSymbolNode();
-        return fmt::format("the normal leaves '{}' unnormalised, and a matrix may scale it: normalize it "
-                           "before lighting",
-                           matrix ? matrix->getName().c_str() : "a matrix product");
+        return fmt::format(
+            "the normal leaves '{}' unnormalised, and a matrix may scale it: normalize it "
+            "before lighting",
+            matrix ? matrix->getName().c_str() : "a matrix product");
       }
-      if (binary->getOp() == glslang::EOpVectorSwizzle) return unnormalised_reason(binary->getLeft(), hops + 1);
+      if (binary->getOp() == glslang::EOpVectorSwizzle)
+        return unnormalised_reason(binary->getLeft(), hops + 1);
       return std::nullopt;
     }
     if (const auto* agg = node->getAsAggregate()) {
@@ -176,7 +198,8 @@ class LightingTraverser : public glslang::TIntermTraverser {
 
 bool has_default_float_precision(const std::vector<Token>& tokens) {
   for (std::size_t i = 0; i + 2 < tokens.size(); ++i) {
-    if (tokens[i].text == "precision" && tokens[i + 2].text == "float" && !tokens[i].in_directive) return true;
+    if (tokens[i].text == "precision" && tokens[i + 2].text == "float" && !tokens[i].in_directive)
+      return true;
   }
   return false;
 }
@@ -198,12 +221,13 @@ void check_unused(const SourceFile& source, const AstFacts& facts, Diagnostics& 
 
 }  // namespace
 
-void check_lighting_rules(const SourceFile& source, const std::vector<Token>& tokens, const ParsedShader& shader,
-                          const AstFacts& facts, Diagnostics& diags) {
+void check_lighting_rules(const SourceFile& source, const std::vector<Token>& tokens,
+                          const ParsedShader& shader, const AstFacts& facts, Diagnostics& diags) {
   if (source.stage == Stage::Fragment && !has_default_float_precision(tokens)) {
-    diags.warning(source.path, 1, 1, "missing-default-precision",
-                  "fragment shader declares no default float precision; GLSL ES 1.00 gives fragment "
-                  "shaders none (add 'precision mediump float;')");
+    diags.warning(
+        source.path, 1, 1, "missing-default-precision",
+        "fragment shader declares no default float precision; GLSL ES 1.00 gives fragment "
+        "shaders none (add 'precision mediump float;')");
   }
   LightingTraverser traverser(source.stage);
   if (auto* root = shader.intermediate().getTreeRoot()) root->traverse(&traverser);
@@ -214,15 +238,20 @@ void check_lighting_rules(const SourceFile& source, const std::vector<Token>& to
                   "facing away from the light go negative (use max(dot(...), 0.0))");
   }
   for (const auto& u : traverser.unnormalised) {
-    diags.warning(source.path, u.at.line, u.at.column, "unnormalized-normal", "normal used in lighting without normalize: " + u.reason);
+    diags.warning(source.path, u.at.line, u.at.column, "unnormalized-normal",
+                  "normal used in lighting without normalize: " + u.reason);
   }
   for (const auto& t : traverser.normal_transforms) {
     const bool transforms_positions = traverser.position_matrices.count(t.matrix) > 0;
-    if (!transforms_positions && !contains_word(t.matrix, "model") && !contains_word(t.matrix, "mvp")) continue;
+    if (!transforms_positions && !contains_word(t.matrix, "model") &&
+        !contains_word(t.matrix, "mvp"))
+      continue;
     diags.warning(source.path, t.at.line, t.at.column, "normal-matrix",
                   fmt::format("normal transformed by '{}', which {}; use the normal matrix (the "
                               "inverse transpose of the model matrix)",
-                              t.matrix, transforms_positions ? "also transforms positions" : "is a model or MVP matrix"));
+                              t.matrix,
+                              transforms_positions ? "also transforms positions"
+                                                   : "is a model or MVP matrix"));
   }
   check_unused(source, facts, diags);
 }

@@ -21,7 +21,8 @@ bool check_nesting(const SourceFile& source, const std::vector<Token>& tokens, D
     if (t.text == "(" || t.text == "[" || t.text == "{") {
       if (++depth > kMaxNestingDepth) {
         diags.error(source.path, t.line, t.column, "limit",
-                    fmt::format("brackets nest more than {} deep; shadecheck refuses such input", kMaxNestingDepth));
+                    fmt::format("brackets nest more than {} deep; shadecheck refuses such input",
+                                kMaxNestingDepth));
         return false;
       }
     } else if ((t.text == ")" || t.text == "]" || t.text == "}") && depth > 0) {
@@ -52,7 +53,8 @@ class MacroCost {
     const bool object_like = !macro.function_like;
     macros_[name] = std::move(macro);
     forget();
-    if (pasting && object_like) largest_object_ = std::max(largest_object_, object_cost(name, macros_[name]));
+    if (pasting && object_like)
+      largest_object_ = std::max(largest_object_, object_cost(name, macros_[name]));
   }
   void undefine(const std::string& name) {
     if (macros_.erase(name) > 0) forget();
@@ -60,7 +62,8 @@ class MacroCost {
 
   // The cost of tokens[i] (an identifier outside a directive) and of the invocation it may
   // start; `i` is advanced past the invocation's closing parenthesis.
-  double cost_at(const std::vector<Token>& tokens, std::size_t& i, const std::map<std::string, double>& env) {
+  double cost_at(const std::vector<Token>& tokens, std::size_t& i,
+                 const std::map<std::string, double>& env) {
     const Token& t = tokens[i];
     if (t.kind != Token::Kind::Identifier) return 1.0;
     const std::string name(t.text);
@@ -104,19 +107,22 @@ class MacroCost {
 
   double invoke(const std::string& name, const Macro& macro, const std::vector<double>& args) {
     std::map<std::string, double> env;
-    for (std::size_t p = 0; p < macro.params.size(); ++p) env[macro.params[p]] = p < args.size() ? args[p] : 0.0;
+    for (std::size_t p = 0; p < macro.params.size(); ++p)
+      env[macro.params[p]] = p < args.size() ? args[p] : 0.0;
     auto key = std::make_pair(name, args);
     if (auto it = invoke_memo_.find(key); it != invoke_memo_.end()) return it->second;
     const double cost = body_cost(name, macro, env);
     return invoke_memo_[std::move(key)] = cost;
   }
 
-  double body_cost(const std::string& name, const Macro& macro, const std::map<std::string, double>& env) {
+  double body_cost(const std::string& name, const Macro& macro,
+                   const std::map<std::string, double>& env) {
     expanding_.insert(name);
     double total = 0.0;
     for (std::size_t i = 0; i < macro.body.size() && total <= kMaxMacroExpansion; ++i) {
       const Token& t = macro.body[i];
-      const bool paste = t.text == "##" || (t.text == "#" && i + 1 < macro.body.size() && macro.body[i + 1].text == "#" &&
+      const bool paste = t.text == "##" || (t.text == "#" && i + 1 < macro.body.size() &&
+                                            macro.body[i + 1].text == "#" &&
                                             macro.body[i + 1].offset == t.offset + 1);
       if (paste) {
         total += largest_object_;
@@ -147,11 +153,13 @@ std::size_t directive_end(const std::vector<Token>& tokens, std::size_t i) {
   return k;
 }
 
-MacroCost::Macro read_definition(const std::vector<Token>& tokens, std::size_t name, std::size_t end) {
+MacroCost::Macro read_definition(const std::vector<Token>& tokens, std::size_t name,
+                                 std::size_t end) {
   MacroCost::Macro macro;
   std::size_t k = name + 1;
   // Function-like only when the parenthesis touches the name (C99 6.10.3, GLSL ES 3.4).
-  if (k < end && tokens[k].text == "(" && tokens[k].offset == tokens[name].offset + tokens[name].text.size()) {
+  if (k < end && tokens[k].text == "(" &&
+      tokens[k].offset == tokens[name].offset + tokens[name].text.size()) {
     macro.function_like = true;
     for (++k; k < end && tokens[k].text != ")"; ++k) {
       if (tokens[k].kind == Token::Kind::Identifier) macro.params.emplace_back(tokens[k].text);
@@ -196,7 +204,8 @@ bool check_macros(const SourceFile& source, const std::vector<Token>& tokens, Di
         // The condition is macro-expanded before it is evaluated.
         for (std::size_t k = i + 2; k < end; ++k) {
           total += cost.cost_at(tokens, k, no_parameters);
-          if (total > kMaxMacroExpansion) return refuse_expansion(source, tokens[std::min(k, end - 1)], diags);
+          if (total > kMaxMacroExpansion)
+            return refuse_expansion(source, tokens[std::min(k, end - 1)], diags);
         }
       }
       i = end - 1;
@@ -210,12 +219,15 @@ bool check_macros(const SourceFile& source, const std::vector<Token>& tokens, Di
     if (total > kMaxMacroExpansion) return refuse_expansion(source, t, diags);
     statement += size;
     if (statement > kMaxStatementTokens) {
-      diags.error(source.path, t.line, t.column, "limit",
-                  fmt::format("statement is longer than {} tokens (macros expanded); shadecheck refuses such input",
-                              static_cast<long long>(kMaxStatementTokens)));
+      diags.error(
+          source.path, t.line, t.column, "limit",
+          fmt::format(
+              "statement is longer than {} tokens (macros expanded); shadecheck refuses such input",
+              static_cast<long long>(kMaxStatementTokens)));
       return false;
     }
-    if (t.kind == Token::Kind::Punct && (t.text == ";" || t.text == "{" || t.text == "}")) statement = 0.0;
+    if (t.kind == Token::Kind::Punct && (t.text == ";" || t.text == "{" || t.text == "}"))
+      statement = 0.0;
   }
   return true;
 }
@@ -226,7 +238,8 @@ bool check_input_limits(const SourceFile& source, Diagnostics& diags) {
   return check_input_limits(source, tokenize(source.text), diags);
 }
 
-bool check_input_limits(const SourceFile& source, const std::vector<Token>& tokens, Diagnostics& diags) {
+bool check_input_limits(const SourceFile& source, const std::vector<Token>& tokens,
+                        Diagnostics& diags) {
   return check_nesting(source, tokens, diags) && check_macros(source, tokens, diags);
 }
 

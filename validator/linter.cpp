@@ -54,19 +54,22 @@ void apply_suppressions(const SourceFile& source, const LintOptions& options, Di
   apply_suppressions(source, tokenize(source.text), options, diags);
 }
 
-void apply_suppressions(const SourceFile& source, const std::vector<Token>& tokens, const LintOptions& options,
-                        Diagnostics& diags) {
+void apply_suppressions(const SourceFile& source, const std::vector<Token>& tokens,
+                        const LintOptions& options, Diagnostics& diags) {
   if (diags.empty()) return;
   const Suppressions s = read_suppressions(tokens);
   auto& items = diags.items();
-  items.erase(std::remove_if(items.begin(), items.end(),
-                             [&](const Diagnostic& d) {
-                               if (d.file != source.path || d.rule == "glsl-compile" || d.rule == "input") return false;
-                               if (options.disabled_rules.count(d.rule) || s.file_wide.count(d.rule)) return true;
-                               auto it = s.by_line.find(d.line);
-                               return it != s.by_line.end() && it->second.count(d.rule) > 0;
-                             }),
-              items.end());
+  items.erase(
+      std::remove_if(items.begin(), items.end(),
+                     [&](const Diagnostic& d) {
+                       if (d.file != source.path || d.rule == "glsl-compile" || d.rule == "input")
+                         return false;
+                       if (options.disabled_rules.count(d.rule) || s.file_wide.count(d.rule))
+                         return true;
+                       auto it = s.by_line.find(d.line);
+                       return it != s.by_line.end() && it->second.count(d.rule) > 0;
+                     }),
+      items.end());
 }
 
 LintResult lint_shader(const SourceFile& source, const LintOptions& options) {
@@ -74,13 +77,15 @@ LintResult lint_shader(const SourceFile& source, const LintOptions& options) {
   // Every rule that reads the text reads these tokens.
   const std::vector<Token> tokens = tokenize(source.text);
   if (!check_input_limits(source, tokens, result.diagnostics)) return result;
-  if (options.target == Target::WebGL1) check_webgl_source_rules(source, tokens, result.diagnostics);
+  if (options.target == Target::WebGL1)
+    check_webgl_source_rules(source, tokens, result.diagnostics);
   FrontEndOptions front;
   front.target = options.target;
   result.shader = parse_shader(source, tokens, front, result.diagnostics);
   if (result.shader) {
     result.facts = collect_facts(*result.shader, source, tokens);
-    if (options.target == Target::WebGL1) check_webgl_ast_rules(source, *result.facts, result.diagnostics);
+    if (options.target == Target::WebGL1)
+      check_webgl_ast_rules(source, *result.facts, result.diagnostics);
     if (options.target != Target::GL) {
       check_lighting_rules(source, tokens, *result.shader, *result.facts, result.diagnostics);
     }
@@ -90,8 +95,9 @@ LintResult lint_shader(const SourceFile& source, const LintOptions& options) {
   return result;
 }
 
-Diagnostics lint_program(const LintResult& vertex, const LintResult& fragment, const SourceFile& vertex_source,
-                         const SourceFile& fragment_source, const LintOptions& options) {
+Diagnostics lint_program(const LintResult& vertex, const LintResult& fragment,
+                         const SourceFile& vertex_source, const SourceFile& fragment_source,
+                         const LintOptions& options) {
   Diagnostics diags;
   if (!vertex.facts || !fragment.facts) return diags;
   check_program_rules(*vertex.facts, *fragment.facts, diags);

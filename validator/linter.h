@@ -29,15 +29,16 @@ struct LintResult {
 LintResult lint_shader(const SourceFile& source, const LintOptions& options);
 
 // The program checks of `lint --link`; both results must have parsed.
-Diagnostics lint_program(const LintResult& vertex, const LintResult& fragment, const SourceFile& vertex_source,
-                         const SourceFile& fragment_source, const LintOptions& options);
+Diagnostics lint_program(const LintResult& vertex, const LintResult& fragment,
+                         const SourceFile& vertex_source, const SourceFile& fragment_source,
+                         const LintOptions& options);
 
 // Removes diagnostics silenced in the source ("// shadecheck-disable RULE" for the whole file,
 // "// shadecheck-disable-next-line RULE" for one line) or by --disable. glslang's own errors
 // (rule glsl-compile) cannot be silenced: the shader would not compile.
 void apply_suppressions(const SourceFile& source, const LintOptions& options, Diagnostics& diags);
 // The same with tokenize(source.text) made already.
-void apply_suppressions(const SourceFile& source, const std::vector<Token>& tokens, const LintOptions& options,
-                        Diagnostics& diags);
+void apply_suppressions(const SourceFile& source, const std::vector<Token>& tokens,
+                        const LintOptions& options, Diagnostics& diags);
 
 }  // namespace shadecheck::validator

@@ -67,7 +67,8 @@ std::string output_name(const SourceFile& source, const ShaderInterface& interfa
 }
 
 // Appends `items` to comment lines of about 100 columns, the first after `lead`.
-void wrap(std::vector<std::string>& lines, const std::string& lead, const std::vector<std::string>& items) {
+void wrap(std::vector<std::string>& lines, const std::string& lead,
+          const std::vector<std::string>& items) {
   std::string line = lead;
   for (std::size_t i = 0; i < items.size(); ++i) {
     const std::string item = items[i] + (i + 1 < items.size() ? "," : "");
@@ -81,23 +82,28 @@ void wrap(std::vector<std::string>& lines, const std::string& lead, const std::v
 }
 
 std::vector<std::string> header_for(const SourceFile& source, const ShaderInterface& interface,
-                                    const PortOptions& options, const std::map<std::string, std::string>& defaults,
+                                    const PortOptions& options,
+                                    const std::map<std::string, std::string>& defaults,
                                     const std::string& frag_color) {
   const PortTarget target = options.target;
   std::vector<std::string> lines;
-  lines.push_back(fmt::format("// {}: GLSL ES 1.00 {} shader, ported to {} by shadecheck {} ({})", source.path,
-                              to_string(source.stage), language_name(target), port_tool_version(),
+  lines.push_back(fmt::format("// {}: GLSL ES 1.00 {} shader, ported to {} by shadecheck {} ({})",
+                              source.path, to_string(source.stage), language_name(target),
+                              port_tool_version(),
                               options.optimization == Optimization::None ? "-O0" : "-O"));
   const bool legacy = target == PortTarget::Glsl120 || target == PortTarget::Essl100;
-  if (source.stage == Stage::Fragment && !legacy && (interface.writes_frag_color || interface.writes_frag_data)) {
+  if (source.stage == Stage::Fragment && !legacy &&
+      (interface.writes_frag_color || interface.writes_frag_data)) {
     lines.push_back(fmt::format("// {} is written to '{}', the output at location 0",
-                                interface.writes_frag_color ? "gl_FragColor" : "gl_FragData[0]", frag_color));
+                                interface.writes_frag_color ? "gl_FragColor" : "gl_FragData[0]",
+                                frag_color));
   }
   if (is_es(target)) return lines;
   // Desktop GLSL accepts precision qualifiers and ignores them; say what the source asked for.
   std::vector<std::string> defaults_dropped;
   for (const auto& [type, qualifier] : defaults) {
-    if (qualifier != "highp") defaults_dropped.push_back(fmt::format("precision {} {};", qualifier, type));
+    if (qualifier != "highp")
+      defaults_dropped.push_back(fmt::format("precision {} {};", qualifier, type));
   }
   std::map<std::string, std::vector<std::string>> relaxed;  // "mediump" -> names
   for (const auto& v : interface.variables) {
@@ -127,7 +133,8 @@ int glsl_version(PortTarget target) { return info(target).version; }
 GlContextNeed gl_context_for(PortTarget target) { return info(target).context; }
 std::string_view port_tool_version() { return SHADECHECK_PORT_TOOL_VERSION; }
 
-std::optional<PortedShader> port_shader(const SourceFile& source, const PortOptions& options, Diagnostics& diags) {
+std::optional<PortedShader> port_shader(const SourceFile& source, const PortOptions& options,
+                                        Diagnostics& diags) {
   // The ES 1.00 front end first, as `compile` does: its messages speak of the source as written,
   // and its reflection is what the port must match.
   LintOptions front;
@@ -158,7 +165,8 @@ std::optional<PortedShader> port_shader(const SourceFile& source, const PortOpti
   auto text = port_detail::cross_compile(std::move(input), diags);
   if (!text) return std::nullopt;
 
-  auto interface = port_detail::check_port(source, original, *text, options.target, frag_color, diags);
+  auto interface =
+      port_detail::check_port(source, original, *text, options.target, frag_color, diags);
   if (!interface) return std::nullopt;
   PortedShader port;
   port.path = source.path;
@@ -166,9 +174,12 @@ std::optional<PortedShader> port_shader(const SourceFile& source, const PortOpti
   port.target = options.target;
   port.text = std::move(*text);
   if (source.stage == Stage::Fragment) {
-    const bool legacy = options.target == PortTarget::Glsl120 || options.target == PortTarget::Essl100;
-    if (!legacy && (original.writes_frag_color || original.writes_frag_data)) port.frag_color = frag_color;
-    else if (original.writes_frag_color) port.frag_color = "gl_FragColor";
+    const bool legacy =
+        options.target == PortTarget::Glsl120 || options.target == PortTarget::Essl100;
+    if (!legacy && (original.writes_frag_color || original.writes_frag_data))
+      port.frag_color = frag_color;
+    else if (original.writes_frag_color)
+      port.frag_color = "gl_FragColor";
   }
   port.interface = std::move(*interface);
   return port;
@@ -177,7 +188,8 @@ std::optional<PortedShader> port_shader(const SourceFile& source, const PortOpti
 std::optional<PortedProgram> port_program(const SourceFile& vertex, const SourceFile& fragment,
                                           const PortOptions& options, Diagnostics& diags) {
   auto vs = port_shader(vertex, options, diags);
-  auto fs = port_shader(fragment, options, diags);  // also when the vertex one failed: all errors at once
+  auto fs =
+      port_shader(fragment, options, diags);  // also when the vertex one failed: all errors at once
   if (!vs || !fs) return std::nullopt;
   // Each stage kept its own interface; the program also needs the two to meet.
   bool ok = true;
@@ -185,12 +197,14 @@ std::optional<PortedProgram> port_program(const SourceFile& vertex, const Source
     if (v.storage != Storage::Varying || v.name == fs->frag_color || !v.statically_used) continue;
     const InterfaceVariable* out = vs->interface.find(Storage::Varying, v.name);
     if (out == nullptr || out->type != v.type) {
-      diags.error(fragment.path, 0, 0, "port-interface",
-                  out == nullptr ? fmt::format("varying '{}' is read by the {} fragment port but not declared by "
-                                               "the vertex port of {}",
-                                               v.name, language_name(options.target), vertex.path)
-                                 : fmt::format("varying '{}' is {} in the {} vertex port but {} in the fragment port",
-                                               v.name, out->type, language_name(options.target), v.type));
+      diags.error(
+          fragment.path, 0, 0, "port-interface",
+          out == nullptr
+              ? fmt::format("varying '{}' is read by the {} fragment port but not declared by "
+                            "the vertex port of {}",
+                            v.name, language_name(options.target), vertex.path)
+              : fmt::format("varying '{}' is {} in the {} vertex port but {} in the fragment port",
+                            v.name, out->type, language_name(options.target), v.type));
       ok = false;
     }
   }

@@ -31,9 +31,9 @@ namespace shadecheck::validator {
 enum class PortTarget { Glsl120, Glsl330, Glsl450, Essl100, Essl300 };
 
 std::optional<PortTarget> port_target_from_name(std::string_view name);  // "glsl330", ...
-std::string_view to_string(PortTarget target);                            // "glsl330", ...
+std::string_view to_string(PortTarget target);                           // "glsl330", ...
 std::string_view port_target_names();  // "glsl120|glsl330|glsl450|essl100|essl300", for messages
-std::string_view language_name(PortTarget target);                        // "GLSL 3.30", "GLSL ES 1.00"
+std::string_view language_name(PortTarget target);  // "GLSL 3.30", "GLSL ES 1.00"
 bool is_es(PortTarget target);
 int glsl_version(PortTarget target);  // 120, 330, 450, 100, 300
 // Targets without gl_FragColor (3.30, 4.50, ES 3.00) write this `out vec4` at location 0 instead.
@@ -76,7 +76,8 @@ struct PortedShader {
 // front end's and compile_to_spirv's rules), SPIRV-Cross fails ("port-cross"), the port does
 // not lint or compile for its target ("port-lint"), or the interface did not survive
 // ("port-interface"). Warnings may come with a result.
-std::optional<PortedShader> port_shader(const SourceFile& source, const PortOptions& options, Diagnostics& diags);
+std::optional<PortedShader> port_shader(const SourceFile& source, const PortOptions& options,
+                                        Diagnostics& diags);
 
 struct PortedProgram {
   PortedShader vertex;

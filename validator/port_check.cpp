@@ -27,11 +27,14 @@ Target lint_target(PortTarget target) {
 // glslang's logs span lines; a diagnostic is one.
 std::string one_line(std::string text) {
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-  for (std::size_t at = text.find('\n'); at != std::string::npos; at = text.find('\n', at)) text.replace(at, 1, "; ");
+  for (std::size_t at = text.find('\n'); at != std::string::npos; at = text.find('\n', at))
+    text.replace(at, 1, "; ");
   return text;
 }
 
-std::string describe(const InterfaceVariable& v) { return fmt::format("{} '{}'", to_string(v.storage), v.name); }
+std::string describe(const InterfaceVariable& v) {
+  return fmt::format("{} '{}'", to_string(v.storage), v.name);
+}
 
 // Adds one "port-interface" error per difference between the source's interface and the port's.
 void compare(const SourceFile& source, const ShaderInterface& original, const ShaderInterface& port,
@@ -61,9 +64,11 @@ void compare(const SourceFile& source, const ShaderInterface& original, const Sh
       }
       if (renamed != nullptr) {
         fail(v.line, v.column,
-             fmt::format("{} would be named '{}' {}: SPIRV-Cross renames names it treats as reserved, and host "
-                         "code looking up '{}' would not find it; rename it in the source to port it",
-                         describe(v), renamed->name, in_port, v.name));
+             fmt::format(
+                 "{} would be named '{}' {}: SPIRV-Cross renames names it treats as reserved, and "
+                 "host "
+                 "code looking up '{}' would not find it; rename it in the source to port it",
+                 describe(v), renamed->name, in_port, v.name));
         std::erase(extras, renamed);  // one message for the rename, not two
       } else {
         fail(v.line, v.column, fmt::format("{} is missing {}", describe(v), in_port));
@@ -71,25 +76,36 @@ void compare(const SourceFile& source, const ShaderInterface& original, const Sh
       continue;
     }
     if (p->type != v.type)
-      fail(v.line, v.column, fmt::format("{} is {} in the source but {} {}", describe(v), v.type, p->type, in_port));
+      fail(v.line, v.column,
+           fmt::format("{} is {} in the source but {} {}", describe(v), v.type, p->type, in_port));
     if (is_es(target) && p->precision != v.precision)
       fail(v.line, v.column,
-           fmt::format("{} is {} in the source but {} {}", describe(v), v.precision.empty() ? "without precision" : v.precision,
+           fmt::format("{} is {} in the source but {} {}", describe(v),
+                       v.precision.empty() ? "without precision" : v.precision,
                        p->precision.empty() ? "without precision" : p->precision, in_port));
-    if (!p->statically_used) fail(v.line, v.column, fmt::format("{} is no longer used {}", describe(v), in_port));
+    if (!p->statically_used)
+      fail(v.line, v.column, fmt::format("{} is no longer used {}", describe(v), in_port));
   }
-  for (const auto* e : extras) fail(0, 0, fmt::format("the {} port declares {}, which the source does not have", language_name(target), describe(*e)));
+  for (const auto* e : extras)
+    fail(0, 0,
+         fmt::format("the {} port declares {}, which the source does not have",
+                     language_name(target), describe(*e)));
   if (source.stage != Stage::Fragment) return;
   if (legacy) {
-    if (port.writes_frag_color != original.writes_frag_color || port.writes_frag_data != original.writes_frag_data)
-      fail(0, 0, fmt::format("the source writes {} but the {} port writes {}",
-                             original.writes_frag_color ? "gl_FragColor" : "gl_FragData",
-                             language_name(target), port.writes_frag_color ? "gl_FragColor" : "gl_FragData"));
+    if (port.writes_frag_color != original.writes_frag_color ||
+        port.writes_frag_data != original.writes_frag_data)
+      fail(0, 0,
+           fmt::format("the source writes {} but the {} port writes {}",
+                       original.writes_frag_color ? "gl_FragColor" : "gl_FragData",
+                       language_name(target),
+                       port.writes_frag_color ? "gl_FragColor" : "gl_FragData"));
   } else if (original.writes_frag_color || original.writes_frag_data) {
     const InterfaceVariable* out = port.find(Storage::Varying, frag_color);
     if (out == nullptr || !out->statically_written)
-      fail(0, 0, fmt::format("the {} port does not write '{}', which stands for {}", language_name(target), frag_color,
-                             original.writes_frag_color ? "gl_FragColor" : "gl_FragData"));
+      fail(
+          0, 0,
+          fmt::format("the {} port does not write '{}', which stands for {}", language_name(target),
+                      frag_color, original.writes_frag_color ? "gl_FragColor" : "gl_FragData"));
   }
 }
 
@@ -103,10 +119,11 @@ std::unique_ptr<glslang::TShader> parse_for(const PortedShader& port, Diagnostic
   const char* names[] = {port.path.c_str()};
   shader->setStringsWithLengthsAndNames(strings, lengths, names, 1);
   const bool es = is_es(port.target);
-  if (!shader->parse(GetDefaultResources(), es ? 100 : 110, es ? EEsProfile : ENoProfile, false, false,
-                     EShMsgDefault)) {
-    log.error(port.path, 0, 0, "port-link", fmt::format("the {} port does not compile: {}", to_string(port.target),
-                                                        one_line(shader->getInfoLog())));
+  if (!shader->parse(GetDefaultResources(), es ? 100 : 110, es ? EEsProfile : ENoProfile, false,
+                     false, EShMsgDefault)) {
+    log.error(port.path, 0, 0, "port-link",
+              fmt::format("the {} port does not compile: {}", to_string(port.target),
+                          one_line(shader->getInfoLog())));
     return nullptr;
   }
   return shader;
@@ -133,13 +150,16 @@ std::optional<ShaderInterface> check_port(const SourceFile& source, const Shader
   for (const auto& d : result.diagnostics.items()) {
     if (d.severity != Severity::Error || inherited.count(d.rule)) continue;
     // The ported text is not on disk yet: name its line, and the source file as the culprit.
-    diags.error(source.path, 0, 0, "port-lint",
-                fmt::format("the {} port, line {}: {} [{}]", to_string(target), d.line, d.message, d.rule));
+    diags.error(
+        source.path, 0, 0, "port-lint",
+        fmt::format("the {} port, line {}: {} [{}]", to_string(target), d.line, d.message, d.rule));
     ok = false;
   }
   if (!ok) {
-    if (diags.count(Severity::Error) == errors_before)  // refused without an error line: still say so
-      diags.error(source.path, 0, 0, "port-lint", fmt::format("glslang does not compile the {} port", to_string(target)));
+    if (diags.count(Severity::Error) ==
+        errors_before)  // refused without an error line: still say so
+      diags.error(source.path, 0, 0, "port-lint",
+                  fmt::format("glslang does not compile the {} port", to_string(target)));
     return std::nullopt;
   }
   const auto errors = diags.count(Severity::Error);
@@ -156,9 +176,10 @@ bool link_ports(const PortedShader& vertex, const PortedShader& fragment, Diagno
   program.addShader(vs.get());
   program.addShader(fs.get());
   if (program.link(EShMsgDefault)) return true;
-  diags.error(fragment.path, 0, 0, "port-link",
-              fmt::format("glslang does not link the {} ports of {} and {}: {}", to_string(vertex.target),
-                          vertex.path, fragment.path, one_line(program.getInfoLog())));
+  diags.error(
+      fragment.path, 0, 0, "port-link",
+      fmt::format("glslang does not link the {} ports of {} and {}: {}", to_string(vertex.target),
+                  vertex.path, fragment.path, one_line(program.getInfoLog())));
   return false;
 }
 

@@ -26,11 +26,13 @@ constexpr std::uint32_t kStorageFunction = 7;
 // they need is declared by then), sorted by where the source declared them. SPIRV-Cross emits
 // declarations in the order it meets the variables, which for glslang's output is the order
 // of first use: a_Position, v_Position, v_Normal, a_Normal... rather than the source's.
-std::vector<std::uint32_t> in_source_order(const std::vector<std::uint32_t>& words, const ShaderInterface& interface) {
+std::vector<std::uint32_t> in_source_order(const std::vector<std::uint32_t>& words,
+                                           const ShaderInterface& interface) {
   if (words.size() < 5) return words;
   const SpirvFacts facts = inspect_spirv(words);
   std::map<std::string, std::size_t> rank;
-  for (std::size_t i = 0; i < interface.variables.size(); ++i) rank.emplace(interface.variables[i].name, i);
+  for (std::size_t i = 0; i < interface.variables.size(); ++i)
+    rank.emplace(interface.variables[i].name, i);
   struct Global {
     std::size_t rank;
     std::size_t begin, count;
@@ -42,7 +44,8 @@ std::vector<std::uint32_t> in_source_order(const std::vector<std::uint32_t>& wor
     const std::uint32_t count = words[i] >> 16, opcode = words[i] & 0xFFFF;
     if (count == 0 || i + count > words.size()) return words;  // not a module we can edit: leave it
     if (opcode == kOpFunction && first_function == 0) first_function = rest.size();
-    if (first_function == 0 && opcode == kOpVariable && count >= 4 && words[i + 3] != kStorageFunction) {
+    if (first_function == 0 && opcode == kOpVariable && count >= 4 &&
+        words[i + 3] != kStorageFunction) {
       const auto name = facts.names.find(words[i + 2]);
       const auto r = name == facts.names.end() ? rank.end() : rank.find(name->second);
       globals.push_back({r == rank.end() ? rank.size() : r->second, i, count});
@@ -53,17 +56,19 @@ std::vector<std::uint32_t> in_source_order(const std::vector<std::uint32_t>& wor
     i += count;
   }
   if (first_function == 0) return words;
-  std::stable_sort(globals.begin(), globals.end(), [](const Global& a, const Global& b) { return a.rank < b.rank; });
+  std::stable_sort(globals.begin(), globals.end(),
+                   [](const Global& a, const Global& b) { return a.rank < b.rank; });
   std::vector<std::uint32_t> moved;
   for (const Global& g : globals)
     moved.insert(moved.end(), words.begin() + static_cast<std::ptrdiff_t>(g.begin),
                  words.begin() + static_cast<std::ptrdiff_t>(g.begin + g.count));
-  rest.insert(rest.begin() + static_cast<std::ptrdiff_t>(first_function), moved.begin(), moved.end());
+  rest.insert(rest.begin() + static_cast<std::ptrdiff_t>(first_function), moved.begin(),
+              moved.end());
   return rest;
 }
 
-spirv_cross::CompilerGLSL::Options::Precision precision_of(const std::string& qualifier,
-                                                           spirv_cross::CompilerGLSL::Options::Precision fallback) {
+spirv_cross::CompilerGLSL::Options::Precision precision_of(
+    const std::string& qualifier, spirv_cross::CompilerGLSL::Options::Precision fallback) {
   using P = spirv_cross::CompilerGLSL::Options::Precision;
   if (qualifier == "highp") return P::Highp;
   if (qualifier == "mediump") return P::Mediump;
@@ -130,7 +135,8 @@ std::string restore_lowp(const std::string& text, const std::set<std::string>& l
     start = i + 1;
   }
   std::string out = text;
-  for (auto it = edits.rbegin(); it != edits.rend(); ++it) out.replace(it->offset, it->length, it->replacement);
+  for (auto it = edits.rbegin(); it != edits.rend(); ++it)
+    out.replace(it->offset, it->length, it->replacement);
   return out;
 }
 
@@ -187,8 +193,8 @@ std::optional<std::string> cross_compile(CrossInput input, Diagnostics& diags) {
     return text;
   } catch (const std::exception& e) {
     diags.error(input.source->path, 0, 0, "port-cross",
-                std::string("SPIRV-Cross cannot write this shader as ") + std::string(language_name(input.target)) +
-                    ": " + e.what());
+                std::string("SPIRV-Cross cannot write this shader as ") +
+                    std::string(language_name(input.target)) + ": " + e.what());
   } catch (...) {
     diags.error(input.source->path, 0, 0, "port-cross",
                 "SPIRV-Cross failed writing " + std::string(language_name(input.target)));

@@ -20,8 +20,8 @@ struct CrossInput {
   const ShaderInterface* interface = nullptr;  // the source's: declaration order, gl_FragColor use
   std::vector<std::uint32_t> words;            // the validated module from compile_to_spirv
   PortTarget target = PortTarget::Glsl330;
-  std::string frag_color;                      // the output's name on targets without gl_FragColor
-  std::vector<std::string> header;             // comment lines, put right after #version
+  std::string frag_color;           // the output's name on targets without gl_FragColor
+  std::vector<std::string> header;  // comment lines, put right after #version
   // The source's default precision statements ("mediump"; empty where it has none).
   std::string default_float;
   std::string default_int;

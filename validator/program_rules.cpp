@@ -11,25 +11,29 @@ void check_program_rules(const AstFacts& vertex, const AstFacts& fragment, Diagn
     if (in.storage == Storage::Varying && in.statically_used) {
       const auto* out = vs.find(Storage::Varying, in.name);
       if (out == nullptr) {
-        diags.error(fs.path, in.line, in.column, "link-varying-missing",
-                    fmt::format("varying '{}' is read here but the vertex shader {} does not declare it",
-                                in.name, vs.path));
+        diags.error(
+            fs.path, in.line, in.column, "link-varying-missing",
+            fmt::format("varying '{}' is read here but the vertex shader {} does not declare it",
+                        in.name, vs.path));
       } else if (out->type != in.type) {
         diags.error(fs.path, in.line, in.column, "link-varying-type",
-                    fmt::format("varying '{}' is {} here but {} in {}", in.name, in.type, out->type, vs.path));
+                    fmt::format("varying '{}' is {} here but {} in {}", in.name, in.type, out->type,
+                                vs.path));
       } else if (!out->statically_written) {
-        diags.error(fs.path, in.line, in.column, "link-varying-unwritten",
-                    fmt::format("varying '{}' is read here but {} never writes it", in.name, vs.path));
+        diags.error(
+            fs.path, in.line, in.column, "link-varying-unwritten",
+            fmt::format("varying '{}' is read here but {} never writes it", in.name, vs.path));
       }
     }
     if (in.storage == Storage::Uniform) {
       const auto* other = vs.find(Storage::Uniform, in.name);
       if (other == nullptr) continue;
       if (other->type != in.type || other->precision != in.precision) {
-        diags.error(fs.path, in.line, in.column, "link-uniform-mismatch",
-                    fmt::format("uniform '{}' is {} {} here but {} {} in {}; GLSL ES 1.00 section 4.3.4 "
-                                "requires the same type and precision in both stages",
-                                in.name, in.precision, in.type, other->precision, other->type, vs.path));
+        diags.error(
+            fs.path, in.line, in.column, "link-uniform-mismatch",
+            fmt::format("uniform '{}' is {} {} here but {} {} in {}; GLSL ES 1.00 section 4.3.4 "
+                        "requires the same type and precision in both stages",
+                        in.name, in.precision, in.type, other->precision, other->type, vs.path));
       }
     }
   }
@@ -37,8 +41,9 @@ void check_program_rules(const AstFacts& vertex, const AstFacts& fragment, Diagn
     if (out.storage != Storage::Varying || !out.statically_written) continue;
     const auto* in = fs.find(Storage::Varying, out.name);
     if (in == nullptr || !in->statically_used) {
-      diags.warning(vs.path, out.line, out.column, "unused-varying",
-                    fmt::format("varying '{}' is written but {} never reads it", out.name, fs.path));
+      diags.warning(
+          vs.path, out.line, out.column, "unused-varying",
+          fmt::format("varying '{}' is written but {} never reads it", out.name, fs.path));
     }
   }
 }

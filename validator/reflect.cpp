@@ -15,8 +15,8 @@ std::optional<ShaderInterface> reflect_shader(const SourceFile& source, Diagnost
   return result.facts->interface;
 }
 
-std::optional<ProgramInterface> reflect_program(const SourceFile& vertex, const SourceFile& fragment,
-                                                Diagnostics& diags) {
+std::optional<ProgramInterface> reflect_program(const SourceFile& vertex,
+                                                const SourceFile& fragment, Diagnostics& diags) {
   auto vs = reflect_shader(vertex, diags);
   auto fs = reflect_shader(fragment, diags);
   if (!vs || !fs) return std::nullopt;

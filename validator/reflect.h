@@ -9,11 +9,12 @@
 
 namespace shadecheck::validator {
 
-// The shader's interface as glslang sees it; nullopt (with its errors in diags) when it does not compile.
+// The shader's interface as glslang sees it; nullopt (with its errors in diags) when it does not
+// compile.
 std::optional<ShaderInterface> reflect_shader(const SourceFile& source, Diagnostics& diags);
 
 // Both stages, combined; nullopt when either does not compile.
-std::optional<ProgramInterface> reflect_program(const SourceFile& vertex, const SourceFile& fragment,
-                                                Diagnostics& diags);
+std::optional<ProgramInterface> reflect_program(const SourceFile& vertex,
+                                                const SourceFile& fragment, Diagnostics& diags);
 
 }  // namespace shadecheck::validator

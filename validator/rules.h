@@ -15,7 +15,8 @@ namespace shadecheck::validator {
 
 // WebGL 1.0 section 6 rules read off the source text: #version, reserved prefixes, token and
 // macro-name length, the source character set, extension directives.
-void check_webgl_source_rules(const SourceFile& source, const std::vector<Token>& tokens, Diagnostics& diags);
+void check_webgl_source_rules(const SourceFile& source, const std::vector<Token>& tokens,
+                              Diagnostics& diags);
 
 // Rules read off the AST: recursion, struct nesting, gl_FragColor with gl_FragData, loop
 // indices passed as out parameters, packing limits, attribute count.
@@ -23,8 +24,8 @@ void check_webgl_ast_rules(const SourceFile& source, const AstFacts& facts, Diag
 
 // The chapter's mistakes: default precision, unclamped dot, unnormalised normals, normals through
 // the wrong matrix, unused interface variables.
-void check_lighting_rules(const SourceFile& source, const std::vector<Token>& tokens, const ParsedShader& shader,
-                          const AstFacts& facts, Diagnostics& diags);
+void check_lighting_rules(const SourceFile& source, const std::vector<Token>& tokens,
+                          const ParsedShader& shader, const AstFacts& facts, Diagnostics& diags);
 
 // Program rules: varyings written with the same type, uniforms agreeing in type and precision,
 // packing of the varyings both stages share.

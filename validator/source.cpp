@@ -34,7 +34,12 @@ namespace {
 std::pair<int, int> line_column_of(const std::string& text, std::size_t offset) {
   int line = 1, column = 1;
   for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') { ++line; column = 1; } else { ++column; }
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
   }
   return {line, column};
 }
@@ -48,8 +53,8 @@ bool check_source_text(const std::string& path, const std::string& text, Diagnos
   }
   if (text.size() > kMaxSourceBytes) {
     diags.error(path, 0, 0, "input",
-                fmt::format("file is {} bytes, over the limit of {} bytes for a shader", text.size(),
-                            kMaxSourceBytes));
+                fmt::format("file is {} bytes, over the limit of {} bytes for a shader",
+                            text.size(), kMaxSourceBytes));
     return false;
   }
   if (const auto nul = text.find('\0'); nul != std::string::npos) {
@@ -93,8 +98,9 @@ std::optional<SourceFile> load_source(const std::string& path, std::optional<Sta
   }
   const auto stage = forced_stage ? forced_stage : stage_from_path(p);
   if (!stage) {
-    diags.error(path, 0, 0, "input",
-                "cannot tell the shader stage from the extension: use .vert or .frag, or -S vert|frag");
+    diags.error(
+        path, 0, 0, "input",
+        "cannot tell the shader stage from the extension: use .vert or .frag, or -S vert|frag");
     return std::nullopt;
   }
   // O_NONBLOCK, and the kind checked again on what was opened: a path swapped for a FIFO after
@@ -113,7 +119,8 @@ std::optional<SourceFile> load_source(const std::string& path, std::optional<Sta
   std::size_t done = 0;
   while (true) {
     // A file that grew since fstat is read on, to one byte past the limit.
-    if (done == text.size() && text.size() <= kMaxSourceBytes) text.resize(std::min(2 * text.size(), kMaxSourceBytes + 1));
+    if (done == text.size() && text.size() <= kMaxSourceBytes)
+      text.resize(std::min(2 * text.size(), kMaxSourceBytes + 1));
     if (done == text.size()) break;
     const ssize_t n = ::read(fd, text.data() + done, text.size() - done);
     if (n < 0 && errno == EINTR) continue;

@@ -22,7 +22,8 @@ namespace {
 // OpenGL SPIR-V keeps loose uniforms and their names, which host code looks up by name.
 constexpr spv_target_env kTargetEnv = SPV_ENV_OPENGL_4_5;
 
-std::optional<std::vector<std::uint32_t>> run_glslang(const SourceFile& source, const std::string& lifted,
+std::optional<std::vector<std::uint32_t>> run_glslang(const SourceFile& source,
+                                                      const std::string& lifted,
                                                       Diagnostics& diags) {
   initialize_glslang();
   const EShLanguage language = source.stage == Stage::Vertex ? EShLangVertex : EShLangFragment;
@@ -61,25 +62,30 @@ std::optional<std::vector<std::uint32_t>> run_glslang(const SourceFile& source, 
   return words;
 }
 
-bool validate(const std::string& path, const std::vector<std::uint32_t>& words, std::string_view when,
-              Diagnostics& diags) {
+bool validate(const std::string& path, const std::vector<std::uint32_t>& words,
+              std::string_view when, Diagnostics& diags) {
   spvtools::SpirvTools tools(kTargetEnv);
   bool ok = true;
-  tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t& pos, const char* message) {
+  tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t& pos,
+                               const char* message) {
     diags.error(path, 0, 0, "spirv-val", fmt::format("{}: word {}: {}", when, pos.index, message));
     ok = false;
   });
   return tools.Validate(words) && ok;
 }
 
-bool optimize(const std::string& path, Optimization level, std::vector<std::uint32_t>& words, Diagnostics& diags) {
+bool optimize(const std::string& path, Optimization level, std::vector<std::uint32_t>& words,
+              Diagnostics& diags) {
   if (level == Optimization::None) return true;
   spvtools::Optimizer optimizer(kTargetEnv);
-  optimizer.SetMessageConsumer([&](spv_message_level_t lvl, const char*, const spv_position_t&, const char* message) {
-    if (lvl <= SPV_MSG_ERROR) diags.error(path, 0, 0, "spirv-opt", message);
-  });
-  if (level == Optimization::Performance) optimizer.RegisterPerformancePasses();
-  else optimizer.RegisterSizePasses();
+  optimizer.SetMessageConsumer(
+      [&](spv_message_level_t lvl, const char*, const spv_position_t&, const char* message) {
+        if (lvl <= SPV_MSG_ERROR) diags.error(path, 0, 0, "spirv-opt", message);
+      });
+  if (level == Optimization::Performance)
+    optimizer.RegisterPerformancePasses();
+  else
+    optimizer.RegisterSizePasses();
   std::vector<std::uint32_t> optimized;
   if (!optimizer.Run(words.data(), words.size(), &optimized)) return false;
   words = std::move(optimized);
@@ -87,7 +93,8 @@ bool optimize(const std::string& path, Optimization level, std::vector<std::uint
 }
 
 // The interface must survive by name, and mediump/lowp must stay RelaxedPrecision.
-void check_interface(const SourceFile& source, const std::vector<std::uint32_t>& words, Diagnostics& diags) {
+void check_interface(const SourceFile& source, const std::vector<std::uint32_t>& words,
+                     Diagnostics& diags) {
   LintOptions lint_options;
   lint_options.target = Target::GLES2;
   const LintResult lint = lint_shader(source, lint_options);
@@ -138,13 +145,15 @@ std::vector<std::uint32_t> restore_names(const std::vector<std::uint32_t>& words
       if (auto it = renamed.find(name); it != renamed.end()) {
         const auto encoded = encode_string(it->second);
         out.push_back(static_cast<std::uint32_t>((1 + operands + encoded.size()) << 16) | opcode);
-        out.insert(out.end(), words.begin() + static_cast<std::ptrdiff_t>(i + 1), words.begin() + static_cast<std::ptrdiff_t>(i + 1 + operands));
+        out.insert(out.end(), words.begin() + static_cast<std::ptrdiff_t>(i + 1),
+                   words.begin() + static_cast<std::ptrdiff_t>(i + 1 + operands));
         out.insert(out.end(), encoded.begin(), encoded.end());
         i += count;
         continue;
       }
     }
-    out.insert(out.end(), words.begin() + static_cast<std::ptrdiff_t>(i), words.begin() + static_cast<std::ptrdiff_t>(i + count));
+    out.insert(out.end(), words.begin() + static_cast<std::ptrdiff_t>(i),
+               words.begin() + static_cast<std::ptrdiff_t>(i + count));
     i += count;
   }
   return out;
@@ -191,7 +200,8 @@ SpirvFacts inspect_spirv(const std::vector<std::uint32_t>& words) {
 std::string disassemble(const std::vector<std::uint32_t>& words) {
   spvtools::SpirvTools tools(kTargetEnv);
   std::string text;
-  tools.Disassemble(words, &text, SPV_BINARY_TO_TEXT_OPTION_FRIENDLY_NAMES | SPV_BINARY_TO_TEXT_OPTION_INDENT);
+  tools.Disassemble(words, &text,
+                    SPV_BINARY_TO_TEXT_OPTION_FRIENDLY_NAMES | SPV_BINARY_TO_TEXT_OPTION_INDENT);
   return text;
 }
 

@@ -34,8 +34,8 @@ std::optional<SpirvModule> compile_to_spirv(const SourceFile& source, const Spir
 // What a SPIR-V module says about names and precision, read straight from its words.
 struct SpirvFacts {
   std::map<std::uint32_t, std::string> names;        // OpName
-  std::set<std::uint32_t> relaxed_precision;          // OpDecorate ... RelaxedPrecision
-  std::map<std::uint32_t, std::uint32_t> variables;   // OpVariable id -> storage class
+  std::set<std::uint32_t> relaxed_precision;         // OpDecorate ... RelaxedPrecision
+  std::map<std::uint32_t, std::uint32_t> variables;  // OpVariable id -> storage class
 };
 SpirvFacts inspect_spirv(const std::vector<std::uint32_t>& words);
 

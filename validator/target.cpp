@@ -11,9 +11,12 @@ std::optional<Target> target_from_name(std::string_view name) {
 
 std::string_view to_string(Target target) {
   switch (target) {
-    case Target::WebGL1: return "webgl1";
-    case Target::GLES2: return "gles2";
-    case Target::GL: return "gl";
+    case Target::WebGL1:
+      return "webgl1";
+    case Target::GLES2:
+      return "gles2";
+    case Target::GL:
+      return "gl";
   }
   return "webgl1";
 }

@@ -11,7 +11,9 @@ namespace {
 // into the C library for every character.
 bool is_digit(unsigned char c) { return c >= '0' && c <= '9'; }
 bool is_alpha(unsigned char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
-bool is_hex_digit(unsigned char c) { return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F'); }
+bool is_hex_digit(unsigned char c) {
+  return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
+}
 bool is_ident_start(unsigned char c) { return is_alpha(c) || c == '_'; }
 bool is_ident_char(unsigned char c) { return is_ident_start(c) || is_digit(c); }
 
@@ -49,7 +51,10 @@ class Scanner {
         in_directive = false;
         continue;
       }
-      if (c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f') { advance(1); continue; }
+      if (c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f') {
+        advance(1);
+        continue;
+      }
       Token t;
       t.offset = pos_;
       t.line = line_;
@@ -68,19 +73,26 @@ class Scanner {
         in_directive = true;
       } else if (is_ident_start(c)) {
         t.kind = Token::Kind::Identifier;
-        while (pos_ + len < text_.size() && is_ident_char(static_cast<unsigned char>(text_[pos_ + len]))) ++len;
+        while (pos_ + len < text_.size() &&
+               is_ident_char(static_cast<unsigned char>(text_[pos_ + len])))
+          ++len;
       } else if (is_digit(c) || (c == '.' && is_digit(static_cast<unsigned char>(peek(1))))) {
         t.kind = Token::Kind::Number;
         len = number_length();
       } else if (in_source_character_set(c)) {
         t.kind = Token::Kind::Punct;
         for (auto p : kMultiPunct) {
-          if (p[0] == c && text_.substr(pos_, p.size()) == p) { len = p.size(); break; }
+          if (p[0] == c && text_.substr(pos_, p.size()) == p) {
+            len = p.size();
+            break;
+          }
         }
       } else {
         t.kind = Token::Kind::Invalid;
         // Keep a whole UTF-8 sequence together so the message can quote it.
-        while (pos_ + len < text_.size() && (static_cast<unsigned char>(text_[pos_ + len]) & 0xC0) == 0x80) ++len;
+        while (pos_ + len < text_.size() &&
+               (static_cast<unsigned char>(text_[pos_ + len]) & 0xC0) == 0x80)
+          ++len;
       }
       t.text = text_.substr(pos_, len);
       t.in_directive = in_directive;
@@ -118,7 +130,12 @@ class Scanner {
 
   void advance(std::size_t n) {
     for (std::size_t i = 0; i < n && pos_ < text_.size(); ++i, ++pos_) {
-      if (text_[pos_] == '\n') { ++line_; column_ = 1; } else { ++column_; }
+      if (text_[pos_] == '\n') {
+        ++line_;
+        column_ = 1;
+      } else {
+        ++column_;
+      }
     }
   }
 

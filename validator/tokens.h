@@ -14,8 +14,8 @@ struct Token {
   Kind kind = Kind::Punct;
   std::string_view text;
   std::size_t offset = 0;
-  int line = 1;    // 1-based
-  int column = 1;  // 1-based, in bytes
+  int line = 1;               // 1-based
+  int column = 1;             // 1-based, in bytes
   bool in_directive = false;  // part of a preprocessor line (#define, #version, ...)
 };
 

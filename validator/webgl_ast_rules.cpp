@@ -66,8 +66,10 @@ void check_packing(const SourceFile& source, const AstFacts& facts, Diagnostics&
   std::vector<std::pair<int, int>> uniforms, varyings;
   int attribute_slots = 0;
   for (const auto& v : facts.interface.variables) {
-    if (v.storage == Storage::Uniform) uniforms.insert(uniforms.end(), v.packing.begin(), v.packing.end());
-    if (v.storage == Storage::Varying) varyings.insert(varyings.end(), v.packing.begin(), v.packing.end());
+    if (v.storage == Storage::Uniform)
+      uniforms.insert(uniforms.end(), v.packing.begin(), v.packing.end());
+    if (v.storage == Storage::Varying)
+      varyings.insert(varyings.end(), v.packing.begin(), v.packing.end());
     if (v.storage == Storage::Attribute) attribute_slots += rows_of(v.packing);
   }
   const int uniform_limit = vertex ? kMaxVertexUniformRows : kMaxFragmentUniformRows;
@@ -97,10 +99,14 @@ bool fits_packing(std::vector<std::pair<int, int>> entries, int max_rows) {
   // leave their fourth column to floats, 2-column ones pair up, floats fill what is left.
   int r4 = 0, r3 = 0, r2 = 0, r1 = 0;
   for (const auto& [rows, columns] : entries) {
-    if (columns >= 4) r4 += rows;
-    else if (columns == 3) r3 += rows;
-    else if (columns == 2) r2 += rows;
-    else r1 += rows;
+    if (columns >= 4)
+      r4 += rows;
+    else if (columns == 3)
+      r3 += rows;
+    else if (columns == 2)
+      r2 += rows;
+    else
+      r1 += rows;
   }
   int rows = r4 + r3;
   int free_singles = r3;
@@ -118,23 +124,24 @@ void check_webgl_ast_rules(const SourceFile& source, const AstFacts& facts, Diag
     const std::string type_name = v.type.starts_with("struct ") ? v.type.substr(7) : v.type;
     if (v.struct_depth > kMaxStructDepth && reported_structs.insert(type_name).second) {
       diags.error(source.path, v.line, v.column, "webgl-struct-nesting",
-                  fmt::format("struct '{}' nests {} levels deep; WebGL 1 allows at most {}", type_name, v.struct_depth,
-                              kMaxStructDepth));
+                  fmt::format("struct '{}' nests {} levels deep; WebGL 1 allows at most {}",
+                              type_name, v.struct_depth, kMaxStructDepth));
     }
   }
   for (const auto& s : facts.structs) {
     if (s.depth > kMaxStructDepth && reported_structs.insert(s.type_name).second) {
       diags.error(source.path, s.line, s.column, "webgl-struct-nesting",
-                  fmt::format("struct '{}' nests {} levels deep; WebGL 1 allows at most {}", s.type_name,
-                              s.depth, kMaxStructDepth));
+                  fmt::format("struct '{}' nests {} levels deep; WebGL 1 allows at most {}",
+                              s.type_name, s.depth, kMaxStructDepth));
     }
   }
   if (facts.interface.writes_frag_color && facts.interface.writes_frag_data) {
-    const auto& second = *std::find_if(facts.frag_outputs.begin(), facts.frag_outputs.end(), [&](const WriteSite& w) {
-      return w.name != facts.frag_outputs.front().name;
-    });
-    diags.error(source.path, second.line, second.column, "webgl-fragcolor-fragdata",
-                "a shader may write gl_FragColor or gl_FragData, not both (GLSL ES 1.00 section 7.2)");
+    const auto& second = *std::find_if(
+        facts.frag_outputs.begin(), facts.frag_outputs.end(),
+        [&](const WriteSite& w) { return w.name != facts.frag_outputs.front().name; });
+    diags.error(
+        source.path, second.line, second.column, "webgl-fragcolor-fragdata",
+        "a shader may write gl_FragColor or gl_FragData, not both (GLSL ES 1.00 section 7.2)");
   }
   for (const auto& site : facts.loop_index_out_args) {
     diags.error(source.path, site.line, site.column, "appendix-a-loop",

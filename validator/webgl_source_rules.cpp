@@ -26,7 +26,8 @@ bool has_reserved_prefix(std::string_view name) {
 
 std::vector<const Token*> directive_tokens(const std::vector<Token>& tokens, std::size_t hash) {
   std::vector<const Token*> out;
-  for (std::size_t i = hash + 1; i < tokens.size() && tokens[i].in_directive && tokens[i].line == tokens[hash].line; ++i) {
+  for (std::size_t i = hash + 1;
+       i < tokens.size() && tokens[i].in_directive && tokens[i].line == tokens[hash].line; ++i) {
     if (tokens[i].kind != Token::Kind::Comment) out.push_back(&tokens[i]);
   }
   return out;
@@ -55,17 +56,19 @@ void check_directive(const SourceFile& source, const std::vector<Token>& tokens,
                               macro.text.size(), kMaxTokenLength));
     }
     if (has_reserved_prefix(macro.text)) {
-      diags.error(source.path, macro.line, macro.column, "webgl-reserved-prefix",
-                  fmt::format("macro '{}' uses a prefix WebGL reserves (webgl_, _webgl_)", macro.text));
+      diags.error(
+          source.path, macro.line, macro.column, "webgl-reserved-prefix",
+          fmt::format("macro '{}' uses a prefix WebGL reserves (webgl_, _webgl_)", macro.text));
     }
   } else if (name == "extension" && words.size() >= 4) {
     const Token& ext = *words[1];
     const std::string_view behaviour = words[3]->text;
-    const bool known = std::find(kWebGL1Extensions.begin(), kWebGL1Extensions.end(), ext.text) != kWebGL1Extensions.end();
+    const bool known = std::find(kWebGL1Extensions.begin(), kWebGL1Extensions.end(), ext.text) !=
+                       kWebGL1Extensions.end();
     if (!known && ext.text != "all") {
       const bool fatal = behaviour == "require" || behaviour == "enable";
-      diags.add({fatal && behaviour == "require" ? Severity::Error : Severity::Warning, source.path, ext.line,
-                 ext.column, "webgl-extension",
+      diags.add({fatal && behaviour == "require" ? Severity::Error : Severity::Warning, source.path,
+                 ext.line, ext.column, "webgl-extension",
                  fmt::format("extension '{}' is not a WebGL 1 shader extension", ext.text)});
     }
   }
@@ -77,7 +80,8 @@ void check_directive(const SourceFile& source, const std::vector<Token>& tokens,
 class ConditionalGroups {
  public:
   ConditionalGroups() {
-    for (auto name : {"GL_ES", "__VERSION__", "__LINE__", "__FILE__", "GL_FRAGMENT_PRECISION_HIGH"}) defined_.insert(name);
+    for (auto name : {"GL_ES", "__VERSION__", "__LINE__", "__FILE__", "GL_FRAGMENT_PRECISION_HIGH"})
+      defined_.insert(name);
     for (auto ext : kWebGL1Extensions) defined_.insert(std::string(ext));
   }
   bool active() const { return stack_.empty() || stack_.back().active; }
@@ -87,7 +91,9 @@ class ConditionalGroups {
     const std::string_view d = words.empty() ? std::string_view{} : words[0]->text;
     const bool parent = active();
     if (d == "ifdef" || d == "ifndef" || d == "if") {
-      const bool cond = d == "if" ? evaluate(words) : (words.size() > 1 && defined_.count(std::string(words[1]->text))) == (d == "ifdef");
+      const bool cond = d == "if" ? evaluate(words)
+                                  : (words.size() > 1 &&
+                                     defined_.count(std::string(words[1]->text))) == (d == "ifdef");
       stack_.push_back({parent, parent && cond, cond});
     } else if (d == "elif" && !stack_.empty()) {
       auto& g = stack_.back();
@@ -101,7 +107,8 @@ class ConditionalGroups {
     } else if (d == "endif" && !stack_.empty()) {
       stack_.pop_back();
     } else {
-      if (active() && d == "define" && words.size() > 1) defined_.insert(std::string(words[1]->text));
+      if (active() && d == "define" && words.size() > 1)
+        defined_.insert(std::string(words[1]->text));
       if (active() && d == "undef" && words.size() > 1) defined_.erase(std::string(words[1]->text));
       return false;
     }
@@ -121,9 +128,12 @@ class ConditionalGroups {
     bool negate = !w.empty() && w[0] == "!";
     if (negate) w.erase(w.begin());
     bool value = true;
-    if (w.size() == 1 && w[0] == "0") value = false;
-    else if (w.size() == 2 && w[0] == "defined") value = defined_.count(std::string(w[1])) > 0;
-    else if (w.size() != 1) return true;
+    if (w.size() == 1 && w[0] == "0")
+      value = false;
+    else if (w.size() == 2 && w[0] == "defined")
+      value = defined_.count(std::string(w[1])) > 0;
+    else if (w.size() != 1)
+      return true;
     return negate ? !value : value;
   }
   std::vector<Group> stack_;
@@ -132,7 +142,8 @@ class ConditionalGroups {
 
 }  // namespace
 
-void check_webgl_source_rules(const SourceFile& source, const std::vector<Token>& tokens, Diagnostics& diags) {
+void check_webgl_source_rules(const SourceFile& source, const std::vector<Token>& tokens,
+                              Diagnostics& diags) {
   bool seen_code = false;
   std::set<std::string_view> reported;  // one diagnostic per name, at its first appearance
   ConditionalGroups groups;
@@ -169,7 +180,8 @@ void check_webgl_source_rules(const SourceFile& source, const std::vector<Token>
                                   t.text.size(), kMaxTokenLength));
         } else {
           diags.error(source.path, t.line, t.column, "webgl-reserved-prefix",
-                      fmt::format("identifier '{}' uses a prefix WebGL reserves (webgl_, _webgl_)", t.text));
+                      fmt::format("identifier '{}' uses a prefix WebGL reserves (webgl_, _webgl_)",
+                                  t.text));
         }
         break;
       }

@@ -13,22 +13,26 @@
 
 namespace shadecheck::runner::gl {
 
-#define SHADECHECK_GL_FUNCTIONS(X)                                                              \
-  X(GetString) X(GetIntegerv) X(GetError) X(Enable) X(Disable) X(Viewport) X(ClearColor)       \
-  X(ClearDepth) X(Clear) X(CullFace) X(FrontFace) X(DepthFunc) X(DepthMask) X(ColorMask) X(Finish) X(ReadPixels)       \
-  X(PixelStorei) X(DrawElements) X(DrawArrays) X(ClampColor) X(GetShaderPrecisionFormat)      \
-  X(CreateShader) X(ShaderSource) X(CompileShader) X(GetShaderiv) X(GetShaderInfoLog)         \
-  X(DeleteShader) X(CreateProgram) X(AttachShader) X(BindAttribLocation) X(LinkProgram) X(GetProgramiv)             \
-  X(GetProgramInfoLog) X(DeleteProgram) X(UseProgram) X(GetActiveAttrib) X(GetActiveUniform)  \
-  X(GetAttribLocation) X(GetUniformLocation) X(Uniform1fv) X(Uniform2fv) X(Uniform3fv)        \
-  X(Uniform4fv) X(UniformMatrix2fv) X(UniformMatrix3fv) X(UniformMatrix4fv)                   \
-  X(TransformFeedbackVaryings) X(GetTransformFeedbackVarying) X(GenBuffers) X(DeleteBuffers)  \
-  X(BindBuffer) X(BufferData) X(GetBufferSubData) X(BindBufferBase) X(GenVertexArrays)        \
-  X(DeleteVertexArrays) X(BindVertexArray) X(EnableVertexAttribArray) X(VertexAttribPointer)  \
-  X(GenFramebuffers) X(DeleteFramebuffers) X(BindFramebuffer) X(FramebufferRenderbuffer)      \
-  X(CheckFramebufferStatus) X(GenRenderbuffers) X(DeleteRenderbuffers) X(BindRenderbuffer)    \
-  X(RenderbufferStorage) X(BeginTransformFeedback) X(EndTransformFeedback) X(GenQueries)      \
-  X(DeleteQueries) X(BeginQuery) X(EndQuery) X(GetQueryObjectuiv)
+// One entry a line would make the list three times as long.
+// clang-format off
+#define SHADECHECK_GL_FUNCTIONS(X)                                                                 \
+  X(GetString) X(GetIntegerv) X(GetError) X(Enable) X(Disable) X(Viewport) X(ClearColor)           \
+  X(ClearDepth) X(Clear) X(CullFace) X(FrontFace) X(DepthFunc) X(DepthMask) X(ColorMask)           \
+  X(Finish) X(ReadPixels) X(PixelStorei) X(DrawElements) X(DrawArrays) X(ClampColor)               \
+  X(GetShaderPrecisionFormat) X(CreateShader) X(ShaderSource) X(CompileShader) X(GetShaderiv)      \
+  X(GetShaderInfoLog) X(DeleteShader) X(CreateProgram) X(AttachShader) X(BindAttribLocation)       \
+  X(LinkProgram) X(GetProgramiv) X(GetProgramInfoLog) X(DeleteProgram) X(UseProgram)               \
+  X(GetActiveAttrib) X(GetActiveUniform) X(GetAttribLocation) X(GetUniformLocation)                \
+  X(Uniform1fv) X(Uniform2fv) X(Uniform3fv) X(Uniform4fv) X(UniformMatrix2fv)                      \
+  X(UniformMatrix3fv) X(UniformMatrix4fv) X(TransformFeedbackVaryings)                             \
+  X(GetTransformFeedbackVarying) X(GenBuffers) X(DeleteBuffers) X(BindBuffer) X(BufferData)        \
+  X(GetBufferSubData) X(BindBufferBase) X(GenVertexArrays) X(DeleteVertexArrays)                   \
+  X(BindVertexArray) X(EnableVertexAttribArray) X(VertexAttribPointer) X(GenFramebuffers)          \
+  X(DeleteFramebuffers) X(BindFramebuffer) X(FramebufferRenderbuffer) X(CheckFramebufferStatus)    \
+  X(GenRenderbuffers) X(DeleteRenderbuffers) X(BindRenderbuffer) X(RenderbufferStorage)            \
+  X(BeginTransformFeedback) X(EndTransformFeedback) X(GenQueries) X(DeleteQueries)                 \
+  X(BeginQuery) X(EndQuery) X(GetQueryObjectuiv)
+// clang-format on
 
 struct Api {
 #define SHADECHECK_GL_MEMBER(name) decltype(&::gl##name) name = nullptr;

@@ -32,7 +32,8 @@ bool make_float_target(const Api& api, Objects& objects, int width, int height, 
                        Diagnostics& diagnostics);
 
 // The whole draw of one request; the context must be current.
-std::optional<FrameResult> draw(const Api& api, const DrawRequest& request, Diagnostics& diagnostics);
+std::optional<FrameResult> draw(const Api& api, const DrawRequest& request,
+                                Diagnostics& diagnostics);
 
 // GL_RENDERER and friends, glGetShaderPrecisionFormat, and the canary measurements.
 BackendInfo query_info(const Api& api, BackendKind kind, Diagnostics& diagnostics);

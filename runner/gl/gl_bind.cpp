@@ -14,27 +14,46 @@ std::optional<UniformValue::Type> uniform_type(GLenum type) {
   using T = UniformValue::Type;
   switch (type) {
     // glUniform*f may set bool uniforms too (GLSL ES 1.00 and GL both allow it).
-    case GL_FLOAT: case GL_BOOL: return T::Float;
-    case GL_FLOAT_VEC2: case GL_BOOL_VEC2: return T::Vec2;
-    case GL_FLOAT_VEC3: case GL_BOOL_VEC3: return T::Vec3;
-    case GL_FLOAT_VEC4: case GL_BOOL_VEC4: return T::Vec4;
-    case GL_FLOAT_MAT2: return T::Mat2;
-    case GL_FLOAT_MAT3: return T::Mat3;
-    case GL_FLOAT_MAT4: return T::Mat4;
-    default: return std::nullopt;  // ints, samplers: not supplied by this harness
+    case GL_FLOAT:
+    case GL_BOOL:
+      return T::Float;
+    case GL_FLOAT_VEC2:
+    case GL_BOOL_VEC2:
+      return T::Vec2;
+    case GL_FLOAT_VEC3:
+    case GL_BOOL_VEC3:
+      return T::Vec3;
+    case GL_FLOAT_VEC4:
+    case GL_BOOL_VEC4:
+      return T::Vec4;
+    case GL_FLOAT_MAT2:
+      return T::Mat2;
+    case GL_FLOAT_MAT3:
+      return T::Mat3;
+    case GL_FLOAT_MAT4:
+      return T::Mat4;
+    default:
+      return std::nullopt;  // ints, samplers: not supplied by this harness
   }
 }
 
 const char* type_name(UniformValue::Type type) {
   using T = UniformValue::Type;
   switch (type) {
-    case T::Float: return "float";
-    case T::Vec2: return "vec2";
-    case T::Vec3: return "vec3";
-    case T::Vec4: return "vec4";
-    case T::Mat2: return "mat2";
-    case T::Mat3: return "mat3";
-    case T::Mat4: return "mat4";
+    case T::Float:
+      return "float";
+    case T::Vec2:
+      return "vec2";
+    case T::Vec3:
+      return "vec3";
+    case T::Vec4:
+      return "vec4";
+    case T::Mat2:
+      return "mat2";
+    case T::Mat3:
+      return "mat3";
+    case T::Mat4:
+      return "mat4";
   }
   return "?";
 }
@@ -44,13 +63,27 @@ void set_uniform(const Api& api, GLint location, const UniformValue& value) {
   const GLsizei count = static_cast<GLsizei>(value.values.size()) / component_count(value.type);
   const float* v = value.values.data();
   switch (value.type) {
-    case T::Float: api.Uniform1fv(location, count, v); break;
-    case T::Vec2: api.Uniform2fv(location, count, v); break;
-    case T::Vec3: api.Uniform3fv(location, count, v); break;
-    case T::Vec4: api.Uniform4fv(location, count, v); break;
-    case T::Mat2: api.UniformMatrix2fv(location, count, GL_FALSE, v); break;
-    case T::Mat3: api.UniformMatrix3fv(location, count, GL_FALSE, v); break;
-    case T::Mat4: api.UniformMatrix4fv(location, count, GL_FALSE, v); break;
+    case T::Float:
+      api.Uniform1fv(location, count, v);
+      break;
+    case T::Vec2:
+      api.Uniform2fv(location, count, v);
+      break;
+    case T::Vec3:
+      api.Uniform3fv(location, count, v);
+      break;
+    case T::Vec4:
+      api.Uniform4fv(location, count, v);
+      break;
+    case T::Mat2:
+      api.UniformMatrix2fv(location, count, GL_FALSE, v);
+      break;
+    case T::Mat3:
+      api.UniformMatrix3fv(location, count, GL_FALSE, v);
+      break;
+    case T::Mat4:
+      api.UniformMatrix4fv(location, count, GL_FALSE, v);
+      break;
   }
 }
 
@@ -60,8 +93,9 @@ void unused(const std::string& kind, const std::string& name, Diagnostics& diagn
 }
 
 void missing(const std::string& kind, const std::string& name, Diagnostics& diagnostics) {
-  diagnostics.error("", 0, 0, "backend-missing-input",
-                    kind + " '" + name + "' is active in the linked program but no binding supplies it");
+  diagnostics.error(
+      "", 0, 0, "backend-missing-input",
+      kind + " '" + name + "' is active in the linked program but no binding supplies it");
 }
 
 }  // namespace
@@ -76,10 +110,11 @@ bool bind_inputs(const Api& api, GLuint program, const DrawRequest& request,
     if (it == request.attributes.end()) {
       missing("attribute", input.name, diagnostics);
       ok = false;
-    } else if (input.type != GL_FLOAT && input.type != GL_FLOAT_VEC2 && input.type != GL_FLOAT_VEC3 &&
-               input.type != GL_FLOAT_VEC4) {
-      diagnostics.error("", 0, 0, "backend-input-type",
-                        "attribute '" + input.name + "' is a matrix; only float..vec4 attributes are fed");
+    } else if (input.type != GL_FLOAT && input.type != GL_FLOAT_VEC2 &&
+               input.type != GL_FLOAT_VEC3 && input.type != GL_FLOAT_VEC4) {
+      diagnostics.error(
+          "", 0, 0, "backend-input-type",
+          "attribute '" + input.name + "' is a matrix; only float..vec4 attributes are fed");
       ok = false;
     } else if (input.location >= 0) {
       attributes.push_back({static_cast<GLuint>(input.location), it->second});
@@ -111,9 +146,9 @@ bool bind_inputs(const Api& api, GLuint program, const DrawRequest& request,
     } else if (value.values.empty() || value.values.size() % per_element != 0 ||
                value.values.size() > per_element * static_cast<std::size_t>(input.size)) {
       diagnostics.error("", 0, 0, "backend-input-type",
-                        "uniform '" + input.name + "' is given " + std::to_string(value.values.size()) +
-                            " floats; it takes whole " + type_name(value.type) + "s, at most " +
-                            std::to_string(input.size));
+                        "uniform '" + input.name + "' is given " +
+                            std::to_string(value.values.size()) + " floats; it takes whole " +
+                            type_name(value.type) + "s, at most " + std::to_string(input.size));
       ok = false;
     } else {
       set_uniform(api, input.location, value);

@@ -35,7 +35,8 @@ IndexStream index_stream(const DrawRequest& request) {
     stream.type = GL_UNSIGNED_INT;
     return stream;
   }
-  stream.narrow.assign(indices.begin(), indices.end());  // validate() has checked every index < 65536
+  stream.narrow.assign(indices.begin(),
+                       indices.end());  // validate() has checked every index < 65536
   stream.data = stream.narrow.data();
   stream.bytes = stream.narrow.size() * sizeof(std::uint16_t);
   return stream;
@@ -43,7 +44,8 @@ IndexStream index_stream(const DrawRequest& request) {
 
 bool validate(const DrawRequest& request, Diagnostics& diagnostics) {
   bool ok = true;
-  if (request.width < 1 || request.width > kMaxSize || request.height < 1 || request.height > kMaxSize) {
+  if (request.width < 1 || request.width > kMaxSize || request.height < 1 ||
+      request.height > kMaxSize) {
     diagnostics.error("", 0, 0, "backend-size",
                       "framebuffer size " + std::to_string(request.width) + "x" +
                           std::to_string(request.height) + " is outside 1..8192");
@@ -70,14 +72,16 @@ bool validate(const DrawRequest& request, Diagnostics& diagnostics) {
                                                             : mesh.colors.size();
     if (have != n) {
       diagnostics.error("", 0, 0, "backend-mesh",
-                        "attribute '" + name + "' is bound to a stream with " + std::to_string(have) +
-                            " entries for " + std::to_string(n) + " vertices");
+                        "attribute '" + name + "' is bound to a stream with " +
+                            std::to_string(have) + " entries for " + std::to_string(n) +
+                            " vertices");
       ok = false;
     }
   }
   const auto in_range = [&](auto index) {
     if (index < n) return true;
-    diagnostics.error("", 0, 0, "backend-mesh", "index " + std::to_string(index) + " is past the last vertex");
+    diagnostics.error("", 0, 0, "backend-mesh",
+                      "index " + std::to_string(index) + " is past the last vertex");
     return false;
   };
   for (std::uint32_t index : mesh.indices)
@@ -87,20 +91,29 @@ bool validate(const DrawRequest& request, Diagnostics& diagnostics) {
 
 int components_of(GLenum type) {
   switch (type) {
-    case GL_FLOAT: return 1;
-    case GL_FLOAT_VEC2: return 2;
-    case GL_FLOAT_VEC3: return 3;
-    case GL_FLOAT_VEC4: case GL_FLOAT_MAT2: return 4;
-    case GL_FLOAT_MAT3: return 9;
-    case GL_FLOAT_MAT4: return 16;
-    default: return 0;
+    case GL_FLOAT:
+      return 1;
+    case GL_FLOAT_VEC2:
+      return 2;
+    case GL_FLOAT_VEC3:
+      return 3;
+    case GL_FLOAT_VEC4:
+    case GL_FLOAT_MAT2:
+      return 4;
+    case GL_FLOAT_MAT3:
+      return 9;
+    case GL_FLOAT_MAT4:
+      return 16;
+    default:
+      return 0;
   }
 }
 
 // Links with the transform-feedback varyings. If that fails, links again without them to tell
 // a bad shader pair ("backend-link") from a bad capture list ("backend-capture").
-bool link_program(const Api& api, Objects& objects, GLuint vs, GLuint fs, const DrawRequest& request,
-                  const std::vector<std::string>& captured, GLuint& program, Diagnostics& diagnostics) {
+bool link_program(const Api& api, Objects& objects, GLuint vs, GLuint fs,
+                  const DrawRequest& request, const std::vector<std::string>& captured,
+                  GLuint& program, Diagnostics& diagnostics) {
   auto prepare = [&](GLuint p) {
     api.AttachShader(p, vs);
     api.AttachShader(p, fs);
@@ -131,7 +144,8 @@ bool link_program(const Api& api, Objects& objects, GLuint vs, GLuint fs, const 
   return false;
 }
 
-GLuint upload(const Api& api, Objects& objects, GLenum target, const void* data, std::size_t bytes) {
+GLuint upload(const Api& api, Objects& objects, GLenum target, const void* data,
+              std::size_t bytes) {
   const GLuint buffer = objects.buffer();
   api.BindBuffer(target, buffer);
   api.BufferData(target, static_cast<GLsizeiptr>(bytes), data, GL_STATIC_DRAW);
@@ -151,7 +165,8 @@ double timed_frame(const Api& api, const IndexStream& indices, double* cpu_ms = 
   api.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   api.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices.count), indices.type, nullptr);
   api.Finish();
-  const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (cpu_ms != nullptr) *cpu_ms = process_cpu_ms() - cpu_start;
   return wall;
 }
@@ -166,13 +181,15 @@ bool capture(const Api& api, Objects& objects, GLuint program, std::size_t verte
   for (GLint i = 0; i < count; ++i) {
     GLsizei length = 0, size = 0;
     GLenum type = 0;
-    api.GetTransformFeedbackVarying(program, static_cast<GLuint>(i), static_cast<GLsizei>(name.size()),
-                                    &length, &size, &type, name.data());
+    api.GetTransformFeedbackVarying(program, static_cast<GLuint>(i),
+                                    static_cast<GLsizei>(name.size()), &length, &size, &type,
+                                    name.data());
     CapturedVarying varying;
     varying.name.assign(name.data(), static_cast<std::size_t>(length));
     varying.components = components_of(type) * size;
     if (varying.components == 0) {
-      diagnostics.error("", 0, 0, "backend-capture", "vertex output '" + varying.name + "' is not a float type");
+      diagnostics.error("", 0, 0, "backend-capture",
+                        "vertex output '" + varying.name + "' is not a float type");
       return false;
     }
     stride += varying.components;
@@ -181,8 +198,8 @@ bool capture(const Api& api, Objects& objects, GLuint program, std::size_t verte
   const std::size_t floats = vertex_count * static_cast<std::size_t>(stride);
   const GLuint buffer = objects.buffer();
   api.BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, buffer);
-  api.BufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(floats * sizeof(float)), nullptr,
-                 GL_STATIC_READ);
+  api.BufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(floats * sizeof(float)),
+                 nullptr, GL_STATIC_READ);
   api.BindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffer);
   const GLuint query = objects.query();
   // Points, not the indexed triangles: each vertex's outputs come back once, in mesh order.
@@ -196,8 +213,8 @@ bool capture(const Api& api, Objects& objects, GLuint program, std::size_t verte
   GLuint written = 0;
   api.GetQueryObjectuiv(query, GL_QUERY_RESULT, &written);
   std::vector<float> data(floats);
-  api.GetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, static_cast<GLsizeiptr>(floats * sizeof(float)),
-                       data.data());
+  api.GetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0,
+                       static_cast<GLsizeiptr>(floats * sizeof(float)), data.data());
   if (!check(api, diagnostics, "transform feedback")) return false;
   if (written != vertex_count) {
     diagnostics.error("", 0, 0, "backend-capture",
@@ -236,7 +253,8 @@ bool make_float_target(const Api& api, Objects& objects, int width, int height, 
   api.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
   if (width > max_size || height > max_size) {
     diagnostics.error("", 0, 0, "backend-size",
-                      "framebuffer size exceeds the driver's GL_MAX_RENDERBUFFER_SIZE " + std::to_string(max_size));
+                      "framebuffer size exceeds the driver's GL_MAX_RENDERBUFFER_SIZE " +
+                          std::to_string(max_size));
     return false;
   }
   const GLuint fbo = objects.framebuffer();
@@ -260,8 +278,8 @@ bool make_float_target(const Api& api, Objects& objects, int width, int height, 
   }
   api.Viewport(0, 0, width, height);
   // Every pixel must be a pure function of the shader: no dithering, blending or coverage.
-  for (GLenum cap : {GL_DITHER, GL_MULTISAMPLE, GL_BLEND, GL_SCISSOR_TEST, GL_STENCIL_TEST, GL_CULL_FACE,
-                     GL_POLYGON_OFFSET_FILL, GL_SAMPLE_ALPHA_TO_COVERAGE})
+  for (GLenum cap : {GL_DITHER, GL_MULTISAMPLE, GL_BLEND, GL_SCISSOR_TEST, GL_STENCIL_TEST,
+                     GL_CULL_FACE, GL_POLYGON_OFFSET_FILL, GL_SAMPLE_ALPHA_TO_COVERAGE})
     api.Disable(cap);
   api.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   // The raw float output, unclamped, is what the verifier compares; the canvas clamp is its model.
@@ -276,7 +294,8 @@ bool make_float_target(const Api& api, Objects& objects, int width, int height, 
   return check(api, diagnostics, "setting framebuffer state");
 }
 
-std::optional<FrameResult> draw(const Api& api, const DrawRequest& request, Diagnostics& diagnostics) {
+std::optional<FrameResult> draw(const Api& api, const DrawRequest& request,
+                                Diagnostics& diagnostics) {
   if (!validate(request, diagnostics)) return std::nullopt;
   {
     // Errors left by earlier work must not be blamed on (or fail) this draw.
@@ -297,7 +316,8 @@ std::optional<FrameResult> draw(const Api& api, const DrawRequest& request, Diag
   for (const std::string& name : request.captured_varyings)
     if (name != "gl_Position") captured.push_back(name);  // always first; GL refuses duplicates
   GLuint program = 0;
-  if (!link_program(api, objects, vs, fs, request, captured, program, diagnostics)) return std::nullopt;
+  if (!link_program(api, objects, vs, fs, request, captured, program, diagnostics))
+    return std::nullopt;
 
   std::vector<BoundAttribute> attributes;
   if (!bind_inputs(api, program, request, attributes, diagnostics)) return std::nullopt;
@@ -306,10 +326,12 @@ std::optional<FrameResult> draw(const Api& api, const DrawRequest& request, Diag
   api.BindVertexArray(objects.vertex_array());
   for (const BoundAttribute& attribute : attributes) {
     const bool is_color = attribute.stream == MeshStream::Color;
-    const void* data = attribute.stream == MeshStream::Position ? static_cast<const void*>(mesh.positions.data())
-                       : attribute.stream == MeshStream::Normal ? static_cast<const void*>(mesh.normals.data())
-                                                                : static_cast<const void*>(mesh.colors.data());
-    const std::size_t bytes = mesh.positions.size() * (is_color ? sizeof(glm::vec4) : sizeof(glm::vec3));
+    const void* data =
+        attribute.stream == MeshStream::Position ? static_cast<const void*>(mesh.positions.data())
+        : attribute.stream == MeshStream::Normal ? static_cast<const void*>(mesh.normals.data())
+                                                 : static_cast<const void*>(mesh.colors.data());
+    const std::size_t bytes =
+        mesh.positions.size() * (is_color ? sizeof(glm::vec4) : sizeof(glm::vec3));
     upload(api, objects, GL_ARRAY_BUFFER, data, bytes);
     api.VertexAttribPointer(attribute.location, is_color ? 4 : 3, GL_FLOAT, GL_FALSE, 0, nullptr);
     api.EnableVertexAttribArray(attribute.location);
@@ -318,7 +340,8 @@ std::optional<FrameResult> draw(const Api& api, const DrawRequest& request, Diag
   upload(api, objects, GL_ELEMENT_ARRAY_BUFFER, indices.data, indices.bytes);
   if (!check(api, diagnostics, "uploading vertex data")) return std::nullopt;
 
-  if (!make_float_target(api, objects, request.width, request.height, true, diagnostics)) return std::nullopt;
+  if (!make_float_target(api, objects, request.width, request.height, true, diagnostics))
+    return std::nullopt;
   api.Enable(GL_DEPTH_TEST);
   api.DepthFunc(GL_LESS);
   api.DepthMask(GL_TRUE);
@@ -330,7 +353,8 @@ std::optional<FrameResult> draw(const Api& api, const DrawRequest& request, Diag
     api.CullFace(request.cull_face == scene::CullFace::Back ? GL_BACK : GL_FRONT);
     api.FrontFace(GL_CCW);
   }
-  api.ClearColor(request.clear_color[0], request.clear_color[1], request.clear_color[2], request.clear_color[3]);
+  api.ClearColor(request.clear_color[0], request.clear_color[1], request.clear_color[2],
+                 request.clear_color[3]);
 
   FrameResult result;
   result.width = request.width;
@@ -348,11 +372,13 @@ std::optional<FrameResult> draw(const Api& api, const DrawRequest& request, Diag
   }
   if (!check(api, diagnostics, "drawing")) return std::nullopt;
 
-  result.rgba.resize(static_cast<std::size_t>(request.width) * static_cast<std::size_t>(request.height) * 4);
+  result.rgba.resize(static_cast<std::size_t>(request.width) *
+                     static_cast<std::size_t>(request.height) * 4);
   api.ReadPixels(0, 0, request.width, request.height, GL_RGBA, GL_FLOAT, result.rgba.data());
   if (!check(api, diagnostics, "reading pixels")) return std::nullopt;
 
-  if (!capture(api, objects, program, mesh.positions.size(), result, diagnostics)) return std::nullopt;
+  if (!capture(api, objects, program, mesh.positions.size(), result, diagnostics))
+    return std::nullopt;
   return result;
 }
 

@@ -38,12 +38,12 @@ GLuint Objects::program() {
   return p;
 }
 
-#define SHADECHECK_GEN(method, list, gen)  \
-  GLuint Objects::method() {               \
-    GLuint name = 0;                       \
-    api_.gen(1, &name);                    \
-    if (name != 0) list.push_back(name);   \
-    return name;                           \
+#define SHADECHECK_GEN(method, list, gen) \
+  GLuint Objects::method() {              \
+    GLuint name = 0;                      \
+    api_.gen(1, &name);                   \
+    if (name != 0) list.push_back(name);  \
+    return name;                          \
   }
 SHADECHECK_GEN(buffer, buffers_, GenBuffers)
 SHADECHECK_GEN(vertex_array, vertex_arrays_, GenVertexArrays)
@@ -58,7 +58,8 @@ bool check(const Api& api, Diagnostics& diagnostics, std::string_view step) {
   for (int i = 0; i < 16; ++i) {
     const GLenum error = api.GetError();
     if (error == GL_NO_ERROR) break;
-    diagnostics.error("", 0, 0, "backend-gl-error", error_name(error) + " after " + std::string(step));
+    diagnostics.error("", 0, 0, "backend-gl-error",
+                      error_name(error) + " after " + std::string(step));
     ok = false;
   }
   return ok;
@@ -116,13 +117,17 @@ bool parse_mesa_line(std::string_view line, int& out_line, int& out_column, bool
 
 std::string info_log(const Api& api, GLuint object, bool is_program) {
   GLint length = 0;
-  if (is_program) api.GetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
-  else api.GetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+  if (is_program)
+    api.GetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
+  else
+    api.GetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
   if (length <= 1) return {};
   std::string log(static_cast<std::size_t>(length), '\0');
   GLsizei written = 0;
-  if (is_program) api.GetProgramInfoLog(object, length, &written, log.data());
-  else api.GetShaderInfoLog(object, length, &written, log.data());
+  if (is_program)
+    api.GetProgramInfoLog(object, length, &written, log.data());
+  else
+    api.GetShaderInfoLog(object, length, &written, log.data());
   log.resize(static_cast<std::size_t>(written));
   return log;
 }
@@ -145,13 +150,18 @@ bool compile(const Api& api, GLuint shader, const std::string& source, const std
     bool is_error = !ok;
     std::string message;
     if (!parse_mesa_line(line, l, c, is_error, message)) message = std::string(line);
-    Diagnostic d{is_error ? Severity::Error : Severity::Warning, file, l, c, "backend-compile",
+    Diagnostic d{is_error ? Severity::Error : Severity::Warning,
+                 file,
+                 l,
+                 c,
+                 "backend-compile",
                  "driver: " + message};
     reported_error = reported_error || is_error;
     diagnostics.add(std::move(d));
   }
   if (!ok && !reported_error)
-    diagnostics.error(file, 0, 0, "backend-compile", "the driver rejected the shader without an error line");
+    diagnostics.error(file, 0, 0, "backend-compile",
+                      "the driver rejected the shader without an error line");
   return ok;
 }
 
@@ -167,7 +177,8 @@ void report_link_log(const std::string& log, std::string_view rule, std::string_
                      Diagnostics& diagnostics) {
   const auto lines = lines_of(log);
   if (lines.empty())
-    diagnostics.error("", 0, 0, std::string(rule), std::string(prefix) + "(the driver gave no log)");
+    diagnostics.error("", 0, 0, std::string(rule),
+                      std::string(prefix) + "(the driver gave no log)");
   for (std::string_view line : lines)
     diagnostics.error("", 0, 0, std::string(rule), std::string(prefix) + std::string(line));
 }
@@ -177,7 +188,8 @@ namespace {
 std::vector<ActiveInput> active(const Api& api, GLuint program, bool uniforms) {
   GLint count = 0, max_length = 0;
   api.GetProgramiv(program, uniforms ? GL_ACTIVE_UNIFORMS : GL_ACTIVE_ATTRIBUTES, &count);
-  api.GetProgramiv(program, uniforms ? GL_ACTIVE_UNIFORM_MAX_LENGTH : GL_ACTIVE_ATTRIBUTE_MAX_LENGTH,
+  api.GetProgramiv(program,
+                   uniforms ? GL_ACTIVE_UNIFORM_MAX_LENGTH : GL_ACTIVE_ATTRIBUTE_MAX_LENGTH,
                    &max_length);
   std::vector<ActiveInput> inputs;
   std::string name(static_cast<std::size_t>(max_length) + 1, '\0');
@@ -186,8 +198,11 @@ std::vector<ActiveInput> active(const Api& api, GLuint program, bool uniforms) {
     ActiveInput input;
     const auto index = static_cast<GLuint>(i);
     const auto capacity = static_cast<GLsizei>(name.size());
-    if (uniforms) api.GetActiveUniform(program, index, capacity, &length, &input.size, &input.type, name.data());
-    else api.GetActiveAttrib(program, index, capacity, &length, &input.size, &input.type, name.data());
+    if (uniforms)
+      api.GetActiveUniform(program, index, capacity, &length, &input.size, &input.type,
+                           name.data());
+    else
+      api.GetActiveAttrib(program, index, capacity, &length, &input.size, &input.type, name.data());
     input.name.assign(name.data(), static_cast<std::size_t>(length));
     // Built-ins (gl_VertexID, gl_ModelViewMatrix...) are not the host's to supply.
     if (input.name.starts_with("gl_")) continue;
@@ -201,8 +216,12 @@ std::vector<ActiveInput> active(const Api& api, GLuint program, bool uniforms) {
 
 }  // namespace
 
-std::vector<ActiveInput> active_attributes(const Api& api, GLuint program) { return active(api, program, false); }
-std::vector<ActiveInput> active_uniforms(const Api& api, GLuint program) { return active(api, program, true); }
+std::vector<ActiveInput> active_attributes(const Api& api, GLuint program) {
+  return active(api, program, false);
+}
+std::vector<ActiveInput> active_uniforms(const Api& api, GLuint program) {
+  return active(api, program, true);
+}
 
 GLuint build_program(const Api& api, Objects& objects, const std::string& vertex_source,
                      const std::string& fragment_source, Diagnostics& diagnostics) {

@@ -30,8 +30,8 @@ class Objects {
 
  private:
   const Api& api_;
-  std::vector<GLuint> shaders_, programs_, buffers_, vertex_arrays_, framebuffers_,
-      renderbuffers_, queries_;
+  std::vector<GLuint> shaders_, programs_, buffers_, vertex_arrays_, framebuffers_, renderbuffers_,
+      queries_;
 };
 
 // Drains glGetError; each pending error becomes a "backend-gl-error" naming the step.
@@ -53,7 +53,7 @@ void report_link_log(const std::string& log, std::string_view rule, std::string_
 struct ActiveInput {
   std::string name;  // array uniforms without their "[0]"
   GLenum type = 0;
-  GLint size = 1;    // array length
+  GLint size = 1;  // array length
   GLint location = -1;
 };
 

@@ -29,8 +29,8 @@ struct Models {
 // (within bound mostly, beyond it at a few pixels), one NaN, and two coverage mismatches. The
 // pattern nudges red, or with `grey`, red, green and blue alike (so that a grey scene's three
 // channels stay alike in the frame, as a backend's are).
-runner::FrameResult frame_from(const reference::ReferenceImage& model, const reference::ReferenceImage& exact,
-                               bool grey = false) {
+runner::FrameResult frame_from(const reference::ReferenceImage& model,
+                               const reference::ReferenceImage& exact, bool grey = false) {
   runner::FrameResult f;
   f.width = model.width;
   f.height = model.height;
@@ -39,7 +39,10 @@ runner::FrameResult frame_from(const reference::ReferenceImage& model, const ref
   for (int y = 0; y < model.height; ++y)
     for (int x = 0; x < model.width; ++x) {
       const auto& p = model.at(x, y);
-      float* out = f.rgba.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(model.width) + static_cast<std::size_t>(x)) * 4;
+      float* out =
+          f.rgba.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(model.width) +
+                           static_cast<std::size_t>(x)) *
+                              4;
       for (int c = 0; c < 4; ++c) out[c] = static_cast<float>(p.rgba[c]);
       if (!p.covered) {
         out[3] = kCoverageSentinelAlpha;
@@ -60,13 +63,16 @@ runner::FrameResult frame_from(const reference::ReferenceImage& model, const ref
     v.components = components;
     for (const auto& o : exact.vertices) {
       const glm::dvec4 value = pick(o);
-      for (int c = 0; c < components; ++c) v.values.push_back(static_cast<float>(value[c]) * (1.0F + 3e-7F));
+      for (int c = 0; c < components; ++c)
+        v.values.push_back(static_cast<float>(value[c]) * (1.0F + 3e-7F));
     }
     f.varyings.push_back(v);
   };
   capture("v_Color", 4, [](const reference::VertexOutput& o) { return o.color; });
-  capture("v_Normal", 3, [](const reference::VertexOutput& o) { return glm::dvec4(o.normal, 0.0); });
-  capture("v_Position", 3, [](const reference::VertexOutput& o) { return glm::dvec4(o.world_position, 0.0); });
+  capture("v_Normal", 3,
+          [](const reference::VertexOutput& o) { return glm::dvec4(o.normal, 0.0); });
+  capture("v_Position", 3,
+          [](const reference::VertexOutput& o) { return glm::dvec4(o.world_position, 0.0); });
   return f;
 }
 
@@ -81,15 +87,17 @@ void expect_same(const ErrorStats& a, const ErrorStats& b, const char* what) {
     EXPECT_EQ(a.max_abs[c], b.max_abs[c]);
     EXPECT_EQ(a.p99_abs[c], b.p99_abs[c]);
     // compare_frame() sums in the pass's order (compare.h), so the means are the same bits too.
-    if (std::isnan(a.mean_abs[c])) EXPECT_TRUE(std::isnan(b.mean_abs[c])) << "channel " << c;  // an error of NaN
-    else EXPECT_EQ(a.mean_abs[c], b.mean_abs[c]) << "channel " << c;
+    if (std::isnan(a.mean_abs[c]))
+      EXPECT_TRUE(std::isnan(b.mean_abs[c])) << "channel " << c;  // an error of NaN
+    else
+      EXPECT_EQ(a.mean_abs[c], b.mean_abs[c]) << "channel " << c;
   }
 }
 
 // `planted_beyond`: the frame's planted errors are beyond a finite bound somewhere (not where
 // every bound is infinite). `grey`: frame_from()'s.
-void check_scene(const ChapterScene& c, const Models& m, unsigned threads, bool planted_beyond = true,
-                 bool grey = false) {
+void check_scene(const ChapterScene& c, const Models& m, unsigned threads,
+                 bool planted_beyond = true, bool grey = false) {
   SCOPED_TRACE(c.scene.name + " on " + std::to_string(threads) + " threads, fragment " +
                std::string(reference::to_string(m.fragment)));
   reference::EvaluationOptions exact_options;
@@ -107,7 +115,8 @@ void check_scene(const ChapterScene& c, const Models& m, unsigned threads, bool 
   const auto vertex_bounds = reference::vertex_tolerance(c.scene, c.mesh, c.host, exact, tol);
   const bool per_fragment = c.scene.model.evaluation == scene::Evaluation::PerFragment;
   const auto frame = frame_from(model, exact, grey);
-  const Comparison before = compare_frame(frame, exact, model, bounds, per_fragment, &vertex_bounds);
+  const Comparison before =
+      compare_frame(frame, exact, model, bounds, per_fragment, &vertex_bounds);
 
   reference::FrameReference fr;
   reference::FrameSetup setup;
@@ -147,10 +156,14 @@ void check_scene(const ChapterScene& c, const Models& m, unsigned threads, bool 
   EXPECT_EQ(after.worst.bound, before.worst.bound);
   EXPECT_EQ(after.max_bound, before.max_bound);
   for (std::size_t ch = 0; ch < 4; ++ch) {
-    if (std::isnan(before.mean_signed[ch])) EXPECT_TRUE(std::isnan(after.mean_signed[ch]));  // the NaN pixel's channel
-    else EXPECT_EQ(after.mean_signed[ch], before.mean_signed[ch]) << "channel " << ch;
-    if (std::isnan(before.mean_bound[ch])) EXPECT_TRUE(std::isnan(after.mean_bound[ch]));
-    else EXPECT_EQ(after.mean_bound[ch], before.mean_bound[ch]) << "channel " << ch;
+    if (std::isnan(before.mean_signed[ch]))
+      EXPECT_TRUE(std::isnan(after.mean_signed[ch]));  // the NaN pixel's channel
+    else
+      EXPECT_EQ(after.mean_signed[ch], before.mean_signed[ch]) << "channel " << ch;
+    if (std::isnan(before.mean_bound[ch]))
+      EXPECT_TRUE(std::isnan(after.mean_bound[ch]));
+    else
+      EXPECT_EQ(after.mean_bound[ch], before.mean_bound[ch]) << "channel " << ch;
   }
   // The images the pass leaves: the bounds as tolerance() writes them, the report's two.
   EXPECT_EQ(pass_bounds.bound, bounds.bound);
@@ -159,7 +172,9 @@ void check_scene(const ChapterScene& c, const Models& m, unsigned threads, bool 
   EXPECT_EQ(error, error_image(frame, exact));
   ASSERT_EQ(rgba.size(), exact.pixels.size() * 4);
   for (std::size_t i = 0; i < exact.pixels.size(); ++i)
-    for (int ch = 0; ch < 4; ++ch) ASSERT_EQ(rgba[i * 4 + static_cast<std::size_t>(ch)], static_cast<float>(exact.pixels[i].rgba[ch]));
+    for (int ch = 0; ch < 4; ++ch)
+      ASSERT_EQ(rgba[i * 4 + static_cast<std::size_t>(ch)],
+                static_cast<float>(exact.pixels[i].rgba[ch]));
 }
 
 void check_chapter_scenes() {
@@ -167,20 +182,24 @@ void check_chapter_scenes() {
   const auto softpipe = reference::softpipe_rasterizer(400, 400);
   for (unsigned threads : {1U, 3U}) {
     check_scene(reference::testing::lighted_cube(true), {PrecisionModel::Fp16, llvmpipe}, threads);
-    check_scene(reference::testing::point_lighted_sphere(false), {PrecisionModel::Fp32, softpipe}, threads);
-    check_scene(reference::testing::point_lighted_sphere(true), {PrecisionModel::Fp16, llvmpipe}, threads);
-    check_scene(reference::testing::point_lighted_cube(true), {PrecisionModel::Fp32, softpipe}, threads);
+    check_scene(reference::testing::point_lighted_sphere(false), {PrecisionModel::Fp32, softpipe},
+                threads);
+    check_scene(reference::testing::point_lighted_sphere(true), {PrecisionModel::Fp16, llvmpipe},
+                threads);
+    check_scene(reference::testing::point_lighted_cube(true), {PrecisionModel::Fp32, softpipe},
+                threads);
     // The white sphere under a grey light, its three colour channels alike in the frame too: the
     // batches that judge red's figures for green and blue (judge_batch.inc), beside those that
     // cannot (the planted green and blue errors).
     for (bool per_fragment : {false, true})
-      check_scene(reference::testing::point_lighted_sphere(per_fragment), {PrecisionModel::Fp16, llvmpipe}, threads,
-                  true, true);
+      check_scene(reference::testing::point_lighted_sphere(per_fragment),
+                  {PrecisionModel::Fp16, llvmpipe}, threads, true, true);
   }
   // Per fragment, the other branches of the batched stage: a directional light, no ambient term,
   // no clamp, the interpolated normal used as it is; in both fragment models.
   ChapterScene directional = reference::testing::point_lighted_sphere(true);
-  directional.scene.name = "PointLightedSphere_perFragment lit directionally, unclamped, unnormalised";
+  directional.scene.name =
+      "PointLightedSphere_perFragment lit directionally, unclamped, unnormalised";
   directional.scene.light.kind = scene::LightKind::Directional;
   directional.scene.light.direction = {0.5, 3.0, 4.0};
   directional.scene.light.ambient.reset();
@@ -260,7 +279,8 @@ TEST(ComparePass, FiguresDoNotDependOnWhichThreadTookWhichBlock) {
       for (std::size_t ch = 0; ch < 4; ++ch)  // frame_from plants a NaN in one channel
         EXPECT_TRUE(cmp.mean_signed[ch] == first->mean_signed[ch] ||
                     (std::isnan(cmp.mean_signed[ch]) && std::isnan(first->mean_signed[ch])))
-            << "channel " << ch << ": " << cmp.mean_signed[ch] << " against " << first->mean_signed[ch];
+            << "channel " << ch << ": " << cmp.mean_signed[ch] << " against "
+            << first->mean_signed[ch];
       EXPECT_EQ(cmp.worst.x, first->worst.x);
       EXPECT_EQ(cmp.worst.y, first->worst.y);
       EXPECT_EQ(cmp.worst.channel, first->worst.channel);

@@ -23,7 +23,8 @@ struct Fixture {
     frame.rgba.assign(16, 0.0F);
     for (int i = 0; i < 4; ++i) {
       exact.pixels[static_cast<std::size_t>(i)].covered = i != 3;  // pixel (1, 1) is background
-      exact.pixels[static_cast<std::size_t>(i)].rgba = i != 3 ? glm::dvec4(0.5, 0.25, 0.0, 1.0) : glm::dvec4(0.0);
+      exact.pixels[static_cast<std::size_t>(i)].rgba =
+          i != 3 ? glm::dvec4(0.5, 0.25, 0.0, 1.0) : glm::dvec4(0.0);
     }
     set(0, 0, {0.5F, 0.25F, 0.0F, 1.0F});
     set(1, 0, {0.5F, 0.25F, 0.0F, 1.0F});
@@ -31,7 +32,8 @@ struct Fixture {
     set(1, 1, {0.0F, 0.0F, 0.0F, kCoverageSentinelAlpha});
   }
   void set(int x, int y, std::array<float, 4> v) {
-    for (int c = 0; c < 4; ++c) frame.rgba[static_cast<std::size_t>((y * 2 + x) * 4 + c)] = v[static_cast<std::size_t>(c)];
+    for (int c = 0; c < 4; ++c)
+      frame.rgba[static_cast<std::size_t>((y * 2 + x) * 4 + c)] = v[static_cast<std::size_t>(c)];
   }
   Comparison compare() const { return compare_frame(frame, exact, exact, bounds, false); }
 };
@@ -102,7 +104,8 @@ TEST(CompareFrame, P99IsNeverUnderstated) {
   for (int i = 0; i < n; ++i) {
     exact.pixels[static_cast<std::size_t>(i)].covered = true;
     exact.pixels[static_cast<std::size_t>(i)].rgba = glm::dvec4(1.0);
-    frame.rgba[static_cast<std::size_t>(4 * i)] = 1.0F + static_cast<float>(i) * 1e-4F;  // errors 0 .. 0.0999
+    frame.rgba[static_cast<std::size_t>(4 * i)] =
+        1.0F + static_cast<float>(i) * 1e-4F;  // errors 0 .. 0.0999
   }
   const auto c = compare_frame(frame, exact, exact, bounds, false);
   EXPECT_GE(c.pixels.p99_abs[0], 0.0989 - 1e-6);
@@ -121,7 +124,8 @@ TEST(CompareFrame, AnInfiniteOrNanBoundIsNotWithinTolerance) {
   EXPECT_EQ(j.verdict, Verdict::Unbounded);
   EXPECT_EQ(to_string(j.verdict), "unbounded");
   EXPECT_TRUE(is_failure(j.verdict));
-  EXPECT_NE(j.reason.find("2 of 3 pixels have no finite derived bound"), std::string::npos) << j.reason;
+  EXPECT_NE(j.reason.find("2 of 3 pixels have no finite derived bound"), std::string::npos)
+      << j.reason;
 }
 
 TEST(CompareFrame, AnErrorBeyondAFiniteBoundOutranksUnboundedPixels) {
@@ -146,7 +150,8 @@ TEST(CompareFrame, VerticesWithoutBoundsAreMeasuredNotUnbounded) {
   Comparison c = f.compare();
   EXPECT_EQ(c.vertices.count, 1u);
   EXPECT_EQ(c.vertices.unbounded, 0u);
-  const std::vector<reference::VertexTolerance> infinite(1, {glm::dvec4(std::numeric_limits<double>::infinity()), {}, {}});
+  const std::vector<reference::VertexTolerance> infinite(
+      1, {glm::dvec4(std::numeric_limits<double>::infinity()), {}, {}});
   compare_vertices(f.frame, f.exact.vertices, false, &infinite, c);
   EXPECT_EQ(c.vertices.unbounded, 1u);
   EXPECT_EQ(judge(c, std::nullopt).verdict, Verdict::Unbounded);

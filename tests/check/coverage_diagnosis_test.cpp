@@ -23,12 +23,15 @@ Judged judged(const ProgramPlan& plan, const runner::FrameResult& frame) {
   return j;
 }
 
-bool drawn(const runner::FrameResult& f, std::size_t p) { return f.rgba[p * 4 + 3] != kCoverageSentinelAlpha; }
+bool drawn(const runner::FrameResult& f, std::size_t p) {
+  return f.rgba[p * 4 + 3] != kCoverageSentinelAlpha;
+}
 
 class CoverageDiagnosis : public ::testing::Test {
  protected:
   ProgramPlan plan = plan_of(reference::testing::lighted_cube(false));
-  reference::RasterizerOptions raster = reference::softpipe_rasterizer(plan.scene.width, plan.scene.height);
+  reference::RasterizerOptions raster =
+      reference::softpipe_rasterizer(plan.scene.width, plan.scene.height);
   runner::FrameResult frame = frame_of(plan, raster);
   std::size_t width() const { return static_cast<std::size_t>(frame.width); }
 };
@@ -44,8 +47,8 @@ TEST_F(CoverageDiagnosis, OnePixelOnTheEdgeIsSaidToBeOnTheEdge) {
   const Judged j = judged(plan, frame);
   ASSERT_EQ(j.run.judgement.verdict, Verdict::FailCoverage) << j.reason();
   EXPECT_NE(j.reason().find("1 pixel is covered"), std::string::npos) << j.reason();
-  EXPECT_NE(j.reason().find("one pixel on the silhouette's edge, at (" + std::to_string(p % width()) + ", " +
-                            std::to_string(p / width()) + ")"),
+  EXPECT_NE(j.reason().find("one pixel on the silhouette's edge, at (" +
+                            std::to_string(p % width()) + ", " + std::to_string(p / width()) + ")"),
             std::string::npos)
       << j.reason();
   EXPECT_EQ(j.reason().find("not the scene's"), std::string::npos) << j.reason();
@@ -57,9 +60,11 @@ TEST_F(CoverageDiagnosis, AMissingFaceIsNamedByItsTriangles) {
   reference::FrameSetup setup;
   setup.raster = raster;
   reference.prepare(plan.scene, plan.request.mesh, reference::host_matrices(plan.scene), setup);
-  const std::uint32_t face = reference.triangles()[static_cast<std::size_t>(
-                                 reference.winner(static_cast<std::size_t>(frame.height / 2) * width() + width() / 2))]
-                                 .source;
+  const std::uint32_t face =
+      reference
+          .triangles()[static_cast<std::size_t>(
+              reference.winner(static_cast<std::size_t>(frame.height / 2) * width() + width() / 2))]
+          .source;
   std::size_t emptied = 0;
   for (std::size_t p = 0; p < frame.rgba.size() / 4; ++p) {
     const std::int32_t w = reference.winner(p);
@@ -71,7 +76,8 @@ TEST_F(CoverageDiagnosis, AMissingFaceIsNamedByItsTriangles) {
   ASSERT_GT(emptied, 100u);
   const Judged j = judged(plan, frame);
   ASSERT_EQ(j.run.judgement.verdict, Verdict::FailCoverage) << j.reason();
-  EXPECT_NE(j.reason().find("triangle " + std::to_string(face) + " of the mesh (in index order) is missing"),
+  EXPECT_NE(j.reason().find("triangle " + std::to_string(face) +
+                            " of the mesh (in index order) is missing"),
             std::string::npos)
       << j.reason();
 }
@@ -82,19 +88,23 @@ TEST_F(CoverageDiagnosis, AShiftedSilhouetteIsSaidToBeShifted) {
   for (std::size_t y = 0; y < static_cast<std::size_t>(frame.height); ++y)
     for (std::size_t x = 0; x < width(); ++x)
       for (std::size_t c = 0; c < 4; ++c)
-        shifted.rgba[(y * width() + x) * 4 + c] =
-            x >= 2 ? frame.rgba[(y * width() + x - 2) * 4 + c] : (c == 3 ? kCoverageSentinelAlpha : 0.0F);
+        shifted.rgba[(y * width() + x) * 4 + c] = x >= 2 ? frame.rgba[(y * width() + x - 2) * 4 + c]
+                                                         : (c == 3 ? kCoverageSentinelAlpha : 0.0F);
   const Judged j = judged(plan, shifted);
   ASSERT_EQ(j.run.judgement.verdict, Verdict::FailCoverage) << j.reason();
-  EXPECT_NE(j.reason().find("its centre is shifted by (+2.00, +0.00) pixels"), std::string::npos) << j.reason();
+  EXPECT_NE(j.reason().find("its centre is shifted by (+2.00, +0.00) pixels"), std::string::npos)
+      << j.reason();
   EXPECT_EQ(j.reason().find("times the scene's wide"), std::string::npos) << j.reason();
 }
 
 TEST_F(CoverageDiagnosis, NothingDrawnIsSaidPlainly) {
-  for (std::size_t p = 0; p < frame.rgba.size() / 4; ++p) frame.rgba[p * 4 + 3] = kCoverageSentinelAlpha;
+  for (std::size_t p = 0; p < frame.rgba.size() / 4; ++p)
+    frame.rgba[p * 4 + 3] = kCoverageSentinelAlpha;
   const Judged j = judged(plan, frame);
   ASSERT_EQ(j.run.judgement.verdict, Verdict::FailCoverage) << j.reason();
-  EXPECT_NE(j.reason().find("the backend drew nothing, where the reference covers"), std::string::npos) << j.reason();
+  EXPECT_NE(j.reason().find("the backend drew nothing, where the reference covers"),
+            std::string::npos)
+      << j.reason();
 }
 
 }  // namespace

@@ -17,8 +17,10 @@ TEST(Diagnosis, NamesTheBestFitAlone) {
 TEST(Diagnosis, SaysSoWhenTwoFitAboutEqually) {
   const auto d = name_fits({{"the ambient term lost", 101}, {"the clamp at 0 dropped", 100}});
   ASSERT_TRUE(d.has_value());
-  EXPECT_EQ(*d, "the clamp at 0 dropped or with the ambient term lost, which fit about equally (100 and 101 pixels "
-                "beyond the bound)");
+  EXPECT_EQ(*d,
+            "the clamp at 0 dropped or with the ambient term lost, which fit about equally (100 "
+            "and 101 pixels "
+            "beyond the bound)");
   EXPECT_FALSE(name_fits({}).has_value());
 }
 
@@ -35,7 +37,8 @@ TEST(Diagnosis, APointLightGetsNoDirectionalHint) {
   ReferenceBuffers buffers;
   judge_frame(plan, frame, testing::softpipe_info(), "mediump", run, buffers);
   ASSERT_EQ(run.judgement.verdict, Verdict::FailTolerance) << run.judgement.reason;
-  EXPECT_EQ(run.judgement.reason.find("matches the model"), std::string::npos) << run.judgement.reason;
+  EXPECT_EQ(run.judgement.reason.find("matches the model"), std::string::npos)
+      << run.judgement.reason;
 }
 
 // A directional light flipped is still named.
@@ -43,13 +46,14 @@ TEST(Diagnosis, ADirectionalLightFlippedIsNamed) {
   ProgramPlan plan = testing::plan_of(reference::testing::lighted_cube(false));
   ProgramPlan flipped = plan;
   flipped.scene.light.direction = -flipped.scene.light.direction;
-  const runner::FrameResult frame =
-      testing::frame_of(flipped, reference::softpipe_rasterizer(plan.scene.width, plan.scene.height));
+  const runner::FrameResult frame = testing::frame_of(
+      flipped, reference::softpipe_rasterizer(plan.scene.width, plan.scene.height));
   ProgramRun run;
   ReferenceBuffers buffers;
   judge_frame(plan, frame, testing::softpipe_info(), "mediump", run, buffers);
   ASSERT_EQ(run.judgement.verdict, Verdict::FailTolerance) << run.judgement.reason;
-  EXPECT_NE(run.judgement.reason.find("matches the model with the light direction flipped"), std::string::npos)
+  EXPECT_NE(run.judgement.reason.find("matches the model with the light direction flipped"),
+            std::string::npos)
       << run.judgement.reason;
 }
 

@@ -24,7 +24,8 @@ ProgramPlan sphere_plan() {
 }
 
 // What a program that forgot the normalize draws, to the last bit of the exact answer.
-runner::FrameResult normalize_dropped_frame(const ProgramPlan& plan, const reference::RasterizerOptions& raster) {
+runner::FrameResult normalize_dropped_frame(const ProgramPlan& plan,
+                                            const reference::RasterizerOptions& raster) {
   ProgramPlan broken = plan;
   broken.scene.model.normalize_interpolated_normal = false;
   return frame_of(broken, raster);
@@ -44,8 +45,8 @@ reference::RasterizerOptions raster_for(const ProgramPlan& plan, const runner::B
   return backend_rasterizer(info, plan.scene);
 }
 
-ProgramRun judged(const ProgramPlan& plan, const runner::FrameResult& frame, const runner::BackendInfo& info,
-                  const std::string& declared = "mediump") {
+ProgramRun judged(const ProgramPlan& plan, const runner::FrameResult& frame,
+                  const runner::BackendInfo& info, const std::string& declared = "mediump") {
   ProgramRun run;
   ReferenceBuffers buffers;
   judge_frame(plan, frame, info, declared, run, buffers);
@@ -55,7 +56,8 @@ ProgramRun judged(const ProgramPlan& plan, const runner::FrameResult& frame, con
 TEST(Fidelity, AForgottenNormalizeIsSuspiciousWhereTheBackendComputesInFp32) {
   const ProgramPlan plan = sphere_plan();
   for (const auto& info : {softpipe_info(), llvmpipe_info(23)}) {
-    const ProgramRun run = judged(plan, normalize_dropped_frame(plan, raster_for(plan, info)), info);
+    const ProgramRun run =
+        judged(plan, normalize_dropped_frame(plan, raster_for(plan, info)), info);
     SCOPED_TRACE(info.renderer);
     EXPECT_EQ(run.judgement.verdict, Verdict::Pass) << run.judgement.reason;
     EXPECT_EQ(run.fragment_model, reference::PrecisionModel::Fp32);
@@ -108,7 +110,8 @@ TEST(Fidelity, AnFp16BackendNeedsNoSecondPass) {
 TEST(Fidelity, AHighpShaderIsJudgedByConformanceAlone) {
   const ProgramPlan plan = sphere_plan();
   const auto info = softpipe_info();
-  const ProgramRun broken = judged(plan, normalize_dropped_frame(plan, raster_for(plan, info)), info, "highp");
+  const ProgramRun broken =
+      judged(plan, normalize_dropped_frame(plan, raster_for(plan, info)), info, "highp");
   EXPECT_EQ(broken.judgement.verdict, Verdict::FailTolerance) << broken.judgement.reason;
   EXPECT_FALSE(broken.fidelity.has_value());
   const ProgramRun right = judged(plan, frame_of(plan, raster_for(plan, info)), info, "highp");
@@ -128,7 +131,8 @@ TEST(Fidelity, StrictMakesASuspiciousPassAFailure) {
   EXPECT_EQ(result.runs[0].judgement.verdict, Verdict::FailFidelity);
   EXPECT_TRUE(is_failure(result.runs[0].judgement.verdict));
   EXPECT_EQ(to_string(result.runs[0].judgement.verdict), "fail-fidelity");
-  EXPECT_NE(result.runs[0].judgement.reason.find("far outside fp32"), std::string::npos) << result.runs[0].judgement.reason;
+  EXPECT_NE(result.runs[0].judgement.reason.find("far outside fp32"), std::string::npos)
+      << result.runs[0].judgement.reason;
   EXPECT_EQ(result.runs[1].judgement.verdict, Verdict::Pass) << result.runs[1].judgement.reason;
 }
 

@@ -13,7 +13,8 @@ using testing::softpipe_info;
 
 TEST(JudgeFrame, TheReferencesOwnFramePasses) {
   const ProgramPlan plan = plan_of(reference::testing::lighted_cube(true));
-  const auto frame = frame_of(plan, reference::softpipe_rasterizer(plan.scene.width, plan.scene.height));
+  const auto frame =
+      frame_of(plan, reference::softpipe_rasterizer(plan.scene.width, plan.scene.height));
   ProgramRun run;
   ReferenceBuffers buffers;
   judge_frame(plan, frame, softpipe_info(), "mediump", run, buffers);
@@ -29,20 +30,24 @@ TEST(JudgeFrame, BoundsBeyondTheDeclaredRangeMakeTheRunUnbounded) {
   auto c = reference::testing::lighted_cube(true);
   c.scene.light.color = glm::dvec3(1e5);
   const ProgramPlan plan = plan_of(c);
-  const auto frame = frame_of(plan, reference::softpipe_rasterizer(plan.scene.width, plan.scene.height));
+  const auto frame =
+      frame_of(plan, reference::softpipe_rasterizer(plan.scene.width, plan.scene.height));
   ProgramRun run;
   ReferenceBuffers buffers;
   judge_frame(plan, frame, softpipe_info(), "mediump", run, buffers);
   EXPECT_EQ(run.comparison.pixels.beyond_bound, 0u);
   EXPECT_GT(run.comparison.pixels.unbounded, 10000u);
   EXPECT_EQ(run.judgement.verdict, Verdict::Unbounded) << run.judgement.reason;
-  EXPECT_NE(run.judgement.reason.find("no finite derived bound"), std::string::npos) << run.judgement.reason;
+  EXPECT_NE(run.judgement.reason.find("no finite derived bound"), std::string::npos)
+      << run.judgement.reason;
 }
 
 TEST(JudgeFrame, KeepsTheBoundsAndImagesItIsAskedFor) {
   const ProgramPlan plan = plan_of(reference::testing::lighted_cube(true));
-  const auto frame = frame_of(plan, reference::softpipe_rasterizer(plan.scene.width, plan.scene.height));
-  const std::size_t pixels = static_cast<std::size_t>(plan.scene.width) * static_cast<std::size_t>(plan.scene.height);
+  const auto frame =
+      frame_of(plan, reference::softpipe_rasterizer(plan.scene.width, plan.scene.height));
+  const std::size_t pixels =
+      static_cast<std::size_t>(plan.scene.width) * static_cast<std::size_t>(plan.scene.height);
 
   // By default a run keeps the report's images, and a frame that passes leaves no bounds.
   ProgramRun with_images;
@@ -67,8 +72,9 @@ TEST(JudgeFrame, KeepsTheBoundsAndImagesItIsAskedFor) {
   EXPECT_EQ(figures_only.comparison.pixels.max_abs, with_images.comparison.pixels.max_abs);
   EXPECT_EQ(figures_only.comparison.pixels.p99_abs, with_images.comparison.pixels.p99_abs);
   ASSERT_EQ(asked.bounds.bound.size(), pixels);
-  EXPECT_EQ(asked.bounds.max_bound, glm::dvec4(with_images.comparison.max_bound[0], with_images.comparison.max_bound[1],
-                                                with_images.comparison.max_bound[2], with_images.comparison.max_bound[3]));
+  EXPECT_EQ(asked.bounds.max_bound,
+            glm::dvec4(with_images.comparison.max_bound[0], with_images.comparison.max_bound[1],
+                       with_images.comparison.max_bound[2], with_images.comparison.max_bound[3]));
 
   // A frame that fails gets its bounds for the diagnosis even unasked: the same ones.
   auto darker = frame;

@@ -30,7 +30,8 @@ TEST(Plan, BindsWhatLightedCubeUses) {
   const double len = std::sqrt(0.5 * 0.5 + 3.0 * 3.0 + 4.0 * 4.0);
   EXPECT_NEAR(dir[0], 0.5 / len, 1e-7);  // normalised by the host, as Listing 8.1 line 73 does
   EXPECT_EQ(r.mesh.indices.size(), 36u);
-  EXPECT_NE(r.vertex_source.find("#version 100"), std::string::npos);  // WebGL's dialect, explicitly
+  EXPECT_NE(r.vertex_source.find("#version 100"),
+            std::string::npos);  // WebGL's dialect, explicitly
 }
 
 // The default limit grows with the canvas and the mesh, and the note says what it was made for
@@ -41,12 +42,14 @@ TEST(Plan, TheDrawTimeoutScalesWithTheWorkUnlessGiven) {
   request.mesh = scene::make_cube(1.0F, glm::vec4(1.0F));
   set_draw_timeout(request, 0.0);
   EXPECT_DOUBLE_EQ(request.timeout_seconds, 5.5);  // 5 + 3 x 0.16 Mpx + 40 x 24e-6, up to a tenth
-  EXPECT_EQ(request.timeout_note, "the default limit for 160000 pixels and 24 vertices; raise it with --timeout SECONDS");
+  EXPECT_EQ(request.timeout_note,
+            "the default limit for 160000 pixels and 24 vertices; raise it with --timeout SECONDS");
   request.width = request.height = 4096;
   set_draw_timeout(request, 0.0);
   EXPECT_DOUBLE_EQ(request.timeout_seconds, 55.4);  // 5 + 3 x 16.78 Mpx
-  EXPECT_EQ(request.timeout_note,
-            "the default limit for 16.8 million pixels and 24 vertices; raise it with --timeout SECONDS");
+  EXPECT_EQ(
+      request.timeout_note,
+      "the default limit for 16.8 million pixels and 24 vertices; raise it with --timeout SECONDS");
   set_draw_timeout(request, 2.5);
   EXPECT_EQ(request.timeout_seconds, 2.5);
   EXPECT_EQ(request.timeout_note, "the limit --timeout set; raise it with --timeout SECONDS");

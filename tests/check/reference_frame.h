@@ -8,10 +8,12 @@ namespace shadecheck::check::testing {
 
 // The exact image (RGBA32F, sentinel alpha where nothing is drawn) and the vertex outputs as
 // transform feedback captures them.
-inline runner::FrameResult frame_of(const ProgramPlan& plan, const reference::RasterizerOptions& raster) {
+inline runner::FrameResult frame_of(const ProgramPlan& plan,
+                                    const reference::RasterizerOptions& raster) {
   reference::EvaluationOptions o;
   o.raster = raster;
-  const auto image = reference::evaluate(plan.scene, plan.request.mesh, reference::host_matrices(plan.scene), o);
+  const auto image =
+      reference::evaluate(plan.scene, plan.request.mesh, reference::host_matrices(plan.scene), o);
   runner::FrameResult f;
   f.width = image.width;
   f.height = image.height;

@@ -27,8 +27,8 @@ std::vector<Scenario> scenarios() {
           {"PointLightedSphere_perFragment", reference::testing::point_lighted_sphere(true)}};
 }
 
-std::unique_ptr<reference::FrameReference> reference_of(const ProgramPlan& plan,
-                                                       const reference::RasterizerOptions& raster) {
+std::unique_ptr<reference::FrameReference> reference_of(
+    const ProgramPlan& plan, const reference::RasterizerOptions& raster) {
   auto frame = std::make_unique<reference::FrameReference>();
   reference::FrameSetup setup;
   setup.raster = raster;
@@ -36,7 +36,8 @@ std::unique_ptr<reference::FrameReference> reference_of(const ProgramPlan& plan,
   return frame;
 }
 
-std::vector<reference::UndecidedPixel> band_of(const ProgramPlan& plan, const reference::RasterizerOptions& raster) {
+std::vector<reference::UndecidedPixel> band_of(const ProgramPlan& plan,
+                                               const reference::RasterizerOptions& raster) {
   return reference_of(plan, raster)->undecided_pixels();
 }
 
@@ -57,7 +58,9 @@ runner::FrameResult with_answer(const ProgramPlan& plan, const reference::Raster
   return frame;
 }
 
-bool covered(const runner::FrameResult& f, std::size_t pixel) { return f.rgba[pixel * 4 + 3] != kCoverageSentinelAlpha; }
+bool covered(const runner::FrameResult& f, std::size_t pixel) {
+  return f.rgba[pixel * 4 + 3] != kCoverageSentinelAlpha;
+}
 
 // A pixel the reference covers and whose neighbour it does not: on a silhouette's edge.
 bool on_edge(const runner::FrameResult& f, std::size_t pixel) {
@@ -67,8 +70,8 @@ bool on_edge(const runner::FrameResult& f, std::size_t pixel) {
 }
 
 // `plain`: by the plain path (check/frame_path.h).
-ProgramRun judged(const ProgramPlan& plan, const runner::FrameResult& frame, const runner::BackendInfo& info,
-                  bool plain = false) {
+ProgramRun judged(const ProgramPlan& plan, const runner::FrameResult& frame,
+                  const runner::BackendInfo& info, bool plain = false) {
   ProgramRun run;
   ReferenceBuffers buffers;
   buffers.plain = plain;
@@ -88,8 +91,9 @@ runner::BackendInfo llvmpipe_info() {
 TEST(UndecidedCoverage, TheBandIsAHandfulOfPixelsOnTheChaptersScenes) {
   for (const auto& s : scenarios()) {
     const ProgramPlan plan = plan_of(s.scene);
-    for (const auto& raster : {reference::llvmpipe_rasterizer(plan.scene.width, plan.scene.height),
-                               reference::softpipe_rasterizer(plan.scene.width, plan.scene.height)}) {
+    for (const auto& raster :
+         {reference::llvmpipe_rasterizer(plan.scene.width, plan.scene.height),
+          reference::softpipe_rasterizer(plan.scene.width, plan.scene.height)}) {
       const auto band = band_of(plan, raster);
       EXPECT_LE(band.size(), 16u) << s.name;
       for (const auto& u : band) {
@@ -112,18 +116,22 @@ TEST(UndecidedCoverage, EitherAnswerPassesInsideTheBandAndOnlyThere) {
     const auto band = band_of(plan, raster);
     // A pixel on the silhouette, where the other answer changes coverage (between two faces of
     // one smooth surface it might be within the bound anyway, and nothing would be taken).
-    const auto open_it = std::find_if(band.begin(), band.end(), [](const reference::UndecidedPixel& u) {
-      return u.candidates[0] < 0 || u.candidates[1] < 0;
-    });
+    const auto open_it =
+        std::find_if(band.begin(), band.end(), [](const reference::UndecidedPixel& u) {
+          return u.candidates[0] < 0 || u.candidates[1] < 0;
+        });
     if (open_it == band.end()) continue;
     ++tried;
     const reference::UndecidedPixel& open = *open_it;
-    const runner::FrameResult other = with_answer(plan, raster, frame, open.pixel, open.candidates[1]);
+    const runner::FrameResult other =
+        with_answer(plan, raster, frame, open.pixel, open.candidates[1]);
     for (const bool plain : {false, true}) {
       const ProgramRun inside = judged(plan, other, softpipe_info(), plain);
-      EXPECT_EQ(inside.judgement.verdict, Verdict::Pass) << s.name << ": " << inside.judgement.reason;
+      EXPECT_EQ(inside.judgement.verdict, Verdict::Pass)
+          << s.name << ": " << inside.judgement.reason;
       EXPECT_EQ(inside.comparison.undecided_taken, 1u) << s.name << (plain ? ", plain" : "");
-      EXPECT_EQ(inside.comparison.undecided_pixels, band.size()) << s.name << (plain ? ", plain" : "");
+      EXPECT_EQ(inside.comparison.undecided_pixels, band.size())
+          << s.name << (plain ? ", plain" : "");
     }
 
     // The first pixel on a silhouette's edge outside the band.

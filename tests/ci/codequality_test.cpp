@@ -29,13 +29,16 @@ std::vector<std::string> codequality_problems(const json& report) {
     }
     if (issue.contains("severity") && !severities.contains(issue["severity"].get<std::string>()))
       p.push_back(w + ".severity is not a GitLab severity");
-    if (issue.contains("fingerprint") && !fingerprints.insert(issue["fingerprint"].get<std::string>()).second)
+    if (issue.contains("fingerprint") &&
+        !fingerprints.insert(issue["fingerprint"].get<std::string>()).second)
       p.push_back(w + ".fingerprint repeats; GitLab keeps only one issue per fingerprint");
     const json location = issue.value("location", json::object());
     const std::string path = location.value("path", "");
-    if (path.empty() || path.starts_with("/") || path.starts_with("./")) p.push_back(w + ".location.path is not relative");
+    if (path.empty() || path.starts_with("/") || path.starts_with("./"))
+      p.push_back(w + ".location.path is not relative");
     const json lines = location.value("lines", json::object());
-    if (!lines.contains("begin") || !lines["begin"].is_number_integer() || lines["begin"].get<int>() < 1)
+    if (!lines.contains("begin") || !lines["begin"].is_number_integer() ||
+        lines["begin"].get<int>() < 1)
       p.push_back(w + ".location.lines.begin must be an integer >= 1");
   }
   return p;
@@ -43,7 +46,8 @@ std::vector<std::string> codequality_problems(const json& report) {
 
 TEST(CodeQuality, MeetsGitLabsFormat) {
   const auto run = run_cli({"lint", "--format", "codequality", "tests/lint_cases/unused.bad.vert",
-                            "tests/lint_cases/packing-uniforms.bad.frag", "tests/lint_cases/character-set.bad.frag"});
+                            "tests/lint_cases/packing-uniforms.bad.frag",
+                            "tests/lint_cases/character-set.bad.frag"});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.err, "");
   const json report = json::parse(run.out);
@@ -64,10 +68,12 @@ TEST(CodeQuality, FingerprintsAreSarifsAndStable) {
   const auto a = run_cli({"lint", "--format", "codequality", "tests/lint_cases/unused.bad.vert"});
   const auto b = run_cli({"lint", "--format", "codequality", "tests/lint_cases/unused.bad.vert"});
   EXPECT_EQ(a.out, b.out);
-  const auto sarif = json::parse(run_cli({"lint", "--format", "sarif", "tests/lint_cases/unused.bad.vert"}).out);
+  const auto sarif =
+      json::parse(run_cli({"lint", "--format", "sarif", "tests/lint_cases/unused.bad.vert"}).out);
   const json report = json::parse(a.out);
   for (std::size_t i = 0; i < report.size(); ++i) {
-    EXPECT_EQ(report[i]["fingerprint"], sarif["runs"][0]["results"][i]["partialFingerprints"]["shadecheck/v1"]);
+    EXPECT_EQ(report[i]["fingerprint"],
+              sarif["runs"][0]["results"][i]["partialFingerprints"]["shadecheck/v1"]);
   }
 }
 

@@ -20,9 +20,7 @@ json without_timings(json results) {
 }
 
 // The per-run lines of the check's standard error, without the summary's elapsed time.
-std::string run_lines(const std::string& err) {
-  return err.substr(0, err.rfind(" runs: "));
-}
+std::string run_lines(const std::string& err) { return err.substr(0, err.rfind(" runs: ")); }
 
 TEST(CheckJobs, ResultsAreTheSameAndInTheSameOrderForAnyNumberOfJobs) {
   const std::string dir = make_temp_dir();
@@ -47,7 +45,8 @@ TEST(CheckJobs, ResultsAreTheSameAndInTheSameOrderForAnyNumberOfJobs) {
   for (std::size_t i = 0; i < runs.size(); ++i) {
     EXPECT_EQ(runs[i].exit_code, 1) << runs[i].err;
     const json other = json::parse(read_file(dir + "/jobs" + std::to_string(i + 1) + ".json"));
-    EXPECT_EQ(without_timings(other["results"]), without_timings(one["results"])) << "--jobs " << i + 1;
+    EXPECT_EQ(without_timings(other["results"]), without_timings(one["results"]))
+        << "--jobs " << i + 1;
     EXPECT_EQ(other["diagnostics"], one["diagnostics"]);
     EXPECT_EQ(run_lines(runs[i].err), run_lines(runs[0].err)) << "--jobs " << i + 1;
   }
@@ -56,7 +55,8 @@ TEST(CheckJobs, ResultsAreTheSameAndInTheSameOrderForAnyNumberOfJobs) {
 TEST(CheckJobs, ZeroIsOnePerCoreAndANegativeNumberIsRefused) {
   const std::string dir = make_temp_dir();
   make_program_set(dir + "/programs", 1);
-  EXPECT_EQ(run_cli({"check", "programs", "--backend", "llvmpipe", "--jobs", "0"}, dir).exit_code, 0);
+  EXPECT_EQ(run_cli({"check", "programs", "--backend", "llvmpipe", "--jobs", "0"}, dir).exit_code,
+            0);
   const auto refused = run_cli({"check", "programs", "--jobs", "-1"}, dir);
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_NE(refused.err.find("--jobs"), std::string::npos) << refused.err;

@@ -25,7 +25,8 @@ pugi::xml_document parse(const std::string& xml) {
   return doc;
 }
 
-ProgramRun make_run(const std::string& program, runner::BackendKind backend, Verdict verdict, std::string reason) {
+ProgramRun make_run(const std::string& program, runner::BackendKind backend, Verdict verdict,
+                    std::string reason) {
   ProgramRun run;
   run.program = program;
   run.scene_file = "shaders/" + program + ".scene.toml";
@@ -41,9 +42,11 @@ ProgramRun make_run(const std::string& program, runner::BackendKind backend, Ver
 TEST(JUnit, OneTestCasePerProgramAndBackend) {
   CheckResult result;
   result.runs.push_back(make_run("LightedCube", runner::BackendKind::Llvmpipe, Verdict::Pass, ""));
-  result.runs.push_back(make_run("LightedCube", runner::BackendKind::Softpipe, Verdict::FailTolerance,
+  result.runs.push_back(make_run("LightedCube", runner::BackendKind::Softpipe,
+                                 Verdict::FailTolerance,
                                  "17098 of 49332 pixels differ <beyond> the \"bound\" & more"));
-  result.runs.back().diagnostics.warning("shaders/LightedCube.frag", 3, 1, "backend-compile", "a driver warning");
+  result.runs.back().diagnostics.warning("shaders/LightedCube.frag", 3, 1, "backend-compile",
+                                         "a driver warning");
   result.wall_seconds = 1.25;
   const auto doc = parse(check::junit_xml(result));
 
@@ -68,16 +71,19 @@ TEST(JUnit, OneTestCasePerProgramAndBackend) {
   const auto failure = cases[1].child("failure");
   ASSERT_TRUE(failure);
   EXPECT_STREQ(failure.attribute("type").value(), "fail-tolerance");
-  EXPECT_STREQ(failure.attribute("message").value(), "17098 of 49332 pixels differ <beyond> the \"bound\" & more");
+  EXPECT_STREQ(failure.attribute("message").value(),
+               "17098 of 49332 pixels differ <beyond> the \"bound\" & more");
   EXPECT_NE(std::string(failure.child_value()).find("pixels compared"), std::string::npos);
-  EXPECT_NE(std::string(cases[1].child("system-out").child_value()).find("[backend-compile]"), std::string::npos);
+  EXPECT_NE(std::string(cases[1].child("system-out").child_value()).find("[backend-compile]"),
+            std::string::npos);
 }
 
 // A pass with a suspicious fidelity finding stays a passing case, with the finding in its
 // properties and output; --strict makes it a failure of type fail-fidelity.
 TEST(JUnit, ASuspiciousPassCarriesItsFinding) {
   CheckResult result;
-  ProgramRun run = make_run("PointLightedSphere_perFragment", runner::BackendKind::Softpipe, Verdict::Pass, "");
+  ProgramRun run =
+      make_run("PointLightedSphere_perFragment", runner::BackendKind::Softpipe, Verdict::Pass, "");
   run.declared_fragment_precision = "mediump";
   check::Fidelity f;
   f.own_pass = true;
@@ -90,14 +96,18 @@ TEST(JUnit, ASuspiciousPassCarriesItsFinding) {
   run.fidelity = f;
   result.runs.push_back(run);
   {
-    const auto c = parse(check::junit_xml(result)).child("testsuites").child("testsuite").child("testcase");
+    const auto c =
+        parse(check::junit_xml(result)).child("testsuites").child("testsuite").child("testcase");
     EXPECT_FALSE(c.child("failure"));
     std::map<std::string, std::string> properties;
-    for (auto p : c.child("properties").children("property")) properties[p.attribute("name").value()] = p.attribute("value").value();
+    for (auto p : c.child("properties").children("property"))
+      properties[p.attribute("name").value()] = p.attribute("value").value();
     EXPECT_EQ(properties["suspicious"], "true");
     EXPECT_EQ(properties["fidelity_bound_factor"], "29.1");
     EXPECT_EQ(properties["fidelity_pixels_beyond_bound"], "37544");
-    EXPECT_NE(std::string(c.child("system-out").child_value()).find("suspicious: The image conforms"), std::string::npos);
+    EXPECT_NE(
+        std::string(c.child("system-out").child_value()).find("suspicious: The image conforms"),
+        std::string::npos);
   }
   check::apply_strict(result);
   const auto suites = parse(check::junit_xml(result)).child("testsuites");
@@ -105,12 +115,14 @@ TEST(JUnit, ASuspiciousPassCarriesItsFinding) {
   const auto failure = suites.child("testsuite").child("testcase").child("failure");
   ASSERT_TRUE(failure);
   EXPECT_STREQ(failure.attribute("type").value(), "fail-fidelity");
-  EXPECT_NE(std::string(failure.attribute("message").value()).find("normalize forgotten"), std::string::npos);
+  EXPECT_NE(std::string(failure.attribute("message").value()).find("normalize forgotten"),
+            std::string::npos);
 }
 
 TEST(JUnit, InputErrorsAreErrorTestCases) {
   CheckResult result;
-  result.diagnostics.error("shaders/Broken.scene.toml", 4, 1, "scene-missing-field", "no [light] table");
+  result.diagnostics.error("shaders/Broken.scene.toml", 4, 1, "scene-missing-field",
+                           "no [light] table");
   result.diagnostics.warning("shaders/Other.scene.toml", 2, 1, "scene-unknown-key", "unknown key");
   result.input_error = true;
   const auto doc = parse(check::junit_xml(result));
@@ -121,14 +133,21 @@ TEST(JUnit, InputErrorsAreErrorTestCases) {
   EXPECT_STREQ(c.attribute("classname").value(), "Broken");
   EXPECT_STREQ(c.attribute("name").value(), "input");
   EXPECT_STREQ(c.child("error").attribute("type").value(), "scene-missing-field");
-  EXPECT_NE(std::string(suite.child("system-err").child_value()).find("scene-unknown-key"), std::string::npos);
+  EXPECT_NE(std::string(suite.child("system-err").child_value()).find("scene-unknown-key"),
+            std::string::npos);
 }
 
 TEST(JUnit, ControlCharactersDoNotBreakTheXml) {
   CheckResult result;
-  result.runs.push_back(make_run("P", runner::BackendKind::Llvmpipe, Verdict::Crashed, std::string("log: \x01\x1b[0m")));
+  result.runs.push_back(make_run("P", runner::BackendKind::Llvmpipe, Verdict::Crashed,
+                                 std::string("log: \x01\x1b[0m")));
   const auto doc = parse(check::junit_xml(result));
-  EXPECT_STREQ(doc.child("testsuites").child("testsuite").child("testcase").child("failure").attribute("type").value(),
+  EXPECT_STREQ(doc.child("testsuites")
+                   .child("testsuite")
+                   .child("testcase")
+                   .child("failure")
+                   .attribute("type")
+                   .value(),
                "crashed");
 }
 
@@ -138,7 +157,8 @@ bool is_xml_text(const std::string& xml) {
   for (std::size_t i = 0; i < xml.size(); ++i) {
     const auto c = static_cast<unsigned char>(xml[i]);
     if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') return false;
-    if (xml.compare(i, 3, "\xEF\xBF\xBE") == 0 || xml.compare(i, 3, "\xEF\xBF\xBF") == 0) return false;
+    if (xml.compare(i, 3, "\xEF\xBF\xBE") == 0 || xml.compare(i, 3, "\xEF\xBF\xBF") == 0)
+      return false;
   }
   return true;
 }
@@ -148,13 +168,17 @@ bool is_xml_text(const std::string& xml) {
 TEST(JUnit, HostileTextKeepsTheXmlWellFormed) {
   CheckResult result;
   const std::string special = "<a href=\"x\">&amp; 'q'</a>]]>";
-  result.runs.push_back(make_run("P\xF0\x89\x90\x96" + special, runner::BackendKind::Llvmpipe, Verdict::FailTolerance,
-                                 "reason \xFF\x01\x1B[0m \xEF\xBF\xBE " + special + std::string(100000, 'r')));
+  result.runs.push_back(
+      make_run("P\xF0\x89\x90\x96" + special, runner::BackendKind::Llvmpipe, Verdict::FailTolerance,
+               "reason \xFF\x01\x1B[0m \xEF\xBF\xBE " + special + std::string(100000, 'r')));
   result.runs.back().scene_file = "dir\xC0\xAF/P.scene.toml";
-  result.runs.back().diagnostics.warning("s\xED\xA0\x80.frag", 2, 3, "backend-compile", "warn " + special + "\n\x02");
+  result.runs.back().diagnostics.warning("s\xED\xA0\x80.frag", 2, 3, "backend-compile",
+                                         "warn " + special + "\n\x02");
   result.runs.push_back(make_run("Q", runner::BackendKind::Softpipe, Verdict::Pass, ""));
-  result.diagnostics.error("in\xFF.scene.toml", 1, 1, "scene-parse\xFE", special + " \xF4\x90\x80\x80");
-  result.diagnostics.items().push_back({Severity::Error, "raw\xC1.scene.toml", 0, 0, "input", "raw \xF5 bytes"});
+  result.diagnostics.error("in\xFF.scene.toml", 1, 1, "scene-parse\xFE",
+                           special + " \xF4\x90\x80\x80");
+  result.diagnostics.items().push_back(
+      {Severity::Error, "raw\xC1.scene.toml", 0, 0, "input", "raw \xF5 bytes"});
   const std::string xml = check::junit_xml(result);
   EXPECT_TRUE(is_xml_text(xml));
   const auto doc = parse(xml);
@@ -162,16 +186,21 @@ TEST(JUnit, HostileTextKeepsTheXmlWellFormed) {
   std::vector<pugi::xml_node> cases;
   for (auto c : suite.children("testcase")) cases.push_back(c);
   ASSERT_EQ(cases.size(), 4u);  // two runs and the two files with input errors
-  EXPECT_EQ(std::string(cases[0].attribute("classname").value()), "P\\xF0\\x89\\x90\\x96" + special);
+  EXPECT_EQ(std::string(cases[0].attribute("classname").value()),
+            "P\\xF0\\x89\\x90\\x96" + special);
   EXPECT_STREQ(cases[0].attribute("file").value(), "dir\\xC0\\xAF/P.scene.toml");
   const std::string reason = cases[0].child("failure").attribute("message").value();
-  EXPECT_EQ(reason.substr(0, 26), "reason \\xFF?" "?[0m ? <a href");  // two strings: no trigraph
-  EXPECT_NE(std::string(cases[0].child("system-out").child_value()).find("s\\xED\\xA0\\x80.frag:2:3: warning: warn <a"),
+  EXPECT_EQ(reason.substr(0, 26),
+            "reason \\xFF?"
+            "?[0m ? <a href");  // two strings: no trigraph
+  EXPECT_NE(std::string(cases[0].child("system-out").child_value())
+                .find("s\\xED\\xA0\\x80.frag:2:3: warning: warn <a"),
             std::string::npos);
   EXPECT_STREQ(cases[1].attribute("name").value(), "softpipe");
   EXPECT_STREQ(cases[2].attribute("file").value(), "in\\xFF.scene.toml");
   EXPECT_STREQ(cases[2].child("error").attribute("type").value(), "scene-parse\\xFE");
-  EXPECT_EQ(std::string(cases[2].child("error").attribute("message").value()), special + " \\xF4\\x90\\x80\\x80");
+  EXPECT_EQ(std::string(cases[2].child("error").attribute("message").value()),
+            special + " \\xF4\\x90\\x80\\x80");
   EXPECT_STREQ(cases[3].attribute("file").value(), "raw\\xC1.scene.toml");
   EXPECT_STREQ(cases[3].child("error").attribute("message").value(), "raw \\xF5 bytes");
 }
@@ -180,14 +209,16 @@ TEST(JUnit, HostileTextKeepsTheXmlWellFormed) {
 TEST(JUnit, FromARealCheck) {
   check::CheckOptions options;
   options.backends = {runner::BackendKind::Llvmpipe};
-  const auto result = check::run_check(SHADECHECK_SOURCE_DIR "/tests/check_cases/clamp_dropped", options);
+  const auto result =
+      check::run_check(SHADECHECK_SOURCE_DIR "/tests/check_cases/clamp_dropped", options);
   const auto doc = parse(check::junit_xml(result));
   const auto c = doc.child("testsuites").child("testsuite").child("testcase");
   EXPECT_STREQ(c.attribute("classname").value(), "clamp_dropped");
   EXPECT_STREQ(c.attribute("name").value(), "llvmpipe");
   EXPECT_GT(c.attribute("time").as_double(), 0.0);
   EXPECT_STREQ(c.child("failure").attribute("type").value(), "fail-tolerance");
-  EXPECT_NE(std::string(c.child("failure").attribute("message").value()).find("clamp at 0 dropped"), std::string::npos);
+  EXPECT_NE(std::string(c.child("failure").attribute("message").value()).find("clamp at 0 dropped"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -24,7 +24,8 @@ void copy_program(const std::string& name, const std::string& dir) {
 json essentials(const json& results) {
   json out = json::array();
   for (const auto& r : results) {
-    out.push_back({r["program"], r["backend"], r["verdict"], r["pixels_compared"], r["pixels_out_of_tolerance"]});
+    out.push_back({r["program"], r["backend"], r["verdict"], r["pixels_compared"],
+                   r["pixels_out_of_tolerance"]});
   }
   return out;
 }
@@ -55,17 +56,21 @@ TEST_F(Merge, ShardsGiveWhatOneCheckGives) {
   EXPECT_EQ(essentials(merged["results"]), essentials(all["results"]));
   for (const char* key : {"runs", "passed", "failed", "suspicious", "input_errors"})
     EXPECT_EQ(merged["summary"][key], all["summary"][key]) << key;
-  const json s1 = json::parse(read_file(dir_ + "/shard1.json")), s2 = json::parse(read_file(dir_ + "/shard2.json"));
-  EXPECT_DOUBLE_EQ(merged["summary"]["wall_seconds"].get<double>(),
-                   s1["summary"]["wall_seconds"].get<double>() + s2["summary"]["wall_seconds"].get<double>());
+  const json s1 = json::parse(read_file(dir_ + "/shard1.json")),
+             s2 = json::parse(read_file(dir_ + "/shard2.json"));
+  EXPECT_DOUBLE_EQ(
+      merged["summary"]["wall_seconds"].get<double>(),
+      s1["summary"]["wall_seconds"].get<double>() + s2["summary"]["wall_seconds"].get<double>());
   EXPECT_EQ(merged["merged_from"], json::array({"shard2.json", "shard1.json"}));
 }
 
 TEST_F(Merge, FailuresGiveExitOne) {
-  const auto fail = run_cli({"check", SHADECHECK_SOURCE_DIR "/tests/check_cases/clamp_dropped", "--backend", "llvmpipe",
-                             "--json", "failing.json"}, dir_);
+  const auto fail = run_cli({"check", SHADECHECK_SOURCE_DIR "/tests/check_cases/clamp_dropped",
+                             "--backend", "llvmpipe", "--json", "failing.json"},
+                            dir_);
   ASSERT_EQ(fail.exit_code, 1) << fail.err;
-  const auto run = run_cli({"merge", "shard1.json", "failing.json", "--json", "merged-fail.json"}, dir_);
+  const auto run =
+      run_cli({"merge", "shard1.json", "failing.json", "--json", "merged-fail.json"}, dir_);
   EXPECT_EQ(run.exit_code, 1) << run.err;
   const json merged = json::parse(read_file(dir_ + "/merged-fail.json"));
   EXPECT_EQ(merged["summary"]["runs"], 3);
@@ -73,25 +78,35 @@ TEST_F(Merge, FailuresGiveExitOne) {
 }
 
 TEST_F(Merge, RejectsFilesThatAreNotCheckResults) {
-  write_file(dir_ + "/lint.json", run_cli({"lint", "--format", "json", "tests/lint_cases/unused.bad.vert"}).out);
+  write_file(dir_ + "/lint.json",
+             run_cli({"lint", "--format", "json", "tests/lint_cases/unused.bad.vert"}).out);
   write_file(dir_ + "/garbage.json", "{ not json");
-  write_file(dir_ + "/bad-result.json", R"({"results": [{"program": "P"}], "summary": {}, "diagnostics": []})");
-  const auto run = run_cli({"merge", "shard1.json", "lint.json", "garbage.json", "bad-result.json", "missing.json",
-                            "--json", "never.json"}, dir_);
+  write_file(dir_ + "/bad-result.json",
+             R"({"results": [{"program": "P"}], "summary": {}, "diagnostics": []})");
+  const auto run = run_cli({"merge", "shard1.json", "lint.json", "garbage.json", "bad-result.json",
+                            "missing.json", "--json", "never.json"},
+                           dir_);
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_EQ(run.err,
-            "lint.json: error: not a `shadecheck check --json` result file: no \"results\" array [input]\n"
-            "garbage.json: error: not JSON: expected the file `shadecheck check --json FILE` writes [input]\n"
-            "bad-result.json: error: not a `shadecheck check --json` result file: results[0] has no \"backend\" string [input]\n"
+            "lint.json: error: not a `shadecheck check --json` result file: no \"results\" array "
+            "[input]\n"
+            "garbage.json: error: not JSON: expected the file `shadecheck check --json FILE` "
+            "writes [input]\n"
+            "bad-result.json: error: not a `shadecheck check --json` result file: results[0] has "
+            "no \"backend\" string [input]\n"
             "missing.json: error: no such file [input]\n");
   EXPECT_FALSE(fs::exists(dir_ + "/never.json"));
 }
 
 TEST_F(Merge, RejectsTheSameRunTwice) {
-  fs::copy_file(dir_ + "/shard1.json", dir_ + "/shard1-again.json", fs::copy_options::overwrite_existing);
-  const auto run = run_cli({"merge", "shard1.json", "shard2.json", "shard1-again.json", "--json", "never.json"}, dir_);
+  fs::copy_file(dir_ + "/shard1.json", dir_ + "/shard1-again.json",
+                fs::copy_options::overwrite_existing);
+  const auto run = run_cli(
+      {"merge", "shard1.json", "shard2.json", "shard1-again.json", "--json", "never.json"}, dir_);
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("shard1-again.json: error: LightedCube on llvmpipe is also in shard1.json"), std::string::npos)
+  EXPECT_NE(
+      run.err.find("shard1-again.json: error: LightedCube on llvmpipe is also in shard1.json"),
+      std::string::npos)
       << run.err;
   EXPECT_FALSE(fs::exists(dir_ + "/never.json"));
 }

@@ -47,7 +47,9 @@ TEST(OutcomeWire, ARecordRoundTripsBitForBit) {
   EXPECT_EQ(got.info->kind, runner::BackendKind::Softpipe);
   EXPECT_EQ(got.info->fragment.mediump_mantissa_bits, 23);
   ASSERT_EQ(got.frame->rgba.size(), sent.frame->rgba.size());
-  EXPECT_EQ(std::memcmp(got.frame->rgba.data(), sent.frame->rgba.data(), sent.frame->rgba.size() * sizeof(float)), 0);
+  EXPECT_EQ(std::memcmp(got.frame->rgba.data(), sent.frame->rgba.data(),
+                        sent.frame->rgba.size() * sizeof(float)),
+            0);
   ASSERT_EQ(got.frame->varyings.size(), 1u);
   EXPECT_EQ(got.frame->varyings[0].values, sent.frame->varyings[0].values);
   ASSERT_EQ(got.diagnostics.items().size(), 1u);
@@ -65,8 +67,9 @@ TEST(OutcomeWire, AHalfRecordWaitsAndGarbageIsRefused) {
   std::size_t at = 0, job = 0;
   runner::IsolatedResult got;
   std::string error;
-  EXPECT_EQ(take_outcome(std::string_view(record).substr(0, record.size() / 2), at, job, got, error),
-            TakeOutcome::Incomplete);
+  EXPECT_EQ(
+      take_outcome(std::string_view(record).substr(0, record.size() / 2), at, job, got, error),
+      TakeOutcome::Incomplete);
   EXPECT_EQ(at, 0u);
   std::string bad = record;
   bad[8 + 8] = 42;  // the status byte

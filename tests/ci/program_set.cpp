@@ -10,7 +10,8 @@ namespace fs = std::filesystem;
 
 void make_program_set(const std::string& dir, std::size_t count) {
   fs::create_directories(dir);
-  const char* chapter[] = {"LightedCube", "LightedCube_ambient", "PointLightedCube", "PointLightedSphere_perFragment"};
+  const char* chapter[] = {"LightedCube", "LightedCube_ambient", "PointLightedCube",
+                           "PointLightedSphere_perFragment"};
   for (std::size_t i = 0; i < count && i < std::size(chapter); ++i) {
     for (const char* ext : {".scene.toml", ".vert", ".frag"}) {
       const std::string name = std::string(chapter[i]) + ext;
@@ -25,7 +26,8 @@ void make_program_set(const std::string& dir, std::size_t count) {
   scene.replace(scene.find(far), far.size(), "PointLightedSphere.frag");
   write_file(dir + "/clamp_dropped.scene.toml", scene);
   fs::copy_file(cases + "clamp_dropped.vert", dir + "/clamp_dropped.vert");
-  fs::copy_file(SHADECHECK_SOURCE_DIR "/shaders/PointLightedSphere.frag", dir + "/PointLightedSphere.frag");
+  fs::copy_file(SHADECHECK_SOURCE_DIR "/shaders/PointLightedSphere.frag",
+                dir + "/PointLightedSphere.frag");
 }
 
 }  // namespace shadecheck::test

@@ -15,7 +15,8 @@ using nlohmann::json;
 
 json essentials(const json& results) {
   json out = json::array();
-  for (const auto& r : results) out.push_back({r["program"], r["scene"], r["backend"], r["verdict"], r["max_abs_error"]});
+  for (const auto& r : results)
+    out.push_back({r["program"], r["scene"], r["backend"], r["verdict"], r["max_abs_error"]});
   return out;
 }
 
@@ -24,15 +25,18 @@ json essentials(const json& results) {
 TEST(Shards, MergedShardsAreTheUnshardedCheckAndBadSetsAreRefused) {
   const std::string dir = make_temp_dir();
   make_program_set(dir + "/programs", 4);
-  for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"--json", "all.json"}, {"--shard", "1/3", "--json", "s1.json"},
-        {"--shard", "2/3", "--json", "s2.json"}, {"--shard", "3/3", "--json", "s3.json"}}) {
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"--json", "all.json"},
+                                               {"--shard", "1/3", "--json", "s1.json"},
+                                               {"--shard", "2/3", "--json", "s2.json"},
+                                               {"--shard", "3/3", "--json", "s3.json"}}) {
     std::vector<std::string> command = {"check", "programs", "--backend", "llvmpipe"};
     command.insert(command.end(), args.begin(), args.end());
     const auto run = run_cli(command, dir);
     ASSERT_EQ(run.exit_code, 0) << run.err;
   }
-  const auto read = [&](const std::string& name) { return json::parse(read_file(dir + "/" + name)); };
+  const auto read = [&](const std::string& name) {
+    return json::parse(read_file(dir + "/" + name));
+  };
 
   // Each shard runs every third program from its own, and says which shard it is.
   const json s1 = read("s1.json"), s2 = read("s2.json"), s3 = read("s3.json");
@@ -49,7 +53,8 @@ TEST(Shards, MergedShardsAreTheUnshardedCheckAndBadSetsAreRefused) {
   EXPECT_FALSE(read("all.json").contains("shard"));
 
   // Merged in any order, they are the unsharded check.
-  const auto merged_run = run_cli({"merge", "s3.json", "s1.json", "s2.json", "--json", "merged.json"}, dir);
+  const auto merged_run =
+      run_cli({"merge", "s3.json", "s1.json", "s2.json", "--json", "merged.json"}, dir);
   ASSERT_EQ(merged_run.exit_code, 0) << merged_run.err;
   const json merged = read("merged.json");
   EXPECT_EQ(essentials(merged["results"]), essentials(read("all.json")["results"]));
@@ -66,8 +71,10 @@ TEST(Shards, MergedShardsAreTheUnshardedCheckAndBadSetsAreRefused) {
     EXPECT_FALSE(std::filesystem::exists(dir + "/never.json"));
   };
   refused({"s1.json", "s3.json"}, "shard 2/3 (llvmpipe) is missing: given 1/3, 3/3");
-  refused({"s1.json", "s2.json", "s3.json", "s2.json"}, "shard 2/3 (llvmpipe) is given twice: here and in s2.json");
-  // Another cut of the same programs: 2 of 2, made by editing a shard's mark as a stale file would have it.
+  refused({"s1.json", "s2.json", "s3.json", "s2.json"},
+          "shard 2/3 (llvmpipe) is given twice: here and in s2.json");
+  // Another cut of the same programs: 2 of 2, made by editing a shard's mark as a stale file would
+  // have it.
   json half = s2;
   half["shard"]["count"] = 2;
   write_file(dir + "/half2.json", half.dump());
@@ -75,13 +82,16 @@ TEST(Shards, MergedShardsAreTheUnshardedCheckAndBadSetsAreRefused) {
   json other_set = s2;
   other_set["shard"]["set_digest"] = "0000000000000000";
   write_file(dir + "/other.json", other_set.dump());
-  refused({"s1.json", "other.json", "s3.json"}, "shard 2/3 was cut from a different set of programs than s1.json");
+  refused({"s1.json", "other.json", "s3.json"},
+          "shard 2/3 was cut from a different set of programs than s1.json");
 }
 
 TEST(Shards, AnEmptyShardIsAnEmptyResultNotAnError) {
   const std::string dir = make_temp_dir();
   make_program_set(dir + "/programs", 2);
-  const auto run = run_cli({"check", "programs", "--backend", "llvmpipe", "--shard", "7/8", "--json", "empty.json"}, dir);
+  const auto run = run_cli(
+      {"check", "programs", "--backend", "llvmpipe", "--shard", "7/8", "--json", "empty.json"},
+      dir);
   EXPECT_EQ(run.exit_code, 0) << run.err;
   const json empty = json::parse(read_file(dir + "/empty.json"));
   EXPECT_EQ(empty["results"].size(), 0u);

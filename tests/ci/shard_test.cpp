@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 
 std::vector<fs::path> scene_files(std::size_t n) {
   std::vector<fs::path> files;
-  for (std::size_t i = 0; i < n; ++i) files.emplace_back("dir/P" + std::to_string(1000 + i) + ".scene.toml");
+  for (std::size_t i = 0; i < n; ++i)
+    files.emplace_back("dir/P" + std::to_string(1000 + i) + ".scene.toml");
   return files;
 }
 
@@ -94,7 +95,8 @@ TEST(WorkerShare, EveryJobInExactlyOneShare) {
         EXPECT_TRUE(std::is_sorted(share.begin(), share.end()));  // a worker draws in job order
         for (const auto j : share) ++times[j];
       }
-      EXPECT_TRUE(std::all_of(times.begin(), times.end(), [](int t) { return t == 1; })) << jobs << "/" << workers;
+      EXPECT_TRUE(std::all_of(times.begin(), times.end(), [](int t) { return t == 1; }))
+          << jobs << "/" << workers;
     }
   }
 }

@@ -23,7 +23,9 @@ class BadInput : public ::testing::Test {
 TEST_F(BadInput, EmptyFile) {
   const auto run = run_cli({"lint", file("empty.frag", "")});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("empty.frag: error: file is empty: there is no shader to check [input]"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("empty.frag: error: file is empty: there is no shader to check [input]"),
+            std::string::npos)
+      << run.err;
 }
 
 TEST_F(BadInput, BinaryGarbage) {
@@ -35,9 +37,12 @@ TEST_F(BadInput, BinaryGarbage) {
 }
 
 TEST_F(BadInput, InvalidUtf8) {
-  const auto run = run_cli({"lint", file("latin1.frag", "precision mediump float;\n// caf\xe9\nvoid main() {}\n")});
+  const auto run = run_cli(
+      {"lint", file("latin1.frag", "precision mediump float;\n// caf\xe9\nvoid main() {}\n")});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("latin1.frag:2:7: error: file is not valid UTF-8 [input]"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("latin1.frag:2:7: error: file is not valid UTF-8 [input]"),
+            std::string::npos)
+      << run.err;
 }
 
 TEST_F(BadInput, TenMegabyteFile) {
@@ -57,13 +62,17 @@ TEST_F(BadInput, DirectoryWithoutShaders) {
   write_file(empty + "/notes.txt", "no shader here");
   const auto run = run_cli({"lint", empty});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find(empty + ": error: no shader files (*.vert, *.frag, or --include GLOB) in this directory [input]"),
-            std::string::npos)
+  EXPECT_NE(
+      run.err.find(
+          empty +
+          ": error: no shader files (*.vert, *.frag, or --include GLOB) in this directory [input]"),
+      std::string::npos)
       << run.err;
   // compile takes one file, and a directory is not one.
   const auto compile = run_cli({"compile", empty, "-o", empty + "/x.spv"});
   EXPECT_EQ(compile.exit_code, 2);
-  EXPECT_NE(compile.err.find("is a directory, not a shader file"), std::string::npos) << compile.err;
+  EXPECT_NE(compile.err.find("is a directory, not a shader file"), std::string::npos)
+      << compile.err;
 }
 
 TEST_F(BadInput, UnknownFlag) {
@@ -80,23 +89,30 @@ TEST_F(BadInput, UnknownStageExtension) {
 }
 
 TEST_F(BadInput, OtherFilesAreStillChecked) {
-  const auto run = run_cli({"lint", dir + "/nope.vert", "shaders/LightedCube.vert", file("bad.frag", "void main() { x; }\n")});
+  const auto run = run_cli({"lint", dir + "/nope.vert", "shaders/LightedCube.vert",
+                            file("bad.frag", "void main() { x; }\n")});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("bad.frag:1:15: error: 'x': undeclared identifier [glsl-compile]"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("bad.frag:1:15: error: 'x': undeclared identifier [glsl-compile]"),
+            std::string::npos)
+      << run.err;
 }
 
 TEST_F(BadInput, CompileOfABrokenShaderLeavesNoFile) {
   const std::string out = dir + "/out.spv";
-  const auto run = run_cli({"compile", file("bad.frag", "precision mediump float;\nvoid main() { gl_FragColor = x; }\n"), "-o", out});
+  const auto run = run_cli(
+      {"compile", file("bad.frag", "precision mediump float;\nvoid main() { gl_FragColor = x; }\n"),
+       "-o", out});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_FALSE(fs::exists(out));
 }
 
 TEST_F(BadInput, CompileIntoAMissingDirectoryFailsCleanly) {
-  const auto run = run_cli({"compile", "shaders/LightedCube.vert", "-o", dir + "/no/such/dir/out.spv"});
+  const auto run =
+      run_cli({"compile", "shaders/LightedCube.vert", "-o", dir + "/no/such/dir/out.spv"});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("[output]"), std::string::npos) << run.err;
-  for (const auto& e : fs::directory_iterator(dir)) EXPECT_FALSE(e.path().filename().string().starts_with(".out.spv"));
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_FALSE(e.path().filename().string().starts_with(".out.spv"));
 }
 
 TEST_F(BadInput, CompileKeepsAnEarlierOutputWhenItFails) {

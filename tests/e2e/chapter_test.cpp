@@ -21,7 +21,8 @@ std::vector<std::string> chapter_shaders() {
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(fs::path(SHADECHECK_SOURCE_DIR) / "shaders")) {
     const auto ext = e.path().extension();
-    if (ext == ".vert" || ext == ".frag") files.push_back("shaders/" + e.path().filename().string());
+    if (ext == ".vert" || ext == ".frag")
+      files.push_back("shaders/" + e.path().filename().string());
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -40,7 +41,8 @@ TEST(Chapter, EveryProgramLintsCleanAsAProgram) {
 // The names of the attributes, uniforms and varyings `source` declares, one per line as the
 // chapter writes them (`uniform mat4 u_MvpMatrix;`, with an optional precision qualifier).
 std::set<std::string> declared_interface(const std::string& source) {
-  static const std::regex declaration(R"(^\s*(attribute|uniform|varying)\s+(\w+\s+)?\w+\s+(\w+)\s*;)");
+  static const std::regex declaration(
+      R"(^\s*(attribute|uniform|varying)\s+(\w+\s+)?\w+\s+(\w+)\s*;)");
   std::set<std::string> names;
   std::istringstream lines(source);
   std::string line;
@@ -51,9 +53,11 @@ std::set<std::string> declared_interface(const std::string& source) {
 }
 
 TEST(Chapter, DeclaredInterfaceReadsTheChaptersDeclarations) {
-  EXPECT_EQ(declared_interface("attribute vec4 a_Position;\nuniform mediump vec3 u_Light; // c\nvarying vec4 v_Color;\n"
-                               "vec3 a_not;\n"),
-            (std::set<std::string>{"a_Position", "u_Light", "v_Color"}));
+  EXPECT_EQ(
+      declared_interface(
+          "attribute vec4 a_Position;\nuniform mediump vec3 u_Light; // c\nvarying vec4 v_Color;\n"
+          "vec3 a_not;\n"),
+      (std::set<std::string>{"a_Position", "u_Light", "v_Color"}));
 }
 
 class ChapterShader : public ::testing::TestWithParam<std::string> {};
@@ -75,8 +79,11 @@ TEST_P(ChapterShader, CompilesToValidSpirvAtEveryLevel) {
     // level: reflection and the check's bindings look them up by name.
     std::set<std::string> kept;
     for (const auto& [id, name] : facts.names)
-      if (name.starts_with("u_") || name.starts_with("a_") || name.starts_with("v_")) kept.insert(name);
-    EXPECT_EQ(kept, declared_interface(read_file(std::string(SHADECHECK_SOURCE_DIR) + "/" + GetParam()))) << level;
+      if (name.starts_with("u_") || name.starts_with("a_") || name.starts_with("v_"))
+        kept.insert(name);
+    EXPECT_EQ(kept,
+              declared_interface(read_file(std::string(SHADECHECK_SOURCE_DIR) + "/" + GetParam())))
+        << level;
     if (GetParam().ends_with(".frag")) {
       // Fragment shaders declare mediump: RelaxedPrecision must survive spirv-opt.
       EXPECT_FALSE(facts.relaxed_precision.empty()) << level;
@@ -92,12 +99,15 @@ std::string shader_test_name(const ::testing::TestParamInfo<std::string>& param)
   return n;
 }
 
-INSTANTIATE_TEST_SUITE_P(AllShaders, ChapterShader, ::testing::ValuesIn(chapter_shaders()), shader_test_name);
+INSTANTIATE_TEST_SUITE_P(AllShaders, ChapterShader, ::testing::ValuesIn(chapter_shaders()),
+                         shader_test_name);
 
 TEST(Chapter, ErrataListingIsRejected) {
   const CliRun run = run_cli({"lint", "shaders/errata/LightedCube_ambient.vert"});
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_NE(run.err.find("'lightDirection': undeclared identifier [glsl-compile]"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("'lightDirection': undeclared identifier [glsl-compile]"),
+            std::string::npos)
+      << run.err;
 }
 
 TEST(Chapter, FixedAmbientProgramUsesTheDeclaredUniform) {

@@ -12,7 +12,8 @@ namespace {
 std::string wide_sphere(const std::string& extra) {
   const std::string dir = make_temp_dir();
   const std::string shaders = std::string(SHADECHECK_SOURCE_DIR) + "/shaders/";
-  for (const char* f : {"PointLightedSphere_perFragment.vert", "PointLightedSphere_perFragment.frag"}) {
+  for (const char* f :
+       {"PointLightedSphere_perFragment.vert", "PointLightedSphere_perFragment.frag"}) {
     write_file(dir + "/" + f, read_file(shaders + f));
   }
   std::string scene = read_file(shaders + "PointLightedSphere_perFragment.scene.toml");

@@ -22,8 +22,8 @@ namespace fs = std::filesystem;
 
 TEST(CheckFaults, ALoopingShaderTimesOutAndTheReportIsWhole) {
   const std::string dir = make_temp_dir();
-  const auto run = run_cli({"check", "tests/check_cases/looping", "--backend", "all", "--timeout", "1", "--report",
-                            dir + "/report", "--json", dir + "/results.json"});
+  const auto run = run_cli({"check", "tests/check_cases/looping", "--backend", "all", "--timeout",
+                            "1", "--report", dir + "/report", "--json", dir + "/results.json"});
   EXPECT_EQ(run.exit_code, 1) << run.err;
   const auto j = nlohmann::json::parse(read_file(dir + "/results.json"));
   ASSERT_EQ(j["results"].size(), 2u);
@@ -48,8 +48,8 @@ std::string two_programs() {
 TEST(CheckFaults, AChildThatAbortsIsCrashedAndTheReportIsWhole) {
   const std::string dir = two_programs();
   ::setenv("SHADECHECK_TEST_CHILD_FAULT", "abort:0", 1);
-  const auto run = run_cli({"check", dir, "--backend", "llvmpipe", "--report", dir + "/report", "--json",
-                            dir + "/results.json"});
+  const auto run = run_cli({"check", dir, "--backend", "llvmpipe", "--report", dir + "/report",
+                            "--json", dir + "/results.json"});
   ::unsetenv("SHADECHECK_TEST_CHILD_FAULT");
   EXPECT_EQ(run.exit_code, 1) << run.err;
   const auto j = nlohmann::json::parse(read_file(dir + "/results.json"));
@@ -75,8 +75,8 @@ TEST(CheckFaults, AChildThatAbortsIsCrashedAndTheReportIsWhole) {
 void expect_interrupted_run_leaves_the_previous_report(int signal, const char* name) {
   const std::string dir = make_temp_dir();
   const std::string report = dir + "/report", json = dir + "/results.json";
-  ASSERT_EQ(run_cli({"check", "tests/check_cases/ambient_lost", "--backend", "llvmpipe", "--report", report,
-                     "--json", json})
+  ASSERT_EQ(run_cli({"check", "tests/check_cases/ambient_lost", "--backend", "llvmpipe", "--report",
+                     report, "--json", json})
                 .exit_code,
             1);
   const std::string index_before = read_file(report + "/index.md");
@@ -86,15 +86,17 @@ void expect_interrupted_run_leaves_the_previous_report(int signal, const char* n
   // check has forked its first child (so it is past start-up, which a sanitizer build on a busy
   // machine can stretch beyond any fixed delay), or after 30 s at the latest.
   const std::string err = dir + "/stderr";
-  const std::string command = std::string("cd " SHADECHECK_SOURCE_DIR " && { " SHADECHECK_CLI
-                                          " check tests/check_cases/looping --backend llvmpipe --timeout 30 --report ") +
-                              report + " --json " + json + " 2>" + err +
-                              " & pid=$!; i=0; while [ $i -lt 600 ] && [ -z \"$(cat /proc/$pid/task/$pid/children "
-                              "2>/dev/null)\" ]; do sleep 0.05; i=$((i + 1)); done; sleep 0.5; kill -s " + name +
-                              " $pid; wait $pid; }";
+  const std::string command =
+      std::string("cd " SHADECHECK_SOURCE_DIR " && { " SHADECHECK_CLI
+                  " check tests/check_cases/looping --backend llvmpipe --timeout 30 --report ") +
+      report + " --json " + json + " 2>" + err +
+      " & pid=$!; i=0; while [ $i -lt 600 ] && [ -z \"$(cat /proc/$pid/task/$pid/children "
+      "2>/dev/null)\" ]; do sleep 0.05; i=$((i + 1)); done; sleep 0.5; kill -s " +
+      name + " $pid; wait $pid; }";
   const int status = std::system(command.c_str());
   EXPECT_EQ(WEXITSTATUS(status), 128 + signal);
-  EXPECT_NE(read_file(err).find("interrupted; nothing was written"), std::string::npos) << read_file(err);
+  EXPECT_NE(read_file(err).find("interrupted; nothing was written"), std::string::npos)
+      << read_file(err);
   EXPECT_EQ(read_file(report + "/index.md"), index_before);
   EXPECT_EQ(read_file(json), json_before);
   for (const auto& e : fs::directory_iterator(dir)) {
@@ -131,8 +133,8 @@ int processes_mentioning(const std::string& marker) {
 TEST(CheckFaults, AKilledRunLeavesNoChildRunningAndThePreviousReport) {
   const std::string dir = make_temp_dir();
   const std::string report = dir + "/report", json = dir + "/results.json";
-  ASSERT_EQ(run_cli({"check", "tests/check_cases/ambient_lost", "--backend", "llvmpipe", "--report", report,
-                     "--json", json})
+  ASSERT_EQ(run_cli({"check", "tests/check_cases/ambient_lost", "--backend", "llvmpipe", "--report",
+                     report, "--json", json})
                 .exit_code,
             1);
   const std::string index_before = read_file(report + "/index.md");
@@ -143,10 +145,15 @@ TEST(CheckFaults, AKilledRunLeavesNoChildRunningAndThePreviousReport) {
   const std::string command =
       "cd " SHADECHECK_SOURCE_DIR " && { " SHADECHECK_CLI
       " check tests/check_cases/looping --backend llvmpipe --timeout 60 --report " +
-      report + " --json " + json + " 2>/dev/null & pid=$!; i=0; while [ $i -lt 600 ]; do "
+      report + " --json " + json +
+      " 2>/dev/null & pid=$!; i=0; while [ $i -lt 600 ]; do "
       "for w in $(cat /proc/$pid/task/*/children 2>/dev/null); do "
-      "c=$(cat /proc/$w/task/*/children 2>/dev/null); [ -n \"$c\" ] && echo $c > " + drawing + "; done; "
-      "[ -s " + drawing + " ] && break; sleep 0.05; i=$((i + 1)); done; sleep 0.5; kill -KILL $pid; wait $pid; }";
+      "c=$(cat /proc/$w/task/*/children 2>/dev/null); [ -n \"$c\" ] && echo $c > " +
+      drawing +
+      "; done; "
+      "[ -s " +
+      drawing +
+      " ] && break; sleep 0.05; i=$((i + 1)); done; sleep 0.5; kill -KILL $pid; wait $pid; }";
   const int status = std::system(command.c_str());
   EXPECT_EQ(WEXITSTATUS(status), 128 + SIGKILL);
   std::string child = read_file(drawing);
@@ -159,8 +166,10 @@ TEST(CheckFaults, AKilledRunLeavesNoChildRunningAndThePreviousReport) {
     left = processes_mentioning(json);
   }
   EXPECT_EQ(left, 0) << "a child outlived the killed run";
-  for (int i = 0; i < 40 && fs::exists("/proc/" + child); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  EXPECT_FALSE(fs::exists("/proc/" + child)) << "the draw child " << child << " outlived the killed run";
+  for (int i = 0; i < 40 && fs::exists("/proc/" + child); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_FALSE(fs::exists("/proc/" + child))
+      << "the draw child " << child << " outlived the killed run";
   EXPECT_EQ(read_file(report + "/index.md"), index_before);
   EXPECT_EQ(read_file(json), json_before);
 }
@@ -170,7 +179,8 @@ TEST(CheckFaults, ARerunReplacesTheReportWhole) {
   const std::string report = dir + "/report";
   run_cli({"check", "tests/check_cases/ambient_lost", "--backend", "llvmpipe", "--report", report});
   ASSERT_TRUE(fs::exists(report + "/ambient_lost.llvmpipe.error.png"));
-  run_cli({"check", "tests/check_cases/light_flipped", "--backend", "llvmpipe", "--report", report});
+  run_cli(
+      {"check", "tests/check_cases/light_flipped", "--backend", "llvmpipe", "--report", report});
   EXPECT_TRUE(fs::exists(report + "/light_flipped.llvmpipe.error.png"));
   EXPECT_FALSE(fs::exists(report + "/ambient_lost.llvmpipe.error.png"));  // nothing stale survives
 }

@@ -24,7 +24,8 @@ std::string dropped_normalize() {
 // `check ARGS --json FILE` with llvmpipe's F16C taken away, so that it computes mediump in fp32.
 CheckRun check_llvmpipe_fp32(const std::vector<std::string>& args, int expected_exit) {
   const std::string json = make_temp_dir() + "/results.json";
-  std::vector<std::string> all = {"env", "GALLIUM_OVERRIDE_CPU_CAPS=sse4.1", SHADECHECK_CLI, "check"};
+  std::vector<std::string> all = {"env", "GALLIUM_OVERRIDE_CPU_CAPS=sse4.1", SHADECHECK_CLI,
+                                  "check"};
   all.insert(all.end(), args.begin(), args.end());
   all.insert(all.end(), {"--backend", "llvmpipe", "--json", json});
   const CliRun run = run_command(all);
@@ -49,15 +50,17 @@ void expect_flagged(const nlohmann::json& r) {
 TEST(CheckFidelity, ADroppedNormalizeIsSuspiciousOnSoftpipe) {
   const std::string dir = dropped_normalize();
   const std::string out = make_temp_dir();
-  const CheckRun run =
-      check_with_json({dir, "--backend", "softpipe", "--report", out + "/report", "--junit", out + "/junit.xml"}, 0);
+  const CheckRun run = check_with_json(
+      {dir, "--backend", "softpipe", "--report", out + "/report", "--junit", out + "/junit.xml"},
+      0);
   const auto r = result_for(run.json, kSphere, "softpipe");
   if (r.is_null()) return;
   expect_flagged(r);
   EXPECT_EQ(run.json["summary"]["passed"], 1);
   EXPECT_EQ(run.json["summary"]["suspicious"], 1);
   EXPECT_TRUE(text_has_verdict(run.err, kSphere, "softpipe", "pass")) << run.err;
-  EXPECT_NE(run.err.find("    suspicious: The image conforms to the declared mediump precision but is far outside fp32"),
+  EXPECT_NE(run.err.find("    suspicious: The image conforms to the declared mediump precision but "
+                         "is far outside fp32"),
             std::string::npos)
       << run.err;
   EXPECT_NE(run.err.find("1 passed (1 suspicious), 0 failed"), std::string::npos) << run.err;
@@ -65,16 +68,19 @@ TEST(CheckFidelity, ADroppedNormalizeIsSuspiciousOnSoftpipe) {
   EXPECT_NE(index.find("**pass**, suspicious"), std::string::npos);
   EXPECT_NE(index.find("**Suspicious.** The image conforms"), std::string::npos);
   const std::string junit = read_file(out + "/junit.xml");
-  EXPECT_NE(junit.find("<property name=\"suspicious\" value=\"true\"/>"), std::string::npos) << junit;
+  EXPECT_NE(junit.find("<property name=\"suspicious\" value=\"true\"/>"), std::string::npos)
+      << junit;
   EXPECT_EQ(junit.find("<failure"), std::string::npos) << junit;
 }
 
 TEST(CheckFidelity, StrictMakesTheDroppedNormalizeAFailure) {
-  const CheckRun run = check_with_json({dropped_normalize(), "--backend", "softpipe", "--strict"}, 1);
+  const CheckRun run =
+      check_with_json({dropped_normalize(), "--backend", "softpipe", "--strict"}, 1);
   const auto r = result_for(run.json, kSphere, "softpipe");
   if (r.is_null()) return;
   EXPECT_EQ(r["verdict"], "fail-fidelity") << r["reason"];
-  EXPECT_NE(r["reason"].get<std::string>().find("far outside fp32"), std::string::npos) << r["reason"];
+  EXPECT_NE(r["reason"].get<std::string>().find("far outside fp32"), std::string::npos)
+      << r["reason"];
   EXPECT_TRUE(r["suspicious"].is_object());
   EXPECT_EQ(run.json["summary"]["failed"], 1);
   EXPECT_TRUE(text_has_verdict(run.err, kSphere, "softpipe", "fail-fidelity")) << run.err;
@@ -95,8 +101,10 @@ void expect_none_flagged(const nlohmann::json& j, std::size_t runs) {
   ASSERT_EQ(j["results"].size(), runs);
   EXPECT_EQ(j["summary"]["suspicious"], 0);
   for (const auto& r : j["results"]) {
-    EXPECT_EQ(r["verdict"], "pass") << r["program"] << " on " << r["backend"] << ": " << r["reason"];
-    EXPECT_TRUE(r["suspicious"].is_null()) << r["program"] << " on " << r["backend"] << ": " << r["suspicious"];
+    EXPECT_EQ(r["verdict"], "pass")
+        << r["program"] << " on " << r["backend"] << ": " << r["reason"];
+    EXPECT_TRUE(r["suspicious"].is_null())
+        << r["program"] << " on " << r["backend"] << ": " << r["suspicious"];
     ASSERT_TRUE(r["fidelity"].is_object()) << r["program"];
     EXPECT_EQ(r["fidelity"]["pixels_beyond_bound"], 0) << r["program"] << " on " << r["backend"];
   }
@@ -104,7 +112,8 @@ void expect_none_flagged(const nlohmann::json& j, std::size_t runs) {
 
 TEST(CheckFidelity, TheChaptersProgramsAreNotFlaggedOnEitherBackend) {
   const std::size_t programs = chapter_programs().size();
-  expect_none_flagged(check_with_json({"shaders", "--backend", "all", "--strict"}, 0).json, 2 * programs);
+  expect_none_flagged(check_with_json({"shaders", "--backend", "all", "--strict"}, 0).json,
+                      2 * programs);
   expect_none_flagged(check_llvmpipe_fp32({"shaders", "--strict"}, 0).json, programs);
 }
 

@@ -20,7 +20,8 @@ std::string lighted_cube(const std::string& from = "", const std::string& to = "
   for (const char* ext : {".vert", ".frag"})
     fs::copy_file(fs::path(SHADECHECK_SOURCE_DIR) / "shaders" / (std::string("LightedCube") + ext),
                   fs::path(dir) / (std::string("LightedCube") + ext));
-  std::string scene = read_file(std::string(SHADECHECK_SOURCE_DIR) + "/shaders/LightedCube.scene.toml");
+  std::string scene =
+      read_file(std::string(SHADECHECK_SOURCE_DIR) + "/shaders/LightedCube.scene.toml");
   if (!from.empty()) {
     const auto at = scene.find(from);
     EXPECT_NE(at, std::string::npos) << from;
@@ -35,16 +36,20 @@ int line_of(const std::string& dir, const std::string& text) {
   const std::string scene = read_file(dir + "/LightedCube.scene.toml");
   const auto at = scene.find("\n" + text);
   if (at == std::string::npos) return 0;
-  return 2 + static_cast<int>(std::count(scene.begin(), scene.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  return 2 + static_cast<int>(
+                 std::count(scene.begin(), scene.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
 }
 
 TEST(CheckHostValues, ATimeoutNamesTheLimitAndTheOptionThatRaisesIt) {
   const std::string dir = lighted_cube();
-  const auto run = run_cli({"check", dir, "--backend", "llvmpipe", "--timeout", "0.001", "--json", dir + "/out.json"});
+  const auto run = run_cli(
+      {"check", dir, "--backend", "llvmpipe", "--timeout", "0.001", "--json", dir + "/out.json"});
   EXPECT_EQ(run.exit_code, 1) << run.err;
-  EXPECT_NE(run.err.find("the llvmpipe draw did not finish within 0.001 s (the limit --timeout set; raise it with "
-                         "--timeout SECONDS); its process was killed"),
-            std::string::npos)
+  EXPECT_NE(
+      run.err.find(
+          "the llvmpipe draw did not finish within 0.001 s (the limit --timeout set; raise it with "
+          "--timeout SECONDS); its process was killed"),
+      std::string::npos)
       << run.err;
   const auto j = nlohmann::json::parse(read_file(dir + "/out.json"));
   EXPECT_EQ(j["results"][0]["verdict"], "timeout");
@@ -52,7 +57,8 @@ TEST(CheckHostValues, ATimeoutNamesTheLimitAndTheOptionThatRaisesIt) {
 
 TEST(CheckHostValues, AHugeLightDirectionIsNormalisedWithoutOverflow) {
   // Its length squared is infinite in double; the direction is still (1, 1, 1) normalised.
-  const std::string dir = lighted_cube("direction = [0.5, 3.0, 4.0]", "direction = [1e308, 1e308, 1e308]");
+  const std::string dir =
+      lighted_cube("direction = [0.5, 3.0, 4.0]", "direction = [1e308, 1e308, 1e308]");
   const auto run = run_cli({"check", dir, "--backend", "llvmpipe", "--json", dir + "/out.json"});
   EXPECT_EQ(run.exit_code, 0) << run.err;
   const auto j = nlohmann::json::parse(read_file(dir + "/out.json"));
@@ -68,24 +74,29 @@ TEST(CheckHostValues, ADirectionUploadedAsWrittenBeyondFloatIsRefusedAtItsLine) 
   EXPECT_EQ(run.exit_code, 2) << run.err;
   const int line = line_of(dir, "direction =");
   ASSERT_GT(line, 0);
-  EXPECT_NE(run.err.find(dir + "/LightedCube.scene.toml:" + std::to_string(line) +
-                         ":13: error: light.direction: component 0 is 1e+308, beyond float's largest value "
-                         "(3.402823e+38): the host uploads the light direction uniform as float, which would make "
-                         "it infinite [scene-out-of-range]"),
-            std::string::npos)
+  EXPECT_NE(
+      run.err.find(
+          dir + "/LightedCube.scene.toml:" + std::to_string(line) +
+          ":13: error: light.direction: component 0 is 1e+308, beyond float's largest value "
+          "(3.402823e+38): the host uploads the light direction uniform as float, which would make "
+          "it infinite [scene-out-of-range]"),
+      std::string::npos)
       << run.err;
 }
 
 TEST(CheckHostValues, AModelStepBeyondFloatIsRefusedAtItsStep) {
-  const std::string dir = lighted_cube("steps = []", "steps = [\n  { rotate = 10.0, axis = [0.0, 1.0, 0.0] },\n"
-                                                     "  { translate = [1e39, 0.0, 0.0] },\n]");
+  const std::string dir = lighted_cube("steps = []",
+                                       "steps = [\n  { rotate = 10.0, axis = [0.0, 1.0, 0.0] },\n"
+                                       "  { translate = [1e39, 0.0, 0.0] },\n]");
   const auto run = run_cli({"check", dir, "--backend", "llvmpipe"});
   EXPECT_EQ(run.exit_code, 2) << run.err;
   const int line = line_of(dir, "  { translate");
   ASSERT_GT(line, 0);
-  EXPECT_NE(run.err.find("LightedCube.scene.toml:" + std::to_string(line) +
-                         ":3: error: model.steps[1]: with this step the model matrix is beyond float's range"),
-            std::string::npos)
+  EXPECT_NE(
+      run.err.find(
+          "LightedCube.scene.toml:" + std::to_string(line) +
+          ":3: error: model.steps[1]: with this step the model matrix is beyond float's range"),
+      std::string::npos)
       << run.err;
 }
 

@@ -23,7 +23,8 @@ TEST(InputLimits, AShaderOfExactlyOneMebibyteIsRead) {
   const auto run = run_cli({"lint", dir + "/one-mib.frag", dir + "/huge.frag"});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_EQ(run.err.find("one-mib.frag"), std::string::npos) << run.err;
-  EXPECT_NE(run.err.find("huge.frag: error: file is 1048577 bytes, over the limit of 1048576 bytes for a shader [input]"),
+  EXPECT_NE(run.err.find("huge.frag: error: file is 1048577 bytes, over the limit of 1048576 bytes "
+                         "for a shader [input]"),
             std::string::npos)
       << run.err;
 }
@@ -33,24 +34,29 @@ TEST(InputLimits, AtMost4096FilesAPortAndNoLimitOnLint) {
   for (int i = 1; i <= 4097; ++i) args.push_back("f" + std::to_string(i) + ".vert");
   const auto port = run_cli(args, make_temp_dir());
   EXPECT_EQ(port.exit_code, 2);
-  EXPECT_NE(port.err.find("shadecheck: error: 4097 files given; the limit is 4096 [input]"), std::string::npos) << port.err;
+  EXPECT_NE(port.err.find("shadecheck: error: 4097 files given; the limit is 4096 [input]"),
+            std::string::npos)
+      << port.err;
   EXPECT_EQ(port.err.find("no such file"), std::string::npos) << "no file is read";
   // lint streams: every missing file is reported, and the summary counts only what was checked.
   args.assign({"lint"});
   for (int i = 1; i <= 4097; ++i) args.push_back("f" + std::to_string(i) + ".vert");
   const auto lint = run_cli(args, make_temp_dir());
   EXPECT_EQ(lint.exit_code, 2);
-  EXPECT_NE(lint.err.find("f4097.vert: error: no such file [input]"), std::string::npos) << lint.err.substr(0, 300);
+  EXPECT_NE(lint.err.find("f4097.vert: error: no such file [input]"), std::string::npos)
+      << lint.err.substr(0, 300);
   EXPECT_NE(lint.err.find("0 files checked: 4097 errors, 0 warnings"), std::string::npos);
 }
 
 TEST(InputLimits, AtMost4096ProgramsACheckAndShardsSplitMore) {
   const std::string dir = make_temp_dir();
-  for (int i = 1; i <= 4097; ++i) write_file(dir + "/p" + std::to_string(i) + ".scene.toml", "# empty\n");
+  for (int i = 1; i <= 4097; ++i)
+    write_file(dir + "/p" + std::to_string(i) + ".scene.toml", "# empty\n");
   const std::string json = dir + "/out.json";
   const auto run = run_cli({"check", dir, "--json", json});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("4097 programs to run; one command runs at most 4096 (split the set with --shard K/N) [input]"),
+  EXPECT_NE(run.err.find("4097 programs to run; one command runs at most 4096 (split the set with "
+                         "--shard K/N) [input]"),
             std::string::npos)
       << run.err;
   EXPECT_EQ(run.err.find("p1.scene.toml"), std::string::npos) << "no scene is read";
@@ -75,7 +81,8 @@ TEST(InputLimits, ImagesAreAtMost4096PixelsASide) {
   const auto run = run_cli({"check", dir, "--backend", "llvmpipe", "--json", dir + "/out.json"});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("Wide.scene.toml:"), std::string::npos) << run.err;
-  EXPECT_NE(run.err.find("error: canvas.width: must be in 1..4096, got 4097 [scene-out-of-range]"), std::string::npos)
+  EXPECT_NE(run.err.find("error: canvas.width: must be in 1..4096, got 4097 [scene-out-of-range]"),
+            std::string::npos)
       << run.err;
   const auto j = nlohmann::json::parse(read_file(dir + "/out.json"));
   ASSERT_EQ(j["results"].size(), 1u);

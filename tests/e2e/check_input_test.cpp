@@ -17,8 +17,9 @@ class CheckInput : public ::testing::Test {
  protected:
   void SetUp() override {
     for (const char* ext : {".vert", ".frag", ".scene.toml"}) {
-      fs::copy_file(fs::path(SHADECHECK_SOURCE_DIR) / "shaders" / (std::string("LightedCube") + ext),
-                    fs::path(dir) / (std::string("LightedCube") + ext));
+      fs::copy_file(
+          fs::path(SHADECHECK_SOURCE_DIR) / "shaders" / (std::string("LightedCube") + ext),
+          fs::path(dir) / (std::string("LightedCube") + ext));
     }
   }
   // A second program: LightedCube's shaders under another name, its scene edited by `edit`.
@@ -29,7 +30,9 @@ class CheckInput : public ::testing::Test {
     scene.replace(at, from.size(), to);
     write_file(dir + "/" + name + ".scene.toml", scene);
   }
-  CliRun check() { return run_cli({"check", dir, "--backend", "llvmpipe", "--json", dir + "/out.json"}); }
+  CliRun check() {
+    return run_cli({"check", dir, "--backend", "llvmpipe", "--json", dir + "/out.json"});
+  }
   void expect_good_program_still_checked() {
     const auto j = nlohmann::json::parse(read_file(dir + "/out.json"));
     ASSERT_EQ(j["results"].size(), 1u);
@@ -50,7 +53,8 @@ TEST_F(CheckInput, TheReportListsTheInputErrorsBeforeTheResults) {
   EXPECT_NE(error, std::string::npos) << index;
   EXPECT_NE(index.find("projection.fovy", problems), std::string::npos) << index;
   EXPECT_LT(error, index.find("## Results"));
-  EXPECT_NE(index.find("| [LightedCube]"), std::string::npos);  // the good program still has its row
+  EXPECT_NE(index.find("| [LightedCube]"),
+            std::string::npos);  // the good program still has its row
 }
 
 TEST_F(CheckInput, MissingField) {
@@ -148,24 +152,31 @@ u_B = "light_color"
            "9:13: error: geometry.half_size: expected a number, got a string [scene-wrong-type]",
            "10:13: error: geometry.divisions: only a sphere has divisions [scene-inapplicable-key]",
            "13:9: error: material.color: component 3 must be in 0..1, got 1.5 [scene-out-of-range]",
-           "14:10: error: material.source: expected \"attribute\" or \"shader\", got \"texture\" [scene-invalid-value]",
+           "14:10: error: material.source: expected \"attribute\" or \"shader\", got \"texture\" "
+           "[scene-invalid-value]",
            "18:9: error: light.color: expected 3 numbers, got 2 [scene-vector-length]",
            "19:13: error: light.direction: must not be zero length [scene-zero-length]",
-           "error: model.steps[0].translate[0]: expected a finite number, got nan [scene-non-finite]",
+           "error: model.steps[0].translate[0]: expected a finite number, got nan "
+           "[scene-non-finite]",
            "error: model.steps[1].scale: factors must be non-zero [scene-out-of-range]",
            "error: view.up[2]: expected a finite number, got inf [scene-non-finite]",
-           "error: view.center: must differ from view.eye (no viewing direction) [scene-degenerate-view]",
+           "error: view.center: must differ from view.eye (no viewing direction) "
+           "[scene-degenerate-view]",
            "error: projection.fovy: must be in (0, 180) degrees, got 180 [scene-out-of-range]",
-           "error: canvas.width: expected an integer, got a floating-point number [scene-wrong-type]",
+           "error: canvas.width: expected an integer, got a floating-point number "
+           "[scene-wrong-type]",
            "error: canvas.height: must be in 1..4096, got 100000 [scene-out-of-range]",
            "error: missing required field 'lighting.normal_matrix' [scene-missing-field]",
-           "error: bindings.u_B: semantic 'light_color' is already bound to 'u_A' [scene-duplicate-binding]",
+           "error: bindings.u_B: semantic 'light_color' is already bound to 'u_A' "
+           "[scene-duplicate-binding]",
        }) {
     const std::string_view text(expected);
-    const std::string want = text.starts_with("error:") ? std::string(text) : wrong + std::string(text);
+    const std::string want =
+        text.starts_with("error:") ? std::string(text) : wrong + std::string(text);
     EXPECT_NE(run.err.find(want), std::string::npos) << want << "\n" << run.err;
   }
-  EXPECT_NE(run.err.find(dir + "/Unparsable.scene.toml:1:9: error: not a valid TOML file"), std::string::npos)
+  EXPECT_NE(run.err.find(dir + "/Unparsable.scene.toml:1:9: error: not a valid TOML file"),
+            std::string::npos)
       << run.err;
   EXPECT_EQ(run.err.find("internal error"), std::string::npos) << run.err;
   expect_good_program_still_checked();
@@ -173,10 +184,11 @@ u_B = "light_color"
   const auto j = nlohmann::json::parse(read_file(dir + "/out.json"));
   std::set<std::string> rules;
   for (const auto& d : j["diagnostics"]) rules.insert(d["rule"].get<std::string>());
-  for (const char* rule : {"scene-parse", "scene-unknown-key", "scene-shader-not-found", "scene-wrong-type",
-                           "scene-inapplicable-key", "scene-out-of-range", "scene-invalid-value", "scene-vector-length",
-                           "scene-zero-length", "scene-non-finite", "scene-degenerate-view", "scene-missing-field",
-                           "scene-duplicate-binding"}) {
+  for (const char* rule :
+       {"scene-parse", "scene-unknown-key", "scene-shader-not-found", "scene-wrong-type",
+        "scene-inapplicable-key", "scene-out-of-range", "scene-invalid-value",
+        "scene-vector-length", "scene-zero-length", "scene-non-finite", "scene-degenerate-view",
+        "scene-missing-field", "scene-duplicate-binding"}) {
     EXPECT_TRUE(rules.contains(rule)) << rule << "\n" << j["diagnostics"].dump(1);
   }
   EXPECT_EQ(j["summary"]["runs"], 1);
@@ -186,19 +198,25 @@ u_B = "light_color"
 // An oversized shader and an oversized scene are refused before they are read (docs/limits.md),
 // each with the size and the limit; the good program is still checked and the report is whole.
 TEST_F(CheckInput, OversizedShaderAndScene) {
-  write_file(dir + "/Huge.vert", read_file(dir + "/LightedCube.vert") + "//" + std::string(2 << 20, 'x') + "\n");
+  write_file(dir + "/Huge.vert",
+             read_file(dir + "/LightedCube.vert") + "//" + std::string(2 << 20, 'x') + "\n");
   add_broken("Huge", "vertex = \"LightedCube.vert\"", "vertex = \"Huge.vert\"");
-  write_file(dir + "/Big.scene.toml", read_file(dir + "/LightedCube.scene.toml") + "#" + std::string(2 << 20, 'y') + "\n");
-  const auto run = run_cli({"check", dir, "--backend", "llvmpipe", "--json", dir + "/out.json", "--report",
-                            dir + "/report"});
+  write_file(dir + "/Big.scene.toml",
+             read_file(dir + "/LightedCube.scene.toml") + "#" + std::string(2 << 20, 'y') + "\n");
+  const auto run = run_cli({"check", dir, "--backend", "llvmpipe", "--json", dir + "/out.json",
+                            "--report", dir + "/report"});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("Huge.vert: error: file is 2098022 bytes, over the limit of 1048576 bytes for a shader "
-                         "[input]"),
-            std::string::npos)
+  EXPECT_NE(
+      run.err.find(
+          "Huge.vert: error: file is 2098022 bytes, over the limit of 1048576 bytes for a shader "
+          "[input]"),
+      std::string::npos)
       << run.err;
-  EXPECT_NE(run.err.find("Big.scene.toml: error: scene file is 2098880 bytes, over the limit of 1048576 bytes "
-                         "for a scene [scene-too-large]"),
-            std::string::npos)
+  EXPECT_NE(
+      run.err.find(
+          "Big.scene.toml: error: scene file is 2098880 bytes, over the limit of 1048576 bytes "
+          "for a scene [scene-too-large]"),
+      std::string::npos)
       << run.err;
   expect_good_program_still_checked();
   EXPECT_NE(read_file(dir + "/report/index.md").find("LightedCube"), std::string::npos);
@@ -206,9 +224,10 @@ TEST_F(CheckInput, OversizedShaderAndScene) {
 
 TEST_F(CheckInput, ShaderTheBackendRejects) {
   // glslang accepts writing both outputs; Mesa's linker refuses (GLSL ES 1.00 section 7.2).
-  write_file(dir + "/Both.frag",
-             "precision mediump float;\nvarying vec4 v_Color;\nvoid main() {\n  gl_FragColor = v_Color;\n"
-             "  gl_FragData[0] = v_Color;\n}\n");
+  write_file(
+      dir + "/Both.frag",
+      "precision mediump float;\nvarying vec4 v_Color;\nvoid main() {\n  gl_FragColor = v_Color;\n"
+      "  gl_FragData[0] = v_Color;\n}\n");
   add_broken("Both", "fragment = \"LightedCube.frag\"", "fragment = \"Both.frag\"");
   const auto run = check();
   EXPECT_EQ(run.exit_code, 2);
@@ -223,7 +242,8 @@ TEST_F(CheckInput, NotADirectory) {
 }
 
 TEST_F(CheckInput, UnwritableJsonLeavesNothingHalfWritten) {
-  const auto run = run_cli({"check", dir, "--backend", "llvmpipe", "--json", dir + "/no/such/dir/out.json"});
+  const auto run =
+      run_cli({"check", dir, "--backend", "llvmpipe", "--json", dir + "/no/such/dir/out.json"});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("[output]"), std::string::npos) << run.err;
 }

@@ -14,7 +14,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-nlohmann::json run_check_json(const std::vector<std::string>& extra, int expected_exit, std::string* err = nullptr) {
+nlohmann::json run_check_json(const std::vector<std::string>& extra, int expected_exit,
+                              std::string* err = nullptr) {
   const std::string json = make_temp_dir() + "/results.json";
   std::vector<std::string> args = {"check"};
   args.insert(args.end(), extra.begin(), extra.end());
@@ -37,14 +38,17 @@ TEST(Check, EveryChapterProgramPassesOnBothBackends) {
     for (const char* backend : {"llvmpipe", "softpipe"})
       expected.emplace(file.substr(0, file.size() - std::string(".scene.toml").size()), backend);
   }
-  for (const auto& r : j["results"]) runs.emplace(r["program"].get<std::string>(), r["backend"].get<std::string>());
+  for (const auto& r : j["results"])
+    runs.emplace(r["program"].get<std::string>(), r["backend"].get<std::string>());
   EXPECT_EQ(runs, expected);
   for (const auto& r : j["results"]) {
-    EXPECT_EQ(r["verdict"], "pass") << r["program"] << " on " << r["backend"] << ": " << r["reason"];
+    EXPECT_EQ(r["verdict"], "pass")
+        << r["program"] << " on " << r["backend"] << ": " << r["reason"];
     EXPECT_EQ(r["coverage_mismatches"], 0) << r["program"];
     EXPECT_GT(r["pixels_compared"].get<int>(), 30000) << r["program"];
-    for (const char* field : {"program", "backend", "verdict", "pixels_compared", "coverage_mismatches",
-                              "pixels_out_of_tolerance", "max_abs_error", "max_ulp_error", "run"}) {
+    for (const char* field :
+         {"program", "backend", "verdict", "pixels_compared", "coverage_mismatches",
+          "pixels_out_of_tolerance", "max_abs_error", "max_ulp_error", "run"}) {
       EXPECT_TRUE(r.contains(field)) << field;
     }
     EXPECT_FALSE(r["run"]["renderer"].get<std::string>().empty());
@@ -58,7 +62,8 @@ TEST(Check, CulledScenesPassOnBothBackends) {
   const auto j = run_check_json({"tests/culling_cases", "--backend", "all"}, 0);
   ASSERT_EQ(j["results"].size(), 4u);
   for (const auto& r : j["results"]) {
-    EXPECT_EQ(r["verdict"], "pass") << r["program"] << " on " << r["backend"] << ": " << r["reason"];
+    EXPECT_EQ(r["verdict"], "pass")
+        << r["program"] << " on " << r["backend"] << ": " << r["reason"];
     EXPECT_EQ(r["coverage_mismatches"], 0) << r["program"];
     EXPECT_GT(r["pixels_compared"].get<int>(), 5000) << r["program"];
   }
@@ -86,11 +91,14 @@ TEST(Check, GeneratedProgramsAtTheEdgesOfTheBoundsPass) {
   ASSERT_EQ(j["results"].size(), 20u);
   std::size_t taken_on_llvmpipe = 0;
   for (const auto& r : j["results"]) {
-    EXPECT_EQ(r["verdict"], "pass") << r["program"] << " on " << r["backend"] << ": " << r["reason"];
+    EXPECT_EQ(r["verdict"], "pass")
+        << r["program"] << " on " << r["backend"] << ": " << r["reason"];
     EXPECT_EQ(r["coverage_mismatches"], 0) << r["program"];
     EXPECT_EQ(r["pixels_unbounded"], 0) << r["program"];
-    EXPECT_LE(r["undecided_taken"].get<std::size_t>(), r["undecided_pixels"].get<std::size_t>()) << r["program"];
-    EXPECT_LE(r["undecided_pixels"].get<std::size_t>(), 64u) << r["program"] << " on " << r["backend"];
+    EXPECT_LE(r["undecided_taken"].get<std::size_t>(), r["undecided_pixels"].get<std::size_t>())
+        << r["program"];
+    EXPECT_LE(r["undecided_pixels"].get<std::size_t>(), 64u)
+        << r["program"] << " on " << r["backend"];
     if (r["backend"] == "llvmpipe") taken_on_llvmpipe += r["undecided_taken"].get<std::size_t>();
   }
   EXPECT_GE(taken_on_llvmpipe, 9u);
@@ -128,7 +136,8 @@ class BrokenShader : public ::testing::TestWithParam<BrokenCase> {};
 
 TEST_P(BrokenShader, FailsOnBothBackendsWithAReason) {
   const auto& c = GetParam();
-  const auto j = run_check_json({std::string("tests/check_cases/") + c.name, "--backend", "all"}, 1);
+  const auto j =
+      run_check_json({std::string("tests/check_cases/") + c.name, "--backend", "all"}, 1);
   ASSERT_EQ(j["results"].size(), 2u);
   for (const auto& r : j["results"]) {
     EXPECT_EQ(r["verdict"], "fail-tolerance") << r["backend"] << ": " << r["reason"];
@@ -142,13 +151,17 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(BrokenCase{"clamp_dropped", "the clamp at 0 dropped"},
                       BrokenCase{"normal_matrix_skipped", "the normal matrix skipped"},
                       BrokenCase{"light_flipped", "the light direction flipped"},
-                      BrokenCase{"normalize_forgotten", "normalize forgotten on the interpolated normal"},
+                      BrokenCase{"normalize_forgotten",
+                                 "normalize forgotten on the interpolated normal"},
                       BrokenCase{"ambient_lost", "the ambient term lost"}),
-    [](const ::testing::TestParamInfo<BrokenCase>& param) { return std::string(param.param.name); });
+    [](const ::testing::TestParamInfo<BrokenCase>& param) {
+      return std::string(param.param.name);
+    });
 
 TEST(Check, ReportHasATableAndImagesPerProgram) {
   const std::string dir = make_temp_dir() + "/report";
-  const CliRun run = run_cli({"check", "tests/check_cases/ambient_lost", "--backend", "llvmpipe", "--report", dir});
+  const CliRun run = run_cli(
+      {"check", "tests/check_cases/ambient_lost", "--backend", "llvmpipe", "--report", dir});
   EXPECT_EQ(run.exit_code, 1);
   const std::string index = read_file(dir + "/index.md");
   EXPECT_NE(index.find("| [ambient_lost]"), std::string::npos);
@@ -168,12 +181,15 @@ namespace {
 
 TEST(Check, JUnitHasOneTestCasePerProgramAndBackend) {
   const std::string xml = make_temp_dir() + "/check.xml";
-  const CliRun run = run_cli({"check", "tests/check_cases/light_flipped", "--backend", "all", "--junit", xml});
+  const CliRun run =
+      run_cli({"check", "tests/check_cases/light_flipped", "--backend", "all", "--junit", xml});
   EXPECT_EQ(run.exit_code, 1);
   const std::string text = read_file(xml);
   EXPECT_NE(text.find("tests=\"2\" failures=\"2\""), std::string::npos) << text;
-  EXPECT_NE(text.find("<testcase classname=\"light_flipped\" name=\"llvmpipe\""), std::string::npos) << text;
-  EXPECT_NE(text.find("<testcase classname=\"light_flipped\" name=\"softpipe\""), std::string::npos) << text;
+  EXPECT_NE(text.find("<testcase classname=\"light_flipped\" name=\"llvmpipe\""), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("<testcase classname=\"light_flipped\" name=\"softpipe\""), std::string::npos)
+      << text;
   EXPECT_NE(text.find("<failure type=\"fail-tolerance\""), std::string::npos) << text;
 }
 
@@ -196,10 +212,12 @@ TEST(Check, QuietTimingTimesEveryRunAloneAndKeepsItsFigures) {
                   fs::path(programs) / (std::string("LightedCube") + ext));
   const auto contended = run_check_json({programs, "--backend", "all"}, 0);
   const std::string report = make_temp_dir() + "/report";
-  const auto alone = run_check_json({programs, "--backend", "all", "--quiet-timing", "--report", report}, 0);
+  const auto alone =
+      run_check_json({programs, "--backend", "all", "--quiet-timing", "--report", report}, 0);
   ASSERT_EQ(alone["results"].size(), 2u);
   EXPECT_EQ(figures_of(alone["results"]), figures_of(contended["results"]));
-  for (const auto& r : contended["results"]) EXPECT_FALSE(r["timing_ms"]["measured_alone"].get<bool>());
+  for (const auto& r : contended["results"])
+    EXPECT_FALSE(r["timing_ms"]["measured_alone"].get<bool>());
   for (const auto& r : alone["results"]) {
     EXPECT_TRUE(r["timing_ms"]["measured_alone"].get<bool>()) << r["backend"];
     EXPECT_GT(r["timing_ms"]["backend_frame"].get<double>(), 0.0);
@@ -219,13 +237,15 @@ TEST(Check, QuietTimingSkipsARunThatHadNoFrame) {
   // A program that never finishes drawing has no times to take again; the others are still
   // timed alone, and the report says so.
   const std::string programs = make_temp_dir();
-  for (const auto& [dir, name] : {std::pair{"shaders", "LightedCube"}, std::pair{"tests/check_cases/looping", "looping"}})
+  for (const auto& [dir, name] :
+       {std::pair{"shaders", "LightedCube"}, std::pair{"tests/check_cases/looping", "looping"}})
     for (const char* ext : {".scene.toml", ".vert", ".frag"})
       fs::copy_file(fs::path(SHADECHECK_SOURCE_DIR) / dir / (std::string(name) + ext),
                     fs::path(programs) / (std::string(name) + ext));
   const std::string report = make_temp_dir() + "/report";
   const auto j = run_check_json(
-      {programs, "--backend", "llvmpipe", "--timeout", "1", "--quiet-timing", "--report", report}, 1);
+      {programs, "--backend", "llvmpipe", "--timeout", "1", "--quiet-timing", "--report", report},
+      1);
   ASSERT_EQ(j["results"].size(), 2u);
   for (const auto& r : j["results"]) {
     const bool looping = r["program"] == "looping";
@@ -234,7 +254,8 @@ TEST(Check, QuietTimingSkipsARunThatHadNoFrame) {
       EXPECT_EQ(r["verdict"], "timeout");
     }
   }
-  EXPECT_NE(read_file(report + "/index.md").find("All are wall times taken alone"), std::string::npos);
+  EXPECT_NE(read_file(report + "/index.md").find("All are wall times taken alone"),
+            std::string::npos);
 }
 
 TEST(Check, QuietTimingWithPortIsRefused) {

@@ -56,7 +56,8 @@ TEST(CheckTightness, EveryChapterProgramsBoundsStayUnderTheirCaps) {
       const auto r = result_for(run.json, name, backend);
       if (r.is_null()) continue;
       const Measured& m = kMeasured.at(name);
-      const double max_bound = largest_rgb(r["max_bound_rgba"]), mean_bound = largest_rgb(r["mean_bound_rgba"]);
+      const double max_bound = largest_rgb(r["max_bound_rgba"]),
+                   mean_bound = largest_rgb(r["mean_bound_rgba"]);
       EXPECT_LT(max_bound, kCapFactor * m.max_bound) << name << " on " << backend;
       EXPECT_LT(mean_bound, kCapFactor * m.mean_bound) << name << " on " << backend;
       // The mean is over the compared pixels, so it is at most the largest, and it is not zero.
@@ -69,14 +70,16 @@ TEST(CheckTightness, EveryChapterProgramsBoundsStayUnderTheirCaps) {
 
 TEST(CheckTightness, AColourScaledBy0996FailsWhereItExceedsTheBound) {
   const std::string dir = make_temp_dir();
-  for (const std::string& name : chapter_programs()) copy_program(name, {scale_frag_colour(name, 0.996)}, dir);
+  for (const std::string& name : chapter_programs())
+    copy_program(name, {scale_frag_colour(name, 0.996)}, dir);
   const CheckRun run = check_with_json({dir, "--backend", "all"}, 1);
   for (const std::string& name : chapter_programs())
     for (const char* backend : {"llvmpipe", "softpipe"}) {
       const auto r = result_for(run.json, name, backend);
       if (r.is_null()) continue;
       const bool fails = kMeasured.at(name).scaled_colour_fails;
-      EXPECT_EQ(r["verdict"], fails ? "fail-tolerance" : "pass") << name << " on " << backend << ": " << r["reason"];
+      EXPECT_EQ(r["verdict"], fails ? "fail-tolerance" : "pass")
+          << name << " on " << backend << ": " << r["reason"];
       EXPECT_EQ(r["coverage_mismatches"], 0) << name;
       // The change is 0.4% of the colour: its largest error is about 0.4% of the brightest red.
       EXPECT_GT(r["max_abs_error"].get<double>(), 2e-3) << name << " on " << backend;

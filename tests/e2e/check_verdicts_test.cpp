@@ -13,8 +13,8 @@ namespace shadecheck::test {
 namespace {
 
 // Checks `dir` on `backend` alone and expects `program` to get `verdict` in both outputs.
-nlohmann::json expect_verdict(const std::string& dir, const std::string& program, const std::string& backend,
-                              const std::string& verdict) {
+nlohmann::json expect_verdict(const std::string& dir, const std::string& program,
+                              const std::string& backend, const std::string& verdict) {
   const CheckRun run = check_with_json({dir, "--backend", backend}, verdict == "pass" ? 0 : 1);
   const nlohmann::json r = result_for(run.json, program, backend);
   if (r.is_null()) return r;
@@ -29,8 +29,9 @@ TEST(CheckVerdicts, TheChapterProgramPasses) {
 }
 
 TEST(CheckVerdicts, AColourOnePercentDarkIsFailTolerance) {
-  const auto r = expect_verdict(copy_program("LightedCube", {scale_frag_colour("LightedCube", 0.99)}), "LightedCube",
-                                "softpipe", "fail-tolerance");
+  const auto r =
+      expect_verdict(copy_program("LightedCube", {scale_frag_colour("LightedCube", 0.99)}),
+                     "LightedCube", "softpipe", "fail-tolerance");
   EXPECT_GT(r["pixels_out_of_tolerance"].get<int>(), 1000);
   EXPECT_EQ(r["coverage_mismatches"], 0);
   EXPECT_NE(r["reason"].get<std::string>().find("darker"), std::string::npos) << r["reason"];
@@ -40,7 +41,8 @@ TEST(CheckVerdicts, AColourOnePercentDarkIsFailTolerance) {
 // the other face's colour the run's worst: its figures stay those of the mistake.
 TEST(CheckVerdicts, DepthTiesDoNotInflateTheWorstError) {
   const std::string name = "LightedCube_animation";
-  const auto r = expect_verdict(copy_program(name, {scale_frag_colour(name, 0.999)}), name, "softpipe", "fail-tolerance");
+  const auto r = expect_verdict(copy_program(name, {scale_frag_colour(name, 0.999)}), name,
+                                "softpipe", "fail-tolerance");
   EXPECT_LT(r["max_abs_error"].get<double>(), 2e-3) << r["reason"];
   EXPECT_GT(r["max_abs_error"].get<double>(), 1e-4) << r["reason"];
 }
@@ -50,22 +52,25 @@ TEST(CheckVerdicts, DepthTiesDoNotInflateTheWorstError) {
 TEST(CheckVerdicts, AWrongVertexOutputUnderARightImageIsFailVertex) {
   const std::string name = "PointLightedCube_perFragment";
   const auto r = expect_verdict(
-      copy_program(name, {{".vert", "v_Normal = normalize(", "v_Normal = 2.0 * normalize("}}), name, "softpipe",
-      "fail-vertex");
+      copy_program(name, {{".vert", "v_Normal = normalize(", "v_Normal = 2.0 * normalize("}}), name,
+      "softpipe", "fail-vertex");
   EXPECT_EQ(r["pixels_out_of_tolerance"], 0);
   EXPECT_EQ(r["coverage_mismatches"], 0);
   EXPECT_GT(r["vertex_outputs"]["beyond_bound"].get<int>(), 0);
-  EXPECT_NE(r["reason"].get<std::string>().find("vertices leave the vertex stage"), std::string::npos) << r["reason"];
+  EXPECT_NE(r["reason"].get<std::string>().find("vertices leave the vertex stage"),
+            std::string::npos)
+      << r["reason"];
 }
 
 // The world position a per-fragment program hands on, its model matrix multiplied transposed
 // (a rotation by -90 degrees where the scene has +90): the MVP is right, so coverage holds.
 TEST(CheckVerdicts, AWorldPositionThroughTheTransposedModelMatrixFails) {
   const std::string name = "PointLightedCube_perFragment";
-  const CheckRun run = check_with_json(
-      {copy_program(name, {{".vert", "vec3(u_ModelMatrix * a_Position)", "vec3(a_Position * u_ModelMatrix)"}}),
-       "--backend", "softpipe"},
-      1);
+  const CheckRun run =
+      check_with_json({copy_program(name, {{".vert", "vec3(u_ModelMatrix * a_Position)",
+                                            "vec3(a_Position * u_ModelMatrix)"}}),
+                       "--backend", "softpipe"},
+                      1);
   const auto r = result_for(run.json, name, "softpipe");
   ASSERT_FALSE(r.is_null());
   EXPECT_EQ(r["coverage_mismatches"], 0);
@@ -82,29 +87,35 @@ TEST(CheckVerdicts, MistakesOutsideTheDiagnosisGetNoHint) {
     Edit edit;
   };
   const Case cases[] = {
-      {"LightedCube", {".vert", "max(dot(u_LightDirection, normal), 0.0)", "max(dot(u_LightDirection, normal), 0.2)"}},
-      {"LightedCube", {".vert", "v_Color = vec4(diffuse, a_Color.a)", "v_Color = vec4(diffuse.brg, a_Color.a)"}},
+      {"LightedCube",
+       {".vert", "max(dot(u_LightDirection, normal), 0.0)",
+        "max(dot(u_LightDirection, normal), 0.2)"}},
+      {"LightedCube",
+       {".vert", "v_Color = vec4(diffuse, a_Color.a)", "v_Color = vec4(diffuse.brg, a_Color.a)"}},
       {"LightedCube", {".vert", "vec3(a_Color) * nDotL", "vec3(a_Color) * nDotL * nDotL"}},
       {"PointLightedCube",
-       {".vert", "normalize(u_LightPosition - vec3(vertexPosition))", "normalize(vec3(vertexPosition) - u_LightPosition)"}},
+       {".vert", "normalize(u_LightPosition - vec3(vertexPosition))",
+        "normalize(vec3(vertexPosition) - u_LightPosition)"}},
   };
   for (const Case& c : cases) {
-    const auto r = expect_verdict(copy_program(c.program, {c.edit}), c.program, "softpipe", "fail-tolerance");
-    EXPECT_EQ(r["reason"].get<std::string>().find("matches the model"), std::string::npos) << c.edit.to << ": "
-                                                                                           << r["reason"];
+    const auto r =
+        expect_verdict(copy_program(c.program, {c.edit}), c.program, "softpipe", "fail-tolerance");
+    EXPECT_EQ(r["reason"].get<std::string>().find("matches the model"), std::string::npos)
+        << c.edit.to << ": " << r["reason"];
   }
 }
 
 // An MVP scaled by two draws the same image (the divide by w undoes it), and a gl_Position with
 // its depth halved keeps the cube's faces in order: the image is right, the positions are not.
 TEST(CheckVerdicts, AnMvpScaledByTwoIsFailVertex) {
-  const auto r = expect_verdict(
-      copy_program("LightedCube", {{".vert", "u_MvpMatrix * a_Position", "(2.0 * u_MvpMatrix) * a_Position"}}),
-      "LightedCube", "llvmpipe", "fail-vertex");
+  const auto r = expect_verdict(copy_program("LightedCube", {{".vert", "u_MvpMatrix * a_Position",
+                                                              "(2.0 * u_MvpMatrix) * a_Position"}}),
+                                "LightedCube", "llvmpipe", "fail-vertex");
   EXPECT_EQ(r["coverage_mismatches"], 0);
   EXPECT_EQ(r["pixels_out_of_tolerance"], 0);
   EXPECT_EQ(r["vertex_positions"]["beyond_bound"], 24);
-  EXPECT_NE(r["reason"].get<std::string>().find("gl_Position beyond its bound"), std::string::npos) << r["reason"];
+  EXPECT_NE(r["reason"].get<std::string>().find("gl_Position beyond its bound"), std::string::npos)
+      << r["reason"];
 }
 
 TEST(CheckVerdicts, AGlPositionWithItsDepthHalvedIsFailVertex) {
@@ -118,18 +129,20 @@ TEST(CheckVerdicts, AGlPositionWithItsDepthHalvedIsFailVertex) {
 }
 
 TEST(CheckVerdicts, ATransposedMvpIsFailCoverage) {
-  const auto r = expect_verdict(
-      copy_program("LightedCube", {{".vert", "u_MvpMatrix * a_Position", "a_Position * u_MvpMatrix"}}), "LightedCube",
-      "softpipe", "fail-coverage");
+  const auto r = expect_verdict(copy_program("LightedCube", {{".vert", "u_MvpMatrix * a_Position",
+                                                              "a_Position * u_MvpMatrix"}}),
+                                "LightedCube", "softpipe", "fail-coverage");
   EXPECT_GT(r["coverage_mismatches"].get<int>(), 1000);
 }
 
 TEST(CheckVerdicts, ScaledGeometryIsFailCoverage) {
-  const auto r = expect_verdict(copy_program("LightedCube", {{".vert", "u_MvpMatrix * a_Position",
-                                                              "u_MvpMatrix * vec4(a_Position.xyz * 1.05, 1.0)"}}),
-                                "LightedCube", "llvmpipe", "fail-coverage");
+  const auto r = expect_verdict(
+      copy_program("LightedCube", {{".vert", "u_MvpMatrix * a_Position",
+                                    "u_MvpMatrix * vec4(a_Position.xyz * 1.05, 1.0)"}}),
+      "LightedCube", "llvmpipe", "fail-coverage");
   EXPECT_GT(r["coverage_mismatches"].get<int>(), 500);
-  EXPECT_NE(r["reason"].get<std::string>().find("not the scene's"), std::string::npos) << r["reason"];
+  EXPECT_NE(r["reason"].get<std::string>().find("not the scene's"), std::string::npos)
+      << r["reason"];
 }
 
 // The front and back faces' vertices (normal +-z) collapsed to a point outside the view volume:
@@ -137,9 +150,10 @@ TEST(CheckVerdicts, ScaledGeometryIsFailCoverage) {
 // front face alone shows the unlit inside of the cube there: covered, so fail-tolerance.)
 TEST(CheckVerdicts, DroppedFacesAreFailCoverage) {
   const auto r = expect_verdict(
-      copy_program("LightedCube", {{".vert", "  v_Color = vec4(diffuse, a_Color.a);",
-                                    "  v_Color = vec4(diffuse, a_Color.a);\n"
-                                    "  if (abs(a_Normal.z) > 0.5) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);"}}),
+      copy_program("LightedCube",
+                   {{".vert", "  v_Color = vec4(diffuse, a_Color.a);",
+                     "  v_Color = vec4(diffuse, a_Color.a);\n"
+                     "  if (abs(a_Normal.z) > 0.5) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);"}}),
       "LightedCube", "llvmpipe", "fail-coverage");
   EXPECT_GT(r["coverage_mismatches"].get<int>(), 5000);
 }
@@ -157,7 +171,8 @@ TEST(CheckVerdicts, ALightBeyondMediumpsRangeIsUnbounded) {
 }
 
 TEST(CheckVerdicts, ADrawPastItsLimitIsTimeout) {
-  const CheckRun run = check_with_json({"tests/check_cases/looping", "--backend", "softpipe", "--timeout", "0.5"}, 1);
+  const CheckRun run = check_with_json(
+      {"tests/check_cases/looping", "--backend", "softpipe", "--timeout", "0.5"}, 1);
   const auto r = result_for(run.json, "looping", "softpipe");
   ASSERT_FALSE(r.is_null());
   EXPECT_EQ(r["verdict"], "timeout");
@@ -180,7 +195,9 @@ void expect_fault_verdict(const char* fault, const std::string& verdict) {
 
 TEST(CheckVerdicts, AChildThatAbortsIsCrashed) { expect_fault_verdict("abort:0", "crashed"); }
 
-TEST(CheckVerdicts, AChildOutOfMemoryIsOutOfMemory) { expect_fault_verdict("oom:0", "out-of-memory"); }
+TEST(CheckVerdicts, AChildOutOfMemoryIsOutOfMemory) {
+  expect_fault_verdict("oom:0", "out-of-memory");
+}
 
 }  // namespace
 }  // namespace shadecheck::test

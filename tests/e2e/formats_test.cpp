@@ -23,8 +23,8 @@ TEST(LintJson, CarriesTheSameDiagnostics) {
 }
 
 TEST(Suppression, CommandLineDisable) {
-  const auto run = run_cli({"lint", "-Werror", "--disable", "unused-attribute,unused-uniform", "--disable",
-                            "unused-varying", "tests/lint_cases/unused.bad.vert"});
+  const auto run = run_cli({"lint", "-Werror", "--disable", "unused-attribute,unused-uniform",
+                            "--disable", "unused-varying", "tests/lint_cases/unused.bad.vert"});
   EXPECT_EQ(run.exit_code, 0) << run.err;
 }
 
@@ -32,7 +32,8 @@ TEST(Suppression, CommentsInTheSource) {
   const std::string dir = make_temp_dir();
   write_file(dir + "/s.vert",
              "// shadecheck-disable unused-uniform\n"
-             "attribute vec4 a_Position;\nattribute vec4 a_Normal;\nuniform vec3 u_L;\nuniform vec3 u_Spare;\n"
+             "attribute vec4 a_Position;\nattribute vec4 a_Normal;\nuniform vec3 u_L;\nuniform "
+             "vec3 u_Spare;\n"
              "varying vec4 v_C;\nvoid main() {\n  gl_Position = a_Position;\n"
              "  // shadecheck-disable-next-line unclamped-dot\n"
              "  float d = dot(u_L, normalize(a_Normal.xyz));\n  v_C = vec4(d);\n}\n");
@@ -41,13 +42,15 @@ TEST(Suppression, CommentsInTheSource) {
 }
 
 TEST(Suppression, CompilerErrorsCannotBeSilenced) {
-  const auto run = run_cli({"lint", "--disable", "glsl-compile", "shaders/errata/LightedCube_ambient.vert"});
+  const auto run =
+      run_cli({"lint", "--disable", "glsl-compile", "shaders/errata/LightedCube_ambient.vert"});
   EXPECT_EQ(run.exit_code, 1);
 }
 
 TEST(Reflect, ProgramInterfaceSaysWhichStageUsesWhat) {
-  const auto run = run_cli({"reflect", "--format", "json", "shaders/PointLightedCube_perFragment.vert",
-                            "shaders/PointLightedCube_perFragment.frag"});
+  const auto run =
+      run_cli({"reflect", "--format", "json", "shaders/PointLightedCube_perFragment.vert",
+               "shaders/PointLightedCube_perFragment.frag"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto j = nlohmann::json::parse(run.out);
   ASSERT_EQ(j["programs"].size(), 1u);
@@ -64,13 +67,15 @@ TEST(Reflect, ProgramInterfaceSaysWhichStageUsesWhat) {
     }
   }
   EXPECT_TRUE(found);
-  EXPECT_EQ(j["shaders"][1]["uniforms"][0]["precision"], "mediump");  // in argument order: .vert, .frag
+  EXPECT_EQ(j["shaders"][1]["uniforms"][0]["precision"],
+            "mediump");  // in argument order: .vert, .frag
 }
 
 TEST(Version, NamesEveryLibrary) {
   const auto run = run_cli({"--version"});
   EXPECT_EQ(run.exit_code, 0);
-  for (const char* lib : {"glslang", "SPIRV-Tools", "GLM"}) EXPECT_NE(run.out.find(lib), std::string::npos) << lib;
+  for (const char* lib : {"glslang", "SPIRV-Tools", "GLM"})
+    EXPECT_NE(run.out.find(lib), std::string::npos) << lib;
 }
 
 }  // namespace
@@ -82,7 +87,9 @@ namespace {
 // The lift renames words GLSL ES 3.10 reserves; the SPIR-V must still name them as the shader does.
 TEST(Compile, ReservedWordsKeepTheirNamesInSpirv) {
   const std::string dir = make_temp_dir();
-  write_file(dir + "/s.frag", "precision mediump float;\nuniform float sample;\nvoid main() { gl_FragColor = vec4(sample); }\n");
+  write_file(dir + "/s.frag",
+             "precision mediump float;\nuniform float sample;\nvoid main() { gl_FragColor = "
+             "vec4(sample); }\n");
   const auto run = run_cli({"compile", dir + "/s.frag", "-o", dir + "/s.spv", "--disassemble"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("OpName %sample \"sample\""), std::string::npos) << run.out;
@@ -101,9 +108,11 @@ TEST(Lint, CharactersInRemovedGroupsAreAccepted) {
 
 TEST(Lint, UnusedDeeplyNestedStructIsStillTooDeep) {
   const std::string dir = make_temp_dir();
-  write_file(dir + "/n.frag",
-             "precision mediump float;\nstruct A { float a; };\nstruct B { A a; };\nstruct C { B b; };\n"
-             "struct D { C c; };\nstruct E { D d; };\nuniform E u_e;\nvoid main() { gl_FragColor = vec4(1.0); }\n");
+  write_file(
+      dir + "/n.frag",
+      "precision mediump float;\nstruct A { float a; };\nstruct B { A a; };\nstruct C { B b; };\n"
+      "struct D { C c; };\nstruct E { D d; };\nuniform E u_e;\nvoid main() { gl_FragColor = "
+      "vec4(1.0); }\n");
   const auto run = run_cli({"lint", dir + "/n.frag"});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("[webgl-struct-nesting]"), std::string::npos) << run.err;

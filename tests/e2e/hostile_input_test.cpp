@@ -19,7 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::string_view kWhy =
-    ", not a regular file: shadecheck reads only regular files, so that it never blocks or reads without end";
+    ", not a regular file: shadecheck reads only regular files, so that it never blocks or reads "
+    "without end";
 
 class HostileInput : public ::testing::Test {
  protected:
@@ -51,7 +52,8 @@ TEST_F(HostileInput, APathThatIsNotUtf8IsEscapedInSarifAndCodeQuality) {
   EXPECT_EQ(sarif.exit_code, 0) << sarif.err;
   const auto s = nlohmann::json::parse(sarif.out);
   ASSERT_EQ(s["runs"][0]["results"].size(), 3u);
-  const std::string uri = s["runs"][0]["results"][0]["locations"][0]["physicalLocation"]["artifactLocation"]["uri"];
+  const std::string uri =
+      s["runs"][0]["results"][0]["locations"][0]["physicalLocation"]["artifactLocation"]["uri"];
   EXPECT_TRUE(uri.ends_with("/bad%5CxFF%5CxC0name.vert")) << uri;
   const auto quality = run_cli({"lint", "--format", "codequality", path});
   EXPECT_EQ(quality.exit_code, 0) << quality.err;
@@ -63,7 +65,8 @@ TEST_F(HostileInput, APathThatIsNotUtf8IsEscapedInSarifAndCodeQuality) {
 TEST_F(HostileInput, APathThatIsNotUtf8IsEscapedInText) {
   const auto run = run_cli({"lint", badly_named()});
   EXPECT_EQ(run.exit_code, 0);
-  EXPECT_NE(run.err.find(dir + "/bad\\xFF\\xC0name.vert:1:16: warning:"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find(dir + "/bad\\xFF\\xC0name.vert:1:16: warning:"), std::string::npos)
+      << run.err;
   EXPECT_EQ(run.err.find("\xFF"), std::string::npos);
 }
 
@@ -71,7 +74,9 @@ TEST_F(HostileInput, APathThatIsNotUtf8IsEscapedInText) {
 // other is still linted, and the JSON document is whole.
 TEST_F(HostileInput, AnOverlongSequenceIsRefusedAndTheJsonStaysWhole) {
   const std::string bad = dir + "/overlong.frag";
-  write_file(bad, "precision mediump float;\nvoid main() {\n  gl_FragColor = vec4(1.0) * \xF0\x89\x90\x96;\n}\n");
+  write_file(bad,
+             "precision mediump float;\nvoid main() {\n  gl_FragColor = vec4(1.0) * "
+             "\xF0\x89\x90\x96;\n}\n");
   const auto run = run_cli({"lint", "--format", "json", bad, "tests/lint_cases/unused.bad.vert"});
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_EQ(run.err.find("internal error"), std::string::npos) << run.err;
@@ -89,14 +94,17 @@ TEST_F(HostileInput, AnOverlongSequenceIsRefusedAndTheJsonStaysWhole) {
 TEST_F(HostileInput, LintRefusesAFifoByName) {
   const auto run = run_cli({"lint", fifo("pipe.frag")});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("pipe.frag: error: is a FIFO" + std::string(kWhy) + " [input]"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("pipe.frag: error: is a FIFO" + std::string(kWhy) + " [input]"),
+            std::string::npos)
+      << run.err;
 }
 
 TEST_F(HostileInput, LintRefusesACharacterDeviceByName) {
   const auto run = run_cli({"lint", "-S", "frag", "/dev/zero"});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("/dev/zero: error: is a character device" + std::string(kWhy) + " [input]"),
-            std::string::npos)
+  EXPECT_NE(
+      run.err.find("/dev/zero: error: is a character device" + std::string(kWhy) + " [input]"),
+      std::string::npos)
       << run.err;
 }
 
@@ -104,8 +112,9 @@ class HostileCheck : public HostileInput {
  protected:
   void SetUp() override {
     for (const char* ext : {".vert", ".frag", ".scene.toml"}) {
-      fs::copy_file(fs::path(SHADECHECK_SOURCE_DIR) / "shaders" / (std::string("LightedCube") + ext),
-                    fs::path(dir) / (std::string("LightedCube") + ext));
+      fs::copy_file(
+          fs::path(SHADECHECK_SOURCE_DIR) / "shaders" / (std::string("LightedCube") + ext),
+          fs::path(dir) / (std::string("LightedCube") + ext));
     }
   }
   // LightedCube's scene as Pipe.scene.toml, its vertex shader `vertex`.
@@ -138,7 +147,8 @@ TEST_F(HostileCheck, AShaderThatIsADeviceIsNamedAsOne) {
   add_scene_with_vertex("/dev/zero");
   const auto run = run_cli({"check", dir, "--backend", "llvmpipe"});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("shader file '/dev/zero' is a character device" + std::string(kWhy)), std::string::npos)
+  EXPECT_NE(run.err.find("shader file '/dev/zero' is a character device" + std::string(kWhy)),
+            std::string::npos)
       << run.err;
 }
 
@@ -147,8 +157,8 @@ TEST_F(HostileCheck, ASceneThatIsAFifoIsNamedAsOne) {
   fifo("Pipe.scene.toml");
   const auto run = run_cli({"check", dir, "--backend", "llvmpipe", "--json", dir + "/out.json"});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("Pipe.scene.toml: error: cannot read scene file: is a FIFO" + std::string(kWhy) +
-                         " [scene-unreadable]"),
+  EXPECT_NE(run.err.find("Pipe.scene.toml: error: cannot read scene file: is a FIFO" +
+                         std::string(kWhy) + " [scene-unreadable]"),
             std::string::npos)
       << run.err;
   const auto j = nlohmann::json::parse(read_file(dir + "/out.json"));

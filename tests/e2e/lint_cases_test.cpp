@@ -19,7 +19,8 @@ std::vector<std::string> case_names() {
     if (ext == ".vert" || ext == ".frag") names.push_back(entry.path().filename().string());
   }
   for (const auto& entry : fs::directory_iterator(kCases / "link")) {
-    if (entry.path().extension() == ".vert") names.push_back("link/" + entry.path().stem().string());
+    if (entry.path().extension() == ".vert")
+      names.push_back("link/" + entry.path().stem().string());
   }
   std::sort(names.begin(), names.end());
   return names;
@@ -45,9 +46,12 @@ TEST_P(LintCase, MatchesGoldenDiagnostics) {
   // The names say what a case must do; the goldens pin the exact lines.
   if (name.find(".ok.") != std::string::npos || name == "link/link-ok") {
     EXPECT_EQ(run.exit_code, 0) << run.err;
-  } else if (name.find(".bad.") != std::string::npos && name.find("missing-precision") == std::string::npos &&
-             name.find("unclamped") == std::string::npos && name.find("unnormalized") == std::string::npos &&
-             name.find("normal-matrix") == std::string::npos && name.find("unused") == std::string::npos) {
+  } else if (name.find(".bad.") != std::string::npos &&
+             name.find("missing-precision") == std::string::npos &&
+             name.find("unclamped") == std::string::npos &&
+             name.find("unnormalized") == std::string::npos &&
+             name.find("normal-matrix") == std::string::npos &&
+             name.find("unused") == std::string::npos) {
     EXPECT_EQ(run.exit_code, 1) << run.err;
   }
 }
@@ -64,8 +68,9 @@ INSTANTIATE_TEST_SUITE_P(WebGLRules, LintCase, ::testing::ValuesIn(case_names())
 
 // The warnings-only cases fail under -Werror, which is how CI gates on them.
 TEST(LintWarnings, FailUnderWerror) {
-  for (const char* name : {"missing-precision.bad.frag", "unclamped-dot.bad.vert", "unnormalized-normal.bad.frag",
-                           "normal-matrix.bad.vert", "unused.bad.vert"}) {
+  for (const char* name :
+       {"missing-precision.bad.frag", "unclamped-dot.bad.vert", "unnormalized-normal.bad.frag",
+        "normal-matrix.bad.vert", "unused.bad.vert"}) {
     const CliRun run = run_cli({"lint", "-Werror", std::string("tests/lint_cases/") + name});
     EXPECT_EQ(run.exit_code, 1) << name << "\n" << run.err;
   }

@@ -22,7 +22,9 @@ namespace fs = std::filesystem;
 const std::string kGood = "precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }\n";
 const std::string kBad = "precision mediump float;\nvoid main() { gl_FragColor = vec3(1.0); }\n";
 
-std::string lint_cases() { return (fs::path(SHADECHECK_SOURCE_DIR) / "tests" / "lint_cases").string(); }
+std::string lint_cases() {
+  return (fs::path(SHADECHECK_SOURCE_DIR) / "tests" / "lint_cases").string();
+}
 
 // Three files: a good one, the shader glslang 12 crashes on, a bad one.
 std::string crash_corpus() {
@@ -37,7 +39,8 @@ TEST(LintAtScale, TheRealFrontEndCrashCostsOnlyItsFile) {
   const std::string dir = crash_corpus();
   const CliRun run = run_cli({"lint", "a.frag", "b.frag", "c.frag"}, dir);
   EXPECT_EQ(run.exit_code, 1) << run.err;
-  EXPECT_NE(run.err.find("b.frag: error: the GLSL front end crashed on this file (signal 11, SIGSEGV) [front-end-crash]"),
+  EXPECT_NE(run.err.find("b.frag: error: the GLSL front end crashed on this file (signal 11, "
+                         "SIGSEGV) [front-end-crash]"),
             std::string::npos)
       << run.err;
   EXPECT_NE(run.err.find("c.frag:2:"), std::string::npos) << run.err;
@@ -48,17 +51,20 @@ TEST(LintAtScale, TheRealFrontEndCrashCostsOnlyItsFile) {
 
 TEST(LintAtScale, EachWorkerFaultHasItsOwnDiagnostic) {
   const std::string dir = make_temp_dir();
-  for (const char* name : {"ok1.frag", "segv.frag", "ok2.frag", "hang.frag", "oom.frag", "ok3.frag"}) {
+  for (const char* name :
+       {"ok1.frag", "segv.frag", "ok2.frag", "hang.frag", "oom.frag", "ok3.frag"}) {
     write_file(dir + "/" + name, kGood);
   }
   for (const std::string kind : {"segv", "hang", "oom"}) {
-    const CliRun run = run_command({"env", "SHADECHECK_TEST_WORKER_FAULT=" + kind + ":" + kind + ".frag", SHADECHECK_CLI,
-                                "lint", "--file-timeout", kind == "hang" ? "1" : "60", "ok1.frag", "segv.frag", "ok2.frag", "hang.frag",
-                                "oom.frag", "ok3.frag"},
-                               dir);
+    const CliRun run =
+        run_command({"env", "SHADECHECK_TEST_WORKER_FAULT=" + kind + ":" + kind + ".frag",
+                     SHADECHECK_CLI, "lint", "--file-timeout", kind == "hang" ? "1" : "60",
+                     "ok1.frag", "segv.frag", "ok2.frag", "hang.frag", "oom.frag", "ok3.frag"},
+                    dir);
     EXPECT_EQ(run.exit_code, 1) << kind << ": " << run.err;
-    const std::string rule = kind == "segv" ? "front-end-crash" : kind == "hang" ? "front-end-timeout"
-                                                                                   : "front-end-out-of-memory";
+    const std::string rule = kind == "segv"   ? "front-end-crash"
+                             : kind == "hang" ? "front-end-timeout"
+                                              : "front-end-out-of-memory";
     EXPECT_NE(run.err.find(kind + ".frag: error: "), std::string::npos) << run.err;
     EXPECT_NE(run.err.find("[" + rule + "]"), std::string::npos) << run.err;
     EXPECT_NE(run.err.find("6 files checked: 1 error, 0 warnings"), std::string::npos) << run.err;
@@ -85,7 +91,8 @@ TEST(LintAtScale, StreamedDocumentsAreWholeDocuments) {
   for (const char* format : {"json", "sarif", "codequality"}) {
     const CliRun run = run_cli({"lint", "--format", format, "tests/lint_cases"});
     nlohmann::json parsed;
-    ASSERT_NO_THROW(parsed = nlohmann::json::parse(run.out)) << format << "\n" << run.out.substr(0, 400);
+    ASSERT_NO_THROW(parsed = nlohmann::json::parse(run.out)) << format << "\n"
+                                                             << run.out.substr(0, 400);
     const auto& items = std::string(format) == "json"    ? parsed["diagnostics"]
                         : std::string(format) == "sarif" ? parsed["runs"][0]["results"]
                                                          : parsed;
@@ -113,14 +120,18 @@ TEST(LintAtScale, DirectoriesListsAndStandardInput) {
   EXPECT_NE(listed.err.find("2 files checked: 1 error"), std::string::npos) << listed.err;
   const CliRun no_list = run_cli({"lint", "@" + dir + "/absent.txt", dir + "/top.frag"});
   EXPECT_EQ(no_list.exit_code, 2);
-  EXPECT_NE(no_list.err.find("absent.txt: error: cannot open the file list [input]"), std::string::npos) << no_list.err;
+  EXPECT_NE(no_list.err.find("absent.txt: error: cannot open the file list [input]"),
+            std::string::npos)
+      << no_list.err;
   EXPECT_NE(no_list.err.find("1 file checked"), std::string::npos) << no_list.err;
 
   write_file(dir + "/in.txt", kBad);
-  const CliRun piped = run_command({"sh", "-c", fmt::format("'{}' lint -S frag - < in.txt", SHADECHECK_CLI)}, dir);
+  const CliRun piped =
+      run_command({"sh", "-c", fmt::format("'{}' lint -S frag - < in.txt", SHADECHECK_CLI)}, dir);
   EXPECT_EQ(piped.exit_code, 1);
   EXPECT_NE(piped.err.find("<stdin>:2:"), std::string::npos) << piped.err;
-  const CliRun no_stage = run_command({"sh", "-c", fmt::format("'{}' lint - < in.txt", SHADECHECK_CLI)}, dir);
+  const CliRun no_stage =
+      run_command({"sh", "-c", fmt::format("'{}' lint - < in.txt", SHADECHECK_CLI)}, dir);
   EXPECT_EQ(no_stage.exit_code, 2);
   EXPECT_NE(no_stage.err.find("give -S vert or -S frag"), std::string::npos) << no_stage.err;
 }
@@ -132,7 +143,8 @@ long peak_kib_of_lint(const std::string& dir) {
     const int null = ::open("/dev/null", O_WRONLY);
     ::dup2(null, 1);
     ::dup2(null, 2);
-    ::execl(SHADECHECK_CLI, SHADECHECK_CLI, "lint", "--jobs", "2", dir.c_str(), static_cast<char*>(nullptr));
+    ::execl(SHADECHECK_CLI, SHADECHECK_CLI, "lint", "--jobs", "2", dir.c_str(),
+            static_cast<char*>(nullptr));
     ::_exit(127);
   }
   int status = 0;
@@ -146,7 +158,8 @@ TEST(LintAtScale, MemoryDoesNotGrowWithTheNumberOfFiles) {
   auto fill = [](const std::string& dir, int count) {
     for (int i = 0; i < count; ++i) {
       write_file(fmt::format("{}/s{:05}.frag", dir, i),
-                 fmt::format("precision mediump float;\nuniform vec4 u{};\nvoid main() {{ gl_FragColor = u{} * {}.0; }}\n",
+                 fmt::format("precision mediump float;\nuniform vec4 u{};\nvoid main() {{ "
+                             "gl_FragColor = u{} * {}.0; }}\n",
                              i, i, i % 7));
     }
   };
@@ -155,7 +168,8 @@ TEST(LintAtScale, MemoryDoesNotGrowWithTheNumberOfFiles) {
   fill(large, 5000);
   const long small_peak = peak_kib_of_lint(small);
   const long large_peak = peak_kib_of_lint(large);
-  EXPECT_LT(large_peak, small_peak * 11 / 10) << small_peak << " KiB at 100 files, " << large_peak << " KiB at 5000";
+  EXPECT_LT(large_peak, small_peak * 11 / 10)
+      << small_peak << " KiB at 100 files, " << large_peak << " KiB at 5000";
   EXPECT_LT(large_peak, 100 * 1024);
   const CliRun run = run_cli({"lint", "--format", "json", large});
   const auto parsed = nlohmann::json::parse(run.out);
@@ -189,9 +203,11 @@ TEST(CheckAtScale, AFrontEndCrashCostsOnlyItsProgram) {
   scene.replace(at, std::string("vertex = \"LightedCube.vert\"").size(), "vertex = \"Crash.vert\"");
   write_file(dir + "/Crash.scene.toml", scene);
   write_file(dir + "/Crash.vert", read_file(lint_cases() + "/front-end-crash.bad.frag"));
-  const CliRun run = run_cli({"check", dir, "--backend", "softpipe", "--json", dir + "/results.json"});
+  const CliRun run =
+      run_cli({"check", dir, "--backend", "softpipe", "--json", dir + "/results.json"});
   EXPECT_EQ(run.exit_code, 2) << run.err;
-  EXPECT_NE(run.err.find("Crash.scene.toml: error: the GLSL front end crashed on this program's shaders (signal 11, "
+  EXPECT_NE(run.err.find("Crash.scene.toml: error: the GLSL front end crashed on this program's "
+                         "shaders (signal 11, "
                          "SIGSEGV) [front-end-crash]"),
             std::string::npos)
       << run.err;

@@ -36,12 +36,16 @@ TEST(OutputDir, AReportFolderHoldingAUsersFileIsRefusedAndTheFileKept) {
   write_file(dir + "/beside.txt", "also mine\n");
   const auto run = check_into(dir, report);
   EXPECT_EQ(run.exit_code, 2) << run.err;
-  EXPECT_NE(run.err.find(report + ": error: refusing to replace this folder: it holds 1 entry that shadecheck did "
-                                  "not write (notes.txt), and check --report replaces the folder whole; name a new or "
-                                  "empty folder, or pass --force to replace it and everything in it [output-dir]"),
-            std::string::npos)
+  EXPECT_NE(
+      run.err.find(
+          report +
+          ": error: refusing to replace this folder: it holds 1 entry that shadecheck did "
+          "not write (notes.txt), and check --report replaces the folder whole; name a new or "
+          "empty folder, or pass --force to replace it and everything in it [output-dir]"),
+      std::string::npos)
       << run.err;
-  EXPECT_EQ(run.err.find("runs:"), std::string::npos) << "refused before anything was drawn: " << run.err;
+  EXPECT_EQ(run.err.find("runs:"), std::string::npos)
+      << "refused before anything was drawn: " << run.err;
   EXPECT_EQ(read_file(report + "/notes.txt"), "mine\n");
   EXPECT_FALSE(fs::exists(report + "/index.md"));
   EXPECT_EQ(read_file(dir + "/beside.txt"), "also mine\n");
@@ -101,10 +105,11 @@ TEST(OutputDir, AnEmptyFolderIsUsedAndAFileIsNotReplaced) {
 
 TEST(OutputDir, AJsonFileInsideTheReportFolderIsRefused) {
   const std::string dir = one_program();
-  const auto run = run_cli({"check", dir, "--backend", "llvmpipe", "--report", dir + "/report", "--json",
-                            dir + "/report/results.json"});
+  const auto run = run_cli({"check", dir, "--backend", "llvmpipe", "--report", dir + "/report",
+                            "--json", dir + "/report/results.json"});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("--json names a file inside the --report folder"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("--json names a file inside the --report folder"), std::string::npos)
+      << run.err;
   EXPECT_FALSE(fs::exists(dir + "/report"));
 }
 
@@ -114,10 +119,12 @@ TEST(OutputDir, TradeoffAndExtremesRefuseAFolderHoldingAUsersFile) {
   write_file(dir + "/notes.txt", "mine\n");
   const auto tradeoff = run_cli({"tradeoff", "--report", dir});
   EXPECT_EQ(tradeoff.exit_code, 2);
-  EXPECT_NE(tradeoff.err.find("tradeoff --report replaces the folder whole"), std::string::npos) << tradeoff.err;
+  EXPECT_NE(tradeoff.err.find("tradeoff --report replaces the folder whole"), std::string::npos)
+      << tradeoff.err;
   const auto extremes = run_cli({"extremes", "--report", dir});
   EXPECT_EQ(extremes.exit_code, 2);
-  EXPECT_NE(extremes.err.find("extremes --report replaces the folder whole"), std::string::npos) << extremes.err;
+  EXPECT_NE(extremes.err.find("extremes --report replaces the folder whole"), std::string::npos)
+      << extremes.err;
   EXPECT_EQ(read_file(dir + "/notes.txt"), "mine\n");
 }
 
@@ -126,13 +133,20 @@ TEST(OutputDir, PortOverwritesOnlyTheFilesItWrote) {
   const std::string out = make_temp_dir();
   write_file(out + "/LightedCube.vert", "a user's shader\n");
   write_file(out + "/other.txt", "mine\n");
-  const std::vector<std::string> port{"port", "shaders/LightedCube.vert", "shaders/LightedCube.frag", "--target",
-                                      "glsl330", "--out-dir", out};
+  const std::vector<std::string> port{"port",
+                                      "shaders/LightedCube.vert",
+                                      "shaders/LightedCube.frag",
+                                      "--target",
+                                      "glsl330",
+                                      "--out-dir",
+                                      out};
   const auto refused = run_cli(port);
   EXPECT_EQ(refused.exit_code, 2);
-  EXPECT_NE(refused.err.find(out + "/LightedCube.vert: error: refusing to overwrite this file: port --out-dir did "
-                                   "not write it"),
-            std::string::npos)
+  EXPECT_NE(
+      refused.err.find(
+          out + "/LightedCube.vert: error: refusing to overwrite this file: port --out-dir did "
+                "not write it"),
+      std::string::npos)
       << refused.err;
   EXPECT_EQ(read_file(out + "/LightedCube.vert"), "a user's shader\n");
   EXPECT_FALSE(fs::exists(out + "/LightedCube.frag"));  // all or nothing
@@ -142,7 +156,8 @@ TEST(OutputDir, PortOverwritesOnlyTheFilesItWrote) {
   ASSERT_EQ(run_cli(forced).exit_code, 0);
   EXPECT_NE(read_file(out + "/LightedCube.vert").find("#version 330"), std::string::npos);
   const std::string marker = read_file(out + "/.shadecheck-output");
-  EXPECT_NE(marker.find("file: LightedCube.frag\nfile: LightedCube.vert\n"), std::string::npos) << marker;
+  EXPECT_NE(marker.find("file: LightedCube.frag\nfile: LightedCube.vert\n"), std::string::npos)
+      << marker;
 
   const auto again = run_cli(port);  // its own files now: no --force needed
   EXPECT_EQ(again.exit_code, 0) << again.err;

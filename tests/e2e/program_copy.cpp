@@ -33,22 +33,25 @@ std::vector<std::string> chapter_programs() {
   for (const auto& e : fs::directory_iterator(fs::path(SHADECHECK_SOURCE_DIR) / "shaders")) {
     const std::string file = e.path().filename().string();
     const std::string suffix = ".scene.toml";
-    if (file.size() > suffix.size() && file.ends_with(suffix)) names.push_back(file.substr(0, file.size() - suffix.size()));
+    if (file.size() > suffix.size() && file.ends_with(suffix))
+      names.push_back(file.substr(0, file.size() - suffix.size()));
   }
   std::sort(names.begin(), names.end());
   return names;
 }
 
 Edit scale_frag_colour(const std::string& name, double scale) {
-  const std::string text = read_file(std::string(SHADECHECK_SOURCE_DIR) + "/shaders/" + name + ".frag");
+  const std::string text =
+      read_file(std::string(SHADECHECK_SOURCE_DIR) + "/shaders/" + name + ".frag");
   const std::string key = "gl_FragColor = ";
   const auto at = text.find(key);
   const auto end = at == std::string::npos ? at : text.find(';', at);
   EXPECT_NE(end, std::string::npos) << name << ".frag writes no gl_FragColor";
   if (end == std::string::npos) return {".frag", key, key};
   const std::string value = text.substr(at + key.size(), end - at - key.size());
-  return {".frag", text.substr(at, end - at + 1),
-          fmt::format("{}({}) * vec4({:.6f}, {:.6f}, {:.6f}, 1.0);", key, value, scale, scale, scale)};
+  return {
+      ".frag", text.substr(at, end - at + 1),
+      fmt::format("{}({}) * vec4({:.6f}, {:.6f}, {:.6f}, 1.0);", key, value, scale, scale, scale)};
 }
 
 CheckRun check_with_json(const std::vector<std::string>& args, int expected_exit) {
@@ -63,7 +66,8 @@ CheckRun check_with_json(const std::vector<std::string>& args, int expected_exit
   return out;
 }
 
-nlohmann::json result_for(const nlohmann::json& j, const std::string& program, const std::string& backend) {
+nlohmann::json result_for(const nlohmann::json& j, const std::string& program,
+                          const std::string& backend) {
   if (j.contains("results"))
     for (const auto& r : j["results"])
       if (r["program"] == program && r["backend"] == backend) return r;
@@ -71,8 +75,8 @@ nlohmann::json result_for(const nlohmann::json& j, const std::string& program, c
   return nullptr;
 }
 
-bool text_has_verdict(const std::string& text, const std::string& program, const std::string& backend,
-                      const std::string& verdict) {
+bool text_has_verdict(const std::string& text, const std::string& program,
+                      const std::string& backend, const std::string& verdict) {
   std::istringstream lines(text);
   std::string line;
   while (std::getline(lines, line)) {

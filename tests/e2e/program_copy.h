@@ -19,7 +19,8 @@ struct Edit {
 
 // Copies shaders/NAME.{vert,frag,scene.toml} into `dir` (made when empty), applying `edits`.
 // Returns the folder.
-std::string copy_program(const std::string& name, const std::vector<Edit>& edits = {}, std::string dir = "");
+std::string copy_program(const std::string& name, const std::vector<Edit>& edits = {},
+                         std::string dir = "");
 
 // The chapter's programs, the stems of shaders/*.scene.toml in file-name order.
 std::vector<std::string> chapter_programs();
@@ -37,10 +38,11 @@ struct CheckRun {
 CheckRun check_with_json(const std::vector<std::string>& args, int expected_exit);
 
 // The one result for `program` on `backend`; fails the test and returns null when absent.
-nlohmann::json result_for(const nlohmann::json& j, const std::string& program, const std::string& backend);
+nlohmann::json result_for(const nlohmann::json& j, const std::string& program,
+                          const std::string& backend);
 
 // Whether the check's text output has a line naming `program`, `backend` and `verdict`.
-bool text_has_verdict(const std::string& text, const std::string& program, const std::string& backend,
-                      const std::string& verdict);
+bool text_has_verdict(const std::string& text, const std::string& program,
+                      const std::string& backend, const std::string& verdict);
 
 }  // namespace shadecheck::test

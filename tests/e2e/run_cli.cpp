@@ -15,8 +15,10 @@ namespace {
 std::string shell_quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) {
-    if (c == '\'') q += "'\\''";
-    else q += c;
+    if (c == '\'')
+      q += "'\\''";
+    else
+      q += c;
   }
   return q + "'";
 }
@@ -58,7 +60,8 @@ class TempDirs {
 
 std::string make_temp_dir() {
   static TempDirs made;
-  std::string pattern = (std::filesystem::temp_directory_path() / "shadecheck-test-XXXXXX").string();
+  std::string pattern =
+      (std::filesystem::temp_directory_path() / "shadecheck-test-XXXXXX").string();
   if (::mkdtemp(pattern.data()) == nullptr) return {};
   made.add(pattern);
   return pattern;

@@ -13,9 +13,11 @@ struct CliRun {
 };
 
 // Runs build/bin/shadecheck with `args` in `cwd` (the source tree by default).
-CliRun run_cli(const std::vector<std::string>& args, const std::string& cwd = SHADECHECK_SOURCE_DIR);
+CliRun run_cli(const std::vector<std::string>& args,
+               const std::string& cwd = SHADECHECK_SOURCE_DIR);
 // Runs any program (args[0], looked up on PATH) the same way, standard input from /dev/null.
-CliRun run_command(const std::vector<std::string>& args, const std::string& cwd = SHADECHECK_SOURCE_DIR);
+CliRun run_command(const std::vector<std::string>& args,
+                   const std::string& cwd = SHADECHECK_SOURCE_DIR);
 
 std::string read_file(const std::string& path);
 void write_file(const std::string& path, const std::string& text);

@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 std::string folder_with_a_broken_program() {
   const std::string dir = make_temp_dir();
   const std::string shaders = std::string(SHADECHECK_SOURCE_DIR) + "/shaders/";
-  for (const char* ext : {".vert", ".frag"}) fs::copy_file(shaders + "LightedCube" + ext, dir + "/LightedCube" + ext);
+  for (const char* ext : {".vert", ".frag"})
+    fs::copy_file(shaders + "LightedCube" + ext, dir + "/LightedCube" + ext);
   fs::copy_file(shaders + "LightedCube.vert", dir + "/Broken.vert");
   std::string frag = read_file(shaders + "LightedCube.frag");
   const auto at = frag.find("gl_FragColor = v_Color;");
@@ -30,17 +31,26 @@ std::string folder_with_a_broken_program() {
 TEST(Validate, AFailingProgramFailsTheFolderWithExit1AndSaysWhich) {
   const CliRun run = run_cli({"validate", folder_with_a_broken_program()});
   EXPECT_EQ(run.exit_code, 1) << run.err;
-  EXPECT_NE(run.err.find("Broken                             FAIL  (2 errors, 0 warnings)"), std::string::npos) << run.err;
-  EXPECT_NE(run.err.find("LightedCube                        ok    (0 errors, 0 warnings)"), std::string::npos) << run.err;
-  EXPECT_NE(run.err.find("Broken.frag:7:"), std::string::npos) << run.err;  // the diagnostic, at its line
+  EXPECT_NE(run.err.find("Broken                             FAIL  (2 errors, 0 warnings)"),
+            std::string::npos)
+      << run.err;
+  EXPECT_NE(run.err.find("LightedCube                        ok    (0 errors, 0 warnings)"),
+            std::string::npos)
+      << run.err;
+  EXPECT_NE(run.err.find("Broken.frag:7:"), std::string::npos)
+      << run.err;  // the diagnostic, at its line
   EXPECT_NE(run.err.find("v_Colour"), std::string::npos) << run.err;
-  EXPECT_NE(run.err.find("2 programs: 1 passed lint and SPIR-V validation, 1 failed"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("2 programs: 1 passed lint and SPIR-V validation, 1 failed"),
+            std::string::npos)
+      << run.err;
 }
 
 TEST(Validate, TheChaptersFolderPassesWithExit0) {
   const CliRun run = run_cli({"validate", "shaders"});
   EXPECT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_NE(run.err.find("9 programs: 9 passed lint and SPIR-V validation, 0 failed"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("9 programs: 9 passed lint and SPIR-V validation, 0 failed"),
+            std::string::npos)
+      << run.err;
   EXPECT_EQ(run.err.find("FAIL"), std::string::npos) << run.err;
 }
 

@@ -12,7 +12,8 @@
 namespace shadecheck::extremes {
 namespace {
 
-const std::filesystem::path kCatalogue = std::filesystem::path(SHADECHECK_SOURCE_DIR) / "shaders" / "extremes";
+const std::filesystem::path kCatalogue =
+    std::filesystem::path(SHADECHECK_SOURCE_DIR) / "shaders" / "extremes";
 
 std::string shown(const Diagnostics& diags) {
   std::string s;
@@ -30,7 +31,8 @@ TEST(Catalogue, HasAtLeastTwentyCasesAndEverySceneReads) {
     Diagnostics scene_diags;
     EXPECT_TRUE(scene::read_scene(c.scene, scene_diags)) << c.name << "\n" << shown(scene_diags);
     if (c.robust && !c.robust->scene.empty()) {
-      EXPECT_TRUE(scene::read_scene(c.robust->scene, scene_diags)) << c.name << " (robust)\n" << shown(scene_diags);
+      EXPECT_TRUE(scene::read_scene(c.robust->scene, scene_diags)) << c.name << " (robust)\n"
+                                                                   << shown(scene_diags);
     }
     if (c.robust) {
       EXPECT_FALSE(c.robust->change.empty()) << c.name;
@@ -42,15 +44,33 @@ TEST(Catalogue, CoversEveryFamilyOfExtremeInput) {
   Diagnostics diags;
   const auto catalogue = read_catalogue(kCatalogue, diags);
   ASSERT_TRUE(catalogue);
-  const char* items[] = {"zero-length normals", "denormal normals", "huge normals", "exactly at a vertex",
-                         "exactly at a fragment", "light direction the host did not normalise", "above 0",
-                         "below 0", "light colours above 1", "light colours below 0", "NaN in a uniform",
-                         "infinity in a uniform", "scale 1e-7", "singular", "mirror", "non-uniform scale",
-                         "translation 1e4", "translation 1e6", "translation 1e7", "near and far planes",
-                         "canvas edge", "sub-pixel triangles", "past 2^14 in mediump"};
+  const char* items[] = {"zero-length normals",
+                         "denormal normals",
+                         "huge normals",
+                         "exactly at a vertex",
+                         "exactly at a fragment",
+                         "light direction the host did not normalise",
+                         "above 0",
+                         "below 0",
+                         "light colours above 1",
+                         "light colours below 0",
+                         "NaN in a uniform",
+                         "infinity in a uniform",
+                         "scale 1e-7",
+                         "singular",
+                         "mirror",
+                         "non-uniform scale",
+                         "translation 1e4",
+                         "translation 1e6",
+                         "translation 1e7",
+                         "near and far planes",
+                         "canvas edge",
+                         "sub-pixel triangles",
+                         "past 2^14 in mediump"};
   for (const char* item : items) {
-    const bool covered = std::any_of(catalogue->cases.begin(), catalogue->cases.end(),
-                                     [&](const Case& c) { return c.covers.find(item) != std::string::npos; });
+    const bool covered =
+        std::any_of(catalogue->cases.begin(), catalogue->cases.end(),
+                    [&](const Case& c) { return c.covers.find(item) != std::string::npos; });
     EXPECT_TRUE(covered) << "no case covers '" << item << "'";
   }
 }
@@ -58,20 +78,29 @@ TEST(Catalogue, CoversEveryFamilyOfExtremeInput) {
 TEST(Catalogue, ABadEntryCostsThatEntryOnly) {
   const std::string dir = test::make_temp_dir();
   const std::string good = (kCatalogue / "normal_zero.scene.toml").string();
-  test::write_file(dir + "/catalogue.toml",
-                   "[[case]]\nname = \"good\"\ncovers = \"x\"\nscene = \"" + good + "\"\n\n"
-                   "[[case]]\nname = \"bad\"\ncovers = \"x\"\nscene = \"missing.scene.toml\"\ncolour = 1\n\n"
-                   "[[case]]\nname = \"bad_robust\"\ncovers = \"x\"\nscene = \"" + good + "\"\nrobust = { host = \"sideways\", change = \"c\" }\n");
+  test::write_file(
+      dir + "/catalogue.toml",
+      "[[case]]\nname = \"good\"\ncovers = \"x\"\nscene = \"" + good +
+          "\"\n\n"
+          "[[case]]\nname = \"bad\"\ncovers = \"x\"\nscene = \"missing.scene.toml\"\ncolour = 1\n\n"
+          "[[case]]\nname = \"bad_robust\"\ncovers = \"x\"\nscene = \"" +
+          good + "\"\nrobust = { host = \"sideways\", change = \"c\" }\n");
   Diagnostics diags;
   const auto catalogue = read_catalogue(dir, diags);
   ASSERT_TRUE(catalogue);
   ASSERT_EQ(catalogue->cases.size(), 1u);
   EXPECT_EQ(catalogue->cases[0].name, "good");
   const std::string text = shown(diags);
-  EXPECT_NE(text.find("extremes-catalogue: case[1]: unknown key 'colour'"), std::string::npos) << text;
-  EXPECT_NE(text.find("case[1].scene: scene file 'missing.scene.toml' not found"), std::string::npos) << text;
-  EXPECT_NE(text.find("case[2].robust.host: expected \"camera-relative\", \"cofactor-normal-matrix\", \"unit-normals\" or \"cull-back-faces\", got \"sideways\""),
-            std::string::npos) << text;
+  EXPECT_NE(text.find("extremes-catalogue: case[1]: unknown key 'colour'"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("case[1].scene: scene file 'missing.scene.toml' not found"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(
+      text.find("case[2].robust.host: expected \"camera-relative\", \"cofactor-normal-matrix\", "
+                "\"unit-normals\" or \"cull-back-faces\", got \"sideways\""),
+      std::string::npos)
+      << text;
 }
 
 TEST(Catalogue, AnUnreadableCatalogueIsAnError) {

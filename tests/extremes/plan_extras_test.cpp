@@ -22,7 +22,8 @@ std::string rules(const Diagnostics& diags) {
 
 // The chapter's LightedTranslatedRotatedCube scene (it uploads u_NormalMatrix), with `extra`
 // appended to its [lighting] table, which is its last but [provenance].
-std::optional<scene::Scene> chapter_scene_with(const std::string& lighting_extra, Diagnostics& diags) {
+std::optional<scene::Scene> chapter_scene_with(const std::string& lighting_extra,
+                                               Diagnostics& diags) {
   const std::string shaders = std::string(SHADECHECK_SOURCE_DIR) + "/shaders/";
   std::string text = test::read_file(shaders + "LightedTranslatedRotatedCube.scene.toml");
   const auto at = text.find("normal_matrix = true\n");
@@ -55,7 +56,9 @@ TEST(PlanExtras, NormalMatrixFormIsReadAndRefusedWithoutANormalMatrix) {
   EXPECT_EQ(cofactor->model.normal_matrix_form, scene::NormalMatrixForm::Cofactor);
   Diagnostics bad;
   EXPECT_FALSE(chapter_scene_with("normal_matrix_form = \"adjugate\"\n", bad));
-  EXPECT_NE(rules(bad).find("lighting.normal_matrix_form: expected \"inverse-transpose\" or \"cofactor\""), std::string::npos)
+  EXPECT_NE(rules(bad).find(
+                "lighting.normal_matrix_form: expected \"inverse-transpose\" or \"cofactor\""),
+            std::string::npos)
       << rules(bad);
   // With normal_matrix = false the key has nothing to apply to.
   const std::string text = "normal_matrix_form = \"cofactor\"\n";
@@ -70,7 +73,8 @@ TEST(PlanExtras, NormalMatrixFormIsReadAndRefusedWithoutANormalMatrix) {
   test::write_file(dir + "/t.scene.toml", file);
   Diagnostics inapplicable;
   EXPECT_FALSE(scene::read_scene(dir + "/t.scene.toml", inapplicable));
-  EXPECT_NE(rules(inapplicable).find("scene-inapplicable-key lighting.normal_matrix_form"), std::string::npos)
+  EXPECT_NE(rules(inapplicable).find("scene-inapplicable-key lighting.normal_matrix_form"),
+            std::string::npos)
       << rules(inapplicable);
 }
 
@@ -93,14 +97,16 @@ TEST(PlanExtras, PlanUploadsTheScenesNormalMatrixFormAndMesh) {
     EXPECT_TRUE(std::isfinite(uploaded[static_cast<std::size_t>(i)]));
     EXPECT_EQ(uploaded[static_cast<std::size_t>(i)], expected[i / 4][i % 4]) << i;
   }
-  EXPECT_EQ(p->request.mesh.normals[0], glm::vec3(0.0F, 0.0F, 3.5F));  // [mesh] normal_scale applied
+  EXPECT_EQ(p->request.mesh.normals[0],
+            glm::vec3(0.0F, 0.0F, 3.5F));  // [mesh] normal_scale applied
   EXPECT_EQ(check::scene_mesh(*s).normals[0], p->request.mesh.normals[0]);
 
   s->model.normal_matrix_form = scene::NormalMatrixForm::InverseTranspose;
   const auto q = plan(*s, diags);
   ASSERT_TRUE(q);
   bool nonfinite = false;
-  for (float v : q->request.uniforms.at("u_NormalMatrix").values) nonfinite = nonfinite || !std::isfinite(v);
+  for (float v : q->request.uniforms.at("u_NormalMatrix").values)
+    nonfinite = nonfinite || !std::isfinite(v);
   EXPECT_TRUE(nonfinite);  // the chapter's form of a singular matrix: what the study's E sees
 }
 

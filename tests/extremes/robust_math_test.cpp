@@ -29,14 +29,16 @@ TEST(RobustNormalize, ZeroGivesZeroInEveryModel) {
   EXPECT_EQ(length(robust_normalize(Vec3<double>{0.0, 0.0, 0.0})), 0.0);
   EXPECT_EQ(length(robust_normalize(Vec3<float>{0.0F, 0.0F, 0.0F})), 0.0);
   EXPECT_EQ(length(robust_normalize(Vec3<Half>{Half(0.0), Half(0.0), Half(0.0)})), 0.0);
-  EXPECT_TRUE(std::isnan(length(normalize(Vec3<float>{0.0F, 0.0F, 0.0F}))));  // what the built-in does
+  EXPECT_TRUE(
+      std::isnan(length(normalize(Vec3<float>{0.0F, 0.0F, 0.0F}))));  // what the built-in does
 }
 
 TEST(RobustNormalize, HugeAndTinyVectorsKeepTheirDirectionInFp32) {
   const auto huge = robust_normalize(Vec3<float>{0.0F, 3e30F, 4e30F});
   EXPECT_NEAR(as_double(huge.y), 0.6, 1e-7);
   EXPECT_NEAR(as_double(huge.z), 0.8, 1e-7);
-  EXPECT_EQ(length(normalize(Vec3<float>{0.0F, 3e30F, 4e30F})), 0.0);  // dot overflows: inversesqrt(inf) = 0
+  EXPECT_EQ(length(normalize(Vec3<float>{0.0F, 3e30F, 4e30F})),
+            0.0);  // dot overflows: inversesqrt(inf) = 0
   const auto tiny = robust_normalize(Vec3<float>{1e-40F, 0.0F, 0.0F});  // a denormal
   EXPECT_NEAR(as_double(tiny.x), 1.0, 1e-7);
 }
@@ -53,7 +55,8 @@ TEST(RobustNormalize, ItsBoundIsZeroForAnExactZeroAndFiniteWhenTheBranchIsUncert
   EXPECT_EQ(uncertain.x.value(), 1.0);
   EXPECT_EQ(uncertain.x.error(), 2.0);
   const BoundedValue one(1.0, 1e-7, &a);
-  EXPECT_LT(robust_normalize(Vec3<BoundedValue>{one, zero, zero}).x.error(), 1e-5);  // first order: about 14 x 1e-7
+  EXPECT_LT(robust_normalize(Vec3<BoundedValue>{one, zero, zero}).x.error(),
+            1e-5);  // first order: about 14 x 1e-7
 }
 
 TEST(CofactorNormalMatrix, FiniteForASingularModelAndOrientedLikeTheInverseTranspose) {
@@ -63,13 +66,17 @@ TEST(CofactorNormalMatrix, FiniteForASingularModelAndOrientedLikeTheInverseTrans
     for (int j = 0; j < 4; ++j) EXPECT_TRUE(std::isfinite(c[i][j]));
   EXPECT_EQ(glm::dvec3(c * glm::dvec4(0.0, 0.0, 1.0, 0.0)), glm::dvec3(0.0, 0.0, 1.0));
   EXPECT_FALSE(std::isfinite(normal_matrix(flat)[2][2]));  // the inverse transpose has none
-  const glm::dmat4 mirror = glm::rotate(glm::scale(glm::dmat4(1.0), glm::dvec3(-1.0, 2.0, 0.5)), 0.7, glm::dvec3(1.0, 1.0, 0.0));
+  const glm::dmat4 mirror = glm::rotate(glm::scale(glm::dmat4(1.0), glm::dvec3(-1.0, 2.0, 0.5)),
+                                        0.7, glm::dvec3(1.0, 1.0, 0.0));
   const glm::dvec3 n(0.3, -0.4, 0.5);
-  const glm::dvec3 a = glm::normalize(glm::dvec3(scaled_cofactor_normal_matrix(mirror) * glm::dvec4(n, 0.0)));
+  const glm::dvec3 a =
+      glm::normalize(glm::dvec3(scaled_cofactor_normal_matrix(mirror) * glm::dvec4(n, 0.0)));
   const glm::dvec3 b = glm::normalize(glm::dvec3(normal_matrix(mirror) * glm::dvec4(n, 0.0)));
   EXPECT_NEAR(glm::dot(a, b), 1.0, 1e-12);
-  const glm::dmat4 scaled = scaled_cofactor_normal_matrix(glm::scale(glm::dmat4(1.0), glm::dvec3(1e-7, 1.0, 1.0)));
-  EXPECT_DOUBLE_EQ(std::max({std::fabs(scaled[0][0]), std::fabs(scaled[1][1]), std::fabs(scaled[2][2])}), 1.0);
+  const glm::dmat4 scaled =
+      scaled_cofactor_normal_matrix(glm::scale(glm::dmat4(1.0), glm::dvec3(1e-7, 1.0, 1.0)));
+  EXPECT_DOUBLE_EQ(
+      std::max({std::fabs(scaled[0][0]), std::fabs(scaled[1][1]), std::fabs(scaled[2][2])}), 1.0);
 }
 
 TEST(ExtremeTolerance, AnInputBelowTheSmallestGuaranteedMagnitudeLeavesNoBound) {
@@ -93,7 +100,8 @@ TEST(CameraRelative, TheSameImageFromSmallNumbers) {
   ASSERT_TRUE(scene);
   const scene::Scene moved = extremes::camera_relative(*scene);
   EXPECT_EQ(moved.camera.eye, glm::dvec3(0.0));
-  EXPECT_LT(std::fabs(scene::model_matrix(moved)[3][0]), 10.0);  // the model's translation is small now
+  EXPECT_LT(std::fabs(scene::model_matrix(moved)[3][0]),
+            10.0);  // the model's translation is small now
   const scene::Mesh mesh = scene::make_cube(2.0F, glm::vec4(scene->base_color));
   const auto options = evaluation_options(PrecisionModel::Exact);
   const auto a = evaluate(*scene, mesh, options);

@@ -44,7 +44,9 @@ const json& find_case(const std::string& name) {
   return none;
 }
 
-double number(const json& v) { return v.is_number() ? v.get<double>() : std::numeric_limits<double>::infinity(); }
+double number(const json& v) {
+  return v.is_number() ? v.get<double>() : std::numeric_limits<double>::infinity();
+}
 
 void every_case_gets_one_of_the_four_verdicts() {
   const auto& s = study();
@@ -57,17 +59,20 @@ void every_case_gets_one_of_the_four_verdicts() {
   for (const auto& c : cases) {
     EXPECT_TRUE(c["name"].is_string());
     EXPECT_TRUE(names.insert(c["name"].get<std::string>()).second) << c["name"];
-    EXPECT_TRUE(verdicts.count(c["verdict"].get<std::string>())) << c["name"] << ": " << c["verdict"];
+    EXPECT_TRUE(verdicts.count(c["verdict"].get<std::string>()))
+        << c["name"] << ": " << c["verdict"];
     EXPECT_FALSE(c["reason"].get<std::string>().empty()) << c["name"];
     ASSERT_EQ(c["backends"].size(), 2u) << c["name"];
     for (const auto& b : c["backends"]) {
       EXPECT_TRUE(b["ran"].get<bool>()) << c["name"] << " on " << b["backend"];
-      for (const char* field : {"backend", "verdict", "pixels_compared", "coverage_mismatches", "beyond_bound",
-                                "undefined_pixels", "nan_pixels", "inf_pixels", "max_abs_error", "vs_stable_reference"}) {
+      for (const char* field : {"backend", "verdict", "pixels_compared", "coverage_mismatches",
+                                "beyond_bound", "undefined_pixels", "nan_pixels", "inf_pixels",
+                                "max_abs_error", "vs_stable_reference"}) {
         EXPECT_TRUE(b.contains(field)) << c["name"] << ": " << field;
       }
     }
-    for (const char* field : {"unstable_pixels", "fp32_drift", "fp16_drift", "max_form_difference"}) {
+    for (const char* field :
+         {"unstable_pixels", "fp32_drift", "fp16_drift", "max_form_difference"}) {
       EXPECT_TRUE(c["reference"].contains(field)) << c["name"] << ": " << field;
     }
     if (!c["robust"].is_null()) {
@@ -77,7 +82,8 @@ void every_case_gets_one_of_the_four_verdicts() {
     }
   }
   int total = 0;
-  for (const char* v : {"conforms", "undefined", "finding", "reference-unstable"}) total += s.j["summary"][v].get<int>();
+  for (const char* v : {"conforms", "undefined", "finding", "reference-unstable"})
+    total += s.j["summary"][v].get<int>();
   EXPECT_EQ(total, static_cast<int>(cases.size()));
   std::set<std::string> backends;
   for (const auto& r : s.j["runs_on"]) backends.insert(r["backend"].get<std::string>());
@@ -90,7 +96,8 @@ void a_zero_length_normal_is_undefined_and_the_guarded_normalize_conforms() {
   const auto& c = find_case("normal_zero");
   EXPECT_EQ(c["verdict"], "undefined");
   EXPECT_NE(c["rule"].get<std::string>().find("section 8.2"), std::string::npos);
-  for (const auto& b : c["backends"]) EXPECT_GT(b["undefined_pixels"]["no_value"].get<int>(), 5000) << b["backend"];
+  for (const auto& b : c["backends"])
+    EXPECT_GT(b["undefined_pixels"]["no_value"].get<int>(), 5000) << b["backend"];
   EXPECT_EQ(c["robust"]["verdict"], "conforms");
 }
 
@@ -146,8 +153,10 @@ void culling_the_flattened_cube_leaves_no_depth_tie() {
 }
 
 void nan_and_infinity_in_the_output_are_counted_and_shown() {
-  for (const auto& b : find_case("uniform_nan")["backends"]) EXPECT_GT(b["nan_pixels"].get<int>(), 1000) << b["backend"];
-  for (const auto& b : find_case("uniform_inf_ambient")["backends"]) EXPECT_GT(b["inf_pixels"].get<int>(), 1000) << b["backend"];
+  for (const auto& b : find_case("uniform_nan")["backends"])
+    EXPECT_GT(b["nan_pixels"].get<int>(), 1000) << b["backend"];
+  for (const auto& b : find_case("uniform_inf_ambient")["backends"])
+    EXPECT_GT(b["inf_pixels"].get<int>(), 1000) << b["backend"];
   EXPECT_EQ(find_case("uniform_nan")["verdict"], "undefined");
   const auto& report = study().report;
   EXPECT_TRUE(fs::exists(report + "/uniform_nan.llvmpipe.backend.png"));
@@ -175,7 +184,8 @@ void the_robust_normalize_keeps_huge_normals() {
 // runs off the canvas, matches the backends' coverage pixel for pixel.
 void every_coverage_difference_is_explained() {
   for (const auto& c : study().j["cases"]) {
-    for (const auto& b : c["backends"]) EXPECT_EQ(b["coverage_mismatches"], 0) << c["name"] << " on " << b["backend"];
+    for (const auto& b : c["backends"])
+      EXPECT_EQ(b["coverage_mismatches"], 0) << c["name"] << " on " << b["backend"];
   }
   const auto& c = find_case("model_nonuniform");
   EXPECT_EQ(c["verdict"], "conforms") << c["reason"];
@@ -225,16 +235,20 @@ TEST(Extremes, ACaseThatFailsToRunSaysWhyAndTheOthersGoOn) {
   const std::string dir = make_temp_dir();
   const std::string shaders = std::string(SHADECHECK_SOURCE_DIR) + "/shaders/extremes/";
   write_file(dir + "/catalogue.toml",
-             "[[case]]\nname = \"crashes\"\ncovers = \"a driver crash\"\nscene = \"" + shaders + "normal_zero.scene.toml\"\n\n"
-             "[[case]]\nname = \"runs\"\ncovers = \"the next case\"\nscene = \"" + shaders + "model_mirror.scene.toml\"\n");
-  ::setenv("SHADECHECK_TEST_CHILD_FAULT", "segv:0", 1);  // the children's fault hook (runner/isolated_run.h)
+             "[[case]]\nname = \"crashes\"\ncovers = \"a driver crash\"\nscene = \"" + shaders +
+                 "normal_zero.scene.toml\"\n\n"
+                 "[[case]]\nname = \"runs\"\ncovers = \"the next case\"\nscene = \"" +
+                 shaders + "model_mirror.scene.toml\"\n");
+  ::setenv("SHADECHECK_TEST_CHILD_FAULT", "segv:0",
+           1);  // the children's fault hook (runner/isolated_run.h)
   const CliRun run = run_cli({"extremes", dir, "--json", dir + "/out.json"});
   ::unsetenv("SHADECHECK_TEST_CHILD_FAULT");
   EXPECT_EQ(run.exit_code, 1) << run.err;
   const json j = json::parse(read_file(dir + "/out.json"));
   ASSERT_EQ(j["cases"].size(), 2u);
   EXPECT_EQ(j["cases"][0]["verdict"], "finding");
-  EXPECT_NE(j["cases"][0]["reason"].get<std::string>().find("crashed"), std::string::npos) << j["cases"][0]["reason"];
+  EXPECT_NE(j["cases"][0]["reason"].get<std::string>().find("crashed"), std::string::npos)
+      << j["cases"][0]["reason"];
   EXPECT_EQ(j["cases"][1]["verdict"], "conforms") << j["cases"][1]["reason"];
 }
 
@@ -243,17 +257,20 @@ TEST(Extremes, ACaseThatHangsTimesOutAndTheOthersGoOn) {
   const std::string root = std::string(SHADECHECK_SOURCE_DIR);
   // tests/check_cases/looping: a fragment shader that keeps llvmpipe busy for seconds.
   write_file(dir + "/catalogue.toml",
-             "[[case]]\nname = \"hangs\"\ncovers = \"a shader that does not finish\"\nscene = \"" + root +
+             "[[case]]\nname = \"hangs\"\ncovers = \"a shader that does not finish\"\nscene = \"" +
+                 root +
                  "/tests/check_cases/looping/looping.scene.toml\"\n\n"
-                 "[[case]]\nname = \"runs\"\ncovers = \"the next case\"\nscene = \"" + root +
-                 "/shaders/extremes/model_mirror.scene.toml\"\n");
-  const CliRun run = run_cli({"extremes", dir, "--backend", "llvmpipe", "--timeout", "1", "--json", dir + "/out.json"});
+                 "[[case]]\nname = \"runs\"\ncovers = \"the next case\"\nscene = \"" +
+                 root + "/shaders/extremes/model_mirror.scene.toml\"\n");
+  const CliRun run = run_cli(
+      {"extremes", dir, "--backend", "llvmpipe", "--timeout", "1", "--json", dir + "/out.json"});
   EXPECT_EQ(run.exit_code, 1) << run.err;
   const json j = json::parse(read_file(dir + "/out.json"));
   ASSERT_EQ(j["cases"].size(), 2u);
   EXPECT_EQ(j["cases"][0]["verdict"], "finding");
   EXPECT_FALSE(j["cases"][0]["backends"][0]["ran"].get<bool>());
-  EXPECT_NE(j["cases"][0]["reason"].get<std::string>().find("time"), std::string::npos) << j["cases"][0]["reason"];
+  EXPECT_NE(j["cases"][0]["reason"].get<std::string>().find("time"), std::string::npos)
+      << j["cases"][0]["reason"];
   EXPECT_EQ(j["cases"][1]["verdict"], "conforms") << j["cases"][1]["reason"];
 }
 

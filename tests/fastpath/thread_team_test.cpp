@@ -30,7 +30,8 @@ TEST(ThreadTeam, EveryShareRunsOnceWhateverTheCounts) {
         std::vector<std::atomic<int>> runs(shares);
         team.run(shares, [&](unsigned s) { runs[s].fetch_add(1); });
         for (unsigned s = 0; s < shares; ++s)
-          ASSERT_EQ(runs[s].load(), 1) << "team " << size << ", shares " << shares << ", share " << s;
+          ASSERT_EQ(runs[s].load(), 1)
+              << "team " << size << ", shares " << shares << ", share " << s;
       }
     }
   }

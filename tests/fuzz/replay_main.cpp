@@ -28,7 +28,8 @@ std::vector<std::filesystem::path> inputs(int argc, char** argv) {
     if (fs::is_directory(arg)) {
       std::vector<fs::path> in_folder;
       for (const auto& entry : fs::recursive_directory_iterator(arg)) {
-        if (entry.is_regular_file() && entry.path().extension() != ".md") in_folder.push_back(entry.path());
+        if (entry.is_regular_file() && entry.path().extension() != ".md")
+          in_folder.push_back(entry.path());
       }
       std::sort(in_folder.begin(), in_folder.end());
       files.insert(files.end(), in_folder.begin(), in_folder.end());
@@ -63,12 +64,14 @@ int main(int argc, char** argv) {
     // Printed first, so that the input a crash happened on is the last line of the log.
     std::printf("replay: %s (%zu bytes)\n", file.c_str(), bytes.size());
     std::fflush(stdout);
-    if (LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()) != 0) {
+    if (LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()) !=
+        0) {
       std::fprintf(stderr, "replay: the target returned non-zero on %s\n", file.c_str());
       return 1;
     }
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("replay: %zu inputs, no fault, %.1f s\n", files.size(), seconds);
   return 0;
 }

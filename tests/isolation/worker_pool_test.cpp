@@ -18,12 +18,19 @@ namespace shadecheck::isolation {
 namespace {
 
 // Jobs "0" .. "count-1", delivered as (job, outcome) pairs.
-std::vector<std::pair<std::string, JobOutcome>> run(int count, const Work& work, const WorkerLimits& limits) {
+std::vector<std::pair<std::string, JobOutcome>> run(int count, const Work& work,
+                                                    const WorkerLimits& limits) {
   int next = 0;
   std::vector<std::pair<std::string, JobOutcome>> delivered;
-  run_jobs([&]() -> std::optional<std::string> { return next < count ? std::optional(std::to_string(next++)) : std::nullopt; },
-           work, [&](const std::string& job, JobOutcome outcome) { delivered.emplace_back(job, std::move(outcome)); },
-           limits);
+  run_jobs(
+      [&]() -> std::optional<std::string> {
+        return next < count ? std::optional(std::to_string(next++)) : std::nullopt;
+      },
+      work,
+      [&](const std::string& job, JobOutcome outcome) {
+        delivered.emplace_back(job, std::move(outcome));
+      },
+      limits);
   return delivered;
 }
 
@@ -32,10 +39,13 @@ TEST(WorkerPool, DeliversInOrderWhateverFinishesFirst) {
   limits.workers = 4;
   limits.reorder_window = 3;
   // Early jobs take longest, so later ones finish first and must wait.
-  const auto delivered = run(40, [](const std::string& job) {
-    ::usleep(static_cast<useconds_t>((40 - std::stoi(job)) * 300));
-    return "done " + job + " in " + std::to_string(::getpid());
-  }, limits);
+  const auto delivered = run(
+      40,
+      [](const std::string& job) {
+        ::usleep(static_cast<useconds_t>((40 - std::stoi(job)) * 300));
+        return "done " + job + " in " + std::to_string(::getpid());
+      },
+      limits);
   ASSERT_EQ(delivered.size(), 40u);
   std::set<std::string> workers;
   for (int i = 0; i < 40; ++i) {
@@ -54,19 +64,22 @@ TEST(WorkerPool, AFaultCostsOnlyItsJobAndTheWorkerIsReplaced) {
   limits.workers = 2;
   limits.cpu_seconds = 1;
   limits.address_space_bytes = std::size_t{512} << 20;
-  const auto delivered = run(8, [](const std::string& job) -> std::string {
-    if (job == "1") ::raise(SIGSEGV);
-    if (job == "3") ::abort();
-    if (job == "5") {
-      volatile unsigned long spin = 0;
-      for (;;) spin = spin + 1;
-    }
-    if (job == "6") {
-      std::vector<std::unique_ptr<char[]>> hoard;
-      for (;;) hoard.emplace_back(new char[std::size_t{64} << 20]);
-    }
-    return std::string(1 << 20, 'a');  // a result larger than a socket's buffer
-  }, limits);
+  const auto delivered = run(
+      8,
+      [](const std::string& job) -> std::string {
+        if (job == "1") ::raise(SIGSEGV);
+        if (job == "3") ::abort();
+        if (job == "5") {
+          volatile unsigned long spin = 0;
+          for (;;) spin = spin + 1;
+        }
+        if (job == "6") {
+          std::vector<std::unique_ptr<char[]>> hoard;
+          for (;;) hoard.emplace_back(new char[std::size_t{64} << 20]);
+        }
+        return std::string(1 << 20, 'a');  // a result larger than a socket's buffer
+      },
+      limits);
   ASSERT_EQ(delivered.size(), 8u);
   for (const char* ok : {"0", "2", "4", "7"}) {
     EXPECT_EQ(delivered[std::stoul(ok)].second.status, JobStatus::Ok) << ok;
@@ -87,10 +100,13 @@ TEST(WorkerPool, AWorkerBlockedWithoutCpuMeetsTheWallClockLimit) {
   WorkerLimits limits;
   limits.workers = 1;
   limits.wall_seconds = 0.3;
-  const auto delivered = run(2, [](const std::string& job) {
-    if (job == "0") ::pause();
-    return job;
-  }, limits);
+  const auto delivered = run(
+      2,
+      [](const std::string& job) {
+        if (job == "0") ::pause();
+        return job;
+      },
+      limits);
   ASSERT_EQ(delivered.size(), 2u);
   EXPECT_EQ(delivered[0].second.status, JobStatus::Timeout);
   EXPECT_EQ(delivered[0].second.limit_seconds, 0.3);

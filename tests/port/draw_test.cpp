@@ -31,19 +31,24 @@ struct Drawn {
 float max_difference(const runner::FrameResult& a, const runner::FrameResult& b) {
   if (a.rgba.size() != b.rgba.size()) return INFINITY;
   float worst = 0.0F;
-  for (std::size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, std::fabs(a.rgba[i] - b.rgba[i]));
+  for (std::size_t i = 0; i < a.rgba.size(); ++i)
+    worst = std::max(worst, std::fabs(a.rgba[i] - b.rgba[i]));
   return worst;
 }
 
-void draw_and_compare(runner::BackendKind kind, float es_tolerance, float desktop_tolerance, bool with_450) {
+void draw_and_compare(runner::BackendKind kind, float es_tolerance, float desktop_tolerance,
+                      bool with_450) {
   std::vector<runner::DrawRequest> requests;
   std::vector<Drawn> pairs;
-  for (const auto& file : scene::find_scene_files(std::string(SHADECHECK_SOURCE_DIR) + "/shaders")) {
+  for (const auto& file :
+       scene::find_scene_files(std::string(SHADECHECK_SOURCE_DIR) + "/shaders")) {
     Diagnostics diags;
     const auto scene = scene::read_scene(file, diags);
     ASSERT_TRUE(scene.has_value()) << file;
-    const auto vs = validator::load_source(scene->vertex_shader.string(), validator::Stage::Vertex, diags);
-    const auto fs = validator::load_source(scene->fragment_shader.string(), validator::Stage::Fragment, diags);
+    const auto vs =
+        validator::load_source(scene->vertex_shader.string(), validator::Stage::Vertex, diags);
+    const auto fs =
+        validator::load_source(scene->fragment_shader.string(), validator::Stage::Fragment, diags);
     ASSERT_TRUE(vs && fs);
     const auto interface = validator::reflect_program(*vs, *fs, diags);
     ASSERT_TRUE(interface.has_value());
@@ -60,8 +65,9 @@ void draw_and_compare(runner::BackendKind kind, float es_tolerance, float deskto
       runner::DrawRequest request = plan->request;
       request.vertex_source = port->vertex.text;
       request.fragment_source = port->fragment.text;
-      pairs.push_back({std::string(validator::to_string(target)) + " " + file.stem().stem().string(), target,
-                       original, requests.size()});
+      pairs.push_back(
+          {std::string(validator::to_string(target)) + " " + file.stem().stem().string(), target,
+           original, requests.size()});
       requests.push_back(std::move(request));
     }
   }
@@ -76,13 +82,15 @@ void draw_and_compare(runner::BackendKind kind, float es_tolerance, float deskto
     const auto& a = results[p.original];
     const auto& b = results[p.port];
     ASSERT_EQ(a.status, runner::RunStatus::Ok);
-    ASSERT_EQ(b.status, runner::RunStatus::Ok) << (b.diagnostics.empty() ? "" : b.diagnostics.items()[0].message);
+    ASSERT_EQ(b.status, runner::RunStatus::Ok)
+        << (b.diagnostics.empty() ? "" : b.diagnostics.items()[0].message);
     const float d = max_difference(*a.frame, *b.frame);
     worst[p.target] = std::max(worst[p.target], d);
     EXPECT_LE(d, validator::is_es(p.target) ? es_tolerance : desktop_tolerance);
   }
   for (const auto& [target, d] : worst)
-    std::cout << "  " << to_string(kind) << " " << validator::to_string(target) << ": largest difference " << d << "\n";
+    std::cout << "  " << to_string(kind) << " " << validator::to_string(target)
+              << ": largest difference " << d << "\n";
 }
 
 // llvmpipe runs mediump at fp16 (its canaries measure 10 mantissa bits). The ES ports keep

@@ -33,8 +33,9 @@ std::vector<runner::ProgramCheckRequest> all_ports() {
     Diagnostics diags;
     validator::PortOptions options;
     options.target = target;
-    const auto program = validator::port_program(load_chapter_shader(stem, Stage::Vertex),
-                                                 load_chapter_shader(stem, Stage::Fragment), options, diags);
+    const auto program =
+        validator::port_program(load_chapter_shader(stem, Stage::Vertex),
+                                load_chapter_shader(stem, Stage::Fragment), options, diags);
     EXPECT_TRUE(program.has_value()) << stem;
     if (program) requests.push_back(request_for(*program));
   }
@@ -50,7 +51,8 @@ runner::IsolationLimits batch() {
 
 std::string messages(const Diagnostics& diags) {
   std::string all;
-  for (const auto& d : diags.items()) all += d.file + ":" + std::to_string(d.line) + ": " + d.message + " [" + d.rule + "]\n";
+  for (const auto& d : diags.items())
+    all += d.file + ":" + std::to_string(d.line) + ": " + d.message + " [" + d.rule + "]\n";
   return all;
 }
 
@@ -75,14 +77,16 @@ TEST(PortDriver, EveryPortLinksOnLlvmpipeInItsContext) {
 // context, so this is the question `check --port` asks of its second backend.
 TEST(PortDriver, SoftpipeTakesAllButGlsl450) {
   auto requests = all_ports();
-  for (auto& r : requests) r.profile = runner::GlProfile::Compatibility, r.major_version = 3, r.minor_version = 0;
+  for (auto& r : requests)
+    r.profile = runner::GlProfile::Compatibility, r.major_version = 3, r.minor_version = 0;
   const auto cases = all_port_cases();
   const auto results = runner::compile_and_link(runner::BackendKind::Softpipe, requests, batch());
   ASSERT_EQ(results.size(), cases.size());
   for (std::size_t i = 0; i < results.size(); ++i) {
     SCOPED_TRACE(port_case_name(cases[i]));
     EXPECT_NE(results[i].renderer.find("softpipe"), std::string::npos) << results[i].renderer;
-    const auto expected = cases[i].first == PortTarget::Glsl450 ? runner::RunStatus::Failed : runner::RunStatus::Ok;
+    const auto expected =
+        cases[i].first == PortTarget::Glsl450 ? runner::RunStatus::Failed : runner::RunStatus::Ok;
     EXPECT_EQ(results[i].status, expected) << messages(results[i].diagnostics);
   }
 }
@@ -93,7 +97,8 @@ TEST(PortDriver, SoftpipeTakesAllButGlsl450) {
 // a link error ("vertex shader lacks `main'"), a cold one not. The test holds with either.
 TEST(PortDriver, CoreContextRefusesCompatibilityGlsl) {
   runner::ProgramCheckRequest r;
-  r.vertex_source = "#version 150 compatibility\nvoid main() { gl_Position = gl_ModelViewMatrix * gl_Vertex; }\n";
+  r.vertex_source =
+      "#version 150 compatibility\nvoid main() { gl_Position = gl_ModelViewMatrix * gl_Vertex; }\n";
   r.vertex_file = "legacy.vert";
   r.fragment_source = "#version 150 compatibility\nvoid main() { gl_FragColor = gl_Color; }\n";
   r.fragment_file = "legacy.frag";
@@ -106,8 +111,10 @@ TEST(PortDriver, CoreContextRefusesCompatibilityGlsl) {
   ASSERT_EQ(results.size(), 2u);
   EXPECT_EQ(results[0].status, runner::RunStatus::Failed);
   ASSERT_FALSE(results[0].diagnostics.empty());
-  EXPECT_EQ(results[0].diagnostics.items()[0].rule, "backend-compile") << messages(results[0].diagnostics);
-  EXPECT_NE(messages(results[0].diagnostics).find("compatibility profile is not supported"), std::string::npos)
+  EXPECT_EQ(results[0].diagnostics.items()[0].rule, "backend-compile")
+      << messages(results[0].diagnostics);
+  EXPECT_NE(messages(results[0].diagnostics).find("compatibility profile is not supported"),
+            std::string::npos)
       << messages(results[0].diagnostics);
   EXPECT_EQ(results[1].status, runner::RunStatus::Ok) << messages(results[1].diagnostics);
 }
@@ -123,8 +130,11 @@ TEST(PortDriver, CompileAndLinkErrorsAreDiagnostics) {
   bad.major_version = 3;
   bad.minor_version = 3;
   runner::ProgramCheckRequest unlinked = bad;  // a varying whose type differs between the stages
-  unlinked.vertex_source = "#version 330\nin vec4 p;\nout vec3 v_Normal;\nvoid main() { v_Normal = p.xyz; gl_Position = p; }\n";
-  unlinked.fragment_source = "#version 330\nin vec4 v_Normal;\nout vec4 c;\nvoid main() { c = v_Normal; }\n";
+  unlinked.vertex_source =
+      "#version 330\nin vec4 p;\nout vec3 v_Normal;\nvoid main() { v_Normal = p.xyz; gl_Position = "
+      "p; }\n";
+  unlinked.fragment_source =
+      "#version 330\nin vec4 v_Normal;\nout vec4 c;\nvoid main() { c = v_Normal; }\n";
   const auto results = runner::compile_and_link(runner::BackendKind::Llvmpipe, {bad, unlinked});
   ASSERT_EQ(results.size(), 2u);
   EXPECT_EQ(results[0].status, runner::RunStatus::Failed);
@@ -132,7 +142,8 @@ TEST(PortDriver, CompileAndLinkErrorsAreDiagnostics) {
   EXPECT_EQ(results[0].diagnostics.items()[0].line, 4) << messages(results[0].diagnostics);
   EXPECT_EQ(results[1].status, runner::RunStatus::Failed);
   ASSERT_FALSE(results[1].diagnostics.empty());
-  EXPECT_EQ(results[1].diagnostics.items()[0].rule, "backend-link") << messages(results[1].diagnostics);
+  EXPECT_EQ(results[1].diagnostics.items()[0].rule, "backend-link")
+      << messages(results[1].diagnostics);
 }
 
 // A child that overruns its deadline is killed and reported; the next request gets a new child.
@@ -151,7 +162,8 @@ TEST(PortDriver, TimeoutIsReported) {
 }
 
 TEST(PortDriver, EglIsRefused) {
-  const auto results = runner::compile_and_link(runner::BackendKind::Egl, {runner::ProgramCheckRequest{}});
+  const auto results =
+      runner::compile_and_link(runner::BackendKind::Egl, {runner::ProgramCheckRequest{}});
   ASSERT_EQ(results.size(), 1u);
   EXPECT_EQ(results[0].status, runner::RunStatus::Failed);
   EXPECT_EQ(results[0].diagnostics.items()[0].rule, "backend-context");

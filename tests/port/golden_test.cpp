@@ -29,7 +29,8 @@ const TargetRun& port_all(validator::PortTarget target) {
   if (it != runs.end()) return it->second;
   TargetRun r;
   r.out_dir = make_temp_dir();
-  std::vector<std::string> args = {"port", "--target", std::string(validator::to_string(target)), "--out-dir", r.out_dir};
+  std::vector<std::string> args = {"port", "--target", std::string(validator::to_string(target)),
+                                   "--out-dir", r.out_dir};
   for (const auto& stem : chapter_programs()) {
     args.push_back("shaders/" + stem + ".vert");
     args.push_back("shaders/" + stem + ".frag");
@@ -68,15 +69,18 @@ TEST(PortOutput, StdoutEqualsFile) {
   const CliRun one = run_cli({"port", "--target", "glsl330", "shaders/LightedCube.frag"});
   EXPECT_EQ(one.exit_code, 0) << one.err;
   EXPECT_EQ(one.out, read_file(r.out_dir + "/LightedCube.frag"));
-  const CliRun both = run_cli({"port", "-t", "glsl330", "shaders/LightedCube.vert", "shaders/LightedCube.frag"});
+  const CliRun both =
+      run_cli({"port", "-t", "glsl330", "shaders/LightedCube.vert", "shaders/LightedCube.frag"});
   EXPECT_EQ(both.exit_code, 0) << both.err;
-  EXPECT_EQ(both.out, read_file(r.out_dir + "/LightedCube.vert") + read_file(r.out_dir + "/LightedCube.frag"));
+  EXPECT_EQ(both.out, read_file(r.out_dir + "/LightedCube.vert") +
+                          read_file(r.out_dir + "/LightedCube.frag"));
 }
 
 // -o writes exactly what standard output shows.
 TEST(PortOutput, OutputFile) {
   const std::string dir = make_temp_dir();
-  const CliRun written = run_cli({"port", "--target", "essl100", "shaders/PointLightedSphere.frag", "-o", dir + "/s.frag"});
+  const CliRun written = run_cli(
+      {"port", "--target", "essl100", "shaders/PointLightedSphere.frag", "-o", dir + "/s.frag"});
   ASSERT_EQ(written.exit_code, 0) << written.err;
   EXPECT_EQ(written.out, "");
   const CliRun shown = run_cli({"port", "--target", "essl100", "shaders/PointLightedSphere.frag"});
@@ -88,7 +92,8 @@ TEST(PortOutput, OutputFile) {
 class PortOptimised : public ::testing::TestWithParam<validator::PortTarget> {};
 
 TEST_P(PortOptimised, PassesEveryCheck) {
-  std::vector<std::string> args = {"port", "-O", "--target", std::string(validator::to_string(GetParam()))};
+  std::vector<std::string> args = {"port", "-O", "--target",
+                                   std::string(validator::to_string(GetParam()))};
   for (const auto& stem : chapter_programs()) {
     args.push_back("shaders/" + stem + ".vert");
     args.push_back("shaders/" + stem + ".frag");

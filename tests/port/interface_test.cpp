@@ -24,10 +24,11 @@ validator::ShaderInterface reflect_port(const validator::PortedShader& port) {
   const validator::SourceFile text{port.path, port.text, port.stage};
   const auto result = validator::lint_shader(text, options);
   EXPECT_TRUE(result.facts.has_value()) << port.text;
-  return result.facts ? result.facts->interface : validator::ShaderInterface{};
+  return result.facts ? result.facts->interface : validator::ShaderInterface {};
 }
 
-void expect_same_interface(const validator::SourceFile& source, const validator::PortedShader& port) {
+void expect_same_interface(const validator::SourceFile& source,
+                           const validator::PortedShader& port) {
   Diagnostics diags;
   const auto original = validator::reflect_shader(source, diags);
   ASSERT_TRUE(original.has_value());
@@ -46,7 +47,8 @@ void expect_same_interface(const validator::SourceFile& source, const validator:
     if (v.storage == validator::Storage::Uniform) {
       // Loose, by its own name: getUniformLocation("u_LightColor") finds it.
       const std::regex loose("\nuniform (highp |mediump |lowp )?" + v.type + " " + v.name + ";\n");
-      EXPECT_TRUE(std::regex_search(port.text, loose)) << v.name << " is not a loose uniform in\n" << port.text;
+      EXPECT_TRUE(std::regex_search(port.text, loose)) << v.name << " is not a loose uniform in\n"
+                                                       << port.text;
     }
   }
   EXPECT_GT(used, 0);
@@ -59,8 +61,11 @@ void expect_same_interface(const validator::SourceFile& source, const validator:
   EXPECT_EQ(port.text.find("binding"), std::string::npos) << port.text;
   EXPECT_EQ(port.text.find("shadecheck_Frag"), std::string::npos) << port.text;
   std::size_t locations = 0;
-  for (auto at = port.text.find("location ="); at != std::string::npos; at = port.text.find("location =", at + 1)) ++locations;
-  const bool has_out = port.stage == Stage::Fragment && port.frag_color == std::string(validator::kPortFragColor);
+  for (auto at = port.text.find("location ="); at != std::string::npos;
+       at = port.text.find("location =", at + 1))
+    ++locations;
+  const bool has_out =
+      port.stage == Stage::Fragment && port.frag_color == std::string(validator::kPortFragColor);
   EXPECT_EQ(locations, has_out ? 1u : 0u) << port.text;
   if (port.stage == Stage::Fragment) {
     const bool legacy = port.target == PortTarget::Glsl120 || port.target == PortTarget::Essl100;
@@ -68,7 +73,8 @@ void expect_same_interface(const validator::SourceFile& source, const validator:
     if (legacy) {
       EXPECT_TRUE(ported.writes_frag_color);
     } else {
-      EXPECT_NE(port.text.find("layout(location = 0) out vec4 fragColor;"), std::string::npos) << port.text;
+      EXPECT_NE(port.text.find("layout(location = 0) out vec4 fragColor;"), std::string::npos)
+          << port.text;
     }
   }
 }
@@ -96,7 +102,9 @@ void check_program(const PortCase& c, validator::Optimization optimization) {
   const auto fragment_interface = reflect_port(program->fragment);
   const auto vertex_interface = reflect_port(program->vertex);
   for (const auto& v : fragment_interface.variables) {
-    if (v.storage != validator::Storage::Varying || v.name == program->fragment.frag_color || !v.statically_used) continue;
+    if (v.storage != validator::Storage::Varying || v.name == program->fragment.frag_color ||
+        !v.statically_used)
+      continue;
     const auto* out = vertex_interface.find(validator::Storage::Varying, v.name);
     ASSERT_NE(out, nullptr) << v.name;
     EXPECT_EQ(out->type, v.type);
@@ -105,7 +113,9 @@ void check_program(const PortCase& c, validator::Optimization optimization) {
 }
 
 TEST_P(PortInterface, KeptUnoptimised) { check_program(GetParam(), validator::Optimization::None); }
-TEST_P(PortInterface, KeptOptimised) { check_program(GetParam(), validator::Optimization::Performance); }
+TEST_P(PortInterface, KeptOptimised) {
+  check_program(GetParam(), validator::Optimization::Performance);
+}
 
 INSTANTIATE_TEST_SUITE_P(Chapter, PortInterface, ::testing::ValuesIn(all_port_cases()),
                          port_case_test_name);
@@ -118,11 +128,15 @@ TEST(PortPrecision, DesktopHeaderNamesWhatWasDropped) {
   options.target = PortTarget::Glsl330;
   const auto port = validator::port_shader(fs, options, diags);
   ASSERT_TRUE(port.has_value());
-  EXPECT_NE(port->text.find("// precision qualifiers dropped (desktop GLSL ignores them): precision mediump float;\n"
-                            "//   mediump: u_LightColor, u_LightPosition, u_AmbientLight, v_Normal, v_Position, v_Color\n"),
-            std::string::npos)
+  EXPECT_NE(
+      port->text.find(
+          "// precision qualifiers dropped (desktop GLSL ignores them): precision mediump float;\n"
+          "//   mediump: u_LightColor, u_LightPosition, u_AmbientLight, v_Normal, v_Position, "
+          "v_Color\n"),
+      std::string::npos)
       << port->text;
-  EXPECT_EQ(port->text.find("mediump", port->text.find("\n\n")), std::string::npos) << "no qualifier in the code";
+  EXPECT_EQ(port->text.find("mediump", port->text.find("\n\n")), std::string::npos)
+      << "no qualifier in the code";
   options.target = PortTarget::Essl300;
   const auto es = validator::port_shader(fs, options, diags);
   ASSERT_TRUE(es.has_value());
@@ -132,10 +146,11 @@ TEST(PortPrecision, DesktopHeaderNamesWhatWasDropped) {
 
 // A highp fragment shader stays highp on ES targets (the default statement follows the source).
 TEST(PortPrecision, HighpStaysHighp) {
-  const validator::SourceFile fs{"hp.frag",
-                                 "precision highp float;\nuniform vec3 u_Color;\nvarying mediump vec3 v_Tint;\n"
-                                 "void main() { gl_FragColor = vec4(u_Color * v_Tint, 1.0); }\n",
-                                 Stage::Fragment};
+  const validator::SourceFile fs{
+      "hp.frag",
+      "precision highp float;\nuniform vec3 u_Color;\nvarying mediump vec3 v_Tint;\n"
+      "void main() { gl_FragColor = vec4(u_Color * v_Tint, 1.0); }\n",
+      Stage::Fragment};
   Diagnostics diags;
   validator::PortOptions options;
   options.target = PortTarget::Essl100;
@@ -153,11 +168,12 @@ namespace shadecheck::test {
 namespace {
 
 // SPIR-V knows one reduced precision; lowp comes back from the source's declarations, on ES
-// targets. The extension the shader needs stays on ES 1.00 and goes where the target has it built in.
+// targets. The extension the shader needs stays on ES 1.00 and goes where the target has it built
+// in.
 TEST(PortPrecision, LowpAndNeededExtensionsSurvive) {
   Diagnostics diags;
-  auto source = validator::load_source(std::string(SHADECHECK_SOURCE_DIR) + "/tests/port/inputs/textured.frag",
-                                       std::nullopt, diags);
+  auto source = validator::load_source(
+      std::string(SHADECHECK_SOURCE_DIR) + "/tests/port/inputs/textured.frag", std::nullopt, diags);
   ASSERT_TRUE(source.has_value());
   for (const auto target : all_targets()) {
     SCOPED_TRACE(std::string(validator::to_string(target)));
@@ -166,12 +182,15 @@ TEST(PortPrecision, LowpAndNeededExtensionsSurvive) {
     const auto port = validator::port_shader(*source, options, diags);
     ASSERT_TRUE(port.has_value());
     const bool es = validator::is_es(target);
-    EXPECT_EQ(port->text.find("uniform lowp sampler2D u_Sampler;") != std::string::npos, es) << port->text;
-    EXPECT_EQ(port->text.find("uniform lowp vec4 u_Tint;") != std::string::npos, es) << port->text;
-    EXPECT_EQ(port->text.find("#extension GL_OES_standard_derivatives : require") != std::string::npos,
-              target == PortTarget::Essl100)
+    EXPECT_EQ(port->text.find("uniform lowp sampler2D u_Sampler;") != std::string::npos, es)
         << port->text;
-    EXPECT_EQ(reflect_port(*port).find(validator::Storage::Uniform, "u_Sampler")->precision, es ? "lowp" : "");
+    EXPECT_EQ(port->text.find("uniform lowp vec4 u_Tint;") != std::string::npos, es) << port->text;
+    EXPECT_EQ(
+        port->text.find("#extension GL_OES_standard_derivatives : require") != std::string::npos,
+        target == PortTarget::Essl100)
+        << port->text;
+    EXPECT_EQ(reflect_port(*port).find(validator::Storage::Uniform, "u_Sampler")->precision,
+              es ? "lowp" : "");
   }
   EXPECT_FALSE(diags.has_errors());
 }

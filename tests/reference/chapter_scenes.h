@@ -55,7 +55,8 @@ inline ChapterScene point_lighted_sphere(bool per_fragment) {
   c.scene.light.color = glm::dvec3(0.8);
   c.scene.light.position = glm::dvec3(5.0, 8.0, 7.0);
   c.scene.light.ambient = glm::dvec3(0.2);
-  c.scene.model.evaluation = per_fragment ? scene::Evaluation::PerFragment : scene::Evaluation::PerVertex;
+  c.scene.model.evaluation =
+      per_fragment ? scene::Evaluation::PerFragment : scene::Evaluation::PerVertex;
   c.scene.model.uses_normal_matrix = true;
   c.scene.camera.eye = glm::dvec3(0.0, 0.0, 6.0);
   c.mesh = scene::make_sphere(13, glm::vec4(1.0f));
@@ -73,7 +74,8 @@ inline ChapterScene point_lighted_cube(bool per_fragment) {
   c.scene.light.color = glm::dvec3(1.0);
   c.scene.light.position = glm::dvec3(2.3, 4.0, 3.5);
   c.scene.light.ambient = glm::dvec3(0.2);
-  c.scene.model.evaluation = per_fragment ? scene::Evaluation::PerFragment : scene::Evaluation::PerVertex;
+  c.scene.model.evaluation =
+      per_fragment ? scene::Evaluation::PerFragment : scene::Evaluation::PerVertex;
   c.scene.model.uses_normal_matrix = true;
   c.scene.camera.eye = glm::dvec3(6.0, 6.0, 14.0);
   c.mesh = scene::make_cube(2.0f, glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));
@@ -85,7 +87,8 @@ inline ChapterScene point_lighted_cube(bool per_fragment) {
 // The window position (GL, y up) of a world point, for locating faces in an image.
 inline glm::dvec2 window_of(const ChapterScene& c, const glm::dvec3& world) {
   const glm::dvec4 clip = c.host.projection * c.host.view * glm::dvec4(world, 1.0);
-  return {(clip.x / clip.w + 1.0) * 0.5 * c.scene.width, (clip.y / clip.w + 1.0) * 0.5 * c.scene.height};
+  return {(clip.x / clip.w + 1.0) * 0.5 * c.scene.width,
+          (clip.y / clip.w + 1.0) * 0.5 * c.scene.height};
 }
 
 }  // namespace shadecheck::reference::testing

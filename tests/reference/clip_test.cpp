@@ -14,7 +14,8 @@ std::array<ClipVertex, 3> corners(const glm::vec4& a, const glm::vec4& b, const 
   return {ClipVertex{a, {1, 0, 0}}, ClipVertex{b, {0, 1, 0}}, ClipVertex{c, {0, 0, 1}}};
 }
 
-const glm::vec4 kA(-0.5F, -0.5F, 0.0F, 1.0F), kB(0.5F, -0.5F, 0.0F, 1.0F), kC(0.0F, 0.5F, 0.0F, 1.0F);
+const glm::vec4 kA(-0.5F, -0.5F, 0.0F, 1.0F), kB(0.5F, -0.5F, 0.0F, 1.0F),
+    kC(0.0F, 0.5F, 0.0F, 1.0F);
 
 TEST(ViewVolumeClip, KeepsATriangleWhollyInside) {
   const ClippedPolygon p = clip_to_view_volume(corners(kA, kB, kC));
@@ -76,8 +77,10 @@ TEST(ViewVolumeClip, TheRasterizerDrawsOnlyInsideTheViewport) {
 }
 
 // A triangle counter-clockwise in window coordinates (y up), and the same one clockwise.
-const std::vector<glm::vec4> kCounterClockwise{{-0.8F, -0.8F, 0, 1}, {0.8F, -0.8F, 0, 1}, {-0.8F, 0.8F, 0, 1}};
-const std::vector<glm::vec4> kClockwise{{-0.8F, -0.8F, 0, 1}, {-0.8F, 0.8F, 0, 1}, {0.8F, -0.8F, 0, 1}};
+const std::vector<glm::vec4> kCounterClockwise{
+    {-0.8F, -0.8F, 0, 1}, {0.8F, -0.8F, 0, 1}, {-0.8F, 0.8F, 0, 1}};
+const std::vector<glm::vec4> kClockwise{
+    {-0.8F, -0.8F, 0, 1}, {-0.8F, 0.8F, 0, 1}, {0.8F, -0.8F, 0, 1}};
 
 int fragments(RasterizerOptions o, scene::CullFace cull, const std::vector<glm::vec4>& clip) {
   o.cull_face = cull;
@@ -102,7 +105,8 @@ TEST(Culling, BackCullsClockwiseAndFrontCullsCounterClockwise) {
 
 TEST(Culling, AClippedTriangleKeepsItsFacing) {
   // Counter-clockwise, crossing the right edge of the viewport: its pieces are front faces too.
-  const std::vector<glm::vec4> crossing{{-0.8F, -0.8F, 0, 1}, {3.0F, -0.8F, 0, 1}, {-0.8F, 0.8F, 0, 1}};
+  const std::vector<glm::vec4> crossing{
+      {-0.8F, -0.8F, 0, 1}, {3.0F, -0.8F, 0, 1}, {-0.8F, 0.8F, 0, 1}};
   for (const auto& o : {llvmpipe_rasterizer(16, 16), softpipe_rasterizer(16, 16)}) {
     const int all = fragments(o, scene::CullFace::None, crossing);
     ASSERT_GT(all, 50);

@@ -19,7 +19,8 @@ const ReferencePixel& pixel_at(const ReferenceImage& image, const glm::dvec2& wi
 
 TEST(ReferenceEvaluate, LightedCubeShowsThreeFacesWithEquation84Colours) {
   const ChapterScene c = testing::lighted_cube();
-  const ReferenceImage image = evaluate(c.scene, c.mesh, c.host, evaluation_options(PrecisionModel::Exact));
+  const ReferenceImage image =
+      evaluate(c.scene, c.mesh, c.host, evaluation_options(PrecisionModel::Exact));
   ASSERT_EQ(image.width, 400);
   ASSERT_EQ(image.height, 400);
   EXPECT_TRUE(image.messages.empty());
@@ -56,7 +57,8 @@ TEST(ReferenceEvaluate, LightedCubeShowsThreeFacesWithEquation84Colours) {
 
 TEST(ReferenceEvaluate, VertexOutputsAreMeasurableApartFromRasterisation) {
   const ChapterScene c = testing::lighted_cube(true);
-  const ReferenceImage image = evaluate(c.scene, c.mesh, c.host, evaluation_options(PrecisionModel::Exact));
+  const ReferenceImage image =
+      evaluate(c.scene, c.mesh, c.host, evaluation_options(PrecisionModel::Exact));
   ASSERT_EQ(image.vertices.size(), 24u);
   const double len = std::sqrt(25.25);
   EXPECT_NEAR(image.vertices[0].color.r, 4.0 / len + 0.2, 1e-15);  // front face, with ambient
@@ -67,9 +69,12 @@ TEST(ReferenceEvaluate, VertexOutputsAreMeasurableApartFromRasterisation) {
 
 TEST(ReferenceEvaluate, PrecisionModelsDifferOnlyInTheLastBits) {
   const ChapterScene c = testing::point_lighted_sphere(true);
-  const ReferenceImage exact = evaluate(c.scene, c.mesh, c.host, evaluation_options(PrecisionModel::Exact));
-  const ReferenceImage fp32 = evaluate(c.scene, c.mesh, c.host, evaluation_options(PrecisionModel::Fp32));
-  const ReferenceImage fp16 = evaluate(c.scene, c.mesh, c.host, evaluation_options(PrecisionModel::Fp16));
+  const ReferenceImage exact =
+      evaluate(c.scene, c.mesh, c.host, evaluation_options(PrecisionModel::Exact));
+  const ReferenceImage fp32 =
+      evaluate(c.scene, c.mesh, c.host, evaluation_options(PrecisionModel::Fp32));
+  const ReferenceImage fp16 =
+      evaluate(c.scene, c.mesh, c.host, evaluation_options(PrecisionModel::Fp16));
   ASSERT_EQ(exact.covered_count(), fp32.covered_count());
   ASSERT_EQ(exact.covered_count(), fp16.covered_count());
   EXPECT_GT(exact.covered_count(), 40000u);
@@ -89,10 +94,13 @@ TEST(ReferenceEvaluate, PerFragmentLightingDiffersFromPerVertexOnTheSphere) {
   // Figure 8.19: per-vertex (Gouraud) shading of a point-lit sphere differs from per-fragment.
   const ChapterScene v = testing::point_lighted_sphere(false);
   const ChapterScene f = testing::point_lighted_sphere(true);
-  const ReferenceImage a = evaluate(v.scene, v.mesh, v.host, evaluation_options(PrecisionModel::Exact));
-  const ReferenceImage b = evaluate(f.scene, f.mesh, f.host, evaluation_options(PrecisionModel::Exact));
+  const ReferenceImage a =
+      evaluate(v.scene, v.mesh, v.host, evaluation_options(PrecisionModel::Exact));
+  const ReferenceImage b =
+      evaluate(f.scene, f.mesh, f.host, evaluation_options(PrecisionModel::Exact));
   double largest = 0.0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) largest = std::max(largest, std::fabs(a.pixels[i].rgba.r - b.pixels[i].rgba.r));
+  for (std::size_t i = 0; i < a.pixels.size(); ++i)
+    largest = std::max(largest, std::fabs(a.pixels[i].rgba.r - b.pixels[i].rgba.r));
   EXPECT_GT(largest, 0.02);
   // At the vertex nearest the light both agree: the colour there is the vertex's own.
   const ReferencePixel& centre = b.at(200, 200);
@@ -103,14 +111,16 @@ TEST(ReferenceEvaluate, PerFragmentLightingDiffersFromPerVertexOnTheSphere) {
 
 TEST(ReferenceEvaluate, FlipRowsKeepsWindowAddressing) {
   const ChapterScene c = testing::lighted_cube();
-  ReferenceImage image = evaluate(c.scene, c.mesh, c.host, evaluation_options(PrecisionModel::Exact));
+  ReferenceImage image =
+      evaluate(c.scene, c.mesh, c.host, evaluation_options(PrecisionModel::Exact));
   const glm::dvec2 front = testing::window_of(c, {0.0, 0.0, 1.0});
   const ReferencePixel before = pixel_at(image, front);
   const ReferencePixel bottom_left = image.pixels.front();
   flip_rows(image);
   EXPECT_EQ(image.rows, RowOrder::TopDown);
   EXPECT_EQ(pixel_at(image, front).rgba, before.rgba);
-  EXPECT_EQ(image.pixels[static_cast<std::size_t>(399) * 400].rgba, bottom_left.rgba);  // first of the last row
+  EXPECT_EQ(image.pixels[static_cast<std::size_t>(399) * 400].rgba,
+            bottom_left.rgba);  // first of the last row
   flip_rows(image);
   EXPECT_EQ(image.rows, RowOrder::BottomUp);
 }
@@ -121,7 +131,8 @@ TEST(ReferenceEvaluate, SoftpipeCoverageDiffersOnlyAtEdges) {
   const ReferenceImage llvmpipe = evaluate(c.scene, c.mesh, c.host, o);
   o.raster = softpipe_rasterizer(400, 400);
   const ReferenceImage softpipe = evaluate(c.scene, c.mesh, c.host, o);
-  const auto a = static_cast<long>(llvmpipe.covered_count()), b = static_cast<long>(softpipe.covered_count());
+  const auto a = static_cast<long>(llvmpipe.covered_count()),
+             b = static_cast<long>(softpipe.covered_count());
   EXPECT_LT(std::labs(a - b), 400);  // a pixel or so along the outline at most
 }
 
@@ -129,11 +140,14 @@ TEST(ReferenceEvaluate, SceneHelpersGiveTheSameFrame) {
   // evaluate(scene, mesh, options) takes its matrices from scene/'s helpers; they must be the
   // chapter's (the ones built here with glm directly).
   ChapterScene c = testing::point_lighted_cube(true);
-  c.scene.model_transforms.push_back({scene::Transform::Kind::Rotate, glm::dvec3(0.0, 1.0, 0.0), 90.0});
-  const ReferenceImage a = evaluate(c.scene, c.mesh, c.host, evaluation_options(PrecisionModel::Exact));
+  c.scene.model_transforms.push_back(
+      {scene::Transform::Kind::Rotate, glm::dvec3(0.0, 1.0, 0.0), 90.0});
+  const ReferenceImage a =
+      evaluate(c.scene, c.mesh, c.host, evaluation_options(PrecisionModel::Exact));
   const ReferenceImage b = evaluate(c.scene, c.mesh, evaluation_options(PrecisionModel::Exact));
   ASSERT_EQ(a.covered_count(), b.covered_count());
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) ASSERT_NEAR(a.pixels[i].rgba.r, b.pixels[i].rgba.r, 1e-12);
+  for (std::size_t i = 0; i < a.pixels.size(); ++i)
+    ASSERT_NEAR(a.pixels[i].rgba.r, b.pixels[i].rgba.r, 1e-12);
 }
 
 }  // namespace

@@ -26,7 +26,8 @@ double spec_round(double x) {
   int e = 0;
   const double m = std::frexp(x, &e);  // x = m 2^e, 0.5 <= |m| < 1
   const double r = std::ldexp(std::nearbyint(std::ldexp(m, 11)), e - 11);
-  if (std::fabs(r) > Half::kMaxFinite) return std::copysign(std::numeric_limits<double>::infinity(), x);
+  if (std::fabs(r) > Half::kMaxFinite)
+    return std::copysign(std::numeric_limits<double>::infinity(), x);
   if (std::fabs(r) < Half::kMinNormal) return std::copysign(0.0, x);
   return r;
 }
@@ -37,15 +38,17 @@ void expect_same(double x) {
     EXPECT_TRUE(std::isnan(got)) << x;
     return;
   }
-  EXPECT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(want)) << std::hexfloat << x;
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(want))
+      << std::hexfloat << x;
 }
 
 TEST(HalfRound, AgreesWithTheSpecOnEdges) {
   ASSERT_EQ(std::fegetround(), FE_TONEAREST);
   const double inf = std::numeric_limits<double>::infinity();
-  for (double x : {0.0, -0.0, inf, -inf, std::numeric_limits<double>::quiet_NaN(), 1.0, 0x1p-14, 0x1p-15,
-                   0x1p-14 - 0x1p-26, 0x1p-14 - 0x1p-25, 65504.0, 65519.0, 65519.99, 65520.0, 1e300, 1e-300,
-                   std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max()})
+  for (double x :
+       {0.0, -0.0, inf, -inf, std::numeric_limits<double>::quiet_NaN(), 1.0, 0x1p-14, 0x1p-15,
+        0x1p-14 - 0x1p-26, 0x1p-14 - 0x1p-25, 65504.0, 65519.0, 65519.99, 65520.0, 1e300, 1e-300,
+        std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max()})
     for (double s : {1.0, -1.0}) expect_same(s * x);
   // Every tie and its neighbours in a few binades: k + 1/2 ULP, odd and even k.
   for (int e : {-14, -3, 0, 7, 15})
@@ -83,10 +86,12 @@ std::vector<float> floats_to_round() {
       in.push_back(-x);
     }
   std::mt19937 gen(20261214);
-  for (int i = 0; i < 1'000'000; ++i) in.push_back(std::bit_cast<float>(static_cast<std::uint32_t>(gen())));
-  for (float x : {0.0F, -0.0F, 0x1p-14F, 0x1.ffep-15F, std::nextafter(0x1.ffep-15F, 0.0F), 65504.0F, 65519.996F,
-                  65520.0F, std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN(),
-                  std::numeric_limits<float>::denorm_min()})
+  for (int i = 0; i < 1'000'000; ++i)
+    in.push_back(std::bit_cast<float>(static_cast<std::uint32_t>(gen())));
+  for (float x :
+       {0.0F, -0.0F, 0x1p-14F, 0x1.ffep-15F, std::nextafter(0x1.ffep-15F, 0.0F), 65504.0F,
+        65519.996F, 65520.0F, std::numeric_limits<float>::infinity(),
+        std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::denorm_min()})
     in.push_back(x);
   while (in.size() % fastpath::kBatch != 0) in.push_back(1.0F);
   return in;
@@ -99,16 +104,22 @@ void expect_rounds_as_half(void (*round_floats)(const float*, float*, std::size_
   std::size_t wrong = 0;
   for (std::size_t i = 0; i < in.size(); ++i) {
     const double want = Half::round(static_cast<double>(in[i])), got = out[i];
-    const bool same = std::isnan(want) ? std::isnan(got) : std::bit_cast<std::uint64_t>(want) == std::bit_cast<std::uint64_t>(got);
-    if (!same && ++wrong <= 5) ADD_FAILURE() << std::hexfloat << in[i] << " rounds to " << got << ", not " << want;
+    const bool same = std::isnan(want)
+                          ? std::isnan(got)
+                          : std::bit_cast<std::uint64_t>(want) == std::bit_cast<std::uint64_t>(got);
+    if (!same && ++wrong <= 5)
+      ADD_FAILURE() << std::hexfloat << in[i] << " rounds to " << got << ", not " << want;
   }
   EXPECT_EQ(wrong, 0U) << "of " << in.size();
 }
 
-TEST(HalfRound, FloatBatchesRoundAsHalfInTheBaselineCopy) { expect_rounds_as_half(baseline::round_floats); }
+TEST(HalfRound, FloatBatchesRoundAsHalfInTheBaselineCopy) {
+  expect_rounds_as_half(baseline::round_floats);
+}
 
 TEST(HalfRound, FloatBatchesRoundAsHalfInTheX8664V4Copy) {
-  if (!fastpath::has_x86_64_v4()) GTEST_SKIP() << "the CPU lacks x86-64-v4 (or the build is under AddressSanitizer)";
+  if (!fastpath::has_x86_64_v4())
+    GTEST_SKIP() << "the CPU lacks x86-64-v4 (or the build is under AddressSanitizer)";
   expect_rounds_as_half(x86_64_v4::round_floats);
 }
 
@@ -124,7 +135,9 @@ std::vector<float> model_halves() {
   for (std::uint32_t exponent = 0; exponent < 31; ++exponent)
     for (std::uint32_t m = 0; m < 1024; ++m) {
       if (exponent == 0 && m != 0) continue;
-      const float x = exponent == 0 ? 0.0F : std::ldexp(static_cast<float>(1024 + m), static_cast<int>(exponent) - 25);
+      const float x =
+          exponent == 0 ? 0.0F
+                        : std::ldexp(static_cast<float>(1024 + m), static_cast<int>(exponent) - 25);
       halves.push_back(x);
       halves.push_back(-x);
     }
@@ -155,10 +168,13 @@ TEST(HalfRound, FloatArithmeticThenRoundingIsHalfArithmetic) {
     round_floats(products.data(), products.data(), products.size());
     for (std::size_t i = 0; i < halves.size(); ++i) {
       const double b = halves[i];
-      for (const auto& [got, want] : {std::pair{sums[i], Half::round(a + b)}, std::pair{products[i], Half::round(a * b)}}) {
+      for (const auto& [got, want] :
+           {std::pair{sums[i], Half::round(a + b)}, std::pair{products[i], Half::round(a * b)}}) {
         const bool same = std::isnan(want) ? std::isnan(got)
-                                           : std::bit_cast<std::uint64_t>(want) == std::bit_cast<std::uint64_t>(double{got});
-        if (!same && ++wrong <= 5) ADD_FAILURE() << std::hexfloat << a << " and " << b << ": " << got << ", not " << want;
+                                           : std::bit_cast<std::uint64_t>(want) ==
+                                                 std::bit_cast<std::uint64_t>(double{got});
+        if (!same && ++wrong <= 5)
+          ADD_FAILURE() << std::hexfloat << a << " and " << b << ": " << got << ", not " << want;
       }
     }
   }
@@ -178,8 +194,10 @@ TEST(HalfRound, FloatInverseSqrtThenRoundingIsHalfsOnEveryModelValue) {
   for (std::size_t i = 0; i < halves.size(); ++i) {
     const double want = Half::round(1.0 / std::sqrt(static_cast<double>(halves[i])));
     const bool same = std::isnan(want) ? std::isnan(r[i])
-                                       : std::bit_cast<std::uint64_t>(want) == std::bit_cast<std::uint64_t>(double{r[i]});
-    if (!same && ++wrong <= 5) ADD_FAILURE() << std::hexfloat << halves[i] << ": " << r[i] << ", not " << want;
+                                       : std::bit_cast<std::uint64_t>(want) ==
+                                             std::bit_cast<std::uint64_t>(double{r[i]});
+    if (!same && ++wrong <= 5)
+      ADD_FAILURE() << std::hexfloat << halves[i] << ": " << r[i] << ", not " << want;
   }
   EXPECT_EQ(wrong, 0U) << "of " << halves.size();
 }

@@ -23,7 +23,8 @@ LightUniforms<double> white_directional(double theta_degrees) {
 }
 
 Vec4<double> shade(const LightUniforms<double>& light) {
-  return surface_color(light, Vec3<double>{0.0, 0.0, 1.0}, Vec3<double>{}, Vec4<double>{1.0, 0.0, 0.0, 1.0});
+  return surface_color(light, Vec3<double>{0.0, 0.0, 1.0}, Vec3<double>{},
+                       Vec4<double>{1.0, 0.0, 0.0, 1.0});
 }
 
 TEST(ReferenceLighting, Equation81PerpendicularWhiteOnRedIsRed) {
@@ -92,7 +93,8 @@ TEST(ReferenceLighting, PointLightDirectionFollowsPosition) {
   const Vec3<double> l = light_direction_at(light, Vec3<double>{0.0, 0.0, 0.0});
   EXPECT_DOUBLE_EQ(l.y, 0.6);
   EXPECT_DOUBLE_EQ(l.z, 0.8);
-  const Vec4<double> c = surface_color(light, Vec3<double>{0.0, 0.0, 1.0}, Vec3<double>{}, Vec4<double>{1, 0, 0, 1});
+  const Vec4<double> c =
+      surface_color(light, Vec3<double>{0.0, 0.0, 1.0}, Vec3<double>{}, Vec4<double>{1, 0, 0, 1});
   EXPECT_DOUBLE_EQ(c.x, 0.8);
 }
 

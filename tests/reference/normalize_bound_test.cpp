@@ -82,7 +82,8 @@ TEST(NormalizeBound, EveryPixelOfTheSliverSceneHasAFiniteBound) {
       if (row.covered()[x] == 0) continue;
       const auto at = static_cast<std::size_t>(x);
       for (std::size_t ch = 0; ch < 4; ++ch)
-        ASSERT_EQ(row.bound(ch)[at], bounds.at(x, y)[static_cast<int>(ch)]) << "pixel (" << x << ", " << y << ")";
+        ASSERT_EQ(row.bound(ch)[at], bounds.at(x, y)[static_cast<int>(ch)])
+            << "pixel (" << x << ", " << y << ")";
     }
   }
 }
@@ -98,7 +99,8 @@ TEST(NormalizeBound, TheSliverScenesModelledEvaluationsStayWithinTheirBounds) {
   for (int y = 0; y < exact.height; ++y)
     for (int x = 0; x < exact.width; ++x) {
       const glm::dvec4 d = glm::abs(model.at(x, y).rgba - exact.at(x, y).rgba);
-      for (int ch = 0; ch < 4; ++ch) ASSERT_LE(d[ch], bounds.at(x, y)[ch]) << "pixel (" << x << ", " << y << ")";
+      for (int ch = 0; ch < 4; ++ch)
+        ASSERT_LE(d[ch], bounds.at(x, y)[ch]) << "pixel (" << x << ", " << y << ")";
     }
 }
 
@@ -108,7 +110,8 @@ TEST(NormalizeBound, AZeroNormalAtAVertexLeavesItsTrianglesUnbounded) {
   ChapterScene c = sphere_with_a_sliver();
   constexpr std::uint32_t kZeroed = 24;
   c.mesh.normals[kZeroed] = glm::vec3(0.0f);
-  const ReferenceImage exact = evaluate(c.scene, c.mesh, c.host, evaluation_options(PrecisionModel::Exact));
+  const ReferenceImage exact =
+      evaluate(c.scene, c.mesh, c.host, evaluation_options(PrecisionModel::Exact));
   const ToleranceImage bounds = tolerance(c.scene, c.mesh, c.host, exact, llvmpipe_mediump());
   std::size_t unbounded = 0;
   for (int y = 0; y < exact.height; ++y)
@@ -116,8 +119,10 @@ TEST(NormalizeBound, AZeroNormalAtAVertexLeavesItsTrianglesUnbounded) {
       const ReferencePixel& p = exact.at(x, y);
       if (!p.covered || finite(bounds.at(x, y))) continue;
       ++unbounded;
-      const auto first = 3 * static_cast<std::size_t>(exact.triangles[static_cast<std::size_t>(p.triangle)].source);
-      const bool touches = c.mesh.indices[first] == kZeroed || c.mesh.indices[first + 1] == kZeroed ||
+      const auto first = 3 * static_cast<std::size_t>(
+                                 exact.triangles[static_cast<std::size_t>(p.triangle)].source);
+      const bool touches = c.mesh.indices[first] == kZeroed ||
+                           c.mesh.indices[first + 1] == kZeroed ||
                            c.mesh.indices[first + 2] == kZeroed;
       EXPECT_TRUE(touches) << "pixel (" << x << ", " << y << ")";
     }
@@ -138,10 +143,12 @@ TEST(NormalizeBound, AnOperandThatCouldBeZeroHasNoFiniteBound) {
   EXPECT_TRUE(all_infinite(normalize(bounded({0.004, 0.0, 0.0}, {0.001, 0.001, 0.001}, &a))));
   // Zero just outside the errors (y cannot reach it) and the dot far from the flush: finite.
   const Vec3<BoundedValue> n = normalize(bounded({0.3, -0.2, 0.1}, {0.3, 0.1, 0.1}, &a));
-  EXPECT_TRUE(std::isfinite(n.x.error()) && std::isfinite(n.y.error()) && std::isfinite(n.z.error()));
+  EXPECT_TRUE(std::isfinite(n.x.error()) && std::isfinite(n.y.error()) &&
+              std::isfinite(n.z.error()));
   // The sliver pixel's v_Normal: the rules operation by operation give no bound, the geometry
   // does.
-  const Vec3<BoundedValue> v = bounded({-0.229396, 0.962593, 0.110678}, {0.111136, 0.455014, 0.0440892}, &a);
+  const Vec3<BoundedValue> v =
+      bounded({-0.229396, 0.962593, 0.110678}, {0.111136, 0.455014, 0.0440892}, &a);
   const Vec3<BoundedValue> first_order = v * inversesqrt(dot(v, v));
   EXPECT_TRUE(std::isinf(first_order.y.error()));
   const Vec3<BoundedValue> s = normalize(v);
@@ -191,7 +198,8 @@ RandomVectors check_random_vectors(const ArithmeticBounds& a, double spread, std
 }
 
 TEST(NormalizeBound, BoundsWhatAStageComputesFromAnyVectorWithinTheErrors) {
-  const ArithmeticBounds fp16 = stage_arithmetic({PrecisionModel::Fp16, DeclaredPrecision::Mediump});
+  const ArithmeticBounds fp16 =
+      stage_arithmetic({PrecisionModel::Fp16, DeclaredPrecision::Mediump});
   const ArithmeticBounds fp32 = stage_arithmetic({PrecisionModel::Fp32, std::nullopt});
   for (const double spread : {0.9, 0.01, 0.0}) {
     SCOPED_TRACE(spread);

@@ -16,11 +16,12 @@ namespace shadecheck::reference {
 namespace {
 
 // Clip-space positions (w = 1) for window positions on a width x height canvas.
-std::vector<glm::vec4> from_window(const std::vector<glm::dvec2>& points, int width, int height, double z = 0.0) {
+std::vector<glm::vec4> from_window(const std::vector<glm::dvec2>& points, int width, int height,
+                                   double z = 0.0) {
   std::vector<glm::vec4> clip;
   for (const glm::dvec2& p : points)
-    clip.emplace_back(static_cast<float>(p.x * 2.0 / width - 1.0), static_cast<float>(p.y * 2.0 / height - 1.0),
-                      static_cast<float>(z), 1.0f);
+    clip.emplace_back(static_cast<float>(p.x * 2.0 / width - 1.0),
+                      static_cast<float>(p.y * 2.0 / height - 1.0), static_cast<float>(z), 1.0f);
   return clip;
 }
 
@@ -29,7 +30,8 @@ std::vector<std::string> picture(const Rasterizer& r) {
   std::vector<std::string> rows;
   for (int y = r.options().height - 1; y >= 0; --y) {
     std::string row;
-    for (int x = 0; x < r.options().width; ++x) row += static_cast<char>('0' + r.hit(x, y).fragments);
+    for (int x = 0; x < r.options().width; ++x)
+      row += static_cast<char>('0' + r.hit(x, y).fragments);
     rows.push_back(row);
   }
   return rows;
@@ -82,7 +84,8 @@ TEST(ReferenceRasterizer, SoftpipeScanlineCoversKnownPixels) {
 TEST(ReferenceRasterizer, SharedEdgeThroughPixelCentresCoversEachPixelOnce) {
   // Two triangles sharing the diagonal of the square (0.5, 0.5)-(7.5, 7.5), which passes through
   // the centre of every pixel (i, i).
-  const std::vector<glm::dvec2> square = {{0.5, 0.5}, {7.5, 0.5}, {7.5, 7.5}, {0.5, 0.5}, {7.5, 7.5}, {0.5, 7.5}};
+  const std::vector<glm::dvec2> square = {{0.5, 0.5}, {7.5, 0.5}, {7.5, 7.5},
+                                          {0.5, 0.5}, {7.5, 7.5}, {0.5, 7.5}};
   for (CoverageRule rule : {CoverageRule::EdgeFunction, CoverageRule::Scanline}) {
     const Rasterizer r = draw_window(rule, square);
     int covered = 0;
@@ -91,7 +94,8 @@ TEST(ReferenceRasterizer, SharedEdgeThroughPixelCentresCoversEachPixelOnce) {
       covered += h.fragments;
     }
     EXPECT_EQ(covered, 49);  // 7 x 7: one of each pair of opposite edges is drawn
-    for (int i = 0; i < 7; ++i) EXPECT_EQ(r.hit(rule == CoverageRule::EdgeFunction ? i : i + 1, i).fragments, 1);
+    for (int i = 0; i < 7; ++i)
+      EXPECT_EQ(r.hit(rule == CoverageRule::EdgeFunction ? i : i + 1, i).fragments, 1);
   }
 }
 
@@ -113,7 +117,8 @@ TEST(ReferenceRasterizer, JitteredMeshIsWatertight) {
   std::uint32_t state = 12345;
   auto jitter = [&]() {
     state = state * 1664525u + 1013904223u;
-    return static_cast<double>(state >> 29) * 0.5 - 2.0;  // multiples of 0.5 in [-2, 1.5]: no fold-overs
+    return static_cast<double>(state >> 29) * 0.5 -
+           2.0;  // multiples of 0.5 in [-2, 1.5]: no fold-overs
   };
   std::vector<glm::dvec2> grid;
   for (int j = 0; j < n; ++j)
@@ -127,9 +132,13 @@ TEST(ReferenceRasterizer, JitteredMeshIsWatertight) {
     for (int i = 0; i + 1 < n; ++i) {
       const auto p = [&](int a, int b) { return grid[static_cast<std::size_t>(b * n + a)]; };
       if ((i + j) % 2 == 0) {
-        for (auto v : {p(i, j), p(i + 1, j), p(i + 1, j + 1), p(i, j), p(i + 1, j + 1), p(i, j + 1)}) points.push_back(v);
+        for (auto v :
+             {p(i, j), p(i + 1, j), p(i + 1, j + 1), p(i, j), p(i + 1, j + 1), p(i, j + 1)})
+          points.push_back(v);
       } else {
-        for (auto v : {p(i, j), p(i + 1, j), p(i, j + 1), p(i + 1, j), p(i + 1, j + 1), p(i, j + 1)}) points.push_back(v);
+        for (auto v :
+             {p(i, j), p(i + 1, j), p(i, j + 1), p(i + 1, j), p(i + 1, j + 1), p(i, j + 1)})
+          points.push_back(v);
       }
     }
   const Rasterizer r = draw_window(CoverageRule::EdgeFunction, points, size);
@@ -147,8 +156,8 @@ struct Ground {
 Ground ground(double z_near, double z_far) {
   const glm::dmat4 p = glm::perspective(glm::radians(90.0), 1.0, 1.0, 100.0);
   Ground g;
-  for (glm::dvec3 v : {glm::dvec3(-1, -1, z_near), glm::dvec3(1, -1, z_near), glm::dvec3(1, -1, z_far),
-                       glm::dvec3(-1, -1, z_far)}) {
+  for (glm::dvec3 v : {glm::dvec3(-1, -1, z_near), glm::dvec3(1, -1, z_near),
+                       glm::dvec3(1, -1, z_far), glm::dvec3(-1, -1, z_far)}) {
     g.clip.push_back(glm::vec4(p * glm::dvec4(v, 1.0)));
     g.t.push_back((-v.z - 2.0) / 4.0);
   }
@@ -221,9 +230,12 @@ TEST(ReferenceRasterizer, ClipsTrianglesCrossingTheNearPlane) {
 // them itself. Both must give the same bits for a corner they share.
 TEST(ReferenceRasterizer, ASharedCornerIsTheSameInsideAndClippedTriangles) {
   Rasterizer r(llvmpipe_rasterizer(64, 64));
-  const std::vector<glm::vec4> clip = {
-      {-0.53f, -0.41f, 0.17f, 1.3f}, {0.61f, -0.37f, -0.23f, 0.9f}, {0.07f, 0.59f, 0.31f, 1.1f}, {0.1f, 0.3f, -3.0f, 1.0f}};
-  const std::vector<std::uint32_t> indices = {0, 1, 2, 0, 1, 3, 0, 1, 9};  // inside, crossing the near plane, bad
+  const std::vector<glm::vec4> clip = {{-0.53f, -0.41f, 0.17f, 1.3f},
+                                       {0.61f, -0.37f, -0.23f, 0.9f},
+                                       {0.07f, 0.59f, 0.31f, 1.1f},
+                                       {0.1f, 0.3f, -3.0f, 1.0f}};
+  const std::vector<std::uint32_t> indices = {0, 1, 2, 0, 1,
+                                              3, 0, 1, 9};  // inside, crossing the near plane, bad
   r.draw(clip, indices);
   ASSERT_FALSE(r.messages().empty());
   EXPECT_NE(r.messages()[0].find("triangle 2: index 9 out of range"), std::string::npos);
@@ -235,7 +247,8 @@ TEST(ReferenceRasterizer, ASharedCornerIsTheSameInsideAndClippedTriangles) {
     if (t.source != 1) continue;
     EXPECT_TRUE(t.clipped);
     for (const WindowVertex& v : t.v)
-      for (std::size_t k = 0; k < 2; ++k) {  // corners 0 and 1 of both triangles are vertices 0 and 1
+      for (std::size_t k = 0; k < 2;
+           ++k) {  // corners 0 and 1 of both triangles are vertices 0 and 1
         if (v.weights[k] != 1.0) continue;
         ++shared;
         EXPECT_EQ(v.x, inside.v[k].x);
@@ -259,7 +272,8 @@ TEST(ReferenceRasterizer, DepthTestKeepsTheNearerAndTheFirstDrawnOnTies) {
   r.draw(clip, indices);
   for (const PixelHit& h : r.all_hits()) {
     EXPECT_EQ(h.fragments, 3);
-    EXPECT_EQ(r.triangles()[static_cast<std::size_t>(h.triangle)].source / 2, 1u);  // the second quad
+    EXPECT_EQ(r.triangles()[static_cast<std::size_t>(h.triangle)].source / 2,
+              1u);  // the second quad
     EXPECT_DOUBLE_EQ(h.depth, 0.25);
     EXPECT_TRUE(h.flags & kDepthNearTie);
   }
@@ -286,13 +300,15 @@ TEST(ReferenceRasterizer, FragmentsCloserThanTheBackendsDepthErrorAreRivals) {
   };
   const Rasterizer close = draw_pair(2e-7, false);
   for (const PixelHit& h : close.all_hits()) {
-    EXPECT_EQ(close.triangles()[static_cast<std::size_t>(h.triangle)].source / 2, 1u);  // the nearer quad wins
+    EXPECT_EQ(close.triangles()[static_cast<std::size_t>(h.triangle)].source / 2,
+              1u);  // the nearer quad wins
     ASSERT_GE(h.rival, 0);
     EXPECT_EQ(close.triangles()[static_cast<std::size_t>(h.rival)].source / 2, 0u);
     EXPECT_GT(h.rival_depth, h.depth);
   }
   const Rasterizer swapped = draw_pair(2e-7, true);
-  for (const PixelHit& h : swapped.all_hits()) EXPECT_EQ(swapped.triangles()[static_cast<std::size_t>(h.triangle)].source / 2, 0u);
+  for (const PixelHit& h : swapped.all_hits())
+    EXPECT_EQ(swapped.triangles()[static_cast<std::size_t>(h.triangle)].source / 2, 0u);
   const Rasterizer apart = draw_pair(1e-3, true);
   for (const PixelHit& h : apart.all_hits()) {
     EXPECT_EQ(h.rival, -1);
@@ -318,8 +334,10 @@ bool llvmpipe_covers(const std::vector<glm::dvec2>& tri, int px, int py) {
   for (int k = 0; k < 3; ++k) {
     // The window coordinate the rasterizer sees is the float it computes from clip space; these
     // points are exact in float at multiples of 1/256 within the canvas.
-    x[k] = static_cast<std::int64_t>(std::nearbyint((tri[static_cast<std::size_t>(k)].x - 0.5) * 256.0));
-    y[k] = static_cast<std::int64_t>(std::nearbyint((tri[static_cast<std::size_t>(k)].y - 0.5) * 256.0));
+    x[k] = static_cast<std::int64_t>(
+        std::nearbyint((tri[static_cast<std::size_t>(k)].x - 0.5) * 256.0));
+    y[k] = static_cast<std::int64_t>(
+        std::nearbyint((tri[static_cast<std::size_t>(k)].y - 0.5) * 256.0));
   }
   const std::int64_t area = (x[0] - x[1]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[0] - y[1]);
   if (area == 0) return false;
@@ -349,16 +367,20 @@ TEST(ReferenceRasterizer, EdgeFunctionRunsAreThePixelsTheHalfEdgeTestAccepts) {
   };
   int covered = 0;
   for (int t = 0; t < 400; ++t) {
-    std::vector<glm::dvec2> tri = {{coordinate(), coordinate()}, {coordinate(), coordinate()}, {coordinate(), coordinate()}};
-    if (t % 4 == 0) tri[2] = tri[0] + (tri[1] - tri[0]) * 0.5 + glm::dvec2(0.0, 1.0 / 256.0);  // a sliver
-    if (t % 4 == 1)  // vertices on pixel centres: edges through other centres, where the fill rule decides
+    std::vector<glm::dvec2> tri = {
+        {coordinate(), coordinate()}, {coordinate(), coordinate()}, {coordinate(), coordinate()}};
+    if (t % 4 == 0)
+      tri[2] = tri[0] + (tri[1] - tri[0]) * 0.5 + glm::dvec2(0.0, 1.0 / 256.0);  // a sliver
+    if (t % 4 ==
+        1)  // vertices on pixel centres: edges through other centres, where the fill rule decides
       for (auto& v : tri) v = glm::floor(v / 4.0) * 4.0 + 0.5;
     const Rasterizer r = draw_window(CoverageRule::EdgeFunction, tri, size);
     for (int py = 0; py < size; ++py)
       for (int px = 0; px < size; ++px) {
         const bool expected = llvmpipe_covers(tri, px, py);
         covered += expected;
-        ASSERT_EQ(r.hit(px, py).fragments, expected ? 1 : 0) << "triangle " << t << " pixel " << px << "," << py;
+        ASSERT_EQ(r.hit(px, py).fragments, expected ? 1 : 0)
+            << "triangle " << t << " pixel " << px << "," << py;
       }
   }
   EXPECT_GT(covered, 10000);  // the triangles do cover pixels
@@ -368,7 +390,8 @@ TEST(ReferenceRasterizer, ResetToAnotherShapeOfAsManyPixelsLeavesNothingBehind) 
   // clear() resets only the pixels the last draw wrote in each row: after 16 x 4 becomes 4 x 16
   // those rows are elsewhere, and no hit of the old draw may survive.
   Rasterizer r(llvmpipe_rasterizer(16, 4));
-  r.draw(from_window({{0.0, 0.0}, {16.0, 0.0}, {16.0, 4.0}, {0.0, 0.0}, {16.0, 4.0}, {0.0, 4.0}}, 16, 4),
+  r.draw(from_window({{0.0, 0.0}, {16.0, 0.0}, {16.0, 4.0}, {0.0, 0.0}, {16.0, 4.0}, {0.0, 4.0}},
+                     16, 4),
          std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5});
   ASSERT_GE(r.hit(15, 3).triangle, 0);
   r.reset(llvmpipe_rasterizer(4, 16));
@@ -378,14 +401,16 @@ TEST(ReferenceRasterizer, ResetToAnotherShapeOfAsManyPixelsLeavesNothingBehind) 
       EXPECT_EQ(r.hit(x, y).fragments, 0) << x << "," << y;
     }
   // And a redraw at the same shape clears what the draw before it wrote.
-  r.draw(from_window({{0.0, 0.0}, {4.0, 0.0}, {4.0, 16.0}}, 4, 16), std::vector<std::uint32_t>{0, 1, 2});
+  r.draw(from_window({{0.0, 0.0}, {4.0, 0.0}, {4.0, 16.0}}, 4, 16),
+         std::vector<std::uint32_t>{0, 1, 2});
   r.clear();
   for (int y = 0; y < 16; ++y)
     for (int x = 0; x < 4; ++x) EXPECT_EQ(r.hit(x, y).fragments, 0) << x << "," << y;
   // reset() at the same shape leaves the clearing to the next draw's threads (40 rows: both of
   // two threads have rows): a small triangle after the full quad leaves only its own pixels, as
   // on a fresh rasterizer.
-  const auto quad = from_window({{0.0, 0.0}, {4.0, 0.0}, {4.0, 40.0}, {0.0, 0.0}, {4.0, 40.0}, {0.0, 40.0}}, 4, 40);
+  const auto quad = from_window(
+      {{0.0, 0.0}, {4.0, 0.0}, {4.0, 40.0}, {0.0, 0.0}, {4.0, 40.0}, {0.0, 40.0}}, 4, 40);
   const auto small = from_window({{0.0, 0.0}, {2.0, 0.0}, {0.0, 2.0}}, 4, 40);
   Rasterizer fresh(llvmpipe_rasterizer(4, 40)), reused(llvmpipe_rasterizer(4, 40));
   fresh.draw(small, std::vector<std::uint32_t>{0, 1, 2});
@@ -396,8 +421,10 @@ TEST(ReferenceRasterizer, ResetToAnotherShapeOfAsManyPixelsLeavesNothingBehind) 
     reused.draw(small, std::vector<std::uint32_t>{0, 1, 2}, threads);
     for (int y = 0; y < 40; ++y)
       for (int x = 0; x < 4; ++x) {
-        EXPECT_EQ(reused.hit(x, y).triangle, fresh.hit(x, y).triangle) << x << "," << y << ", " << threads << " threads";
-        EXPECT_EQ(reused.hit(x, y).fragments, fresh.hit(x, y).fragments) << x << "," << y << ", " << threads << " threads";
+        EXPECT_EQ(reused.hit(x, y).triangle, fresh.hit(x, y).triangle)
+            << x << "," << y << ", " << threads << " threads";
+        EXPECT_EQ(reused.hit(x, y).fragments, fresh.hit(x, y).fragments)
+            << x << "," << y << ", " << threads << " threads";
       }
   }
 }
@@ -421,7 +448,8 @@ TEST(ReferenceRasterizer, ThreadsSharingTheRowsAndBatchedDepthTestsGiveTheSameHi
     const double z = next() * 0.2 - 0.1;  // close depths: near-ties among neighbours
     for (int k = 0; k < 3; ++k) {
       indices.push_back(static_cast<std::uint32_t>(clip.size()));
-      clip.emplace_back(static_cast<float>(next() * 2.4 - 1.2), static_cast<float>(next() * 2.4 - 1.2),
+      clip.emplace_back(static_cast<float>(next() * 2.4 - 1.2),
+                        static_cast<float>(next() * 2.4 - 1.2),
                         static_cast<float>(z + next() * 0.01), 1.0f);
     }
   }
@@ -436,10 +464,11 @@ TEST(ReferenceRasterizer, ThreadsSharingTheRowsAndBatchedDepthTestsGiveTheSameHi
     Rasterizer one(one_at_a_time);
     one.draw(clip, indices, 1);
     // 0: the batched test on 2 and 3 threads; 1: the baseline copy of the batches on 2 threads.
-    for (const auto& [threads, baseline] : {std::pair{2U, false}, std::pair{3U, false}, std::pair{2U, true}}) {
-      SCOPED_TRACE(std::to_string(threads) + " threads, rule " + std::to_string(static_cast<int>(rule)) +
-                   ", format " + std::to_string(static_cast<int>(format)) +
-                   (baseline ? ", baseline copy" : ""));
+    for (const auto& [threads, baseline] :
+         {std::pair{2U, false}, std::pair{3U, false}, std::pair{2U, true}}) {
+      SCOPED_TRACE(std::to_string(threads) + " threads, rule " +
+                   std::to_string(static_cast<int>(rule)) + ", format " +
+                   std::to_string(static_cast<int>(format)) + (baseline ? ", baseline copy" : ""));
       fastpath::use_baseline_batches(baseline);
       Rasterizer many(o);
       many.draw(clip, indices, threads);

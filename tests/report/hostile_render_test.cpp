@@ -19,9 +19,14 @@
 namespace shadecheck::test {
 namespace {
 
-const std::string kBadChar = "character '\xF0\x89\x90\x96' is outside the GLSL ES source character set";
-const std::string kBadCharShown = "character '\\xF0\\x89\\x90\\x96' is outside the GLSL ES source character set";
-const std::string kControls = std::string("a\x01" "b\x1B[31mred\rback\nnext\x7F") + '\0' + "end";
+const std::string kBadChar =
+    "character '\xF0\x89\x90\x96' is outside the GLSL ES source character set";
+const std::string kBadCharShown =
+    "character '\\xF0\\x89\\x90\\x96' is outside the GLSL ES source character set";
+const std::string kControls = std::string(
+                                  "a\x01"
+                                  "b\x1B[31mred\rback\nnext\x7F") +
+                              '\0' + "end";
 const std::string kWorkflow = "100% done\n::error file=x.frag::injected\r\n%0A, a:b";
 
 std::string long_text() {
@@ -33,11 +38,15 @@ std::string long_text() {
 // Added through add() and, bypassing it, straight into items(): the renderers must cope with both.
 Diagnostics hostile() {
   Diagnostics diags;
-  diags.error("sh\xF0\x89" "ader.frag", 3, 7, "webgl-character-set", kBadChar);
+  diags.error(
+      "sh\xF0\x89"
+      "ader.frag",
+      3, 7, "webgl-character-set", kBadChar);
   diags.warning("ctl\t.frag", 1, 1, "unused-uniform", kControls);
   diags.error("long.frag", 2, 0, "glsl-compile", long_text());
   diags.error("a,b:c%d.frag", 4, 2, "x::y,z", kWorkflow);
-  diags.items().push_back({Severity::Note, "raw\xC0\xAF.vert", 5, 1, "bad\xFFrule", "raw \xED\xA0\x80 surrogate"});
+  diags.items().push_back(
+      {Severity::Note, "raw\xC0\xAF.vert", 5, 1, "bad\xFFrule", "raw \xED\xA0\x80 surrogate"});
   diags.items().push_back({Severity::Error, "", 0, 0, "", "no file, no rule"});
   return diags;
 }
@@ -64,8 +73,11 @@ TEST(HostileRender, TextIsOneValidLinePerDiagnostic) {
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) lines.push_back(line);
   ASSERT_EQ(lines.size(), diags.items().size()) << text.substr(0, 2000);
-  EXPECT_EQ(lines[0], "sh\\xF0\\x89ader.frag:3:7: error: " + kBadCharShown + " [webgl-character-set]");
-  EXPECT_EQ(lines[1], "ctl\t.frag:1:1: warning: a\\x01b\\x1B[31mred\\x0Dback\\x0Anext\\x7F\\x00end [unused-uniform]");
+  EXPECT_EQ(lines[0],
+            "sh\\xF0\\x89ader.frag:3:7: error: " + kBadCharShown + " [webgl-character-set]");
+  EXPECT_EQ(lines[1],
+            "ctl\t.frag:1:1: warning: a\\x01b\\x1B[31mred\\x0Dback\\x0Anext\\x7F\\x00end "
+            "[unused-uniform]");
   EXPECT_EQ(lines[4], "raw\\xC0\\xAF.vert:5:1: note: raw \\xED\\xA0\\x80 surrogate [bad\\xFFrule]");
   EXPECT_EQ(lines[5], "shadecheck: error: no file, no rule");
   EXPECT_EQ(text.find('\r'), std::string::npos);
@@ -75,7 +87,8 @@ TEST(HostileRender, TextIsOneValidLinePerDiagnostic) {
 TEST(HostileRender, JsonDumpsStrictlyAndParsesBack) {
   const Diagnostics diags = hostile();
   std::string dumped;
-  ASSERT_NO_THROW(dumped = to_json(diags, 6).dump(2));  // the strict handler throws on invalid UTF-8
+  ASSERT_NO_THROW(dumped =
+                      to_json(diags, 6).dump(2));  // the strict handler throws on invalid UTF-8
   const auto j = nlohmann::json::parse(dumped);
   ASSERT_EQ(j["diagnostics"].size(), diags.items().size());
   EXPECT_EQ(j["diagnostics"][0]["file"], "sh\\xF0\\x89ader.frag");
@@ -101,7 +114,8 @@ TEST(HostileRender, SarifDumpsStrictlyAndEachResultNamesItsRule) {
   }
   EXPECT_EQ(results[0]["message"]["text"], kBadCharShown);
   // The URI is the file name as every format shows it (\xNN), percent-encoded.
-  EXPECT_EQ(results[0]["locations"][0]["physicalLocation"]["artifactLocation"]["uri"], "sh%5CxF0%5Cx89ader.frag");
+  EXPECT_EQ(results[0]["locations"][0]["physicalLocation"]["artifactLocation"]["uri"],
+            "sh%5CxF0%5Cx89ader.frag");
   EXPECT_EQ(results[4]["ruleId"], "bad\\xFFrule");
   EXPECT_FALSE(results[5].contains("ruleId"));
 }
@@ -129,7 +143,8 @@ struct Command {
 std::string unescape(std::string s) {
   for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
            {"%0D", "\r"}, {"%0A", "\n"}, {"%3A", ":"}, {"%2C", ","}, {"%25", "%"}}) {
-    for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, 3, to);
+    for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+      s.replace(at, 3, to);
   }
   return s;
 }
@@ -168,9 +183,12 @@ TEST(HostileRender, GithubAnnotationsParseBackToTheDiagnostics) {
     EXPECT_EQ(c.message, d.message) << i;
     EXPECT_EQ(c.name, i == 1 ? "warning" : i == 4 ? "notice" : "error");
     for (const auto& [key, value] : c.properties) {
-      if (key == "file") EXPECT_EQ(value, repository_path(d.file)) << i;
-      else if (key == "title") EXPECT_EQ(value, d.rule) << i;
-      else EXPECT_TRUE(key == "line" || key == "col") << key;
+      if (key == "file")
+        EXPECT_EQ(value, repository_path(d.file)) << i;
+      else if (key == "title")
+        EXPECT_EQ(value, d.rule) << i;
+      else
+        EXPECT_TRUE(key == "line" || key == "col") << key;
     }
   }
   const Command workflow = parse_command(lines[3]);
@@ -188,7 +206,8 @@ TEST(HostileRender, OneDiagnosticThatCannotBeRenderedCostsNoOther) {
     rendered.push_back(d.rule + " " + d.message.substr(0, 100));
   });
   ASSERT_EQ(rendered.size(), diags.items().size());
-  EXPECT_EQ(rendered[2], "output a diagnostic could not be rendered in this format: too long for this format");
+  EXPECT_EQ(rendered[2],
+            "output a diagnostic could not be rendered in this format: too long for this format");
   EXPECT_EQ(rendered[3].substr(0, 6), "x::y,z");
   // A diagnostic that cannot be rendered even so is left out; the others stay.
   rendered.clear();

@@ -38,7 +38,9 @@ inline DecodedImage decode_png(const std::string& bytes) {
 
 // The pixel at column x and row `row` from the top.
 inline std::array<int, 4> pixel_at(const DecodedImage& image, int x, int row) {
-  const auto i = (static_cast<std::size_t>(row) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x)) * 4;
+  const auto i = (static_cast<std::size_t>(row) * static_cast<std::size_t>(image.width) +
+                  static_cast<std::size_t>(x)) *
+                 4;
   return {image.pixels[i], image.pixels[i + 1], image.pixels[i + 2], image.pixels[i + 3]};
 }
 

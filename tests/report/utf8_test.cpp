@@ -13,10 +13,11 @@ namespace {
 constexpr auto npos = std::string_view::npos;
 
 TEST(Utf8, AcceptsEveryRowOfTable37AtItsBounds) {
-  for (const std::string s : {"\x01\x7F", "\xC2\x80", "\xDF\xBF", "\xE0\xA0\x80", "\xE0\xBF\xBF", "\xE1\x80\x80",
-                              "\xEC\xBF\xBF", "\xED\x80\x80", "\xED\x9F\xBF", "\xEE\x80\x80", "\xEF\xBF\xBF",
-                              "\xF0\x90\x80\x80", "\xF0\xBF\xBF\xBF", "\xF1\x80\x80\x80", "\xF3\xBF\xBF\xBF",
-                              "\xF4\x80\x80\x80", "\xF4\x8F\xBF\xBF"}) {
+  for (const std::string s :
+       {"\x01\x7F", "\xC2\x80", "\xDF\xBF", "\xE0\xA0\x80", "\xE0\xBF\xBF", "\xE1\x80\x80",
+        "\xEC\xBF\xBF", "\xED\x80\x80", "\xED\x9F\xBF", "\xEE\x80\x80", "\xEF\xBF\xBF",
+        "\xF0\x90\x80\x80", "\xF0\xBF\xBF\xBF", "\xF1\x80\x80\x80", "\xF3\xBF\xBF\xBF",
+        "\xF4\x80\x80\x80", "\xF4\x8F\xBF\xBF"}) {
     EXPECT_EQ(first_invalid_utf8(s), npos) << testing::PrintToString(s);
     EXPECT_EQ(escape_invalid_utf8(s), s);
   }
@@ -36,8 +37,8 @@ TEST(Utf8, RefusesOverlongForms) {
 }
 
 TEST(Utf8, RefusesSurrogates) {
-  EXPECT_EQ(first_invalid_utf8("\xED\xA0\x80"), 0u);  // U+D800
-  EXPECT_EQ(first_invalid_utf8("ok\xED\xBF\xBF"), 2u);  // U+DFFF
+  EXPECT_EQ(first_invalid_utf8("\xED\xA0\x80"), 0u);              // U+D800
+  EXPECT_EQ(first_invalid_utf8("ok\xED\xBF\xBF"), 2u);            // U+DFFF
   EXPECT_EQ(first_invalid_utf8("\xED\xA0\xBD\xED\xB8\x80"), 0u);  // a CESU-8 pair
 }
 

@@ -22,9 +22,10 @@ TEST(RunnerEgl, DrawsTheCubeWithoutASurface) {
   EXPECT_FALSE(info.renderer.empty());
   EXPECT_GE(info.fragment.highp_mantissa_bits, 23);
   std::cout << "EGL: " << info.renderer << " | " << info.version << "\n";
-  const auto frame = backend->draw(testing::cube_request("#version 100\nprecision mediump float;\n"
-                                                         "void main() { gl_FragColor = vec4(0.25); }\n"),
-                                   diagnostics);
+  const auto frame =
+      backend->draw(testing::cube_request("#version 100\nprecision mediump float;\n"
+                                          "void main() { gl_FragColor = vec4(0.25); }\n"),
+                    diagnostics);
   ASSERT_TRUE(frame) << dump(diagnostics);
   EXPECT_EQ(frame->pixel(200, 200), (std::array<float, 4>{0.25F, 0.25F, 0.25F, 0.25F}));
   EXPECT_EQ(frame->pixel(0, 0), (std::array<float, 4>{0.1F, 0.2F, 0.3F, 1.0F}));
@@ -37,8 +38,9 @@ TEST(RunnerEgl, OsmesaAndEglLiveInOneProcess) {
   if (egl == nullptr) GTEST_SKIP() << "no surfaceless EGL display here: " << dump(diagnostics);
   auto osmesa = make_backend(BackendKind::Llvmpipe, diagnostics);
   ASSERT_NE(osmesa, nullptr) << dump(diagnostics);
-  const auto request = testing::cube_request("#version 100\nprecision highp float;\n"
-                                             "void main() { gl_FragColor = vec4(0.123456789); }\n");
+  const auto request = testing::cube_request(
+      "#version 100\nprecision highp float;\n"
+      "void main() { gl_FragColor = vec4(0.123456789); }\n");
   const auto a = egl->draw(request, diagnostics);
   const auto b = osmesa->draw(request, diagnostics);
   ASSERT_TRUE(a && b) << dump(diagnostics);

@@ -30,8 +30,9 @@ bool g_made_gl_context = false;
 #define REQUIRE_NO_GL_CONTEXT() \
   if (g_made_gl_context) GTEST_SKIP() << "this process already made a GL context (shuffled order)"
 
-const char* const kHalfColour = "#version 100\nprecision mediump float;\nvarying vec4 v_Color;\n"
-                                "void main() { gl_FragColor = v_Color * 0.5; }\n";
+const char* const kHalfColour =
+    "#version 100\nprecision mediump float;\nvarying vec4 v_Color;\n"
+    "void main() { gl_FragColor = v_Color * 0.5; }\n";
 
 // Sets the children's fault hook for one test, and always clears it again.
 class ScopedFault {
@@ -68,7 +69,8 @@ IsolationLimits test_limits() {
   return limits;
 }
 
-IsolatedResult run_one(BackendKind kind, const DrawRequest& request, const IsolationLimits& limits = test_limits()) {
+IsolatedResult run_one(BackendKind kind, const DrawRequest& request,
+                       const IsolationLimits& limits = test_limits()) {
   auto results = run_isolated(kind, {request}, limits);
   EXPECT_EQ(results.size(), 1u);
   return std::move(results.at(0));
@@ -80,7 +82,8 @@ TEST(FrameCodec, RoundTripsAFrameBitForBit) {
   FrameResult frame;
   frame.width = 2;
   frame.height = 1;
-  frame.rgba = {0.1F, -0.0F, 1e-40F, 3.5F, std::numeric_limits<float>::infinity(), 0.0F, 1.0F, 0.25F};
+  frame.rgba = {0.1F, -0.0F, 1e-40F, 3.5F, std::numeric_limits<float>::infinity(),
+                0.0F, 1.0F,  0.25F};
   frame.varyings = {{"gl_Position", 4, {1, 2, 3, 4}}, {"v_Color", 2, {5, 6}}};
   frame.first_frame_ms = 12.5;
   frame.frame_ms = 0.75;
@@ -91,7 +94,9 @@ TEST(FrameCodec, RoundTripsAFrameBitForBit) {
   ASSERT_EQ(messages->size(), 1u);
   const auto decoded = wire::decode_result(messages->at(0).payload);
   ASSERT_TRUE(decoded && decoded->frame);
-  EXPECT_EQ(std::memcmp(decoded->frame->rgba.data(), frame.rgba.data(), frame.rgba.size() * sizeof(float)), 0);
+  EXPECT_EQ(std::memcmp(decoded->frame->rgba.data(), frame.rgba.data(),
+                        frame.rgba.size() * sizeof(float)),
+            0);
   EXPECT_EQ(decoded->frame->varying("v_Color")->values, (std::vector<float>{5, 6}));
   EXPECT_EQ(decoded->frame->first_frame_ms, 12.5);
   ASSERT_EQ(decoded->diagnostics.items().size(), 1u);
@@ -134,7 +139,8 @@ TEST(RunIsolated, BothDriversRunInOneProcess) {
 
 TEST(RunIsolated, CompileErrorIsFailed) {
   REQUIRE_NO_GL_CONTEXT();
-  const auto r = run_one(BackendKind::Llvmpipe, testing::cube_request("#version 100\nvoid main() { gl_FragColor = ; }\n"));
+  const auto r = run_one(BackendKind::Llvmpipe,
+                         testing::cube_request("#version 100\nvoid main() { gl_FragColor = ; }\n"));
   EXPECT_EQ(r.status, RunStatus::Failed);
   EXPECT_FALSE(r.frame);
   EXPECT_TRUE(r.info);
@@ -147,11 +153,13 @@ TEST(RunIsolated, EndlessLoopTimesOut) {
   // fragment; llvmpipe takes about 9 s for it on the cube. Three nested loops, because on
   // Mesa 22.3 a single loop bounded by 10^9 comes out of llvmpipe at once, without iterating.
   const auto request = testing::cube_request(
-      "#version 100\nprecision highp float;\nvarying vec4 v_Color;\nvoid main() {\n  float acc = v_Color.r;\n"
+      "#version 100\nprecision highp float;\nvarying vec4 v_Color;\nvoid main() {\n  float acc = "
+      "v_Color.r;\n"
       "  for (int i = 0; i < 1000; i++)\n    for (int j = 0; j < 1000; j++)\n"
       "      for (int k = 0; k < 1000; k++) acc += sin(acc);\n  gl_FragColor = vec4(acc);\n}\n");
   const int descriptors = open_descriptors();
-  const auto r = run_one(BackendKind::Llvmpipe, request, IsolationLimits{1.0, IsolationLimits{}.address_space_bytes, 1});
+  const auto r = run_one(BackendKind::Llvmpipe, request,
+                         IsolationLimits{1.0, IsolationLimits{}.address_space_bytes, 1});
   expect_nothing_left_over(descriptors);
   EXPECT_EQ(r.status, RunStatus::Timeout) << dump(r.diagnostics);
   EXPECT_TRUE(has(r.diagnostics, Severity::Error, "backend-timeout", "1 s")) << dump(r.diagnostics);
@@ -164,7 +172,8 @@ TEST(RunIsolated, AbortIsCrashedAndKeepsTheBackendInfo) {
   const ScopedFault fault("abort");
   const auto r = run_one(BackendKind::Llvmpipe, testing::cube_request(kHalfColour));
   EXPECT_EQ(r.status, RunStatus::Crashed);
-  EXPECT_TRUE(has(r.diagnostics, Severity::Error, "backend-crashed", "SIGABRT")) << dump(r.diagnostics);
+  EXPECT_TRUE(has(r.diagnostics, Severity::Error, "backend-crashed", "SIGABRT"))
+      << dump(r.diagnostics);
   ASSERT_TRUE(r.info);  // sent before the draw, so it survives the crash
   EXPECT_NE(r.info->renderer.find("llvmpipe"), std::string::npos);
   EXPECT_FALSE(r.frame);
@@ -175,7 +184,8 @@ TEST(RunIsolated, SegfaultIsCrashed) {
   const ScopedFault fault("segv");
   const auto r = run_one(BackendKind::Softpipe, testing::cube_request(kHalfColour));
   EXPECT_EQ(r.status, RunStatus::Crashed);
-  EXPECT_TRUE(has(r.diagnostics, Severity::Error, "backend-crashed", "SIGSEGV")) << dump(r.diagnostics);
+  EXPECT_TRUE(has(r.diagnostics, Severity::Error, "backend-crashed", "SIGSEGV"))
+      << dump(r.diagnostics);
 }
 
 TEST(RunIsolated, FailedAllocationIsOutOfMemory) {
@@ -187,27 +197,32 @@ TEST(RunIsolated, FailedAllocationIsOutOfMemory) {
     // reaching the new-handler, and its children run without an address-space limit
     // (docs/sanitizers.md): a crash, not out-of-memory, but never a lost result.
     EXPECT_EQ(r.status, RunStatus::Crashed) << dump(r.diagnostics);
-    EXPECT_TRUE(has(r.diagnostics, Severity::Error, "backend-crashed", "exited with status 1")) << dump(r.diagnostics);
+    EXPECT_TRUE(has(r.diagnostics, Severity::Error, "backend-crashed", "exited with status 1"))
+        << dump(r.diagnostics);
     return;
   }
   EXPECT_EQ(r.status, RunStatus::OutOfMemory) << dump(r.diagnostics);
-  EXPECT_TRUE(has(r.diagnostics, Severity::Error, "backend-out-of-memory", "4096 MiB")) << dump(r.diagnostics);
+  EXPECT_TRUE(has(r.diagnostics, Severity::Error, "backend-out-of-memory", "4096 MiB"))
+      << dump(r.diagnostics);
 }
 
 // A sanitizer report in a child is not lost: the child's stderr is the caller's, so the report
 // reaches it, and the status it exits with makes the draw Crashed, saying where to look.
 TEST(RunIsolated, ASanitizerReportInAChildIsCrashedAndShown) {
-  if constexpr (!kAddressSanitizerBuild) GTEST_SKIP() << "needs the asan preset (docs/sanitizers.md)";
+  if constexpr (!kAddressSanitizerBuild)
+    GTEST_SKIP() << "needs the asan preset (docs/sanitizers.md)";
   REQUIRE_NO_GL_CONTEXT();
   const ScopedFault fault("heap-overflow");
   ::testing::internal::CaptureStderr();
   const auto r = run_one(BackendKind::Llvmpipe, testing::cube_request(kHalfColour));
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_EQ(r.status, RunStatus::Crashed) << dump(r.diagnostics);
-  EXPECT_TRUE(has(r.diagnostics, Severity::Error, "backend-crashed", "see the sanitizer's report on stderr"))
+  EXPECT_TRUE(has(r.diagnostics, Severity::Error, "backend-crashed",
+                  "see the sanitizer's report on stderr"))
       << dump(r.diagnostics);
   EXPECT_NE(err.find("ERROR: AddressSanitizer: heap-buffer-overflow"), std::string::npos) << err;
-  EXPECT_NE(err.find("runner/isolated_child.cpp"), std::string::npos) << err;  // with the child's stack
+  EXPECT_NE(err.find("runner/isolated_child.cpp"), std::string::npos)
+      << err;  // with the child's stack
 }
 
 TEST(RunIsolated, TruncatedResultsAreCrashed) {
@@ -215,7 +230,8 @@ TEST(RunIsolated, TruncatedResultsAreCrashed) {
   const ScopedFault fault("truncate");
   const auto r = run_one(BackendKind::Llvmpipe, testing::cube_request(kHalfColour));
   EXPECT_EQ(r.status, RunStatus::Crashed);
-  EXPECT_TRUE(has(r.diagnostics, Severity::Error, "backend-crashed", "incomplete or garbled")) << dump(r.diagnostics);
+  EXPECT_TRUE(has(r.diagnostics, Severity::Error, "backend-crashed", "incomplete or garbled"))
+      << dump(r.diagnostics);
 }
 
 TEST(RunIsolated, OneCrashLeavesTheOtherResults) {
@@ -223,7 +239,8 @@ TEST(RunIsolated, OneCrashLeavesTheOtherResults) {
   const ScopedFault fault("segv:1");
   const auto request = testing::cube_request(kHalfColour);
   const int descriptors = open_descriptors();
-  const auto results = run_isolated(BackendKind::Llvmpipe, {request, request, request}, test_limits());
+  const auto results =
+      run_isolated(BackendKind::Llvmpipe, {request, request, request}, test_limits());
   expect_nothing_left_over(descriptors);
   ASSERT_EQ(results.size(), 3u);
   EXPECT_EQ(results[0].status, RunStatus::Ok) << dump(results[0].diagnostics);
@@ -247,7 +264,8 @@ TEST(RunIsolated, SharedChildStillConfinesACrash) {
   }
   EXPECT_EQ(results[1].status, RunStatus::Crashed);
   EXPECT_TRUE(results[1].info);
-  EXPECT_TRUE(has(results[1].diagnostics, Severity::Error, "backend-crashed", "SIGSEGV")) << dump(results[1].diagnostics);
+  EXPECT_TRUE(has(results[1].diagnostics, Severity::Error, "backend-crashed", "SIGSEGV"))
+      << dump(results[1].diagnostics);
 }
 
 // A child apiece or one child for all the requests: the same frames either way.
@@ -273,7 +291,8 @@ TEST(RunIsolated, EglRunsTheSameWay) {
   REQUIRE_NO_GL_CONTEXT();
   if (!backend_available(BackendKind::Egl)) GTEST_SKIP() << "built without libEGL";
   const auto r = run_one(BackendKind::Egl, testing::cube_request(kHalfColour));
-  if (r.status == RunStatus::Failed && !r.info) GTEST_SKIP() << "no surfaceless EGL display: " << dump(r.diagnostics);
+  if (r.status == RunStatus::Failed && !r.info)
+    GTEST_SKIP() << "no surfaceless EGL display: " << dump(r.diagnostics);
   ASSERT_EQ(r.status, RunStatus::Ok) << dump(r.diagnostics);
   EXPECT_EQ(r.frame->pixel(200, 200), (std::array<float, 4>{0.5F, 0.0F, 0.0F, 0.5F}));
 }
@@ -293,14 +312,16 @@ TEST(RunIsolated, MatchesAnInProcessDraw) {
   ASSERT_TRUE(local) << dump(diagnostics);
   const FrameResult& remote = *isolated.frame;
   ASSERT_EQ(remote.rgba.size(), local->rgba.size());
-  EXPECT_EQ(std::memcmp(remote.rgba.data(), local->rgba.data(), local->rgba.size() * sizeof(float)), 0);
+  EXPECT_EQ(std::memcmp(remote.rgba.data(), local->rgba.data(), local->rgba.size() * sizeof(float)),
+            0);
   ASSERT_EQ(remote.varyings.size(), local->varyings.size());
   for (std::size_t i = 0; i < local->varyings.size(); ++i) {
     EXPECT_EQ(remote.varyings[i].name, local->varyings[i].name);
     EXPECT_EQ(remote.varyings[i].values, local->varyings[i].values);
   }
   EXPECT_EQ(isolated.info->renderer, backend->info().renderer);
-  EXPECT_EQ(isolated.info->fragment.mediump_mantissa_bits, backend->info().fragment.mediump_mantissa_bits);
+  EXPECT_EQ(isolated.info->fragment.mediump_mantissa_bits,
+            backend->info().fragment.mediump_mantissa_bits);
 }
 
 }  // namespace

@@ -53,8 +53,9 @@ TEST_F(RunnerLlvmpipe, ConstantColourCubeCoversCentreAndLeavesCornerClear) {
 }
 
 TEST_F(RunnerLlvmpipe, VaryingColourReachesThePixels) {
-  const char* fragment = "#version 100\nprecision mediump float;\nvarying vec4 v_Color;\n"
-                         "void main() { gl_FragColor = v_Color; }\n";
+  const char* fragment =
+      "#version 100\nprecision mediump float;\nvarying vec4 v_Color;\n"
+      "void main() { gl_FragColor = v_Color; }\n";
   Diagnostics diagnostics;
   const auto frame = backend_->draw(cube_request(fragment), diagnostics);
   ASSERT_TRUE(frame) << dump(diagnostics);
@@ -62,8 +63,9 @@ TEST_F(RunnerLlvmpipe, VaryingColourReachesThePixels) {
 }
 
 TEST_F(RunnerLlvmpipe, HighpOutputIsNotQuantised) {
-  const char* fragment = "#version 100\nprecision highp float;\nvarying vec4 v_Color;\n"
-                         "void main() { gl_FragColor = vec4(0.123456789, 2.5, -0.5, 1.0); }\n";
+  const char* fragment =
+      "#version 100\nprecision highp float;\nvarying vec4 v_Color;\n"
+      "void main() { gl_FragColor = vec4(0.123456789, 2.5, -0.5, 1.0); }\n";
   Diagnostics diagnostics;
   const auto frame = backend_->draw(cube_request(fragment), diagnostics);
   ASSERT_TRUE(frame) << dump(diagnostics);
@@ -75,8 +77,9 @@ TEST_F(RunnerLlvmpipe, HighpOutputIsNotQuantised) {
 }
 
 TEST_F(RunnerLlvmpipe, RowsComeBackBottomToTop) {
-  const char* fragment = "#version 100\nprecision highp float;\nvarying vec4 v_Color;\n"
-                         "void main() { gl_FragColor = vec4(gl_FragCoord.xy, 0.0, 1.0); }\n";
+  const char* fragment =
+      "#version 100\nprecision highp float;\nvarying vec4 v_Color;\n"
+      "void main() { gl_FragColor = vec4(gl_FragCoord.xy, 0.0, 1.0); }\n";
   Diagnostics diagnostics;
   const auto frame = backend_->draw(cube_request(fragment), diagnostics);
   ASSERT_TRUE(frame) << dump(diagnostics);
@@ -89,22 +92,26 @@ TEST_F(RunnerLlvmpipe, RowsComeBackBottomToTop) {
 }
 
 TEST_F(RunnerLlvmpipe, MissingUniformIsAnErrorNamingIt) {
-  const char* fragment = "#version 100\nprecision mediump float;\nuniform vec4 u_Tint;\nvarying vec4 v_Color;\n"
-                         "void main() { gl_FragColor = v_Color * u_Tint; }\n";
+  const char* fragment =
+      "#version 100\nprecision mediump float;\nuniform vec4 u_Tint;\nvarying vec4 v_Color;\n"
+      "void main() { gl_FragColor = v_Color * u_Tint; }\n";
   Diagnostics diagnostics;
   EXPECT_FALSE(backend_->draw(cube_request(fragment), diagnostics));
-  EXPECT_TRUE(has(diagnostics, Severity::Error, "backend-missing-input", "'u_Tint'")) << dump(diagnostics);
+  EXPECT_TRUE(has(diagnostics, Severity::Error, "backend-missing-input", "'u_Tint'"))
+      << dump(diagnostics);
 }
 
 TEST_F(RunnerLlvmpipe, MissingAttributeIsAnErrorNamingIt) {
   auto request = cube_request(kConstantFragment);
   request.attributes.erase("a_Color");
-  const char* fragment = "#version 100\nprecision mediump float;\nvarying vec4 v_Color;\n"
-                         "void main() { gl_FragColor = v_Color; }\n";
+  const char* fragment =
+      "#version 100\nprecision mediump float;\nvarying vec4 v_Color;\n"
+      "void main() { gl_FragColor = v_Color; }\n";
   request.fragment_source = fragment;
   Diagnostics diagnostics;
   EXPECT_FALSE(backend_->draw(request, diagnostics));
-  EXPECT_TRUE(has(diagnostics, Severity::Error, "backend-missing-input", "'a_Color'")) << dump(diagnostics);
+  EXPECT_TRUE(has(diagnostics, Severity::Error, "backend-missing-input", "'a_Color'"))
+      << dump(diagnostics);
 }
 
 TEST_F(RunnerLlvmpipe, UnusedSuppliedInputsAreWarnings) {
@@ -114,8 +121,10 @@ TEST_F(RunnerLlvmpipe, UnusedSuppliedInputsAreWarnings) {
   const auto frame = backend_->draw(request, diagnostics);
   ASSERT_TRUE(frame) << dump(diagnostics);
   EXPECT_FALSE(diagnostics.has_errors());
-  EXPECT_TRUE(has(diagnostics, Severity::Warning, "backend-unused-input", "uniform 'u_LightColor'")) << dump(diagnostics);
-  EXPECT_TRUE(has(diagnostics, Severity::Warning, "backend-unused-input", "attribute 'a_Color'")) << dump(diagnostics);
+  EXPECT_TRUE(has(diagnostics, Severity::Warning, "backend-unused-input", "uniform 'u_LightColor'"))
+      << dump(diagnostics);
+  EXPECT_TRUE(has(diagnostics, Severity::Warning, "backend-unused-input", "attribute 'a_Color'"))
+      << dump(diagnostics);
 }
 
 TEST_F(RunnerLlvmpipe, UniformOfTheWrongTypeIsAnError) {
@@ -123,31 +132,36 @@ TEST_F(RunnerLlvmpipe, UniformOfTheWrongTypeIsAnError) {
   request.uniforms["u_MvpMatrix"] = UniformValue::of(glm::mat3(1.0F));
   Diagnostics diagnostics;
   EXPECT_FALSE(backend_->draw(request, diagnostics));
-  EXPECT_TRUE(has(diagnostics, Severity::Error, "backend-input-type", "'u_MvpMatrix'")) << dump(diagnostics);
+  EXPECT_TRUE(has(diagnostics, Severity::Error, "backend-input-type", "'u_MvpMatrix'"))
+      << dump(diagnostics);
 }
 
 TEST_F(RunnerLlvmpipe, CompileFailureIsADiagnosticWithItsLine) {
-  const char* fragment = "#version 100\nprecision mediump float;\n"
-                         "void main() { gl_FragColor = undeclared_thing; }\n";
+  const char* fragment =
+      "#version 100\nprecision mediump float;\n"
+      "void main() { gl_FragColor = undeclared_thing; }\n";
   Diagnostics diagnostics;
   EXPECT_FALSE(backend_->draw(cube_request(fragment), diagnostics));
-  ASSERT_TRUE(has(diagnostics, Severity::Error, "backend-compile", "undeclared_thing")) << dump(diagnostics);
+  ASSERT_TRUE(has(diagnostics, Severity::Error, "backend-compile", "undeclared_thing"))
+      << dump(diagnostics);
   const Diagnostic& d = diagnostics.items().front();
   EXPECT_EQ(d.file, "test.frag");
   EXPECT_EQ(d.line, 3);
 }
 
 TEST_F(RunnerLlvmpipe, LinkFailureIsADiagnostic) {
-  const char* fragment = "#version 100\nprecision mediump float;\nvarying vec4 v_Missing;\n"
-                         "void main() { gl_FragColor = v_Missing; }\n";
+  const char* fragment =
+      "#version 100\nprecision mediump float;\nvarying vec4 v_Missing;\n"
+      "void main() { gl_FragColor = v_Missing; }\n";
   Diagnostics diagnostics;
   EXPECT_FALSE(backend_->draw(cube_request(fragment), diagnostics));
   EXPECT_TRUE(has(diagnostics, Severity::Error, "backend-link", "v_Missing")) << dump(diagnostics);
 }
 
 TEST_F(RunnerLlvmpipe, TransformFeedbackReturnsEachVertexOnce) {
-  auto request = cube_request("#version 100\nprecision mediump float;\nvarying vec4 v_Color;\n"
-                              "void main() { gl_FragColor = v_Color; }\n");
+  auto request = cube_request(
+      "#version 100\nprecision mediump float;\nvarying vec4 v_Color;\n"
+      "void main() { gl_FragColor = v_Color; }\n");
   request.captured_varyings = {"v_Color", "gl_Position"};  // gl_Position comes first regardless
   Diagnostics diagnostics;
   const auto frame = backend_->draw(request, diagnostics);
@@ -208,11 +222,13 @@ TEST_F(RunnerLlvmpipe, BackendInfoRecordsTheDriver) {
   EXPECT_EQ(info.fragment.high_float.range_max, 127);
   std::cout << info.renderer << " | " << info.version << " | " << info.vendor << " | GLSL "
             << info.shading_language_version << "\n";
-  for (const auto& [stage, p] : {std::pair{"vertex", info.vertex}, std::pair{"fragment", info.fragment}})
+  for (const auto& [stage, p] :
+       {std::pair{"vertex", info.vertex}, std::pair{"fragment", info.fragment}})
     std::cout << stage << ": claimed low/medium/high precision " << p.low_float.precision << "/"
-              << p.medium_float.precision << "/" << p.high_float.precision << " (range max " << p.low_float.range_max
-              << "/" << p.medium_float.range_max << "/" << p.high_float.range_max << "), measured "
-              << p.lowp_mantissa_bits << "/" << p.mediump_mantissa_bits << "/" << p.highp_mantissa_bits << "\n";
+              << p.medium_float.precision << "/" << p.high_float.precision << " (range max "
+              << p.low_float.range_max << "/" << p.medium_float.range_max << "/"
+              << p.high_float.range_max << "), measured " << p.lowp_mantissa_bits << "/"
+              << p.mediump_mantissa_bits << "/" << p.highp_mantissa_bits << "\n";
 }
 
 TEST_F(RunnerLlvmpipe, CanariesMeasureTheMantissa) {
@@ -227,7 +243,8 @@ TEST_F(RunnerLlvmpipe, CanariesMeasureTheMantissa) {
 TEST_F(RunnerLlvmpipe, TheOtherDriverIsRefusedInThisProcess) {
   Diagnostics diagnostics;
   EXPECT_EQ(make_backend(BackendKind::Softpipe, diagnostics), nullptr);
-  EXPECT_TRUE(has(diagnostics, Severity::Error, "backend-driver-locked", "llvmpipe")) << dump(diagnostics);
+  EXPECT_TRUE(has(diagnostics, Severity::Error, "backend-driver-locked", "llvmpipe"))
+      << dump(diagnostics);
 }
 
 TEST_F(RunnerLlvmpipe, ASecondContextOfTheSameDriverWorksBesideTheFirst) {

@@ -36,16 +36,18 @@ TEST_F(RunnerSoftpipe, RendererIsSoftpipeAndComputesInFp32) {
   EXPECT_EQ(info.vertex.mediump_mantissa_bits, 23);
   EXPECT_GE(info.fragment.highp_mantissa_bits, 23);
   std::cout << info.renderer << " | " << info.version << "\n";
-  for (const auto& [stage, p] : {std::pair{"vertex", info.vertex}, std::pair{"fragment", info.fragment}})
-    std::cout << stage << ": claimed " << p.low_float.precision << "/" << p.medium_float.precision << "/"
-              << p.high_float.precision << ", measured " << p.lowp_mantissa_bits << "/" << p.mediump_mantissa_bits
-              << "/" << p.highp_mantissa_bits << "\n";
+  for (const auto& [stage, p] :
+       {std::pair{"vertex", info.vertex}, std::pair{"fragment", info.fragment}})
+    std::cout << stage << ": claimed " << p.low_float.precision << "/" << p.medium_float.precision
+              << "/" << p.high_float.precision << ", measured " << p.lowp_mantissa_bits << "/"
+              << p.mediump_mantissa_bits << "/" << p.highp_mantissa_bits << "\n";
 }
 
 TEST_F(RunnerSoftpipe, DrawsTheCube) {
   Diagnostics diagnostics;
-  auto request = testing::cube_request("#version 100\nprecision mediump float;\nvarying vec4 v_Color;\n"
-                                       "void main() { gl_FragColor = v_Color * 0.5; }\n");
+  auto request = testing::cube_request(
+      "#version 100\nprecision mediump float;\nvarying vec4 v_Color;\n"
+      "void main() { gl_FragColor = v_Color * 0.5; }\n");
   request.captured_varyings = {"v_Color"};
   const auto frame = backend_->draw(request, diagnostics);
   ASSERT_TRUE(frame) << dump(diagnostics);
@@ -60,7 +62,8 @@ TEST_F(RunnerSoftpipe, DrawsTheCube) {
 TEST_F(RunnerSoftpipe, LlvmpipeIsRefusedInThisProcess) {
   Diagnostics diagnostics;
   EXPECT_EQ(make_backend(BackendKind::Llvmpipe, diagnostics), nullptr);
-  EXPECT_TRUE(has(diagnostics, Severity::Error, "backend-driver-locked", "softpipe")) << dump(diagnostics);
+  EXPECT_TRUE(has(diagnostics, Severity::Error, "backend-driver-locked", "softpipe"))
+      << dump(diagnostics);
 }
 
 }  // namespace

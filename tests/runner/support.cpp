@@ -37,9 +37,11 @@ DrawRequest cube_request(const std::string& fragment_source) {
   return request;
 }
 
-bool has(const Diagnostics& diagnostics, Severity severity, const std::string& rule, const std::string& text) {
+bool has(const Diagnostics& diagnostics, Severity severity, const std::string& rule,
+         const std::string& text) {
   for (const Diagnostic& d : diagnostics.items())
-    if (d.severity == severity && d.rule == rule && d.message.find(text) != std::string::npos) return true;
+    if (d.severity == severity && d.rule == rule && d.message.find(text) != std::string::npos)
+      return true;
   return false;
 }
 

@@ -21,7 +21,8 @@ extern const char* const kPassVertex;
 DrawRequest cube_request(const std::string& fragment_source);
 
 // True when some diagnostic has this rule and severity and its message contains `text`.
-bool has(const Diagnostics& diagnostics, Severity severity, const std::string& rule, const std::string& text = "");
+bool has(const Diagnostics& diagnostics, Severity severity, const std::string& rule,
+         const std::string& text = "");
 
 // All diagnostics, one per line, for failure messages.
 std::string dump(const Diagnostics& diagnostics);

@@ -15,7 +15,8 @@ void expect_near(const glm::dvec4& actual, const glm::dvec4& expected) {
 
 Scene load(const std::string& name) {
   Diagnostics diags;
-  const auto path = std::filesystem::path(SHADECHECK_SOURCE_DIR) / "shaders" / (name + ".scene.toml");
+  const auto path =
+      std::filesystem::path(SHADECHECK_SOURCE_DIR) / "shaders" / (name + ".scene.toml");
   auto scene = read_scene(path, diags);
   EXPECT_TRUE(scene.has_value()) << name;
   return scene.value_or(Scene{});

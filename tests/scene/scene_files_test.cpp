@@ -15,19 +15,26 @@ const std::filesystem::path kShaders = std::filesystem::path(SHADECHECK_SOURCE_D
 Scene load(const std::string& name) {
   Diagnostics diags;
   auto scene = read_scene(kShaders / (name + ".scene.toml"), diags);
-  EXPECT_TRUE(diags.empty()) << name << ": " << (diags.empty() ? "" : testing::show(diags.items()[0]));
+  EXPECT_TRUE(diags.empty()) << name << ": "
+                             << (diags.empty() ? "" : testing::show(diags.items()[0]));
   EXPECT_TRUE(scene.has_value());
   return scene.value_or(Scene{});
 }
 
 TEST(SceneFiles, EveryProgramHasASceneAndBothShaders) {
-  const std::vector<std::string> expected{
-      "LightedCube", "LightedCube_ambient", "LightedCube_animation", "LightedTranslatedRotatedCube",
-      "PointLightedCube", "PointLightedCube_animation", "PointLightedCube_perFragment",
-      "PointLightedSphere", "PointLightedSphere_perFragment"};
+  const std::vector<std::string> expected{"LightedCube",
+                                          "LightedCube_ambient",
+                                          "LightedCube_animation",
+                                          "LightedTranslatedRotatedCube",
+                                          "PointLightedCube",
+                                          "PointLightedCube_animation",
+                                          "PointLightedCube_perFragment",
+                                          "PointLightedSphere",
+                                          "PointLightedSphere_perFragment"};
   std::vector<std::string> found;
   for (const auto& path : find_scene_files(kShaders)) {
-    const Scene scene = load(path.filename().string().substr(0, path.filename().string().find('.')));
+    const Scene scene =
+        load(path.filename().string().substr(0, path.filename().string().find('.')));
     found.push_back(scene.name);
     EXPECT_TRUE(std::filesystem::is_regular_file(scene.vertex_shader)) << scene.vertex_shader;
     EXPECT_TRUE(std::filesystem::is_regular_file(scene.fragment_shader)) << scene.fragment_shader;

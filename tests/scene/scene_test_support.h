@@ -48,7 +48,8 @@ normal_matrix = false
 )";
 
 // kValidScene with the first occurrence of from replaced by to (from must occur).
-inline std::string edited(std::string_view from, std::string_view to, std::string text = std::string(kValidScene)) {
+inline std::string edited(std::string_view from, std::string_view to,
+                          std::string text = std::string(kValidScene)) {
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << "not in the scene: " << from;
   if (at != std::string::npos) text.replace(at, from.size(), to);

@@ -15,8 +15,9 @@ namespace {
 
 scene::Scene sphere() {
   Diagnostics diags;
-  auto s = scene::read_scene(std::string(SHADECHECK_SOURCE_DIR) + "/shaders/PointLightedSphere_perFragment.scene.toml",
-                             diags);
+  auto s = scene::read_scene(
+      std::string(SHADECHECK_SOURCE_DIR) + "/shaders/PointLightedSphere_perFragment.scene.toml",
+      diags);
   EXPECT_TRUE(s.has_value());
   return *s;
 }
@@ -26,7 +27,8 @@ TEST(AnalyticSphere, CoversTheDiscThePerspectiveProjects) {
   const auto image = reference::analytic_sphere(s, reference::host_matrices(s), 400, 400);
   // A unit sphere 6 away subtends asin(1/6); its silhouette is a circle of radius
   // tan(asin(1/6)) / tan(fovy / 2) in NDC, 200 pixels per NDC unit.
-  const double radius = std::tan(std::asin(1.0 / 6.0)) / std::tan(15.0 * std::numbers::pi / 180.0) * 200.0;
+  const double radius =
+      std::tan(std::asin(1.0 / 6.0)) / std::tan(15.0 * std::numbers::pi / 180.0) * 200.0;
   const double area = std::numbers::pi * radius * radius;
   EXPECT_NEAR(static_cast<double>(image.covered_count()), area, area * 1e-3);
   EXPECT_TRUE(image.at(200, 200).covered);
@@ -43,7 +45,8 @@ TEST(AnalyticSphere, LightsTheHitPointWithItsOwnNormal) {
   const double t = std::tan(15.0 * std::numbers::pi / 180.0);
   for (const auto& [x, y] : {std::pair{200, 200}, std::pair{250, 290}, std::pair{120, 160}}) {
     const glm::dvec3 eye(0.0, 0.0, 6.0);
-    const glm::dvec3 d = glm::normalize(glm::dvec3((2.0 * (x + 0.5) / 400 - 1.0) * t, (2.0 * (y + 0.5) / 400 - 1.0) * t, -1.0));
+    const glm::dvec3 d = glm::normalize(
+        glm::dvec3((2.0 * (x + 0.5) / 400 - 1.0) * t, (2.0 * (y + 0.5) / 400 - 1.0) * t, -1.0));
     const double b = glm::dot(eye, d), c = glm::dot(eye, eye) - 1.0;
     const glm::dvec3 hit = eye + (-b - std::sqrt(b * b - c)) * d;
     const double diffuse = std::max(glm::dot(glm::normalize(s.light.position - hit), hit), 0.0);
@@ -66,11 +69,13 @@ TEST(AnalyticSphere, TessellatedReferencesConvergeToIt) {
     double last_mean = INFINITY, last_p99 = INFINITY;
     for (int divisions : {4, 8, 16, 32, 64}) {
       const auto mesh = scene::make_sphere(divisions, glm::vec4(s.base_color));
-      const auto image = reference::evaluate(s, mesh, host, reference::evaluation_options(reference::PrecisionModel::Exact));
+      const auto image = reference::evaluate(
+          s, mesh, host, reference::evaluation_options(reference::PrecisionModel::Exact));
       runner::FrameResult frame;
       frame.width = frame.height = 200;
       for (const auto& p : image.pixels)
-        for (int c = 0; c < 4; ++c) frame.rgba.push_back(p.covered ? static_cast<float>(p.rgba[c]) : -1.0F);
+        for (int c = 0; c < 4; ++c)
+          frame.rgba.push_back(p.covered ? static_cast<float>(p.rgba[c]) : -1.0F);
       const auto e = tradeoff::frame_error(frame, exact);
       EXPECT_LT(e.mean_abs, last_mean) << divisions;
       EXPECT_LT(e.p99_abs, last_p99) << divisions;

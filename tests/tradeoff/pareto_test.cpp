@@ -30,7 +30,8 @@ const std::vector<Point> kPoints = {point(1.0, 0.1, 4), point(3.0, 0.05, 8), poi
 
 TEST(ParetoFront, KeepsWhatNothingBeatsOnTimeAndError) {
   const auto front = pareto_front(kPoints, all(kPoints), ErrorMetric::Max);
-  EXPECT_EQ(front, (std::vector<std::size_t>{0, 2, 3}));  // 8 divisions is slower and worse than 16; 64 ties 32 on error
+  EXPECT_EQ(front, (std::vector<std::size_t>{
+                       0, 2, 3}));  // 8 divisions is slower and worse than 16; 64 ties 32 on error
 }
 
 TEST(ParetoFront, LeavesOutWhatWasNotMeasured) {
@@ -71,24 +72,29 @@ TEST(Advise, PicksTheCheapestPointWithinTheTarget) {
   EXPECT_EQ(*advice.chosen, 2u);  // 2 ms at 0.003; the 1 ms point is off by 0.1
   EXPECT_LE(kPoints[*advice.chosen].error.max_abs, one_step.absolute);
   EXPECT_NE(advice.explanation.find("cheapest within"), std::string::npos);
-  EXPECT_NE(advice.explanation.find("(over the target)"), std::string::npos);  // why not the faster one
+  EXPECT_NE(advice.explanation.find("(over the target)"),
+            std::string::npos);  // why not the faster one
 
-  const auto tight = advise(kPoints, all(kPoints), *parse_error_target("0.002abs", why), ErrorMetric::Max);
+  const auto tight =
+      advise(kPoints, all(kPoints), *parse_error_target("0.002abs", why), ErrorMetric::Max);
   EXPECT_EQ(tight.chosen, std::optional<std::size_t>(3u));
 }
 
 TEST(Advise, GoesByTheMetricAsked) {
   std::string why;
   // By p99 (a tenth of the max here) the 1 ms point's 0.01 is still over 0.5 steps, 16's is not.
-  const auto advice = advise(kPoints, all(kPoints), *parse_error_target("0.5", why), ErrorMetric::P99);
+  const auto advice =
+      advise(kPoints, all(kPoints), *parse_error_target("0.5", why), ErrorMetric::P99);
   EXPECT_EQ(advice.chosen, std::optional<std::size_t>(2u));
-  const auto loose = advise(kPoints, all(kPoints), *parse_error_target("0.2abs", why), ErrorMetric::Mean);
+  const auto loose =
+      advise(kPoints, all(kPoints), *parse_error_target("0.2abs", why), ErrorMetric::Mean);
   EXPECT_EQ(loose.chosen, std::optional<std::size_t>(0u));
 }
 
 TEST(Advise, SaysSoWhenNoPointIsAccurateEnough) {
   std::string why;
-  const auto advice = advise(kPoints, all(kPoints), *parse_error_target("0.0001abs", why), ErrorMetric::Max);
+  const auto advice =
+      advise(kPoints, all(kPoints), *parse_error_target("0.0001abs", why), ErrorMetric::Max);
   EXPECT_FALSE(advice.chosen.has_value());
   EXPECT_NE(advice.explanation.find("no configuration"), std::string::npos);
   EXPECT_NE(advice.explanation.find("the most accurate measured"), std::string::npos);
@@ -104,7 +110,8 @@ TEST(Advise, PrefersTheProgramAsWrittenToAPortWithinTheTimingSpread) {
   EXPECT_EQ(advice.chosen, std::optional<std::size_t>(1u));
   EXPECT_NE(advice.explanation.find("so the program as written is advised"), std::string::npos);
   points[1].timing.spread_ms = 0.01;  // now the port's lead is beyond the noise
-  EXPECT_EQ(advise(points, all(points), target, ErrorMetric::Max).chosen, std::optional<std::size_t>(2u));
+  EXPECT_EQ(advise(points, all(points), target, ErrorMetric::Max).chosen,
+            std::optional<std::size_t>(2u));
 }
 
 }  // namespace

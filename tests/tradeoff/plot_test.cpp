@@ -18,8 +18,8 @@
 namespace shadecheck::tradeoff {
 namespace {
 
-using test::DecodedImage;
 using test::decode_png;
+using test::DecodedImage;
 using test::pixel_at;
 
 constexpr int kWidth = 960, kHeight = 620;
@@ -38,10 +38,14 @@ struct Sample {
 // One point on the front (the fastest is also the most accurate), so that no front line
 // crosses the other markers; none near the one-step line at 1/255.
 const std::vector<Sample> kSamples = {
-    {0.5, 0.002, scene::Evaluation::PerFragment, "highp", SweepBackend::Llvmpipe, ProgramForm::Source},
-    {3.0, 0.02, scene::Evaluation::PerVertex, "mediump", SweepBackend::Softpipe, ProgramForm::Source},
-    {30.0, 0.2, scene::Evaluation::PerFragment, "mediump", SweepBackend::LlvmpipeFp32, ProgramForm::Source},
-    {200.0, 0.05, scene::Evaluation::PerFragment, "mediump", SweepBackend::Softpipe, ProgramForm::PortedO},
+    {0.5, 0.002, scene::Evaluation::PerFragment, "highp", SweepBackend::Llvmpipe,
+     ProgramForm::Source},
+    {3.0, 0.02, scene::Evaluation::PerVertex, "mediump", SweepBackend::Softpipe,
+     ProgramForm::Source},
+    {30.0, 0.2, scene::Evaluation::PerFragment, "mediump", SweepBackend::LlvmpipeFp32,
+     ProgramForm::Source},
+    {200.0, 0.05, scene::Evaluation::PerFragment, "mediump", SweepBackend::Softpipe,
+     ProgramForm::PortedO},
 };
 
 std::vector<Point> points_of(const std::vector<Sample>& samples) {
@@ -100,7 +104,8 @@ bool is(const DecodedImage& image, int x, int y, const std::array<int, 3>& c) {
 
 ::testing::AssertionResult dark_row(const DecodedImage& image, int row, int from, int to) {
   for (int x = from; x <= to; ++x)
-    if (!dark(image, x, row)) return ::testing::AssertionFailure() << "row " << row << " is not dark at x " << x;
+    if (!dark(image, x, row))
+      return ::testing::AssertionFailure() << "row " << row << " is not dark at x " << x;
   return ::testing::AssertionSuccess();
 }
 
@@ -110,49 +115,59 @@ bool is(const DecodedImage& image, int x, int y, const std::array<int, 3>& c) {
   for (int y = from; y <= to; ++y) {
     const bool crossing = y == step_row - 1 || y == step_row;
     if (crossing ? !is(image, column, y, kStep) : !dark(image, column, y))
-      return ::testing::AssertionFailure() << "column " << column << " is not " << (crossing ? "the step line's colour" : "dark")
-                                           << " at y " << y;
+      return ::testing::AssertionFailure()
+             << "column " << column << " is not " << (crossing ? "the step line's colour" : "dark")
+             << " at y " << y;
   }
   return ::testing::AssertionSuccess();
 }
 
 // At least a glyph's worth of dark pixels in the box where the plot writes `label`.
-::testing::AssertionResult label_at(const DecodedImage& image, const std::string& label, int left, int top) {
+::testing::AssertionResult label_at(const DecodedImage& image, const std::string& label, int left,
+                                    int top) {
   const int right = left + plot::text_width(label), bottom = top + 2 * plot::kGlyphHeight;
   int count = 0;
   for (int y = top - 1; y <= bottom + 1; ++y)
     for (int x = left - 1; x <= right + 1; ++x) count += dark(image, x, y) ? 1 : 0;
   if (count >= 10 * static_cast<int>(label.size())) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "label '" << label << "' at (" << left << ", " << top << "): only "
-                                       << count << " dark pixels";
+  return ::testing::AssertionFailure() << "label '" << label << "' at (" << left << ", " << top
+                                       << "): only " << count << " dark pixels";
 }
 
-::testing::AssertionResult x_label(const DecodedImage& image, const std::string& label, double value) {
+::testing::AssertionResult x_label(const DecodedImage& image, const std::string& label,
+                                   double value) {
   return label_at(image, label, kTime.at(value) - plot::text_width(label) / 2, kY0 + 10);
 }
 
-::testing::AssertionResult y_label(const DecodedImage& image, const std::string& label, double value) {
+::testing::AssertionResult y_label(const DecodedImage& image, const std::string& label,
+                                   double value) {
   return label_at(image, label, kX0 - 10 - plot::text_width(label), kError.at(value) - 7);
 }
 
 // A marker of colour `c` whose pixels within 8 of (cx, cy) span a box centred there (the square,
 // circle and triangle all span 9 to 11 pixels each way); a filled one also covers its centre.
-::testing::AssertionResult marker_at(const DecodedImage& image, int cx, int cy, const std::array<int, 3>& c,
-                                     bool filled) {
+::testing::AssertionResult marker_at(const DecodedImage& image, int cx, int cy,
+                                     const std::array<int, 3>& c, bool filled) {
   int left = cx + 9, right = cx - 9, top = cy + 9, bottom = cy - 9, count = 0;
   for (int y = cy - 8; y <= cy + 8; ++y)
     for (int x = cx - 8; x <= cx + 8; ++x) {
       if (!is(image, x, y, c)) continue;
       ++count;
-      left = std::min(left, x), right = std::max(right, x), top = std::min(top, y), bottom = std::max(bottom, y);
+      left = std::min(left, x), right = std::max(right, x), top = std::min(top, y),
+      bottom = std::max(bottom, y);
     }
-  if (count < 16) return ::testing::AssertionFailure() << "no marker at (" << cx << ", " << cy << "): " << count << " pixels";
+  if (count < 16)
+    return ::testing::AssertionFailure()
+           << "no marker at (" << cx << ", " << cy << "): " << count << " pixels";
   if (std::abs(left + right - 2 * cx) > 2 || std::abs(top + bottom - 2 * cy) > 2)
-    return ::testing::AssertionFailure() << "the marker near (" << cx << ", " << cy << ") spans x " << left << ".."
-                                         << right << ", y " << top << ".." << bottom;
+    return ::testing::AssertionFailure()
+           << "the marker near (" << cx << ", " << cy << ") spans x " << left << ".." << right
+           << ", y " << top << ".." << bottom;
   for (int y = cy - 1; filled && y <= cy + 1; ++y)
     for (int x = cx - 1; x <= cx + 1; ++x)
-      if (!is(image, x, y, c)) return ::testing::AssertionFailure() << "the marker at (" << cx << ", " << cy << ") is not filled";
+      if (!is(image, x, y, c))
+        return ::testing::AssertionFailure()
+               << "the marker at (" << cx << ", " << cy << ") is not filled";
   return ::testing::AssertionSuccess();
 }
 
@@ -165,7 +180,9 @@ bool is(const DecodedImage& image, int x, int y, const std::array<int, 3>& c) {
       const bool near = std::any_of(centres.begin(), centres.end(), [&](const auto& m) {
         return std::abs(x - m[0]) <= 7 && std::abs(y - m[1]) <= 7;
       });
-      if (!near) return ::testing::AssertionFailure() << "a series pixel at (" << x << ", " << y << ") far from every marker";
+      if (!near)
+        return ::testing::AssertionFailure()
+               << "a series pixel at (" << x << ", " << y << ") far from every marker";
     }
   return ::testing::AssertionSuccess();
 }
@@ -178,8 +195,10 @@ std::array<int, 2> centre(const Sample& s) { return {kTime.at(s.ms), kError.at(s
 }
 
 ::testing::AssertionResult labels(const DecodedImage& image) {
-  const std::vector<std::pair<std::string, double>> x = {{"0.1", 0.1}, {"1", 1}, {"10", 10}, {"100", 100}, {"1000", 1000}};
-  const std::vector<std::pair<std::string, double>> y = {{"1e-3", 1e-3}, {"0.01", 0.01}, {"0.1", 0.1}, {"1", 1}};
+  const std::vector<std::pair<std::string, double>> x = {
+      {"0.1", 0.1}, {"1", 1}, {"10", 10}, {"100", 100}, {"1000", 1000}};
+  const std::vector<std::pair<std::string, double>> y = {
+      {"1e-3", 1e-3}, {"0.01", 0.01}, {"0.1", 0.1}, {"1", 1}};
   for (const auto& [label, value] : x)
     if (auto r = x_label(image, label, value); !r) return r;
   for (const auto& [label, value] : y)
@@ -191,7 +210,8 @@ std::array<int, 2> centre(const Sample& s) { return {kTime.at(s.ms), kError.at(s
   const std::array<int, 3>* colours[] = {&kHighp, &kPerVertex, &kMediump, &kMediump};
   for (std::size_t i = 0; i < kSamples.size(); ++i) {
     const auto [cx, cy] = centre(kSamples[i]);
-    if (auto r = marker_at(image, cx, cy, *colours[i], kSamples[i].form == ProgramForm::Source); !r) return r;
+    if (auto r = marker_at(image, cx, cy, *colours[i], kSamples[i].form == ProgramForm::Source); !r)
+      return r;
   }
   if (auto r = only_near(image, kHighp, {centre(kSamples[0])}); !r) return r;
   if (auto r = only_near(image, kPerVertex, {centre(kSamples[1])}); !r) return r;
@@ -237,7 +257,8 @@ TEST(TradeoffPlot, ChecksFailOnABlankImage) {
 TEST(TradeoffPlot, ChecksFailOnAPlotWithoutPoints) {
   std::vector<Point> points = points_of(kSamples);
   for (Point& p : points) p.measured = false;
-  const DecodedImage image = decode_png(encode_png(tradeoff_plot(points, {0, 1, 2, 3}, ErrorMetric::Max)));
+  const DecodedImage image =
+      decode_png(encode_png(tradeoff_plot(points, {0, 1, 2, 3}, ErrorMetric::Max)));
   ASSERT_EQ(image.width, kWidth);
   EXPECT_FALSE(axes(image));
   EXPECT_FALSE(labels(image));

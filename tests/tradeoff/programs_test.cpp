@@ -10,7 +10,8 @@ const std::string kShaders = std::string(SHADECHECK_SOURCE_DIR) + "/shaders/";
 
 TEST(FloatPrecision, ReplacesTheDefaultStatementOnly) {
   const std::string source =
-      "// precision mediump float; in a comment stays\n#ifdef GL_ES\nprecision mediump float;\n#endif\n"
+      "// precision mediump float; in a comment stays\n#ifdef GL_ES\nprecision mediump "
+      "float;\n#endif\n"
       "precision mediump int;\nvoid main() { gl_FragColor = vec4(1.0); }\n";
   const std::string out = with_float_precision(source, "highp");
   EXPECT_NE(out.find("// precision mediump float; in a comment stays"), std::string::npos);
@@ -20,7 +21,8 @@ TEST(FloatPrecision, ReplacesTheDefaultStatementOnly) {
 }
 
 TEST(FloatPrecision, AddsAStatementWhereThereIsNone) {
-  EXPECT_EQ(with_float_precision("void main() {}\n", "highp"), "precision highp float;\nvoid main() {}\n");
+  EXPECT_EQ(with_float_precision("void main() {}\n", "highp"),
+            "precision highp float;\nvoid main() {}\n");
   EXPECT_EQ(with_float_precision("#version 100\nvoid main() {}\n", "highp"),
             "#version 100\nprecision highp float;\nvoid main() {}\n");
 }
@@ -44,7 +46,8 @@ TEST(Programs, ComeWithTheirSiblingOfTheOtherEvaluation) {
 
 TEST(Programs, TheHighpVariantReflectsAsHighp) {
   Diagnostics diags;
-  const auto programs = load_programs({kShaders + "PointLightedSphere_perFragment.scene.toml"}, diags);
+  const auto programs =
+      load_programs({kShaders + "PointLightedSphere_perFragment.scene.toml"}, diags);
   ASSERT_FALSE(programs.empty());
   const auto& per_fragment = programs.front();
   const auto text = program_text(per_fragment, "highp", ProgramForm::Source, diags);
@@ -57,7 +60,8 @@ TEST(Programs, TheHighpVariantReflectsAsHighp) {
 
 TEST(Programs, PortKeepsTheVariantsPrecision) {
   Diagnostics diags;
-  const auto programs = load_programs({kShaders + "PointLightedSphere_perFragment.scene.toml"}, diags);
+  const auto programs =
+      load_programs({kShaders + "PointLightedSphere_perFragment.scene.toml"}, diags);
   ASSERT_FALSE(programs.empty());
   for (auto form : {ProgramForm::PortedO0, ProgramForm::PortedO}) {
     const auto text = program_text(programs.front(), "highp", form, diags);

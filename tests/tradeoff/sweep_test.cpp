@@ -28,12 +28,15 @@ const SweepResult& sphere_sweep() {
   return result;
 }
 
-std::vector<const Point*> series(const SweepResult& r, scene::Evaluation evaluation, const std::string& precision) {
+std::vector<const Point*> series(const SweepResult& r, scene::Evaluation evaluation,
+                                 const std::string& precision) {
   std::vector<const Point*> out;
   for (const auto& p : r.points)
-    if (p.config.evaluation == evaluation && p.config.precision == precision && p.config.form == ProgramForm::Source)
+    if (p.config.evaluation == evaluation && p.config.precision == precision &&
+        p.config.form == ProgramForm::Source)
       out.push_back(&p);
-  std::sort(out.begin(), out.end(), [](auto* a, auto* b) { return a->config.divisions < b->config.divisions; });
+  std::sort(out.begin(), out.end(),
+            [](auto* a, auto* b) { return a->config.divisions < b->config.divisions; });
   return out;
 }
 
@@ -46,16 +49,17 @@ TEST(Sweep, MeasuresEveryConfiguration) {
     EXPECT_GT(p.timing.median_ms, 0.0);
     EXPECT_GE(p.timing.frames, 3u);
     EXPECT_GT(p.fragments, 10000u);
-    EXPECT_EQ(p.vertices, static_cast<std::size_t>((p.config.divisions + 1) * (p.config.divisions + 1)));
+    EXPECT_EQ(p.vertices,
+              static_cast<std::size_t>((p.config.divisions + 1) * (p.config.divisions + 1)));
     EXPECT_EQ(p.triangles, static_cast<std::size_t>(2 * p.config.divisions * p.config.divisions));
   }
 }
 
 TEST(Sweep, ErrorFallsAsDivisionsGrow) {
   const auto& r = sphere_sweep();
-  for (const auto& [evaluation, precision] :
-       {std::pair{scene::Evaluation::PerVertex, "mediump"}, std::pair{scene::Evaluation::PerFragment, "mediump"},
-        std::pair{scene::Evaluation::PerFragment, "highp"}}) {
+  for (const auto& [evaluation, precision] : {std::pair{scene::Evaluation::PerVertex, "mediump"},
+                                              std::pair{scene::Evaluation::PerFragment, "mediump"},
+                                              std::pair{scene::Evaluation::PerFragment, "highp"}}) {
     const auto points = series(r, evaluation, precision);
     ASSERT_EQ(points.size(), 5u);
     for (std::size_t i = 1; i < points.size(); ++i) {
@@ -75,7 +79,8 @@ TEST(Sweep, ErrorFallsAsDivisionsGrow) {
   // Per-fragment highp at 256 divisions is within one 8-bit step everywhere.
   EXPECT_LT(series(r, scene::Evaluation::PerFragment, "highp").back()->error.max_abs, kOneStep);
   // And error falls at least as fast as the facet size (slope <= -1 in log-log).
-  for (const auto& f : fit_slopes(r.points, ErrorMetric::Mean)) EXPECT_LT(f.slope, -1.0) << f.series.program;
+  for (const auto& f : fit_slopes(r.points, ErrorMetric::Mean))
+    EXPECT_LT(f.slope, -1.0) << f.series.program;
 }
 
 TEST(Sweep, PerFragmentAtTheReferencesOwnTessellationIsWithinTolerance) {
@@ -89,7 +94,8 @@ TEST(Sweep, PerFragmentAtTheReferencesOwnTessellationIsWithinTolerance) {
 TEST(Sweep, MediumpCostsAccuracyOnlyWhereTheBackendRunsItInFp16) {
   const auto& r = sphere_sweep();
   ASSERT_EQ(r.backends.size(), 1u);
-  if (r.backends[0].info.fragment.mediump_mantissa_bits != 10) GTEST_SKIP() << "llvmpipe runs mediump in fp32 here";
+  if (r.backends[0].info.fragment.mediump_mantissa_bits != 10)
+    GTEST_SKIP() << "llvmpipe runs mediump in fp32 here";
   const auto mediump = series(r, scene::Evaluation::PerFragment, "mediump").back()->error;
   const auto highp = series(r, scene::Evaluation::PerFragment, "highp").back()->error;
   // fp16 leaves about 1e-3 in most pixels: a floor the tessellation cannot go under.
@@ -101,9 +107,10 @@ TEST(Sweep, JsonPointsHaveEveryDocumentedField) {
   const auto doc = sweep_json(sphere_sweep());
   ASSERT_TRUE(doc["points"].is_array());
   for (const auto& p : doc["points"]) {
-    for (const char* field : {"evaluation", "precision", "backend", "geometry", "divisions", "canvas",
-                              "mean_abs_error", "max_abs_error", "p99_abs_error", "share_over_one_step",
-                              "ms_per_frame", "ms_spread", "vertices", "fragments", "program_form", "spirv_opt"})
+    for (const char* field :
+         {"evaluation", "precision", "backend", "geometry", "divisions", "canvas", "mean_abs_error",
+          "max_abs_error", "p99_abs_error", "share_over_one_step", "ms_per_frame", "ms_spread",
+          "vertices", "fragments", "program_form", "spirv_opt"})
       EXPECT_TRUE(p.contains(field)) << field;
     EXPECT_TRUE(p["evaluation"] == "per-vertex" || p["evaluation"] == "per-fragment");
     EXPECT_TRUE(p["precision"] == "highp" || p["precision"] == "mediump");
@@ -131,7 +138,8 @@ TEST(Sweep, Fp32LlvmpipePortsAndTheCube) {
   options.timed_frames = 3;
   const auto r = run_sweep(options);
   ASSERT_FALSE(r.input_error);
-  ASSERT_EQ(r.points.size(), 2u * 2u * 3u);  // 2 programs (with the per-vertex sibling), 2 backends, 3 forms
+  ASSERT_EQ(r.points.size(),
+            2u * 2u * 3u);  // 2 programs (with the per-vertex sibling), 2 backends, 3 forms
   std::map<SweepBackend, int> mediump_bits;
   for (const auto& b : r.backends) mediump_bits[b.backend] = b.info.fragment.mediump_mantissa_bits;
   EXPECT_EQ(mediump_bits[SweepBackend::LlvmpipeFp32], 23);
@@ -141,8 +149,10 @@ TEST(Sweep, Fp32LlvmpipePortsAndTheCube) {
     EXPECT_EQ(p.vertices, 24u);
     EXPECT_EQ(p.verdict, "pass") << describe(p.config);
     EXPECT_EQ(p.error.coverage_mismatches, 0u);  // the cube's reference reproduces the coverage
-    if (p.config.evaluation == scene::Evaluation::PerFragment && p.config.backend == SweepBackend::LlvmpipeFp32) {
-      EXPECT_LT(p.error.max_abs, 1e-5) << "fp32 per-fragment lighting is the exact answer to a few ULPs";
+    if (p.config.evaluation == scene::Evaluation::PerFragment &&
+        p.config.backend == SweepBackend::LlvmpipeFp32) {
+      EXPECT_LT(p.error.max_abs, 1e-5)
+          << "fp32 per-fragment lighting is the exact answer to a few ULPs";
     }
     if (p.config.evaluation == scene::Evaluation::PerVertex) {
       EXPECT_GT(p.error.max_abs, 0.05) << "Figure 8.18";

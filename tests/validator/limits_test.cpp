@@ -32,7 +32,8 @@ TEST(InputLimits, SourceSizeIsOneMebibyte) {
 
 TEST(InputLimits, BracketsNest256Deep) {
   const auto nested = [](int depth) {
-    return fragment("void main() { gl_FragColor = vec4(" + std::string(static_cast<std::size_t>(depth), '(') + "1.0" +
+    return fragment("void main() { gl_FragColor = vec4(" +
+                    std::string(static_cast<std::size_t>(depth), '(') + "1.0" +
                     std::string(static_cast<std::size_t>(depth), ')') + "); }\n");
   };
   Diagnostics ok;
@@ -70,7 +71,8 @@ TEST(InputLimits, AtMost4096MacroDefinitions) {
 SourceFile doubling(int levels, int uses) {
   std::string text = "#define M0 x\n";
   for (int i = 1; i <= levels; ++i)
-    text += "#define M" + std::to_string(i) + " M" + std::to_string(i - 1) + " M" + std::to_string(i - 1) + "\n";
+    text += "#define M" + std::to_string(i) + " M" + std::to_string(i - 1) + " M" +
+            std::to_string(i - 1) + "\n";
   text += "void main() {\n";
   for (int u = 0; u < uses; ++u) text += "M" + std::to_string(levels) + ";\n";
   return fragment(text + "}\n");
@@ -87,7 +89,8 @@ TEST(InputLimits, MacroExpansionStopsAtAMebitoken) {
   const Diagnostic* d = only_error(refused);
   ASSERT_NE(d, nullptr);
   EXPECT_EQ(d->rule, "limit");
-  EXPECT_EQ(d->message, "macro expansion would exceed 1048576 tokens; shadecheck refuses such input");
+  EXPECT_EQ(d->message,
+            "macro expansion would exceed 1048576 tokens; shadecheck refuses such input");
   Diagnostics exponential;  // 2^60 tokens: refused at once, without expanding anything
   EXPECT_FALSE(check_input_limits(doubling(60, 1), exponential));
   EXPECT_EQ(exponential.items().size(), 1u);
@@ -98,9 +101,11 @@ TEST(InputLimits, AStatementHoldsAtMost16384Tokens) {
   const auto statement = [](std::size_t terms) {
     std::string sum = "x";
     for (std::size_t i = 1; i < terms; ++i) sum += "+x";
-    return fragment("void main() {\nfloat x = 1.0;\nfloat y = " + sum + ";\ngl_FragColor = vec4(y); }\n");
+    return fragment("void main() {\nfloat x = 1.0;\nfloat y = " + sum +
+                    ";\ngl_FragColor = vec4(y); }\n");
   };
-  const std::size_t fits = (static_cast<std::size_t>(kMaxStatementTokens) - 5) / 2 + 1;  // 4 + 2(n-1) + 1 <= limit
+  const std::size_t fits =
+      (static_cast<std::size_t>(kMaxStatementTokens) - 5) / 2 + 1;  // 4 + 2(n-1) + 1 <= limit
   Diagnostics ok;
   EXPECT_TRUE(check_input_limits(statement(fits), ok));
   EXPECT_TRUE(ok.empty());
@@ -109,7 +114,9 @@ TEST(InputLimits, AStatementHoldsAtMost16384Tokens) {
   const Diagnostic* d = only_error(refused);
   ASSERT_NE(d, nullptr);
   EXPECT_EQ(d->rule, "limit");
-  EXPECT_EQ(d->message, "statement is longer than 16384 tokens (macros expanded); shadecheck refuses such input");
+  EXPECT_EQ(
+      d->message,
+      "statement is longer than 16384 tokens (macros expanded); shadecheck refuses such input");
   EXPECT_EQ(d->line, 4);
 }
 

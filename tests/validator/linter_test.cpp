@@ -14,32 +14,41 @@ std::vector<std::string> rules(const Diagnostics& d) {
 }
 
 TEST(Linter, ReportsEveryErrorNotOnlyTheFirst) {
-  const SourceFile src{"m.frag", "precision mediump float;\nvoid main() {\n  a = 1.0;\n  b = 2.0;\n  gl_FragColor = vec4(c);\n}\n",
+  const SourceFile src{"m.frag",
+                       "precision mediump float;\nvoid main() {\n  a = 1.0;\n  b = 2.0;\n  "
+                       "gl_FragColor = vec4(c);\n}\n",
                        Stage::Fragment};
   const auto result = lint_shader(src, {});
   EXPECT_EQ(result.diagnostics.count(Severity::Error), 3);
 }
 
 TEST(Linter, Gles2TargetDoesNotApplyWebGLRules) {
-  const SourceFile src{"w.frag", "precision mediump float;\nvoid main() { float webgl_x = 1.0; gl_FragColor = vec4(webgl_x); }\n",
+  const SourceFile src{"w.frag",
+                       "precision mediump float;\nvoid main() { float webgl_x = 1.0; gl_FragColor "
+                       "= vec4(webgl_x); }\n",
                        Stage::Fragment};
   LintOptions webgl, gles;
   gles.target = Target::GLES2;
-  EXPECT_EQ(rules(lint_shader(src, webgl).diagnostics), std::vector<std::string>{"webgl-reserved-prefix"});
+  EXPECT_EQ(rules(lint_shader(src, webgl).diagnostics),
+            std::vector<std::string>{"webgl-reserved-prefix"});
   EXPECT_TRUE(lint_shader(src, gles).diagnostics.empty());
 }
 
 TEST(Linter, ClampThroughATemporaryCounts) {
-  const SourceFile src{"c.vert",
-                       "attribute vec4 a_Position;\nattribute vec4 a_Normal;\nuniform vec3 u_L;\nvarying float v_D;\n"
-                       "void main() { gl_Position = a_Position; float d = dot(u_L, normalize(a_Normal.xyz));\n"
-                       "  v_D = clamp(d, 0.0, 1.0); }\n",
-                       Stage::Vertex};
+  const SourceFile src{
+      "c.vert",
+      "attribute vec4 a_Position;\nattribute vec4 a_Normal;\nuniform vec3 u_L;\nvarying float "
+      "v_D;\n"
+      "void main() { gl_Position = a_Position; float d = dot(u_L, normalize(a_Normal.xyz));\n"
+      "  v_D = clamp(d, 0.0, 1.0); }\n",
+      Stage::Vertex};
   EXPECT_TRUE(lint_shader(src, {}).diagnostics.empty());
 }
 
 TEST(Reflect, PrecisionAndUse) {
-  const SourceFile src{"r.frag", "precision mediump float;\nuniform highp vec3 u_A;\nuniform vec3 u_B;\nvoid main() { gl_FragColor = vec4(u_A, 1.0); }\n",
+  const SourceFile src{"r.frag",
+                       "precision mediump float;\nuniform highp vec3 u_A;\nuniform vec3 u_B;\nvoid "
+                       "main() { gl_FragColor = vec4(u_A, 1.0); }\n",
                        Stage::Fragment};
   Diagnostics diags;
   const auto iface = reflect_shader(src, diags);
@@ -58,8 +67,8 @@ namespace shadecheck::validator {
 namespace {
 
 TEST(Limits, DeepNestingIsRefusedBeforeGlslangSeesIt) {
-  const std::string deep = "precision mediump float;\nvoid main() { gl_FragColor = vec4(" + std::string(300, '(') + "1.0" +
-                           std::string(300, ')') + "); }\n";
+  const std::string deep = "precision mediump float;\nvoid main() { gl_FragColor = vec4(" +
+                           std::string(300, '(') + "1.0" + std::string(300, ')') + "); }\n";
   const auto result = lint_shader({"deep.frag", deep, Stage::Fragment}, {});
   ASSERT_EQ(result.diagnostics.items().size(), 1u);
   EXPECT_EQ(result.diagnostics.items()[0].rule, "limit");
@@ -69,7 +78,9 @@ TEST(Limits, DeepNestingIsRefusedBeforeGlslangSeesIt) {
 
 TEST(Limits, ExponentialMacrosAreRefused) {
   std::string src = "#define M0 x\n";
-  for (int i = 1; i < 40; ++i) src += "#define M" + std::to_string(i) + " M" + std::to_string(i - 1) + " M" + std::to_string(i - 1) + "\n";
+  for (int i = 1; i < 40; ++i)
+    src += "#define M" + std::to_string(i) + " M" + std::to_string(i - 1) + " M" +
+           std::to_string(i - 1) + "\n";
   src += "precision mediump float;\nvoid main() { float x = 1.0; gl_FragColor = vec4(M39); }\n";
   const auto result = lint_shader({"macro.frag", src, Stage::Fragment}, {});
   ASSERT_EQ(result.diagnostics.items().size(), 1u);
@@ -78,8 +89,9 @@ TEST(Limits, ExponentialMacrosAreRefused) {
 }
 
 TEST(Limits, OrdinaryMacrosPass) {
-  const std::string src = "#define TWO 2.0\n#define SCALE(x) ((x) * TWO)\nprecision mediump float;\n"
-                          "void main() { gl_FragColor = vec4(SCALE(0.25)); }\n";
+  const std::string src =
+      "#define TWO 2.0\n#define SCALE(x) ((x) * TWO)\nprecision mediump float;\n"
+      "void main() { gl_FragColor = vec4(SCALE(0.25)); }\n";
   EXPECT_TRUE(lint_shader({"ok.frag", src, Stage::Fragment}, {}).diagnostics.empty());
 }
 

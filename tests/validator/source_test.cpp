@@ -26,7 +26,8 @@ std::string refusal(const std::string& text) {
   if (ok) return diags.empty() ? "accepted" : "accepted with diagnostics";
   if (diags.items().size() != 1) return "several diagnostics";
   const Diagnostic& d = diags.items()[0];
-  return std::to_string(d.line) + ":" + std::to_string(d.column) + " " + d.message + " [" + d.rule + "]";
+  return std::to_string(d.line) + ":" + std::to_string(d.column) + " " + d.message + " [" + d.rule +
+         "]";
 }
 
 const std::string kPrefix = "precision mediump float;\nvoid main() {\n  // ";
@@ -35,15 +36,15 @@ std::string shader_with(const std::string& bytes) { return kPrefix + bytes + kSu
 const std::string kBadAt3x6 = "3:6 file is not valid UTF-8 [input]";
 
 TEST(SourceUtf8, WellFormedSequencesAreAccepted) {
-  for (const std::string s : {"caf\xC3\xA9", "\xE2\x82\xAC", "\xED\x9F\xBF", "\xEF\xBF\xBF", "\xF0\x90\x80\x80",
-                              "\xF0\x9F\x98\x80", "\xF4\x8F\xBF\xBF"}) {
+  for (const std::string s : {"caf\xC3\xA9", "\xE2\x82\xAC", "\xED\x9F\xBF", "\xEF\xBF\xBF",
+                              "\xF0\x90\x80\x80", "\xF0\x9F\x98\x80", "\xF4\x8F\xBF\xBF"}) {
     EXPECT_EQ(refusal(shader_with(s)), "accepted") << testing::PrintToString(s);
   }
 }
 
 TEST(SourceUtf8, OverlongFormsAreRefused) {
-  for (const std::string s : {"\xC0\xAF", "\xC1\xBF", "\xE0\x80\xAF", "\xE0\x9F\xBF", "\xF0\x80\x80\xAF",
-                              "\xF0\x8F\xBF\xBF", "\xF0\x89\x90\x96"}) {
+  for (const std::string s : {"\xC0\xAF", "\xC1\xBF", "\xE0\x80\xAF", "\xE0\x9F\xBF",
+                              "\xF0\x80\x80\xAF", "\xF0\x8F\xBF\xBF", "\xF0\x89\x90\x96"}) {
     EXPECT_EQ(refusal(shader_with(s)), kBadAt3x6) << testing::PrintToString(s);
   }
 }
@@ -55,8 +56,8 @@ TEST(SourceUtf8, SurrogatesAreRefused) {
 }
 
 TEST(SourceUtf8, CodePointsAboveU10FFFFAreRefused) {
-  for (const std::string s : {"\xF4\x90\x80\x80", "\xF4\xBF\xBF\xBF", "\xF5\x80\x80\x80", "\xF7\xBF\xBF\xBF",
-                              "\xF8\x88\x80\x80\x80", "\xFE", "\xFF"}) {
+  for (const std::string s : {"\xF4\x90\x80\x80", "\xF4\xBF\xBF\xBF", "\xF5\x80\x80\x80",
+                              "\xF7\xBF\xBF\xBF", "\xF8\x88\x80\x80\x80", "\xFE", "\xFF"}) {
     EXPECT_EQ(refusal(shader_with(s)), kBadAt3x6) << testing::PrintToString(s);
   }
 }
@@ -85,7 +86,8 @@ TEST(SourceUtf8, TheFirstBadByteIsReported) {
 class SourceFileKind : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = std::filesystem::temp_directory_path() / ("shadecheck-source-test-" + std::to_string(getpid()));
+    dir = std::filesystem::temp_directory_path() /
+          ("shadecheck-source-test-" + std::to_string(getpid()));
     std::filesystem::create_directories(dir);
   }
   void TearDown() override { std::filesystem::remove_all(dir); }
@@ -93,13 +95,15 @@ class SourceFileKind : public ::testing::Test {
     Diagnostics diags;
     const auto source = validator::load_source(path, validator::Stage::Fragment, diags);
     if (source) return "loaded";
-    return diags.items().size() == 1 ? diags.items()[0].message + " [" + diags.items()[0].rule + "]" : "?";
+    return diags.items().size() == 1 ? diags.items()[0].message + " [" + diags.items()[0].rule + "]"
+                                     : "?";
   }
   std::filesystem::path dir;
 };
 
-constexpr std::string_view kWhy = ", not a regular file: shadecheck reads only regular files, so that it never blocks "
-                                  "or reads without end [input]";
+constexpr std::string_view kWhy =
+    ", not a regular file: shadecheck reads only regular files, so that it never blocks "
+    "or reads without end [input]";
 
 // Were a FIFO opened, the test would block here: nothing writes to it.
 TEST_F(SourceFileKind, AFifoIsRefusedUnread) {
@@ -120,14 +124,19 @@ TEST_F(SourceFileKind, ASocketIsRefused) {
   address.sun_family = AF_UNIX;
   ASSERT_LT(path.size(), sizeof(address.sun_path));
   std::memcpy(address.sun_path, path.c_str(), path.size() + 1);
-  ASSERT_EQ(bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof(address)), 0) << std::strerror(errno);
+  ASSERT_EQ(bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof(address)), 0)
+      << std::strerror(errno);
   EXPECT_EQ(load(path), "is a socket" + std::string(kWhy));
   close(fd);
 }
 
 TEST_F(SourceFileKind, ARegularFileThroughASymlinkIsRead) {
   const auto target = dir / "real.frag";
-  { std::FILE* f = std::fopen(target.c_str(), "w"); std::fputs("void main() {}\n", f); std::fclose(f); }
+  {
+    std::FILE* f = std::fopen(target.c_str(), "w");
+    std::fputs("void main() {}\n", f);
+    std::fclose(f);
+  }
   std::filesystem::create_symlink(target, dir / "link.frag");
   EXPECT_EQ(load((dir / "link.frag").string()), "loaded");
 }
