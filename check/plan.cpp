@@ -93,9 +93,15 @@ std::string as_es100(std::string source) {
 
 scene::Mesh scene_mesh(const scene::Scene& s) {
   const glm::vec4 colour(s.base_color);
-  scene::Mesh mesh = s.geometry.shape == scene::Shape::Sphere
-                         ? scene::make_sphere(s.geometry.divisions, colour)
-                         : scene::make_cube(static_cast<float>(s.geometry.half_size), colour);
+  scene::Mesh mesh;
+  if (s.geometry.shape == scene::Shape::Mesh && s.geometry.file_mesh) {
+    mesh = *s.geometry.file_mesh;
+    mesh.colors.assign(mesh.positions.size(), colour);
+  } else if (s.geometry.shape == scene::Shape::Sphere) {
+    mesh = scene::make_sphere(s.geometry.divisions, colour);
+  } else {
+    mesh = scene::make_cube(static_cast<float>(s.geometry.half_size), colour);
+  }
   scene::apply_mesh_options(s, mesh);  // [mesh]: the normals the scene asks for
   return mesh;
 }

@@ -1,5 +1,6 @@
 add_library(shadecheck_scene
   mesh.cpp
+  mesh_file.cpp
   scene.cpp
   scene_reader.cpp
   table_reader.cpp
@@ -11,5 +12,7 @@ add_library(shadecheck_scene
   upload_tables.cpp
 )
 target_include_directories(shadecheck_scene PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(shadecheck_scene PUBLIC shadecheck_report glm::glm tomlplusplus::tomlplusplus)
+find_package(assimp REQUIRED)  # libassimp-dev: meshes from files ([geometry] shape = "mesh")
+target_link_libraries(shadecheck_scene PUBLIC shadecheck_report glm::glm tomlplusplus::tomlplusplus
+                                       PRIVATE assimp::assimp)
 shadecheck_target_warnings(shadecheck_scene)

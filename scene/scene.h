@@ -5,15 +5,20 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "scene/mesh.h"
+#include "scene/mesh_file.h"
+
 namespace shadecheck::scene {
 
-enum class Shape { Cube, Sphere };
+// The chapter's cube, the samples' sphere, or a mesh from a file ([geometry] shape = "mesh").
+enum class Shape { Cube, Sphere, Mesh };
 enum class LightKind { Directional, Point };
 enum class Evaluation { PerVertex, PerFragment };
 
@@ -37,6 +42,11 @@ struct Geometry {
   Shape shape = Shape::Cube;
   double half_size = 1.0;  // cube: half the edge length (Listing 8.1 uses 1)
   int divisions = 13;      // sphere: SPHERE_DIV of the book's samples
+  // mesh: the file (resolved against the scene's folder), where its normals come from, and what
+  // the reader made of it; shared, since a scene is copied per program and per backend.
+  std::filesystem::path file;
+  MeshNormals normals = MeshNormals::File;
+  std::shared_ptr<const Mesh> file_mesh;
 };
 
 struct Light {

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <system_error>
+#include <variant>
 
 #include <fmt/format.h>
 
@@ -14,7 +15,7 @@ namespace {
 
 using Keys = std::string_view;
 constexpr std::array<Keys, 3> kProgramKeys{"name", "vertex", "fragment"};
-constexpr std::array<Keys, 3> kGeometryKeys{"shape", "half_size", "divisions"};
+constexpr std::array<Keys, 5> kGeometryKeys{"shape", "half_size", "divisions", "file", "normals"};
 constexpr std::array<Keys, 2> kMaterialKeys{"color", "source"};
 constexpr std::array<Keys, 5> kLightKeys{"kind", "color", "direction", "normalize", "position"};
 constexpr std::array<Keys, 1> kAmbientKeys{"color"};
@@ -99,10 +100,38 @@ void read_program(TableReader& table, Scene& scene) {
   read_shader(table, "fragment", scene.fragment_shader);
 }
 
+// [geometry] shape = "mesh": the file is read here, so that a missing, malformed or oversized
+// one, or one without what the model needs, is reported at the key that names it.
+void read_mesh_geometry(TableReader& table, Scene& scene) {
+  scene.geometry.shape = Shape::Mesh;
+  table.inapplicable("half_size",
+                     "only a cube has a half size (a mesh is drawn as the file has it)");
+  table.inapplicable("divisions", "only a sphere has divisions");
+  static constexpr std::array<std::string_view, 3> kNormals{"file", "smooth", "flat"};
+  if (const auto normals = table.choice("normals", Need::Optional, kNormals))
+    scene.geometry.normals = static_cast<MeshNormals>(*normals);
+  const auto name = table.string("file", Need::Required);
+  if (!name) return;
+  if (name->empty()) {
+    table.error("file", "scene-invalid-value", "expected a mesh file name, got an empty string");
+    return;
+  }
+  scene.geometry.file = (table.context().directory / *name).lexically_normal();
+  auto read = read_mesh_file(scene.geometry.file, scene.geometry.normals);
+  if (auto* problem = std::get_if<std::string>(&read)) {
+    table.error("file", "scene-mesh-file", fmt::format("mesh file '{}' {}", *name, *problem));
+    return;
+  }
+  scene.geometry.file_mesh = std::make_shared<const Mesh>(std::move(std::get<Mesh>(read)));
+}
+
 void read_geometry(TableReader& table, Scene& scene) {
-  static constexpr std::array<std::string_view, 2> kShapes{"cube", "sphere"};
+  static constexpr std::array<std::string_view, 3> kShapes{"cube", "sphere", "mesh"};
   const auto shape = table.choice("shape", Need::Required, kShapes);
   if (!shape) return;  // which keys apply depends on the shape
+  if (*shape == 2) return read_mesh_geometry(table, scene);
+  table.inapplicable("file", "only a mesh is read from a file");
+  table.inapplicable("normals", "only a mesh read from a file chooses its normals");
   if (*shape == 0) {
     scene.geometry.shape = Shape::Cube;
     table.inapplicable("divisions", "only a sphere has divisions");

@@ -10,6 +10,7 @@ PACKAGES=(
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libglm-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libtomlplusplus-dev libpng-dev libpugixml-dev
+  libassimp-dev
 )
 
 missing=()

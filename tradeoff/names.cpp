@@ -44,7 +44,15 @@ std::string_view evaluation_name(scene::Evaluation evaluation) {
 }
 
 std::string_view geometry_name(scene::Shape shape) {
-  return shape == scene::Shape::Sphere ? "sphere" : "cube";
+  switch (shape) {
+    case scene::Shape::Sphere:
+      return "sphere";
+    case scene::Shape::Mesh:
+      return "mesh";
+    case scene::Shape::Cube:
+      break;
+  }
+  return "cube";
 }
 
 std::string describe(const Configuration& c) {

@@ -140,7 +140,9 @@ std::optional<std::vector<Point>> points_from_json(const json& doc, std::string&
     c.precision = j["precision"];
     c.evaluation = j["evaluation"] == "per-fragment" ? scene::Evaluation::PerFragment
                                                      : scene::Evaluation::PerVertex;
-    c.geometry = j["geometry"] == "sphere" ? scene::Shape::Sphere : scene::Shape::Cube;
+    c.geometry = j["geometry"] == "sphere" ? scene::Shape::Sphere
+                 : j["geometry"] == "mesh" ? scene::Shape::Mesh
+                                           : scene::Shape::Cube;
     c.divisions = j.contains("divisions") && j["divisions"].is_number_integer()
                       ? j["divisions"].get<int>()
                       : 0;

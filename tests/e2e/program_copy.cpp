@@ -14,9 +14,23 @@ namespace shadecheck::test {
 namespace fs = std::filesystem;
 
 std::string copy_program(const std::string& name, const std::vector<Edit>& edits, std::string dir) {
+  return copy_program_from("shaders", name, edits, std::move(dir));
+}
+
+std::string copy_example(const std::string& name, const std::vector<Edit>& edits) {
+  const std::string dir = copy_program_from("shaders/examples", name, edits, "");
+  for (const auto& e : fs::directory_iterator(fs::path(SHADECHECK_SOURCE_DIR) / "shaders/examples"))
+    if (e.path().extension() == ".obj")
+      fs::copy_file(e.path(), fs::path(dir) / e.path().filename());
+  return dir;
+}
+
+std::string copy_program_from(const std::string& folder, const std::string& name,
+                              const std::vector<Edit>& edits, std::string dir) {
   if (dir.empty()) dir = make_temp_dir();
   for (const char* ext : {".vert", ".frag", ".scene.toml"}) {
-    std::string text = read_file(std::string(SHADECHECK_SOURCE_DIR) + "/shaders/" + name + ext);
+    std::string text =
+        read_file(std::string(SHADECHECK_SOURCE_DIR) + "/" + folder + "/" + name + ext);
     for (const Edit& e : edits) {
       if (e.file != ext) continue;
       const auto at = text.find(e.from);

@@ -22,6 +22,13 @@ struct Edit {
 std::string copy_program(const std::string& name, const std::vector<Edit>& edits = {},
                          std::string dir = "");
 
+// The same from `folder` (relative to the repository), e.g. "shaders/examples".
+std::string copy_program_from(const std::string& folder, const std::string& name,
+                              const std::vector<Edit>& edits, std::string dir);
+
+// An example of shaders/examples/, with every mesh file of that folder beside it.
+std::string copy_example(const std::string& name, const std::vector<Edit>& edits = {});
+
 // The chapter's programs, the stems of shaders/*.scene.toml in file-name order.
 std::vector<std::string> chapter_programs();
 

@@ -72,8 +72,8 @@ TEST(SceneReaderRules, DirectionalLightNeedsANonZeroDirection) {
 TEST(SceneReaderRules, EnumsAndInapplicableKeys) {
   SceneDir dir;
   dir.read(edited("shape = \"cube\"", "shape = \"cylinder\""));
-  EXPECT_EQ(shown(dir.diags), Lines{"5:9 scene-invalid-value geometry.shape: expected \"cube\" or "
-                                    "\"sphere\", got \"cylinder\""});
+  EXPECT_EQ(shown(dir.diags), Lines{"5:9 scene-invalid-value geometry.shape: expected \"cube\", "
+                                    "\"sphere\" or \"mesh\", got \"cylinder\""});
   dir.read(edited("shape = \"cube\"", "shape = \"cube\"\ndivisions = 13"));
   EXPECT_EQ(shown(dir.diags),
             Lines{"6:13 scene-inapplicable-key geometry.divisions: only a sphere has divisions"});
