@@ -3,6 +3,7 @@
 #   fuzz_compile  validator::compile_to_spirv, both stages, then inspect_spirv and disassemble
 #   fuzz_port     validator::port_shader, both stages, one of the five targets per input
 #   fuzz_scene    scene::read_scene on a file in /dev/shm
+#   fuzz_mesh     scene::read_mesh_file on an OBJ file in /dev/shm, with each normal source
 # scripts/fuzz.sh configures build-fuzz with clang-14 and runs each for a given time.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "SHADECHECK_FUZZ needs clang (libFuzzer): configure with CC=clang-14 CXX=clang++-14, "
@@ -37,24 +38,37 @@ function(shadecheck_add_fuzzer name)
   add_dependencies(fuzz ${name})
 endfunction()
 
-shadecheck_add_fuzzer(fuzz_lint LIBS shadecheck_validator)
-shadecheck_add_fuzzer(fuzz_compile LIBS shadecheck_validator)
+# The shader targets mutate with the structure-aware GLSL mutator. Its libFuzzer hooks
+# (glsl_custom_mutator.cpp) are compiled into each target, not taken from a library: libFuzzer
+# refers to them weakly, and a weak reference does not pull a member out of a static archive.
+add_library(shadecheck_glsl_mutator STATIC glsl_mutator.cpp)
+target_link_libraries(shadecheck_glsl_mutator PUBLIC shadecheck_validator)
+target_compile_options(shadecheck_glsl_mutator PRIVATE ${SHADECHECK_FUZZ_FLAGS})
+shadecheck_target_warnings(shadecheck_glsl_mutator)
+set(shader_targets fuzz_lint fuzz_compile)
 if(EXISTS ${PROJECT_SOURCE_DIR}/validator/port.h)
-  shadecheck_add_fuzzer(fuzz_port LIBS shadecheck_validator)
+  list(APPEND shader_targets fuzz_port)
 endif()
+foreach(name ${shader_targets})
+  shadecheck_add_fuzzer(${name} LIBS shadecheck_validator shadecheck_glsl_mutator)
+  target_sources(${name} PRIVATE glsl_custom_mutator.cpp)
+endforeach()
 shadecheck_add_fuzzer(fuzz_scene LIBS shadecheck_scene)
+shadecheck_add_fuzzer(fuzz_mesh LIBS shadecheck_scene)
 
 # ctest in build-fuzz (never in the default build, which needs no clang): for each target, the
 # inputs of fixed faults (fuzz/regressions/TARGET) replayed once each, and a 5-second fuzz
 # smoke from the committed seeds, label "fuzz". scripts/fuzz.sh is the longer run.
 set(SHADECHECK_FUZZ_SMOKE_SECONDS 5 CACHE STRING "Seconds of fuzzing per target in the ctest smoke")
-foreach(target lint compile port scene)
+foreach(target lint compile port scene mesh)
   if(NOT TARGET fuzz_${target})
     continue()
   endif()
   set(dict ${PROJECT_SOURCE_DIR}/fuzz/dict/glsl.dict)
   if(target STREQUAL "scene")
     set(dict ${PROJECT_SOURCE_DIR}/fuzz/dict/toml.dict)
+  elseif(target STREQUAL "mesh")
+    set(dict ${PROJECT_SOURCE_DIR}/fuzz/dict/obj.dict)
   endif()
   set(env "ASAN_OPTIONS=detect_leaks=1" "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
   file(GLOB regressions LIST_DIRECTORIES false CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fuzz/regressions/${target}/*)

@@ -20,7 +20,7 @@ set -uo pipefail
 cd "$(dirname "$0")/.."
 build=${FUZZ_BUILD_DIR:-build-fuzz}
 jobs=${JOBS:-2}
-all_targets=(lint compile port scene)
+all_targets=(lint compile port scene mesh)
 
 seed() {
   local shader_dirs=(fuzz/corpus/lint fuzz/corpus/compile fuzz/corpus/port)
@@ -41,7 +41,11 @@ seed() {
     name=${name#shaders-}
     sed -E 's#^(vertex|fragment)( *= *)"([^"]*/)?([^"/]*)"#\1\2"\4"#' "$file" > "fuzz/corpus/scene/$name"
   done < <(find shaders tests/check_cases -type f -name '*.scene.toml' | sort)
-  for dir in "${shader_dirs[@]}" fuzz/corpus/scene; do
+  # The example meshes, and the small ones of the mesh tests, for fuzz_mesh.
+  mkdir -p fuzz/corpus/mesh
+  find fuzz/corpus/mesh -maxdepth 1 -type f ! -name 'extra-*' -delete
+  cp shaders/examples/figure.obj fuzz/corpus/mesh/
+  for dir in "${shader_dirs[@]}" fuzz/corpus/scene fuzz/corpus/mesh; do
     echo "$dir: $(find "$dir" -type f | wc -l) files, $(du -sb "$dir" | cut -f1) bytes"
   done
 }
@@ -117,6 +121,7 @@ fuzz_one() {  # fuzz_one TARGET SECONDS
   local bin=$build/bin/fuzz_$t work=$build/corpus/$t artifacts=$build/artifacts/$t
   local dict=fuzz/dict/glsl.dict log=$build/fuzz-$t.log
   [[ $t == scene ]] && dict=fuzz/dict/toml.dict
+  [[ $t == mesh ]] && dict=fuzz/dict/obj.dict
   mkdir -p "$work" "$artifacts"
   echo "== fuzz_$t: $seconds s"
   # -timeout: one input past 25 s is a hang; -rss_limit_mb: past 2.5 GiB is runaway memory;

@@ -6,7 +6,8 @@ set(fuzz_libs_lint shadecheck_validator)
 set(fuzz_libs_compile shadecheck_validator)
 set(fuzz_libs_port shadecheck_validator)
 set(fuzz_libs_scene shadecheck_scene)
-foreach(target lint compile port scene)
+set(fuzz_libs_mesh shadecheck_scene)
+foreach(target lint compile port scene mesh)
   set(source ${PROJECT_SOURCE_DIR}/fuzz/fuzz_${target}.cpp)
   if(NOT EXISTS ${source})
     continue()
@@ -26,3 +27,9 @@ foreach(target lint compile port scene)
   add_test(NAME ${name} COMMAND ${name} ${inputs})
   set_tests_properties(${name} PROPERTIES LABELS fuzz-replay TIMEOUT 120)
 endforeach()
+
+# The structure-aware mutator the libFuzzer builds use, tested for what makes it worth having.
+shadecheck_add_unit_test(fuzz_mutator_tests
+  SOURCES glsl_mutator_test.cpp ${PROJECT_SOURCE_DIR}/fuzz/glsl_mutator.cpp
+  LIBS shadecheck_validator)
+target_include_directories(fuzz_mutator_tests PRIVATE ${PROJECT_SOURCE_DIR})
