@@ -1,5 +1,6 @@
 add_library(shadecheck_check
   plan.cpp
+  run_diff.cpp
   backend_rasterizer.cpp
   read_program.cpp
   compare.cpp

@@ -14,6 +14,8 @@ add_executable(shadecheck
   validate_command.cpp
   port_command.cpp
   merge_command.cpp
+  check_result_file.cpp
+  diff_command.cpp
   tradeoff_command.cpp
   advise_command.cpp
   extremes_command.cpp

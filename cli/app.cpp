@@ -26,6 +26,7 @@ int run(int argc, char** argv) {
   add_check_command(app, exit_code);
   add_port_command(app, exit_code);
   add_merge_command(app, exit_code);
+  add_diff_command(app, exit_code);
   add_tradeoff_command(app, exit_code);
   add_advise_command(app, exit_code);
   add_extremes_command(app, exit_code);
