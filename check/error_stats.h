@@ -98,8 +98,7 @@ class StatsBuilder {
   // The batched pass has counted into kColoursAlike: flush_lanes() adds that row to red's, green's
   // and blue's.
   void note_colours_alike() { colours_alike_ = true; }
-  // Room for one batch's bins of a channel (detailed builders), for the baseline copy of the
-  // batched pass (the x86-64-v4 copy counts a batch's bins at once: judge_batch.inc). They are
+  // Room for one batch's bins of a channel (detailed builders), for the batched pass. They are
   // counted when the room runs out and in flush_lanes(): counted as each batch makes them, every
   // increment would wait for the store of the batch's bins, and for the increment before at the
   // same address.

@@ -6,27 +6,6 @@
 // StatsBuilder::add_as<Detailed, true>() for one channel of eight values, a value per lane: sums
 // and maxima gather in the builder's lanes; `over` and `unbounded` collect per lane what
 // end_value() counts.
-#if SHADECHECK_BATCH_AVX512
-// One count in `histogram` for each of eight bins, at once: a bin met in k lanes gains k. (AVX-512
-// CD finds the lanes whose bin an earlier lane has; a scatter writes its lanes in order, so the
-// last lane of a bin, which counts all of them, writes last.)
-SHADECHECK_BATCH_INLINE void count_bins(std::uint32_t* histogram, const BatchInts& bins) {
-  const __m256i index = std::bit_cast<__m256i>(bins);
-  const __m256i earlier =
-      _mm256_conflict_epi32(index);  // lanes below with the same bin, a bit each
-  // The number of those bits (at most seven) by the nibble table, plus this lane.
-  const __m256i table = _mm256_setr_epi8(0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4, 0, 1, 1, 2,
-                                         1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4);
-  const __m256i low = _mm256_and_si256(earlier, _mm256_set1_epi32(15));
-  const __m256i high = _mm256_srli_epi32(earlier, 4);
-  const __m256i lanes = _mm256_add_epi32(
-      _mm256_add_epi32(_mm256_shuffle_epi8(table, low), _mm256_shuffle_epi8(table, high)),
-      _mm256_set1_epi32(1));
-  const __m256i old = _mm256_i32gather_epi32(reinterpret_cast<const int*>(histogram), index, 4);
-  _mm256_i32scatter_epi32(histogram, index, _mm256_add_epi32(old, lanes), 4);
-}
-#endif
-
 // Returns the errors. The histogram's counts go to row `counts` (c's own, or kColoursAlike).
 template <bool Detailed>
 SHADECHECK_BATCH_INLINE Batch add_batch(StatsBuilder& b, std::size_t c, const Batch& observed,
@@ -55,12 +34,8 @@ SHADECHECK_BATCH_INLINE Batch add_batch(StatsBuilder& b, std::size_t c, const Ba
       b.histogram(counts)[static_cast<std::size_t>(bin[0])] += kBatch;
     } else {
       const BatchInts bins = __builtin_convertvector(bin, BatchInts);
-#if SHADECHECK_BATCH_AVX512
-      count_bins(b.histogram(counts), bins);
-#else
       std::memcpy(b.pending_bins(counts), &bins, sizeof bins);
       b.add_pending(counts);
-#endif
     }
     // ulps32() lane by lane, its three cases selected; err / a at an infinite exact value is
     // err * 0 (+0, or NaN where err is infinite), without a division in every lane.
