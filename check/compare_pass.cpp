@@ -11,7 +11,6 @@
 
 #include "check/compare.h"
 #include "check/error_stats.h"
-#include "fastpath/streams.h"
 
 namespace shadecheck::check {
 
@@ -135,6 +134,13 @@ void judge_pixel(Share& s, const RowAnswers& a, std::size_t x, const float* back
   s.model_exact.end_value();
 }
 
+void set_pixel(float* rgba, float r, float g, float b, float a) {
+  rgba[0] = r;
+  rgba[1] = g;
+  rgba[2] = b;
+  rgba[3] = a;
+}
+
 // Any pixel, one at a time: the reference's coverage against the backend's.
 void judge_one(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t index,
                const RowPointers& row, const glm::vec4& clear) {
@@ -142,22 +148,22 @@ void judge_one(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t 
   const bool drawn = backend[3] != kCoverageSentinelAlpha;
   if (!a.covered()[x]) {
     if (row.bound) row.bound[x] = glm::dvec4(0.0);
-    if (row.rgba) fastpath::stream_pixel(row.rgba + 4 * x, clear.r, clear.g, clear.b, clear.a);
+    if (row.rgba) set_pixel(row.rgba + 4 * x, clear.r, clear.g, clear.b, clear.a);
     float error = 0.0F;
     if (drawn) {
       ++s.mismatches;
       s.mismatched.push_back(index);
       error = std::numeric_limits<float>::infinity();  // the heatmap's coverage colour
     }
-    if (row.error) fastpath::stream_float(row.error + x, error);
+    if (row.error) row.error[x] = error;
     return;
   }
   const glm::dvec4 bound(a.bound(0)[x], a.bound(1)[x], a.bound(2)[x], a.bound(3)[x]);
   if (row.bound) row.bound[x] = bound;
   if (row.rgba)
-    fastpath::stream_pixel(row.rgba + 4 * x, static_cast<float>(a.exact(0)[x]),
-                           static_cast<float>(a.exact(1)[x]), static_cast<float>(a.exact(2)[x]),
-                           static_cast<float>(a.exact(3)[x]));
+    set_pixel(row.rgba + 4 * x, static_cast<float>(a.exact(0)[x]),
+              static_cast<float>(a.exact(1)[x]), static_cast<float>(a.exact(2)[x]),
+              static_cast<float>(a.exact(3)[x]));
   // The bounds' figures cover what the reference draws, as tolerance() does.
   for (int c = 0; c < 4; ++c)  // glm::max's (m < b) ? b : m, without its calls
     s.max_bound[c] = s.max_bound[c] < bound[c] ? bound[c] : s.max_bound[c];
@@ -172,7 +178,7 @@ void judge_one(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t 
     for (std::size_t c = 0; c < 3; ++c)
       error = std::max(error, static_cast<float>(std::fabs(backend[c] - a.exact(c)[x])));
   }
-  if (row.error) fastpath::stream_float(row.error + x, error);
+  if (row.error) row.error[x] = error;
 }
 
 // The batched pass, once per instruction set (fastpath/batch.h).
@@ -235,7 +241,6 @@ struct Pass {
       }
       take_sums(share, sums[static_cast<std::size_t>(block)]);
     }
-    fastpath::finish_streams();  // the report's images, before the share ends
     // The batches' lanes and counts into the figures (their sums are the blocks').
     for (StatsBuilder* b : {&share.vs_exact, &share.vs_model, &share.model_exact}) {
       b->flush_lanes();

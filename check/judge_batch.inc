@@ -66,9 +66,8 @@ SHADECHECK_BATCH_INLINE bool same_bits(const Batch& a, const Batch& b) {
   return all(std::bit_cast<BatchBits>(a) == std::bit_cast<BatchBits>(b));
 }
 
-// The report's eight RGBA pixels from four channels, rgba[4 i + c] = channel[c][i], each stored
-// around the caches (fastpath/streams.h): `rgba` is 16-byte aligned.
-SHADECHECK_BATCH_INLINE void stream_rgba(float* rgba, const BatchFloat* channel) {
+// The report's eight RGBA pixels from four channels, rgba[4 i + c] = channel[c][i].
+SHADECHECK_BATCH_INLINE void store_rgba(float* rgba, const BatchFloat* channel) {
   const Floats16 rg = __builtin_shufflevector(channel[0], channel[1], 0, 8, 1, 9, 2, 10, 3, 11, 4,
                                               12, 5, 13, 6, 14, 7, 15);
   const Floats16 ba = __builtin_shufflevector(channel[2], channel[3], 0, 8, 1, 9, 2, 10, 3, 11, 4,
@@ -77,12 +76,7 @@ SHADECHECK_BATCH_INLINE void stream_rgba(float* rgba, const BatchFloat* channel)
       __builtin_shufflevector(rg, ba, 0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23),
       __builtin_shufflevector(rg, ba, 8, 9, 24, 25, 10, 11, 26, 27, 12, 13, 28, 29, 14, 15, 30,
                               31)};
-  for (int h = 0; h < 2; ++h)
-    for (int p = 0; p < 4; ++p) {
-      __m128 pixel;
-      std::memcpy(&pixel, reinterpret_cast<const float*>(&half[h]) + 4 * p, sizeof pixel);
-      fastpath::stream_pixel(rgba + 16 * h + 4 * p, pixel);
-    }
+  std::memcpy(rgba, half, sizeof half);
 }
 
 // Eight pixels from x on, all covered and all drawn: judge_one()'s figures, a pixel per lane.
@@ -196,38 +190,9 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
   if (row.rgba) {
     const BatchFloat rgba[4] = {to_floats(exact[0]), to_floats(exact[1]), to_floats(exact[2]),
                                 to_floats(exact[3])};
-    stream_rgba(row.rgba + 4 * x, rgba);
+    store_rgba(row.rgba + 4 * x, rgba);
   }
-  if (row.error) {
-    float lanes[kBatch];
-    std::memcpy(lanes, &error, sizeof lanes);
-    fastpath::stream_floats(row.error + x, lanes, kBatch);
-  }
-}
-
-// The background's pixels of the report's images, around the caches: in the x86-64-v4 copy a
-// whole line (four pixels, sixteen floats) a store between the unaligned ends.
-SHADECHECK_BATCH_INLINE void stream_clear(float* rgba, std::size_t pixels, const glm::vec4& clear) {
-  const __m128 c = _mm_setr_ps(clear.r, clear.g, clear.b, clear.a);
-  std::size_t px = 0;
-#if SHADECHECK_BATCH_AVX512
-  for (; px < pixels && (reinterpret_cast<std::uintptr_t>(rgba + 4 * px) & 63) != 0; ++px)
-    fastpath::stream_pixel(rgba + 4 * px, c);
-  const __m512 line = _mm512_maskz_broadcast_f32x4(
-      0xFFFF, c);  // (the unmasked one trips -Wmaybe-uninitialized in GCC 12)
-  for (; px + 4 <= pixels; px += 4) _mm512_stream_ps(rgba + 4 * px, line);
-#endif
-  for (; px < pixels; ++px) fastpath::stream_pixel(rgba + 4 * px, c);
-}
-SHADECHECK_BATCH_INLINE void stream_zeros(float* to, std::size_t n) {
-  std::size_t i = 0;
-#if SHADECHECK_BATCH_AVX512
-  for (; i < n && (reinterpret_cast<std::uintptr_t>(to + i) & 63) != 0; ++i)
-    fastpath::stream_float(to + i, 0.0F);
-  const __m512 zeros = _mm512_setzero_ps();
-  for (; i + 16 <= n; i += 16) _mm512_stream_ps(to + i, zeros);
-#endif
-  fastpath::stream_fill(to + i, n - i, 0.0F);
+  if (row.error) std::memcpy(row.error + x, &error, sizeof error);
 }
 
 // Row y's pixel states: kCovered where the reference covers the pixel, kDrawn where the backend
@@ -283,8 +248,10 @@ void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const Ro
       // Neither side draws: the images hold the clear colour, a zero bound and no error, and
       // nothing is counted.
       if (glm::dvec4* bound = row.bound) std::fill(bound + x, bound + end, glm::dvec4(0.0));
-      if (float* rgba = row.rgba) stream_clear(rgba + 4 * x, end - x, clear);
-      if (float* error = row.error) stream_zeros(error + x, end - x);
+      if (float* rgba = row.rgba)
+        for (std::size_t px = x; px < end; ++px)
+          std::memcpy(rgba + 4 * px, glm::value_ptr(clear), 4 * sizeof(float));
+      if (float* error = row.error) std::fill(error + x, error + end, 0.0F);
       x = end;
     } else {
       for (; x < end; ++x) judge_one(s, a, x, y, first + x, row, clear);

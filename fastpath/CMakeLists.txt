@@ -1,5 +1,5 @@
 # The fast path's machinery: batches of eight doubles and their copies per instruction set, the
-# lanes, the non-temporal stores and the thread team (README.md). No part of the oracle and no
+# lanes and the thread team (README.md). No part of the oracle and no
 # project library below it: reference/ and check/ compile their kernels with it.
 add_library(shadecheck_fastpath
   batch.cpp
