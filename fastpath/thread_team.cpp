@@ -2,7 +2,6 @@
 
 #include <immintrin.h>
 #include <pthread.h>
-#include <sched.h>
 
 #include <algorithm>
 #include <chrono>
@@ -49,28 +48,6 @@ std::uint32_t wait_for_change(const std::atomic<std::uint32_t>& value, std::uint
   }
 }
 
-// The CPU the team's thread `share` keeps to (thread_team.h): the share-th of `allowed` after
-// `creator`'s CPU, round and round; -1 when there is no other.
-int cpu_for(unsigned share, int creator, const cpu_set_t& allowed) {
-  const int n = CPU_COUNT(&allowed);
-  if (creator < 0 || n < 2) return -1;
-  int seen = 0;
-  const int wanted = static_cast<int>((share - 1) % static_cast<unsigned>(n - 1)) + 1;
-  for (int step = 1; step < CPU_SETSIZE; ++step) {
-    const int cpu = (creator + step) % CPU_SETSIZE;
-    if (cpu != creator && CPU_ISSET(cpu, &allowed) && ++seen == wanted) return cpu;
-  }
-  return -1;
-}
-
-void keep_to(int cpu) {
-  if (cpu < 0) return;
-  cpu_set_t one;
-  CPU_ZERO(&one);
-  CPU_SET(cpu, &one);
-  pthread_setaffinity_np(pthread_self(), sizeof one, &one);  // a failure leaves it free: no harm
-}
-
 }  // namespace
 
 unsigned ThreadTeam::cores() { return std::clamp(std::thread::hardware_concurrency(), 1U, 16U); }
@@ -94,12 +71,9 @@ void ThreadTeam::end_all_threads() {
 
 void ThreadTeam::start() {
   const std::uint32_t now = generation_.load(std::memory_order_relaxed);
-  cpu_set_t allowed;
-  CPU_ZERO(&allowed);
-  const int creator = sched_getaffinity(0, sizeof allowed, &allowed) == 0 ? sched_getcpu() : -1;
   for (unsigned i = 1; i < size_; ++i) {
     try {
-      threads_.emplace_back([this, i, now, creator, allowed] { serve(i, now, creator, allowed); });
+      threads_.emplace_back([this, i, now] { serve(i, now); });
     } catch (const std::system_error&) {
       break;  // no thread to be had: the caller runs the shares that have none
     }
@@ -116,17 +90,10 @@ void ThreadTeam::end_threads() {
   ending_ = false;
 }
 
-void ThreadTeam::serve(unsigned share, std::uint32_t seen, int creator, cpu_set_t allowed) {
-  int cpu = cpu_for(share, creator, allowed);
-  keep_to(cpu);
+void ThreadTeam::serve(unsigned share, std::uint32_t seen) {
   for (;;) {
     seen = wait_for_change(generation_, seen);
     if (ending_) return;
-    // The caller, which keeps to no CPU, may have come to this one: then this thread moves.
-    if (const int caller = caller_cpu_.load(std::memory_order_relaxed); cpu >= 0 && caller == cpu) {
-      cpu = cpu_for(share, caller, allowed);
-      keep_to(cpu);
-    }
     if (share < shares_) call_(job_, share);
     if (remaining_.fetch_sub(1, std::memory_order_acq_rel) == 1) remaining_.notify_one();
   }
@@ -143,7 +110,6 @@ void ThreadTeam::run_shares(unsigned shares, Call call, void* job) {
   job_ = job;
   shares_ = shares;
   remaining_.store(team_threads, std::memory_order_relaxed);
-  caller_cpu_.store(sched_getcpu(), std::memory_order_relaxed);
   generation_.fetch_add(1, std::memory_order_release);
   generation_.notify_all();
   call(job, 0);

@@ -11,16 +11,7 @@
 // the child alike. So a caller that forks (run_isolated asks for a process without threads)
 // need not know that a team exists. (A fork while another thread is inside run() is not
 // supported: the fork would end the threads that job is waiting on.)
-//
-// Each of a team's threads keeps to one CPU of those the process may use, other than the one
-// its creator was on: left to the scheduler, a thread started just after a child process ended
-// (the check's draws are such children) was often put on its creator's CPU and woken there job
-// after job, so that a pass of two shares ran one share after the other and took twice as long.
-// The caller keeps to no CPU,
-// so where it has come to a thread's CPU when it hands out a job, that thread moves to another.
 #pragma once
-
-#include <sched.h>
 
 #include <atomic>
 #include <cstdint>
@@ -55,7 +46,7 @@ class ThreadTeam {
   void run_shares(unsigned shares, Call call, void* job);
   void start();
   void end_threads();
-  void serve(unsigned share, std::uint32_t seen, int creator, cpu_set_t allowed);
+  void serve(unsigned share, std::uint32_t seen);
 
   unsigned size_ = 1;
   std::vector<std::thread> threads_;  // share i + 1 on threads_[i]
@@ -66,7 +57,6 @@ class ThreadTeam {
   unsigned shares_ = 0;
   std::atomic<std::uint32_t> generation_{0};
   std::atomic<std::uint32_t> remaining_{0};
-  std::atomic<int> caller_cpu_{-1};  // the CPU run() was called on, for the threads (see above)
   bool ending_ = false;
 };
 
