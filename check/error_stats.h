@@ -91,13 +91,8 @@ class StatsBuilder {
     fastpath::Batch max_ulp{};
   };
   Lanes& lanes() { return lanes_; }
-  // A channel's histogram row (detailed builders), for the batched pass's counts; kColoursAlike
-  // is the row of values whose red, green and blue are alike, counted once for all three.
+  // A channel's histogram row (detailed builders), for the batched pass's counts.
   std::uint32_t* histogram(std::size_t channel) { return (*histogram_)[channel].data(); }
-  static constexpr std::size_t kColoursAlike = 4;
-  // The batched pass has counted into kColoursAlike: flush_lanes() adds that row to red's, green's
-  // and blue's.
-  void note_colours_alike() { colours_alike_ = true; }
   // Room for one batch's bins of a channel (detailed builders), for the batched pass. They are
   // counted when the room runs out and in flush_lanes(): counted as each batch makes them, every
   // increment would wait for the store of the batch's bins, and for the increment before at the
@@ -137,15 +132,7 @@ class StatsBuilder {
     for (int i = 0; i < fastpath::kBatch; ++i)
       stats_.max_ulp = std::max(stats_.max_ulp, lanes_.max_ulp[i]);
     lanes_ = Lanes{};
-    for (std::size_t c = 0; c < kRows; ++c) count_pending(c);
-    if (colours_alike_) {
-      auto& h = *histogram_;
-      for (std::size_t b = 0; b < kBins; ++b) {
-        for (std::size_t c = 0; c < 3; ++c) h[c][b] += h[kColoursAlike][b];
-        h[kColoursAlike][b] = 0;
-      }
-      colours_alike_ = false;
-    }
+    for (std::size_t c = 0; c < 4; ++c) count_pending(c);
   }
 
   // bin_of()'s histogram: 32 bins per octave from 2^-60 to 2^20, one for zero, one for overflow.
@@ -170,7 +157,7 @@ class StatsBuilder {
     sum_ = {};
     lanes_ = Lanes{};
     n_ = {};
-    over_ = unbounded_ = colours_alike_ = false;
+    over_ = unbounded_ = false;
   }
   // Adds `other`'s values to this builder's.
   void merge(const StatsBuilder& other) {
@@ -201,8 +188,7 @@ class StatsBuilder {
  private:
   // The 99th percentile comes from a histogram with 32 bins per octave (reported as its bin's
   // upper edge: never under-stated, over-stated by at most 1/32).
-  static constexpr std::size_t kRows = 5;  // the four channels, then kColoursAlike
-  using Histogram = std::array<std::array<std::uint32_t, kBins>, kRows>;
+  using Histogram = std::array<std::array<std::uint32_t, kBins>, 4>;
 
   // err = 1.f * 2^E: octave E, and the fraction's top five bits split it into 32 equal bins.
   static std::size_t bin_of(double err) {
@@ -241,12 +227,12 @@ class StatsBuilder {
   static constexpr std::size_t kPending = 512;
   ErrorStats stats_;
   std::unique_ptr<Histogram> histogram_;
-  std::array<std::array<std::int32_t, kPending>, kRows> pending_{};
-  std::array<std::size_t, kRows> pending_count_{};
+  std::array<std::array<std::int32_t, kPending>, 4> pending_{};
+  std::array<std::size_t, 4> pending_count_{};
   std::array<double, 4> sum_{};
   Lanes lanes_;
   std::array<std::size_t, 4> n_{};
-  bool over_ = false, unbounded_ = false, colours_alike_ = false;
+  bool over_ = false, unbounded_ = false;
   bool detailed_ = true, judged_ = true;
 };
 

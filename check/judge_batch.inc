@@ -6,11 +6,10 @@
 // StatsBuilder::add_as<Detailed, true>() for one channel of eight values, a value per lane: sums
 // and maxima gather in the builder's lanes; `over` and `unbounded` collect per lane what
 // end_value() counts.
-// Returns the errors. The histogram's counts go to row `counts` (c's own, or kColoursAlike).
 template <bool Detailed>
-SHADECHECK_BATCH_INLINE Batch add_batch(StatsBuilder& b, std::size_t c, const Batch& observed,
-                                        const Batch& exact, const Batch& bound, BatchBits& over,
-                                        BatchBits& unbounded, std::size_t counts = 0) {
+SHADECHECK_BATCH_INLINE void add_batch(StatsBuilder& b, std::size_t c, const Batch& observed,
+                                       const Batch& exact, const Batch& bound, BatchBits& over,
+                                       BatchBits& unbounded) {
   const Batch infinity = splat(std::numeric_limits<double>::infinity());
   // A NaN on either side is an infinite error (then the difference is NaN, as the scalar test
   // asks; the difference of two equal infinities stays NaN).
@@ -31,11 +30,11 @@ SHADECHECK_BATCH_INLINE Batch add_batch(StatsBuilder& b, std::size_t c, const Ba
     // Eight lanes in one bin (an exact channel: every error zero) are one count of eight: lane
     // by lane, each increment would wait for the one before at the same address.
     if (!any(bin != bin[0])) {
-      b.histogram(counts)[static_cast<std::size_t>(bin[0])] += kBatch;
+      b.histogram(c)[static_cast<std::size_t>(bin[0])] += kBatch;
     } else {
       const BatchInts bins = __builtin_convertvector(bin, BatchInts);
-      std::memcpy(b.pending_bins(counts), &bins, sizeof bins);
-      b.add_pending(counts);
+      std::memcpy(b.pending_bins(c), &bins, sizeof bins);
+      b.add_pending(c);
     }
     // ulps32() lane by lane, its three cases selected; err / a at an infinite exact value is
     // err * 0 (+0, or NaN where err is infinite), without a division in every lane.
@@ -50,20 +49,6 @@ SHADECHECK_BATCH_INLINE Batch add_batch(StatsBuilder& b, std::size_t c, const Ba
   const BatchBits no_bound = !(bound < infinity);
   unbounded |= no_bound;
   over |= ~no_bound & (err > bound);
-  return err;
-}
-
-// add_batch() for a channel whose four planes are bit for bit another's, whose errors `err` it
-// was given: the same errors, so only the channel's own sum and maximum change (its histogram's
-// counts are the other's, in kColoursAlike; the ULPs and the counts over bound are the same).
-SHADECHECK_BATCH_INLINE void add_batch_alike(StatsBuilder& b, std::size_t c, const Batch& err) {
-  StatsBuilder::Lanes& lanes = b.lanes();
-  lanes.sum[c] += err;
-  lanes.max[c] = keep_larger(lanes.max[c], err);
-}
-
-SHADECHECK_BATCH_INLINE bool same_bits(const Batch& a, const Batch& b) {
-  return all(std::bit_cast<BatchBits>(a) == std::bit_cast<BatchBits>(b));
 }
 
 // The report's eight RGBA pixels from four channels, rgba[4 i + c] = channel[c][i].
@@ -97,26 +82,9 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
       worst_may_change{};
   const Batch worst = splat(s.worst_ratio);
   const Batch infinity = splat(std::numeric_limits<double>::infinity());
-  // Red, green and blue alike in all four planes, bit for bit (a grey light on a white surface):
-  // green's and blue's figures are then red's, from red's errors, and red's histogram counts are
-  // counted once for the three.
-  const bool alike = same_bits(observed[0], observed[1]) && same_bits(observed[0], observed[2]) &&
-                     same_bits(exact[0], exact[1]) && same_bits(exact[0], exact[2]) &&
-                     same_bits(modeled[0], modeled[1]) && same_bits(modeled[0], modeled[2]) &&
-                     same_bits(bound[0], bound[1]) && same_bits(bound[0], bound[2]);
-  bool red_judged = false;  // red went the long way, so green and blue reuse its errors
-  Batch red_err[3]{}, red_signed{};
-  if (alike) s.vs_exact.note_colours_alike();
   for (std::size_t c = 0; c < 4; ++c) {
     s.max_bound_lanes[c] = keep_larger(s.max_bound_lanes[c], bound[c]);
     s.bound_lanes[c] += bound[c];
-    if (red_judged && c < 3) {
-      add_batch_alike(s.vs_exact, c, red_err[0]);
-      add_batch_alike(s.vs_model, c, red_err[1]);
-      add_batch_alike(s.model_exact, c, red_err[2]);
-      s.signed_lanes[c] += red_signed;
-      continue;
-    }
     // A channel the backend, the exact answer and the model agree on in all eight pixels (a
     // colour channel the material leaves at zero, an alpha of one): every error is zero, so the
     // sums, maxima and ULPs stay as they are, nothing is over its bound, and the histogram's zero
@@ -132,22 +100,10 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
       s.vs_exact.histogram(c)[0] += kBatch;
       continue;
     }
-    const std::size_t counts = alike && c == 0 ? StatsBuilder::kColoursAlike : c;
-    const Batch err_exact =
-        add_batch<true>(s.vs_exact, c, observed[c], exact[c], bound[c], over, unbounded, counts);
-    const Batch err_model = add_batch<false>(s.vs_model, c, observed[c], modeled[c], bound[c],
-                                             model_over, model_unbounded);
-    const Batch err_drift = add_batch<false>(s.model_exact, c, modeled[c], exact[c], bound[c],
-                                             drift_over, drift_unbounded);
-    const Batch signed_err = observed[c] - exact[c];
-    s.signed_lanes[c] += signed_err;
-    if (alike && c == 0) {
-      red_judged = true;
-      red_err[0] = err_exact;
-      red_err[1] = err_model;
-      red_err[2] = err_drift;
-      red_signed = signed_err;
-    }
+    add_batch<true>(s.vs_exact, c, observed[c], exact[c], bound[c], over, unbounded);
+    add_batch<false>(s.vs_model, c, observed[c], modeled[c], bound[c], model_over, model_unbounded);
+    add_batch<false>(s.model_exact, c, modeled[c], exact[c], bound[c], drift_over, drift_unbounded);
+    s.signed_lanes[c] += observed[c] - exact[c];
     // update_worst()'s ratio, the same division: only a lane above the worst so far (or NaN)
     // can become the worst, as the worst only grows.
     const Batch err = abs(observed[c] - exact[c]);
