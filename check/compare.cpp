@@ -12,13 +12,16 @@ double ErrorStats::max_abs_error() const {
   return *std::max_element(max_abs.begin(), max_abs.end());
 }
 
+using detail::Detail;
+using detail::Judging;
 using detail::StatsBuilder;
 
 void compare_vertices(const runner::FrameResult& frame,
                       const std::vector<reference::VertexOutput>& exact, bool per_fragment,
                       const std::vector<reference::VertexTolerance>* bounds, Comparison& out,
                       const std::vector<glm::vec4>* position_bounds) {
-  StatsBuilder stats(true, bounds != nullptr);
+  StatsBuilder stats(Detail::Full,
+                     bounds != nullptr ? Judging::AgainstBounds : Judging::MeasuredOnly);
   auto add = [&](const runner::CapturedVarying* v, auto exact_of, auto bound_of, int components) {
     if (v == nullptr || v->components < components) return;
     const std::size_t n =
@@ -50,7 +53,7 @@ void compare_vertices(const runner::FrameResult& frame,
   out.vertices = stats.finish();
   // gl_Position is in clip space, not a colour's or a normal's units: figures of its own.
   if (position_bounds == nullptr) return;
-  StatsBuilder positions(true, true);
+  StatsBuilder positions(Detail::Full, Judging::AgainstBounds);
   if (const runner::CapturedVarying* v = frame.varying("gl_Position");
       v != nullptr && v->components >= 4) {
     const std::size_t n = std::min({exact.size(), position_bounds->size(), v->values.size() / 4});
@@ -126,7 +129,7 @@ Comparison compare_images(const runner::FrameResult& frame, const reference::Ref
   }
   if (images.reference_rgba) images.reference_rgba->resize(pixels * 4);
   if (images.error) images.error->resize(pixels);
-  StatsBuilder vs_exact(true), vs_model(false), model_exact(false);
+  StatsBuilder vs_exact(Detail::Full), vs_model(Detail::Summary), model_exact(Detail::Summary);
   PassOrderSums sums;
   double worst_ratio = -1.0;
   const auto drawn = [&](int x, int y) { return frame.pixel(x, y)[3] != kCoverageSentinelAlpha; };

@@ -102,7 +102,8 @@ Comparison compare_images(const runner::FrameResult& frame, const reference::Ref
 
 namespace detail {
 struct PassShare;  // compare_pass.cpp: one thread's figures and row buffers
-}
+struct BlockSums;  // compare_pass.cpp: one block of rows' sums
+}  // namespace detail
 
 // The pixels' figures of compare_frame() above given evaluate()'s exact and modelled images and
 // tolerance()'s bounds, from one pass over the rows of `reference` (prepared for this frame), on
@@ -130,8 +131,8 @@ class PixelPass {
  private:
   fastpath::ThreadTeam team_;
   std::vector<std::unique_ptr<detail::PassShare>> shares_;
-  std::atomic<int> next_block_{0};                  // the next block of rows a thread takes
-  std::vector<std::array<double, 20>> block_sums_;  // compare_pass.cpp's BlockSums, per block
+  std::atomic<int> next_block_{0};             // the next block of rows a thread takes
+  std::vector<detail::BlockSums> block_sums_;  // one per block of rows
 };
 
 // One pass on a PixelPass of `threads` made for it.

@@ -16,6 +16,8 @@ namespace shadecheck::check {
 
 namespace {
 
+using detail::Detail;
+using detail::Judging;
 using detail::StatsBuilder;
 using fastpath::Batch;
 using fastpath::BatchBits;
@@ -33,14 +35,16 @@ using reference::RowAnswers;
 constexpr int kRowsPerBlock = kSumBlockRows;
 static_assert(static_cast<std::size_t>(kBatch) == kSumLanes);
 
-// A block's sums of errors (vs exact, vs the model, the model vs exact) and of signed errors, per
-// channel: added in block order at the end, so the means do not depend on which thread took
-// which block.
-using BlockSums = std::array<double, 20>;
-
 }  // namespace
 
 namespace detail {
+
+// A block's sums per channel: of the errors against the exact answer, against the model, and of
+// the model against the exact answer; of the signed errors and of the bounds. They are added in
+// block order at the end, so the means do not depend on which thread took which block.
+struct BlockSums {
+  std::array<double, 4> vs_exact{}, vs_model{}, model_exact{}, signed_error{}, bound{};
+};
 
 // One thread's part of the figures. Indices are positions in scan order (rows from the bottom,
 // then x, then channel), so that merged ties go where a single sequential scan would put them.
@@ -60,8 +64,9 @@ struct PassTallies {
 };
 
 struct PassShare : PassTallies {
-  // Made detailed-and-judged, judged, judged: judge_pixel() calls add_as<> with those flags.
-  StatsBuilder vs_exact{true}, vs_model{false}, model_exact{false};
+  // All three judged against the bounds, the first in full detail: judge_pixel() calls add_as<>
+  // with the same arguments.
+  StatsBuilder vs_exact{Detail::Full}, vs_model{Detail::Summary}, model_exact{Detail::Summary};
   std::vector<std::size_t>
       beyond;  // pixels beyond their bound (few, or none, in a frame that passes)
   std::vector<std::size_t> mismatched;  // pixels covered in one image only (as few)
@@ -81,7 +86,8 @@ struct PassShare : PassTallies {
 
 namespace {
 
-using Share = detail::PassShare;
+using detail::BlockSums;
+using detail::PassShare;
 
 // Where one row's figures go: the frame's row and the report's images' rows.
 struct RowPointers {
@@ -91,7 +97,7 @@ struct RowPointers {
   float* error;
 };
 
-void update_worst(Share& s, double observed, double exact, double bound, int x, int y, int c,
+void update_worst(PassShare& s, double observed, double exact, double bound, int x, int y, int c,
                   std::size_t index) {
   const double err = std::fabs(observed - exact);
   const double scale = std::max(bound, 1e-30);
@@ -106,7 +112,7 @@ void update_worst(Share& s, double observed, double exact, double bound, int x, 
   }
 }
 
-void update_largest(Share& s, double largest, int x, int y, std::size_t index) {
+void update_largest(PassShare& s, double largest, int x, int y, std::size_t index) {
   if (largest > s.largest_bound) {
     s.largest_bound = largest;
     s.largest_index = index;
@@ -115,16 +121,16 @@ void update_largest(Share& s, double largest, int x, int y, std::size_t index) {
 }
 
 // One pixel the reference covers and the backend drew.
-void judge_pixel(Share& s, const RowAnswers& a, std::size_t x, const float* backend, int y,
+void judge_pixel(PassShare& s, const RowAnswers& a, std::size_t x, const float* backend, int y,
                  std::size_t index) {
   ++s.compared;
   for (int c = 0; c < 4; ++c) {
     const auto i = static_cast<std::size_t>(c);
     const double observed = backend[c];
     const double exact = a.exact(i)[x], bound = a.bound(i)[x], modeled = a.modeled(i)[x];
-    s.vs_exact.add_as<true, true>(c, observed, exact, bound);
-    s.vs_model.add_as<false, true>(c, observed, modeled, bound);
-    s.model_exact.add_as<false, true>(c, modeled, exact, bound);
+    s.vs_exact.add_as<Detail::Full, Judging::AgainstBounds>(c, observed, exact, bound);
+    s.vs_model.add_as<Detail::Summary, Judging::AgainstBounds>(c, observed, modeled, bound);
+    s.model_exact.add_as<Detail::Summary, Judging::AgainstBounds>(c, modeled, exact, bound);
     s.signed_sum[i] += observed - exact;
     s.bound_sum[i] += bound;
     update_worst(s, observed, exact, bound, static_cast<int>(x), y, c, index);
@@ -142,7 +148,7 @@ void set_pixel(float* rgba, float r, float g, float b, float a) {
 }
 
 // Any pixel, one at a time: the reference's coverage against the backend's.
-void judge_one(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t index,
+void judge_one(PassShare& s, const RowAnswers& a, std::size_t x, int y, std::size_t index,
                const RowPointers& row, const glm::vec4& clear) {
   const float* backend = row.backend + 4 * x;
   const bool drawn = backend[3] != kCoverageSentinelAlpha;
@@ -185,7 +191,7 @@ void judge_one(Share& s, const RowAnswers& a, std::size_t x, int y, std::size_t 
 #define SHADECHECK_BATCH_KERNEL "check/judge_batch.inc"
 #include "fastpath/batch_copies.inc"
 
-void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const RowPointers& row,
+void judge_row(PassShare& s, const RowAnswers& a, int y, std::size_t first, const RowPointers& row,
                const glm::vec4& clear) {
   if (fastpath::has_x86_64_v4())
     x86_64_v4::judge_row(s, a, y, first, row, clear);
@@ -194,19 +200,19 @@ void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const Ro
 }
 
 // Moves the sums `share` gathered over one block into `out`.
-void take_sums(Share& share, BlockSums& out) {
+void take_sums(PassShare& share, BlockSums& out) {
   for (std::size_t c = 0; c < 4; ++c) {
-    out[c] = share.vs_exact.take_sum(c);
-    out[4 + c] = share.vs_model.take_sum(c);
-    out[8 + c] = share.model_exact.take_sum(c);
+    out.vs_exact[c] = share.vs_exact.take_sum(c);
+    out.vs_model[c] = share.vs_model.take_sum(c);
+    out.model_exact[c] = share.model_exact.take_sum(c);
     double signed_sum = share.signed_sum[c];
     for (int i = 0; i < kBatch; ++i) signed_sum += share.signed_lanes[c][i];
-    out[12 + c] = signed_sum;
+    out.signed_error[c] = signed_sum;
     share.signed_sum[c] = 0.0;
     share.signed_lanes[c] = Batch{};
     double bound_sum = share.bound_sum[c];
     for (int i = 0; i < kBatch; ++i) bound_sum += share.bound_lanes[c][i];
-    out[16 + c] = bound_sum;
+    out.bound[c] = bound_sum;
     share.bound_sum[c] = 0.0;
     share.bound_lanes[c] = Batch{};
   }
@@ -219,7 +225,7 @@ struct Pass {
   std::atomic<int>& next_block;
   std::vector<BlockSums>& sums;  // one per block
 
-  void run(Share& share) const {
+  void run(PassShare& share) const {
     const int width = reference.width(), height = reference.height();
     const auto w = static_cast<std::size_t>(width);
     // Where nothing is drawn: the clear colour, a zero bound, no error (glClear is exact).
@@ -256,7 +262,7 @@ struct Pass {
   }
 };
 
-void merge(Share& into, const Share& from) {
+void merge(PassShare& into, const PassShare& from) {
   into.vs_exact.merge(from.vs_exact);
   into.vs_model.merge(from.vs_model);
   into.model_exact.merge(from.model_exact);
@@ -313,23 +319,23 @@ Comparison PixelPass::run(const runner::FrameResult& frame, reference::FrameRefe
   if (images.error) images.error->resize(pixels);
 
   const unsigned threads = team_.size();
-  while (shares_.size() < threads) shares_.push_back(std::make_unique<Share>());
+  while (shares_.size() < threads) shares_.push_back(std::make_unique<PassShare>());
   for (unsigned t = 0; t < threads; ++t) shares_[t]->reset();
   const auto blocks =
       static_cast<std::size_t>((reference.height() + kRowsPerBlock - 1) / kRowsPerBlock);
-  block_sums_.assign(blocks, BlockSums{});
+  block_sums_.assign(blocks, detail::BlockSums{});
   next_block_.store(0, std::memory_order_relaxed);
   const Pass pass{frame, reference, images, next_block_, block_sums_};
   team_.run(threads, [&](unsigned t) { pass.run(*shares_[t]); });
   for (unsigned t = 1; t < threads; ++t) merge(*shares_[0], *shares_[t]);
-  Share& s = *shares_[0];
-  for (const BlockSums& block : block_sums_)  // in block order: see BlockSums
+  PassShare& s = *shares_[0];
+  for (const detail::BlockSums& block : block_sums_)  // in block order: see BlockSums
     for (std::size_t c = 0; c < 4; ++c) {
-      s.vs_exact.add_sum(c, block[c]);
-      s.vs_model.add_sum(c, block[4 + c]);
-      s.model_exact.add_sum(c, block[8 + c]);
-      s.signed_sum[c] += block[12 + c];
-      s.bound_sum[c] += block[16 + c];
+      s.vs_exact.add_sum(c, block.vs_exact[c]);
+      s.vs_model.add_sum(c, block.vs_model[c]);
+      s.model_exact.add_sum(c, block.model_exact[c]);
+      s.signed_sum[c] += block.signed_error[c];
+      s.bound_sum[c] += block.bound[c];
     }
 
   out.pixels_compared = s.compared;

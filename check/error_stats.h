@@ -26,28 +26,33 @@ inline double ulps32(double err, double exact) {
   return err * std::bit_cast<double>(static_cast<std::uint64_t>(1023 + 23 - e) << 52);
 }
 
+// What a builder gathers besides the sums and maxima: Full adds the 99th percentile, the ULPs
+// and the 8-bit steps.
+enum class Detail { Summary, Full };
+// Whether a builder's values are judged against their bounds, or only measured (values that
+// have no bounds).
+enum class Judging { AgainstBounds, MeasuredOnly };
+
 class StatsBuilder {
  public:
-  // `detailed`: the 99th percentile, ULPs and 8-bit steps too. `judged`: against bounds (values
-  // without bounds are measured only).
-  explicit StatsBuilder(bool detailed, bool judged = true) : detailed_(detailed), judged_(judged) {
+  explicit StatsBuilder(Detail detail, Judging judging = Judging::AgainstBounds)
+      : detailed_(detail == Detail::Full), judged_(judging == Judging::AgainstBounds) {
     if (detailed_) histogram_ = std::make_unique<Histogram>();
   }
 
   void add(int channel, double observed, double exact, double bound) {
     if (detailed_)
-      judged_ ? add_as<true, true>(channel, observed, exact, bound)
-              : add_as<true, false>(channel, observed, exact, bound);
+      judged_ ? add_as<Detail::Full, Judging::AgainstBounds>(channel, observed, exact, bound)
+              : add_as<Detail::Full, Judging::MeasuredOnly>(channel, observed, exact, bound);
     else
-      judged_ ? add_as<false, true>(channel, observed, exact, bound)
-              : add_as<false, false>(channel, observed, exact, bound);
+      judged_ ? add_as<Detail::Summary, Judging::AgainstBounds>(channel, observed, exact, bound)
+              : add_as<Detail::Summary, Judging::MeasuredOnly>(channel, observed, exact, bound);
   }
-  // add() for a builder known to be made with these flags (the pass's inner loop: no tests of
-  // the flags at every channel).
-  template <bool Detailed, bool Judged>
+  // add() for a builder known to be made with this detail and judging (the pass's inner loop:
+  // no tests of the two at every channel).
+  template <Detail D, Judging J>
   void add_as(int channel, double observed, double exact, double bound) {
-    add_into<Detailed, Judged>(sum_[static_cast<std::size_t>(channel)], channel, observed, exact,
-                               bound);
+    add_into<D, J>(sum_[static_cast<std::size_t>(channel)], channel, observed, exact, bound);
   }
   // add() for a value the pass judges in a batch (check/judge_batch.inc), by code that judges one
   // value at a time: its error is summed in lane `lane`, as the pass sums it, so that the sums
@@ -56,14 +61,15 @@ class StatsBuilder {
     const auto c = static_cast<std::size_t>(channel);
     double sum = lanes_.sum[c][lane];  // (a vector's lane is no object to refer to)
     if (detailed_)
-      judged_ ? add_into<true, true>(sum, channel, observed, exact, bound)
-              : add_into<true, false>(sum, channel, observed, exact, bound);
+      judged_ ? add_into<Detail::Full, Judging::AgainstBounds>(sum, channel, observed, exact, bound)
+              : add_into<Detail::Full, Judging::MeasuredOnly>(sum, channel, observed, exact, bound);
     else
-      judged_ ? add_into<false, true>(sum, channel, observed, exact, bound)
-              : add_into<false, false>(sum, channel, observed, exact, bound);
+      judged_
+          ? add_into<Detail::Summary, Judging::AgainstBounds>(sum, channel, observed, exact, bound)
+          : add_into<Detail::Summary, Judging::MeasuredOnly>(sum, channel, observed, exact, bound);
     lanes_.sum[c][lane] = sum;
   }
-  template <bool Detailed, bool Judged>
+  template <Detail D, Judging J>
   void add_into(double& sum, int channel, double observed, double exact, double bound) {
     // A NaN on either side is an infinite error (the difference of two equal infinities stays NaN).
     double err = std::fabs(observed - exact);
@@ -73,11 +79,11 @@ class StatsBuilder {
     sum += err;
     ++n_[c];
     stats_.max_abs[c] = std::max(stats_.max_abs[c], err);
-    if constexpr (Detailed) {
+    if constexpr (D == Detail::Full) {
       ++(*histogram_)[c][bin_of(err)];
       if (err > 0.0) stats_.max_ulp = std::max(stats_.max_ulp, ulps32(err, exact));
     }
-    if constexpr (Judged) {
+    if constexpr (J == Judging::AgainstBounds) {
       if (!(bound < std::numeric_limits<double>::infinity()))
         unbounded_ = true;  // inf or NaN
       else if (err > bound)

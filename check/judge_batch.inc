@@ -3,10 +3,10 @@
 // (see fastpath/batch.h).
 // NOLINTBEGIN(misc-definitions-in-headers)
 
-// StatsBuilder::add_as<Detailed, true>() for one channel of eight values, a value per lane: sums
-// and maxima gather in the builder's lanes; `over` and `unbounded` collect per lane what
+// StatsBuilder::add_as<D, Judging::AgainstBounds>() for one channel of eight values, a value per
+// lane: sums and maxima gather in the builder's lanes; `over` and `unbounded` collect per lane what
 // end_value() counts.
-template <bool Detailed>
+template <Detail D>
 SHADECHECK_BATCH_INLINE void add_batch(StatsBuilder& b, std::size_t c, const Batch& observed,
                                        const Batch& exact, const Batch& bound, BatchBits& over,
                                        BatchBits& unbounded) {
@@ -17,7 +17,7 @@ SHADECHECK_BATCH_INLINE void add_batch(StatsBuilder& b, std::size_t c, const Bat
   StatsBuilder::Lanes& lanes = b.lanes();
   lanes.sum[c] += err;
   lanes.max[c] = keep_larger(lanes.max[c], err);
-  if constexpr (Detailed) {
+  if constexpr (D == Detail::Full) {
     // bin_of() lane by lane, then the counts one by one.
     const BatchBits bits = std::bit_cast<BatchBits>(err);
     // bin_of()'s 1 + (exponent - 1023 - kMinExponent) * 32 + the fraction's top five bits: with
@@ -65,7 +65,7 @@ SHADECHECK_BATCH_INLINE void store_rgba(float* rgba, const BatchFloat* channel) 
 }
 
 // Eight pixels from x on, all covered and all drawn: judge_one()'s figures, a pixel per lane.
-SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::size_t x, int y,
+SHADECHECK_BATCH_INLINE void judge_batch(PassShare& s, const RowAnswers& a, std::size_t x, int y,
                                          std::size_t first, const RowPointers& row) {
   Batch observed[4], exact[4], bound[4], modeled[4];
   const float* backend = row.backend + 4 * x;
@@ -100,9 +100,11 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
       s.vs_exact.histogram(c)[0] += kBatch;
       continue;
     }
-    add_batch<true>(s.vs_exact, c, observed[c], exact[c], bound[c], over, unbounded);
-    add_batch<false>(s.vs_model, c, observed[c], modeled[c], bound[c], model_over, model_unbounded);
-    add_batch<false>(s.model_exact, c, modeled[c], exact[c], bound[c], drift_over, drift_unbounded);
+    add_batch<Detail::Full>(s.vs_exact, c, observed[c], exact[c], bound[c], over, unbounded);
+    add_batch<Detail::Summary>(s.vs_model, c, observed[c], modeled[c], bound[c], model_over,
+                               model_unbounded);
+    add_batch<Detail::Summary>(s.model_exact, c, modeled[c], exact[c], bound[c], drift_over,
+                               drift_unbounded);
     s.signed_lanes[c] += observed[c] - exact[c];
     // update_worst()'s ratio, the same division: only a lane above the worst so far (or NaN)
     // can become the worst, as the worst only grows.
@@ -188,7 +190,7 @@ SHADECHECK_BATCH_INLINE std::size_t run_end(const std::uint8_t* state, std::size
 
 // One row, in runs of pixels in one state: covered and drawn go in batches (their tail one by
 // one), neither is the background, and the rest are coverage mismatches.
-void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const RowPointers& row,
+void judge_row(PassShare& s, const RowAnswers& a, int y, std::size_t first, const RowPointers& row,
                const glm::vec4& clear) {
   const std::size_t width = a.width();
   s.state.resize(width);
