@@ -26,28 +26,33 @@ inline double ulps32(double err, double exact) {
   return err * std::bit_cast<double>(static_cast<std::uint64_t>(1023 + 23 - e) << 52);
 }
 
+// What a builder gathers besides the sums and maxima: Full adds the 99th percentile, the ULPs
+// and the 8-bit steps.
+enum class Detail { Summary, Full };
+// Whether a builder's values are judged against their bounds, or only measured (values that
+// have no bounds).
+enum class Judging { AgainstBounds, MeasuredOnly };
+
 class StatsBuilder {
  public:
-  // `detailed`: the 99th percentile, ULPs and 8-bit steps too. `judged`: against bounds (values
-  // without bounds are measured only).
-  explicit StatsBuilder(bool detailed, bool judged = true) : detailed_(detailed), judged_(judged) {
+  explicit StatsBuilder(Detail detail, Judging judging = Judging::AgainstBounds)
+      : detailed_(detail == Detail::Full), judged_(judging == Judging::AgainstBounds) {
     if (detailed_) histogram_ = std::make_unique<Histogram>();
   }
 
   void add(int channel, double observed, double exact, double bound) {
     if (detailed_)
-      judged_ ? add_as<true, true>(channel, observed, exact, bound)
-              : add_as<true, false>(channel, observed, exact, bound);
+      judged_ ? add_as<Detail::Full, Judging::AgainstBounds>(channel, observed, exact, bound)
+              : add_as<Detail::Full, Judging::MeasuredOnly>(channel, observed, exact, bound);
     else
-      judged_ ? add_as<false, true>(channel, observed, exact, bound)
-              : add_as<false, false>(channel, observed, exact, bound);
+      judged_ ? add_as<Detail::Summary, Judging::AgainstBounds>(channel, observed, exact, bound)
+              : add_as<Detail::Summary, Judging::MeasuredOnly>(channel, observed, exact, bound);
   }
-  // add() for a builder known to be made with these flags (the pass's inner loop: no tests of
-  // the flags at every channel).
-  template <bool Detailed, bool Judged>
+  // add() for a builder known to be made with this detail and judging (the pass's inner loop:
+  // no tests of the two at every channel).
+  template <Detail D, Judging J>
   void add_as(int channel, double observed, double exact, double bound) {
-    add_into<Detailed, Judged>(sum_[static_cast<std::size_t>(channel)], channel, observed, exact,
-                               bound);
+    add_into<D, J>(sum_[static_cast<std::size_t>(channel)], channel, observed, exact, bound);
   }
   // add() for a value the pass judges in a batch (check/judge_batch.inc), by code that judges one
   // value at a time: its error is summed in lane `lane`, as the pass sums it, so that the sums
@@ -56,14 +61,15 @@ class StatsBuilder {
     const auto c = static_cast<std::size_t>(channel);
     double sum = lanes_.sum[c][lane];  // (a vector's lane is no object to refer to)
     if (detailed_)
-      judged_ ? add_into<true, true>(sum, channel, observed, exact, bound)
-              : add_into<true, false>(sum, channel, observed, exact, bound);
+      judged_ ? add_into<Detail::Full, Judging::AgainstBounds>(sum, channel, observed, exact, bound)
+              : add_into<Detail::Full, Judging::MeasuredOnly>(sum, channel, observed, exact, bound);
     else
-      judged_ ? add_into<false, true>(sum, channel, observed, exact, bound)
-              : add_into<false, false>(sum, channel, observed, exact, bound);
+      judged_
+          ? add_into<Detail::Summary, Judging::AgainstBounds>(sum, channel, observed, exact, bound)
+          : add_into<Detail::Summary, Judging::MeasuredOnly>(sum, channel, observed, exact, bound);
     lanes_.sum[c][lane] = sum;
   }
-  template <bool Detailed, bool Judged>
+  template <Detail D, Judging J>
   void add_into(double& sum, int channel, double observed, double exact, double bound) {
     // A NaN on either side is an infinite error (the difference of two equal infinities stays NaN).
     double err = std::fabs(observed - exact);
@@ -73,11 +79,11 @@ class StatsBuilder {
     sum += err;
     ++n_[c];
     stats_.max_abs[c] = std::max(stats_.max_abs[c], err);
-    if constexpr (Detailed) {
+    if constexpr (D == Detail::Full) {
       ++(*histogram_)[c][bin_of(err)];
       if (err > 0.0) stats_.max_ulp = std::max(stats_.max_ulp, ulps32(err, exact));
     }
-    if constexpr (Judged) {
+    if constexpr (J == Judging::AgainstBounds) {
       if (!(bound < std::numeric_limits<double>::infinity()))
         unbounded_ = true;  // inf or NaN
       else if (err > bound)
@@ -91,15 +97,9 @@ class StatsBuilder {
     fastpath::Batch max_ulp{};
   };
   Lanes& lanes() { return lanes_; }
-  // A channel's histogram row (detailed builders), for the batched pass's counts; kColoursAlike
-  // is the row of values whose red, green and blue are alike, counted once for all three.
+  // A channel's histogram row (detailed builders), for the batched pass's counts.
   std::uint32_t* histogram(std::size_t channel) { return (*histogram_)[channel].data(); }
-  static constexpr std::size_t kColoursAlike = 4;
-  // The batched pass has counted into kColoursAlike: flush_lanes() adds that row to red's, green's
-  // and blue's.
-  void note_colours_alike() { colours_alike_ = true; }
-  // Room for one batch's bins of a channel (detailed builders), for the baseline copy of the
-  // batched pass (the x86-64-v4 copy counts a batch's bins at once: judge_batch.inc). They are
+  // Room for one batch's bins of a channel (detailed builders), for the batched pass. They are
   // counted when the room runs out and in flush_lanes(): counted as each batch makes them, every
   // increment would wait for the store of the batch's bins, and for the increment before at the
   // same address.
@@ -138,15 +138,7 @@ class StatsBuilder {
     for (int i = 0; i < fastpath::kBatch; ++i)
       stats_.max_ulp = std::max(stats_.max_ulp, lanes_.max_ulp[i]);
     lanes_ = Lanes{};
-    for (std::size_t c = 0; c < kRows; ++c) count_pending(c);
-    if (colours_alike_) {
-      auto& h = *histogram_;
-      for (std::size_t b = 0; b < kBins; ++b) {
-        for (std::size_t c = 0; c < 3; ++c) h[c][b] += h[kColoursAlike][b];
-        h[kColoursAlike][b] = 0;
-      }
-      colours_alike_ = false;
-    }
+    for (std::size_t c = 0; c < 4; ++c) count_pending(c);
   }
 
   // bin_of()'s histogram: 32 bins per octave from 2^-60 to 2^20, one for zero, one for overflow.
@@ -171,7 +163,7 @@ class StatsBuilder {
     sum_ = {};
     lanes_ = Lanes{};
     n_ = {};
-    over_ = unbounded_ = colours_alike_ = false;
+    over_ = unbounded_ = false;
   }
   // Adds `other`'s values to this builder's.
   void merge(const StatsBuilder& other) {
@@ -202,8 +194,7 @@ class StatsBuilder {
  private:
   // The 99th percentile comes from a histogram with 32 bins per octave (reported as its bin's
   // upper edge: never under-stated, over-stated by at most 1/32).
-  static constexpr std::size_t kRows = 5;  // the four channels, then kColoursAlike
-  using Histogram = std::array<std::array<std::uint32_t, kBins>, kRows>;
+  using Histogram = std::array<std::array<std::uint32_t, kBins>, 4>;
 
   // err = 1.f * 2^E: octave E, and the fraction's top five bits split it into 32 equal bins.
   static std::size_t bin_of(double err) {
@@ -242,12 +233,12 @@ class StatsBuilder {
   static constexpr std::size_t kPending = 512;
   ErrorStats stats_;
   std::unique_ptr<Histogram> histogram_;
-  std::array<std::array<std::int32_t, kPending>, kRows> pending_{};
-  std::array<std::size_t, kRows> pending_count_{};
+  std::array<std::array<std::int32_t, kPending>, 4> pending_{};
+  std::array<std::size_t, 4> pending_count_{};
   std::array<double, 4> sum_{};
   Lanes lanes_;
   std::array<std::size_t, 4> n_{};
-  bool over_ = false, unbounded_ = false, colours_alike_ = false;
+  bool over_ = false, unbounded_ = false;
   bool detailed_ = true, judged_ = true;
 };
 

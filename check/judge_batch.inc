@@ -3,35 +3,13 @@
 // (see fastpath/batch.h).
 // NOLINTBEGIN(misc-definitions-in-headers)
 
-// StatsBuilder::add_as<Detailed, true>() for one channel of eight values, a value per lane: sums
-// and maxima gather in the builder's lanes; `over` and `unbounded` collect per lane what
+// StatsBuilder::add_as<D, Judging::AgainstBounds>() for one channel of eight values, a value per
+// lane: sums and maxima gather in the builder's lanes; `over` and `unbounded` collect per lane what
 // end_value() counts.
-#if SHADECHECK_BATCH_AVX512
-// One count in `histogram` for each of eight bins, at once: a bin met in k lanes gains k. (AVX-512
-// CD finds the lanes whose bin an earlier lane has; a scatter writes its lanes in order, so the
-// last lane of a bin, which counts all of them, writes last.)
-SHADECHECK_BATCH_INLINE void count_bins(std::uint32_t* histogram, const BatchInts& bins) {
-  const __m256i index = std::bit_cast<__m256i>(bins);
-  const __m256i earlier =
-      _mm256_conflict_epi32(index);  // lanes below with the same bin, a bit each
-  // The number of those bits (at most seven) by the nibble table, plus this lane.
-  const __m256i table = _mm256_setr_epi8(0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4, 0, 1, 1, 2,
-                                         1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4);
-  const __m256i low = _mm256_and_si256(earlier, _mm256_set1_epi32(15));
-  const __m256i high = _mm256_srli_epi32(earlier, 4);
-  const __m256i lanes = _mm256_add_epi32(
-      _mm256_add_epi32(_mm256_shuffle_epi8(table, low), _mm256_shuffle_epi8(table, high)),
-      _mm256_set1_epi32(1));
-  const __m256i old = _mm256_i32gather_epi32(reinterpret_cast<const int*>(histogram), index, 4);
-  _mm256_i32scatter_epi32(histogram, index, _mm256_add_epi32(old, lanes), 4);
-}
-#endif
-
-// Returns the errors. The histogram's counts go to row `counts` (c's own, or kColoursAlike).
-template <bool Detailed>
-SHADECHECK_BATCH_INLINE Batch add_batch(StatsBuilder& b, std::size_t c, const Batch& observed,
-                                        const Batch& exact, const Batch& bound, BatchBits& over,
-                                        BatchBits& unbounded, std::size_t counts = 0) {
+template <Detail D>
+SHADECHECK_BATCH_INLINE void add_batch(StatsBuilder& b, std::size_t c, const Batch& observed,
+                                       const Batch& exact, const Batch& bound, BatchBits& over,
+                                       BatchBits& unbounded) {
   const Batch infinity = splat(std::numeric_limits<double>::infinity());
   // A NaN on either side is an infinite error (then the difference is NaN, as the scalar test
   // asks; the difference of two equal infinities stays NaN).
@@ -39,7 +17,7 @@ SHADECHECK_BATCH_INLINE Batch add_batch(StatsBuilder& b, std::size_t c, const Ba
   StatsBuilder::Lanes& lanes = b.lanes();
   lanes.sum[c] += err;
   lanes.max[c] = keep_larger(lanes.max[c], err);
-  if constexpr (Detailed) {
+  if constexpr (D == Detail::Full) {
     // bin_of() lane by lane, then the counts one by one.
     const BatchBits bits = std::bit_cast<BatchBits>(err);
     // bin_of()'s 1 + (exponent - 1023 - kMinExponent) * 32 + the fraction's top five bits: with
@@ -52,15 +30,11 @@ SHADECHECK_BATCH_INLINE Batch add_batch(StatsBuilder& b, std::size_t c, const Ba
     // Eight lanes in one bin (an exact channel: every error zero) are one count of eight: lane
     // by lane, each increment would wait for the one before at the same address.
     if (!any(bin != bin[0])) {
-      b.histogram(counts)[static_cast<std::size_t>(bin[0])] += kBatch;
+      b.histogram(c)[static_cast<std::size_t>(bin[0])] += kBatch;
     } else {
       const BatchInts bins = __builtin_convertvector(bin, BatchInts);
-#if SHADECHECK_BATCH_AVX512
-      count_bins(b.histogram(counts), bins);
-#else
-      std::memcpy(b.pending_bins(counts), &bins, sizeof bins);
-      b.add_pending(counts);
-#endif
+      std::memcpy(b.pending_bins(c), &bins, sizeof bins);
+      b.add_pending(c);
     }
     // ulps32() lane by lane, its three cases selected; err / a at an infinite exact value is
     // err * 0 (+0, or NaN where err is infinite), without a division in every lane.
@@ -75,25 +49,10 @@ SHADECHECK_BATCH_INLINE Batch add_batch(StatsBuilder& b, std::size_t c, const Ba
   const BatchBits no_bound = !(bound < infinity);
   unbounded |= no_bound;
   over |= ~no_bound & (err > bound);
-  return err;
 }
 
-// add_batch() for a channel whose four planes are bit for bit another's, whose errors `err` it
-// was given: the same errors, so only the channel's own sum and maximum change (its histogram's
-// counts are the other's, in kColoursAlike; the ULPs and the counts over bound are the same).
-SHADECHECK_BATCH_INLINE void add_batch_alike(StatsBuilder& b, std::size_t c, const Batch& err) {
-  StatsBuilder::Lanes& lanes = b.lanes();
-  lanes.sum[c] += err;
-  lanes.max[c] = keep_larger(lanes.max[c], err);
-}
-
-SHADECHECK_BATCH_INLINE bool same_bits(const Batch& a, const Batch& b) {
-  return all(std::bit_cast<BatchBits>(a) == std::bit_cast<BatchBits>(b));
-}
-
-// The report's eight RGBA pixels from four channels, rgba[4 i + c] = channel[c][i], each stored
-// around the caches (fastpath/streams.h): `rgba` is 16-byte aligned.
-SHADECHECK_BATCH_INLINE void stream_rgba(float* rgba, const BatchFloat* channel) {
+// The report's eight RGBA pixels from four channels, rgba[4 i + c] = channel[c][i].
+SHADECHECK_BATCH_INLINE void store_rgba(float* rgba, const BatchFloat* channel) {
   const Floats16 rg = __builtin_shufflevector(channel[0], channel[1], 0, 8, 1, 9, 2, 10, 3, 11, 4,
                                               12, 5, 13, 6, 14, 7, 15);
   const Floats16 ba = __builtin_shufflevector(channel[2], channel[3], 0, 8, 1, 9, 2, 10, 3, 11, 4,
@@ -102,16 +61,11 @@ SHADECHECK_BATCH_INLINE void stream_rgba(float* rgba, const BatchFloat* channel)
       __builtin_shufflevector(rg, ba, 0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23),
       __builtin_shufflevector(rg, ba, 8, 9, 24, 25, 10, 11, 26, 27, 12, 13, 28, 29, 14, 15, 30,
                               31)};
-  for (int h = 0; h < 2; ++h)
-    for (int p = 0; p < 4; ++p) {
-      __m128 pixel;
-      std::memcpy(&pixel, reinterpret_cast<const float*>(&half[h]) + 4 * p, sizeof pixel);
-      fastpath::stream_pixel(rgba + 16 * h + 4 * p, pixel);
-    }
+  std::memcpy(rgba, half, sizeof half);
 }
 
 // Eight pixels from x on, all covered and all drawn: judge_one()'s figures, a pixel per lane.
-SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::size_t x, int y,
+SHADECHECK_BATCH_INLINE void judge_batch(PassShare& s, const RowAnswers& a, std::size_t x, int y,
                                          std::size_t first, const RowPointers& row) {
   Batch observed[4], exact[4], bound[4], modeled[4];
   const float* backend = row.backend + 4 * x;
@@ -128,26 +82,9 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
       worst_may_change{};
   const Batch worst = splat(s.worst_ratio);
   const Batch infinity = splat(std::numeric_limits<double>::infinity());
-  // Red, green and blue alike in all four planes, bit for bit (a grey light on a white surface):
-  // green's and blue's figures are then red's, from red's errors, and red's histogram counts are
-  // counted once for the three.
-  const bool alike = same_bits(observed[0], observed[1]) && same_bits(observed[0], observed[2]) &&
-                     same_bits(exact[0], exact[1]) && same_bits(exact[0], exact[2]) &&
-                     same_bits(modeled[0], modeled[1]) && same_bits(modeled[0], modeled[2]) &&
-                     same_bits(bound[0], bound[1]) && same_bits(bound[0], bound[2]);
-  bool red_judged = false;  // red went the long way, so green and blue reuse its errors
-  Batch red_err[3]{}, red_signed{};
-  if (alike) s.vs_exact.note_colours_alike();
   for (std::size_t c = 0; c < 4; ++c) {
     s.max_bound_lanes[c] = keep_larger(s.max_bound_lanes[c], bound[c]);
     s.bound_lanes[c] += bound[c];
-    if (red_judged && c < 3) {
-      add_batch_alike(s.vs_exact, c, red_err[0]);
-      add_batch_alike(s.vs_model, c, red_err[1]);
-      add_batch_alike(s.model_exact, c, red_err[2]);
-      s.signed_lanes[c] += red_signed;
-      continue;
-    }
     // A channel the backend, the exact answer and the model agree on in all eight pixels (a
     // colour channel the material leaves at zero, an alpha of one): every error is zero, so the
     // sums, maxima and ULPs stay as they are, nothing is over its bound, and the histogram's zero
@@ -163,22 +100,12 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
       s.vs_exact.histogram(c)[0] += kBatch;
       continue;
     }
-    const std::size_t counts = alike && c == 0 ? StatsBuilder::kColoursAlike : c;
-    const Batch err_exact =
-        add_batch<true>(s.vs_exact, c, observed[c], exact[c], bound[c], over, unbounded, counts);
-    const Batch err_model = add_batch<false>(s.vs_model, c, observed[c], modeled[c], bound[c],
-                                             model_over, model_unbounded);
-    const Batch err_drift = add_batch<false>(s.model_exact, c, modeled[c], exact[c], bound[c],
-                                             drift_over, drift_unbounded);
-    const Batch signed_err = observed[c] - exact[c];
-    s.signed_lanes[c] += signed_err;
-    if (alike && c == 0) {
-      red_judged = true;
-      red_err[0] = err_exact;
-      red_err[1] = err_model;
-      red_err[2] = err_drift;
-      red_signed = signed_err;
-    }
+    add_batch<Detail::Full>(s.vs_exact, c, observed[c], exact[c], bound[c], over, unbounded);
+    add_batch<Detail::Summary>(s.vs_model, c, observed[c], modeled[c], bound[c], model_over,
+                               model_unbounded);
+    add_batch<Detail::Summary>(s.model_exact, c, modeled[c], exact[c], bound[c], drift_over,
+                               drift_unbounded);
+    s.signed_lanes[c] += observed[c] - exact[c];
     // update_worst()'s ratio, the same division: only a lane above the worst so far (or NaN)
     // can become the worst, as the worst only grows.
     const Batch err = abs(observed[c] - exact[c]);
@@ -221,38 +148,9 @@ SHADECHECK_BATCH_INLINE void judge_batch(Share& s, const RowAnswers& a, std::siz
   if (row.rgba) {
     const BatchFloat rgba[4] = {to_floats(exact[0]), to_floats(exact[1]), to_floats(exact[2]),
                                 to_floats(exact[3])};
-    stream_rgba(row.rgba + 4 * x, rgba);
+    store_rgba(row.rgba + 4 * x, rgba);
   }
-  if (row.error) {
-    float lanes[kBatch];
-    std::memcpy(lanes, &error, sizeof lanes);
-    fastpath::stream_floats(row.error + x, lanes, kBatch);
-  }
-}
-
-// The background's pixels of the report's images, around the caches: in the x86-64-v4 copy a
-// whole line (four pixels, sixteen floats) a store between the unaligned ends.
-SHADECHECK_BATCH_INLINE void stream_clear(float* rgba, std::size_t pixels, const glm::vec4& clear) {
-  const __m128 c = _mm_setr_ps(clear.r, clear.g, clear.b, clear.a);
-  std::size_t px = 0;
-#if SHADECHECK_BATCH_AVX512
-  for (; px < pixels && (reinterpret_cast<std::uintptr_t>(rgba + 4 * px) & 63) != 0; ++px)
-    fastpath::stream_pixel(rgba + 4 * px, c);
-  const __m512 line = _mm512_maskz_broadcast_f32x4(
-      0xFFFF, c);  // (the unmasked one trips -Wmaybe-uninitialized in GCC 12)
-  for (; px + 4 <= pixels; px += 4) _mm512_stream_ps(rgba + 4 * px, line);
-#endif
-  for (; px < pixels; ++px) fastpath::stream_pixel(rgba + 4 * px, c);
-}
-SHADECHECK_BATCH_INLINE void stream_zeros(float* to, std::size_t n) {
-  std::size_t i = 0;
-#if SHADECHECK_BATCH_AVX512
-  for (; i < n && (reinterpret_cast<std::uintptr_t>(to + i) & 63) != 0; ++i)
-    fastpath::stream_float(to + i, 0.0F);
-  const __m512 zeros = _mm512_setzero_ps();
-  for (; i + 16 <= n; i += 16) _mm512_stream_ps(to + i, zeros);
-#endif
-  fastpath::stream_fill(to + i, n - i, 0.0F);
+  if (row.error) std::memcpy(row.error + x, &error, sizeof error);
 }
 
 // Row y's pixel states: kCovered where the reference covers the pixel, kDrawn where the backend
@@ -292,7 +190,7 @@ SHADECHECK_BATCH_INLINE std::size_t run_end(const std::uint8_t* state, std::size
 
 // One row, in runs of pixels in one state: covered and drawn go in batches (their tail one by
 // one), neither is the background, and the rest are coverage mismatches.
-void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const RowPointers& row,
+void judge_row(PassShare& s, const RowAnswers& a, int y, std::size_t first, const RowPointers& row,
                const glm::vec4& clear) {
   const std::size_t width = a.width();
   s.state.resize(width);
@@ -308,8 +206,10 @@ void judge_row(Share& s, const RowAnswers& a, int y, std::size_t first, const Ro
       // Neither side draws: the images hold the clear colour, a zero bound and no error, and
       // nothing is counted.
       if (glm::dvec4* bound = row.bound) std::fill(bound + x, bound + end, glm::dvec4(0.0));
-      if (float* rgba = row.rgba) stream_clear(rgba + 4 * x, end - x, clear);
-      if (float* error = row.error) stream_zeros(error + x, end - x);
+      if (float* rgba = row.rgba)
+        for (std::size_t px = x; px < end; ++px)
+          std::memcpy(rgba + 4 * px, glm::value_ptr(clear), 4 * sizeof(float));
+      if (float* error = row.error) std::fill(error + x, error + end, 0.0F);
       x = end;
     } else {
       for (; x < end; ++x) judge_one(s, a, x, y, first + x, row, clear);
