@@ -85,6 +85,9 @@ struct ProgramRun {
   std::vector<float> backend_rgba, reference_rgba, error;
   // With `check --port`: the port's side of the run (everything above is then the port's).
   std::optional<PortRun> port;
+  // With `check --baseline`: "expected-fail" or "unexpected-pass" where the baseline lists this
+  // run as failing (check/baseline.h); empty otherwise.
+  std::string baseline;
 };
 
 struct CheckResult {
@@ -94,6 +97,7 @@ struct CheckResult {
   double wall_seconds = 0.0;
   double timing_seconds = 0.0;     // of wall_seconds, what `--quiet-timing` took
   std::optional<ShardInfo> shard;  // when options.shard was given
+  std::string baseline_file;       // `--baseline FILE`, once apply_baseline has marked the runs
 };
 
 CheckResult run_check(const std::filesystem::path& dir, const CheckOptions& options);

@@ -181,22 +181,30 @@ nlohmann::json run_json(const ProgramRun& run) {
 
 nlohmann::json check_json(const CheckResult& result) {
   nlohmann::json results = nlohmann::json::array();
-  int passed = 0, suspicious = 0;
+  int passed = 0, suspicious = 0, expected = 0, unexpected = 0;
   for (const auto& run : result.runs) {
     results.push_back(run_json(run));
+    if (!run.baseline.empty()) results.back()["baseline"] = run.baseline;
     passed += run.judgement.verdict == Verdict::Pass ? 1 : 0;
     suspicious += run.fidelity && run.fidelity->suspicious ? 1 : 0;
+    expected += run.baseline == "expected-fail" ? 1 : 0;
+    unexpected += run.baseline == "unexpected-pass" ? 1 : 0;
   }
   nlohmann::json j = {{"results", results},
                       {"summary",
                        {{"runs", result.runs.size()},
                         {"passed", passed},
-                        {"failed", static_cast<int>(result.runs.size()) - passed},
+                        {"failed", static_cast<int>(result.runs.size()) - passed - expected},
                         {"suspicious", suspicious},
                         {"input_errors", result.input_error},
                         {"wall_seconds", result.wall_seconds},
                         {"timing_seconds", result.timing_seconds}}},
                       {"diagnostics", to_json(result.diagnostics, 0)["diagnostics"]}};
+  if (!result.baseline_file.empty()) {
+    j["summary"]["baseline"] = {{"file", escape_invalid_utf8(result.baseline_file)},
+                                {"expected_failures", expected},
+                                {"unexpected_passes", unexpected}};
+  }
   for (const auto& run : result.runs) {
     if (run.port)
       j["summary"]["port"] = validator::to_string(run.port->target);  // one target per check

@@ -1,6 +1,7 @@
 // `shadecheck check [DIR]`: run every program on the backends, judge it against the reference.
 #include <csignal>
 #include <iostream>
+#include <optional>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -10,6 +11,7 @@
 #include "check/port_run.h"
 #include "check/report_junit.h"
 #include "check/report_writer.h"
+#include "check/baseline.h"
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "cli/report_folder.h"
@@ -32,9 +34,12 @@ struct CheckArgs {
   std::string shard;
   std::string port;  // a port target: run the programs' ports instead (check/port_run.h)
   bool quiet_timing = false;
-  bool strict = false;  // a suspicious run fails (check/fidelity.h)
-  bool plain = false;   // judge by the plain path alone (check/frame_path.h)
-  bool force = false;   // replace a --report folder that holds files shadecheck did not write
+  bool strict = false;   // a suspicious run fails (check/fidelity.h)
+  bool plain = false;    // judge by the plain path alone (check/frame_path.h)
+  bool force = false;    // replace a --report folder that holds files shadecheck did not write
+  std::string baseline;  // known failures accepted (check/baseline.h)
+  std::string write_baseline;    // every run's verdict written as a baseline
+  bool strict_baseline = false;  // an unexpected pass fails too
 };
 
 std::vector<runner::BackendKind> backends_for(const std::string& name) {
@@ -48,10 +53,15 @@ void print_runs(const check::CheckResult& result) {
     const auto& c = r.comparison;
     const std::string suspicious =
         r.judgement.verdict == check::Verdict::Pass ? check::suspicious_summary(r) : "";
-    std::cerr << fmt::format(
-        "{:<32} {:<9} {:<15} {:>7} px  max err {:.2e}  beyond bound {}{}\n", r.program,
-        runner::to_string(r.backend), to_string(r.judgement.verdict), c.pixels_compared,
-        c.pixels.max_abs_error(), c.pixels.beyond_bound, suspicious.empty() ? "" : "  suspicious");
+    const std::string verdict(r.baseline.empty() ? to_string(r.judgement.verdict) : r.baseline);
+    std::cerr << fmt::format("{:<32} {:<9} {:<15} {:>7} px  max err {:.2e}  beyond bound {}{}\n",
+                             r.program, runner::to_string(r.backend), verdict, c.pixels_compared,
+                             c.pixels.max_abs_error(), c.pixels.beyond_bound,
+                             suspicious.empty() ? "" : "  suspicious");
+    if (r.baseline == "expected-fail")
+      std::cerr << "    " << to_string(r.judgement.verdict) << ", as the baseline expects\n";
+    if (r.baseline == "unexpected-pass")
+      std::cerr << "    passes, where the baseline expects a failure: update the baseline\n";
     if (r.port) std::cerr << "    " << check::port_summary(r) << "\n";
     if (!r.judgement.reason.empty()) std::cerr << "    " << r.judgement.reason << "\n";
     if (!suspicious.empty()) std::cerr << "    suspicious: " << suspicious << "\n";
@@ -78,6 +88,16 @@ int run_check_command(const CheckArgs& args) {
   if (!report_folder_allowed(args.report, "check --report", args.force,
                              {{"--json", args.json}, {"--junit", args.junit}}))
     return kExitUsage;
+  // Read before any drawing too: a malformed baseline is the user's to fix first.
+  std::optional<check::Baseline> baseline;
+  if (!args.baseline.empty()) {
+    Diagnostics refused;
+    baseline = check::read_baseline(args.baseline, refused);
+    if (!baseline) {
+      render_text(refused, std::cerr);
+      return kExitUsage;
+    }
+  }
   g_main_process = ::getpid();
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
@@ -105,6 +125,14 @@ int run_check_command(const CheckArgs& args) {
   check::CheckResult result =
       options.port ? check::run_port_check(args.dir, options) : check::run_check(args.dir, options);
   progress.finish();
+  if (baseline) {
+    const check::BaselineSummary summary = check::apply_baseline(*baseline, result);
+    result.baseline_file = args.baseline;
+    for (const auto& e : summary.unmatched)
+      result.diagnostics.warning(
+          args.baseline, e.line, 1, "baseline",
+          fmt::format("{} on {} was not run by this check", e.program, e.backend));
+  }
   if (options.port && args.jobs != 1) {
     // Said, not silently ignored: a port's runs carry the original's frame along, which the
     // check's worker processes do not send back.
@@ -125,6 +153,8 @@ int run_check_command(const CheckArgs& args) {
     write_file_atomically(args.json, dump_json(json, 2) + "\n", output);
   }
   if (!args.junit.empty()) write_file_atomically(args.junit, check::junit_xml(result), output);
+  if (!args.write_baseline.empty())
+    write_file_atomically(args.write_baseline, check::baseline_text(result), output);
   const auto fill = [&](const std::filesystem::path& staging) {
     return check::write_report(result, staging, output);
   };
@@ -133,16 +163,18 @@ int run_check_command(const CheckArgs& args) {
     std::cerr << "report: " << (std::filesystem::path(args.report) / "index.md").string() << "\n";
   }
   render_text(output, std::cerr);
-  int failed = 0, suspicious = 0;
+  int failed = 0, suspicious = 0, expected = 0;
   for (const auto& r : result.runs) {
-    failed += check::is_failure(r.judgement.verdict) ? 1 : 0;
+    failed += check::fails_check(r, args.strict_baseline) ? 1 : 0;
+    expected += r.baseline == "expected-fail" ? 1 : 0;
     suspicious +=
         r.judgement.verdict == check::Verdict::Pass && r.fidelity && r.fidelity->suspicious ? 1 : 0;
   }
-  std::cerr << fmt::format("{} runs: {} passed{}, {} failed ({:.2f} s)\n", result.runs.size(),
-                           result.runs.size() - static_cast<std::size_t>(failed),
-                           suspicious > 0 ? fmt::format(" ({} suspicious)", suspicious) : "",
-                           failed, result.wall_seconds);
+  std::cerr << fmt::format(
+      "{} runs: {} passed{}, {} failed{} ({:.2f} s)\n", result.runs.size(),
+      result.runs.size() - static_cast<std::size_t>(failed + expected),
+      suspicious > 0 ? fmt::format(" ({} suspicious)", suspicious) : "", failed,
+      expected > 0 ? fmt::format(", {} expected to fail", expected) : "", result.wall_seconds);
   if (result.input_error || output.has_errors()) return kExitUsage;
   return failed > 0 ? kExitFindings : kExitOk;
 }
@@ -195,6 +227,13 @@ void add_check_command(CLI::App& app, int& exit_code) {
                 "time): the report's and the JSON's timings are then not contended by the check's "
                 "other work")
       ->excludes(port);
+  cmd->add_option("--baseline", args->baseline,
+                  "Accept the failures this file lists (PROGRAM BACKEND VERDICT a line): a run "
+                  "failing as listed is expected-fail; any other failure still fails");
+  cmd->add_option("--write-baseline", args->write_baseline,
+                  "Write every run's verdict to this file, as --baseline reads it");
+  cmd->add_flag("--strict-baseline", args->strict_baseline,
+                "With --baseline, fail a run the baseline lists as failing that now passes");
   cmd->add_flag("--strict", args->strict,
                 "Fail a run that conforms to the declared precision but is far outside the "
                 "precision the backend "
