@@ -10,8 +10,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # The reference models each IEEE operation of the shaders it checks: a fused multiply-add rounds
-# once where the equations round twice. GCC contracts by default in C++, and the batch loops are
-# also compiled for x86-64-v4, which has FMA (fastpath/batch.h).
+# once where the equations round twice. GCC contracts by default in C++, wherever the target has
+# FMA (a build for -march=native, say; fastpath/batch.h).
 add_compile_options(-ffp-contract=off)
 
 option(SHADECHECK_WERROR "Treat warnings as errors (the project's CI turns it on)" OFF)

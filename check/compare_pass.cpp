@@ -187,17 +187,11 @@ void judge_one(PassShare& s, const RowAnswers& a, std::size_t x, int y, std::siz
   if (row.error) row.error[x] = error;
 }
 
-// The batched pass, once per instruction set (fastpath/batch.h).
+// The batched pass (fastpath/batch.h).
 #define SHADECHECK_BATCH_KERNEL "check/judge_batch.inc"
-#include "fastpath/batch_copies.inc"
+#include "fastpath/batch_kernel.inc"
 
-void judge_row(PassShare& s, const RowAnswers& a, int y, std::size_t first, const RowPointers& row,
-               const glm::vec4& clear) {
-  if (fastpath::has_x86_64_v4())
-    x86_64_v4::judge_row(s, a, y, first, row, clear);
-  else
-    baseline::judge_row(s, a, y, first, row, clear);
-}
+using batched::judge_row;
 
 // Moves the sums `share` gathered over one block into `out`.
 void take_sums(PassShare& share, BlockSums& out) {

@@ -1,6 +1,5 @@
 // The one-pass comparison's figures for eight pixels at a time (compare_pass.cpp's judge_one(),
-// lane by lane), included by compare_pass.cpp once per instruction set, after batch_ops.inc
-// (see fastpath/batch.h).
+// lane by lane), included by compare_pass.cpp after batch_ops.inc (see fastpath/batch.h).
 // NOLINTBEGIN(misc-definitions-in-headers)
 
 // StatsBuilder::add_as<D, Judging::AgainstBounds>() for one channel of eight values, a value per

@@ -52,25 +52,10 @@ SHADECHECK_BATCH_INLINE Batch select(const BatchBits& m, const Batch& yes, const
   return std::bit_cast<Batch>((m & std::bit_cast<BatchBits>(yes)) |
                               (~m & std::bit_cast<BatchBits>(no)));
 }
-// (m < x) ? x : m lane by lane, the running maximum's step: one instruction where the compiler
-// makes a comparison and a blend (x86's max returns its second operand on NaN and on ties, which
-// is m here).
-SHADECHECK_BATCH_INLINE Batch keep_larger(const Batch& m, const Batch& x) {
-#if SHADECHECK_BATCH_AVX512
-  // (maskz: GCC 12's _mm512_max_pd reads an undefined vector, which -Wmaybe-uninitialized flags)
-  return std::bit_cast<Batch>(
-      _mm512_maskz_max_pd(0xFF, std::bit_cast<__m512d>(x), std::bit_cast<__m512d>(m)));
-#else
-  return m < x ? x : m;
-#endif
-}
+// (m < x) ? x : m lane by lane, the running maximum's step (NaN in x leaves m).
+SHADECHECK_BATCH_INLINE Batch keep_larger(const Batch& m, const Batch& x) { return m < x ? x : m; }
 SHADECHECK_BATCH_INLINE BatchFloat keep_larger(const BatchFloat& m, const BatchFloat& x) {
-#if SHADECHECK_BATCH_AVX512
-  return std::bit_cast<BatchFloat>(
-      _mm256_max_ps(std::bit_cast<__m256>(x), std::bit_cast<__m256>(m)));
-#else
   return m < x ? x : m;
-#endif
 }
 // Lane i = first + i + 0.5: the pixel centres of a run (every sum is exact).
 SHADECHECK_BATCH_INLINE Batch centres(int first) {

@@ -1,5 +1,5 @@
-// Rasterizer::span's depth test eight fragments at a time, included by rasterizer.cpp once per
-// instruction set, after batch_ops.inc (see batch.h).
+// Rasterizer::span's depth test eight fragments at a time, included by rasterizer.cpp after
+// batch_ops.inc (see fastpath/batch.h).
 //
 // Window z is the scalar code's arithmetic lane by lane, so each lane holds its bits. The hits
 // are then tested in the vector where the outcome is plain: a pixel nothing has reached yet, or

@@ -1,5 +1,5 @@
 // frame_reference.cpp's batched fragments (per-vertex, then per-fragment programs), for
-// batch_copies.inc.
+// fastpath/batch_kernel.inc.
 // A run's last batch is stored whole (RowAnswers::kPadding).
 static_assert(RowAnswers::kPadding >= kBatch);
 #include "reference/half_batch.inc"

@@ -106,32 +106,15 @@ struct FragmentVertices {
   ColourSharing sharing = ColourSharing::None;  // VertexColours::sharing
 };
 
-// The batched fragments, once per instruction set (fastpath/batch.h).
+// The batched fragments (fastpath/batch.h).
 #define SHADECHECK_BATCH_KERNEL "reference/fragment_batches.inc"
-#include "fastpath/batch_copies.inc"
+#include "fastpath/batch_kernel.inc"
 
 // A run of fragments of one triangle, x in [x0, x1) of row y, for a program whose fragment stage
 // passes v_Color through: ModelStages::row's per-fragment arithmetic, eight fragments at a time.
-void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours& colours,
-                    ColourRounding rounding, const detail::Propagation& bounds,
-                    const detail::Propagation::TriangleVaryings& bounded, int y, int x0, int x1,
-                    RowAnswers& out) {
-  if (fastpath::has_x86_64_v4())
-    x86_64_v4::per_vertex_run(weights, colours, rounding, bounds, bounded, y, x0, x1, out);
-  else
-    baseline::per_vertex_run(weights, colours, rounding, bounds, bounded, y, x0, x1, out);
-}
-
+using batched::per_vertex_run;
 // The same for a per-fragment program whose normalize is GLSL's.
-void per_fragment_run(const PerFragmentProgram& p, const detail::TriangleWeights& weights,
-                      const FragmentVertices& v, const detail::Propagation& bounds,
-                      const detail::Propagation::TriangleVaryings& bounded, int y, int x0, int x1,
-                      RowAnswers& out) {
-  if (fastpath::has_x86_64_v4())
-    x86_64_v4::per_fragment_run(p, weights, v, bounds, bounded, y, x0, x1, out);
-  else
-    baseline::per_fragment_run(p, weights, v, bounds, bounded, y, x0, x1, out);
-}
+using batched::per_fragment_run;
 
 // A light's uniforms as doubles.
 template <class T>

@@ -1,6 +1,6 @@
 // The fp16 model's rounding (precision.h's Half::round) on batches, for the kernels that
-// evaluate in that model: included inside each copy after fastpath/batch_ops.inc, whose
-// operations it uses; no include guard, no includes.
+// evaluate in that model: included in a kernel after fastpath/batch_ops.inc, whose operations
+// it uses; no include guard, no includes.
 // NOLINTBEGIN(misc-definitions-in-headers)
 
 // Half::round lane by lane (precision.h: the same bit operations, NaN kept).
@@ -25,24 +25,9 @@ SHADECHECK_BATCH_INLINE Batch round_half(const Batch& x) {
   r = a < 0x1p-14 ? sign : r;  // copysign(0, x)
   return select(is_nan(x), x, r);
 }
-// The same rounding of floats, each result a float (every binary16 is one). In the x86-64-v4
-// copy F16C's conversion rounds: to nearest even, as Half::round, overflowing alike (at 65520),
-// but to binary16's subnormals below 2^-14 where the model flushes. So the flush is a test of
-// its own, on the float: below 2^-14 - 2^-26 it rounds (at 11 bits) below 2^-14; at or above,
-// to 2^-14 or more, which F16C also gives. A NaN stays NaN (quiet).
+// The same rounding of floats, each result a float (every binary16 is one), through double.
 SHADECHECK_BATCH_INLINE BatchFloat round_half(const BatchFloat& x) {
-#if SHADECHECK_BATCH_AVX512
-  const __m256 converted = _mm256_cvtph_ps(
-      _mm256_cvtps_ph(std::bit_cast<__m256>(x), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
-  const BatchInts bits = std::bit_cast<BatchInts>(x);
-  const BatchFloat magnitude =
-      std::bit_cast<BatchFloat>(bits & std::numeric_limits<std::int32_t>::max());
-  const BatchFloat sign =
-      std::bit_cast<BatchFloat>(bits & std::numeric_limits<std::int32_t>::min());
-  return magnitude < 0x1.ffep-15F ? sign : std::bit_cast<BatchFloat>(converted);  // copysign(0, x)
-#else
   return to_floats(round_half(to_doubles(x)));
-#endif
 }
 
 // NOLINTEND(misc-definitions-in-headers)

@@ -1,11 +1,10 @@
-// The fragments of a per-fragment program (Listing 8.5), eight at a time: the fragment stage of
-// stages.h and lighting.h in the model's number type, and in BoundedLanes, which gives the exact
-// answer and Propagation::bound_at's bound at once, operation for operation and lane by lane.
-// The number types below repeat precision.h's and bounded.h's rules on batches (the templates
-// there are compiled for the baseline, so they cannot run on these types here);
+// The fragments of a per-fragment program (Listing 8.5), eight at a time: stages.h's
+// fragment_stage() itself, run on lanes of the model's number type and of BoundedLanes, which
+// gives the exact answer and Propagation::bound_at's bound at once. The lane types below carry
+// precision.h's and bounded.h's rules for one operation onto eight fragments;
 // tests/check/compare_pass_test.cpp holds every lane to the scalar code's bits. Included by
-// frame_reference.cpp once per instruction set, after per_vertex_batch.inc. The robust normalize
-// (the extremes study's variants) branches per value and stays scalar.
+// frame_reference.cpp after per_vertex_batch.inc. The robust normalize (the extremes study's
+// variants) branches per value and stays scalar.
 // NOLINTBEGIN(misc-definitions-in-headers)
 
 // The instruction set's square root, lane by lane: IEEE's correctly rounded one, as std::sqrt
@@ -13,39 +12,24 @@
 // std::sqrt per lane for errno (a branch and a scalar sqrt each, 9% of a per-fragment pass).
 SHADECHECK_BATCH_INLINE Batch sqrt_lanes(const Batch& x) {
   Batch r;
-#if SHADECHECK_BATCH_AVX512
-  __m512d v;
-  std::memcpy(&v, &x, sizeof v);
-  v = _mm512_maskz_sqrt_pd(0xFF, v);  // (_mm512_sqrt_pd trips -Wmaybe-uninitialized in GCC 12)
-  std::memcpy(&r, &v, sizeof r);
-#else
   double lanes[kBatch];
   std::memcpy(lanes, &x, sizeof lanes);
   for (int i = 0; i < kBatch; i += 2)
     _mm_storeu_pd(lanes + i, _mm_sqrt_pd(_mm_loadu_pd(lanes + i)));
   std::memcpy(&r, lanes, sizeof r);
-#endif
   return r;
 }
 SHADECHECK_BATCH_INLINE BatchFloat sqrt_lanes(const BatchFloat& x) {
   BatchFloat r;
-#if SHADECHECK_BATCH_AVX512
-  __m256 v;
-  std::memcpy(&v, &x, sizeof v);
-  v = _mm256_sqrt_ps(v);
-  std::memcpy(&r, &v, sizeof r);
-#else
   float lanes[kBatch];
   std::memcpy(lanes, &x, sizeof lanes);
   for (int i = 0; i < kBatch; i += 4)
     _mm_storeu_ps(lanes + i, _mm_sqrt_ps(_mm_loadu_ps(lanes + i)));
   std::memcpy(&r, lanes, sizeof r);
-#endif
   return r;
 }
 
 // Sixteen floats as two batches' halves, and back.
-using Ints16 = std::int32_t __attribute__((vector_size(64), aligned(4)));
 SHADECHECK_BATCH_INLINE Floats16 join(const BatchFloat& low, const BatchFloat& high) {
   return __builtin_shufflevector(low, high, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
 }
@@ -54,37 +38,27 @@ SHADECHECK_BATCH_INLINE BatchFloat half_of(const Floats16& v, int h) {
                 : __builtin_shufflevector(v, v, 8, 9, 10, 11, 12, 13, 14, 15);
 }
 SHADECHECK_BATCH_INLINE Floats16 sqrt_lanes(const Floats16& x) {
-#if SHADECHECK_BATCH_AVX512
-  return std::bit_cast<Floats16>(_mm512_maskz_sqrt_ps(0xFFFF, std::bit_cast<__m512>(x)));
-#else
   return join(sqrt_lanes(half_of(x, 0)), sqrt_lanes(half_of(x, 1)));
-#endif
 }
 // round_half() of sixteen floats (batch_ops.inc's, the same tests).
 SHADECHECK_BATCH_INLINE Floats16 round_half(const Floats16& x) {
-#if SHADECHECK_BATCH_AVX512
-  const __m512 converted = _mm512_maskz_cvtph_ps(
-      0xFFFF, _mm512_maskz_cvtps_ph(0xFFFF, std::bit_cast<__m512>(x),
-                                    _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
-  const Ints16 bits = std::bit_cast<Ints16>(x);
-  const Floats16 magnitude =
-      std::bit_cast<Floats16>(bits & std::numeric_limits<std::int32_t>::max());
-  const Floats16 sign = std::bit_cast<Floats16>(bits & std::numeric_limits<std::int32_t>::min());
-  return magnitude < 0x1.ffep-15F ? sign : std::bit_cast<Floats16>(converted);  // copysign(0, x)
-#else
   return join(round_half(half_of(x, 0)), round_half(half_of(x, 1)));
-#endif
 }
 
-// The models' number types. kBatches: how many batches one value holds side by side. The float
-// models hold two, sixteen fragments in one register: their arithmetic's latency (the fp16
-// model's roundings, one after every operation, above all) is then spent once for both.
+// The models' number types on lanes: precision.h's double, float and Half, and bounded.h's
+// BoundedValue, one value per fragment. lighting.h's and stages.h's templates run on them, so the
+// fragment stage is the one text every path evaluates. kBatches: how many batches one value holds
+// side by side. The float models hold two, sixteen fragments in one register: their arithmetic's
+// latency (the fp16 model's roundings, one after every operation, above all) is then spent once
+// for both. A type's constructor from a double is the model's constant (every lane the same).
 
 // double: the exact model.
 struct ExactLanes {
   static constexpr int kBatches = 1;
   Batch v;
-  static ExactLanes constant(double x) { return {splat(x)}; }
+  ExactLanes() = default;
+  SHADECHECK_BATCH_INLINE ExactLanes(const Batch& lanes) : v(lanes) {}  // NOLINT(*-explicit-*)
+  SHADECHECK_BATCH_INLINE explicit ExactLanes(double x) : v(splat(x)) {}
   SHADECHECK_BATCH_INLINE Batch value(int) const { return v; }
 };
 SHADECHECK_BATCH_INLINE ExactLanes operator+(const ExactLanes& a, const ExactLanes& b) {
@@ -107,9 +81,9 @@ SHADECHECK_BATCH_INLINE ExactLanes inversesqrt(const ExactLanes& x) {
 struct FloatLanes {
   static constexpr int kBatches = 2;
   Floats16 v;
-  SHADECHECK_BATCH_INLINE static FloatLanes constant(double x) {
-    return {Floats16{} + static_cast<float>(x)};
-  }
+  FloatLanes() = default;
+  SHADECHECK_BATCH_INLINE FloatLanes(const Floats16& lanes) : v(lanes) {}  // NOLINT(*-explicit-*)
+  SHADECHECK_BATCH_INLINE explicit FloatLanes(double x) : v(Floats16{} + static_cast<float>(x)) {}
   SHADECHECK_BATCH_INLINE Batch value(int h) const { return to_doubles(half_of(v, h)); }
 };
 SHADECHECK_BATCH_INLINE FloatLanes operator+(const FloatLanes& a, const FloatLanes& b) {
@@ -139,9 +113,10 @@ SHADECHECK_BATCH_INLINE FloatLanes inversesqrt(const FloatLanes& x) {
 struct HalfLanes {
   static constexpr int kBatches = 2;
   Floats16 v;
-  SHADECHECK_BATCH_INLINE static HalfLanes constant(double x) {
-    return {Floats16{} + to_floats(round_half(splat(x)))[0]};
-  }
+  HalfLanes() = default;
+  SHADECHECK_BATCH_INLINE HalfLanes(const Floats16& lanes) : v(lanes) {}  // NOLINT(*-explicit-*)
+  SHADECHECK_BATCH_INLINE explicit HalfLanes(double x)
+      : v(Floats16{} + to_floats(round_half(splat(x)))[0]) {}
   SHADECHECK_BATCH_INLINE Batch value(int h) const { return to_doubles(half_of(v, h)); }
 };
 SHADECHECK_BATCH_INLINE HalfLanes operator+(const HalfLanes& a, const HalfLanes& b) {
@@ -164,8 +139,12 @@ SHADECHECK_BATCH_INLINE HalfLanes inversesqrt(const HalfLanes& x) {
 struct BoundedLanes {
   Batch v, e;
   const ArithmeticBounds* a = nullptr;
-  static BoundedLanes constant(double x) { return {splat(x), splat(0.0), nullptr}; }
-  Batch magnitude() const { return abs(v) + e; }
+  BoundedLanes() = default;
+  SHADECHECK_BATCH_INLINE BoundedLanes(const Batch& value, const Batch& error,
+                                       const ArithmeticBounds* arithmetic)
+      : v(value), e(error), a(arithmetic) {}
+  SHADECHECK_BATCH_INLINE explicit BoundedLanes(double x) : v(splat(x)), e(splat(0.0)) {}
+  SHADECHECK_BATCH_INLINE Batch magnitude() const { return abs(v) + e; }
 };
 SHADECHECK_BATCH_INLINE const ArithmeticBounds* pick(const BoundedLanes& x, const BoundedLanes& y) {
   return x.a != nullptr ? x.a : y.a;
@@ -201,34 +180,8 @@ SHADECHECK_BATCH_INLINE BoundedLanes inversesqrt(const BoundedLanes& x) {
   return rounded(value, propagated, x.a ? x.a->inversesqrt_ulps : 0.0, x.a);
 }
 
-template <class T>
-struct Lanes3 {
-  T x, y, z;
-};
-template <class T>
-SHADECHECK_BATCH_INLINE Lanes3<T> operator-(const Lanes3<T>& a, const Lanes3<T>& b) {
-  return {a.x - b.x, a.y - b.y, a.z - b.z};
-}
-template <class T>
-SHADECHECK_BATCH_INLINE Lanes3<T> operator+(const Lanes3<T>& a, const Lanes3<T>& b) {
-  return {a.x + b.x, a.y + b.y, a.z + b.z};
-}
-template <class T>
-SHADECHECK_BATCH_INLINE Lanes3<T> operator*(const Lanes3<T>& a, const Lanes3<T>& b) {
-  return {a.x * b.x, a.y * b.y, a.z * b.z};
-}
-template <class T>
-SHADECHECK_BATCH_INLINE Lanes3<T> operator*(const Lanes3<T>& a, const T& s) {
-  return {a.x * s, a.y * s, a.z * s};
-}
-// vector.h's dot, left to right.
-template <class T>
-SHADECHECK_BATCH_INLINE T dot(const Lanes3<T>& a, const Lanes3<T>& b) {
-  return (a.x * b.x + a.y * b.y) + a.z * b.z;
-}
-// BoundedValue::dot_any_order<3>.
-SHADECHECK_BATCH_INLINE BoundedLanes dot(const Lanes3<BoundedLanes>& a,
-                                         const Lanes3<BoundedLanes>& b) {
+// bounded.h's dot(Vec3<BoundedValue>) (BoundedValue::dot_any_order<3>).
+SHADECHECK_BATCH_INLINE BoundedLanes dot(const Vec3<BoundedLanes>& a, const Vec3<BoundedLanes>& b) {
   const BoundedLanes* x[3] = {&a.x, &a.y, &a.z};
   const BoundedLanes* y[3] = {&b.x, &b.y, &b.z};
   const ArithmeticBounds* arithmetic = nullptr;
@@ -250,20 +203,13 @@ SHADECHECK_BATCH_INLINE BoundedLanes dot(const Lanes3<BoundedLanes>& a,
              e);
   return {value, e, arithmetic};
 }
-template <class T>
-SHADECHECK_BATCH_INLINE const T& part(const Lanes3<T>& v, std::size_t c) {
-  return c == 0 ? v.x : c == 1 ? v.y : v.z;
-}
-template <class T>
-SHADECHECK_BATCH_INLINE Lanes3<T> normalize(const Lanes3<T>& v) {
-  return v * inversesqrt(dot(v, v));
-}
+
 // bounded.h's normalize(Vec3<BoundedValue>): the first-order bound, or, in the lanes where that
 // linearisation is poor, per component the bound on the normalisation itself where that is
 // smaller (the derivation is there). A batch with no such lane, nearly every one, costs no more.
-SHADECHECK_BATCH_INLINE Lanes3<BoundedLanes> normalize(const Lanes3<BoundedLanes>& v) {
+SHADECHECK_BATCH_INLINE Vec3<BoundedLanes> normalize(const Vec3<BoundedLanes>& v) {
   const BoundedLanes scale = inversesqrt(dot(v, v));
-  const Lanes3<BoundedLanes> first = v * scale;
+  const Vec3<BoundedLanes> first = v * scale;
   const ArithmeticBounds* a = v.x.a != nullptr ? v.x.a : v.y.a != nullptr ? v.y.a : v.z.a;
   if (a == nullptr) return first;
   const BatchBits coarse = !(scale.e <= kLinearised * scale.v);
@@ -285,7 +231,7 @@ SHADECHECK_BATCH_INLINE Lanes3<BoundedLanes> normalize(const Lanes3<BoundedLanes
   const Batch turn = sqrt_lanes(e2 * scale.v * inverse_least);
   const BatchBits bounded = (l2 > 0.0) & (rho <= 0.5) & (m2 <= a->max_finite) &
                             ((1.0 + sigma) * inverse_least + f <= a->max_finite);
-  Lanes3<BoundedLanes> out;
+  Vec3<BoundedLanes> out;
   BoundedLanes* to[3] = {&out.x, &out.y, &out.z};
   for (std::size_t i = 0; i < 3; ++i) {
     const Batch x = abs(in[i]->v), e = in[i]->e;
@@ -299,52 +245,54 @@ SHADECHECK_BATCH_INLINE Lanes3<BoundedLanes> normalize(const Lanes3<BoundedLanes
   return out;
 }
 
-// A light's uniforms in one model, the same in every lane.
+// The batched kernels run only programs whose normalize is GLSL's (prepare_batches() sends the
+// extremes study's robust variants one fragment at a time), so on lanes lighting.h's normalize_as()
+// is normalize() whatever the flag says.
 template <class T>
-struct LightLanes {
-  Lanes3<T> color, direction, position, ambient;
-};
-
-// fragment_stage() of a per-fragment program: normalize the interpolated normal, then
-// surface_color() (lighting.h) in the model's order of operations.
-// Sharing: what the light's colours and in[0..2] share (per_fragment_run_in).
-template <ColourSharing Sharing, class T>
-SHADECHECK_BATCH_INLINE void shade(const PerFragmentProgram& p, const LightLanes<T>& light,
-                                   const T* in, T* out) {
-  const Lanes3<T> position{in[4], in[5], in[6]};
-  Lanes3<T> normal{in[7], in[8], in[9]};
-  if (p.normalize_normal) normal = normalize(normal);
-  const Lanes3<T> l = p.point_light ? normalize(light.position - position) : light.direction;
-  const T n_dot_l = p.clamp_cosine ? gl_max(dot(l, normal), T::constant(0.0)) : dot(l, normal);
-  // Lanes3's operations channel by channel, the shared channels left out.
-  for (const std::size_t c : shared_components<Sharing, 0>()) {
-    if (c == 3) continue;
-    out[c] = part(light.color, c) * in[c] * n_dot_l;
-    if (p.has_ambient) out[c] = out[c] + part(light.ambient, c) * in[c];
-  }
-  share_colour<Sharing>(out);
-  out[3] = in[3];
+requires requires {
+  T::kBatches;
+} || std::is_same_v<T, BoundedLanes> SHADECHECK_BATCH_INLINE Vec3<T> normalize_as(const Vec3<T>& v,
+                                                                                  bool) {
+  return normalize(v);
 }
 
-// One light's uniforms (as doubles, each its model's value) into every lane of the model's type
-// (constant() leaves a model's own values as they are).
+// The fragment stage (stages.h) of a per-fragment program, in the model's type: in[] holds
+// v_Color, v_Position and v_Normal as the stage reads them.
 template <class T>
-SHADECHECK_BATCH_INLINE LightLanes<T> light_lanes(const LightValues& u) {
-  auto v3 = [](const double* v) {
-    return Lanes3<T>{T::constant(v[0]), T::constant(v[1]), T::constant(v[2])};
-  };
-  return {v3(u.color), v3(u.direction), v3(u.position), v3(u.ambient)};
+SHADECHECK_BATCH_INLINE Vec4<T> shade(const detail::Program<T>& program, const T* in) {
+  const detail::Varyings<T> varyings{
+      {in[0], in[1], in[2], in[3]}, {in[4], in[5], in[6]}, {in[7], in[8], in[9]}};
+  return detail::fragment_stage(program, varyings);
 }
-SHADECHECK_BATCH_INLINE LightLanes<BoundedLanes> bounded_light_lanes(const LightValues& value,
-                                                                     const LightValues& error,
-                                                                     const ArithmeticBounds* a) {
-  auto v3 = [a](const double* v, const double* e) {
-    return Lanes3<BoundedLanes>{BoundedLanes{splat(v[0]), splat(e[0]), a},
-                                BoundedLanes{splat(v[1]), splat(e[1]), a},
-                                BoundedLanes{splat(v[2]), splat(e[2]), a}};
+
+// The program a batch's fragment stage runs: the switches, and the light's uniforms (doubles,
+// each its model's value) into every lane of the model's type (the constructor from a double
+// leaves a model's own values as they are). The bounded uniforms' values are the exact ones.
+template <class T>
+detail::Program<T> lane_program(const PerFragmentProgram& p, const LightValues& value,
+                                const LightValues* error = nullptr,
+                                const ArithmeticBounds* arithmetic = nullptr) {
+  auto v3 = [&](const double* v, const double* e) {
+    if constexpr (std::is_same_v<T, BoundedLanes>)
+      return Vec3<T>{T{splat(v[0]), splat(e[0]), arithmetic},
+                     T{splat(v[1]), splat(e[1]), arithmetic},
+                     T{splat(v[2]), splat(e[2]), arithmetic}};
+    else
+      return Vec3<T>{T(v[0]), T(v[1]), T(v[2])};
   };
-  return {v3(value.color, error.color), v3(value.direction, error.direction),
-          v3(value.position, error.position), v3(value.ambient, error.ambient)};
+  const LightValues& e = error != nullptr ? *error : value;
+  detail::Program<T> program;
+  program.per_fragment = true;
+  program.normalize_interpolated_normal = p.normalize_normal;
+  LightUniforms<T>& light = program.light;
+  light.kind = p.point_light ? scene::LightKind::Point : scene::LightKind::Directional;
+  light.color = v3(value.color, e.color);
+  light.direction = v3(value.direction, e.direction);
+  light.position = v3(value.position, e.position);
+  light.clamp_cosine = p.clamp_cosine;
+  light.has_ambient = p.has_ambient;
+  light.ambient = v3(value.ambient, e.ambient);
+  return program;
 }
 
 // The interpolated varyings `which` as the model reads them: in I (float, or double for the
@@ -391,9 +339,9 @@ SHADECHECK_BATCH_INLINE void per_fragment_run_in(
     int x0, int x1, RowAnswers& out) {
   const double cy = y + 0.5;
   const detail::Propagation::ReadAndStore k = bounds.read_and_store();
-  const LightLanes<T> model_light = light_lanes<T>(p.model);
-  const LightLanes<BoundedLanes> bounded_light =
-      bounded_light_lanes(p.exact, p.bounded_error, p.arithmetic);
+  const detail::Program<T> model_program = lane_program<T>(p, p.model);
+  const detail::Program<BoundedLanes> bounded_program =
+      lane_program<BoundedLanes>(p, p.exact, &p.bounded_error, p.arithmetic);
   constexpr std::size_t kComponents = FragmentVertices::kComponents;
   constexpr auto read = shared_components<Sharing, kComponents - 4>();
   constexpr int kBatches = T::kBatches;
@@ -406,10 +354,11 @@ SHADECHECK_BATCH_INLINE void per_fragment_run_in(
       cx[h] = centres(x + kBatch * h);
       w[h] = batch_weights(weights, cx[h], cy);
     }
-    T model_in[kComponents], model_out[4];
+    T model_in[kComponents];
     model_inputs(w, v, read, model_in);
     share_colour<Sharing>(model_in);
-    shade<Sharing>(p, model_light, model_in, model_out);
+    const Vec4<T> model_colour = shade(model_program, model_in);
+    const T model_out[4] = {model_colour.x, model_colour.y, model_colour.z, model_colour.w};
     for (int h = 0; h < kBatches && x + kBatch * h < x1; ++h) {
       // Exact and bounded: the varyings interpolated in double, with the bounds read_two() gives
       // them; then the stage, then the store.
@@ -421,10 +370,12 @@ SHADECHECK_BATCH_INLINE void per_fragment_run_in(
       read_varyings(k, bounded, weights, wh, cx[h], cy, read, exact, error);
       share_colour<Sharing>(exact);
       share_colour<Sharing>(error);
-      BoundedLanes bounded_in[kComponents], bounded_out[4];
+      BoundedLanes bounded_in[kComponents];
       for (std::size_t j = 0; j < kComponents; ++j)
         bounded_in[j] = {exact[j], error[j], p.arithmetic};
-      shade<Sharing>(p, bounded_light, bounded_in, bounded_out);
+      const Vec4<BoundedLanes> bounded_colour = shade(bounded_program, bounded_in);
+      const BoundedLanes bounded_out[4] = {bounded_colour.x, bounded_colour.y, bounded_colour.z,
+                                           bounded_colour.w};
       const auto at = static_cast<std::size_t>(x + kBatch * h);
       for (std::size_t c = 0; c < 4; ++c) {
         store_batch(out.exact(c) + at, bounded_out[c].v);

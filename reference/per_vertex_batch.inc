@@ -1,7 +1,7 @@
 // The fragments of a per-vertex program (its fragment stage passes v_Color through), eight at a
 // time: TriangleWeights::at, the colour's interpolation and Propagation::bound_at, operation for
 // operation and lane by lane, so each lane holds the scalar code's bits. Included by
-// frame_reference.cpp once per instruction set, after batch_ops.inc (see batch.h).
+// frame_reference.cpp after batch_ops.inc (see fastpath/batch.h).
 // NOLINTBEGIN(misc-definitions-in-headers)
 
 // The weights of eight fragments of one row, a pixel per lane.

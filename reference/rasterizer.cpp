@@ -150,9 +150,9 @@ void test_fragment(const HitPlanes::At& row, std::size_t x, double z, const Dept
   row.set(x, h);
 }
 
-// The batched depth test, once per instruction set (fastpath/batch.h).
+// The batched depth test (fastpath/batch.h).
 #define SHADECHECK_BATCH_KERNEL "reference/depth_batch.inc"
-#include "fastpath/batch_copies.inc"
+#include "fastpath/batch_kernel.inc"
 
 }  // namespace
 
@@ -582,10 +582,7 @@ void Rasterizer::span(std::uint32_t index, int y, int x_begin, int x_end) {
   const HitPlanes::At row =
       hits_.at(static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width));
   if (options_.batched_depth) {
-    if (fastpath::has_x86_64_v4())
-      x86_64_v4::depth_span(t, plane, row, x_begin, x_end, options_.width);
-    else
-      baseline::depth_span(t, plane, row, x_begin, x_end, options_.width);
+    batched::depth_span(t, plane, row, x_begin, x_end, options_.width);
     return;
   }
   for (int x = x_begin; x < x_end; ++x)

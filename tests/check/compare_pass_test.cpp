@@ -10,7 +10,7 @@
 
 #include "../reference/chapter_scenes.h"
 #include "check/compare.h"
-#include "fastpath/batch.h"
+#include "fastpath/thread_team.h"
 #include "reference/frame_reference.h"
 #include "reference/tolerance.h"
 
@@ -289,14 +289,6 @@ TEST(ComparePass, FiguresDoNotDependOnWhichThreadTookWhichBlock) {
   }
   ASSERT_TRUE(first);
   EXPECT_GT(first->pixels.beyond_bound, 0u);  // frame_from's planted errors: a worst pixel to find
-}
-
-// The batches' baseline copy (four SSE2 pairs), which machines without AVX-512 run: the same
-// figures. (On such a machine both tests run it.)
-TEST(ComparePass, SameFiguresWithTheBaselineBatches) {
-  fastpath::use_baseline_batches(true);
-  check_chapter_scenes();
-  fastpath::use_baseline_batches(false);
 }
 
 }  // namespace

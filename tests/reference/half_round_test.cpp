@@ -17,7 +17,7 @@ namespace shadecheck::reference {
 namespace {
 
 #define SHADECHECK_BATCH_KERNEL "tests/reference/half_lanes_kernel.inc"
-#include "fastpath/batch_copies.inc"
+#include "fastpath/batch_kernel.inc"
 
 // binary16 with subnormals flushed, as precision.h states it: 11 significant bits at x's own
 // exponent, ties to even, then the range.
@@ -72,11 +72,11 @@ TEST(HalfRound, AgreesWithTheSpecOnRandomValues) {
   }
 }
 
-// The batches' rounding of floats (the fp16 model's lanes keep floats: F16C's conversion in the
-// x86-64-v4 copy, Half::round through double in the baseline), held to Half::round bit for bit.
-// Every float of the binades where the flush and the overflow are decided, the ties and their
-// neighbours among them, and random bit patterns (NaN included). (All 2^32 floats agreed, in
-// both copies, when this was written; that sweep takes a quarter of a minute, too long here.)
+// The batches' rounding of floats (the fp16 model's lanes keep floats, rounded through double),
+// held to Half::round bit for bit. Every float of the binades where the flush and the overflow
+// are decided, the ties and their neighbours among them, and random bit patterns (NaN
+// included). (All 2^32 floats agreed when this was written; that sweep takes a quarter of a
+// minute, too long here.)
 std::vector<float> floats_to_round() {
   std::vector<float> in;
   for (int e : {-16, -15, -14, 15, 16})  // [2^e, 2^(e+1)), every float, both signs
@@ -113,15 +113,7 @@ void expect_rounds_as_half(void (*round_floats)(const float*, float*, std::size_
   EXPECT_EQ(wrong, 0U) << "of " << in.size();
 }
 
-TEST(HalfRound, FloatBatchesRoundAsHalfInTheBaselineCopy) {
-  expect_rounds_as_half(baseline::round_floats);
-}
-
-TEST(HalfRound, FloatBatchesRoundAsHalfInTheX8664V4Copy) {
-  if (!fastpath::has_x86_64_v4())
-    GTEST_SKIP() << "the CPU lacks x86-64-v4 (or the build is under AddressSanitizer)";
-  expect_rounds_as_half(x86_64_v4::round_floats);
-}
+TEST(HalfRound, FloatBatchesRoundAsHalf) { expect_rounds_as_half(batched::round_floats); }
 
 // The fp16 model's lanes compute each operation of two binary16 values in float and then round
 // (reference/per_fragment_batch.inc): the same as Half's exact operation rounded once, because
@@ -147,15 +139,11 @@ std::vector<float> model_halves() {
   return halves;
 }
 
-void (*round_floats_here())(const float*, float*, std::size_t) {
-  return fastpath::has_x86_64_v4() ? x86_64_v4::round_floats : baseline::round_floats;
-}
-
 TEST(HalfRound, FloatArithmeticThenRoundingIsHalfArithmetic) {
   const std::vector<float> halves = model_halves();
   std::mt19937 gen(8);
   std::uniform_int_distribution<std::size_t> pick(0, halves.size() - 1);
-  auto round_floats = round_floats_here();
+  const auto round_floats = batched::round_floats;
   std::vector<float> sums(halves.size()), products(halves.size());
   std::size_t wrong = 0;
   for (int k = 0; k < 256; ++k) {
@@ -189,7 +177,7 @@ TEST(HalfRound, FloatInverseSqrtThenRoundingIsHalfsOnEveryModelValue) {
   const std::vector<float> halves = model_halves();
   std::vector<float> r(halves.size());
   for (std::size_t i = 0; i < halves.size(); ++i) r[i] = 1.0F / std::sqrt(halves[i]);
-  round_floats_here()(r.data(), r.data(), r.size());
+  batched::round_floats(r.data(), r.data(), r.size());
   std::size_t wrong = 0;
   for (std::size_t i = 0; i < halves.size(); ++i) {
     const double want = Half::round(1.0 / std::sqrt(static_cast<double>(halves[i])));

@@ -9,7 +9,6 @@
 
 #include <glm/ext/matrix_clip_space.hpp>
 
-#include "fastpath/batch.h"
 #include "reference/rasterizer.h"
 
 namespace shadecheck::reference {
@@ -432,8 +431,7 @@ TEST(ReferenceRasterizer, ResetToAnotherShapeOfAsManyPixelsLeavesNothingBehind) 
 TEST(ReferenceRasterizer, ThreadsSharingTheRowsAndBatchedDepthTestsGiveTheSameHits) {
   // 300 overlapping triangles at random depths (so the depth test, ties and rivals all happen),
   // some reaching past the canvas, drawn with the scalar depth test on 1 thread and with the
-  // batched one (both copies) on 2 and 3 threads, under both coverage rules and two depth
-  // formats: every
+  // batched one on 2 and 3 threads, under both coverage rules and two depth formats: every
   // field of every hit the same, every drawn pixel within its row's written() extent, and a clear
   // afterwards leaves nothing (the extents the threads kept are the whole of what they wrote).
   const int size = 96;
@@ -463,16 +461,13 @@ TEST(ReferenceRasterizer, ThreadsSharingTheRowsAndBatchedDepthTestsGiveTheSameHi
     one_at_a_time.batched_depth = false;
     Rasterizer one(one_at_a_time);
     one.draw(clip, indices, 1);
-    // 0: the batched test on 2 and 3 threads; 1: the baseline copy of the batches on 2 threads.
-    for (const auto& [threads, baseline] :
-         {std::pair{2U, false}, std::pair{3U, false}, std::pair{2U, true}}) {
+    // The batched test on 2 and 3 threads.
+    for (const unsigned threads : {2U, 3U}) {
       SCOPED_TRACE(std::to_string(threads) + " threads, rule " +
                    std::to_string(static_cast<int>(rule)) + ", format " +
-                   std::to_string(static_cast<int>(format)) + (baseline ? ", baseline copy" : ""));
-      fastpath::use_baseline_batches(baseline);
+                   std::to_string(static_cast<int>(format)));
       Rasterizer many(o);
       many.draw(clip, indices, threads);
-      fastpath::use_baseline_batches(false);
       ASSERT_EQ(many.triangles().size(), one.triangles().size());
       int rivals = 0;
       for (int y = 0; y < size; ++y)
