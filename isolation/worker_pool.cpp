@@ -3,12 +3,15 @@
 #include <poll.h>
 #include <sched.h>
 #include <signal.h>
+#include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -16,7 +19,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <deque>
-#include <iterator>
 #include <map>
 #include <memory>
 #include <new>
@@ -37,29 +39,36 @@ constexpr int kExitOutOfMemory = 97;
 constexpr int kExitUncaught = 99;
 constexpr int kExitPipeLost = 100;
 
+// Jobs go to a worker in batches, and it sends the results of a batch in one message: a message
+// each way for every job cost a wake-up and a context switch on both sides, a tenth of a lint's
+// CPU time. A batch is sized to take about kBatchTime, so that a worker is woken a few hundred
+// times a second whatever its jobs cost, and jobs that take longer than that go one at a time.
+constexpr auto kBatchTime = std::chrono::milliseconds(2);
+constexpr std::size_t kMaxBatch = 64;
+// Batches sent ahead to each worker: it finds the next one waiting when it ends one.
+constexpr std::size_t kBatchesAhead = 2;
+// A worker sends what it holds once it holds this much, even in the middle of a batch.
+constexpr std::size_t kResultBytesHeld = std::size_t{64} << 10;
+
 // ---- Messages: an 8-byte length, then the bytes ---------------------------------------------
 
-bool write_all(int fd, const char* data, std::size_t size) {
-  while (size > 0) {
+void append_message(std::string& out, std::string_view bytes) {
+  const std::uint64_t size = bytes.size();
+  out.append(reinterpret_cast<const char*>(&size), sizeof size);
+  out.append(bytes);
+}
+
+bool write_all(int fd, std::string_view bytes) {
+  while (!bytes.empty()) {
     // MSG_NOSIGNAL: a peer that died gives EPIPE here rather than a SIGPIPE for the process.
-    const ssize_t n = ::send(fd, data, size, MSG_NOSIGNAL);
+    const ssize_t n = ::send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL);
     if (n < 0) {
       if (errno == EINTR) continue;
       return false;
     }
-    data += n;
-    size -= static_cast<std::size_t>(n);
+    bytes.remove_prefix(static_cast<std::size_t>(n));
   }
   return true;
-}
-
-bool send_message(int fd, std::string_view bytes) {
-  // The length and the bytes in one send: one system call a message, not two.
-  const std::uint64_t size = bytes.size();
-  std::string message(sizeof size + bytes.size(), '\0');
-  std::memcpy(message.data(), &size, sizeof size);
-  std::memcpy(message.data() + sizeof size, bytes.data(), bytes.size());
-  return write_all(fd, message.data(), message.size());
 }
 
 // Takes the message that starts at buffer[used] into `out` and advances `used` past it; false
@@ -86,7 +95,7 @@ bool read_some(int fd, std::string& buffer) {
   }
 }
 
-// The worker's end: the caller sends a job or two ahead, so one read often brings more than one.
+// The worker's end: a batch arrives in one send, so one read brings several jobs.
 class MessageReader {
  public:
   explicit MessageReader(int fd) : fd_(fd) {}
@@ -106,6 +115,46 @@ class MessageReader {
   std::string buffer_;
   std::size_t used_ = 0;
 };
+
+// A job's message: a word with its sequence number and whether it ends its batch, then the job.
+constexpr std::size_t kJobWord = sizeof(std::uint64_t);
+
+void append_job(std::string& out, std::uint64_t seq, bool ends_batch, std::string_view job) {
+  const std::uint64_t size = kJobWord + job.size();
+  const std::uint64_t word = seq << 1 | (ends_batch ? 1 : 0);
+  out.append(reinterpret_cast<const char*>(&size), sizeof size);
+  out.append(reinterpret_cast<const char*>(&word), sizeof word);
+  out.append(job);
+}
+
+// ---- The progress page ---------------------------------------------------------------------
+
+// The job a worker is doing and when it started it, in a page the worker shares with the caller
+// (mapped MAP_SHARED before the fork). A worker holds the results of a batch until it ends, so
+// when it dies this is how the caller knows which job killed it: that job alone gets the fault,
+// and the others of the batch, done or not, go to another worker.
+struct Progress {
+  static constexpr std::uint64_t kBetweenJobs = ~std::uint64_t{0};
+  std::atomic<std::uint64_t> job{kBetweenJobs};
+  std::atomic<Clock::rep> started{0};
+};
+static_assert(std::atomic<std::uint64_t>::is_always_lock_free &&
+                  std::atomic<Clock::rep>::is_always_lock_free,
+              "lock-free atomics work between processes");
+
+Progress* map_progress() {
+  void* page =
+      ::mmap(nullptr, sizeof(Progress), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  if (page == MAP_FAILED) {
+    throw std::runtime_error(
+        fmt::format("cannot map a worker's progress page: {}", std::strerror(errno)));
+  }
+  return new (page) Progress;
+}
+
+void unmap_progress(Progress* progress) {
+  if (progress != nullptr) ::munmap(progress, sizeof(Progress));
+}
 
 // ---- The worker side -----------------------------------------------------------------------
 
@@ -159,7 +208,7 @@ void provoke(const std::string& kind) {
   }
 }
 
-[[noreturn]] void worker_main(int socket, pid_t parent, const Work& work,
+[[noreturn]] void worker_main(int socket, pid_t parent, Progress& progress, const Work& work,
                               const WorkerLimits& limits) {
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (::getppid() != parent) ::_exit(kExitPipeLost);
@@ -171,34 +220,55 @@ void provoke(const std::string& kind) {
   const TestFault fault = read_test_fault();
   CpuLimit cpu_limit(limits.cpu_seconds);
   MessageReader reader(socket);
-  std::string job;
-  while (reader.next(job)) {
+  std::string message;
+  std::string results;  // the results not yet sent, as messages
+  while (reader.next(message)) {
+    if (message.size() < kJobWord) ::_exit(kExitPipeLost);
+    std::uint64_t word = 0;
+    std::memcpy(&word, message.data(), sizeof word);
+    const std::string job = message.substr(kJobWord);
+    progress.started.store(Clock::now().time_since_epoch().count(), std::memory_order_relaxed);
+    progress.job.store(word >> 1, std::memory_order_release);
     cpu_limit.renew();
     if (!fault.kind.empty() && job.find(fault.text) != std::string::npos) provoke(fault.kind);
-    std::string result;
     try {
-      result = work(job);
+      append_message(results, work(job));
     } catch (const std::bad_alloc&) {
       ::_exit(kExitOutOfMemory);
     } catch (...) {
       ::_exit(kExitUncaught);
     }
-    if (!send_message(socket, result)) ::_exit(kExitPipeLost);
+    progress.job.store(Progress::kBetweenJobs, std::memory_order_release);
+    if ((word & 1) != 0 || results.size() >= kResultBytesHeld) {
+      if (!write_all(socket, results)) ::_exit(kExitPipeLost);
+      results.clear();
+    }
   }
   ::_exit(0);
 }
 
 // ---- The caller's side ---------------------------------------------------------------------
 
+struct QueuedJob {
+  std::uint64_t seq;
+  bool ends_batch;
+};
+
 struct Worker {
   pid_t pid = -1;
   int socket = -1;
-  // The jobs sent to it, in order; the first is the one it is doing. More than one is sent so
-  // that a worker finds its next job waiting when it finishes one, instead of sleeping until the
-  // caller has read the result and answered.
-  std::deque<std::uint64_t> queue;
-  Clock::time_point deadline;  // wall clock, of the first job in the queue
-  std::string received;        // the bytes of results not yet read whole
+  Progress* progress = nullptr;
+  std::deque<QueuedJob> queue;  // the jobs sent to it whose results have not come back, in order
+  std::size_t batches = 0;      // the batches among them
+  // When it last sent results, or was sent jobs with none outstanding: the wall-clock limit
+  // counts from here when the progress page names none of its jobs.
+  Clock::time_point heard;
+  std::string received;  // the bytes of results not yet read whole
+
+  bool holds(std::uint64_t seq) const {
+    return std::any_of(queue.begin(), queue.end(),
+                       [seq](const QueuedJob& q) { return q.seq == seq; });
+  }
 };
 
 class Pool {
@@ -222,41 +292,49 @@ class Pool {
         ++delivered_;
         deliver(job.mapped(), std::move(outcome));
       }
-      if (exhausted && requeued_.empty() && delivered_ == produced_) return;
+      if (exhausted && unsent_.empty() && delivered_ == produced_) return;
       wait_for_results();
     }
   }
 
  private:
-  static constexpr std::size_t kQueueDepth = 2;
-
-  // Fills the workers' queues, the shortest first, from the jobs a dead worker left and then
-  // from next(), while the reorder window allows.
+  // Takes jobs from next() a little ahead of the workers, while the reorder window allows, and
+  // sends them in batches to the workers with the fewest jobs outstanding.
   void hand_out_jobs(const NextJob& next, bool& exhausted) {
+    const std::size_t window = std::max<std::size_t>(1, limits_.reorder_window);
+    const std::size_t ahead = workers_.size() * kBatchesAhead * kMaxBatch;
     while (true) {
-      Worker* shortest = nullptr;
+      while (!exhausted && unsent_.size() < ahead && produced_ - delivered_ < window) {
+        auto job = next();
+        if (!job) {
+          exhausted = true;
+          break;
+        }
+        jobs_.emplace(produced_, std::move(*job));
+        unsent_.push_back(produced_++);
+      }
+      if (unsent_.empty()) return;
+      Worker* least = nullptr;
       for (Worker& w : workers_) {
-        if (w.queue.size() < kQueueDepth &&
-            (shortest == nullptr || w.queue.size() < shortest->queue.size()))
-          shortest = &w;
+        if (w.batches < kBatchesAhead && (least == nullptr || w.queue.size() < least->queue.size()))
+          least = &w;
       }
-      if (shortest == nullptr) return;
-      if (!requeued_.empty()) {
-        const std::uint64_t seq = requeued_.front();
-        requeued_.pop_front();
-        send(*shortest, seq);
-        continue;
-      }
-      if (exhausted || produced_ - delivered_ >= std::max<std::size_t>(1, limits_.reorder_window))
-        return;
-      auto job = next();
-      if (!job) {
-        exhausted = true;
-        return;
-      }
-      jobs_.emplace(produced_, std::move(*job));
-      send(*shortest, produced_++);
+      if (least == nullptr) return;
+      send_batch(*least, batch_size());
     }
+  }
+
+  // About kBatchTime of work, by the time the jobs have taken so far; and while the jobs not yet
+  // sent are few, a share of them small enough that every worker gets some.
+  std::size_t batch_size() const {
+    std::size_t size = 1;
+    if (job_time_ > Clock::duration::zero()) {
+      size = static_cast<std::size_t>(std::chrono::duration_cast<Clock::duration>(kBatchTime) /
+                                      job_time_);
+    }
+    const std::size_t share =
+        (unsent_.size() + workers_.size() * kBatchesAhead - 1) / (workers_.size() * kBatchesAhead);
+    return std::clamp<std::size_t>(std::min(size, share), 1, kMaxBatch);
   }
 
   void spawn(Worker& w) {
@@ -265,11 +343,13 @@ class Pool {
       throw std::runtime_error(
           fmt::format("cannot make a worker's socket: {}", std::strerror(errno)));
     }
+    Progress* progress = map_progress();
     const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
     if (pid < 0) {
       ::close(sockets[0]);
       ::close(sockets[1]);
+      unmap_progress(progress);
       throw std::runtime_error(
           fmt::format("cannot start a worker process: {}", std::strerror(errno)));
     }
@@ -277,57 +357,61 @@ class Pool {
       ::close(sockets[0]);
       for (const Worker& other : workers_) {
         if (other.socket >= 0) ::close(other.socket);
+        unmap_progress(other.progress);
       }
-      worker_main(sockets[1], parent, work_, limits_);
+      worker_main(sockets[1], parent, *progress, work_, limits_);
     }
     ::close(sockets[1]);
-    w = Worker{};
     w.pid = pid;
     w.socket = sockets[0];
+    w.progress = progress;
+    w.received.clear();
   }
 
-  void start_clock(Worker& w) {
-    w.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                    std::chrono::duration<double>(limits_.wall_seconds));
-  }
-
-  // Sends job `seq` to `w`, starting a worker there first if none runs. A worker found dead when
-  // a job is sent is handled as if it had died doing its first job.
-  void send(Worker& w, std::uint64_t seq) {
-    if (w.pid < 0) spawn(w);
-    if (!send_message(w.socket, jobs_.at(seq))) {
-      if (w.queue.empty()) {
-        // It had nothing to do, so it was not the job that killed it: try a fresh one once.
-        retire(w, true);
-        spawn(w);
-        if (send_message(w.socket, jobs_.at(seq))) {
-          w.queue.push_back(seq);
-          start_clock(w);
-          return;
-        }
-        retire(w, true);
-        outcomes_[seq] = JobOutcome{JobStatus::Crashed, {}, 0, kExitPipeLost, 0.0};
-        return;
-      }
-      requeued_.push_front(seq);
-      lose(w, false);
-      return;
+  // Sends the next `count` unsent jobs to `w` as one batch, starting a worker there first if
+  // none runs. A worker found dead when a batch is sent is handled as if it had died doing the
+  // job its progress page names.
+  void send_batch(Worker& w, std::size_t count) {
+    std::string message;
+    std::vector<std::uint64_t> batch;
+    for (std::size_t i = 0; i < count && !unsent_.empty(); ++i) {
+      batch.push_back(unsent_.front());
+      unsent_.pop_front();
+      append_job(message, batch.back(), i + 1 == count || unsent_.empty(), jobs_.at(batch.back()));
     }
-    if (w.queue.empty()) start_clock(w);
-    w.queue.push_back(seq);
+    const bool idle = w.queue.empty();
+    if (w.pid < 0) spawn(w);
+    bool sent = write_all(w.socket, message);
+    if (!sent && idle) {
+      // It died with nothing to do, so no job of this batch ended it: try a fresh one once.
+      retire(w, true);
+      spawn(w);
+      sent = write_all(w.socket, message);
+    }
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      w.queue.push_back({batch[i], i + 1 == batch.size()});
+    }
+    ++w.batches;
+    if (idle) w.heard = Clock::now();
+    if (!sent) lose(w, false);
   }
 
   // Closes the worker's socket and reaps it (killing it first when `kill_first`); returns its
-  // wait status.
-  int retire(Worker& w, bool kill_first) {
+  // wait status. Its progress page stays, for lose() to read.
+  static int reap(Worker& w, bool kill_first) {
     int status = 0;
-    if (w.pid < 0) return status;
     if (kill_first) ::kill(w.pid, SIGKILL);
     ::close(w.socket);
     while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
     }
-    w = Worker{};
     return status;
+  }
+
+  static void retire(Worker& w, bool kill_first) {
+    if (w.pid < 0) return;
+    reap(w, kill_first);
+    unmap_progress(w.progress);
+    w = Worker{};
   }
 
   JobOutcome classify(int status, bool killed_for_time) const {
@@ -348,30 +432,53 @@ class Pool {
     return outcome;
   }
 
-  // The worker died, or was killed, doing the first job of its queue: that job gets the fault,
-  // and the jobs queued behind it go to other workers.
+  // The worker died, or was killed: the job its progress page names gets the fault (the first
+  // of its queue when the page names none of them, so that every death ends a job), and every
+  // other job it held goes back to be sent again.
   void lose(Worker& w, bool killed_for_time) {
-    std::deque<std::uint64_t> queue = std::move(w.queue);
-    const int status = retire(w, killed_for_time);
+    if (w.pid < 0) return;
+    const int status = reap(w, killed_for_time);
+    const std::uint64_t doing = w.progress->job.load(std::memory_order_acquire);
+    const bool named = w.holds(doing);
+    const std::deque<QueuedJob> queue = std::move(w.queue);
+    unmap_progress(w.progress);
+    w = Worker{};
     if (queue.empty()) return;
-    outcomes_[queue.front()] = classify(status, killed_for_time);
-    requeued_.insert(requeued_.begin(), std::next(queue.begin()), queue.end());
+    const std::uint64_t faulted = named ? doing : queue.front().seq;
+    outcomes_[faulted] = classify(status, killed_for_time);
+    for (const QueuedJob& q : queue) {
+      if (q.seq != faulted) unsent_.push_back(q.seq);
+    }
+    std::sort(unsent_.begin(), unsent_.end());
   }
 
-  // Reads what the busy workers send until at least one job ends or a deadline passes.
+  // When the wall-clock limit ends the job `w` is doing: it counts from the start of the job
+  // its progress page names, or from when it was last heard from.
+  Clock::time_point deadline(const Worker& w, Clock::time_point now) const {
+    Clock::time_point start = w.heard;
+    if (w.holds(w.progress->job.load(std::memory_order_acquire))) {
+      const Clock::time_point started{
+          Clock::duration(w.progress->started.load(std::memory_order_relaxed))};
+      if (started <= now) start = std::max(start, started);
+    }
+    return start + std::chrono::duration_cast<Clock::duration>(
+                       std::chrono::duration<double>(limits_.wall_seconds));
+  }
+
+  // Reads what the busy workers send until results arrive or a deadline passes.
   void wait_for_results() {
     std::vector<pollfd> fds;
     std::vector<Worker*> owners;
+    const auto now = Clock::now();
     Clock::time_point earliest = Clock::time_point::max();
     for (Worker& w : workers_) {
       if (w.queue.empty()) continue;
       fds.push_back({w.socket, POLLIN, 0});
       owners.push_back(&w);
-      earliest = std::min(earliest, w.deadline);
+      earliest = std::min(earliest, deadline(w, now));
     }
     if (fds.empty()) return;
-    const auto wait =
-        std::chrono::duration_cast<std::chrono::milliseconds>(earliest - Clock::now()).count();
+    const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(earliest - now).count();
     const int timeout_ms = static_cast<int>(std::clamp<long long>(wait + 1, 0, 60'000));
     if (::poll(fds.data(), fds.size(), timeout_ms) < 0 && errno != EINTR) {
       throw std::runtime_error(fmt::format("poll on the workers failed: {}", std::strerror(errno)));
@@ -379,9 +486,9 @@ class Pool {
     for (std::size_t i = 0; i < fds.size(); ++i) {
       if ((fds[i].revents & (POLLIN | POLLHUP | POLLERR)) != 0) read_from(*owners[i]);
     }
-    const auto now = Clock::now();
+    const auto later = Clock::now();
     for (Worker& w : workers_) {
-      if (!w.queue.empty() && now >= w.deadline) lose(w, true);
+      if (!w.queue.empty() && later >= deadline(w, later)) lose(w, true);
     }
   }
 
@@ -391,16 +498,24 @@ class Pool {
       return;
     }
     std::size_t used = 0;
+    std::size_t count = 0;
     std::string payload;
     while (!w.queue.empty() && take_message(w.received, used, payload)) {
       JobOutcome outcome;
       outcome.status = JobStatus::Ok;
       outcome.payload = std::move(payload);
-      outcomes_[w.queue.front()] = std::move(outcome);
+      outcomes_[w.queue.front().seq] = std::move(outcome);
+      if (w.queue.front().ends_batch) --w.batches;
       w.queue.pop_front();
-      start_clock(w);
+      ++count;
     }
     w.received.erase(0, used);
+    if (count == 0) return;
+    // The worker was busy since it was last heard from: its jobs took that time between them.
+    const auto now = Clock::now();
+    const Clock::duration sample = (now - w.heard) / static_cast<Clock::rep>(count);
+    job_time_ = job_time_ == Clock::duration::zero() ? sample : (3 * job_time_ + sample) / 4;
+    w.heard = now;
   }
 
   const Work& work_;
@@ -408,9 +523,10 @@ class Pool {
   std::vector<Worker> workers_;
   std::map<std::uint64_t, std::string> jobs_;
   std::map<std::uint64_t, JobOutcome> outcomes_;
-  std::deque<std::uint64_t> requeued_;  // jobs a dead worker had queued but not started
+  std::deque<std::uint64_t> unsent_;  // jobs taken from next(), or left by a dead worker, to send
   std::uint64_t produced_ = 0;
   std::uint64_t delivered_ = 0;
+  Clock::duration job_time_{};  // what a job has taken, a moving average
 };
 
 }  // namespace

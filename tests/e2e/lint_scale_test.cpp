@@ -87,6 +87,33 @@ TEST(LintAtScale, OutputIsTheSameForEveryNumberOfJobs) {
   EXPECT_EQ(text1.err, text3.err);
 }
 
+// Files go to the workers many at a time; a worker that dies in the middle of them must cost
+// only the file it was on, and each other file must be reported once, in order, for any --jobs.
+TEST(LintAtScale, AWorkerFaultAmongManyFilesCostsOnlyItsFile) {
+  const std::string dir = make_temp_dir();
+  for (int i = 0; i < 300; ++i) {
+    write_file(fmt::format("{}/f{:03}.frag", dir, i), i % 5 == 0 ? kBad : kGood);
+  }
+  std::string first;
+  for (const char* jobs : {"1", "2", "3"}) {
+    const CliRun run =
+        run_command({"env", "SHADECHECK_TEST_WORKER_FAULT=segv:f123.frag", SHADECHECK_CLI, "lint",
+                     "--jobs", jobs, "--format", "json", dir});
+    EXPECT_EQ(run.exit_code, 1) << run.err;
+    const auto parsed = nlohmann::json::parse(run.out);
+    EXPECT_EQ(parsed["summary"]["files"], 300);
+    std::vector<std::string> files, expected;
+    for (const auto& d : parsed["diagnostics"]) files.push_back(d["file"]);
+    for (int i = 0; i < 300; ++i) {
+      if (i % 5 == 0 || i == 123) expected.push_back(fmt::format("{}/f{:03}.frag", dir, i));
+    }
+    EXPECT_EQ(files, expected) << "--jobs " << jobs;
+    EXPECT_EQ(parsed["diagnostics"][25]["rule"], "front-end-crash") << "--jobs " << jobs;
+    if (first.empty()) first = run.out;
+    EXPECT_EQ(run.out, first) << "--jobs " << jobs;
+  }
+}
+
 TEST(LintAtScale, StreamedDocumentsAreWholeDocuments) {
   for (const char* format : {"json", "sarif", "codequality"}) {
     const CliRun run = run_cli({"lint", "--format", format, "tests/lint_cases"});

@@ -1,6 +1,7 @@
 #include "isolation/worker_pool.h"
 
 #include <signal.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <memory>
@@ -111,6 +112,103 @@ TEST(WorkerPool, AWorkerBlockedWithoutCpuMeetsTheWallClockLimit) {
   EXPECT_EQ(delivered[0].second.status, JobStatus::Timeout);
   EXPECT_EQ(delivered[0].second.limit_seconds, 0.3);
   EXPECT_EQ(delivered[1].second.payload, "1");
+}
+
+// Spins until this process has used `seconds` more CPU time.
+void use_cpu(double seconds) {
+  const auto used = [] {
+    timespec t{};
+    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+  };
+  const double until = used() + seconds;
+  while (used() < until) {
+  }
+}
+
+// Quick jobs go to a worker many at a time, and it sends their results together: a job that
+// faults among them must still be the only one to get the fault, and every other job's result
+// must arrive once, in order, whichever worker ran it.
+TEST(WorkerPool, AFaultInsideABatchCostsOnlyItsJob) {
+  const std::set<int> crashing = {57, 58, 201, 399};
+  for (std::size_t workers : {1u, 2u, 3u}) {
+    WorkerLimits limits;
+    limits.workers = workers;
+    const auto delivered = run(
+        400,
+        [&](const std::string& job) {
+          if (crashing.count(std::stoi(job))) ::raise(SIGSEGV);
+          return "result of " + job;
+        },
+        limits);
+    ASSERT_EQ(delivered.size(), 400u) << workers;
+    for (int i = 0; i < 400; ++i) {
+      const auto& [job, outcome] = delivered[static_cast<std::size_t>(i)];
+      EXPECT_EQ(job, std::to_string(i)) << workers;
+      if (crashing.count(i)) {
+        EXPECT_EQ(outcome.status, JobStatus::Crashed) << workers << " " << i;
+        EXPECT_EQ(outcome.signal, SIGSEGV) << workers << " " << i;
+      } else {
+        EXPECT_EQ(outcome.status, JobStatus::Ok) << workers << " " << i;
+        EXPECT_EQ(outcome.payload, "result of " + job) << workers;
+      }
+    }
+  }
+}
+
+TEST(WorkerPool, TheTimeLimitsEndOnlyTheJobInsideABatchThatMeetsThem) {
+  WorkerLimits limits;
+  limits.workers = 2;
+  limits.cpu_seconds = 1;
+  const auto spun = run(
+      200,
+      [](const std::string& job) {
+        if (job == "120") use_cpu(1e9);
+        return job;
+      },
+      limits);
+  ASSERT_EQ(spun.size(), 200u);
+  for (std::size_t i = 0; i < spun.size(); ++i) {
+    EXPECT_EQ(spun[i].second.status, i == 120 ? JobStatus::Timeout : JobStatus::Ok) << i;
+    if (i != 120) {
+      EXPECT_EQ(spun[i].second.payload, std::to_string(i));
+    }
+  }
+  EXPECT_EQ(spun[120].second.limit_seconds, 1.0);
+
+  limits.wall_seconds = 0.3;
+  const auto blocked = run(
+      200,
+      [](const std::string& job) {
+        if (job == "120") ::pause();
+        return job;
+      },
+      limits);
+  ASSERT_EQ(blocked.size(), 200u);
+  for (std::size_t i = 0; i < blocked.size(); ++i) {
+    EXPECT_EQ(blocked[i].second.status, i == 120 ? JobStatus::Timeout : JobStatus::Ok) << i;
+  }
+  EXPECT_EQ(blocked[120].second.limit_seconds, 0.3);
+}
+
+// Jobs 40 to 42 come after quick ones, so they share a batch; each stays under the one-second
+// limit, and together they use more than a limit set once for the batch would allow.
+TEST(WorkerPool, TheCpuTimeLimitIsRenewedForEachJobOfABatch) {
+  WorkerLimits limits;
+  limits.workers = 1;
+  limits.cpu_seconds = 1;
+  const auto delivered = run(
+      60,
+      [](const std::string& job) {
+        const int n = std::stoi(job);
+        if (n >= 40 && n <= 42) use_cpu(0.7);
+        return job;
+      },
+      limits);
+  ASSERT_EQ(delivered.size(), 60u);
+  for (std::size_t i = 0; i < delivered.size(); ++i) {
+    EXPECT_EQ(delivered[i].second.status, JobStatus::Ok) << i;
+  }
 }
 
 TEST(DiagnosticWire, RoundTripsAndRefusesGarbage) {
