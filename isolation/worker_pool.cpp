@@ -41,10 +41,11 @@ constexpr int kExitPipeLost = 100;
 
 // Jobs go to a worker in batches, and it sends the results of a batch in one message: a message
 // each way for every job cost a wake-up and a context switch on both sides, a tenth of a lint's
-// CPU time. A batch is sized to take about kBatchTime, so that a worker is woken a few hundred
-// times a second whatever its jobs cost, and jobs that take longer than that go one at a time.
-constexpr auto kBatchTime = std::chrono::milliseconds(2);
-constexpr std::size_t kMaxBatch = 64;
+// CPU time. A batch is sized to take about kBatchTime, so that the caller is woken about a
+// hundred times a second for each worker whatever the jobs cost, and jobs that take longer than
+// that go one at a time.
+constexpr auto kBatchTime = std::chrono::milliseconds(10);
+constexpr std::size_t kMaxBatch = 32;
 // Batches sent ahead to each worker: it finds the next one waiting when it ends one.
 constexpr std::size_t kBatchesAhead = 2;
 // A worker sends what it holds once it holds this much, even in the middle of a batch.
@@ -324,17 +325,17 @@ class Pool {
     }
   }
 
-  // About kBatchTime of work, by the time the jobs have taken so far; and while the jobs not yet
-  // sent are few, a share of them small enough that every worker gets some.
+  // The smallest of: about kBatchTime of work, by the time the jobs have taken so far; a share
+  // of the jobs not yet sent small enough that every worker gets some, which matters when few
+  // are left; and a size that keeps at most half the reorder window at the workers, so that one
+  // that ends a batch finds room for the next while an earlier job holds the delivery up.
   std::size_t batch_size() const {
-    std::size_t size = 1;
-    if (job_time_ > Clock::duration::zero()) {
-      size = static_cast<std::size_t>(std::chrono::duration_cast<Clock::duration>(kBatchTime) /
-                                      job_time_);
-    }
-    const std::size_t share =
-        (unsent_.size() + workers_.size() * kBatchesAhead - 1) / (workers_.size() * kBatchesAhead);
-    return std::clamp<std::size_t>(std::min(size, share), 1, kMaxBatch);
+    const std::size_t lanes = workers_.size() * kBatchesAhead;
+    std::size_t size = std::max<std::size_t>(1, limits_.reorder_window) / (2 * lanes);
+    size = std::min(size, (unsent_.size() + lanes - 1) / lanes);
+    if (job_time_ == Clock::duration::zero()) return 1;
+    const auto per_batch = std::chrono::duration_cast<Clock::duration>(kBatchTime) / job_time_;
+    return std::clamp<std::size_t>(std::min<std::size_t>(size, per_batch), 1, kMaxBatch);
   }
 
   void spawn(Worker& w) {
