@@ -62,6 +62,12 @@ using Deliver = std::function<void(const std::string& job, JobOutcome outcome)>;
 // delivered and every worker reaped. A worker that dies is replaced, and only the job it was
 // doing is lost.
 //
+// Jobs go to a worker in batches of about 10 ms of work (one at a time when a job takes longer,
+// fewer near the end so that the last jobs still spread over the workers), and a batch's results
+// come back together, so deliver() is called in bursts. A worker records the job it is doing in
+// a page shared with the caller; when it dies, the other jobs of its batch, done or not, go to
+// another worker.
+//
 // Test hook: a worker honours SHADECHECK_TEST_WORKER_FAULT=KIND:TEXT, with KIND segv, hang
 // or oom: on a job whose description contains TEXT, it faults that way instead of working,
 // so that tests can provoke each fault without a library that has it. Nothing else sets it.
