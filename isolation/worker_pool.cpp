@@ -39,11 +39,11 @@ constexpr int kExitOutOfMemory = 97;
 constexpr int kExitUncaught = 99;
 constexpr int kExitPipeLost = 100;
 
-// Jobs go to a worker in batches, and it sends the results of a batch in one message: a message
-// each way for every job cost a wake-up and a context switch on both sides, a tenth of a lint's
-// CPU time. A batch is sized to take about kBatchTime, so that the caller is woken about a
-// hundred times a second for each worker whatever the jobs cost, and jobs that take longer than
-// that go one at a time.
+// Jobs go to a worker in batches, and it sends the results of a batch in one message: with a
+// message each way for every job, the caller was woken for every job, and the batches halve its
+// CPU time (docs/limits.md). A batch is sized to take about kBatchTime, so that the caller is
+// woken about a hundred times a second for each worker whatever the jobs cost, and jobs that
+// take longer than that go one at a time.
 constexpr auto kBatchTime = std::chrono::milliseconds(10);
 constexpr std::size_t kMaxBatch = 32;
 // Batches sent ahead to each worker: it finds the next one waiting when it ends one.
