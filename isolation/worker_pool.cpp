@@ -3,41 +3,27 @@
 #include <poll.h>
 #include <sched.h>
 #include <signal.h>
-#include <sys/mman.h>
-#include <sys/prctl.h>
-#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <chrono>
-#include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <map>
-#include <memory>
-#include <new>
+#include <stdexcept>
 #include <vector>
 
 #include <fmt/format.h>
 
-#include "isolation/sanitizer.h"
+#include "isolation/worker_protocol.h"
 
 namespace shadecheck::isolation {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-// Exit statuses a worker uses on purpose, clear of the shell's 126..165.
-constexpr int kExitOutOfMemory = 97;
-constexpr int kExitUncaught = 99;
-constexpr int kExitPipeLost = 100;
 
 // Jobs go to a worker in batches, and it sends the results of a batch in one message: with a
 // message each way for every job, the caller was woken for every job, and the batches halve its
@@ -48,205 +34,6 @@ constexpr auto kBatchTime = std::chrono::milliseconds(10);
 constexpr std::size_t kMaxBatch = 32;
 // Batches sent ahead to each worker: it finds the next one waiting when it ends one.
 constexpr std::size_t kBatchesAhead = 2;
-// A worker sends what it holds once it holds this much, even in the middle of a batch.
-constexpr std::size_t kResultBytesHeld = std::size_t{64} << 10;
-
-// ---- Messages: an 8-byte length, then the bytes ---------------------------------------------
-
-void append_message(std::string& out, std::string_view bytes) {
-  const std::uint64_t size = bytes.size();
-  out.append(reinterpret_cast<const char*>(&size), sizeof size);
-  out.append(bytes);
-}
-
-bool write_all(int fd, std::string_view bytes) {
-  while (!bytes.empty()) {
-    // MSG_NOSIGNAL: a peer that died gives EPIPE here rather than a SIGPIPE for the process.
-    const ssize_t n = ::send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    bytes.remove_prefix(static_cast<std::size_t>(n));
-  }
-  return true;
-}
-
-// Takes the message that starts at buffer[used] into `out` and advances `used` past it; false
-// while the buffer holds only part of it.
-bool take_message(const std::string& buffer, std::size_t& used, std::string& out) {
-  std::uint64_t size = 0;
-  if (buffer.size() - used < sizeof size) return false;
-  std::memcpy(&size, buffer.data() + used, sizeof size);
-  if (buffer.size() - used - sizeof size < size) return false;
-  out.assign(buffer, used + sizeof size, size);
-  used += sizeof size + size;
-  return true;
-}
-
-// Appends what one read(2) gives to `buffer`; false at end of file or on an error.
-bool read_some(int fd, std::string& buffer) {
-  char chunk[1 << 16];
-  while (true) {
-    const ssize_t n = ::read(fd, chunk, sizeof chunk);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    buffer.append(chunk, static_cast<std::size_t>(n));
-    return true;
-  }
-}
-
-// The worker's end: a batch arrives in one send, so one read brings several jobs.
-class MessageReader {
- public:
-  explicit MessageReader(int fd) : fd_(fd) {}
-
-  // Blocks until a whole message has arrived; false at end of file or on an error.
-  bool next(std::string& out) {
-    while (!take_message(buffer_, used_, out)) {
-      buffer_.erase(0, used_);
-      used_ = 0;
-      if (!read_some(fd_, buffer_)) return false;
-    }
-    return true;
-  }
-
- private:
-  int fd_;
-  std::string buffer_;
-  std::size_t used_ = 0;
-};
-
-// A job's message: a word with its sequence number and whether it ends its batch, then the job.
-constexpr std::size_t kJobWord = sizeof(std::uint64_t);
-
-void append_job(std::string& out, std::uint64_t seq, bool ends_batch, std::string_view job) {
-  const std::uint64_t size = kJobWord + job.size();
-  const std::uint64_t word = seq << 1 | (ends_batch ? 1 : 0);
-  out.append(reinterpret_cast<const char*>(&size), sizeof size);
-  out.append(reinterpret_cast<const char*>(&word), sizeof word);
-  out.append(job);
-}
-
-// ---- The progress page ---------------------------------------------------------------------
-
-// The job a worker is doing and when it started it, in a page the worker shares with the caller
-// (mapped MAP_SHARED before the fork). A worker holds the results of a batch until it ends, so
-// when it dies this is how the caller knows which job killed it: that job alone gets the fault,
-// and the others of the batch, done or not, go to another worker.
-struct Progress {
-  static constexpr std::uint64_t kBetweenJobs = ~std::uint64_t{0};
-  std::atomic<std::uint64_t> job{kBetweenJobs};
-  std::atomic<Clock::rep> started{0};
-};
-static_assert(std::atomic<std::uint64_t>::is_always_lock_free &&
-                  std::atomic<Clock::rep>::is_always_lock_free,
-              "lock-free atomics work between processes");
-
-Progress* map_progress() {
-  void* page =
-      ::mmap(nullptr, sizeof(Progress), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
-  if (page == MAP_FAILED) {
-    throw std::runtime_error(
-        fmt::format("cannot map a worker's progress page: {}", std::strerror(errno)));
-  }
-  return new (page) Progress;
-}
-
-void unmap_progress(Progress* progress) {
-  if (progress != nullptr) ::munmap(progress, sizeof(Progress));
-}
-
-// ---- The worker side -----------------------------------------------------------------------
-
-// RLIMIT_CPU, renewed before each job to `seconds` past the CPU time used so far. The limit is in
-// whole seconds, so most jobs find it where it is and need no system call to set it.
-class CpuLimit {
- public:
-  explicit CpuLimit(double seconds) : seconds_(seconds) { ::getrlimit(RLIMIT_CPU, &limit_); }
-
-  void renew() {
-    rusage usage{};
-    ::getrusage(RUSAGE_SELF, &usage);
-    const double used = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-                        static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
-    rlim_t soft = static_cast<rlim_t>(std::ceil(used + seconds_));
-    if (limit_.rlim_max != RLIM_INFINITY && soft > limit_.rlim_max) soft = limit_.rlim_max;
-    if (soft == limit_.rlim_cur) return;
-    limit_.rlim_cur = soft;
-    ::setrlimit(RLIMIT_CPU, &limit_);
-  }
-
- private:
-  double seconds_;
-  rlimit limit_{};
-};
-
-struct TestFault {
-  std::string kind;  // segv, hang, oom
-  std::string text;
-};
-
-TestFault read_test_fault() {
-  const char* value = std::getenv("SHADECHECK_TEST_WORKER_FAULT");
-  if (value == nullptr) return {};
-  const std::string_view spec(value);
-  const auto colon = spec.find(':');
-  if (colon == std::string_view::npos) return {};
-  return {std::string(spec.substr(0, colon)), std::string(spec.substr(colon + 1))};
-}
-
-void provoke(const std::string& kind) {
-  if (kind == "segv") ::raise(SIGSEGV);
-  if (kind == "hang") {
-    volatile std::uint64_t spin = 0;
-    for (;;) spin = spin + 1;
-  }
-  if (kind == "oom") {
-    // Untouched blocks: the address-space limit is met at once, with no CPU spent filling pages.
-    std::vector<std::unique_ptr<char[]>> hoard;
-    for (;;) hoard.emplace_back(new char[std::size_t{64} << 20]);
-  }
-}
-
-[[noreturn]] void worker_main(int socket, pid_t parent, Progress& progress, const Work& work,
-                              const WorkerLimits& limits) {
-  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-  if (::getppid() != parent) ::_exit(kExitPipeLost);
-  if (limits.address_space_bytes > 0 && !kAddressSanitizerBuild) {
-    const rlimit space{limits.address_space_bytes, limits.address_space_bytes};
-    ::setrlimit(RLIMIT_AS, &space);
-  }
-  std::set_new_handler([] { ::_exit(kExitOutOfMemory); });
-  const TestFault fault = read_test_fault();
-  CpuLimit cpu_limit(limits.cpu_seconds);
-  MessageReader reader(socket);
-  std::string message;
-  std::string results;  // the results not yet sent, as messages
-  while (reader.next(message)) {
-    if (message.size() < kJobWord) ::_exit(kExitPipeLost);
-    std::uint64_t word = 0;
-    std::memcpy(&word, message.data(), sizeof word);
-    const std::string job = message.substr(kJobWord);
-    progress.started.store(Clock::now().time_since_epoch().count(), std::memory_order_relaxed);
-    progress.job.store(word >> 1, std::memory_order_release);
-    cpu_limit.renew();
-    if (!fault.kind.empty() && job.find(fault.text) != std::string::npos) provoke(fault.kind);
-    try {
-      append_message(results, work(job));
-    } catch (const std::bad_alloc&) {
-      ::_exit(kExitOutOfMemory);
-    } catch (...) {
-      ::_exit(kExitUncaught);
-    }
-    progress.job.store(Progress::kBetweenJobs, std::memory_order_release);
-    if ((word & 1) != 0 || results.size() >= kResultBytesHeld) {
-      if (!write_all(socket, results)) ::_exit(kExitPipeLost);
-      results.clear();
-    }
-  }
-  ::_exit(0);
-}
 
 // ---- The caller's side ---------------------------------------------------------------------
 
