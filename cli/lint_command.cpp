@@ -25,7 +25,7 @@ namespace {
 
 struct LintArgs {
   std::vector<std::string> files;
-  std::string target = "webgl1";
+  std::string target;  // empty: webgl1, or webgl2 for a '#version 300 es' source
   std::string stage;
   std::string format = "text";
   std::vector<std::string> disabled;
@@ -60,7 +60,9 @@ class LintWork {
  public:
   LintWork(const LintArgs& args, std::optional<validator::SourceFile> standard_input)
       : standard_input_(std::move(standard_input)) {
-    options_.target = *validator::target_from_name(args.target);
+    options_.target =
+        args.target.empty() ? validator::Target::WebGL1 : *validator::target_from_name(args.target);
+    options_.version_from_source = args.target.empty();
     options_.disabled_rules = std::set<std::string>(args.disabled.begin(), args.disabled.end());
     if (!args.stage.empty()) stage_ = validator::stage_from_name(args.stage);
   }
@@ -275,8 +277,10 @@ void add_lint_command(CLI::App& app, int& exit_code) {
                   "Shader files (.vert, .frag), directories (searched recursively), @FILE lists, "
                   "or - for standard input")
       ->required();
-  cmd->add_option("--target", args->target, "webgl1 (default), gles2 or gl")
-      ->check(CLI::IsMember({"webgl1", "gles2", "gl"}));
+  cmd->add_option("--target", args->target,
+                  "webgl1, webgl2, gles2, gles3 or gl (default: webgl1, or webgl2 for a "
+                  "'#version 300 es' shader)")
+      ->check(CLI::IsMember({"webgl1", "webgl2", "gles2", "gles3", "gl"}));
   cmd->add_option("-S,--stage", args->stage, "Stage for every file: vert or frag")
       ->check(CLI::IsMember({"vert", "frag"}));
   cmd->add_option("--include", args->include,

@@ -5,6 +5,7 @@
 #include <glslang/MachineIndependent/localintermediate.h>
 
 #include "validator/glslang_types.h"
+#include "validator/target.h"
 #include "validator/tokens.h"
 
 namespace shadecheck::validator {
@@ -119,6 +120,8 @@ class FactsTraverser : public glslang::TIntermTraverser {
   void visitSymbol(glslang::TIntermSymbol* symbol) override {
     const std::string name = symbol->getName().c_str();
     if (auto it = globals_.find(name); it != globals_.end()) it->second->statically_used = true;
+    if (symbol->getBasicType() == glslang::EbtBlock)
+      used_blocks_.insert(symbol->getType().getTypeName().c_str());
     if (symbol->getBasicType() == glslang::EbtStruct &&
         seen_struct_ids_.insert(symbol->getId()).second) {
       facts_.structs.push_back({symbol->getType().getTypeName().c_str(),
@@ -126,6 +129,8 @@ class FactsTraverser : public glslang::TIntermTraverser {
                                 symbol->getLoc().column});
     }
   }
+
+  const std::set<std::string>& used_blocks() const { return used_blocks_; }
 
  private:
   void mark_written(const glslang::TIntermSymbol* symbol) {
@@ -141,7 +146,42 @@ class FactsTraverser : public glslang::TIntermTraverser {
   FunctionFacts* current_ = nullptr;
   std::set<long long> loop_indices_;
   std::set<long long> seen_struct_ids_;
+  std::set<std::string> used_blocks_;
 };
+
+std::string_view packing_name(glslang::TLayoutPacking packing) {
+  switch (packing) {
+    case glslang::ElpStd140:
+      return "std140";
+    case glslang::ElpPacked:
+      return "packed";
+    default:
+      return "shared";  // GLSL ES 3.00 section 4.3.8.3: the default block layout
+  }
+}
+
+UniformBlock uniform_block(const glslang::TType& type, const std::vector<Token>& tokens) {
+  UniformBlock block;
+  block.name = type.getTypeName().c_str();
+  std::tie(block.line, block.column) = declaration_site(tokens, block.name);
+  const auto& qualifier = type.getQualifier();
+  block.layout = packing_name(qualifier.layoutPacking);
+  const bool std140 = qualifier.layoutPacking == glslang::ElpStd140;
+  if (std140) block.size = glslang::TIntermediate::getBlockSize(type);
+  for (const auto& member : *type.getStruct()) {
+    BlockMember m;
+    m.name = member.type->getFieldName().c_str();
+    m.type = glsl_type_name(*member.type);
+    m.precision = glsl_precision_name(*member.type);
+    const auto& mq = member.type->getQualifier();
+    if (std140 && mq.hasOffset()) m.offset = mq.layoutOffset;
+    m.row_major =
+        mq.layoutMatrix == glslang::ElmRowMajor ||
+        (mq.layoutMatrix == glslang::ElmNone && qualifier.layoutMatrix == glslang::ElmRowMajor);
+    block.members.push_back(std::move(m));
+  }
+  return block;
+}
 
 std::optional<Storage> interface_storage(const glslang::TType& type, Stage stage) {
   switch (type.getQualifier().storage) {
@@ -150,7 +190,7 @@ std::optional<Storage> interface_storage(const glslang::TType& type, Stage stage
     case glslang::EvqVaryingIn:
       return stage == Stage::Vertex ? Storage::Attribute : Storage::Varying;
     case glslang::EvqVaryingOut:
-      return Storage::Varying;
+      return stage == Stage::Vertex ? Storage::Varying : Storage::Output;
     default:
       return std::nullopt;
   }
@@ -163,6 +203,7 @@ AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source,
   AstFacts facts;
   facts.interface.path = source.path;
   facts.interface.stage = source.stage;
+  facts.interface.version = declared_version(tokens) == 300 ? 300 : 100;
   auto* root = shader.intermediate().getTreeRoot();
   if (root == nullptr) return facts;
   // Globals come from the linker objects: every declared attribute, uniform and varying.
@@ -177,6 +218,11 @@ AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source,
         if (name.starts_with("gl_")) continue;
         const auto storage = interface_storage(symbol->getType(), source.stage);
         if (!storage) continue;
+        if (symbol->getBasicType() == glslang::EbtBlock) {
+          facts.interface.blocks.push_back(uniform_block(symbol->getType(), tokens));
+          if (!name.starts_with("anon@")) facts.interface.blocks.back().instance = name;
+          continue;
+        }
         InterfaceVariable v;
         v.name = name;
         v.storage = *storage;
@@ -185,6 +231,11 @@ AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source,
         v.packing = packing_entries(symbol->getType());
         v.struct_depth = struct_depth(symbol->getType());
         std::tie(v.line, v.column) = declaration_site(tokens, name);
+        const auto& qualifier = symbol->getType().getQualifier();
+        if (qualifier.hasLocation()) v.location = static_cast<int>(qualifier.layoutLocation);
+        if (qualifier.flat) v.interpolation = "flat";
+        if (qualifier.smooth) v.interpolation = "smooth";
+        v.invariant = qualifier.invariant;
         facts.interface.variables.push_back(std::move(v));
       }
     }
@@ -193,6 +244,9 @@ AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source,
   for (auto& v : facts.interface.variables) globals[v.name] = &v;
   FactsTraverser traverser(facts, globals);
   root->traverse(&traverser);
+  for (auto& block : facts.interface.blocks) {
+    block.statically_used = traverser.used_blocks().count(block.name) > 0;
+  }
   for (const auto& site : facts.frag_outputs) {
     (site.name == "gl_FragColor" ? facts.interface.writes_frag_color
                                  : facts.interface.writes_frag_data) = true;

@@ -36,7 +36,8 @@ bool is_predefined_macro(std::string_view name) {
 std::string hide_double_underscores(const SourceFile& source, const std::vector<Token>& tokens,
                                     Target target, Diagnostics& diags) {
   std::string text = source.text;
-  if (target == Target::GL || text.find("__") == std::string::npos) return text;
+  // GLSL ES 3.00 section 3.8 reserves them too, and glslang only warns there.
+  if (target == Target::GL || is_es3(target) || text.find("__") == std::string::npos) return text;
   for (const Token& t : tokens) {
     if (t.kind != Token::Kind::Identifier || t.in_directive || is_predefined_macro(t.text))
       continue;
@@ -76,6 +77,21 @@ TBuiltInResource resources_for(Target target) {
     res.maxFragmentUniformVectors = 16;
     res.maxDrawBuffers = 1;
   }
+  if (is_es3(target)) {
+    // OpenGL ES 3.0 minimums (Table 6.32 and on), which portable WebGL 2 content must fit.
+    res.maxVertexAttribs = 16;
+    res.maxVertexUniformVectors = 256;
+    res.maxVaryingVectors = 15;
+    res.maxVertexOutputVectors = 16;
+    res.maxFragmentInputVectors = 15;
+    res.maxVertexTextureImageUnits = 16;
+    res.maxCombinedTextureImageUnits = 32;
+    res.maxTextureImageUnits = 16;
+    res.maxFragmentUniformVectors = 224;
+    res.maxDrawBuffers = 4;
+    res.minProgramTexelOffset = -8;
+    res.maxProgramTexelOffset = 7;
+  }
   return res;
 }
 
@@ -95,7 +111,9 @@ std::unique_ptr<ParsedShader> parse_shader(const SourceFile& source,
   const TBuiltInResource resources = resources_for(options.target);
   // Cascading errors: report every error in the file, not only the first.
   const auto messages = static_cast<EShMessages>(EShMsgCascadingErrors);
-  const int default_version = options.target == Target::GL ? 110 : 100;
+  const int default_version = options.target == Target::GL ? 110
+                              : is_es3(options.target)     ? 300
+                                                           : 100;
   const EProfile profile = options.target == Target::GL ? ENoProfile : EEsProfile;
   const bool ok = shader->parse(&resources, default_version, profile, false, false, messages);
   adapt_glslang_log(shader->getInfoLog(), source, tokens, diags);

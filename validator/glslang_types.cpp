@@ -11,8 +11,8 @@ std::string element_name(const glslang::TType& type) {
   const TBasicType basic = type.getBasicType();
   if (basic == glslang::EbtStruct) return "struct " + std::string(type.getTypeName().c_str());
   if (basic == glslang::EbtSampler) {
-    const auto& s = type.getSampler();
-    return s.dim == glslang::EsdCube ? "samplerCube" : "sampler2D";
+    // GLSL's own spelling: isampler2DArray, usampler3D, sampler2DShadow, samplerCubeShadow...
+    return type.getSampler().getString().c_str();
   }
   if (type.isMatrix()) {
     if (type.getMatrixCols() == type.getMatrixRows())
@@ -30,6 +30,10 @@ std::string element_name(const glslang::TType& type) {
     case glslang::EbtInt:
       prefix = "i";
       scalar = "int";
+      break;
+    case glslang::EbtUint:
+      prefix = "u";
+      scalar = "uint";
       break;
     case glslang::EbtBool:
       prefix = "b";

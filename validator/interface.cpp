@@ -12,6 +12,8 @@ std::string_view to_string(Storage storage) {
       return "uniform";
     case Storage::Varying:
       return "varying";
+    case Storage::Output:
+      return "output";
   }
   return "uniform";
 }
@@ -27,6 +29,8 @@ ProgramInterface combine(const ShaderInterface& vertex, const ShaderInterface& f
   ProgramInterface program;
   auto merge = [&](const ShaderInterface& shader, bool is_vertex) {
     for (const auto& v : shader.variables) {
+      // A fragment output is the program's result, nothing the host binds a value to.
+      if (v.storage == Storage::Output) continue;
       auto it = std::find_if(program.variables.begin(), program.variables.end(),
                              [&](const ProgramVariable& p) {
                                return p.variable.storage == v.storage && p.variable.name == v.name;

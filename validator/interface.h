@@ -1,5 +1,6 @@
-// The interface a shader or program presents to the host: attributes, uniforms and varyings,
-// with the type and precision the host code relies on.
+// The interface a shader or program presents to the host: attributes, uniforms, varyings,
+// fragment outputs and uniform blocks, with the type, precision and locations the host code
+// relies on.
 #pragma once
 
 #include <string>
@@ -10,7 +11,9 @@
 
 namespace shadecheck::validator {
 
-enum class Storage { Attribute, Uniform, Varying };
+// Attribute: a vertex shader's input (`attribute`, or `in` in GLSL ES 3.00). Varying: a vertex
+// shader's output or a fragment shader's input. Output: a fragment shader's `out`.
+enum class Storage { Attribute, Uniform, Varying, Output };
 
 std::string_view to_string(Storage storage);
 
@@ -26,6 +29,31 @@ struct InterfaceVariable {
   bool statically_written = false;  // assigned somewhere (varyings in the vertex stage)
   int line = 0;                     // declaration, 1-based
   int column = 0;
+  int location = -1;          // layout(location = N), -1 where none is given
+  std::string interpolation;  // "flat", "smooth" or "" (the default, smooth) for varyings
+  bool invariant = false;
+};
+
+// One member of a uniform block, with its std140 offset (-1 under shared and packed, where the
+// driver chooses and host code queries it).
+struct BlockMember {
+  std::string name;
+  std::string type;
+  std::string precision;
+  int offset = -1;
+  bool row_major = false;
+};
+
+// A uniform block (GLSL ES 3.00 section 4.3.7).
+struct UniformBlock {
+  std::string name;      // the block name, which host code looks up (getUniformBlockIndex)
+  std::string instance;  // "" where the members are global names
+  std::string layout;    // "std140", "shared" or "packed"
+  int size = -1;         // bytes under std140; -1 under shared and packed
+  std::vector<BlockMember> members;
+  bool statically_used = false;
+  int line = 0;
+  int column = 0;
 };
 
 struct ShaderInterface {
@@ -34,6 +62,8 @@ struct ShaderInterface {
   std::vector<InterfaceVariable> variables;
   bool writes_frag_color = false;
   bool writes_frag_data = false;
+  int version = 100;  // the GLSL ES version the source names
+  std::vector<UniformBlock> blocks;
 
   const InterfaceVariable* find(Storage storage, const std::string& name) const;
 };
@@ -51,6 +81,7 @@ struct ProgramInterface {
   std::vector<ProgramVariable> variables;
 };
 
+// Fragment outputs are left out: the host binds no value to them.
 ProgramInterface combine(const ShaderInterface& vertex, const ShaderInterface& fragment);
 
 }  // namespace shadecheck::validator

@@ -207,6 +207,7 @@ bool has_default_float_precision(const std::vector<Token>& tokens) {
 void check_unused(const SourceFile& source, const AstFacts& facts, Diagnostics& diags) {
   for (const auto& v : facts.interface.variables) {
     const std::string kind(to_string(v.storage));
+    if (v.storage == Storage::Output) continue;  // an output is the shader's result, not an input
     if (v.storage == Storage::Varying && source.stage == Stage::Vertex) {
       if (!v.statically_written) {
         diags.warning(source.path, v.line, v.column, "unused-varying",
@@ -224,10 +225,10 @@ void check_unused(const SourceFile& source, const AstFacts& facts, Diagnostics& 
 void check_lighting_rules(const SourceFile& source, const std::vector<Token>& tokens,
                           const ParsedShader& shader, const AstFacts& facts, Diagnostics& diags) {
   if (source.stage == Stage::Fragment && !has_default_float_precision(tokens)) {
-    diags.warning(
-        source.path, 1, 1, "missing-default-precision",
-        "fragment shader declares no default float precision; GLSL ES 1.00 gives fragment "
-        "shaders none (add 'precision mediump float;')");
+    diags.warning(source.path, 1, 1, "missing-default-precision",
+                  fmt::format("fragment shader declares no default float precision; GLSL ES {} "
+                              "gives fragment shaders none (add 'precision mediump float;')",
+                              facts.interface.version == 300 ? "3.00" : "1.00"));
   }
   LightingTraverser traverser(source.stage);
   if (auto* root = shader.intermediate().getTreeRoot()) root->traverse(&traverser);

@@ -4,6 +4,8 @@
 #include <map>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "validator/limits.h"
 #include "validator/rules.h"
 #include "validator/tokens.h"
@@ -72,21 +74,79 @@ void apply_suppressions(const SourceFile& source, const std::vector<Token>& toke
       items.end());
 }
 
+Target effective_target(const SourceFile&, const std::vector<Token>& tokens,
+                        const LintOptions& options) {
+  if (options.target == Target::GL || !options.version_from_source) return options.target;
+  return for_es_version(options.target, declared_version(tokens) >= 300);
+}
+
+namespace {
+
+// A shader written for the other GLSL ES version than the target's: one error that names the
+// target to use, in place of every error the wrong front end would give.
+bool check_target_version(const SourceFile& source, const std::vector<Token>& tokens, Target target,
+                          Diagnostics& diags) {
+  if (target == Target::GL) return true;
+  const bool es3_source = declared_version(tokens) >= 300;
+  if (es3_source == is_es3(target)) return true;
+  const Target fits = for_es_version(target, es3_source);
+  int line = 1;
+  for (std::size_t i = 0; i + 1 < tokens.size(); ++i) {
+    if (tokens[i].kind == Token::Kind::Hash && tokens[i + 1].text == "version") {
+      line = tokens[i].line;
+      break;
+    }
+  }
+  diags.error(source.path, line, 1, "target-version",
+              es3_source ? fmt::format("this is a GLSL ES 3.00 shader ('#version 300 es') but the "
+                                       "target is {}, which is GLSL ES 1.00: use --target {}",
+                                       to_string(target), to_string(fits))
+                         : fmt::format("this is a GLSL ES 1.00 shader (no '#version 300 es' line) "
+                                       "but the target is {}, which is GLSL ES 3.00: use --target "
+                                       "{}, or begin the shader with '#version 300 es'",
+                                       to_string(target), to_string(fits)));
+  return false;
+}
+
+// glslang's own complaints about a misplaced #version repeat the webgl-version error.
+void drop_version_echoes(Diagnostics& diags) {
+  auto& items = diags.items();
+  const bool reported = std::any_of(items.begin(), items.end(),
+                                    [](const Diagnostic& d) { return d.rule == "webgl-version"; });
+  if (!reported) return;
+  items.erase(std::remove_if(items.begin(), items.end(),
+                             [](const Diagnostic& d) {
+                               return d.rule == "glsl-compile" &&
+                                      d.message.find("#version") != std::string::npos;
+                             }),
+              items.end());
+}
+
+}  // namespace
+
 LintResult lint_shader(const SourceFile& source, const LintOptions& options) {
   LintResult result;
   // Every rule that reads the text reads these tokens.
   const std::vector<Token> tokens = tokenize(source.text);
   if (!check_input_limits(source, tokens, result.diagnostics)) return result;
-  if (options.target == Target::WebGL1)
-    check_webgl_source_rules(source, tokens, result.diagnostics);
+  const Target target = effective_target(source, tokens, options);
+  result.target = target;
+  if (!check_target_version(source, tokens, target, result.diagnostics)) return result;
+  if (target == Target::WebGL1) check_webgl_source_rules(source, tokens, result.diagnostics);
+  if (target == Target::WebGL2) check_webgl2_source_rules(source, tokens, result.diagnostics);
   FrontEndOptions front;
-  front.target = options.target;
+  front.target = target;
   result.shader = parse_shader(source, tokens, front, result.diagnostics);
+  if (target == Target::WebGL2) drop_version_echoes(result.diagnostics);
+  if (!result.shader && is_es3(target)) explain_legacy_names(source, tokens, result.diagnostics);
   if (result.shader) {
     result.facts = collect_facts(*result.shader, source, tokens);
-    if (options.target == Target::WebGL1)
-      check_webgl_ast_rules(source, *result.facts, result.diagnostics);
-    if (options.target != Target::GL) {
+    if (target == Target::WebGL1) check_webgl_ast_rules(source, *result.facts, result.diagnostics);
+    if (is_es3(target)) {
+      check_es3_ast_rules(source, *result.shader, *result.facts, target == Target::WebGL2,
+                          result.diagnostics);
+    }
+    if (target != Target::GL) {
       check_lighting_rules(source, tokens, *result.shader, *result.facts, result.diagnostics);
     }
   }
@@ -100,7 +160,19 @@ Diagnostics lint_program(const LintResult& vertex, const LintResult& fragment,
                          const LintOptions& options) {
   Diagnostics diags;
   if (!vertex.facts || !fragment.facts) return diags;
+  const int vs_version = vertex.facts->interface.version;
+  const int fs_version = fragment.facts->interface.version;
+  if (vs_version != fs_version) {
+    // WebGL 2.0 section 5 and GLSL ES 3.00 section 3.4: both stages in one version.
+    diags.error(fragment_source.path, 1, 1, "link-version-mismatch",
+                fmt::format("{} is GLSL ES {} but {} is GLSL ES {}; a program's shaders must be "
+                            "written in the same version",
+                            vertex_source.path, vs_version == 300 ? "3.00" : "1.00",
+                            fragment_source.path, fs_version == 300 ? "3.00" : "1.00"));
+    return diags;
+  }
   check_program_rules(*vertex.facts, *fragment.facts, diags);
+  if (vs_version == 300) check_es3_program_rules(*vertex.facts, *fragment.facts, diags);
   apply_suppressions(vertex_source, options, diags);
   apply_suppressions(fragment_source, options, diags);
   diags.sort();

@@ -18,13 +18,23 @@ namespace shadecheck::validator {
 struct LintOptions {
   Target target = Target::WebGL1;
   std::set<std::string> disabled_rules;  // --disable RULE
+  // True: `target` names a family and the source's #version picks its member, so a
+  // '#version 300 es' shader is linted as webgl2 (gles3) under webgl1 (gles2), and a GLSL ES 1.00
+  // one the other way round. False: a shader of the other version is one error (rule
+  // target-version) naming the target that fits it.
+  bool version_from_source = true;
 };
 
 struct LintResult {
   Diagnostics diagnostics;
   std::unique_ptr<ParsedShader> shader;  // null when glslang rejected the source
   std::optional<AstFacts> facts;
+  Target target = Target::WebGL1;  // the target the shader was linted for
 };
+
+// The target `source` is linted for under `options` (see version_from_source).
+Target effective_target(const SourceFile& source, const std::vector<Token>& tokens,
+                        const LintOptions& options);
 
 LintResult lint_shader(const SourceFile& source, const LintOptions& options);
 

@@ -100,7 +100,7 @@ void compare(const SourceFile& source, const ShaderInterface& original, const Sh
                        language_name(target),
                        port.writes_frag_color ? "gl_FragColor" : "gl_FragData"));
   } else if (original.writes_frag_color || original.writes_frag_data) {
-    const InterfaceVariable* out = port.find(Storage::Varying, frag_color);
+    const InterfaceVariable* out = port.find(Storage::Output, frag_color);
     if (out == nullptr || !out->statically_written)
       fail(
           0, 0,

@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "validator/rules.h"
@@ -31,9 +33,11 @@ void check_program_rules(const AstFacts& vertex, const AstFacts& fragment, Diagn
       if (other->type != in.type || other->precision != in.precision) {
         diags.error(
             fs.path, in.line, in.column, "link-uniform-mismatch",
-            fmt::format("uniform '{}' is {} {} here but {} {} in {}; GLSL ES 1.00 section 4.3.4 "
-                        "requires the same type and precision in both stages",
-                        in.name, in.precision, in.type, other->precision, other->type, vs.path));
+            fmt::format(
+                "uniform '{}' is {} {} here but {} {} in {}; {} requires the same type "
+                "and precision in both stages",
+                in.name, in.precision, in.type, other->precision, other->type, vs.path,
+                fs.version == 300 ? "GLSL ES 3.00 section 4.3.5" : "GLSL ES 1.00 section 4.3.4"));
       }
     }
   }
@@ -45,6 +49,46 @@ void check_program_rules(const AstFacts& vertex, const AstFacts& fragment, Diagn
           vs.path, out.line, out.column, "unused-varying",
           fmt::format("varying '{}' is written but {} never reads it", out.name, fs.path));
     }
+  }
+}
+
+namespace {
+
+std::string interpolation_of(const InterfaceVariable& v) {
+  return v.interpolation.empty() ? "smooth" : v.interpolation;
+}
+
+std::string describe_members(const UniformBlock& b) {
+  std::string out = b.layout + " {";
+  for (const auto& m : b.members)
+    out += fmt::format(" {}{}{} {};", m.precision, m.precision.empty() ? "" : " ", m.type, m.name);
+  return out + " }";
+}
+
+}  // namespace
+
+void check_es3_program_rules(const AstFacts& vertex, const AstFacts& fragment, Diagnostics& diags) {
+  const auto& vs = vertex.interface;
+  const auto& fs = fragment.interface;
+  for (const auto& in : fs.variables) {
+    if (in.storage != Storage::Varying) continue;
+    const auto* out = vs.find(Storage::Varying, in.name);
+    if (out == nullptr || interpolation_of(*out) == interpolation_of(in)) continue;
+    diags.error(fs.path, in.line, in.column, "link-interpolation-mismatch",
+                fmt::format("input '{}' is {} here but {} in {}; GLSL ES 3.00 section 4.3.9 "
+                            "requires the same interpolation qualifier in both stages",
+                            in.name, interpolation_of(in), interpolation_of(*out), vs.path));
+  }
+  for (const auto& block : fs.blocks) {
+    const auto other = std::find_if(vs.blocks.begin(), vs.blocks.end(),
+                                    [&](const UniformBlock& b) { return b.name == block.name; });
+    if (other == vs.blocks.end()) continue;
+    const std::string here = describe_members(block), there = describe_members(*other);
+    if (here == there) continue;
+    diags.error(fs.path, block.line, block.column, "link-uniform-block-mismatch",
+                fmt::format("uniform block '{}' is '{}' here but '{}' in {}; GLSL ES 3.00 section "
+                            "4.3.7 requires the same members, types, precisions and layout",
+                            block.name, here, there, vs.path));
   }
 }
 

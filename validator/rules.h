@@ -18,6 +18,27 @@ namespace shadecheck::validator {
 void check_webgl_source_rules(const SourceFile& source, const std::vector<Token>& tokens,
                               Diagnostics& diags);
 
+// The WebGL 2.0 spec's rules read off the source text: '#version 300 es' first, reserved
+// prefixes, the 1024-character token limit, the source character set, extension directives.
+void check_webgl2_source_rules(const SourceFile& source, const std::vector<Token>& tokens,
+                               Diagnostics& diags);
+
+// GLSL ES 3.00 rules glslang leaves out, for webgl2 and gles3: recursion, the ES 3.0 minimum
+// limits (uniform and varying packing, attribute and output locations, uniform blocks). With
+// `webgl` also the WebGL 2.0 spec's unsupported operator variants.
+void check_es3_ast_rules(const SourceFile& source, const ParsedShader& shader,
+                         const AstFacts& facts, bool webgl, Diagnostics& diags);
+
+// A name WebGL 1 shaders use that GLSL ES 3.00 removed (gl_FragColor, texture2D, attribute,
+// gl_FragDepthEXT...): where glslang refused a line using one, its errors there become one
+// error that says what to write instead (rule es3-legacy-name).
+void explain_legacy_names(const SourceFile& source, const std::vector<Token>& tokens,
+                          Diagnostics& diags);
+
+// GLSL ES 1.00 section 6.1 and GLSL ES 3.00 section 6.1: no function may call itself.
+void check_recursion(const SourceFile& source, const AstFacts& facts, std::string_view section,
+                     Diagnostics& diags);
+
 // Rules read off the AST: recursion, struct nesting, gl_FragColor with gl_FragData, loop
 // indices passed as out parameters, packing limits, attribute count.
 void check_webgl_ast_rules(const SourceFile& source, const AstFacts& facts, Diagnostics& diags);
@@ -30,6 +51,10 @@ void check_lighting_rules(const SourceFile& source, const std::vector<Token>& to
 // Program rules: varyings written with the same type, uniforms agreeing in type and precision,
 // packing of the varyings both stages share.
 void check_program_rules(const AstFacts& vertex, const AstFacts& fragment, Diagnostics& diags);
+
+// GLSL ES 3.00 program rules: both stages in the same version, interpolation qualifiers and
+// uniform blocks matching, as well as the rules above.
+void check_es3_program_rules(const AstFacts& vertex, const AstFacts& fragment, Diagnostics& diags);
 
 // Appendix A section 7: can these {rows, columns} entries be packed into a rows x 4 grid?
 bool fits_packing(std::vector<std::pair<int, int>> entries, int max_rows);

@@ -18,7 +18,10 @@ constexpr int kMaxVertexUniformRows = 128;
 constexpr int kMaxFragmentUniformRows = 16;
 constexpr int kMaxVertexAttribs = 8;
 
-void check_recursion(const SourceFile& source, const AstFacts& facts, Diagnostics& diags) {
+}  // namespace
+
+void check_recursion(const SourceFile& source, const AstFacts& facts, std::string_view section,
+                     Diagnostics& diags) {
   std::map<std::string, const FunctionFacts*> by_name;
   for (const auto& f : facts.functions) by_name[f.mangled] = &f;
   std::map<std::string, int> state;  // 0 new, 1 on the stack, 2 done
@@ -38,9 +41,8 @@ void check_recursion(const SourceFile& source, const AstFacts& facts, Diagnostic
               for (auto s = from; s != stack.end(); ++s) cycle += *s + " -> ";
               cycle += target.name;
               diags.error(source.path, target.line, target.column, "webgl-recursion",
-                          fmt::format("function '{}' is recursive ({}); GLSL ES 1.00 section 6.1 "
-                                      "forbids recursion",
-                                      target.name, cycle));
+                          fmt::format("function '{}' is recursive ({}); {} forbids recursion",
+                                      target.name, cycle, section));
             }
           } else if (state[callee] == 0) {
             visit(*it->second, stack);
@@ -54,6 +56,8 @@ void check_recursion(const SourceFile& source, const AstFacts& facts, Diagnostic
     if (state[f.mangled] == 0) visit(f, stack);
   }
 }
+
+namespace {
 
 int rows_of(const std::vector<std::pair<int, int>>& packing) {
   int rows = 0;
@@ -118,7 +122,7 @@ bool fits_packing(std::vector<std::pair<int, int>> entries, int max_rows) {
 }
 
 void check_webgl_ast_rules(const SourceFile& source, const AstFacts& facts, Diagnostics& diags) {
-  check_recursion(source, facts, diags);
+  check_recursion(source, facts, "GLSL ES 1.00 section 6.1", diags);
   std::set<std::string> reported_structs;
   for (const auto& v : facts.interface.variables) {  // declared globals, used or not
     const std::string type_name = v.type.starts_with("struct ") ? v.type.substr(7) : v.type;

@@ -12,13 +12,48 @@ namespace shadecheck::validator {
 
 namespace {
 
-// WebGL 1.0 section 6.21 (Maximum GLSL Token Size) and 6.22 (identifier / location lengths).
-constexpr std::size_t kMaxTokenLength = 256;
-
 // The extensions a WebGL 1 shader may name (WebGL extension registry, GLSL side).
 constexpr std::array<std::string_view, 4> kWebGL1Extensions = {
     "GL_OES_standard_derivatives", "GL_EXT_shader_texture_lod", "GL_EXT_frag_depth",
     "GL_EXT_draw_buffers"};
+
+// The extensions a WebGL 2 shader may name: the registry's WebGL 2 extensions with a GLSL side
+// (OVR_multiview2, WEBGL_clip_cull_distance, EXT_clip_cull_distance, EXT_conservative_depth,
+// WEBGL_blend_func_extended, NV_shader_noperspective_interpolation, OES_sample_variables,
+// OES_shader_multisample_interpolation, EXT_texture_shadow_lod,
+// WEBGL_shader_pixel_local_storage).
+constexpr std::array<std::string_view, 11> kWebGL2Extensions = {
+    "GL_OVR_multiview2",
+    "GL_ANGLE_clip_cull_distance",
+    "GL_EXT_clip_cull_distance",
+    "GL_EXT_conservative_depth",
+    "GL_EXT_blend_func_extended",
+    "GL_NV_shader_noperspective_interpolation",
+    "GL_OES_sample_variables",
+    "GL_OES_shader_multisample_interpolation",
+    "GL_EXT_texture_shadow_lod",
+    "GL_ANGLE_shader_pixel_local_storage",
+    "GL_OVR_multiview"};
+
+// What differs between the WebGL 1 and WebGL 2 source rules.
+struct WebGLProfile {
+  std::string_view name;     // "WebGL 1"
+  std::string_view version;  // the one #version line allowed, after '#'
+  std::size_t max_token;     // WebGL 1.0 section 6.21: 256; WebGL 2.0 section 5.x: 1024
+  bool all_tokens;           // WebGL 2 limits every token, WebGL 1 identifiers
+  const std::string_view* extensions;
+  std::size_t extension_count;
+};
+
+constexpr WebGLProfile kWebGL1{
+    "WebGL 1", "version 100", 256, false, kWebGL1Extensions.data(), kWebGL1Extensions.size()};
+constexpr WebGLProfile kWebGL2{"WebGL 2", "version 300 es",         1024,
+                               true,      kWebGL2Extensions.data(), kWebGL2Extensions.size()};
+
+bool names_extension(const WebGLProfile& profile, std::string_view name) {
+  return std::find(profile.extensions, profile.extensions + profile.extension_count, name) !=
+         profile.extensions + profile.extension_count;
+}
 
 bool has_reserved_prefix(std::string_view name) {
   return name.starts_with("webgl_") || name.starts_with("_webgl_");
@@ -34,26 +69,35 @@ std::vector<const Token*> directive_tokens(const std::vector<Token>& tokens, std
 }
 
 void check_directive(const SourceFile& source, const std::vector<Token>& tokens, std::size_t hash,
-                     bool seen_code, Diagnostics& diags) {
+                     bool seen_code, const WebGLProfile& profile, Diagnostics& diags) {
   const auto words = directive_tokens(tokens, hash);
   if (words.empty()) return;
   const std::string_view name = words[0]->text;
   const Token& at = tokens[hash];
   if (name == "version") {
-    if (words.size() < 2 || words[1]->text != "100" || words.size() > 2) {
+    std::string line;
+    for (const Token* w : words) line += (line.empty() ? "" : " ") + std::string(w->text);
+    if (line != profile.version) {
       diags.error(source.path, at.line, at.column, "webgl-version",
-                  "WebGL 1 accepts only '#version 100' (GLSL ES 1.00)");
+                  fmt::format("{} accepts only '#{}' (GLSL ES {})", profile.name, profile.version,
+                              &profile == &kWebGL1 ? "1.00" : "3.00"));
     }
-    if (seen_code) {
+    if (&profile == &kWebGL2 && (at.line != 1 || at.column != 1)) {
+      // glslang's ES front end, like the browsers', takes nothing before it, not a comment
+      // and not a blank line.
+      diags.error(source.path, at.line, at.column, "webgl-version",
+                  "'#version 300 es' must be the very first line: nothing may come before it, "
+                  "not even a comment or a blank line (GLSL ES 3.00 section 3.4)");
+    } else if (seen_code) {
       diags.error(source.path, at.line, at.column, "webgl-version",
                   "#version must come before anything else but comments and white space");
     }
   } else if (name == "define" && words.size() >= 2) {
     const Token& macro = *words[1];
-    if (macro.text.size() > kMaxTokenLength) {
+    if (macro.text.size() > profile.max_token) {
       diags.error(source.path, macro.line, macro.column, "webgl-identifier-length",
-                  fmt::format("macro name is {} characters; WebGL 1 allows at most {}",
-                              macro.text.size(), kMaxTokenLength));
+                  fmt::format("macro name is {} characters; {} allows at most {}",
+                              macro.text.size(), profile.name, profile.max_token));
     }
     if (has_reserved_prefix(macro.text)) {
       diags.error(
@@ -63,13 +107,24 @@ void check_directive(const SourceFile& source, const std::vector<Token>& tokens,
   } else if (name == "extension" && words.size() >= 4) {
     const Token& ext = *words[1];
     const std::string_view behaviour = words[3]->text;
-    const bool known = std::find(kWebGL1Extensions.begin(), kWebGL1Extensions.end(), ext.text) !=
-                       kWebGL1Extensions.end();
-    if (!known && ext.text != "all") {
+    const bool known = names_extension(profile, ext.text);
+    const bool in_core = &profile == &kWebGL2 &&
+                         std::find(kWebGL1Extensions.begin(), kWebGL1Extensions.end(), ext.text) !=
+                             kWebGL1Extensions.end();
+    if (in_core) {
+      // GLSL ES 3.00 has these features built in (gl_FragDepth, textureLod, dFdx, gl_FragData
+      // as outputs); WebGL 2 exposes no such extension, so the directive finds nothing.
+      diags.add({behaviour == "require" ? Severity::Error : Severity::Warning, source.path,
+                 ext.line, ext.column, "webgl2-extension-in-core",
+                 fmt::format("extension '{}' is WebGL 1 only; GLSL ES 3.00 has its features in "
+                             "core: remove the directive",
+                             ext.text)});
+    } else if (!known && ext.text != "all") {
       const bool fatal = behaviour == "require" || behaviour == "enable";
-      diags.add({fatal && behaviour == "require" ? Severity::Error : Severity::Warning, source.path,
-                 ext.line, ext.column, "webgl-extension",
-                 fmt::format("extension '{}' is not a WebGL 1 shader extension", ext.text)});
+      diags.add(
+          {fatal && behaviour == "require" ? Severity::Error : Severity::Warning, source.path,
+           ext.line, ext.column, "webgl-extension",
+           fmt::format("extension '{}' is not a {} shader extension", ext.text, profile.name)});
     }
   }
 }
@@ -79,10 +134,11 @@ void check_directive(const SourceFile& source, const std::vector<Token>& tokens,
 // Conditions it cannot evaluate count as true, so such text is still checked.
 class ConditionalGroups {
  public:
-  ConditionalGroups() {
+  explicit ConditionalGroups(const WebGLProfile& profile) {
     for (auto name : {"GL_ES", "__VERSION__", "__LINE__", "__FILE__", "GL_FRAGMENT_PRECISION_HIGH"})
       defined_.insert(name);
-    for (auto ext : kWebGL1Extensions) defined_.insert(std::string(ext));
+    for (std::size_t i = 0; i < profile.extension_count; ++i)
+      defined_.insert(std::string(profile.extensions[i]));
   }
   bool active() const { return stack_.empty() || stack_.back().active; }
 
@@ -140,13 +196,11 @@ class ConditionalGroups {
   std::set<std::string, std::less<>> defined_;
 };
 
-}  // namespace
-
-void check_webgl_source_rules(const SourceFile& source, const std::vector<Token>& tokens,
-                              Diagnostics& diags) {
+void check_source_rules(const SourceFile& source, const std::vector<Token>& tokens,
+                        const WebGLProfile& profile, Diagnostics& diags) {
   bool seen_code = false;
   std::set<std::string_view> reported;  // one diagnostic per name, at its first appearance
-  ConditionalGroups groups;
+  ConditionalGroups groups(profile);
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const Token& t = tokens[i];
     if (t.kind == Token::Kind::Hash && groups.apply(directive_tokens(tokens, i))) {
@@ -158,7 +212,7 @@ void check_webgl_source_rules(const SourceFile& source, const std::vector<Token>
       case Token::Kind::Comment:
         break;  // any character is allowed in comments (WebGL 1.0 section 6.19)
       case Token::Kind::Hash:
-        check_directive(source, tokens, i, seen_code, diags);
+        check_directive(source, tokens, i, seen_code, profile, diags);
         seen_code = true;
         break;
       case Token::Kind::Invalid:
@@ -168,16 +222,25 @@ void check_webgl_source_rules(const SourceFile& source, const std::vector<Token>
                                 t.text));
         seen_code = true;
         break;
+      case Token::Kind::Number:
+        seen_code = true;
+        if (profile.all_tokens && !t.in_directive && t.text.size() > profile.max_token &&
+            reported.insert(t.text).second) {
+          diags.error(source.path, t.line, t.column, "webgl-identifier-length",
+                      fmt::format("token is {} characters; {} allows at most {}", t.text.size(),
+                                  profile.name, profile.max_token));
+        }
+        break;
       case Token::Kind::Identifier: {
         seen_code = true;
         if (t.in_directive) break;  // macros: with their #define
-        const bool too_long = t.text.size() > kMaxTokenLength;
+        const bool too_long = t.text.size() > profile.max_token;
         if (!too_long && !has_reserved_prefix(t.text)) break;
         if (!reported.insert(t.text).second) break;
         if (too_long) {
           diags.error(source.path, t.line, t.column, "webgl-identifier-length",
-                      fmt::format("identifier is {} characters; WebGL 1 allows at most {}",
-                                  t.text.size(), kMaxTokenLength));
+                      fmt::format("identifier is {} characters; {} allows at most {}",
+                                  t.text.size(), profile.name, profile.max_token));
         } else {
           diags.error(source.path, t.line, t.column, "webgl-reserved-prefix",
                       fmt::format("identifier '{}' uses a prefix WebGL reserves (webgl_, _webgl_)",
@@ -190,6 +253,18 @@ void check_webgl_source_rules(const SourceFile& source, const std::vector<Token>
         break;
     }
   }
+}
+
+}  // namespace
+
+void check_webgl_source_rules(const SourceFile& source, const std::vector<Token>& tokens,
+                              Diagnostics& diags) {
+  check_source_rules(source, tokens, kWebGL1, diags);
+}
+
+void check_webgl2_source_rules(const SourceFile& source, const std::vector<Token>& tokens,
+                               Diagnostics& diags) {
+  check_source_rules(source, tokens, kWebGL2, diags);
 }
 
 }  // namespace shadecheck::validator

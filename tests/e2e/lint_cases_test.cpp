@@ -1,5 +1,7 @@
 // Golden tests: for every WebGL rule, a shader that breaks it and one that stays just inside it.
 // Each case's exact diagnostics are in <case>.expected; SHADECHECK_UPDATE_GOLDEN=1 rewrites them.
+// Cases in a folder named for a target (webgl1/, webgl2/, gles3/) are linted with --target set
+// to it; the others with lint's default, which takes the GLSL ES version from the source.
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -18,6 +20,13 @@ std::vector<std::string> case_names() {
     const auto ext = entry.path().extension();
     if (ext == ".vert" || ext == ".frag") names.push_back(entry.path().filename().string());
   }
+  for (const char* target : {"webgl1", "webgl2", "gles3"}) {
+    for (const auto& entry : fs::directory_iterator(kCases / target)) {
+      const auto ext = entry.path().extension();
+      if (ext == ".vert" || ext == ".frag")
+        names.push_back(std::string(target) + "/" + entry.path().filename().string());
+    }
+  }
   for (const auto& entry : fs::directory_iterator(kCases / "link")) {
     if (entry.path().extension() == ".vert")
       names.push_back("link/" + entry.path().stem().string());
@@ -31,6 +40,8 @@ std::vector<std::string> lint_args(const std::string& name) {
     const std::string stem = "tests/lint_cases/" + name;
     return {"lint", "--link", stem + ".vert", stem + ".frag"};
   }
+  if (const auto slash = name.find('/'); slash != std::string::npos)
+    return {"lint", "--target", name.substr(0, slash), "tests/lint_cases/" + name};
   return {"lint", "tests/lint_cases/" + name};
 }
 
@@ -44,7 +55,7 @@ TEST_P(LintCase, MatchesGoldenDiagnostics) {
   if (updating_goldens()) write_file(golden, actual);
   EXPECT_EQ(read_file(golden), actual) << "golden: " << golden;
   // The names say what a case must do; the goldens pin the exact lines.
-  if (name.find(".ok.") != std::string::npos || name == "link/link-ok") {
+  if (name.find(".ok.") != std::string::npos || name.ends_with("-ok")) {
     EXPECT_EQ(run.exit_code, 0) << run.err;
   } else if (name.find(".bad.") != std::string::npos &&
              name.find("missing-precision") == std::string::npos &&

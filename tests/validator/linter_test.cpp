@@ -97,3 +97,71 @@ TEST(Limits, OrdinaryMacrosPass) {
 
 }  // namespace
 }  // namespace shadecheck::validator
+
+namespace shadecheck::validator {
+namespace {
+
+const char* kEs3Fragment =
+    "#version 300 es\nprecision mediump float;\nuniform bool u_Pick;\nout vec4 color;\n"
+    "void main() {\n  float a[2] = float[2](1.0, 2.0);\n  float b[2] = u_Pick ? a : a;\n"
+    "  color = vec4(b[0]);\n}\n";
+
+TEST(LinterEs3, VersionFromSourcePicksWebGL2) {
+  const SourceFile src{"a.frag", kEs3Fragment, Stage::Fragment};
+  const auto result = lint_shader(src, {});
+  EXPECT_EQ(result.target, Target::WebGL2);
+  EXPECT_EQ(rules(result.diagnostics), std::vector<std::string>{"webgl2-operator"});
+}
+
+TEST(LinterEs3, Gles3LeavesOutTheWebGLOperatorRule) {
+  const SourceFile src{"a.frag", kEs3Fragment, Stage::Fragment};
+  LintOptions options;
+  options.target = Target::GLES2;  // the family; the source's version picks gles3
+  const auto result = lint_shader(src, options);
+  EXPECT_EQ(result.target, Target::GLES3);
+  EXPECT_TRUE(result.diagnostics.empty());
+}
+
+TEST(LinterEs3, ExplicitTargetOfTheOtherVersionIsOneError) {
+  const SourceFile src{"a.frag", kEs3Fragment, Stage::Fragment};
+  LintOptions options;
+  options.version_from_source = false;
+  const auto result = lint_shader(src, options);
+  EXPECT_EQ(rules(result.diagnostics), std::vector<std::string>{"target-version"});
+  EXPECT_NE(result.diagnostics.items()[0].message.find("--target webgl2"), std::string::npos);
+  EXPECT_FALSE(result.facts);
+}
+
+TEST(LinterEs3, ReflectsStd140OffsetsLocationsAndIntegerTypes) {
+  const SourceFile src{
+      "r.vert",
+      "#version 300 es\nlayout(location = 3) in uvec2 a_Id;\n"
+      "uniform highp isampler2D u_Ids;\n"
+      "layout(std140) uniform Block {\n  vec3 a;\n  float b;\n  mat4 c;\n"
+      "  vec2 d[2];\n} blk;\nflat out int v_Id;\n"
+      "void main() {\n  v_Id = int(a_Id.x) + texelFetch(u_Ids, ivec2(0), 0).x;\n"
+      "  gl_Position = blk.c * vec4(blk.a, blk.b) + vec4(blk.d[1], 0.0, 0.0);\n}\n",
+      Stage::Vertex};
+  Diagnostics diags;
+  const auto interface = reflect_shader(src, diags);
+  ASSERT_TRUE(interface) << diags.items().size();
+  const auto* id = interface->find(Storage::Attribute, "a_Id");
+  ASSERT_NE(id, nullptr);
+  EXPECT_EQ(id->type, "uvec2");
+  EXPECT_EQ(id->location, 3);
+  EXPECT_EQ(interface->find(Storage::Uniform, "u_Ids")->type, "isampler2D");
+  EXPECT_EQ(interface->find(Storage::Varying, "v_Id")->interpolation, "flat");
+  ASSERT_EQ(interface->blocks.size(), 1u);
+  const auto& block = interface->blocks[0];
+  EXPECT_EQ(block.name, "Block");
+  EXPECT_EQ(block.instance, "blk");
+  EXPECT_EQ(block.layout, "std140");
+  std::vector<int> offsets;
+  for (const auto& m : block.members) offsets.push_back(m.offset);
+  EXPECT_EQ(offsets, (std::vector<int>{0, 12, 16, 80}));
+  EXPECT_EQ(block.size, 112);
+  EXPECT_TRUE(block.statically_used);
+}
+
+}  // namespace
+}  // namespace shadecheck::validator
