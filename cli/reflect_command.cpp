@@ -25,20 +25,41 @@ struct ReflectArgs {
 };
 
 nlohmann::json variable_json(const validator::InterfaceVariable& v) {
-  return {{"name", v.name},           {"storage", to_string(v.storage)}, {"type", v.type},
-          {"precision", v.precision}, {"used", v.statically_used},       {"line", v.line}};
+  nlohmann::json j = {
+      {"name", v.name},           {"storage", to_string(v.storage)}, {"type", v.type},
+      {"precision", v.precision}, {"used", v.statically_used},       {"line", v.line}};
+  if (v.location >= 0) j["location"] = v.location;
+  if (!v.interpolation.empty()) j["interpolation"] = v.interpolation;
+  return j;
+}
+
+nlohmann::json block_json(const validator::UniformBlock& b) {
+  nlohmann::json members = nlohmann::json::array();
+  for (const auto& m : b.members) {
+    nlohmann::json member = {{"name", m.name}, {"type", m.type}, {"precision", m.precision}};
+    if (m.offset >= 0) member["offset"] = m.offset;
+    if (m.row_major) member["row_major"] = true;
+    members.push_back(member);
+  }
+  nlohmann::json j = {{"name", b.name},     {"instance", b.instance},    {"layout", b.layout},
+                      {"members", members}, {"used", b.statically_used}, {"line", b.line}};
+  if (b.size >= 0) j["size"] = b.size;
+  return j;
 }
 
 nlohmann::json shader_json(const validator::ShaderInterface& s) {
   nlohmann::json j = {{"file", s.path}, {"stage", to_string(s.stage)}};
-  for (auto storage :
-       {validator::Storage::Attribute, validator::Storage::Uniform, validator::Storage::Varying}) {
+  for (auto storage : {validator::Storage::Attribute, validator::Storage::Uniform,
+                       validator::Storage::Varying, validator::Storage::Output}) {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& v : s.variables) {
       if (v.storage == storage) list.push_back(variable_json(v));
     }
     j[std::string(to_string(storage)) + "s"] = list;
   }
+  j["version"] = s.version;
+  j["uniform_blocks"] = nlohmann::json::array();
+  for (const auto& b : s.blocks) j["uniform_blocks"].push_back(block_json(b));
   return j;
 }
 
@@ -64,12 +85,30 @@ nlohmann::json program_json(const validator::ShaderInterface& vs,
 void print_text(const nlohmann::json& report) {
   for (const auto& s : report["shaders"]) {
     std::cout << s["file"].get<std::string>() << " (" << s["stage"].get<std::string>() << ")\n";
-    for (const char* kind : {"attributes", "uniforms", "varyings"}) {
+    for (const char* kind : {"attributes", "uniforms", "varyings", "outputs"}) {
       for (const auto& v : s[kind]) {
-        std::cout << fmt::format("  {:<9} {:<8} {:<10} {}{}\n", v["storage"].get<std::string>(),
+        std::string extra;
+        if (v.contains("location")) extra += fmt::format("  location {}", v["location"].get<int>());
+        if (v.contains("interpolation")) extra += "  " + v["interpolation"].get<std::string>();
+        std::cout << fmt::format("  {:<9} {:<8} {:<10} {}{}{}\n", v["storage"].get<std::string>(),
                                  v["precision"].get<std::string>(), v["type"].get<std::string>(),
-                                 v["name"].get<std::string>(),
+                                 v["name"].get<std::string>(), extra,
                                  v["used"].get<bool>() ? "" : "  (unused)");
+      }
+    }
+    for (const auto& b : s["uniform_blocks"]) {
+      std::cout << fmt::format(
+          "  block     {:<8} {}{}{}{}\n", b["layout"].get<std::string>(),
+          b["name"].get<std::string>(),
+          b["instance"].get<std::string>().empty() ? "" : " " + b["instance"].get<std::string>(),
+          b.contains("size") ? fmt::format("  {} bytes", b["size"].get<int>()) : "",
+          b["used"].get<bool>() ? "" : "  (unused)");
+      for (const auto& m : b["members"]) {
+        std::cout << fmt::format(
+            "    {:<7} {:<8} {:<10} {}{}\n",
+            m.contains("offset") ? std::to_string(m["offset"].get<int>()) : "-",
+            m["precision"].get<std::string>(), m["type"].get<std::string>(),
+            m["name"].get<std::string>(), m.contains("row_major") ? "  row_major" : "");
       }
     }
   }

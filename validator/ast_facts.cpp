@@ -167,7 +167,8 @@ UniformBlock uniform_block(const glslang::TType& type, const std::vector<Token>&
   const auto& qualifier = type.getQualifier();
   block.layout = packing_name(qualifier.layoutPacking);
   const bool std140 = qualifier.layoutPacking == glslang::ElpStd140;
-  if (std140) block.size = glslang::TIntermediate::getBlockSize(type);
+  // std140 lays a block out as a structure, whose size rounds up to a vec4's alignment.
+  if (std140) block.size = (glslang::TIntermediate::getBlockSize(type) + 15) / 16 * 16;
   for (const auto& member : *type.getStruct()) {
     BlockMember m;
     m.name = member.type->getFieldName().c_str();
@@ -218,7 +219,7 @@ AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source,
         if (name.starts_with("gl_")) continue;
         const auto storage = interface_storage(symbol->getType(), source.stage);
         if (!storage) continue;
-        if (symbol->getBasicType() == glslang::EbtBlock) {
+        if (symbol->getBasicType() == glslang::EbtBlock && *storage == Storage::Uniform) {
           facts.interface.blocks.push_back(uniform_block(symbol->getType(), tokens));
           if (!name.starts_with("anon@")) facts.interface.blocks.back().instance = name;
           continue;

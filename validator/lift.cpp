@@ -4,6 +4,7 @@
 #include <set>
 #include <vector>
 
+#include "validator/target.h"
 #include "validator/tokens.h"
 
 namespace shadecheck::validator {
@@ -95,17 +96,88 @@ bool promoted_extension(std::string_view name) {
          name == "GL_EXT_frag_depth" || name == "GL_EXT_draw_buffers";
 }
 
+// Built-in functions GLSL ES 3.10 adds to GLSL ES 3.00, which a 3.00 shader may still define
+// for itself. The keywords 3.10 adds (buffer, shared, coherent...) are reserved in 3.00 already.
+const std::set<std::string_view>& es310_only_builtins() {
+  static const std::set<std::string_view> names = {"bitfieldExtract",
+                                                   "bitfieldInsert",
+                                                   "bitfieldReverse",
+                                                   "bitCount",
+                                                   "findLSB",
+                                                   "findMSB",
+                                                   "uaddCarry",
+                                                   "usubBorrow",
+                                                   "umulExtended",
+                                                   "imulExtended",
+                                                   "frexp",
+                                                   "ldexp",
+                                                   "packUnorm4x8",
+                                                   "packSnorm4x8",
+                                                   "unpackUnorm4x8",
+                                                   "unpackSnorm4x8",
+                                                   "textureGather",
+                                                   "textureGatherOffset",
+                                                   "textureGatherOffsets",
+                                                   "imageLoad",
+                                                   "imageStore",
+                                                   "imageSize",
+                                                   "memoryBarrier",
+                                                   "barrier",
+                                                   "groupMemoryBarrier",
+                                                   "atomicAdd",
+                                                   "atomicMin",
+                                                   "atomicMax",
+                                                   "atomicAnd",
+                                                   "atomicOr",
+                                                   "atomicXor",
+                                                   "atomicExchange",
+                                                   "atomicCompSwap",
+                                                   "atomicCounter",
+                                                   "atomicCounterIncrement",
+                                                   "atomicCounterDecrement"};
+  return names;
+}
+
 struct Edit {
   std::size_t offset;
   std::size_t length;
   std::string replacement;
 };
 
+// GLSL ES 3.00 is 3.10 less some features: the version line changes in place and the names
+// 3.10 defines are renamed, so lines, columns (but for those names) and everything else stay.
+LiftedSource lift_es300(const SourceFile& source, const std::vector<Token>& tokens) {
+  LiftedSource lifted;
+  std::vector<Edit> edits;
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const Token& t = tokens[i];
+    if (t.kind == Token::Kind::Hash && i + 2 < tokens.size() && tokens[i + 1].text == "version") {
+      edits.push_back({tokens[i + 2].offset, tokens[i + 2].text.size(), "310"});
+      continue;
+    }
+    if (t.kind != Token::Kind::Identifier || !es310_only_builtins().count(t.text)) continue;
+    const std::string replacement = std::string(t.text) + "_";
+    lifted.renamed[replacement] = std::string(t.text);
+    edits.push_back({t.offset, t.text.size(), replacement});
+  }
+  std::string out;
+  std::size_t pos = 0;
+  for (const Edit& e : edits) {
+    out.append(source.text, pos, e.offset - pos);
+    out += e.replacement;
+    pos = e.offset + e.length;
+  }
+  out.append(source.text, pos);
+  lifted.text = std::move(out);
+  return lifted;
+}
+
 }  // namespace
 
 LiftedSource lift_to_es310(const SourceFile& source) {
   LiftedSource lifted;
   const auto tokens = tokenize(source.text);
+  if (declared_version(tokens) == 300) return lift_es300(source, tokens);
   const bool fragment = source.stage == Stage::Fragment;
   std::vector<Edit> edits;
   bool has_version = false;

@@ -1,6 +1,6 @@
-// Lifting GLSL ES 1.00 to GLSL ES 3.10, the oldest dialect glslang turns into SPIR-V
-// (glslang refuses SPIR-V from #version 100). Lines keep their numbers, so diagnostics from
-// the lifted text point at the original.
+// Lifting GLSL ES 1.00 or 3.00 to GLSL ES 3.10, the oldest dialect glslang turns into SPIR-V
+// (glslang refuses SPIR-V from #version 100 and 300 es). Lines keep their numbers, so
+// diagnostics from the lifted text point at the original.
 #pragma once
 
 #include <map>

@@ -87,9 +87,9 @@ std::vector<std::string> header_for(const SourceFile& source, const ShaderInterf
                                     const std::string& frag_color) {
   const PortTarget target = options.target;
   std::vector<std::string> lines;
-  lines.push_back(fmt::format("// {}: GLSL ES 1.00 {} shader, ported to {} by shadecheck {} ({})",
-                              source.path, to_string(source.stage), language_name(target),
-                              port_tool_version(),
+  lines.push_back(fmt::format("// {}: GLSL ES {} {} shader, ported to {} by shadecheck {} ({})",
+                              source.path, interface.version == 300 ? "3.00" : "1.00",
+                              to_string(source.stage), language_name(target), port_tool_version(),
                               options.optimization == Optimization::None ? "-O0" : "-O"));
   const bool legacy = target == PortTarget::Glsl120 || target == PortTarget::Essl100;
   if (source.stage == Stage::Fragment && !legacy &&
@@ -97,6 +97,12 @@ std::vector<std::string> header_for(const SourceFile& source, const ShaderInterf
     lines.push_back(fmt::format("// {} is written to '{}', the output at location 0",
                                 interface.writes_frag_color ? "gl_FragColor" : "gl_FragData[0]",
                                 frag_color));
+  }
+  if (source.stage == Stage::Fragment && legacy && interface.version == 300) {
+    for (const auto& v : interface.variables) {
+      if (v.storage == Storage::Output)
+        lines.push_back(fmt::format("// '{}' is written to gl_FragColor", v.name));
+    }
   }
   if (is_es(target)) return lines;
   // Desktop GLSL accepts precision qualifiers and ignores them; say what the source asked for.
@@ -115,6 +121,42 @@ std::vector<std::string> header_for(const SourceFile& source, const ShaderInterf
   lines.push_back(lead);
   for (const auto& [qualifier, names] : relaxed) wrap(lines, "//   " + qualifier + ":", names);
   return lines;
+}
+
+// What GLSL 1.20 and GLSL ES 1.00 cannot say of a GLSL ES 3.00 shader's interface; each is one
+// "port-inexpressible" error naming the declaration.
+bool expressible(const SourceFile& source, const ShaderInterface& original, PortTarget target,
+                 Diagnostics& diags) {
+  if (original.version != 300 || (target != PortTarget::Glsl120 && target != PortTarget::Essl100))
+    return true;
+  const auto refuse = [&](int line, int column, const std::string& what) {
+    diags.error(source.path, line, column, "port-inexpressible",
+                fmt::format("{} has no {} equivalent", what, language_name(target)));
+  };
+  const auto errors = diags.count(Severity::Error);
+  for (const auto& b : original.blocks)
+    refuse(b.line, b.column, fmt::format("uniform block '{}'", b.name));
+  int outputs = 0;
+  for (const auto& v : original.variables) {
+    const std::string what = fmt::format("{} '{}' ({})", to_string(v.storage), v.name, v.type);
+    const bool integer = v.type.starts_with("int") || v.type.starts_with("uint") ||
+                         v.type.starts_with("ivec") || v.type.starts_with("uvec");
+    if (v.storage == Storage::Output && ++outputs > 1)
+      refuse(v.line, v.column, what + ", a second output,");
+    else if (v.storage == Storage::Output && v.location > 0)
+      refuse(v.line, v.column, what + " at a location other than 0");
+    else if (v.storage != Storage::Uniform && integer)
+      refuse(v.line, v.column, what + ", an integer " + std::string(to_string(v.storage)) + ",");
+    else if (v.type.starts_with("u") || v.type.find("uint") != std::string::npos)
+      refuse(v.line, v.column, what + ", an unsigned type,");
+    else if (!v.interpolation.empty() && v.interpolation != "smooth")
+      refuse(v.line, v.column, what + ", " + v.interpolation + ",");
+    else if (const std::string base = v.type.substr(0, v.type.find('['));
+             base.find("sampler") != std::string::npos && base != "sampler2D" &&
+             base != "samplerCube")
+      refuse(v.line, v.column, what);
+  }
+  return diags.count(Severity::Error) == errors;
 }
 
 }  // namespace
@@ -145,6 +187,7 @@ std::optional<PortedShader> port_shader(const SourceFile& source, const PortOpti
   }
   if (!lint.facts || lint.diagnostics.has_errors()) return std::nullopt;
   const ShaderInterface& original = lint.facts->interface;
+  if (!expressible(source, original, options.target, diags)) return std::nullopt;
 
   SpirvOptions spirv;
   spirv.optimization = options.optimization;

@@ -2,6 +2,7 @@
 // target, and glslang's reflection of it matches the source's, variable by variable. The
 // source and the port are reflected by the same code (lint_shader's facts), so a difference
 // is a difference in the shaders, not in two reflection tools.
+#include <algorithm>
 #include <memory>
 #include <set>
 
@@ -36,6 +37,34 @@ std::string describe(const InterfaceVariable& v) {
   return fmt::format("{} '{}'", to_string(v.storage), v.name);
 }
 
+// Uniform blocks keep their names, members and instance name; a shared or packed block may
+// become std140, one layout the driver could have chosen.
+void compare_blocks(const SourceFile& source, const ShaderInterface& original,
+                    const ShaderInterface& port, PortTarget target, Diagnostics& diags) {
+  for (const auto& b : original.blocks) {
+    if (!b.statically_used) continue;
+    const auto p = std::find_if(port.blocks.begin(), port.blocks.end(),
+                                [&](const UniformBlock& x) { return x.name == b.name; });
+    const auto fail = [&](const std::string& what) {
+      diags.error(
+          source.path, b.line, b.column, "port-interface",
+          fmt::format("uniform block '{}' {} in the {} port", b.name, what, language_name(target)));
+    };
+    if (p == port.blocks.end()) {
+      fail("is missing");
+      continue;
+    }
+    if (p->instance != b.instance)
+      fail(fmt::format("has instance name '{}' (source: '{}')", p->instance, b.instance));
+    if (b.layout == "std140" && p->layout != "std140")
+      fail(fmt::format("has layout {} (source: std140)", p->layout));
+    std::string want, got;
+    for (const auto& m : b.members) want += m.type + " " + m.name + "; ";
+    for (const auto& m : p->members) got += m.type + " " + m.name + "; ";
+    if (want != got) fail(fmt::format("has members '{}' (source: '{}')", got, want));
+  }
+}
+
 // Adds one "port-interface" error per difference between the source's interface and the port's.
 void compare(const SourceFile& source, const ShaderInterface& original, const ShaderInterface& port,
              PortTarget target, const std::string& frag_color, Diagnostics& diags) {
@@ -46,6 +75,12 @@ void compare(const SourceFile& source, const ShaderInterface& original, const Sh
   const auto is_output = [&](const InterfaceVariable& v) {
     return !legacy && source.stage == Stage::Fragment && v.name == frag_color;
   };
+  // A GLSL ES 3.00 shader's one output becomes gl_FragColor on 1.20 and ES 1.00.
+  const bool output_to_frag_color =
+      legacy && original.version == 300 &&
+      std::any_of(original.variables.begin(), original.variables.end(),
+                  [](const InterfaceVariable& v) { return v.storage == Storage::Output; });
+  const bool expects_frag_color = original.writes_frag_color || output_to_frag_color;
   std::vector<const InterfaceVariable*> extras;
   for (const auto& v : port.variables) {
     // glslang's reflection of desktop GLSL lists the implicit gl_PerVertex block as "anon@N";
@@ -56,6 +91,7 @@ void compare(const SourceFile& source, const ShaderInterface& original, const Sh
   const std::string in_port = fmt::format("in the {} port", language_name(target));
   for (const auto& v : original.variables) {
     if (!v.statically_used) continue;  // unused ones may go; the driver would drop them too
+    if (output_to_frag_color && v.storage == Storage::Output) continue;
     const InterfaceVariable* p = port.find(v.storage, v.name);
     if (p == nullptr) {
       const InterfaceVariable* renamed = nullptr;
@@ -85,19 +121,25 @@ void compare(const SourceFile& source, const ShaderInterface& original, const Sh
                        p->precision.empty() ? "without precision" : p->precision, in_port));
     if (!p->statically_used)
       fail(v.line, v.column, fmt::format("{} is no longer used {}", describe(v), in_port));
+    if (v.location >= 0 && p->location != v.location &&
+        (v.storage == Storage::Attribute || v.storage == Storage::Output))
+      fail(
+          v.line, v.column,
+          fmt::format("{} is at location {} in the source but {} {}", describe(v), v.location,
+                      p->location < 0 ? "has none" : "at " + std::to_string(p->location), in_port));
   }
+  compare_blocks(source, original, port, target, diags);
   for (const auto* e : extras)
     fail(0, 0,
          fmt::format("the {} port declares {}, which the source does not have",
                      language_name(target), describe(*e)));
   if (source.stage != Stage::Fragment) return;
   if (legacy) {
-    if (port.writes_frag_color != original.writes_frag_color ||
+    if (port.writes_frag_color != expects_frag_color ||
         port.writes_frag_data != original.writes_frag_data)
       fail(0, 0,
            fmt::format("the source writes {} but the {} port writes {}",
-                       original.writes_frag_color ? "gl_FragColor" : "gl_FragData",
-                       language_name(target),
+                       expects_frag_color ? "gl_FragColor" : "gl_FragData", language_name(target),
                        port.writes_frag_color ? "gl_FragColor" : "gl_FragData"));
   } else if (original.writes_frag_color || original.writes_frag_data) {
     const InterfaceVariable* out = port.find(Storage::Output, frag_color);

@@ -140,6 +140,41 @@ std::string restore_lowp(const std::string& text, const std::set<std::string>& l
   return out;
 }
 
+// SPIRV-Cross names every block instance; a block the source declared without one gets its
+// members back as global names (`uniform Light { vec3 dir; } _12;` and `_12.dir` become
+// `uniform Light { vec3 dir; };` and `dir`), so host code finds "dir", not "Light.dir".
+std::string drop_block_instances(const std::string& text, const ShaderInterface& interface) {
+  std::set<std::string_view> anonymous;
+  for (const auto& b : interface.blocks) {
+    if (b.instance.empty()) anonymous.insert(b.name);
+  }
+  if (anonymous.empty()) return text;
+  const auto tokens = tokenize(text);
+  std::set<std::string_view> instances;
+  std::vector<std::pair<std::size_t, std::size_t>> cuts;  // offset, length
+  for (std::size_t i = 0; i + 2 < tokens.size(); ++i) {
+    if (tokens[i].text != "uniform" || !anonymous.count(tokens[i + 1].text) ||
+        tokens[i + 2].text != "{")
+      continue;
+    std::size_t close = i + 2;
+    while (close < tokens.size() && tokens[close].text != "}") ++close;
+    if (close + 2 >= tokens.size() || tokens[close + 2].text != ";") continue;
+    const Token& name = tokens[close + 1];
+    instances.insert(name.text);
+    cuts.push_back(
+        {tokens[close].offset + 1, name.offset + name.text.size() - tokens[close].offset - 1});
+  }
+  for (std::size_t i = 0; i + 1 < tokens.size(); ++i) {
+    if (tokens[i].kind == Token::Kind::Identifier && instances.count(tokens[i].text) &&
+        tokens[i + 1].text == ".")
+      cuts.push_back({tokens[i].offset, tokens[i + 1].offset + 1 - tokens[i].offset});
+  }
+  std::sort(cuts.begin(), cuts.end());
+  std::string out = text;
+  for (auto it = cuts.rbegin(); it != cuts.rend(); ++it) out.erase(it->first, it->second);
+  return out;
+}
+
 }  // namespace
 
 std::optional<std::string> cross_compile(CrossInput input, Diagnostics& diags) {
@@ -174,15 +209,29 @@ std::optional<std::string> cross_compile(CrossInput input, Diagnostics& diags) {
         if (!legacy) compiler.set_name(id, input.frag_color);
         continue;
       }
+      // A location the source fixed (GLSL ES 3.00 inputs and outputs) is interface the host
+      // relies on; 1.20 and ES 1.00 cannot state one.
+      const InterfaceVariable* declared = nullptr;
+      for (const auto& v : input.interface->variables) {
+        if (name != facts.names.end() && v.name == name->second) declared = &v;
+      }
+      const bool fixed =
+          declared != nullptr && declared->location >= 0 &&
+          (declared->storage == Storage::Attribute || declared->storage == Storage::Output);
       // Host code binds attributes and uniforms by name (getAttribLocation, bindAttribLocation,
       // getUniformLocation); 4.50 varyings with locations would link by location, not name.
-      compiler.unset_decoration(id, spv::DecorationLocation);
+      if (!fixed || legacy) compiler.unset_decoration(id, spv::DecorationLocation);
       compiler.unset_decoration(id, spv::DecorationBinding);
       compiler.unset_decoration(id, spv::DecorationDescriptorSet);
     }
     for (const std::string& line : input.header) compiler.add_header_line(line);
-    std::string text = compiler.compile();
-    if (legacy && fragment && input.interface->writes_frag_color) text = restore_frag_color(text);
+    std::string text = drop_block_instances(compiler.compile(), *input.interface);
+    const bool one_output =
+        input.interface->version == 300 &&
+        std::any_of(input.interface->variables.begin(), input.interface->variables.end(),
+                    [](const auto& v) { return v.storage == Storage::Output; });
+    if (legacy && fragment && (input.interface->writes_frag_color || one_output))
+      text = restore_frag_color(text);
     if (options.es) {
       std::set<std::string> lowp;
       for (const auto& v : input.interface->variables) {
