@@ -79,6 +79,7 @@ const std::vector<RuleDescription> kRules = {
     {"front-end-out-of-memory", "checking the file needed more memory than the limit for one file"},
     {"target-version", "shader written for the other GLSL ES version than the target's"},
     {"webgl2-extension-in-core", "#extension names a WebGL 1 extension GLSL ES 3.00 has in core"},
+    {"webgl2-extension-placement", "#extension after shader code (GLSL ES 3.00, WebGL 2)"},
     {"webgl2-operator", "?: or ',' on void, an array or a struct containing an array (WebGL 2)"},
     {"es3-legacy-name", "GLSL ES 1.00 name (gl_FragColor, texture2D...) in a GLSL ES 3.00 shader"},
     {"es3-output-location", "fragment outputs without locations, overlapping or past 4"},

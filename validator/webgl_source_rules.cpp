@@ -69,7 +69,8 @@ std::vector<const Token*> directive_tokens(const std::vector<Token>& tokens, std
 }
 
 void check_directive(const SourceFile& source, const std::vector<Token>& tokens, std::size_t hash,
-                     bool seen_code, const WebGLProfile& profile, Diagnostics& diags) {
+                     bool seen_code, bool seen_statement, const WebGLProfile& profile,
+                     Diagnostics& diags) {
   const auto words = directive_tokens(tokens, hash);
   if (words.empty()) return;
   const std::string_view name = words[0]->text;
@@ -107,6 +108,12 @@ void check_directive(const SourceFile& source, const std::vector<Token>& tokens,
   } else if (name == "extension" && words.size() >= 4) {
     const Token& ext = *words[1];
     const std::string_view behaviour = words[3]->text;
+    if (&profile == &kWebGL2 && seen_statement) {
+      diags.error(source.path, at.line, at.column, "webgl2-extension-placement",
+                  fmt::format("#extension {} comes after shader code; in GLSL ES 3.00 an "
+                              "#extension directive must come before any non-preprocessor token",
+                              ext.text));
+    }
     const bool known = names_extension(profile, ext.text);
     const bool in_core = &profile == &kWebGL2 &&
                          std::find(kWebGL1Extensions.begin(), kWebGL1Extensions.end(), ext.text) !=
@@ -199,10 +206,14 @@ class ConditionalGroups {
 void check_source_rules(const SourceFile& source, const std::vector<Token>& tokens,
                         const WebGLProfile& profile, Diagnostics& diags) {
   bool seen_code = false;
+  bool seen_statement = false;          // a token outside directives and comments
   std::set<std::string_view> reported;  // one diagnostic per name, at its first appearance
   ConditionalGroups groups(profile);
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const Token& t = tokens[i];
+    if (i > 0 && !tokens[i - 1].in_directive && tokens[i - 1].kind != Token::Kind::Comment &&
+        tokens[i - 1].kind != Token::Kind::Hash)
+      seen_statement = true;
     if (t.kind == Token::Kind::Hash && groups.apply(directive_tokens(tokens, i))) {
       seen_code = true;
       continue;
@@ -212,7 +223,7 @@ void check_source_rules(const SourceFile& source, const std::vector<Token>& toke
       case Token::Kind::Comment:
         break;  // any character is allowed in comments (WebGL 1.0 section 6.19)
       case Token::Kind::Hash:
-        check_directive(source, tokens, i, seen_code, profile, diags);
+        check_directive(source, tokens, i, seen_code, seen_statement, profile, diags);
         seen_code = true;
         break;
       case Token::Kind::Invalid:
