@@ -108,18 +108,24 @@ bool check_target_version(const SourceFile& source, const std::vector<Token>& to
   return false;
 }
 
-// glslang's own complaints about a misplaced #version repeat the webgl-version error.
-void drop_version_echoes(Diagnostics& diags) {
+// glslang's own complaints about a misplaced #version, or a name past its 1024 characters,
+// repeat the webgl-version and webgl-identifier-length errors.
+void drop_echoes(Diagnostics& diags) {
   auto& items = diags.items();
-  const bool reported = std::any_of(items.begin(), items.end(),
-                                    [](const Diagnostic& d) { return d.rule == "webgl-version"; });
-  if (!reported) return;
-  items.erase(std::remove_if(items.begin(), items.end(),
-                             [](const Diagnostic& d) {
-                               return d.rule == "glsl-compile" &&
-                                      d.message.find("#version") != std::string::npos;
-                             }),
-              items.end());
+  const auto reported = [&](std::string_view rule) {
+    return std::any_of(items.begin(), items.end(),
+                       [&](const Diagnostic& d) { return d.rule == rule; });
+  };
+  const bool version = reported("webgl-version");
+  const bool length = reported("webgl-identifier-length");
+  items.erase(
+      std::remove_if(items.begin(), items.end(),
+                     [&](const Diagnostic& d) {
+                       if (d.rule != "glsl-compile") return false;
+                       return (version && d.message.find("#version") != std::string::npos) ||
+                              (length && d.message == "name too long");
+                     }),
+      items.end());
 }
 
 }  // namespace
@@ -137,7 +143,7 @@ LintResult lint_shader(const SourceFile& source, const LintOptions& options) {
   FrontEndOptions front;
   front.target = target;
   result.shader = parse_shader(source, tokens, front, result.diagnostics);
-  if (target == Target::WebGL2) drop_version_echoes(result.diagnostics);
+  if (target == Target::WebGL2) drop_echoes(result.diagnostics);
   if (!result.shader && is_es3(target)) explain_legacy_names(source, tokens, result.diagnostics);
   if (result.shader) {
     result.facts = collect_facts(*result.shader, source, tokens);

@@ -227,6 +227,11 @@ void check_source_rules(const SourceFile& source, const std::vector<Token>& toke
         seen_code = true;
         break;
       case Token::Kind::Invalid:
+        // GLSL ES 3.00 section 3.1 takes '\' before a new-line as a line continuation.
+        if (&profile == &kWebGL2 && t.text == "\\" && t.offset + 1 < source.text.size() &&
+            (source.text[t.offset + 1] == '\n' ||
+             source.text.compare(t.offset + 1, 2, "\r\n") == 0))
+          break;
         diags.error(source.path, t.line, t.column, "webgl-character-set",
                     fmt::format("character '{}' is outside the GLSL ES source character set "
                                 "(allowed only in comments)",
