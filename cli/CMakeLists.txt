@@ -21,6 +21,6 @@ add_executable(shadecheck
 )
 target_include_directories(shadecheck PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(shadecheck PRIVATE SHADECHECK_VERSION="${PROJECT_VERSION}")
-target_link_libraries(shadecheck PRIVATE shadecheck_tradeoff shadecheck_extremes shadecheck_check shadecheck_validator shadecheck_report shadecheck_isolation CLI11::CLI11 fmt::fmt glm::glm
+target_link_libraries(shadecheck PRIVATE shadecheck_tradeoff shadecheck_extremes shadecheck_check shadecheck_validator shadecheck_report shadecheck_isolation shadecheck_sources CLI11::CLI11 fmt::fmt glm::glm
                       SPIRV-Tools-static glslang::glslang)
 shadecheck_target_warnings(shadecheck)
