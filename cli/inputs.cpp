@@ -1,5 +1,10 @@
 #include "cli/inputs.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <filesystem>
 #include <iostream>
 #include <iterator>
@@ -8,6 +13,8 @@
 #include <fmt/format.h>
 
 #include "cli/input_list.h"
+#include "report/file_kind.h"
+#include "sources/host_file.h"
 
 namespace shadecheck::cli {
 
@@ -54,7 +61,9 @@ std::optional<validator::SourceFile> read_standard_input(const std::string& stag
 std::vector<std::vector<std::string>> pair_paths(const std::vector<std::string>& paths,
                                                  std::optional<validator::Stage> forced) {
   using validator::Stage;
-  auto stage_of = [&](const std::string& path) {
+  // A JavaScript, TypeScript or HTML file makes its programs of its own shaders.
+  auto stage_of = [&](const std::string& path) -> std::optional<Stage> {
+    if (is_host_file(path)) return std::nullopt;
     return forced ? forced : validator::stage_from_path(path);
   };
   if (paths.size() == 2 && stage_of(paths[0]) && stage_of(paths[1]) &&
@@ -92,6 +101,158 @@ void report_unpaired(const std::string& path, std::optional<validator::Stage> fo
   diags.error(path, 0, 0, "input",
               fmt::format("no {} shader named {}.{} to make a program with",
                           vertex ? "fragment" : "vertex", stem, vertex ? "frag" : "vert"));
+}
+
+bool is_host_file(const std::string& path) {
+  return sources::host_kind_from_path(path).has_value();
+}
+
+namespace {
+
+// Reads a JavaScript, TypeScript or HTML file whole: a regular file within kMaxHostBytes.
+std::optional<std::string> read_host_file(const std::string& path, Diagnostics& diags) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) {
+    diags.error(path, 0, 0, "input", "no such file");
+    return std::nullopt;
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    diags.error(path, 0, 0, "input", not_regular_file_reason(status));
+    return std::nullopt;
+  }
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  struct stat opened {};
+  if (fd < 0 || ::fstat(fd, &opened) != 0 || !S_ISREG(opened.st_mode)) {
+    if (fd >= 0) ::close(fd);
+    diags.error(path, 0, 0, "input", "cannot be opened for reading as a regular file");
+    return std::nullopt;
+  }
+  std::string bytes;
+  char chunk[1 << 16];
+  while (bytes.size() <= kMaxHostBytes) {
+    const ssize_t n = ::read(fd, chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    bytes.append(chunk, static_cast<std::size_t>(n));
+  }
+  ::close(fd);
+  if (bytes.size() > kMaxHostBytes) {
+    diags.error(path, 0, 0, "input",
+                fmt::format("file is over the limit of {} bytes for a JavaScript, TypeScript or "
+                            "HTML file",
+                            kMaxHostBytes));
+    return std::nullopt;
+  }
+  return bytes;
+}
+
+std::shared_ptr<const validator::SourceOrigin> origin_of(const std::string& path,
+                                                         const sources::EmbeddedShader& shader) {
+  auto origin = std::make_shared<validator::SourceOrigin>();
+  origin->files.push_back(path);
+  origin->start = {0, shader.start.line, shader.start.column};
+  for (const auto& run : shader.map.runs())
+    origin->runs.push_back({run.offset, 0, run.at.line, run.at.column});
+  return origin;
+}
+
+}  // namespace
+
+std::optional<FileShaders> load_shaders(const std::string& path,
+                                        std::optional<validator::Stage> stage, Diagnostics& diags) {
+  const auto kind = sources::host_kind_from_path(path);
+  if (!kind) {
+    auto source = validator::load_source(path, stage, diags);
+    if (!source) return std::nullopt;
+    FileShaders file;
+    file.shaders.push_back(std::move(*source));
+    return file;
+  }
+  const auto bytes = read_host_file(path, diags);
+  if (!bytes) return std::nullopt;
+  const sources::Extraction found = sources::extract_shaders(*bytes, *kind);
+  FileShaders file;
+  file.host = true;
+  bool usable = true;
+  for (const auto& problem : found.problems) {
+    diags.add({Severity::Note, path, problem.at.line, problem.at.column, "", problem.message});
+  }
+  for (const auto& skipped : found.skipped) {
+    diags.add({Severity::Note, path, skipped.at.line, skipped.at.column, "",
+               "shader not checked: " + skipped.reason});
+  }
+  for (const auto& shader : found.shaders) {
+    std::optional<validator::Stage> shader_stage = stage;
+    if (shader.stage) {
+      shader_stage = *shader.stage == sources::ShaderStage::Vertex ? validator::Stage::Vertex
+                                                                   : validator::Stage::Fragment;
+    }
+    if (!shader_stage) {
+      diags.error(path, shader.start.line, shader.start.column, "input",
+                  "cannot tell this shader's stage: name it (VSHADER_SOURCE, vertexShader, vs / "
+                  "FSHADER_SOURCE, fragmentShader, fs), mark it /* glsl: vertex */, or give -S "
+                  "vert|frag");
+      usable = false;
+      continue;
+    }
+    // Named for where it starts, so that the shaders of one file stay apart until their
+    // diagnostics are mapped back, and a message that names the shader says which one.
+    const std::string name = fmt::format("{}:{}:{}", path, shader.start.line, shader.start.column);
+    validator::SourceFile source(name, shader.text, *shader_stage, origin_of(path, shader));
+    Diagnostics problems;
+    if (!validator::check_source_text(name, source.text, problems)) {
+      validator::map_to_origin(source, problems);
+      diags.append(problems);
+      usable = false;
+      continue;
+    }
+    file.shaders.push_back(std::move(source));
+  }
+  if (found.shaders.empty()) {
+    diags.add({Severity::Note, path, 0, 0, "",
+               "no GLSL shader found in this file (a string or template literal with "
+               "'void main(', a glsl`...` template, a /* glsl */ comment, or a <script "
+               "type=\"x-shader/x-vertex\"> element)"});
+  }
+  if (!usable) return std::nullopt;
+  return file;
+}
+
+void add_preprocess_options(CLI::App* command, PreprocessArgs& args) {
+  command
+      ->add_option("-D,--define-macro", args.defines,
+                   "Define a macro before the shader: NAME or NAME=VALUE (repeatable)")
+      ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            return validator::parse_define(value) ? std::string()
+                                                  : "-D takes NAME or NAME=VALUE, NAME an "
+                                                    "identifier: " +
+                                                        value;
+          },
+          "NAME[=VALUE]"));
+  command
+      ->add_option("-U,--undef-macro", args.undefines,
+                   "Undefine a macro after every -D (repeatable)")
+      ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            return validator::parse_define(value) && value.find('=') == std::string::npos
+                       ? std::string()
+                       : "-U takes NAME, an identifier: " + value;
+          },
+          "NAME"));
+  command->add_option("-I,--include-dir", args.include_dirs,
+                      "A folder #include searches after the including file's own (repeatable)");
+}
+
+validator::PreprocessOptions preprocess_options(const PreprocessArgs& args) {
+  validator::PreprocessOptions options;
+  for (const auto& define : args.defines) {
+    if (auto macro = validator::parse_define(define)) options.macros.push_back(*macro);
+  }
+  for (const auto& name : args.undefines) options.macros.push_back({false, name, ""});
+  options.include_dirs = args.include_dirs;
+  return options;
 }
 
 }  // namespace shadecheck::cli

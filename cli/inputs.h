@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "report/diagnostic.h"
 #include "validator/source.h"
 
@@ -37,5 +39,34 @@ std::vector<std::vector<std::string>> pair_paths(const std::vector<std::string>&
 // program with".
 void report_unpaired(const std::string& path, std::optional<validator::Stage> forced,
                      Diagnostics& diags);
+
+// JavaScript, TypeScript and HTML files (by extension) are read for the shaders in them
+// (docs/sources.md); every other file is a shader.
+bool is_host_file(const std::string& path);
+
+// The largest JavaScript, TypeScript or HTML file read (docs/limits.md): a bundle is larger than
+// any one shader.
+inline constexpr std::size_t kMaxHostBytes = std::size_t{16} << 20;
+
+struct FileShaders {
+  std::vector<validator::SourceFile> shaders;  // in the order they stand in the file
+  bool host = false;  // found in a JavaScript, TypeScript or HTML file: each has an origin
+};
+
+// A file's shaders: the shader file itself, or the shaders a JavaScript, TypeScript or HTML
+// file holds, with notes for the literals skipped and for a file that holds none. `stage` (-S)
+// is the stage of a shader file, and of an embedded shader whose stage its file does not say.
+// nullopt with an input error when the file (or a shader in it) cannot be used.
+std::optional<FileShaders> load_shaders(const std::string& path,
+                                        std::optional<validator::Stage> stage, Diagnostics& diags);
+
+// -D NAME[=VALUE], -U NAME and -I DIR, as glslangValidator takes them.
+struct PreprocessArgs {
+  std::vector<std::string> defines;
+  std::vector<std::string> undefines;
+  std::vector<std::string> include_dirs;
+};
+void add_preprocess_options(CLI::App* command, PreprocessArgs& args);
+validator::PreprocessOptions preprocess_options(const PreprocessArgs& args);
 
 }  // namespace shadecheck::cli

@@ -32,6 +32,8 @@ struct LintArgs {
   std::vector<std::string> include;
   bool link = false;
   bool werror = false;
+  bool no_source = false;
+  PreprocessArgs preprocess;
   FileJobOptions jobs;
 };
 
@@ -55,11 +57,15 @@ std::vector<std::string> members_of(const std::string& job) {
 }
 
 // What runs in a worker: loads and lints the job's files (and with --link checks them as a
-// program). The result is the count of files that could be read, then the diagnostics.
+// program). A JavaScript, TypeScript or HTML file is one job with all its shaders: it is read
+// and parsed once, and its vertex and fragment shaders link with each other. The result is the
+// count of files that could be read, then the diagnostics.
 class LintWork {
  public:
   LintWork(const LintArgs& args, std::optional<validator::SourceFile> standard_input)
-      : standard_input_(std::move(standard_input)) {
+      : standard_input_(std::move(standard_input)),
+        preprocess_(preprocess_options(args.preprocess)),
+        link_(args.link) {
     options_.target = *validator::target_from_name(args.target);
     options_.disabled_rules = std::set<std::string>(args.disabled.begin(), args.disabled.end());
     if (!args.stage.empty()) stage_ = validator::stage_from_name(args.stage);
@@ -70,38 +76,95 @@ class LintWork {
     Diagnostics diags;
     std::vector<validator::SourceFile> sources;
     std::vector<validator::LintResult> results;
+    int files = 0;
+    bool host = false;
     for (const std::string& path : members_of(job)) {
-      std::optional<validator::SourceFile> source;
+      std::optional<FileShaders> file;
       if (path == "-") {
         if (standard_input_ &&
             validator::check_source_text(standard_input_->path, standard_input_->text, diags))
-          source = standard_input_;
+          file = FileShaders{{*standard_input_}, false};
       } else {
-        source = validator::load_source(path, stage_, diags);
+        file = load_shaders(path, stage_, diags);
       }
-      if (!source) continue;
-      results.push_back(validator::lint_shader(*source, options_));
-      diags.append(results.back().diagnostics);
-      sources.push_back(std::move(*source));
+      if (!file) continue;
+      ++files;
+      host = host || file->host;
+      for (auto& source : file->shaders) {
+        Diagnostics own;
+        if (!validator::preprocess(source, preprocess_, own)) {
+          diags.append(own);
+          continue;
+        }
+        results.push_back(validator::lint_shader(source, options_));
+        own.append(results.back().diagnostics);
+        validator::map_to_origin(source, own);
+        diags.append(own);
+        sources.push_back(std::move(source));
+      }
     }
-    if (sources.size() == 2) {
-      diags.append(
-          validator::lint_program(results[0], results[1], sources[0], sources[1], options_));
-    }
-    return encode_result(std::to_string(sources.size()), diags);
+    if (link_ && !host && sources.size() == 2) link(results, sources, 0, 1, diags);
+    if (link_ && host) link_in_order(results, sources, diags);
+    // A file's notes (skipped literals) and its shaders' diagnostics, in the file's order.
+    if (host) diags.sort();
+    return encode_result(std::to_string(files), diags);
   }
 
  private:
+  void link(const std::vector<validator::LintResult>& results,
+            const std::vector<validator::SourceFile>& sources, std::size_t vertex,
+            std::size_t fragment, Diagnostics& diags) const {
+    Diagnostics program = validator::lint_program(results[vertex], results[fragment],
+                                                  sources[vertex], sources[fragment], options_);
+    validator::map_to_origin(sources[vertex], program);
+    validator::map_to_origin(sources[fragment], program);
+    diags.append(program);
+  }
+
+  // The shaders of one file make programs in the order they stand: each vertex shader with
+  // the first fragment shader after it.
+  void link_in_order(const std::vector<validator::LintResult>& results,
+                     const std::vector<validator::SourceFile>& sources, Diagnostics& diags) const {
+    std::optional<std::size_t> vertex;
+    for (std::size_t i = 0; i < sources.size(); ++i) {
+      if (sources[i].stage == validator::Stage::Vertex) {
+        if (vertex) unpaired(sources[*vertex], diags);
+        vertex = i;
+      } else if (vertex) {
+        link(results, sources, *vertex, i, diags);
+        vertex.reset();
+      } else {
+        unpaired(sources[i], diags);
+      }
+    }
+    if (vertex) unpaired(sources[*vertex], diags);
+  }
+
+  static void unpaired(const validator::SourceFile& source, Diagnostics& diags) {
+    Diagnostics note;
+    note.add({Severity::Note, source.path, 0, 0, "",
+              source.stage == validator::Stage::Vertex
+                  ? "not linked: no fragment shader follows this vertex shader in the file"
+                  : "not linked: no vertex shader stands before this fragment shader in the file"});
+    validator::map_to_origin(source, note);
+    diags.append(note);
+  }
+
   validator::LintOptions options_;
   std::optional<validator::Stage> stage_;
   std::optional<validator::SourceFile> standard_input_;
+  validator::PreprocessOptions preprocess_;
+  bool link_ = false;
 };
 
 // Writes each job's diagnostics in the chosen format as they arrive.
 class LintOutput {
  public:
-  explicit LintOutput(const std::string& format)
-      : format_(format), github_(running_in_github_actions()) {
+  LintOutput(const std::string& format, bool source_lines)
+      : format_(format),
+        github_(running_in_github_actions()),
+        source_lines_(source_lines),
+        sources_(SourceTexts::from_disk(kMaxHostBytes)) {
     if (format_ == "json") document_.emplace(std::cout, json_skeleton(0));
     if (format_ == "sarif") document_.emplace(std::cout, sarif_skeleton());
     if (format_ == "codequality") document_.emplace(std::cout, StreamedDocument::placeholder());
@@ -127,7 +190,10 @@ class LintOutput {
     } else if (!diags.empty()) {
       // Standard error writes every insertion at once: one write for the file, not one a line.
       std::ostringstream text;
-      render_text(diags, text);
+      if (source_lines_)
+        render_text(diags, text, sources_);
+      else
+        render_text(diags, text);
       std::cerr << text.str();
     }
     // The runner reads workflow commands from both streams; when standard output carries a
@@ -149,6 +215,7 @@ class LintOutput {
   int errors() const { return errors_; }
   int warnings() const { return warnings_; }
   bool input_error() const { return input_error_; }
+  SourceTexts& sources() { return sources_; }
 
  private:
   nlohmann::json json_skeleton(int files) const {
@@ -168,6 +235,8 @@ class LintOutput {
   std::string format_;
   std::optional<StreamedDocument> document_;
   bool github_;
+  bool source_lines_;
+  SourceTexts sources_;
   int errors_ = 0, warnings_ = 0;
   bool input_error_ = false;
 };
@@ -182,7 +251,8 @@ std::vector<std::string> program_jobs(InputList& list, const LintArgs& args, Dia
   if (!args.stage.empty()) forced = validator::stage_from_name(args.stage);
   std::vector<std::string> jobs;
   for (const auto& members : pair_paths(paths, forced)) {
-    if (members.size() == 1) report_unpaired(members[0], forced, unpaired);
+    if (members.size() == 1 && !is_host_file(members[0]))
+      report_unpaired(members[0], forced, unpaired);
     std::string job = members.front();
     for (std::size_t i = 1; i < members.size(); ++i) job += kMemberSeparator + members[i];
     jobs.push_back(std::move(job));
@@ -201,7 +271,8 @@ int run_lint(const LintArgs& args) {
     }
   }
   warm_up_front_end();
-  LintOutput output(args.format);
+  LintOutput output(args.format, !args.no_source);
+  if (standard_input) output.sources().add(standard_input->path, standard_input->text);
   Diagnostics list_diags;
   InputList list(args.files, InputSelection{args.include});
   std::vector<std::string> linked;
@@ -272,8 +343,9 @@ void add_lint_command(CLI::App& app, int& exit_code) {
   auto* cmd =
       app.add_subcommand("lint", "Check shaders against GLSL ES 1.00 and the WebGL 1 rules");
   cmd->add_option("files", args->files,
-                  "Shader files (.vert, .frag), directories (searched recursively), @FILE lists, "
-                  "or - for standard input")
+                  "Shader files (.vert, .frag), JavaScript, TypeScript or HTML files holding "
+                  "shaders, directories (searched recursively), @FILE lists, or - for standard "
+                  "input")
       ->required();
   cmd->add_option("--target", args->target, "webgl1 (default), gles2 or gl")
       ->check(CLI::IsMember({"webgl1", "gles2", "gl"}));
@@ -288,6 +360,9 @@ void add_lint_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--disable", args->disabled, "Silence a rule id (repeatable, or comma-separated)")
       ->delimiter(',');
   cmd->add_flag("--Werror", args->werror, "Exit 1 on warnings too (also spelled -Werror)");
+  cmd->add_flag("--no-source", args->no_source,
+                "Leave out the source line and caret under each diagnostic (text format)");
+  add_preprocess_options(cmd, args->preprocess);
   add_file_job_options(cmd, args->jobs);
   cmd->callback([args, &exit_code] { exit_code = run_lint(*args); });
 }

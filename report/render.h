@@ -1,8 +1,12 @@
 // Rendering the one diagnostic type. Each format is written here once.
 #pragma once
 
+#include <functional>
+#include <map>
+#include <optional>
 #include <ostream>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -14,6 +18,33 @@ namespace shadecheck {
 // Bytes that are not valid UTF-8, and control characters but tab, are written as \xNN.
 std::string format_diagnostic(const Diagnostic& d);
 void render_text(const Diagnostics& diags, std::ostream& out);
+
+// The text a diagnostic's file holds, for the source lines under it; nullopt when there is
+// none to show (no such file, standard input already consumed, a file over the limit).
+class SourceTexts {
+ public:
+  using Reader = std::function<std::optional<std::string>(const std::string& file)>;
+  explicit SourceTexts(Reader reader) : reader_(std::move(reader)) {}
+  // Reads files from disk, up to `max_bytes` each.
+  static SourceTexts from_disk(std::size_t max_bytes);
+  // `name`'s text is `text` (standard input's), whatever is on disk.
+  void add(const std::string& name, std::string text);
+  const std::string* find(const std::string& file);
+
+ private:
+  Reader reader_;
+  std::map<std::string, std::optional<std::string>> known_;  // the files read so far
+};
+
+// As clang and Tint do: the line a diagnostic points at, then a caret under its column and
+// tildes under the rest of the word there:
+//    15 |   float nDotL = dot(u_LightDirection, normal);
+//       |                 ^~~
+// Empty when the diagnostic has no line, or the line is not in `text`. A line too long to read
+// is cut to the part around the column.
+std::string source_excerpt(const Diagnostic& d, std::string_view text);
+// Each diagnostic, then its source_excerpt when `sources` knows its file.
+void render_text(const Diagnostics& diags, std::ostream& out, SourceTexts& sources);
 
 // "3 files checked: 1 error, 2 warnings"
 std::string summary_line(int files, const Diagnostics& diags);

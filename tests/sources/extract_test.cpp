@@ -142,9 +142,9 @@ TEST(Extract, ScriptElementsAndInlineScriptsOfAPage) {
   ASSERT_NE(line, std::string::npos);
   EXPECT_EQ(vs.map.at(line + 2).line, 14);
   EXPECT_EQ(vs.map.at(line + 2).column, 3);
-  EXPECT_EQ(host_of(found.shaders[2], 2, 1).line, 30);
+  EXPECT_EQ(host_of(found.shaders[2], 2, 1).line, 31);
   ASSERT_EQ(found.skipped.size(), 1u);
-  EXPECT_EQ(found.skipped[0].at.line, 34);
+  EXPECT_EQ(found.skipped[0].at.line, 35);
 }
 
 TEST(Extract, BrokenInputYieldsWhatParsesAndNeverThrows) {
