@@ -230,7 +230,8 @@ void add_preprocess_options(CLI::App* command, PreprocessArgs& args) {
                                                     "identifier: " +
                                                         value;
           },
-          "NAME[=VALUE]"));
+          "NAME[=VALUE]"))
+      ->allow_extra_args(false);
   command
       ->add_option("-U,--undef-macro", args.undefines,
                    "Undefine a macro after every -D (repeatable)")
@@ -240,9 +241,12 @@ void add_preprocess_options(CLI::App* command, PreprocessArgs& args) {
                        ? std::string()
                        : "-U takes NAME, an identifier: " + value;
           },
-          "NAME"));
-  command->add_option("-I,--include-dir", args.include_dirs,
-                      "A folder #include searches after the including file's own (repeatable)");
+          "NAME"))
+      ->allow_extra_args(false);
+  command
+      ->add_option("-I,--include-dir", args.include_dirs,
+                   "A folder #include searches after the including file's own (repeatable)")
+      ->allow_extra_args(false);
 }
 
 validator::PreprocessOptions preprocess_options(const PreprocessArgs& args) {
