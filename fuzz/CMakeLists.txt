@@ -3,6 +3,7 @@
 #   fuzz_compile  validator::compile_to_spirv, both stages, then inspect_spirv and disassemble
 #   fuzz_port     validator::port_shader, both stages, one of the five targets per input
 #   fuzz_scene    scene::read_scene on a file in /dev/shm
+#   fuzz_sources  sources::extract_shaders on JavaScript, TypeScript and HTML
 # scripts/fuzz.sh configures build-fuzz with clang-14 and runs each for a given time.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "SHADECHECK_FUZZ needs clang (libFuzzer): configure with CC=clang-14 CXX=clang++-14, "
@@ -20,7 +21,7 @@ endif()
 set(SHADECHECK_FUZZ_SANITIZE address,undefined)
 set(SHADECHECK_FUZZ_FLAGS -fsanitize=${SHADECHECK_FUZZ_SANITIZE} -fno-sanitize=vptr -fno-sanitize-recover=undefined
                           -fno-omit-frame-pointer -g)
-foreach(lib shadecheck_report shadecheck_scene shadecheck_validator)
+foreach(lib shadecheck_report shadecheck_scene shadecheck_validator shadecheck_sources)
   target_compile_options(${lib} PRIVATE ${SHADECHECK_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
   target_link_options(${lib} INTERFACE -fsanitize=${SHADECHECK_FUZZ_SANITIZE} -fno-sanitize=vptr)
 endforeach()
@@ -43,12 +44,13 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/validator/port.h)
   shadecheck_add_fuzzer(fuzz_port LIBS shadecheck_validator)
 endif()
 shadecheck_add_fuzzer(fuzz_scene LIBS shadecheck_scene)
+shadecheck_add_fuzzer(fuzz_sources LIBS shadecheck_sources shadecheck_report)
 
 # ctest in build-fuzz (never in the default build, which needs no clang): for each target, the
 # inputs of fixed faults (fuzz/regressions/TARGET) replayed once each, and a 5-second fuzz
 # smoke from the committed seeds, label "fuzz". scripts/fuzz.sh is the longer run.
 set(SHADECHECK_FUZZ_SMOKE_SECONDS 5 CACHE STRING "Seconds of fuzzing per target in the ctest smoke")
-foreach(target lint compile port scene)
+foreach(target lint compile port scene sources)
   if(NOT TARGET fuzz_${target})
     continue()
   endif()
