@@ -3,6 +3,8 @@
 #include <iostream>
 #include <utility>
 
+#include <fmt/format.h>
+
 #include "cli/commands.h"
 #include "cli/file_jobs.h"
 #include "cli/inputs.h"
@@ -22,6 +24,8 @@ struct CompileArgs {
   std::string stage;
   bool o0 = false, o = false, os = false;
   bool disassemble = false;
+  bool no_source = false;
+  PreprocessArgs preprocess;
   FileJobOptions jobs;
 };
 
@@ -31,12 +35,29 @@ std::string compile_job(const CompileArgs& args) {
   Diagnostics diags;
   LoadedInputs inputs = load_inputs({args.file}, args.stage, diags);
   std::string words;
+  // A JavaScript or HTML file may hold both stages: -S picks the one to compile.
+  if (!inputs.input_error && inputs.sources.size() > 1 && !args.stage.empty()) {
+    std::erase_if(inputs.sources, [&](const validator::SourceFile& s) {
+      return s.stage != validator::stage_from_name(args.stage);
+    });
+  }
+  if (!inputs.input_error && inputs.sources.size() != 1) {
+    diags.error(args.file, 0, 0, "input",
+                fmt::format("holds {} shaders{}; compile makes one module: choose its stage "
+                            "with -S vert|frag",
+                            inputs.sources.size(), args.stage.empty() ? "" : " of that stage"));
+    inputs.input_error = true;
+  }
+  if (!inputs.input_error &&
+      !validator::preprocess(inputs.sources.front(), preprocess_options(args.preprocess), diags))
+    inputs.input_error = true;
   if (!inputs.input_error) {
     const auto& source = inputs.sources.front();
     // The ES 1.00 front end first: its messages speak of the source as written.
     validator::LintOptions lint;
     lint.target = validator::Target::GLES2;
     Diagnostics front = validator::lint_shader(source, lint).diagnostics;
+    validator::map_to_origin(source, front);
     for (const auto& d : front.items()) {
       if (d.severity == Severity::Error) diags.add(d);
     }
@@ -89,7 +110,12 @@ int run_compile(const CompileArgs& args) {
         }
       },
       limits);
-  render_text(diags, std::cerr);
+  if (args.no_source) {
+    render_text(diags, std::cerr);
+  } else {
+    SourceTexts texts = SourceTexts::from_disk(kMaxHostBytes);
+    render_text(diags, std::cerr, texts);
+  }
   return code;
 }
 
@@ -99,7 +125,10 @@ void add_compile_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<CompileArgs>();
   auto* cmd =
       app.add_subcommand("compile", "Make validated, optimised SPIR-V from a GLSL ES 1.00 shader");
-  cmd->add_option("file", args->file, "Shader file (.vert, .frag)")->required();
+  cmd->add_option("file", args->file,
+                  "Shader file (.vert, .frag), or a JavaScript, TypeScript or HTML file with -S "
+                  "choosing its shader")
+      ->required();
   cmd->add_option("-o,--output", args->output, "Output .spv file")->required();
   cmd->add_option("-S,--stage", args->stage, "Stage: vert or frag")
       ->check(CLI::IsMember({"vert", "frag"}));
@@ -109,6 +138,9 @@ void add_compile_command(CLI::App& app, int& exit_code) {
   o0->excludes(o, os);
   o->excludes(os);
   cmd->add_flag("--disassemble", args->disassemble, "Print the SPIR-V as text on stdout");
+  cmd->add_flag("--no-source", args->no_source,
+                "Leave out the source line and caret under each diagnostic");
+  add_preprocess_options(cmd, args->preprocess);
   cmd->add_option(
          "--file-timeout", args->jobs.file_timeout,
          "CPU seconds the file may take before it is reported as front-end-timeout (default 10)")

@@ -30,8 +30,8 @@ LoadedInputs load_inputs(const std::vector<std::string>& paths, const std::strin
   std::optional<validator::Stage> stage;
   if (!stage_name.empty()) stage = validator::stage_from_name(stage_name);
   for (const auto& path : paths) {
-    if (auto source = validator::load_source(path, stage, diags)) {
-      inputs.sources.push_back(std::move(*source));
+    if (auto file = load_shaders(path, stage, diags)) {
+      for (auto& source : file->shaders) inputs.sources.push_back(std::move(source));
     } else {
       inputs.input_error = true;
     }

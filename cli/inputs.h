@@ -21,6 +21,7 @@ struct LoadedInputs {
 // files (docs/limits.md); lint and validate stream and have no such limit.
 inline constexpr std::size_t kMaxFiles = 4096;
 
+// Each path's shaders (load_shaders): a JavaScript, TypeScript or HTML file gives all of its.
 LoadedInputs load_inputs(const std::vector<std::string>& paths, const std::string& stage_name,
                          Diagnostics& diags);
 

@@ -82,6 +82,16 @@ void adopt_driver_diagnostics(const runner::ProgramCheckResult& result, std::str
   }
 }
 
+// A shader file's port keeps its name; one found in a JavaScript or HTML file is named for the
+// file and the line it starts on: LightedCube.js's first shader, at line 4, is LightedCube.4.vert.
+std::string port_file_name(const validator::SourceFile& source) {
+  if (!source.origin || source.origin->start.line == 0)
+    return fs::path(source.path).filename().string();
+  const fs::path host(source.origin->files[source.origin->start.file]);
+  return fmt::format("{}.{}.{}", host.stem().string(), source.origin->start.line,
+                     source.stage == validator::Stage::Vertex ? "vert" : "frag");
+}
+
 int run_port(const PortArgs& args) {
   Diagnostics diags;
   const auto finish = [&](int code) {
@@ -117,7 +127,7 @@ int run_port(const PortArgs& args) {
     if (!args.output.empty())
       destinations[i] = args.output;
     else if (!args.out_dir.empty())
-      destinations[i] = (fs::path(args.out_dir) / fs::path(sources[i].path).filename()).string();
+      destinations[i] = (fs::path(args.out_dir) / port_file_name(sources[i])).string();
     if (!destinations[i].empty() && !taken.emplace(destinations[i], i).second) {
       diags.error(destinations[i], 0, 0, "usage",
                   fmt::format("both {} and {} would be ported to this file",

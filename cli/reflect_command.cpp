@@ -100,6 +100,29 @@ std::string reflect_job(const std::string& job, const std::vector<std::string>& 
   };
   const std::size_t index = std::stoul(job.substr(1));
   std::string json;
+  if (job.front() == 'S' && is_host_file(files[index])) {
+    // A JavaScript or HTML file: its shaders, and the programs they make in the file's order.
+    nlohmann::json found = {{"shaders", nlohmann::json::array()},
+                            {"programs", nlohmann::json::array()}};
+    std::optional<validator::ShaderInterface> vertex;
+    if (auto file = load_shaders(files[index], stage, diags)) {
+      for (const auto& source : file->shaders) {
+        Diagnostics own;
+        auto shader = validator::reflect_shader(source, own);
+        validator::map_to_origin(source, own);
+        diags.append(own);
+        if (!shader) continue;
+        found["shaders"].push_back(shader_json(*shader));
+        if (source.stage == validator::Stage::Vertex) {
+          vertex = shader;
+        } else if (vertex) {
+          found["programs"].push_back(program_json(*vertex, *shader));
+          vertex.reset();
+        }
+      }
+    }
+    return encode_result(dump_json(found, -1), diags);
+  }
   if (job.front() == 'S') {
     if (auto shader = reflect(files[index])) json = dump_json(shader_json(*shader), -1);
   } else {
@@ -148,9 +171,14 @@ int run_reflect(const ReflectArgs& args) {
         for (const auto& d : decoded->diagnostics.items())
           input_error = input_error || d.rule == "input";
         diags.append(decoded->diagnostics);
-        if (!decoded->text.empty())
+        if (job.front() == 'S' && is_host_file(files[index])) {
+          const auto found = nlohmann::json::parse(decoded->text);
+          for (const auto& shader : found["shaders"]) report["shaders"].push_back(shader);
+          for (const auto& program : found["programs"]) report["programs"].push_back(program);
+        } else if (!decoded->text.empty()) {
           report[job.front() == 'S' ? "shaders" : "programs"].push_back(
               nlohmann::json::parse(decoded->text));
+        }
       },
       limits);
   if (args.format == "json")
@@ -167,7 +195,9 @@ int run_reflect(const ReflectArgs& args) {
 void add_reflect_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ReflectArgs>();
   auto* cmd = app.add_subcommand("reflect", "Print the active interface of shaders and programs");
-  cmd->add_option("files", args->files, "Shader files (.vert, .frag), directories or @FILE lists")
+  cmd->add_option("files", args->files,
+                  "Shader files (.vert, .frag), JavaScript, TypeScript or HTML files, "
+                  "directories or @FILE lists")
       ->required();
   cmd->add_option("-S,--stage", args->stage, "Stage for every file: vert or frag")
       ->check(CLI::IsMember({"vert", "frag"}));
