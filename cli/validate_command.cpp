@@ -1,7 +1,11 @@
 // `shadecheck validate [DIR]`: lint every program under DIR as WebGL 1 and compile each stage to
 // validated SPIR-V, with one line per program and a summary. The shader CI check in one command.
+#include <fnmatch.h>
+
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -24,6 +28,7 @@ struct ValidateArgs {
   std::string dir = "shaders";
   std::string format = "text";
   bool werror = false;
+  std::vector<std::string> include;
   FileJobOptions jobs;
 };
 
@@ -33,11 +38,16 @@ struct ProgramOutcome {
   int errors = 0, warnings = 0;
 };
 
-std::vector<std::string> shader_files(const std::filesystem::path& dir) {
+std::vector<std::string> shader_files(const std::filesystem::path& dir,
+                                      const std::vector<std::string>& include) {
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
     const auto ext = e.path().extension();
-    if (e.is_regular_file() && (ext == ".vert" || ext == ".frag"))
+    const std::string name = e.path().filename().string();
+    const bool included = std::any_of(include.begin(), include.end(), [&](const std::string& g) {
+      return ::fnmatch(g.c_str(), name.c_str(), 0) == 0;
+    });
+    if (e.is_regular_file() && (ext == ".vert" || ext == ".frag" || included))
       files.push_back(e.path().string());
   }
   std::sort(files.begin(), files.end());
@@ -95,6 +105,56 @@ std::string validate_program(const std::string& vertex_path, const std::string& 
   return out;
 }
 
+// A diagnostic of the SPIR-V stages speaks of the lifted text, whose lines are not the file's:
+// it is moved to where the shader starts.
+void adopt_spirv(const validator::SourceFile& source, Diagnostics spirv, Diagnostics& diags) {
+  for (auto& d : spirv.items()) {
+    if (d.file == source.path) d.line = d.column = 0;
+  }
+  validator::map_to_origin(source, spirv);
+  diags.append(spirv);
+}
+
+// The same for a JavaScript, TypeScript or HTML file: each of its shaders linted and compiled,
+// and each vertex shader checked as a program with the first fragment shader after it.
+std::string validate_host_file(const std::string& path) {
+  Diagnostics diags;
+  const validator::LintOptions options;
+  std::vector<validator::SourceFile> sources;
+  std::vector<validator::LintResult> lint;
+  if (auto file = load_shaders(path, std::nullopt, diags)) {
+    for (auto& source : file->shaders) {
+      lint.push_back(validator::lint_shader(source, options));
+      Diagnostics own = lint.back().diagnostics;
+      validator::map_to_origin(source, own);
+      diags.append(own);
+      if (!lint.back().diagnostics.has_errors()) {
+        Diagnostics spirv;
+        validator::compile_to_spirv(source, {}, spirv);
+        adopt_spirv(source, std::move(spirv), diags);
+      }
+      sources.push_back(std::move(source));
+    }
+  }
+  std::optional<std::size_t> vertex;
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    if (sources[i].stage == validator::Stage::Vertex) {
+      vertex = i;
+    } else if (vertex) {
+      Diagnostics program =
+          validator::lint_program(lint[*vertex], lint[i], sources[*vertex], sources[i], options);
+      validator::map_to_origin(sources[*vertex], program);
+      validator::map_to_origin(sources[i], program);
+      diags.append(program);
+      vertex.reset();
+    }
+  }
+  diags.sort();
+  std::string out;
+  encode_diagnostics(diags, out);
+  return out;
+}
+
 int run_validate(const ValidateArgs& args) {
   Diagnostics diags;
   std::error_code ec;
@@ -104,11 +164,12 @@ int run_validate(const ValidateArgs& args) {
     emit(args, diags, 0, {});
     return kExitUsage;
   }
-  const auto files = shader_files(args.dir);
+  const auto files = shader_files(args.dir, args.include);
   bool input_error = false;
   std::vector<std::vector<std::string>> programs;
   for (auto& group : pair_paths(files, std::nullopt)) {
-    if (group.size() == 2) {
+    // A JavaScript, TypeScript or HTML file is a job of its own: its shaders make its programs.
+    if (group.size() == 2 || is_host_file(group[0])) {
       programs.push_back(std::move(group));
       continue;
     }
@@ -127,7 +188,8 @@ int run_validate(const ValidateArgs& args) {
       },
       [&](const std::string& job) {
         const auto& program = programs[std::stoul(job)];
-        return validate_program(program[0], program[1]);
+        return program.size() == 1 ? validate_host_file(program[0])
+                                   : validate_program(program[0], program[1]);
       },
       [&](const std::string& job, isolation::JobOutcome outcome) {
         const auto& program = programs[std::stoul(job)];
@@ -143,7 +205,9 @@ int run_validate(const ValidateArgs& args) {
         const bool ok =
             !result.has_errors() && !(args.werror && result.count(Severity::Warning) > 0);
         failed += ok ? 0 : 1;
-        const auto name = std::filesystem::path(program[0]).stem().string();
+        const auto name = program.size() == 1
+                              ? std::filesystem::path(program[0]).filename().string()
+                              : std::filesystem::path(program[0]).stem().string();
         if (text)
           std::cerr << fmt::format("{:<34} {}  ({})\n", name, ok ? "ok  " : "FAIL", counts(result));
         outcomes.push_back(
@@ -171,6 +235,10 @@ void add_validate_command(CLI::App& app, int& exit_code) {
                   "text (default), json, sarif (SARIF 2.1.0) or codequality (GitLab)")
       ->check(CLI::IsMember({"text", "json", "sarif", "codequality"}));
   cmd->add_flag("--Werror", args->werror, "Count warnings as failures (also spelled -Werror)");
+  cmd->add_option("--include", args->include,
+                  "Also take the directory's files whose name matches GLOB, such as '*.js' "
+                  "(repeatable)")
+      ->allow_extra_args(false);
   add_file_job_options(cmd, args->jobs);
   cmd->callback([args, &exit_code] { exit_code = run_validate(*args); });
 }

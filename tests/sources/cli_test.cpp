@@ -128,6 +128,22 @@ TEST(EmbeddedReflect, ListsAFilesShadersAndTheirProgram) {
   EXPECT_EQ(j["programs"].size(), 1u);
 }
 
+TEST(EmbeddedValidate, IncludeTakesADirectorysScriptsAsPrograms) {
+  const std::string dir = make_temp_dir();
+  write_file(dir + "/LightedCube.js",
+             read_file(SHADECHECK_SOURCE_DIR "/" + kSamples + "LightedCube.js"));
+  const auto without = run_cli({"validate", "--format", "json", dir});
+  EXPECT_TRUE(nlohmann::json::parse(without.out)["programs"].empty());
+  const auto with = run_cli({"validate", "--format", "json", "--include", "*.js", dir});
+  EXPECT_EQ(with.exit_code, 0) << with.err;
+  const auto j = nlohmann::json::parse(with.out);
+  ASSERT_EQ(j["programs"].size(), 1u);
+  EXPECT_EQ(j["programs"][0]["program"], "LightedCube.js");
+  EXPECT_EQ(j["programs"][0]["warnings"], 2);
+  EXPECT_EQ(j["diagnostics"][0]["file"], dir + "/LightedCube.js");
+  EXPECT_EQ(j["diagnostics"][0]["line"], 10);
+}
+
 TEST(Preprocessor, DefinesUndefinesAndIncludesFromTheCommandLine) {
   const std::string lit = kSamples + "include/lit.frag";
   const auto none = run_cli({"lint", "--no-source", lit});
