@@ -43,7 +43,10 @@ void take_shader_element(const GumboElement& element, std::optional<ShaderStage>
   MappedText mapped(lines, host);
   mapped.copy(begin, end - begin);
   shader.name = attribute(element, "id");
-  shader.start = lines.at(static_cast<std::size_t>(element.original_tag.data - host.data()));
+  // The element's start tag, or its text where the parser made the element without one.
+  const char* tag = element.original_tag.data;
+  const bool tag_in_host = tag != nullptr && tag >= host.data() && tag < host.data() + host.size();
+  shader.start = lines.at(tag_in_host ? static_cast<std::size_t>(tag - host.data()) : begin);
   const std::string type = attribute(element, "type");
   if (type_stage) {
     shader.stage = type_stage;

@@ -47,12 +47,12 @@ class Script {
   bool has_substitution(TSNode n) const;
   void take(TSNode candidate, const std::vector<TSNode>& pieces, std::string_view separator_node,
             std::size_t separator_at);
-  void skip(TSNode candidate, TSNode culprit, std::string reason);
+  void skip(TSNode culprit, std::string reason);
   std::optional<Marker> marker_before(TSNode n) const;
   std::string binding_name(TSNode n, std::optional<ShaderStage>& argument_stage) const;
   bool looks_like_glsl(TSNode candidate, const std::vector<TSNode>& literal_pieces) const;
   void handle_concatenation(TSNode n, std::vector<TSNode>& stack);
-  bool handle_join(TSNode n, std::vector<TSNode>& stack);
+  bool handle_join(TSNode n);
 
   std::string_view host_;
   std::size_t base_;
@@ -202,9 +202,8 @@ void Script::take(TSNode candidate, const std::vector<TSNode>& pieces,
   out_.shaders.push_back(std::move(shader));
 }
 
-void Script::skip(TSNode candidate, TSNode culprit, std::string reason) {
+void Script::skip(TSNode culprit, std::string reason) {
   out_.skipped.push_back({position(culprit), std::move(reason)});
-  (void)candidate;
 }
 
 // The leaves of a chain of '+' (through parentheses), in order, without recursion: a
@@ -246,9 +245,9 @@ void Script::handle_concatenation(TSNode n, std::vector<TSNode>& stack) {
     return;
   }
   if (any_string && looks_like_glsl(n, literals)) {
-    skip(n, *runtime,
-         std::string("a concatenation with `") + std::string(text(*runtime).substr(0, 40)) +
-             "`, whose value is known only when the code runs");
+    skip(*runtime, std::string("a concatenation with `") +
+                       std::string(text(*runtime).substr(0, 40)) +
+                       "`, whose value is known only when the code runs");
   }
   for (auto it = leaves.rbegin(); it != leaves.rend(); ++it) {
     if (!is_literal(*it)) stack.push_back(*it);
@@ -256,7 +255,7 @@ void Script::handle_concatenation(TSNode n, std::vector<TSNode>& stack) {
 }
 
 // [ 'line', 'line' ].join('\n'): the array's strings with the separator between them.
-bool Script::handle_join(TSNode n, std::vector<TSNode>& stack) {
+bool Script::handle_join(TSNode n) {
   const TSNode function = field(n, "function");
   if (type_of(function) != "member_expression" || text(field(function, "property")) != "join")
     return false;
@@ -279,11 +278,8 @@ bool Script::handle_join(TSNode n, std::vector<TSNode>& stack) {
   } else if (ts_node_named_child_count(arguments) != 0) {
     return false;
   }
-  if (separator == "','") {
-    // join() with no argument puts commas between: no shader is written that way.
-    (void)stack;
-    return false;
-  }
+  // join() with no argument puts commas between: no shader is written that way.
+  if (separator == "','") return false;
   take(n, pieces, separator, separator_at);
   return true;
 }
@@ -294,7 +290,8 @@ void Script::visit(TSNode root) {
     const TSNode n = stack.back();
     stack.pop_back();
     const auto type = type_of(n);
-    if (type == "ERROR" && out_.problems.size() < 1) {
+    // The first part that does not parse is said; the rest of a broken file would repeat it.
+    if (type == "ERROR" && out_.problems.empty()) {
       out_.problems.push_back(
           {position(n), "the script does not parse here; a shader in this part may be missed"});
     }
@@ -316,7 +313,7 @@ void Script::visit(TSNode root) {
             break;
           }
         }
-        skip(n, substitution,
+        skip(substitution,
              "a template literal with ${} substitutions, whose text is known only when the code "
              "runs");
       }
@@ -336,7 +333,7 @@ void Script::visit(TSNode root) {
         take(n, {arguments}, {}, 0);
         continue;
       }
-      if (handle_join(n, stack)) continue;
+      if (handle_join(n)) continue;
     }
     for (std::uint32_t i = ts_node_child_count(n); i > 0; --i) {
       stack.push_back(ts_node_child(n, i - 1));
