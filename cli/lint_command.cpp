@@ -61,6 +61,11 @@ std::vector<std::string> members_of(const std::string& job) {
 // and parsed once, and its vertex and fragment shaders link with each other. The result is the
 // count of files that could be read, then the diagnostics.
 class LintWork {
+  struct Linted {
+    validator::LintResult result;
+    validator::SourceFile source;
+  };
+
  public:
   LintWork(const LintArgs& args, std::optional<validator::SourceFile> standard_input)
       : standard_input_(std::move(standard_input)),
@@ -78,6 +83,7 @@ class LintWork {
     std::vector<validator::LintResult> results;
     int files = 0;
     bool host = false;
+    std::optional<Linted> pending;  // a script's vertex shader waiting for its fragment shader
     for (const std::string& path : members_of(job)) {
       std::optional<FileShaders> file;
       if (path == "-") {
@@ -96,48 +102,54 @@ class LintWork {
           diags.append(own);
           continue;
         }
-        results.push_back(validator::lint_shader(source, options_));
-        own.append(results.back().diagnostics);
+        validator::LintResult result = validator::lint_shader(source, options_);
+        own.append(result.diagnostics);
         validator::map_to_origin(source, own);
         diags.append(own);
+        // glslang's tree is kept only for a program check, and a script's only until its
+        // partner comes: a script of thousands of shaders would hold them all.
+        if (!link_) continue;
+        if (file->host) {
+          link_in_order(std::move(result), std::move(source), pending, diags);
+          continue;
+        }
+        results.push_back(std::move(result));
         sources.push_back(std::move(source));
       }
+      if (pending) unpaired(pending->source, diags);
+      pending.reset();
     }
-    if (link_ && !host && sources.size() == 2) link(results, sources, 0, 1, diags);
-    if (link_ && host) link_in_order(results, sources, diags);
+    if (link_ && !host && sources.size() == 2)
+      link(results[0], results[1], sources[0], sources[1], diags);
     // A file's notes (skipped literals) and its shaders' diagnostics, in the file's order.
     if (host) diags.sort();
     return encode_result(std::to_string(files), diags);
   }
 
  private:
-  void link(const std::vector<validator::LintResult>& results,
-            const std::vector<validator::SourceFile>& sources, std::size_t vertex,
-            std::size_t fragment, Diagnostics& diags) const {
-    Diagnostics program = validator::lint_program(results[vertex], results[fragment],
-                                                  sources[vertex], sources[fragment], options_);
-    validator::map_to_origin(sources[vertex], program);
-    validator::map_to_origin(sources[fragment], program);
+  void link(const validator::LintResult& vertex, const validator::LintResult& fragment,
+            const validator::SourceFile& vertex_source,
+            const validator::SourceFile& fragment_source, Diagnostics& diags) const {
+    Diagnostics program =
+        validator::lint_program(vertex, fragment, vertex_source, fragment_source, options_);
+    validator::map_to_origin(vertex_source, program);
+    validator::map_to_origin(fragment_source, program);
     diags.append(program);
   }
 
   // The shaders of one file make programs in the order they stand: each vertex shader with
   // the first fragment shader after it.
-  void link_in_order(const std::vector<validator::LintResult>& results,
-                     const std::vector<validator::SourceFile>& sources, Diagnostics& diags) const {
-    std::optional<std::size_t> vertex;
-    for (std::size_t i = 0; i < sources.size(); ++i) {
-      if (sources[i].stage == validator::Stage::Vertex) {
-        if (vertex) unpaired(sources[*vertex], diags);
-        vertex = i;
-      } else if (vertex) {
-        link(results, sources, *vertex, i, diags);
-        vertex.reset();
-      } else {
-        unpaired(sources[i], diags);
-      }
+  void link_in_order(validator::LintResult result, validator::SourceFile source,
+                     std::optional<Linted>& pending, Diagnostics& diags) const {
+    if (source.stage == validator::Stage::Vertex) {
+      if (pending) unpaired(pending->source, diags);
+      pending = Linted{std::move(result), std::move(source)};
+    } else if (pending) {
+      link(pending->result, result, pending->source, source, diags);
+      pending.reset();
+    } else {
+      unpaired(source, diags);
     }
-    if (vertex) unpaired(sources[*vertex], diags);
   }
 
   static void unpaired(const validator::SourceFile& source, Diagnostics& diags) {
