@@ -88,12 +88,17 @@ void extract_from_html(std::string_view host, const HostLines& lines, Extraction
     const GumboElement& element = node->v.element;
     if (element.tag == GUMBO_TAG_SCRIPT) {
       const std::string type = attribute(element, "type");
+      std::size_t begin = 0, end = 0;
       if (auto shader_type = stage_from_script_type(type)) {
         take_shader_element(element, *shader_type, host, lines, out);
-      } else if (is_javascript_type(type) && !gumbo_get_attribute(&element.attributes, "src")) {
-        std::size_t begin = 0, end = 0;
-        if (script_text(element, host, begin, end))
+      } else if (is_javascript_type(type)) {
+        if (!gumbo_get_attribute(&element.attributes, "src") &&
+            script_text(element, host, begin, end))
           extract_from_script(host, begin, end, HostKind::JavaScript, lines, out);
+      } else if (script_text(element, host, begin, end) &&
+                 defines_main(host.substr(begin, end - begin))) {
+        // A type no browser runs (type="notjs") keeps a shader out of the page's scripts.
+        take_shader_element(element, std::nullopt, host, lines, out);
       }
       continue;
     }

@@ -147,6 +147,21 @@ TEST(Extract, ScriptElementsAndInlineScriptsOfAPage) {
   EXPECT_EQ(found.skipped[0].at.line, 35);
 }
 
+TEST(Extract, ScriptsOfATypeNoBrowserRunsHoldShadersThatDefineMain) {
+  const std::string html =
+      "<script id=\"vertex-shader-2d\" type=\"notjs\">\n"
+      "attribute vec4 a_position;\nvoid main() { gl_Position = a_position; }\n</script>\n"
+      "<script type=\"application/json\">{\"void\": \"main\"}</script>\n"
+      "<script id=\"fragment-shader-2d\" type=\"notjs\">\n"
+      "precision mediump float;\nvoid main() { gl_FragColor = vec4(1); }\n</script>\n";
+  const auto found = extract_shaders(html, HostKind::Html);
+  ASSERT_EQ(found.shaders.size(), 2u);
+  EXPECT_EQ(found.shaders[0].stage, ShaderStage::Vertex);
+  EXPECT_EQ(found.shaders[0].stage_reason, "the id vertex-shader-2d");
+  EXPECT_EQ(found.shaders[1].stage, ShaderStage::Fragment);
+  EXPECT_EQ(found.shaders[1].start.line, 6);
+}
+
 TEST(Extract, BrokenInputYieldsWhatParsesAndNeverThrows) {
   const std::string js =
       "var VSHADER = 'void main() { gl_Position = vec4(0.0); }';\n)))}{ var x = '";
