@@ -1,5 +1,6 @@
-// `shadecheck validate [DIR]`: lint every program under DIR as WebGL 1 and compile each stage to
-// validated SPIR-V, with one line per program and a summary. The shader CI check in one command.
+// `shadecheck validate [DIR]`: lint every program under DIR as WebGL 1 (WebGL 2 for a
+// '#version 300 es' shader) and compile each stage to validated SPIR-V, with one line per
+// program and a summary. The shader CI check in one command.
 #include <fnmatch.h>
 
 #include <algorithm>
