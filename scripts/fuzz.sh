@@ -20,6 +20,8 @@ set -uo pipefail
 cd "$(dirname "$0")/.."
 build=${FUZZ_BUILD_DIR:-build-fuzz}
 jobs=${JOBS:-2}
+# Leaks inside Debian's Assimp, which shadecheck cannot free (fuzz/lsan.supp), are not faults.
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/fuzz/lsan.supp}
 all_targets=(lint compile port scene mesh)
 
 seed() {
