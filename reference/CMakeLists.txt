@@ -10,6 +10,7 @@ add_library(shadecheck_reference
   lighting.cpp
   propagation.cpp
   rasterizer.cpp
+  coverage_rules.cpp
   tolerance.cpp
 )
 target_include_directories(shadecheck_reference PUBLIC ${PROJECT_SOURCE_DIR})
