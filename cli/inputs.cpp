@@ -1,10 +1,5 @@
 #include "cli/inputs.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <filesystem>
 #include <iostream>
 #include <iterator>
@@ -121,23 +116,9 @@ std::optional<std::string> read_host_file(const std::string& path, Diagnostics& 
     diags.error(path, 0, 0, "input", not_regular_file_reason(status));
     return std::nullopt;
   }
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  struct stat opened {};
-  if (fd < 0 || ::fstat(fd, &opened) != 0 || !S_ISREG(opened.st_mode)) {
-    if (fd >= 0) ::close(fd);
-    diags.error(path, 0, 0, "input", "cannot be opened for reading as a regular file");
-    return std::nullopt;
-  }
-  std::string bytes;
-  char chunk[1 << 16];
-  while (bytes.size() <= kMaxHostBytes) {
-    const ssize_t n = ::read(fd, chunk, sizeof chunk);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    bytes.append(chunk, static_cast<std::size_t>(n));
-  }
-  ::close(fd);
-  if (bytes.size() > kMaxHostBytes) {
+  auto bytes = validator::read_regular_file(path, kMaxHostBytes, diags);
+  if (!bytes) return std::nullopt;
+  if (bytes->size() > kMaxHostBytes) {
     diags.error(path, 0, 0, "input",
                 fmt::format("file is over the limit of {} bytes for a JavaScript, TypeScript or "
                             "HTML file",

@@ -104,8 +104,14 @@ std::optional<SourceFile> load_source(const std::string& path, std::optional<Sta
         "cannot tell the shader stage from the extension: use .vert or .frag, or -S vert|frag");
     return std::nullopt;
   }
-  // O_NONBLOCK, and the kind checked again on what was opened: a path swapped for a FIFO after
-  // the check above must not block the read.
+  auto text = read_regular_file(path, kMaxSourceBytes, diags);
+  if (!text) return std::nullopt;
+  if (!check_source_text(path, *text, diags)) return std::nullopt;
+  return SourceFile{path, std::move(*text), *stage};
+}
+
+std::optional<std::string> read_regular_file(const std::string& path, std::size_t max_bytes,
+                                             Diagnostics& diags) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   struct stat opened {};
   if (fd < 0 || ::fstat(fd, &opened) != 0 || !S_ISREG(opened.st_mode)) {
@@ -116,12 +122,12 @@ std::optional<SourceFile> load_source(const std::string& path, std::optional<Sta
   // Read with read(2) into a string of the file's size: reading through an ifstream's stream
   // iterators cost a sixth of a whole lint.
   std::string text;
-  text.resize(std::min<std::size_t>(static_cast<std::size_t>(opened.st_size), kMaxSourceBytes) + 1);
+  text.resize(std::min<std::size_t>(static_cast<std::size_t>(opened.st_size), max_bytes) + 1);
   std::size_t done = 0;
   while (true) {
     // A file that grew since fstat is read on, to one byte past the limit.
-    if (done == text.size() && text.size() <= kMaxSourceBytes)
-      text.resize(std::min(2 * text.size(), kMaxSourceBytes + 1));
+    if (done == text.size() && text.size() <= max_bytes)
+      text.resize(std::min(2 * text.size(), max_bytes + 1));
     if (done == text.size()) break;
     const ssize_t n = ::read(fd, text.data() + done, text.size() - done);
     if (n < 0 && errno == EINTR) continue;
@@ -130,8 +136,7 @@ std::optional<SourceFile> load_source(const std::string& path, std::optional<Sta
   }
   ::close(fd);
   text.resize(done);
-  if (!check_source_text(path, text, diags)) return std::nullopt;
-  return SourceFile{path, std::move(text), *stage};
+  return text;
 }
 
 }  // namespace shadecheck::validator

@@ -94,6 +94,13 @@ std::optional<Stage> stage_from_name(std::string_view name);  // "vert", "frag"
 std::optional<SourceFile> load_source(const std::string& path, std::optional<Stage> forced_stage,
                                       Diagnostics& diags);
 
+// The bytes of the regular file at `path`, at most max_bytes + 1 of them (one past the limit,
+// so that the caller can tell a file over it), or nullopt after an "input" error when it cannot
+// be opened as a regular file. It is opened O_NONBLOCK and its kind checked on what was opened,
+// so that a path swapped for a FIFO after the caller's checks does not block the read.
+std::optional<std::string> read_regular_file(const std::string& path, std::size_t max_bytes,
+                                             Diagnostics& diags);
+
 // Same checks for text already in memory (fuzzers and tests use this).
 bool check_source_text(const std::string& path, const std::string& text, Diagnostics& diags);
 
