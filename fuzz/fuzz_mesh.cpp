@@ -14,6 +14,7 @@
 #include <system_error>
 #include <variant>
 
+#include "fuzz/private_dir.h"
 #include "scene/mesh_file.h"
 
 using namespace shadecheck;
@@ -23,11 +24,6 @@ namespace {
 std::filesystem::path g_dir;
 std::filesystem::path g_mesh;
 
-void remove_dir() {
-  std::error_code ec;
-  std::filesystem::remove_all(g_dir, ec);
-}
-
 bool finite(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
@@ -35,14 +31,8 @@ bool finite(const glm::vec3& v) {
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  const std::filesystem::path shm("/dev/shm");
-  std::error_code ec;
-  const auto base =
-      std::filesystem::is_directory(shm, ec) ? shm : std::filesystem::temp_directory_path();
-  g_dir = base / ("shadecheck-fuzz-mesh-" + std::to_string(getpid()));
-  std::filesystem::create_directories(g_dir);
+  g_dir = fuzz::make_private_dir("mesh");
   g_mesh = g_dir / "fuzz.obj";
-  std::atexit(remove_dir);
   return 0;
 }
 

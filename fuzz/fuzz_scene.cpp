@@ -14,6 +14,7 @@
 #include <system_error>
 
 #include "fuzz/fuzz_common.h"
+#include "fuzz/private_dir.h"
 #include "scene/scene_reader.h"
 
 using namespace shadecheck;
@@ -23,24 +24,14 @@ namespace {
 std::filesystem::path g_dir;
 std::filesystem::path g_scene;
 
-void remove_dir() {
-  std::error_code ec;
-  std::filesystem::remove_all(g_dir, ec);
-}
-
 void touch(const std::filesystem::path& path) { std::ofstream(path, std::ios::binary).flush(); }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  const std::filesystem::path shm("/dev/shm");
-  std::error_code ec;
-  const auto base =
-      std::filesystem::is_directory(shm, ec) ? shm : std::filesystem::temp_directory_path();
-  g_dir = base / ("shadecheck-fuzz-scene-" + std::to_string(getpid()));
-  std::filesystem::create_directories(g_dir);
+  g_dir = fuzz::make_private_dir("scene");
   g_scene = g_dir / "fuzz.scene.toml";
-  std::atexit(remove_dir);
+  std::error_code ec;
   // The shader names the seed scenes use, so that they are found.
   for (const char* folder : {"shaders", "tests/check_cases"}) {
     const std::filesystem::path root = std::filesystem::path(SHADECHECK_SOURCE_DIR) / folder;
