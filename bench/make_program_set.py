@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Makes a large set of program/scene pairs for measuring `shadecheck check` at scale.
 
-Each pair is one of the chapter's nine programs (shaders/*.scene.toml) in a scene of its own:
+Each pair is one of the chapter's nine programs (shaders/*.scene.toml), or of the programs of
+another folder (--shaders shaders/examples: several lights, specular terms, meshes from files,
+which are copied beside the scenes), in a scene of its own:
 every table of the chapter's scenes but [program]'s files, [lighting] and [provenance] gets new
 values drawn from a seeded random generator: the cube's size or the sphere's divisions, the
 material's colour (where it is an attribute), the light's direction or position and colour, the
@@ -101,9 +103,9 @@ def vary(text, name, rng, light_colour_used):
     width, height = canvas_size(rng)
     out, table, source_shader = [], "", re.search(r'^source = "shader"', text, re.M) is not None
     for line in text.splitlines():
-        header = re.match(r"^\[([a-z_]+)\]\s*$", line)
+        header = re.match(r"^\[\[?([a-z_]+)\]\]?\s*$", line)
         if header:
-            table = header.group(1)
+            table = "light" if header.group(1) == "lights" else header.group(1)
         elif table == "program" and line.startswith("name ="):
             line = f'name = "{name}"'
         elif table == "geometry" and line.startswith("half_size ="):
@@ -113,6 +115,12 @@ def vary(text, name, rng, light_colour_used):
         elif table == "material" and line.startswith("color =") and not source_shader:
             line = "color = [" + ", ".join(f"{v:.4f}" for v in [rng.uniform(0.2, 1.0) for _ in range(3)]
                                            + [rng.uniform(0.5, 1.0)]) + "]"
+        elif table == "material" and line.startswith("shininess ="):
+            line = f"shininess = {rng.uniform(2, 64):.3f}"
+        elif table == "material" and line.startswith("specular_color ="):
+            line = "specular_color = " + vec([rng.uniform(0.3, 1.0) for _ in range(3)])
+        elif table == "light" and line.startswith("attenuation ="):
+            line = "attenuation = " + vec([rng.uniform(0.5, 1.5), rng.uniform(0, 0.1), rng.uniform(0, 0.05)])
         elif table == "light" and line.startswith("direction ="):
             line = "direction = " + vec(unit_direction(rng))
         elif table == "light" and line.startswith("position ="):
@@ -158,6 +166,13 @@ def vary(text, name, rng, light_colour_used):
     return "\n".join(out) + "\n"
 
 
+def light_colour_names(text):
+    """The uniforms a scene binds to a light's colour: the chapter's u_LightColor unless its
+    [bindings] say otherwise, a struct's pattern ("u_Lights[].color") by its variable's name."""
+    bound = re.findall(r'^"?([A-Za-z_][A-Za-z0-9_]*)[^=]*= "light_color', text, re.M)
+    return bound or ["u_LightColor"]
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("out", type=pathlib.Path)
@@ -173,13 +188,17 @@ def main():
         sys.exit(f"{args.shaders}: no *.scene.toml")
     args.out.mkdir(parents=True, exist_ok=True)
     reads_light_colour = {}
+    for mesh in sorted(args.shaders.glob("*.obj")):  # the meshes the scenes read
+        shutil.copyfile(mesh, args.out / mesh.name)
     for scene in scenes:
         text = scene.read_text()
         reads_light_colour[scene] = False
         for key in ("vertex", "fragment"):
             shader = re.search(rf'^{key} = "([^"]+)"', text, re.M).group(1)
             shutil.copyfile(scene.parent / shader, args.out / pathlib.Path(shader).name)
-            reads_light_colour[scene] |= "u_LightColor" in (scene.parent / shader).read_text()
+            source = (scene.parent / shader).read_text()
+            reads_light_colour[scene] |= any(re.search(rf"\b{re.escape(n)}\b", source)
+                                             for n in light_colour_names(text))
     for i in range(args.first, args.first + args.count):
         scene = scenes[i % len(scenes)]
         base = scene.name[: -len(".scene.toml")]

@@ -1,12 +1,16 @@
 #include "check/plan.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <set>
+#include <utility>
 
 #include <fmt/format.h>
 
 #include "reference/lighting.h"
 #include "scene/mesh.h"
+#include "scene/scene_reader.h"
 #include "validator/tokens.h"
 
 namespace shadecheck::check {
@@ -37,9 +41,82 @@ UniformValue colour_value(const glm::dvec3& v, const std::string& type) {
   return UniformValue::of(glm::vec3(v));
 }
 
+// "vec3[2]" -> ("vec3", 2); a type that is not an array -> (it, 0).
+std::pair<std::string, int> element_type(const std::string& type) {
+  const auto open = type.find('[');
+  if (open == std::string::npos || !type.ends_with(']')) return {type, 0};
+  return {type.substr(0, open), std::atoi(type.c_str() + open + 1)};
+}
+
+// One light's value of a light semantic ("light_color"), as a uniform of `element` type, or why
+// it has none.
+std::optional<UniformValue> light_value(const scene::Light& light, std::string_view semantic,
+                                        const std::string& element, std::string& why_not) {
+  using scene::LightKind;
+  const bool spot = light.kind == LightKind::Spot;
+  if (semantic == "light_color") return colour_value(light.color, element);
+  if (semantic == "light_direction") {
+    if (light.kind != LightKind::Point)
+      return colour_value(scene::uploaded_light_direction(light), element);
+    why_not = "the light is a point light";
+  } else if (semantic == "light_position") {
+    if (light.kind != LightKind::Directional) return colour_value(light.position, element);
+    why_not = "the light is directional";
+  } else if (semantic == "light_attenuation") {
+    if (light.attenuation) return colour_value(*light.attenuation, element);
+    why_not = "the light has no attenuation";
+  } else if (semantic == "light_inner_cos" || semantic == "light_outer_cos") {
+    // The host computes the cut-offs' cosines in double and uploads them as float.
+    const double degrees =
+        semantic == "light_inner_cos" ? light.inner_degrees : light.outer_degrees;
+    if (spot) return UniformValue::of(static_cast<float>(scene::cosine_of_degrees(degrees)));
+    why_not = "the light is not a spot light";
+  }
+  return std::nullopt;
+}
+
+// A light semantic's value: one light's ("light_color[1]"), every light's in an array uniform
+// of as many elements, or the only light's.
+std::optional<UniformValue> lights_value(const scene::Scene& s, std::string_view semantic,
+                                         std::optional<std::size_t> index, const std::string& type,
+                                         std::string& why_not) {
+  const auto [element, size] = element_type(type);
+  const std::size_t lights = s.lights.size();
+  std::vector<std::size_t> which;
+  if (index) {
+    which = {*index};
+  } else if (size > 0 && static_cast<std::size_t>(size) == lights) {
+    for (std::size_t i = 0; i < lights; ++i) which.push_back(i);
+  } else if (size == 0 && lights == 1) {
+    which = {0};
+  } else {
+    why_not = size > 0 ? fmt::format("the scene has {} light{}, and the array {}", lights,
+                                     lights == 1 ? "" : "s", size)
+                       : fmt::format(
+                             "the scene has {} lights: bind it to one ('{}[0]') or "
+                             "declare an array of {}",
+                             lights, semantic, lights);
+    return std::nullopt;
+  }
+  UniformValue out;
+  for (const std::size_t i : which) {
+    std::string why;
+    const auto one = light_value(s.lights[i], semantic, element, why);
+    if (!one) {
+      why_not = fmt::format("light {}: {}", i, why);
+      return std::nullopt;
+    }
+    out.type = one->type;
+    out.values.insert(out.values.end(), one->values.begin(), one->values.end());
+  }
+  return out;
+}
+
 // The value a semantic stands for in this scene, or an explanation of why there is none.
-std::optional<UniformValue> uniform_for(const scene::Scene& s, const std::string& semantic,
+std::optional<UniformValue> uniform_for(const scene::Scene& s, const std::string& bound,
                                         const std::string& type, std::string& why_not) {
+  const auto [semantic, index] = scene::split_semantic(bound);
+  if (scene::is_light_semantic(semantic)) return lights_value(s, semantic, index, type, why_not);
   const glm::dmat4 model = scene::model_matrix(s);
   if (semantic == "mvp_matrix")
     return matrix_value(scene::projection_matrix(s) * scene::view_matrix(s) * model, type);
@@ -48,30 +125,53 @@ std::optional<UniformValue> uniform_for(const scene::Scene& s, const std::string
   // the very function the reference evaluates, so both sides start from the same matrix.
   if (semantic == "normal_matrix")
     return matrix_value(reference::normal_matrix_in_form(model, s.model.normal_matrix_form), type);
-  if (semantic == "light_color") return colour_value(s.light.color, type);
-  if (semantic == "light_direction") {
-    if (s.light.kind != scene::LightKind::Directional) {
-      why_not = "the scene's light is a point light";
-      return std::nullopt;
-    }
-    return colour_value(scene::uploaded_light_direction(s), type);
-  }
-  if (semantic == "light_position") {
-    if (s.light.kind != scene::LightKind::Point) {
-      why_not = "the scene's light is directional";
-      return std::nullopt;
-    }
-    return colour_value(s.light.position, type);
-  }
   if (semantic == "ambient_light") {
-    if (!s.light.ambient) {
+    if (!s.ambient) {
       why_not = "the scene has no [ambient] table";
       return std::nullopt;
     }
-    return colour_value(*s.light.ambient, type);
+    return colour_value(*s.ambient, type);
+  }
+  if (semantic == "eye_position") return colour_value(s.camera.eye, type);
+  if (semantic == "base_color") {
+    if (s.base_color_source == scene::BaseColorSource::Attribute) {
+      why_not = "the scene's base colour is a vertex attribute ([material] source)";
+      return std::nullopt;
+    }
+    if (element_type(type).first == "vec4") return UniformValue::of(glm::vec4(s.base_color));
+    return UniformValue::of(glm::vec3(glm::dvec3(s.base_color)));
+  }
+  const bool specular = s.model.specular != scene::Specular::None;
+  if ((semantic == "shininess" || semantic == "specular_color") && !specular) {
+    why_not = "the scene's lighting has no specular term ([lighting] specular)";
+    return std::nullopt;
+  }
+  if (semantic == "shininess") return UniformValue::of(static_cast<float>(s.material.shininess));
+  if (semantic == "specular_color") return colour_value(s.material.specular_color, type);
+  if (semantic == "emissive_color") {
+    if (!s.material.emissive) {
+      why_not = "the scene's material has no emissive colour";
+      return std::nullopt;
+    }
+    return colour_value(*s.material.emissive, type);
   }
   why_not = fmt::format("'{}' is not a uniform semantic", semantic);
   return std::nullopt;
+}
+
+// A struct field's binding: its own name's, or its pattern's with the first index as "[]"
+// ("u_Lights[].color" = "light_color" gives element i light i's colour).
+std::optional<std::string> field_binding(const scene::Scene& s, const std::string& name) {
+  if (const auto it = s.bindings.find(name); it != s.bindings.end()) return it->second;
+  const auto open = name.find('[');
+  const auto close = name.find(']', open);
+  if (open == std::string::npos || close == std::string::npos) return std::nullopt;
+  const std::string pattern = name.substr(0, open + 1) + name.substr(close);
+  const auto it = s.bindings.find(pattern);
+  if (it == s.bindings.end()) return std::nullopt;
+  const auto [semantic, index] = scene::split_semantic(it->second);
+  if (index || !scene::is_light_semantic(semantic)) return it->second;
+  return fmt::format("{}{}", semantic, name.substr(open, close - open + 1));
 }
 
 // WebGL compiles every shader as GLSL ES 1.00. A desktop driver given source without #version
@@ -87,6 +187,34 @@ std::string as_es100(std::string source) {
     break;
   }
   return "#version 100\n#line " + std::string(kLineAfterDirective) + "\n" + source;
+}
+
+// A struct uniform: each of its fields from the binding of its name or its pattern's.
+bool bind_struct(const scene::Scene& s, const validator::InterfaceVariable& v,
+                 runner::DrawRequest& r, std::set<std::string>& used_semantics,
+                 Diagnostics& diags) {
+  bool ok = true;
+  for (const auto& [suffix, type] : v.fields) {
+    const std::string name = v.name + suffix;
+    const auto bound = field_binding(s, name);
+    std::string why_not;
+    std::optional<UniformValue> value;
+    if (!bound) {
+      why_not = "the scene binds nothing to it (add it, or its pattern with [], to [bindings])";
+    } else {
+      used_semantics.insert(*bound);
+      value = uniform_for(s, *bound, type, why_not);
+    }
+    if (value) {
+      r.uniforms[name] = *value;
+      continue;
+    }
+    diags.error(s.path.string(), 0, 0, "bind-missing",
+                fmt::format("the program uses uniform '{}'{} but {}", name,
+                            bound ? fmt::format(" ({})", *bound) : "", why_not));
+    ok = false;
+  }
+  return ok;
 }
 
 }  // namespace
@@ -157,6 +285,10 @@ std::optional<ProgramPlan> plan_program(const scene::Scene& s,
       continue;
     }
     if (!used) continue;
+    if (v.storage == Storage::Uniform && !v.fields.empty()) {
+      ok = bind_struct(s, v, r, used_semantics, diags) && ok;
+      continue;
+    }
     const auto binding = s.bindings.find(v.name);
     if (binding == s.bindings.end()) {
       diags.error(
@@ -190,15 +322,18 @@ std::optional<ProgramPlan> plan_program(const scene::Scene& s,
     }
   }
   // Scene values the program never reads: worth a word, since the scene and shader disagree.
-  if (s.light.ambient && !used_semantics.count("ambient_light")) {
+  if (s.ambient && !used_semantics.count("ambient_light")) {
     diags.warning(file, 0, 0, "bind-unused",
                   "the scene sets an ambient light but the program does not use it");
   }
-  if (!used_semantics.count("light_color")) {
-    if (s.light.color != glm::dvec3(1.0)) {
-      diags.warning(file, 0, 0, "bind-unused",
-                    "the scene sets a light colour but the program does not use it");
-    }
+  const bool colour_used =
+      std::any_of(used_semantics.begin(), used_semantics.end(),
+                  [](const std::string& semantic) { return semantic.starts_with("light_color"); });
+  if (!colour_used && std::any_of(s.lights.begin(), s.lights.end(), [](const scene::Light& l) {
+        return l.color != glm::dvec3(1.0);
+      })) {
+    diags.warning(file, 0, 0, "bind-unused",
+                  "the scene sets a light colour but the program does not use it");
   }
   if (!ok) return std::nullopt;
   return plan;

@@ -18,7 +18,8 @@ scene::Scene camera_relative(scene::Scene s) {
   s.model_transforms.insert(s.model_transforms.begin(), shift);
   s.camera.center -= eye;
   s.camera.eye = glm::dvec3(0.0);
-  if (s.light.kind == scene::LightKind::Point) s.light.position -= eye;
+  for (scene::Light& light : s.lights)
+    if (light.kind != scene::LightKind::Directional) light.position -= eye;
   return s;
 }
 

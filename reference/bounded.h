@@ -95,6 +95,9 @@ class BoundedValue {
   friend BoundedValue gl_max(const BoundedValue& x, const BoundedValue& y) {
     return {x.value_ < y.value_ ? y.value_ : x.value_, std::max(x.error_, y.error_), pick(x, y)};
   }
+  friend BoundedValue gl_min(const BoundedValue& x, const BoundedValue& y) {
+    return {y.value_ < x.value_ ? y.value_ : x.value_, std::max(x.error_, y.error_), pick(x, y)};
+  }
   friend BoundedValue inversesqrt(const BoundedValue& x) {
     const double value = 1.0 / std::sqrt(x.value_);
     const double low = x.value_ - x.error_;
@@ -102,6 +105,65 @@ class BoundedValue {
         low > 0.0 ? 1.0 / std::sqrt(low) - value : std::numeric_limits<double>::infinity();
     return rounded(value, propagated, x.arithmetic_ ? x.arithmetic_->inversesqrt_ulps : 0.0,
                    x.arithmetic_);
+  }
+
+  // sqrt(x): monotonic, so the interval of x's values maps to the interval of the results; then
+  // GLSL ES 3.00's sqrt, inherited from 1.0 / inversesqrt(x): inversesqrt's ULPs and division's.
+  friend BoundedValue gl_sqrt(const BoundedValue& x) {
+    const double value = std::sqrt(x.value_);
+    const double low = x.value_ - x.error_;
+    const double propagated = x.value_ >= 0.0 ? std::max(std::sqrt(x.value_ + x.error_) - value,
+                                                         value - std::sqrt(low > 0.0 ? low : 0.0))
+                                              : std::numeric_limits<double>::infinity();
+    const ArithmeticBounds* a = x.arithmetic_;
+    return rounded(value, propagated, a ? a->inversesqrt_ulps + a->division_ulps : 0.0, a);
+  }
+
+  // pow(x, y) for x >= 0 (GLSL leaves x < 0, and x = 0 with y <= 0, undefined: no bound).
+  // Propagated: pow is monotonic in each argument for x > 0, so over the box of the operands'
+  // values its extremes lie at the corners. Rounding: GLSL ES 3.00 section 4.5.1 gives pow as
+  // exp2(y * log2(x)), log2 within 3 ULP (absolute 2^-21 in [0.5, 2], which is 8 u of fp32's
+  // u = 2^-24, and 8 u in any format), exp2 within (3 + 2 |t|) ULP of t = y log2 x. An error dt
+  // in t is a factor 2^dt on the result, so at |t| <= T the result is off by at most a part
+  //   G(T) = 2^dt (1 + (3 + 2 T) 2u) - 1,  dt = max(8 u |y|, 6 u T) + 2 u T,
+  // of an exact value no larger than the largest corner. Where T passes 64 with t < 0 (x < 1),
+  // a result with |t| > 64 is 2^-|t|, off by at most 2^-|t| G(|t|), which falls as |t| grows:
+  // at most 2^-s G(s) for s the larger of 64 and the box's least |t|.
+  friend BoundedValue gl_pow(const BoundedValue& x, const BoundedValue& y) {
+    const ArithmeticBounds* a = pick(x, y);
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    const double value = std::pow(x.value_, y.value_);
+    const double x_low = std::max(x.value_ - x.error_, 0.0), x_high = x.value_ + x.error_;
+    const double y_low = y.value_ - y.error_, y_high = y.value_ + y.error_;
+    if (!(x.value_ >= 0.0) || (x_low <= 0.0 && y_low <= 0.0) || std::isnan(value))
+      return {value, kInf, a};
+    double low = kInf, high = 0.0, t_max = 0.0, t_min = kInf;
+    bool positive_t = false;
+    for (const double cx : {x_low, x_high}) {
+      for (const double cy : {y_low, y_high}) {
+        const double corner = std::pow(cx, cy);
+        const double t = cy * std::log2(cx);
+        low = std::min(low, corner);
+        high = std::max(high, corner);
+        t_max = std::max(t_max, std::fabs(t));
+        t_min = std::min(t_min, std::fabs(t));
+        positive_t = positive_t || t > 0.0;
+      }
+    }
+    if (x_low <= 1.0 && x_high >= 1.0) t_min = 0.0;  // |t| is 0 at x = 1, inside the box
+    const double propagated = std::max(high - value, value - low);
+    if (a == nullptr) return {value, propagated, nullptr};
+    const double u = a->unit_roundoff, y_max = std::max(std::fabs(y_low), std::fabs(y_high));
+    const auto part = [&](double t) {
+      const double dt = std::max(8.0 * u * y_max, 6.0 * u * t) + 2.0 * u * t;
+      return std::exp2(dt) * (1.0 + (3.0 + 2.0 * t) * 2.0 * u) - 1.0;
+    };
+    double rounding = high * part(t_max);
+    if (t_max > 64.0 && !positive_t) {
+      const double far = std::max(64.0, t_min);
+      rounding = (t_min <= 64.0 ? high * part(64.0) : 0.0) + std::exp2(-far) * part(far);
+    }
+    return rounded(value, propagated + rounding, 0.0, a);
   }
 
   // n-term dot product under any summation order (see the header comment).
@@ -150,6 +212,31 @@ inline Vec4<BoundedValue> operator*(const Mat4<BoundedValue>& m, const Vec4<Boun
           row([](const Vec4<BoundedValue>& c) { return c.y; }),
           row([](const Vec4<BoundedValue>& c) { return c.z; }),
           row([](const Vec4<BoundedValue>& c) { return c.w; })};
+}
+
+// clamp(x, lo, hi) under error bounds, for exact lo and hi: clamp is monotonic, so x's interval
+// maps to the interval between its ends' clamps. min(max()) with their rules would keep all of
+// x's error where x is far outside the range and the result is lo or hi whatever the error.
+inline BoundedValue gl_clamp(const BoundedValue& x, const BoundedValue& lo,
+                             const BoundedValue& hi) {
+  if (lo.error() > 0.0 || hi.error() > 0.0 || std::isnan(x.value()))
+    return gl_min(gl_max(x, lo), hi);
+  const auto clamp = [&](double v) { return std::min(std::max(v, lo.value()), hi.value()); };
+  const double value = clamp(x.value());
+  const double low = clamp(x.value() - x.error()), high = clamp(x.value() + x.error());
+  return {value, std::max(value - low, high - value), x.arithmetic()};
+}
+
+// where_positive (lighting.h) under error bounds: where the test's error leaves its sign open,
+// either branch may be taken, so the bound reaches the other one (0, exactly) too.
+inline BoundedValue where_positive(const BoundedValue& test, const BoundedValue& value) {
+  const double t = test.value();
+  if (t - test.error() > 0.0) return value;
+  if (t + test.error() <= 0.0 && !std::isnan(t)) return BoundedValue(0.0, 0.0, value.arithmetic());
+  if (std::isnan(t)) return {0.0, std::numeric_limits<double>::infinity(), value.arithmetic()};
+  if (t > 0.0)
+    return {value.value(), std::max(value.error(), std::fabs(value.value())), value.arithmetic()};
+  return {0.0, value.magnitude(), value.arithmetic()};
 }
 
 inline BoundedValue gl_abs(const BoundedValue& x) {

@@ -42,7 +42,8 @@ struct HostMatrices {
   glm::dmat4 model{1.0};
   glm::dmat4 view{1.0};
   glm::dmat4 projection{1.0};
-  glm::dvec3 light_direction{0.0, 0.0, 1.0};  // as uploaded to u_LightDirection
+  // Per light, its direction as uploaded to u_LightDirection (directional lights).
+  std::vector<glm::dvec3> light_directions{glm::dvec3(0.0, 0.0, 1.0)};
   glm::dmat4 mvp() const { return projection * view * model; }
 };
 

@@ -116,11 +116,12 @@ using batched::per_vertex_run;
 // The same for a per-fragment program whose normalize is GLSL's.
 using batched::per_fragment_run;
 
-// A light's uniforms as doubles.
+// The one light's uniforms and the ambient light's as doubles.
 template <class T>
-LightValues light_values(const LightUniforms<T>& u, double (*part)(const T&)) {
+LightValues light_values(const Lighting<T>& lighting, double (*part)(const T&)) {
   LightValues v;
-  const Vec3<T>* from[4] = {&u.color, &u.direction, &u.position, &u.ambient};
+  const LightUniforms<T>& u = lighting.lights.front();
+  const Vec3<T>* from[4] = {&u.color, &u.direction, &u.position, &lighting.terms.ambient};
   double* to[4] = {v.color, v.direction, v.position, v.ambient};
   for (std::size_t i = 0; i < 4; ++i) {
     to[i][0] = part(from[i]->x);
@@ -149,21 +150,27 @@ struct ModelStages final : FrameReference::Stages {
   }
 
   void prepare_batches() override {
-    // The robust normalize branches per value: those programs go one fragment at a time.
+    // The batches carry the chapter's model: one light, diffuse and ambient, GLSL's normalize.
+    // The robust normalize branches per value, and the terms beyond the chapter's take what the
+    // lanes lack (lighting.h's CarriesEveryTerm): those programs go one fragment at a time.
+    const Lighting<double>& exact_lighting = exact_fragment.lighting;
+    const SurfaceTerms<double>& terms = exact_lighting.terms;
     batch_fragments = exact_fragment.per_fragment && !exact_fragment.robust_normalize &&
-                      !exact_fragment.light.robust_normalize;
+                      !terms.robust_normalize && exact_lighting.lights.size() == 1 &&
+                      !exact_lighting.lights.front().attenuated &&
+                      exact_lighting.lights.front().kind != scene::LightKind::Spot &&
+                      terms.specular == scene::Specular::None && !terms.has_emissive;
     if (!batch_fragments) return;
-    const auto& l = exact_fragment.light;
+    const auto& l = exact_lighting.lights.front();
     batched.point_light = l.kind != scene::LightKind::Directional;
-    batched.clamp_cosine = l.clamp_cosine;
-    batched.has_ambient = l.has_ambient;
+    batched.clamp_cosine = terms.clamp_cosine;
+    batched.has_ambient = terms.has_ambient;
     batched.normalize_normal = exact_fragment.normalize_interpolated_normal;
     batched.model_kind = kRounding;
-    batched.exact = light_values<double>(l, [](const double& x) { return x; });
-    batched.model = light_values<TF>(fragment.light, [](const TF& x) { return as_double(x); });
-    const auto& b = bounds->fragment_program().light;
-    batched.bounded_error =
-        light_values<BoundedValue>(b, [](const BoundedValue& x) { return x.error(); });
+    batched.exact = light_values<double>(exact_lighting, [](const double& x) { return x; });
+    batched.model = light_values<TF>(fragment.lighting, [](const TF& x) { return as_double(x); });
+    batched.bounded_error = light_values<BoundedValue>(
+        bounds->fragment_program().lighting, [](const BoundedValue& x) { return x.error(); });
     batched.arithmetic = bounds->fragment_arithmetic();
     bool blue_is_green = true, grey = true;
     for (const LightValues* v : {&batched.exact, &batched.model, &batched.bounded_error})

@@ -9,7 +9,9 @@ HostMatrices host_matrices(const scene::Scene& scene) {
   h.model = scene::model_matrix(scene);
   h.view = scene::view_matrix(scene);
   h.projection = scene::projection_matrix(scene);
-  h.light_direction = scene::uploaded_light_direction(scene);
+  h.light_directions.clear();
+  for (const scene::Light& light : scene.lights)
+    h.light_directions.push_back(scene::uploaded_light_direction(light));
   return h;
 }
 

@@ -6,6 +6,9 @@
 // declares the program computes, in the order Listings 8.1 to 8.5 compute it.
 #pragma once
 
+#include <cstddef>
+#include <vector>
+
 #include <glm/glm.hpp>
 
 #include "reference/vector.h"
@@ -13,17 +16,52 @@
 
 namespace shadecheck::reference {
 
-// The uniforms of the chapter's programs, in the stage's number type.
+// One light's uniforms, in the stage's number type.
 template <class T>
 struct LightUniforms {
   scene::LightKind kind = scene::LightKind::Directional;
   Vec3<T> color;      // u_LightColor
   Vec3<T> direction;  // u_LightDirection: world space, towards the light, as the host uploads it
   Vec3<T> position;   // u_LightPosition: world space
-  bool clamp_cosine = true;  // false only for models other than the chapter's (diagnosis)
+  bool attenuated = false;
+  Vec3<T> attenuation;  // (constant, linear, quadratic) of 1 / (c + l d + q d^2)
+  // Spot: the cut-offs' cosines as the host uploads them, and the edge (direction is the axis).
+  T inner_cos{}, outer_cos{};
+  bool smooth_edge = true;
+};
+
+// What the model composes besides the lights: the switches of the equations and the uniforms of
+// the terms the scene declares (ambient, specular, emissive).
+template <class T>
+struct SurfaceTerms {
+  bool clamp_cosine = true;       // false only for models other than the chapter's (diagnosis)
+  bool robust_normalize = false;  // the extremes study's robust normalize (vector.h) for L, V, H
   bool has_ambient = false;
-  Vec3<T> ambient;                // u_AmbientLight
-  bool robust_normalize = false;  // the extremes study's robust normalize (vector.h) for L
+  Vec3<T> ambient;  // u_AmbientLight
+  scene::Specular specular = scene::Specular::None;
+  bool specular_gated = true;
+  Vec3<T> specular_color;
+  T shininess{};
+  Vec3<T> eye;  // the viewer, world space
+  bool has_emissive = false;
+  Vec3<T> emissive;
+};
+
+// The lights and the terms: everything surface_color() reads.
+template <class T>
+struct Lighting {
+  std::vector<LightUniforms<T>> lights;
+  SurfaceTerms<T> terms;
+};
+
+// The terms beyond the chapter's (specular, attenuation) take pow, sqrt and a division, which a
+// number type must provide to evaluate them; reference/per_fragment_batch.inc's lanes do not, and
+// FrameReference runs programs with those terms one fragment at a time.
+template <class T>
+concept CarriesEveryTerm = requires(const T& x) {
+  gl_pow(x, x);
+  gl_sqrt(x);
+  x / x;
 };
 
 // normalize(v), or the robust normalize of the extremes study's variants (vector.h).
@@ -56,21 +94,98 @@ Vec3<T> ambient_reflection(const Vec3<T>& ambient_color, const Vec3<T>& base_rgb
 // L: constant for a directional light; normalize(u_LightPosition - position) for a point light
 // (Listing 8.4 line 21, Listing 8.5 line 36).
 template <class T>
-Vec3<T> light_direction_at(const LightUniforms<T>& light, const Vec3<T>& world_position) {
+Vec3<T> light_direction_at(const LightUniforms<T>& light, const Vec3<T>& world_position,
+                           bool robust) {
   if (light.kind == scene::LightKind::Directional) return light.direction;
-  return normalize_as(light.position - world_position, light.robust_normalize);
+  return normalize_as(light.position - world_position, robust);
 }
 
-// Equation 8.3: diffuse + ambient (ambient only when the scene has an ambient light), with the
-// base colour's alpha, as Listing 8.2 line 23 assembles v_Color.
+// GLSL's reflect(I, N) = I - 2.0 * dot(N, I) * N (GLSL ES 1.00 section 8.4).
 template <class T>
-Vec4<T> surface_color(const LightUniforms<T>& light, const Vec3<T>& unit_normal,
+Vec3<T> reflect(const Vec3<T>& i, const Vec3<T>& n) {
+  return i - n * (T(2.0) * dot(n, i));
+}
+
+// value where test > 0, else 0: the gate of a term that exists only on the lit side.
+template <class T>
+T where_positive(const T& test, const T& value) {
+  return test > T(0.0) ? value : T(0.0);
+}
+
+// The specular factor pow(max(cos, 0), shininess), with V = normalize(eye - position) and cos
+// Phong's dot(reflect(-L, N), V) or Blinn-Phong's dot(N, normalize(L + V)).
+template <CarriesEveryTerm T>
+T specular_factor(const SurfaceTerms<T>& terms, const Vec3<T>& l, const Vec3<T>& n,
+                  const Vec3<T>& world_position) {
+  const Vec3<T> v = normalize_as(terms.eye - world_position, terms.robust_normalize);
+  const T cosine = terms.specular == scene::Specular::BlinnPhong
+                       ? dot(n, normalize_as(l + v, terms.robust_normalize))
+                       : dot(reflect(Vec3<T>{-l.x, -l.y, -l.z}, n), v);
+  return gl_pow(gl_max(cosine, T(0.0)), terms.shininess);
+}
+
+// A point light's attenuation 1 / (c + l * d + q * d * d), d = length(u_LightPosition - position).
+template <CarriesEveryTerm T>
+T attenuation_factor(const LightUniforms<T>& light, const Vec3<T>& world_position) {
+  const Vec3<T> to_light = light.position - world_position;
+  const T d = gl_sqrt(dot(to_light, to_light));
+  const Vec3<T>& k = light.attenuation;
+  return T(1.0) / ((k.x + k.y * d) + k.z * d * d);
+}
+
+// GLSL's smoothstep(e0, e1, x): t = clamp((x - e0) / (e1 - e0), 0.0, 1.0); t * t * (3.0 - 2.0 * t).
+template <CarriesEveryTerm T>
+T smoothstep(const T& e0, const T& e1, const T& x) {
+  const T t = gl_clamp((x - e0) / (e1 - e0), T(0.0), T(1.0));
+  return t * t * (T(3.0) - T(2.0) * t);
+}
+
+// A spot light's cone: the cosine between its axis and the direction from the light to the
+// point, dot(-L, axis), through smoothstep(cos(outer), cos(inner), .) or, with a hard edge, 1
+// above cos(outer) and 0 below.
+template <CarriesEveryTerm T>
+T spot_factor(const LightUniforms<T>& light, const Vec3<T>& l) {
+  const T cosine = dot(Vec3<T>{-l.x, -l.y, -l.z}, light.direction);
+  if (!light.smooth_edge) return where_positive(cosine - light.outer_cos, T(1.0));
+  return smoothstep(light.outer_cos, light.inner_cos, cosine);
+}
+
+// One light's part of the colour: diffuse, then the specular term where the scene has one (on
+// the lit side only, unless it says otherwise), the sum attenuated by distance where the light is,
+// and confined to its cone for a spot light.
+template <class T>
+Vec3<T> light_contribution(const LightUniforms<T>& light, const SurfaceTerms<T>& terms,
+                           const Vec3<T>& n, const Vec3<T>& world_position, const Vec3<T>& rgb) {
+  const Vec3<T> l = light_direction_at(light, world_position, terms.robust_normalize);
+  const T n_dot_l = terms.clamp_cosine ? clamped_cosine(l, n) : dot(l, n);
+  Vec3<T> color = diffuse_reflection(light.color, rgb, n_dot_l);
+  if constexpr (CarriesEveryTerm<T>) {
+    if (terms.specular != scene::Specular::None) {
+      T factor = specular_factor(terms, l, n, world_position);
+      // The unclamped cosine: the clamped one is 0 on the whole unlit side, where its error
+      // would leave every gate open.
+      if (terms.specular_gated) factor = where_positive(dot(l, n), factor);
+      color = color + light.color * terms.specular_color * factor;
+    }
+    if (light.attenuated) color = color * attenuation_factor(light, world_position);
+    if (light.kind == scene::LightKind::Spot) color = color * spot_factor(light, l);
+  }
+  return color;
+}
+
+// Equation 8.3 for every light: the lights' parts in order, then ambient and emissive where the
+// scene has them, with the base colour's alpha, as Listing 8.2 line 23 assembles v_Color.
+template <class T>
+Vec4<T> surface_color(const Lighting<T>& lighting, const Vec3<T>& unit_normal,
                       const Vec3<T>& world_position, const Vec4<T>& base) {
   const Vec3<T> rgb = base.xyz();
-  const Vec3<T> l = light_direction_at(light, world_position);
-  const T n_dot_l = light.clamp_cosine ? clamped_cosine(l, unit_normal) : dot(l, unit_normal);
-  Vec3<T> color = diffuse_reflection(light.color, rgb, n_dot_l);
-  if (light.has_ambient) color = color + ambient_reflection(light.ambient, rgb);
+  const SurfaceTerms<T>& terms = lighting.terms;
+  Vec3<T> color =
+      light_contribution(lighting.lights.front(), terms, unit_normal, world_position, rgb);
+  for (std::size_t i = 1; i < lighting.lights.size(); ++i)
+    color = color + light_contribution(lighting.lights[i], terms, unit_normal, world_position, rgb);
+  if (terms.has_ambient) color = color + ambient_reflection(terms.ambient, rgb);
+  if (terms.has_emissive) color = color + terms.emissive;
   return {color.x, color.y, color.z, base.w};
 }
 

@@ -284,14 +284,15 @@ detail::Program<T> lane_program(const PerFragmentProgram& p, const LightValues& 
   detail::Program<T> program;
   program.per_fragment = true;
   program.normalize_interpolated_normal = p.normalize_normal;
-  LightUniforms<T>& light = program.light;
+  LightUniforms<T>& light = program.lighting.lights.emplace_back();
   light.kind = p.point_light ? scene::LightKind::Point : scene::LightKind::Directional;
   light.color = v3(value.color, e.color);
   light.direction = v3(value.direction, e.direction);
   light.position = v3(value.position, e.position);
-  light.clamp_cosine = p.clamp_cosine;
-  light.has_ambient = p.has_ambient;
-  light.ambient = v3(value.ambient, e.ambient);
+  SurfaceTerms<T>& terms = program.lighting.terms;
+  terms.clamp_cosine = p.clamp_cosine;
+  terms.has_ambient = p.has_ambient;
+  terms.ambient = v3(value.ambient, e.ambient);
   return program;
 }
 

@@ -92,11 +92,27 @@ double as_double(T x) {
 inline double gl_max(double a, double b) { return a < b ? b : a; }
 inline float gl_max(float a, float b) { return a < b ? b : a; }
 inline Half gl_max(Half a, Half b) { return a < b ? b : a; }
+inline double gl_min(double a, double b) { return b < a ? b : a; }
+inline float gl_min(float a, float b) { return b < a ? b : a; }
+inline Half gl_min(Half a, Half b) { return b < a ? b : a; }
+// GLSL's clamp(x, lo, hi) = min(max(x, lo), hi).
+template <class T>
+T gl_clamp(const T& x, const T& lo, const T& hi) {
+  return gl_min(gl_max(x, lo), hi);
+}
 inline double gl_abs(double x) { return std::fabs(x); }
 inline float gl_abs(float x) { return std::fabs(x); }
 inline Half gl_abs(Half x) { return x < Half(0.0) ? -x : x; }
 inline double inversesqrt(double x) { return 1.0 / std::sqrt(x); }
 inline float inversesqrt(float x) { return 1.0f / std::sqrt(x); }
 inline Half inversesqrt(Half x) { return Half(1.0 / std::sqrt(x.value())); }
+// sqrt and pow, each correctly rounded in the model's format: the models' values of the terms
+// beyond the chapter's. The bounds (bounded.h) allow what GLSL ES 3.00 allows the drivers.
+inline double gl_sqrt(double x) { return std::sqrt(x); }
+inline float gl_sqrt(float x) { return std::sqrt(x); }
+inline Half gl_sqrt(Half x) { return Half(std::sqrt(x.value())); }
+inline double gl_pow(double x, double y) { return std::pow(x, y); }
+inline float gl_pow(float x, float y) { return std::pow(x, y); }
+inline Half gl_pow(Half x, Half y) { return Half(std::pow(x.value(), y.value())); }
 
 }  // namespace shadecheck::reference

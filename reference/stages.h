@@ -17,25 +17,42 @@ struct Program {
   Mat4<T> model;
   bool has_normal_matrix = false;
   Mat4<T> normal_matrix;
-  LightUniforms<T> light;
+  Lighting<T> lighting;
   bool normalize_interpolated_normal = true;  // Listing 8.5 line 34
   bool robust_normalize = false;              // the extremes study's robust variants
 };
 
 template <class T, class Upload>
-LightUniforms<T> light_uniforms(const scene::Scene& scene, const HostMatrices& host,
-                                Upload&& upload) {
+Lighting<T> lighting_uniforms(const scene::Scene& scene, const HostMatrices& host,
+                              Upload&& upload) {
   auto v3 = [&](const glm::dvec3& v) { return Vec3<T>{upload(v.x), upload(v.y), upload(v.z)}; };
-  LightUniforms<T> u;
-  u.kind = scene.light.kind;
-  u.color = v3(scene.light.color);
-  u.direction = v3(host.light_direction);
-  u.position = v3(scene.light.position);
-  u.clamp_cosine = scene.model.clamp_cosine;
-  u.robust_normalize = scene.model.robust_normalize;
-  u.has_ambient = scene.light.ambient.has_value();
-  if (u.has_ambient) u.ambient = v3(*scene.light.ambient);
-  return u;
+  Lighting<T> out;
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const scene::Light& light = scene.lights[i];
+    LightUniforms<T>& u = out.lights.emplace_back();
+    u.kind = light.kind;
+    u.color = v3(light.color);
+    u.direction = v3(host.light_directions.at(i));
+    u.position = v3(light.position);
+    u.attenuated = light.attenuation.has_value();
+    if (u.attenuated) u.attenuation = v3(*light.attenuation);
+    u.inner_cos = upload(scene::cosine_of_degrees(light.inner_degrees));
+    u.outer_cos = upload(scene::cosine_of_degrees(light.outer_degrees));
+    u.smooth_edge = light.smooth_edge;
+  }
+  SurfaceTerms<T>& t = out.terms;
+  t.clamp_cosine = scene.model.clamp_cosine;
+  t.robust_normalize = scene.model.robust_normalize;
+  t.has_ambient = scene.ambient.has_value();
+  if (t.has_ambient) t.ambient = v3(*scene.ambient);
+  t.specular = scene.model.specular;
+  t.specular_gated = scene.model.specular_gated;
+  t.specular_color = v3(scene.material.specular_color);
+  t.shininess = upload(scene.material.shininess);
+  t.eye = v3(scene.camera.eye);
+  t.has_emissive = scene.material.emissive.has_value();
+  if (t.has_emissive) t.emissive = v3(*scene.material.emissive);
+  return out;
 }
 
 template <class T, class Upload>
@@ -52,7 +69,7 @@ Program<T> program(const scene::Scene& scene, const HostMatrices& host, Upload&&
   p.has_normal_matrix = scene.model.uses_normal_matrix;
   if (p.has_normal_matrix)
     p.normal_matrix = m4(normal_matrix_in_form(host.model, scene.model.normal_matrix_form));
-  p.light = light_uniforms<T>(scene, host, upload);
+  p.lighting = lighting_uniforms<T>(scene, host, upload);
   p.normalize_interpolated_normal = scene.model.normalize_interpolated_normal;
   p.robust_normalize = scene.model.robust_normalize;
   return p;
@@ -74,7 +91,7 @@ Varyings<T> vertex_stage(const Program<T>& p, const Vec4<T>& a_position, const V
       vertex_normal(a_normal, p.has_normal_matrix ? &p.normal_matrix : nullptr, p.robust_normalize);
   out.world_position = world_position(p.model, a_position);
   out.color =
-      p.per_fragment ? a_color : surface_color(p.light, out.normal, out.world_position, a_color);
+      p.per_fragment ? a_color : surface_color(p.lighting, out.normal, out.world_position, a_color);
   return out;
 }
 
@@ -84,7 +101,7 @@ Vec4<T> fragment_stage(const Program<T>& p, const Varyings<T>& in) {
   if (!p.per_fragment) return in.color;
   const Vec3<T> normal =
       p.normalize_interpolated_normal ? normalize_as(in.normal, p.robust_normalize) : in.normal;
-  return surface_color(p.light, normal, in.world_position, in.color);
+  return surface_color(p.lighting, normal, in.world_position, in.color);
 }
 
 // The vertex's attributes as the host uploads them (floats), the base colour taken from the mesh

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <optional>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -12,11 +14,16 @@
 namespace shadecheck::scene {
 
 std::span<const std::string_view> binding_semantics() {
-  static constexpr std::array<std::string_view, 10> kSemantics{
-      "position",      "normal",      "color",           "mvp_matrix",     "model_matrix",
-      "normal_matrix", "light_color", "light_direction", "light_position", "ambient_light"};
+  static constexpr std::array<std::string_view, 18> kSemantics{
+      "position",        "normal",          "color",        "mvp_matrix",
+      "model_matrix",    "normal_matrix",   "light_color",  "light_direction",
+      "light_position",  "ambient_light",   "eye_position", "light_attenuation",
+      "light_inner_cos", "light_outer_cos", "shininess",    "specular_color",
+      "emissive_color",  "base_color"};
   return kSemantics;
 }
+
+bool is_light_semantic(std::string_view semantic) { return semantic.starts_with("light_"); }
 
 const std::map<std::string, std::string>& chapter_bindings() {
   // The names Listings 8.1 to 8.5 use.
@@ -33,6 +40,17 @@ const std::map<std::string, std::string>& chapter_bindings() {
   return kBindings;
 }
 
+std::pair<std::string_view, std::optional<std::size_t>> split_semantic(std::string_view semantic) {
+  const std::size_t open = semantic.find('[');
+  if (open == std::string_view::npos || !semantic.ends_with(']')) return {semantic, std::nullopt};
+  const std::string_view index = semantic.substr(open + 1, semantic.size() - open - 2);
+  if (!std::all_of(index.begin(), index.end(),
+                   [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }) ||
+      index.empty() || index.size() > 3)
+    return {semantic, std::nullopt};
+  return {semantic.substr(0, open), static_cast<std::size_t>(std::stoi(std::string(index)))};
+}
+
 namespace detail {
 
 namespace {
@@ -42,6 +60,32 @@ bool is_identifier(std::string_view name) {
   return std::all_of(name.begin(), name.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
   });
+}
+
+bool is_digits(std::string_view text) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+    return std::isdigit(static_cast<unsigned char>(c));
+  });
+}
+
+// A uniform as GL names its active parts: identifiers joined by '.', each with an optional
+// array index, "u_Lights[1].color"; "[]" stands for every element ("u_Lights[].color": light i
+// in element i).
+bool is_uniform_name(std::string_view name) {
+  while (true) {
+    const std::size_t dot = name.find('.');
+    std::string_view part = name.substr(0, dot);
+    if (part.ends_with(']')) {
+      const std::size_t open = part.find('[');
+      if (open == std::string_view::npos) return false;
+      const std::string_view index = part.substr(open + 1, part.size() - open - 2);
+      if (!index.empty() && !is_digits(index)) return false;
+      part = part.substr(0, open);
+    }
+    if (!is_identifier(part)) return false;
+    if (dot == std::string_view::npos) return true;
+    name = name.substr(dot + 1);
+  }
 }
 
 // Every path a provenance key may name: "light", "light.color", ... ([bindings] keys are free).
@@ -75,9 +119,11 @@ void read_bindings(TableReader& table, Scene& scene) {
   std::map<std::string, std::string> by_semantic;  // semantic -> the name bound to it here
   for (auto&& [key, node] : table.table()) {
     const std::string name(key.str());
-    if (!is_identifier(name)) {
-      table.context().error(location_of(key.source()), "scene-invalid-value",
-                            fmt::format("{}: not a GLSL identifier", table.path(name)));
+    if (!is_uniform_name(name)) {
+      table.context().error(
+          location_of(key.source()), "scene-invalid-value",
+          fmt::format("{}: not a GLSL identifier or a uniform's part (\"u_Lights[0].color\")",
+                      table.path(name)));
       continue;
     }
     const auto* semantic = node.as_string();
@@ -88,12 +134,24 @@ void read_bindings(TableReader& table, Scene& scene) {
       continue;
     }
     const auto semantics = binding_semantics();
-    if (std::find(semantics.begin(), semantics.end(), semantic->get()) == semantics.end()) {
-      const std::string_view suggestion = closest_key(semantic->get(), semantics);
+    const auto [base, light] = split_semantic(semantic->get());
+    if (std::find(semantics.begin(), semantics.end(), base) == semantics.end()) {
+      const std::string_view suggestion = closest_key(base, semantics);
       table.error(name, "scene-invalid-value",
                   suggestion.empty() ? fmt::format("unknown semantic '{}'", semantic->get())
                                      : fmt::format("unknown semantic '{}' (did you mean '{}'?)",
                                                    semantic->get(), suggestion));
+      continue;
+    }
+    if (light && !is_light_semantic(base)) {
+      table.error(name, "scene-invalid-value",
+                  fmt::format("'{}': only a light's semantic names one light with [i]", base));
+      continue;
+    }
+    if (light && *light >= scene.lights.size()) {
+      table.error(name, "scene-out-of-range",
+                  fmt::format("'{}' names light {}, and the scene has {} light{}", semantic->get(),
+                              *light, scene.lights.size(), scene.lights.size() == 1 ? "" : "s"));
       continue;
     }
     const auto [it, inserted] = by_semantic.emplace(semantic->get(), name);

@@ -58,10 +58,17 @@ void read_mesh(TableReader& table, Scene& scene) {
     scene.mesh.normalize_normals = *normalize;
 }
 
+// The light uniforms it sets are the first light's: the extremes catalogue's scenes have one.
 void read_uniforms(TableReader& table, Scene& scene) {
-  const bool point = scene.light.kind == LightKind::Point;
+  Light& light = scene.lights.front();
+  const bool point = light.kind != LightKind::Directional;
   auto take = [&](std::string_view key, auto&& assign) {
     if (!table.has(key)) return;
+    if (scene.lights.size() > 1) {
+      table.error(key, "scene-inapplicable-key",
+                  "sets one light's uniform, and the scene has several ([[lights]])");
+      return;
+    }
     if (const auto v = any_vec3(table, key)) {
       assign(*v);
       scene.uniform_overrides.emplace_back(key);
@@ -73,12 +80,12 @@ void read_uniforms(TableReader& table, Scene& scene) {
   else
     table.inapplicable("light_position",
                        "a directional light has no position uniform (use light_direction)");
-  take("light_color", [&](const glm::dvec3& v) { scene.light.color = v; });
-  take("ambient_light", [&](const glm::dvec3& v) { scene.light.ambient = v; });
+  take("light_color", [&](const glm::dvec3& v) { light.color = v; });
+  take("ambient_light", [&](const glm::dvec3& v) { scene.ambient = v; });
   if (point)
-    take("light_position", [&](const glm::dvec3& v) { scene.light.position = v; });
+    take("light_position", [&](const glm::dvec3& v) { light.position = v; });
   else
-    take("light_direction", [&](const glm::dvec3& v) { scene.light.direction = v; });
+    take("light_direction", [&](const glm::dvec3& v) { light.direction = v; });
 }
 
 }  // namespace shadecheck::scene::detail

@@ -48,10 +48,12 @@ glm::dmat4 projection_matrix(const Scene& scene) {
                                scene.camera.far);
 }
 
-glm::dvec3 uploaded_light_direction(const Scene& scene) {
+double cosine_of_degrees(double degrees) { return std::cos(glm::radians(degrees)); }
+
+glm::dvec3 uploaded_light_direction(const Light& light) {
   // Listing 8.1 lines 72-73: Vector3.normalize() before gl.uniform3fv.
-  const glm::dvec3& d = scene.light.direction;
-  if (!scene.light.normalize_direction) return d;
+  const glm::dvec3& d = light.direction;
+  if (!light.normalize_direction) return d;
   const double length_squared = glm::dot(d, d);
   if (std::isfinite(length_squared) && length_squared >= std::numeric_limits<double>::min())
     return glm::normalize(d);

@@ -19,12 +19,16 @@ namespace shadecheck::scene {
 
 // The chapter's cube, the samples' sphere, or a mesh from a file ([geometry] shape = "mesh").
 enum class Shape { Cube, Sphere, Mesh };
-enum class LightKind { Directional, Point };
+enum class LightKind { Directional, Point, Spot };
+// The specular term the program adds (docs/scene-format.md [lighting] specular): none (the
+// chapter's), Phong's reflect(-L, N) against the view direction, or Blinn-Phong's half vector.
+enum class Specular { None, Phong, BlinnPhong };
 enum class Evaluation { PerVertex, PerFragment };
 
-// Where the base colour comes from: a per-vertex attribute (a_Color) or a constant
-// the shader itself writes (the sphere samples set white inside the vertex shader).
-enum class BaseColorSource { Attribute, Shader };
+// Where the base colour comes from: a per-vertex attribute (a_Color), a constant the shader
+// itself writes (the sphere samples set white inside the vertex shader), or a uniform the host
+// sets to [material] color.
+enum class BaseColorSource { Attribute, Shader, Uniform };
 
 // How the host computes u_NormalMatrix: the chapter's inverse transpose of the model matrix, or
 // the cofactor form (det(M) times the inverse transpose, computed without the division and
@@ -52,11 +56,22 @@ struct Geometry {
 struct Light {
   LightKind kind = LightKind::Directional;
   glm::dvec3 color{1.0};
-  glm::dvec3 direction{0.0, 0.0, 1.0};  // directional: towards the light, world space
-  bool normalize_direction = true;      // the host normalises it before upload (Listing 8.1)
-  glm::dvec3 position{0.0};             // point: world space
-  std::optional<glm::dvec3> ambient;    // Equation 8.2 when present
+  // Directional: towards the light; spot: the cone's axis, from the light. World space.
+  glm::dvec3 direction{0.0, 0.0, 1.0};
+  bool normalize_direction = true;  // the host normalises it before upload (Listing 8.1)
+  glm::dvec3 position{0.0};         // point and spot: world space
+  // Point and spot light: 1 / (c + l d + q d^2) of the distance d, with (c, l, q) this.
+  std::optional<glm::dvec3> attenuation;
+  // Spot light: full light within inner_degrees of the axis, none past outer_degrees, and in
+  // between smoothstep(cos(outer), cos(inner), cos) of the angle's cosine, or, with a hard
+  // edge, full light within outer_degrees.
+  double inner_degrees = 0.0;
+  double outer_degrees = 30.0;
+  bool smooth_edge = true;
 };
+
+// The most lights a scene may declare ([[lights]]).
+inline constexpr std::size_t kMaxLights = 8;
 
 // The lighting model the program is meant to implement (Equations 8.1 to 8.4).
 struct LightingModel {
@@ -71,6 +86,17 @@ struct LightingModel {
   // a zero vector instead of NaN and neither overflows nor underflows in dot().
   bool robust_normalize = false;
   NormalMatrixForm normal_matrix_form = NormalMatrixForm::InverseTranspose;
+  Specular specular = Specular::None;
+  // The specular term only where the diffuse one is lit (dot(N, L) > 0): a surface facing away
+  // from a light shows no highlight of it. [lighting] specular_gated = false drops the test.
+  bool specular_gated = true;
+};
+
+// [material]'s terms beyond the base colour, each used only where the lighting model says.
+struct Material {
+  glm::dvec3 specular_color{1.0};
+  double shininess = 32.0;             // the exponent of the specular term
+  std::optional<glm::dvec3> emissive;  // added to the lit colour when present
 };
 
 // [mesh]: changes to the harness mesh the extremes catalogue needs (the chapter never makes them).
@@ -113,7 +139,9 @@ struct Scene {
   Geometry geometry;
   glm::dvec4 base_color{1.0, 0.0, 0.0, 1.0};
   BaseColorSource base_color_source = BaseColorSource::Attribute;
-  Light light;
+  std::vector<Light> lights{Light{}};  // 1 to kMaxLights, in the order the file lists them
+  std::optional<glm::dvec3> ambient;   // Equation 8.2 when present ([ambient])
+  Material material;
   LightingModel model;
   std::vector<Transform> model_transforms;
   std::optional<Animation> animation;  // applied after model_transforms
@@ -128,7 +156,8 @@ struct Scene {
 
   // Shader interface name -> semantic ("position", "normal", "color", "mvp_matrix",
   // "model_matrix", "normal_matrix", "light_color", "light_direction", "light_position",
-  // "ambient_light"). Filled with the chapter's names unless the scene overrides them.
+  // "ambient_light", ...; binding_semantics() lists them, and a light's semantic may name one
+  // light, "light_color[1]"). Filled with the chapter's names unless the scene overrides them.
   std::map<std::string, std::string> bindings;
 
   // Field path -> where its value comes from ("chapter: Listing 8.1", "samples", "chosen: ...").
@@ -144,7 +173,9 @@ struct Scene {
 glm::dmat4 model_matrix(const Scene& scene);
 glm::dmat4 view_matrix(const Scene& scene);
 glm::dmat4 projection_matrix(const Scene& scene);
-// The light direction as the host uploads it (normalised when the scene says the host does).
-glm::dvec3 uploaded_light_direction(const Scene& scene);
+// cos(degrees) in double, as the host computes a spot light's cut-off before upload.
+double cosine_of_degrees(double degrees);
+// A light's direction as the host uploads it (normalised when the scene says the host does).
+glm::dvec3 uploaded_light_direction(const Light& light);
 
 }  // namespace shadecheck::scene

@@ -66,6 +66,32 @@ std::optional<std::string> read_text(const std::filesystem::path& path,
   return std::move(text).str();
 }
 
+// [[lights]]: each table read as one entry, "lights[1].color" in messages, no more than the spec
+// allows.
+void read_array_of_tables(const toml::node& node, const detail::TableSpec& spec,
+                          const detail::TableReader& root, Scene& scene,
+                          const detail::ReadContext& ctx) {
+  const toml::array* array = node.as_array();
+  if (!array || !array->is_array_of_tables()) {
+    root.error(spec.name, "scene-wrong-type",
+               fmt::format("expected an array of tables ([[{}]]), got {}", spec.name,
+                           detail::describe(node.type())));
+    return;
+  }
+  if (array->empty() || array->size() > spec.max_entries) {
+    root.error(spec.name, "scene-out-of-range",
+               fmt::format("expected 1 to {} [[{}]] tables, got {}", spec.max_entries, spec.name,
+                           array->size()));
+    return;
+  }
+  scene.lights.clear();
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    detail::TableReader reader(*array->get(i)->as_table(), fmt::format("{}[{}]", spec.name, i),
+                               spec.keys, ctx);
+    spec.read(reader, scene);
+  }
+}
+
 std::optional<Scene> read_document(const toml::table& document, const std::filesystem::path& path,
                                    const detail::ReadContext& ctx) {
   const int errors_before = ctx.diags->count(Severity::Error);
@@ -86,6 +112,10 @@ std::optional<Scene> read_document(const toml::table& document, const std::files
       }
       continue;
     }
+    if (spec.array) {
+      read_array_of_tables(*node, spec, root, scene, ctx);
+      continue;
+    }
     const toml::table* table = node->as_table();
     if (!table) {
       root.error(spec.name, "scene-wrong-type",
@@ -97,6 +127,7 @@ std::optional<Scene> read_document(const toml::table& document, const std::files
                   : detail::TableReader(*table, std::string(spec.name), spec.keys, ctx);
     spec.read(reader, scene);
   }
+  detail::check_lighting_terms(document, scene, ctx);
   if (ctx.diags->count(Severity::Error) == errors_before)
     detail::check_uploaded_values(document, scene, ctx);
   if (ctx.diags->count(Severity::Error) > errors_before) return std::nullopt;

@@ -16,26 +16,31 @@ namespace {
 using Keys = std::string_view;
 constexpr std::array<Keys, 3> kProgramKeys{"name", "vertex", "fragment"};
 constexpr std::array<Keys, 5> kGeometryKeys{"shape", "half_size", "divisions", "file", "normals"};
-constexpr std::array<Keys, 2> kMaterialKeys{"color", "source"};
-constexpr std::array<Keys, 5> kLightKeys{"kind", "color", "direction", "normalize", "position"};
+constexpr std::array<Keys, 5> kMaterialKeys{"color", "source", "specular_color", "shininess",
+                                            "emissive"};
+constexpr std::array<Keys, 9> kLightKeys{"kind",        "color",       "direction",
+                                         "normalize",   "position",    "attenuation",
+                                         "inner_angle", "outer_angle", "edge"};
 constexpr std::array<Keys, 1> kAmbientKeys{"color"};
 constexpr std::array<Keys, 2> kModelKeys{"steps", "singular"};
 constexpr std::array<Keys, 3> kViewKeys{"eye", "center", "up"};
 constexpr std::array<Keys, 3> kProjectionKeys{"fovy", "near", "far"};
 constexpr std::array<Keys, 4> kCanvasKeys{"width", "height", "clear_color", "nothing_drawn"};
 constexpr std::array<Keys, 1> kRasterizationKeys{"cull_face"};
-constexpr std::array<Keys, 4> kLightingKeys{"evaluation", "normal_matrix", "normalize",
-                                            "normal_matrix_form"};
+constexpr std::array<Keys, 6> kLightingKeys{
+    "evaluation", "normal_matrix", "normalize", "normal_matrix_form", "specular", "specular_gated"};
 constexpr std::array<Keys, 3> kAnimationKeys{"axis", "degrees_per_second", "angle"};
 constexpr std::array<Keys, 2> kMeshKeys{"normal_scale", "normalize_normals"};
 constexpr std::array<Keys, 4> kUniformKeys{"light_color", "light_direction", "light_position",
                                            "ambient_light"};
 
-constexpr std::array<TableSpec, 16> kTables{{
+// [light] and [[lights]] are each optional; check_lighting_terms asks for one of them.
+constexpr std::array<TableSpec, 17> kTables{{
     {"program", true, kProgramKeys, false, read_program},
     {"geometry", true, kGeometryKeys, false, read_geometry},
     {"material", true, kMaterialKeys, false, read_material},
-    {"light", true, kLightKeys, false, read_light},
+    {"light", false, kLightKeys, false, read_light},
+    {"lights", false, kLightKeys, false, read_lights_entry, true, kMaxLights},
     {"ambient", false, kAmbientKeys, false, read_ambient},
     {"model", false, kModelKeys, false, read_model},
     {"view", true, kViewKeys, false, read_view},
@@ -167,9 +172,25 @@ void read_material(TableReader& table, Scene& scene) {
     check_color(table, "color", std::array{color->r, color->g, color->b, color->a});
     scene.base_color = *color;
   }
-  static constexpr std::array<std::string_view, 2> kSources{"attribute", "shader"};
-  if (const auto source = table.choice("source", Need::Optional, kSources)) {
-    scene.base_color_source = *source == 0 ? BaseColorSource::Attribute : BaseColorSource::Shader;
+  static constexpr std::array<std::string_view, 3> kSources{"attribute", "shader", "uniform"};
+  if (const auto source = table.choice("source", Need::Optional, kSources))
+    scene.base_color_source = static_cast<BaseColorSource>(*source);
+  if (const auto specular = table.vec3("specular_color", Need::Optional)) {
+    check_color(table, "specular_color", std::array{specular->r, specular->g, specular->b});
+    scene.material.specular_color = *specular;
+  }
+  if (const auto emissive = table.vec3("emissive", Need::Optional)) {
+    check_color(table, "emissive", std::array{emissive->r, emissive->g, emissive->b});
+    scene.material.emissive = *emissive;
+  }
+  // pow(x, 0) is 1, and pow(x, 1e4) of any x short of 1 is below fp32's smallest normal: past
+  // that, a larger exponent changes no pixel.
+  if (const auto shininess = table.number("shininess", Need::Optional)) {
+    if (*shininess >= 0.0 && *shininess <= 1e4)
+      scene.material.shininess = *shininess;
+    else
+      table.error("shininess", "scene-out-of-range",
+                  fmt::format("must be in 0..1e4, got {}", format_number(*shininess)));
   }
 }
 
@@ -223,6 +244,15 @@ void read_lighting(TableReader& table, Scene& scene) {
     scene.model.normal_matrix_form =
         *form == 1 ? NormalMatrixForm::Cofactor : NormalMatrixForm::InverseTranspose;
   }
+  static constexpr std::array<std::string_view, 3> kSpeculars{"none", "phong", "blinn-phong"};
+  static constexpr std::array<Specular, 3> kSpecular{Specular::None, Specular::Phong,
+                                                     Specular::BlinnPhong};
+  if (const auto specular = table.choice("specular", Need::Optional, kSpeculars))
+    scene.model.specular = kSpecular[*specular];
+  if (scene.model.specular == Specular::None)
+    table.inapplicable("specular_gated", "the program adds no specular term ([lighting] specular)");
+  else if (const auto gated = table.boolean("specular_gated", Need::Optional))
+    scene.model.specular_gated = *gated;
 }
 
 }  // namespace shadecheck::scene::detail

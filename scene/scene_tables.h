@@ -17,6 +17,9 @@ struct TableSpec {
   std::span<const std::string_view> keys;
   bool open = false;
   void (*read)(TableReader& table, Scene& scene) = nullptr;
+  // An array of tables ([[lights]]): `read` runs once per table, in the file's order.
+  bool array = false;
+  std::size_t max_entries = 0;  // for an array: how many tables it may hold
 };
 
 // In reading order: [geometry] before [material], [light] before [ambient], and so on.
@@ -26,6 +29,7 @@ void read_program(TableReader& table, Scene& scene);
 void read_geometry(TableReader& table, Scene& scene);
 void read_material(TableReader& table, Scene& scene);
 void read_light(TableReader& table, Scene& scene);
+void read_lights_entry(TableReader& table, Scene& scene);  // one table of [[lights]]
 void read_ambient(TableReader& table, Scene& scene);
 void read_model(TableReader& table, Scene& scene);
 void read_view(TableReader& table, Scene& scene);
@@ -38,6 +42,10 @@ void read_bindings(TableReader& table, Scene& scene);
 void read_provenance(TableReader& table, Scene& scene);
 void read_mesh(TableReader& table, Scene& scene);      // extreme_tables.cpp
 void read_uniforms(TableReader& table, Scene& scene);  // extreme_tables.cpp
+
+// Once every table is read: the terms [material] and [lighting] give must agree (a shininess
+// needs a specular term), and a scene has [light] or [[lights]], not both (light_tables.cpp).
+void check_lighting_terms(const toml::table& document, const Scene& scene, const ReadContext& ctx);
 
 // Once every table is read without error: each value the host uploads must be finite as a float
 // (upload_tables.cpp).

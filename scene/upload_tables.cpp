@@ -73,13 +73,19 @@ void check_model(const toml::table& document, const Scene& scene, const ReadCont
 
 void check_uploaded_values(const toml::table& document, const Scene& scene,
                            const ReadContext& ctx) {
-  if (const toml::table* light = document["light"].as_table()) {
-    TableReader table(*light, "light", ctx);
-    if (scene.light.kind == LightKind::Directional && !overridden(scene, "light_direction"))
-      check_vector(table, "direction", uploaded_light_direction(scene), "light direction");
-    if (scene.light.kind == LightKind::Point && !overridden(scene, "light_position"))
-      check_vector(table, "position", scene.light.position, "light position");
-  }
+  const auto check_light = [&](const toml::table& from, std::string path, const Light& light) {
+    TableReader table(from, std::move(path), ctx);
+    if (light.kind != LightKind::Point && !overridden(scene, "light_direction"))
+      check_vector(table, "direction", uploaded_light_direction(light), "light direction");
+    if (light.kind != LightKind::Directional && !overridden(scene, "light_position"))
+      check_vector(table, "position", light.position, "light position");
+  };
+  if (const toml::table* light = document["light"].as_table())
+    check_light(*light, "light", scene.lights.front());
+  if (const toml::array* lights = document["lights"].as_array())
+    for (std::size_t i = 0; i < lights->size() && i < scene.lights.size(); ++i)
+      if (const toml::table* light = lights->get(i)->as_table())
+        check_light(*light, fmt::format("lights[{}]", i), scene.lights[i]);
   const glm::dmat4 model = model_matrix(scene);
   if (!finite_in_float(model)) return check_model(document, scene, ctx);
   if (!scene.allow_singular_model &&

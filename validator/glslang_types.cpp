@@ -96,6 +96,23 @@ std::vector<std::pair<int, int>> packing_entries(const glslang::TType& type) {
   return entries;
 }
 
+std::vector<std::pair<std::string, std::string>> struct_fields(const glslang::TType& type) {
+  std::vector<std::pair<std::string, std::string>> fields;
+  if (type.getBasicType() != glslang::EbtStruct || type.getStruct() == nullptr) return fields;
+  const int count = type.isArray() ? std::max(1, type.getOuterArraySize()) : 1;
+  for (int i = 0; i < count; ++i) {
+    const std::string element = type.isArray() ? "[" + std::to_string(i) + "]" : "";
+    for (const auto& member : *type.getStruct()) {
+      const std::string prefix = element + "." + std::string(member.type->getFieldName());
+      const auto inner = struct_fields(*member.type);
+      if (inner.empty()) fields.emplace_back(prefix, glsl_type_name(*member.type));
+      for (const auto& [suffix, field_type] : inner)
+        fields.emplace_back(prefix + suffix, field_type);
+    }
+  }
+  return fields;
+}
+
 std::string demangle(const std::string& mangled) {
   const auto paren = mangled.find('(');
   return paren == std::string::npos ? mangled : mangled.substr(0, paren);

@@ -24,6 +24,9 @@ struct InterfaceVariable {
   std::string precision;  // "highp", "mediump", "lowp", or "" where the type has none (bool)
   // Packing entries (Appendix A section 7): one {rows, columns} per member, arrays multiply rows.
   std::vector<std::pair<int, int>> packing;
+  // A struct's parts of a basic type as GL names them, after the variable's name ("[1].color"),
+  // each with its type; empty for other types.
+  std::vector<std::pair<std::string, std::string>> fields;
   int struct_depth = 0;             // nesting depth of struct types (WebGL allows up to 4)
   bool statically_used = false;     // appears in a function body that main() can reach
   bool statically_written = false;  // assigned somewhere (varyings in the vertex stage)

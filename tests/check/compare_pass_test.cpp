@@ -200,9 +200,9 @@ void check_chapter_scenes() {
   ChapterScene directional = reference::testing::point_lighted_sphere(true);
   directional.scene.name =
       "PointLightedSphere_perFragment lit directionally, unclamped, unnormalised";
-  directional.scene.light.kind = scene::LightKind::Directional;
-  directional.scene.light.direction = {0.5, 3.0, 4.0};
-  directional.scene.light.ambient.reset();
+  directional.scene.lights.front().kind = scene::LightKind::Directional;
+  directional.scene.lights.front().direction = {0.5, 3.0, 4.0};
+  directional.scene.ambient.reset();
   directional.scene.model.clamp_cosine = false;
   directional.scene.model.normalize_interpolated_normal = false;
   directional.host = reference::host_matrices(directional.scene);
@@ -230,8 +230,8 @@ TEST(ComparePass, SameFiguresAsTheImagePathOnChapterScenes) { check_chapter_scen
 TEST(ComparePass, SameFiguresAsTheImagePathWhereEverythingIsInfinite) {
   ChapterScene c = reference::testing::lighted_cube(true);
   c.scene.name = "LightedCube_ambient lit at 1.5e308";
-  c.scene.light.color = glm::dvec3(1.5e308);
-  c.scene.light.ambient = glm::dvec3(1.5e308);
+  c.scene.lights.front().color = glm::dvec3(1.5e308);
+  c.scene.ambient = glm::dvec3(1.5e308);
   check_scene(c, {PrecisionModel::Fp32, reference::llvmpipe_rasterizer(400, 400)}, 1, false);
   check_scene(c, {PrecisionModel::Fp32, reference::llvmpipe_rasterizer(400, 400)}, 3, false);
 }

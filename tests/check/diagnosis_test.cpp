@@ -30,7 +30,7 @@ TEST(Diagnosis, APointLightGetsNoDirectionalHint) {
   auto c = reference::testing::point_lighted_cube(false);
   ProgramPlan plan = testing::plan_of(c);
   ProgramPlan mirrored = plan;
-  mirrored.scene.light.position = -mirrored.scene.light.position;
+  mirrored.scene.lights.front().position = -mirrored.scene.lights.front().position;
   const auto raster = reference::softpipe_rasterizer(plan.scene.width, plan.scene.height);
   const runner::FrameResult frame = testing::frame_of(mirrored, raster);
   ProgramRun run;
@@ -45,7 +45,7 @@ TEST(Diagnosis, APointLightGetsNoDirectionalHint) {
 TEST(Diagnosis, ADirectionalLightFlippedIsNamed) {
   ProgramPlan plan = testing::plan_of(reference::testing::lighted_cube(false));
   ProgramPlan flipped = plan;
-  flipped.scene.light.direction = -flipped.scene.light.direction;
+  flipped.scene.lights.front().direction = -flipped.scene.lights.front().direction;
   const runner::FrameResult frame = testing::frame_of(
       flipped, reference::softpipe_rasterizer(plan.scene.width, plan.scene.height));
   ProgramRun run;

@@ -28,7 +28,7 @@ TEST(JudgeFrame, BoundsBeyondTheDeclaredRangeMakeTheRunUnbounded) {
   // A light of 1e5 lights the cube beyond mediump's guaranteed range (2^14): GLSL ES promises
   // nothing there, so the derived bound is infinite and those pixels cannot pass.
   auto c = reference::testing::lighted_cube(true);
-  c.scene.light.color = glm::dvec3(1e5);
+  c.scene.lights.front().color = glm::dvec3(1e5);
   const ProgramPlan plan = plan_of(c);
   const auto frame =
       frame_of(plan, reference::softpipe_rasterizer(plan.scene.width, plan.scene.height));

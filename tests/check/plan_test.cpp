@@ -59,7 +59,7 @@ TEST(Plan, AUniformTheSceneCannotSupplyIsAnErrorNamingIt) {
   Diagnostics diags;
   auto scene = scene::read_scene(kShaders + "LightedCube_ambient.scene.toml", diags);
   ASSERT_TRUE(scene);
-  scene->light.ambient.reset();
+  scene->ambient.reset();
   EXPECT_FALSE(plan_program(*scene, interface_of("LightedCube_ambient", diags), "", "", diags));
   ASSERT_FALSE(diags.empty());
   EXPECT_EQ(diags.items()[0].rule, "bind-missing");
@@ -70,7 +70,7 @@ TEST(Plan, ASceneValueTheProgramIgnoresIsAWarning) {
   Diagnostics diags;
   auto scene = scene::read_scene(kShaders + "LightedCube.scene.toml", diags);
   ASSERT_TRUE(scene);
-  scene->light.ambient = glm::dvec3(0.2);
+  scene->ambient = glm::dvec3(0.2);
   EXPECT_TRUE(plan_program(*scene, interface_of("LightedCube", diags), "", "", diags));
   ASSERT_EQ(diags.items().size(), 1u);
   EXPECT_EQ(diags.items()[0].severity, Severity::Warning);

@@ -48,12 +48,12 @@ TEST(SceneExtras, UniformsTakeNanInfinityAndColoursOutsideZeroToOne) {
       "ambient_light = [inf, -inf, 0.5]\nlight_direction = [0.0, 0.0, 0.0]\n",
       diags);
   ASSERT_TRUE(s) << rules(diags);
-  EXPECT_TRUE(std::isnan(s->light.color.r));
-  EXPECT_EQ(s->light.color.g, 4.0);
-  EXPECT_EQ(s->light.color.b, -2.0);
-  EXPECT_TRUE(std::isinf(s->light.ambient->r) && s->light.ambient->r > 0);
-  EXPECT_TRUE(std::isinf(s->light.ambient->g) && s->light.ambient->g < 0);
-  EXPECT_EQ(s->light.direction,
+  EXPECT_TRUE(std::isnan(s->lights.front().color.r));
+  EXPECT_EQ(s->lights.front().color.g, 4.0);
+  EXPECT_EQ(s->lights.front().color.b, -2.0);
+  EXPECT_TRUE(std::isinf(s->ambient->r) && s->ambient->r > 0);
+  EXPECT_TRUE(std::isinf(s->ambient->g) && s->ambient->g < 0);
+  EXPECT_EQ(s->lights.front().direction,
             glm::dvec3(0.0));  // a zero direction, refused in [light], is allowed here
   EXPECT_EQ(s->uniform_overrides,
             (std::vector<std::string>{"light_color", "ambient_light", "light_direction"}));

@@ -8,5 +8,6 @@ shadecheck_add_unit_test(reference_tests
     evaluate_test.cpp
     tolerance_test.cpp
     normalize_bound_test.cpp
+    term_bounds_test.cpp
   LIBS shadecheck_reference
 )

@@ -32,14 +32,14 @@ inline HostMatrices camera(const glm::dvec3& eye, const glm::dmat4& model = glm:
 inline ChapterScene lighted_cube(bool ambient = false) {
   ChapterScene c;
   c.scene.name = ambient ? "LightedCube_ambient" : "LightedCube";
-  c.scene.light.kind = scene::LightKind::Directional;
-  c.scene.light.color = glm::dvec3(1.0);
-  c.scene.light.direction = glm::dvec3(0.5, 3.0, 4.0);
-  if (ambient) c.scene.light.ambient = glm::dvec3(0.2);
+  c.scene.lights.front().kind = scene::LightKind::Directional;
+  c.scene.lights.front().color = glm::dvec3(1.0);
+  c.scene.lights.front().direction = glm::dvec3(0.5, 3.0, 4.0);
+  if (ambient) c.scene.ambient = glm::dvec3(0.2);
   c.scene.camera.eye = glm::dvec3(3.0, 3.0, 7.0);
   c.mesh = scene::make_cube(1.0f, glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));
   c.host = camera(c.scene.camera.eye);
-  c.host.light_direction = glm::normalize(c.scene.light.direction);
+  c.host.light_directions = {glm::normalize(c.scene.lights.front().direction)};
   return c;
 }
 
@@ -51,10 +51,10 @@ inline ChapterScene point_lighted_sphere(bool per_fragment) {
   c.scene.geometry.shape = scene::Shape::Sphere;
   c.scene.base_color = glm::dvec4(1.0);
   c.scene.base_color_source = scene::BaseColorSource::Shader;
-  c.scene.light.kind = scene::LightKind::Point;
-  c.scene.light.color = glm::dvec3(0.8);
-  c.scene.light.position = glm::dvec3(5.0, 8.0, 7.0);
-  c.scene.light.ambient = glm::dvec3(0.2);
+  c.scene.lights.front().kind = scene::LightKind::Point;
+  c.scene.lights.front().color = glm::dvec3(0.8);
+  c.scene.lights.front().position = glm::dvec3(5.0, 8.0, 7.0);
+  c.scene.ambient = glm::dvec3(0.2);
   c.scene.model.evaluation =
       per_fragment ? scene::Evaluation::PerFragment : scene::Evaluation::PerVertex;
   c.scene.model.uses_normal_matrix = true;
@@ -70,10 +70,10 @@ inline ChapterScene point_lighted_cube(bool per_fragment) {
   ChapterScene c;
   c.scene.name = per_fragment ? "PointLightedCube_perFragment" : "PointLightedCube";
   c.scene.geometry.half_size = 2.0;
-  c.scene.light.kind = scene::LightKind::Point;
-  c.scene.light.color = glm::dvec3(1.0);
-  c.scene.light.position = glm::dvec3(2.3, 4.0, 3.5);
-  c.scene.light.ambient = glm::dvec3(0.2);
+  c.scene.lights.front().kind = scene::LightKind::Point;
+  c.scene.lights.front().color = glm::dvec3(1.0);
+  c.scene.lights.front().position = glm::dvec3(2.3, 4.0, 3.5);
+  c.scene.ambient = glm::dvec3(0.2);
   c.scene.model.evaluation =
       per_fragment ? scene::Evaluation::PerFragment : scene::Evaluation::PerVertex;
   c.scene.model.uses_normal_matrix = true;

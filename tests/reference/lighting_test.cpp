@@ -14,16 +14,17 @@ namespace {
 const Vec3<double> kWhite{1.0, 1.0, 1.0};
 const Vec3<double> kRed{1.0, 0.0, 0.0};
 
-LightUniforms<double> white_directional(double theta_degrees) {
+Lighting<double> white_directional(double theta_degrees) {
   const double t = theta_degrees * std::numbers::pi / 180.0;
-  LightUniforms<double> light;
+  Lighting<double> lighting;
+  LightUniforms<double>& light = lighting.lights.emplace_back();
   light.color = kWhite;
   light.direction = {std::sin(t), 0.0, std::cos(t)};  // theta from the normal (0, 0, 1)
-  return light;
+  return lighting;
 }
 
-Vec4<double> shade(const LightUniforms<double>& light) {
-  return surface_color(light, Vec3<double>{0.0, 0.0, 1.0}, Vec3<double>{},
+Vec4<double> shade(const Lighting<double>& lighting) {
+  return surface_color(lighting, Vec3<double>{0.0, 0.0, 1.0}, Vec3<double>{},
                        Vec4<double>{1.0, 0.0, 0.0, 1.0});
 }
 
@@ -75,27 +76,89 @@ TEST(ReferenceLighting, Equation82AmbientOnRed) {
 }
 
 TEST(ReferenceLighting, Equation83AddsDiffuseAndAmbient) {
-  LightUniforms<double> light = white_directional(60.0);
-  light.has_ambient = true;
-  light.ambient = {0.2, 0.2, 0.2};
-  EXPECT_NEAR(shade(light).x, 0.7, 1e-15);
-  light = white_directional(120.0);  // back face: ambient only
-  light.has_ambient = true;
-  light.ambient = {0.2, 0.2, 0.2};
-  EXPECT_DOUBLE_EQ(shade(light).x, 0.2);
+  Lighting<double> lighting = white_directional(60.0);
+  lighting.terms.has_ambient = true;
+  lighting.terms.ambient = {0.2, 0.2, 0.2};
+  EXPECT_NEAR(shade(lighting).x, 0.7, 1e-15);
+  lighting = white_directional(120.0);  // back face: ambient only
+  lighting.terms.has_ambient = true;
+  lighting.terms.ambient = {0.2, 0.2, 0.2};
+  EXPECT_DOUBLE_EQ(shade(lighting).x, 0.2);
 }
 
 TEST(ReferenceLighting, PointLightDirectionFollowsPosition) {
-  LightUniforms<double> light;
+  Lighting<double> lighting;
+  LightUniforms<double>& light = lighting.lights.emplace_back();
   light.kind = scene::LightKind::Point;
   light.color = kWhite;
   light.position = {0.0, 3.0, 4.0};
-  const Vec3<double> l = light_direction_at(light, Vec3<double>{0.0, 0.0, 0.0});
+  const Vec3<double> l = light_direction_at(light, Vec3<double>{0.0, 0.0, 0.0}, false);
   EXPECT_DOUBLE_EQ(l.y, 0.6);
   EXPECT_DOUBLE_EQ(l.z, 0.8);
-  const Vec4<double> c =
-      surface_color(light, Vec3<double>{0.0, 0.0, 1.0}, Vec3<double>{}, Vec4<double>{1, 0, 0, 1});
+  const Vec4<double> c = surface_color(lighting, Vec3<double>{0.0, 0.0, 1.0}, Vec3<double>{},
+                                       Vec4<double>{1, 0, 0, 1});
   EXPECT_DOUBLE_EQ(c.x, 0.8);
+}
+
+// A white light straight above a white surface, the eye at 45 degrees to the normal: the half
+// vector is at 22.5 degrees, the reflection at 45.
+Lighting<double> highlight(scene::Specular kind) {
+  Lighting<double> lighting;
+  LightUniforms<double>& light = lighting.lights.emplace_back();
+  light.color = kWhite;
+  light.direction = {0.0, 0.0, 1.0};
+  lighting.terms.specular = kind;
+  lighting.terms.specular_color = kWhite;
+  lighting.terms.shininess = 8.0;
+  lighting.terms.eye = {10.0, 0.0, 10.0};
+  return lighting;
+}
+
+TEST(ReferenceLighting, BlinnPhongTakesTheHalfVector) {
+  const Vec4<double> c =
+      surface_color(highlight(scene::Specular::BlinnPhong), Vec3<double>{0.0, 0.0, 1.0},
+                    Vec3<double>{}, Vec4<double>{1.0, 1.0, 1.0, 1.0});
+  EXPECT_NEAR(c.x, 1.0 + std::pow(std::cos(std::numbers::pi / 8.0), 8.0), 1e-14);
+}
+
+TEST(ReferenceLighting, PhongTakesTheReflection) {
+  const Vec4<double> c =
+      surface_color(highlight(scene::Specular::Phong), Vec3<double>{0.0, 0.0, 1.0}, Vec3<double>{},
+                    Vec4<double>{1.0, 1.0, 1.0, 1.0});
+  EXPECT_NEAR(c.x, 1.0 + std::pow(std::cos(std::numbers::pi / 4.0), 8.0), 1e-14);
+}
+
+TEST(ReferenceLighting, NoHighlightWhereTheLightDoesNotReach) {
+  // The light just below the surface's plane, the eye above it: the half vector still faces
+  // the normal, and the gate alone keeps the highlight off.
+  Lighting<double> lighting = highlight(scene::Specular::BlinnPhong);
+  lighting.lights.front().direction = {-1.0, 0.0, -0.01};
+  lighting.terms.eye = {10.0, 0.0, 1.0};
+  const Vec3<double> n{0.0, 0.0, 1.0};
+  const Vec4<double> white{1.0, 1.0, 1.0, 1.0};
+  EXPECT_EQ(surface_color(lighting, n, Vec3<double>{}, white).x, 0.0);
+  lighting.terms.specular_gated = false;
+  EXPECT_GT(surface_color(lighting, n, Vec3<double>{}, white).x, 0.01);
+}
+
+TEST(ReferenceLighting, AttenuationDividesByTheDistancePolynomial) {
+  Lighting<double> lighting;
+  LightUniforms<double>& light = lighting.lights.emplace_back();
+  light.kind = scene::LightKind::Point;
+  light.color = kWhite;
+  light.position = {0.0, 0.0, 2.0};
+  light.attenuated = true;
+  light.attenuation = {1.0, 0.5, 0.25};  // at d = 2: 1 + 1 + 1
+  const Vec4<double> c = surface_color(lighting, Vec3<double>{0.0, 0.0, 1.0}, Vec3<double>{},
+                                       Vec4<double>{1.0, 0.0, 0.0, 1.0});
+  EXPECT_DOUBLE_EQ(c.x, 1.0 / 3.0);
+}
+
+TEST(ReferenceLighting, LightsAddUp) {
+  Lighting<double> lighting = white_directional(60.0);
+  lighting.lights.push_back(white_directional(0.0).lights.front());
+  lighting.lights.back().color = {0.25, 0.25, 0.25};
+  EXPECT_NEAR(shade(lighting).x, 0.75, 1e-15);
 }
 
 TEST(ReferenceLighting, NormalMatrixOfNonUniformScaleIsNotTheModelMatrix) {

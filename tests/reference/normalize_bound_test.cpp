@@ -25,9 +25,9 @@ using testing::ChapterScene;
 ChapterScene sphere_with_a_sliver() {
   ChapterScene c = testing::point_lighted_sphere(true);
   c.scene.name = "PointLightedSphere_perFragment with a sliver";
-  c.scene.light.color = glm::dvec3(0.9007, 0.9932, 0.9013);
-  c.scene.light.position = glm::dvec3(-3.3215, 4.1866, 3.9282);
-  c.scene.light.ambient = glm::dvec3(0.1719);
+  c.scene.lights.front().color = glm::dvec3(0.9007, 0.9932, 0.9013);
+  c.scene.lights.front().position = glm::dvec3(-3.3215, 4.1866, 3.9282);
+  c.scene.ambient = glm::dvec3(0.1719);
   c.scene.camera.eye = glm::dvec3(-0.6484, 0.0, 5.9649);
   c.host = testing::camera(c.scene.camera.eye);
   return c;

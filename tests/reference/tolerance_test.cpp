@@ -186,11 +186,13 @@ TEST(ReferenceTolerance, BoundedValuesAreTheExactEvaluations) {
                   same(e.color.z, b.color.z.value()) && same(e.color.w, b.color.w.value()))
           << "v_Color of vertex " << i;
     }
-    const auto& l = bounds.fragment_program().light;
-    expect_same3(exact.light.color, l.color, "u_LightColor", 0);
-    expect_same3(exact.light.direction, l.direction, "u_LightDirection", 0);
-    expect_same3(exact.light.position, l.position, "u_LightPosition", 0);
-    expect_same3(exact.light.ambient, l.ambient, "u_AmbientLight", 0);
+    const auto& l = bounds.fragment_program().lighting.lights.front();
+    const auto& e = exact.lighting.lights.front();
+    expect_same3(e.color, l.color, "u_LightColor", 0);
+    expect_same3(e.direction, l.direction, "u_LightDirection", 0);
+    expect_same3(e.position, l.position, "u_LightPosition", 0);
+    expect_same3(exact.lighting.terms.ambient, bounds.fragment_program().lighting.terms.ambient,
+                 "u_AmbientLight", 0);
   }
 }
 

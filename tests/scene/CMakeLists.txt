@@ -6,5 +6,6 @@ shadecheck_add_unit_test(scene_tests
     matrices_test.cpp
     reader_values_test.cpp
     reader_rules_test.cpp
+    reader_lights_test.cpp
   LIBS shadecheck_scene
 )

@@ -60,13 +60,13 @@ TEST(SceneMatrices, ProjectionMatchesSetPerspective) {
 
 TEST(SceneMatrices, UploadedLightDirectionIsNormalisedWhenTheHostDoes) {
   Scene scene = load("LightedCube");
-  const glm::dvec3 uploaded = uploaded_light_direction(scene);
+  const glm::dvec3 uploaded = uploaded_light_direction(scene.lights.front());
   const double length = std::sqrt(0.25 + 9.0 + 16.0);
   EXPECT_NEAR(uploaded.x, 0.5 / length, 1e-15);
   EXPECT_NEAR(uploaded.y, 3.0 / length, 1e-15);
   EXPECT_NEAR(uploaded.z, 4.0 / length, 1e-15);
-  scene.light.normalize_direction = false;
-  EXPECT_EQ(uploaded_light_direction(scene), glm::dvec3(0.5, 3.0, 4.0));
+  scene.lights.front().normalize_direction = false;
+  EXPECT_EQ(uploaded_light_direction(scene.lights.front()), glm::dvec3(0.5, 3.0, 4.0));
 }
 
 }  // namespace

@@ -47,15 +47,15 @@ TEST(SceneReaderRules, PointLightNeedsPosition) {
   SceneDir dir;
   EXPECT_FALSE(dir.read(edited("kind = \"directional\"", "kind = \"point\"")));
   EXPECT_EQ(shown(dir.diags), (Lines{"11:13 scene-inapplicable-key light.direction: a point light "
-                                     "has no fixed direction (use light.position)",
+                                     "has no fixed direction (use position)",
                                      "8:1 scene-missing-field missing required field "
                                      "'light.position' (a point light needs a position)"}));
   const auto scene = dir.read(
       edited("kind = \"directional\"\ncolor = [1.0, 1.0, 1.0]\ndirection = [0.5, 3.0, 4.0]",
              "kind = \"point\"\ncolor = [1.0, 1.0, 1.0]\nposition = [0.0, 3.0, 4.0]"));
   ASSERT_TRUE(scene);
-  EXPECT_EQ(scene->light.kind, LightKind::Point);
-  EXPECT_EQ(scene->light.position, glm::dvec3(0.0, 3.0, 4.0));
+  EXPECT_EQ(scene->lights.front().kind, LightKind::Point);
+  EXPECT_EQ(scene->lights.front().position, glm::dvec3(0.0, 3.0, 4.0));
 }
 
 TEST(SceneReaderRules, DirectionalLightNeedsANonZeroDirection) {
@@ -149,7 +149,8 @@ TEST(SceneReaderRules, BindingsReplaceTheChaptersNames) {
             (Lines{// in key order, as toml++ keeps a table
                    "27:9 scene-invalid-value bindings.a_Pos: unknown semantic 'positon' (did you "
                    "mean 'position'?)",
-                   "30:1 scene-invalid-value bindings.\"u Light\": not a GLSL identifier",
+                   "30:1 scene-invalid-value bindings.\"u Light\": not a GLSL identifier or a "
+                   "uniform's part (\"u_Lights[0].color\")",
                    "29:7 scene-duplicate-binding bindings.u_B: semantic 'light_color' is already "
                    "bound to 'u_A'"}));
 }

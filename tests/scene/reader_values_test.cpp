@@ -22,7 +22,7 @@ TEST(SceneReader, ValidSceneReadsWithDefaults) {
   EXPECT_EQ(scene->vertex_shader, dir.path() / "a.vert");
   EXPECT_EQ(scene->geometry.half_size, 1.0);
   EXPECT_EQ(scene->base_color_source, BaseColorSource::Attribute);
-  EXPECT_TRUE(scene->light.normalize_direction);
+  EXPECT_TRUE(scene->lights.front().normalize_direction);
   EXPECT_EQ(scene->clear_color, glm::dvec4(0.0, 0.0, 0.0, 1.0));
   EXPECT_EQ(scene->bindings, chapter_bindings());
   EXPECT_TRUE(scene->model_transforms.empty());

@@ -53,11 +53,11 @@ TEST(SceneFiles, LightedCubeHasListing81Values) {
   const Scene scene = load("LightedCube");
   EXPECT_EQ(scene.geometry.shape, Shape::Cube);
   EXPECT_EQ(scene.geometry.half_size, 1.0);
-  EXPECT_EQ(scene.light.kind, LightKind::Directional);
-  EXPECT_EQ(scene.light.color, glm::dvec3(1.0));
-  EXPECT_EQ(scene.light.direction, glm::dvec3(0.5, 3.0, 4.0));
-  EXPECT_TRUE(scene.light.normalize_direction);
-  EXPECT_FALSE(scene.light.ambient.has_value());
+  EXPECT_EQ(scene.lights.front().kind, LightKind::Directional);
+  EXPECT_EQ(scene.lights.front().color, glm::dvec3(1.0));
+  EXPECT_EQ(scene.lights.front().direction, glm::dvec3(0.5, 3.0, 4.0));
+  EXPECT_TRUE(scene.lights.front().normalize_direction);
+  EXPECT_FALSE(scene.ambient.has_value());
   EXPECT_EQ(scene.camera.eye, glm::dvec3(3.0, 3.0, 7.0));
   EXPECT_EQ(scene.camera.fovy_degrees, 30.0);
   EXPECT_EQ(scene.camera.near, 1.0);
@@ -73,8 +73,8 @@ TEST(SceneFiles, LightedCubeHasListing81Values) {
 
 TEST(SceneFiles, LightedCubeAmbientAddsListing82Ambient) {
   const Scene scene = load("LightedCube_ambient");
-  ASSERT_TRUE(scene.light.ambient.has_value());
-  EXPECT_EQ(*scene.light.ambient, glm::dvec3(0.2));
+  ASSERT_TRUE(scene.ambient.has_value());
+  EXPECT_EQ(*scene.ambient, glm::dvec3(0.2));
 }
 
 TEST(SceneFiles, LightedCubeAnimationChecksAChosenAngle) {
@@ -84,7 +84,7 @@ TEST(SceneFiles, LightedCubeAnimationChecksAChosenAngle) {
   EXPECT_EQ(scene.animation->degrees_per_second, 30.0);
   EXPECT_EQ(scene.animation->angle_degrees, 45.0);
   EXPECT_TRUE(scene.model.uses_normal_matrix);
-  EXPECT_FALSE(scene.light.ambient.has_value());
+  EXPECT_FALSE(scene.ambient.has_value());
   EXPECT_TRUE(scene.provenance.at("animation.angle").starts_with("chosen: "));
 }
 
@@ -102,8 +102,9 @@ TEST(SceneFiles, LightedTranslatedRotatedCubeFollowsListing83Code) {
 
 TEST(SceneFiles, PointLightedCubeUsesTheListingsLightPosition) {
   const Scene scene = load("PointLightedCube");
-  EXPECT_EQ(scene.light.kind, LightKind::Point);
-  EXPECT_EQ(scene.light.position, glm::dvec3(0.0, 3.0, 4.0));  // the sample's is (2.3, 4.0, 3.5)
+  EXPECT_EQ(scene.lights.front().kind, LightKind::Point);
+  EXPECT_EQ(scene.lights.front().position,
+            glm::dvec3(0.0, 3.0, 4.0));  // the sample's is (2.3, 4.0, 3.5)
   EXPECT_EQ(scene.geometry.half_size, 2.0);
   EXPECT_EQ(scene.camera.eye, glm::dvec3(6.0, 6.0, 14.0));
   ASSERT_EQ(scene.model_transforms.size(), 1u);
@@ -123,8 +124,8 @@ TEST(SceneFiles, PointLightedSphereHasTheSamplesValues) {
   EXPECT_EQ(scene.geometry.divisions, 13);
   EXPECT_EQ(scene.base_color, glm::dvec4(1.0));
   EXPECT_EQ(scene.base_color_source, BaseColorSource::Shader);
-  EXPECT_EQ(scene.light.color, glm::dvec3(0.8));
-  EXPECT_EQ(scene.light.position, glm::dvec3(5.0, 8.0, 7.0));
+  EXPECT_EQ(scene.lights.front().color, glm::dvec3(0.8));
+  EXPECT_EQ(scene.lights.front().position, glm::dvec3(5.0, 8.0, 7.0));
   EXPECT_EQ(scene.camera.eye, glm::dvec3(0.0, 0.0, 6.0));
 }
 

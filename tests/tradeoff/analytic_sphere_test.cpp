@@ -49,8 +49,9 @@ TEST(AnalyticSphere, LightsTheHitPointWithItsOwnNormal) {
         glm::dvec3((2.0 * (x + 0.5) / 400 - 1.0) * t, (2.0 * (y + 0.5) / 400 - 1.0) * t, -1.0));
     const double b = glm::dot(eye, d), c = glm::dot(eye, eye) - 1.0;
     const glm::dvec3 hit = eye + (-b - std::sqrt(b * b - c)) * d;
-    const double diffuse = std::max(glm::dot(glm::normalize(s.light.position - hit), hit), 0.0);
-    const double expected = s.light.color.r * diffuse + s.light.ambient->r;
+    const double diffuse =
+        std::max(glm::dot(glm::normalize(s.lights.front().position - hit), hit), 0.0);
+    const double expected = s.lights.front().color.r * diffuse + s.ambient->r;
     ASSERT_TRUE(image.at(x, y).covered);
     EXPECT_NEAR(image.at(x, y).rgba.r, expected, 1e-9) << x << ", " << y;
     EXPECT_DOUBLE_EQ(image.at(x, y).rgba.a, 1.0);
