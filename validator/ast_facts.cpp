@@ -184,6 +184,45 @@ UniformBlock uniform_block(const glslang::TType& type, const std::vector<Token>&
   return block;
 }
 
+// A struct type as its declaration spells it: "struct info { mediump vec4 pos; ... }".
+std::string struct_definition(const glslang::TType& type) {
+  std::string out = std::string("struct ") + type.getTypeName().c_str() + " {";
+  for (const auto& member : *type.getStruct()) {
+    const glslang::TType& m = *member.type;
+    const std::string precision = glsl_precision_name(m);
+    out += " " + precision + (precision.empty() ? "" : " ");
+    if (m.getBasicType() == glslang::EbtStruct && m.getStruct() != nullptr) {
+      out += struct_definition(m);
+      if (m.isArray()) out += "[" + std::to_string(m.getOuterArraySize()) + "]";
+    } else {
+      out += glsl_type_name(m);
+    }
+    out += std::string(" ") + m.getFieldName().c_str() + ";";
+  }
+  return out + " }";
+}
+
+// The names a `invariant ...;` statement or declaration makes invariant, and the pragma that
+// makes every output invariant, read off the tokens (GLSL ES 1.00 section 4.6.1).
+void collect_invariance(const std::vector<Token>& tokens, AstFacts& facts) {
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const Token& t = tokens[i];
+    if (t.kind == Token::Kind::Hash && i + 5 < tokens.size() && tokens[i + 1].text == "pragma" &&
+        tokens[i + 2].text == "STDGL" && tokens[i + 3].text == "invariant" &&
+        tokens[i + 4].text == "(" && tokens[i + 5].text == "all") {
+      facts.invariant_all = true;
+      continue;
+    }
+    if (t.in_directive || t.kind != Token::Kind::Identifier || t.text != "invariant") continue;
+    for (std::size_t j = i + 1; j < tokens.size() && tokens[j].text != ";"; ++j) {
+      const Token& name = tokens[j];
+      if (name.kind == Token::Kind::Identifier && !name.in_directive)
+        facts.invariant.emplace(std::string(name.text), WriteSite{std::string(name.text), name.line,
+                                                                  name.column});
+    }
+  }
+}
+
 std::optional<Storage> interface_storage(const glslang::TType& type, Stage stage) {
   switch (type.getQualifier().storage) {
     case glslang::EvqUniform:
@@ -237,10 +276,14 @@ AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source,
         if (qualifier.flat) v.interpolation = "flat";
         if (qualifier.smooth) v.interpolation = "smooth";
         v.invariant = qualifier.invariant;
+        if (*storage == Storage::Uniform && symbol->getBasicType() == glslang::EbtStruct &&
+            symbol->getType().getStruct() != nullptr)
+          facts.uniform_structs[name] = struct_definition(symbol->getType());
         facts.interface.variables.push_back(std::move(v));
       }
     }
   }
+  collect_invariance(tokens, facts);
   std::map<std::string, InterfaceVariable*> globals;
   for (auto& v : facts.interface.variables) globals[v.name] = &v;
   FactsTraverser traverser(facts, globals);

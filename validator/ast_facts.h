@@ -1,6 +1,7 @@
 // What the rules need to know about one parsed shader, read once from glslang's AST.
 #pragma once
 
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -38,6 +39,13 @@ struct AstFacts {
   std::vector<StructUse> structs;              // every struct-typed variable the AST mentions
   std::vector<WriteSite> frag_outputs;         // writes to gl_FragColor / gl_FragData, in order
   std::vector<WriteSite> loop_index_out_args;  // loop index passed as out/inout (Appendix A 4)
+  // Names an `invariant` declaration or statement makes invariant (varyings, gl_Position...),
+  // each with where it is first named so.
+  std::map<std::string, WriteSite> invariant;
+  bool invariant_all = false;  // #pragma STDGL invariant(all): every output is invariant
+  // Each struct-typed uniform's type spelled out with its members' precisions, types and names,
+  // which the two stages' declarations must match (GLSL ES 1.00 section 4.3.4).
+  std::map<std::string, std::string> uniform_structs;
 };
 
 // `tokens`: tokenize(source.text), where the declarations are found.

@@ -6,9 +6,47 @@
 
 namespace shadecheck::validator {
 
+namespace {
+
+bool invariant_output(const AstFacts& vertex, const std::string& name) {
+  return vertex.invariant_all || vertex.invariant.count(name) > 0;
+}
+
+// GLSL ES 1.00 section 4.6.4: the invariance of a varying must match in the two stages, and
+// gl_FragCoord and gl_PointCoord may be invariant only where gl_Position and gl_PointSize are.
+// The fragment shader's #pragma STDGL invariant(all) reaches only its outputs, not varyings.
+void check_invariance(const AstFacts& vertex, const AstFacts& fragment, Diagnostics& diags) {
+  const auto& vs = vertex.interface;
+  const auto& fs = fragment.interface;
+  for (const auto& in : fs.variables) {
+    if (in.storage != Storage::Varying || !in.statically_used) continue;
+    if (vs.find(Storage::Varying, in.name) == nullptr) continue;
+    const bool out_invariant = invariant_output(vertex, in.name);
+    const bool in_invariant = fragment.invariant.count(in.name) > 0;
+    if (out_invariant == in_invariant) continue;
+    diags.error(fs.path, in.line, in.column, "link-invariance-mismatch",
+                fmt::format("varying '{}' is {} here but {} in {}; GLSL ES 1.00 section 4.6.4 "
+                            "requires the same invariance in both stages",
+                            in.name, in_invariant ? "invariant" : "not invariant",
+                            out_invariant ? "invariant" : "not invariant", vs.path));
+  }
+  for (const auto& [input, output] : {std::pair<std::string, std::string>{"gl_FragCoord", "gl_Position"},
+                                      {"gl_PointCoord", "gl_PointSize"}}) {
+    const auto site = fragment.invariant.find(input);
+    if (site == fragment.invariant.end() || invariant_output(vertex, output)) continue;
+    diags.error(fs.path, site->second.line, site->second.column, "link-invariance-mismatch",
+                fmt::format("'{}' is invariant here but '{}' is not in {}; GLSL ES 1.00 section "
+                            "4.6.4 allows an invariant {} only with an invariant {}",
+                            input, output, vs.path, input, output));
+  }
+}
+
+}  // namespace
+
 void check_program_rules(const AstFacts& vertex, const AstFacts& fragment, Diagnostics& diags) {
   const auto& vs = vertex.interface;
   const auto& fs = fragment.interface;
+  if (fs.version == 100) check_invariance(vertex, fragment, diags);
   for (const auto& in : fs.variables) {
     if (in.storage == Storage::Varying && in.statically_used) {
       const auto* out = vs.find(Storage::Varying, in.name);
@@ -22,15 +60,29 @@ void check_program_rules(const AstFacts& vertex, const AstFacts& fragment, Diagn
                     fmt::format("varying '{}' is {} here but {} in {}", in.name, in.type, out->type,
                                 vs.path));
       } else if (!out->statically_written) {
-        diags.error(
-            fs.path, in.line, in.column, "link-varying-unwritten",
-            fmt::format("varying '{}' is read here but {} never writes it", in.name, vs.path));
+        // GLSL ES 1.00 section 4.3.5 asks only that the vertex shader declare it: the program
+        // links, and the fragment shader reads an undefined value.
+        diags.warning(fs.path, in.line, in.column, "link-varying-unwritten",
+                      fmt::format("varying '{}' is read here but {} never writes it, so its "
+                                  "value is undefined",
+                                  in.name, vs.path));
       }
     }
     if (in.storage == Storage::Uniform) {
       const auto* other = vs.find(Storage::Uniform, in.name);
       if (other == nullptr) continue;
-      if (other->type != in.type || other->precision != in.precision) {
+      const auto here = fragment.uniform_structs.find(in.name);
+      const auto there = vertex.uniform_structs.find(in.name);
+      if (here != fragment.uniform_structs.end() && there != vertex.uniform_structs.end() &&
+          here->second != there->second) {
+        diags.error(fs.path, in.line, in.column, "link-uniform-mismatch",
+                    fmt::format("uniform '{}' is '{}' here but '{}' in {}; {} requires the same "
+                                "structure, with the same member names, types and precisions, in "
+                                "both stages",
+                                in.name, here->second, there->second, vs.path,
+                                fs.version == 300 ? "GLSL ES 3.00 section 4.3.5"
+                                                  : "GLSL ES 1.00 section 4.3.4"));
+      } else if (other->type != in.type || other->precision != in.precision) {
         diags.error(
             fs.path, in.line, in.column, "link-uniform-mismatch",
             fmt::format(

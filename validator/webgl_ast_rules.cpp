@@ -153,6 +153,11 @@ void check_webgl_ast_rules(const SourceFile& source, const AstFacts& facts, Diag
                             "section 4 forbids modifying it in the loop body",
                             site.name));
   }
+  if (const auto it = facts.invariant.find("gl_FrontFacing"); it != facts.invariant.end()) {
+    diags.error(source.path, it->second.line, it->second.column, "webgl-invariant-front-facing",
+                "gl_FrontFacing cannot be declared invariant; its invariance is that of "
+                "gl_Position (GLSL ES 1.00 section 4.6.4)");
+  }
   check_packing(source, facts, diags);
 }
 

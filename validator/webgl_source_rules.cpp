@@ -12,43 +12,49 @@ namespace shadecheck::validator {
 
 namespace {
 
-// The extensions a WebGL 1 shader may name (WebGL extension registry, GLSL side).
-constexpr std::array<std::string_view, 4> kWebGL1Extensions = {
-    "GL_OES_standard_derivatives", "GL_EXT_shader_texture_lod", "GL_EXT_frag_depth",
-    "GL_EXT_draw_buffers"};
+// The extensions a WebGL 1 shader may name: those of the WebGL extension registry
+// (KhronosGroup/WebGL, extensions/*/extension.xml) available to WebGL 1.0 with a shading
+// language side, by the name their #extension directive takes (WEBGL_draw_buffers is
+// GL_EXT_draw_buffers, WEBGL_blend_func_extended GL_EXT_blend_func_extended, WEBGL_multi_draw
+// GL_ANGLE_multi_draw).
+constexpr std::array<std::string_view, 6> kWebGL1Extensions = {
+    "GL_OES_standard_derivatives", "GL_EXT_shader_texture_lod",  "GL_EXT_frag_depth",
+    "GL_EXT_draw_buffers",         "GL_EXT_blend_func_extended", "GL_ANGLE_multi_draw"};
 
-// The extensions a WebGL 2 shader may name: the registry's WebGL 2 extensions with a GLSL side
-// (OVR_multiview2, WEBGL_clip_cull_distance, EXT_clip_cull_distance, EXT_conservative_depth,
+// The first four are core in GLSL ES 3.00, and no WebGL 2 context offers them.
+constexpr std::size_t kWebGL1OnlyExtensions = 4;
+
+// The extensions a WebGL 2 shader may name, from the same registry: OVR_multiview2 (only
+// GL_OVR_multiview2; the registry refuses the legacy GL_OVR_multiview),
+// WEBGL_clip_cull_distance (GL_ANGLE_clip_cull_distance), EXT_conservative_depth,
 // WEBGL_blend_func_extended, NV_shader_noperspective_interpolation, OES_sample_variables,
-// OES_shader_multisample_interpolation, EXT_texture_shadow_lod,
-// WEBGL_shader_pixel_local_storage).
-constexpr std::array<std::string_view, 11> kWebGL2Extensions = {
+// OES_shader_multisample_interpolation, WEBGL_multi_draw and its draft
+// WEBGL_multi_draw_instanced_base_vertex_base_instance (GL_ANGLE_multi_draw), and the draft
+// WEBGL_shader_pixel_local_storage, which mirrors ANGLE_shader_pixel_local_storage.
+constexpr std::array<std::string_view, 9> kWebGL2Extensions = {
     "GL_OVR_multiview2",
     "GL_ANGLE_clip_cull_distance",
-    "GL_EXT_clip_cull_distance",
     "GL_EXT_conservative_depth",
     "GL_EXT_blend_func_extended",
     "GL_NV_shader_noperspective_interpolation",
     "GL_OES_sample_variables",
     "GL_OES_shader_multisample_interpolation",
-    "GL_EXT_texture_shadow_lod",
-    "GL_ANGLE_shader_pixel_local_storage",
-    "GL_OVR_multiview"};
+    "GL_ANGLE_multi_draw",
+    "GL_ANGLE_shader_pixel_local_storage"};
 
 // What differs between the WebGL 1 and WebGL 2 source rules.
 struct WebGLProfile {
   std::string_view name;     // "WebGL 1"
   std::string_view version;  // the one #version line allowed, after '#'
   std::size_t max_token;     // WebGL 1.0 section 6.21: 256; WebGL 2.0 section 5.x: 1024
-  bool all_tokens;           // WebGL 2 limits every token, WebGL 1 identifiers
   const std::string_view* extensions;
   std::size_t extension_count;
 };
 
-constexpr WebGLProfile kWebGL1{
-    "WebGL 1", "version 100", 256, false, kWebGL1Extensions.data(), kWebGL1Extensions.size()};
-constexpr WebGLProfile kWebGL2{"WebGL 2", "version 300 es",         1024,
-                               true,      kWebGL2Extensions.data(), kWebGL2Extensions.size()};
+constexpr WebGLProfile kWebGL1{"WebGL 1", "version 100", 256, kWebGL1Extensions.data(),
+                               kWebGL1Extensions.size()};
+constexpr WebGLProfile kWebGL2{"WebGL 2", "version 300 es", 1024, kWebGL2Extensions.data(),
+                               kWebGL2Extensions.size()};
 
 bool names_extension(const WebGLProfile& profile, std::string_view name) {
   return std::find(profile.extensions, profile.extensions + profile.extension_count, name) !=
@@ -93,7 +99,19 @@ void check_directive(const SourceFile& source, const std::vector<Token>& tokens,
       diags.error(source.path, at.line, at.column, "webgl-version",
                   "#version must come before anything else but comments and white space");
     }
-  } else if (name == "define" && words.size() >= 2) {
+  }
+  // The limit is on every token, a macro's replacement list included: the shader that uses
+  // the macro receives the long token.
+  for (std::size_t w = name == "define" ? 2 : 1; w < words.size(); ++w) {
+    const Token& token = *words[w];
+    if (token.text.size() > profile.max_token &&
+        (token.kind == Token::Kind::Identifier || token.kind == Token::Kind::Number)) {
+      diags.error(source.path, token.line, token.column, "webgl-identifier-length",
+                  fmt::format("token is {} characters; {} allows at most {}", token.text.size(),
+                              profile.name, profile.max_token));
+    }
+  }
+  if (name == "define" && words.size() >= 2) {
     const Token& macro = *words[1];
     if (macro.text.size() > profile.max_token) {
       diags.error(source.path, macro.line, macro.column, "webgl-identifier-length",
@@ -116,8 +134,9 @@ void check_directive(const SourceFile& source, const std::vector<Token>& tokens,
     }
     const bool known = names_extension(profile, ext.text);
     const bool in_core = &profile == &kWebGL2 &&
-                         std::find(kWebGL1Extensions.begin(), kWebGL1Extensions.end(), ext.text) !=
-                             kWebGL1Extensions.end();
+                         std::find(kWebGL1Extensions.begin(),
+                                   kWebGL1Extensions.begin() + kWebGL1OnlyExtensions,
+                                   ext.text) != kWebGL1Extensions.begin() + kWebGL1OnlyExtensions;
     if (in_core) {
       // GLSL ES 3.00 has these features built in (gl_FragDepth, textureLod, dFdx, gl_FragData
       // as outputs); WebGL 2 exposes no such extension, so the directive finds nothing.
@@ -209,6 +228,7 @@ void check_source_rules(const SourceFile& source, const std::vector<Token>& toke
   bool seen_statement = false;          // a token outside directives and comments
   std::set<std::string_view> reported;  // one diagnostic per name, at its first appearance
   ConditionalGroups groups(profile);
+  int paren_depth = 0;  // of the shader code, outside directives
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const Token& t = tokens[i];
     if (i > 0 && !tokens[i - 1].in_directive && tokens[i - 1].kind != Token::Kind::Comment &&
@@ -240,7 +260,7 @@ void check_source_rules(const SourceFile& source, const std::vector<Token>& toke
         break;
       case Token::Kind::Number:
         seen_code = true;
-        if (profile.all_tokens && !t.in_directive && t.text.size() > profile.max_token &&
+        if (!t.in_directive && t.text.size() > profile.max_token &&
             reported.insert(t.text).second) {
           diags.error(source.path, t.line, t.column, "webgl-identifier-length",
                       fmt::format("token is {} characters; {} allows at most {}", t.text.size(),
@@ -250,6 +270,13 @@ void check_source_rules(const SourceFile& source, const std::vector<Token>& toke
       case Token::Kind::Identifier: {
         seen_code = true;
         if (t.in_directive) break;  // macros: with their #define
+        if (t.text == "struct" && paren_depth > 0) {
+          // Only a parameter list (or a for-init) puts a declaration inside parentheses;
+          // a structure may be defined only where a declaration statement stands.
+          diags.error(source.path, t.line, t.column, "webgl-struct-in-parameter",
+                      "a structure cannot be defined in a function's parameter list; define it "
+                      "before the function");
+        }
         const bool too_long = t.text.size() > profile.max_token;
         if (!too_long && !has_reserved_prefix(t.text)) break;
         if (!reported.insert(t.text).second) break;
@@ -266,6 +293,8 @@ void check_source_rules(const SourceFile& source, const std::vector<Token>& toke
       }
       default:
         seen_code = true;
+        if (!t.in_directive && t.text == "(") ++paren_depth;
+        if (!t.in_directive && t.text == ")" && paren_depth > 0) --paren_depth;
         break;
     }
   }
