@@ -9,6 +9,7 @@ add_library(shadecheck_validator
   interface.cpp
   webgl_source_rules.cpp
   webgl_ast_rules.cpp
+  webgl_scope_rules.cpp
   es3_rules.cpp
   lighting_rules.cpp
   program_rules.cpp

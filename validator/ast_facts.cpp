@@ -122,6 +122,8 @@ class FactsTraverser : public glslang::TIntermTraverser {
     if (auto it = globals_.find(name); it != globals_.end()) it->second->statically_used = true;
     if (symbol->getBasicType() == glslang::EbtBlock)
       used_blocks_.insert(symbol->getType().getTypeName().c_str());
+    if (symbol->getBasicType() == glslang::EbtStruct && !symbol->getType().isArray())
+      struct_sites_.push_back({name, symbol->getLoc().line, symbol->getLoc().column});
     if (symbol->getBasicType() == glslang::EbtStruct &&
         seen_struct_ids_.insert(symbol->getId()).second) {
       facts_.structs.push_back({symbol->getType().getTypeName().c_str(),
@@ -131,6 +133,7 @@ class FactsTraverser : public glslang::TIntermTraverser {
   }
 
   const std::set<std::string>& used_blocks() const { return used_blocks_; }
+  const std::vector<WriteSite>& struct_sites() const { return struct_sites_; }
 
  private:
   void mark_written(const glslang::TIntermSymbol* symbol) {
@@ -147,7 +150,28 @@ class FactsTraverser : public glslang::TIntermTraverser {
   std::set<long long> loop_indices_;
   std::set<long long> seen_struct_ids_;
   std::set<std::string> used_blocks_;
+  std::vector<WriteSite> struct_sites_;  // every use of a struct-typed variable
 };
+
+// Whether the token before tokens[at] is a unary '+': a '+' that follows no operand.
+bool after_unary_plus(const std::vector<Token>& tokens, std::size_t at) {
+  std::size_t i = at;
+  auto previous = [&]() -> const Token* {
+    while (i > 0) {
+      const Token& t = tokens[--i];
+      if (t.kind != Token::Kind::Comment && !t.in_directive) return &t;
+    }
+    return nullptr;
+  };
+  const Token* plus = previous();
+  if (plus == nullptr || plus->text != "+") return false;
+  const Token* before = previous();
+  if (before == nullptr) return true;
+  const bool operand_end = before->kind == Token::Kind::Identifier ||
+                           before->kind == Token::Kind::Number || before->text == ")" ||
+                           before->text == "]";
+  return !operand_end || before->text == "return";
+}
 
 std::string_view packing_name(glslang::TLayoutPacking packing) {
   switch (packing) {
@@ -217,8 +241,8 @@ void collect_invariance(const std::vector<Token>& tokens, AstFacts& facts) {
     for (std::size_t j = i + 1; j < tokens.size() && tokens[j].text != ";"; ++j) {
       const Token& name = tokens[j];
       if (name.kind == Token::Kind::Identifier && !name.in_directive)
-        facts.invariant.emplace(std::string(name.text), WriteSite{std::string(name.text), name.line,
-                                                                  name.column});
+        facts.invariant.emplace(std::string(name.text),
+                                WriteSite{std::string(name.text), name.line, name.column});
     }
   }
 }
@@ -288,6 +312,18 @@ AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source,
   for (auto& v : facts.interface.variables) globals[v.name] = &v;
   FactsTraverser traverser(facts, globals);
   root->traverse(&traverser);
+  std::map<std::pair<int, int>, std::size_t> token_at;
+  for (std::size_t i = 0; i < tokens.size(); ++i) token_at[{tokens[i].line, tokens[i].column}] = i;
+  for (const auto& site : traverser.struct_sites()) {
+    const auto it = token_at.find({site.line, site.column});
+    // In '+s.field' the '+' applies to the field.
+    const bool selected =
+        it != token_at.end() && it->second + 1 < tokens.size() &&
+        (tokens[it->second + 1].text == "." || tokens[it->second + 1].text == "[");
+    if (it != token_at.end() && !selected && tokens[it->second].text == site.name &&
+        after_unary_plus(tokens, it->second))
+      facts.unary_plus_structs.push_back(site);
+  }
   for (auto& block : facts.interface.blocks) {
     block.statically_used = traverser.used_blocks().count(block.name) > 0;
   }

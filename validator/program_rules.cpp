@@ -30,8 +30,9 @@ void check_invariance(const AstFacts& vertex, const AstFacts& fragment, Diagnost
                             in.name, in_invariant ? "invariant" : "not invariant",
                             out_invariant ? "invariant" : "not invariant", vs.path));
   }
-  for (const auto& [input, output] : {std::pair<std::string, std::string>{"gl_FragCoord", "gl_Position"},
-                                      {"gl_PointCoord", "gl_PointSize"}}) {
+  for (const auto& [input, output] :
+       {std::pair<std::string, std::string>{"gl_FragCoord", "gl_Position"},
+        {"gl_PointCoord", "gl_PointSize"}}) {
     const auto site = fragment.invariant.find(input);
     if (site == fragment.invariant.end() || invariant_output(vertex, output)) continue;
     diags.error(fs.path, site->second.line, site->second.column, "link-invariance-mismatch",

@@ -153,6 +153,12 @@ void check_webgl_ast_rules(const SourceFile& source, const AstFacts& facts, Diag
                             "section 4 forbids modifying it in the loop body",
                             site.name));
   }
+  for (const auto& site : facts.unary_plus_structs) {
+    diags.error(source.path, site.line, site.column, "webgl-struct-operator",
+                fmt::format("unary '+' on structure '{}': only field selection, equality and "
+                            "assignment apply to structures (GLSL ES 1.00 section 5.7)",
+                            site.name));
+  }
   if (const auto it = facts.invariant.find("gl_FrontFacing"); it != facts.invariant.end()) {
     diags.error(source.path, it->second.line, it->second.column, "webgl-invariant-front-facing",
                 "gl_FrontFacing cannot be declared invariant; its invariance is that of "

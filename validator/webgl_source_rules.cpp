@@ -7,6 +7,7 @@
 
 #include "validator/rules.h"
 #include "validator/tokens.h"
+#include "validator/webgl_scope_rules.h"
 
 namespace shadecheck::validator {
 
@@ -133,10 +134,10 @@ void check_directive(const SourceFile& source, const std::vector<Token>& tokens,
                               ext.text));
     }
     const bool known = names_extension(profile, ext.text);
-    const bool in_core = &profile == &kWebGL2 &&
-                         std::find(kWebGL1Extensions.begin(),
-                                   kWebGL1Extensions.begin() + kWebGL1OnlyExtensions,
-                                   ext.text) != kWebGL1Extensions.begin() + kWebGL1OnlyExtensions;
+    const bool in_core =
+        &profile == &kWebGL2 &&
+        std::find(kWebGL1Extensions.begin(), kWebGL1Extensions.begin() + kWebGL1OnlyExtensions,
+                  ext.text) != kWebGL1Extensions.begin() + kWebGL1OnlyExtensions;
     if (in_core) {
       // GLSL ES 3.00 has these features built in (gl_FragDepth, textureLod, dFdx, gl_FragData
       // as outputs); WebGL 2 exposes no such extension, so the directive finds nothing.
@@ -305,6 +306,7 @@ void check_source_rules(const SourceFile& source, const std::vector<Token>& toke
 void check_webgl_source_rules(const SourceFile& source, const std::vector<Token>& tokens,
                               Diagnostics& diags) {
   check_source_rules(source, tokens, kWebGL1, diags);
+  check_parameter_scope(source, tokens, diags);
 }
 
 void check_webgl2_source_rules(const SourceFile& source, const std::vector<Token>& tokens,
