@@ -6,10 +6,12 @@ add_library(shadecheck_validator
   glslang_messages.cpp
   glslang_types.cpp
   ast_facts.cpp
+  global_initializers.cpp
   interface.cpp
   webgl_source_rules.cpp
   webgl_ast_rules.cpp
   webgl_scope_rules.cpp
+  webgl_spellings.cpp
   es3_rules.cpp
   lighting_rules.cpp
   program_rules.cpp

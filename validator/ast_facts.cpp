@@ -4,6 +4,7 @@
 
 #include <glslang/MachineIndependent/localintermediate.h>
 
+#include "validator/global_initializers.h"
 #include "validator/glslang_types.h"
 #include "validator/target.h"
 #include "validator/tokens.h"
@@ -308,6 +309,7 @@ AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source,
     }
   }
   collect_invariance(tokens, facts);
+  facts.global_initializer_faults = global_initializer_faults(root);
   std::map<std::string, InterfaceVariable*> globals;
   for (auto& v : facts.interface.variables) globals[v.name] = &v;
   FactsTraverser traverser(facts, globals);

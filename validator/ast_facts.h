@@ -42,11 +42,12 @@ struct AstFacts {
   // Names an `invariant` declaration or statement makes invariant (varyings, gl_Position...),
   // each with where it is first named so.
   std::map<std::string, WriteSite> invariant;
-  bool invariant_all = false;
+  bool invariant_all = false;  // #pragma STDGL invariant(all): every output is invariant
   // A unary '+' before a struct-typed variable: glslang drops the '+' without a word, but only
   // field selection, equality and assignment apply to structures (GLSL ES 1.00 section 5.7).
-  std::vector<WriteSite>
-      unary_plus_structs;  // #pragma STDGL invariant(all): every output is invariant
+  std::vector<WriteSite> unary_plus_structs;
+  // What global initializers use that WebGL refuses there (validator/global_initializers.h).
+  std::vector<WriteSite> global_initializer_faults;
   // Each struct-typed uniform's type spelled out with its members' precisions, types and names,
   // which the two stages' declarations must match (GLSL ES 1.00 section 4.3.4).
   std::map<std::string, std::string> uniform_structs;

@@ -10,6 +10,7 @@
 
 #include "validator/glslang_messages.h"
 #include "validator/tokens.h"
+#include "validator/webgl_spellings.h"
 
 namespace shadecheck::validator {
 
@@ -103,7 +104,11 @@ std::unique_ptr<ParsedShader> parse_shader(const SourceFile& source,
   initialize_glslang();
   const EShLanguage language = source.stage == Stage::Vertex ? EShLangVertex : EShLangFragment;
   auto shader = std::make_unique<glslang::TShader>(language);
-  const std::string text = hide_double_underscores(source, tokens, options.target, diags);
+  std::string text = hide_double_underscores(source, tokens, options.target, diags);
+  if (options.target == Target::WebGL1) {
+    respell_for_glslang(tokens, text);
+    shader->setPreamble(webgl1_preamble());
+  }
   const char* strings[] = {text.c_str()};
   const int lengths[] = {static_cast<int>(text.size())};
   const char* names[] = {source.path.c_str()};

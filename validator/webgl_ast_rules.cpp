@@ -153,6 +153,13 @@ void check_webgl_ast_rules(const SourceFile& source, const AstFacts& facts, Diag
                             "section 4 forbids modifying it in the loop body",
                             site.name));
   }
+  for (const auto& site : facts.global_initializer_faults) {
+    diags.error(source.path, site.line, site.column, "webgl-global-initializer",
+                fmt::format("a global variable's initializer uses {}; it runs before main(), and "
+                            "WebGL allows there only constants, uniforms, other globals and "
+                            "built-in functions other than texture lookups",
+                            site.name));
+  }
   for (const auto& site : facts.unary_plus_structs) {
     diags.error(source.path, site.line, site.column, "webgl-struct-operator",
                 fmt::format("unary '+' on structure '{}': only field selection, equality and "
