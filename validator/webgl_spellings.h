@@ -10,8 +10,9 @@
 namespace shadecheck::validator {
 
 // Rewrites `text` (the shader's source, `tokens` its tokenize()) for glslang:
-// - a for loop's `++i` or `--i` becomes `i++` or `i--`: GLSL ES 1.00 Appendix A section 4 lists
-//   the prefix forms among a loop's increments, glslang only the postfix ones.
+// - a for loop's `++i` or `--i` becomes `i++` or `i--`. GLSL ES 1.00 Appendix A section 4
+//   lists only the postfix forms, but the effect is the same and WebGL takes the prefix ones
+//   too (its conformance suite compiles loops written so); glslang refuses them.
 void respell_for_glslang(const std::vector<Token>& tokens, std::string& text);
 
 // Text glslang reads before the shader under WebGL 1. WebGL accepts a global initializer that
