@@ -185,6 +185,23 @@ std::string_view packing_name(glslang::TLayoutPacking packing) {
   }
 }
 
+// The block's size under the std140 rules (OpenGL ES 3.0 section 2.12.6.4): each member at
+// the next multiple of its base alignment, the whole rounded up to a vec4's.
+int std140_size(const glslang::TType& block) {
+  const bool block_row_major = block.getQualifier().layoutMatrix == glslang::ElmRowMajor;
+  int offset = 0;
+  for (const auto& member : *block.getStruct()) {
+    const auto matrix = member.type->getQualifier().layoutMatrix;
+    const bool row_major =
+        matrix == glslang::ElmRowMajor || (matrix == glslang::ElmNone && block_row_major);
+    int size = 0, stride = 0;
+    const int alignment = glslang::TIntermediate::getBaseAlignment(
+        *member.type, size, stride, glslang::ElpStd140, row_major);
+    offset = (offset + alignment - 1) / alignment * alignment + size;
+  }
+  return (offset + 15) / 16 * 16;
+}
+
 UniformBlock uniform_block(const glslang::TType& type, const std::vector<Token>& tokens) {
   UniformBlock block;
   block.name = type.getTypeName().c_str();
@@ -285,6 +302,8 @@ AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source,
         if (!storage) continue;
         if (symbol->getBasicType() == glslang::EbtBlock && *storage == Storage::Uniform) {
           facts.interface.blocks.push_back(uniform_block(symbol->getType(), tokens));
+          facts.std140_block_sizes[facts.interface.blocks.back().name] =
+              std140_size(symbol->getType());
           if (!name.starts_with("anon@")) facts.interface.blocks.back().instance = name;
           continue;
         }

@@ -48,6 +48,9 @@ struct AstFacts {
   std::vector<WriteSite> unary_plus_structs;
   // What global initializers use that WebGL refuses there (validator/global_initializers.h).
   std::vector<WriteSite> global_initializer_faults;
+  // Each uniform block's size in bytes laid out as std140, whatever its layout qualifier:
+  // WebGL 2 lays every block out so (WebGL 2.0 "Only std140 layout supported in uniform blocks").
+  std::map<std::string, int> std140_block_sizes;
   // Each struct-typed uniform's type spelled out with its members' precisions, types and names,
   // which the two stages' declarations must match (GLSL ES 1.00 section 4.3.4).
   std::map<std::string, std::string> uniform_structs;

@@ -134,6 +134,36 @@ void check_outputs(const SourceFile& source, const AstFacts& facts, Diagnostics&
                   "MAX_DRAW_BUFFERS", diags);
 }
 
+// WebGL 2.0 "Only std140 layout supported in uniform blocks": a shared or packed layout
+// qualifier fails, and a block without one is laid out as std140.
+void check_webgl2_block_layouts(const SourceFile& source, const std::vector<Token>& tokens,
+                                const AstFacts& facts, Diagnostics& diags) {
+  for (std::size_t i = 0; i + 1 < tokens.size(); ++i) {
+    if (tokens[i].in_directive || tokens[i].text != "layout" || tokens[i + 1].text != "(")
+      continue;
+    for (std::size_t j = i + 2; j < tokens.size() && tokens[j].text != ")"; ++j) {
+      const Token& t = tokens[j];
+      if (t.text != "shared" && t.text != "packed") continue;
+      diags.error(source.path, t.line, t.column, "webgl2-uniform-block-layout",
+                  fmt::format("layout({}) is not supported in WebGL 2, which lays every uniform "
+                              "block out as std140 (WebGL 2.0 specification, \"Only std140 "
+                              "layout supported in uniform blocks\"): use layout(std140) or no "
+                              "layout qualifier",
+                              t.text));
+    }
+  }
+  for (const auto& b : facts.interface.blocks) {
+    const auto size = facts.std140_block_sizes.find(b.name);
+    if (b.size >= 0 || size == facts.std140_block_sizes.end() ||
+        size->second <= kMaxUniformBlockBytes)
+      continue;
+    diags.error(source.path, b.line, b.column, "es3-uniform-blocks",
+                fmt::format("uniform block '{}' is {} bytes under std140, WebGL 2's layout for "
+                            "it; OpenGL ES 3.0 guarantees {} (MAX_UNIFORM_BLOCK_SIZE)",
+                            b.name, size->second, kMaxUniformBlockBytes));
+  }
+}
+
 void check_limits(const SourceFile& source, const AstFacts& facts, Diagnostics& diags) {
   const bool vertex = source.stage == Stage::Vertex;
   std::vector<std::pair<int, int>> uniforms, varyings;
@@ -225,9 +255,11 @@ void check_es3_ast_rules(const SourceFile& source, const ParsedShader& shader,
   check_recursion(source, facts, "GLSL ES 3.00 section 6.1", diags);
   check_limits(source, facts, diags);
   if (!webgl) return;
+  const std::vector<Token> tokens = tokenize(source.text);
+  check_webgl2_block_layouts(source, tokens, facts, diags);
   auto* root = shader.intermediate().getTreeRoot();
   if (root == nullptr) return;
-  OperatorTraverser traverser(source, tokenize(source.text), diags);
+  OperatorTraverser traverser(source, tokens, diags);
   root->traverse(&traverser);
 }
 
