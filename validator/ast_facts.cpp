@@ -195,8 +195,8 @@ int std140_size(const glslang::TType& block) {
     const bool row_major =
         matrix == glslang::ElmRowMajor || (matrix == glslang::ElmNone && block_row_major);
     int size = 0, stride = 0;
-    const int alignment = glslang::TIntermediate::getBaseAlignment(
-        *member.type, size, stride, glslang::ElpStd140, row_major);
+    const int alignment = glslang::TIntermediate::getBaseAlignment(*member.type, size, stride,
+                                                                   glslang::ElpStd140, row_major);
     offset = (offset + alignment - 1) / alignment * alignment + size;
   }
   return (offset + 15) / 16 * 16;

@@ -139,8 +139,7 @@ void check_outputs(const SourceFile& source, const AstFacts& facts, Diagnostics&
 void check_webgl2_block_layouts(const SourceFile& source, const std::vector<Token>& tokens,
                                 const AstFacts& facts, Diagnostics& diags) {
   for (std::size_t i = 0; i + 1 < tokens.size(); ++i) {
-    if (tokens[i].in_directive || tokens[i].text != "layout" || tokens[i + 1].text != "(")
-      continue;
+    if (tokens[i].in_directive || tokens[i].text != "layout" || tokens[i + 1].text != "(") continue;
     for (std::size_t j = i + 2; j < tokens.size() && tokens[j].text != ")"; ++j) {
       const Token& t = tokens[j];
       if (t.text != "shared" && t.text != "packed") continue;

@@ -1,0 +1,5 @@
+attribute vec4 a_Position;
+varying vec4 v_Color;
+void main() {
+  gl_Position = a_Position;
+}
