@@ -99,26 +99,51 @@ void check_packing(const SourceFile& source, const AstFacts& facts, Diagnostics&
 }  // namespace
 
 bool fits_packing(std::vector<std::pair<int, int>> entries, int max_rows) {
-  // The greedy order of Appendix A section 7: 4-column entries take whole rows, 3-column ones
-  // leave their fourth column to floats, 2-column ones pair up, floats fill what is left.
-  int r4 = 0, r3 = 0, r2 = 0, r1 = 0;
+  // Appendix A section 7. Each entry is one variable, an array's elements in consecutive rows of
+  // the same columns; wider entries go first, and larger arrays before smaller ones.
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+    const int ca = std::min(a.second, 4), cb = std::min(b.second, 4);
+    return ca != cb ? ca > cb : a.first > b.first;
+  });
+  int top = 0;  // rows [0, top) are full
+  int three_rows = 0;
+  std::vector<std::pair<int, int>> twos, ones;
   for (const auto& [rows, columns] : entries) {
     if (columns >= 4)
-      r4 += rows;
+      top += rows;
     else if (columns == 3)
-      r3 += rows;
+      three_rows += rows;
     else if (columns == 2)
-      r2 += rows;
+      twos.push_back({rows, columns});
     else
-      r1 += rows;
+      ones.push_back({rows, columns});
   }
-  int rows = r4 + r3;
-  int free_singles = r3;
-  rows += (r2 + 1) / 2;
-  free_singles += (r2 % 2) * 2;
-  const int singles_left = std::max(0, r1 - free_singles);
-  rows += (singles_left + 3) / 4;
-  return rows <= max_rows;
+  // 3-column entries: columns 0-2 of the rows after the full ones; column 3 stays free there,
+  // a run that continues into the rows columns 2-3 leave free.
+  if (top + three_rows > max_rows) return false;
+  top += three_rows;
+  // 2-column entries: columns 0-1 from the top down, then columns 2-3 from the bottom up.
+  const int available = max_rows - top;
+  int left01 = available, left23 = available;
+  for (const auto& [rows, columns] : twos) {
+    if (rows <= left01)
+      left01 -= rows;
+    else if (rows <= left23)
+      left23 -= rows;
+    else
+      return false;
+  }
+  // 1-column entries: each into the smallest run of free rows of one column that holds it.
+  std::vector<int> free_runs = {left01, left01, left23, left23 + three_rows};
+  for (const auto& [rows, columns] : ones) {
+    int best = -1;
+    for (int c = 0; c < static_cast<int>(free_runs.size()); ++c) {
+      if (free_runs[c] >= rows && (best < 0 || free_runs[c] < free_runs[best])) best = c;
+    }
+    if (best < 0) return false;
+    free_runs[best] -= rows;
+  }
+  return true;
 }
 
 void check_webgl_ast_rules(const SourceFile& source, const AstFacts& facts, Diagnostics& diags) {

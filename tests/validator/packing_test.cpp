@@ -16,9 +16,18 @@ TEST(Packing, FloatsFillTheFourthColumnOfVec3Rows) {
 }
 
 TEST(Packing, Vec2sPairUp) {
-  EXPECT_TRUE(fits_packing({{16, 2}}, 8));
-  EXPECT_FALSE(fits_packing({{17, 2}}, 8));
-  EXPECT_TRUE(fits_packing({{7, 4}, {1, 2}, {2, 1}}, 8));  // a vec2 and two floats share a row
+  EXPECT_TRUE(fits_packing({{8, 2}, {8, 2}}, 8));
+  EXPECT_FALSE(fits_packing({{8, 2}, {8, 2}, {1, 2}}, 8));
+  EXPECT_TRUE(fits_packing({{7, 4}, {1, 2}, {1, 1}, {1, 1}}, 8));  // a vec2 and two floats
+}
+
+// An array takes consecutive rows of the same columns: it cannot be split to fit.
+TEST(Packing, ArraysStayInTheirColumns) {
+  EXPECT_TRUE(fits_packing({{8, 2}}, 8));
+  EXPECT_FALSE(fits_packing({{9, 2}}, 8));
+  EXPECT_TRUE(fits_packing({{8, 1}, {8, 1}, {8, 1}, {8, 1}}, 8));
+  EXPECT_FALSE(fits_packing({{9, 1}}, 8));
+  EXPECT_FALSE(fits_packing({{8, 1}, {8, 1}, {8, 1}, {8, 1}, {1, 1}}, 8));
 }
 
 TEST(Packing, MatricesCountTheirColumns) {
