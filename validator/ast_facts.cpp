@@ -4,6 +4,7 @@
 
 #include <glslang/MachineIndependent/localintermediate.h>
 
+#include "validator/global_initializers.h"
 #include "validator/glslang_types.h"
 #include "validator/target.h"
 #include "validator/tokens.h"
@@ -122,6 +123,8 @@ class FactsTraverser : public glslang::TIntermTraverser {
     if (auto it = globals_.find(name); it != globals_.end()) it->second->statically_used = true;
     if (symbol->getBasicType() == glslang::EbtBlock)
       used_blocks_.insert(symbol->getType().getTypeName().c_str());
+    if (symbol->getBasicType() == glslang::EbtStruct && !symbol->getType().isArray())
+      struct_sites_.push_back({name, symbol->getLoc().line, symbol->getLoc().column});
     if (symbol->getBasicType() == glslang::EbtStruct &&
         seen_struct_ids_.insert(symbol->getId()).second) {
       facts_.structs.push_back({symbol->getType().getTypeName().c_str(),
@@ -131,6 +134,7 @@ class FactsTraverser : public glslang::TIntermTraverser {
   }
 
   const std::set<std::string>& used_blocks() const { return used_blocks_; }
+  const std::vector<WriteSite>& struct_sites() const { return struct_sites_; }
 
  private:
   void mark_written(const glslang::TIntermSymbol* symbol) {
@@ -147,7 +151,28 @@ class FactsTraverser : public glslang::TIntermTraverser {
   std::set<long long> loop_indices_;
   std::set<long long> seen_struct_ids_;
   std::set<std::string> used_blocks_;
+  std::vector<WriteSite> struct_sites_;  // every use of a struct-typed variable
 };
+
+// Whether the token before tokens[at] is a unary '+': a '+' that follows no operand.
+bool after_unary_plus(const std::vector<Token>& tokens, std::size_t at) {
+  std::size_t i = at;
+  auto previous = [&]() -> const Token* {
+    while (i > 0) {
+      const Token& t = tokens[--i];
+      if (t.kind != Token::Kind::Comment && !t.in_directive) return &t;
+    }
+    return nullptr;
+  };
+  const Token* plus = previous();
+  if (plus == nullptr || plus->text != "+") return false;
+  const Token* before = previous();
+  if (before == nullptr) return true;
+  const bool operand_end = before->kind == Token::Kind::Identifier ||
+                           before->kind == Token::Kind::Number || before->text == ")" ||
+                           before->text == "]";
+  return !operand_end || before->text == "return";
+}
 
 std::string_view packing_name(glslang::TLayoutPacking packing) {
   switch (packing) {
@@ -158,6 +183,23 @@ std::string_view packing_name(glslang::TLayoutPacking packing) {
     default:
       return "shared";  // GLSL ES 3.00 section 4.3.8.3: the default block layout
   }
+}
+
+// The block's size under the std140 rules (OpenGL ES 3.0 section 2.12.6.4): each member at
+// the next multiple of its base alignment, the whole rounded up to a vec4's.
+int std140_size(const glslang::TType& block) {
+  const bool block_row_major = block.getQualifier().layoutMatrix == glslang::ElmRowMajor;
+  int offset = 0;
+  for (const auto& member : *block.getStruct()) {
+    const auto matrix = member.type->getQualifier().layoutMatrix;
+    const bool row_major =
+        matrix == glslang::ElmRowMajor || (matrix == glslang::ElmNone && block_row_major);
+    int size = 0, stride = 0;
+    const int alignment = glslang::TIntermediate::getBaseAlignment(*member.type, size, stride,
+                                                                   glslang::ElpStd140, row_major);
+    offset = (offset + alignment - 1) / alignment * alignment + size;
+  }
+  return (offset + 15) / 16 * 16;
 }
 
 UniformBlock uniform_block(const glslang::TType& type, const std::vector<Token>& tokens) {
@@ -182,6 +224,45 @@ UniformBlock uniform_block(const glslang::TType& type, const std::vector<Token>&
     block.members.push_back(std::move(m));
   }
   return block;
+}
+
+// A struct type as its declaration spells it: "struct info { mediump vec4 pos; ... }".
+std::string struct_definition(const glslang::TType& type) {
+  std::string out = std::string("struct ") + type.getTypeName().c_str() + " {";
+  for (const auto& member : *type.getStruct()) {
+    const glslang::TType& m = *member.type;
+    const std::string precision = glsl_precision_name(m);
+    out += " " + precision + (precision.empty() ? "" : " ");
+    if (m.getBasicType() == glslang::EbtStruct && m.getStruct() != nullptr) {
+      out += struct_definition(m);
+      if (m.isArray()) out += "[" + std::to_string(m.getOuterArraySize()) + "]";
+    } else {
+      out += glsl_type_name(m);
+    }
+    out += std::string(" ") + m.getFieldName().c_str() + ";";
+  }
+  return out + " }";
+}
+
+// The names a `invariant ...;` statement or declaration makes invariant, and the pragma that
+// makes every output invariant, read off the tokens (GLSL ES 1.00 section 4.6.1).
+void collect_invariance(const std::vector<Token>& tokens, AstFacts& facts) {
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const Token& t = tokens[i];
+    if (t.kind == Token::Kind::Hash && i + 5 < tokens.size() && tokens[i + 1].text == "pragma" &&
+        tokens[i + 2].text == "STDGL" && tokens[i + 3].text == "invariant" &&
+        tokens[i + 4].text == "(" && tokens[i + 5].text == "all") {
+      facts.invariant_all = true;
+      continue;
+    }
+    if (t.in_directive || t.kind != Token::Kind::Identifier || t.text != "invariant") continue;
+    for (std::size_t j = i + 1; j < tokens.size() && tokens[j].text != ";"; ++j) {
+      const Token& name = tokens[j];
+      if (name.kind == Token::Kind::Identifier && !name.in_directive)
+        facts.invariant.emplace(std::string(name.text),
+                                WriteSite{std::string(name.text), name.line, name.column});
+    }
+  }
 }
 
 std::optional<Storage> interface_storage(const glslang::TType& type, Stage stage) {
@@ -221,6 +302,8 @@ AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source,
         if (!storage) continue;
         if (symbol->getBasicType() == glslang::EbtBlock && *storage == Storage::Uniform) {
           facts.interface.blocks.push_back(uniform_block(symbol->getType(), tokens));
+          facts.std140_block_sizes[facts.interface.blocks.back().name] =
+              std140_size(symbol->getType());
           if (!name.starts_with("anon@")) facts.interface.blocks.back().instance = name;
           continue;
         }
@@ -238,14 +321,31 @@ AstFacts collect_facts(const ParsedShader& shader, const SourceFile& source,
         if (qualifier.flat) v.interpolation = "flat";
         if (qualifier.smooth) v.interpolation = "smooth";
         v.invariant = qualifier.invariant;
+        if (*storage == Storage::Uniform && symbol->getBasicType() == glslang::EbtStruct &&
+            symbol->getType().getStruct() != nullptr)
+          facts.uniform_structs[name] = struct_definition(symbol->getType());
         facts.interface.variables.push_back(std::move(v));
       }
     }
   }
+  collect_invariance(tokens, facts);
+  facts.global_initializer_faults = global_initializer_faults(root);
   std::map<std::string, InterfaceVariable*> globals;
   for (auto& v : facts.interface.variables) globals[v.name] = &v;
   FactsTraverser traverser(facts, globals);
   root->traverse(&traverser);
+  std::map<std::pair<int, int>, std::size_t> token_at;
+  for (std::size_t i = 0; i < tokens.size(); ++i) token_at[{tokens[i].line, tokens[i].column}] = i;
+  for (const auto& site : traverser.struct_sites()) {
+    const auto it = token_at.find({site.line, site.column});
+    // In '+s.field' the '+' applies to the field.
+    const bool selected =
+        it != token_at.end() && it->second + 1 < tokens.size() &&
+        (tokens[it->second + 1].text == "." || tokens[it->second + 1].text == "[");
+    if (it != token_at.end() && !selected && tokens[it->second].text == site.name &&
+        after_unary_plus(tokens, it->second))
+      facts.unary_plus_structs.push_back(site);
+  }
   for (auto& block : facts.interface.blocks) {
     block.statically_used = traverser.used_blocks().count(block.name) > 0;
   }
