@@ -1,6 +1,9 @@
 add_executable(shadecheck
   main.cpp
   app.cpp
+  help.cpp
+  colour.cpp
+  depfile.cpp
   version.cpp
   progress.cpp
   inputs.cpp

@@ -1,6 +1,9 @@
+#include <algorithm>
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/depfile.h"
+#include "cli/help.h"
 
 namespace shadecheck::cli {
 
@@ -8,6 +11,7 @@ namespace {
 // Compiler-style spellings (-Werror, -O0, -Os) that CLI11 only takes with two dashes.
 std::string respell(std::string_view word) {
   if (word == "-Werror" || word == "-O0" || word == "-Os") return "-" + std::string(word);
+  if (auto depfile = respell_depfile_word(word)) return *depfile;
   return std::string(word);
 }
 }  // namespace
@@ -30,6 +34,9 @@ int run(int argc, char** argv) {
   add_tradeoff_command(app, exit_code);
   add_advise_command(app, exit_code);
   add_extremes_command(app, exit_code);
+  app.footer("Run 'shadecheck help COMMAND' for a command's options.");
+  const std::vector<std::string> args(argv + std::min(argc, 1), argv + argc);
+  if (auto answered = answer_before_parsing(app, args)) return *answered;
   std::vector<std::string> words;
   for (int i = argc - 1; i >= 1; --i) words.emplace_back(respell(argv[i]));
   try {
@@ -41,8 +48,7 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "shadecheck: error: " << e.what() << "\n"
-              << "Run 'shadecheck --help' for usage.\n";
+    std::cerr << "shadecheck: error: " << e.what() << "\n" << usage_hint(app, args);
     return kExitUsage;
   } catch (const std::exception& e) {
     // The libraries report through diagnostics; anything thrown here is a bug, said plainly.

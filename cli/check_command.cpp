@@ -13,6 +13,7 @@
 #include "check/report_writer.h"
 #include "check/baseline.h"
 #include "cli/commands.h"
+#include "cli/counting.h"
 #include "cli/progress.h"
 #include "cli/report_folder.h"
 #include "report/atomic_file.h"
@@ -171,7 +172,7 @@ int run_check_command(const CheckArgs& args) {
         r.judgement.verdict == check::Verdict::Pass && r.fidelity && r.fidelity->suspicious ? 1 : 0;
   }
   std::cerr << fmt::format(
-      "{} runs: {} passed{}, {} failed{} ({:.2f} s)\n", result.runs.size(),
+      "{}: {} passed{}, {} failed{} ({:.2f} s)\n", count_of(result.runs.size(), "run"),
       result.runs.size() - static_cast<std::size_t>(failed + expected),
       suspicious > 0 ? fmt::format(" ({} suspicious)", suspicious) : "", failed,
       expected > 0 ? fmt::format(", {} expected to fail", expected) : "", result.wall_seconds);

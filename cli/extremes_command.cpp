@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/counting.h"
 #include "cli/report_folder.h"
 #include "extremes/study.h"
 #include "report/atomic_file.h"
@@ -77,9 +78,10 @@ int run_extremes_command(const ExtremesArgs& args) {
     not_run += ran ? 0 : 1;
   }
   std::cerr << fmt::format(
-      "{} cases: {} conform, {} undefined, {} findings, {} reference-unstable; {} did not run "
+      "{}: {} conform, {} undefined, {}, {} reference-unstable; {} did not run "
       "({:.2f} s)\n",
-      result.cases.size(), counts["conforms"], counts["undefined"], counts["finding"],
+      count_of(result.cases.size(), "case"), counts["conforms"], counts["undefined"],
+      count_of(static_cast<std::size_t>(counts["finding"]), "finding"),
       counts["reference-unstable"], not_run, result.wall_seconds);
   // The verdicts are the study's results, whatever they are; a case that could not run, a
   // catalogue entry left out or an output not written is what the exit code reports.

@@ -10,6 +10,8 @@
 #include "cli/input_list.h"
 #include "report/file_kind.h"
 #include "sources/host_file.h"
+#include "sources/programs.h"
+#include "sources/stage.h"
 
 namespace shadecheck::cli {
 
@@ -34,21 +36,55 @@ LoadedInputs load_inputs(const std::vector<std::string>& paths, const std::strin
   return inputs;
 }
 
-std::optional<validator::SourceFile> read_standard_input(const std::string& stage_name,
-                                                         Diagnostics& diags) {
-  const std::string name(kStandardInputName);
-  const auto stage = validator::stage_from_name(stage_name);
-  if (!stage) {
-    diags.error(name, 0, 0, "input",
-                "standard input has no file name to tell the stage by: give -S vert or -S frag");
-    return std::nullopt;
+namespace {
+
+// The stage a marker comment before the shader's first line of code names: `// glsl: fragment`
+// or `/* glsl: vertex */`, as in a JavaScript file.
+std::optional<validator::Stage> stage_from_leading_comments(std::string_view text) {
+  std::size_t at = 0;
+  while (true) {
+    at = text.find_first_not_of(" \t\r\n", at);
+    if (at == std::string_view::npos) return std::nullopt;
+    std::size_t end;
+    if (text.substr(at, 2) == "//") {
+      end = text.find('\n', at);
+      if (end == std::string_view::npos) end = text.size();
+    } else if (text.substr(at, 2) == "/*") {
+      end = text.find("*/", at + 2);
+      if (end == std::string_view::npos) return std::nullopt;
+      end += 2;
+    } else {
+      return std::nullopt;
+    }
+    if (auto marker = sources::parse_marker(text.substr(at, end - at)); marker && marker->stage)
+      return *marker->stage == sources::ShaderStage::Vertex ? validator::Stage::Vertex
+                                                            : validator::Stage::Fragment;
+    at = end;
   }
+}
+
+}  // namespace
+
+std::optional<validator::SourceFile> read_standard_input(const std::string& stage_name,
+                                                         const std::string& stdin_filename,
+                                                         Diagnostics& diags) {
+  const std::string name =
+      stdin_filename.empty() ? std::string(kStandardInputName) : stdin_filename;
   std::string text;
   char chunk[1 << 16];
   while (std::cin.read(chunk, sizeof chunk) || std::cin.gcount() > 0) {
     text.append(chunk, static_cast<std::size_t>(std::cin.gcount()));
     // One byte past the limit is enough to refuse it; the rest is never read.
     if (text.size() > validator::kMaxSourceBytes) break;
+  }
+  auto stage = validator::stage_from_name(stage_name);
+  if (!stage) stage = stage_from_leading_comments(text);
+  if (!stage && !stdin_filename.empty()) stage = validator::stage_from_path(stdin_filename);
+  if (!stage) {
+    diags.error(name, 0, 0, "input",
+                "standard input does not say its stage: give -S vert or -S frag, start it with "
+                "a marker comment (// glsl: fragment), or name it with --stdin-filename A.frag");
+    return std::nullopt;
   }
   return validator::SourceFile{name, std::move(text), *stage};
 }
@@ -189,6 +225,7 @@ std::optional<FileShaders> load_shaders(const std::string& path,
       continue;
     }
     file.shaders.push_back(std::move(source));
+    file.names.push_back(shader.name);
   }
   if (found.shaders.empty()) {
     diags.add({Severity::Note, path, 0, 0, "",
@@ -198,6 +235,28 @@ std::optional<FileShaders> load_shaders(const std::string& path,
   }
   if (!usable) return std::nullopt;
   return file;
+}
+
+HostPrograms host_programs(const std::vector<validator::SourceFile>& shaders,
+                           const std::vector<std::string>& names) {
+  std::vector<sources::NamedShader> named;
+  for (std::size_t i = 0; i < shaders.size(); ++i) {
+    named.push_back({shaders[i].stage == validator::Stage::Vertex ? sources::ShaderStage::Vertex
+                                                                  : sources::ShaderStage::Fragment,
+                     i < names.size() ? names[i] : std::string()});
+  }
+  const auto pairing = sources::pair_shaders(named);
+  HostPrograms found;
+  for (const auto& program : pairing.programs)
+    found.programs.emplace_back(program.vertex, program.fragment);
+  for (const auto& unpaired : pairing.unpaired) {
+    const auto& source = shaders[unpaired.shader];
+    Diagnostics note;
+    note.add({Severity::Note, source.path, 0, 0, "", "not linked: " + unpaired.reason});
+    validator::map_to_origin(source, note);
+    found.notes.append(note);
+  }
+  return found;
 }
 
 void add_preprocess_options(CLI::App* command, PreprocessArgs& args) {
@@ -238,6 +297,16 @@ validator::PreprocessOptions preprocess_options(const PreprocessArgs& args) {
   for (const auto& name : args.undefines) options.macros.push_back({false, name, ""});
   options.include_dirs = args.include_dirs;
   return options;
+}
+
+}  // namespace shadecheck::cli
+
+namespace shadecheck::cli {
+
+void add_stdin_filename_option(CLI::App* command, std::string& name) {
+  command->add_option("--stdin-filename", name,
+                      "The name diagnostics give standard input (-), and whose extension tells "
+                      "its stage when -S does not");
 }
 
 }  // namespace shadecheck::cli

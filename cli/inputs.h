@@ -25,10 +25,17 @@ inline constexpr std::size_t kMaxFiles = 4096;
 LoadedInputs load_inputs(const std::vector<std::string>& paths, const std::string& stage_name,
                          Diagnostics& diags);
 
-// Reads standard input for "-": at most kMaxSourceBytes, with the stage -S gives (it is
-// required there). nullopt with an input error otherwise.
+// Reads standard input for "-": at most kMaxSourceBytes. Its stage is the one -S gives, else
+// the one a marker comment before its first line of code names (// glsl: fragment), else the
+// one --stdin-filename's extension says; nullopt with an input error when none says.
+// Diagnostics name it `stdin_filename`, or <stdin> when that is empty.
 std::optional<validator::SourceFile> read_standard_input(const std::string& stage_name,
+                                                         const std::string& stdin_filename,
                                                          Diagnostics& diags);
+
+// --stdin-filename NAME: the name standard input's diagnostics give it (an editor's buffer,
+// a pre-commit hook's file).
+void add_stdin_filename_option(CLI::App* command, std::string& name);
 
 // The paths grouped into programs (two files of two stages are one; otherwise A.vert goes with
 // A.frag by stem), the stage taken from `forced` or the extension. Every path is in
@@ -52,7 +59,17 @@ inline constexpr std::size_t kMaxHostBytes = std::size_t{16} << 20;
 struct FileShaders {
   std::vector<validator::SourceFile> shaders;  // in the order they stand in the file
   bool host = false;  // found in a JavaScript, TypeScript or HTML file: each has an origin
+  std::vector<std::string> names;  // of a host file's shaders: the variable, property or id
 };
+
+// Which of a host file's shaders (by index into `shaders`) make programs, and a note at each
+// that none takes (sources::pair_shaders).
+struct HostPrograms {
+  std::vector<std::pair<std::size_t, std::size_t>> programs;  // vertex, fragment
+  Diagnostics notes;
+};
+HostPrograms host_programs(const std::vector<validator::SourceFile>& shaders,
+                           const std::vector<std::string>& names);
 
 // A file's shaders: the shader file itself, or the shaders a JavaScript, TypeScript or HTML
 // file holds, with notes for the literals skipped and for a file that holds none. `stage` (-S)

@@ -7,6 +7,9 @@
 #include <sstream>
 #include <utility>
 
+#include <unistd.h>
+
+#include "cli/colour.h"
 #include "cli/commands.h"
 #include "cli/file_jobs.h"
 #include "cli/input_list.h"
@@ -33,6 +36,9 @@ struct LintArgs {
   bool link = false;
   bool werror = false;
   bool no_source = false;
+  bool allow_include = false;
+  std::string stdin_filename;
+  std::string colour = "auto";
   PreprocessArgs preprocess;
   FileJobOptions jobs;
 };
@@ -61,11 +67,6 @@ std::vector<std::string> members_of(const std::string& job) {
 // and parsed once, and its vertex and fragment shaders link with each other. The result is the
 // count of files that could be read, then the diagnostics.
 class LintWork {
-  struct Linted {
-    validator::LintResult result;
-    validator::SourceFile source;
-  };
-
  public:
   LintWork(const LintArgs& args, std::optional<validator::SourceFile> standard_input)
       : standard_input_(std::move(standard_input)),
@@ -74,6 +75,9 @@ class LintWork {
     options_.target =
         args.target.empty() ? validator::Target::WebGL1 : *validator::target_from_name(args.target);
     options_.version_from_source = args.target.empty();
+    preprocess_.include_refused =
+        !args.allow_include && (options_.target == validator::Target::WebGL1 ||
+                                options_.target == validator::Target::WebGL2);
     options_.disabled_rules = std::set<std::string>(args.disabled.begin(), args.disabled.end());
     if (!args.stage.empty()) stage_ = validator::stage_from_name(args.stage);
   }
@@ -85,41 +89,45 @@ class LintWork {
     std::vector<validator::LintResult> results;
     int files = 0;
     bool host = false;
-    std::optional<Linted> pending;  // a script's vertex shader waiting for its fragment shader
     for (const std::string& path : members_of(job)) {
       std::optional<FileShaders> file;
       if (path == "-") {
         if (standard_input_ &&
             validator::check_source_text(standard_input_->path, standard_input_->text, diags))
-          file = FileShaders{{*standard_input_}, false};
+          file = FileShaders{{*standard_input_}, false, {}};
       } else {
         file = load_shaders(path, stage_, diags);
       }
       if (!file) continue;
       ++files;
       host = host || file->host;
-      for (auto& source : file->shaders) {
-        Diagnostics own;
-        if (!validator::preprocess(source, preprocess_, own)) {
-          diags.append(own);
+      std::vector<std::string> names;  // of the host file's shaders linted
+      for (std::size_t i = 0; i < file->shaders.size(); ++i) {
+        auto& source = file->shaders[i];
+        // The preprocessor's diagnostics are at their places already; the others are moved.
+        Diagnostics included, own;
+        if (!validator::preprocess(source, preprocess_, included)) {
+          diags.append(included);
           continue;
         }
+        diags.append(included);
         validator::LintResult result = validator::lint_shader(source, options_);
         own.append(result.diagnostics);
         validator::map_to_origin(source, own);
         diags.append(own);
-        // glslang's tree is kept only for a program check, and a script's only until its
-        // partner comes: a script of thousands of shaders would hold them all.
+        // glslang's tree is kept only for a program check, and a script's only until the
+        // script's programs are checked.
         if (!link_) continue;
-        if (file->host) {
-          link_in_order(std::move(result), std::move(source), pending, diags);
-          continue;
-        }
         results.push_back(std::move(result));
         sources.push_back(std::move(source));
+        if (file->host) names.push_back(file->names[i]);
       }
-      if (pending) unpaired(pending->source, diags);
-      pending.reset();
+      // A script's shaders make programs with each other as their names pair them.
+      if (link_ && file->host) {
+        link_host_file(results, sources, names, diags);
+        results.clear();
+        sources.clear();
+      }
     }
     if (link_ && !host && sources.size() == 2)
       link(results[0], results[1], sources[0], sources[1], diags);
@@ -139,29 +147,13 @@ class LintWork {
     diags.append(program);
   }
 
-  // The shaders of one file make programs in the order they stand: each vertex shader with
-  // the first fragment shader after it.
-  void link_in_order(validator::LintResult result, validator::SourceFile source,
-                     std::optional<Linted>& pending, Diagnostics& diags) const {
-    if (source.stage == validator::Stage::Vertex) {
-      if (pending) unpaired(pending->source, diags);
-      pending = Linted{std::move(result), std::move(source)};
-    } else if (pending) {
-      link(pending->result, result, pending->source, source, diags);
-      pending.reset();
-    } else {
-      unpaired(source, diags);
-    }
-  }
-
-  static void unpaired(const validator::SourceFile& source, Diagnostics& diags) {
-    Diagnostics note;
-    note.add({Severity::Note, source.path, 0, 0, "",
-              source.stage == validator::Stage::Vertex
-                  ? "not linked: no fragment shader follows this vertex shader in the file"
-                  : "not linked: no vertex shader stands before this fragment shader in the file"});
-    validator::map_to_origin(source, note);
-    diags.append(note);
+  void link_host_file(const std::vector<validator::LintResult>& results,
+                      const std::vector<validator::SourceFile>& sources,
+                      const std::vector<std::string>& names, Diagnostics& diags) const {
+    const HostPrograms programs = host_programs(sources, names);
+    for (const auto& [vertex, fragment] : programs.programs)
+      link(results[vertex], results[fragment], sources[vertex], sources[fragment], diags);
+    diags.append(programs.notes);
   }
 
   validator::LintOptions options_;
@@ -174,10 +166,11 @@ class LintWork {
 // Writes each job's diagnostics in the chosen format as they arrive.
 class LintOutput {
  public:
-  LintOutput(const std::string& format, bool source_lines)
+  LintOutput(const std::string& format, bool source_lines, bool colour)
       : format_(format),
         github_(running_in_github_actions()),
         source_lines_(source_lines),
+        colour_(colour),
         sources_(SourceTexts::from_disk(kMaxHostBytes)) {
     if (format_ == "json") document_.emplace(std::cout, json_skeleton(0));
     if (format_ == "sarif") document_.emplace(std::cout, sarif_skeleton());
@@ -205,9 +198,9 @@ class LintOutput {
       // Standard error writes every insertion at once: one write for the file, not one a line.
       std::ostringstream text;
       if (source_lines_)
-        render_text(diags, text, sources_);
+        render_text(diags, text, sources_, colour_);
       else
-        render_text(diags, text);
+        render_text(diags, text, colour_);
       std::cerr << text.str();
     }
     // The runner reads workflow commands from both streams; when standard output carries a
@@ -250,6 +243,7 @@ class LintOutput {
   std::optional<StreamedDocument> document_;
   bool github_;
   bool source_lines_;
+  bool colour_;
   SourceTexts sources_;
   int errors_ = 0, warnings_ = 0;
   bool input_error_ = false;
@@ -278,14 +272,14 @@ int run_lint(const LintArgs& args) {
   std::optional<validator::SourceFile> standard_input;
   if (std::find(args.files.begin(), args.files.end(), "-") != args.files.end()) {
     Diagnostics diags;
-    standard_input = read_standard_input(args.stage, diags);
+    standard_input = read_standard_input(args.stage, args.stdin_filename, diags);
     if (!standard_input) {
-      render_text(diags, std::cerr);
+      render_text(diags, std::cerr, wants_colour(args.colour, STDERR_FILENO));
       return kExitUsage;
     }
   }
   warm_up_front_end();
-  LintOutput output(args.format, !args.no_source);
+  LintOutput output(args.format, !args.no_source, wants_colour(args.colour, STDERR_FILENO));
   if (standard_input) output.sources().add(standard_input->path, standard_input->text);
   Diagnostics list_diags;
   InputList list(args.files, InputSelection{args.include});
@@ -337,7 +331,7 @@ int run_lint(const LintArgs& args) {
         } else {
           for (const auto& member : members_of(job)) {
             diags.add(isolation::fault_diagnostic(
-                member == "-" ? std::string(kStandardInputName) : member, outcome, limits));
+                member == "-" && standard_input ? standard_input->path : member, outcome, limits));
             ++files;
           }
         }
@@ -378,6 +372,10 @@ void add_lint_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--Werror", args->werror, "Exit 1 on warnings too (also spelled -Werror)");
   cmd->add_flag("--no-source", args->no_source,
                 "Leave out the source line and caret under each diagnostic (text format)");
+  add_stdin_filename_option(cmd, args->stdin_filename);
+  add_colour_option(cmd, args->colour);
+  cmd->add_flag("--allow-include", args->allow_include,
+                "Accept #include under the WebGL targets, which browsers do not have");
   add_preprocess_options(cmd, args->preprocess);
   add_file_job_options(cmd, args->jobs);
   cmd->callback([args, &exit_code] { exit_code = run_lint(*args); });

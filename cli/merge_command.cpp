@@ -16,6 +16,7 @@
 
 #include "cli/check_result_file.h"
 #include "cli/commands.h"
+#include "cli/counting.h"
 #include "report/atomic_file.h"
 #include "report/render.h"
 
@@ -225,9 +226,9 @@ int run_merge(const MergeArgs& args) {
     render_text(diags, std::cerr);
     return kExitUsage;
   }
-  std::cerr << fmt::format("merged {} file{} into {}: {} runs: {} passed, {} failed\n",
-                           inputs.size(), inputs.size() == 1 ? "" : "s", args.json_out, runs,
-                           passed, runs - passed);
+  std::cerr << fmt::format("merged {} into {}: {}: {} passed, {} failed\n",
+                           count_of(inputs.size(), "file"), args.json_out,
+                           count_of(static_cast<std::size_t>(runs), "run"), passed, runs - passed);
   // The exit status the one check over all the shards' programs would have had.
   if (input_errors) return kExitUsage;
   return runs > passed ? kExitFindings : kExitOk;

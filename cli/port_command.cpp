@@ -182,6 +182,11 @@ int run_port(const PortArgs& args) {
                        sources[unit.vertex ? *unit.vertex : *unit.fragment], options, found)) {
           (unit.vertex ? vertex : fragment) = std::move(port->text);
         }
+        // A shader found in a JavaScript or HTML file is named for where it starts: its
+        // diagnostics go back to the file's own lines.
+        for (const auto member : {unit.vertex, unit.fragment}) {
+          if (member) validator::map_to_origin(sources[*member], found);
+        }
         std::string out;
         encode_string(vertex, out);
         encode_string(fragment, out);
@@ -226,9 +231,17 @@ int run_port(const PortArgs& args) {
   limits.requests_per_child = requests.size();  // one context per child serves every program
   const auto checked = runner::compile_and_link(runner::BackendKind::Llvmpipe, requests, limits);
   for (std::size_t i = 0; i < checked.size(); ++i) {
-    adopt_driver_diagnostics(checked[i], validator::to_string(*target), request_files[i], diags);
-    if (checked[i].status != runner::RunStatus::Ok && !checked[i].diagnostics.has_errors())
-      diags.error(request_files[i], 0, 0, "backend-compile", "the driver did not accept the port");
+    Diagnostics driver;
+    adopt_driver_diagnostics(checked[i], validator::to_string(*target), request_files[i], driver);
+    for (const auto& source : sources) validator::map_to_origin(source, driver);
+    diags.append(driver);
+    if (checked[i].status != runner::RunStatus::Ok && !checked[i].diagnostics.has_errors()) {
+      Diagnostics refused;
+      refused.error(request_files[i], 0, 0, "backend-compile",
+                    "the driver did not accept the port");
+      for (const auto& source : sources) validator::map_to_origin(source, refused);
+      diags.append(refused);
+    }
   }
   if (diags.has_errors()) return finish(kExitFindings);
 

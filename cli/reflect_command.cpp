@@ -140,25 +140,27 @@ std::string reflect_job(const std::string& job, const std::vector<std::string>& 
   const std::size_t index = std::stoul(job.substr(1));
   std::string json;
   if (job.front() == 'S' && is_host_file(files[index])) {
-    // A JavaScript or HTML file: its shaders, and the programs they make in the file's order.
+    // A JavaScript or HTML file: its shaders, and the programs their names pair them in.
     nlohmann::json found = {{"shaders", nlohmann::json::array()},
                             {"programs", nlohmann::json::array()}};
-    std::optional<validator::ShaderInterface> vertex;
     if (auto file = load_shaders(files[index], stage, diags)) {
-      for (const auto& source : file->shaders) {
+      std::vector<validator::ShaderInterface> shaders;
+      std::vector<validator::SourceFile> reflected;
+      std::vector<std::string> names;
+      for (std::size_t i = 0; i < file->shaders.size(); ++i) {
+        const auto& source = file->shaders[i];
         Diagnostics own;
         auto shader = validator::reflect_shader(source, own);
         validator::map_to_origin(source, own);
         diags.append(own);
         if (!shader) continue;
         found["shaders"].push_back(shader_json(*shader));
-        if (source.stage == validator::Stage::Vertex) {
-          vertex = shader;
-        } else if (vertex) {
-          found["programs"].push_back(program_json(*vertex, *shader));
-          vertex.reset();
-        }
+        shaders.push_back(std::move(*shader));
+        reflected.push_back(source);
+        names.push_back(file->names[i]);
       }
+      for (const auto& [vertex, fragment] : host_programs(reflected, names).programs)
+        found["programs"].push_back(program_json(shaders[vertex], shaders[fragment]));
     }
     return encode_result(dump_json(found, -1), diags);
   }

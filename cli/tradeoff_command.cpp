@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/counting.h"
 #include "cli/progress.h"
 #include "cli/report_folder.h"
 #include "report/atomic_file.h"
@@ -94,10 +95,11 @@ int run_tradeoff_command(const TradeoffArgs& args) {
   std::size_t unmeasured = 0;
   for (const auto& p : result.points) unmeasured += p.measured ? 0 : 1;
   std::cerr << fmt::format(
-      "{} configurations: {} measured, {} not ({:.1f} s on {}: {:.1f} s drawing, {:.1f} s "
+      "{}: {} measured, {} not ({:.1f} s on {}: {:.1f} s drawing, {:.1f} s "
       "measuring)\n",
-      result.points.size(), result.points.size() - unmeasured, unmeasured, result.wall_seconds,
-      result.machine, result.drawing_seconds, result.measuring_seconds);
+      count_of(result.points.size(), "configuration"), result.points.size() - unmeasured,
+      unmeasured, result.wall_seconds, result.machine, result.drawing_seconds,
+      result.measuring_seconds);
   if (result.input_error || output.has_errors()) return kExitUsage;
   return unmeasured > 0 ? kExitFindings : kExitOk;
 }

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/counting.h"
 #include "cli/file_jobs.h"
 #include "cli/inputs.h"
 #include "report/diagnostic_wire.h"
@@ -60,8 +61,8 @@ std::string counts(const Diagnostics& d) {
   return fmt::format("{} error{}, {} warning{}", e, e == 1 ? "" : "s", w, w == 1 ? "" : "s");
 }
 
-// Text goes to standard error (the per-program lines were printed as they came); a document
-// format is the whole of standard output.
+// Text diagnostics go to standard error (the per-program lines, results, went to standard
+// output as they came); a document format is the whole of standard output.
 void emit(const ValidateArgs& args, const Diagnostics& diags, int files,
           const std::vector<ProgramOutcome>& programs) {
   if (args.format == "json") {
@@ -117,13 +118,15 @@ void adopt_spirv(const validator::SourceFile& source, Diagnostics spirv, Diagnos
 }
 
 // The same for a JavaScript, TypeScript or HTML file: each of its shaders linted and compiled,
-// and each vertex shader checked as a program with the first fragment shader after it.
+// and the programs its shaders make (host_programs) checked.
 std::string validate_host_file(const std::string& path) {
   Diagnostics diags;
   const validator::LintOptions options;
   std::vector<validator::SourceFile> sources;
   std::vector<validator::LintResult> lint;
+  std::vector<std::string> names;
   if (auto file = load_shaders(path, std::nullopt, diags)) {
+    names = file->names;
     for (auto& source : file->shaders) {
       lint.push_back(validator::lint_shader(source, options));
       Diagnostics own = lint.back().diagnostics;
@@ -137,19 +140,15 @@ std::string validate_host_file(const std::string& path) {
       sources.push_back(std::move(source));
     }
   }
-  std::optional<std::size_t> vertex;
-  for (std::size_t i = 0; i < sources.size(); ++i) {
-    if (sources[i].stage == validator::Stage::Vertex) {
-      vertex = i;
-    } else if (vertex) {
-      Diagnostics program =
-          validator::lint_program(lint[*vertex], lint[i], sources[*vertex], sources[i], options);
-      validator::map_to_origin(sources[*vertex], program);
-      validator::map_to_origin(sources[i], program);
-      diags.append(program);
-      vertex.reset();
-    }
+  const HostPrograms programs = host_programs(sources, names);
+  for (const auto& [vertex, fragment] : programs.programs) {
+    Diagnostics program = validator::lint_program(lint[vertex], lint[fragment], sources[vertex],
+                                                  sources[fragment], options);
+    validator::map_to_origin(sources[vertex], program);
+    validator::map_to_origin(sources[fragment], program);
+    diags.append(program);
   }
+  diags.append(programs.notes);
   diags.sort();
   std::string out;
   encode_diagnostics(diags, out);
@@ -210,7 +209,8 @@ int run_validate(const ValidateArgs& args) {
                               ? std::filesystem::path(program[0]).filename().string()
                               : std::filesystem::path(program[0]).stem().string();
         if (text)
-          std::cerr << fmt::format("{:<34} {}  ({})\n", name, ok ? "ok  " : "FAIL", counts(result));
+          std::cout << fmt::format("{:<34} {}  ({})\n", name, ok ? "ok  " : "FAIL", counts(result))
+                    << std::flush;
         outcomes.push_back(
             {name, ok, result.count(Severity::Error), result.count(Severity::Warning)});
         diags.append(result);
@@ -218,9 +218,9 @@ int run_validate(const ValidateArgs& args) {
       limits);
   emit(args, diags, static_cast<int>(files.size()), outcomes);
   if (text)
-    std::cerr << fmt::format("{} programs: {} passed lint and SPIR-V validation, {} failed\n",
-                             programs.size(), programs.size() - static_cast<std::size_t>(failed),
-                             failed);
+    std::cout << fmt::format("{}: {} passed lint and SPIR-V validation, {} failed\n",
+                             count_of(programs.size(), "program"),
+                             programs.size() - static_cast<std::size_t>(failed), failed);
   if (input_error) return kExitUsage;
   return failed > 0 ? kExitFindings : kExitOk;
 }

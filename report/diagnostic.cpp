@@ -20,8 +20,11 @@ std::string_view to_string(Severity severity) {
 }
 
 Diagnostic renderable(const Diagnostic& d) {
-  return {d.severity, escape_invalid_utf8(d.file), d.line,
-          d.column,   escape_invalid_utf8(d.rule), escape_invalid_utf8(d.message)};
+  Diagnostic safe = d;
+  safe.file = escape_invalid_utf8(d.file);
+  safe.rule = escape_invalid_utf8(d.rule);
+  safe.message = escape_invalid_utf8(d.message);
+  return safe;
 }
 
 // Only the location and a fixed sentence: the text that could not be rendered is left out.

@@ -21,6 +21,10 @@ struct Diagnostic {
   int column = 0;       // 1-based; 0 when not known
   std::string rule;     // stable rule id, e.g. "webgl-reserved-prefix"
   std::string message;  // one line, no trailing period
+  // The range the diagnostic is about, from (line, column) to just before (end_line,
+  // end_column), as SARIF's regions end; 0 when it is only a point.
+  int end_line = 0;
+  int end_column = 0;
 };
 
 // `d` with its file, rule and message made valid UTF-8 (each bad byte as \xNN, see report/utf8.h).

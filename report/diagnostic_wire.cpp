@@ -55,6 +55,8 @@ void encode_diagnostics(const Diagnostics& diags, std::string& out) {
     put<std::int32_t>(out, static_cast<std::int32_t>(d.severity));
     put<std::int32_t>(out, d.line);
     put<std::int32_t>(out, d.column);
+    put<std::int32_t>(out, d.end_line);
+    put<std::int32_t>(out, d.end_column);
     encode_string(d.file, out);
     encode_string(d.rule, out);
     encode_string(d.message, out);
@@ -66,8 +68,10 @@ std::optional<Diagnostics> decode_diagnostics(std::string_view& in) {
   if (!take(in, count)) return std::nullopt;
   Diagnostics diags;
   for (std::uint64_t i = 0; i < count; ++i) {
-    std::int32_t severity = 0, line = 0, column = 0;
-    if (!take(in, severity) || !take(in, line) || !take(in, column)) return std::nullopt;
+    std::int32_t severity = 0, line = 0, column = 0, end_line = 0, end_column = 0;
+    if (!take(in, severity) || !take(in, line) || !take(in, column) || !take(in, end_line) ||
+        !take(in, end_column))
+      return std::nullopt;
     if (severity < static_cast<std::int32_t>(Severity::Note) ||
         severity > static_cast<std::int32_t>(Severity::Error))
       return std::nullopt;
@@ -76,7 +80,7 @@ std::optional<Diagnostics> decode_diagnostics(std::string_view& in) {
     auto message = rule ? decode_string(in) : std::nullopt;
     if (!message) return std::nullopt;
     diags.add({static_cast<Severity>(severity), std::move(*file), line, column, std::move(*rule),
-               std::move(*message)});
+               std::move(*message), end_line, end_column});
   }
   return diags;
 }

@@ -27,19 +27,43 @@ std::string one_line(std::string_view s) {
 
 }  // namespace
 
-std::string format_diagnostic(const Diagnostic& raw) {
+namespace {
+
+// The escapes clang uses on a terminal: the place and message bold, the severity in its colour.
+constexpr std::string_view kBold = "\x1b[1m", kReset = "\x1b[0m", kGreen = "\x1b[1;32m";
+
+std::string_view severity_colour(Severity severity) {
+  switch (severity) {
+    case Severity::Error:
+      return "\x1b[1;31m";
+    case Severity::Warning:
+      return "\x1b[1;35m";
+    case Severity::Note:
+      break;
+  }
+  return "\x1b[1;36m";
+}
+
+}  // namespace
+
+std::string format_diagnostic(const Diagnostic& raw, bool colour) {
   const Diagnostic d = renderable(raw);
   std::string where = d.file.empty() ? "shadecheck" : one_line(d.file);
   if (d.line > 0) where += fmt::format(":{}", d.line);
   if (d.line > 0 && d.column > 0) where += fmt::format(":{}", d.column);
-  std::string text = fmt::format("{}: {}: {}", where, to_string(d.severity), one_line(d.message));
+  std::string text =
+      colour
+          ? fmt::format("{}{}:{} {}{}:{} {}{}{}", kBold, where, kReset, severity_colour(d.severity),
+                        to_string(d.severity), kReset, kBold, one_line(d.message), kReset)
+          : fmt::format("{}: {}: {}", where, to_string(d.severity), one_line(d.message));
   if (!d.rule.empty()) text += fmt::format(" [{}]", one_line(d.rule));
   return text;
 }
 
-void render_text(const Diagnostics& diags, std::ostream& out) {
-  render_each(diags.items(),
-              [&](const Diagnostic& d, std::size_t) { out << format_diagnostic(d) + '\n'; });
+void render_text(const Diagnostics& diags, std::ostream& out, bool colour) {
+  render_each(diags.items(), [&](const Diagnostic& d, std::size_t) {
+    out << format_diagnostic(d, colour) + '\n';
+  });
 }
 
 SourceTexts SourceTexts::from_disk(std::size_t max_bytes) {
@@ -89,7 +113,7 @@ std::string blanks_under(std::string_view s) {
 
 }  // namespace
 
-std::string source_excerpt(const Diagnostic& d, std::string_view text) {
+std::string source_excerpt(const Diagnostic& d, std::string_view text, bool colour) {
   if (d.line <= 0) return {};
   std::size_t start = 0;
   for (int line = 1; line < d.line; ++line) {
@@ -120,21 +144,29 @@ std::string source_excerpt(const Diagnostic& d, std::string_view text) {
   const std::string safe = one_line(renderable({Severity::Note, "", 0, 0, "", shown}).message);
   std::string out = fmt::format(" {} | {}\n", number, safe);
   if (d.column > 0) {
+    // Under the diagnostic's range where it has one on this line (to the line's end where the
+    // range goes on past it), else under the rest of the word at the column.
     std::size_t word = column;
-    while (word < line.size() && word_byte(line[word])) ++word;
+    if (d.end_line == d.line && d.end_column > d.column)
+      word = std::min(line.size(), static_cast<std::size_t>(d.end_column - 1));
+    else if (d.end_line > d.line)
+      word = line.size();
+    else
+      while (word < line.size() && word_byte(line[word])) ++word;
     const std::size_t tildes = word > column + 1 ? word - column - 1 : 0;
-    out += fmt::format(" {} | {}{}^{}\n", gutter, std::string(before.size(), ' '),
-                       blanks_under(line.substr(from, column - from)),
-                       std::string(std::min(tildes, to - column), '~'));
+    out += fmt::format(" {} | {}{}{}^{}{}\n", gutter, std::string(before.size(), ' '),
+                       blanks_under(line.substr(from, column - from)), colour ? kGreen : "",
+                       std::string(std::min(tildes, to - column), '~'), colour ? kReset : "");
   }
   return out;
 }
 
-void render_text(const Diagnostics& diags, std::ostream& out, SourceTexts& sources) {
+void render_text(const Diagnostics& diags, std::ostream& out, SourceTexts& sources, bool colour) {
   render_each(diags.items(), [&](const Diagnostic& d, std::size_t) {
-    std::string text = format_diagnostic(d) + '\n';
+    std::string text = format_diagnostic(d, colour) + '\n';
     if (d.line > 0 && !d.file.empty()) {
-      if (const std::string* source = sources.find(d.file)) text += source_excerpt(d, *source);
+      if (const std::string* source = sources.find(d.file))
+        text += source_excerpt(d, *source, colour);
     }
     out << text;
   });
@@ -157,9 +189,15 @@ std::string summary_line(int files, int errors, int warnings) {
 
 nlohmann::json to_json(const Diagnostic& raw) {
   const Diagnostic d = renderable(raw);
-  return {{"file", d.file},     {"line", d.line},
-          {"column", d.column}, {"severity", to_string(d.severity)},
-          {"rule", d.rule},     {"message", d.message}};
+  nlohmann::json j = {{"file", d.file},     {"line", d.line},
+                      {"column", d.column}, {"severity", to_string(d.severity)},
+                      {"rule", d.rule},     {"message", d.message}};
+  // A range is given where one is known: to just before end_line:end_column, as SARIF's.
+  if (d.end_line > 0 && d.end_column > 0) {
+    j["end_line"] = d.end_line;
+    j["end_column"] = d.end_column;
+  }
+  return j;
 }
 
 nlohmann::json to_json(const Diagnostics& diags, int files) {

@@ -15,9 +15,11 @@
 namespace shadecheck {
 
 // "path:line:column: error: message [rule-id]", one per line; parts that are unknown are left out.
-// Bytes that are not valid UTF-8, and control characters but tab, are written as \xNN.
-std::string format_diagnostic(const Diagnostic& d);
-void render_text(const Diagnostics& diags, std::ostream& out);
+// Bytes that are not valid UTF-8, and control characters but tab, are written as \xNN. With
+// `colour`, the place and message are bold and the severity in its colour (ANSI escapes, as
+// clang writes on a terminal).
+std::string format_diagnostic(const Diagnostic& d, bool colour = false);
+void render_text(const Diagnostics& diags, std::ostream& out, bool colour = false);
 
 // The text a diagnostic's file holds, for the source lines under it; nullopt when there is
 // none to show (no such file, standard input already consumed, a file over the limit).
@@ -42,9 +44,11 @@ class SourceTexts {
 //       |                 ^~~
 // Empty when the diagnostic has no line, or the line is not in `text`. A line too long to read
 // is cut to the part around the column.
-std::string source_excerpt(const Diagnostic& d, std::string_view text);
+// With `colour` the caret and tildes are green.
+std::string source_excerpt(const Diagnostic& d, std::string_view text, bool colour = false);
 // Each diagnostic, then its source_excerpt when `sources` knows its file.
-void render_text(const Diagnostics& diags, std::ostream& out, SourceTexts& sources);
+void render_text(const Diagnostics& diags, std::ostream& out, SourceTexts& sources,
+                 bool colour = false);
 
 // "3 files checked: 1 error, 2 warnings"
 std::string summary_line(int files, const Diagnostics& diags);

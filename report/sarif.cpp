@@ -26,6 +26,7 @@ const std::vector<RuleDescription> kRules = {
      "non-constant index where GLSL ES 1.00 Appendix A section 5 requires a constant-index "
      "expression"},
     {"webgl-extension-gated", "built-in used without enabling the extension it belongs to"},
+    {"webgl-include", "#include under a WebGL target, where browsers do not have it"},
     {"webgl-recursion", "recursive function (GLSL ES 1.00 section 6.1 forbids recursion)"},
     {"webgl-version",
      "#version other than 100 (WebGL 1) or 300 es (WebGL 2), or not where it must be"},
@@ -235,6 +236,10 @@ nlohmann::json to_sarif(const Diagnostics& diags, std::string_view tool_version)
       if (d.line > 0) {
         physical["region"] = {{"startLine", d.line}};
         if (d.column > 0) physical["region"]["startColumn"] = d.column;
+        if (d.column > 0 && d.end_line >= d.line && d.end_column > 0) {
+          physical["region"]["endLine"] = d.end_line;
+          physical["region"]["endColumn"] = d.end_column;
+        }
       }
       r["locations"] = nlohmann::json::array({{{"physicalLocation", physical}}});
     }

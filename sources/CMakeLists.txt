@@ -64,6 +64,7 @@ add_library(shadecheck_sources
   javascript.cpp
   html.cpp
   stage.cpp
+  programs.cpp
 )
 target_include_directories(shadecheck_sources PUBLIC ${PROJECT_SOURCE_DIR})
 # The libraries by path, so that the installed package names no pkg-config target.

@@ -1,5 +1,8 @@
 add_library(shadecheck_validator
   source.cpp
+  preprocess.cpp
+  conditionals.cpp
+  call_site.cpp
   target.cpp
   tokens.cpp
   glslang_frontend.cpp

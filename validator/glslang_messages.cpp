@@ -37,15 +37,49 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-int column_of_token(const std::vector<Token>& tokens, int line, std::string_view tok) {
-  if (tok.empty()) return 0;
+// The token a message quotes, on the line it gives: the first of that spelling there, else the
+// line's first token (a column where glslang gives none); null when the line has no token.
+const Token* token_on_line(const std::vector<Token>& tokens, int line, std::string_view tok) {
+  if (tok.empty()) return nullptr;
   for (const Token& t : tokens) {
-    if (t.line == line && t.kind != Token::Kind::Comment && t.text == tok) return t.column;
+    if (t.line == line && t.kind != Token::Kind::Comment && t.text == tok) return &t;
   }
   for (const Token& t : tokens) {
-    if (t.line == line && t.kind != Token::Kind::Comment) return t.column;  // the line's start
+    if (t.line == line && t.kind != Token::Kind::Comment) return &t;  // the line's start
   }
-  return 0;
+  return nullptr;
+}
+
+// Whether a syntax error says a ';' was wanted where the token stands: glslang reports the
+// token after a statement that lacks its ';' ("expecting COMMA or SEMICOLON").
+bool wants_semicolon(std::string_view message) {
+  const auto expecting = message.find("expecting");
+  return message.find("syntax error") != std::string_view::npos &&
+         expecting != std::string_view::npos &&
+         message.find("SEMICOLON", expecting) != std::string_view::npos;
+}
+
+// Where a ';' is missing on `line`: the first token there that begins an operand right after a
+// token that ends one (`vec4(1.0)` then `gl_FragColor`), with nothing between them. The pair
+// may straddle the line's start. Null when the line holds no such pair.
+std::pair<const Token*, const Token*> missing_semicolon(const std::vector<Token>& tokens,
+                                                        int line) {
+  auto ends_operand = [](const Token& t) {
+    return t.kind == Token::Kind::Identifier || t.kind == Token::Kind::Number || t.text == ")" ||
+           t.text == "]";
+  };
+  auto begins_operand = [](const Token& t) {
+    return t.kind == Token::Kind::Identifier || t.kind == Token::Kind::Number;
+  };
+  const Token* previous = nullptr;
+  for (const Token& t : tokens) {
+    if (t.kind == Token::Kind::Comment || t.in_directive) continue;
+    if (t.line == line && previous && ends_operand(*previous) && begins_operand(t))
+      return {previous, &t};
+    if (t.line > line) break;
+    previous = &t;
+  }
+  return {nullptr, nullptr};
 }
 
 // Undo the "__" -> "Z_" spelling the front end used, for messages that quote identifiers.
@@ -118,10 +152,26 @@ void adapt_glslang_log(std::string_view log, const SourceFile& source,
       message = "'" + shown_tok + "': " + message;
     }
     const std::string rule(rule_for_glslang_message(entry));
-    diags.add({severity, source.path, line, column_of_token(tokens, line, shown_tok), rule,
+    const Token* at = token_on_line(tokens, line, shown_tok);
+    // A statement without its ';' is reported at the token after it, often on the next line:
+    // said instead at the end of the statement, where the ';' goes, as clang says it.
+    if (wants_semicolon(entry)) {
+      if (const auto [last, next] = missing_semicolon(tokens, line); last) {
+        const int after = last->column + static_cast<int>(last->text.size());
+        diags.add({severity, source.path, last->line, after, rule,
+                   escape_invalid_utf8("expected ';' at the end of this statement, before '" +
+                                       std::string(next->text) + "'"),
+                   last->line, after + 1});
+        continue;
+      }
+    }
+    // The range is the quoted token's where it was found.
+    const bool quoted = at && at->text == shown_tok;
+    diags.add({severity, source.path, line, at ? at->column : 0, rule,
                // glslang's scanner quotes a character outside the source character set one
                // byte at a time ("'\xd8' : unexpected token"), half of a UTF-8 sequence.
-               escape_invalid_utf8(message)});
+               escape_invalid_utf8(message), quoted ? line : 0,
+               quoted ? at->column + static_cast<int>(at->text.size()) : 0});
   }
 }
 

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <glslang/MachineIndependent/localintermediate.h>
 
+#include "validator/call_site.h"
 #include "validator/rules.h"
 #include "validator/tokens.h"
 
@@ -234,9 +235,13 @@ void check_lighting_rules(const SourceFile& source, const std::vector<Token>& to
   if (auto* root = shader.intermediate().getTreeRoot()) root->traverse(&traverser);
   for (const auto& dot : traverser.unclamped_dots) {
     if (dot.stored_in && traverser.clamped_symbols.count(*dot.stored_in)) continue;
-    diags.warning(source.path, dot.at.line, dot.at.column, "unclamped-dot",
-                  "dot product of the light direction and the normal is not clamped at 0: surfaces "
-                  "facing away from the light go negative (use max(dot(...), 0.0))");
+    // At `dot` and over the call, not at the closing parenthesis glslang gives.
+    const auto call = call_span(tokens, dot.at.line, dot.at.column);
+    diags.add({Severity::Warning, source.path, call ? call->line : dot.at.line,
+               call ? call->column : dot.at.column, "unclamped-dot",
+               "dot product of the light direction and the normal is not clamped at 0: surfaces "
+               "facing away from the light go negative (use max(dot(...), 0.0))",
+               call ? call->end_line : 0, call ? call->end_column : 0});
   }
   for (const auto& u : traverser.unnormalised) {
     diags.warning(source.path, u.at.line, u.at.column, "unnormalized-normal",

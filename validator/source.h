@@ -67,6 +67,9 @@ struct MacroOption {
 struct PreprocessOptions {
   std::vector<MacroOption> macros;
   std::vector<std::string> include_dirs;
+  // Under the WebGL targets, which browsers implement without #include: each directive read is
+  // an error (rule webgl-include), and the file is still included so that its text is checked.
+  bool include_refused = false;
   bool empty() const { return macros.empty() && include_dirs.empty(); }
 };
 

@@ -41,3 +41,12 @@ foreach(test lighted_cube.lint lighted_cube.check.scenes errata.lint render_diag
     message(FATAL_ERROR "the consumer's test ${test} did not pass")
   endif()
 endforeach()
+
+# A project(x NONE) that only runs the CLI: configured, and its lint test run, with no compiler.
+step(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer/cli_only -B ${WORK_DIR}/cli_only
+     -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
+     -DCHAPTER_SHADERS=${SOURCE_DIR}/shaders)
+step(${CMAKE_CTEST_COMMAND} --test-dir ${WORK_DIR}/cli_only --output-on-failure)
+if(NOT step_output MATCHES "Test +#[0-9]+: lighted_cube.lint [.]+ +Passed")
+  message(FATAL_ERROR "the project that enables no language did not pass its lint:\n${step_output}")
+endif()

@@ -28,7 +28,7 @@ TEST(CheckBaseline, AKnownFailureIsAcceptedAndAnythingElseIsNot) {
   EXPECT_EQ(r["baseline"], "expected-fail");
   EXPECT_EQ(accepted.json["summary"]["failed"], 0);
   EXPECT_EQ(accepted.json["summary"]["baseline"]["expected_failures"], 1);
-  EXPECT_NE(accepted.err.find("1 runs: 0 passed, 0 failed, 1 expected to fail"), std::string::npos)
+  EXPECT_NE(accepted.err.find("1 run: 0 passed, 0 failed, 1 expected to fail"), std::string::npos)
       << accepted.err;
 
   const std::string fixed = copy_program(name);

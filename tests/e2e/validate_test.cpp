@@ -31,27 +31,27 @@ std::string folder_with_a_broken_program() {
 TEST(Validate, AFailingProgramFailsTheFolderWithExit1AndSaysWhich) {
   const CliRun run = run_cli({"validate", folder_with_a_broken_program()});
   EXPECT_EQ(run.exit_code, 1) << run.err;
-  EXPECT_NE(run.err.find("Broken                             FAIL  (2 errors, 0 warnings)"),
+  EXPECT_NE(run.out.find("Broken                             FAIL  (2 errors, 0 warnings)"),
             std::string::npos)
-      << run.err;
-  EXPECT_NE(run.err.find("LightedCube                        ok    (0 errors, 0 warnings)"),
+      << run.out;
+  EXPECT_NE(run.out.find("LightedCube                        ok    (0 errors, 0 warnings)"),
             std::string::npos)
-      << run.err;
+      << run.out;
   EXPECT_NE(run.err.find("Broken.frag:7:"), std::string::npos)
       << run.err;  // the diagnostic, at its line
   EXPECT_NE(run.err.find("v_Colour"), std::string::npos) << run.err;
-  EXPECT_NE(run.err.find("2 programs: 1 passed lint and SPIR-V validation, 1 failed"),
+  EXPECT_NE(run.out.find("2 programs: 1 passed lint and SPIR-V validation, 1 failed"),
             std::string::npos)
-      << run.err;
+      << run.out;
 }
 
 TEST(Validate, TheChaptersFolderPassesWithExit0) {
   const CliRun run = run_cli({"validate", "shaders"});
   EXPECT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_NE(run.err.find("9 programs: 9 passed lint and SPIR-V validation, 0 failed"),
+  EXPECT_NE(run.out.find("9 programs: 9 passed lint and SPIR-V validation, 0 failed"),
             std::string::npos)
-      << run.err;
-  EXPECT_EQ(run.err.find("FAIL"), std::string::npos) << run.err;
+      << run.out;
+  EXPECT_EQ(run.out.find("FAIL"), std::string::npos) << run.out;
 }
 
 }  // namespace

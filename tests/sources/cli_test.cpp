@@ -146,16 +146,16 @@ TEST(EmbeddedValidate, IncludeTakesADirectorysScriptsAsPrograms) {
 
 TEST(Preprocessor, DefinesUndefinesAndIncludesFromTheCommandLine) {
   const std::string lit = kSamples + "include/lit.frag";
-  const auto none = run_cli({"lint", "--no-source", lit});
+  const auto none = run_cli({"lint", "--no-source", "--allow-include", lit});
   EXPECT_NE(none.err.find("'AMBIENT_SCALE': undeclared identifier"), std::string::npos);
   EXPECT_NE(none.err.find(kSamples + "include/chunks/lambert.glsl:3:52: error: 'u_Strength'"),
             std::string::npos)
       << none.err;
-  const auto defined =
-      run_cli({"lint", "--no-source", "-D", "AMBIENT_SCALE=0.8", "-D", "u_Strength=1.0", lit});
+  const auto defined = run_cli({"lint", "--no-source", "--allow-include", "-D", "AMBIENT_SCALE=0.8",
+                                "-D", "u_Strength=1.0", lit});
   EXPECT_EQ(defined.exit_code, 0) << defined.err;
-  const auto undefined = run_cli({"lint", "--no-source", "-DAMBIENT_SCALE=0.8", "-D",
-                                  "u_Strength=1.0", "-U", "AMBIENT_SCALE", lit});
+  const auto undefined = run_cli({"lint", "--no-source", "--allow-include", "-DAMBIENT_SCALE=0.8",
+                                  "-D", "u_Strength=1.0", "-U", "AMBIENT_SCALE", lit});
   EXPECT_EQ(undefined.exit_code, 1) << undefined.err;
   const auto bad = run_cli({"lint", "-D", "1X", lit});
   EXPECT_EQ(bad.exit_code, 2);
@@ -172,16 +172,38 @@ TEST(Preprocessor, IncludeFoldersAndShadersInScripts) {
              "  'precision mediump float;\\n' +\n"
              "  '#include <light.glsl>\\n' +\n"
              "  'void main() { gl_FragColor = vec4(u_L, 1.0) * missing; }\\n';\n");
-  const auto unresolved = run_cli({"lint", "--no-source", dir + "/app.js"});
+  const auto unresolved = run_cli({"lint", "--no-source", "--allow-include", dir + "/app.js"});
   EXPECT_EQ(unresolved.exit_code, 2);
   EXPECT_NE(unresolved.err.find(dir + "/app.js:4:4: error: cannot find the included file"),
             std::string::npos)
       << unresolved.err;
-  const auto resolved = run_cli({"lint", "--no-source", "-I", dir + "/chunks", dir + "/app.js"});
+  const auto resolved =
+      run_cli({"lint", "--no-source", "--allow-include", "-I", dir + "/chunks", dir + "/app.js"});
   EXPECT_EQ(resolved.exit_code, 1);
   EXPECT_NE(resolved.err.find(dir + "/app.js:5:50: error: 'missing': undeclared identifier"),
             std::string::npos)
       << resolved.err;
+}
+
+// Browsers have no #include: under the WebGL targets each directive read is an error, and the
+// included text is still checked; --allow-include and the other targets accept it.
+TEST(Preprocessor, IncludeIsRefusedUnderWebGLUnlessAllowed) {
+  const std::string lit = kSamples + "include/lit.frag";
+  const auto refused =
+      run_cli({"lint", "--no-source", "-D", "AMBIENT_SCALE=0.8", "-D", "u_Strength=1.0", lit});
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.err.find(lit + ":3:1: error: #include is not part of WebGL"), std::string::npos)
+      << refused.err;
+  EXPECT_NE(refused.err.find("[webgl-include]"), std::string::npos);
+  for (const std::vector<std::string>& accepted :
+       {std::vector<std::string>{"--allow-include"}, {"--target", "gles2"}}) {
+    std::vector<std::string> args{"lint", "--no-source",   "-D", "AMBIENT_SCALE=0.8",
+                                  "-D",   "u_Strength=1.0"};
+    args.insert(args.end(), accepted.begin(), accepted.end());
+    args.push_back(lit);
+    const auto run = run_cli(args);
+    EXPECT_EQ(run.exit_code, 0) << accepted[0] << ": " << run.err;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,89 @@
+#include "cli/help.h"
+
+#include <algorithm>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "cli/commands.h"
+
+namespace shadecheck::cli {
+
+namespace {
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+CLI::App* command_named(CLI::App& app, std::string_view name) {
+  for (auto* command : app.get_subcommands({})) {
+    if (command->get_name() == name) return command;
+  }
+  return nullptr;
+}
+
+int unknown_command(CLI::App& app, const std::string& word) {
+  const std::string near = closest_command(app, word);
+  std::cerr << fmt::format("shadecheck: error: '{}' is not a shadecheck command{}\n", word,
+                           near.empty() ? "" : fmt::format("; did you mean '{}'?", near))
+            << "Run 'shadecheck help' for the list of commands.\n";
+  return kExitUsage;
+}
+
+}  // namespace
+
+std::string closest_command(CLI::App& app, std::string_view word) {
+  std::string best;
+  std::size_t best_distance = 0;
+  for (auto* command : app.get_subcommands({})) {
+    const std::string& name = command->get_name();
+    const std::size_t d = edit_distance(word, name);
+    if (best.empty() || d < best_distance) {
+      best = name;
+      best_distance = d;
+    }
+  }
+  if (best.empty() || best_distance * 3 > std::max(best.size(), word.size())) return {};
+  return best;
+}
+
+std::optional<int> answer_before_parsing(CLI::App& app, const std::vector<std::string>& args) {
+  if (args.empty() || args[0].starts_with("-")) return std::nullopt;
+  if (args[0] == "help") {
+    if (args.size() == 1) {
+      std::cout << app.help();
+      return kExitOk;
+    }
+    if (args.size() > 2) {
+      std::cerr << "shadecheck: error: help takes at most one command\n"
+                << "Run 'shadecheck help' for the list of commands.\n";
+      return kExitUsage;
+    }
+    if (auto* command = command_named(app, args[1])) {
+      std::cout << command->help();
+      return kExitOk;
+    }
+    return unknown_command(app, args[1]);
+  }
+  if (!command_named(app, args[0])) return unknown_command(app, args[0]);
+  return std::nullopt;
+}
+
+std::string usage_hint(CLI::App& app, const std::vector<std::string>& args) {
+  if (!args.empty() && command_named(app, args[0]))
+    return fmt::format("Run 'shadecheck {} --help' for its options.\n", args[0]);
+  return "Run 'shadecheck help' for the list of commands.\n";
+}
+
+}  // namespace shadecheck::cli
