@@ -3,6 +3,7 @@
 // but its counts.
 #include <algorithm>
 #include <iostream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -67,6 +68,11 @@ std::vector<std::string> members_of(const std::string& job) {
 // and parsed once, and its vertex and fragment shaders link with each other. The result is the
 // count of files that could be read, then the diagnostics.
 class LintWork {
+  struct Linted {
+    validator::LintResult result;
+    validator::SourceFile source;
+  };
+
  public:
   LintWork(const LintArgs& args, std::optional<validator::SourceFile> standard_input)
       : standard_input_(std::move(standard_input)),
@@ -101,7 +107,18 @@ class LintWork {
       if (!file) continue;
       ++files;
       host = host || file->host;
-      std::vector<std::string> names;  // of the host file's shaders linted
+      // A script's programs are known from its shaders' names before any is linted, so that a
+      // shader's tree is kept only until its partner has been linted.
+      std::vector<std::optional<std::size_t>> partner(file->shaders.size());
+      std::map<std::size_t, Linted> waiting;
+      if (link_ && file->host) {
+        HostPrograms programs = host_programs(file->shaders, file->names);
+        for (const auto& [vertex, fragment] : programs.programs) {
+          partner[vertex] = fragment;
+          partner[fragment] = vertex;
+        }
+        diags.append(programs.notes);
+      }
       for (std::size_t i = 0; i < file->shaders.size(); ++i) {
         auto& source = file->shaders[i];
         // The preprocessor's diagnostics are at their places already; the others are moved.
@@ -115,18 +132,25 @@ class LintWork {
         own.append(result.diagnostics);
         validator::map_to_origin(source, own);
         diags.append(own);
-        // glslang's tree is kept only for a program check, and a script's only until the
-        // script's programs are checked.
+        // glslang's tree is kept only for a program check.
         if (!link_) continue;
+        if (file->host) {
+          if (!partner[i]) continue;
+          if (auto other = waiting.find(*partner[i]); other != waiting.end()) {
+            const bool vertex = source.stage == validator::Stage::Vertex;
+            const Linted& first = other->second;
+            if (vertex)
+              link(result, first.result, source, first.source, diags);
+            else
+              link(first.result, result, first.source, source, diags);
+            waiting.erase(other);
+          } else {
+            waiting.emplace(i, Linted{std::move(result), std::move(source)});
+          }
+          continue;
+        }
         results.push_back(std::move(result));
         sources.push_back(std::move(source));
-        if (file->host) names.push_back(file->names[i]);
-      }
-      // A script's shaders make programs with each other as their names pair them.
-      if (link_ && file->host) {
-        link_host_file(results, sources, names, diags);
-        results.clear();
-        sources.clear();
       }
     }
     if (link_ && !host && sources.size() == 2)
@@ -145,15 +169,6 @@ class LintWork {
     validator::map_to_origin(vertex_source, program);
     validator::map_to_origin(fragment_source, program);
     diags.append(program);
-  }
-
-  void link_host_file(const std::vector<validator::LintResult>& results,
-                      const std::vector<validator::SourceFile>& sources,
-                      const std::vector<std::string>& names, Diagnostics& diags) const {
-    const HostPrograms programs = host_programs(sources, names);
-    for (const auto& [vertex, fragment] : programs.programs)
-      link(results[vertex], results[fragment], sources[vertex], sources[fragment], diags);
-    diags.append(programs.notes);
   }
 
   validator::LintOptions options_;

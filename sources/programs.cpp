@@ -71,17 +71,28 @@ ShaderPairing pair_shaders(const std::vector<NamedShader>& shaders) {
     by_stem[shaders[i].stage == ShaderStage::Vertex ? 0 : 1][name_without_stage(shaders[i].name)]
         .push_back(i);
   }
+  // A name may come round again (a bundle of modules that each say VSHADER_SOURCE and
+  // FSHADER_SOURCE): its shaders pair in turn when the stages alternate, one of each.
   std::vector<bool> paired(shaders.size(), false);
-  for (const std::size_t v : vertices) {
-    if (shaders[v].name.empty()) continue;
-    const std::string stem = name_without_stage(shaders[v].name);
-    const auto& same_vertex = by_stem[0][stem];
-    const auto& same_fragment = by_stem[1][stem];
-    if (same_vertex.size() == 1 && same_fragment.size() == 1) {
-      pairing.programs.push_back({v, same_fragment[0]});
-      paired[v] = paired[same_fragment[0]] = true;
+  for (const auto& [stem, same_vertex] : by_stem[0]) {
+    const auto found = by_stem[1].find(stem);
+    if (found == by_stem[1].end() || found->second.size() != same_vertex.size()) continue;
+    const auto& same_fragment = found->second;
+    // Each pair's two shaders stand after the pair before it.
+    bool alternate = true;
+    for (std::size_t k = 1; k < same_vertex.size(); ++k) {
+      if (std::min(same_vertex[k], same_fragment[k]) <
+          std::max(same_vertex[k - 1], same_fragment[k - 1]))
+        alternate = false;
+    }
+    if (!alternate) continue;
+    for (std::size_t k = 0; k < same_vertex.size(); ++k) {
+      pairing.programs.push_back({same_vertex[k], same_fragment[k]});
+      paired[same_vertex[k]] = paired[same_fragment[k]] = true;
     }
   }
+  std::sort(pairing.programs.begin(), pairing.programs.end(),
+            [](const auto& a, const auto& b) { return a.vertex < b.vertex; });
   for (std::size_t i = 0; i < shaders.size(); ++i) {
     if (paired[i]) continue;
     const auto& shader = shaders[i];

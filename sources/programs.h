@@ -1,7 +1,8 @@
 // Which shaders of one JavaScript, TypeScript or HTML file make a program together. A file with
 // one vertex and one fragment shader is one program; otherwise a vertex shader goes with the
 // fragment shader whose name says the same but for the stage (VSHADER_SOURCE with
-// FSHADER_SOURCE, pickVertex with pickFragment, shader-vs with shader-fs).
+// FSHADER_SOURCE, pickVertex with pickFragment, shader-vs with shader-fs). A name that comes
+// round again (a bundle of modules) pairs its shaders in turn where the stages alternate.
 #pragma once
 
 #include <cstddef>

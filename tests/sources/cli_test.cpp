@@ -99,7 +99,8 @@ TEST(EmbeddedLint, DirectoriesTakeScriptsOnlyThroughInclude) {
 TEST(EmbeddedLint, SourceLinesOnlyInTextAndNotUnderNoSource) {
   const auto text = run_cli({"lint", kSamples + "LightedCube.js"});
   EXPECT_NE(text.err.find(" 15 |   '  float nDotL = dot(u_LightDirection, normal);\\n' +\n"
-                          "    |                                                ^\n"),
+                          "    |                    ^" +
+                          std::string(28, '~') + "\n"),
             std::string::npos)
       << text.err;
   const auto plain = run_cli({"lint", "--no-source", kSamples + "LightedCube.js"});

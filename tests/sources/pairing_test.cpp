@@ -45,6 +45,22 @@ TEST(Pairing, MoreArePairedByNameNotByOrder) {
   EXPECT_EQ(p.unpaired[0].reason, "no vertex shader in the file is named like 'overlayFragment'");
 }
 
+TEST(Pairing, ANameThatComesRoundAgainPairsInTurn) {
+  // A bundle of two modules, each with its VSHADER_SOURCE and FSHADER_SOURCE.
+  const auto p = pair_shaders(
+      {{V, "VSHADER_SOURCE"}, {F, "FSHADER_SOURCE"}, {F, "FSHADER_SOURCE"}, {V, "VSHADER_SOURCE"}});
+  ASSERT_EQ(p.programs.size(), 2u);
+  EXPECT_EQ(p.programs[0].vertex, 0u);
+  EXPECT_EQ(p.programs[0].fragment, 1u);
+  EXPECT_EQ(p.programs[1].vertex, 3u);
+  EXPECT_EQ(p.programs[1].fragment, 2u);
+  // Not alternating: which goes with which cannot be told.
+  const auto mixed = pair_shaders(
+      {{V, "VSHADER_SOURCE"}, {V, "VSHADER_SOURCE"}, {F, "FSHADER_SOURCE"}, {F, "FSHADER_SOURCE"}});
+  EXPECT_TRUE(mixed.programs.empty());
+  EXPECT_EQ(mixed.unpaired.size(), 4u);
+}
+
 TEST(Pairing, WhatCannotBePairedSaysWhy) {
   const auto alone = pair_shaders({{F, "pickingFragment"}});
   ASSERT_EQ(alone.unpaired.size(), 1u);

@@ -41,8 +41,10 @@ TEST(Positions, UnclampedDotPointsAtDotAndSpansTheCall) {
   EXPECT_TRUE(found);
 
   const auto text = run_cli({"lint", kVert});
+  // The caret under `dot`, and a tilde under each other byte of the call.
   EXPECT_NE(text.err.find(" 12 |   float nDotL = dot(u_LightDirection, normal);\n"
-                          "    |                 ^~~~~~~~~~~~~~~~~~~~~~~~~~~~\n"),
+                          "    |                 ^" +
+                          std::string(28, '~') + "\n"),
             std::string::npos)
       << text.err;
 }
