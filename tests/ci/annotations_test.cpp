@@ -91,9 +91,12 @@ TEST(GithubAnnotations, ValidateAnnotatesToo) {
              "precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }\n");
   const auto in_dir = run_cli({"validate", "."}, dir);
   EXPECT_EQ(in_dir.exit_code, 0) << in_dir.err;
+  // Standard output carries the table of programs, with the annotations beside it.
   EXPECT_EQ(in_dir.out,
+            "A                                  ok    (0 errors, 1 warning)\n"
             "::warning file=A.vert,line=2,col=14,title=unused-uniform::uniform 'u_X' is declared "
-            "but never used\n");
+            "but never used\n"
+            "1 program: 1 passed lint and SPIR-V validation, 0 failed\n");
 }
 
 TEST(GithubAnnotations, EscapedAsTheRunnerUnescapes) {
