@@ -2,12 +2,15 @@
 // (validator/port.h), files that make a program (A.vert with A.frag, or one of each) as a
 // program, then every port compiled and linked by the driver in a context of its target's
 // version (runner/program_check.h) before anything is written. docs/port.md.
+#include <unistd.h>
+
 #include <filesystem>
 #include <iostream>
 #include <map>
 
 #include <fmt/format.h>
 
+#include "cli/colour.h"
 #include "cli/commands.h"
 #include "cli/file_jobs.h"
 #include "cli/inputs.h"
@@ -32,6 +35,7 @@ struct PortArgs {
   std::string stage;
   bool o0 = false, o = false;
   bool force = false;  // overwrite files in --out-dir that an earlier port did not write
+  std::string colour = "auto";
   FileJobOptions jobs;
 };
 
@@ -95,7 +99,7 @@ std::string port_file_name(const validator::SourceFile& source) {
 int run_port(const PortArgs& args) {
   Diagnostics diags;
   const auto finish = [&](int code) {
-    render_text(diags, std::cerr);
+    render_text(diags, std::cerr, wants_colour(args.colour, STDERR_FILENO));
     return code;
   };
   const auto target = validator::port_target_from_name(args.target);
@@ -303,6 +307,7 @@ void add_port_command(CLI::App& app, int& exit_code) {
       "-O", args->o,
       "spirv-opt's performance passes first (fuses a*b+c into fma where the target has it)");
   o0->excludes(o);
+  add_colour_option(cmd, args->colour);
   cmd->callback([args, &exit_code] { exit_code = run_port(*args); });
 }
 

@@ -1,9 +1,12 @@
+#include <unistd.h>
+
 #include <filesystem>
 #include <iostream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/colour.h"
 #include "cli/commands.h"
 #include "cli/file_jobs.h"
 #include "cli/input_list.h"
@@ -21,6 +24,7 @@ struct ReflectArgs {
   std::vector<std::string> files;
   std::string stage;
   std::string format = "text";
+  std::string colour = "auto";
   FileJobOptions jobs;
 };
 
@@ -226,7 +230,7 @@ int run_reflect(const ReflectArgs& args) {
     std::cout << dump_json(report, 2) << "\n";
   else
     print_text(report);
-  render_text(diags, std::cerr);
+  render_text(diags, std::cerr, wants_colour(args.colour, STDERR_FILENO));
   if (input_error || list.input_error()) return kExitUsage;
   return diags.has_errors() ? kExitFindings : kExitOk;
 }
@@ -244,6 +248,7 @@ void add_reflect_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"vert", "frag"}));
   cmd->add_option("--format", args->format, "text (default) or json")
       ->check(CLI::IsMember({"text", "json"}));
+  add_colour_option(cmd, args->colour);
   add_file_job_options(cmd, args->jobs);
   cmd->callback([args, &exit_code] { exit_code = run_reflect(*args); });
 }

@@ -1,6 +1,8 @@
 // `shadecheck validate [DIR]`: lint every program under DIR as WebGL 1 (WebGL 2 for a
 // '#version 300 es' shader) and compile each stage to validated SPIR-V, with one line per
 // program and a summary. The shader CI check in one command.
+#include <unistd.h>
+
 #include <fnmatch.h>
 
 #include <algorithm>
@@ -10,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/colour.h"
 #include "cli/commands.h"
 #include "cli/counting.h"
 #include "cli/file_jobs.h"
@@ -31,6 +34,7 @@ struct ValidateArgs {
   std::string format = "text";
   bool werror = false;
   std::vector<std::string> include;
+  std::string colour = "auto";
   FileJobOptions jobs;
 };
 
@@ -78,7 +82,7 @@ void emit(const ValidateArgs& args, const Diagnostics& diags, int files,
   } else if (args.format == "codequality") {
     std::cout << dump_json(to_codequality(diags), 2) << "\n";
   } else {
-    render_text(diags, std::cerr);
+    render_text(diags, std::cerr, wants_colour(args.colour, STDERR_FILENO));
   }
   // As in lint: annotations beside a document go to standard error, which the runner reads too.
   if (running_in_github_actions())
@@ -240,6 +244,7 @@ void add_validate_command(CLI::App& app, int& exit_code) {
                   "Also take the directory's files whose name matches GLOB, such as '*.js' "
                   "(repeatable)")
       ->allow_extra_args(false);
+  add_colour_option(cmd, args->colour);
   add_file_job_options(cmd, args->jobs);
   cmd->callback([args, &exit_code] { exit_code = run_validate(*args); });
 }

@@ -134,6 +134,10 @@ TEST(Colour, OnATerminalUnlessNoColorOrNotATerminal) {
   auto always = lint;
   always.push_back("--color=always");
   EXPECT_NE(run_cli(always).err.find("\x1b[1;35mwarning"), std::string::npos);
+  // The other commands that print diagnostics take it too.
+  EXPECT_NE(run_cli({"validate", "--color=always", "shaders/errata"}).err.find("\x1b[1;31merror"),
+            std::string::npos);
+  EXPECT_EQ(run_cli({"validate", "shaders/errata"}).err.find("\x1b["), std::string::npos);
 }
 
 class Depfile : public ::testing::Test {
