@@ -2,12 +2,15 @@
 // (validator/port.h), files that make a program (A.vert with A.frag, or one of each) as a
 // program, then every port compiled and linked by the driver in a context of its target's
 // version (runner/program_check.h) before anything is written. docs/port.md.
+#include <unistd.h>
+
 #include <filesystem>
 #include <iostream>
 #include <map>
 
 #include <fmt/format.h>
 
+#include "cli/colour.h"
 #include "cli/commands.h"
 #include "cli/file_jobs.h"
 #include "cli/inputs.h"
@@ -32,6 +35,7 @@ struct PortArgs {
   std::string stage;
   bool o0 = false, o = false;
   bool force = false;  // overwrite files in --out-dir that an earlier port did not write
+  std::string colour = "auto";
   FileJobOptions jobs;
 };
 
@@ -95,7 +99,7 @@ std::string port_file_name(const validator::SourceFile& source) {
 int run_port(const PortArgs& args) {
   Diagnostics diags;
   const auto finish = [&](int code) {
-    render_text(diags, std::cerr);
+    render_text(diags, std::cerr, wants_colour(args.colour, STDERR_FILENO));
     return code;
   };
   const auto target = validator::port_target_from_name(args.target);
@@ -182,6 +186,11 @@ int run_port(const PortArgs& args) {
                        sources[unit.vertex ? *unit.vertex : *unit.fragment], options, found)) {
           (unit.vertex ? vertex : fragment) = std::move(port->text);
         }
+        // A shader found in a JavaScript or HTML file is named for where it starts: its
+        // diagnostics go back to the file's own lines.
+        for (const auto member : {unit.vertex, unit.fragment}) {
+          if (member) validator::map_to_origin(sources[*member], found);
+        }
         std::string out;
         encode_string(vertex, out);
         encode_string(fragment, out);
@@ -226,9 +235,17 @@ int run_port(const PortArgs& args) {
   limits.requests_per_child = requests.size();  // one context per child serves every program
   const auto checked = runner::compile_and_link(runner::BackendKind::Llvmpipe, requests, limits);
   for (std::size_t i = 0; i < checked.size(); ++i) {
-    adopt_driver_diagnostics(checked[i], validator::to_string(*target), request_files[i], diags);
-    if (checked[i].status != runner::RunStatus::Ok && !checked[i].diagnostics.has_errors())
-      diags.error(request_files[i], 0, 0, "backend-compile", "the driver did not accept the port");
+    Diagnostics driver;
+    adopt_driver_diagnostics(checked[i], validator::to_string(*target), request_files[i], driver);
+    for (const auto& source : sources) validator::map_to_origin(source, driver);
+    diags.append(driver);
+    if (checked[i].status != runner::RunStatus::Ok && !checked[i].diagnostics.has_errors()) {
+      Diagnostics refused;
+      refused.error(request_files[i], 0, 0, "backend-compile",
+                    "the driver did not accept the port");
+      for (const auto& source : sources) validator::map_to_origin(source, refused);
+      diags.append(refused);
+    }
   }
   if (diags.has_errors()) return finish(kExitFindings);
 
@@ -290,6 +307,7 @@ void add_port_command(CLI::App& app, int& exit_code) {
       "-O", args->o,
       "spirv-opt's performance passes first (fuses a*b+c into fma where the target has it)");
   o0->excludes(o);
+  add_colour_option(cmd, args->colour);
   cmd->callback([args, &exit_code] { exit_code = run_port(*args); });
 }
 

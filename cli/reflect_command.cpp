@@ -1,9 +1,12 @@
+#include <unistd.h>
+
 #include <filesystem>
 #include <iostream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/colour.h"
 #include "cli/commands.h"
 #include "cli/file_jobs.h"
 #include "cli/input_list.h"
@@ -21,6 +24,7 @@ struct ReflectArgs {
   std::vector<std::string> files;
   std::string stage;
   std::string format = "text";
+  std::string colour = "auto";
   FileJobOptions jobs;
 };
 
@@ -140,25 +144,27 @@ std::string reflect_job(const std::string& job, const std::vector<std::string>& 
   const std::size_t index = std::stoul(job.substr(1));
   std::string json;
   if (job.front() == 'S' && is_host_file(files[index])) {
-    // A JavaScript or HTML file: its shaders, and the programs they make in the file's order.
+    // A JavaScript or HTML file: its shaders, and the programs their names pair them in.
     nlohmann::json found = {{"shaders", nlohmann::json::array()},
                             {"programs", nlohmann::json::array()}};
-    std::optional<validator::ShaderInterface> vertex;
     if (auto file = load_shaders(files[index], stage, diags)) {
-      for (const auto& source : file->shaders) {
+      std::vector<validator::ShaderInterface> shaders;
+      std::vector<validator::SourceFile> reflected;
+      std::vector<std::string> names;
+      for (std::size_t i = 0; i < file->shaders.size(); ++i) {
+        const auto& source = file->shaders[i];
         Diagnostics own;
         auto shader = validator::reflect_shader(source, own);
         validator::map_to_origin(source, own);
         diags.append(own);
         if (!shader) continue;
         found["shaders"].push_back(shader_json(*shader));
-        if (source.stage == validator::Stage::Vertex) {
-          vertex = shader;
-        } else if (vertex) {
-          found["programs"].push_back(program_json(*vertex, *shader));
-          vertex.reset();
-        }
+        shaders.push_back(std::move(*shader));
+        reflected.push_back(source);
+        names.push_back(file->names[i]);
       }
+      for (const auto& [vertex, fragment] : host_programs(reflected, names).programs)
+        found["programs"].push_back(program_json(shaders[vertex], shaders[fragment]));
     }
     return encode_result(dump_json(found, -1), diags);
   }
@@ -224,7 +230,7 @@ int run_reflect(const ReflectArgs& args) {
     std::cout << dump_json(report, 2) << "\n";
   else
     print_text(report);
-  render_text(diags, std::cerr);
+  render_text(diags, std::cerr, wants_colour(args.colour, STDERR_FILENO));
   if (input_error || list.input_error()) return kExitUsage;
   return diags.has_errors() ? kExitFindings : kExitOk;
 }
@@ -242,6 +248,7 @@ void add_reflect_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"vert", "frag"}));
   cmd->add_option("--format", args->format, "text (default) or json")
       ->check(CLI::IsMember({"text", "json"}));
+  add_colour_option(cmd, args->colour);
   add_file_job_options(cmd, args->jobs);
   cmd->callback([args, &exit_code] { exit_code = run_reflect(*args); });
 }

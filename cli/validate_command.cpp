@@ -1,6 +1,8 @@
 // `shadecheck validate [DIR]`: lint every program under DIR as WebGL 1 (WebGL 2 for a
 // '#version 300 es' shader) and compile each stage to validated SPIR-V, with one line per
 // program and a summary. The shader CI check in one command.
+#include <unistd.h>
+
 #include <fnmatch.h>
 
 #include <algorithm>
@@ -10,7 +12,9 @@
 
 #include <fmt/format.h>
 
+#include "cli/colour.h"
 #include "cli/commands.h"
+#include "cli/counting.h"
 #include "cli/file_jobs.h"
 #include "cli/inputs.h"
 #include "report/diagnostic_wire.h"
@@ -30,6 +34,7 @@ struct ValidateArgs {
   std::string format = "text";
   bool werror = false;
   std::vector<std::string> include;
+  std::string colour = "auto";
   FileJobOptions jobs;
 };
 
@@ -60,8 +65,8 @@ std::string counts(const Diagnostics& d) {
   return fmt::format("{} error{}, {} warning{}", e, e == 1 ? "" : "s", w, w == 1 ? "" : "s");
 }
 
-// Text goes to standard error (the per-program lines were printed as they came); a document
-// format is the whole of standard output.
+// Text diagnostics go to standard error (the per-program lines, results, went to standard
+// output as they came); a document format is the whole of standard output.
 void emit(const ValidateArgs& args, const Diagnostics& diags, int files,
           const std::vector<ProgramOutcome>& programs) {
   if (args.format == "json") {
@@ -77,7 +82,7 @@ void emit(const ValidateArgs& args, const Diagnostics& diags, int files,
   } else if (args.format == "codequality") {
     std::cout << dump_json(to_codequality(diags), 2) << "\n";
   } else {
-    render_text(diags, std::cerr);
+    render_text(diags, std::cerr, wants_colour(args.colour, STDERR_FILENO));
   }
   // As in lint: annotations beside a document go to standard error, which the runner reads too.
   if (running_in_github_actions())
@@ -117,13 +122,15 @@ void adopt_spirv(const validator::SourceFile& source, Diagnostics spirv, Diagnos
 }
 
 // The same for a JavaScript, TypeScript or HTML file: each of its shaders linted and compiled,
-// and each vertex shader checked as a program with the first fragment shader after it.
+// and the programs its shaders make (host_programs) checked.
 std::string validate_host_file(const std::string& path) {
   Diagnostics diags;
   const validator::LintOptions options;
   std::vector<validator::SourceFile> sources;
   std::vector<validator::LintResult> lint;
+  std::vector<std::string> names;
   if (auto file = load_shaders(path, std::nullopt, diags)) {
+    names = file->names;
     for (auto& source : file->shaders) {
       lint.push_back(validator::lint_shader(source, options));
       Diagnostics own = lint.back().diagnostics;
@@ -137,19 +144,15 @@ std::string validate_host_file(const std::string& path) {
       sources.push_back(std::move(source));
     }
   }
-  std::optional<std::size_t> vertex;
-  for (std::size_t i = 0; i < sources.size(); ++i) {
-    if (sources[i].stage == validator::Stage::Vertex) {
-      vertex = i;
-    } else if (vertex) {
-      Diagnostics program =
-          validator::lint_program(lint[*vertex], lint[i], sources[*vertex], sources[i], options);
-      validator::map_to_origin(sources[*vertex], program);
-      validator::map_to_origin(sources[i], program);
-      diags.append(program);
-      vertex.reset();
-    }
+  const HostPrograms programs = host_programs(sources, names);
+  for (const auto& [vertex, fragment] : programs.programs) {
+    Diagnostics program = validator::lint_program(lint[vertex], lint[fragment], sources[vertex],
+                                                  sources[fragment], options);
+    validator::map_to_origin(sources[vertex], program);
+    validator::map_to_origin(sources[fragment], program);
+    diags.append(program);
   }
+  diags.append(programs.notes);
   diags.sort();
   std::string out;
   encode_diagnostics(diags, out);
@@ -210,7 +213,8 @@ int run_validate(const ValidateArgs& args) {
                               ? std::filesystem::path(program[0]).filename().string()
                               : std::filesystem::path(program[0]).stem().string();
         if (text)
-          std::cerr << fmt::format("{:<34} {}  ({})\n", name, ok ? "ok  " : "FAIL", counts(result));
+          std::cout << fmt::format("{:<34} {}  ({})\n", name, ok ? "ok  " : "FAIL", counts(result))
+                    << std::flush;
         outcomes.push_back(
             {name, ok, result.count(Severity::Error), result.count(Severity::Warning)});
         diags.append(result);
@@ -218,9 +222,9 @@ int run_validate(const ValidateArgs& args) {
       limits);
   emit(args, diags, static_cast<int>(files.size()), outcomes);
   if (text)
-    std::cerr << fmt::format("{} programs: {} passed lint and SPIR-V validation, {} failed\n",
-                             programs.size(), programs.size() - static_cast<std::size_t>(failed),
-                             failed);
+    std::cout << fmt::format("{}: {} passed lint and SPIR-V validation, {} failed\n",
+                             count_of(programs.size(), "program"),
+                             programs.size() - static_cast<std::size_t>(failed), failed);
   if (input_error) return kExitUsage;
   return failed > 0 ? kExitFindings : kExitOk;
 }
@@ -240,6 +244,7 @@ void add_validate_command(CLI::App& app, int& exit_code) {
                   "Also take the directory's files whose name matches GLOB, such as '*.js' "
                   "(repeatable)")
       ->allow_extra_args(false);
+  add_colour_option(cmd, args->colour);
   add_file_job_options(cmd, args->jobs);
   cmd->callback([args, &exit_code] { exit_code = run_validate(*args); });
 }
