@@ -17,7 +17,7 @@ namespace {
 constexpr std::uintmax_t kMaxBaselineBytes = std::uintmax_t{16} << 20;
 
 bool known_verdict(const std::string& name) {
-  for (int v = 0; v <= static_cast<int>(Verdict::FailFidelity); ++v)
+  for (int v = 0; v <= static_cast<int>(Verdict::Unsupported); ++v)
     if (name == to_string(static_cast<Verdict>(v))) return true;
   return false;
 }

@@ -59,7 +59,7 @@ TakeOutcome take_outcome(std::string_view stream, std::size_t& at, std::size_t& 
   if (length < kFixedBytes || !get(body, in, job_number) || !get(body, in, status) ||
       !get(body, in, wall_ms) || !get(body, in, has_info))
     return garbled("a worker's record is shorter than its header");
-  if (status > static_cast<std::uint8_t>(runner::RunStatus::OutOfMemory) || has_info > 1)
+  if (status > static_cast<std::uint8_t>(runner::RunStatus::Unsupported) || has_info > 1)
     return garbled("a worker's record has an unknown status");
   runner::IsolatedResult decoded;
   decoded.status = static_cast<runner::RunStatus>(status);

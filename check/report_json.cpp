@@ -50,6 +50,9 @@ nlohmann::json info_json(const runner::BackendInfo& info) {
           {"vendor", info.vendor},
           {"shading_language_version", info.shading_language_version},
           {"subpixel_bits", info.subpixel_bits},
+          {"glsl_es_version", info.glsl_es_version},
+          {"compiles_es300", info.compiles_es300},
+          {"es300_support", info.es300_support},
           {"vertex_precision", precision_json(info.vertex)},
           {"fragment_precision", precision_json(info.fragment)}};
 }

@@ -53,9 +53,10 @@ std::string what_ran(const CheckResult& result) {
     out << fmt::format(
         "- **{}**: {} — {}, GLSL {}; {} subpixel bits; fragment mediump measured at {} mantissa "
         "bits, "
-        "highp at {}\n",
+        "highp at {}; GLSL ES 3.00 {} ({})\n",
         runner::to_string(run.backend), i.renderer, i.version, i.shading_language_version,
-        i.subpixel_bits, i.fragment.mediump_mantissa_bits, i.fragment.highp_mantissa_bits);
+        i.subpixel_bits, i.fragment.mediump_mantissa_bits, i.fragment.highp_mantissa_bits,
+        i.compiles_es300 ? "compiles" : "does not compile", i.es300_support);
   }
   return out.str();
 }

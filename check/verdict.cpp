@@ -12,6 +12,8 @@ Verdict verdict_for(runner::RunStatus status) {
       return Verdict::Crashed;
     case runner::RunStatus::OutOfMemory:
       return Verdict::OutOfMemory;
+    case runner::RunStatus::Unsupported:
+      return Verdict::Unsupported;
     default:
       return Verdict::BackendError;
   }
@@ -45,6 +47,8 @@ std::string_view to_string(Verdict verdict) {
       return "empty";
     case Verdict::FailFidelity:
       return "fail-fidelity";
+    case Verdict::Unsupported:
+      return "unsupported";
   }
   return "fail";
 }

@@ -21,6 +21,9 @@ namespace shadecheck::check {
 // outside the precision the backend was measured to compute in (Fidelity::suspicious).
 // Empty: nothing was compared (no pixel covered in both images, or no vertex output), so the
 // run shows nothing about the program: not a pass, unless the scene says nothing is drawn.
+// Unsupported: the backend's context cannot compile the program's GLSL ES version (#version 300
+// es without GL_ARB_ES3_compatibility), so nothing was drawn: not a pass, and not the program's
+// fault either.
 enum class Verdict {
   Pass,
   FailTolerance,
@@ -34,14 +37,15 @@ enum class Verdict {
   PortFailed,
   FailVsOriginal,
   Empty,
-  FailFidelity
+  FailFidelity,
+  Unsupported
 };
 
 std::string_view to_string(Verdict verdict);
 bool is_failure(Verdict verdict);
 
-// The verdict of a draw that did not give a frame: timeout, crashed, out-of-memory, or the
-// backend's error for the rest.
+// The verdict of a draw that did not give a frame: timeout, crashed, out-of-memory, unsupported,
+// or the backend's error for the rest.
 Verdict verdict_for(runner::RunStatus status);
 
 struct Judgement {

@@ -57,6 +57,13 @@ struct BackendInfo {
   std::string shading_language_version;
   int subpixel_bits = 0;
   int max_renderbuffer_size = 0;
+  // Whether the context compiles `#version 300 es` (WebGL 2's shaders), and what says so (an
+  // OpenGL ES 3 context, GL_ARB_ES3_compatibility, OpenGL 4.3) or why not.
+  bool compiles_es300 = false;
+  std::string es300_support;
+  // The GLSL ES version the canaries below were written in: that of the program drawn (100 or
+  // 300). Where the context cannot compile 300 es they are not run and stay -1.
+  int glsl_es_version = 100;
   StagePrecision vertex;
   StagePrecision fragment;
 };
@@ -84,9 +91,15 @@ class Backend {
 };
 
 // Creates the context headless and measures BackendInfo (including the canaries, a few tens
-// of milliseconds). Returns nullptr with an error diagnostic when the context cannot be made,
-// the driver is not the one asked for, or this process already made an OSMesa context with
-// the other Gallium driver.
-std::unique_ptr<Backend> make_backend(BackendKind kind, Diagnostics& diagnostics);
+// of milliseconds, written in `glsl_es_version`: that of the programs it will draw, 100 or 300).
+// Returns nullptr with an error diagnostic when the context cannot be made, the driver is not
+// the one asked for, or this process already made an OSMesa context with the other Gallium
+// driver.
+std::unique_ptr<Backend> make_backend(BackendKind kind, Diagnostics& diagnostics,
+                                      int glsl_es_version = 100);
+
+// The GLSL ES version a shader's source names: 300 for `#version 300 es`, 100 for `#version 100`
+// or none (WebGL 1's default), 0 for any other version (desktop GLSL, such as a port's).
+int glsl_es_version_of(std::string_view source);
 
 }  // namespace shadecheck::runner

@@ -56,6 +56,10 @@ struct DrawRequest {
   // is a warning.
   std::map<std::string, MeshStream> attributes;
   std::map<std::string, UniformValue> uniforms;
+  // The position attribute is bound to location 0 before the link, as WebGL implementations
+  // commonly do; false where the vertex shader puts another attribute there with
+  // layout(location = 0), which that binding would collide with (GLSL ES 3.00 section 4.3.8.1).
+  bool position_at_location_0 = true;
 
   int width = 400;                                           // 1..8192
   int height = 400;                                          // 1..8192

@@ -78,7 +78,7 @@ class EglBackend final : public GlBackend {
     if (--g_display_users == 0) egl_.Terminate(display_);
   }
 
-  bool create(Diagnostics& diagnostics) {
+  bool create(int glsl_es_version, Diagnostics& diagnostics) {
     const char* client = egl_.QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (client == nullptr ||
         std::string_view(client).find("EGL_MESA_platform_surfaceless") == std::string_view::npos)
@@ -115,7 +115,7 @@ class EglBackend final : public GlBackend {
     if (!make_current(diagnostics)) return false;
     return initialise(
         BackendKind::Egl, [this](const char* name) { return egl_.GetProcAddress(name); },
-        diagnostics);
+        glsl_es_version, diagnostics);
   }
 
  protected:
@@ -143,7 +143,7 @@ class EglBackend final : public GlBackend {
 
 }  // namespace
 
-std::unique_ptr<Backend> make_egl_backend(Diagnostics& diagnostics) {
+std::unique_ptr<Backend> make_egl_backend(int glsl_es_version, Diagnostics& diagnostics) {
   std::string failure;
   const EglApi* api = egl_api(failure);
   if (api == nullptr) {
@@ -151,7 +151,7 @@ std::unique_ptr<Backend> make_egl_backend(Diagnostics& diagnostics) {
     return nullptr;
   }
   auto backend = std::make_unique<EglBackend>(*api);
-  if (!backend->create(diagnostics)) return nullptr;
+  if (!backend->create(glsl_es_version, diagnostics)) return nullptr;
   return backend;
 }
 
@@ -161,7 +161,7 @@ std::unique_ptr<Backend> make_egl_backend(Diagnostics& diagnostics) {
 
 namespace shadecheck::runner {
 
-std::unique_ptr<Backend> make_egl_backend(Diagnostics& diagnostics) {
+std::unique_ptr<Backend> make_egl_backend(int /*glsl_es_version*/, Diagnostics& diagnostics) {
   diagnostics.error("", 0, 0, "backend-context",
                     "this build has no EGL backend (libegl-dev was not found)");
   return nullptr;

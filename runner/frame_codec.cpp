@@ -171,6 +171,9 @@ std::string encode_info(const BackendInfo& info, const Diagnostics& diagnostics)
     w.str(*s);
   w.i32(info.subpixel_bits);
   w.i32(info.max_renderbuffer_size);
+  w.raw(static_cast<std::uint8_t>(info.compiles_es300));
+  w.str(info.es300_support);
+  w.i32(info.glsl_es_version);
   put(w, info.vertex);
   put(w, info.fragment);
   put(w, diagnostics);
@@ -247,6 +250,9 @@ std::optional<InfoPayload> decode_info(std::string_view payload) {
     *s = r.str();
   info.subpixel_bits = r.i32();
   info.max_renderbuffer_size = r.i32();
+  info.compiles_es300 = r.raw<std::uint8_t>() != 0;
+  info.es300_support = r.str();
+  info.glsl_es_version = r.i32();
   get(r, info.vertex);
   get(r, info.fragment);
   get(r, out.diagnostics);

@@ -175,7 +175,10 @@ void run_child(BackendKind kind, const std::vector<DrawRequest>& requests, std::
     if (kind != BackendKind::Egl) setenv("GALLIUM_DRIVER", std::string(to_string(kind)).c_str(), 1);
     for (const auto& [name, value] : environment) setenv(name.c_str(), value.c_str(), 1);
     Diagnostics made;
-    const auto backend = make_backend(kind, made);
+    // The canaries are measured in the GLSL ES version of the programs drawn, which run_isolated
+    // gives one child alone.
+    const auto backend =
+        make_backend(kind, made, glsl_es_version_of(requests[first].vertex_source));
     if (backend == nullptr) {  // the same failure answers every request
       const std::string failed = wire::encode_result(made, std::nullopt);
       for (std::size_t i = 0; i < count; ++i) send(failed);

@@ -33,11 +33,20 @@ std::string_view to_string(RunStatus status) {
       return "crashed";
     case RunStatus::OutOfMemory:
       return "out-of-memory";
+    case RunStatus::Unsupported:
+      return "unsupported";
   }
   return "crashed";
 }
 
 namespace {
+
+// The draw's refusal of a GLSL ES version its context cannot compile (runner/gl/gl_draw.cpp).
+bool unsupported(const Diagnostics& diagnostics) {
+  for (const Diagnostic& d : diagnostics.items())
+    if (d.severity == Severity::Error && d.rule == kUnsupportedVersionRule) return true;
+  return false;
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -125,7 +134,9 @@ void ChildRun::consume() {
       }
     } else if (auto decoded = wire::decode_result(m.payload)) {
       IsolatedResult& r = done_.emplace_back();
-      r.status = decoded->frame ? RunStatus::Ok : RunStatus::Failed;
+      r.status = decoded->frame                      ? RunStatus::Ok
+                 : unsupported(decoded->diagnostics) ? RunStatus::Unsupported
+                                                     : RunStatus::Failed;
       r.frame = std::move(decoded->frame);
       r.info = info_;
       r.diagnostics = backend_diagnostics_;
@@ -353,8 +364,13 @@ std::vector<IsolatedResult> run_isolated_range(BackendKind kind,
   results.reserve(end - std::min(first, end));
   while (first + results.size() < end) {
     const std::size_t next = first + results.size();
-    for (IsolatedResult& r :
-         run_child(kind, requests, next, std::min(per_child, end - next), limits, environment))
+    // A child measures its canaries in one GLSL ES version, so its requests share it.
+    std::size_t count_here = 1;
+    const int version = glsl_es_version_of(requests[next].vertex_source);
+    while (count_here < std::min(per_child, end - next) &&
+           glsl_es_version_of(requests[next + count_here].vertex_source) == version)
+      ++count_here;
+    for (IsolatedResult& r : run_child(kind, requests, next, count_here, limits, environment))
       results.push_back(std::move(r));
   }
   return results;

@@ -48,10 +48,17 @@ enum class RunStatus {
   Timeout,      // still running at the deadline; the child was killed
   Crashed,      // ended by a signal, a nonzero exit, or sent incomplete or garbled results
   OutOfMemory,  // an allocation failed under the address-space limit (see run_isolated)
+  Unsupported,  // the context cannot compile the program's GLSL ES version
+                // (kUnsupportedVersionRule)
 };
 
-std::string_view to_string(
-    RunStatus status);  // "ok", "failed", "timeout", "crashed", "out-of-memory"
+// The rule of the draw's error when the context cannot compile the program's GLSL ES version
+// (`#version 300 es` without GL_ARB_ES3_compatibility, OpenGL 4.3 or OpenGL ES 3.0): nothing
+// was compiled, so the driver's log has nothing to say.
+inline constexpr std::string_view kUnsupportedVersionRule = "backend-unsupported-version";
+
+// "ok", "failed", "timeout", "crashed", "out-of-memory", "unsupported"
+std::string_view to_string(RunStatus status);
 
 struct IsolatedResult {
   RunStatus status = RunStatus::Crashed;

@@ -29,7 +29,7 @@ class OsmesaBackend final : public GlBackend {
     api_->DestroyContext(context_);
   }
 
-  bool create(BackendKind kind, Diagnostics& diagnostics) {
+  bool create(BackendKind kind, int glsl_es_version, Diagnostics& diagnostics) {
     api_ = osmesa_api(diagnostics);
     if (api_ == nullptr) return false;
     // Compatibility profile: #version 100 shaders compile there (ARB_ES2_compatibility), and
@@ -57,7 +57,8 @@ class OsmesaBackend final : public GlBackend {
     }
     if (!make_current(diagnostics)) return false;
     if (!initialise(
-            kind, [this](const char* name) { return api_->GetProcAddress(name); }, diagnostics))
+            kind, [this](const char* name) { return api_->GetProcAddress(name); }, glsl_es_version,
+            diagnostics))
       return false;
     if (info().renderer.find(to_string(kind)) == std::string::npos) {
       diagnostics.error("", 0, 0, "backend-driver-mismatch",
@@ -106,7 +107,8 @@ const OsmesaApi* osmesa_api(Diagnostics& diagnostics) {
   return &api;
 }
 
-std::unique_ptr<Backend> make_osmesa_backend(BackendKind kind, Diagnostics& diagnostics) {
+std::unique_ptr<Backend> make_osmesa_backend(BackendKind kind, int glsl_es_version,
+                                             Diagnostics& diagnostics) {
   {
     const std::lock_guard lock(g_driver_mutex);
     if (g_driver && *g_driver != kind) {
@@ -124,7 +126,7 @@ std::unique_ptr<Backend> make_osmesa_backend(BackendKind kind, Diagnostics& diag
     }
   }
   auto backend = std::make_unique<OsmesaBackend>();
-  if (!backend->create(kind, diagnostics)) return nullptr;
+  if (!backend->create(kind, glsl_es_version, diagnostics)) return nullptr;
   return backend;
 }
 

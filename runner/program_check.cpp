@@ -129,7 +129,9 @@ class Contexts {
   const BackendInfo& measured(const ProgramCheckRequest& r, const gl::Api& api, BackendKind kind,
                               Diagnostics& canary_diags) {
     Made& made = made_.at(std::make_tuple(r.profile, r.major_version, r.minor_version));
-    if (!made.measured) made.measured = gl::query_info(api, kind, canary_diags);
+    if (!made.measured)
+      made.measured = gl::query_info(
+          api, kind, r.draw ? glsl_es_version_of(r.draw->vertex_source) : 100, canary_diags);
     return *made.measured;
   }
 

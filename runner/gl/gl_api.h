@@ -16,7 +16,7 @@ namespace shadecheck::runner::gl {
 // One entry a line would make the list three times as long.
 // clang-format off
 #define SHADECHECK_GL_FUNCTIONS(X)                                                                 \
-  X(GetString) X(GetIntegerv) X(GetError) X(Enable) X(Disable) X(Viewport) X(ClearColor)           \
+  X(GetString) X(GetStringi) X(GetIntegerv) X(GetError) X(Enable) X(Disable) X(Viewport) X(ClearColor)           \
   X(ClearDepth) X(Clear) X(CullFace) X(FrontFace) X(DepthFunc) X(DepthMask) X(ColorMask)           \
   X(Finish) X(ReadPixels) X(PixelStorei) X(DrawElements) X(DrawArrays) X(ClampColor)               \
   X(GetShaderPrecisionFormat) X(CreateShader) X(ShaderSource) X(CompileShader) X(GetShaderiv)      \

@@ -35,8 +35,18 @@ bool make_float_target(const Api& api, Objects& objects, int width, int height, 
 std::optional<FrameResult> draw(const Api& api, const DrawRequest& request,
                                 Diagnostics& diagnostics);
 
-// GL_RENDERER and friends, glGetShaderPrecisionFormat, and the canary measurements.
-BackendInfo query_info(const Api& api, BackendKind kind, Diagnostics& diagnostics);
+// GL_RENDERER and friends, glGetShaderPrecisionFormat, whether the context compiles GLSL ES 3.00,
+// and the canary measurements, written in `glsl_es_version` (100 or 300).
+BackendInfo query_info(const Api& api, BackendKind kind, int glsl_es_version,
+                       Diagnostics& diagnostics);
+
+// Whether the current context compiles `#version 300 es`, and what says so: an OpenGL ES 3
+// context, GL_ARB_ES3_compatibility, or OpenGL 4.3 (where it is core); or why not.
+struct Es300Support {
+  bool supported = false;
+  std::string evidence;
+};
+Es300Support es300_support(const Api& api);
 
 }  // namespace gl
 
@@ -47,7 +57,8 @@ class GlBackend : public Backend {
 
  protected:
   // Called by a subclass once its context exists: loads the entry points and fills info_.
-  bool initialise(BackendKind kind, const gl::Loader& loader, Diagnostics& diagnostics);
+  bool initialise(BackendKind kind, const gl::Loader& loader, int glsl_es_version,
+                  Diagnostics& diagnostics);
   virtual bool make_current(Diagnostics& diagnostics) = 0;
 
  private:
@@ -55,7 +66,9 @@ class GlBackend : public Backend {
   BackendInfo info_;
 };
 
-std::unique_ptr<Backend> make_osmesa_backend(BackendKind kind, Diagnostics& diagnostics);
-std::unique_ptr<Backend> make_egl_backend(Diagnostics& diagnostics);  // nullptr without libEGL
+std::unique_ptr<Backend> make_osmesa_backend(BackendKind kind, int glsl_es_version,
+                                             Diagnostics& diagnostics);
+// nullptr without libEGL
+std::unique_ptr<Backend> make_egl_backend(int glsl_es_version, Diagnostics& diagnostics);
 
 }  // namespace shadecheck::runner

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "runner/gl/gl_backend.h"
+#include "runner/isolated_run.h"
 
 namespace shadecheck::runner::gl {
 
@@ -120,7 +121,7 @@ bool link_program(const Api& api, Objects& objects, GLuint vs, GLuint fs,
     // WebGL implementations commonly pin the position attribute to location 0; doing the same
     // keeps compatibility-profile rules about generic attribute 0 out of the way.
     for (const auto& [name, stream] : request.attributes)
-      if (stream == MeshStream::Position) {
+      if (stream == MeshStream::Position && request.position_at_location_0) {
         api.BindAttribLocation(p, 0, name.c_str());
         break;
       }
@@ -303,6 +304,17 @@ std::optional<FrameResult> draw(const Api& api, const DrawRequest& request,
     check(api, stale, "earlier GL work");
     for (Diagnostic& d : stale.items()) d.severity = Severity::Warning;
     diagnostics.append(stale);
+  }
+  if (glsl_es_version_of(request.vertex_source) == 300 ||
+      glsl_es_version_of(request.fragment_source) == 300) {
+    const Es300Support es300 = es300_support(api);
+    if (!es300.supported) {
+      diagnostics.error(request.vertex_file, 0, 0, std::string(kUnsupportedVersionRule),
+                        "this backend cannot run the program: it is GLSL ES 3.00 (#version 300 "
+                        "es, WebGL 2's shading language), and " +
+                            es300.evidence + "; nothing was drawn");
+      return std::nullopt;
+    }
   }
   Objects objects(api);
 
