@@ -1,0 +1,22 @@
+#version 300 es
+// BROKEN ON PURPOSE: the clamp at 0 is dropped
+layout(location = 0) in vec4 a_Position;
+layout(location = 1) in vec4 a_Normal;
+uniform mat4 u_MvpMatrix;
+uniform mat4 u_ModelMatrix;
+uniform mat4 u_NormalMatrix;
+uniform vec3 u_LightColor;
+uniform vec3 u_LightPosition;
+uniform vec3 u_AmbientLight;
+out vec4 v_Color;
+void main() {
+  vec4 color = vec4(1.0, 1.0, 1.0, 1.0);
+  gl_Position = u_MvpMatrix * a_Position;
+  vec3 normal = normalize(vec3(u_NormalMatrix * a_Normal));
+  vec4 vertexPosition = u_ModelMatrix * a_Position;
+  vec3 lightDirection = normalize(u_LightPosition - vec3(vertexPosition));
+  float nDotL = dot( lightDirection, normal);
+  vec3 diffuse = u_LightColor * color.rgb * nDotL;
+  vec3 ambient = u_AmbientLight * color.rgb;
+  v_Color = vec4(diffuse + ambient, color.a);
+}

@@ -1,0 +1,18 @@
+#version 300 es
+// BROKEN ON PURPOSE: normalize is forgotten on the interpolated normal
+precision mediump float;
+uniform vec3 u_LightColor;
+uniform vec3 u_LightPosition;
+uniform vec3 u_AmbientLight;
+in vec3 v_Normal;
+in vec3 v_Position;
+in vec4 v_Color;
+layout(location = 0) out vec4 fragColor;
+void main() {
+  vec3 normal = v_Normal;
+  vec3 lightDirection = normalize(u_LightPosition - v_Position);
+  float nDotL = max(dot( lightDirection, normal), 0.0);
+  vec3 diffuse = u_LightColor * v_Color.rgb * nDotL;
+  vec3 ambient = u_AmbientLight * v_Color.rgb;
+  fragColor = vec4(diffuse + ambient, v_Color.a);
+}
