@@ -188,6 +188,23 @@ TEST(Webgl2, TheLoopingTwinTimesOutOnBothBackends) {
   for (const auto& r : run.json["results"]) EXPECT_EQ(r["verdict"], "timeout") << r["backend"];
 }
 
+// A WebGL 2 program's port is proven by rendering as an ES 1.00 one's is: drawn in the target's
+// context and judged against the reference and against the original's image.
+TEST(Webgl2, APortOfAnEs300ProgramIsProvenByRenderingOnBothBackends) {
+  const std::string dir =
+      copy_program_from("shaders/webgl2", "PointLightedCube_perFragment", {}, "");
+  for (const char* target : {"glsl330", "essl300"}) {
+    const auto run = check_with_json({dir, "--backend", "all", "--port", target}, 0);
+    ASSERT_EQ(run.json["results"].size(), 2u) << target;
+    for (const auto& r : run.json["results"]) {
+      EXPECT_EQ(r["verdict"], "pass") << target << " on " << r["backend"] << ": " << r["reason"];
+      EXPECT_EQ(r["port"]["ported"], true);
+      EXPECT_EQ(r["port"]["original"]["verdict"], "pass");
+      EXPECT_EQ(r["port"]["vs_original"]["matches"], true);
+    }
+  }
+}
+
 // Linting across the versions: one error naming the target to use, and under --link one naming
 // both files.
 TEST(Webgl2, LintingAnEs300ShaderForWebgl1IsOneErrorNamingWebgl2) {
