@@ -74,7 +74,7 @@ std::optional<UniformValue> uniform_for(const scene::Scene& s, const std::string
   return std::nullopt;
 }
 
-// WebGL compiles every shader as GLSL ES 1.00. A desktop driver given source without #version
+// WebGL compiles a shader without #version as GLSL ES 1.00. A desktop driver given one
 // compiles GLSL 1.10 instead, which ignores precision qualifiers (and leaves GL_ES undefined),
 // so the version is made explicit; #line keeps the driver's line numbers the file's.
 std::string as_es100(std::string source) {

@@ -41,8 +41,9 @@ struct UniformValue {
 int component_count(UniformValue::Type type);
 
 struct DrawRequest {
-  // GLSL ES 1.00 source text, compiled as-is by the driver (Mesa accepts #version 100 in
-  // desktop contexts through ARB_ES2_compatibility). The file names label diagnostics only.
+  // GLSL ES 1.00 or 3.00 source text (or a port's desktop GLSL), compiled as-is by the driver
+  // (Mesa accepts #version 100 in desktop contexts through ARB_ES2_compatibility, and #version
+  // 300 es through ARB_ES3_compatibility). The file names label diagnostics only.
   std::string vertex_source;
   std::string fragment_source;
   std::string vertex_file;

@@ -38,6 +38,8 @@ TEST(Webgl2, ChapterProgramsPassOnBothBackendsAsGlslEs300) {
     EXPECT_EQ(r["run"]["glsl_es_version"], 300) << r["program"];
     EXPECT_EQ(r["run"]["compiles_es300"], true) << r["program"];
     EXPECT_FALSE(r["run"]["es300_support"].get<std::string>().empty());
+    // The `out` varyings are captured by transform feedback and judged: 24 cube vertices.
+    EXPECT_GE(r["vertex_outputs"]["count"].get<int>(), 24) << r["program"];
     // The precision model comes from canaries written in GLSL ES 3.00: a per-fragment program
     // declared mediump is computed in fp16 exactly where they measured 10 mantissa bits.
     const int bits = r["run"]["fragment_precision"]["measured_mantissa_bits"]["mediump"];
