@@ -125,14 +125,17 @@ class Contexts {
   }
 
   // The whole BackendInfo of the current context (canaries included, a few tens of
-  // milliseconds), measured at the first draw in it and kept; its canary warnings with it.
+  // milliseconds), measured at the first draw of each GLSL ES version in it and kept; its canary
+  // warnings with it. `r` is a draw.
   const BackendInfo& measured(const ProgramCheckRequest& r, const gl::Api& api, BackendKind kind,
                               Diagnostics& canary_diags) {
     Made& made = made_.at(std::make_tuple(r.profile, r.major_version, r.minor_version));
-    if (!made.measured)
-      made.measured = gl::query_info(
-          api, kind, r.draw ? glsl_es_version_of(r.draw->vertex_source) : 100, canary_diags);
-    return *made.measured;
+    // Per GLSL ES version of the program drawn, which the canaries are written in.
+    const int version = glsl_es_version_of(r.draw->vertex_source) == 300 ? 300 : 100;
+    auto it = made.measured.find(version);
+    if (it == made.measured.end())
+      it = made.measured.emplace(version, gl::query_info(api, kind, version, canary_diags)).first;
+    return it->second;
   }
 
  private:
@@ -141,7 +144,7 @@ class Contexts {
         nullptr;  // never destroyed: the child _exits, which is faster and safer
     gl::Api api;
     std::string missing;
-    std::optional<BackendInfo> measured;
+    std::map<int, BackendInfo> measured;  // by the canaries' GLSL ES version
   };
   std::map<std::tuple<GlProfile, int, int>, Made> made_;
   std::array<unsigned char, 4> buffer_{};  // 1x1 RGBA: never drawn into
