@@ -174,7 +174,7 @@ std::optional<std::string> field_binding(const scene::Scene& s, const std::strin
   return fmt::format("{}{}", semantic, name.substr(open, close - open + 1));
 }
 
-// WebGL compiles every shader as GLSL ES 1.00. A desktop driver given source without #version
+// WebGL compiles a shader without #version as GLSL ES 1.00. A desktop driver given one
 // compiles GLSL 1.10 instead, which ignores precision qualifiers (and leaves GL_ES undefined),
 // so the version is made explicit; #line keeps the driver's line numbers the file's.
 std::string as_es100(std::string source) {

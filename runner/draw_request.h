@@ -41,8 +41,9 @@ struct UniformValue {
 int component_count(UniformValue::Type type);
 
 struct DrawRequest {
-  // GLSL ES 1.00 source text, compiled as-is by the driver (Mesa accepts #version 100 in
-  // desktop contexts through ARB_ES2_compatibility). The file names label diagnostics only.
+  // GLSL ES 1.00 or 3.00 source text (or a port's desktop GLSL), compiled as-is by the driver
+  // (Mesa accepts #version 100 in desktop contexts through ARB_ES2_compatibility, and #version
+  // 300 es through ARB_ES3_compatibility). The file names label diagnostics only.
   std::string vertex_source;
   std::string fragment_source;
   std::string vertex_file;
@@ -56,6 +57,10 @@ struct DrawRequest {
   // is a warning.
   std::map<std::string, MeshStream> attributes;
   std::map<std::string, UniformValue> uniforms;
+  // The position attribute is bound to location 0 before the link, as WebGL implementations
+  // commonly do; false where the vertex shader puts another attribute there with
+  // layout(location = 0), which that binding would collide with (GLSL ES 3.00 section 4.3.8.1).
+  bool position_at_location_0 = true;
 
   int width = 400;                                           // 1..8192
   int height = 400;                                          // 1..8192
