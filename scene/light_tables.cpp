@@ -12,21 +12,26 @@ namespace {
 
 bool is_zero(const glm::dvec3& v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0; }
 
-void read_directional(TableReader& table, Light& light) {
-  light.kind = LightKind::Directional;
-  table.inapplicable("position", "a directional light has no position (use direction)");
-  table.inapplicable("attenuation", "a directional light is not attenuated by distance");
+// A directional or spot light's direction, and whether the host normalises it; `missing` says
+// why the light needs one.
+void read_direction(TableReader& table, Light& light, std::string_view missing) {
   if (!table.has("direction")) {
-    table.missing("direction", "a directional light needs a direction");
+    table.missing("direction", missing);
   } else if (const auto direction = table.vec3("direction", Need::Required)) {
     // Equation 8.4 takes a unit vector; a zero vector has no direction to normalise to.
     if (is_zero(*direction))
       table.error("direction", "scene-zero-length", "must not be zero length");
     light.direction = *direction;
   }
-  if (const auto normalize = table.boolean("normalize", Need::Optional)) {
+  if (const auto normalize = table.boolean("normalize", Need::Optional))
     light.normalize_direction = *normalize;
-  }
+}
+
+void read_directional(TableReader& table, Light& light) {
+  light.kind = LightKind::Directional;
+  table.inapplicable("position", "a directional light has no position (use direction)");
+  table.inapplicable("attenuation", "a directional light is not attenuated by distance");
+  read_direction(table, light, "a directional light needs a direction");
 }
 
 // 1 / (c + l d + q d^2): each coefficient at least 0 and one above it, so that the divisor is
@@ -71,15 +76,7 @@ void read_spot(TableReader& table, Light& light) {
     table.missing("position", "a spot light needs a position");
   else if (const auto position = table.vec3("position", Need::Required))
     light.position = *position;
-  if (!table.has("direction")) {
-    table.missing("direction", "a spot light needs the direction it points in");
-  } else if (const auto direction = table.vec3("direction", Need::Required)) {
-    if (is_zero(*direction))
-      table.error("direction", "scene-zero-length", "must not be zero length");
-    light.direction = *direction;
-  }
-  if (const auto normalize = table.boolean("normalize", Need::Optional))
-    light.normalize_direction = *normalize;
+  read_direction(table, light, "a spot light needs the direction it points in");
   static constexpr std::array<std::string_view, 2> kEdges{"smooth", "hard"};
   if (const auto edge = table.choice("edge", Need::Optional, kEdges))
     light.smooth_edge = *edge == 0;

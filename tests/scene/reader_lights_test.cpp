@@ -65,6 +65,32 @@ TEST(SceneReaderLights, EachLightIsCheckedAtItsOwnKeys) {
                    "not attenuated by distance"}));
 }
 
+TEST(SceneReaderLights, SpotLightNeedsItsCone) {
+  SceneDir dir;
+  const std::string spot =
+      "[light]\nkind = \"spot\"\ncolor = [1, 1, 1]\nposition = [0, 4, 3]\n"
+      "direction = [0, -4, -3]\n";
+  const auto scene = dir.read(with_lights(spot + "inner_angle = 8.0\nouter_angle = 16.0\n"));
+  ASSERT_TRUE(scene) << ::testing::PrintToString(shown(dir.diags));
+  EXPECT_EQ(scene->lights[0].kind, LightKind::Spot);
+  EXPECT_EQ(scene->lights[0].inner_degrees, 8.0);
+  EXPECT_EQ(scene->lights[0].outer_degrees, 16.0);
+  EXPECT_TRUE(scene->lights[0].smooth_edge);
+  EXPECT_FALSE(dir.read(with_lights(spot + "inner_angle = 20.0\nouter_angle = 16.0\n")));
+  EXPECT_EQ(shown(dir.diags), Lines{"13:15 scene-out-of-range light.inner_angle: must be below "
+                                    "outer_angle (16) for a smooth edge, got 20"});
+  EXPECT_FALSE(
+      dir.read(with_lights(spot + "edge = \"hard\"\ninner_angle = 8.0\nouter_angle = 95\n")));
+  EXPECT_EQ(shown(dir.diags),
+            (Lines{"15:15 scene-out-of-range light.outer_angle: must be in 0..90 degrees, got 95",
+                   "14:15 scene-inapplicable-key light.inner_angle: a hard edge has only the "
+                   "outer angle"}));
+  EXPECT_FALSE(dir.read(with_lights(spot)));
+  EXPECT_EQ(shown(dir.diags),
+            (Lines{"8:1 scene-missing-field missing required field 'light.outer_angle'",
+                   "8:1 scene-missing-field missing required field 'light.inner_angle'"}));
+}
+
 TEST(SceneReaderLights, AttenuationCoefficients) {
   SceneDir dir;
   const std::string point = "[light]\nkind = \"point\"\ncolor = [1, 1, 1]\nposition = [0, 1, 2]\n";
