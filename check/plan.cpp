@@ -90,8 +90,8 @@ std::optional<UniformValue> lights_value(const scene::Scene& s, std::string_view
   } else if (size == 0 && lights == 1) {
     which = {0};
   } else {
-    why_not = size > 0 ? fmt::format("the scene has {} light{}, and the array {}", lights,
-                                     lights == 1 ? "" : "s", size)
+    why_not = size > 0 ? fmt::format("the scene has {} light{}, and the array has {} elements",
+                                     lights, lights == 1 ? "" : "s", size)
                        : fmt::format(
                              "the scene has {} lights: bind it to one ('{}[0]') or "
                              "declare an array of {}",

@@ -77,5 +77,48 @@ TEST(Plan, ASceneValueTheProgramIgnoresIsAWarning) {
   EXPECT_EQ(diags.items()[0].rule, "bind-unused");
 }
 
+validator::ProgramInterface example_interface(const std::string& name, Diagnostics& diags) {
+  auto vs = validator::load_source(kShaders + "examples/" + name + ".vert", std::nullopt, diags);
+  auto fs = validator::load_source(kShaders + "examples/" + name + ".frag", std::nullopt, diags);
+  return *validator::reflect_program(*vs, *fs, diags);
+}
+
+// An array of structs bound by pattern: element i's parts are light i's, as the host uploads
+// them.
+TEST(Plan, BindsAnArrayOfLightStructsElementByElement) {
+  Diagnostics diags;
+  const auto scene = scene::read_scene(kShaders + "examples/BlinnPhongTwoLights.scene.toml", diags);
+  ASSERT_TRUE(scene);
+  const auto plan =
+      plan_program(*scene, example_interface("BlinnPhongTwoLights", diags), "", "", diags);
+  ASSERT_TRUE(plan) << (diags.empty() ? "" : diags.items()[0].message);
+  const auto& u = plan->request.uniforms;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::string light = "u_Lights[" + std::to_string(i) + "]";
+    EXPECT_EQ(u.at(light + ".position").values,
+              (std::vector<float>{static_cast<float>(scene->lights[i].position.x),
+                                  static_cast<float>(scene->lights[i].position.y),
+                                  static_cast<float>(scene->lights[i].position.z)}));
+    EXPECT_EQ(u.at(light + ".attenuation").values.size(), 3u);
+  }
+  EXPECT_EQ(u.at("u_Shininess").values, std::vector<float>{12.0F});
+  EXPECT_EQ(u.at("u_BaseColor").values.size(), 4u);  // declared vec4
+}
+
+// A light's uniform that is not an array, in a scene of two lights, is refused with what to do.
+TEST(Plan, OneUniformForSeveralLightsIsAnErrorSayingHowToBindThem) {
+  Diagnostics diags;
+  auto scene = scene::read_scene(kShaders + "LightedCube.scene.toml", diags);
+  ASSERT_TRUE(scene);
+  scene->lights.push_back(scene->lights.front());
+  EXPECT_FALSE(plan_program(*scene, interface_of("LightedCube", diags), "", "", diags));
+  ASSERT_FALSE(diags.empty());
+  EXPECT_EQ(diags.items()[0].rule, "bind-missing");
+  EXPECT_NE(diags.items()[0].message.find("bind it to one ('light_color[0]') or declare an array "
+                                          "of 2"),
+            std::string::npos)
+      << diags.items()[0].message;
+}
+
 }  // namespace
 }  // namespace shadecheck::check
