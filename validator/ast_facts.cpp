@@ -21,24 +21,6 @@ std::pair<int, int> declaration_site(const std::vector<Token>& tokens, const std
 
 namespace {
 
-bool is_assignment(glslang::TOperator op) {
-  switch (op) {
-    case glslang::EOpAssign:
-    case glslang::EOpAddAssign:
-    case glslang::EOpSubAssign:
-    case glslang::EOpMulAssign:
-    case glslang::EOpDivAssign:
-    case glslang::EOpVectorTimesMatrixAssign:
-    case glslang::EOpVectorTimesScalarAssign:
-    case glslang::EOpMatrixTimesScalarAssign:
-    case glslang::EOpMatrixTimesMatrixAssign:
-    case glslang::EOpModAssign:
-      return true;
-    default:
-      return false;
-  }
-}
-
 // The variable an l-value expression ends at: v, v[i], v.xy, s.field.
 const glslang::TIntermSymbol* lvalue_base(const glslang::TIntermTyped* node) {
   while (node != nullptr) {

@@ -2,30 +2,16 @@
 
 #include <string>
 
+#include "validator/glslang_types.h"
+
 namespace shadecheck::validator {
 
 namespace {
 
+// An assignment, or an increment or decrement, which writes its operand too.
 bool assigns(glslang::TOperator op) {
-  switch (op) {
-    case glslang::EOpAssign:
-    case glslang::EOpAddAssign:
-    case glslang::EOpSubAssign:
-    case glslang::EOpMulAssign:
-    case glslang::EOpDivAssign:
-    case glslang::EOpModAssign:
-    case glslang::EOpVectorTimesMatrixAssign:
-    case glslang::EOpVectorTimesScalarAssign:
-    case glslang::EOpMatrixTimesScalarAssign:
-    case glslang::EOpMatrixTimesMatrixAssign:
-    case glslang::EOpPostIncrement:
-    case glslang::EOpPostDecrement:
-    case glslang::EOpPreIncrement:
-    case glslang::EOpPreDecrement:
-      return true;
-    default:
-      return false;
-  }
+  return is_assignment(op) || op == glslang::EOpPostIncrement || op == glslang::EOpPostDecrement ||
+         op == glslang::EOpPreIncrement || op == glslang::EOpPreDecrement;
 }
 
 class InitializerChecker : public glslang::TIntermTraverser {

@@ -113,6 +113,24 @@ std::vector<std::pair<std::string, std::string>> struct_fields(const glslang::TT
   return fields;
 }
 
+bool is_assignment(glslang::TOperator op) {
+  switch (op) {
+    case glslang::EOpAssign:
+    case glslang::EOpAddAssign:
+    case glslang::EOpSubAssign:
+    case glslang::EOpMulAssign:
+    case glslang::EOpDivAssign:
+    case glslang::EOpVectorTimesMatrixAssign:
+    case glslang::EOpVectorTimesScalarAssign:
+    case glslang::EOpMatrixTimesScalarAssign:
+    case glslang::EOpMatrixTimesMatrixAssign:
+    case glslang::EOpModAssign:
+      return true;
+    default:
+      return false;
+  }
+}
+
 std::string demangle(const std::string& mangled) {
   const auto paren = mangled.find('(');
   return paren == std::string::npos ? mangled : mangled.substr(0, paren);

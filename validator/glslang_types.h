@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <glslang/Include/Types.h>
+#include <glslang/Include/intermediate.h>
 
 namespace shadecheck::validator {
 
@@ -16,6 +17,8 @@ std::vector<std::pair<int, int>> packing_entries(const glslang::TType& type);
 // A struct (or array of structs) as GL names its active parts: every member of a basic type,
 // as a suffix of the variable's name ("[1].color") and its type ("vec3", "float[4]").
 std::vector<std::pair<std::string, std::string>> struct_fields(const glslang::TType& type);
+// =, +=, -=, *=, /=, %= and the vector and matrix forms glslang gives them.
+bool is_assignment(glslang::TOperator op);
 // "shade(vf3;" -> "shade"
 std::string demangle(const std::string& mangled);
 
