@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "validator/conditionals.h"
+#include "shader_folder.h"
 #include "validator/source.h"
 
 namespace shadecheck::validator {
@@ -14,23 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class IncludeConditionals : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("shadecheck-conditionals-" +
-            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-    return (dir_ / name).string();
-  }
-  fs::path dir_;
-};
+using IncludeConditionals = ShaderFolder;
 
 constexpr const char* kEnable = "#extension GL_GOOGLE_include_directive : enable\n";
 

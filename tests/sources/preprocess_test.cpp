@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "shader_folder.h"
 #include "validator/source.h"
 
 namespace shadecheck::validator {
@@ -12,23 +13,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class Preprocess : public ::testing::Test {
+class Preprocess : public ShaderFolder {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("shadecheck-preprocess-" +
-            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    ShaderFolder::SetUp();
     fs::create_directories(dir_ / "lib");
     fs::create_directories(dir_ / "sys");
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-    return (dir_ / name).string();
-  }
-  fs::path dir_;
 };
 
 constexpr const char* kEnable = "#extension GL_GOOGLE_include_directive : enable\n";
