@@ -15,6 +15,7 @@ add_library(shadecheck_runner
   gl/gl_draw.cpp
   gl/gl_info.cpp
   gl/gl_program.cpp
+  gl/gl_texture.cpp
   gl/shared_library.cpp
 )
 target_include_directories(shadecheck_runner PUBLIC ${PROJECT_SOURCE_DIR})

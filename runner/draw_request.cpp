@@ -9,12 +9,19 @@ namespace {
 template <typename T>
 UniformValue make(UniformValue::Type type, const T& value) {
   const float* first = glm::value_ptr(value);  // column-major for matrices, as GL expects
-  return UniformValue{type, std::vector<float>(first, first + sizeof(T) / sizeof(float))};
+  UniformValue out;
+  out.type = type;
+  out.values.assign(first, first + sizeof(T) / sizeof(float));
+  return out;
 }
 
 }  // namespace
 
-UniformValue UniformValue::of(float v) { return UniformValue{Type::Float, {v}}; }
+UniformValue UniformValue::of(float v) {
+  UniformValue out;
+  out.values = {v};
+  return out;
+}
 UniformValue UniformValue::of(const glm::vec2& v) { return make(Type::Vec2, v); }
 UniformValue UniformValue::of(const glm::vec3& v) { return make(Type::Vec3, v); }
 UniformValue UniformValue::of(const glm::vec4& v) { return make(Type::Vec4, v); }
@@ -22,24 +29,97 @@ UniformValue UniformValue::of(const glm::mat2& m) { return make(Type::Mat2, m); 
 UniformValue UniformValue::of(const glm::mat3& m) { return make(Type::Mat3, m); }
 UniformValue UniformValue::of(const glm::mat4& m) { return make(Type::Mat4, m); }
 
+UniformValue UniformValue::of_ints(Type type, std::vector<std::int32_t> values) {
+  UniformValue value;
+  value.type = type;
+  value.ints = std::move(values);
+  return value;
+}
+
 int component_count(UniformValue::Type type) {
+  using T = UniformValue::Type;
   switch (type) {
-    case UniformValue::Type::Float:
+    case T::Float:
+    case T::Int:
+    case T::Bool:
+    case T::Sampler2D:
       return 1;
-    case UniformValue::Type::Vec2:
+    case T::Vec2:
+    case T::IVec2:
+    case T::BVec2:
       return 2;
-    case UniformValue::Type::Vec3:
+    case T::Vec3:
+    case T::IVec3:
+    case T::BVec3:
       return 3;
-    case UniformValue::Type::Vec4:
+    case T::Vec4:
+    case T::IVec4:
+    case T::BVec4:
+    case T::Mat2:
       return 4;
-    case UniformValue::Type::Mat2:
-      return 4;
-    case UniformValue::Type::Mat3:
+    case T::Mat3:
       return 9;
-    case UniformValue::Type::Mat4:
+    case T::Mat4:
       return 16;
   }
   return 1;
+}
+
+bool is_integer_type(UniformValue::Type type) {
+  using T = UniformValue::Type;
+  switch (type) {
+    case T::Int:
+    case T::IVec2:
+    case T::IVec3:
+    case T::IVec4:
+    case T::Bool:
+    case T::BVec2:
+    case T::BVec3:
+    case T::BVec4:
+    case T::Sampler2D:
+      return true;
+    default:
+      return false;
+  }
+}
+
+const char* type_name(UniformValue::Type type) {
+  using T = UniformValue::Type;
+  switch (type) {
+    case T::Float:
+      return "float";
+    case T::Vec2:
+      return "vec2";
+    case T::Vec3:
+      return "vec3";
+    case T::Vec4:
+      return "vec4";
+    case T::Mat2:
+      return "mat2";
+    case T::Mat3:
+      return "mat3";
+    case T::Mat4:
+      return "mat4";
+    case T::Int:
+      return "int";
+    case T::IVec2:
+      return "ivec2";
+    case T::IVec3:
+      return "ivec3";
+    case T::IVec4:
+      return "ivec4";
+    case T::Bool:
+      return "bool";
+    case T::BVec2:
+      return "bvec2";
+    case T::BVec3:
+      return "bvec3";
+    case T::BVec4:
+      return "bvec4";
+    case T::Sampler2D:
+      return "sampler2D";
+  }
+  return "?";
 }
 
 std::array<float, 4> FrameResult::pixel(int x, int y) const {

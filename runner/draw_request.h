@@ -16,17 +16,43 @@
 namespace shadecheck::runner {
 
 // Which per-vertex stream of the Mesh feeds a shader attribute. Positions and normals are
-// uploaded as 3 floats (the book's initArrayBuffer(gl, ..., 3, gl.FLOAT)), colours as 4, so
-// a vec4 attribute fed from a vec3 stream gets w = 1 by GL's rules.
-enum class MeshStream { Position, Normal, Color };
+// uploaded as 3 floats (the book's initArrayBuffer(gl, ..., 3, gl.FLOAT)), colours as 4 and
+// texture coordinates as 2, so a vec4 attribute fed from a vec3 stream gets w = 1 by GL's rules.
+enum class MeshStream { Position, Normal, Color, TexCoord };
+
+// Per-vertex values for an attribute that no mesh stream feeds: `components` floats (1 to 4)
+// per vertex of the mesh, in mesh order.
+struct AttributeData {
+  int components = 4;
+  std::vector<float> values;
+};
 
 // A uniform's value as the host would pass it to glUniform*fv / glUniformMatrix*fv with
-// transpose = false: matrices are column-major (glm's layout). Several elements fill an array
-// uniform from its first element.
+// transpose = false (matrices column-major, glm's layout), or to glUniform*iv for the integer,
+// boolean and sampler types, whose values are in `ints` (a sampler's is its texture unit).
+// Several elements fill an array uniform from its first element.
 struct UniformValue {
-  enum class Type { Float, Vec2, Vec3, Vec4, Mat2, Mat3, Mat4 };
+  enum class Type {
+    Float,
+    Vec2,
+    Vec3,
+    Vec4,
+    Mat2,
+    Mat3,
+    Mat4,
+    Int,
+    IVec2,
+    IVec3,
+    IVec4,
+    Bool,
+    BVec2,
+    BVec3,
+    BVec4,
+    Sampler2D
+  };
   Type type = Type::Float;
   std::vector<float> values;
+  std::vector<std::int32_t> ints;
 
   static UniformValue of(float v);
   static UniformValue of(const glm::vec2& v);
@@ -35,10 +61,35 @@ struct UniformValue {
   static UniformValue of(const glm::mat2& m);
   static UniformValue of(const glm::mat3& m);
   static UniformValue of(const glm::mat4& m);
+  // `values` are the elements' components in order, for any of the integer, boolean and
+  // sampler types (booleans as 0 or 1).
+  static UniformValue of_ints(Type type, std::vector<std::int32_t> values);
+  static UniformValue sampler(int unit) { return of_ints(Type::Sampler2D, {unit}); }
 };
 
-// Floats per element of a uniform type (4 for vec4, 16 for mat4).
+// Components per element of a uniform type (4 for vec4 and ivec4, 16 for mat4).
 int component_count(UniformValue::Type type);
+// Whether a type's values are in UniformValue::ints.
+bool is_integer_type(UniformValue::Type type);
+// The type's GLSL spelling ("vec3", "bvec2", "sampler2D").
+const char* type_name(UniformValue::Type type);
+
+// A 2D texture bound to a unit, as the host uploads it with glTexImage2D(GL_RGBA,
+// GL_UNSIGNED_BYTE) and glTexParameteri: no mipmaps, so the minifying filter is the magnifying
+// one. Rows go bottom to top (row 0 is t = 0), as GL stores them without UNPACK_FLIP_Y.
+enum class TextureFilter { Nearest, Linear };
+enum class TextureWrap { ClampToEdge, Repeat, MirroredRepeat };
+struct Texture {
+  int unit = 0;  // 0..kMaxTextureUnits-1
+  int width = 0;
+  int height = 0;                  // each 1..kMaxTextureSize
+  std::vector<std::uint8_t> rgba;  // width * height * 4 bytes
+  TextureFilter filter = TextureFilter::Nearest;
+  TextureWrap wrap_s = TextureWrap::Repeat;
+  TextureWrap wrap_t = TextureWrap::Repeat;
+};
+inline constexpr int kMaxTextureUnits = 16;  // GL ES 2.0 requires 8 a stage; GL 3.3 16
+inline constexpr int kMaxTextureSize = 4096;
 
 struct DrawRequest {
   // GLSL ES 1.00 or 3.00 source text (or a port's desktop GLSL), compiled as-is by the driver
@@ -55,8 +106,12 @@ struct DrawRequest {
   // Shader attribute name -> mesh stream, and uniform name -> value. Exactly these are bound:
   // an active input that none supplies is an error, a supplied name the program does not use
   // is a warning.
+  // Attributes that no mesh stream feeds take their values from attribute_data; sampler
+  // uniforms name a unit of `textures`.
   std::map<std::string, MeshStream> attributes;
+  std::map<std::string, AttributeData> attribute_data;
   std::map<std::string, UniformValue> uniforms;
+  std::vector<Texture> textures;
   // The position attribute is bound to location 0 before the link, as WebGL implementations
   // commonly do; false where the vertex shader puts another attribute there with
   // layout(location = 0), which that binding would collide with (GLSL ES 3.00 section 4.3.8.1).

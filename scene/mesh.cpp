@@ -28,6 +28,10 @@ Mesh make_cube(float half_size, glm::vec4 color) {
                                 kVertices[3 * v + 2] * half_size);
     mesh.normals.emplace_back(kNormals[3 * v], kNormals[3 * v + 1], kNormals[3 * v + 2]);
     mesh.colors.push_back(color);
+    // Each face's four corners in Listing 8.1's order, as a textured cube maps them: the
+    // first corner at (1, 1), then round the face to (0, 1), (0, 0) and (1, 0).
+    static const glm::vec2 kCorners[] = {{1, 1}, {0, 1}, {0, 0}, {1, 0}};
+    mesh.tex_coords.push_back(kCorners[v % 4]);
   }
   for (std::uint16_t face = 0; face < 6; ++face) {
     const auto base = static_cast<std::uint16_t>(face * 4);
@@ -49,6 +53,9 @@ Mesh make_sphere(int divisions, glm::vec4 color) {
       mesh.positions.push_back(p);
       mesh.normals.push_back(p);
       mesh.colors.push_back(color);
+      // Longitude gives s and latitude t, with t = 1 at the top pole (j = 0).
+      mesh.tex_coords.emplace_back(static_cast<float>(i) / static_cast<float>(divisions),
+                                   1.0F - static_cast<float>(j) / static_cast<float>(divisions));
     }
   }
   for (int j = 0; j < divisions; ++j) {

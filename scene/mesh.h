@@ -12,6 +12,7 @@ struct Mesh {
   std::vector<glm::vec3> positions;  // object space, as uploaded (float, like Float32Array)
   std::vector<glm::vec3> normals;
   std::vector<glm::vec4> colors;       // per-vertex base colour (a_Color)
+  std::vector<glm::vec2> tex_coords;   // (s, t), or empty where the mesh has none
   std::vector<std::uint32_t> indices;  // triangles (the runner draws them as 16-bit where they fit)
 };
 

@@ -31,7 +31,9 @@ namespace shadecheck::runner::gl {
   X(DeleteFramebuffers) X(BindFramebuffer) X(FramebufferRenderbuffer) X(CheckFramebufferStatus)    \
   X(GenRenderbuffers) X(DeleteRenderbuffers) X(BindRenderbuffer) X(RenderbufferStorage)            \
   X(BeginTransformFeedback) X(EndTransformFeedback) X(GenQueries) X(DeleteQueries)                 \
-  X(BeginQuery) X(EndQuery) X(GetQueryObjectuiv)
+  X(BeginQuery) X(EndQuery) X(GetQueryObjectuiv) X(Uniform1iv) X(Uniform2iv) X(Uniform3iv)          \
+  X(Uniform4iv) X(GenTextures) X(DeleteTextures) X(BindTexture) X(ActiveTexture) X(TexImage2D)     \
+  X(TexParameteri)
 // clang-format on
 
 struct Api {

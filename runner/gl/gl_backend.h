@@ -15,9 +15,11 @@ namespace shadecheck::runner {
 namespace gl {
 
 // Binds exactly the request's inputs to the linked, in-use `program` (see DrawRequest).
+// The attribute is fed from `data` where that is set, else from the mesh's `stream`.
 struct BoundAttribute {
   GLuint location = 0;
   MeshStream stream = MeshStream::Position;
+  const AttributeData* data = nullptr;
 };
 bool bind_inputs(const Api& api, GLuint program, const DrawRequest& request,
                  std::vector<BoundAttribute>& attributes, Diagnostics& diagnostics);
@@ -30,6 +32,11 @@ bool is_core_profile(const Api& api);
 // viewport, no dithering/multisampling/blending/scissor/stencil/culling, no colour clamping.
 bool make_float_target(const Api& api, Objects& objects, int width, int height, bool with_depth,
                        Diagnostics& diagnostics);
+
+// Uploads the request's textures, each to its unit with its filter and wrapping; false (with a
+// "backend-texture" error) when the driver refuses one.
+bool upload_textures(const Api& api, Objects& objects, const DrawRequest& request,
+                     Diagnostics& diagnostics);
 
 // The whole draw of one request; the context must be current.
 std::optional<FrameResult> draw(const Api& api, const DrawRequest& request,

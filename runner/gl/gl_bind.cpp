@@ -10,21 +10,19 @@ namespace shadecheck::runner::gl {
 
 namespace {
 
+// The value type a declared uniform type takes: the float type of the same shape, the integer
+// one, or for booleans either (glUniform*f and glUniform*i may both set a bool, in GLSL ES 1.00
+// and in GL alike).
 std::optional<UniformValue::Type> uniform_type(GLenum type) {
   using T = UniformValue::Type;
   switch (type) {
-    // glUniform*f may set bool uniforms too (GLSL ES 1.00 and GL both allow it).
     case GL_FLOAT:
-    case GL_BOOL:
       return T::Float;
     case GL_FLOAT_VEC2:
-    case GL_BOOL_VEC2:
       return T::Vec2;
     case GL_FLOAT_VEC3:
-    case GL_BOOL_VEC3:
       return T::Vec3;
     case GL_FLOAT_VEC4:
-    case GL_BOOL_VEC4:
       return T::Vec4;
     case GL_FLOAT_MAT2:
       return T::Mat2;
@@ -32,36 +30,52 @@ std::optional<UniformValue::Type> uniform_type(GLenum type) {
       return T::Mat3;
     case GL_FLOAT_MAT4:
       return T::Mat4;
+    case GL_INT:
+      return T::Int;
+    case GL_INT_VEC2:
+      return T::IVec2;
+    case GL_INT_VEC3:
+      return T::IVec3;
+    case GL_INT_VEC4:
+      return T::IVec4;
+    case GL_BOOL:
+      return T::Bool;
+    case GL_BOOL_VEC2:
+      return T::BVec2;
+    case GL_BOOL_VEC3:
+      return T::BVec3;
+    case GL_BOOL_VEC4:
+      return T::BVec4;
+    case GL_SAMPLER_2D:
+      return T::Sampler2D;
     default:
-      return std::nullopt;  // ints, samplers: not supplied by this harness
+      return std::nullopt;  // cube maps, 3D and integer samplers, unsigned types
   }
 }
 
-const char* type_name(UniformValue::Type type) {
+bool accepts(UniformValue::Type declared, UniformValue::Type given) {
   using T = UniformValue::Type;
-  switch (type) {
-    case T::Float:
-      return "float";
-    case T::Vec2:
-      return "vec2";
-    case T::Vec3:
-      return "vec3";
-    case T::Vec4:
-      return "vec4";
-    case T::Mat2:
-      return "mat2";
-    case T::Mat3:
-      return "mat3";
-    case T::Mat4:
-      return "mat4";
+  if (declared == given) return true;
+  switch (declared) {
+    case T::Bool:
+      return given == T::Float;
+    case T::BVec2:
+      return given == T::Vec2;
+    case T::BVec3:
+      return given == T::Vec3;
+    case T::BVec4:
+      return given == T::Vec4;
+    default:
+      return false;
   }
-  return "?";
 }
 
 void set_uniform(const Api& api, GLint location, const UniformValue& value) {
   using T = UniformValue::Type;
-  const GLsizei count = static_cast<GLsizei>(value.values.size()) / component_count(value.type);
+  const auto given = is_integer_type(value.type) ? value.ints.size() : value.values.size();
+  const GLsizei count = static_cast<GLsizei>(given) / component_count(value.type);
   const float* v = value.values.data();
+  const GLint* i = value.ints.data();
   switch (value.type) {
     case T::Float:
       api.Uniform1fv(location, count, v);
@@ -84,7 +98,35 @@ void set_uniform(const Api& api, GLint location, const UniformValue& value) {
     case T::Mat4:
       api.UniformMatrix4fv(location, count, GL_FALSE, v);
       break;
+    case T::Int:
+    case T::Bool:
+    case T::Sampler2D:
+      api.Uniform1iv(location, count, i);
+      break;
+    case T::IVec2:
+    case T::BVec2:
+      api.Uniform2iv(location, count, i);
+      break;
+    case T::IVec3:
+    case T::BVec3:
+      api.Uniform3iv(location, count, i);
+      break;
+    case T::IVec4:
+    case T::BVec4:
+      api.Uniform4iv(location, count, i);
+      break;
   }
+}
+
+// Why a sampler uniform's units cannot be drawn with, or empty: each must name a unit that
+// one of the request's textures is bound to.
+std::string unbound_unit(const UniformValue& value, const DrawRequest& request) {
+  for (const std::int32_t unit : value.ints) {
+    bool bound = false;
+    for (const Texture& texture : request.textures) bound = bound || texture.unit == unit;
+    if (!bound) return "unit " + std::to_string(unit) + " has no texture bound";
+  }
+  return {};
 }
 
 void unused(const std::string& kind, const std::string& name, Diagnostics& diagnostics) {
@@ -107,7 +149,9 @@ bool bind_inputs(const Api& api, GLuint program, const DrawRequest& request,
   for (const ActiveInput& input : active_attributes(api, program)) {
     active_names.insert(input.name);
     const auto it = request.attributes.find(input.name);
-    if (it == request.attributes.end()) {
+    const auto data = request.attribute_data.find(input.name);
+    const bool from_stream = it != request.attributes.end();
+    if (!from_stream && data == request.attribute_data.end()) {
       missing("attribute", input.name, diagnostics);
       ok = false;
     } else if (input.type != GL_FLOAT && input.type != GL_FLOAT_VEC2 &&
@@ -117,10 +161,18 @@ bool bind_inputs(const Api& api, GLuint program, const DrawRequest& request,
           "attribute '" + input.name + "' is a matrix; only float..vec4 attributes are fed");
       ok = false;
     } else if (input.location >= 0) {
-      attributes.push_back({static_cast<GLuint>(input.location), it->second});
+      BoundAttribute bound{static_cast<GLuint>(input.location)};
+      if (from_stream) {
+        bound.stream = it->second;
+      } else {
+        bound.data = &data->second;
+      }
+      attributes.push_back(bound);
     }
   }
   for (const auto& [name, stream] : request.attributes)
+    if (!active_names.contains(name)) unused("attribute", name, diagnostics);
+  for (const auto& [name, data] : request.attribute_data)
     if (!active_names.contains(name)) unused("attribute", name, diagnostics);
 
   active_names.clear();
@@ -137,18 +189,26 @@ bool bind_inputs(const Api& api, GLuint program, const DrawRequest& request,
     const UniformValue& value = it->second;
     const auto expected = uniform_type(input.type);
     const auto per_element = static_cast<std::size_t>(component_count(value.type));
-    if (!expected || *expected != value.type) {
+    const std::size_t given = is_integer_type(value.type) ? value.ints.size() : value.values.size();
+    if (!expected || !accepts(*expected, value.type)) {
       diagnostics.error("", 0, 0, "backend-input-type",
                         "uniform '" + input.name + "' is supplied as " + type_name(value.type) +
                             (expected ? std::string(" but declared ") + type_name(*expected)
-                                      : std::string(" but its type is not a float type")));
+                                      : std::string(" but its type is not one the harness sets")));
       ok = false;
-    } else if (value.values.empty() || value.values.size() % per_element != 0 ||
-               value.values.size() > per_element * static_cast<std::size_t>(input.size)) {
+    } else if (given == 0 || given % per_element != 0 ||
+               given > per_element * static_cast<std::size_t>(input.size)) {
       diagnostics.error("", 0, 0, "backend-input-type",
-                        "uniform '" + input.name + "' is given " +
-                            std::to_string(value.values.size()) + " floats; it takes whole " +
-                            type_name(value.type) + "s, at most " + std::to_string(input.size));
+                        "uniform '" + input.name + "' is given " + std::to_string(given) +
+                            " values; it takes whole " + type_name(value.type) + "s, at most " +
+                            std::to_string(input.size));
+      ok = false;
+    } else if (const std::string why = value.type == UniformValue::Type::Sampler2D
+                                           ? unbound_unit(value, request)
+                                           : std::string();
+               !why.empty()) {
+      diagnostics.error("", 0, 0, "backend-input-type",
+                        "sampler uniform '" + input.name + "' cannot be drawn with: " + why);
       ok = false;
     } else {
       set_uniform(api, input.location, value);

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <set>
 
 #include "runner/gl/gl_backend.h"
 #include "runner/isolated_run.h"
@@ -43,6 +44,35 @@ IndexStream index_stream(const DrawRequest& request) {
   return stream;
 }
 
+bool validate_textures(const DrawRequest& request, Diagnostics& diagnostics) {
+  bool ok = true;
+  std::set<int> units;
+  for (const Texture& texture : request.textures) {
+    const std::string what = "the texture of unit " + std::to_string(texture.unit);
+    if (texture.unit < 0 || texture.unit >= kMaxTextureUnits ||
+        !units.insert(texture.unit).second) {
+      diagnostics.error(
+          "", 0, 0, "backend-texture",
+          what + " is outside 0.." + std::to_string(kMaxTextureUnits - 1) + " or given twice");
+      ok = false;
+    } else if (texture.width < 1 || texture.width > kMaxTextureSize || texture.height < 1 ||
+               texture.height > kMaxTextureSize) {
+      diagnostics.error("", 0, 0, "backend-texture",
+                        what + " is " + std::to_string(texture.width) + "x" +
+                            std::to_string(texture.height) + ", outside 1.." +
+                            std::to_string(kMaxTextureSize) + " a side");
+      ok = false;
+    } else if (texture.rgba.size() != static_cast<std::size_t>(texture.width) *
+                                          static_cast<std::size_t>(texture.height) * 4) {
+      diagnostics.error(
+          "", 0, 0, "backend-texture",
+          what + " has " + std::to_string(texture.rgba.size()) + " bytes, not 4 a texel");
+      ok = false;
+    }
+  }
+  return ok;
+}
+
 bool validate(const DrawRequest& request, Diagnostics& diagnostics) {
   bool ok = true;
   if (request.width < 1 || request.width > kMaxSize || request.height < 1 ||
@@ -70,7 +100,8 @@ bool validate(const DrawRequest& request, Diagnostics& diagnostics) {
   for (const auto& [name, stream] : request.attributes) {
     const std::size_t have = stream == MeshStream::Position ? n
                              : stream == MeshStream::Normal ? mesh.normals.size()
-                                                            : mesh.colors.size();
+                             : stream == MeshStream::Color  ? mesh.colors.size()
+                                                            : mesh.tex_coords.size();
     if (have != n) {
       diagnostics.error("", 0, 0, "backend-mesh",
                         "attribute '" + name + "' is bound to a stream with " +
@@ -79,6 +110,17 @@ bool validate(const DrawRequest& request, Diagnostics& diagnostics) {
       ok = false;
     }
   }
+  for (const auto& [name, data] : request.attribute_data) {
+    if (data.components < 1 || data.components > 4 ||
+        data.values.size() != n * static_cast<std::size_t>(data.components)) {
+      diagnostics.error("", 0, 0, "backend-mesh",
+                        "attribute '" + name + "' has " + std::to_string(data.values.size()) +
+                            " values for " + std::to_string(n) + " vertices of " +
+                            std::to_string(data.components) + " components (1..4)");
+      ok = false;
+    }
+  }
+  ok = validate_textures(request, diagnostics) && ok;
   const auto in_range = [&](auto index) {
     if (index < n) return true;
     diagnostics.error("", 0, 0, "backend-mesh",
@@ -88,6 +130,26 @@ bool validate(const DrawRequest& request, Diagnostics& diagnostics) {
   for (std::uint32_t index : mesh.indices)
     if (!in_range(index)) return false;
   return ok;
+}
+
+// The floats that feed one attribute, `components` a vertex.
+struct VertexStream {
+  const float* data = nullptr;
+  int components = 3;
+};
+VertexStream vertex_stream(const scene::Mesh& mesh, const BoundAttribute& attribute) {
+  if (attribute.data != nullptr) return {attribute.data->values.data(), attribute.data->components};
+  switch (attribute.stream) {
+    case MeshStream::Position:
+      return {&mesh.positions[0].x, 3};
+    case MeshStream::Normal:
+      return {&mesh.normals[0].x, 3};
+    case MeshStream::Color:
+      return {&mesh.colors[0].x, 4};
+    case MeshStream::TexCoord:
+      return {&mesh.tex_coords[0].x, 2};
+  }
+  return {};
 }
 
 int components_of(GLenum type) {
@@ -337,20 +399,16 @@ std::optional<FrameResult> draw(const Api& api, const DrawRequest& request,
   const scene::Mesh& mesh = request.mesh;
   api.BindVertexArray(objects.vertex_array());
   for (const BoundAttribute& attribute : attributes) {
-    const bool is_color = attribute.stream == MeshStream::Color;
-    const void* data =
-        attribute.stream == MeshStream::Position ? static_cast<const void*>(mesh.positions.data())
-        : attribute.stream == MeshStream::Normal ? static_cast<const void*>(mesh.normals.data())
-                                                 : static_cast<const void*>(mesh.colors.data());
-    const std::size_t bytes =
-        mesh.positions.size() * (is_color ? sizeof(glm::vec4) : sizeof(glm::vec3));
-    upload(api, objects, GL_ARRAY_BUFFER, data, bytes);
-    api.VertexAttribPointer(attribute.location, is_color ? 4 : 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    const VertexStream stream = vertex_stream(mesh, attribute);
+    upload(api, objects, GL_ARRAY_BUFFER, stream.data,
+           mesh.positions.size() * static_cast<std::size_t>(stream.components) * sizeof(float));
+    api.VertexAttribPointer(attribute.location, stream.components, GL_FLOAT, GL_FALSE, 0, nullptr);
     api.EnableVertexAttribArray(attribute.location);
   }
   const IndexStream indices = index_stream(request);
   upload(api, objects, GL_ELEMENT_ARRAY_BUFFER, indices.data, indices.bytes);
   if (!check(api, diagnostics, "uploading vertex data")) return std::nullopt;
+  if (!upload_textures(api, objects, request, diagnostics)) return std::nullopt;
 
   if (!make_float_target(api, objects, request.width, request.height, true, diagnostics))
     return std::nullopt;

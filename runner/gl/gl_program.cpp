@@ -2,6 +2,8 @@
 
 #include <charconv>
 
+#include "runner/draw_request.h"
+
 namespace shadecheck::runner::gl {
 
 Objects::~Objects() {
@@ -22,6 +24,14 @@ Objects::~Objects() {
   if (!framebuffers_.empty()) api_.DeleteFramebuffers(n(framebuffers_), framebuffers_.data());
   if (!renderbuffers_.empty()) api_.DeleteRenderbuffers(n(renderbuffers_), renderbuffers_.data());
   if (!queries_.empty()) api_.DeleteQueries(n(queries_), queries_.data());
+  if (!textures_.empty()) {
+    for (int unit = 0; unit < kMaxTextureUnits; ++unit) {
+      api_.ActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+      api_.BindTexture(GL_TEXTURE_2D, 0);
+    }
+    api_.ActiveTexture(GL_TEXTURE0);
+    api_.DeleteTextures(n(textures_), textures_.data());
+  }
   while (api_.GetError() != GL_NO_ERROR) {
   }
 }
@@ -50,6 +60,7 @@ SHADECHECK_GEN(vertex_array, vertex_arrays_, GenVertexArrays)
 SHADECHECK_GEN(framebuffer, framebuffers_, GenFramebuffers)
 SHADECHECK_GEN(renderbuffer, renderbuffers_, GenRenderbuffers)
 SHADECHECK_GEN(query, queries_, GenQueries)
+SHADECHECK_GEN(texture, textures_, GenTextures)
 #undef SHADECHECK_GEN
 
 bool check(const Api& api, Diagnostics& diagnostics, std::string_view step) {

@@ -27,11 +27,12 @@ class Objects {
   GLuint framebuffer();
   GLuint renderbuffer();
   GLuint query();
+  GLuint texture();
 
  private:
   const Api& api_;
   std::vector<GLuint> shaders_, programs_, buffers_, vertex_arrays_, framebuffers_, renderbuffers_,
-      queries_;
+      queries_, textures_;
 };
 
 // Drains glGetError; each pending error becomes a "backend-gl-error" naming the step.

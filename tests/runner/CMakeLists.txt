@@ -1,6 +1,7 @@
 # One process per Gallium driver: Mesa fixes OSMesa's driver at the first context
 # (see runner/backend.h), so softpipe and EGL get binaries of their own.
-shadecheck_add_unit_test(runner_tests SOURCES llvmpipe_test.cpp support.cpp LIBS shadecheck_runner)
+shadecheck_add_unit_test(runner_tests SOURCES llvmpipe_test.cpp host_inputs_test.cpp support.cpp
+                         LIBS shadecheck_runner)
 shadecheck_add_unit_test(runner_softpipe_tests SOURCES softpipe_test.cpp support.cpp LIBS shadecheck_runner)
 # Under AddressSanitizer the EGL tests keep every module mapped (keep_modules_loaded.cpp says
 # why); the ASan runtime stays first in LD_PRELOAD, as it requires.

@@ -1,0 +1,173 @@
+// The runner's host inputs beyond mesh streams and float uniforms: textures bound to sampler
+// units, integer and boolean uniforms, and attributes fed from per-vertex data, on llvmpipe.
+#include <functional>
+#include <set>
+#include <tuple>
+
+#include <gtest/gtest.h>
+
+#include "runner/backend.h"
+#include "support.h"
+
+namespace shadecheck::runner {
+namespace {
+
+using testing::cube_request;
+using testing::dump;
+using testing::has;
+
+const char* const kTexturedVertex = R"(#version 100
+attribute vec4 a_Position;
+attribute vec2 a_TexCoord;
+uniform mat4 u_MvpMatrix;
+varying vec2 v_TexCoord;
+void main() {
+  gl_Position = u_MvpMatrix * a_Position;
+  v_TexCoord = a_TexCoord;
+}
+)";
+
+const char* const kTexturedFragment = R"(#version 100
+precision highp float;
+uniform sampler2D u_Sampler;
+varying vec2 v_TexCoord;
+void main() { gl_FragColor = texture2D(u_Sampler, v_TexCoord); }
+)";
+
+// Four texels, each channel a distinct multiple of 1/255, rows bottom to top.
+Texture two_by_two(int unit) {
+  Texture texture;
+  texture.unit = unit;
+  texture.width = 2;
+  texture.height = 2;
+  texture.rgba = {10, 20, 30, 255, 40, 50, 60, 255, 70, 80, 90, 255, 100, 110, 120, 255};
+  return texture;
+}
+
+DrawRequest textured_request(int unit) {
+  DrawRequest request = cube_request(kTexturedFragment);
+  request.vertex_source = kTexturedVertex;
+  request.attributes = {{"a_Position", MeshStream::Position}, {"a_TexCoord", MeshStream::TexCoord}};
+  request.uniforms["u_Sampler"] = UniformValue::sampler(unit);
+  request.textures = {two_by_two(unit)};
+  return request;
+}
+
+class RunnerHostInputs : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    Diagnostics diagnostics;
+    backend_ = make_backend(BackendKind::Llvmpipe, diagnostics).release();
+    ASSERT_NE(backend_, nullptr) << dump(diagnostics);
+  }
+  static void TearDownTestSuite() {
+    delete backend_;
+    backend_ = nullptr;
+  }
+  static Backend* backend_;
+};
+Backend* RunnerHostInputs::backend_ = nullptr;
+
+TEST_F(RunnerHostInputs, NearestTextureShowsEachTexelExactly) {
+  Diagnostics diagnostics;
+  const auto frame = backend_->draw(textured_request(3), diagnostics);
+  ASSERT_TRUE(frame) << dump(diagnostics);
+  EXPECT_FALSE(diagnostics.has_errors()) << dump(diagnostics);
+  // The centre ray meets the front face at about (0.43, 0.43, 1): texture coordinates near
+  // (0.71, 0.71), the top right texel. A fragment shader's samplers are lowp by default
+  // (GLSL ES 1.00 section 4.5.3), and llvmpipe returns lowp in fp16: within half an fp16 step.
+  const std::array<float, 4> centre = frame->pixel(200, 200);
+  const float texel[] = {100 / 255.0F, 110 / 255.0F, 120 / 255.0F, 1.0F};
+  for (int c = 0; c < 4; ++c) EXPECT_NEAR(centre[c], texel[c], 1.0F / 4096) << c;
+  std::set<int> reds;
+  for (std::size_t i = 0; i < frame->rgba.size(); i += 4)
+    reds.insert(static_cast<int>(frame->rgba[i] * 255.0F + 0.5F));
+  for (int red : {10, 40, 70, 100}) EXPECT_TRUE(reds.contains(red)) << red;
+  for (int red : reds) EXPECT_TRUE(red == 26 || red % 30 == 10) << red;  // 26: the clear colour
+}
+
+TEST_F(RunnerHostInputs, LinearTextureBlendsNeighbouringTexels) {
+  DrawRequest request = textured_request(0);
+  request.textures[0].filter = TextureFilter::Linear;
+  request.textures[0].wrap_s = request.textures[0].wrap_t = TextureWrap::ClampToEdge;
+  Diagnostics diagnostics;
+  const auto frame = backend_->draw(request, diagnostics);
+  ASSERT_TRUE(frame) << dump(diagnostics);
+  const float red = frame->pixel(200, 200)[0] * 255.0F;
+  // Between the four texels' reds, and not one of them.
+  EXPECT_GT(red, 40.5F);
+  EXPECT_LT(red, 99.5F);
+}
+
+TEST_F(RunnerHostInputs, IntegerAndBooleanUniformsAndAttributeData) {
+  const char* vertex = R"(#version 100
+attribute vec4 a_Position;
+attribute float a_Weight;
+uniform mat4 u_MvpMatrix;
+varying float v_Weight;
+void main() { gl_Position = u_MvpMatrix * a_Position; v_Weight = a_Weight; }
+)";
+  const char* fragment = R"(#version 100
+precision highp float;
+uniform int u_Count;
+uniform ivec2 u_Pair;
+uniform bool u_On;
+uniform bvec2 u_Flags;
+varying float v_Weight;
+void main() {
+  gl_FragColor = vec4(float(u_Count) / 8.0, float(u_Pair.y) / 8.0,
+                      (u_On && !u_Flags.x && u_Flags.y) ? 1.0 : 0.0, v_Weight);
+}
+)";
+  DrawRequest request = cube_request(fragment);
+  request.vertex_source = vertex;
+  request.attributes = {{"a_Position", MeshStream::Position}};
+  request.attribute_data["a_Weight"] = {1,
+                                        std::vector<float>(request.mesh.positions.size(), 0.25F)};
+  request.uniforms["u_Count"] = UniformValue::of_ints(UniformValue::Type::Int, {2});
+  request.uniforms["u_Pair"] = UniformValue::of_ints(UniformValue::Type::IVec2, {1, 6});
+  request.uniforms["u_On"] = UniformValue::of_ints(UniformValue::Type::Bool, {1});
+  request.uniforms["u_Flags"] = UniformValue::of_ints(UniformValue::Type::BVec2, {0, 1});
+  Diagnostics diagnostics;
+  const auto frame = backend_->draw(request, diagnostics);
+  ASSERT_TRUE(frame) << dump(diagnostics);
+  EXPECT_FALSE(diagnostics.has_errors()) << dump(diagnostics);
+  EXPECT_EQ(frame->pixel(200, 200), (std::array<float, 4>{0.25F, 0.75F, 1.0F, 0.25F}));
+}
+
+TEST_F(RunnerHostInputs, SamplerWithoutATextureOnItsUnitIsAnError) {
+  DrawRequest request = textured_request(2);
+  request.textures[0].unit = 5;
+  Diagnostics diagnostics;
+  EXPECT_FALSE(backend_->draw(request, diagnostics));
+  EXPECT_TRUE(has(diagnostics, Severity::Error, "backend-input-type", "unit 2 has no texture"))
+      << dump(diagnostics);
+}
+
+TEST_F(RunnerHostInputs, MalformedTexturesAndAttributeDataAreRefused) {
+  for (const auto& [change, rule, text] :
+       std::vector<std::tuple<std::function<void(DrawRequest&)>, std::string, std::string>>{
+           {[](DrawRequest& r) { r.textures[0].rgba.pop_back(); }, "backend-texture",
+            "not 4 a texel"},
+           {[](DrawRequest& r) { r.textures[0].width = kMaxTextureSize + 1; }, "backend-texture",
+            "outside 1..4096"},
+           {[](DrawRequest& r) { r.textures.push_back(r.textures[0]); }, "backend-texture",
+            "given twice"},
+           {[](DrawRequest& r) { r.uniforms["u_Sampler"] = UniformValue::of(1.0F); },
+            "backend-input-type", "supplied as float but declared sampler2D"},
+           {[](DrawRequest& r) {
+              r.attributes.erase("a_TexCoord");
+              r.attribute_data["a_TexCoord"] = {2, {0.5F, 0.5F}};
+            },
+            "backend-mesh", "has 2 values for 24 vertices"},
+       }) {
+    DrawRequest request = textured_request(0);
+    change(request);
+    Diagnostics diagnostics;
+    EXPECT_FALSE(backend_->draw(request, diagnostics)) << text;
+    EXPECT_TRUE(has(diagnostics, Severity::Error, rule, text)) << dump(diagnostics);
+  }
+}
+
+}  // namespace
+}  // namespace shadecheck::runner
