@@ -196,12 +196,10 @@ bool bind_inputs(const Api& api, GLuint program, const DrawRequest& request,
                             (expected ? std::string(" but declared ") + type_name(*expected)
                                       : std::string(" but its type is not one the harness sets")));
       ok = false;
-    } else if (given == 0 || given % per_element != 0 ||
-               given > per_element * static_cast<std::size_t>(input.size)) {
+    } else if (given == 0 || given % per_element != 0) {
       diagnostics.error("", 0, 0, "backend-input-type",
                         "uniform '" + input.name + "' is given " + std::to_string(given) +
-                            " values; it takes whole " + type_name(value.type) + "s, at most " +
-                            std::to_string(input.size));
+                            " values; it takes whole " + type_name(value.type) + "s");
       ok = false;
     } else if (const std::string why = value.type == UniformValue::Type::Sampler2D
                                            ? unbound_unit(value, request)
@@ -210,6 +208,21 @@ bool bind_inputs(const Api& api, GLuint program, const DrawRequest& request,
       diagnostics.error("", 0, 0, "backend-input-type",
                         "sampler uniform '" + input.name + "' cannot be drawn with: " + why);
       ok = false;
+    } else if (const std::size_t active = per_element * static_cast<std::size_t>(input.size);
+               given > active) {
+      // The linker keeps an array only up to the last element the program reads, and GL ignores
+      // the values set past it: so does the host, and the rest are worth a word.
+      diagnostics.warning("", 0, 0, "backend-unused-input",
+                          "uniform '" + input.name + "' is given " +
+                              std::to_string(given / per_element) +
+                              " elements, and only its first " + std::to_string(input.size) +
+                              " are active in the linked program");
+      UniformValue first = value;
+      if (is_integer_type(value.type))
+        first.ints.resize(active);
+      else
+        first.values.resize(active);
+      set_uniform(api, input.location, first);
     } else {
       set_uniform(api, input.location, value);
     }
