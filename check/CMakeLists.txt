@@ -1,5 +1,6 @@
 add_library(shadecheck_check
   plan.cpp
+  host_uniforms.cpp
   run_diff.cpp
   baseline.cpp
   backend_rasterizer.cpp

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "check/host_uniforms.h"
 #include "reference/lighting.h"
 #include "scene/mesh.h"
 #include "scene/scene_reader.h"
@@ -27,6 +28,7 @@ std::optional<runner::MeshStream> stream_for(const std::string& semantic) {
   if (semantic == "position") return runner::MeshStream::Position;
   if (semantic == "normal") return runner::MeshStream::Normal;
   if (semantic == "color") return runner::MeshStream::Color;
+  if (semantic == "tex_coord") return runner::MeshStream::TexCoord;
   return std::nullopt;
 }
 
@@ -133,6 +135,11 @@ std::optional<UniformValue> uniform_for(const scene::Scene& s, const std::string
     return colour_value(*s.ambient, type);
   }
   if (semantic == "eye_position") return colour_value(s.camera.eye, type);
+  if (semantic == "sampler") {
+    if (s.texture) return UniformValue::sampler(s.texture->unit);
+    why_not = "the scene has no [texture] table";
+    return std::nullopt;
+  }
   if (semantic == "base_color") {
     if (s.base_color_source == scene::BaseColorSource::Attribute) {
       why_not = "the scene's base colour is a vertex attribute ([material] source)";
@@ -157,6 +164,19 @@ std::optional<UniformValue> uniform_for(const scene::Scene& s, const std::string
   }
   why_not = fmt::format("'{}' is not a uniform semantic", semantic);
   return std::nullopt;
+}
+
+// The scene's texture as the host uploads it to its unit.
+runner::Texture draw_texture(const scene::Texture& texture) {
+  runner::Texture out;
+  out.unit = texture.unit;
+  out.width = texture.image->width;
+  out.height = texture.image->height;
+  out.rgba = texture.image->rgba;
+  out.filter = texture.filter;
+  out.wrap_s = texture.wrap_s;
+  out.wrap_t = texture.wrap_t;
+  return out;
 }
 
 // A struct field's binding: its own name's, or its pattern's with the first index as "[]"
@@ -199,8 +219,14 @@ bool bind_struct(const scene::Scene& s, const validator::InterfaceVariable& v,
     const auto bound = field_binding(s, name);
     std::string why_not;
     std::optional<UniformValue> value;
-    if (!bound) {
-      why_not = "the scene binds nothing to it (add it, or its pattern with [], to [bindings])";
+    if (const auto written = s.uniform_values.find(name);
+        !bound && written != s.uniform_values.end()) {
+      used_semantics.insert("uniforms." + name);
+      value = written_uniform(written->second, type, why_not);
+    } else if (!bound) {
+      why_not =
+          "the scene binds nothing to it (add it, or its pattern with [], to [bindings], or set "
+          "it in [uniforms])";
     } else {
       used_semantics.insert(*bound);
       value = uniform_for(s, *bound, type, why_not);
@@ -274,6 +300,7 @@ std::optional<ProgramPlan> plan_program(const scene::Scene& s,
   r.clear_color = {static_cast<float>(s.clear_color.r), static_cast<float>(s.clear_color.g),
                    static_cast<float>(s.clear_color.b), static_cast<float>(s.clear_color.a)};
   r.cull_face = s.cull_face;
+  if (s.texture && s.texture->image) r.textures = {draw_texture(*s.texture)};
   const std::string file = s.path.string();
   bool ok = true;
   std::set<std::string> used_semantics;
@@ -290,12 +317,30 @@ std::optional<ProgramPlan> plan_program(const scene::Scene& s,
       continue;
     }
     const auto binding = s.bindings.find(v.name);
+    const auto written = s.uniform_values.find(v.name);
+    if (v.storage == Storage::Uniform && written != s.uniform_values.end()) {
+      used_semantics.insert("uniforms." + v.name);
+      std::string why_not;
+      if (binding != s.bindings.end()) {
+        diags.error(file, written->second.line, 0, "bind-conflict",
+                    fmt::format("[uniforms] sets '{}', which the model owns: it is bound to '{}'",
+                                v.name, binding->second));
+        ok = false;
+      } else if (auto value = written_uniform(written->second, v.type, why_not)) {
+        r.uniforms[v.name] = *value;
+      } else {
+        diags.error(file, written->second.line, 0, "bind-missing",
+                    fmt::format("the program uses uniform '{}' but {}", v.name, why_not));
+        ok = false;
+      }
+      continue;
+    }
     if (binding == s.bindings.end()) {
-      diags.error(
-          file, 0, 0, "bind-missing",
-          fmt::format(
-              "the program uses {} '{}' but the scene binds nothing to it (add it to [bindings])",
-              to_string(v.storage), v.name));
+      diags.error(file, 0, 0, "bind-missing",
+                  fmt::format("the program uses {} '{}' but the scene binds nothing to it (add it "
+                              "to [bindings]{})",
+                              to_string(v.storage), v.name,
+                              v.storage == Storage::Uniform ? ", or set it in [uniforms]" : ""));
       ok = false;
       continue;
     }
@@ -334,6 +379,12 @@ std::optional<ProgramPlan> plan_program(const scene::Scene& s,
       })) {
     diags.warning(file, 0, 0, "bind-unused",
                   "the scene sets a light colour but the program does not use it");
+  }
+  for (const auto& [name, literal] : s.uniform_values) {
+    if (used_semantics.contains("uniforms." + name)) continue;
+    diags.warning(
+        file, literal.line, 0, "bind-unused",
+        fmt::format("[uniforms] sets '{}', which is not an active uniform of the program", name));
   }
   if (!ok) return std::nullopt;
   return plan;

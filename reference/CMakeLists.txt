@@ -8,6 +8,7 @@ add_library(shadecheck_reference
   frame_reference.cpp
   host.cpp
   lighting.cpp
+  texture.cpp
   propagation.cpp
   rasterizer.cpp
   coverage_rules.cpp

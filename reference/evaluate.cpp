@@ -64,7 +64,8 @@ void evaluate_in(const scene::Scene& scene, const scene::Mesh& mesh, const HostM
     clip[i] = glm::vec4(c.x, c.y, c.z, c.w);
     image.position_errors[i] = clip_position_error(mvp, attribute<float>(position));
     varyings[i] = detail::vertex_stage(vp, attribute<TV>(position), attribute<TV>(normal),
-                                       attribute<TV>(detail::base_color_of(scene, mesh, i)));
+                                       attribute<TV>(detail::base_color_of(scene, mesh, i)),
+                                       attribute<TV>(detail::tex_coord_of(mesh, i)));
     VertexOutput& out = image.vertices[i];
     out.clip = glm::dvec4(clip[i]);
     out.color = to_dvec4(varyings[i].color);
@@ -110,6 +111,8 @@ void evaluate_in(const scene::Scene& scene, const scene::Mesh& mesh, const HostM
         in.world_position =
             interpolate<TF>(w.source, a.world_position, b.world_position, c.world_position);
         in.normal = interpolate<TF>(w.source, a.normal, b.normal, c.normal);
+        if (fp.texture != nullptr)
+          in.tex_coord = interpolate<TF>(w.source, a.tex_coord, b.tex_coord, c.tex_coord);
       }
       glm::dvec4 rgba = to_dvec4(detail::fragment_stage(fp, in));
       if (to_fp32) rgba = glm::dvec4(glm::vec4(rgba));  // the RGBA32F store

@@ -53,7 +53,7 @@ glm::dvec4 normal_of(const scene::Mesh& mesh, std::size_t i) {
 }
 
 template <class TF, class TV>
-detail::Varyings<TF> fragment_inputs(bool per_fragment, const FragmentWeights& w,
+detail::Varyings<TF> fragment_inputs(bool per_fragment, bool textured, const FragmentWeights& w,
                                      const detail::Varyings<TV>& a, const detail::Varyings<TV>& b,
                                      const detail::Varyings<TV>& c) {
   detail::Varyings<TF> in;
@@ -63,6 +63,7 @@ detail::Varyings<TF> fragment_inputs(bool per_fragment, const FragmentWeights& w
         interpolate<TF>(w.source, a.world_position, b.world_position, c.world_position);
     in.normal = interpolate<TF>(w.source, a.normal, b.normal, c.normal);
   }
+  if (textured) in.tex_coord = interpolate<TF>(w.source, a.tex_coord, b.tex_coord, c.tex_coord);
   return in;
 }
 
@@ -143,23 +144,25 @@ struct ModelStages final : FrameReference::Stages {
     const auto vp = detail::program<TV>(s, host, [](double x) { return upload<TV>(x); });
     varyings.resize(m.positions.size());
     for (std::size_t i = 0; i < m.positions.size(); ++i)
-      varyings[i] =
-          detail::vertex_stage(vp, attribute<TV>(position_of(m, i)), attribute<TV>(normal_of(m, i)),
-                               attribute<TV>(detail::base_color_of(s, m, i)));
+      varyings[i] = detail::vertex_stage(
+          vp, attribute<TV>(position_of(m, i)), attribute<TV>(normal_of(m, i)),
+          attribute<TV>(detail::base_color_of(s, m, i)), attribute<TV>(detail::tex_coord_of(m, i)));
     fragment = detail::program<TF>(s, host, [](double x) { return upload<TF>(x); });
   }
 
   void prepare_batches() override {
     // The batches carry the chapter's model: one light, diffuse and ambient, GLSL's normalize.
-    // The robust normalize branches per value, and the terms beyond the chapter's take what the
-    // lanes lack (lighting.h's CarriesEveryTerm): those programs go one fragment at a time.
+    // The robust normalize branches per value, and the terms beyond the chapter's (a texture's
+    // fetch among them) take what the lanes lack (lighting.h's CarriesEveryTerm): those programs
+    // go one fragment at a time.
     const Lighting<double>& exact_lighting = exact_fragment.lighting;
     const SurfaceTerms<double>& terms = exact_lighting.terms;
     batch_fragments = exact_fragment.per_fragment && !exact_fragment.robust_normalize &&
                       !terms.robust_normalize && exact_lighting.lights.size() == 1 &&
                       !exact_lighting.lights.front().attenuated &&
                       exact_lighting.lights.front().kind != scene::LightKind::Spot &&
-                      terms.specular == scene::Specular::None && !terms.has_emissive;
+                      terms.specular == scene::Specular::None && !terms.has_emissive &&
+                      exact_fragment.texture == nullptr;
     if (!batch_fragments) return;
     const auto& l = exact_lighting.lights.front();
     batched.point_light = l.kind != scene::LightKind::Directional;
@@ -235,15 +238,16 @@ struct ModelStages final : FrameReference::Stages {
           per_fragment_run(batched, t.weights, t.vertices, *bounds, t.bounded, y,
                            static_cast<int>(x), static_cast<int>(end), out);
         } else if (exact_fragment.per_fragment) {
+          const bool textured = exact_fragment.texture != nullptr;
           for (std::size_t px = x; px < end; ++px) {
             const double cx = static_cast<double>(px) + 0.5;
             const FragmentWeights w = t.weights.at(cx, cy);
             const glm::dvec4 exact = to_dvec4(detail::fragment_stage(
-                exact_fragment,
-                fragment_inputs<double>(true, w, *t.exact_v[0], *t.exact_v[1], *t.exact_v[2])));
+                exact_fragment, fragment_inputs<double>(true, textured, w, *t.exact_v[0],
+                                                        *t.exact_v[1], *t.exact_v[2])));
             const glm::dvec4 modeled = stored(detail::fragment_stage(
-                fragment,
-                fragment_inputs<TF>(true, w, *t.model_v[0], *t.model_v[1], *t.model_v[2])));
+                fragment, fragment_inputs<TF>(true, textured, w, *t.model_v[0], *t.model_v[1],
+                                              *t.model_v[2])));
             out.set(px, exact, modeled, bounds->bound_at(t.bounded, w, cx, cy));
           }
         } else {
@@ -415,7 +419,8 @@ void FrameReference::prepare(const scene::Scene& scene, const scene::Mesh& mesh,
       clip_errors[i] = clip_position_error(mvp, position);
       const auto& v = s.exact_varyings[i] = detail::vertex_stage(
           vp, attribute<double>(position_of(mesh, i)), attribute<double>(normal_of(mesh, i)),
-          attribute<double>(detail::base_color_of(scene, mesh, i)));
+          attribute<double>(detail::base_color_of(scene, mesh, i)),
+          attribute<double>(detail::tex_coord_of(mesh, i)));
       exact_vertices_[i] = {glm::dvec4(clip[i]), to_dvec4(v.color), to_dvec3(v.world_position),
                             to_dvec3(v.normal)};
     }

@@ -261,7 +261,7 @@ requires requires {
 template <class T>
 SHADECHECK_BATCH_INLINE Vec4<T> shade(const detail::Program<T>& program, const T* in) {
   const detail::Varyings<T> varyings{
-      {in[0], in[1], in[2], in[3]}, {in[4], in[5], in[6]}, {in[7], in[8], in[9]}};
+      {in[0], in[1], in[2], in[3]}, {in[4], in[5], in[6]}, {in[7], in[8], in[9]}, {}};
   return detail::fragment_stage(program, varyings);
 }
 

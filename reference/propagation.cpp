@@ -54,8 +54,11 @@ Propagation::Propagation(const scene::Scene& scene, const scene::Mesh& mesh,
     const glm::dvec4 position(glm::dvec3(mesh.positions[i]), 1.0);
     const glm::dvec4 normal(glm::dvec3(i < mesh.normals.size() ? mesh.normals[i] : glm::vec3(0.0f)),
                             1.0);
-    varyings_[i] = detail::vertex_stage(vp, attribute(position), attribute(normal),
-                                        attribute(detail::base_color_of(scene, mesh, i)));
+    const glm::dvec4 tex_coord(detail::tex_coord_of(mesh, i), 0.0, 0.0);
+    const Vec4<B> st = attribute(tex_coord);
+    varyings_[i] =
+        detail::vertex_stage(vp, attribute(position), attribute(normal),
+                             attribute(detail::base_color_of(scene, mesh, i)), Vec2<B>{st.x, st.y});
   }
 }
 
@@ -76,16 +79,19 @@ glm::dvec4 Propagation::bound_at(const RasterTriangle& tri, const FragmentWeight
 
 void Propagation::gather(const RasterTriangle& tri, TriangleVaryings& out) const {
   out.tri = &tri;
-  out.components = fragment_program_.per_fragment ? TriangleVaryings::kComponents : 4;
+  out.components = !fragment_program_.per_fragment        ? 4
+                   : fragment_program_.texture != nullptr ? TriangleVaryings::kComponents
+                                                          : 10;
   const std::size_t first = 3 * static_cast<std::size_t>(tri.source);
   const detail::Varyings<B>* v[3] = {&varyings_[mesh_.indices[first]],
                                      &varyings_[mesh_.indices[first + 1]],
                                      &varyings_[mesh_.indices[first + 2]]};
   for (std::size_t k = 0; k < 3; ++k) {
     const B* c[TriangleVaryings::kComponents] = {
-        &v[k]->color.x,          &v[k]->color.y,          &v[k]->color.z,          &v[k]->color.w,
-        &v[k]->world_position.x, &v[k]->world_position.y, &v[k]->world_position.z, &v[k]->normal.x,
-        &v[k]->normal.y,         &v[k]->normal.z};
+        &v[k]->color.x,          &v[k]->color.y,          &v[k]->color.z,
+        &v[k]->color.w,          &v[k]->world_position.x, &v[k]->world_position.y,
+        &v[k]->world_position.z, &v[k]->normal.x,         &v[k]->normal.y,
+        &v[k]->normal.z,         &v[k]->tex_coord.x,      &v[k]->tex_coord.y};
     for (std::size_t j = 0; j < out.components; ++j) {
       out.value[k][j] = c[j]->value();
       out.error[k][j] = c[j]->error();
@@ -163,6 +169,7 @@ glm::dvec4 Propagation::bound_at(const TriangleVaryings& t, const FragmentWeight
   v.color = {in(0), in(1), in(2), in(3)};
   v.world_position = {in(4), in(5), in(6)};
   v.normal = {in(7), in(8), in(9)};
+  if (t.components > 10) v.tex_coord = {in(10), in(11)};
   const Vec4<B> out = detail::fragment_stage(fragment_program_, v);
   auto store = [this](const B& c) { return c.error() + framebuffer_u_ * c.magnitude(); };
   return {store(out.x), store(out.y), store(out.z), store(out.w)};

@@ -48,13 +48,15 @@ class Propagation {
                       double cy) const;
 
   // What bound_at() reads of one triangle's vertices, gathered once for all its fragments: per
-  // interpolated component (v_Color's four, then v_Position's and v_Normal's three), the source
-  // vertices' values and error bounds, and the drawn triangle's vertex values (for a clipped
-  // triangle, the clipper's combinations of the source values).
+  // interpolated component (v_Color's four, then v_Position's and v_Normal's three, then the
+  // texture coordinate's two), the source vertices' values and error bounds, and the drawn
+  // triangle's vertex values (for a clipped triangle, the clipper's combinations of the source
+  // values).
   struct TriangleVaryings {
-    static constexpr std::size_t kComponents = 10;
+    static constexpr std::size_t kComponents = 12;
     const RasterTriangle* tri = nullptr;
-    std::size_t components = 4;  // 10 for per-fragment programs, which read all three varyings
+    // 10 for per-fragment programs, which read the first three varyings, 12 for textured ones.
+    std::size_t components = 4;
     // Per vertex, the components side by side, so that two neighbours fill a pair of lanes.
     std::array<std::array<double, kComponents>, 3> value{}, error{}, drawn{};
   };

@@ -28,6 +28,10 @@ template <class T>
 Vec4<T> attribute(const glm::dvec4& v) {
   return {to<T>(v.x), to<T>(v.y), to<T>(v.z), to<T>(v.w)};
 }
+template <class T>
+Vec2<T> attribute(const glm::dvec2& v) {
+  return {to<T>(v.x), to<T>(v.y)};
+}
 
 // Varying interpolation: Mesa interpolates in fp32 whatever the fragment shader's precision; the
 // fragment stage then reads the value in its own type. Exact interpolates in double.
@@ -38,6 +42,12 @@ TF interpolate(const std::array<double, 3>& b, const TV& v0, const TV& v1, const
   const I r = (b0 * static_cast<I>(as_double(v0)) + b1 * static_cast<I>(as_double(v1))) +
               b2 * static_cast<I>(as_double(v2));
   return to<TF>(static_cast<double>(r));
+}
+
+template <class TF, class TV>
+Vec2<TF> interpolate(const std::array<double, 3>& b, const Vec2<TV>& a, const Vec2<TV>& c,
+                     const Vec2<TV>& d) {
+  return {interpolate<TF>(b, a.x, c.x, d.x), interpolate<TF>(b, a.y, c.y, d.y)};
 }
 
 template <class TF, class TV>

@@ -6,6 +6,7 @@
 
 #include "reference/evaluate.h"
 #include "reference/lighting.h"
+#include "reference/texture.h"
 
 namespace shadecheck::reference::detail {
 
@@ -20,6 +21,9 @@ struct Program {
   Lighting<T> lighting;
   bool normalize_interpolated_normal = true;  // Listing 8.5 line 34
   bool robust_normalize = false;              // the extremes study's robust variants
+  // The base colour's texture, read per fragment at the interpolated texture coordinate; null
+  // where the base colour is not a texture.
+  const scene::Texture* texture = nullptr;
 };
 
 template <class T, class Upload>
@@ -72,6 +76,9 @@ Program<T> program(const scene::Scene& scene, const HostMatrices& host, Upload&&
   p.lighting = lighting_uniforms<T>(scene, host, upload);
   p.normalize_interpolated_normal = scene.model.normalize_interpolated_normal;
   p.robust_normalize = scene.model.robust_normalize;
+  if (scene.base_color_source == scene::BaseColorSource::Texture && scene.texture &&
+      scene.texture->image)
+    p.texture = &*scene.texture;
   return p;
 }
 
@@ -80,13 +87,15 @@ struct Varyings {
   Vec4<T> color;           // v_Color
   Vec3<T> world_position;  // v_Position
   Vec3<T> normal;          // v_Normal
+  Vec2<T> tex_coord;       // v_TexCoord of textured programs
 };
 
 // The vertex shader minus gl_Position (which is always fp32, see evaluate.h).
 template <class T>
 Varyings<T> vertex_stage(const Program<T>& p, const Vec4<T>& a_position, const Vec4<T>& a_normal,
-                         const Vec4<T>& a_color) {
+                         const Vec4<T>& a_color, const Vec2<T>& a_tex_coord = {}) {
   Varyings<T> out;
+  out.tex_coord = a_tex_coord;
   out.normal =
       vertex_normal(a_normal, p.has_normal_matrix ? &p.normal_matrix : nullptr, p.robust_normalize);
   out.world_position = world_position(p.model, a_position);
@@ -101,7 +110,18 @@ Vec4<T> fragment_stage(const Program<T>& p, const Varyings<T>& in) {
   if (!p.per_fragment) return in.color;
   const Vec3<T> normal =
       p.normalize_interpolated_normal ? normalize_as(in.normal, p.robust_normalize) : in.normal;
+  if constexpr (SamplesTextures<T>) {
+    if (p.texture != nullptr)
+      return surface_color(p.lighting, normal, in.world_position,
+                           texture_sample(*p.texture, in.tex_coord));
+  }
   return surface_color(p.lighting, normal, in.world_position, in.color);
+}
+
+// The vertex's texture coordinate as the host uploads it (a float pair), or (0, 0) where the
+// mesh has none.
+inline glm::dvec2 tex_coord_of(const scene::Mesh& mesh, std::size_t vertex) {
+  return vertex < mesh.tex_coords.size() ? glm::dvec2(mesh.tex_coords[vertex]) : glm::dvec2(0.0);
 }
 
 // The vertex's attributes as the host uploads them (floats), the base colour taken from the mesh

@@ -1,4 +1,4 @@
-// GLSL's vec3, vec4 and mat4 over any of the reference's number types (double, float, Half,
+// GLSL's vec2, vec3, vec4 and mat4 over any of the reference's number types (double, float, Half,
 // BoundedValue). glm cannot be instantiated on Half or BoundedValue, and the lighting code must be
 // one text for every precision model, so the few operations the chapter's shaders use live here.
 //
@@ -13,6 +13,11 @@
 #include "reference/precision.h"
 
 namespace shadecheck::reference {
+
+template <class T>
+struct Vec2 {
+  T x{}, y{};  // a texture coordinate's s and t
+};
 
 template <class T>
 struct Vec3 {

@@ -77,8 +77,8 @@ const char* type_name(UniformValue::Type type);
 // A 2D texture bound to a unit, as the host uploads it with glTexImage2D(GL_RGBA,
 // GL_UNSIGNED_BYTE) and glTexParameteri: no mipmaps, so the minifying filter is the magnifying
 // one. Rows go bottom to top (row 0 is t = 0), as GL stores them without UNPACK_FLIP_Y.
-enum class TextureFilter { Nearest, Linear };
-enum class TextureWrap { ClampToEdge, Repeat, MirroredRepeat };
+using scene::TextureFilter;
+using scene::TextureWrap;
 struct Texture {
   int unit = 0;  // 0..kMaxTextureUnits-1
   int width = 0;
@@ -89,7 +89,7 @@ struct Texture {
   TextureWrap wrap_t = TextureWrap::Repeat;
 };
 inline constexpr int kMaxTextureUnits = 16;  // GL ES 2.0 requires 8 a stage; GL 3.3 16
-inline constexpr int kMaxTextureSize = 4096;
+inline constexpr int kMaxTextureSize = scene::kMaxTextureSide;
 
 struct DrawRequest {
   // GLSL ES 1.00 or 3.00 source text (or a port's desktop GLSL), compiled as-is by the driver

@@ -10,9 +10,11 @@ add_library(shadecheck_scene
   binding_tables.cpp
   extreme_tables.cpp
   upload_tables.cpp
+  texture_tables.cpp
+  texture_file.cpp
 )
 target_include_directories(shadecheck_scene PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(assimp REQUIRED)  # libassimp-dev: meshes from files ([geometry] shape = "mesh")
 target_link_libraries(shadecheck_scene PUBLIC shadecheck_report glm::glm tomlplusplus::tomlplusplus
-                                       PRIVATE assimp::assimp)
+                                       PRIVATE assimp::assimp PNG::PNG)
 shadecheck_target_warnings(shadecheck_scene)

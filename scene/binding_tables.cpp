@@ -14,12 +14,12 @@
 namespace shadecheck::scene {
 
 std::span<const std::string_view> binding_semantics() {
-  static constexpr std::array<std::string_view, 18> kSemantics{
+  static constexpr std::array<std::string_view, 20> kSemantics{
       "position",        "normal",          "color",        "mvp_matrix",
       "model_matrix",    "normal_matrix",   "light_color",  "light_direction",
       "light_position",  "ambient_light",   "eye_position", "light_attenuation",
       "light_inner_cos", "light_outer_cos", "shininess",    "specular_color",
-      "emissive_color",  "base_color"};
+      "emissive_color",  "base_color",      "tex_coord",    "sampler"};
   return kSemantics;
 }
 
@@ -68,26 +68,6 @@ bool is_digits(std::string_view text) {
   });
 }
 
-// A uniform as GL names its active parts: identifiers joined by '.', each with an optional
-// array index, "u_Lights[1].color"; "[]" stands for every element ("u_Lights[].color": light i
-// in element i).
-bool is_uniform_name(std::string_view name) {
-  while (true) {
-    const std::size_t dot = name.find('.');
-    std::string_view part = name.substr(0, dot);
-    if (part.ends_with(']')) {
-      const std::size_t open = part.find('[');
-      if (open == std::string_view::npos) return false;
-      const std::string_view index = part.substr(open + 1, part.size() - open - 2);
-      if (!index.empty() && !is_digits(index)) return false;
-      part = part.substr(0, open);
-    }
-    if (!is_identifier(part)) return false;
-    if (dot == std::string_view::npos) return true;
-    name = name.substr(dot + 1);
-  }
-}
-
 // Every path a provenance key may name: "light", "light.color", ... ([bindings] keys are free).
 std::vector<std::string> field_paths() {
   std::vector<std::string> paths;
@@ -114,6 +94,23 @@ bool names_field(std::string_view path, const std::vector<std::string>& paths) {
 }
 
 }  // namespace
+
+bool is_uniform_name(std::string_view name) {
+  while (true) {
+    const std::size_t dot = name.find('.');
+    std::string_view part = name.substr(0, dot);
+    if (part.ends_with(']')) {
+      const std::size_t open = part.find('[');
+      if (open == std::string_view::npos) return false;
+      const std::string_view index = part.substr(open + 1, part.size() - open - 2);
+      if (!index.empty() && !is_digits(index)) return false;
+      part = part.substr(0, open);
+    }
+    if (!is_identifier(part)) return false;
+    if (dot == std::string_view::npos) return true;
+    name = name.substr(dot + 1);
+  }
+}
 
 void read_bindings(TableReader& table, Scene& scene) {
   std::map<std::string, std::string> by_semantic;  // semantic -> the name bound to it here

@@ -70,6 +70,10 @@ Mesh make_sphere(int divisions, glm::vec4 color) {
 }
 
 void apply_mesh_options(const Scene& scene, Mesh& mesh) {
+  if (scene.texture && scene.texture->coordinate_scale != 1.0) {
+    for (glm::vec2& st : mesh.tex_coords)
+      st = glm::vec2(glm::dvec2(st) * scene.texture->coordinate_scale);
+  }
   const double k = scene.mesh.normal_scale;
   if (k == 1.0 && !scene.mesh.normalize_normals) return;
   for (glm::vec3& n : mesh.normals) {

@@ -24,7 +24,8 @@ Mesh make_cube(float half_size, glm::vec4 color);
 // two triangles per quad as the book's PointLightedSphere builds it.
 Mesh make_sphere(int divisions, glm::vec4 color);
 
-// A scene's [mesh] options applied to the harness mesh it draws: each normal scaled by
+// A scene's [mesh] options applied to the harness mesh it draws, and [texture] coordinate_scale
+// to its texture coordinates (in double, stored as float): each normal scaled by
 // normal_scale in double and stored as float (so 1e-40 becomes an fp32 denormal, 1e30 stays
 // finite), then, with normalize_normals, normalised in double as a careful host would. A no-op
 // for the defaults.

@@ -51,6 +51,9 @@ std::variant<Mesh, std::string> read_mesh_file(const std::filesystem::path& path
     return fmt::format("is not a mesh Assimp can read: {}", importer.GetErrorString());
 
   Mesh mesh;
+  // Texture coordinates are kept only where every part has a first set: a mesh half of whose
+  // vertices had none could not be textured.
+  bool all_textured = true;
   for (unsigned int m = 0; m < imported->mNumMeshes; ++m) {
     const aiMesh& part = *imported->mMeshes[m];
     if ((part.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) continue;
@@ -69,7 +72,14 @@ std::variant<Mesh, std::string> read_mesh_file(const std::filesystem::path& path
         return fmt::format("vertex {} has a position or normal that is not finite", base + v + 1);
       mesh.positions.emplace_back(p.x, p.y, p.z);
       mesh.normals.emplace_back(n.x, n.y, n.z);
+      if (part.HasTextureCoords(0)) {
+        const aiVector3D& st = part.mTextureCoords[0][v];
+        if (!std::isfinite(st.x) || !std::isfinite(st.y))
+          return fmt::format("vertex {} has a texture coordinate that is not finite", base + v + 1);
+        mesh.tex_coords.emplace_back(st.x, st.y);
+      }
     }
+    all_textured = all_textured && part.HasTextureCoords(0);
     for (unsigned int f = 0; f < part.mNumFaces; ++f) {
       const aiFace& face = part.mFaces[f];
       if (face.mNumIndices != 3) continue;  // what the triangulation left of a degenerate one
@@ -78,6 +88,7 @@ std::variant<Mesh, std::string> read_mesh_file(const std::filesystem::path& path
     }
   }
   if (mesh.indices.empty()) return std::string("has no triangles");
+  if (!all_textured) mesh.tex_coords.clear();
   return mesh;
 }
 

@@ -24,7 +24,8 @@ inline constexpr std::size_t kMaxMeshVertices = 65536;
 inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{64} << 20;
 
 // The mesh, or why it cannot be drawn ("has no vertex normals (set normals = \"smooth\" ...)").
-// Colours are left empty: the scene's base colour fills them.
+// Colours are left empty: the scene's base colour fills them. Texture coordinates are the file's
+// first set, or empty where it has none.
 std::variant<Mesh, std::string> read_mesh_file(const std::filesystem::path& path,
                                                MeshNormals normals);
 

@@ -3,6 +3,7 @@
 // The reference reads only this, never the shader's text.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -26,9 +27,38 @@ enum class Specular { None, Phong, BlinnPhong };
 enum class Evaluation { PerVertex, PerFragment };
 
 // Where the base colour comes from: a per-vertex attribute (a_Color), a constant the shader
-// itself writes (the sphere samples set white inside the vertex shader), or a uniform the host
-// sets to [material] color.
-enum class BaseColorSource { Attribute, Shader, Uniform };
+// itself writes (the sphere samples set white inside the vertex shader), a uniform the host
+// sets to [material] color, or a 2D texture read at the mesh's texture coordinates ([texture]).
+enum class BaseColorSource { Attribute, Shader, Uniform, Texture };
+
+// How a texture is sampled (texParameteri): GL_NEAREST or GL_LINEAR for both minification and
+// magnification (there are no mipmaps), and GL_CLAMP_TO_EDGE, GL_REPEAT or GL_MIRRORED_REPEAT
+// on each axis.
+enum class TextureFilter { Nearest, Linear };
+enum class TextureWrap { ClampToEdge, Repeat, MirroredRepeat };
+
+// RGBA, 8 bits a channel, rows bottom to top: row 0 holds t = 0, as GL stores an upload.
+struct TextureImage {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba;  // width * height * 4
+};
+
+// [texture]: the base colour's texture, as the host makes and uploads it.
+struct Texture {
+  enum class Source { Checkerboard, Gradient, File };
+  Source source = Source::Checkerboard;
+  std::filesystem::path file;  // Source::File: a PNG, resolved against the scene's folder
+  TextureFilter filter = TextureFilter::Nearest;
+  TextureWrap wrap_s = TextureWrap::Repeat;
+  TextureWrap wrap_t = TextureWrap::Repeat;
+  int unit = 0;                   // the texture unit the sampler uniform names
+  double coordinate_scale = 1.0;  // the host multiplies each texture coordinate before upload
+  std::shared_ptr<const TextureImage> image;  // shared: a scene is copied per program and backend
+};
+
+// The largest texture side the reader makes or reads (and the runner draws).
+inline constexpr int kMaxTextureSide = 4096;
 
 // How the host computes u_NormalMatrix: the chapter's inverse transpose of the model matrix, or
 // the cofactor form (det(M) times the inverse transpose, computed without the division and
@@ -130,6 +160,17 @@ struct Animation {
   double angle_degrees = 0.0;  // the fixed angle this scene checks
 };
 
+// A value [uniforms] gives a uniform the lighting model does not own (a mode switch, a gamma, a
+// weight), as the file writes it: the numbers in order, nested arrays flattened (a mat2 as
+// [[a, b], [c, d]], its columns), booleans as 0 and 1. The check uploads it as written, in the
+// type the program declares.
+struct UniformLiteral {
+  std::vector<double> values;
+  bool booleans = false;  // every value was written as true or false
+  bool integers = true;   // every value was written as a TOML integer
+  int line = 0;           // where the file writes it, for a plan-time message
+};
+
 struct Scene {
   std::string name;            // e.g. "LightedCube"
   std::filesystem::path path;  // the scene file
@@ -142,6 +183,7 @@ struct Scene {
   std::vector<Light> lights{Light{}};  // 1 to kMaxLights, in the order the file lists them
   std::optional<glm::dvec3> ambient;   // Equation 8.2 when present ([ambient])
   Material material;
+  std::optional<Texture> texture;  // present exactly where base_color_source is Texture
   LightingModel model;
   std::vector<Transform> model_transforms;
   std::optional<Animation> animation;  // applied after model_transforms
@@ -167,6 +209,8 @@ struct Scene {
   MeshOptions mesh;
   bool allow_singular_model = false;  // [model] singular = true: zero scale factors allowed
   std::vector<std::string> uniform_overrides;  // the [uniforms] keys the file sets, in file order
+  // [uniforms] entries for uniforms the model does not own, by the uniform's name.
+  std::map<std::string, UniformLiteral> uniform_values;
 };
 
 // Matrices the host computes, in double, from the scene.

@@ -128,6 +128,7 @@ std::optional<Scene> read_document(const toml::table& document, const std::files
     spec.read(reader, scene);
   }
   detail::check_lighting_terms(document, scene, ctx);
+  detail::check_texture_terms(document, scene, ctx);
   if (ctx.diags->count(Severity::Error) == errors_before)
     detail::check_uploaded_values(document, scene, ctx);
   if (ctx.diags->count(Severity::Error) > errors_before) return std::nullopt;

@@ -31,14 +31,18 @@ constexpr std::array<Keys, 6> kLightingKeys{
     "evaluation", "normal_matrix", "normalize", "normal_matrix_form", "specular", "specular_gated"};
 constexpr std::array<Keys, 3> kAnimationKeys{"axis", "degrees_per_second", "angle"};
 constexpr std::array<Keys, 2> kMeshKeys{"normal_scale", "normalize_normals"};
+constexpr std::array<Keys, 13> kTextureKeys{
+    "source",       "file",   "flip_y", "width",  "height", "squares",         "first_color",
+    "second_color", "filter", "wrap_s", "wrap_t", "unit",   "coordinate_scale"};
 constexpr std::array<Keys, 4> kUniformKeys{"light_color", "light_direction", "light_position",
                                            "ambient_light"};
 
 // [light] and [[lights]] are each optional; check_lighting_terms asks for one of them.
-constexpr std::array<TableSpec, 17> kTables{{
+constexpr std::array<TableSpec, 18> kTables{{
     {"program", true, kProgramKeys, false, read_program},
     {"geometry", true, kGeometryKeys, false, read_geometry},
     {"material", true, kMaterialKeys, false, read_material},
+    {"texture", false, kTextureKeys, false, read_texture},
     {"light", false, kLightKeys, false, read_light},
     {"lights", false, kLightKeys, false, read_lights_entry, true, kMaxLights},
     {"ambient", false, kAmbientKeys, false, read_ambient},
@@ -50,8 +54,8 @@ constexpr std::array<TableSpec, 17> kTables{{
     {"lighting", true, kLightingKeys, false, read_lighting},
     {"animation", false, kAnimationKeys, false, read_animation},
     {"mesh", false, kMeshKeys, false, read_mesh},
-    {"uniforms", false, kUniformKeys, false,
-     read_uniforms},  // after [light] and [ambient]: it overrides them
+    // After [light] and [ambient]: it overrides them. Open: any other key names a uniform.
+    {"uniforms", false, kUniformKeys, true, read_uniforms},
     {"bindings", false, {}, true, read_bindings},
     {"provenance", false, {}, true, read_provenance},
 }};
@@ -172,7 +176,8 @@ void read_material(TableReader& table, Scene& scene) {
     check_color(table, "color", std::array{color->r, color->g, color->b, color->a});
     scene.base_color = *color;
   }
-  static constexpr std::array<std::string_view, 3> kSources{"attribute", "shader", "uniform"};
+  static constexpr std::array<std::string_view, 4> kSources{"attribute", "shader", "uniform",
+                                                            "texture"};
   if (const auto source = table.choice("source", Need::Optional, kSources))
     scene.base_color_source = static_cast<BaseColorSource>(*source);
   if (const auto specular = table.vec3("specular_color", Need::Optional)) {

@@ -42,14 +42,23 @@ void read_bindings(TableReader& table, Scene& scene);
 void read_provenance(TableReader& table, Scene& scene);
 void read_mesh(TableReader& table, Scene& scene);      // extreme_tables.cpp
 void read_uniforms(TableReader& table, Scene& scene);  // extreme_tables.cpp
+void read_texture(TableReader& table, Scene& scene);   // texture_tables.cpp
 
 // Once every table is read: the terms [material] and [lighting] give must agree (a shininess
 // needs a specular term), and a scene has [light] or [[lights]], not both (light_tables.cpp).
 void check_lighting_terms(const toml::table& document, const Scene& scene, const ReadContext& ctx);
 
+// Once every table is read: a texture base colour and a [texture] table go together, the
+// texture is lit per fragment, and the mesh has texture coordinates (texture_tables.cpp).
+void check_texture_terms(const toml::table& document, const Scene& scene, const ReadContext& ctx);
+
 // Once every table is read without error: each value the host uploads must be finite as a float
 // (upload_tables.cpp).
 void check_uploaded_values(const toml::table& document, const Scene& scene, const ReadContext& ctx);
+
+// A uniform as GL names its active parts: identifiers joined by '.', each with an optional
+// array index, "u_Lights[1].color"; "[]" stands for every element (binding_tables.cpp).
+bool is_uniform_name(std::string_view name);
 
 // Colour components must lie in 0..1, as the chapter's colours do and a framebuffer stores them.
 void check_color(TableReader& table, std::string_view key, std::span<const double> components);

@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
-"""Writes the example meshes under shaders/examples/ as Wavefront OBJ files.
+"""Writes the example meshes under shaders/examples/ as Wavefront OBJ files, and their texture.
 
 torus.obj: a torus about the y axis (ring radius 1, tube radius 0.4), 32 by 16 quads, with
 vertex normals and texture coordinates. figure.obj: a low-polygon figure (a faceted head on a
 body of eight-sided prisms, arms and legs), quads and triangles without normals, so that a scene
-must ask for them (geometry.normals = "flat").
+must ask for them (geometry.normals = "flat"). crate.png: a 16 by 16 RGBA texture whose red
+grows with s, green with t, and with blue stripes along a diagonal, so that no flip, swap or
+rotation of its coordinates leaves it as it was.
 
     scripts/make_meshes.py            # rewrites both files
     scripts/make_meshes.py --check    # exit 1 when a committed file differs from what this writes
@@ -12,7 +14,9 @@ must ask for them (geometry.normals = "flat").
 import argparse
 import math
 import pathlib
+import struct
 import sys
+import zlib
 
 OUT = pathlib.Path(__file__).resolve().parent.parent / "shaders" / "examples"
 
@@ -89,19 +93,38 @@ def figure():
     return "\n".join(lines) + "\n"
 
 
+def png_chunk(kind, data):
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
+
+def crate(size=16):
+    """The texture as PNG bytes: 8-bit RGBA, no filtering, rows from the top."""
+    rows = b""
+    for y in range(size):
+        j = size - 1 - y  # t grows upwards, as the scene uploads it (flip_y)
+        row = b"\0"
+        for i in range(size):
+            stripe = (i + 2 * j) % 5 == 0
+            row += bytes((30 + 14 * i, 30 + 14 * j, 220 if stripe else 50, 255))
+        rows += row
+    header = struct.pack(">IIBBBBB", size, size, 8, 6, 0, 0, 0)
+    return (b"\x89PNG\r\n\x1a\n" + png_chunk(b"IHDR", header) +
+            png_chunk(b"IDAT", zlib.compress(rows, 9)) + png_chunk(b"IEND", b""))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--check", action="store_true")
     args = parser.parse_args()
-    files = {"torus.obj": torus(), "figure.obj": figure()}
+    files = {"torus.obj": torus().encode(), "figure.obj": figure().encode(), "crate.png": crate()}
     stale = []
-    for name, text in files.items():
+    for name, data in files.items():
         path = OUT / name
         if args.check:
-            if not path.exists() or path.read_text() != text:
+            if not path.exists() or path.read_bytes() != data:
                 stale.append(name)
         else:
-            path.write_text(text)
+            path.write_bytes(data)
     if stale:
         print("make_meshes.py: not as this script writes them: " + ", ".join(stale), file=sys.stderr)
         return 1

@@ -1,6 +1,7 @@
 // The examples of shaders/examples/, programs written as users write them (their own names, meshes
-// from OBJ files, several lights, specular terms): each passes on both backends as written, and
-// each mistake a user could make in it fails the check, named where the model can tell.
+// from OBJ files, several lights, specular terms, textures, WebGL 2): each passes on both
+// backends as written, and each mistake a user could make in it fails the check, named where the
+// model can tell.
 #include <string>
 #include <vector>
 
@@ -105,6 +106,41 @@ TEST(CheckExamples, LightedFigureMistakesFail) {
            {".vert", "dot(uLightDirection, normal)", "dot(uLightDirection, -normal)"},
        })
     expect_failure("LightedFigure", mistake);
+}
+
+TEST(CheckExamples, TexturedLambertCubePasses) { expect_pass_on_both("TexturedLambertCube"); }
+
+TEST(CheckExamples, TexturedLambertCubeMistakesFail) {
+  for (const Edit& mistake : std::vector<Edit>{
+           // The texture read upside down: t flipped.
+           {".frag", "texture2D(u_Sampler, v_TexCoord)",
+            "texture2D(u_Sampler, vec2(v_TexCoord.s, 1.0 - v_TexCoord.t))"},
+           // s and t swapped.
+           {".frag", "texture2D(u_Sampler, v_TexCoord)", "texture2D(u_Sampler, v_TexCoord.ts)"},
+           // The ambient term not of the texel's colour.
+           {".frag", "u_AmbientLight * texel.rgb", "u_AmbientLight"},
+           // The texture left out.
+           {".frag", "vec4 texel = texture2D(u_Sampler, v_TexCoord);",
+            "vec4 texel = vec4(1.0) + 0.0 * texture2D(u_Sampler, v_TexCoord);"},
+       })
+    expect_failure("TexturedLambertCube", mistake);
+}
+
+TEST(CheckExamples, ThreeLightsFigurePasses) { expect_pass_on_both("ThreeLightsFigure"); }
+
+TEST(CheckExamples, ThreeLightsFigureMistakesFail) {
+  for (const Edit& mistake : std::vector<Edit>{
+           // The attenuation applied twice.
+           {".frag", "nDotL / (k.x + k.y * d + k.z * d * d)",
+            "nDotL / ((k.x + k.y * d + k.z * d * d) * (k.x + k.y * d + k.z * d * d))"},
+           // The distance squared where it should be linear.
+           {".frag", "k.y * d + k.z * d * d", "k.y * d * d + k.z * d * d"},
+           // The light loop one short.
+           {".frag", "i < kLights", "i < kLights - 1"},
+           // A uniform the model does not own set to a value its lighting does not declare.
+           {".scene.toml", "u_Exposure = 1.0", "u_Exposure = 1.25"},
+       })
+    expect_failure("ThreeLightsFigure", mistake);
 }
 
 }  // namespace

@@ -109,7 +109,7 @@ divisions = 12
 
 [material]
 color = [1.0, 0.0, 0.0, 1.5]
-source = "texture"
+source = "mesh"
 
 [light]
 kind = "directional"
@@ -152,9 +152,8 @@ u_B = "light_color"
            "9:13: error: geometry.half_size: expected a number, got a string [scene-wrong-type]",
            "10:13: error: geometry.divisions: only a sphere has divisions [scene-inapplicable-key]",
            "13:9: error: material.color: component 3 must be in 0..1, got 1.5 [scene-out-of-range]",
-           "14:10: error: material.source: expected \"attribute\", \"shader\" or \"uniform\", got "
-           "\"texture\" "
-           "[scene-invalid-value]",
+           "14:10: error: material.source: expected \"attribute\", \"shader\", \"uniform\" or "
+           "\"texture\", got \"mesh\" [scene-invalid-value]",
            "18:9: error: light.color: expected 3 numbers, got 2 [scene-vector-length]",
            "19:13: error: light.direction: must not be zero length [scene-zero-length]",
            "error: model.steps[0].translate[0]: expected a finite number, got nan "

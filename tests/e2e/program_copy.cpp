@@ -20,7 +20,7 @@ std::string copy_program(const std::string& name, const std::vector<Edit>& edits
 std::string copy_example(const std::string& name, const std::vector<Edit>& edits) {
   const std::string dir = copy_program_from("shaders/examples", name, edits, "");
   for (const auto& e : fs::directory_iterator(fs::path(SHADECHECK_SOURCE_DIR) / "shaders/examples"))
-    if (e.path().extension() == ".obj")
+    if (e.path().extension() == ".obj" || e.path().extension() == ".png")
       fs::copy_file(e.path(), fs::path(dir) / e.path().filename());
   return dir;
 }

@@ -7,5 +7,7 @@ shadecheck_add_unit_test(scene_tests
     reader_values_test.cpp
     reader_rules_test.cpp
     reader_lights_test.cpp
+    reader_uniforms_test.cpp
+    reader_texture_test.cpp
   LIBS shadecheck_scene
 )

@@ -1,0 +1,92 @@
+#include "check/host_uniforms.h"
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <limits>
+
+#include <fmt/format.h>
+
+namespace shadecheck::check {
+
+namespace {
+
+using runner::UniformValue;
+using Type = UniformValue::Type;
+
+struct TypeName {
+  std::string_view glsl;
+  Type type;
+};
+constexpr std::array<TypeName, 15> kTypes{{{"float", Type::Float},
+                                           {"vec2", Type::Vec2},
+                                           {"vec3", Type::Vec3},
+                                           {"vec4", Type::Vec4},
+                                           {"mat2", Type::Mat2},
+                                           {"mat3", Type::Mat3},
+                                           {"mat4", Type::Mat4},
+                                           {"int", Type::Int},
+                                           {"ivec2", Type::IVec2},
+                                           {"ivec3", Type::IVec3},
+                                           {"ivec4", Type::IVec4},
+                                           {"bool", Type::Bool},
+                                           {"bvec2", Type::BVec2},
+                                           {"bvec3", Type::BVec3},
+                                           {"bvec4", Type::BVec4}}};
+
+bool is_bool_type(Type type) {
+  return type == Type::Bool || type == Type::BVec2 || type == Type::BVec3 || type == Type::BVec4;
+}
+
+}  // namespace
+
+std::optional<UniformValue> written_uniform(const scene::UniformLiteral& literal,
+                                            const std::string& type, std::string& why_not) {
+  const auto open = type.find('[');
+  const std::string element = type.substr(0, open);
+  const int length = open == std::string::npos ? 0 : std::atoi(type.c_str() + open + 1);
+  const TypeName* found = nullptr;
+  for (const TypeName& t : kTypes) found = t.glsl == element ? &t : found;
+  if (found == nullptr) {
+    why_not = fmt::format("[uniforms] sets values of the basic types, and it is {}", type);
+    return std::nullopt;
+  }
+  const auto per_element = static_cast<std::size_t>(runner::component_count(found->type));
+  const std::size_t given = literal.values.size();
+  const std::size_t most = per_element * static_cast<std::size_t>(length > 0 ? length : 1);
+  if (given % per_element != 0 || given > most || (length == 0 && given != per_element)) {
+    why_not = fmt::format(
+        "[uniforms] gives it {} value{}, and it is declared {}, which takes {}", given,
+        given == 1 ? "" : "s", type,
+        length > 0 ? fmt::format("whole {}s of {}, at most {}", element, per_element, most)
+                   : fmt::format("{}", per_element));
+    return std::nullopt;
+  }
+  const bool booleans = is_bool_type(found->type);
+  if (booleans != literal.booleans) {
+    why_not = fmt::format("[uniforms] gives it {}, and it is declared {}",
+                          literal.booleans ? "booleans" : "numbers", type);
+    return std::nullopt;
+  }
+  if (!runner::is_integer_type(found->type)) {
+    UniformValue value;
+    value.type = found->type;
+    for (const double v : literal.values) value.values.push_back(static_cast<float>(v));
+    return value;
+  }
+  std::vector<std::int32_t> ints;
+  for (const double v : literal.values) {
+    if (!literal.integers || v < std::numeric_limits<std::int32_t>::min() ||
+        v > std::numeric_limits<std::int32_t>::max()) {
+      why_not =
+          fmt::format("[uniforms] gives it {}, and it is declared {}, which takes 32-bit integers",
+                      std::isfinite(v) ? fmt::format("{}", v) : "a non-integer", type);
+      return std::nullopt;
+    }
+    ints.push_back(static_cast<std::int32_t>(v));
+  }
+  return UniformValue::of_ints(found->type, std::move(ints));
+}
+
+}  // namespace shadecheck::check
