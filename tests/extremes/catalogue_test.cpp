@@ -66,7 +66,14 @@ TEST(Catalogue, CoversEveryFamilyOfExtremeInput) {
                          "near and far planes",
                          "canvas edge",
                          "sub-pixel triangles",
-                         "past 2^14 in mediump"};
+                         "past 2^14 in mediump",
+                         "specular exponent of 0",
+                         "specular exponent of 1e4",
+                         "cut-off of 0 degrees",
+                         "cut-off of 90 degrees",
+                         "huge attenuation",
+                         "half vector of zero length",
+                         "texture coordinates at 1e7"};
   for (const char* item : items) {
     const bool covered =
         std::any_of(catalogue->cases.begin(), catalogue->cases.end(),
