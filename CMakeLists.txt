@@ -128,3 +128,4 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/shadecheckConfigVersion.c
 install(FILES ${PROJECT_BINARY_DIR}/shadecheckConfig.cmake ${PROJECT_BINARY_DIR}/shadecheckConfigVersion.cmake
               cmake/ShadecheckShaderCheck.cmake
         DESTINATION ${SHADECHECK_INSTALL_CMAKEDIR})
+include(cmake/Packaging.cmake)

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "packaging/cli_pages.h"
 
 namespace shadecheck::cli {
 
@@ -32,6 +33,25 @@ CLI::App* command_named(CLI::App& app, std::string_view name) {
     if (command->get_name() == name) return command;
   }
   return nullptr;
+}
+
+// `help --man` and `help --completion bash|zsh`: the pages the package installs, rendered from
+// this app so that they name the options the parser takes and no others.
+std::optional<int> help_page(CLI::App& app, const std::vector<std::string>& args) {
+  if (args.size() == 2 && args[1] == "--man") {
+    std::cout << packaging::man_page(app);
+    return kExitOk;
+  }
+  if (args.size() < 2 || args[1] != "--completion") return std::nullopt;
+  const std::string shell = args.size() == 3 ? args[2] : "";
+  if (shell == "bash" || shell == "zsh") {
+    std::cout << (shell == "bash" ? packaging::bash_completion(app)
+                                  : packaging::zsh_completion(app));
+    return kExitOk;
+  }
+  std::cerr << "shadecheck: error: help --completion takes one shell: bash or zsh\n"
+            << "Run 'shadecheck help' for the list of commands.\n";
+  return kExitUsage;
 }
 
 int unknown_command(CLI::App& app, const std::string& word) {
@@ -66,6 +86,7 @@ std::optional<int> answer_before_parsing(CLI::App& app, const std::vector<std::s
       std::cout << app.help();
       return kExitOk;
     }
+    if (auto page = help_page(app, args)) return *page;
     if (args.size() > 2) {
       std::cerr << "shadecheck: error: help takes at most one command\n"
                 << "Run 'shadecheck help' for the list of commands.\n";
