@@ -20,6 +20,18 @@ void add_depfile_options(CLI::App* command, DepfileArgs& args) {
                       "The rule's target (also -MT; default: the output file)");
 }
 
+void add_lint_depfile_options(CLI::App* command, DepfileArgs& args) {
+  command->add_flag("-M", args.only,
+                    "Write a make rule for each file, of the files it was read from (with its "
+                    "#includes), and lint nothing (to standard output, or -MF's file)");
+  command->add_flag("--MD", args.beside,
+                    "Lint, and also write those rules to -MF's file (also -MD)");
+  command->add_option("--MF", args.file, "The file -M or -MD writes (also -MF)");
+  command->add_option("--MT", args.target,
+                      "The target of every rule (also -MT; default: the linted file's name with "
+                      ".lint, a stamp file)");
+}
+
 std::optional<std::string> respell_depfile_word(std::string_view word) {
   if (word == "-MD" || word == "-MF" || word == "-MT") return "-" + std::string(word);
   return std::nullopt;

@@ -26,6 +26,8 @@ struct DepfileArgs {
 // The options, and the spellings with one dash (-MD, -MF, -MT) that the parser takes with two.
 void add_depfile_options(CLI::App* command, DepfileArgs& args);
 std::optional<std::string> respell_depfile_word(std::string_view word);
+// lint's: one rule a linted file, whose target is -MT or the file's name with ".lint".
+void add_lint_depfile_options(CLI::App* command, DepfileArgs& args);
 
 // A path written for make: a space or tab after a backslash run doubles the run and is escaped,
 // '#' is escaped, '$' doubled (as gcc writes them). nullopt for a path with a line break, which

@@ -12,10 +12,12 @@
 
 #include "cli/colour.h"
 #include "cli/commands.h"
+#include "cli/depfile.h"
 #include "cli/file_jobs.h"
 #include "cli/input_list.h"
 #include "cli/inputs.h"
 #include "cli/streamed_document.h"
+#include "report/atomic_file.h"
 #include "report/codequality.h"
 #include "report/diagnostic_wire.h"
 #include "report/github_annotations.h"
@@ -41,6 +43,7 @@ struct LintArgs {
   std::string stdin_filename;
   std::string colour = "auto";
   PreprocessArgs preprocess;
+  DepfileArgs deps;
   FileJobOptions jobs;
 };
 
@@ -77,7 +80,8 @@ class LintWork {
   LintWork(const LintArgs& args, std::optional<validator::SourceFile> standard_input)
       : standard_input_(std::move(standard_input)),
         preprocess_(preprocess_options(args.preprocess)),
-        link_(args.link) {
+        link_(args.link),
+        deps_(args.deps) {
     options_.target =
         args.target.empty() ? validator::Target::WebGL1 : *validator::target_from_name(args.target);
     options_.version_from_source = args.target.empty();
@@ -95,6 +99,7 @@ class LintWork {
     std::vector<validator::LintResult> results;
     int files = 0;
     bool host = false;
+    std::string rules;
     for (const std::string& path : members_of(job)) {
       std::optional<FileShaders> file;
       if (path == "-") {
@@ -119,15 +124,17 @@ class LintWork {
         }
         diags.append(programs.notes);
       }
+      std::vector<std::string> read = {path};
       for (std::size_t i = 0; i < file->shaders.size(); ++i) {
         auto& source = file->shaders[i];
         // The preprocessor's diagnostics are at their places already; the others are moved.
         Diagnostics included, own;
-        if (!validator::preprocess(source, preprocess_, included)) {
-          diags.append(included);
-          continue;
-        }
+        const bool preprocessed = validator::preprocess(source, preprocess_, included);
         diags.append(included);
+        for (const auto& dep : source_files(source)) {
+          if (std::find(read.begin(), read.end(), dep) == read.end()) read.push_back(dep);
+        }
+        if (!preprocessed || deps_.only) continue;
         validator::LintResult result = validator::lint_shader(source, options_);
         own.append(result.diagnostics);
         validator::map_to_origin(source, own);
@@ -152,12 +159,18 @@ class LintWork {
         results.push_back(std::move(result));
         sources.push_back(std::move(source));
       }
+      // Standard input is no file a build could name as a prerequisite.
+      if (deps_.wanted() && path != "-") {
+        const std::string target = deps_.target.empty() ? path + ".lint" : deps_.target;
+        if (auto rule = make_rule(target, read, diags)) rules += *rule;
+      }
     }
     if (link_ && !host && sources.size() == 2)
       link(results[0], results[1], sources[0], sources[1], diags);
     // A file's notes (skipped literals) and its shaders' diagnostics, in the file's order.
     if (host) diags.sort();
-    return encode_result(std::to_string(files), diags);
+    // The count of files, then the make rules of those files.
+    return encode_result(std::to_string(files) + "\n" + rules, diags);
   }
 
  private:
@@ -176,6 +189,7 @@ class LintWork {
   std::optional<validator::SourceFile> standard_input_;
   validator::PreprocessOptions preprocess_;
   bool link_ = false;
+  DepfileArgs deps_;
 };
 
 // Writes each job's diagnostics in the chosen format as they arrive.
@@ -223,14 +237,14 @@ class LintOutput {
     if (github_) (format_ == "text" ? std::cout : std::cerr) << github_annotations(diags);
   }
 
-  void finish(int files) {
+  void finish(int files, bool summary) {
     if (format_ == "json")
       document_->finish(json_skeleton(files));
     else if (format_ == "sarif")
       document_->finish(sarif_skeleton());
     else if (format_ == "codequality")
       document_->finish(StreamedDocument::placeholder());
-    else
+    else if (summary)
       std::cerr << summary_line(files, errors_, warnings_) << "\n";
   }
 
@@ -283,7 +297,28 @@ std::vector<std::string> program_jobs(InputList& list, const LintArgs& args, Dia
   return jobs;
 }
 
+// -M and -MD: one rule a linted file, in the order given, written whole or not at all.
+bool write_lint_rules(const LintArgs& args, const std::string& rules, Diagnostics& diags) {
+  if (args.deps.only && args.deps.file.empty()) {
+    std::cout << rules;
+    return true;
+  }
+  return write_file_atomically(args.deps.file, rules, diags);
+}
+
 int run_lint(const LintArgs& args) {
+  if (args.deps.beside && args.deps.file.empty()) {
+    std::cerr << "shadecheck: error: lint -MD needs -MF FILE: lint writes no output to name the "
+                 "rules' file after\n"
+              << "Run 'shadecheck lint --help' for its options.\n";
+    return kExitUsage;
+  }
+  if (args.deps.only && args.deps.file.empty() && args.format != "text") {
+    std::cerr << "shadecheck: error: lint -M writes the rules to standard output, where --format "
+              << args.format << " writes its document: give -MF FILE\n"
+              << "Run 'shadecheck lint --help' for its options.\n";
+    return kExitUsage;
+  }
   std::optional<validator::SourceFile> standard_input;
   if (std::find(args.files.begin(), args.files.end(), "-") != args.files.end()) {
     Diagnostics diags;
@@ -303,6 +338,7 @@ int run_lint(const LintArgs& args) {
   Diagnostics unpaired;
   if (args.link) linked = program_jobs(list, args, list_diags, unpaired);
   int files = 0;
+  std::string rules;
   const LintWork work(args, standard_input);
   const auto limits = worker_limits(args.jobs);
   // An argument the list cannot use becomes a job of its own that carries its error, so that
@@ -341,7 +377,9 @@ int run_lint(const LintArgs& args) {
         auto decoded = outcome.status == isolation::JobStatus::Ok ? decode_result(outcome.payload)
                                                                   : std::nullopt;
         if (decoded) {
-          files += std::stoi(decoded->text);
+          const auto newline = decoded->text.find('\n');
+          files += std::stoi(decoded->text.substr(0, newline));
+          if (newline != std::string::npos) rules += decoded->text.substr(newline + 1);
           diags = std::move(decoded->diagnostics);
         } else {
           for (const auto& member : members_of(job)) {
@@ -353,8 +391,15 @@ int run_lint(const LintArgs& args) {
         output.add(std::move(diags));
       },
       limits);
-  output.finish(files);
+  output.finish(files, !args.deps.only);
   if (output.input_error() || list.input_error()) return kExitUsage;
+  if (args.deps.wanted()) {
+    Diagnostics write_diags;
+    if (!write_lint_rules(args, rules, write_diags)) {
+      render_text(write_diags, std::cerr, wants_colour(args.colour, STDERR_FILENO));
+      return kExitUsage;
+    }
+  }
   if (output.errors() > 0 || (args.werror && output.warnings() > 0)) return kExitFindings;
   return kExitOk;
 }
@@ -392,6 +437,7 @@ void add_lint_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--allow-include", args->allow_include,
                 "Accept #include under the WebGL targets, which browsers do not have");
   add_preprocess_options(cmd, args->preprocess);
+  add_lint_depfile_options(cmd, args->deps);
   add_file_job_options(cmd, args->jobs);
   cmd->callback([args, &exit_code] { exit_code = run_lint(*args); });
 }

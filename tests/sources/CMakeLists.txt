@@ -6,7 +6,7 @@ target_link_libraries(sources_tests PRIVATE shadecheck_report shadecheck_validat
 
 # The CLI on JavaScript, TypeScript and HTML files, and docs/sources.md's examples.
 shadecheck_add_unit_test(sources_cli_tests
-  SOURCES cli_test.cpp cli_habits_test.cpp positions_test.cpp doc_examples_test.cpp ${PROJECT_SOURCE_DIR}/tests/e2e/run_cli.cpp
+  SOURCES cli_test.cpp cli_habits_test.cpp lint_depfile_test.cpp positions_test.cpp doc_examples_test.cpp ${PROJECT_SOURCE_DIR}/tests/e2e/run_cli.cpp
   LIBS nlohmann_json::nlohmann_json)
 target_include_directories(sources_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/e2e)
 target_compile_definitions(sources_cli_tests PRIVATE SHADECHECK_CLI="$<TARGET_FILE:shadecheck>")
