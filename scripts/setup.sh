@@ -12,7 +12,7 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev libfmt-dev libtomlplusplus-dev libpng-dev libpugixml-dev
   libassimp-dev
   libtree-sitter-dev libgumbo-dev
-  dpkg-dev file lintian zsh
+  dpkg-dev file lintian zsh python3-yaml
 )
 
 missing=()

@@ -15,3 +15,11 @@ add_test(NAME package.deb_builds_installs_and_checks_the_chapter
                  --version ${PROJECT_VERSION} --work ${CMAKE_CURRENT_BINARY_DIR}/deb)
 set_tests_properties(package.deb_builds_installs_and_checks_the_chapter PROPERTIES
                      TIMEOUT 600 LABELS "package" RUN_SERIAL ON)
+
+# The GitHub Action's steps, run with bash on the chapter and on a broken copy of it.
+add_test(NAME package.action_steps_validate_check_and_fail_on_findings
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/action_test.py
+                 --source ${PROJECT_SOURCE_DIR} --cli $<TARGET_FILE:shadecheck>
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/action)
+set_tests_properties(package.action_steps_validate_check_and_fail_on_findings PROPERTIES
+                     TIMEOUT 300 LABELS "package")
