@@ -33,6 +33,10 @@ inputs:
     description: Upload validate's findings (SARIF 2.1.0) to GitHub code scanning.
     required: false
     default: 'true'
+  install-only:
+    description: Install shadecheck and stop there (for a job that runs it itself, as a merge).
+    required: false
+    default: 'false'
 outputs:
   sarif:
     description: The SARIF file validate wrote.
@@ -77,6 +81,7 @@ runs:
         fi
     - name: Validate (lint and SPIR-V)
       id: validate
+      if: inputs.install-only != 'true'
       shell: bash
       env:
         FOLDER: ${{ inputs.folder }}
@@ -86,6 +91,7 @@ runs:
         echo "status=$status" >> "$GITHUB_OUTPUT"
     - name: Check numerically
       id: check
+      if: inputs.install-only != 'true'
       shell: bash
       env:
         FOLDER: ${{ inputs.folder }}
@@ -107,12 +113,13 @@ runs:
         fi
         echo "status=$status" >> "$GITHUB_OUTPUT"
     - name: Upload the findings to code scanning
-      if: always() && inputs.upload-sarif == 'true'
+      if: always() && inputs.upload-sarif == 'true' && inputs.install-only != 'true'
       uses: github/codeql-action/upload-sarif@v3
       with:
         sarif_file: shadecheck.sarif
         category: shadecheck
     - name: Fail on findings
+      if: always() && inputs.install-only != 'true'
       shell: bash
       env:
         VALIDATE: ${{ steps.validate.outputs.status }}

@@ -1,7 +1,7 @@
 # An example GitHub Actions workflow for the shader CI check (docs/ci.md, "GitHub Actions").
-# Copy it to .github/workflows/shaders.yml. It builds shadecheck from this repository on
-# Debian 12 (the packages it is built against); a project that keeps shadecheck elsewhere
-# replaces the "Install shadecheck" step with its own checkout of it, or a cached prefix.
+# Copy it to .github/workflows/shaders.yml, with OWNER the account that holds shadecheck. The
+# shadecheck action installs its Debian package (built for Debian 12, hence the container),
+# validates every program, uploads the SARIF to code scanning and checks numerically.
 name: shaders
 
 on:
@@ -12,68 +12,48 @@ permissions:
   contents: read
 
 jobs:
-  lint:
+  # The check spread over machines: one job a shard, each on both backends.
+  shaders:
     runs-on: ubuntu-latest
     container: debian:12
     permissions:
       contents: read
       security-events: write   # upload-sarif: the findings in the Security tab and on the diff
-    steps:
-      - uses: actions/checkout@v4
-      - name: Install shadecheck
-        run: |
-          ./scripts/setup.sh
-          cmake --install build --prefix /usr/local
-          shadecheck --version
-      # GITHUB_ACTIONS=true: every diagnostic is also an annotation on the pull request.
-      - name: Lint and validate every program
-        run: shadecheck validate shaders
-      - name: SARIF for code scanning
-        if: always()
-        run: shadecheck lint --link --format sarif shaders/*.vert shaders/*.frag > shadecheck.sarif || test $? -eq 1
-      - uses: github/codeql-action/upload-sarif@v3
-        if: always()
-        with:
-          sarif_file: shadecheck.sarif
-          category: shadecheck
-
-  # The conformance check, one job per backend (a job matrix spreads the work over machines);
-  # the results come together in one file in the next job.
-  conformance:
-    needs: lint
-    runs-on: ubuntu-latest
-    container: debian:12
     strategy:
       fail-fast: false
       matrix:
-        backend: [llvmpipe, softpipe]
+        shard: [1, 2, 3]
     steps:
       - uses: actions/checkout@v4
-      - name: Install shadecheck
-        run: ./scripts/setup.sh && cmake --install build --prefix /usr/local
-      - name: Check
-        run: shadecheck check shaders --backend ${{ matrix.backend }} --json results-${{ matrix.backend }}.json
+      - uses: OWNER/shadecheck@v0.1.0
+        with:
+          folder: shaders
+          backends: llvmpipe softpipe
+          jobs: 0
+          shard: ${{ matrix.shard }}/3
+          upload-sarif: ${{ matrix.shard == 1 }}   # every shard validates the same programs
       - uses: actions/upload-artifact@v4
         if: always()
         with:
-          name: results-${{ matrix.backend }}
-          path: results-${{ matrix.backend }}.json
+          name: results-${{ matrix.shard }}
+          path: shadecheck-results-*.json
 
+  # The slices come together in one result, as one check of every program would give it.
   merge:
-    needs: conformance
+    needs: shaders
     if: always()
     runs-on: ubuntu-latest
     container: debian:12
     steps:
-      - uses: actions/checkout@v4
-      - name: Install shadecheck
-        run: ./scripts/setup.sh && cmake --install build --prefix /usr/local
       - uses: actions/download-artifact@v4
         with:
           pattern: results-*
           merge-multiple: true
+      - uses: OWNER/shadecheck@v0.1.0
+        with:
+          install-only: true
       - name: Merge
-        run: shadecheck merge results-*.json --json results.json
+        run: shadecheck merge shadecheck-results-*.json --json results.json
       - uses: actions/upload-artifact@v4
         if: always()
         with:

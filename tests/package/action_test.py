@@ -49,7 +49,7 @@ def main():
     source = args.source.resolve()
     action = yaml.safe_load((source / "action.yml").read_text())
     expect(action["runs"]["using"] == "composite", "action.yml is not a composite action")
-    for name in ["package", "folder", "backends", "jobs", "shard", "upload-sarif"]:
+    for name in ["package", "folder", "backends", "jobs", "shard", "upload-sarif", "install-only"]:
         expect(name in action["inputs"], f"action.yml has no input '{name}'")
     steps = {s["name"]: s for s in action["runs"]["steps"]}
     install = steps["Install shadecheck"]
