@@ -75,4 +75,5 @@ include(CPack)
 
 if(SHADECHECK_TESTS)
   add_subdirectory(tests/package)
+  add_subdirectory(tests/docs)  # the commands README.md and the guides show
 endif()
