@@ -1,8 +1,9 @@
 # ---- The Debian package: `cpack -G DEB` in the build folder ---------------------------------------
-# Makes shadecheck_<version>_amd64.deb of what `cmake --install` installs (the CLI, the CMake
-# package, the libraries and their headers), with the man page, the bash and zsh completions, the
-# docs and the Debian files lintian asks for. The version is project()'s, the one place it is
-# set. docs/install.md says how to build, check and install it.
+# Makes shadecheck_<version>_amd64.deb of what `cmake --install` installs, less the static
+# libraries and their headers (packaging/cli_only.cmake): the CLI, the CMake package, the man
+# page, the bash and zsh completions, the docs and the Debian files lintian asks for. The
+# version is project()'s, the one place it is set. docs/install.md says how to build, check and
+# install it.
 
 # The pages are rendered by the CLI from its own definition (packaging/cli_pages.cpp), so they
 # are compiled into it.
@@ -39,7 +40,8 @@ set(SHADECHECK_DOC_DIR share/doc/shadecheck)
 install(FILES README.md CHANGES.md ${PROJECT_SOURCE_DIR}/packaging/copyright
               ${SHADECHECK_PAGES_DIR}/changelog.gz
         DESTINATION ${SHADECHECK_DOC_DIR})
-install(DIRECTORY docs/ DESTINATION ${SHADECHECK_DOC_DIR}/docs FILES_MATCHING PATTERN "*.md")
+install(DIRECTORY docs/ DESTINATION ${SHADECHECK_DOC_DIR}/docs
+        FILES_MATCHING PATTERN "*.md" PATTERN "*.yml")
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME shadecheck)
