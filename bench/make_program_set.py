@@ -2,15 +2,15 @@
 """Makes a large set of program/scene pairs for measuring `shadecheck check` at scale.
 
 Each pair is one of the chapter's nine programs (shaders/*.scene.toml), or of the programs of
-another folder (--shaders shaders/examples: several lights, specular terms, meshes from files,
-which are copied beside the scenes), in a scene of its own:
+another folder (--shaders shaders/examples: several lights, specular terms, meshes from files
+and a texture, which are copied beside the scenes), in a scene of its own:
 every table of the chapter's scenes but [program]'s files, [lighting] and [provenance] gets new
 values drawn from a seeded random generator: the cube's size or the sphere's divisions, the
 material's colour (where it is an attribute), the light's direction or position and colour, the
 ambient colour, the model's steps (their angles, axes and translations; a rotation, and half the
 time a translation, where the chapter has none and the normals go through the normal matrix), the
-animation's axis and angle, the camera's eye, centre and up, the projection, and the canvas's
-size and clear colour. Pair I of seed S draws from its own generator, seeded with "S/I", so the
+animation's axis and angle, the camera's eye, centre and up, the projection, the canvas's
+size and clear colour, and the texture's filter and wrapping. Pair I of seed S draws from its own generator, seeded with "S/I", so the
 same seed makes the same set and any slice of it can be made alone (--first). The shaders are
 copied once; the scenes name them beside themselves (docs/scene-format.md). Only values change,
 never keys, and every value stays in the range the format allows, so every scene stays as valid
@@ -119,6 +119,10 @@ def vary(text, name, rng, light_colour_used):
             line = f"shininess = {rng.uniform(2, 64):.3f}"
         elif table == "material" and line.startswith("specular_color ="):
             line = "specular_color = " + vec([rng.uniform(0.3, 1.0) for _ in range(3)])
+        elif table == "texture" and line.startswith("filter ="):
+            line = 'filter = "%s"' % rng.choice(["nearest", "linear"])
+        elif table == "texture" and line.startswith(("wrap_s =", "wrap_t =")):
+            line = line[:6] + ' = "%s"' % rng.choice(["clamp", "repeat", "mirrored-repeat"])
         elif table == "light" and line.startswith("attenuation ="):
             line = "attenuation = " + vec([rng.uniform(0.5, 1.5), rng.uniform(0, 0.1), rng.uniform(0, 0.05)])
         elif table == "light" and line.startswith("direction ="):
@@ -188,8 +192,9 @@ def main():
         sys.exit(f"{args.shaders}: no *.scene.toml")
     args.out.mkdir(parents=True, exist_ok=True)
     reads_light_colour = {}
-    for mesh in sorted(args.shaders.glob("*.obj")):  # the meshes the scenes read
-        shutil.copyfile(mesh, args.out / mesh.name)
+    # The meshes and textures the scenes read.
+    for data in sorted([*args.shaders.glob("*.obj"), *args.shaders.glob("*.png")]):
+        shutil.copyfile(data, args.out / data.name)
     for scene in scenes:
         text = scene.read_text()
         reads_light_colour[scene] = False

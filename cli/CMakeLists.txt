@@ -2,6 +2,7 @@ add_executable(shadecheck
   main.cpp
   app.cpp
   help.cpp
+  pages.cpp
   colour.cpp
   depfile.cpp
   version.cpp

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
-#include "packaging/cli_pages.h"
+#include "cli/pages.h"
 
 namespace shadecheck::cli {
 

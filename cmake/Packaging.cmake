@@ -5,9 +5,7 @@
 # version is project()'s, the one place it is set. docs/install.md says how to build, check and
 # install it.
 
-# The pages are rendered by the CLI from its own definition (packaging/cli_pages.cpp), so they
-# are compiled into it.
-target_sources(shadecheck PRIVATE ${PROJECT_SOURCE_DIR}/packaging/cli_pages.cpp)
+# The pages are rendered by the CLI from its own definition (cli/pages.cpp).
 
 # The man page and the completions are written by the built CLI; the man page and the changelog
 # are compressed as Debian policy wants (gzip -9n: no name or time stamp, so builds are the same).

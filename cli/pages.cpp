@@ -1,4 +1,4 @@
-#include "packaging/cli_pages.h"
+#include "cli/pages.h"
 
 #include <sstream>
 #include <string_view>
