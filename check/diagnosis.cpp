@@ -1,6 +1,8 @@
 #include "check/diagnosis.h"
 
 #include <algorithm>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -19,6 +21,32 @@ struct Variant {
 
 bool per_fragment(const scene::Scene& s) {
   return s.model.evaluation == scene::Evaluation::PerFragment;
+}
+
+bool attenuated(const scene::Scene& s) {
+  return std::any_of(s.lights.begin(), s.lights.end(),
+                     [](const scene::Light& l) { return l.attenuation.has_value(); });
+}
+
+bool textured(const scene::Scene& s) {
+  return s.base_color_source == scene::BaseColorSource::Texture && s.texture && s.texture->image;
+}
+
+// The scene's texture with each texel moved to `to(i, j)` of an image of the same size.
+template <class To>
+void move_texels(scene::Scene& s, To&& to) {
+  const scene::TextureImage& image = *s.texture->image;
+  scene::TextureImage moved = image;
+  for (int j = 0; j < image.height; ++j) {
+    for (int i = 0; i < image.width; ++i) {
+      const auto [ti, tj] = to(i, j);
+      const std::size_t from = (static_cast<std::size_t>(j) * image.width + i) * 4;
+      const std::size_t at = (static_cast<std::size_t>(tj) * image.width + ti) * 4;
+      std::copy_n(image.rgba.begin() + static_cast<std::ptrdiff_t>(from), 4,
+                  moved.rgba.begin() + static_cast<std::ptrdiff_t>(at));
+    }
+  }
+  s.texture->image = std::make_shared<const scene::TextureImage>(std::move(moved));
 }
 
 const Variant kVariants[] = {
@@ -50,6 +78,18 @@ const Variant kVariants[] = {
     {"Phong's reflection vector in place of Blinn-Phong's half vector",
      [](const scene::Scene& s) { return s.model.specular == scene::Specular::BlinnPhong; },
      [](scene::Scene& s) { s.model.specular = scene::Specular::Phong; }},
+    {"the attenuation applied twice", attenuated,
+     [](scene::Scene& s) { s.model.attenuation_twice = true; }},
+    {"the texture read upside down (t flipped)", textured,
+     [](scene::Scene& s) {
+       const int h = s.texture->image->height;
+       move_texels(s, [h](int i, int j) { return std::pair(i, h - 1 - j); });
+     }},
+    {"the texture coordinates' s and t swapped",
+     [](const scene::Scene& s) {
+       return textured(s) && s.texture->image->width == s.texture->image->height;
+     },
+     [](scene::Scene& s) { move_texels(s, [](int i, int j) { return std::pair(j, i); }); }},
     {"normalize forgotten on the interpolated normal",
      [](const scene::Scene& s) { return per_fragment(s) && s.model.normalize_interpolated_normal; },
      [](scene::Scene& s) { s.model.normalize_interpolated_normal = false; }},

@@ -45,6 +45,7 @@ struct SurfaceTerms {
   Vec3<T> eye;  // the viewer, world space
   bool has_emissive = false;
   Vec3<T> emissive;
+  bool attenuation_twice = false;  // true only for a model other than the scene's (diagnosis)
 };
 
 // The lights and the terms: everything surface_color() reads.
@@ -167,7 +168,11 @@ Vec3<T> light_contribution(const LightUniforms<T>& light, const SurfaceTerms<T>&
       if (terms.specular_gated) factor = where_positive(dot(l, n), factor);
       color = color + light.color * terms.specular_color * factor;
     }
-    if (light.attenuated) color = color * attenuation_factor(light, world_position);
+    if (light.attenuated) {
+      const T attenuation = attenuation_factor(light, world_position);
+      color = color * attenuation;
+      if (terms.attenuation_twice) color = color * attenuation;
+    }
     if (light.kind == scene::LightKind::Spot) color = color * spot_factor(light, l);
   }
   return color;

@@ -56,6 +56,7 @@ Lighting<T> lighting_uniforms(const scene::Scene& scene, const HostMatrices& hos
   t.eye = v3(scene.camera.eye);
   t.has_emissive = scene.material.emissive.has_value();
   if (t.has_emissive) t.emissive = v3(*scene.material.emissive);
+  t.attenuation_twice = scene.model.attenuation_twice;
   return out;
 }
 

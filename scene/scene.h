@@ -120,6 +120,9 @@ struct LightingModel {
   // The specular term only where the diffuse one is lit (dot(N, L) > 0): a surface facing away
   // from a light shows no highlight of it. [lighting] specular_gated = false drops the test.
   bool specular_gated = true;
+  // A model no scene file declares: each point or spot light's attenuation applied twice, which
+  // the diagnosis tries on a failing program.
+  bool attenuation_twice = false;
 };
 
 // [material]'s terms beyond the base colour, each used only where the lighting model says.

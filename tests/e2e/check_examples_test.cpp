@@ -44,8 +44,8 @@ TEST(CheckExamples, BlinnPhongTwoLightsMistakesFail) {
   // The half vector not normalised.
   expect_failure("BlinnPhongTwoLights", {".frag", "normalize(l + toEye)", "(l + toEye)"});
   // The attenuation applied twice.
-  expect_failure("BlinnPhongTwoLights",
-                 {".frag", "* attenuation;", "* attenuation * attenuation;"});
+  expect_failure("BlinnPhongTwoLights", {".frag", "* attenuation;", "* attenuation * attenuation;"},
+                 "the attenuation applied twice");
   // The light loop one short.
   expect_failure("BlinnPhongTwoLights", {".frag", "i < NUM_LIGHTS", "i < NUM_LIGHTS - 1"},
                  "the last light left out");
@@ -111,12 +111,15 @@ TEST(CheckExamples, LightedFigureMistakesFail) {
 TEST(CheckExamples, TexturedLambertCubePasses) { expect_pass_on_both("TexturedLambertCube"); }
 
 TEST(CheckExamples, TexturedLambertCubeMistakesFail) {
+  expect_failure("TexturedLambertCube",
+                 {".frag", "texture2D(u_Sampler, v_TexCoord)",
+                  "texture2D(u_Sampler, vec2(v_TexCoord.s, 1.0 - v_TexCoord.t))"},
+                 "the texture read upside down");
+  expect_failure(
+      "TexturedLambertCube",
+      {".frag", "texture2D(u_Sampler, v_TexCoord)", "texture2D(u_Sampler, v_TexCoord.ts)"},
+      "s and t swapped");
   for (const Edit& mistake : std::vector<Edit>{
-           // The texture read upside down: t flipped.
-           {".frag", "texture2D(u_Sampler, v_TexCoord)",
-            "texture2D(u_Sampler, vec2(v_TexCoord.s, 1.0 - v_TexCoord.t))"},
-           // s and t swapped.
-           {".frag", "texture2D(u_Sampler, v_TexCoord)", "texture2D(u_Sampler, v_TexCoord.ts)"},
            // The ambient term not of the texel's colour.
            {".frag", "u_AmbientLight * texel.rgb", "u_AmbientLight"},
            // The texture left out.
@@ -129,14 +132,15 @@ TEST(CheckExamples, TexturedLambertCubeMistakesFail) {
 TEST(CheckExamples, ThreeLightsFigurePasses) { expect_pass_on_both("ThreeLightsFigure"); }
 
 TEST(CheckExamples, ThreeLightsFigureMistakesFail) {
+  expect_failure("ThreeLightsFigure",
+                 {".frag", "nDotL / (k.x + k.y * d + k.z * d * d)",
+                  "nDotL / ((k.x + k.y * d + k.z * d * d) * (k.x + k.y * d + k.z * d * d))"},
+                 "the attenuation applied twice");
+  expect_failure("ThreeLightsFigure", {".frag", "i < kLights", "i < kLights - 1"},
+                 "the last light left out");
   for (const Edit& mistake : std::vector<Edit>{
-           // The attenuation applied twice.
-           {".frag", "nDotL / (k.x + k.y * d + k.z * d * d)",
-            "nDotL / ((k.x + k.y * d + k.z * d * d) * (k.x + k.y * d + k.z * d * d))"},
            // The distance squared where it should be linear.
            {".frag", "k.y * d + k.z * d * d", "k.y * d * d + k.z * d * d"},
-           // The light loop one short.
-           {".frag", "i < kLights", "i < kLights - 1"},
            // A uniform the model does not own set to a value its lighting does not declare.
            {".scene.toml", "u_Exposure = 1.0", "u_Exposure = 1.25"},
        })
