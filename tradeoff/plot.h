@@ -1,6 +1,6 @@
-// The plot of error against time, drawn pixel by pixel into report/png.h's Rgba8Image: no
-// external process (gnuplot) and the same pixels on every machine. Log scales on both axes,
-// one marker per point (colour: evaluation and precision; shape: backend; hollow: ported), the
+// The plot of error against time, drawn with cairo into report/png.h's Rgba8Image: no external
+// process, text in a real font (DejaVu Sans through fontconfig). Log scales on both axes, one
+// marker per point (colour: evaluation and precision; shape: backend; hollow: ported), the
 // Pareto front as a line through ringed points, the one-step line, and a legend.
 #pragma once
 
@@ -20,16 +20,14 @@ Rgba8Image tradeoff_plot(const std::vector<Point>& points, const std::vector<std
 
 namespace plot {
 
-struct Colour {
-  std::uint8_t r = 0, g = 0, b = 0;
-};
+// The labels' font: its family, its size in pixels, and the height of the box a label is placed
+// by (from its top to its baseline and the descent below).
+inline constexpr const char* kFontFamily = "DejaVu Sans";
+inline constexpr double kLabelSize = 15.0;
+inline constexpr int kLabelHeight = 18;
 
-// A 5x7 pixel font for the labels: lower-case letters (upper case drawn as lower), digits and
-// a little punctuation; other characters draw as a box. Each glyph is scaled by `scale`.
-void draw_text(Rgba8Image& image, int x, int y, std::string_view text, Colour colour,
-               int scale = 2);
-int text_width(std::string_view text, int scale = 2);
-inline constexpr int kGlyphHeight = 7;
+// How wide `text` is, in pixels, in the labels' font.
+int text_width(std::string_view text);
 
 }  // namespace plot
 

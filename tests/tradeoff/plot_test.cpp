@@ -125,7 +125,7 @@ bool is(const DecodedImage& image, int x, int y, const std::array<int, 3>& c) {
 // At least a glyph's worth of dark pixels in the box where the plot writes `label`.
 ::testing::AssertionResult label_at(const DecodedImage& image, const std::string& label, int left,
                                     int top) {
-  const int right = left + plot::text_width(label), bottom = top + 2 * plot::kGlyphHeight;
+  const int right = left + plot::text_width(label), bottom = top + plot::kLabelHeight;
   int count = 0;
   for (int y = top - 1; y <= bottom + 1; ++y)
     for (int x = left - 1; x <= right + 1; ++x) count += dark(image, x, y) ? 1 : 0;
@@ -141,7 +141,8 @@ bool is(const DecodedImage& image, int x, int y, const std::array<int, 3>& c) {
 
 ::testing::AssertionResult y_label(const DecodedImage& image, const std::string& label,
                                    double value) {
-  return label_at(image, label, kX0 - 10 - plot::text_width(label), kError.at(value) - 7);
+  return label_at(image, label, kX0 - 10 - plot::text_width(label),
+                  kError.at(value) - plot::kLabelHeight / 2);
 }
 
 // A marker of colour `c` whose pixels within 8 of (cx, cy) span a box centred there (the square,
