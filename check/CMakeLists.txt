@@ -24,6 +24,7 @@ add_library(shadecheck_check
   screen.cpp
   report_json.cpp
   report_markdown.cpp
+  report_html.cpp
   report_junit.cpp
 )
 target_include_directories(shadecheck_check PUBLIC ${PROJECT_SOURCE_DIR})

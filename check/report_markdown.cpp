@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "check/fidelity.h"
+#include "check/report_html.h"
 #include "check/report_writer.h"
 #include "report/atomic_file.h"
 #include "report/png.h"
@@ -282,12 +283,14 @@ std::string markdown(const CheckResult& result) {
 
 }  // namespace
 
-bool write_report(const CheckResult& result, const std::filesystem::path& dir, Diagnostics& diags) {
+bool write_report(const CheckResult& result, const std::filesystem::path& dir, Diagnostics& diags,
+                  const PageContext& context) {
   const int before = diags.count(Severity::Error);
   for (const auto& run : result.runs) write_images(run, dir, diags);
   write_png(dir / "legend.png", heatmap_legend(256, 16), diags);
   write_file_atomically(dir / "results.json", dump_json(check_json(result), 2) + "\n", diags);
   write_file_atomically(dir / "index.md", markdown(result), diags);
+  write_html_report(result, dir, context, diags);
   return diags.count(Severity::Error) == before;
 }
 

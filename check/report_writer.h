@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "check/conformance.h"
+#include "report/html_page.h"
 
 namespace shadecheck::check {
 
@@ -13,10 +14,12 @@ namespace shadecheck::check {
 // documents every field.
 nlohmann::json check_json(const CheckResult& result);
 
-// index.md, results.json and per program and backend the backend's image, the reference's and
-// an error heatmap, into the existing folder `dir`: the staging folder that write_output_dir
+// index.md, index.html (check/report_html.h), results.json and per program and backend the
+// backend's image, the reference's, an error heatmap and the pixel data, into the existing folder
+// `dir`: the staging folder that write_output_dir
 // (report/output_dir.h) then swaps in whole, so the report appears whole or not at all.
-bool write_report(const CheckResult& result, const std::filesystem::path& dir, Diagnostics& diags);
+bool write_report(const CheckResult& result, const std::filesystem::path& dir, Diagnostics& diags,
+                  const PageContext& context = {});
 
 // "llvmpipe" / "softpipe" / "egl" and a program name as a file-name stem.
 std::string image_stem(const ProgramRun& run);

@@ -49,23 +49,25 @@ std::vector<runner::BackendKind> backends_for(const std::string& name) {
   return {*runner::backend_kind_from_string(name)};
 }
 
+// The run table is the command's output, on standard output; progress and diagnostics go to
+// standard error.
 void print_runs(const check::CheckResult& result) {
   for (const auto& r : result.runs) {
     const auto& c = r.comparison;
     const std::string suspicious =
         r.judgement.verdict == check::Verdict::Pass ? check::suspicious_summary(r) : "";
     const std::string verdict(r.baseline.empty() ? to_string(r.judgement.verdict) : r.baseline);
-    std::cerr << fmt::format("{:<32} {:<9} {:<15} {:>7} px  max err {:.2e}  beyond bound {}{}\n",
+    std::cout << fmt::format("{:<32} {:<9} {:<15} {:>7} px  max err {:.2e}  beyond bound {}{}\n",
                              r.program, runner::to_string(r.backend), verdict, c.pixels_compared,
                              c.pixels.max_abs_error(), c.pixels.beyond_bound,
                              suspicious.empty() ? "" : "  suspicious");
     if (r.baseline == "expected-fail")
-      std::cerr << "    " << to_string(r.judgement.verdict) << ", as the baseline expects\n";
+      std::cout << "    " << to_string(r.judgement.verdict) << ", as the baseline expects\n";
     if (r.baseline == "unexpected-pass")
-      std::cerr << "    passes, where the baseline expects a failure: update the baseline\n";
-    if (r.port) std::cerr << "    " << check::port_summary(r) << "\n";
-    if (!r.judgement.reason.empty()) std::cerr << "    " << r.judgement.reason << "\n";
-    if (!suspicious.empty()) std::cerr << "    suspicious: " << suspicious << "\n";
+      std::cout << "    passes, where the baseline expects a failure: update the baseline\n";
+    if (r.port) std::cout << "    " << check::port_summary(r) << "\n";
+    if (!r.judgement.reason.empty()) std::cout << "    " << r.judgement.reason << "\n";
+    if (!suspicious.empty()) std::cout << "    suspicious: " << suspicious << "\n";
     render_text(r.diagnostics, std::cerr);
   }
 }
@@ -157,11 +159,11 @@ int run_check_command(const CheckArgs& args) {
   if (!args.write_baseline.empty())
     write_file_atomically(args.write_baseline, check::baseline_text(result), output);
   const auto fill = [&](const std::filesystem::path& staging) {
-    return check::write_report(result, staging, output);
+    return check::write_report(result, staging, output, page_context());
   };
   if (!args.report.empty() &&
       write_output_dir(args.report, "check --report", args.force, fill, output)) {
-    std::cerr << "report: " << (std::filesystem::path(args.report) / "index.md").string() << "\n";
+    std::cerr << "report: " << (std::filesystem::path(args.report) / "index.html").string() << "\n";
   }
   render_text(output, std::cerr);
   int failed = 0, suspicious = 0, expected = 0;
@@ -171,7 +173,7 @@ int run_check_command(const CheckArgs& args) {
     suspicious +=
         r.judgement.verdict == check::Verdict::Pass && r.fidelity && r.fidelity->suspicious ? 1 : 0;
   }
-  std::cerr << fmt::format(
+  std::cout << fmt::format(
       "{}: {} passed{}, {} failed{} ({:.2f} s)\n", count_of(result.runs.size(), "run"),
       result.runs.size() - static_cast<std::size_t>(failed + expected),
       suspicious > 0 ? fmt::format(" ({} suspicious)", suspicious) : "", failed,
@@ -193,8 +195,9 @@ void add_check_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"llvmpipe", "softpipe", "egl", "all"}));
   cmd->add_option("--json", args->json, "Write the results as JSON to this file");
   cmd->add_option("--junit", args->junit, "Write JUnit XML: one test case per program and backend");
-  cmd->add_option("--report", args->report,
-                  "Write the Markdown report with images into this directory");
+  cmd->add_option(
+      "--report", args->report,
+      "Write the report (index.html, index.md, images, results.json) into this directory");
   cmd->add_option("--timeout", args->timeout,
                   "Seconds each program may run on a backend (default: 5 plus 3 per million pixels "
                   "and 40 per "

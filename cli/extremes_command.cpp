@@ -62,11 +62,11 @@ int run_extremes_command(const ExtremesArgs& args) {
   if (!args.json.empty())
     write_file_atomically(args.json, dump_json(extremes::study_json(result), 2) + "\n", output);
   const auto fill = [&](const std::filesystem::path& staging) {
-    return extremes::write_study_report(result, staging, output);
+    return extremes::write_study_report(result, staging, output, page_context());
   };
   if (!args.report.empty() &&
       write_output_dir(args.report, "extremes --report", args.force, fill, output)) {
-    std::cerr << "report: " << (std::filesystem::path(args.report) / "index.md").string() << "\n";
+    std::cerr << "report: " << (std::filesystem::path(args.report) / "index.html").string() << "\n";
   }
   render_text(output, std::cerr);
   std::size_t not_run = 0;

@@ -86,11 +86,11 @@ int run_tradeoff_command(const TradeoffArgs& args) {
   if (!args.json.empty())
     write_file_atomically(args.json, dump_json(tradeoff::sweep_json(result), 2) + "\n", output);
   const auto fill = [&](const std::filesystem::path& staging) {
-    return tradeoff::write_report(result, staging, output, cost);
+    return tradeoff::write_report(result, staging, output, cost, page_context());
   };
   if (!args.report.empty() &&
       write_output_dir(args.report, "tradeoff --report", args.force, fill, output))
-    std::cerr << "report: " << (std::filesystem::path(args.report) / "index.md").string() << "\n";
+    std::cerr << "report: " << (std::filesystem::path(args.report) / "index.html").string() << "\n";
   render_text(output, std::cerr);
   std::size_t unmeasured = 0;
   for (const auto& p : result.points) unmeasured += p.measured ? 0 : 1;

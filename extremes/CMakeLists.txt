@@ -8,6 +8,7 @@ add_library(shadecheck_extremes
   verdict.cpp
   study_json.cpp
   study_report.cpp
+  study_html.cpp
 )
 target_include_directories(shadecheck_extremes PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadecheck_extremes PUBLIC shadecheck_check shadecheck_runner shadecheck_reference

@@ -14,6 +14,7 @@
 #include "check/conformance.h"
 #include "extremes/catalogue.h"
 #include "report/diagnostic.h"
+#include "report/html_page.h"
 #include "runner/backend.h"
 
 namespace shadecheck::extremes {
@@ -153,6 +154,12 @@ nlohmann::json study_json(const StudyResult& result);
 // cyan, coverage mismatches magenta), into dir: the CLI passes the staging folder of
 // write_output_dir (report/output_dir.h), which swaps the whole report in at once.
 bool write_study_report(const StudyResult& result, const std::filesystem::path& dir,
-                        Diagnostics& diags);
+                        Diagnostics& diags, const PageContext& context = {});
+// index.html: the table of cases and each case's runs with the pixel inspector (docs/report.md).
+void write_study_html(const StudyResult& result, const std::filesystem::path& dir,
+                      const PageContext& context, Diagnostics& diags);
+// The stem of a run's image files: "normal_zero (robust)" on llvmpipe is
+// "normal_zero_robust.llvmpipe".
+std::string image_stem(const std::string& label, runner::BackendKind backend);
 
 }  // namespace shadecheck::extremes

@@ -28,18 +28,6 @@ double heatmap_scale(const std::vector<float>& error) {
   return scale > 0 ? scale : 1e-9;
 }
 
-// "normal_zero (robust)" -> "normal_zero_robust": a file-name stem.
-std::string stem_of(const std::string& label, runner::BackendKind backend) {
-  std::string s;
-  for (char ch : label) {
-    if (ch == ' ')
-      s += '_';
-    else if (ch != '(' && ch != ')')
-      s += ch;
-  }
-  return s + "." + std::string(runner::to_string(backend));
-}
-
 // Where the backend's output is not finite, in any channel: NaN cyan, +infinity yellow, -infinity
 // blue; every other pixel as the canvas shows it at a quarter of its brightness. to_display
 // clamps infinity into range, where it would pass for a bright colour.
@@ -81,7 +69,7 @@ void write_images(const ProgramResult& p, const std::filesystem::path& dir, Diag
   for (const auto& b : p.backends) {
     const auto& run = b.run;
     if (!b.ran || run.backend_rgba.empty()) continue;
-    const auto stem = stem_of(p.label, b.backend);
+    const auto stem = image_stem(p.label, b.backend);
     write_png(dir / (stem + ".backend.png"), to_display(run.backend_rgba, run.width, run.height),
               diags);
     write_png(dir / (stem + ".reference.png"),
@@ -114,7 +102,7 @@ void program_section(std::ostringstream& md, const ProgramResult& p) {
       md << fmt::format("- {}: did not run ({})\n", runner::to_string(b.backend), b.why_not);
       continue;
     }
-    const auto stem = stem_of(p.label, b.backend);
+    const auto stem = image_stem(p.label, b.backend);
     md << fmt::format(
         "\n**{}** ({}), `{}`: backend | reference | error (black 0, white {:.3g}; cyan NaN, "
         "magenta "
@@ -174,8 +162,20 @@ std::string markdown(const StudyResult& result) {
 
 }  // namespace
 
+// "normal_zero (robust)" -> "normal_zero_robust": a file-name stem.
+std::string image_stem(const std::string& label, runner::BackendKind backend) {
+  std::string s;
+  for (char ch : label) {
+    if (ch == ' ')
+      s += '_';
+    else if (ch != '(' && ch != ')')
+      s += ch;
+  }
+  return s + "." + std::string(runner::to_string(backend));
+}
+
 bool write_study_report(const StudyResult& result, const std::filesystem::path& dir,
-                        Diagnostics& diags) {
+                        Diagnostics& diags, const PageContext& context) {
   const int before = diags.count(Severity::Error);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -189,6 +189,7 @@ bool write_study_report(const StudyResult& result, const std::filesystem::path& 
     if (c.robust) write_images(*c.robust, dir, diags);
   }
   write_file_atomically(dir / "results.json", dump_json(study_json(result), 2) + "\n", diags);
+  write_study_html(result, dir, context, diags);
   write_file_atomically(dir / "index.md", markdown(result), diags);  // last: it points at the rest
   return diags.count(Severity::Error) == before;
 }

@@ -12,6 +12,8 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev libfmt-dev libtomlplusplus-dev libpng-dev libpugixml-dev
   libassimp-dev
   libtree-sitter-dev libgumbo-dev
+  libcairo2-dev fonts-dejavu-core
+  chromium
 )
 
 missing=()

@@ -15,7 +15,7 @@ function(shadecheck_add_unit_test name)
   endif()
 endfunction()
 
-foreach(dir isolation report fastpath scene validator sources fuzz runner reference check cli e2e ci port extremes tradeoff)
+foreach(dir isolation report fastpath scene validator sources fuzz runner reference check cli e2e ci port extremes tradeoff browser)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "report/diagnostic.h"
+#include "report/html_page.h"
 #include "tradeoff/pareto.h"
 #include "tradeoff/sweep.h"
 
@@ -46,7 +47,11 @@ std::optional<std::vector<Point>> points_from_json(const nlohmann::json& doc, st
 // (report/output_dir.h), which swaps the whole report in at once.
 // The fronts and plots go by `cost` (the points' on_front marks are the caller's: mark_fronts).
 bool write_report(const SweepResult& result, const std::filesystem::path& dir, Diagnostics& diags,
-                  CostMetric cost = CostMetric::Wall);
+                  CostMetric cost = CostMetric::Wall, const PageContext& context = {});
+
+// index.html: the fronts as SVG charts and the points as a table (report/html_page.h).
+bool write_html_report(const SweepResult& result, const std::filesystem::path& dir,
+                       Diagnostics& diags, CostMetric cost, const PageContext& context);
 
 // The table for a terminal: one line per point.
 void print_points(const std::vector<Point>& points, std::ostream& out);

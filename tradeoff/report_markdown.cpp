@@ -45,7 +45,7 @@ std::string file_name(const std::string& study, int canvas) {
 }  // namespace
 
 bool write_report(const SweepResult& result, const std::filesystem::path& dir, Diagnostics& diags,
-                  CostMetric cost) {
+                  CostMetric cost, const PageContext& context) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) {
@@ -115,6 +115,7 @@ bool write_report(const SweepResult& result, const std::filesystem::path& dir, D
           to_string(f.series.form), to_string(m), f.slope, f.r2,
           f.first_below_one_step > 0 ? std::to_string(f.first_below_one_step) : "never");
   ok = write_file_atomically(dir / "index.md", md.str(), diags) && ok;
+  ok = write_html_report(result, dir, diags, cost, context) && ok;
   ok =
       write_file_atomically(dir / "results.json", dump_json(sweep_json(result), 2) + "\n", diags) &&
       ok;

@@ -1,0 +1,146 @@
+// Opens two check reports' index.html in Debian's chromium (headless, through puppeteer-core):
+// the chapter's, where sorting and filtering must change the table, and one of failing
+// programs, where the inspector must show at known pixels the numbers that the run's pixel file
+// and results.json hold. Any console error fails. Screenshots go to the artefact folder.
+//
+//   node report_page_test.mjs CHROMIUM CHAPTER_REPORT BROKEN_REPORT ARTEFACT_DIR
+import fs from 'node:fs';
+import path from 'node:path';
+import zlib from 'node:zlib';
+import puppeteer from 'puppeteer-core';
+
+const [chromium, chapterDir, brokenDir, artefacts] = process.argv.slice(2);
+let failures = 0;
+function check(ok, what) {
+  console.log(`${ok ? 'ok' : 'FAILED'}: ${what}`);
+  if (!ok) failures += 1;
+}
+
+// The pixel file decoded here, apart from the page: base64, inflate, bytes regrouped.
+function readPlanes(file) {
+  const text = fs.readFileSync(file, 'utf8');
+  const planes = {};
+  for (const name of ['backend', 'exact', 'error']) {
+    const m = text.match(new RegExp(`"${name}": "([^"]*)"`));
+    const shuffled = zlib.inflateSync(Buffer.from(m[1], 'base64'));
+    const n = shuffled.length / 4;
+    const bytes = Buffer.alloc(shuffled.length);
+    for (let k = 0; k < 4; ++k) for (let i = 0; i < n; ++i) bytes[4 * i + k] = shuffled[k * n + i];
+    planes[name] = new Float32Array(bytes.buffer, bytes.byteOffset, n);
+  }
+  const size = text.match(/"width": (\d+), "height": (\d+)/);
+  return {width: Number(size[1]), height: Number(size[2]), ...planes};
+}
+
+async function open(browser, file, hash) {
+  const page = await browser.newPage();
+  await page.setViewport({width: 1200, height: 1000});
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('requestfailed', (r) => errors.push('request failed: ' + r.url()));
+  await page.goto('file://' + path.resolve(file) + (hash || ''), {waitUntil: 'load'});
+  await page.waitForSelector('#summary tbody tr');
+  return {page, errors};
+}
+
+const rowTexts = (page, column) => page.$$eval('#summary tbody tr', (rows, c) =>
+    rows.map((r) => r.children[c].textContent), column);
+
+async function chapter(browser) {
+  const {page, errors} = await open(browser, path.join(chapterDir, 'index.html'));
+  const all = (await rowTexts(page, 0)).length;
+  const results = JSON.parse(fs.readFileSync(path.join(chapterDir, 'results.json'), 'utf8'));
+  check(all === results.results.length, `the chapter's table has a row per run (${all})`);
+  const before = await rowTexts(page, 0);
+  await page.click('#summary th[data-key="program"]');
+  await page.click('#summary th[data-key="program"]');  // descending
+  const after = await rowTexts(page, 0);
+  const sorted = [...before].sort((a, b) => b.localeCompare(a));
+  check(JSON.stringify(after) === JSON.stringify(sorted) &&
+      JSON.stringify(after) !== JSON.stringify(before), 'sorting by program reverses the rows');
+  await page.type('#filter-text', 'Cube');
+  const cubes = await rowTexts(page, 0);
+  const expected = results.results.filter((r) => r.program.toLowerCase().includes('cube'));
+  check(cubes.length === expected.length && cubes.length < all && cubes.length > 0,
+      `the program filter keeps the ${expected.length} cube runs of ${all}`);
+  await page.screenshot({path: path.join(artefacts, 'chapter.png'), fullPage: false});
+  check(errors.length === 0, `no console error on the chapter's page ${errors.join('; ')}`);
+  await page.close();
+}
+
+async function broken(browser) {
+  const results = JSON.parse(fs.readFileSync(path.join(brokenDir, 'results.json'), 'utf8'));
+  const failing = results.results.find((r) => r.verdict === 'fail-tolerance' &&
+    r.backend === 'llvmpipe');
+  const id = `${failing.program}.${failing.backend}`;
+  const {page, errors} = await open(browser, path.join(brokenDir, 'index.html'), '#' + id);
+  // Filtering by verdict keeps only that verdict's rows, by backend only that backend's.
+  await page.select('#filter-verdict', 'fail-tolerance');
+  const kept = await rowTexts(page, 2);
+  check(kept.length > 0 && kept.every((v) => v === 'fail-tolerance') &&
+      kept.length === results.results.filter((r) => r.verdict === 'fail-tolerance').length,
+      `the verdict filter keeps the ${kept.length} fail-tolerance rows`);
+  await page.select('#filter-verdict', '');
+  await page.select('#filter-backend', 'softpipe');
+  const softpipe = await rowTexts(page, 1);
+  check(softpipe.length === 1 && softpipe[0] === 'softpipe' && results.results.length === 2,
+      'the backend filter keeps softpipe\'s one row of two');
+  await page.waitForSelector(`[id="${id}"] .viewer[data-ready="true"]`, {timeout: 20000});
+  const planes = readPlanes(path.join(brokenDir, id + '.pixels.js'));
+  const inspector = `[id="inspector-${id}"]`;
+  // A hover at the view's fit scale: canvas pixel (cx, cy) is image pixel floor(c / scale).
+  const canvas = await page.$(`[id="${id}"] canvas[data-view="backend"]`);
+  // Inside the canvas's border, where its own pixels start.
+  const box = await canvas.evaluate((c) => {
+    const r = c.getBoundingClientRect();
+    return {x: r.left + c.clientLeft, y: r.top + c.clientTop};
+  });
+  const scale = Math.min(300 / planes.width, 300 / planes.height);
+  const col = Math.floor(planes.width * 0.45), row = Math.floor(planes.height * 0.55);
+  await page.mouse.move(box.x + (col + 0.5) * scale, box.y + (row + 0.5) * scale);
+  const hovered = await page.$eval(inspector, (e) => e.textContent);
+  const y = planes.height - 1 - row, i = y * planes.width + col;
+  check(hovered.includes(`pixel x ${col}, y ${y} `), `the hover names pixel (${col}, ${y})`);
+  const shown = (label, text) => (text.match(new RegExp(`^${label}\\s+R\\s+(\\S+)\\s+G\\s+(\\S+)` +
+      `\\s+B\\s+(\\S+)\\s+A\\s+(\\S+)`, 'm')) || []).slice(1).map(Number);
+  const near = (a, b) => Math.abs(a - b) <= 1e-6 * Math.max(1, Math.abs(b));
+  const backend = shown('backend', hovered), exact = shown('exact', hovered);
+  check(backend.length === 4 && backend.every((v, k) => near(v, planes.backend[4 * i + k])),
+      `the backend's RGBA there is the pixel file's (${backend})`);
+  check(exact.length === 4 && exact.every((v, k) => near(v, planes.exact[4 * i + k])),
+      `the exact RGBA there is the pixel file's (${exact})`);
+  const steps = Number((hovered.match(/(\S+) 8-bit steps/) || [])[1]);
+  // Printed to four significant digits.
+  check(Math.abs(steps / (planes.error[i] * 255) - 1) < 5e-4,
+      `the error there is ${steps} 8-bit steps, as the pixel file's`);
+  // The worst pixel, as the run's reason in results.json names it.
+  const reason = failing.reason.match(/at \((\d+), (\d+)\), has (\w+) (\S+) where the reference has (\S+) \(bound (\S+)\)/);
+  await page.click(`[id="${id}"] button[data-action="worst"]`);
+  const worst = await page.$eval(inspector, (e) => e.textContent);
+  check(worst.includes(`pixel x ${reason[1]}, y ${reason[2]} `),
+      `"worst pixel" goes to (${reason[1]}, ${reason[2]}), as results.json says`);
+  const w = worst.match(/backend (\S+), exact (\S+), bound (\S+),/);
+  check(w && near(Number(w[1]), Number(reason[4])) && near(Number(w[2]), Number(reason[5])) &&
+      Math.abs(Number(w[3]) / Number(reason[6]) - 1) < 1e-2,
+      `the worst pixel's backend, exact and bound (${w && w.slice(1)}) are results.json's`);
+  await page.click(`[id="${id}"] button[data-action="next-failing"]`);
+  const status = await page.$eval(`[id="${id}"] .controls .note`, (e) => e.textContent);
+  check(/^failing pixel 1 of \d+$/.test(status), `stepping through the failing pixels (${status})`);
+  const section = await page.$(`[id="${id}"]`);
+  await section.screenshot({path: path.join(artefacts, 'failing-run.png')});
+  check(errors.length === 0, `no console error on the failing programs' page ${errors.join('; ')}`);
+  await page.close();
+}
+
+fs.mkdirSync(artefacts, {recursive: true});
+const browser = await puppeteer.launch({executablePath: chromium, headless: true,
+  args: ['--no-sandbox', '--disable-gpu']});
+try {
+  await chapter(browser);
+  await broken(browser);
+} finally {
+  await browser.close();
+}
+console.log(failures === 0 ? 'all checks passed' : `${failures} checks failed`);
+process.exit(failures === 0 ? 0 : 1);
