@@ -2,6 +2,7 @@ add_library(shadecheck_check
   plan.cpp
   run_diff.cpp
   baseline.cpp
+  retries.cpp
   backend_rasterizer.cpp
   read_program.cpp
   compare.cpp

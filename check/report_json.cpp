@@ -184,25 +184,28 @@ nlohmann::json run_json(const ProgramRun& run) {
 
 nlohmann::json check_json(const CheckResult& result) {
   nlohmann::json results = nlohmann::json::array();
-  int passed = 0, suspicious = 0, expected = 0, unexpected = 0;
+  int passed = 0, suspicious = 0, expected = 0, unexpected = 0, flaky = 0;
   for (const auto& run : result.runs) {
     results.push_back(run_json(run));
     if (!run.baseline.empty()) results.back()["baseline"] = run.baseline;
     passed += run.judgement.verdict == Verdict::Pass ? 1 : 0;
+    flaky += run.judgement.verdict == Verdict::Flaky ? 1 : 0;
     suspicious += run.fidelity && run.fidelity->suspicious ? 1 : 0;
     expected += run.baseline == "expected-fail" ? 1 : 0;
     unexpected += run.baseline == "unexpected-pass" ? 1 : 0;
   }
-  nlohmann::json j = {{"results", results},
-                      {"summary",
-                       {{"runs", result.runs.size()},
-                        {"passed", passed},
-                        {"failed", static_cast<int>(result.runs.size()) - passed - expected},
-                        {"suspicious", suspicious},
-                        {"input_errors", result.input_error},
-                        {"wall_seconds", result.wall_seconds},
-                        {"timing_seconds", result.timing_seconds}}},
-                      {"diagnostics", to_json(result.diagnostics, 0)["diagnostics"]}};
+  nlohmann::json j = {
+      {"results", results},
+      {"summary",
+       {{"runs", result.runs.size()},
+        {"passed", passed},
+        {"failed", static_cast<int>(result.runs.size()) - passed - expected - flaky},
+        {"flaky", flaky},
+        {"suspicious", suspicious},
+        {"input_errors", result.input_error},
+        {"wall_seconds", result.wall_seconds},
+        {"timing_seconds", result.timing_seconds}}},
+      {"diagnostics", to_json(result.diagnostics, 0)["diagnostics"]}};
   if (!result.baseline_file.empty()) {
     j["summary"]["baseline"] = {{"file", escape_invalid_utf8(result.baseline_file)},
                                 {"expected_failures", expected},

@@ -88,11 +88,15 @@ std::string run_case(const ProgramRun& run) {
   const bool failed = is_failure(run.judgement.verdict);
   // A pass with a suspicious finding says so, in properties a CI can read and in its output.
   const std::string suspicious = failed ? "" : suspicious_summary(run);
-  if (!failed && run.diagnostics.empty() && !run.port && suspicious.empty()) return xml + "/>\n";
+  // A flaky run passes as a case (check/retries.h) and says so, with every try's verdict.
+  const bool flaky = run.judgement.verdict == Verdict::Flaky;
+  if (!failed && run.diagnostics.empty() && !run.port && suspicious.empty() && !flaky)
+    return xml + "/>\n";
   xml += ">\n";
   // The port's figures against the original travel with the case, passing or not.
   const std::string port_line = run.port ? port_summary(run) + "\n" : "";
-  if (run.port || !suspicious.empty()) xml += "      <properties>\n";
+  if (run.port || !suspicious.empty() || flaky) xml += "      <properties>\n";
+  if (flaky) xml += "        <property name=\"flaky\" value=\"true\"/>\n";
   if (run.port) {
     xml += fmt::format("        <property name=\"port\" value=\"{}\"/>\n",
                        validator::to_string(run.port->target));
@@ -111,7 +115,7 @@ std::string run_case(const ProgramRun& run) {
         "        <property name=\"fidelity_pixels_beyond_bound\" value=\"{}\"/>\n",
         run.fidelity->bound_factor, run.fidelity->pixels_beyond_bound);
   }
-  if (run.port || !suspicious.empty()) xml += "      </properties>\n";
+  if (run.port || !suspicious.empty() || flaky) xml += "      </properties>\n";
   if (failed) {
     const auto& c = run.comparison;
     const std::string details = fmt::format(
@@ -125,9 +129,10 @@ std::string run_case(const ProgramRun& run) {
                                                                : run.judgement.reason),
                        xml_escape(details));
   }
-  if (!run.diagnostics.empty() || (!failed && (run.port || !suspicious.empty()))) {
+  if (!run.diagnostics.empty() || (!failed && (run.port || !suspicious.empty() || flaky))) {
     const std::string suspicious_line =
-        suspicious.empty() ? "" : "suspicious: " + suspicious + "\n";
+        (suspicious.empty() ? "" : "suspicious: " + suspicious + "\n") +
+        (flaky ? run.judgement.reason + "\n" : "");
     xml += fmt::format("      <system-out>{}</system-out>\n",
                        xml_escape((failed ? "" : port_line + suspicious_line) +
                                   diagnostics_text(run.diagnostics)));

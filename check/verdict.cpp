@@ -49,11 +49,15 @@ std::string_view to_string(Verdict verdict) {
       return "fail-fidelity";
     case Verdict::Unsupported:
       return "unsupported";
+    case Verdict::Flaky:
+      return "flaky";
   }
   return "fail";
 }
 
-bool is_failure(Verdict verdict) { return verdict != Verdict::Pass; }
+// A flaky run is reported as such, but the program's own output was seen to pass or to fail
+// otherwise: what fails is the driver's consistency, which the check does not judge.
+bool is_failure(Verdict verdict) { return verdict != Verdict::Pass && verdict != Verdict::Flaky; }
 
 namespace {
 

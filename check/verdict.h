@@ -24,6 +24,8 @@ namespace shadecheck::check {
 // Unsupported: the backend's context cannot compile the program's GLSL ES version (#version 300
 // es without GL_ARB_ES3_compatibility), so nothing was drawn: not a pass, and not the program's
 // fault either.
+// Flaky comes from `check --retries N` only (check/retries.h): a run that failed, drawn and judged
+// again, gave another verdict; reported, and not a failure.
 enum class Verdict {
   Pass,
   FailTolerance,
@@ -38,7 +40,8 @@ enum class Verdict {
   FailVsOriginal,
   Empty,
   FailFidelity,
-  Unsupported
+  Unsupported,
+  Flaky
 };
 
 std::string_view to_string(Verdict verdict);

@@ -11,6 +11,7 @@
 #include "check/port_run.h"
 #include "check/report_junit.h"
 #include "check/report_writer.h"
+#include "check/retries.h"
 #include "check/baseline.h"
 #include "cli/commands.h"
 #include "cli/counting.h"
@@ -41,6 +42,7 @@ struct CheckArgs {
   std::string baseline;  // known failures accepted (check/baseline.h)
   std::string write_baseline;    // every run's verdict written as a baseline
   bool strict_baseline = false;  // an unexpected pass fails too
+  std::size_t retries = 0;       // a failing run drawn again up to this many times
 };
 
 std::vector<runner::BackendKind> backends_for(const std::string& name) {
@@ -128,6 +130,7 @@ int run_check_command(const CheckArgs& args) {
   check::CheckResult result =
       options.port ? check::run_port_check(args.dir, options) : check::run_check(args.dir, options);
   progress.finish();
+  if (args.retries > 0) check::retry_failures(options, args.retries, result);
   if (baseline) {
     const check::BaselineSummary summary = check::apply_baseline(*baseline, result);
     result.baseline_file = args.baseline;
@@ -166,18 +169,20 @@ int run_check_command(const CheckArgs& args) {
     std::cerr << "report: " << (std::filesystem::path(args.report) / "index.html").string() << "\n";
   }
   render_text(output, std::cerr);
-  int failed = 0, suspicious = 0, expected = 0;
+  int failed = 0, suspicious = 0, expected = 0, flaky = 0;
   for (const auto& r : result.runs) {
     failed += check::fails_check(r, args.strict_baseline) ? 1 : 0;
+    flaky += r.judgement.verdict == check::Verdict::Flaky ? 1 : 0;
     expected += r.baseline == "expected-fail" ? 1 : 0;
     suspicious +=
         r.judgement.verdict == check::Verdict::Pass && r.fidelity && r.fidelity->suspicious ? 1 : 0;
   }
   std::cout << fmt::format(
-      "{}: {} passed{}, {} failed{} ({:.2f} s)\n", count_of(result.runs.size(), "run"),
-      result.runs.size() - static_cast<std::size_t>(failed + expected),
+      "{}: {} passed{}, {} failed{}{} ({:.2f} s)\n", count_of(result.runs.size(), "run"),
+      result.runs.size() - static_cast<std::size_t>(failed + expected + flaky),
       suspicious > 0 ? fmt::format(" ({} suspicious)", suspicious) : "", failed,
-      expected > 0 ? fmt::format(", {} expected to fail", expected) : "", result.wall_seconds);
+      expected > 0 ? fmt::format(", {} expected to fail", expected) : "",
+      flaky > 0 ? fmt::format(", {} flaky", flaky) : "", result.wall_seconds);
   if (result.input_error || output.has_errors()) return kExitUsage;
   return failed > 0 ? kExitFindings : kExitOk;
 }
@@ -230,6 +235,11 @@ void add_check_command(CLI::App& app, int& exit_code) {
                 "judgements, one run at a "
                 "time): the report's and the JSON's timings are then not contended by the check's "
                 "other work")
+      ->excludes(port);
+  cmd->add_option("--retries", args->retries,
+                  "Draw and judge a failing run again, up to this many times; a run whose tries "
+                  "give different verdicts is flaky (reported, not a failure)")
+      ->check(CLI::Range(0, 100))
       ->excludes(port);
   cmd->add_option("--baseline", args->baseline,
                   "Accept the failures this file lists (PROGRAM BACKEND VERDICT a line): a run "

@@ -206,6 +206,10 @@ int run_merge(const MergeArgs& args) {
   const int runs = static_cast<int>(results.size());
   const int passed = static_cast<int>(std::count_if(
       results.begin(), results.end(), [](const json& r) { return r["verdict"] == "pass"; }));
+  // A flaky run (check --retries) is reported and, as check counts it, not a failure.
+  const int flaky = static_cast<int>(std::count_if(
+      results.begin(), results.end(), [](const json& r) { return r["verdict"] == "flaky"; }));
+  const int failed = runs - passed - flaky;
   // A suspicious run passed, with a finding (check/fidelity.h): counted as check counts it.
   const int suspicious =
       static_cast<int>(std::count_if(results.begin(), results.end(), [](const json& r) {
@@ -214,7 +218,8 @@ int run_merge(const MergeArgs& args) {
   merged["results"] = results;
   merged["summary"] = {{"runs", runs},
                        {"passed", passed},
-                       {"failed", runs - passed},
+                       {"failed", failed},
+                       {"flaky", flaky},
                        {"suspicious", suspicious},
                        {"input_errors", input_errors},
                        // The machine time the shards spent, not the elapsed time of the matrix.
@@ -226,12 +231,13 @@ int run_merge(const MergeArgs& args) {
     render_text(diags, std::cerr);
     return kExitUsage;
   }
-  std::cerr << fmt::format("merged {} into {}: {}: {} passed, {} failed\n",
+  std::cerr << fmt::format("merged {} into {}: {}: {} passed, {} failed{}\n",
                            count_of(inputs.size(), "file"), args.json_out,
-                           count_of(static_cast<std::size_t>(runs), "run"), passed, runs - passed);
+                           count_of(static_cast<std::size_t>(runs), "run"), passed, failed,
+                           flaky > 0 ? fmt::format(", {} flaky", flaky) : "");
   // The exit status the one check over all the shards' programs would have had.
   if (input_errors) return kExitUsage;
-  return runs > passed ? kExitFindings : kExitOk;
+  return failed > 0 ? kExitFindings : kExitOk;
 }
 
 }  // namespace

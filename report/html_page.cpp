@@ -53,10 +53,17 @@ std::string html_page(std::string_view title, const nlohmann::json& data,
   doc["title"] = std::string(title);
   doc["context"]["command_line"] = context.command_line;
   doc["context"]["version"] = context.version;
-  // A program's name or a reason could hold "</script>": JSON's "\/" keeps the element open.
-  std::string json = doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  for (std::size_t at = 0; (at = json.find("</", at)) != std::string::npos; at += 3)
-    json.replace(at, 2, "<\\/");
+  // A program's name or a reason could hold "</script>" or "<!--", which would end or derail the
+  // script element: '<' can stand only inside a JSON string, where "\u003c" means the same.
+  const std::string dumped = doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  std::string json;
+  json.reserve(dumped.size());
+  for (char c : dumped) {
+    if (c == '<')
+      json += "\\u003c";
+    else
+      json += c;
+  }
   std::string page = html_assets::k_page_html;
   // The markers stand in page.html in this order.
   std::size_t at = replace_from(page, 0, "@TITLE@", escape_html(title));

@@ -218,7 +218,7 @@ function canvasPoint(c, event) {
     cy: (event.clientY - r.top - c.clientTop) * c.height / c.clientHeight};
 }
 
-function runViewer(run) {
+function runViewer(run, eager) {
   const box = el('div', {class: 'viewer'});
   const views = el('div', {class: 'views'});
   const inspector = el('div', {class: 'inspector', id: 'inspector-' + run.id},
@@ -312,8 +312,7 @@ function runViewer(run) {
     view.ox = view.oy = 0;
     draw();
   };
-  const stepTo = (d) => () => {
-    if (!px) return;
+  const stepTo = (d) => () => withPixels(() => {
     failing = failing || failingPixels(px, run);
     if (!failing.length) { status.textContent = 'no failing pixel'; return; }
     step = (step + d + failing.length) % failing.length;
@@ -323,15 +322,15 @@ function runViewer(run) {
     status.textContent = 'failing pixel ' + (step + 1) + ' of ' + failing.length;
     show(held);
     draw();
-  };
-  const goTo = () => {
+  });
+  const goTo = () => withPixels(() => {
     if (!run.worst || run.worst.x < 0) return;
     held = {x: run.worst.x, y: run.worst.y};
     centre(held, 16);
     status.textContent = 'the worst pixel';
     show(held);
     draw();
-  };
+  });
   const controls = el('div', {class: 'controls'},
       el('button', {onclick: zoom(2), 'data-action': 'zoom-in'}, 'zoom in'),
       el('button', {onclick: zoom(0.5), 'data-action': 'zoom-out'}, 'zoom out'),
@@ -344,11 +343,22 @@ function runViewer(run) {
     images = loaded;
     draw();
   });
-  loadPixels(run, (data) => {
-    px = data;
-    box.setAttribute('data-ready', 'true');
-    if (held) show(held);
-  });
+  // The pixel data (hundreds of kilobytes a run) only once someone points at this run.
+  let asked = false;
+  function withPixels(then) {
+    if (px) return then();
+    if (!asked) status.textContent = 'loading the pixel data';
+    asked = true;
+    loadPixels(run, (data) => {
+      px = data;
+      box.setAttribute('data-ready', 'true');
+      if (status.textContent === 'loading the pixel data') status.textContent = '';
+      if (held) show(held);
+      then();
+    });
+  }
+  for (const c of canvases) c.addEventListener('mouseenter', () => withPixels(() => {}));
+  if (eager) withPixels(() => {});
   return box;
 }
 
@@ -359,13 +369,26 @@ function runSection(run) {
   if (!run.images) return section;
   section.append(el('p', {class: 'note'}, `Heatmap: black 0, white ${fmt(run.heatmap_scale)}; ` +
       'magenta marks coverage mismatches, cyan NaN. Scroll or the buttons zoom, a drag pans; ' +
-      'the three images move together.'));
-  const open = el('button', {'data-action': 'inspect'}, 'inspect pixels');
-  const slot = el('div');
-  const start = () => { open.remove(); slot.append(runViewer(run)); };
-  open.addEventListener('click', start);
-  section.append(open, slot);
-  if (location.hash === '#' + run.id) start();
+      'the three images move together. Point at a pixel for its figures; a click holds it.'));
+  // A run's viewer is made when it scrolls into sight: a thousand runs' canvases at once would
+  // take gigabytes.
+  const slot = el('div', {class: 'slot'});
+  const opened = location.hash === '#' + run.id;
+  let made = false;
+  const start = () => {
+    if (made) return;
+    made = true;
+    slot.append(runViewer(run, opened));
+  };
+  section.append(slot);
+  if (opened || !('IntersectionObserver' in window)) {
+    start();
+  } else {
+    const watch = new IntersectionObserver((entries) => {
+      if (entries.some((e) => e.isIntersecting)) { watch.disconnect(); start(); }
+    }, {rootMargin: '200px'});
+    watch.observe(slot);
+  }
   return section;
 }
 

@@ -97,11 +97,15 @@ async function broken(browser) {
     return {x: r.left + c.clientLeft, y: r.top + c.clientTop};
   });
   const scale = Math.min(300 / planes.width, 300 / planes.height);
-  const col = Math.floor(planes.width * 0.45), row = Math.floor(planes.height * 0.55);
-  await page.mouse.move(box.x + (col + 0.5) * scale, box.y + (row + 0.5) * scale);
+  // The pointer lands on whole CSS pixels: the image pixel is the one under where it landed.
+  const mx = Math.round(box.x + planes.width * 0.45 * scale);
+  const my = Math.round(box.y + planes.height * 0.55 * scale);
+  const col = Math.floor((mx - box.x) / scale), row = Math.floor((my - box.y) / scale);
+  await page.mouse.move(mx, my);
   const hovered = await page.$eval(inspector, (e) => e.textContent);
   const y = planes.height - 1 - row, i = y * planes.width + col;
-  check(hovered.includes(`pixel x ${col}, y ${y} `), `the hover names pixel (${col}, ${y})`);
+  check(hovered.includes(`pixel x ${col}, y ${y} `),
+      `the hover names pixel (${col}, ${y}): ${hovered.split('\n')[0]}`);
   const shown = (label, text) => (text.match(new RegExp(`^${label}\\s+R\\s+(\\S+)\\s+G\\s+(\\S+)` +
       `\\s+B\\s+(\\S+)\\s+A\\s+(\\S+)`, 'm')) || []).slice(1).map(Number);
   const near = (a, b) => Math.abs(a - b) <= 1e-6 * Math.max(1, Math.abs(b));
