@@ -75,6 +75,7 @@ class Canvas {
     colour(c);
     cairo_set_line_width(cr(), thick);
     cairo_set_line_cap(cr(), CAIRO_LINE_CAP_ROUND);
+    cairo_new_path(cr());
     cairo_move_to(cr(), x0 + 0.5, y0 + 0.5);
     cairo_line_to(cr(), x1 + 0.5, y1 + 0.5);
     cairo_stroke(cr());
@@ -85,6 +86,7 @@ class Canvas {
     colour(c);
     cairo_set_antialias(cr(), CAIRO_ANTIALIAS_NONE);
     const double x = cx + 0.5, y = cy + 0.5;
+    cairo_new_path(cr());  // an arc would otherwise start with a line from the last text's end
     if (backend == SweepBackend::Llvmpipe) {
       cairo_rectangle(cr(), x - r + 0.5, y - r + 0.5, 2 * r - 1, 2 * r - 1);
     } else if (backend == SweepBackend::Softpipe) {
@@ -106,6 +108,7 @@ class Canvas {
   void ring(int cx, int cy, int r, Colour c) {
     colour(c);
     cairo_set_line_width(cr(), 2);
+    cairo_new_path(cr());
     cairo_arc(cr(), cx + 0.5, cy + 0.5, r - 1, 0, 2 * M_PI);
     cairo_stroke(cr());
   }
@@ -118,6 +121,7 @@ class Canvas {
     const std::string s(text);
     cairo_move_to(cr(), x, y + font.ascent);
     cairo_show_text(cr(), s.c_str());
+    cairo_new_path(cr());
     cairo_set_font_size(cr(), plot::kLabelSize);
   }
   Rgba8Image image() {

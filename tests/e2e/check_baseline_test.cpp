@@ -28,8 +28,8 @@ TEST(CheckBaseline, AKnownFailureIsAcceptedAndAnythingElseIsNot) {
   EXPECT_EQ(r["baseline"], "expected-fail");
   EXPECT_EQ(accepted.json["summary"]["failed"], 0);
   EXPECT_EQ(accepted.json["summary"]["baseline"]["expected_failures"], 1);
-  EXPECT_NE(accepted.err.find("1 run: 0 passed, 0 failed, 1 expected to fail"), std::string::npos)
-      << accepted.err;
+  EXPECT_NE(accepted.out.find("1 run: 0 passed, 0 failed, 1 expected to fail"), std::string::npos)
+      << accepted.out;
 
   const std::string fixed = copy_program(name);
   const CheckRun passes =

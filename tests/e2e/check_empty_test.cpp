@@ -34,7 +34,7 @@ TEST(CheckVerdicts, NothingComparedIsEmptyNotAPass) {
     EXPECT_EQ(result["verdict"], "empty") << backend;
     EXPECT_EQ(result["pixels_compared"], 0);
     EXPECT_NE(result["reason"].get<std::string>().find("nothing_drawn"), std::string::npos);
-    EXPECT_NE(run.err.find("empty"), std::string::npos) << run.err;
+    EXPECT_NE(run.out.find("empty"), std::string::npos) << run.out;
   }
 }
 

@@ -58,12 +58,12 @@ TEST(CheckFidelity, ADroppedNormalizeIsSuspiciousOnSoftpipe) {
   expect_flagged(r);
   EXPECT_EQ(run.json["summary"]["passed"], 1);
   EXPECT_EQ(run.json["summary"]["suspicious"], 1);
-  EXPECT_TRUE(text_has_verdict(run.err, kSphere, "softpipe", "pass")) << run.err;
-  EXPECT_NE(run.err.find("    suspicious: The image conforms to the declared mediump precision but "
+  EXPECT_TRUE(text_has_verdict(run.out, kSphere, "softpipe", "pass")) << run.out;
+  EXPECT_NE(run.out.find("    suspicious: The image conforms to the declared mediump precision but "
                          "is far outside fp32"),
             std::string::npos)
-      << run.err;
-  EXPECT_NE(run.err.find("1 passed (1 suspicious), 0 failed"), std::string::npos) << run.err;
+      << run.out;
+  EXPECT_NE(run.out.find("1 passed (1 suspicious), 0 failed"), std::string::npos) << run.out;
   const std::string index = read_file(out + "/report/index.md");
   EXPECT_NE(index.find("**pass**, suspicious"), std::string::npos);
   EXPECT_NE(index.find("**Suspicious.** The image conforms"), std::string::npos);
@@ -83,7 +83,7 @@ TEST(CheckFidelity, StrictMakesTheDroppedNormalizeAFailure) {
       << r["reason"];
   EXPECT_TRUE(r["suspicious"].is_object());
   EXPECT_EQ(run.json["summary"]["failed"], 1);
-  EXPECT_TRUE(text_has_verdict(run.err, kSphere, "softpipe", "fail-fidelity")) << run.err;
+  EXPECT_TRUE(text_has_verdict(run.out, kSphere, "softpipe", "fail-fidelity")) << run.out;
 }
 
 TEST(CheckFidelity, ADroppedNormalizeIsSuspiciousOnLlvmpipeInFp32) {

@@ -232,8 +232,8 @@ TEST_F(CheckInput, ShaderTheBackendRejects) {
   add_broken("Both", "fragment = \"LightedCube.frag\"", "fragment = \"Both.frag\"");
   const auto run = check();
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("backend-error"), std::string::npos) << run.err;
-  EXPECT_NE(run.err.find("Both.frag"), std::string::npos) << run.err;
+  EXPECT_NE(run.out.find("backend-error"), std::string::npos) << run.out;
+  EXPECT_NE((run.out + run.err).find("Both.frag"), std::string::npos) << run.out << run.err;
 }
 
 TEST_F(CheckInput, NotADirectory) {

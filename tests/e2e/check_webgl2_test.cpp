@@ -74,7 +74,7 @@ TEST(Webgl2, AContextThatCannotCompileEs300MakesTheRunUnsupported) {
     EXPECT_NE(reason.find("GLSL ES 3.00"), std::string::npos) << reason;
     EXPECT_NE(reason.find("GL_ARB_ES3_compatibility"), std::string::npos) << reason;
     EXPECT_EQ(es3["run"]["compiles_es300"], false);
-    EXPECT_TRUE(text_has_verdict(run.err, "PointLightedCube", backend, "unsupported")) << run.err;
+    EXPECT_TRUE(text_has_verdict(run.out, "PointLightedCube", backend, "unsupported")) << run.out;
     EXPECT_EQ(result_for(run.json, "LightedCube", backend)["verdict"], "pass");
   }
   EXPECT_EQ(run.json["summary"]["input_errors"], false);
