@@ -3,6 +3,7 @@ add_library(shadecheck_check
   host_uniforms.cpp
   run_diff.cpp
   baseline.cpp
+  retries.cpp
   backend_rasterizer.cpp
   read_program.cpp
   compare.cpp
@@ -25,6 +26,7 @@ add_library(shadecheck_check
   screen.cpp
   report_json.cpp
   report_markdown.cpp
+  report_html.cpp
   report_junit.cpp
 )
 target_include_directories(shadecheck_check PUBLIC ${PROJECT_SOURCE_DIR})

@@ -11,6 +11,7 @@
 #include "check/port_run.h"
 #include "check/report_junit.h"
 #include "check/report_writer.h"
+#include "check/retries.h"
 #include "check/baseline.h"
 #include "cli/commands.h"
 #include "cli/counting.h"
@@ -41,6 +42,7 @@ struct CheckArgs {
   std::string baseline;  // known failures accepted (check/baseline.h)
   std::string write_baseline;    // every run's verdict written as a baseline
   bool strict_baseline = false;  // an unexpected pass fails too
+  std::size_t retries = 0;       // a failing run drawn again up to this many times
 };
 
 std::vector<runner::BackendKind> backends_for(const std::string& name) {
@@ -49,23 +51,25 @@ std::vector<runner::BackendKind> backends_for(const std::string& name) {
   return {*runner::backend_kind_from_string(name)};
 }
 
+// The run table is the command's output, on standard output; progress and diagnostics go to
+// standard error.
 void print_runs(const check::CheckResult& result) {
   for (const auto& r : result.runs) {
     const auto& c = r.comparison;
     const std::string suspicious =
         r.judgement.verdict == check::Verdict::Pass ? check::suspicious_summary(r) : "";
     const std::string verdict(r.baseline.empty() ? to_string(r.judgement.verdict) : r.baseline);
-    std::cerr << fmt::format("{:<32} {:<9} {:<15} {:>7} px  max err {:.2e}  beyond bound {}{}\n",
+    std::cout << fmt::format("{:<32} {:<9} {:<15} {:>7} px  max err {:.2e}  beyond bound {}{}\n",
                              r.program, runner::to_string(r.backend), verdict, c.pixels_compared,
                              c.pixels.max_abs_error(), c.pixels.beyond_bound,
                              suspicious.empty() ? "" : "  suspicious");
     if (r.baseline == "expected-fail")
-      std::cerr << "    " << to_string(r.judgement.verdict) << ", as the baseline expects\n";
+      std::cout << "    " << to_string(r.judgement.verdict) << ", as the baseline expects\n";
     if (r.baseline == "unexpected-pass")
-      std::cerr << "    passes, where the baseline expects a failure: update the baseline\n";
-    if (r.port) std::cerr << "    " << check::port_summary(r) << "\n";
-    if (!r.judgement.reason.empty()) std::cerr << "    " << r.judgement.reason << "\n";
-    if (!suspicious.empty()) std::cerr << "    suspicious: " << suspicious << "\n";
+      std::cout << "    passes, where the baseline expects a failure: update the baseline\n";
+    if (r.port) std::cout << "    " << check::port_summary(r) << "\n";
+    if (!r.judgement.reason.empty()) std::cout << "    " << r.judgement.reason << "\n";
+    if (!suspicious.empty()) std::cout << "    suspicious: " << suspicious << "\n";
     render_text(r.diagnostics, std::cerr);
   }
 }
@@ -126,6 +130,7 @@ int run_check_command(const CheckArgs& args) {
   check::CheckResult result =
       options.port ? check::run_port_check(args.dir, options) : check::run_check(args.dir, options);
   progress.finish();
+  if (args.retries > 0) check::retry_failures(options, args.retries, result);
   if (baseline) {
     const check::BaselineSummary summary = check::apply_baseline(*baseline, result);
     result.baseline_file = args.baseline;
@@ -157,25 +162,27 @@ int run_check_command(const CheckArgs& args) {
   if (!args.write_baseline.empty())
     write_file_atomically(args.write_baseline, check::baseline_text(result), output);
   const auto fill = [&](const std::filesystem::path& staging) {
-    return check::write_report(result, staging, output);
+    return check::write_report(result, staging, output, page_context());
   };
   if (!args.report.empty() &&
       write_output_dir(args.report, "check --report", args.force, fill, output)) {
-    std::cerr << "report: " << (std::filesystem::path(args.report) / "index.md").string() << "\n";
+    std::cerr << "report: " << (std::filesystem::path(args.report) / "index.html").string() << "\n";
   }
   render_text(output, std::cerr);
-  int failed = 0, suspicious = 0, expected = 0;
+  int failed = 0, suspicious = 0, expected = 0, flaky = 0;
   for (const auto& r : result.runs) {
     failed += check::fails_check(r, args.strict_baseline) ? 1 : 0;
+    flaky += r.judgement.verdict == check::Verdict::Flaky ? 1 : 0;
     expected += r.baseline == "expected-fail" ? 1 : 0;
     suspicious +=
         r.judgement.verdict == check::Verdict::Pass && r.fidelity && r.fidelity->suspicious ? 1 : 0;
   }
-  std::cerr << fmt::format(
-      "{}: {} passed{}, {} failed{} ({:.2f} s)\n", count_of(result.runs.size(), "run"),
-      result.runs.size() - static_cast<std::size_t>(failed + expected),
+  std::cout << fmt::format(
+      "{}: {} passed{}, {} failed{}{} ({:.2f} s)\n", count_of(result.runs.size(), "run"),
+      result.runs.size() - static_cast<std::size_t>(failed + expected + flaky),
       suspicious > 0 ? fmt::format(" ({} suspicious)", suspicious) : "", failed,
-      expected > 0 ? fmt::format(", {} expected to fail", expected) : "", result.wall_seconds);
+      expected > 0 ? fmt::format(", {} expected to fail", expected) : "",
+      flaky > 0 ? fmt::format(", {} flaky", flaky) : "", result.wall_seconds);
   if (result.input_error || output.has_errors()) return kExitUsage;
   return failed > 0 ? kExitFindings : kExitOk;
 }
@@ -193,8 +200,9 @@ void add_check_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"llvmpipe", "softpipe", "egl", "all"}));
   cmd->add_option("--json", args->json, "Write the results as JSON to this file");
   cmd->add_option("--junit", args->junit, "Write JUnit XML: one test case per program and backend");
-  cmd->add_option("--report", args->report,
-                  "Write the Markdown report with images into this directory");
+  cmd->add_option(
+      "--report", args->report,
+      "Write the report (index.html, index.md, images, results.json) into this directory");
   cmd->add_option("--timeout", args->timeout,
                   "Seconds each program may run on a backend (default: 5 plus 3 per million pixels "
                   "and 40 per "
@@ -227,6 +235,11 @@ void add_check_command(CLI::App& app, int& exit_code) {
                 "judgements, one run at a "
                 "time): the report's and the JSON's timings are then not contended by the check's "
                 "other work")
+      ->excludes(port);
+  cmd->add_option("--retries", args->retries,
+                  "Draw and judge a failing run again, up to this many times; a run whose tries "
+                  "give different verdicts is flaky (reported, not a failure)")
+      ->check(CLI::Range(0, 100))
       ->excludes(port);
   cmd->add_option("--baseline", args->baseline,
                   "Accept the failures this file lists (PROGRAM BACKEND VERDICT a line): a run "

@@ -13,6 +13,8 @@ PACKAGES=(
   libassimp-dev
   libtree-sitter-dev libgumbo-dev
   dpkg-dev file lintian zsh python3-yaml
+  libcairo2-dev fonts-dejavu-core
+  chromium
 )
 
 missing=()
