@@ -26,6 +26,9 @@ add_library(shadecheck_validator
   port.cpp
   port_cross.cpp
   port_check.cpp
+  port_rewrite.cpp
+  port_bools.cpp
+  port_restore.cpp
 )
 target_include_directories(shadecheck_validator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadecheck_validator

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "validator/linter.h"
+#include "validator/port_rewrite.h"
 #include "validator/port_steps.h"
 #include "validator/tokens.h"
 
@@ -179,9 +180,13 @@ std::optional<PortedShader> port_shader(const SourceFile& source, const PortOpti
                                         Diagnostics& diags) {
   // The ES 1.00 front end first, as `compile` does: its messages speak of the source as written,
   // and its reflection is what the port must match.
+  // What WebGL accepts and glslang's ES 1.00 front end does not is respelled first
+  // (port_rewrite.h); the interface is the same.
+  const SourceFile front_source(source.path, port_detail::rewrite_for_front_end(source),
+                                source.stage, source.origin);
   LintOptions front;
   front.target = Target::GLES2;
-  const LintResult lint = lint_shader(source, front);
+  const LintResult lint = lint_shader(front_source, front);
   for (const auto& d : lint.diagnostics.items()) {
     if (d.severity == Severity::Error) diags.add(d);
   }
@@ -189,9 +194,13 @@ std::optional<PortedShader> port_shader(const SourceFile& source, const PortOpti
   const ShaderInterface& original = lint.facts->interface;
   if (!expressible(source, original, options.target, diags)) return std::nullopt;
 
+  // What the lift, glslang's SPIR-V or spirv-val cannot carry is rewritten for them, and
+  // restored once SPIRV-Cross has written the port.
+  const auto rewrite = port_detail::rewrite_for_spirv(front_source, original);
+  const SourceFile spirv_source(source.path, rewrite.text, source.stage, source.origin);
   SpirvOptions spirv;
   spirv.optimization = options.optimization;
-  auto module = compile_to_spirv(source, spirv, diags);
+  auto module = compile_to_spirv(spirv_source, spirv, diags);
   if (!module) return std::nullopt;
 
   const auto defaults = default_precisions(source);
@@ -207,6 +216,8 @@ std::optional<PortedShader> port_shader(const SourceFile& source, const PortOpti
   if (auto it = defaults.find("int"); it != defaults.end()) input.default_int = it->second;
   auto text = port_detail::cross_compile(std::move(input), diags);
   if (!text) return std::nullopt;
+  *text = port_detail::restore_after_cross(std::move(*text), rewrite, original, options.target,
+                                           source.stage);
 
   auto interface =
       port_detail::check_port(source, original, *text, options.target, frag_color, diags);
