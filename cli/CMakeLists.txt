@@ -16,6 +16,9 @@ add_executable(shadecheck
   check_command.cpp
   validate_command.cpp
   port_command.cpp
+  port_units.cpp
+  port_tree.cpp
+  port_summary.cpp
   merge_command.cpp
   check_result_file.cpp
   diff_command.cpp

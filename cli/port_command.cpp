@@ -14,6 +14,8 @@
 #include "cli/commands.h"
 #include "cli/file_jobs.h"
 #include "cli/inputs.h"
+#include "cli/port_tree.h"
+#include "cli/port_units.h"
 #include "report/diagnostic_wire.h"
 #include "report/atomic_file.h"
 #include "report/output_dir.h"
@@ -36,65 +38,9 @@ struct PortArgs {
   bool o0 = false, o = false;
   bool force = false;  // overwrite files in --out-dir that an earlier port did not write
   std::string colour = "auto";
+  std::string json;  // the summary of a tree's port
   FileJobOptions jobs;
 };
-
-// What is ported together: a program (both indices) or a lone shader (one of them).
-struct Unit {
-  std::optional<std::size_t> vertex;
-  std::optional<std::size_t> fragment;
-};
-
-// Two files of different stages are one program, as for `lint --link`; otherwise A.vert goes
-// with A.frag, and a file with no partner is ported on its own.
-std::vector<Unit> group(const std::vector<validator::SourceFile>& sources) {
-  using validator::Stage;
-  if (sources.size() == 2 && sources[0].stage != sources[1].stage) {
-    const std::size_t v = sources[0].stage == Stage::Vertex ? 0 : 1;
-    return {Unit{v, 1 - v}};
-  }
-  const auto slot = [](Unit& unit, Stage stage) -> std::optional<std::size_t>& {
-    return stage == Stage::Vertex ? unit.vertex : unit.fragment;
-  };
-  std::vector<Unit> units;
-  std::map<std::string, std::size_t> unit_of_stem;
-  for (std::size_t i = 0; i < sources.size(); ++i) {
-    const auto stem = fs::path(sources[i].path).replace_extension().string();
-    const auto it = unit_of_stem.find(stem);
-    if (it != unit_of_stem.end() && !slot(units[it->second], sources[i].stage)) {
-      slot(units[it->second], sources[i].stage) = i;
-      continue;
-    }
-    slot(units.emplace_back(), sources[i].stage) = i;  // a new stem, or the same stage again
-    unit_of_stem[stem] = units.size() - 1;
-  }
-  return units;
-}
-
-// The driver's messages point into the ported text, which is not on disk: say so.
-void adopt_driver_diagnostics(const runner::ProgramCheckResult& result, std::string_view target,
-                              const std::string& fallback_file, Diagnostics& diags) {
-  for (Diagnostic d : result.diagnostics.items()) {
-    const std::string where = d.line > 0 ? fmt::format(", line {}", d.line) : "";
-    d.message = fmt::format(
-        "the {} port{} in a {} context: {}", target, where,
-        result.gl_version.empty() ? std::string("GL") : "GL " + result.gl_version, d.message);
-    if (d.file.empty()) d.file = fallback_file;
-    d.line = 0;
-    d.column = 0;
-    diags.add(std::move(d));
-  }
-}
-
-// A shader file's port keeps its name; one found in a JavaScript or HTML file is named for the
-// file and the line it starts on: LightedCube.js's first shader, at line 4, is LightedCube.4.vert.
-std::string port_file_name(const validator::SourceFile& source) {
-  if (!source.origin || source.origin->start.line == 0)
-    return fs::path(source.path).filename().string();
-  const fs::path host(source.origin->files[source.origin->start.file]);
-  return fmt::format("{}.{}.{}", host.stem().string(), source.origin->start.line,
-                     source.stage == validator::Stage::Vertex ? "vert" : "frag");
-}
 
 int run_port(const PortArgs& args) {
   Diagnostics diags;
@@ -107,6 +53,21 @@ int run_port(const PortArgs& args) {
     diags.error(
         "", 0, 0, "usage",
         fmt::format("unknown target '{}'; choose {}", args.target, validator::port_target_names()));
+    return finish(kExitUsage);
+  }
+  // A folder among the inputs: its tree is ported unit by unit, with a summary.
+  for (const auto& file : args.files) {
+    std::error_code ec;
+    if (!fs::is_directory(file, ec)) continue;
+    PortTreeArgs tree{args.files, args.out_dir, args.json, args.stage,
+                      args.force, args.colour,  {},        args.jobs};
+    tree.options.target = *target;
+    tree.options.optimization =
+        args.o ? validator::Optimization::Performance : validator::Optimization::None;
+    return run_port_tree(tree);
+  }
+  if (!args.json.empty()) {
+    diags.error("", 0, 0, "usage", "--json writes the summary of a folder's port; name a folder");
     return finish(kExitUsage);
   }
   if (!args.output.empty() && args.files.size() > 1) {
@@ -157,97 +118,15 @@ int run_port(const PortArgs& args) {
   options.target = *target;
   options.optimization =
       args.o ? validator::Optimization::Performance : validator::Optimization::None;
-  // Each unit is ported in a worker process, so that a crash inside glslang, SPIRV-Tools or
-  // SPIRV-Cross costs that unit alone. The result is the vertex and the fragment port's text
-  // (empty where there is none), then the diagnostics.
+  const auto results = port_units(sources, group(sources), options, args.jobs);
+  for (std::size_t u = 0; u < results.size(); ++u) diags.append(results[u].diagnostics);
+  if (diags.has_errors()) return finish(kExitFindings);
   std::vector<std::optional<std::string>> ports(sources.size());
-  std::vector<runner::ProgramCheckRequest> requests;
-  std::vector<std::string> request_files;  // a file to blame for a context-wide failure
-  const auto need = validator::gl_context_for(*target);
   const auto units = group(sources);
-  std::size_t next = 0;
-  const auto worker = worker_limits(args.jobs);
-  warm_up_front_end();
-  isolation::run_jobs(
-      [&]() -> std::optional<std::string> {
-        return next < units.size() ? std::optional(std::to_string(next++)) : std::nullopt;
-      },
-      [&](const std::string& job) {
-        const Unit& unit = units[std::stoul(job)];
-        Diagnostics found;
-        std::string vertex, fragment;
-        if (unit.vertex && unit.fragment) {
-          if (auto program = validator::port_program(sources[*unit.vertex], sources[*unit.fragment],
-                                                     options, found)) {
-            vertex = std::move(program->vertex.text);
-            fragment = std::move(program->fragment.text);
-          }
-        } else if (auto port = validator::port_shader(
-                       sources[unit.vertex ? *unit.vertex : *unit.fragment], options, found)) {
-          (unit.vertex ? vertex : fragment) = std::move(port->text);
-        }
-        // A shader found in a JavaScript or HTML file is named for where it starts: its
-        // diagnostics go back to the file's own lines.
-        for (const auto member : {unit.vertex, unit.fragment}) {
-          if (member) validator::map_to_origin(sources[*member], found);
-        }
-        std::string out;
-        encode_string(vertex, out);
-        encode_string(fragment, out);
-        encode_diagnostics(found, out);
-        return out;
-      },
-      [&](const std::string& job, isolation::JobOutcome outcome) {
-        const Unit& unit = units[std::stoul(job)];
-        const std::string& blamed = sources[unit.vertex ? *unit.vertex : *unit.fragment].path;
-        std::string_view payload = outcome.payload;
-        auto vertex =
-            outcome.status == isolation::JobStatus::Ok ? decode_string(payload) : std::nullopt;
-        auto fragment = vertex ? decode_string(payload) : std::nullopt;
-        auto found = fragment ? decode_diagnostics(payload) : std::nullopt;
-        if (!found) {
-          diags.add(isolation::fault_diagnostic(blamed, outcome, worker));
-          return;
-        }
-        diags.append(*found);
-        if ((unit.vertex && vertex->empty()) || (unit.fragment && fragment->empty())) return;
-        runner::ProgramCheckRequest request;
-        request.profile = need.core ? runner::GlProfile::Core : runner::GlProfile::Compatibility;
-        request.major_version = need.major;
-        request.minor_version = need.minor;
-        if (unit.vertex) {
-          ports[*unit.vertex] = *vertex;
-          request.vertex_source = *vertex, request.vertex_file = sources[*unit.vertex].path;
-        }
-        if (unit.fragment) {
-          ports[*unit.fragment] = *fragment;
-          request.fragment_source = *fragment, request.fragment_file = sources[*unit.fragment].path;
-        }
-        requests.push_back(std::move(request));
-        request_files.push_back(blamed);
-      },
-      worker);
-  if (diags.has_errors()) return finish(kExitFindings);
-
-  // The last check: the driver itself, in children (the CLI never makes a GL context).
-  runner::IsolationLimits limits;
-  limits.timeout_seconds = 20.0;
-  limits.requests_per_child = requests.size();  // one context per child serves every program
-  const auto checked = runner::compile_and_link(runner::BackendKind::Llvmpipe, requests, limits);
-  for (std::size_t i = 0; i < checked.size(); ++i) {
-    Diagnostics driver;
-    adopt_driver_diagnostics(checked[i], validator::to_string(*target), request_files[i], driver);
-    for (const auto& source : sources) validator::map_to_origin(source, driver);
-    diags.append(driver);
-    if (checked[i].status != runner::RunStatus::Ok && !checked[i].diagnostics.has_errors()) {
-      Diagnostics refused;
-      refused.error(request_files[i], 0, 0, "backend-compile",
-                    "the driver did not accept the port");
-      for (const auto& source : sources) validator::map_to_origin(source, refused);
-      diags.append(refused);
-    }
+  for (std::size_t u = 0; u < units.size(); ++u) {
+    if (units[u].vertex) ports[*units[u].vertex] = results[u].vertex;
+    if (units[u].fragment) ports[*units[u].fragment] = results[u].fragment;
   }
-  if (diags.has_errors()) return finish(kExitFindings);
 
   // Every check passed: now, and only now, write.
   for (std::size_t i = 0; i < sources.size(); ++i) {
@@ -278,8 +157,10 @@ void add_port_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<PortArgs>();
   auto* cmd = app.add_subcommand(
       "port", "Port GLSL ES 1.00 shaders to desktop GLSL or GLSL ES, checked before written");
-  cmd->add_option("files", args->files,
-                  "Shader files (.vert, .frag); A.vert and A.frag are ported as a program")
+  cmd->add_option(
+         "files", args->files,
+         "Shader files (.vert, .frag, .js, .html), or folders of them; A.vert and A.frag are "
+         "ported as a program")
       ->required();
   cmd->add_option("-t,--target", args->target,
                   std::string("Target: ") + std::string(validator::port_target_names()))
@@ -298,6 +179,9 @@ void add_port_command(CLI::App& app, int& exit_code) {
          "--force", args->force,
          "Overwrite files in --out-dir that shadecheck did not write there (it never removes any)")
       ->needs(out_dir);
+  cmd->add_option("--json", args->json, "With a folder: write the summary as JSON to this file");
+  cmd->add_option("-j,--jobs", args->jobs.jobs, "Worker processes (default: one per core)")
+      ->check(CLI::Range(1, 256));
   cmd->add_option("-S,--stage", args->stage, "Stage of every file: vert or frag")
       ->check(CLI::IsMember({"vert", "frag"}));
   auto* o0 =

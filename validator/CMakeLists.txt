@@ -29,6 +29,7 @@ add_library(shadecheck_validator
   port_rewrite.cpp
   port_bools.cpp
   port_restore.cpp
+  port_overloads.cpp
 )
 target_include_directories(shadecheck_validator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadecheck_validator

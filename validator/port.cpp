@@ -182,11 +182,20 @@ std::optional<PortedShader> port_shader(const SourceFile& source, const PortOpti
   // and its reflection is what the port must match.
   // What WebGL accepts and glslang's ES 1.00 front end does not is respelled first
   // (port_rewrite.h); the interface is the same.
-  const SourceFile front_source(source.path, port_detail::rewrite_for_front_end(source),
-                                source.stage, source.origin);
+  SourceFile front_source(source.path, port_detail::rewrite_for_front_end(source), source.stage,
+                          source.origin);
   LintOptions front;
   front.target = Target::GLES2;
-  const LintResult lint = lint_shader(front_source, front);
+  LintResult lint = lint_shader(front_source, front);
+  std::vector<std::pair<int, int>> unfolded;
+  for (const auto& d : lint.diagnostics.items()) {
+    if (d.severity == Severity::Error && d.message.find("'non-constant initializer'") == 0)
+      unfolded.emplace_back(d.line, d.column);
+  }
+  if (!unfolded.empty()) {
+    front_source.text = port_detail::drop_const_at(front_source.text, unfolded);
+    lint = lint_shader(front_source, front);
+  }
   for (const auto& d : lint.diagnostics.items()) {
     if (d.severity == Severity::Error) diags.add(d);
   }
@@ -196,7 +205,13 @@ std::optional<PortedShader> port_shader(const SourceFile& source, const PortOpti
 
   // What the lift, glslang's SPIR-V or spirv-val cannot carry is rewritten for them, and
   // restored once SPIRV-Cross has written the port.
-  const auto rewrite = port_detail::rewrite_for_spirv(front_source, original);
+  std::map<std::string, std::string> renamed_functions;
+  const SourceFile renamed(
+      source.path,
+      port_detail::rename_builtin_overloads(front_source.text, lint, renamed_functions),
+      source.stage, source.origin);
+  auto rewrite = port_detail::rewrite_for_spirv(renamed, original);
+  rewrite.renamed_functions = std::move(renamed_functions);
   const SourceFile spirv_source(source.path, rewrite.text, source.stage, source.origin);
   SpirvOptions spirv;
   spirv.optimization = options.optimization;

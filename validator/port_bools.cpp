@@ -186,7 +186,8 @@ std::string rewrite_bools(const std::string& text, const ShaderInterface& interf
       wrap = l->second;
     } else {
       if (end + 1 >= code.size() || code[end]->text != ".") {
-        if (i > 0 && code[i - 1]->text == s->second) continue;
+        // Its declaration: `uniform S s;` or `uniform struct S { ... } s;`.
+        if (i > 0 && (code[i - 1]->text == s->second || code[i - 1]->text == "}")) continue;
         return text;  // the struct read whole
       }
       const auto m = members[s->second].find(std::string(code[end + 1]->text));

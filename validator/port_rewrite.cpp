@@ -223,13 +223,23 @@ void drop_input_invariance(const std::string& text, const std::vector<Token>& to
       if (code[i]->kind == Token::Kind::Identifier && last_of_declarator)
         declared.emplace_back(code[i]->text);
     }
+    // A built-in input (gl_FragCoord, gl_PointCoord, gl_FrontFacing) goes as a varying does;
+    // an output the shader never writes goes too (the lift would declare it, beside the one
+    // written, at the same location), with nothing to restore: invariance of what is never
+    // written changes nothing.
     bool inputs = !declared.empty();
     for (const auto& name : declared) {
-      const InterfaceVariable* v = interface.find(Storage::Varying, name);
-      if (v == nullptr) inputs = false;  // gl_FragColor and the like stay as they are
+      const bool builtin_input =
+          name == "gl_FragCoord" || name == "gl_PointCoord" || name == "gl_FrontFacing";
+      const bool unwritten = (name == "gl_FragColor" && !interface.writes_frag_color) ||
+                             (name == "gl_FragData" && !interface.writes_frag_data);
+      if (interface.find(Storage::Varying, name) == nullptr && !builtin_input && !unwritten)
+        inputs = false;  // an output written stays as it is
     }
     if (!inputs) continue;
-    names.insert(declared.begin(), declared.end());
+    for (const auto& name : declared) {
+      if (!name.starts_with("gl_Frag") || name == "gl_FragCoord") names.insert(name);
+    }
     const Token& first = *code[st.begin];
     if (redeclaration) {
       const std::size_t end = code[st.end]->offset + 1;
@@ -240,7 +250,31 @@ void drop_input_invariance(const std::string& text, const std::vector<Token>& to
   }
 }
 
+// `__VERSION__` in a directive of an ES 1.00 shader is 100, whatever the lift makes the
+// version: `#if __VERSION__ == 100` keeps the branch it chose.
+std::string version_macro(const std::string& text) {
+  std::vector<Edit> edits;
+  for (const Token& t : tokenize(text)) {
+    if (t.in_directive && t.text == "__VERSION__")
+      edits.push_back({t.offset, t.text.size(), "100        "});
+  }
+  return apply_edits(text, std::move(edits));
+}
+
 }  // namespace
+
+std::string drop_const_at(const std::string& text, const std::vector<std::pair<int, int>>& sites) {
+  const auto tokens = tokenize(text);
+  std::vector<Edit> edits;
+  for (const auto& [line, column] : sites) {
+    const Token* last = nullptr;
+    for (const Token& t : tokens) {
+      if (t.line == line && t.column <= column && t.text == "const" && !t.in_directive) last = &t;
+    }
+    if (last != nullptr) edits.push_back({last->offset, last->text.size(), "     "});
+  }
+  return apply_edits(text, std::move(edits));
+}
 
 std::string rewrite_for_front_end(const SourceFile& source) {
   const auto tokens = tokenize(source.text);
@@ -266,6 +300,7 @@ SourceRewrite rewrite_for_spirv(const SourceFile& source, const ShaderInterface&
     text = apply_edits(text, std::move(edits));
   }
   text = rewrite_bools(text, interface, rewrite);
+  if (interface.version != 300) text = version_macro(text);
   rewrite.text = version_first(text, tokenize(text));
   return rewrite;
 }

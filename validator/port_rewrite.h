@@ -9,8 +9,11 @@
 #include <map>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "validator/interface.h"
+#include "validator/linter.h"
 #include "validator/port.h"
 #include "validator/source.h"
 
@@ -23,6 +26,11 @@ namespace shadecheck::validator::port_detail {
 // - a for loop's `++i` becomes `i++` (webgl_spellings.h).
 std::string rewrite_for_front_end(const SourceFile& source);
 
+// `text` without the `const` of the declarations at `sites` (line, column of glslang's
+// "non-constant initializer" errors): WebGL folds a comma expression or a built-in's call that
+// glslang does not, and a local that is not const holds the same value.
+std::string drop_const_at(const std::string& text, const std::vector<std::pair<int, int>>& sites);
+
 struct SourceRewrite {
   std::string text;  // for compile_to_spirv
   // Loose uniforms declared bool or bvecN, declared int or ivecN for glslang (spirv-val refuses
@@ -30,12 +38,18 @@ struct SourceRewrite {
   std::map<std::string, std::string> bool_uniforms;  // name -> "bool", "bvec2", ...
   // Struct types with bool members, for struct uniforms: struct name -> member -> type.
   std::map<std::string, std::map<std::string, std::string>> bool_members;
-  // Fragment inputs the source declared invariant: GLSL ES 3.10 refuses `invariant in`.
+  // Fragment inputs the source declared invariant, gl_FragCoord among them: GLSL ES 3.10
+  // refuses `invariant in`.
   std::set<std::string> invariant_inputs;
   // Functions of the shader that overload a built-in's name (ES 1.00 allows it, ES 3.10 does
   // not): the name given to the shader's own overloads -> the built-in's name.
   std::map<std::string, std::string> renamed_functions;
 };
+
+// The shader's own overloads of a built-in's name, and the calls `lint` (its ES 1.00 front
+// end's parse of `text`) resolved to them, renamed; `renamed` gets new name -> built-in name.
+std::string rename_builtin_overloads(const std::string& text, const LintResult& lint,
+                                     std::map<std::string, std::string>& renamed);
 
 // `source` after rewrite_for_front_end, and the source's interface. Also takes out what the
 // lift cannot carry: comments and blank lines before #version (ES 3.10 wants it first; a #line
