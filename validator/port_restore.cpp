@@ -39,6 +39,19 @@ std::string restore_invariance(const std::string& text, const std::set<std::stri
   }
   std::string out = text;
   for (auto it = inserts.rbegin(); it != inserts.rend(); ++it) out.insert(*it, "invariant ");
+  // A built-in input is redeclared before the first declaration after the header's comments.
+  std::string builtins;
+  for (const auto& name : names) {
+    if (name.starts_with("gl_")) builtins += "invariant " + name + ";\n";
+  }
+  if (builtins.empty()) return out;
+  std::size_t at = 0;
+  while (at < out.size() && (out[at] == '#' || out.compare(at, 2, "//") == 0 || out[at] == '\n')) {
+    const std::size_t end = out.find('\n', at);
+    if (end == std::string::npos) break;
+    at = end + 1;
+  }
+  out.insert(at, builtins);
   return out;
 }
 
@@ -92,8 +105,14 @@ std::string restore_after_cross(std::string text, const SourceRewrite& rewrite,
   text = restore_bools(text, rewrite);
   const bool input_invariance = target == PortTarget::Glsl120 || target == PortTarget::Glsl330 ||
                                 target == PortTarget::Essl100;
-  if (stage == Stage::Fragment && input_invariance && !rewrite.invariant_inputs.empty())
-    text = restore_invariance(text, rewrite.invariant_inputs);
+  if (stage == Stage::Fragment && input_invariance && !rewrite.invariant_inputs.empty()) {
+    // GLSL 3.30 has no way to say it of a built-in input; 1.20 and ES 1.00 do.
+    std::set<std::string> names;
+    for (const auto& n : rewrite.invariant_inputs) {
+      if (!n.starts_with("gl_") || target != PortTarget::Glsl330) names.insert(n);
+    }
+    text = restore_invariance(text, names);
+  }
   return restore_anonymous_structs(text, interface);
 }
 

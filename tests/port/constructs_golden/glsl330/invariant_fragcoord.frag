@@ -1,0 +1,12 @@
+#version 330
+// tests/port/constructs/invariant_fragcoord.frag: GLSL ES 1.00 fragment shader, ported to GLSL 3.30 by shadecheck 0.1.0 (-O0)
+// gl_FragColor is written to 'fragColor', the output at location 0
+// precision qualifiers dropped (desktop GLSL ignores them): precision mediump float;
+
+layout(location = 0) out vec4 fragColor;
+
+void main()
+{
+    fragColor = vec4(fract(gl_FragCoord.xy / vec2(16.0)), 0.0, 1.0);
+}
+

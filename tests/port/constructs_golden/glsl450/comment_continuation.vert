@@ -1,0 +1,10 @@
+#version 450
+// tests/port/constructs/comment_continuation.vert: GLSL ES 1.00 vertex shader, ported to GLSL 4.50 by shadecheck 0.1.0 (-O0)
+
+in vec4 a_Position;
+
+void main()
+{
+    gl_Position = a_Position;
+}
+
