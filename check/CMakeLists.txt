@@ -15,6 +15,7 @@ add_library(shadecheck_check
   fidelity.cpp
   conformance.cpp
   port_compare.cpp
+  port_proof.cpp
   port_run.cpp
   parallel_run.cpp
   quiet_timing.cpp

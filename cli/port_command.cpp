@@ -37,6 +37,7 @@ struct PortArgs {
   std::string stage;
   bool o0 = false, o = false;
   bool force = false;  // overwrite files in --out-dir that an earlier port did not write
+  bool prove = false;  // draw each port beside its source with generated inputs
   std::string colour = "auto";
   std::string json;  // the summary of a tree's port
   FileJobOptions jobs;
@@ -59,8 +60,10 @@ int run_port(const PortArgs& args) {
   for (const auto& file : args.files) {
     std::error_code ec;
     if (!fs::is_directory(file, ec)) continue;
-    PortTreeArgs tree{args.files, args.out_dir, args.json, args.stage,
-                      args.force, args.colour,  {},        args.jobs};
+    PortTreeArgs tree;
+    tree.files = args.files, tree.out_dir = args.out_dir, tree.json = args.json;
+    tree.stage = args.stage, tree.force = args.force, tree.prove = args.prove;
+    tree.colour = args.colour, tree.jobs = args.jobs;
     tree.options.target = *target;
     tree.options.optimization =
         args.o ? validator::Optimization::Performance : validator::Optimization::None;
@@ -118,9 +121,20 @@ int run_port(const PortArgs& args) {
   options.target = *target;
   options.optimization =
       args.o ? validator::Optimization::Performance : validator::Optimization::None;
-  const auto results = port_units(sources, group(sources), options, args.jobs);
+  const auto results = port_units(sources, group(sources), options, args.jobs, args.prove);
   for (std::size_t u = 0; u < results.size(); ++u) diags.append(results[u].diagnostics);
   if (diags.has_errors()) return finish(kExitFindings);
+  if (args.prove) {
+    // Nothing is written unless every port is proven too; a proof that fails is an error.
+    std::vector<bool> proven;
+    const auto units = group(sources);
+    const auto verdicts = prove_units(sources, units, results, *target, proven);
+    for (std::size_t u = 0; u < units.size(); ++u) {
+      const auto& file = sources[units[u].vertex ? *units[u].vertex : *units[u].fragment].path;
+      if (!proven[u]) diags.error(file, 0, 0, "port-proof", verdicts[u]);
+    }
+    if (diags.has_errors()) return finish(kExitFindings);
+  }
   std::vector<std::optional<std::string>> ports(sources.size());
   const auto units = group(sources);
   for (std::size_t u = 0; u < units.size(); ++u) {
@@ -179,6 +193,8 @@ void add_port_command(CLI::App& app, int& exit_code) {
          "--force", args->force,
          "Overwrite files in --out-dir that shadecheck did not write there (it never removes any)")
       ->needs(out_dir);
+  cmd->add_flag("--prove", args->prove,
+                "Draw each port beside its source with generated inputs and compare the pixels");
   cmd->add_option("--json", args->json, "With a folder: write the summary as JSON to this file");
   cmd->add_option("-j,--jobs", args->jobs.jobs, "Worker processes (default: one per core)")
       ->check(CLI::Range(1, 256));

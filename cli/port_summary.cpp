@@ -11,6 +11,12 @@ std::size_t PortSummary::ported() const {
   return n;
 }
 
+std::size_t PortSummary::proven() const {
+  std::size_t n = 0;
+  for (const auto& e : entries) n += e.proven ? 1 : 0;
+  return n;
+}
+
 std::size_t PortSummary::shaders_ported() const {
   std::size_t n = 0;
   for (const auto& e : entries) n += e.ported ? e.sources.size() : 0;
@@ -33,15 +39,19 @@ std::map<std::string, std::size_t> PortSummary::refusals_by_rule() const {
 
 void render_summary_text(const PortSummary& summary, std::ostream& out) {
   for (const auto& e : summary.entries) {
-    if (e.ported) continue;
+    if (e.ported && (!summary.proving || e.proven)) continue;
     std::string names;
     for (const auto& s : e.sources) names += (names.empty() ? "" : " + ") + s;
-    out << fmt::format("refused  {}: {}\n", names, e.reason);
+    if (e.ported)
+      out << fmt::format("ported   {}: {}\n", names, e.proof);
+    else
+      out << fmt::format("refused  {}: {}\n", names, e.reason);
   }
   out << fmt::format("{} units ({} shaders) to {}: {} ported ({} shaders), {} refused ({} shaders)",
                      summary.entries.size(), summary.shaders_ported() + summary.shaders_refused(),
                      summary.target, summary.ported(), summary.shaders_ported(), summary.refused(),
                      summary.shaders_refused());
+  if (summary.proving) out << fmt::format(", {} proven", summary.proven());
   const auto by_rule = summary.refusals_by_rule();
   if (!by_rule.empty()) {
     std::string rules;
@@ -60,6 +70,10 @@ std::string summary_json(const PortSummary& summary) {
                      {"status", e.ported ? "ported" : "refused"},
                      {"rule", e.rule},
                      {"reason", e.reason}});
+    if (summary.proving) {
+      units.back()["proven"] = e.proven;
+      units.back()["proof"] = e.proof;
+    }
   }
   nlohmann::json doc = {{"target", summary.target},
                         {"counts",
@@ -68,8 +82,10 @@ std::string summary_json(const PortSummary& summary) {
                           {"refused", summary.refused()},
                           {"shaders_ported", summary.shaders_ported()},
                           {"shaders_refused", summary.shaders_refused()}}},
+                        {"proving", summary.proving},
                         {"refusals_by_rule", summary.refusals_by_rule()},
                         {"units", units}};
+  if (summary.proving) doc["counts"]["proven"] = summary.proven();
   return doc.dump(2) + "\n";
 }
 

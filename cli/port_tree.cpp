@@ -97,7 +97,7 @@ int run_port_tree(const PortTreeArgs& args) {
     auto shaders = load_shaders(file.path, stage, loaded);
     if (!shaders) {
       const auto [rule, reason] = first_error(loaded);
-      summary.entries.push_back({{file.path}, {}, false, rule, reason});
+      summary.entries.push_back({{file.path}, {}, false, rule, reason, false, {}});
       diags.append(loaded);
       continue;
     }
@@ -142,7 +142,11 @@ int run_port_tree(const PortTreeArgs& args) {
     return kExitUsage;
   }
 
-  const auto results = port_units(sources, units, args.options, args.jobs);
+  const auto results = port_units(sources, units, args.options, args.jobs, args.prove);
+  std::vector<bool> proven;
+  std::vector<std::string> proofs;
+  if (args.prove) proofs = prove_units(sources, units, results, args.options.target, proven);
+  summary.proving = args.prove;
   std::vector<std::string> written;
   bool write_failed = false;
   for (std::size_t u = 0; u < units.size(); ++u) {
@@ -165,6 +169,7 @@ int run_port_tree(const PortTreeArgs& args) {
     entry.ported = results[u].ported && !unit_diags.has_errors();
     write_failed |= results[u].ported && !entry.ported;
     if (!entry.ported) std::tie(entry.rule, entry.reason) = first_error(unit_diags);
+    if (entry.ported && args.prove) entry.proven = proven[u], entry.proof = proofs[u];
     diags.append(unit_diags);
     summary.entries.push_back(std::move(entry));
   }
@@ -175,7 +180,8 @@ int run_port_tree(const PortTreeArgs& args) {
   render_text(diags, std::cerr, colour);
   render_summary_text(summary, std::cout);
   if (write_failed) return kExitUsage;
-  return summary.refused() > 0 || input_error ? kExitFindings : kExitOk;
+  const bool unproven = args.prove && summary.proven() < summary.ported();
+  return summary.refused() > 0 || unproven || input_error ? kExitFindings : kExitOk;
 }
 
 }  // namespace shadecheck::cli

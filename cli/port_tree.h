@@ -15,12 +15,14 @@ struct PortTreeArgs {
   std::string json;  // the summary as JSON, where set
   std::string stage;
   bool force = false;
+  bool prove = false;  // draw each port beside its source (check/port_proof.h)
   std::string colour = "auto";
   validator::PortOptions options;
   FileJobOptions jobs;
 };
 
-// Exit 0 when every unit ported, 1 when any was refused (the others are written all the same),
+// Exit 0 when every unit ported (and, with prove, was proven), 1 when any was refused or not
+// proven (the others are written all the same),
 // 2 for a usage error, a file in OUT the port did not write, or an output it could not write.
 int run_port_tree(const PortTreeArgs& args);
 

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "check/port_proof.h"
 #include "isolation/worker_pool.h"
 #include "report/diagnostic_wire.h"
 #include "runner/program_check.h"
@@ -28,6 +29,45 @@ void adopt_driver_diagnostics(const runner::ProgramCheckResult& result, std::str
     d.column = 0;
     diags.add(std::move(d));
   }
+}
+
+// The parts of an interface a proof draws with, one variable a line: storage, name, type, then
+// each struct field as suffix and type.
+void encode_interface(const validator::ShaderInterface& interface, std::string& out) {
+  std::string text;
+  for (const auto& v : interface.variables) {
+    text += fmt::format("{}\t{}\t{}", static_cast<int>(v.storage), v.name, v.type);
+    for (const auto& [suffix, type] : v.fields) text += fmt::format("\t{}\t{}", suffix, type);
+    text += "\n";
+  }
+  encode_string(text, out);
+}
+
+std::optional<validator::ShaderInterface> decode_interface(std::string_view& in) {
+  auto text = decode_string(in);
+  if (!text) return std::nullopt;
+  validator::ShaderInterface interface;
+  std::size_t pos = 0;
+  while (pos < text->size()) {
+    const std::size_t end = text->find('\n', pos);
+    std::vector<std::string> parts;
+    std::size_t at = pos;
+    while (at <= end) {
+      const std::size_t tab = std::min(text->find('\t', at), end);
+      parts.push_back(text->substr(at, tab - at));
+      at = tab + 1;
+    }
+    pos = end + 1;
+    if (parts.size() < 3) continue;
+    validator::InterfaceVariable v;
+    v.storage = static_cast<validator::Storage>(std::stoi(parts[0]));
+    v.name = parts[1];
+    v.type = parts[2];
+    for (std::size_t i = 3; i + 1 < parts.size(); i += 2)
+      v.fields.emplace_back(parts[i], parts[i + 1]);
+    interface.variables.push_back(std::move(v));
+  }
+  return interface;
 }
 
 }  // namespace
@@ -67,7 +107,7 @@ std::string port_file_name(const validator::SourceFile& source) {
 std::vector<PortedUnit> port_units(const std::vector<validator::SourceFile>& sources,
                                    const std::vector<Unit>& units,
                                    const validator::PortOptions& options,
-                                   const FileJobOptions& jobs) {
+                                   const FileJobOptions& jobs, bool prove) {
   std::vector<PortedUnit> results(units.size());
   std::vector<runner::ProgramCheckRequest> requests;
   std::vector<std::size_t> request_unit;
@@ -103,10 +143,36 @@ std::vector<PortedUnit> port_units(const std::vector<validator::SourceFile>& sou
         for (const auto member : {unit.vertex, unit.fragment}) {
           if (member) validator::map_to_origin(sources[*member], found);
         }
+        // A proof draws a lone shader with a generated partner, ported with it.
+        std::string partner_source, partner_port;
+        validator::ShaderInterface vertex_interface, fragment_interface;
+        if (prove && !found.has_errors()) {
+          const auto& lone = sources[unit.vertex ? *unit.vertex : *unit.fragment];
+          std::optional<validator::PortedProgram> program;
+          Diagnostics ignored;
+          if (unit.vertex && unit.fragment) {
+            program = validator::port_program(sources[*unit.vertex], sources[*unit.fragment],
+                                              options, ignored);
+          } else if (auto own = validator::port_shader(lone, options, ignored)) {
+            const auto partner = check::generated_partner(lone, own->interface);
+            partner_source = partner.text;
+            program = unit.vertex ? validator::port_program(lone, partner, options, ignored)
+                                  : validator::port_program(partner, lone, options, ignored);
+            if (program) partner_port = unit.vertex ? program->fragment.text : program->vertex.text;
+          }
+          if (program) {
+            vertex_interface = program->vertex.interface;
+            fragment_interface = program->fragment.interface;
+          }
+        }
         std::string out;
         encode_string(vertex, out);
         encode_string(fragment, out);
         encode_diagnostics(found, out);
+        encode_string(partner_source, out);
+        encode_string(partner_port, out);
+        encode_interface(vertex_interface, out);
+        encode_interface(fragment_interface, out);
         return out;
       },
       [&](const std::string& job, isolation::JobOutcome outcome) {
@@ -123,6 +189,16 @@ std::vector<PortedUnit> port_units(const std::vector<validator::SourceFile>& sou
           return;
         }
         result.diagnostics.append(*found);
+        auto partner_source = decode_string(payload);
+        auto partner_port = partner_source ? decode_string(payload) : std::nullopt;
+        auto vertex_interface = partner_port ? decode_interface(payload) : std::nullopt;
+        auto fragment_interface = vertex_interface ? decode_interface(payload) : std::nullopt;
+        if (fragment_interface) {
+          result.partner_source = std::move(*partner_source);
+          result.partner_port = std::move(*partner_port);
+          result.vertex_interface = std::move(*vertex_interface);
+          result.fragment_interface = std::move(*fragment_interface);
+        }
         if ((unit.vertex && vertex->empty()) || (unit.fragment && fragment->empty()) ||
             found->has_errors())
           return;
@@ -165,6 +241,56 @@ std::vector<PortedUnit> port_units(const std::vector<validator::SourceFile>& sou
     result.ported = !result.diagnostics.has_errors();
   }
   return results;
+}
+
+}  // namespace shadecheck::cli
+
+namespace shadecheck::cli {
+
+std::vector<std::string> prove_units(const std::vector<validator::SourceFile>& sources,
+                                     const std::vector<Unit>& units,
+                                     const std::vector<PortedUnit>& ported,
+                                     validator::PortTarget target, std::vector<bool>& proven) {
+  std::vector<std::string> verdicts(units.size());
+  proven.assign(units.size(), false);
+  std::vector<check::ProofCase> cases;
+  std::vector<std::size_t> case_unit;
+  for (std::size_t u = 0; u < units.size(); ++u) {
+    if (!ported[u].ported) continue;
+    const PortedUnit& p = ported[u];
+    const Unit& unit = units[u];
+    if (p.vertex_interface.variables.empty() && p.fragment_interface.variables.empty() &&
+        (p.vertex.empty() || p.fragment.empty()) && p.partner_port.empty()) {
+      verdicts[u] = "not proven: the port with a generated partner did not pass its checks";
+      continue;
+    }
+    const auto& lone = sources[unit.vertex ? *unit.vertex : *unit.fragment];
+    const validator::SourceFile partner(
+        lone.path + ".partner", p.partner_source,
+        unit.vertex ? validator::Stage::Fragment : validator::Stage::Vertex);
+    const validator::SourceFile& vs = unit.vertex ? sources[*unit.vertex] : partner;
+    const validator::SourceFile& fs = unit.fragment ? sources[*unit.fragment] : partner;
+    validator::PortedProgram program;
+    program.vertex.text = unit.vertex ? p.vertex : p.partner_port;
+    program.fragment.text = unit.fragment ? p.fragment : p.partner_port;
+    program.vertex.interface = p.vertex_interface;
+    program.fragment.interface = p.fragment_interface;
+    program.vertex.target = program.fragment.target = target;
+    std::string why;
+    auto c = check::make_proof_case(vs, fs, program, {}, why);
+    if (!c) {
+      verdicts[u] = "not proven: " + why;
+      continue;
+    }
+    cases.push_back(std::move(*c));
+    case_unit.push_back(u);
+  }
+  const auto results = check::prove(cases);
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    verdicts[case_unit[i]] = results[i].reason;
+    proven[case_unit[i]] = results[i].proven;
+  }
+  return verdicts;
 }
 
 }  // namespace shadecheck::cli

@@ -30,6 +30,10 @@ struct PortedUnit {
   std::string vertex, fragment;  // the ports' texts; empty where the unit has none or it failed
   Diagnostics diagnostics;       // the porting's and the driver's, mapped to the sources' files
   bool ported = false;           // every check passed, the driver's too
+  // With `prove`: a lone shader's generated partner (GLSL ES 1.00) and its port, and the
+  // attributes, uniforms and varyings of each stage as the ports keep them.
+  std::string partner_source, partner_port;
+  validator::ShaderInterface vertex_interface, fragment_interface;
 };
 
 // Ports every unit (validator::port_program or port_shader) in workers, then compiles and links
@@ -37,7 +41,14 @@ struct PortedUnit {
 std::vector<PortedUnit> port_units(const std::vector<validator::SourceFile>& sources,
                                    const std::vector<Unit>& units,
                                    const validator::PortOptions& options,
-                                   const FileJobOptions& jobs);
+                                   const FileJobOptions& jobs, bool prove = false);
+
+// With --prove: each ported unit drawn beside its source with generated inputs
+// (check/port_proof.h). One verdict a unit; a unit that was not ported gets none ("").
+std::vector<std::string> prove_units(const std::vector<validator::SourceFile>& sources,
+                                     const std::vector<Unit>& units,
+                                     const std::vector<PortedUnit>& ported,
+                                     validator::PortTarget target, std::vector<bool>& proven);
 
 // A shader file's port keeps its name; one found in a JavaScript or HTML file is named for the
 // file and the line it starts on: LightedCube.js's first shader, at line 4, is LightedCube.4.vert.

@@ -1,6 +1,7 @@
 // What WebGL 1 accepts and the route through SPIR-V cannot carry, each a shader of
 // tests/port/constructs/ ported to every target by the CLI's folder mode and compared byte for
-// byte with tests/port/constructs_golden/<target>/. Exit 0 means every port also passed the
+// byte with tests/port/constructs_golden/<target>/, and each proven by drawing it beside its
+// source (check/port_proof.h). Exit 0 means every port also passed the
 // interface check (bool uniforms still bool, the anonymous struct still anonymous) and the
 // driver's compile and link. SHADECHECK_UPDATE_GOLDEN=1 rewrites the goldens.
 #include <filesystem>
@@ -24,11 +25,14 @@ TEST_P(PortConstruct, EveryConstructPortsAsItsGolden) {
   const auto target = std::string(validator::to_string(GetParam()));
   const std::string out = make_temp_dir(), summary = make_temp_dir() + "/summary.json";
   const CliRun run = run_cli({"port", "tests/port/constructs", "--target", target, "--out-dir", out,
-                              "--json", summary, "--color", "never"});
+                              "--json", summary, "--prove", "--color", "never"});
   ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
   EXPECT_EQ(run.err, "");  // no warning either
   const auto doc = nlohmann::json::parse(read_file(summary));
   EXPECT_EQ(doc["counts"]["refused"], 0);
+  // Each port drawn beside its source with generated inputs draws the same pixels.
+  EXPECT_EQ(doc["counts"]["proven"], 11) << run.out;
+  for (const auto& unit : doc["units"]) EXPECT_TRUE(unit["proven"]) << unit.dump();
   std::size_t compared = 0;
   for (const auto& entry : fs::directory_iterator(kCases)) {
     if (!entry.is_regular_file()) continue;

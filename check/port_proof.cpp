@@ -1,0 +1,408 @@
+#include "check/port_proof.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "runner/program_check.h"
+#include "validator/port_rewrite.h"
+#include "validator/tokens.h"
+
+namespace shadecheck::check {
+
+namespace {
+
+using validator::InterfaceVariable;
+using validator::ShaderInterface;
+using validator::Storage;
+using Type = runner::UniformValue::Type;
+
+constexpr std::array<float, 4> kClear{0.3141F, 0.2718F, 0.1618F, 0.4142F};
+
+// A value in [0, 1) from the seed, a name and an index: the same inputs for both draws and for
+// every run with the same seed.
+double unit(std::uint32_t seed, const std::string& name, std::size_t index) {
+  std::uint64_t x = seed * 0x9E3779B97F4A7C15ULL + index;
+  for (const char c : name) x = (x ^ static_cast<unsigned char>(c)) * 0x100000001B3ULL;
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  x ^= x >> 31;
+  return static_cast<double>(x >> 11) / 9007199254740992.0;
+}
+
+std::optional<Type> uniform_type(const std::string& base) {
+  static const std::map<std::string, Type> types = {
+      {"float", Type::Float},        {"vec2", Type::Vec2},   {"vec3", Type::Vec3},
+      {"vec4", Type::Vec4},          {"mat2", Type::Mat2},   {"mat3", Type::Mat3},
+      {"mat4", Type::Mat4},          {"int", Type::Int},     {"ivec2", Type::IVec2},
+      {"ivec3", Type::IVec3},        {"ivec4", Type::IVec4}, {"bool", Type::Bool},
+      {"bvec2", Type::BVec2},        {"bvec3", Type::BVec3}, {"bvec4", Type::BVec4},
+      {"sampler2D", Type::Sampler2D}};
+  const auto it = types.find(base);
+  return it == types.end() ? std::nullopt : std::optional(it->second);
+}
+
+// "float[4]" -> ("float", 4); "vec3" -> ("vec3", 1).
+std::pair<std::string, int> element_type(const std::string& type) {
+  const auto open = type.find('[');
+  if (open == std::string::npos) return {type, 1};
+  return {type.substr(0, open), std::max(1, std::atoi(type.c_str() + open + 1))};
+}
+
+runner::Texture generated_texture(std::uint32_t seed, int unit_index) {
+  runner::Texture t;
+  t.unit = unit_index;
+  t.width = t.height = 8;
+  t.filter = runner::TextureFilter::Linear;  // continuous in its coordinates
+  t.rgba.resize(8 * 8 * 4);
+  for (std::size_t i = 0; i < t.rgba.size(); ++i)
+    t.rgba[i] =
+        static_cast<std::uint8_t>(unit(seed, "texture" + std::to_string(unit_index), i) * 256);
+  return t;
+}
+
+// A uniform's value; nullopt for a type nothing generates.
+std::optional<runner::UniformValue> uniform_value(const std::string& name, const std::string& type,
+                                                  std::uint32_t seed, int& next_unit,
+                                                  std::vector<runner::Texture>& textures) {
+  const auto [base, count] = element_type(type);
+  const auto t = uniform_type(base);
+  if (!t) return std::nullopt;
+  runner::UniformValue value;
+  value.type = *t;
+  const int components = runner::component_count(*t);
+  if (*t == Type::Sampler2D) {
+    std::vector<std::int32_t> units;
+    for (int e = 0; e < count; ++e) {
+      if (next_unit >= runner::kMaxTextureUnits) return std::nullopt;
+      textures.push_back(generated_texture(seed, next_unit));
+      units.push_back(next_unit++);
+    }
+    return runner::UniformValue::of_ints(*t, units);
+  }
+  if (runner::is_integer_type(*t)) {
+    std::vector<std::int32_t> ints;
+    const int range = *t >= Type::Bool ? 2 : 4;
+    for (int i = 0; i < components * count; ++i)
+      ints.push_back(static_cast<std::int32_t>(unit(seed, name, i) * range));
+    return runner::UniformValue::of_ints(*t, ints);
+  }
+  const int columns = *t == Type::Mat2 ? 2 : *t == Type::Mat3 ? 3 : *t == Type::Mat4 ? 4 : 0;
+  for (int i = 0; i < components * count; ++i) {
+    const double r = unit(seed, name, i);
+    if (columns > 0) {
+      const int entry = i % components;
+      const double identity = entry / columns == entry % columns ? 1.0 : 0.0;
+      value.values.push_back(static_cast<float>(identity + 0.1 * (r - 0.5)));
+    } else {
+      value.values.push_back(static_cast<float>(0.05 + 0.9 * r));
+    }
+  }
+  return value;
+}
+
+int attribute_components(const std::string& type) {
+  if (type == "float") return 1;
+  if (type == "vec2") return 2;
+  if (type == "vec3") return 3;
+  if (type == "vec4") return 4;
+  return 0;
+}
+
+// A grid of 8 by 8 squares over the whole viewport, in the plane z = 0.
+scene::Mesh viewport_grid() {
+  scene::Mesh mesh;
+  constexpr int kCells = 8;
+  for (int y = 0; y <= kCells; ++y) {
+    for (int x = 0; x <= kCells; ++x) {
+      const float s = static_cast<float>(x) / kCells, t = static_cast<float>(y) / kCells;
+      mesh.positions.emplace_back(2 * s - 1, 2 * t - 1, 0.0F);
+      mesh.normals.emplace_back(0.0F, 0.0F, 1.0F);
+      mesh.colors.emplace_back(s, t, 1 - s, 1.0F);
+      mesh.tex_coords.emplace_back(s, t);
+    }
+  }
+  for (int y = 0; y < kCells; ++y) {
+    for (int x = 0; x < kCells; ++x) {
+      const auto v = static_cast<std::uint32_t>(y * (kCells + 1) + x);
+      const auto up = v + kCells + 1;
+      mesh.indices.insert(mesh.indices.end(), {v, v + 1, up + 1, v, up + 1, up});
+    }
+  }
+  return mesh;
+}
+
+bool is_builtin_call(std::string_view name) {
+  static const std::set<std::string_view> constructors = {
+      "float", "int",   "bool", "vec2", "vec3", "vec4", "ivec2", "ivec3", "ivec4", "bvec2",
+      "bvec3", "bvec4", "mat2", "mat3", "mat4", "if",   "for",   "while", "return"};
+  return !constructors.count(name);
+}
+
+// A desktop context compiles a shader without #version as GLSL 1.10, which has no precision
+// qualifiers; `#version 100` asks for GLSL ES 1.00, as a WebGL implementation does.
+std::string with_version(const std::string& text) {
+  const auto tokens = validator::tokenize(text);
+  for (std::size_t i = 0; i + 1 < tokens.size(); ++i) {
+    if (tokens[i].kind == validator::Token::Kind::Hash && tokens[i + 1].text == "version")
+      return text;
+  }
+  return "#version 100\n#line 1\n" + text;
+}
+
+}  // namespace
+
+validator::SourceFile generated_partner(const validator::SourceFile& lone,
+                                        const ShaderInterface& interface) {
+  std::string text;
+  const bool vertex = lone.stage == validator::Stage::Fragment;  // the partner's stage
+  text += vertex ? "attribute vec4 shadecheck_Position;\nattribute vec4 shadecheck_Data;\n"
+                 : "precision highp float;\n";
+  // What the lone shader declares invariant, its partner must too, for the program to link.
+  std::set<std::string> invariant;
+  const auto tokens = validator::tokenize(lone.text);
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    if (tokens[i].text != "invariant" || tokens[i].in_directive) continue;
+    for (std::size_t j = i + 1; j < tokens.size() && tokens[j].text != ";"; ++j)
+      invariant.insert(std::string(tokens[j].text));
+  }
+  if (vertex && invariant.count("gl_FragCoord")) text += "invariant gl_Position;\n";
+  std::string body;
+  for (const auto& v : interface.variables) {
+    if (v.storage != Storage::Varying || v.name.starts_with("gl_") || v.name.starts_with("anon@"))
+      continue;
+    const auto [base, count] = element_type(v.type);
+    if (!base.starts_with("vec") && !base.starts_with("mat") && base != "float") continue;
+    text += fmt::format(
+        "{}varying {} {}{};\n", invariant.count(v.name) ? "invariant " : "", base, v.name,
+        count > 1 || v.type.find('[') != std::string::npos ? fmt::format("[{}]", count) : "");
+    for (int e = 0; e < count; ++e) {
+      const std::string at =
+          v.type.find('[') != std::string::npos ? fmt::format("{}[{}]", v.name, e) : v.name;
+      if (vertex) {
+        static const std::map<std::string, std::string> feeds = {
+            {"float", "shadecheck_Data.x"},
+            {"vec2", "shadecheck_Data.xy"},
+            {"vec3", "shadecheck_Data.xyz"},
+            {"vec4", "shadecheck_Data"},
+            {"mat2", "mat2(shadecheck_Data)"},
+            {"mat3", "mat3(shadecheck_Data.xyz, shadecheck_Data.yzw, shadecheck_Data.zwx)"},
+            {"mat4",
+             "mat4(shadecheck_Data, shadecheck_Data.yzwx, shadecheck_Data.zwxy, "
+             "shadecheck_Data.wxyz)"}};
+        const auto it = feeds.find(base);
+        if (it != feeds.end()) body += fmt::format("  {} = {};\n", at, it->second);
+      } else {
+        static const std::map<std::string, std::string> sums = {
+            {"float", "vec4({})"},
+            {"vec2", "vec4({}, 0.0, 0.0)"},
+            {"vec3", "vec4({}, 0.0)"},
+            {"vec4", "{}"},
+            {"mat2", "vec4({0}[0], {0}[1])"},
+            {"mat3", "vec4({0}[0] + {0}[1] + {0}[2], 0.0)"},
+            {"mat4", "{0}[0] + {0}[1] + {0}[2] + {0}[3]"}};
+        const auto it = sums.find(base);
+        if (it != sums.end()) body += "  c += " + fmt::format(fmt::runtime(it->second), at) + ";\n";
+      }
+    }
+  }
+  if (vertex)
+    text += "void main() {\n  gl_Position = shadecheck_Position;\n" + body + "}\n";
+  else
+    text += "void main() {\n  vec4 c = vec4(0.0);\n" + body + "  gl_FragColor = c;\n}\n";
+  const std::string path = lone.path + (vertex ? ".partner.vert" : ".partner.frag");
+  return validator::SourceFile(path, text,
+                               vertex ? validator::Stage::Vertex : validator::Stage::Fragment);
+}
+
+double derived_bound(const std::string& vertex_text, const std::string& fragment_text,
+                     int* operations) {
+  int n = 0;
+  for (const std::string* text : {&vertex_text, &fragment_text}) {
+    const auto tokens = validator::tokenize(*text);
+    for (std::size_t i = 0; i < tokens.size(); ++i) {
+      const auto& t = tokens[i];
+      if (t.in_directive || t.kind == validator::Token::Kind::Comment) continue;
+      const auto s = t.text;
+      if (s == "+" || s == "-" || s == "*" || s == "/" || s == "+=" || s == "-=" || s == "*=" ||
+          s == "/=")
+        ++n;
+      else if (t.kind == validator::Token::Kind::Identifier && i + 1 < tokens.size() &&
+               tokens[i + 1].text == "(" && is_builtin_call(s))
+        ++n;
+    }
+  }
+  if (operations != nullptr) *operations = n;
+  return 2.0 * std::max(n, 1) * std::ldexp(1.0, -24);
+}
+
+std::optional<ProofCase> make_proof_case(const validator::SourceFile& vertex,
+                                         const validator::SourceFile& fragment,
+                                         const validator::PortedProgram& port,
+                                         const ProofOptions& options, std::string& why) {
+  runner::DrawRequest request;
+  request.mesh = viewport_grid();
+  request.width = request.height = options.size;
+  request.clear_color = kClear;
+  int next_unit = 0;
+  bool position = false;
+  std::set<std::string> seen;
+  for (const ShaderInterface* interface : {&port.vertex.interface, &port.fragment.interface}) {
+    for (const InterfaceVariable& v : interface->variables) {
+      if (!seen.insert(std::to_string(static_cast<int>(v.storage)) + v.name).second) continue;
+      if (v.storage == Storage::Attribute) {
+        const int components = attribute_components(v.type);
+        if (components == 0) {
+          why = fmt::format("attribute '{}' is {}: nothing generates its values", v.name, v.type);
+          return std::nullopt;
+        }
+        if (!position && components >= 2) {
+          request.attributes[v.name] = runner::MeshStream::Position;
+          position = true;
+          continue;
+        }
+        runner::AttributeData data;
+        data.components = components;
+        for (std::size_t i = 0; i < request.mesh.positions.size() * components; ++i)
+          data.values.push_back(static_cast<float>(0.05 + 0.9 * unit(options.seed, v.name, i)));
+        request.attribute_data[v.name] = std::move(data);
+      } else if (v.storage == Storage::Uniform) {
+        std::vector<std::pair<std::string, std::string>> parts;
+        if (v.fields.empty()) parts.emplace_back(v.name, v.type);
+        for (const auto& [suffix, type] : v.fields) parts.emplace_back(v.name + suffix, type);
+        for (const auto& [name, type] : parts) {
+          auto value = uniform_value(name, type, options.seed, next_unit, request.textures);
+          if (!value) {
+            why = fmt::format("uniform '{}' is {}: nothing generates its values", name, type);
+            return std::nullopt;
+          }
+          request.uniforms[name] = std::move(*value);
+        }
+      }
+    }
+  }
+  if (!position) {
+    why = "no vec2, vec3 or vec4 attribute to carry the grid's positions";
+    return std::nullopt;
+  }
+  ProofCase c;
+  c.target = port.vertex.target;
+  c.original = request;
+  // The original as WebGL runs it: Mesa's ES 1.00 compiler refuses what WebGL accepts and
+  // rewrite_for_front_end respells (a global initializer that reads a uniform).
+  c.original.vertex_source = with_version(validator::port_detail::rewrite_for_front_end(vertex));
+  c.original.vertex_file = vertex.path;
+  c.original.fragment_source =
+      with_version(validator::port_detail::rewrite_for_front_end(fragment));
+  c.original.fragment_file = fragment.path;
+  c.port = std::move(request);
+  c.port.vertex_source = port.vertex.text, c.port.vertex_file = vertex.path;
+  c.port.fragment_source = port.fragment.text, c.port.fragment_file = fragment.path;
+  c.bound = derived_bound(vertex.text, fragment.text, &c.operations);
+  return c;
+}
+
+ProofVerdict judge_proof(const runner::FrameResult& original, const runner::FrameResult& port,
+                         double bound) {
+  ProofVerdict v;
+  v.bound = bound;
+  if (original.width != port.width || original.height != port.height ||
+      original.rgba.size() != port.rgba.size()) {
+    v.reason = "the two frames differ in size";
+    return v;
+  }
+  const auto covered = [](const std::vector<float>& rgba, std::size_t p) {
+    for (int c = 0; c < 4; ++c) {
+      if (rgba[p * 4 + c] != kClear[c]) return true;
+    }
+    return false;
+  };
+  std::size_t worst = 0;
+  int worst_channel = 0;
+  for (std::size_t p = 0; p < original.rgba.size() / 4; ++p) {
+    const bool a = covered(original.rgba, p), b = covered(port.rgba, p);
+    if (a != b) ++v.coverage_mismatches;
+    if (!a || !b) continue;
+    ++v.pixels;
+    bool beyond = false;
+    for (int c = 0; c < 4; ++c) {
+      const double o = original.rgba[p * 4 + c], q = port.rgba[p * 4 + c];
+      const double d = std::isnan(o) != std::isnan(q) ? INFINITY
+                       : std::isnan(o)                ? 0
+                                                      : std::fabs(o - q);
+      if (d > v.max_diff) v.max_diff = d, worst = p, worst_channel = c;
+      if (d > bound * std::max(1.0, std::fabs(o))) beyond = true;
+    }
+    v.beyond_bound += beyond ? 1 : 0;
+  }
+  v.proven = v.coverage_mismatches == 0 && v.beyond_bound == 0 && v.pixels > 0;
+  const auto width = static_cast<std::size_t>(original.width);
+  if (v.proven) {
+    v.reason = fmt::format("proven: {} px, max diff {:.3g} within bound {:.3g}", v.pixels,
+                           v.max_diff, bound);
+  } else if (v.pixels == 0 && v.coverage_mismatches == 0) {
+    v.reason = "not proven: neither draw covered a pixel";
+  } else {
+    v.reason = fmt::format(
+        "not proven: {} coverage mismatches, {} of {} px beyond bound {:.3g} (max diff {:.3g} at "
+        "({}, {}) channel {})",
+        v.coverage_mismatches, v.beyond_bound, v.pixels, bound, v.max_diff, worst % width,
+        worst / width, worst_channel);
+  }
+  return v;
+}
+
+std::vector<ProofVerdict> prove(const std::vector<ProofCase>& cases) {
+  // llvmpipe runs mediump in fp16 where the CPU has F16C; without it, in fp32 as the desktop
+  // ports do. The children inherit the setting; this process never loads Mesa.
+  const char* previous = std::getenv("GALLIUM_OVERRIDE_CPU_CAPS");
+  const std::string saved = previous != nullptr ? previous : "";
+  setenv("GALLIUM_OVERRIDE_CPU_CAPS", "sse4.1", 1);
+  std::vector<runner::ProgramCheckRequest> requests;
+  for (const auto& c : cases) {
+    runner::ProgramCheckRequest original;
+    original.draw = c.original;
+    requests.push_back(std::move(original));
+    const auto need = validator::gl_context_for(c.target);
+    runner::ProgramCheckRequest port;
+    port.profile = need.core ? runner::GlProfile::Core : runner::GlProfile::Compatibility;
+    port.major_version = need.major;
+    port.minor_version = need.minor;
+    port.draw = c.port;
+    requests.push_back(std::move(port));
+  }
+  runner::IsolationLimits limits;
+  limits.timeout_seconds = 20.0;
+  limits.requests_per_child = std::max<std::size_t>(1, requests.size());
+  const auto results = runner::compile_and_link(runner::BackendKind::Llvmpipe, requests, limits);
+  if (previous != nullptr)
+    setenv("GALLIUM_OVERRIDE_CPU_CAPS", saved.c_str(), 1);
+  else
+    unsetenv("GALLIUM_OVERRIDE_CPU_CAPS");
+  std::vector<ProofVerdict> verdicts;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto* a = 2 * i < results.size() ? &results[2 * i] : nullptr;
+    const auto* b = 2 * i + 1 < results.size() ? &results[2 * i + 1] : nullptr;
+    const auto failed = [](const runner::ProgramCheckResult* r) {
+      if (r == nullptr) return std::string("did not run");
+      for (const auto& d : r->diagnostics.items()) {
+        if (d.severity == Severity::Error) return d.message + " [" + d.rule + "]";
+      }
+      return std::string("did not draw");
+    };
+    if (a == nullptr || !a->frame) {
+      verdicts.push_back({false, "not proven: the original " + failed(a)});
+    } else if (b == nullptr || !b->frame) {
+      verdicts.push_back({false, "not proven: the port " + failed(b)});
+    } else {
+      verdicts.push_back(judge_proof(*a->frame, *b->frame, cases[i].bound));
+    }
+  }
+  return verdicts;
+}
+
+}  // namespace shadecheck::check

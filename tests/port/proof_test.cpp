@@ -1,0 +1,92 @@
+// The proof without a scene (check/port_proof.h) both ways: a port as SPIRV-Cross wrote it is
+// proven, and the same port altered after SPIRV-Cross (a constant changed, the operands of a
+// subtraction swapped, a varying's interpolation made flat) is not.
+#include <gtest/gtest.h>
+
+#include "check/port_proof.h"
+#include "run_cli.h"
+
+namespace shadecheck::test {
+namespace {
+
+validator::SourceFile load(const std::string& name, validator::Stage stage) {
+  const std::string path = "tests/port/inputs/" + name;
+  return validator::SourceFile(path, read_file(std::string(SHADECHECK_SOURCE_DIR) + "/" + path),
+                               stage);
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "no '" << from << "' in\n" << text;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(PortProof, AlteredPortsFailAndTheUnalteredOnePasses) {
+  const auto vs = load("proof_program.vert", validator::Stage::Vertex);
+  const auto fs = load("proof_program.frag", validator::Stage::Fragment);
+  validator::PortOptions options;
+  options.target = validator::PortTarget::Glsl330;
+  Diagnostics diags;
+  const auto port = validator::port_program(vs, fs, options, diags);
+  ASSERT_TRUE(port) << diags.items().size();
+  std::string why;
+  const auto base = check::make_proof_case(vs, fs, *port, {}, why);
+  ASSERT_TRUE(base) << why;
+  EXPECT_GT(base->operations, 0);
+  EXPECT_GT(base->bound, 0.0);
+
+  std::vector<check::ProofCase> cases(4, *base);
+  cases[1].port.vertex_source = replaced(cases[1].port.vertex_source, "* 0.5", "* 0.5078125");
+  cases[2].port.fragment_source =
+      replaced(cases[2].port.fragment_source, "v_Color.x - v_Color.y", "v_Color.y - v_Color.x");
+  cases[3].port.vertex_source =
+      replaced(cases[3].port.vertex_source, "out vec4 v_Color;", "flat out vec4 v_Color;");
+  cases[3].port.fragment_source =
+      replaced(cases[3].port.fragment_source, "in vec4 v_Color;", "flat in vec4 v_Color;");
+  const auto verdicts = check::prove(cases);
+  ASSERT_EQ(verdicts.size(), 4U);
+  EXPECT_TRUE(verdicts[0].proven) << verdicts[0].reason;
+  EXPECT_EQ(verdicts[0].coverage_mismatches, 0U);
+  EXPECT_GT(verdicts[0].pixels, 3000U);  // u_Matrix moves the grid a little
+  for (int i = 1; i < 4; ++i) {
+    EXPECT_FALSE(verdicts[i].proven) << i << ": " << verdicts[i].reason;
+    EXPECT_GT(verdicts[i].beyond_bound, 0U) << i << ": " << verdicts[i].reason;
+  }
+}
+
+// The inputs depend on the seed alone: the same seed draws the same request.
+TEST(PortProof, InputsComeFromTheSeed) {
+  const auto vs = load("proof_program.vert", validator::Stage::Vertex);
+  const auto fs = load("proof_program.frag", validator::Stage::Fragment);
+  Diagnostics diags;
+  const auto port = validator::port_program(vs, fs, {}, diags);
+  ASSERT_TRUE(port);
+  std::string why;
+  check::ProofOptions one, two;
+  two.seed = 2;
+  const auto a = check::make_proof_case(vs, fs, *port, one, why);
+  const auto b = check::make_proof_case(vs, fs, *port, one, why);
+  const auto c = check::make_proof_case(vs, fs, *port, two, why);
+  ASSERT_TRUE(a && b && c);
+  EXPECT_EQ(a->original.uniforms.at("u_Tint").values, b->original.uniforms.at("u_Tint").values);
+  EXPECT_NE(a->original.uniforms.at("u_Tint").values, c->original.uniforms.at("u_Tint").values);
+  EXPECT_EQ(a->original.attributes.at("a_Position"), runner::MeshStream::Position);
+  EXPECT_EQ(a->original.attribute_data.at("a_Color").components, 4);
+}
+
+// Two frames that differ in one pixel's coverage are not proven, whatever their colours.
+TEST(PortProof, CoverageMustBeExact) {
+  runner::FrameResult a;
+  a.width = 2, a.height = 1;
+  a.rgba = {0.5F, 0.5F, 0.5F, 1.0F, 0.5F, 0.5F, 0.5F, 1.0F};
+  runner::FrameResult b = a;
+  EXPECT_TRUE(check::judge_proof(a, b, 1e-6).proven);
+  b.rgba = {0.5F, 0.5F, 0.5F, 1.0F, 0.3141F, 0.2718F, 0.1618F, 0.4142F};  // the clear colour
+  const auto v = check::judge_proof(a, b, 1e-6);
+  EXPECT_FALSE(v.proven);
+  EXPECT_EQ(v.coverage_mismatches, 1U);
+}
+
+}  // namespace
+}  // namespace shadecheck::test
