@@ -378,7 +378,13 @@ std::vector<ProofVerdict> prove(const std::vector<ProofCase>& cases) {
   runner::IsolationLimits limits;
   limits.timeout_seconds = 20.0;
   limits.requests_per_child = std::max<std::size_t>(1, requests.size());
-  const auto results = runner::compile_and_link(runner::BackendKind::Llvmpipe, requests, limits);
+  // softpipe computes in fp32 and, drawing 64 by 64 pixels, without llvmpipe's JIT compile of
+  // each shader; it has no GL 4.5, so GLSL 4.50 ports are drawn on llvmpipe.
+  const bool needs_45 = std::any_of(cases.begin(), cases.end(), [](const ProofCase& c) {
+    return c.target == validator::PortTarget::Glsl450;
+  });
+  const auto kind = needs_45 ? runner::BackendKind::Llvmpipe : runner::BackendKind::Softpipe;
+  const auto results = runner::compile_and_link(kind, requests, limits);
   if (previous != nullptr)
     setenv("GALLIUM_OVERRIDE_CPU_CAPS", saved.c_str(), 1);
   else
