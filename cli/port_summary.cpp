@@ -47,18 +47,15 @@ void render_summary_text(const PortSummary& summary, std::ostream& out) {
     else
       out << fmt::format("refused  {}: {}\n", names, e.reason);
   }
-  out << fmt::format("{} units ({} shaders) to {}: {} ported ({} shaders), {} refused ({} shaders)",
-                     summary.entries.size(), summary.shaders_ported() + summary.shaders_refused(),
-                     summary.target, summary.ported(), summary.shaders_ported(), summary.refused(),
-                     summary.shaders_refused());
+  std::string rules;
+  for (const auto& [rule, n] : summary.refusals_by_rule())
+    rules += fmt::format("{}{} {}", rules.empty() ? ": " : ", ", n, rule);
+  out << fmt::format(
+      "{} units ({} shaders) to {}: {} ported ({} shaders), {} refused ({} shaders{})",
+      summary.entries.size(), summary.shaders_ported() + summary.shaders_refused(), summary.target,
+      summary.ported(), summary.shaders_ported(), summary.refused(), summary.shaders_refused(),
+      rules);
   if (summary.proving) out << fmt::format(", {} proven", summary.proven());
-  const auto by_rule = summary.refusals_by_rule();
-  if (!by_rule.empty()) {
-    std::string rules;
-    for (const auto& [rule, n] : by_rule)
-      rules += fmt::format("{}{} {}", rules.empty() ? "" : ", ", n, rule);
-    out << " (" << rules << ")";
-  }
   out << "\n";
 }
 

@@ -33,7 +33,8 @@ struct PortSummary {
 };
 
 // One line per refusal, then the counts: "12 units (20 shaders) to glsl330: 11 ported (18
-// shaders), 1 refused (2 shaders)", with ", 11 proven" under --prove.
+// shaders), 1 refused (2 shaders: 1 port-lint)", with ", 11 proven" under
+// --prove.
 void render_summary_text(const PortSummary& summary, std::ostream& out);
 
 std::string summary_json(const PortSummary& summary);

@@ -59,7 +59,7 @@ TEST(PortTree, SummaryCountsPortsAndRefusals) {
   EXPECT_EQ(doc["refusals_by_rule"]["glsl-compile"], 1);
   EXPECT_EQ(doc["refusals_by_rule"]["port-interface"], 1);
   EXPECT_NE(run.out.find("5 units (7 shaders) to glsl330: 3 ported (5 shaders), 2 refused "
-                         "(2 shaders) (1 glsl-compile, 1 port-interface)"),
+                         "(2 shaders: 1 glsl-compile, 1 port-interface)"),
             std::string::npos)
       << run.out;
   EXPECT_NE(run.out.find("refused  " + tree + "/broken/deep/sample.frag: "), std::string::npos)
