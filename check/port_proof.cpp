@@ -154,6 +154,17 @@ std::string with_version(const std::string& text) {
   return "#version 100\n#line 1\n" + text;
 }
 
+// Built-ins that GLSL ES leaves to the implementation's accuracy, which one side may compute
+// at run time and the other fold at compile time (glslang folds asin(0.5) in the port, Mesa's
+// softpipe approximates it in the original): each may differ by mediump's relative precision,
+// 2^-10, the least the specification lets a driver compute them with.
+bool is_approximated(std::string_view name) {
+  static const std::set<std::string_view> names = {"sin",  "cos",         "tan", "asin", "acos",
+                                                   "atan", "pow",         "exp", "log",  "exp2",
+                                                   "log2", "inversesqrt", "sqrt"};
+  return names.count(name) > 0;
+}
+
 }  // namespace
 
 validator::SourceFile generated_partner(const validator::SourceFile& lone,
@@ -171,6 +182,7 @@ validator::SourceFile generated_partner(const validator::SourceFile& lone,
       invariant.insert(std::string(tokens[j].text));
   }
   if (vertex && invariant.count("gl_FragCoord")) text += "invariant gl_Position;\n";
+  if (vertex && invariant.count("gl_PointCoord")) text += "invariant gl_PointSize;\n";
   std::string body;
   for (const auto& v : interface.variables) {
     if (v.storage != Storage::Varying || v.name.starts_with("gl_") || v.name.starts_with("anon@"))
@@ -211,7 +223,8 @@ validator::SourceFile generated_partner(const validator::SourceFile& lone,
     }
   }
   if (vertex)
-    text += "void main() {\n  gl_Position = shadecheck_Position;\n" + body + "}\n";
+    text += "void main() {\n  gl_Position = shadecheck_Position;\n  gl_PointSize = 1.0;\n" + body +
+            "}\n";
   else
     text += "void main() {\n  vec4 c = vec4(0.0);\n" + body + "  gl_FragColor = c;\n}\n";
   const std::string path = lone.path + (vertex ? ".partner.vert" : ".partner.frag");
@@ -221,7 +234,7 @@ validator::SourceFile generated_partner(const validator::SourceFile& lone,
 
 double derived_bound(const std::string& vertex_text, const std::string& fragment_text,
                      int* operations) {
-  int n = 0;
+  int n = 0, approximated = 0;
   for (const std::string* text : {&vertex_text, &fragment_text}) {
     const auto tokens = validator::tokenize(*text);
     for (std::size_t i = 0; i < tokens.size(); ++i) {
@@ -233,11 +246,11 @@ double derived_bound(const std::string& vertex_text, const std::string& fragment
         ++n;
       else if (t.kind == validator::Token::Kind::Identifier && i + 1 < tokens.size() &&
                tokens[i + 1].text == "(" && is_builtin_call(s))
-        ++n;
+        ++(is_approximated(s) ? approximated : n);
     }
   }
-  if (operations != nullptr) *operations = n;
-  return 2.0 * std::max(n, 1) * std::ldexp(1.0, -24);
+  if (operations != nullptr) *operations = n + approximated;
+  return 2.0 * std::max(n, 1) * std::ldexp(1.0, -24) + approximated * std::ldexp(1.0, -10);
 }
 
 std::optional<ProofCase> make_proof_case(const validator::SourceFile& vertex,
@@ -285,10 +298,9 @@ std::optional<ProofCase> make_proof_case(const validator::SourceFile& vertex,
       }
     }
   }
-  if (!position) {
-    why = "no vec2, vec3 or vec4 attribute to carry the grid's positions";
-    return std::nullopt;
-  }
+  // Without an attribute to carry the grid, the vertex shader places the vertices itself; the
+  // captured gl_Position of each vertex is compared then, whatever the pixels cover.
+  if (!position) request.position_at_location_0 = false;
   ProofCase c;
   c.target = port.vertex.target;
   c.original = request;
@@ -339,12 +351,30 @@ ProofVerdict judge_proof(const runner::FrameResult& original, const runner::Fram
     }
     v.beyond_bound += beyond ? 1 : 0;
   }
-  v.proven = v.coverage_mismatches == 0 && v.beyond_bound == 0 && v.pixels > 0;
+  // The vertex stage's gl_Position, captured per vertex, within the same bound.
+  std::size_t vertex_values = 0, vertices_beyond = 0;
+  if (!original.varyings.empty() && !port.varyings.empty() &&
+      original.varyings[0].values.size() == port.varyings[0].values.size()) {
+    const auto& a = original.varyings[0].values;
+    const auto& b = port.varyings[0].values;
+    for (std::size_t i = 0; i < a.size(); ++i, ++vertex_values) {
+      const double d = std::fabs(static_cast<double>(a[i]) - b[i]);
+      if (!(d <= bound * std::max(1.0, std::fabs(static_cast<double>(a[i]))))) ++vertices_beyond;
+    }
+  }
+  v.beyond_bound += vertices_beyond;
+  v.proven =
+      v.coverage_mismatches == 0 && v.beyond_bound == 0 && (v.pixels > 0 || vertex_values > 0);
   const auto width = static_cast<std::size_t>(original.width);
   if (v.proven) {
     v.reason = fmt::format("proven: {} px, max diff {:.3g} within bound {:.3g}", v.pixels,
                            v.max_diff, bound);
-  } else if (v.pixels == 0 && v.coverage_mismatches == 0) {
+    if (v.pixels == 0)
+      v.reason = fmt::format(
+          "proven: no pixel covered by either; gl_Position of {} values within "
+          "bound {:.3g}",
+          vertex_values, bound);
+  } else if (v.pixels == 0 && v.coverage_mismatches == 0 && vertex_values == 0) {
     v.reason = "not proven: neither draw covered a pixel";
   } else {
     v.reason = fmt::format(
