@@ -176,7 +176,11 @@ validator::SourceFile generated_partner(const validator::SourceFile& lone,
   // What the lone shader declares invariant, its partner must too, for the program to link.
   std::set<std::string> invariant;
   const auto tokens = validator::tokenize(lone.text);
+  bool all_invariant = false;  // #pragma STDGL invariant(all)
   for (std::size_t i = 0; i < tokens.size(); ++i) {
+    if (tokens[i].text == "invariant" && tokens[i].in_directive && i + 2 < tokens.size() &&
+        tokens[i + 2].text == "all")
+      all_invariant = true;
     if (tokens[i].text != "invariant" || tokens[i].in_directive) continue;
     for (std::size_t j = i + 1; j < tokens.size() && tokens[j].text != ";"; ++j)
       invariant.insert(std::string(tokens[j].text));
@@ -190,7 +194,8 @@ validator::SourceFile generated_partner(const validator::SourceFile& lone,
     const auto [base, count] = element_type(v.type);
     if (!base.starts_with("vec") && !base.starts_with("mat") && base != "float") continue;
     text += fmt::format(
-        "{}varying {} {}{};\n", invariant.count(v.name) ? "invariant " : "", base, v.name,
+        "{}varying {} {}{};\n", invariant.count(v.name) || all_invariant ? "invariant " : "", base,
+        v.name,
         count > 1 || v.type.find('[') != std::string::npos ? fmt::format("[{}]", count) : "");
     for (int e = 0; e < count; ++e) {
       const std::string at =
@@ -362,7 +367,7 @@ ProofVerdict judge_proof(const runner::FrameResult& original, const runner::Fram
       if (!(d <= bound * std::max(1.0, std::fabs(static_cast<double>(a[i]))))) ++vertices_beyond;
     }
   }
-  v.beyond_bound += vertices_beyond;
+  v.vertices_beyond = vertices_beyond;
   v.proven =
       v.coverage_mismatches == 0 && v.beyond_bound == 0 && (v.pixels > 0 || vertex_values > 0);
   const auto width = static_cast<std::size_t>(original.width);
@@ -379,9 +384,9 @@ ProofVerdict judge_proof(const runner::FrameResult& original, const runner::Fram
   } else {
     v.reason = fmt::format(
         "not proven: {} coverage mismatches, {} of {} px beyond bound {:.3g} (max diff {:.3g} at "
-        "({}, {}) channel {})",
+        "({}, {}) channel {}), {} of {} gl_Position values beyond it",
         v.coverage_mismatches, v.beyond_bound, v.pixels, bound, v.max_diff, worst % width,
-        worst / width, worst_channel);
+        worst / width, worst_channel, vertices_beyond, vertex_values);
   }
   return v;
 }

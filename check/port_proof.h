@@ -62,7 +62,8 @@ struct ProofVerdict {
   std::string reason;  // one line: what was compared, or why it failed
   std::size_t pixels = 0;
   std::size_t coverage_mismatches = 0;
-  std::size_t beyond_bound = 0;
+  std::size_t beyond_bound = 0;     // pixels
+  std::size_t vertices_beyond = 0;  // captured gl_Position components
   double max_diff = 0.0;
   double bound = 0.0;
 };
