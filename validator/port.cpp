@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "validator/linter.h"
+#include "validator/port_rewrite.h"
 #include "validator/port_steps.h"
 #include "validator/tokens.h"
 
@@ -179,9 +180,22 @@ std::optional<PortedShader> port_shader(const SourceFile& source, const PortOpti
                                         Diagnostics& diags) {
   // The ES 1.00 front end first, as `compile` does: its messages speak of the source as written,
   // and its reflection is what the port must match.
+  // What WebGL accepts and glslang's ES 1.00 front end does not is respelled first
+  // (port_rewrite.h); the interface is the same.
+  SourceFile front_source(source.path, port_detail::rewrite_for_front_end(source), source.stage,
+                          source.origin);
   LintOptions front;
   front.target = Target::GLES2;
-  const LintResult lint = lint_shader(source, front);
+  LintResult lint = lint_shader(front_source, front);
+  std::vector<std::pair<int, int>> unfolded;
+  for (const auto& d : lint.diagnostics.items()) {
+    if (d.severity == Severity::Error && d.message.find("'non-constant initializer'") == 0)
+      unfolded.emplace_back(d.line, d.column);
+  }
+  if (!unfolded.empty()) {
+    front_source.text = port_detail::drop_const_at(front_source.text, unfolded);
+    lint = lint_shader(front_source, front);
+  }
   for (const auto& d : lint.diagnostics.items()) {
     if (d.severity == Severity::Error) diags.add(d);
   }
@@ -189,9 +203,19 @@ std::optional<PortedShader> port_shader(const SourceFile& source, const PortOpti
   const ShaderInterface& original = lint.facts->interface;
   if (!expressible(source, original, options.target, diags)) return std::nullopt;
 
+  // What the lift, glslang's SPIR-V or spirv-val cannot carry is rewritten for them, and
+  // restored once SPIRV-Cross has written the port.
+  std::map<std::string, std::string> renamed_functions;
+  const SourceFile renamed(
+      source.path,
+      port_detail::rename_builtin_overloads(front_source.text, lint, renamed_functions),
+      source.stage, source.origin);
+  auto rewrite = port_detail::rewrite_for_spirv(renamed, original);
+  rewrite.renamed_functions = std::move(renamed_functions);
+  const SourceFile spirv_source(source.path, rewrite.text, source.stage, source.origin);
   SpirvOptions spirv;
   spirv.optimization = options.optimization;
-  auto module = compile_to_spirv(source, spirv, diags);
+  auto module = compile_to_spirv(spirv_source, spirv, diags);
   if (!module) return std::nullopt;
 
   const auto defaults = default_precisions(source);
@@ -207,6 +231,8 @@ std::optional<PortedShader> port_shader(const SourceFile& source, const PortOpti
   if (auto it = defaults.find("int"); it != defaults.end()) input.default_int = it->second;
   auto text = port_detail::cross_compile(std::move(input), diags);
   if (!text) return std::nullopt;
+  *text = port_detail::restore_after_cross(std::move(*text), rewrite, original, options.target,
+                                           source.stage);
 
   auto interface =
       port_detail::check_port(source, original, *text, options.target, frag_color, diags);
