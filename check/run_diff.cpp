@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "report/html_page.h"
+
 namespace shadecheck::check {
 namespace {
 
@@ -39,29 +41,6 @@ double figure(const json& run, const char* key) {
 bool moved(double before, double after, double threshold) {
   if (!(before > kFloor) || !(after > kFloor)) return false;
   return std::max(after / before, before / after) > 1.0 + threshold;
-}
-
-std::string html_escape(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 std::string what_changed(const RunDelta& d) {
@@ -212,8 +191,8 @@ std::string diff_html(const RunDiff& diff) {
   std::string rows;
   for (const RunDelta& d : diff.deltas)
     rows += fmt::format("<tr class=\"{}\"><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-                        to_string(d.change), html_escape(d.program), html_escape(d.backend),
-                        to_string(d.change), html_escape(what_changed(d)));
+                        to_string(d.change), escape_html(d.program), escape_html(d.backend),
+                        to_string(d.change), escape_html(what_changed(d)));
   return fmt::format(
       "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>shadecheck diff</title>\n"
       "<style>body{{font-family:sans-serif}}table{{border-collapse:collapse}}"
@@ -221,7 +200,7 @@ std::string diff_html(const RunDiff& diff) {
       ".fixed{{background:#dfd}}</style></head><body>\n<table>\n"
       "<tr><th>program</th><th>backend</th><th>change</th><th>what</th></tr>\n{}</table>\n"
       "<p>{}</p>\n</body></html>\n",
-      rows, html_escape(summary_line(diff)));
+      rows, escape_html(summary_line(diff)));
 }
 
 }  // namespace shadecheck::check

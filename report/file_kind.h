@@ -2,6 +2,7 @@
 // only regular files, because a FIFO, a socket or a device can block or never end.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -15,5 +16,11 @@ std::string_view file_kind(const std::filesystem::file_status& status);
 // "is a FIFO, not a regular file: shadecheck reads only regular files, so that it never blocks
 // or reads without end", for a status that is not a regular file.
 std::string not_regular_file_reason(const std::filesystem::file_status& status);
+
+// Why a data file a scene names cannot be read, before a library is given it: "does not
+// exist", not_regular_file_reason(), "cannot read it: ...", or "is N bytes, over the limit of M
+// bytes for a <what>"; empty when it may be read.
+std::string data_file_problem(const std::filesystem::path& path, std::uintmax_t max_bytes,
+                              std::string_view what);
 
 }  // namespace shadecheck

@@ -21,7 +21,8 @@ std::size_t replace_from(std::string& text, std::size_t from, std::string_view m
   return at + with.size();
 }
 
-// Text that goes inside an HTML element: the title.
+}  // namespace
+
 std::string escape_html(std::string_view text) {
   std::string out;
   for (char c : text) {
@@ -44,8 +45,6 @@ std::string escape_html(std::string_view text) {
   }
   return out;
 }
-
-}  // namespace
 
 std::string html_page(std::string_view title, const nlohmann::json& data,
                       const PageContext& context) {

@@ -22,6 +22,9 @@ struct PageContext {
 std::string html_page(std::string_view title, const nlohmann::json& data,
                       const PageContext& context);
 
+// Text for inside an HTML element or a quoted attribute: & < > " escaped.
+std::string escape_html(std::string_view text);
+
 // RFC 4648 base64, for the pixel planes a per-run script hands to the page.
 std::string base64(const unsigned char* bytes, std::size_t size);
 

@@ -33,15 +33,9 @@ unsigned int import_steps(MeshNormals normals) {
 
 std::variant<Mesh, std::string> read_mesh_file(const std::filesystem::path& path,
                                                MeshNormals normals) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) return std::string("does not exist");
-  if (!std::filesystem::is_regular_file(status)) return not_regular_file_reason(status);
-  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
-  if (ec) return fmt::format("cannot read it: {}", ec.message());
-  if (bytes > kMaxMeshFileBytes)
-    return fmt::format("is {} bytes, over the limit of {} bytes for a mesh file", bytes,
-                       kMaxMeshFileBytes);
+  if (std::string problem = data_file_problem(path, kMaxMeshFileBytes, "a mesh file");
+      !problem.empty())
+    return problem;
 
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,

@@ -13,15 +13,9 @@ namespace shadecheck::scene {
 
 std::variant<TextureImage, std::string> read_png_texture(const std::filesystem::path& path,
                                                          bool flip_y) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) return std::string("does not exist");
-  if (!std::filesystem::is_regular_file(status)) return not_regular_file_reason(status);
-  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
-  if (ec) return fmt::format("cannot read it: {}", ec.message());
-  if (bytes > kMaxTextureFileBytes)
-    return fmt::format("is {} bytes, over the limit of {} bytes for a texture file", bytes,
-                       kMaxTextureFileBytes);
+  if (std::string problem = data_file_problem(path, kMaxTextureFileBytes, "a texture file");
+      !problem.empty())
+    return problem;
 
   png_image png;
   std::memset(&png, 0, sizeof(png));
