@@ -54,8 +54,22 @@ def lighted_cube_only(folder, source):
         shutil.copy(source / "shaders" / f"LightedCube{suffix}", folder)
 
 
+def shader_library(folder, source):
+    """'A folder lib/ with one program in lib/lit/ and a shader whose uniform SPIRV-Cross would
+    rename'."""
+    (folder / "lib" / "lit").mkdir(parents=True)
+    for suffix in [".vert", ".frag"]:
+        shutil.copy(source / "tests" / "port" / "inputs" / f"proof_program{suffix}",
+                    folder / "lib" / "lit")
+    (folder / "lib" / "samp.frag").write_text(
+        "precision mediump float;\nuniform float sample;\n"
+        "void main() {\n  gl_FragColor = vec4(sample);\n}\n")
+
+
 # (page, command): the fixture it runs on, made in the page's folder before it runs.
 FIXTURES = {
+    ("guide-porting.md", "shadecheck port lib --target glsl330 --out-dir out --json summary.json "
+                         "--prove"): shader_library,
     ("guide-shader-ci.md", "GITHUB_ACTIONS=true shadecheck validate -Werror shaders"):
         clamp_dropped,
     ("guide-porting.md", "shadecheck check . --backend llvmpipe --port glsl330"): lighted_cube_only,
