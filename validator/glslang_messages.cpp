@@ -59,9 +59,10 @@ bool wants_semicolon(std::string_view message) {
          message.find("SEMICOLON", expecting) != std::string_view::npos;
 }
 
-// Where a ';' is missing on `line`: the first token there that begins an operand right after a
-// token that ends one (`vec4(1.0)` then `gl_FragColor`), with nothing between them. The pair
-// may straddle the line's start. Null when the line holds no such pair.
+// Where a ';' is missing on `line`: the first token there that begins an operand, or closes the
+// block, right after a token that ends one (`vec4(1.0)` then `gl_FragColor`, or then `}`), with
+// nothing between them. The pair may straddle the line's start. Null when the line holds no
+// such pair.
 std::pair<const Token*, const Token*> missing_semicolon(const std::vector<Token>& tokens,
                                                         int line) {
   auto ends_operand = [](const Token& t) {
@@ -74,7 +75,8 @@ std::pair<const Token*, const Token*> missing_semicolon(const std::vector<Token>
   const Token* previous = nullptr;
   for (const Token& t : tokens) {
     if (t.kind == Token::Kind::Comment || t.in_directive) continue;
-    if (t.line == line && previous && ends_operand(*previous) && begins_operand(t))
+    if (t.line == line && previous && ends_operand(*previous) &&
+        (begins_operand(t) || t.text == "}"))
       return {previous, &t};
     if (t.line > line) break;
     previous = &t;
