@@ -15,27 +15,6 @@ namespace shadecheck::validator::port_detail {
 
 namespace {
 
-struct Edit {
-  std::size_t offset;
-  std::size_t length;
-  std::string replacement;
-};
-
-std::string apply_edits(const std::string& text, std::vector<Edit> edits) {
-  std::stable_sort(edits.begin(), edits.end(),
-                   [](const Edit& a, const Edit& b) { return a.offset < b.offset; });
-  std::string out;
-  std::size_t pos = 0;
-  for (const Edit& e : edits) {
-    if (e.offset < pos) continue;
-    out.append(text, pos, e.offset - pos);
-    out += e.replacement;
-    pos = e.offset + e.length;
-  }
-  out.append(text, pos);
-  return out;
-}
-
 // "bool" -> "int ", "bvec3" -> "ivec3": the integer type GL stores it as, the same length.
 std::optional<std::string> as_integer(std::string_view type) {
   if (type == "bool") return std::string("int ");

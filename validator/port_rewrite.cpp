@@ -13,27 +13,6 @@ namespace shadecheck::validator::port_detail {
 
 namespace {
 
-struct Edit {
-  std::size_t offset;
-  std::size_t length;
-  std::string replacement;
-};
-
-std::string apply_edits(const std::string& text, std::vector<Edit> edits) {
-  std::stable_sort(edits.begin(), edits.end(),
-                   [](const Edit& a, const Edit& b) { return a.offset < b.offset; });
-  std::string out;
-  std::size_t pos = 0;
-  for (const Edit& e : edits) {
-    if (e.offset < pos) continue;  // overlapping edits: the first wins
-    out.append(text, pos, e.offset - pos);
-    out += e.replacement;
-    pos = e.offset + e.length;
-  }
-  out.append(text, pos);
-  return out;
-}
-
 // The bytes [begin, end) of `text` as spaces, newlines kept.
 std::string blank(const std::string& text, std::size_t begin, std::size_t end) {
   std::string out = text.substr(begin, end - begin);
@@ -262,6 +241,21 @@ std::string version_macro(const std::string& text) {
 }
 
 }  // namespace
+
+std::string apply_edits(const std::string& text, std::vector<Edit> edits) {
+  std::stable_sort(edits.begin(), edits.end(),
+                   [](const Edit& a, const Edit& b) { return a.offset < b.offset; });
+  std::string out;
+  std::size_t pos = 0;
+  for (const Edit& e : edits) {
+    if (e.offset < pos) continue;  // overlapping edits: the first wins
+    out.append(text, pos, e.offset - pos);
+    out += e.replacement;
+    pos = e.offset + e.length;
+  }
+  out.append(text, pos);
+  return out;
+}
 
 std::string drop_const_at(const std::string& text, const std::vector<std::pair<int, int>>& sites) {
   const auto tokens = tokenize(text);

@@ -6,6 +6,7 @@
 // lists each rewrite with an example.
 #pragma once
 
+#include <cstddef>
 #include <map>
 #include <set>
 #include <string>
@@ -18,6 +19,16 @@
 #include "validator/source.h"
 
 namespace shadecheck::validator::port_detail {
+
+// A replacement of `length` bytes at `offset` of a text.
+struct Edit {
+  std::size_t offset;
+  std::size_t length;
+  std::string replacement;
+};
+
+// `text` with `edits` applied, in offset order; of overlapping edits the first wins.
+std::string apply_edits(const std::string& text, std::vector<Edit> edits);
 
 // What glslang's GLSL ES 1.00 front end refuses and WebGL 1 accepts, spelled so that it takes
 // it, without a change the interface or the arithmetic could see:
