@@ -53,20 +53,7 @@ DrawRequest textured_request(int unit) {
   return request;
 }
 
-class RunnerHostInputs : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    Diagnostics diagnostics;
-    backend_ = make_backend(BackendKind::Llvmpipe, diagnostics).release();
-    ASSERT_NE(backend_, nullptr) << dump(diagnostics);
-  }
-  static void TearDownTestSuite() {
-    delete backend_;
-    backend_ = nullptr;
-  }
-  static Backend* backend_;
-};
-Backend* RunnerHostInputs::backend_ = nullptr;
+class RunnerHostInputs : public testing::SuiteBackend<BackendKind::Llvmpipe> {};
 
 TEST_F(RunnerHostInputs, NearestTextureShowsEachTexelExactly) {
   Diagnostics diagnostics;

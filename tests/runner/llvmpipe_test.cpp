@@ -21,21 +21,7 @@ varying vec4 v_Color;
 void main() { gl_FragColor = vec4(0.25, 0.5, 0.75, 1.0); }
 )";
 
-class RunnerLlvmpipe : public ::testing::Test {
- protected:
-  // One context for the suite: creating it (and its canaries) is the slow part.
-  static void SetUpTestSuite() {
-    Diagnostics diagnostics;
-    backend_ = make_backend(BackendKind::Llvmpipe, diagnostics).release();
-    ASSERT_NE(backend_, nullptr) << dump(diagnostics);
-  }
-  static void TearDownTestSuite() {
-    delete backend_;
-    backend_ = nullptr;
-  }
-  static Backend* backend_;
-};
-Backend* RunnerLlvmpipe::backend_ = nullptr;
+class RunnerLlvmpipe : public testing::SuiteBackend<BackendKind::Llvmpipe> {};
 
 TEST_F(RunnerLlvmpipe, ConstantColourCubeCoversCentreAndLeavesCornerClear) {
   Diagnostics diagnostics;

@@ -13,20 +13,7 @@ namespace {
 using testing::dump;
 using testing::has;
 
-class RunnerSoftpipe : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    Diagnostics diagnostics;
-    backend_ = make_backend(BackendKind::Softpipe, diagnostics).release();
-    ASSERT_NE(backend_, nullptr) << dump(diagnostics);
-  }
-  static void TearDownTestSuite() {
-    delete backend_;
-    backend_ = nullptr;
-  }
-  static Backend* backend_;
-};
-Backend* RunnerSoftpipe::backend_ = nullptr;
+class RunnerSoftpipe : public testing::SuiteBackend<BackendKind::Softpipe> {};
 
 TEST_F(RunnerSoftpipe, RendererIsSoftpipeAndComputesInFp32) {
   const BackendInfo& info = backend_->info();

@@ -4,8 +4,10 @@
 #include <string>
 
 #include <glm/glm.hpp>
+#include <gtest/gtest.h>
 
 #include "report/diagnostic.h"
+#include "runner/backend.h"
 #include "runner/draw_request.h"
 
 namespace shadecheck::runner::testing {
@@ -26,5 +28,21 @@ bool has(const Diagnostics& diagnostics, Severity severity, const std::string& r
 
 // All diagnostics, one per line, for failure messages.
 std::string dump(const Diagnostics& diagnostics);
+
+// One backend of `Kind` for a whole test suite: creating it (and its canaries) is the slow part.
+template <BackendKind Kind>
+class SuiteBackend : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    Diagnostics diagnostics;
+    backend_ = make_backend(Kind, diagnostics).release();
+    ASSERT_NE(backend_, nullptr) << dump(diagnostics);
+  }
+  static void TearDownTestSuite() {
+    delete backend_;
+    backend_ = nullptr;
+  }
+  static inline Backend* backend_ = nullptr;
+};
 
 }  // namespace shadecheck::runner::testing
