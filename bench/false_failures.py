@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """How often does `shadecheck check` fail a correct program? Every pair bench/make_program_set.py
-makes is a correct program in a valid scene, so every verdict but `pass` is a false failure.
+makes is a correct program in a valid scene, so every verdict but `pass` is a false failure, and
+a pass with a `suspicious` fidelity finding (check/fidelity.h) a false suspicion.
 
 For each seed the set is made in batches in a temporary directory (one batch on disk at a time,
 so that a large run needs little space and a batch whose check dies loses only its own runs),
@@ -9,8 +10,8 @@ prints, per seed and backend, the programs run, each false failure (name, verdic
 line of its reason), the rate, the check's wall time, programs per minute and the figures the
 JSON gives per run (pixels compared, coverage mismatches, depth-order ties, and the mean of each
 numeric field whose name holds "undecided", where the JSON has one), and writes the same to
---out. Exit status: 0 when no run failed, 1 when one did or a batch gave no results, 2 for a bad
-argument.
+--out. Exit status: 0 when no run failed or was flagged, 1 when one was or a batch gave no
+results, 2 for a bad argument.
 
     bench/false_failures.py [--cli build/bin/shadecheck] [--count 1000] [--seeds 1,2,3]
                             [--backend llvmpipe|softpipe|all] [--jobs 2] [--batch 500]
@@ -92,6 +93,7 @@ class Tally:
         self.runs, self.wall, self.failures, self.batch_errors = 0, 0.0, [], []
         self.pixels, self.coverage, self.ties = [], 0, 0
         self.undecided = {}
+        self.suspicions = []  # runs that pass with a `suspicious` fidelity finding
 
     def add(self, results):
         for r in results:
@@ -101,6 +103,11 @@ class Tally:
             self.ties += r.get("depth_order_ties", 0)
             for path, value in undecided_fields(r).items():
                 self.undecided.setdefault(path, []).append(value)
+            if r.get("verdict") == "pass" and r.get("suspicious"):
+                finding = r["suspicious"]
+                self.suspicions.append({"program": r.get("program"), "index": pair_index(r.get("program", "")),
+                                        "finding": finding if isinstance(finding, (str, int, float)) else
+                                        json.dumps(finding)[:300]})
             if r.get("verdict") != "pass":
                 reason = (r.get("reason") or "").strip().splitlines()
                 self.failures.append({"program": r.get("program"), "index": pair_index(r.get("program", "")),
@@ -111,14 +118,14 @@ class Tally:
     def summary(self):
         minutes = self.wall / 60.0
         return {"seed": self.seed, "backend": self.backend, "programs": self.count, "runs": self.runs,
-                "false_failures": len(self.failures),
+                "false_failures": len(self.failures), "false_suspicions": len(self.suspicions),
                 "rate": len(self.failures) / self.runs if self.runs else None,
                 "wall_seconds": round(self.wall, 3),
                 "programs_per_minute": round(self.runs / minutes, 1) if minutes > 0 else None,
                 "pixels_compared_mean": round(statistics.mean(self.pixels), 1) if self.pixels else None,
                 "coverage_mismatches_total": self.coverage, "depth_order_ties_total": self.ties,
                 "undecided_means": {k: statistics.mean(v) for k, v in sorted(self.undecided.items())},
-                "failures": self.failures, "batch_errors": self.batch_errors}
+                "failures": self.failures, "suspicions": self.suspicions, "batch_errors": self.batch_errors}
 
 
 def check_batch(args, programs, backend, json_path):
@@ -167,8 +174,8 @@ def run_seed(args, seed, tmp):
 def print_summary(s):
     rate = f"{100 * s['rate']:.2f} %" if s["rate"] is not None else "-"
     print(f"seed {s['seed']}, {s['backend']}: {s['runs']} of {s['programs']} programs run, "
-          f"{s['false_failures']} false failures ({rate}), {s['wall_seconds']:.1f} s, "
-          f"{s['programs_per_minute']} programs a minute")
+          f"{s['false_failures']} false failures ({rate}), {s['false_suspicions']} flagged suspicious, "
+          f"{s['wall_seconds']:.1f} s, {s['programs_per_minute']} programs a minute")
     print(f"  pixels compared per run (mean) {s['pixels_compared_mean']}, coverage mismatches "
           f"{s['coverage_mismatches_total']}, depth-order ties {s['depth_order_ties_total']}")
     for path, mean in s["undecided_means"].items():
@@ -177,6 +184,8 @@ def print_summary(s):
         print(f"  FALSE FAILURE {f['program']} ({f['verdict']}): {f['reason']}")
         if f["index"] is not None:
             print(f"    remake it: bench/make_program_set.py DIR --seed {s['seed']} --first {f['index']} --count 1")
+    for f in s["suspicions"]:
+        print(f"  FLAGGED SUSPICIOUS {f['program']}: {f['finding']}")
     for e in s["batch_errors"]:
         print(f"  BATCH ERROR pairs {e['first']}..{e['first'] + e['count'] - 1}: {e['error']}")
 
@@ -220,9 +229,11 @@ def main():
         print_summary(s)
     runs = sum(s["runs"] for s in summaries)
     failures = sum(s["false_failures"] for s in summaries)
+    suspicions = sum(s["false_suspicions"] for s in summaries)
     errors = sum(len(s["batch_errors"]) for s in summaries)
-    status = 0 if failures == 0 and errors == 0 else 1
-    print(f"in all: {runs} runs, {failures} false failures, {errors} batch errors, {wall:.1f} s "
+    status = 0 if failures == 0 and suspicions == 0 and errors == 0 else 1
+    print(f"in all: {runs} runs, {failures} false failures, {suspicions} flagged suspicious, "
+          f"{errors} batch errors, {wall:.1f} s "
           f"({making:.1f} s of it making the pairs; load after: {load()})")
     if args.out:
         args.out.write_text(json.dumps({
@@ -230,7 +241,8 @@ def main():
             "backends": BACKENDS[args.backend], "jobs": args.jobs, "batch": args.batch, "machine": machine,
             "load_before": load_before, "load_after": load(), "wall_seconds": round(wall, 3),
             "making_seconds": round(making, 3),
-            "runs": runs, "false_failures": failures, "batch_errors": errors, "exit_status": status,
+            "runs": runs, "false_failures": failures, "false_suspicions": suspicions,
+            "batch_errors": errors, "exit_status": status,
             "results": summaries}, indent=2) + "\n")
     return status
 

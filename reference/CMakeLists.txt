@@ -9,6 +9,7 @@ add_library(shadecheck_reference
   host.cpp
   lighting.cpp
   texture.cpp
+  plane_setup.cpp
   propagation.cpp
   rasterizer.cpp
   coverage_rules.cpp

@@ -70,6 +70,12 @@ glm::vec2 window_error(const glm::vec4& clip, const glm::vec4& clip_error, glm::
   return out;
 }
 
+float inverse_w_error(float w, float w_error) {
+  const double magnitude = std::fabs(static_cast<double>(w)), e = w_error;
+  if (!(e < magnitude)) return std::numeric_limits<float>::infinity();
+  return outward(e / (magnitude - e) + 6.0 * kUnit, false);
+}
+
 std::int64_t snap(float window_coordinate, int subpixel_bits) {
   return static_cast<std::int64_t>(
       std::nearbyint((window_coordinate - 0.5f) * static_cast<float>(1 << subpixel_bits)));

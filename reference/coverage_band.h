@@ -38,6 +38,11 @@ glm::vec4 clipped_position_error(const std::array<double, 3>& weights,
 glm::vec2 window_error(const glm::vec4& clip, const glm::vec4& clip_error, glm::vec2 scale,
                        glm::vec2 translate);
 
+// How far, relatively, the backend's 1/w may be from the reference's fp32 1.0f / w when its w is
+// within `w_error` of w: (e / (|w| - e)), then its reciprocal's 2.5 ULP and the reference's 0.5.
+// Infinite where w's error could reach zero.
+float inverse_w_error(float w, float w_error);
+
 // llvmpipe's snapping of a window coordinate to the subpixel grid (lp_setup_tri.c), in units
 // of 1 / 2^bits of a pixel from the first pixel centre.
 std::int64_t snap(float window_coordinate, int subpixel_bits);

@@ -248,7 +248,7 @@ struct ModelStages final : FrameReference::Stages {
             const glm::dvec4 modeled = stored(detail::fragment_stage(
                 fragment, fragment_inputs<TF>(true, textured, w, *t.model_v[0], *t.model_v[1],
                                               *t.model_v[2])));
-            out.set(px, exact, modeled, bounds->bound_at(t.bounded, w, cx, cy));
+            out.set(px, exact, modeled, bounds->bound_at(t.bounded, w));
           }
         } else {
           per_vertex_run(t.weights, t.colours, kRounding, *bounds, t.bounded, y,

@@ -368,7 +368,7 @@ SHADECHECK_BATCH_INLINE void per_fragment_run_in(
       for (const std::size_t j : read)
         exact[j] = (wh.source[0] * v.exact[0][j] + wh.source[1] * v.exact[1][j]) +
                    wh.source[2] * v.exact[2][j];
-      read_varyings(k, bounded, weights, wh, cx[h], cy, read, exact, error);
+      read_varyings(k, bounded, weights, wh, read, exact, error);
       share_colour<Sharing>(exact);
       share_colour<Sharing>(error);
       BoundedLanes bounded_in[kComponents];

@@ -73,27 +73,24 @@ SHADECHECK_BATCH_INLINE void share_colour(T* channel) {
     channel[2] = channel[1];
 }
 
-// Propagation::bound_at's reading of the varying components `which` (factors(), then
-// read_two()): the bound on each component's error as the fragment stage reads it. `exact` holds
-// the components as the exact evaluation interpolates them, in double. read_two()'s own sums of
-// the propagation's vertex values are these up to the sign of a zero (they start from +0), and
-// the bound reads them only through their magnitude.
+// Propagation::bound_at's reading of the varying components `which` (read_two()): the bound on
+// each component's error as the fragment stage reads it. `exact` holds the components as the
+// exact evaluation interpolates them, in double. read_two()'s own sums of the propagation's
+// vertex values are these up to the sign of a zero (they start from +0), and the bound reads
+// them only through their magnitude.
 template <std::size_t N>
 SHADECHECK_BATCH_INLINE void read_varyings(const detail::Propagation::ReadAndStore& k,
                                            const detail::Propagation::TriangleVaryings& t,
                                            const detail::TriangleWeights& weights,
-                                           const BatchWeights& w, const Batch& cx, double cy,
-                                           const Components<N>& which, const Batch* exact,
-                                           Batch* error_out) {
-  // factors(): the lambda_i are the weights' (a_i, b_i, c_i), q_i = 1/w_i.
-  Batch d = splat(0.0), fsum = splat(0.0);
-  Batch f[3];
-  for (std::size_t i = 0; i < 3; ++i) d += weights.q[i] * w.linear[i];
+                                           const BatchWeights& w, const Components<N>& which,
+                                           const Batch* exact, Batch* error_out) {
+  // The fragment's 1/w and its sum of |lambda_k|, as bound_at() sums them.
+  Batch q = splat(0.0), weight_sum = splat(0.0);
   for (std::size_t i = 0; i < 3; ++i) {
-    const Batch a = std::fabs(weights.a[i]) + abs(weights.b[i] * cx) + std::fabs(weights.c[i] * cy);
-    f[i] = weights.q[i] * a / abs(d);
-    fsum += f[i];
+    q += weights.q[i] * w.linear[i];
+    weight_sum += abs(w.linear[i]);
   }
+  const Batch abs_q = abs(q);
   // Every term of the sums below is at least +0, so read_two()'s start from +0 changes no bit.
   const Batch source_abs[3] = {abs(w.source[0]), abs(w.source[1]), abs(w.source[2])};
   const bool arithmetic_on = k.interpolation_u > 0.0, clipped = t.tri->clipped;
@@ -104,10 +101,8 @@ SHADECHECK_BATCH_INLINE void read_varyings(const detail::Propagation::ReadAndSto
                              source_abs[2] * t.error[2][j];
     Batch arithmetic = splat(0.0);
     if (arithmetic_on) {
-      const Batch terms = (f[0] * std::fabs(t.drawn[0][j]) + f[1] * std::fabs(t.drawn[1][j])) +
-                          f[2] * std::fabs(t.drawn[2][j]);
-      arithmetic = k.interpolation_u *
-                   (k.roundings * (terms + magnitude_of_value * fsum) + 5.0 * magnitude_of_value);
+      arithmetic = perspective_interpolation_error(magnitude_of_value, abs_q, weight_sum,
+                                                   t.plane_error[j], t.w_plane_error, detail::kU32);
       if (clipped) {
         // |w_v x_v|, as read_two() sums them
         const Batch sum_abs =
@@ -128,11 +123,10 @@ template <std::size_t N>
 SHADECHECK_BATCH_INLINE void colour_bounds(const detail::Propagation::ReadAndStore& k,
                                            const detail::Propagation::TriangleVaryings& t,
                                            const detail::TriangleWeights& weights,
-                                           const BatchWeights& w, const Batch& cx, double cy,
-                                           const Components<N>& channels, const Batch* exact,
-                                           Batch* out) {
+                                           const BatchWeights& w, const Components<N>& channels,
+                                           const Batch* exact, Batch* out) {
   Batch error[4];
-  read_varyings(k, t, weights, w, cx, cy, channels, exact, error);
+  read_varyings(k, t, weights, w, channels, exact, error);
   for (const std::size_t j : channels)
     out[j] = error[j] + k.framebuffer_u * (abs(exact[j]) + error[j]);
 }
@@ -159,7 +153,7 @@ SHADECHECK_BATCH_INLINE void per_vertex_run_in(const detail::TriangleWeights& we
       const auto& e = colours.exact[c];
       exact[c] = (b[0] * e[0] + b[1] * e[1]) + b[2] * e[2];
     }
-    colour_bounds(k, bounded, weights, w, cx, cy, channels, exact, bound);
+    colour_bounds(k, bounded, weights, w, channels, exact, bound);
     for (const std::size_t c : channels) {
       const auto& v = colours.model[c];
       if (rounding == ColourRounding::Double) {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "reference/plane_setup.h"
+
 namespace shadecheck::reference::detail {
 
 using B = BoundedValue;
@@ -10,7 +12,7 @@ using B = BoundedValue;
 Propagation::Propagation(const scene::Scene& scene, const scene::Mesh& mesh,
                          const HostMatrices& host, const ReferenceImage& image,
                          const ToleranceOptions& options, SourceMask mask)
-    : mesh_(mesh), image_(image), roundings_(options.interpolation_roundings) {
+    : mesh_(mesh), image_(image) {
   const ArithmeticBounds vs = stage_arithmetic(options.vertex);
   const ArithmeticBounds fs = stage_arithmetic(options.fragment);
   const bool any_rounding = vs.unit_roundoff > 0 || vs.absolute_floor > 0 || fs.unit_roundoff > 0 ||
@@ -67,14 +69,13 @@ glm::dvec4 Propagation::pixel(int x, int y) const {
   if (!p.covered || p.triangle < 0) return glm::dvec4(0.0);
   const RasterTriangle& tri = image_.triangles[static_cast<std::size_t>(p.triangle)];
   const double cx = x + 0.5, cy = y + 0.5;
-  return bound_at(tri, Rasterizer::weights_at(tri, cx, cy), cx, cy);
+  return bound_at(tri, Rasterizer::weights_at(tri, cx, cy));
 }
 
-glm::dvec4 Propagation::bound_at(const RasterTriangle& tri, const FragmentWeights& w, double cx,
-                                 double cy) const {
+glm::dvec4 Propagation::bound_at(const RasterTriangle& tri, const FragmentWeights& w) const {
   TriangleVaryings t;
   gather(tri, t);
-  return bound_at(t, w, cx, cy);
+  return bound_at(t, w);
 }
 
 void Propagation::gather(const RasterTriangle& tri, TriangleVaryings& out) const {
@@ -106,26 +107,22 @@ void Propagation::gather(const RasterTriangle& tri, TriangleVaryings& out) const
       }
       out.drawn[i][j] = s;
     }
-}
-
-Propagation::Factors Propagation::factors(const RasterTriangle& tri, const FragmentWeights& w,
-                                          double cx, double cy) const {
-  // Interpolation factors of this pixel: q_i A_i / D and their sum (see tolerance.h).
-  double d = 0.0;
-  Factors out;
-  for (std::size_t i = 0; i < 3; ++i) d += static_cast<double>(tri.v[i].inv_w) * w.linear[i];
-  for (std::size_t i = 0; i < 3; ++i) {
-    const glm::dvec3& l = tri.lambda[i];
-    const double a = std::fabs(l.x) + std::fabs(l.y * cx) + std::fabs(l.z * cy);
-    out.f[i] = static_cast<double>(tri.v[i].inv_w) * a / std::fabs(d);
-    out.sum += out.f[i];
-  }
-  return out;
+  out.plane_error.fill(PlaneError{});
+  out.w_plane_error = PlaneError{};
+  if (interpolation_u_ == 0.0) return;
+  for (std::size_t j = 0; j < out.components; ++j)
+    out.plane_error[j] =
+        plane_evaluation_error(tri, {out.drawn[0][j], out.drawn[1][j], out.drawn[2][j]}, true);
+  out.w_plane_error = plane_evaluation_error(
+      tri,
+      {static_cast<double>(tri.v[0].inv_w), static_cast<double>(tri.v[1].inv_w),
+       static_cast<double>(tri.v[2].inv_w)},
+      false);
 }
 
 inline void Propagation::read_two(const TriangleVaryings& t, std::size_t first,
-                                  const FragmentWeights& w, const Factors& f, Lanes& value,
-                                  Lanes& error) const {
+                                  const FragmentWeights& w, double abs_q, double weight_sum,
+                                  Lanes& value, Lanes& error) const {
   // The interpolation (see tolerance.h): the weighted vertex values, their propagated errors and
   // the arithmetic of Mesa's plane evaluation.
   Lanes propagated{}, sum_abs{};
@@ -138,10 +135,10 @@ inline void Propagation::read_two(const TriangleVaryings& t, std::size_t first,
   }
   Lanes arithmetic{};
   if (interpolation_u_ > 0.0) {
-    Lanes terms{};
-    for (std::size_t i = 0; i < 3; ++i)
-      terms += f.f[i] * abs(load_lanes(t.drawn[i].data() + first));
-    arithmetic = interpolation_u_ * (roundings_ * (terms + abs(value) * f.sum) + 5.0 * abs(value));
+    for (std::size_t lane = 0; lane < 2; ++lane)
+      arithmetic[lane] =
+          perspective_interpolation_error(std::fabs(value[lane]), abs_q, weight_sum,
+                                          t.plane_error[first + lane], t.w_plane_error, kU32);
     if (t.tri->clipped) arithmetic += 4.0 * interpolation_u_ * sum_abs;
   }
   // BoundedValue::converted(): the fragment stage reads the varying in its own format.
@@ -152,12 +149,16 @@ inline void Propagation::read_two(const TriangleVaryings& t, std::size_t first,
       magnitude > fragment_.max_finite ? broadcast(std::numeric_limits<double>::infinity()) : error;
 }
 
-glm::dvec4 Propagation::bound_at(const TriangleVaryings& t, const FragmentWeights& w, double cx,
-                                 double cy) const {
-  const Factors f = factors(*t.tri, w, cx, cy);
+glm::dvec4 Propagation::bound_at(const TriangleVaryings& t, const FragmentWeights& w) const {
+  // The fragment's 1/w, as the backend's 1/w plane gives it, and its sum of |lambda_k|.
+  double q = 0.0, weight_sum = 0.0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    q += static_cast<double>(t.tri->v[i].inv_w) * w.linear[i];
+    weight_sum += std::fabs(w.linear[i]);
+  }
   Lanes value[TriangleVaryings::kComponents / 2], error[TriangleVaryings::kComponents / 2];
   for (std::size_t pair = 0; 2 * pair < t.components; ++pair)
-    read_two(t, 2 * pair, w, f, value[pair], error[pair]);
+    read_two(t, 2 * pair, w, std::fabs(q), weight_sum, value[pair], error[pair]);
   if (!fragment_program_.per_fragment) {  // the fragment stage passes v_Color through to the store
     Lanes stored[2];
     for (std::size_t pair = 0; pair < 2; ++pair)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "reference/lanes.h"
+#include "reference/plane_setup.h"
 #include "reference/stages.h"
 #include "reference/tolerance.h"
 
@@ -43,9 +44,8 @@ class Propagation {
 
   // The bound at pixel (x, y) of `image` (zero where nothing is drawn).
   glm::dvec4 pixel(int x, int y) const;
-  // The bound of a fragment of `tri` at window position (cx, cy), shaded with weights `w`.
-  glm::dvec4 bound_at(const RasterTriangle& tri, const FragmentWeights& w, double cx,
-                      double cy) const;
+  // The bound of a fragment of `tri` shaded with weights `w`.
+  glm::dvec4 bound_at(const RasterTriangle& tri, const FragmentWeights& w) const;
 
   // What bound_at() reads of one triangle's vertices, gathered once for all its fragments: per
   // interpolated component (v_Color's four, then v_Position's and v_Normal's three, then the
@@ -59,25 +59,25 @@ class Propagation {
     std::size_t components = 4;
     // Per vertex, the components side by side, so that two neighbours fill a pair of lanes.
     std::array<std::array<double, kComponents>, 3> value{}, error{}, drawn{};
+    // The backend's evaluation of each component's plane of s/w and of the 1/w plane, bounded
+    // over the triangle's fragments (plane_setup.h); zero where interpolation is not an error
+    // source.
+    std::array<PlaneError, kComponents> plane_error{};
+    PlaneError w_plane_error;
   };
   void gather(const RasterTriangle& tri, TriangleVaryings& out) const;
   // bound_at() with the triangle's vertices gathered: the same arithmetic, the same result.
-  glm::dvec4 bound_at(const TriangleVaryings& t, const FragmentWeights& w, double cx,
-                      double cy) const;
+  glm::dvec4 bound_at(const TriangleVaryings& t, const FragmentWeights& w) const;
 
   // What bound_at() applies where the fragment stage reads an interpolated varying and where the
   // framebuffer stores the result, for the batched copies of its arithmetic
   // (reference/per_vertex_batch.inc, reference/per_fragment_batch.inc).
   struct ReadAndStore {
-    double interpolation_u, roundings, read_u, read_floor, max_finite, framebuffer_u;
+    double interpolation_u, read_u, read_floor, max_finite, framebuffer_u;
   };
   ReadAndStore read_and_store() const {
-    return {interpolation_u_,
-            roundings_,
-            read_u_,
-            read_u_ > 0.0 ? fragment_.absolute_floor : 0.0,
-            fragment_.max_finite,
-            framebuffer_u_};
+    return {interpolation_u_, read_u_, read_u_ > 0.0 ? fragment_.absolute_floor : 0.0,
+            fragment_.max_finite, framebuffer_u_};
   }
 
   // The fragment stage's uniforms as bounds, and the arithmetic its values obey.
@@ -87,16 +87,13 @@ class Propagation {
   const std::vector<Varyings<BoundedValue>>& varyings() const { return varyings_; }
 
  private:
-  struct Factors {
-    std::array<double, 3> f{};
-    double sum = 0.0;
-  };
-  Factors factors(const RasterTriangle& tri, const FragmentWeights& w, double cx, double cy) const;
   // Components `first` and `first + 1` as the fragment stage reads them: the interpolated value
   // and its bound, one component per lane (the scalar derivation's operations, so its bits).
+  // `abs_q` is the fragment's interpolated 1/w, in magnitude, and `weight_sum` the sum of its
+  // screen-linear barycentrics' magnitudes.
   [[gnu::always_inline]] inline void read_two(const TriangleVaryings& t, std::size_t first,
-                                              const FragmentWeights& w, const Factors& f,
-                                              Lanes& value, Lanes& error) const;
+                                              const FragmentWeights& w, double abs_q,
+                                              double weight_sum, Lanes& value, Lanes& error) const;
 
   static double flushable(double x, double smallest) {
     const double a = std::fabs(x);
@@ -105,7 +102,6 @@ class Propagation {
 
   const scene::Mesh& mesh_;
   const ReferenceImage& image_;
-  double roundings_;
   ArithmeticBounds vertex_, fragment_;
   double upload_vertex_u_ = 0, upload_fragment_u_ = 0, attribute_vertex_u_ = 0;
   double interpolation_u_ = 0, read_u_ = 0, framebuffer_u_ = 0;

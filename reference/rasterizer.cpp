@@ -239,6 +239,7 @@ void Rasterizer::add_triangles(std::span<const glm::vec4> clip_positions,
       v.error_x = e.x;
       v.error_y = e.y;
     }
+    v.error_inv_w = inverse_w_error(c.clip.w, errors ? clip_error.w : 0.0f);
     v.inv_w = 1.0f / c.clip.w;
     const float xn = c.clip.x * v.inv_w, yn = c.clip.y * v.inv_w, zn = c.clip.z * v.inv_w;
     v.x = options_.fused_viewport ? std::fma(xn, sx, tx) : xn * sx + tx;

@@ -82,6 +82,9 @@ struct WindowVertex {
   // is within the vertex stage's bound of the reference's, and its divide and viewport
   // transform round in their own order.
   float error_x = 0, error_y = 0;
+  // How far, relatively, the backend's 1/w may be from inv_w: its w within the vertex stage's
+  // bound of the reference's, and a reciprocal of its own (to 2.5 ULP, against inv_w's 0.5).
+  float error_inv_w = 0;
 };
 
 struct RasterTriangle {

@@ -126,7 +126,7 @@ void tolerance(const scene::Scene& scene, const scene::Mesh& mesh, const HostMat
         const RasterTriangle& tri = image.triangles[static_cast<std::size_t>(p.triangle)];
         if (gathered.tri != &tri) propagation.gather(tri, gathered);
         const double cx = x + 0.5, cy = y + 0.5;
-        b = propagation.bound_at(gathered, Rasterizer::weights_at(tri, cx, cy), cx, cy);
+        b = propagation.bound_at(gathered, Rasterizer::weights_at(tri, cx, cy));
       }
       const int row = image.rows == RowOrder::BottomUp ? y : image.height - 1 - y;
       out.bound[static_cast<std::size_t>(row) * static_cast<std::size_t>(image.width) +

@@ -23,24 +23,21 @@
 //    stage coarser than fp32, rounded again to its format. Attributes are floats already; only a
 //    coarser stage rounds them.
 //  * Interpolation (arithmetic only: the reference's barycentrics are computed from the same
-//    float window coordinates the backend rasterises, and coverage is identical): Mesa evaluates
-//    per attribute a plane equation anchored at the framebuffer origin, for v/w and for 1/w, and
-//    divides. With screen-linear barycentrics lambda_i(x, y) = a_i + b_i x + c_i y of the drawn
-//    triangle, vertex values s_i and q_i = 1/w_i, the terms of such an evaluation are bounded by
-//    A_i = |a_i| + |b_i x| + |c_i y|, and the value by
-//      e_interp = u32 [ c (sum_i q_i A_i |s_i| + |v| sum_i q_i A_i) / D + 5 |v| ],
-//    D = sum_i q_i lambda_i, c = interpolation_roundings (8: two roundings for the plane
-//    evaluation, three for the coefficient setup, which the anchor then scales, and margin for the
-//    products with 1/w), 5|v| the division. Vertex errors propagate with the perspective-correct
-//    weights: sum_k |b_k| e_k. Clipped triangles add 4 u32 sum_k |b_k v_k| for the clipper's
-//    interpolation of new vertices. The fragment stage then reads the varying in its format
-//    (one more rounding when that is coarser than fp32).
+//    float window coordinates the backend rasterises, and coverage is identical): Mesa sets up
+//    per attribute a plane for s/w and one for 1/w in fp32, anchored at the framebuffer origin,
+//    evaluates both at the fragment and divides. plane_setup.h bounds each plane's evaluation
+//    (E_a, E_q) from how the plane is made: it passes through a vertex's value up to a0's
+//    roundings, so its gradients' errors count only times the fragment's distance from that
+//    vertex, which keeps the bound small on the thin triangles whose coefficients are large;
+//    the vertex values carry the backend's own 1/w, and its window positions' errors tilt the
+//    plane. The value is then off by (E_a + |v| E_q) / (|1/w| - E_q) and the division's 2.5 ULP.
+//    Vertex errors propagate with the perspective-correct weights: sum_k |b_k| e_k. Clipped
+//    triangles add 4 u32 sum_k |b_k v_k| for the clipper's interpolation of new vertices. The
+//    fragment stage then reads the varying in its format (one more rounding when that is
+//    coarser than fp32).
 //  * Framebuffer: RGBA32F stores fp32: 0.5 ULP, u32 (|v| + e).
 // The breakdown re-runs the propagation with one error source at a time; to first order the
 // total is their sum, so the largest names the dominant term.
-// The interpolation term uses |lambda| magnitudes, not the attribute's own plane coefficients, so
-// it cannot exploit cancellation: on thin triangles (the sphere's polar and silhouette slivers)
-// it is loose, up to ~1e-3 at fp32 where Mesa's actual error stays near 1e-6.
 #pragma once
 
 #include <array>
@@ -66,7 +63,6 @@ struct StagePrecision {
 struct ToleranceOptions {
   StagePrecision vertex;
   StagePrecision fragment;
-  double interpolation_roundings = 8.0;
 };
 
 // The same model in both stages, no declared precision.

@@ -84,11 +84,12 @@ TEST(Check, ADepthOrderTieIsJudgedAgainstTheFaceTheBackendKept) {
 // Correct generated programs at the edges of what the bounds decide (tests/generated_cases):
 // edges within the window positions' derived error of a pixel centre, where llvmpipe covers one
 // or two pixels the reference's own rasterisation does not (or the other way round), which GL
-// allows; and a silhouette seen edge-on, where normalize's operand has a large but far from
-// total error. Each passes on both backends, and the JSON counts what was taken.
+// allows; and silhouettes seen edge-on, where normalize's operand has a large but far from total
+// error and the triangles' attribute planes are steep. Each passes on both backends, every pixel
+// with a finite bound, and the JSON counts what was taken.
 TEST(Check, GeneratedProgramsAtTheEdgesOfTheBoundsPass) {
   const auto j = run_check_json({"tests/generated_cases", "--backend", "all"}, 0);
-  ASSERT_EQ(j["results"].size(), 20u);
+  ASSERT_EQ(j["results"].size(), 24u);
   std::size_t taken_on_llvmpipe = 0;
   for (const auto& r : j["results"]) {
     EXPECT_EQ(r["verdict"], "pass")

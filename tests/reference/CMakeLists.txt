@@ -8,6 +8,7 @@ shadecheck_add_unit_test(reference_tests
     evaluate_test.cpp
     tolerance_test.cpp
     normalize_bound_test.cpp
+    plane_setup_test.cpp
     term_bounds_test.cpp
   LIBS shadecheck_reference
 )

@@ -21,7 +21,7 @@ using testing::ChapterScene;
 
 // PointLightedSphere_perFragment with its light, ambient light and eye moved: from this eye the
 // sphere's silhouette near its top has a triangle seen so nearly edge-on that the pixel centre it
-// covers, (172, 322), interpolates v_Normal with a bound of ~0.46 in y on a length of ~1.
+// covers, (172, 322), interpolates v_Normal from planes whose coefficients reach 1e5.
 ChapterScene sphere_with_a_sliver() {
   ChapterScene c = testing::point_lighted_sphere(true);
   c.scene.name = "PointLightedSphere_perFragment with a sliver";
@@ -64,8 +64,9 @@ TEST(NormalizeBound, EveryPixelOfTheSliverSceneHasAFiniteBound) {
       ASSERT_TRUE(finite(bounds.at(x, y))) << "pixel (" << x << ", " << y << ")";
     }
   EXPECT_EQ(covered, 49090u);
-  // Finite, and no larger than a unit normal's worth of error in the lit colour.
-  EXPECT_LT(bounds.at(172, 322).g, 3.0);
+  // Finite, and small: the planes' evaluation is bounded by how they pass through the vertices
+  // (plane_setup.h), not by their coefficients' magnitudes.
+  EXPECT_LT(bounds.at(172, 322).g, 0.1);
 
   // The check's one pass (the batched copy of the same arithmetic): the same bounds, bit for bit.
   FrameReference frame;
