@@ -5,6 +5,7 @@
 #   fuzz_scene    scene::read_scene on a file in /dev/shm
 #   fuzz_mesh     scene::read_mesh_file on an OBJ file in /dev/shm, with each normal source
 #   fuzz_sources  sources::extract_shaders on JavaScript, TypeScript and HTML
+#   fuzz_texture  scene::read_png_texture on a PNG file in /dev/shm, with and without flip_y
 # scripts/fuzz.sh configures build-fuzz with clang-14 and runs each for a given time.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "SHADECHECK_FUZZ needs clang (libFuzzer): configure with CC=clang-14 CXX=clang++-14, "
@@ -57,12 +58,13 @@ endforeach()
 shadecheck_add_fuzzer(fuzz_scene LIBS shadecheck_scene)
 shadecheck_add_fuzzer(fuzz_mesh LIBS shadecheck_scene)
 shadecheck_add_fuzzer(fuzz_sources LIBS shadecheck_sources shadecheck_report)
+shadecheck_add_fuzzer(fuzz_texture LIBS shadecheck_scene)
 
 # ctest in build-fuzz (never in the default build, which needs no clang): for each target, the
 # inputs of fixed faults (fuzz/regressions/TARGET) replayed once each, and a 5-second fuzz
 # smoke from the committed seeds, label "fuzz". scripts/fuzz.sh is the longer run.
 set(SHADECHECK_FUZZ_SMOKE_SECONDS 5 CACHE STRING "Seconds of fuzzing per target in the ctest smoke")
-foreach(target lint compile port scene mesh sources)
+foreach(target lint compile port scene mesh sources texture)
   if(NOT TARGET fuzz_${target})
     continue()
   endif()
@@ -71,6 +73,10 @@ foreach(target lint compile port scene mesh sources)
     set(dict ${PROJECT_SOURCE_DIR}/fuzz/dict/toml.dict)
   elseif(target STREQUAL "mesh")
     set(dict ${PROJECT_SOURCE_DIR}/fuzz/dict/obj.dict)
+  elseif(target STREQUAL "texture")
+    set(dict ${PROJECT_SOURCE_DIR}/fuzz/dict/png.dict)
+  elseif(target STREQUAL "sources")
+    set(dict ${PROJECT_SOURCE_DIR}/fuzz/dict/sources.dict)
   endif()
   set(env "ASAN_OPTIONS=detect_leaks=1" "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
           "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/fuzz/lsan.supp")

@@ -1,7 +1,11 @@
 #include "scene/texture_file.h"
 
+#include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -10,17 +14,58 @@
 #include "report/file_kind.h"
 
 namespace shadecheck::scene {
+namespace {
+
+std::uint32_t big_endian(const std::string& bytes, std::size_t at) {
+  std::uint32_t v = 0;
+  for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+  return v;
+}
+
+// Why the file's chunk structure is not one libpng should be given, or nothing. libpng allocates
+// a chunk's declared length before it reads the chunk (a 47-byte file declaring a 2 GB sPLT
+// chunk costs 2 GB), so every chunk up to IEND must fit in the file as it is. PNG's own limit on
+// a chunk's length is 2^31 - 1 bytes.
+std::string chunk_problem(const std::string& bytes) {
+  static constexpr char kSignature[] = "\x89PNG\r\n\x1a\n";
+  if (bytes.size() < 8 || bytes.compare(0, 8, kSignature, 8) != 0)
+    return "is not a PNG libpng can read: its first eight bytes are not the PNG signature";
+  std::size_t at = 8;
+  while (at + 12 <= bytes.size()) {
+    const std::uint32_t length = big_endian(bytes, at);
+    std::string type = bytes.substr(at + 4, 4);
+    for (char& c : type)
+      if (!std::isalpha(static_cast<unsigned char>(c))) c = '?';
+    if (length > 0x7fffffffu || length > bytes.size() - at - 12)
+      return fmt::format(
+          "is not a PNG libpng can read: its {} chunk at byte {} declares {} bytes, "
+          "more than the file holds",
+          type, at, length);
+    at += 12 + std::size_t{length};
+    if (type == "IEND") return {};
+  }
+  return "is not a PNG libpng can read: it ends before its IEND chunk";
+}
+
+}  // namespace
 
 std::variant<TextureImage, std::string> read_png_texture(const std::filesystem::path& path,
                                                          bool flip_y) {
   if (std::string problem = data_file_problem(path, kMaxTextureFileBytes, "a texture file");
       !problem.empty())
     return problem;
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (!in && !in.eof()) return "could not be read";
+  }
+  if (std::string problem = chunk_problem(bytes); !problem.empty()) return problem;
 
   png_image png;
   std::memset(&png, 0, sizeof(png));
   png.version = PNG_IMAGE_VERSION;
-  if (png_image_begin_read_from_file(&png, path.c_str()) == 0)
+  if (png_image_begin_read_from_memory(&png, bytes.data(), bytes.size()) == 0)
     return fmt::format("is not a PNG libpng can read: {}", png.message);
   // The size is known from the header: refuse before allocating for the pixels.
   if (png.width < 1 || png.height < 1 || png.width > static_cast<png_uint_32>(kMaxTextureSide) ||

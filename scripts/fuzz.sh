@@ -2,7 +2,8 @@
 # The libFuzzer targets (docs/fuzzing.md), built with clang-14 under ASan and UBSan in build-fuzz.
 #
 #   scripts/fuzz.sh [SECONDS] [TARGET...]   replay fuzz/regressions, then fuzz each target (lint,
-#                                           compile, port, scene; all by default) for SECONDS
+#                                           compile, port, scene, mesh, sources, texture; all by
+#                                           default) for SECONDS
 #                                           (60 by default; CI may use `scripts/fuzz.sh 10`)
 #   scripts/fuzz.sh --regressions [TARGET...]  only replay fuzz/regressions
 #   scripts/fuzz.sh --seed                  rebuild fuzz/corpus/ from shaders/ and tests/
@@ -22,7 +23,7 @@ build=${FUZZ_BUILD_DIR:-build-fuzz}
 jobs=${JOBS:-2}
 # Leaks inside Debian's Assimp, which shadecheck cannot free (fuzz/lsan.supp), are not faults.
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/fuzz/lsan.supp}
-all_targets=(lint compile port scene mesh)
+all_targets=(lint compile port scene mesh sources texture)
 
 seed() {
   local shader_dirs=(fuzz/corpus/lint fuzz/corpus/compile fuzz/corpus/port)
@@ -47,7 +48,12 @@ seed() {
   mkdir -p fuzz/corpus/mesh
   find fuzz/corpus/mesh -maxdepth 1 -type f ! -name 'extra-*' -delete
   cp shaders/examples/figure.obj fuzz/corpus/mesh/
-  for dir in "${shader_dirs[@]}" fuzz/corpus/scene fuzz/corpus/mesh; do
+  # The example textures, and small PNGs of each colour type and bit depth libpng converts.
+  mkdir -p fuzz/corpus/texture
+  find fuzz/corpus/texture -maxdepth 1 -type f ! -name 'extra-*' -delete
+  cp shaders/examples/*.png fuzz/corpus/texture/
+  python3 scripts/make_fuzz_pngs.py fuzz/corpus/texture
+  for dir in "${shader_dirs[@]}" fuzz/corpus/scene fuzz/corpus/mesh fuzz/corpus/texture; do
     echo "$dir: $(find "$dir" -type f | wc -l) files, $(du -sb "$dir" | cut -f1) bytes"
   done
 }
@@ -124,6 +130,8 @@ fuzz_one() {  # fuzz_one TARGET SECONDS
   local dict=fuzz/dict/glsl.dict log=$build/fuzz-$t.log
   [[ $t == scene ]] && dict=fuzz/dict/toml.dict
   [[ $t == mesh ]] && dict=fuzz/dict/obj.dict
+  [[ $t == sources ]] && dict=fuzz/dict/sources.dict
+  [[ $t == texture ]] && dict=fuzz/dict/png.dict
   mkdir -p "$work" "$artifacts"
   echo "== fuzz_$t: $seconds s"
   # -timeout: one input past 25 s is a hang; -rss_limit_mb: past 2.5 GiB is runaway memory;

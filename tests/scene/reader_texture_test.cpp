@@ -71,6 +71,18 @@ TEST(SceneReaderTexture, BadFilesAreNamedAtTheFileKey) {
   ASSERT_EQ(dir.diags.items().size(), 1U);
   EXPECT_EQ(dir.diags.items()[0].rule, "scene-texture-file");
   EXPECT_NE(dir.diags.items()[0].message.find("is not a PNG libpng can read"), std::string::npos);
+  // A chunk declaring 2 GB in a 47-byte file: refused before libpng allocates what it declares.
+  std::string huge_chunk(
+      "\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR\0\0\0\x05\0\0\0\x03\x01\0\0\0\0"
+      "\x73\x4d\xf8\x55\x7a\x54\x58\x74sPLT\0\0\0\0",
+      47);
+  dir.write("huge-chunk.png", huge_chunk);
+  EXPECT_FALSE(dir.read(textured("source = \"file\"\nfile = \"huge-chunk.png\"\n")));
+  EXPECT_EQ(
+      shown(dir.diags),
+      Lines{"29:8 scene-texture-file texture.file: texture file 'huge-chunk.png' is not a PNG "
+            "libpng can read: its sPLT chunk at byte 33 declares 2052348020 bytes, more than "
+            "the file holds"});
   std::filesystem::create_directory(dir.path() / "folder.png");
   EXPECT_FALSE(dir.read(textured("source = \"file\"\nfile = \"folder.png\"\n")));
   EXPECT_EQ(dir.diags.items().at(0).rule, "scene-texture-file");
