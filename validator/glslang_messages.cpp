@@ -1,6 +1,7 @@
 #include "validator/glslang_messages.h"
 
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <string>
 #include <utility>
@@ -59,12 +60,30 @@ bool wants_semicolon(std::string_view message) {
          message.find("SEMICOLON", expecting) != std::string_view::npos;
 }
 
+// Whether `t` can be the token glslang's parser names in "unexpected NAME" (its grammar's token
+// names: RIGHT_BRACE, IDENTIFIER, FLOATCONSTANT, a keyword such as VEC4); any token when the
+// message names none.
+bool is_unexpected(const Token& t, std::string_view message) {
+  const auto at = message.find("unexpected ");
+  if (at == std::string_view::npos) return true;
+  std::string_view name = message.substr(at + 11);
+  name = name.substr(0, name.find_first_of(", "));
+  if (name == "RIGHT_BRACE") return t.text == "}";
+  if (name == "IDENTIFIER" || name == "TYPE_NAME") return t.kind == Token::Kind::Identifier;
+  if (name.ends_with("CONSTANT")) return t.kind == Token::Kind::Number || name == "BOOLCONSTANT";
+  if (t.text.size() != name.size()) return false;
+  for (std::size_t i = 0; i < name.size(); ++i)
+    if (std::toupper(static_cast<unsigned char>(t.text[i])) != name[i]) return false;
+  return true;
+}
+
 // Where a ';' is missing on `line`: the first token there that begins an operand, or closes the
 // block, right after a token that ends one (`vec4(1.0)` then `gl_FragColor`, or then `}`), with
-// nothing between them. The pair may straddle the line's start. Null when the line holds no
-// such pair.
-std::pair<const Token*, const Token*> missing_semicolon(const std::vector<Token>& tokens,
-                                                        int line) {
+// nothing between them, and that is the token glslang's `message` says it did not expect: on
+// `precision mediump float; void main() { ... vec4(1.0) }` the pair is `)` `}`, not `precision`
+// `mediump`. The pair may straddle the line's start. Null when the line holds no such pair.
+std::pair<const Token*, const Token*> missing_semicolon(const std::vector<Token>& tokens, int line,
+                                                        std::string_view message) {
   auto ends_operand = [](const Token& t) {
     return t.kind == Token::Kind::Identifier || t.kind == Token::Kind::Number || t.text == ")" ||
            t.text == "]";
@@ -76,7 +95,7 @@ std::pair<const Token*, const Token*> missing_semicolon(const std::vector<Token>
   for (const Token& t : tokens) {
     if (t.kind == Token::Kind::Comment || t.in_directive) continue;
     if (t.line == line && previous && ends_operand(*previous) &&
-        (begins_operand(t) || t.text == "}"))
+        (begins_operand(t) || t.text == "}") && is_unexpected(t, message))
       return {previous, &t};
     if (t.line > line) break;
     previous = &t;
@@ -158,7 +177,7 @@ void adapt_glslang_log(std::string_view log, const SourceFile& source,
     // A statement without its ';' is reported at the token after it, often on the next line:
     // said instead at the end of the statement, where the ';' goes, as clang says it.
     if (wants_semicolon(entry)) {
-      if (const auto [last, next] = missing_semicolon(tokens, line); last) {
+      if (const auto [last, next] = missing_semicolon(tokens, line, entry); last) {
         const int after = last->column + static_cast<int>(last->text.size());
         diags.add({severity, source.path, last->line, after, rule,
                    escape_invalid_utf8("expected ';' at the end of this statement, before '" +
