@@ -63,7 +63,10 @@ class Scanner {
       if (c == '/' && peek(1) == '/') {
         t.kind = Token::Kind::Comment;
         len = 2;
-        while (pos_ + len < text_.size() && text_[pos_ + len] != '\n') ++len;
+        // A backslash ending the line continues the comment onto the next (as GLSL ES 3.00's
+        // line continuation does, and as browsers take it in WebGL 1 shaders too).
+        while (pos_ + len < text_.size() && (text_[pos_ + len] != '\n' || continued(pos_ + len)))
+          ++len;
       } else if (c == '/' && peek(1) == '*') {
         t.kind = Token::Kind::Comment;
         const auto end = text_.find("*/", pos_ + 2);
@@ -104,6 +107,13 @@ class Scanner {
   }
 
  private:
+  // Whether the new-line at `at` follows a backslash (with a carriage return between them).
+  bool continued(std::size_t at) const {
+    std::size_t before = at;
+    if (before > 0 && text_[before - 1] == '\r') --before;
+    return before > 0 && text_[before - 1] == '\\';
+  }
+
   char peek(std::size_t ahead) const {
     return pos_ + ahead < text_.size() ? text_[pos_ + ahead] : '\0';
   }

@@ -6,6 +6,13 @@ void respell_for_glslang(const std::vector<Token>& tokens, std::string& text) {
   std::vector<const Token*> code;
   for (const Token& t : tokens) {
     if (!t.in_directive && t.kind != Token::Kind::Comment) code.push_back(&t);
+    // A `//` comment continued by a backslash: glslang's GLSL ES 1.00 scanner ends it at the
+    // new-line, so the lines it continues onto become blanks there (their new-lines kept).
+    if (t.kind == Token::Kind::Comment && t.text.starts_with("//") &&
+        t.text.find('\n') != std::string_view::npos) {
+      for (std::size_t i = 0; i < t.text.size(); ++i)
+        if (t.text[i] != '\n') text[t.offset + i] = ' ';
+    }
   }
   for (std::size_t i = 0; i + 1 < code.size(); ++i) {
     if (code[i]->text != "for" || code[i + 1]->text != "(") continue;

@@ -10,6 +10,9 @@
 namespace shadecheck::validator {
 
 // Rewrites `text` (the shader's source, `tokens` its tokenize()) for glslang:
+// - a `//` comment that a backslash continues onto the next line is blanked, that line too: the
+//   WebGL conformance suite takes the continued line as comment, glslang's ES 1.00 scanner as
+//   code;
 // - a for loop's `++i` or `--i` becomes `i++` or `i--`. GLSL ES 1.00 Appendix A section 4
 //   lists only the postfix forms, but the effect is the same and WebGL takes the prefix ones
 //   too (its conformance suite compiles loops written so); glslang refuses them.
