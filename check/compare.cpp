@@ -19,10 +19,12 @@ using detail::StatsBuilder;
 void compare_vertices(const runner::FrameResult& frame,
                       const std::vector<reference::VertexOutput>& exact, bool per_fragment,
                       const std::vector<reference::VertexTolerance>* bounds, Comparison& out,
-                      const std::vector<glm::vec4>* position_bounds) {
+                      const std::vector<glm::vec4>* position_bounds,
+                      const VertexOutputNames& names) {
   StatsBuilder stats(Detail::Full,
                      bounds != nullptr ? Judging::AgainstBounds : Judging::MeasuredOnly);
-  auto add = [&](const runner::CapturedVarying* v, auto exact_of, auto bound_of, int components) {
+  auto add = [&](const std::string& name, auto exact_of, auto bound_of, int components) {
+    const runner::CapturedVarying* v = name.empty() ? nullptr : frame.varying(name);
     if (v == nullptr || v->components < components) return;
     const std::size_t n =
         std::min(exact.size(), v->values.size() / static_cast<std::size_t>(v->components));
@@ -38,16 +40,15 @@ void compare_vertices(const runner::FrameResult& frame,
   };
   if (per_fragment) {
     add(
-        frame.varying("v_Normal"),
-        [](const reference::VertexOutput& o) { return glm::dvec4(o.normal, 0.0); },
+        names.normal, [](const reference::VertexOutput& o) { return glm::dvec4(o.normal, 0.0); },
         [](const reference::VertexTolerance& t) { return glm::dvec4(t.normal, 0.0); }, 3);
     add(
-        frame.varying("v_Position"),
+        names.position,
         [](const reference::VertexOutput& o) { return glm::dvec4(o.world_position, 0.0); },
         [](const reference::VertexTolerance& t) { return glm::dvec4(t.world_position, 0.0); }, 3);
   } else {
     add(
-        frame.varying("v_Color"), [](const reference::VertexOutput& o) { return o.color; },
+        names.color, [](const reference::VertexOutput& o) { return o.color; },
         [](const reference::VertexTolerance& t) { return t.color; }, 4);
   }
   out.vertices = stats.finish();

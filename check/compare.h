@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "check/vertex_outputs.h"
 #include "fastpath/thread_team.h"
 #include "reference/evaluate.h"
 #include "reference/frame_reference.h"
@@ -139,13 +140,15 @@ class PixelPass {
 Comparison compare_pixels(const runner::FrameResult& frame, reference::FrameReference& reference,
                           const FrameImages& images, unsigned threads);
 
-// The captured vertex outputs against the reference's `exact` ones, judged against `bounds` when
-// given (measured only otherwise), into out.vertices and out.vertex_values_compared; the captured
-// gl_Position, where `position_bounds` are given, into out.positions.
+// The captured vertex outputs, found by `names`, against the reference's `exact` ones, judged
+// against `bounds` when given (measured only otherwise), into out.vertices and
+// out.vertex_values_compared; the captured gl_Position, where `position_bounds` are given, into
+// out.positions.
 void compare_vertices(const runner::FrameResult& frame,
                       const std::vector<reference::VertexOutput>& exact, bool per_fragment,
                       const std::vector<reference::VertexTolerance>* bounds, Comparison& out,
-                      const std::vector<glm::vec4>* position_bounds = nullptr);
+                      const std::vector<glm::vec4>* position_bounds = nullptr,
+                      const VertexOutputNames& names = {});
 
 // A per-pixel error image (max over RGB of |backend - exact|), for the heatmap; row 0 at the
 // bottom.

@@ -93,7 +93,7 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame,
   run.reference_ms = ms_since(start);
   const auto compare_start = std::chrono::steady_clock::now();
   compare_vertices(frame, path.exact_vertices(), per_fragment, &path.vertex_bounds(),
-                   run.comparison, &path.position_bounds());
+                   run.comparison, &path.position_bounds(), plan.outputs);
   run.compare_ms = ms_since(compare_start);
   const auto& c = run.comparison;
 

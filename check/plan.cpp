@@ -243,6 +243,11 @@ bool bind_struct(const scene::Scene& s, const validator::InterfaceVariable& v,
   return ok;
 }
 
+// The [bindings] semantics a varying takes: what the reference's vertex stage outputs.
+bool is_vertex_output(const std::string& semantic) {
+  return semantic == "world_normal" || semantic == "world_position" || semantic == "vertex_color";
+}
+
 }  // namespace
 
 scene::Mesh scene_mesh(const scene::Scene& s) {
@@ -288,7 +293,7 @@ std::optional<ProgramPlan> plan_program(const scene::Scene& s,
                                         const validator::ProgramInterface& interface,
                                         std::string vertex_source, std::string fragment_source,
                                         Diagnostics& diags) {
-  ProgramPlan plan{s, interface, {}};
+  ProgramPlan plan{s, interface, {}, {"", "", ""}};
   auto& r = plan.request;
   r.vertex_source = as_es100(std::move(vertex_source));
   r.fragment_source = as_es100(std::move(fragment_source));
@@ -304,11 +309,32 @@ std::optional<ProgramPlan> plan_program(const scene::Scene& s,
   const std::string file = s.path.string();
   bool ok = true;
   std::set<std::string> used_semantics;
+  for (const auto& [name, semantic] : s.bindings) {
+    if (semantic == "world_normal") plan.outputs.normal = name;
+    if (semantic == "world_position") plan.outputs.position = name;
+    if (semantic == "vertex_color") plan.outputs.color = name;
+  }
   for (const auto& pv : interface.variables) {
     const auto& v = pv.variable;
     const bool used = pv.used_in_vertex || pv.used_in_fragment;
+    const auto bound = s.bindings.find(v.name);
+    const bool output_semantic = bound != s.bindings.end() && is_vertex_output(bound->second);
     if (v.storage == Storage::Varying) {
       if (pv.in_vertex && pv.used_in_fragment) r.captured_varyings.push_back(v.name);
+      if (bound != s.bindings.end() && !output_semantic) {
+        diags.error(file, 0, 0, "bind-missing",
+                    fmt::format("varying '{}' is bound to '{}', which is not a vertex output "
+                                "(world_normal, world_position or vertex_color)",
+                                v.name, bound->second));
+        ok = false;
+      }
+      continue;
+    }
+    if (output_semantic && used) {
+      diags.error(file, 0, 0, "bind-missing",
+                  fmt::format("{} '{}' is bound to '{}', which only a varying can be",
+                              to_string(v.storage), v.name, bound->second));
+      ok = false;
       continue;
     }
     if (!used) continue;

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "check/vertex_outputs.h"
 #include "report/diagnostic.h"
 #include "runner/draw_request.h"
 #include "scene/scene.h"
@@ -16,11 +17,14 @@ struct ProgramPlan {
   scene::Scene scene;
   validator::ProgramInterface interface;
   runner::DrawRequest request;
+  VertexOutputNames outputs;  // the varyings compared with the reference's vertex outputs
 };
 
 // Binds every statically used attribute and uniform from the scene. A used name the scene
 // cannot supply is an error naming it (rule "bind-missing"); a scene value the program does
-// not use is a warning ("bind-unused"). Varyings the vertex stage writes are captured. The
+// not use is a warning ("bind-unused"). Varyings the vertex stage writes are captured, and those
+// bound to world_normal, world_position or vertex_color compared (a varying bound to another
+// semantic, or another name bound to one of those, is "bind-missing"). The
 // normal matrix is uploaded in the form the scene's host computes it (LightingModel's
 // normal_matrix_form); the mesh is scene_mesh's.
 std::optional<ProgramPlan> plan_program(const scene::Scene& scene,

@@ -14,12 +14,13 @@
 namespace shadecheck::scene {
 
 std::span<const std::string_view> binding_semantics() {
-  static constexpr std::array<std::string_view, 20> kSemantics{
+  static constexpr std::array<std::string_view, 23> kSemantics{
       "position",        "normal",          "color",        "mvp_matrix",
       "model_matrix",    "normal_matrix",   "light_color",  "light_direction",
       "light_position",  "ambient_light",   "eye_position", "light_attenuation",
       "light_inner_cos", "light_outer_cos", "shininess",    "specular_color",
-      "emissive_color",  "base_color",      "tex_coord",    "sampler"};
+      "emissive_color",  "base_color",      "tex_coord",    "sampler",
+      "world_normal",    "world_position",  "vertex_color"};
   return kSemantics;
 }
 
@@ -36,7 +37,10 @@ const std::map<std::string, std::string>& chapter_bindings() {
                                                             {"u_LightColor", "light_color"},
                                                             {"u_LightDirection", "light_direction"},
                                                             {"u_LightPosition", "light_position"},
-                                                            {"u_AmbientLight", "ambient_light"}};
+                                                            {"u_AmbientLight", "ambient_light"},
+                                                            {"v_Normal", "world_normal"},
+                                                            {"v_Position", "world_position"},
+                                                            {"v_Color", "vertex_color"}};
   return kBindings;
 }
 

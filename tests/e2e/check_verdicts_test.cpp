@@ -199,5 +199,55 @@ TEST(CheckVerdicts, AChildOutOfMemoryIsOutOfMemory) {
   expect_fault_verdict("oom:0", "out-of-memory");
 }
 
+// A program whose varyings have names of its own: compared once the scene binds them to the
+// vertex outputs they hold, so that a wrong one fails as under the chapter's names; unbound,
+// nothing is compared. A varying bound to a uniform's semantic is refused.
+std::vector<Edit> renamed_varyings(const std::string& normal_assignment) {
+  std::vector<Edit> edits;
+  for (const char* file : {".vert", ".frag"})
+    for (int i = 0; i < 2; ++i) {
+      edits.push_back({file, "v_Normal", "vNormal"});
+      edits.push_back({file, "v_Position", "vWorldPos"});
+    }
+  edits.push_back({".vert", "vNormal = normalize(", normal_assignment});
+  return edits;
+}
+
+TEST(CheckVerdicts, VaryingsOfOtherNamesAreComparedWhereTheSceneBindsThem) {
+  const std::string name = "PointLightedSphere_perFragment";
+  const Edit bindings{".scene.toml", "[lighting]",
+                      "[bindings]\nvNormal = \"world_normal\"\nvWorldPos = \"world_position\"\n\n"
+                      "[lighting]"};
+  std::vector<Edit> right = renamed_varyings("vNormal = normalize(");
+  right.push_back(bindings);
+  const CheckRun bound = check_with_json({copy_program(name, right), "--backend", "softpipe"}, 0);
+  const auto r = result_for(bound.json, name, "softpipe");
+  ASSERT_FALSE(r.is_null());
+  EXPECT_EQ(r["verdict"], "pass") << r["reason"];
+  EXPECT_EQ(r["vertex_outputs"]["count"], 2 * 196);
+
+  std::vector<Edit> wrong = renamed_varyings("vNormal = 2.0 * normalize(");
+  wrong.push_back(bindings);
+  const auto w = expect_verdict(copy_program(name, wrong), name, "softpipe", "fail-vertex");
+  EXPECT_GT(w["vertex_outputs"]["beyond_bound"].get<int>(), 0);
+
+  const CheckRun unbound = check_with_json(
+      {copy_program(name, renamed_varyings("vNormal = 2.0 * normalize(")), "--backend", "softpipe"},
+      0);
+  const auto u = result_for(unbound.json, name, "softpipe");
+  ASSERT_FALSE(u.is_null());
+  EXPECT_EQ(u["vertex_outputs"]["count"], 0);
+
+  std::vector<Edit> misbound = renamed_varyings("vNormal = normalize(");
+  misbound.push_back(
+      {".scene.toml", "[lighting]", "[bindings]\nvNormal = \"light_color\"\n\n[lighting]"});
+  const CheckRun refused =
+      check_with_json({copy_program(name, misbound), "--backend", "softpipe"}, 2);
+  EXPECT_NE(refused.err.find("varying 'vNormal' is bound to 'light_color', which is not a vertex "
+                             "output"),
+            std::string::npos)
+      << refused.err;
+}
+
 }  // namespace
 }  // namespace shadecheck::test
