@@ -192,8 +192,12 @@ std::optional<FileShaders> load_shaders(const std::string& path,
   FileShaders file;
   file.host = true;
   bool usable = true;
+  bool gave_up = false;
   for (const auto& problem : found.problems) {
-    diags.add({Severity::Note, path, problem.at.line, problem.at.column, "", problem.message});
+    // A script the parser gave up on is an input that was not checked, not a remark.
+    gave_up = gave_up || problem.gave_up;
+    diags.add({problem.gave_up ? Severity::Error : Severity::Note, path, problem.at.line,
+               problem.at.column, problem.gave_up ? "input" : "", problem.message});
   }
   for (const auto& skipped : found.skipped) {
     diags.add({Severity::Note, path, skipped.at.line, skipped.at.column, "",
@@ -227,6 +231,7 @@ std::optional<FileShaders> load_shaders(const std::string& path,
     file.shaders.push_back(std::move(source));
     file.names.push_back(shader.name);
   }
+  if (gave_up) return std::nullopt;
   if (found.shaders.empty()) {
     diags.add({Severity::Note, path, 0, 0, "",
                "no GLSL shader found in this file (a string or template literal with "

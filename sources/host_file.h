@@ -59,10 +59,12 @@ struct SkippedLiteral {
   std::string reason;
 };
 
-// Something the file's parser could not make sense of: shaders in that part may be missed.
+// Something the file's parser could not make sense of: shaders in that part may be missed, or,
+// where the parser gave up on the whole script (`gave_up`), every shader in it.
 struct ParseProblem {
   HostPosition at;
   std::string message;
+  bool gave_up = false;
 };
 
 struct Extraction {

@@ -1,5 +1,6 @@
 #include "sources/javascript.h"
 
+#include <fmt/format.h>
 #include <tree_sitter/api.h>
 
 #include <memory>
@@ -353,10 +354,22 @@ void extract_from_script(std::string_view host, std::size_t begin, std::size_t e
     out.problems.push_back({lines.at(begin), "the script grammar does not load"});
     return;
   }
+  // tree-sitter's error recovery can take minutes on a small hostile input (a kilobyte of
+  // unbalanced quotes and template literals); ordinary code parses at megabytes a second, so a
+  // budget of a second and a second more per MiB of script stops only the former.
+  const std::size_t bytes = end - begin;
+  const std::uint64_t budget_us =
+      1'000'000 + static_cast<std::uint64_t>(bytes) * 1'000'000 / (1 << 20);
+  ts_parser_set_timeout_micros(parser.get(), budget_us);
   std::unique_ptr<TSTree, TreeDeleter> tree(ts_parser_parse_string(
-      parser.get(), nullptr, host.data() + begin, static_cast<std::uint32_t>(end - begin)));
+      parser.get(), nullptr, host.data() + begin, static_cast<std::uint32_t>(bytes)));
   if (!tree) {
-    out.problems.push_back({lines.at(begin), "the script could not be parsed"});
+    out.problems.push_back(
+        {lines.at(begin),
+         fmt::format("the script parser gave up after {:.1f} s without a syntax tree (its limit "
+                     "for {} bytes of script), so no shader was taken from it",
+                     static_cast<double>(budget_us) / 1e6, bytes),
+         true});
     return;
   }
   Script script(host, begin, lines, out);

@@ -1,4 +1,5 @@
 // Finding the GLSL in JavaScript, TypeScript and HTML, and mapping it back to the host file.
+#include <chrono>
 #include <fstream>
 #include <sstream>
 
@@ -174,6 +175,28 @@ TEST(Extract, BrokenInputYieldsWhatParsesAndNeverThrows) {
     EXPECT_NO_THROW(extract_shaders(bytes, HostKind::Html));
     EXPECT_NO_THROW(extract_shaders(bytes, HostKind::JavaScript));
   }
+}
+
+// A kilobyte of unbalanced quotes and template literals (found by fuzz_sources) on which
+// tree-sitter's error recovery runs for minutes: the parser is stopped at its budget, and the
+// file says it was not checked rather than that it holds no shader.
+TEST(Extract, AScriptTheParserCannotFinishIsRefusedWithinItsBudget) {
+  std::ifstream in(
+      std::string(SHADECHECK_SOURCE_DIR) + "/fuzz/regressions/sources/parser-gives-up.ts",
+      std::ios::binary);
+  ASSERT_TRUE(in);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  // fuzz_sources hands the first byte to pick the kind; the rest is the script.
+  const std::string script = bytes.str().substr(1);
+  const auto start = std::chrono::steady_clock::now();
+  const auto found = extract_shaders(script, HostKind::TypeScript);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 10.0);
+  ASSERT_EQ(found.problems.size(), 1u);
+  EXPECT_TRUE(found.problems[0].gave_up);
+  EXPECT_TRUE(found.shaders.empty());
 }
 
 }  // namespace
