@@ -178,7 +178,8 @@ Diagnostics lint_program(const LintResult& vertex, const LintResult& fragment,
     return diags;
   }
   check_program_rules(*vertex.facts, *fragment.facts, diags);
-  if (vs_version == 300) check_es3_program_rules(*vertex.facts, *fragment.facts, diags);
+  if (vs_version == 300)
+    check_es3_program_rules(*vertex.facts, *fragment.facts, vertex.target == Target::WebGL2, diags);
   apply_suppressions(vertex_source, options, diags);
   apply_suppressions(fragment_source, options, diags);
   diags.sort();

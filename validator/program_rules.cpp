@@ -111,8 +111,8 @@ std::string interpolation_of(const InterfaceVariable& v) {
   return v.interpolation.empty() ? "smooth" : v.interpolation;
 }
 
-std::string describe_members(const UniformBlock& b) {
-  std::string out = b.layout + " {";
+std::string describe_members(const UniformBlock& b, bool std140_default) {
+  std::string out = (std140_default && b.layout == "shared" ? "std140" : b.layout) + " {";
   for (const auto& m : b.members)
     out += fmt::format(" {}{}{} {};", m.precision, m.precision.empty() ? "" : " ", m.type, m.name);
   return out + " }";
@@ -120,7 +120,8 @@ std::string describe_members(const UniformBlock& b) {
 
 }  // namespace
 
-void check_es3_program_rules(const AstFacts& vertex, const AstFacts& fragment, Diagnostics& diags) {
+void check_es3_program_rules(const AstFacts& vertex, const AstFacts& fragment, bool std140_default,
+                             Diagnostics& diags) {
   const auto& vs = vertex.interface;
   const auto& fs = fragment.interface;
   for (const auto& in : fs.variables) {
@@ -136,7 +137,8 @@ void check_es3_program_rules(const AstFacts& vertex, const AstFacts& fragment, D
     const auto other = std::find_if(vs.blocks.begin(), vs.blocks.end(),
                                     [&](const UniformBlock& b) { return b.name == block.name; });
     if (other == vs.blocks.end()) continue;
-    const std::string here = describe_members(block), there = describe_members(*other);
+    const std::string here = describe_members(block, std140_default),
+                      there = describe_members(*other, std140_default);
     if (here == there) continue;
     diags.error(fs.path, block.line, block.column, "link-uniform-block-mismatch",
                 fmt::format("uniform block '{}' is '{}' here but '{}' in {}; GLSL ES 3.00 section "

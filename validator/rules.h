@@ -53,8 +53,11 @@ void check_lighting_rules(const SourceFile& source, const std::vector<Token>& to
 void check_program_rules(const AstFacts& vertex, const AstFacts& fragment, Diagnostics& diags);
 
 // GLSL ES 3.00 program rules: both stages in the same version, interpolation qualifiers and
-// uniform blocks matching, as well as the rules above.
-void check_es3_program_rules(const AstFacts& vertex, const AstFacts& fragment, Diagnostics& diags);
+// uniform blocks matching, as well as the rules above. With `std140_default` (WebGL 2, which
+// lays every uniform block out as std140) a block without a layout qualifier matches a std140
+// one.
+void check_es3_program_rules(const AstFacts& vertex, const AstFacts& fragment, bool std140_default,
+                             Diagnostics& diags);
 
 // Appendix A section 7: can these {rows, columns} entries be packed into a rows x 4 grid?
 bool fits_packing(std::vector<std::pair<int, int>> entries, int max_rows);
