@@ -196,6 +196,17 @@ std::vector<ProgramRun> run_ports(const std::vector<PortProgram>& programs,
   return runs;
 }
 
+runner::IsolationLimits port_limits(std::vector<PortProgram>& programs, double timeout_seconds) {
+  runner::IsolationLimits limits;
+  // The driver's compile and link of the ports takes one limit for all: the largest program's.
+  limits.timeout_seconds = timeout_seconds;
+  for (auto& p : programs) {
+    set_draw_timeout(p.plan.request, timeout_seconds);
+    limits.timeout_seconds = std::max(limits.timeout_seconds, p.plan.request.timeout_seconds);
+  }
+  return limits;
+}
+
 CheckResult run_port_check(const std::filesystem::path& dir, const CheckOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   CheckResult result;
@@ -223,13 +234,7 @@ CheckResult run_port_check(const std::filesystem::path& dir, const CheckOptions&
     else
       result.input_error = true;
   }
-  runner::IsolationLimits limits;
-  // The driver's compile and link of the ports takes one limit for all: the largest program's.
-  limits.timeout_seconds = options.timeout_seconds;
-  for (auto& p : programs) {
-    set_draw_timeout(p.plan.request, options.timeout_seconds);
-    limits.timeout_seconds = std::max(limits.timeout_seconds, p.plan.request.timeout_seconds);
-  }
+  const runner::IsolationLimits limits = port_limits(programs, options.timeout_seconds);
   for (const auto backend : options.backends) {
     for (auto& run :
          run_ports(programs, *options.port, backend, limits, result.input_error, options.plain))

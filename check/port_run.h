@@ -42,6 +42,11 @@ std::vector<ProgramRun> run_ports(const std::vector<PortProgram>& programs,
                                   const runner::IsolationLimits& limits, bool& input_error,
                                   bool plain = false);
 
+// The isolation limits for drawing `programs`: each one's draw timeout set (set_draw_timeout,
+// `timeout_seconds` or its work's), and the driver's compile and link of the ports under the
+// largest of them.
+runner::IsolationLimits port_limits(std::vector<PortProgram>& programs, double timeout_seconds);
+
 // The whole command: every program under `dir`, options.port being set. options.jobs and
 // options.progress are not used (the port runs are not parallel); options.shard is honoured.
 CheckResult run_port_check(const std::filesystem::path& dir, const CheckOptions& options);

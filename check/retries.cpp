@@ -9,13 +9,52 @@
 
 #include "check/fidelity.h"
 #include "check/parallel_run.h"
+#include "check/port_run.h"
 #include "check/read_program.h"
 
 namespace shadecheck::check {
 
 namespace {
 
-bool retried(const ProgramRun& run) { return !run.port && is_failure(run.judgement.verdict); }
+bool retried(const ProgramRun& run) { return is_failure(run.judgement.verdict); }
+
+// The runs of `scene_files` drawn again on `backend` as the first try drew them: each program,
+// or with options.port its port beside the original.
+std::vector<ProgramRun> draw(const std::vector<std::string>& scene_files,
+                             const CheckOptions& options, runner::BackendKind backend,
+                             std::vector<std::size_t>& drawn) {
+  CheckResult tries;
+  if (options.port) {
+    std::vector<PortProgram> programs;
+    for (std::size_t k = 0; k < scene_files.size(); ++k) {
+      Diagnostics ignored;  // read once already: what it says is in the first try's report
+      auto prepared = prepare_port(scene_files[k], *options.port, ignored);
+      if (!prepared) continue;
+      programs.push_back(std::move(*prepared));
+      drawn.push_back(k);
+    }
+    const runner::IsolationLimits limits = port_limits(programs, options.timeout_seconds);
+    bool input_error = false;
+    tries.runs = run_ports(programs, *options.port, backend, limits, input_error, options.plain);
+  } else {
+    std::vector<PreparedProgram> programs;
+    for (std::size_t k = 0; k < scene_files.size(); ++k) {
+      Diagnostics ignored;
+      auto read = read_program(scene_files[k], ignored);
+      if (!read) continue;
+      programs.push_back({std::move(read->plan), std::move(read->declared_fragment_precision)});
+      drawn.push_back(k);
+    }
+    CheckOptions again = options;
+    again.backends = {backend};
+    again.images = false;
+    again.quiet_timing = false;
+    again.progress = {};
+    run_programs(programs, again, tries);
+  }
+  if (options.strict) apply_strict(tries);
+  return std::move(tries.runs);
+}
 
 // The verdicts of the runs at `which` (indices into result.runs) drawn again, in that order.
 std::vector<Verdict> draw_again(const CheckOptions& options, const CheckResult& result,
@@ -26,25 +65,12 @@ std::vector<Verdict> draw_again(const CheckOptions& options, const CheckResult& 
   for (std::size_t k = 0; k < which.size(); ++k)
     by_backend[result.runs[which[k]].backend].push_back(k);
   for (const auto& [backend, slots] : by_backend) {
-    std::vector<PreparedProgram> programs;
-    std::vector<std::size_t> drawn;  // the slot of each program
-    for (std::size_t k : slots) {
-      Diagnostics ignored;  // read once already: what it says is in the first try's report
-      auto read = read_program(result.runs[which[k]].scene_file, ignored);
-      if (!read) continue;
-      programs.push_back({std::move(read->plan), std::move(read->declared_fragment_precision)});
-      drawn.push_back(k);
-    }
-    CheckOptions again = options;
-    again.backends = {backend};
-    again.images = false;
-    again.quiet_timing = false;
-    again.progress = {};
-    CheckResult tries;
-    run_programs(programs, again, tries);
-    if (options.strict) apply_strict(tries);
-    for (std::size_t j = 0; j < tries.runs.size() && j < drawn.size(); ++j)
-      verdicts[drawn[j]] = tries.runs[j].judgement.verdict;
+    std::vector<std::string> scene_files;
+    for (std::size_t k : slots) scene_files.push_back(result.runs[which[k]].scene_file);
+    std::vector<std::size_t> drawn;  // the index into scene_files of each run drawn
+    const std::vector<ProgramRun> runs = draw(scene_files, options, backend, drawn);
+    for (std::size_t j = 0; j < runs.size() && j < drawn.size(); ++j)
+      verdicts[slots[drawn[j]]] = runs[j].judgement.verdict;
   }
   return verdicts;
 }

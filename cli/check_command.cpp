@@ -239,8 +239,7 @@ void add_check_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--retries", args->retries,
                   "Draw and judge a failing run again, up to this many times; a run whose tries "
                   "give different verdicts is flaky (reported, not a failure)")
-      ->check(CLI::Range(0, 100))
-      ->excludes(port);
+      ->check(CLI::Range(0, 100));
   cmd->add_option("--baseline", args->baseline,
                   "Accept the failures this file lists (PROGRAM BACKEND VERDICT a line): a run "
                   "failing as listed is expected-fail; any other failure still fails");
