@@ -130,6 +130,7 @@ Comparison compare_images(const runner::FrameResult& frame, const reference::Ref
   }
   if (images.reference_rgba) images.reference_rgba->resize(pixels * 4);
   if (images.error) images.error->resize(pixels);
+  if (images.model_rgba) images.model_rgba->resize(pixels * 4);
   StatsBuilder vs_exact(Detail::Full), vs_model(Detail::Summary), model_exact(Detail::Summary);
   PassOrderSums sums;
   double worst_ratio = -1.0;
@@ -191,6 +192,11 @@ Comparison compare_images(const runner::FrameResult& frame, const reference::Ref
           for (std::size_t c = 0; c < 4; ++c)
             (*images.reference_rgba)[4 * index + c] =
                 static_cast<float>(exact.at(px, y).rgba[static_cast<int>(c)]);
+        // The model's image holds the clear colour where it draws nothing, as the exact one.
+        if (images.model_rgba)
+          for (std::size_t c = 0; c < 4; ++c)
+            (*images.model_rgba)[4 * index + c] =
+                static_cast<float>(model.at(px, y).rgba[static_cast<int>(c)]);
         float error = 0.0F;
         if (covered != backend_covered) {
           ++out.coverage_mismatches;

@@ -93,6 +93,9 @@ struct FrameImages {
       nullptr;  // the pixels (y * width + x) beyond their bound, ascending
   std::vector<std::size_t>* mismatched =
       nullptr;  // the pixels covered in one image only, ascending
+  // The precision model's colour, RGBA as floats (the clear colour where nothing is drawn): the
+  // report's pixel inspector shows it beside the exact one.
+  std::vector<float>* model_rgba = nullptr;
 };
 
 // compare_frame()'s pixels, and what PixelPass::run() leaves in `images` besides (the bound image

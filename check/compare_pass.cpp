@@ -95,6 +95,7 @@ struct RowPointers {
   glm::dvec4* bound;  // each may be null: that image is not wanted
   float* rgba;
   float* error;
+  float* model;
 };
 
 void update_worst(PassShare& s, double observed, double exact, double bound, int x, int y, int c,
@@ -155,6 +156,7 @@ void judge_one(PassShare& s, const RowAnswers& a, std::size_t x, int y, std::siz
   if (!a.covered()[x]) {
     if (row.bound) row.bound[x] = glm::dvec4(0.0);
     if (row.rgba) set_pixel(row.rgba + 4 * x, clear.r, clear.g, clear.b, clear.a);
+    if (row.model) set_pixel(row.model + 4 * x, clear.r, clear.g, clear.b, clear.a);
     float error = 0.0F;
     if (drawn) {
       ++s.mismatches;
@@ -170,6 +172,10 @@ void judge_one(PassShare& s, const RowAnswers& a, std::size_t x, int y, std::siz
     set_pixel(row.rgba + 4 * x, static_cast<float>(a.exact(0)[x]),
               static_cast<float>(a.exact(1)[x]), static_cast<float>(a.exact(2)[x]),
               static_cast<float>(a.exact(3)[x]));
+  if (row.model)
+    set_pixel(row.model + 4 * x, static_cast<float>(a.modeled(0)[x]),
+              static_cast<float>(a.modeled(1)[x]), static_cast<float>(a.modeled(2)[x]),
+              static_cast<float>(a.modeled(3)[x]));
   // The bounds' figures cover what the reference draws, as tolerance() does.
   for (int c = 0; c < 4; ++c)  // glm::max's (m < b) ? b : m, without its calls
     s.max_bound[c] = s.max_bound[c] < bound[c] ? bound[c] : s.max_bound[c];
@@ -236,7 +242,8 @@ struct Pass {
             frame.rgba.data() + first * 4,
             images.bounds ? images.bounds->bound.data() + first : nullptr,
             images.reference_rgba ? images.reference_rgba->data() + first * 4 : nullptr,
-            images.error ? images.error->data() + first : nullptr};
+            images.error ? images.error->data() + first : nullptr,
+            images.model_rgba ? images.model_rgba->data() + first * 4 : nullptr};
         judge_row(share, share.row, y, first, row, clear);
       }
       take_sums(share, sums[static_cast<std::size_t>(block)]);
@@ -311,6 +318,7 @@ Comparison PixelPass::run(const runner::FrameResult& frame, reference::FrameRefe
   }
   if (images.reference_rgba) images.reference_rgba->resize(pixels * 4);
   if (images.error) images.error->resize(pixels);
+  if (images.model_rgba) images.model_rgba->resize(pixels * 4);
 
   const unsigned threads = team_.size();
   while (shares_.size() < threads) shares_.push_back(std::make_unique<PassShare>());

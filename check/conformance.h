@@ -83,6 +83,10 @@ struct ProgramRun {
   // For the report's images; row 0 at the bottom.
   int width = 0, height = 0;
   std::vector<float> backend_rgba, reference_rgba, error;
+  // The pixel inspector's planes of each pixel's bound and of the precision model's colour
+  // (RGBA), kept as the report writes them (report/html_page.h's float_plane): compressed, since
+  // a run holds them until the report is written.
+  std::string bound_plane, model_plane;
   // With `check --port`: the port's side of the run (everything above is then the port's).
   std::optional<PortRun> port;
   // With `check --baseline`: "expected-fail" or "unexpected-pass" where the baseline lists this

@@ -149,6 +149,11 @@ SHADECHECK_BATCH_INLINE void judge_batch(PassShare& s, const RowAnswers& a, std:
                                 to_floats(exact[3])};
     store_rgba(row.rgba + 4 * x, rgba);
   }
+  if (row.model) {
+    const BatchFloat rgba[4] = {to_floats(modeled[0]), to_floats(modeled[1]), to_floats(modeled[2]),
+                                to_floats(modeled[3])};
+    store_rgba(row.model + 4 * x, rgba);
+  }
   if (row.error) std::memcpy(row.error + x, &error, sizeof error);
 }
 
@@ -205,9 +210,10 @@ void judge_row(PassShare& s, const RowAnswers& a, int y, std::size_t first, cons
       // Neither side draws: the images hold the clear colour, a zero bound and no error, and
       // nothing is counted.
       if (glm::dvec4* bound = row.bound) std::fill(bound + x, bound + end, glm::dvec4(0.0));
-      if (float* rgba = row.rgba)
-        for (std::size_t px = x; px < end; ++px)
-          std::memcpy(rgba + 4 * px, glm::value_ptr(clear), 4 * sizeof(float));
+      for (float* rgba : {row.rgba, row.model})
+        if (rgba != nullptr)
+          for (std::size_t px = x; px < end; ++px)
+            std::memcpy(rgba + 4 * px, glm::value_ptr(clear), 4 * sizeof(float));
       if (float* error = row.error) std::fill(error + x, error + end, 0.0F);
       x = end;
     } else {

@@ -11,6 +11,7 @@
 #include "check/open_answers.h"
 #include "check/fidelity.h"
 #include "reference/tolerance.h"
+#include "report/html_page.h"
 
 namespace shadecheck::check {
 
@@ -82,9 +83,13 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame,
   // The pass's threads are kept for the next frame, and ended before any fork
   // (fastpath/thread_team.h).
   std::vector<std::size_t> beyond, mismatched;
-  const FrameImages images{buffers.keep_bounds ? &buffers.bounds : nullptr,
+  std::vector<float> model_rgba;
+  const FrameImages images{buffers.keep_bounds || buffers.keep_images ? &buffers.bounds : nullptr,
                            buffers.keep_images ? &run.reference_rgba : nullptr,
-                           buffers.keep_images ? &run.error : nullptr, &beyond, &mismatched};
+                           buffers.keep_images ? &run.error : nullptr,
+                           &beyond,
+                           &mismatched,
+                           buffers.keep_images ? &model_rgba : nullptr};
   run.comparison = path.compare(frame, images);
   run.reference_pass_ms = ms_since(pass_start);
   // Where GL leaves the backend another answer (check/open_answers.h): finding the undecided
@@ -97,10 +102,20 @@ void judge_frame(const ProgramPlan& plan, const runner::FrameResult& frame,
   run.compare_ms = ms_since(compare_start);
   const auto& c = run.comparison;
 
+  // The inspector's planes, compressed now so that the run does not hold them whole.
+  if (buffers.keep_images) {
+    run.model_plane = float_plane(model_rgba);
+    std::vector<float> bound_rgba;
+    bound_rgba.reserve(buffers.bounds.bound.size() * 4);
+    for (const glm::dvec4& b : buffers.bounds.bound)
+      for (int k = 0; k < 4; ++k) bound_rgba.push_back(static_cast<float>(b[k]));
+    run.bound_plane = float_plane(bound_rgba);
+  }
+
   // The diagnosis only for a failure: it re-evaluates the scene under five other models.
   std::optional<std::string> diagnosis;
   if (c.coverage_mismatches > 0 || c.pixels.beyond_bound > 0) {
-    if (!buffers.keep_bounds) {  // the same pass again for the bounds alone
+    if (!buffers.keep_bounds && !buffers.keep_images) {  // the pass again for the bounds alone
       const FrameImages bounds_only{&buffers.bounds, nullptr, nullptr, nullptr};
       path.compare(frame, bounds_only);
     }

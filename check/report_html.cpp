@@ -147,7 +147,11 @@ void write_run_pixels(const ProgramRun& run, const std::string& id,
                                  nlohmann::json(id).dump(), run.width, run.height);
   text += "\"backend\": \"" + float_plane(run.backend_rgba) + "\",\n";
   text += "\"exact\": \"" + float_plane(run.reference_rgba) + "\",\n";
-  text += "\"error\": \"" + float_plane(run.error) + "\"});\n";
+  text += "\"error\": \"" + float_plane(run.error) + "\"";
+  // Each pixel's bound and the precision model's colour, where the judgement kept them.
+  if (!run.bound_plane.empty()) text += ",\n\"bound\": \"" + run.bound_plane + "\"";
+  if (!run.model_plane.empty()) text += ",\n\"model\": \"" + run.model_plane + "\"";
+  text += "});\n";
   write_file_atomically(dir / (id + ".pixels.js"), text, diags);
 }
 

@@ -161,16 +161,33 @@ function loadImage(src) {
   });
 }
 
-// The failing pixels, bottom-up indices: coverage mismatches and NaN, and errors beyond the
-// pixel's bound where the data has one, else beyond the run's largest bound (beyond its own too).
+// The alpha the check clears the backend's framebuffer to, so that a pixel nothing drew shows
+// (check/compare.h): such a pixel holds the clear colour, exactly, if the reference draws none.
+const COVERAGE_SENTINEL_ALPHA = -1;
+
+// How many times its own bound the pixel's worst channel is off, where the data has the bounds
+// (RGBA, as the check judges them); null otherwise.
+function boundRatio(px, i) {
+  if (!px.bound) return null;
+  if (px.backend[4 * i + 3] === COVERAGE_SENTINEL_ALPHA) return 0;
+  let ratio = 0;
+  for (let k = 0; k < 4; ++k) {
+    const off = Math.abs(px.backend[4 * i + k] - px.exact[4 * i + k]);
+    const bound = px.bound[4 * i + k];
+    ratio = Math.max(ratio, off === 0 ? 0 : bound > 0 ? off / bound : Infinity);
+  }
+  return ratio;
+}
+
+// The failing pixels, bottom-up indices: coverage mismatches and NaN, and pixels with a channel
+// beyond its bound where the data has the bounds, else errors beyond the run's largest bound.
 function failingPixels(px, run) {
   const out = [];
   const maxBound = Math.max(...run.max_bound.slice(0, 3));
   for (let i = 0; i < px.error.length; ++i) {
     const e = px.error[i];
-    let limit = maxBound;
-    if (px.bound) limit = Math.min(px.bound[4 * i], px.bound[4 * i + 1], px.bound[4 * i + 2]);
-    if (!Number.isFinite(e) || e > limit) out.push(i);
+    if (!Number.isFinite(e)) out.push(i);
+    else if (px.bound ? !(boundRatio(px, i) <= 1) : e > maxBound) out.push(i);
   }
   return out;
 }
@@ -199,11 +216,15 @@ function inspectorText(px, run, x, y) {
   } else if (Number.isNaN(e)) {
     lines.push('error       NaN');
   } else {
-    let bound = Math.max(...run.max_bound.slice(0, 3));
-    if (px.bound) bound = Math.max(px.bound[4 * i], px.bound[4 * i + 1], px.bound[4 * i + 2]);
     lines.push('error       ' + fmt(e, 6) + ' = max |backend - exact| over RGB');
-    lines.push('            ' + (bound > 0 ? fmt(e / bound, 4) : 'inf') +
-        (px.bound ? ' x its bound' : ' x the run\'s largest bound'));
+    const ratio = boundRatio(px, i);
+    if (ratio !== null) {
+      lines.push('            ' + fmt(ratio, 4) + ' x its bound (the worst channel)');
+    } else {
+      const bound = Math.max(...run.max_bound.slice(0, 3));
+      lines.push('            ' + (bound > 0 ? fmt(e / bound, 4) : 'inf') +
+          ' x the run\'s largest bound');
+    }
     lines.push('            ' + fmt(e / ONE_STEP, 4) + ' 8-bit steps');
   }
   lines.push('8-bit       backend ' + ch.map((c, k) => Math.round(

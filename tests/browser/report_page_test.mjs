@@ -20,8 +20,9 @@ function check(ok, what) {
 function readPlanes(file) {
   const text = fs.readFileSync(file, 'utf8');
   const planes = {};
-  for (const name of ['backend', 'exact', 'error']) {
+  for (const name of ['backend', 'exact', 'error', 'bound', 'model']) {
     const m = text.match(new RegExp(`"${name}": "([^"]*)"`));
+    if (!m) continue;
     const shuffled = zlib.inflateSync(Buffer.from(m[1], 'base64'));
     const n = shuffled.length / 4;
     const bytes = Buffer.alloc(shuffled.length);
@@ -114,6 +115,20 @@ async function broken(browser) {
       `the backend's RGBA there is the pixel file's (${backend})`);
   check(exact.length === 4 && exact.every((v, k) => near(v, planes.exact[4 * i + k])),
       `the exact RGBA there is the pixel file's (${exact})`);
+  const bound = shown('bound', hovered), model = shown('model \\S+', hovered);
+  check(planes.bound && bound.length === 4 &&
+      bound.every((v, k) => Math.abs(v / planes.bound[4 * i + k] - 1) < 1e-6),
+      `the pixel's own bound there is the pixel file's (${bound})`);
+  check(planes.model && model.length === 4 && model.every((v, k) => near(v, planes.model[4 * i + k])),
+      `the precision model's RGBA there is the pixel file's (${model})`);
+  let ratio = 0;
+  for (let k = 0; k < 4; ++k) {
+    const off = Math.abs(planes.backend[4 * i + k] - planes.exact[4 * i + k]);
+    ratio = Math.max(ratio, off === 0 ? 0 : off / planes.bound[4 * i + k]);
+  }
+  const shownRatio = Number((hovered.match(/(\S+) x its bound/) || [])[1]);
+  check(Math.abs(shownRatio / ratio - 1) < 5e-4,
+      `the error there is ${shownRatio} times the pixel's bound, as the pixel file's (${ratio})`);
   const steps = Number((hovered.match(/(\S+) 8-bit steps/) || [])[1]);
   // Printed to four significant digits.
   check(Math.abs(steps / (planes.error[i] * 255) - 1) < 5e-4,
@@ -130,7 +145,10 @@ async function broken(browser) {
       `the worst pixel's backend, exact and bound (${w && w.slice(1)}) are results.json's`);
   await page.click(`[id="${id}"] button[data-action="next-failing"]`);
   const status = await page.$eval(`[id="${id}"] .controls .note`, (e) => e.textContent);
-  check(/^failing pixel 1 of \d+$/.test(status), `stepping through the failing pixels (${status})`);
+  const failingCount = Number((status.match(/^failing pixel 1 of (\d+)$/) || [])[1]);
+  const judged = failing.pixels_out_of_tolerance + failing.coverage_mismatches;
+  check(Math.abs(failingCount - judged) <= 0.001 * judged,
+      `stepping goes through the ${judged} pixels the check failed (${status})`);
   const section = await page.$(`[id="${id}"]`);
   await section.screenshot({path: path.join(artefacts, 'failing-run.png')});
   check(errors.length === 0, `no console error on the failing programs' page ${errors.join('; ')}`);
