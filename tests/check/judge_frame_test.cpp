@@ -49,7 +49,8 @@ TEST(JudgeFrame, KeepsTheBoundsAndImagesItIsAskedFor) {
   const std::size_t pixels =
       static_cast<std::size_t>(plan.scene.width) * static_cast<std::size_t>(plan.scene.height);
 
-  // By default a run keeps the report's images, and a frame that passes leaves no bounds.
+  // By default a run keeps the report's images, the inspector's planes of each pixel's bound and
+  // of the model's colour among them, compressed.
   ProgramRun with_images;
   ReferenceBuffers defaults;
   judge_frame(plan, frame, softpipe_info(), "mediump", with_images, defaults);
@@ -57,7 +58,9 @@ TEST(JudgeFrame, KeepsTheBoundsAndImagesItIsAskedFor) {
   EXPECT_EQ(with_images.reference_rgba.size(), pixels * 4);
   EXPECT_EQ(with_images.error.size(), pixels);
   EXPECT_EQ(with_images.backend_rgba, frame.rgba);
-  EXPECT_TRUE(defaults.bounds.bound.empty());
+  EXPECT_EQ(defaults.bounds.bound.size(), pixels);
+  EXPECT_FALSE(with_images.bound_plane.empty());
+  EXPECT_FALSE(with_images.model_plane.empty());
 
   // Without images the figures are the same; with keep_bounds every pixel's bound is there.
   ProgramRun figures_only;
@@ -68,6 +71,8 @@ TEST(JudgeFrame, KeepsTheBoundsAndImagesItIsAskedFor) {
   EXPECT_TRUE(figures_only.reference_rgba.empty());
   EXPECT_TRUE(figures_only.error.empty());
   EXPECT_TRUE(figures_only.backend_rgba.empty());
+  EXPECT_TRUE(figures_only.bound_plane.empty());
+  EXPECT_TRUE(figures_only.model_plane.empty());
   EXPECT_EQ(figures_only.comparison.pixels_compared, with_images.comparison.pixels_compared);
   EXPECT_EQ(figures_only.comparison.pixels.max_abs, with_images.comparison.pixels.max_abs);
   EXPECT_EQ(figures_only.comparison.pixels.p99_abs, with_images.comparison.pixels.p99_abs);
@@ -82,6 +87,7 @@ TEST(JudgeFrame, KeepsTheBoundsAndImagesItIsAskedFor) {
     if (darker.rgba[4 * i + 3] != kCoverageSentinelAlpha) darker.rgba[4 * i] *= 0.5F;
   ProgramRun failed;
   ReferenceBuffers unasked;
+  unasked.keep_images = false;
   judge_frame(plan, darker, softpipe_info(), "mediump", failed, unasked);
   EXPECT_NE(failed.judgement.verdict, Verdict::Pass);
   ASSERT_EQ(unasked.bounds.bound.size(), pixels);
