@@ -2,6 +2,7 @@
 // fastpath/batch_kernel.inc.
 // A run's last batch is stored whole (RowAnswers::kPadding).
 static_assert(RowAnswers::kPadding >= kBatch);
+#include "reference/batch_value_ops.inc"
 #include "reference/half_batch.inc"
 #include "reference/per_vertex_batch.inc"
 #include "reference/per_fragment_batch.inc"

@@ -1,24 +1,13 @@
 // The fragments of a per-fragment program (Listing 8.5), eight at a time: stages.h's
-// fragment_stage() itself, run on lanes of the model's number type and of BoundedLanes, which
-// gives the exact answer and Propagation::bound_at's bound at once. The lane types below carry
-// precision.h's and bounded.h's rules for one operation onto eight fragments;
+// fragment_stage() itself, run on lanes of the model's number type and of BoundedLanes
+// (bounded.h's rules on batches), which gives the exact answer and Propagation::bound_at's bound
+// at once. The model's lane types below carry precision.h's rules onto eight fragments;
 // tests/check/compare_pass_test.cpp holds every lane to the scalar code's bits. Included by
 // frame_reference.cpp after per_vertex_batch.inc. The robust normalize (the extremes study's
 // variants) branches per value and stays scalar.
 // NOLINTBEGIN(misc-definitions-in-headers)
 
-// The instruction set's square root, lane by lane: IEEE's correctly rounded one, as std::sqrt
-// (sqrtsd) gives it, NaN for a negative lane as glibc's does. Written with intrinsics: GCC keeps
-// std::sqrt per lane for errno (a branch and a scalar sqrt each, 9% of a per-fragment pass).
-SHADECHECK_BATCH_INLINE Batch sqrt_lanes(const Batch& x) {
-  Batch r;
-  double lanes[kBatch];
-  std::memcpy(lanes, &x, sizeof lanes);
-  for (int i = 0; i < kBatch; i += 2)
-    _mm_storeu_pd(lanes + i, _mm_sqrt_pd(_mm_loadu_pd(lanes + i)));
-  std::memcpy(&r, lanes, sizeof r);
-  return r;
-}
+// The instruction set's square root on floats (batch_value_ops.inc's on doubles says why).
 SHADECHECK_BATCH_INLINE BatchFloat sqrt_lanes(const BatchFloat& x) {
   BatchFloat r;
   float lanes[kBatch];
@@ -47,19 +36,18 @@ SHADECHECK_BATCH_INLINE Floats16 round_half(const Floats16& x) {
 
 // The models' number types on lanes: precision.h's double, float and Half, and bounded.h's
 // BoundedValue, one value per fragment. lighting.h's and stages.h's templates run on them, so the
-// fragment stage is the one text every path evaluates. kBatches: how many batches one value holds
-// side by side. The float models hold two, sixteen fragments in one register: their arithmetic's
-// latency (the fp16 model's roundings, one after every operation, above all) is then spent once
-// for both. A type's constructor from a double is the model's constant (every lane the same).
+// fragment stage is the one text every path evaluates. kBatchesOf: how many batches one value
+// holds side by side; batch_of(x, h): the h-th as doubles. The float models hold two, sixteen
+// fragments in one register: their arithmetic's latency (the fp16 model's roundings, one after
+// every operation, above all) is then spent once for both. A type's constructor from a double
+// is the model's constant (every lane the same).
 
 // double: the exact model.
 struct ExactLanes {
-  static constexpr int kBatches = 1;
   Batch v;
   ExactLanes() = default;
   SHADECHECK_BATCH_INLINE ExactLanes(const Batch& lanes) : v(lanes) {}  // NOLINT(*-explicit-*)
   SHADECHECK_BATCH_INLINE explicit ExactLanes(double x) : v(splat(x)) {}
-  SHADECHECK_BATCH_INLINE Batch value(int) const { return v; }
 };
 SHADECHECK_BATCH_INLINE ExactLanes operator+(const ExactLanes& a, const ExactLanes& b) {
   return {a.v + b.v};
@@ -79,12 +67,10 @@ SHADECHECK_BATCH_INLINE ExactLanes inversesqrt(const ExactLanes& x) {
 
 // float: highp (Fp32).
 struct FloatLanes {
-  static constexpr int kBatches = 2;
   Floats16 v;
   FloatLanes() = default;
   SHADECHECK_BATCH_INLINE FloatLanes(const Floats16& lanes) : v(lanes) {}  // NOLINT(*-explicit-*)
   SHADECHECK_BATCH_INLINE explicit FloatLanes(double x) : v(Floats16{} + static_cast<float>(x)) {}
-  SHADECHECK_BATCH_INLINE Batch value(int h) const { return to_doubles(half_of(v, h)); }
 };
 SHADECHECK_BATCH_INLINE FloatLanes operator+(const FloatLanes& a, const FloatLanes& b) {
   return {a.v + b.v};
@@ -102,157 +88,54 @@ SHADECHECK_BATCH_INLINE FloatLanes inversesqrt(const FloatLanes& x) {
   return {1.0F / sqrt_lanes(x.v)};
 }
 
-// Half: each operation rounded once to binary16, the values kept as floats. An operation on
-// two binary16 values in float, then rounded to binary16, is Half's exact-then-rounded result:
-// a product of two 11-bit significands is exact in float's 24 bits, and a sum or difference
-// rounded to 24 bits and then to 11 rounds as it would at once (24 >= 2 x 11 + 1, Figueroa's
-// condition for innocuous double rounding; every such result is far inside float's range).
-// inversesqrt is not such an operation, but over the model's every value (every binary16 but the
-// subnormals) 1/sqrt in float, then rounded, gives Half's 1/sqrt in double, then rounded:
-// tests/reference/half_round_test.cpp holds all of them.
-struct HalfLanes {
-  static constexpr int kBatches = 2;
-  Floats16 v;
-  HalfLanes() = default;
-  SHADECHECK_BATCH_INLINE HalfLanes(const Floats16& lanes) : v(lanes) {}  // NOLINT(*-explicit-*)
-  SHADECHECK_BATCH_INLINE explicit HalfLanes(double x)
-      : v(Floats16{} + to_floats(round_half(splat(x)))[0]) {}
-  SHADECHECK_BATCH_INLINE Batch value(int h) const { return to_doubles(half_of(v, h)); }
+// Half: precision.h's Binary16 carried in floats, each operation rounded once to binary16. An
+// operation on two binary16 values in float, then rounded to binary16, is Half's
+// exact-then-rounded result: a product of two 11-bit significands is exact in float's 24 bits,
+// and a sum or difference rounded to 24 bits and then to 11 rounds as it would at once
+// (24 >= 2 x 11 + 1, Figueroa's condition for innocuous double rounding; every such result is
+// far inside float's range). inversesqrt is not such an operation, but over the model's every
+// value (every binary16 but the subnormals) 1/sqrt in float, then rounded, gives Half's 1/sqrt
+// in double, then rounded: tests/reference/half_round_test.cpp holds all of them.
+struct HalfLaneOps {
+  using Value = Floats16;
+  SHADECHECK_BATCH_INLINE static Floats16 splat(double x) {
+    return Floats16{} + static_cast<float>(x);
+  }
+  SHADECHECK_BATCH_INLINE static Floats16 sqrt(const Floats16& x) { return sqrt_lanes(x); }
+  template <class Mask>
+  SHADECHECK_BATCH_INLINE static Floats16 select(const Mask& yes_where, const Floats16& yes,
+                                                 const Floats16& no) {
+    return yes_where ? yes : no;
+  }
+  SHADECHECK_BATCH_INLINE static Floats16 nearest(const Floats16& x) { return round_half(x); }
 };
-SHADECHECK_BATCH_INLINE HalfLanes operator+(const HalfLanes& a, const HalfLanes& b) {
-  return {round_half(a.v + b.v)};
+using HalfLanes = Binary16<HalfLaneOps>;
+
+template <class T>
+inline constexpr int kBatchesOf = 1;
+template <>
+inline constexpr int kBatchesOf<FloatLanes> = 2;
+template <>
+inline constexpr int kBatchesOf<HalfLanes> = 2;
+SHADECHECK_BATCH_INLINE Batch batch_of(const ExactLanes& x, int) { return x.v; }
+SHADECHECK_BATCH_INLINE Batch batch_of(const FloatLanes& x, int h) {
+  return to_doubles(half_of(x.v, h));
 }
-SHADECHECK_BATCH_INLINE HalfLanes operator-(const HalfLanes& a, const HalfLanes& b) {
-  return {round_half(a.v - b.v)};
-}
-SHADECHECK_BATCH_INLINE HalfLanes operator*(const HalfLanes& a, const HalfLanes& b) {
-  return {round_half(a.v * b.v)};
-}
-SHADECHECK_BATCH_INLINE HalfLanes gl_max(const HalfLanes& a, const HalfLanes& b) {
-  return {a.v < b.v ? b.v : a.v};
-}
-SHADECHECK_BATCH_INLINE HalfLanes inversesqrt(const HalfLanes& x) {
-  return {round_half(1.0F / sqrt_lanes(x.v))};
+SHADECHECK_BATCH_INLINE Batch batch_of(const HalfLanes& x, int h) {
+  return to_doubles(half_of(x.value(), h));
 }
 
-// BoundedValue: the exact value and the bound on its error; the arithmetic is one per program.
-struct BoundedLanes {
-  Batch v, e;
-  const ArithmeticBounds* a = nullptr;
-  BoundedLanes() = default;
-  SHADECHECK_BATCH_INLINE BoundedLanes(const Batch& value, const Batch& error,
-                                       const ArithmeticBounds* arithmetic)
-      : v(value), e(error), a(arithmetic) {}
-  SHADECHECK_BATCH_INLINE explicit BoundedLanes(double x) : v(splat(x)), e(splat(0.0)) {}
-  SHADECHECK_BATCH_INLINE Batch magnitude() const { return abs(v) + e; }
-};
-SHADECHECK_BATCH_INLINE const ArithmeticBounds* pick(const BoundedLanes& x, const BoundedLanes& y) {
-  return x.a != nullptr ? x.a : y.a;
-}
-SHADECHECK_BATCH_INLINE BoundedLanes rounded(const Batch& value, const Batch& propagated,
-                                             double ulps, const ArithmeticBounds* a) {
-  if (a == nullptr) return {value, propagated, nullptr};
-  Batch e =
-      propagated + 2.0 * ulps * a->unit_roundoff * (abs(value) + propagated) + a->absolute_floor;
-  // BoundedValue::rounded's (|value| + e > max_finite || isnan(e)) as one unordered test: e is NaN
-  // wherever the value is (it adds a multiple of |value|), and |value| + e, of two non-negative
-  // numbers, is NaN only then.
-  e = select(!(abs(value) + e <= a->max_finite), splat(std::numeric_limits<double>::infinity()), e);
-  return {value, e, a};
-}
-SHADECHECK_BATCH_INLINE BoundedLanes operator+(const BoundedLanes& x, const BoundedLanes& y) {
-  return rounded(x.v + y.v, x.e + y.e, 0.5, pick(x, y));
-}
-SHADECHECK_BATCH_INLINE BoundedLanes operator-(const BoundedLanes& x, const BoundedLanes& y) {
-  return rounded(x.v - y.v, x.e + y.e, 0.5, pick(x, y));
-}
-SHADECHECK_BATCH_INLINE BoundedLanes operator*(const BoundedLanes& x, const BoundedLanes& y) {
-  return rounded(x.v * y.v, abs(x.v) * y.e + abs(y.v) * x.e + x.e * y.e, 0.5, pick(x, y));
-}
-SHADECHECK_BATCH_INLINE BoundedLanes gl_max(const BoundedLanes& x, const BoundedLanes& y) {
-  return {select(x.v < y.v, y.v, x.v), select(x.e < y.e, y.e, x.e), pick(x, y)};
-}
-SHADECHECK_BATCH_INLINE BoundedLanes inversesqrt(const BoundedLanes& x) {
-  const Batch value = 1.0 / sqrt_lanes(x.v);
-  const Batch low = x.v - x.e;
-  const Batch propagated = select(low > 0.0, 1.0 / sqrt_lanes(low) - value,
-                                  splat(std::numeric_limits<double>::infinity()));
-  return rounded(value, propagated, x.a ? x.a->inversesqrt_ulps : 0.0, x.a);
-}
-
-// bounded.h's dot(Vec3<BoundedValue>) (BoundedValue::dot_any_order<3>).
-SHADECHECK_BATCH_INLINE BoundedLanes dot(const Vec3<BoundedLanes>& a, const Vec3<BoundedLanes>& b) {
-  const BoundedLanes* x[3] = {&a.x, &a.y, &a.z};
-  const BoundedLanes* y[3] = {&b.x, &b.y, &b.z};
-  const ArithmeticBounds* arithmetic = nullptr;
-  // The value in vector.h's order, the exact evaluation's (dot_any_order's differs from it only
-  // in the sign of a zero, which no bound reads).
-  const Batch value = (a.x.v * b.x.v + a.y.v * b.y.v) + a.z.v * b.z.v;
-  Batch propagated = splat(0.0), sum_abs = splat(0.0);
-  for (int i = 0; i < 3; ++i) {
-    if (arithmetic == nullptr) arithmetic = pick(*x[i], *y[i]);
-    propagated += abs(x[i]->v) * y[i]->e + abs(y[i]->v) * x[i]->e + x[i]->e * y[i]->e;
-    sum_abs += x[i]->magnitude() * y[i]->magnitude();
-  }
-  if (arithmetic == nullptr) return {value, propagated, nullptr};
-  const double nu = 3 * arithmetic->unit_roundoff;
-  Batch e = propagated + nu / (1.0 - nu) * sum_abs + (2 * 3 - 1) * arithmetic->absolute_floor;
-  // (sum_abs > max_finite || isnan(e)) as one unordered test: a NaN sum_abs makes e NaN, and
-  // a NaN e comes from an infinite or NaN operand, which makes sum_abs infinite or NaN.
-  e = select(!(sum_abs <= arithmetic->max_finite), splat(std::numeric_limits<double>::infinity()),
-             e);
-  return {value, e, arithmetic};
-}
-
-// bounded.h's normalize(Vec3<BoundedValue>): the first-order bound, or, in the lanes where that
-// linearisation is poor, per component the bound on the normalisation itself where that is
-// smaller (the derivation is there). A batch with no such lane, nearly every one, costs no more.
-SHADECHECK_BATCH_INLINE Vec3<BoundedLanes> normalize(const Vec3<BoundedLanes>& v) {
-  const BoundedLanes scale = inversesqrt(dot(v, v));
-  const Vec3<BoundedLanes> first = v * scale;
-  const ArithmeticBounds* a = v.x.a != nullptr ? v.x.a : v.y.a != nullptr ? v.y.a : v.z.a;
-  if (a == nullptr) return first;
-  const BatchBits coarse = !(scale.e <= kLinearised * scale.v);
-  if (!any(coarse)) return first;
-  const BoundedLanes* in[3] = {&v.x, &v.y, &v.z};
-  const BoundedLanes* fo[3] = {&first.x, &first.y, &first.z};
-  Batch e2 = splat(0.0), l2 = splat(0.0), m2 = splat(0.0);
-  for (const BoundedLanes* c : in) {
-    const Batch x = abs(c->v), e = c->e;
-    const Batch low = select(x - e > 0.0, x - e, splat(0.0));
-    e2 += e * e;
-    l2 += low * low;
-    m2 += (x + e) * (x + e);
-  }
-  const double u = a->unit_roundoff, f = a->absolute_floor, k = 2.0 * a->inversesqrt_ulps * u;
-  const Batch inverse_least = 1.0 / sqrt_lanes(l2);
-  const Batch rho = 3.0 * u / (1.0 - 3.0 * u) + 5.0 * f * (inverse_least * inverse_least);
-  const Batch sigma = k + (1.0 + k) * (0.5 * rho + rho * rho);
-  const Batch turn = sqrt_lanes(e2 * scale.v * inverse_least);
-  const BatchBits bounded = (l2 > 0.0) & (rho <= 0.5) & (m2 <= a->max_finite) &
-                            ((1.0 + sigma) * inverse_least + f <= a->max_finite);
-  Vec3<BoundedLanes> out;
-  BoundedLanes* to[3] = {&out.x, &out.y, &out.z};
-  for (std::size_t i = 0; i < 3; ++i) {
-    const Batch x = abs(in[i]->v), e = in[i]->e;
-    const Batch n = abs(fo[i]->v);
-    const Batch d = select(turn < 1.0 + n, turn, 1.0 + n);
-    const Batch unit = select(n + d < 1.0, n + d, splat(1.0));
-    Batch g = d + unit * (sigma + u + sigma * u) + (x + e) * f * (1.0 + u) + f;
-    g = select(bounded & coarse, g, splat(std::numeric_limits<double>::infinity()));
-    *to[i] = {fo[i]->v, select(g < fo[i]->e, g, fo[i]->e), a};
-  }
-  return out;
-}
+// bounded.h's rules on eight fragments at once.
+using BoundedLanes = Bounded<BatchOps>;
 
 // The batched kernels run only programs whose normalize is GLSL's (prepare_batches() sends the
 // extremes study's robust variants one fragment at a time), so on lanes lighting.h's normalize_as()
 // is normalize() whatever the flag says.
 template <class T>
-requires requires {
-  T::kBatches;
-} || std::is_same_v<T, BoundedLanes> SHADECHECK_BATCH_INLINE Vec3<T> normalize_as(const Vec3<T>& v,
-                                                                                  bool) {
+concept OnLanes = std::is_same_v<T, ExactLanes> || std::is_same_v<T, FloatLanes> ||
+    std::is_same_v<T, HalfLanes> || std::is_same_v<T, BoundedLanes>;
+template <OnLanes T>
+SHADECHECK_BATCH_INLINE Vec3<T> normalize_as(const Vec3<T>& v, bool) {
   return normalize(v);
 }
 
@@ -297,7 +180,7 @@ detail::Program<T> lane_program(const PerFragmentProgram& p, const LightValues& 
 }
 
 // The interpolated varyings `which` as the model reads them: in I (float, or double for the
-// Exact model), then in the model's type; w holds T::kBatches batches' weights.
+// Exact model), then in the model's type; w holds kBatchesOf<T> batches' weights.
 template <class T, std::size_t N>
 SHADECHECK_BATCH_INLINE void model_inputs(const BatchWeights* w, const FragmentVertices& v,
                                           const Components<N>& which, T* in) {
@@ -316,7 +199,7 @@ SHADECHECK_BATCH_INLINE void model_inputs(const BatchWeights* w, const FragmentV
       if constexpr (std::is_same_v<T, FloatLanes>)
         in[j] = {r};
       else
-        in[j] = {round_half(r)};
+        in[j] = HalfLanes::nearest(r);
     }
   }
 }
@@ -345,7 +228,7 @@ SHADECHECK_BATCH_INLINE void per_fragment_run_in(
       lane_program<BoundedLanes>(p, p.exact, &p.bounded_error, p.arithmetic);
   constexpr std::size_t kComponents = FragmentVertices::kComponents;
   constexpr auto read = shared_components<Sharing, kComponents - 4>();
-  constexpr int kBatches = T::kBatches;
+  constexpr int kBatches = kBatchesOf<T>;
   for (int x = x0; x < x1; x += kBatch * kBatches) {
     // The model: the varyings as it interpolates and reads them, then the stage, for kBatches
     // batches at once (a second one past the run's end is computed and left).
@@ -379,10 +262,10 @@ SHADECHECK_BATCH_INLINE void per_fragment_run_in(
                                            bounded_colour.w};
       const auto at = static_cast<std::size_t>(x + kBatch * h);
       for (std::size_t c = 0; c < 4; ++c) {
-        store_batch(out.exact(c) + at, bounded_out[c].v);
-        store_batch(out.modeled(c) + at, model_out[c].value(h));  // RGBA32F holds each exactly
+        store_batch(out.exact(c) + at, bounded_out[c].value());
+        store_batch(out.modeled(c) + at, batch_of(model_out[c], h));  // RGBA32F holds each exactly
         store_batch(out.bound(c) + at,
-                    bounded_out[c].e + k.framebuffer_u * bounded_out[c].magnitude());
+                    bounded_out[c].error() + k.framebuffer_u * bounded_out[c].magnitude());
       }
     }
   }
