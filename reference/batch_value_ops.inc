@@ -28,6 +28,8 @@ struct BatchOps {
     return batched::select(yes_where, yes, no);
   }
   SHADECHECK_BATCH_INLINE static bool any(const BatchBits& m) { return batched::any(m); }
+  SHADECHECK_BATCH_INLINE static bool all(const BatchBits& m) { return batched::all(m); }
+  SHADECHECK_BATCH_INLINE static BatchBits finite(const Batch& x) { return batched::finite(x); }
   SHADECHECK_BATCH_INLINE static BatchBits is_nan(const Batch& x) { return batched::is_nan(x); }
   SHADECHECK_BATCH_INLINE static Bits bits(const Batch& x) { return std::bit_cast<Bits>(x); }
   SHADECHECK_BATCH_INLINE static Batch from_bits(const Bits& b) { return std::bit_cast<Batch>(b); }

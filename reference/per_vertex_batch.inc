@@ -1,46 +1,21 @@
 // The fragments of a per-vertex program (its fragment stage passes v_Color through), eight at a
-// time: TriangleWeights::at, the colour's interpolation and Propagation::bound_at, operation for
-// operation and lane by lane, so each lane holds the scalar code's bits. Included by
-// frame_reference.cpp after batch_ops.inc (see fastpath/batch.h).
+// time: the weights (triangle_weights.h's weigh), the colour's interpolation and
+// Propagation::bound_at, operation for operation and lane by lane, so each lane holds the
+// scalar code's bits. Included by frame_reference.cpp after batch_value_ops.inc (see
+// fastpath/batch.h).
 // NOLINTBEGIN(misc-definitions-in-headers)
 
-// The weights of eight fragments of one row, a pixel per lane.
+// The weights of eight fragments of one row, a pixel per lane (triangle_weights.h's weigh).
 struct BatchWeights {
-  // C arrays: a template argument would drop Batch's alignment. Not zeroed: batch_weights()
-  // writes every lane, and zeroing 384 bytes a batch showed in the profile.
-  Batch linear[3], source[3];
+  // C arrays: a template argument would drop Batch's alignment. Not zeroed: weigh() writes
+  // every lane, and zeroing 576 bytes a batch showed in the profile.
+  Batch linear[3], perspective[3], source[3];
 };
 
-// TriangleWeights::at for the pixel centres x of row centre y.
 SHADECHECK_BATCH_INLINE BatchWeights batch_weights(const detail::TriangleWeights& t, const Batch& x,
                                                    double y) {
   BatchWeights w;
-  Batch p[3];
-  Batch sum = splat(0.0);
-  for (std::size_t i = 0; i < 3; ++i) {
-    w.linear[i] = t.a[i] + t.b[i] * x + t.c[i] * y;
-    p[i] = w.linear[i] * t.q[i];
-    sum += p[i];
-  }
-  const Batch inverse = 1.0 / sum;
-  for (std::size_t i = 0; i < 3; ++i) p[i] *= inverse;
-  // A triangle of the mesh's own vertices (not clipped) has the unit vectors for its source
-  // weights, where the sum over them is p_k + 0.0 in every lane whose p are finite (the
-  // scalar code's shortcut): then the sums are not needed at all.
-  BatchBits all_finite{};
-  if (t.unit_source) {
-    all_finite = finite(p[0]) & finite(p[1]) & finite(p[2]);
-    if (all(all_finite)) {
-      for (std::size_t k = 0; k < 3; ++k) w.source[k] = p[k] + 0.0;
-      return w;
-    }
-  }
-  for (std::size_t k = 0; k < 3; ++k) {
-    w.source[k] = splat(0.0);
-    for (std::size_t i = 0; i < 3; ++i) w.source[k] += p[i] * t.source[i][k];
-  }
-  if (t.unit_source)
-    for (std::size_t k = 0; k < 3; ++k) w.source[k] = select(all_finite, p[k] + 0.0, w.source[k]);
+  detail::weigh<BatchOps>(t, x, y, w);
   return w;
 }
 

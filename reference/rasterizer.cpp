@@ -11,6 +11,7 @@
 #include "fastpath/batch.h"
 #include "fastpath/thread_team.h"
 #include "reference/clip.h"
+#include "reference/triangle_weights.h"
 #include "reference/coverage_band.h"
 
 namespace shadecheck::reference {
@@ -455,20 +456,7 @@ std::size_t Rasterizer::take_rivals(std::span<const std::size_t> pixels) {
 }
 
 FragmentWeights Rasterizer::weights_at(const RasterTriangle& tri, double x, double y) {
-  FragmentWeights w;
-  double sum = 0.0;
-  for (std::size_t i = 0; i < 3; ++i) {
-    w.linear[i] = tri.lambda[i].x + tri.lambda[i].y * x + tri.lambda[i].z * y;
-    w.perspective[i] = w.linear[i] * static_cast<double>(tri.v[i].inv_w);
-    sum += w.perspective[i];
-  }
-  const double inverse = 1.0 / sum;
-  for (std::size_t i = 0; i < 3; ++i) w.perspective[i] *= inverse;
-  for (std::size_t k = 0; k < 3; ++k) {
-    w.source[k] = 0.0;
-    for (std::size_t i = 0; i < 3; ++i) w.source[k] += w.perspective[i] * tri.v[i].weights[k];
-  }
-  return w;
+  return detail::TriangleWeights(tri).at(x, y);
 }
 
 }  // namespace shadecheck::reference

@@ -29,6 +29,8 @@ struct ScalarOps {
   static double sqrt(double x) { return std::sqrt(x); }
   static double select(bool yes_where, double yes, double no) { return yes_where ? yes : no; }
   static bool any(bool m) { return m; }
+  static bool all(bool m) { return m; }
+  static bool finite(double x) { return std::isfinite(x); }
   static bool is_nan(double x) { return std::isnan(x); }
   static Bits bits(double x) { return std::bit_cast<Bits>(x); }
   static double from_bits(Bits b) { return std::bit_cast<double>(b); }
