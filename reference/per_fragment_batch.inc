@@ -265,7 +265,7 @@ SHADECHECK_BATCH_INLINE void per_fragment_run_in(
         store_batch(out.exact(c) + at, bounded_out[c].value());
         store_batch(out.modeled(c) + at, batch_of(model_out[c], h));  // RGBA32F holds each exactly
         store_batch(out.bound(c) + at,
-                    bounded_out[c].error() + k.framebuffer_u * bounded_out[c].magnitude());
+                    k.stored(abs(bounded_out[c].value()), bounded_out[c].error()));
       }
     }
   }

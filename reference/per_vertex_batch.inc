@@ -66,30 +66,18 @@ SHADECHECK_BATCH_INLINE void read_varyings(const detail::Propagation::ReadAndSto
     weight_sum += abs(w.linear[i]);
   }
   const Batch abs_q = abs(q);
-  // Every term of the sums below is at least +0, so read_two()'s start from +0 changes no bit.
   const Batch source_abs[3] = {abs(w.source[0]), abs(w.source[1]), abs(w.source[2])};
-  const bool arithmetic_on = k.interpolation_u > 0.0, clipped = t.tri->clipped;
-  const Batch infinity = splat(std::numeric_limits<double>::infinity());
   for (const std::size_t j : which) {
     const Batch magnitude_of_value = abs(exact[j]);
-    const Batch propagated = (source_abs[0] * t.error[0][j] + source_abs[1] * t.error[1][j]) +
-                             source_abs[2] * t.error[2][j];
+    const double vertex_value[3] = {t.value[0][j], t.value[1][j], t.value[2][j]};
+    const double vertex_error[3] = {t.error[0][j], t.error[1][j], t.error[2][j]};
     Batch arithmetic = splat(0.0);
-    if (arithmetic_on) {
+    if (k.interpolation_u > 0.0)
       arithmetic = perspective_interpolation_error(magnitude_of_value, abs_q, weight_sum,
                                                    t.plane_error[j], t.w_plane_error, detail::kU32);
-      if (clipped) {
-        // |w_v x_v|, as read_two() sums them
-        const Batch sum_abs =
-            (source_abs[0] * std::fabs(t.value[0][j]) + source_abs[1] * std::fabs(t.value[1][j])) +
-            source_abs[2] * std::fabs(t.value[2][j]);
-        arithmetic += 4.0 * k.interpolation_u * sum_abs;
-      }
-    }
-    const Batch interpolated = propagated + arithmetic;
-    const Batch magnitude = magnitude_of_value + interpolated;
-    error_out[j] = select(magnitude > k.max_finite, infinity,
-                          interpolated + k.read_u * magnitude + k.read_floor);
+    error_out[j] = k.read(
+        magnitude_of_value,
+        k.interpolated<Batch>(source_abs, vertex_value, vertex_error, arithmetic, t.tri->clipped));
   }
 }
 
@@ -102,8 +90,7 @@ SHADECHECK_BATCH_INLINE void colour_bounds(const detail::Propagation::ReadAndSto
                                            const Batch* exact, Batch* out) {
   Batch error[4];
   read_varyings(k, t, weights, w, channels, exact, error);
-  for (const std::size_t j : channels)
-    out[j] = error[j] + k.framebuffer_u * (abs(exact[j]) + error[j]);
+  for (const std::size_t j : channels) out[j] = k.stored(abs(exact[j]), error[j]);
 }
 
 // A run of fragments of one triangle, x in [x0, x1) of row y, its colour's channels shared as

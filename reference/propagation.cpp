@@ -125,28 +125,24 @@ inline void Propagation::read_two(const TriangleVaryings& t, std::size_t first,
                                   Lanes& value, Lanes& error) const {
   // The interpolation (see tolerance.h): the weighted vertex values, their propagated errors and
   // the arithmetic of Mesa's plane evaluation.
-  Lanes propagated{}, sum_abs{};
+  const ReadAndStore k = read_and_store();
+  Lanes vertex_value[3], vertex_error[3];
+  double source_abs[3];
   value = Lanes{};
-  for (std::size_t k = 0; k < 3; ++k) {
-    const Lanes v = load_lanes(t.value[k].data() + first);
-    value += w.source[k] * v;
-    propagated += std::fabs(w.source[k]) * load_lanes(t.error[k].data() + first);
-    sum_abs += abs(w.source[k] * v);
+  for (std::size_t i = 0; i < 3; ++i) {
+    vertex_value[i] = load_lanes(t.value[i].data() + first);
+    vertex_error[i] = load_lanes(t.error[i].data() + first);
+    source_abs[i] = std::fabs(w.source[i]);
+    value += w.source[i] * vertex_value[i];
   }
   Lanes arithmetic{};
-  if (interpolation_u_ > 0.0) {
+  if (interpolation_u_ > 0.0)
     for (std::size_t lane = 0; lane < 2; ++lane)
       arithmetic[lane] =
           perspective_interpolation_error(std::fabs(value[lane]), abs_q, weight_sum,
                                           t.plane_error[first + lane], t.w_plane_error, kU32);
-    if (t.tri->clipped) arithmetic += 4.0 * interpolation_u_ * sum_abs;
-  }
-  // BoundedValue::converted(): the fragment stage reads the varying in its own format.
-  const Lanes interpolated = propagated + arithmetic;
-  const Lanes magnitude = abs(value) + interpolated;
-  error = interpolated + read_u_ * magnitude + (read_u_ > 0.0 ? fragment_.absolute_floor : 0.0);
-  error =
-      magnitude > fragment_.max_finite ? broadcast(std::numeric_limits<double>::infinity()) : error;
+  error = k.read(abs(value), k.interpolated(source_abs, vertex_value, vertex_error, arithmetic,
+                                            t.tri->clipped));
 }
 
 glm::dvec4 Propagation::bound_at(const TriangleVaryings& t, const FragmentWeights& w) const {
@@ -160,9 +156,10 @@ glm::dvec4 Propagation::bound_at(const TriangleVaryings& t, const FragmentWeight
   for (std::size_t pair = 0; 2 * pair < t.components; ++pair)
     read_two(t, 2 * pair, w, std::fabs(q), weight_sum, value[pair], error[pair]);
   if (!fragment_program_.per_fragment) {  // the fragment stage passes v_Color through to the store
+    const ReadAndStore k = read_and_store();
     Lanes stored[2];
     for (std::size_t pair = 0; pair < 2; ++pair)
-      stored[pair] = error[pair] + framebuffer_u_ * (abs(value[pair]) + error[pair]);
+      stored[pair] = k.stored(abs(value[pair]), error[pair]);
     return {stored[0][0], stored[0][1], stored[1][0], stored[1][1]};
   }
   auto in = [&](std::size_t j) { return B(value[j / 2][j % 2], error[j / 2][j % 2], &fragment_); };
@@ -172,7 +169,8 @@ glm::dvec4 Propagation::bound_at(const TriangleVaryings& t, const FragmentWeight
   v.normal = {in(7), in(8), in(9)};
   if (t.components > 10) v.tex_coord = {in(10), in(11)};
   const Vec4<B> out = detail::fragment_stage(fragment_program_, v);
-  auto store = [this](const B& c) { return c.error() + framebuffer_u_ * c.magnitude(); };
+  const ReadAndStore k = read_and_store();
+  auto store = [&k](const B& c) { return k.stored(std::fabs(c.value()), c.error()); };
   return {store(out.x), store(out.y), store(out.z), store(out.w)};
 }
 

@@ -5,6 +5,9 @@
 #pragma once
 
 #include <array>
+#include <cmath>
+#include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "reference/lanes.h"
@@ -69,11 +72,55 @@ class Propagation {
   // bound_at() with the triangle's vertices gathered: the same arithmetic, the same result.
   glm::dvec4 bound_at(const TriangleVaryings& t, const FragmentWeights& w) const;
 
-  // What bound_at() applies where the fragment stage reads an interpolated varying and where the
-  // framebuffer stores the result, for the batched copies of its arithmetic
-  // (reference/per_vertex_batch.inc, reference/per_fragment_batch.inc).
+  // What bound_at() applies where a varying is interpolated, where the fragment stage reads it
+  // and where the framebuffer stores the result: the rules written once for bound_at(), which
+  // runs them on two components of a fragment (Lanes), and for the batched kernels
+  // (reference/per_vertex_batch.inc, reference/per_fragment_batch.inc), which run them on one
+  // component of eight fragments. V: a double or a GCC vector of them; W and X: the weights'
+  // and the vertices' types, one of them V and the other V or double.
   struct ReadAndStore {
     double interpolation_u, read_u, read_floor, max_finite, framebuffer_u;
+
+    // The interpolation's bound on a component: the vertices' own errors, weighted by the
+    // source weights' magnitudes, plus `arithmetic`, Mesa's plane evaluation's error
+    // (plane_setup.h), and for a clipped triangle the clipper's combinations of the source
+    // values (four fp32 roundings of the sum of |w_v x_v|). Every term is at least +0.
+    template <class V, class W, class X>
+    [[gnu::always_inline]] V interpolated(const W (&source_abs)[3], const X (&value)[3],
+                                          const X (&error)[3], V arithmetic, bool clipped) const {
+      const V propagated =
+          (source_abs[0] * error[0] + source_abs[1] * error[1]) + source_abs[2] * error[2];
+      if (clipped && interpolation_u > 0.0) {
+        const V sum_abs =
+            (source_abs[0] * magnitude_of(value[0]) + source_abs[1] * magnitude_of(value[1])) +
+            source_abs[2] * magnitude_of(value[2]);
+        arithmetic += 4.0 * interpolation_u * sum_abs;
+      }
+      return propagated + arithmetic;
+    }
+    // The bound as the fragment stage reads the component, `abs_value` its magnitude: one
+    // conversion into the stage's format (relative read_u, absolute read_floor), infinite
+    // beyond the format's range.
+    template <class V>
+    [[gnu::always_inline]] V read(const V& abs_value, const V& interpolated) const {
+      const V magnitude = abs_value + interpolated;
+      const V error = interpolated + read_u * magnitude + read_floor;
+      return magnitude > max_finite ? V{} + std::numeric_limits<double>::infinity() : error;
+    }
+    // The bound on a channel once the RGBA32F framebuffer has stored it.
+    template <class V>
+    [[gnu::always_inline]] V stored(const V& abs_value, const V& error) const {
+      return error + framebuffer_u * (abs_value + error);
+    }
+
+   private:
+    template <class X>
+    static X magnitude_of(const X& x) {
+      if constexpr (std::is_same_v<X, double>)
+        return std::fabs(x);
+      else
+        return abs(x);
+    }
   };
   ReadAndStore read_and_store() const {
     return {interpolation_u_, read_u_, read_u_ > 0.0 ? fragment_.absolute_floor : 0.0,
