@@ -186,16 +186,16 @@ SHADECHECK_BATCH_INLINE void model_inputs(const BatchWeights* w, const FragmentV
                                           const Components<N>& which, T* in) {
   if constexpr (std::is_same_v<T, ExactLanes>) {
     for (const std::size_t j : which)
-      in[j] = {(w[0].source[0] * v.model[0][j] + w[0].source[1] * v.model[1][j]) +
-               w[0].source[2] * v.model[2][j]};
+      in[j] = {detail::interpolated(w[0].source[0], w[0].source[1], w[0].source[2], v.model[0][j],
+                                    v.model[1][j], v.model[2][j])};
   } else {
     Floats16 b[3];
     for (std::size_t k = 0; k < 3; ++k)
       b[k] = join(to_floats(w[0].source[k]), to_floats(w[1].source[k]));
     for (const std::size_t j : which) {
       const auto f = [](double operand) { return static_cast<float>(operand); };
-      const Floats16 r =
-          (b[0] * f(v.model[0][j]) + b[1] * f(v.model[1][j])) + b[2] * f(v.model[2][j]);
+      const Floats16 r = detail::interpolated(b[0], b[1], b[2], f(v.model[0][j]), f(v.model[1][j]),
+                                              f(v.model[2][j]));
       if constexpr (std::is_same_v<T, FloatLanes>)
         in[j] = {r};
       else
@@ -249,8 +249,8 @@ SHADECHECK_BATCH_INLINE void per_fragment_run_in(
       const BatchWeights& wh = w[h];
       Batch exact[kComponents], error[kComponents];
       for (const std::size_t j : read)
-        exact[j] = (wh.source[0] * v.exact[0][j] + wh.source[1] * v.exact[1][j]) +
-                   wh.source[2] * v.exact[2][j];
+        exact[j] = detail::interpolated(wh.source[0], wh.source[1], wh.source[2], v.exact[0][j],
+                                        v.exact[1][j], v.exact[2][j]);
       read_varyings(k, bounded, weights, wh, read, exact, error);
       share_colour<Sharing>(exact);
       share_colour<Sharing>(error);

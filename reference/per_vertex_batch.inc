@@ -113,16 +113,16 @@ SHADECHECK_BATCH_INLINE void per_vertex_run_in(const detail::TriangleWeights& we
     Batch exact[4], bound[4], modeled[4];
     for (const std::size_t c : channels) {
       const auto& e = colours.exact[c];
-      exact[c] = (b[0] * e[0] + b[1] * e[1]) + b[2] * e[2];
+      exact[c] = detail::interpolated(b[0], b[1], b[2], e[0], e[1], e[2]);
     }
     colour_bounds(k, bounded, weights, w, channels, exact, bound);
     for (const std::size_t c : channels) {
       const auto& v = colours.model[c];
       if (rounding == ColourRounding::Double) {
-        modeled[c] = (b[0] * v[0] + b[1] * v[1]) + b[2] * v[2];
+        modeled[c] = detail::interpolated(b[0], b[1], b[2], v[0], v[1], v[2]);
       } else {
         const auto f = [](double operand) { return static_cast<float>(operand); };
-        BatchFloat m = (b0 * f(v[0]) + b1 * f(v[1])) + b2 * f(v[2]);
+        BatchFloat m = detail::interpolated(b0, b1, b2, f(v[0]), f(v[1]), f(v[2]));
         if (rounding == ColourRounding::FloatThenHalf) m = round_half(m);
         modeled[c] = to_doubles(m);
       }

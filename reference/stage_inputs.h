@@ -35,12 +35,20 @@ Vec2<T> attribute(const glm::dvec2& v) {
 
 // Varying interpolation: Mesa interpolates in fp32 whatever the fragment shader's precision; the
 // fragment stage then reads the value in its own type. Exact interpolates in double.
+// interpolated() is the sum in its order, for one fragment's weights B (float or double) or a
+// batch's lanes of them, with the vertex values V in the same number type.
+template <class B, class V>
+[[gnu::always_inline]] inline B interpolated(const B& b0, const B& b1, const B& b2, V v0, V v1,
+                                             V v2) {
+  return (b0 * v0 + b1 * v1) + b2 * v2;
+}
+
 template <class TF, class TV>
 TF interpolate(const std::array<double, 3>& b, const TV& v0, const TV& v1, const TV& v2) {
   using I = std::conditional_t<std::is_same_v<TF, double>, double, float>;
-  const I b0 = static_cast<I>(b[0]), b1 = static_cast<I>(b[1]), b2 = static_cast<I>(b[2]);
-  const I r = (b0 * static_cast<I>(as_double(v0)) + b1 * static_cast<I>(as_double(v1))) +
-              b2 * static_cast<I>(as_double(v2));
+  const auto in_i = [](const auto& x) { return static_cast<I>(as_double(x)); };
+  const I r = interpolated(static_cast<I>(b[0]), static_cast<I>(b[1]), static_cast<I>(b[2]),
+                           in_i(v0), in_i(v1), in_i(v2));
   return to<TF>(static_cast<double>(r));
 }
 
