@@ -72,17 +72,10 @@ detail::Varyings<TF> fragment_inputs(bool per_fragment, bool textured, const Fra
 // own type (fp16: one more rounding), and RGBA32F stores it.
 enum class ColourRounding { Double, Float, FloatThenHalf };
 
-// Which of v_Color's channels are another's at every vertex, bit for bit, exact, modelled and
-// bounded (a white light on a red surface: green and blue both zero; a grey light on a white
-// one: all three alike). Their fragments' answers are then another's too, and a batch computes
-// that one's and copies them. Ordered: each shares what the one before it does, and more.
-enum class ColourSharing { None, BlueIsGreen, Grey };
-
 // What a per-vertex program's fragments read of their triangle, per channel, per source vertex.
 struct VertexColours {
   std::array<std::array<double, 3>, 4> exact{};
   std::array<std::array<double, 3>, 4> model{};  // the interpolation's operands, widened exactly
-  ColourSharing sharing = ColourSharing::None;
 };
 
 // What a per-fragment program's batched fragments read of the program: its switches, and its
@@ -95,16 +88,12 @@ struct PerFragmentProgram {
   ColourRounding model_kind = ColourRounding::Double;
   LightValues exact, model, bounded_error;       // the bounded uniforms' values are the exact ones
   const ArithmeticBounds* arithmetic = nullptr;  // the bounded uniforms' and varyings'
-  // What the light's colour and ambient colour share in every model, bit for bit: a triangle's
-  // fragments share what both the light and its vertices' v_Color share.
-  ColourSharing light_sharing = ColourSharing::None;
 };
 // ... and of a triangle: its source vertices' varyings (v_Color, v_Position, v_Normal), exact and
 // as the model interpolates them (in I, widened exactly).
 struct FragmentVertices {
   static constexpr std::size_t kComponents = 10;
   double exact[3][kComponents]{}, model[3][kComponents]{};
-  ColourSharing sharing = ColourSharing::None;  // VertexColours::sharing
 };
 
 // The batched fragments (fastpath/batch.h).
@@ -175,15 +164,6 @@ struct ModelStages final : FrameReference::Stages {
     batched.bounded_error = light_values<BoundedValue>(
         bounds->fragment_program().lighting, [](const BoundedValue& x) { return x.error(); });
     batched.arithmetic = bounds->fragment_arithmetic();
-    bool blue_is_green = true, grey = true;
-    for (const LightValues* v : {&batched.exact, &batched.model, &batched.bounded_error})
-      for (const double* rgb : {v->color, v->ambient}) {
-        blue_is_green = blue_is_green && same_bits(rgb[1], rgb[2]);
-        grey = grey && same_bits(rgb[0], rgb[1]) && same_bits(rgb[1], rgb[2]);
-      }
-    batched.light_sharing = grey            ? ColourSharing::Grey
-                            : blue_is_green ? ColourSharing::BlueIsGreen
-                                            : ColourSharing::None;
   }
 
   void row(const Rasterizer& raster, int y, RowAnswers& out) const override {
@@ -319,30 +299,6 @@ struct ModelStages final : FrameReference::Stages {
       }
     }
     bounds->gather(tri, t.bounded);
-    t.colours.sharing = t.vertices.sharing = colour_sharing(t.colours, t.bounded);
-  }
-
-  static bool same_bits(double x, double y) {
-    return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
-  }
-
-  static ColourSharing colour_sharing(const VertexColours& c,
-                                      const detail::Propagation::TriangleVaryings& b) {
-    bool blue_is_green = true, grey = true;
-    for (std::size_t k = 0; k < 3; ++k) {
-      const double rgb[5][3] = {{c.exact[0][k], c.exact[1][k], c.exact[2][k]},
-                                {c.model[0][k], c.model[1][k], c.model[2][k]},
-                                {b.value[k][0], b.value[k][1], b.value[k][2]},
-                                {b.error[k][0], b.error[k][1], b.error[k][2]},
-                                {b.drawn[k][0], b.drawn[k][1], b.drawn[k][2]}};
-      for (const auto& v : rgb) {
-        blue_is_green = blue_is_green && same_bits(v[1], v[2]);
-        grey = grey && same_bits(v[0], v[1]) && same_bits(v[1], v[2]);
-      }
-    }
-    return grey            ? ColourSharing::Grey
-           : blue_is_green ? ColourSharing::BlueIsGreen
-                           : ColourSharing::None;
   }
 
   // The model's colour as the RGBA32F framebuffer stores it.

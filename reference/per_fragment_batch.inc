@@ -204,10 +204,7 @@ SHADECHECK_BATCH_INLINE void model_inputs(const BatchWeights* w, const FragmentV
   }
 }
 
-// A run of fragments of one triangle, x in [x0, x1) of row y, the model in T. Sharing: what the
-// light's colours and the triangle's v_Color share. A channel that is another's bit for bit is
-// read and lit as that one is (the same operations on the same bits), so it is not read, and the
-// stage computes the other alone.
+// A run of fragments of one triangle, x in [x0, x1) of row y, the model in T.
 //
 // The exact answer is the bound's own value. BoundedLanes computes its values with the exact
 // model's operations, and here it reads the exact evaluation's inputs (the varyings interpolated
@@ -216,7 +213,7 @@ SHADECHECK_BATCH_INLINE void model_inputs(const BatchWeights* w, const FragmentV
 // propagation's own values (read_two()'s sums, the bounded uniforms) are these up to the sign of
 // a zero (its sums start from +0; tests/reference/tolerance_test.cpp holds them to the exact
 // evaluation's).
-template <class T, ColourSharing Sharing>
+template <class T>
 SHADECHECK_BATCH_INLINE void per_fragment_run_in(
     const PerFragmentProgram& p, const detail::TriangleWeights& weights, const FragmentVertices& v,
     const detail::Propagation& bounds, const detail::Propagation::TriangleVaryings& bounded, int y,
@@ -227,7 +224,7 @@ SHADECHECK_BATCH_INLINE void per_fragment_run_in(
   const detail::Program<BoundedLanes> bounded_program =
       lane_program<BoundedLanes>(p, p.exact, &p.bounded_error, p.arithmetic);
   constexpr std::size_t kComponents = FragmentVertices::kComponents;
-  constexpr auto read = shared_components<Sharing, kComponents - 4>();
+  constexpr auto read = first_components<kComponents>();
   constexpr int kBatches = kBatchesOf<T>;
   for (int x = x0; x < x1; x += kBatch * kBatches) {
     // The model: the varyings as it interpolates and reads them, then the stage, for kBatches
@@ -240,7 +237,6 @@ SHADECHECK_BATCH_INLINE void per_fragment_run_in(
     }
     T model_in[kComponents];
     model_inputs(w, v, read, model_in);
-    share_colour<Sharing>(model_in);
     const Vec4<T> model_colour = shade(model_program, model_in);
     const T model_out[4] = {model_colour.x, model_colour.y, model_colour.z, model_colour.w};
     for (int h = 0; h < kBatches && x + kBatch * h < x1; ++h) {
@@ -252,8 +248,6 @@ SHADECHECK_BATCH_INLINE void per_fragment_run_in(
         exact[j] = detail::interpolated(wh.source[0], wh.source[1], wh.source[2], v.exact[0][j],
                                         v.exact[1][j], v.exact[2][j]);
       read_varyings(k, bounded, weights, wh, read, exact, error);
-      share_colour<Sharing>(exact);
-      share_colour<Sharing>(error);
       BoundedLanes bounded_in[kComponents];
       for (std::size_t j = 0; j < kComponents; ++j)
         bounded_in[j] = {exact[j], error[j], p.arithmetic};
@@ -276,19 +270,9 @@ void per_fragment_run(const PerFragmentProgram& p, const detail::TriangleWeights
                       const detail::Propagation::TriangleVaryings& bounded, int y, int x0, int x1,
                       RowAnswers& out) {
   const auto run = [&]<class T>(T) {
-    switch (std::min(p.light_sharing, v.sharing)) {  // what both share
-      case ColourSharing::None:
-        per_fragment_run_in<T, ColourSharing::None>(p, weights, v, bounds, bounded, y, x0, x1, out);
-        break;
-      case ColourSharing::BlueIsGreen:
-        per_fragment_run_in<T, ColourSharing::BlueIsGreen>(p, weights, v, bounds, bounded, y, x0,
-                                                           x1, out);
-        break;
-      case ColourSharing::Grey:
-        per_fragment_run_in<T, ColourSharing::Grey>(p, weights, v, bounds, bounded, y, x0, x1, out);
-        break;
-    }
+    per_fragment_run_in<T>(p, weights, v, bounds, bounded, y, x0, x1, out);
   };
+
   switch (p.model_kind) {
     case ColourRounding::Double:
       run(ExactLanes{});

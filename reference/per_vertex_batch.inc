@@ -19,33 +19,14 @@ SHADECHECK_BATCH_INLINE BatchWeights batch_weights(const detail::TriangleWeights
   return w;
 }
 
-// The varying components a batch reads: every one, or, where v_Color's channels are shared
-// (ColourSharing), not those that are another's.
+// The varying components a batch reads: the first N.
 template <std::size_t N>
 using Components = std::array<std::size_t, N>;
-
-// v_Color's channels a batch reads under `sharing`, the first `rest` components after it too.
-template <ColourSharing Sharing, std::size_t Rest>
-constexpr auto shared_components() {
-  constexpr std::size_t kColour = Sharing == ColourSharing::Grey          ? 2
-                                  : Sharing == ColourSharing::BlueIsGreen ? 3
-                                                                          : 4;
-  Components<kColour + Rest> which{};
-  std::size_t n = 0;
-  for (std::size_t j = 0; j < 4 + Rest; ++j) {
-    if (j == 2 && Sharing != ColourSharing::None) continue;
-    if (j == 1 && Sharing == ColourSharing::Grey) continue;
-    which[n++] = j;
-  }
+template <std::size_t N>
+constexpr Components<N> first_components() {
+  Components<N> which{};
+  for (std::size_t j = 0; j < N; ++j) which[j] = j;
   return which;
-}
-// The channels left out, from those read: green and blue are red's, or blue is green's.
-template <ColourSharing Sharing, class T>
-SHADECHECK_BATCH_INLINE void share_colour(T* channel) {
-  if constexpr (Sharing == ColourSharing::Grey)
-    channel[1] = channel[2] = channel[0];
-  else if constexpr (Sharing == ColourSharing::BlueIsGreen)
-    channel[2] = channel[1];
 }
 
 // Propagation::bound_at's reading of the varying components `which` (read_two()): the bound on
@@ -93,18 +74,14 @@ SHADECHECK_BATCH_INLINE void colour_bounds(const detail::Propagation::ReadAndSto
   for (const std::size_t j : channels) out[j] = k.stored(abs(exact[j]), error[j]);
 }
 
-// A run of fragments of one triangle, x in [x0, x1) of row y, its colour's channels shared as
-// VertexColours::sharing says.
-template <ColourSharing Sharing>
-SHADECHECK_BATCH_INLINE void per_vertex_run_in(const detail::TriangleWeights& weights,
-                                               const VertexColours& colours,
-                                               ColourRounding rounding,
-                                               const detail::Propagation& bounds,
-                                               const detail::Propagation::TriangleVaryings& bounded,
-                                               int y, int x0, int x1, RowAnswers& out) {
+// A run of fragments of one triangle, x in [x0, x1) of row y.
+void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours& colours,
+                    ColourRounding rounding, const detail::Propagation& bounds,
+                    const detail::Propagation::TriangleVaryings& bounded, int y, int x0, int x1,
+                    RowAnswers& out) {
   const double cy = y + 0.5;
   const detail::Propagation::ReadAndStore k = bounds.read_and_store();
-  constexpr auto channels = shared_components<Sharing, 0>();
+  constexpr auto channels = first_components<4>();
   for (int x = x0; x < x1; x += kBatch) {
     const Batch cx = centres(x);
     const BatchWeights w = batch_weights(weights, cx, cy);
@@ -127,35 +104,12 @@ SHADECHECK_BATCH_INLINE void per_vertex_run_in(const detail::TriangleWeights& we
         modeled[c] = to_doubles(m);
       }
     }
-    share_colour<Sharing>(exact);
-    share_colour<Sharing>(bound);
-    share_colour<Sharing>(modeled);
     const auto at = static_cast<std::size_t>(x);
     for (std::size_t c = 0; c < 4; ++c) {
       store_batch(out.exact(c) + at, exact[c]);
       store_batch(out.modeled(c) + at, modeled[c]);
       store_batch(out.bound(c) + at, bound[c]);
     }
-  }
-}
-
-void per_vertex_run(const detail::TriangleWeights& weights, const VertexColours& colours,
-                    ColourRounding rounding, const detail::Propagation& bounds,
-                    const detail::Propagation::TriangleVaryings& bounded, int y, int x0, int x1,
-                    RowAnswers& out) {
-  switch (colours.sharing) {
-    case ColourSharing::None:
-      per_vertex_run_in<ColourSharing::None>(weights, colours, rounding, bounds, bounded, y, x0, x1,
-                                             out);
-      break;
-    case ColourSharing::BlueIsGreen:
-      per_vertex_run_in<ColourSharing::BlueIsGreen>(weights, colours, rounding, bounds, bounded, y,
-                                                    x0, x1, out);
-      break;
-    case ColourSharing::Grey:
-      per_vertex_run_in<ColourSharing::Grey>(weights, colours, rounding, bounds, bounded, y, x0, x1,
-                                             out);
-      break;
   }
 }
 
