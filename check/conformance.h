@@ -44,6 +44,10 @@ struct CheckOptions {
   std::optional<validator::PortTarget> port;
   // The report's images in each ProgramRun (`--report`); without them a run keeps its figures.
   bool images = true;
+  // From a judging thread, with each run once it is judged (before `progress`), calls on
+  // different runs at once: `--report` writes the run's images there and releases them
+  // (write_run_files, check/report_writer.h), so that memory does not grow with the runs.
+  std::function<void(ProgramRun&)> judged;
   // `--quiet-timing`: each run's timings taken again alone, once the check is done
   // (check/quiet_timing.h); result.timing_seconds says what that took.
   bool quiet_timing = false;
@@ -85,8 +89,12 @@ struct ProgramRun {
   std::vector<float> backend_rgba, reference_rgba, error;
   // The pixel inspector's planes of each pixel's bound and of the precision model's colour
   // (RGBA), kept as the report writes them (report/html_page.h's float_plane): compressed, since
-  // a run holds them until the report is written.
+  // a run may hold them until the report is written.
   std::string bound_plane, model_plane;
+  // The images above are in the report's folder already (write_run_files), and released; what
+  // the report's pages say of them is kept.
+  bool images_written = false;
+  double heatmap_scale = 0.0;  // the error heatmap's white (report_writer.h)
   // With `check --port`: the port's side of the run (everything above is then the port's).
   std::optional<PortRun> port;
   // With `check --baseline`: "expected-fail" or "unexpected-pass" where the baseline lists this

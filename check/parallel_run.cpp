@@ -287,6 +287,7 @@ void run_programs(const std::vector<PreparedProgram>& programs, const CheckOptio
         runs[j] = judge_outcome(programs[jobs[j].program], jobs[j].backend, outcome, buffers,
                                 input_error);
         refused[j] = input_error ? 1 : 0;
+        if (options.judged) options.judged(runs[j]);
         if (options.progress) {
           std::lock_guard lock(progress_mutex);
           options.progress(CheckProgress{++judged, jobs.size(), runs[j]});

@@ -22,14 +22,6 @@ nlohmann::json number(double v) {
   return std::isnan(v) ? "NaN" : (v > 0 ? "inf" : "-inf");
 }
 
-double heatmap_scale(const ProgramRun& run) {
-  double scale = 0.0;
-  for (float e : run.error) {
-    if (std::isfinite(e)) scale = std::max(scale, static_cast<double>(e));
-  }
-  return scale > 0 ? scale : 1e-9;
-}
-
 double largest_bound(const Comparison& c) {
   return std::max({c.max_bound[0], c.max_bound[1], c.max_bound[2]});
 }
@@ -123,7 +115,7 @@ nlohmann::json run_view(const ProgramRun& run, const std::string& id, const std:
                          {"width", run.width},
                          {"height", run.height},
                          {"model", std::string(reference::to_string(run.fragment_model))}};
-  if (run.backend_rgba.empty()) return view;
+  if (!has_report_images(run)) return view;
   view["images"] = {{"backend", id + ".backend.png"},
                     {"reference", id + ".reference.png"},
                     {"error", id + ".error.png"}};

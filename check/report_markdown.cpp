@@ -22,11 +22,12 @@ std::string image_stem(const ProgramRun& run) {
   return fmt::format("{}.{}", run.program, runner::to_string(run.backend));
 }
 
-namespace {
+bool has_report_images(const ProgramRun& run) {
+  return run.images_written || !run.backend_rgba.empty();
+}
 
-// White in the heatmap is the worst finite error, so the structure of the error shows whatever
-// its size; the text beside it gives the scale and the largest bound to read it against.
 double heatmap_scale(const ProgramRun& run) {
+  if (run.images_written) return run.heatmap_scale;
   double scale = 0.0;
   for (float e : run.error) {
     if (std::isfinite(e)) scale = std::max(scale, static_cast<double>(e));
@@ -34,6 +35,9 @@ double heatmap_scale(const ProgramRun& run) {
   return scale > 0 ? scale : 1e-9;
 }
 
+namespace {
+
+// The run's three images, for a run that holds them.
 void write_images(const ProgramRun& run, const std::filesystem::path& dir, Diagnostics& diags) {
   if (run.backend_rgba.empty()) return;
   const auto stem = image_stem(run);
@@ -264,7 +268,7 @@ std::string markdown(const CheckResult& result) {
             : "does not explain",
         r.comparison.vertices.count, r.comparison.vertices.max_abs_error());
     if (r.judgement.verdict == Verdict::Pass) md << fidelity_paragraph(r);
-    if (!r.backend_rgba.empty()) {
+    if (has_report_images(r)) {
       const auto stem = image_stem(r);
       md << "| backend | reference | error |\n|---|---|---|\n";
       md << fmt::format(
@@ -282,6 +286,20 @@ std::string markdown(const CheckResult& result) {
 }
 
 }  // namespace
+
+void write_run_files(ProgramRun& run, const std::filesystem::path& dir, Diagnostics& diags) {
+  if (run.backend_rgba.empty()) return;
+  write_images(run, dir, diags);
+  write_run_pixels(run, image_stem(run), dir, diags);
+  run.heatmap_scale = heatmap_scale(run);
+  run.images_written = true;
+  // Released, not only cleared: the memory goes back for the next run's.
+  std::vector<float>().swap(run.backend_rgba);
+  std::vector<float>().swap(run.reference_rgba);
+  std::vector<float>().swap(run.error);
+  std::string().swap(run.bound_plane);
+  std::string().swap(run.model_plane);
+}
 
 bool write_report(const CheckResult& result, const std::filesystem::path& dir, Diagnostics& diags,
                   const PageContext& context) {

@@ -24,4 +24,14 @@ bool write_report(const CheckResult& result, const std::filesystem::path& dir, D
 // "llvmpipe" / "softpipe" / "egl" and a program name as a file-name stem.
 std::string image_stem(const ProgramRun& run);
 
+// Whether the run has images in the report: held, or written by write_run_files.
+bool has_report_images(const ProgramRun& run);
+// The error heatmap's white: the worst finite error, so that the error's structure shows
+// whatever its size.
+double heatmap_scale(const ProgramRun& run);
+// A run's files of the report (its three images and its pixel data) written into `dir`, the
+// report's staging folder, and its pixel data released: what write_report writes for a run that
+// still holds it. Safe to call for different runs from different threads.
+void write_run_files(ProgramRun& run, const std::filesystem::path& dir, Diagnostics& diags);
+
 }  // namespace shadecheck::check

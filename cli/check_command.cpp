@@ -1,6 +1,8 @@
 // `shadecheck check [DIR]`: run every program on the backends, judge it against the reference.
 #include <csignal>
+#include <cstring>
 #include <iostream>
+#include <mutex>
 #include <optional>
 #include <unistd.h>
 
@@ -78,15 +80,31 @@ void print_runs(const check::CheckResult& result) {
 // report and JSON as they were; the handler only says so (write() is async-signal-safe).
 pid_t g_main_process =
     0;  // children forked for the backends inherit the handler: only this one speaks
+// The report's staging folder while the check writes into it (empty otherwise): the handler
+// removes it, so that nothing of the interrupted run is left.
+char g_report_staging[4096] = {};
 
 extern "C" void on_interrupt(int signal_number) {
   if (::getpid() != g_main_process) ::_exit(128 + signal_number);
+  if (g_report_staging[0] != '\0') abandon_output_dir_from_signal(g_report_staging);
   constexpr char kMessage[] =
       "\nshadecheck: interrupted; nothing was written, the previous report and JSON are left as "
       "they were\n";
   [[maybe_unused]] const auto n = ::write(2, kMessage, sizeof kMessage - 1);
   ::_exit(128 + signal_number);
 }
+
+// A report's staging folder not swapped in by the end of the command goes.
+struct StagingGuard {
+  explicit StagingGuard(const std::optional<std::filesystem::path>& folder) : staging(folder) {}
+  const std::optional<std::filesystem::path>& staging;
+  StagingGuard(const StagingGuard&) = delete;
+  StagingGuard& operator=(const StagingGuard&) = delete;
+  ~StagingGuard() {
+    g_report_staging[0] = '\0';
+    if (staging) abandon_output_dir(*staging);
+  }
+};
 
 int run_check_command(const CheckArgs& args) {
   // Refused before any drawing, so that a long check does not end in an output it may not write.
@@ -127,6 +145,27 @@ int run_check_command(const CheckArgs& args) {
   }
   if (!args.port.empty())
     options.port = validator::port_target_from_name(args.port);  // checked when parsed
+  // With --report, each run's images go into the report's staging folder once the run is
+  // judged (report/output_dir.h), so that the check holds no run's pixels past its judgement;
+  // the pages and the JSON join them at the end, and the folder is swapped in whole.
+  Diagnostics output;
+  std::mutex report_mutex;
+  bool run_files_failed = false;  // then the report is not swapped in, as when its pages fail
+  std::optional<std::filesystem::path> staging;
+  if (!args.report.empty()) {
+    staging = open_output_dir(args.report, "check --report", args.force, output);
+    if (staging && staging->native().size() < sizeof g_report_staging) {
+      std::memcpy(g_report_staging, staging->c_str(), staging->native().size() + 1);
+      options.judged = [&](check::ProgramRun& run) {
+        Diagnostics written;
+        check::write_run_files(run, *staging, written);
+        const std::lock_guard lock(report_mutex);
+        run_files_failed = run_files_failed || written.has_errors();
+        output.append(written);
+      };
+    }
+  }
+  const StagingGuard guard{staging};
   check::CheckResult result =
       options.port ? check::run_port_check(args.dir, options) : check::run_check(args.dir, options);
   progress.finish();
@@ -149,7 +188,6 @@ int run_check_command(const CheckArgs& args) {
   }
   print_runs(result);
   render_text(result.diagnostics, std::cerr);
-  Diagnostics output;
   if (!args.json.empty()) {
     auto json = check::check_json(result);
     std::vector<std::string> backends;
@@ -161,11 +199,12 @@ int run_check_command(const CheckArgs& args) {
   if (!args.junit.empty()) write_file_atomically(args.junit, check::junit_xml(result), output);
   if (!args.write_baseline.empty())
     write_file_atomically(args.write_baseline, check::baseline_text(result), output);
-  const auto fill = [&](const std::filesystem::path& staging) {
-    return check::write_report(result, staging, output, page_context());
+  const auto fill = [&](const std::filesystem::path& folder) {
+    return check::write_report(result, folder, output, page_context());
   };
-  if (!args.report.empty() &&
-      write_output_dir(args.report, "check --report", args.force, fill, output)) {
+  if (staging && !run_files_failed &&
+      commit_output_dir(args.report, *staging, "check --report", args.force, fill, output)) {
+    staging.reset();  // swapped in: nothing left to abandon
     std::cerr << "report: " << (std::filesystem::path(args.report) / "index.html").string() << "\n";
   }
   render_text(output, std::cerr);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <dirent.h>
 #include <fcntl.h>
 #include <fstream>
 #include <optional>
@@ -10,6 +11,8 @@
 #include <sstream>
 #include <stdlib.h>
 #include <sys/stat.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 
@@ -146,13 +149,11 @@ bool may_replace_output_dir(const fs::path& dir, std::string_view command, bool 
   return false;
 }
 
-bool write_output_dir(const fs::path& dir, std::string_view command, bool force,
-                      const std::function<bool(const fs::path& staging)>& fill,
-                      Diagnostics& diags) {
-  if (!may_replace_output_dir(dir, command, force, diags)) return false;
+std::optional<fs::path> open_output_dir(const fs::path& dir, std::string_view command, bool force,
+                                        Diagnostics& diags) {
+  if (!may_replace_output_dir(dir, command, force, diags)) return std::nullopt;
   const fs::path target = normalised(dir);
   const fs::path parent = target.parent_path();
-  const std::string where = dir.string();
   std::error_code ec;
   fs::create_directories(parent, ec);
   // What an interrupted run left beside the folder: only staging folders carrying the marker.
@@ -165,19 +166,60 @@ bool write_output_dir(const fs::path& dir, std::string_view command, bool force,
   }
   std::string pattern = (parent / (prefix + "XXXXXX")).string();
   if (::mkdtemp(pattern.data()) == nullptr) {
-    diags.error(where, 0, 0, "output",
+    diags.error(dir.string(), 0, 0, "output",
                 fmt::format("cannot create the folder here: {}", std::strerror(errno)));
-    return false;
+    return std::nullopt;
   }
   const fs::path staging(pattern);
-  const auto abandon = [&] {
+  // The marker comes first, so that a staging folder an interrupted run leaves is known as ours.
+  if (!write_file_atomically(staging / kOutputMarker, marker_text(command, true, {}), diags)) {
     fs::remove_all(staging, ec);
+    return std::nullopt;
+  }
+  return staging;
+}
+
+void abandon_output_dir(const fs::path& staging) {
+  std::error_code ec;
+  fs::remove_all(staging, ec);
+}
+
+bool abandon_output_dir_from_signal(const char* staging) {
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    const int dir = ::open(staging, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dir < 0) return errno == ENOENT;
+    // Every file but the marker first, so that a folder this cannot remove stays known as ours.
+    for (const bool marker_too : {false, true}) {
+      alignas(8) char entries[4096];
+      ::lseek(dir, 0, SEEK_SET);
+      for (long n; (n = ::syscall(SYS_getdents64, dir, entries, sizeof entries)) > 0;) {
+        for (long at = 0; at < n;) {
+          const auto* entry = reinterpret_cast<const struct dirent64*>(entries + at);
+          at += entry->d_reclen;
+          const char* name = entry->d_name;
+          if (std::strcmp(name, ".") == 0 || std::strcmp(name, "..") == 0) continue;
+          if (!marker_too && kOutputMarker == name) continue;
+          ::unlinkat(dir, name, 0);
+        }
+      }
+    }
+    ::close(dir);
+    if (::rmdir(staging) == 0) return true;
+  }
+  return false;
+}
+
+bool commit_output_dir(const fs::path& dir, const fs::path& staging, std::string_view command,
+                       bool force, const std::function<bool(const fs::path& staging)>& fill,
+                       Diagnostics& diags) {
+  const fs::path target = normalised(dir);
+  const std::string where = dir.string();
+  std::error_code ec;
+  const auto abandon = [&] {
+    abandon_output_dir(staging);
     return false;
   };
-  // The marker comes first, so that a staging folder an interrupted run leaves is known as ours.
-  if (!write_file_atomically(staging / kOutputMarker, marker_text(command, true, {}), diags) ||
-      !fill(staging))
-    return abandon();
+  if (!fill(staging)) return abandon();
   std::set<std::string> names;
   for (const auto& entry : fs::directory_iterator(staging, ec)) {
     if (entry.path().filename().string() != kOutputMarker)
@@ -205,6 +247,13 @@ bool write_output_dir(const fs::path& dir, std::string_view command, bool force,
     return abandon();
   }
   return true;
+}
+
+bool write_output_dir(const fs::path& dir, std::string_view command, bool force,
+                      const std::function<bool(const fs::path& staging)>& fill,
+                      Diagnostics& diags) {
+  const auto staging = open_output_dir(dir, command, force, diags);
+  return staging && commit_output_dir(dir, *staging, command, force, fill, diags);
 }
 
 bool may_write_files(const fs::path& dir, const std::vector<std::string>& names,

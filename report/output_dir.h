@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,6 +34,25 @@ bool may_replace_output_dir(const std::filesystem::path& dir, std::string_view c
 bool write_output_dir(const std::filesystem::path& dir, std::string_view command, bool force,
                       const std::function<bool(const std::filesystem::path& staging)>& fill,
                       Diagnostics& diags);
+
+// write_output_dir in two steps, for a command that writes some files while it runs (check
+// --report writes each run's images once it is judged, so that it need not hold them all):
+// open_output_dir makes the staging folder (or gives an error and nothing), commit_output_dir
+// fills, marks and swaps it in as write_output_dir does, and abandon_output_dir removes it.
+// A staging folder neither committed nor abandoned (the process killed) carries the marker, and
+// the next open beside it removes it.
+std::optional<std::filesystem::path> open_output_dir(const std::filesystem::path& dir,
+                                                     std::string_view command, bool force,
+                                                     Diagnostics& diags);
+bool commit_output_dir(const std::filesystem::path& dir, const std::filesystem::path& staging,
+                       std::string_view command, bool force,
+                       const std::function<bool(const std::filesystem::path& staging)>& fill,
+                       Diagnostics& diags);
+void abandon_output_dir(const std::filesystem::path& staging);
+// abandon_output_dir for a signal handler: system calls only, no allocation. The staging folder
+// holds files only; one a thread renames into it meanwhile is caught by trying again. Returns
+// whether the folder is gone.
+bool abandon_output_dir_from_signal(const char* staging);
 
 // For a command that writes single files into a folder it shares with other files (port
 // --out-dir): whether each of `names` may be written into `dir`. A name that does not exist

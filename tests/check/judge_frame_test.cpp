@@ -2,6 +2,13 @@
 // and one whose bounds overflow the declared precision is "unbounded", not a pass.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+#include "check/report_writer.h"
 #include "reference_frame.h"
 
 namespace shadecheck::check {
@@ -92,6 +99,55 @@ TEST(JudgeFrame, KeepsTheBoundsAndImagesItIsAskedFor) {
   EXPECT_NE(failed.judgement.verdict, Verdict::Pass);
   ASSERT_EQ(unasked.bounds.bound.size(), pixels);
   EXPECT_EQ(unasked.bounds.bound, asked.bounds.bound);
+}
+
+std::string file_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
+// check --report writes each run's files once it is judged and keeps only its figures, so that
+// a report of many runs holds no run's pixels: the files are those write_report writes for a
+// run that still holds them, and the pages still show the run's images and heatmap scale.
+TEST(JudgeFrame, ARunsReportFilesWrittenOnceJudgedReleaseItsPixels) {
+  const ProgramPlan plan = plan_of(reference::testing::lighted_cube(true));
+  const auto frame =
+      frame_of(plan, reference::softpipe_rasterizer(plan.scene.width, plan.scene.height));
+  CheckResult held, streamed;
+  held.runs.emplace_back();
+  ReferenceBuffers buffers;
+  judge_frame(plan, frame, softpipe_info(), "mediump", held.runs.back(), buffers);
+  held.runs.back().program = "cube";
+  held.runs.back().backend = runner::BackendKind::Softpipe;
+  streamed.runs.push_back(held.runs.back());
+  ProgramRun& run = streamed.runs.back();
+  const double scale = heatmap_scale(run);
+
+  namespace fs = std::filesystem;
+  const fs::path root =
+      fs::temp_directory_path() / ("shadecheck-run-files-" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root / "held");
+  fs::create_directories(root / "streamed");
+  Diagnostics diags;
+  write_run_files(run, root / "streamed", diags);
+  EXPECT_TRUE(run.images_written);
+  EXPECT_EQ(run.backend_rgba.capacity() + run.reference_rgba.capacity() + run.error.capacity(), 0U);
+  EXPECT_TRUE(run.bound_plane.empty() && run.model_plane.empty());
+  EXPECT_TRUE(has_report_images(run));
+  EXPECT_EQ(heatmap_scale(run), scale);
+
+  ASSERT_TRUE(write_report(held, root / "held", diags)) << diags.items().size();
+  ASSERT_TRUE(write_report(streamed, root / "streamed", diags)) << diags.items().size();
+  for (const char* name : {"cube.softpipe.backend.png", "cube.softpipe.reference.png",
+                           "cube.softpipe.error.png", "cube.softpipe.pixels.js", "index.md"}) {
+    const std::string want = file_text(root / "held" / name);
+    EXPECT_FALSE(want.empty()) << name;
+    EXPECT_EQ(file_text(root / "streamed" / name), want) << name;
+  }
+  fs::remove_all(root);
 }
 
 }  // namespace
