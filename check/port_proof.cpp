@@ -105,12 +105,22 @@ std::optional<runner::UniformValue> uniform_value(const std::string& name, const
   return value;
 }
 
-int attribute_components(const std::string& type) {
-  if (type == "float") return 1;
-  if (type == "vec2") return 2;
-  if (type == "vec3") return 3;
-  if (type == "vec4") return 4;
-  return 0;
+// An attribute type's columns and rows (a vector: one column); none for a type nothing
+// generates values for (the integer attributes of GLSL ES 3.00).
+struct AttributeShape {
+  int columns = 0, rows = 0;
+};
+AttributeShape attribute_shape(const std::string& type) {
+  if (type == "float") return {1, 1};
+  if (type.size() == 4 && type.starts_with("vec") && type[3] >= '2' && type[3] <= '4')
+    return {1, type[3] - '0'};
+  if (type.starts_with("mat") && type.size() >= 4 && type[3] >= '2' && type[3] <= '4') {
+    const int columns = type[3] - '0';
+    if (type.size() == 4) return {columns, columns};
+    if (type.size() == 6 && type[4] == 'x' && type[5] >= '2' && type[5] <= '4')
+      return {columns, type[5] - '0'};
+  }
+  return {};
 }
 
 // A grid of 8 by 8 squares over the whole viewport, in the plane z = 0.
@@ -273,20 +283,33 @@ std::optional<ProofCase> make_proof_case(const validator::SourceFile& vertex,
     for (const InterfaceVariable& v : interface->variables) {
       if (!seen.insert(std::to_string(static_cast<int>(v.storage)) + v.name).second) continue;
       if (v.storage == Storage::Attribute) {
-        const int components = attribute_components(v.type);
-        if (components == 0) {
+        const AttributeShape shape = attribute_shape(v.type);
+        if (shape.columns == 0) {
           why = fmt::format("attribute '{}' is {}: nothing generates its values", v.name, v.type);
           return std::nullopt;
         }
-        if (!position && components >= 2) {
+        if (!position && shape.columns == 1 && shape.rows >= 2) {
           request.attributes[v.name] = runner::MeshStream::Position;
           position = true;
           continue;
         }
+        // Vectors in [0.05, 0.95]; a matrix the identity with each entry moved by at most 0.05,
+        // as a matrix uniform gets, so that what it transforms stays in range.
         runner::AttributeData data;
-        data.components = components;
-        for (std::size_t i = 0; i < request.mesh.positions.size() * components; ++i)
-          data.values.push_back(static_cast<float>(0.05 + 0.9 * unit(options.seed, v.name, i)));
+        data.components = shape.rows;
+        data.columns = shape.columns;
+        const std::size_t entries = static_cast<std::size_t>(shape.rows * shape.columns);
+        for (std::size_t i = 0; i < request.mesh.positions.size() * entries; ++i) {
+          const double r = unit(options.seed, v.name, i);
+          if (shape.columns == 1) {
+            data.values.push_back(static_cast<float>(0.05 + 0.9 * r));
+          } else {
+            const std::size_t entry = i % entries;
+            const auto rows = static_cast<std::size_t>(shape.rows);
+            const double identity = entry / rows == entry % rows ? 1.0 : 0.0;
+            data.values.push_back(static_cast<float>(identity + 0.1 * (r - 0.5)));
+          }
+        }
         request.attribute_data[v.name] = std::move(data);
       } else if (v.storage == Storage::Uniform) {
         std::vector<std::pair<std::string, std::string>> parts;

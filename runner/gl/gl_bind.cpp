@@ -140,6 +140,44 @@ void missing(const std::string& kind, const std::string& name, Diagnostics& diag
       kind + " '" + name + "' is active in the linked program but no binding supplies it");
 }
 
+// An attribute type's columns and rows (a vector: one column); no columns for a type the
+// harness does not feed (the integer ones of GLSL ES 3.00).
+struct AttributeShape {
+  int columns = 0, rows = 0;
+};
+AttributeShape attribute_shape(GLenum type) {
+  switch (type) {
+    case GL_FLOAT:
+      return {1, 1};
+    case GL_FLOAT_VEC2:
+      return {1, 2};
+    case GL_FLOAT_VEC3:
+      return {1, 3};
+    case GL_FLOAT_VEC4:
+      return {1, 4};
+    case GL_FLOAT_MAT2:
+      return {2, 2};
+    case GL_FLOAT_MAT3:
+      return {3, 3};
+    case GL_FLOAT_MAT4:
+      return {4, 4};
+    case GL_FLOAT_MAT2x3:
+      return {2, 3};
+    case GL_FLOAT_MAT2x4:
+      return {2, 4};
+    case GL_FLOAT_MAT3x2:
+      return {3, 2};
+    case GL_FLOAT_MAT3x4:
+      return {3, 4};
+    case GL_FLOAT_MAT4x2:
+      return {4, 2};
+    case GL_FLOAT_MAT4x3:
+      return {4, 3};
+    default:
+      return {};
+  }
+}
+
 }  // namespace
 
 bool bind_inputs(const Api& api, GLuint program, const DrawRequest& request,
@@ -154,11 +192,24 @@ bool bind_inputs(const Api& api, GLuint program, const DrawRequest& request,
     if (!from_stream && data == request.attribute_data.end()) {
       missing("attribute", input.name, diagnostics);
       ok = false;
-    } else if (input.type != GL_FLOAT && input.type != GL_FLOAT_VEC2 &&
-               input.type != GL_FLOAT_VEC3 && input.type != GL_FLOAT_VEC4) {
-      diagnostics.error(
-          "", 0, 0, "backend-input-type",
-          "attribute '" + input.name + "' is a matrix; only float..vec4 attributes are fed");
+    } else if (const auto shape = attribute_shape(input.type); shape.columns == 0) {
+      diagnostics.error("", 0, 0, "backend-input-type",
+                        "attribute '" + input.name +
+                            "' is of a type the harness does not feed (it feeds float, vecN "
+                            "and matrix attributes)");
+      ok = false;
+    } else if (from_stream ? shape.columns != 1
+                           : shape.columns != data->second.columns ||
+                                 (shape.columns > 1 && shape.rows != data->second.components)) {
+      // A vector may be fed fewer components (GL fills the rest from (0, 0, 0, 1)); a
+      // matrix's columns each take one location, so its shape must be the declared one.
+      diagnostics.error("", 0, 0, "backend-input-type",
+                        "attribute '" + input.name + "' is supplied as " +
+                            (from_stream ? std::string("a mesh stream")
+                                         : std::to_string(data->second.columns) + " columns of " +
+                                               std::to_string(data->second.components)) +
+                            " but declared with " + std::to_string(shape.columns) + " columns of " +
+                            std::to_string(shape.rows));
       ok = false;
     } else if (input.location >= 0) {
       BoundAttribute bound{static_cast<GLuint>(input.location)};

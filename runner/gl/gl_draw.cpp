@@ -111,12 +111,16 @@ bool validate(const DrawRequest& request, Diagnostics& diagnostics) {
     }
   }
   for (const auto& [name, data] : request.attribute_data) {
-    if (data.components < 1 || data.components > 4 ||
-        data.values.size() != n * static_cast<std::size_t>(data.components)) {
+    const bool shaped = data.components >= 1 && data.components <= 4 && data.columns >= 1 &&
+                        data.columns <= 4 && (data.columns == 1 || data.components >= 2);
+    if (!shaped || data.values.size() != n * static_cast<std::size_t>(data.components) *
+                                             static_cast<std::size_t>(data.columns)) {
       diagnostics.error("", 0, 0, "backend-mesh",
                         "attribute '" + name + "' has " + std::to_string(data.values.size()) +
                             " values for " + std::to_string(n) + " vertices of " +
-                            std::to_string(data.components) + " components (1..4)");
+                            std::to_string(data.columns) + " columns of " +
+                            std::to_string(data.components) +
+                            " components (1..4 columns of 1..4, a matrix's of 2..4)");
       ok = false;
     }
   }
@@ -132,13 +136,15 @@ bool validate(const DrawRequest& request, Diagnostics& diagnostics) {
   return ok;
 }
 
-// The floats that feed one attribute, `components` a vertex.
+// The floats that feed one attribute, `components` a vertex in each of `columns` locations.
 struct VertexStream {
   const float* data = nullptr;
   int components = 3;
+  int columns = 1;
 };
 VertexStream vertex_stream(const scene::Mesh& mesh, const BoundAttribute& attribute) {
-  if (attribute.data != nullptr) return {attribute.data->values.data(), attribute.data->components};
+  if (attribute.data != nullptr)
+    return {attribute.data->values.data(), attribute.data->components, attribute.data->columns};
   switch (attribute.stream) {
     case MeshStream::Position:
       return {&mesh.positions[0].x, 3};
@@ -400,10 +406,18 @@ std::optional<FrameResult> draw(const Api& api, const DrawRequest& request,
   api.BindVertexArray(objects.vertex_array());
   for (const BoundAttribute& attribute : attributes) {
     const VertexStream stream = vertex_stream(mesh, attribute);
+    const std::size_t per_vertex = static_cast<std::size_t>(stream.components * stream.columns);
     upload(api, objects, GL_ARRAY_BUFFER, stream.data,
-           mesh.positions.size() * static_cast<std::size_t>(stream.components) * sizeof(float));
-    api.VertexAttribPointer(attribute.location, stream.components, GL_FLOAT, GL_FALSE, 0, nullptr);
-    api.EnableVertexAttribArray(attribute.location);
+           mesh.positions.size() * per_vertex * sizeof(float));
+    // A matrix's columns at consecutive locations, interleaved a vertex at a time.
+    const auto stride = static_cast<GLsizei>(stream.columns == 1 ? 0 : per_vertex * sizeof(float));
+    for (int c = 0; c < stream.columns; ++c) {
+      const GLuint location = attribute.location + static_cast<GLuint>(c);
+      const std::size_t offset = static_cast<std::size_t>(c * stream.components) * sizeof(float);
+      api.VertexAttribPointer(location, stream.components, GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<const void*>(offset));
+      api.EnableVertexAttribArray(location);
+    }
   }
   const IndexStream indices = index_stream(request);
   upload(api, objects, GL_ELEMENT_ARRAY_BUFFER, indices.data, indices.bytes);

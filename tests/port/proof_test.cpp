@@ -75,6 +75,34 @@ TEST(PortProof, InputsComeFromTheSeed) {
   EXPECT_EQ(a->original.attribute_data.at("a_Color").components, 4);
 }
 
+// A matrix attribute gets a value at each of its columns' locations (the identity moved a
+// little, per vertex): the port that keeps the product is proven, one that transposes it is not.
+TEST(PortProof, MatrixAttributesAreFedAndTheirProductsChecked) {
+  const auto vs = load("matrix_attribute.vert", validator::Stage::Vertex);
+  const auto fs = load("matrix_attribute.frag", validator::Stage::Fragment);
+  validator::PortOptions options;
+  options.target = validator::PortTarget::Glsl330;
+  Diagnostics diags;
+  const auto port = validator::port_program(vs, fs, options, diags);
+  ASSERT_TRUE(port) << diags.items().size();
+  std::string why;
+  const auto base = check::make_proof_case(vs, fs, *port, {}, why);
+  ASSERT_TRUE(base) << why;
+  const auto& model = base->original.attribute_data.at("a_Model");
+  EXPECT_EQ(model.columns, 4);
+  EXPECT_EQ(model.components, 4);
+  EXPECT_EQ(base->original.attribute_data.at("a_Shear").columns, 2);
+
+  std::vector<check::ProofCase> cases(2, *base);
+  cases[1].port.vertex_source =
+      replaced(cases[1].port.vertex_source, "a_Shear * ", "transpose(a_Shear) * ");
+  const auto verdicts = check::prove(cases);
+  ASSERT_EQ(verdicts.size(), 2U);
+  EXPECT_TRUE(verdicts[0].proven) << verdicts[0].reason;
+  EXPECT_GT(verdicts[0].pixels, 3000U);
+  EXPECT_FALSE(verdicts[1].proven) << verdicts[1].reason;
+}
+
 // Two frames that differ in one pixel's coverage are not proven, whatever their colours.
 TEST(PortProof, CoverageMustBeExact) {
   runner::FrameResult a;

@@ -122,6 +122,36 @@ void main() {
   EXPECT_EQ(frame->pixel(200, 200), (std::array<float, 4>{0.25F, 0.75F, 1.0F, 0.25F}));
 }
 
+// A matrix attribute takes one location a column: each column's values reach the shader.
+TEST_F(RunnerHostInputs, MatrixAttributesAreFedColumnByColumn) {
+  const char* vertex = R"(#version 100
+attribute vec4 a_Position;
+attribute mat3 a_Basis;
+varying vec3 v_Picked;
+void main() { gl_Position = a_Position; v_Picked = vec3(a_Basis[0].x, a_Basis[1].y, a_Basis[2].z); }
+)";
+  const char* fragment = R"(#version 100
+precision highp float;
+varying vec3 v_Picked;
+void main() { gl_FragColor = vec4(v_Picked, 1.0); }
+)";
+  DrawRequest request = cube_request(fragment);
+  request.vertex_source = vertex;
+  request.attributes = {{"a_Position", MeshStream::Position}};
+  runner::AttributeData basis;
+  basis.components = 3;
+  basis.columns = 3;
+  for (std::size_t v = 0; v < request.mesh.positions.size(); ++v)
+    for (float x : {0.25F, 0.0F, 0.0F, 0.0F, 0.5F, 0.0F, 0.0F, 0.0F, 0.75F})
+      basis.values.push_back(x);
+  request.attribute_data["a_Basis"] = basis;
+  Diagnostics diagnostics;
+  const auto frame = backend_->draw(request, diagnostics);
+  ASSERT_TRUE(frame) << dump(diagnostics);
+  EXPECT_FALSE(diagnostics.has_errors()) << dump(diagnostics);
+  EXPECT_EQ(frame->pixel(200, 200), (std::array<float, 4>{0.25F, 0.5F, 0.75F, 1.0F}));
+}
+
 TEST_F(RunnerHostInputs, SamplerWithoutATextureOnItsUnitIsAnError) {
   DrawRequest request = textured_request(2);
   request.textures[0].unit = 5;
@@ -147,6 +177,11 @@ TEST_F(RunnerHostInputs, MalformedTexturesAndAttributeDataAreRefused) {
               r.attribute_data["a_TexCoord"] = {2, {0.5F, 0.5F}};
             },
             "backend-mesh", "has 2 values for 24 vertices"},
+           {[](DrawRequest& r) {
+              r.attributes.erase("a_TexCoord");
+              r.attribute_data["a_TexCoord"] = {2, std::vector<float>(24 * 4, 0.5F), 2};
+            },
+            "backend-input-type", "supplied as 2 columns of 2 but declared with 1 columns of 2"},
        }) {
     DrawRequest request = textured_request(0);
     change(request);
