@@ -35,13 +35,23 @@ double unit(std::uint32_t seed, const std::string& name, std::size_t index) {
 }
 
 std::optional<Type> uniform_type(const std::string& base) {
-  static const std::map<std::string, Type> types = {
-      {"float", Type::Float},        {"vec2", Type::Vec2},   {"vec3", Type::Vec3},
-      {"vec4", Type::Vec4},          {"mat2", Type::Mat2},   {"mat3", Type::Mat3},
-      {"mat4", Type::Mat4},          {"int", Type::Int},     {"ivec2", Type::IVec2},
-      {"ivec3", Type::IVec3},        {"ivec4", Type::IVec4}, {"bool", Type::Bool},
-      {"bvec2", Type::BVec2},        {"bvec3", Type::BVec3}, {"bvec4", Type::BVec4},
-      {"sampler2D", Type::Sampler2D}};
+  static const std::map<std::string, Type> types = {{"float", Type::Float},
+                                                    {"vec2", Type::Vec2},
+                                                    {"vec3", Type::Vec3},
+                                                    {"vec4", Type::Vec4},
+                                                    {"mat2", Type::Mat2},
+                                                    {"mat3", Type::Mat3},
+                                                    {"mat4", Type::Mat4},
+                                                    {"int", Type::Int},
+                                                    {"ivec2", Type::IVec2},
+                                                    {"ivec3", Type::IVec3},
+                                                    {"ivec4", Type::IVec4},
+                                                    {"bool", Type::Bool},
+                                                    {"bvec2", Type::BVec2},
+                                                    {"bvec3", Type::BVec3},
+                                                    {"bvec4", Type::BVec4},
+                                                    {"sampler2D", Type::Sampler2D},
+                                                    {"samplerCube", Type::SamplerCube}};
   const auto it = types.find(base);
   return it == types.end() ? std::nullopt : std::optional(it->second);
 }
@@ -53,12 +63,14 @@ std::pair<std::string, int> element_type(const std::string& type) {
   return {type.substr(0, open), std::max(1, std::atoi(type.c_str() + open + 1))};
 }
 
-runner::Texture generated_texture(std::uint32_t seed, int unit_index) {
+// 8 by 8 RGBA8 texels, or a cube map of six such faces.
+runner::Texture generated_texture(std::uint32_t seed, int unit_index, bool cube) {
   runner::Texture t;
   t.unit = unit_index;
   t.width = t.height = 8;
+  t.cube = cube;
   t.filter = runner::TextureFilter::Linear;  // continuous in its coordinates
-  t.rgba.resize(8 * 8 * 4);
+  t.rgba.resize(8 * 8 * 4 * (cube ? 6 : 1));
   for (std::size_t i = 0; i < t.rgba.size(); ++i)
     t.rgba[i] =
         static_cast<std::uint8_t>(unit(seed, "texture" + std::to_string(unit_index), i) * 256);
@@ -75,11 +87,11 @@ std::optional<runner::UniformValue> uniform_value(const std::string& name, const
   runner::UniformValue value;
   value.type = *t;
   const int components = runner::component_count(*t);
-  if (*t == Type::Sampler2D) {
+  if (*t == Type::Sampler2D || *t == Type::SamplerCube) {
     std::vector<std::int32_t> units;
     for (int e = 0; e < count; ++e) {
       if (next_unit >= runner::kMaxTextureUnits) return std::nullopt;
-      textures.push_back(generated_texture(seed, next_unit));
+      textures.push_back(generated_texture(seed, next_unit, *t == Type::SamplerCube));
       units.push_back(next_unit++);
     }
     return runner::UniformValue::of_ints(*t, units);

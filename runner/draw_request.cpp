@@ -43,6 +43,7 @@ int component_count(UniformValue::Type type) {
     case T::Int:
     case T::Bool:
     case T::Sampler2D:
+    case T::SamplerCube:
       return 1;
     case T::Vec2:
     case T::IVec2:
@@ -77,6 +78,7 @@ bool is_integer_type(UniformValue::Type type) {
     case T::BVec3:
     case T::BVec4:
     case T::Sampler2D:
+    case T::SamplerCube:
       return true;
     default:
       return false;
@@ -118,6 +120,8 @@ const char* type_name(UniformValue::Type type) {
       return "bvec4";
     case T::Sampler2D:
       return "sampler2D";
+    case T::SamplerCube:
+      return "samplerCube";
   }
   return "?";
 }

@@ -51,7 +51,8 @@ struct UniformValue {
     BVec2,
     BVec3,
     BVec4,
-    Sampler2D
+    Sampler2D,
+    SamplerCube
   };
   Type type = Type::Float;
   std::vector<float> values;
@@ -85,8 +86,11 @@ using scene::TextureWrap;
 struct Texture {
   int unit = 0;  // 0..kMaxTextureUnits-1
   int width = 0;
-  int height = 0;                  // each 1..kMaxTextureSize
-  std::vector<std::uint8_t> rgba;  // width * height * 4 bytes
+  int height = 0;  // each 1..kMaxTextureSize
+  // A cube map (samplerCube) has six square faces, in rgba one after another in GL's order of
+  // targets: +X, -X, +Y, -Y, +Z, -Z.
+  bool cube = false;
+  std::vector<std::uint8_t> rgba;  // width * height * 4 bytes, a face's for a cube map
   TextureFilter filter = TextureFilter::Nearest;
   TextureWrap wrap_s = TextureWrap::Repeat;
   TextureWrap wrap_t = TextureWrap::Repeat;

@@ -48,8 +48,10 @@ std::optional<UniformValue::Type> uniform_type(GLenum type) {
       return T::BVec4;
     case GL_SAMPLER_2D:
       return T::Sampler2D;
+    case GL_SAMPLER_CUBE:
+      return T::SamplerCube;
     default:
-      return std::nullopt;  // cube maps, 3D and integer samplers, unsigned types
+      return std::nullopt;  // 3D, array, shadow and integer samplers, unsigned types
   }
 }
 
@@ -101,6 +103,7 @@ void set_uniform(const Api& api, GLint location, const UniformValue& value) {
     case T::Int:
     case T::Bool:
     case T::Sampler2D:
+    case T::SamplerCube:
       api.Uniform1iv(location, count, i);
       break;
     case T::IVec2:
@@ -119,12 +122,16 @@ void set_uniform(const Api& api, GLint location, const UniformValue& value) {
 }
 
 // Why a sampler uniform's units cannot be drawn with, or empty: each must name a unit that
-// one of the request's textures is bound to.
+// one of the request's textures of the sampler's kind (2D or cube map) is bound to.
 std::string unbound_unit(const UniformValue& value, const DrawRequest& request) {
+  const bool cube = value.type == UniformValue::Type::SamplerCube;
   for (const std::int32_t unit : value.ints) {
     bool bound = false;
-    for (const Texture& texture : request.textures) bound = bound || texture.unit == unit;
-    if (!bound) return "unit " + std::to_string(unit) + " has no texture bound";
+    for (const Texture& texture : request.textures)
+      bound = bound || (texture.unit == unit && texture.cube == cube);
+    if (!bound)
+      return "unit " + std::to_string(unit) + " has no " + (cube ? "cube map" : "2D texture") +
+             " bound";
   }
   return {};
 }
@@ -252,7 +259,8 @@ bool bind_inputs(const Api& api, GLuint program, const DrawRequest& request,
                         "uniform '" + input.name + "' is given " + std::to_string(given) +
                             " values; it takes whole " + type_name(value.type) + "s");
       ok = false;
-    } else if (const std::string why = value.type == UniformValue::Type::Sampler2D
+    } else if (const std::string why = value.type == UniformValue::Type::Sampler2D ||
+                                               value.type == UniformValue::Type::SamplerCube
                                            ? unbound_unit(value, request)
                                            : std::string();
                !why.empty()) {

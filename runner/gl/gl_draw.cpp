@@ -62,11 +62,17 @@ bool validate_textures(const DrawRequest& request, Diagnostics& diagnostics) {
                             std::to_string(texture.height) + ", outside 1.." +
                             std::to_string(kMaxTextureSize) + " a side");
       ok = false;
+    } else if (texture.cube && texture.width != texture.height) {
+      diagnostics.error("", 0, 0, "backend-texture",
+                        what + " is a cube map of " + std::to_string(texture.width) + "x" +
+                            std::to_string(texture.height) + " faces; a cube map's are square");
+      ok = false;
     } else if (texture.rgba.size() != static_cast<std::size_t>(texture.width) *
-                                          static_cast<std::size_t>(texture.height) * 4) {
-      diagnostics.error(
-          "", 0, 0, "backend-texture",
-          what + " has " + std::to_string(texture.rgba.size()) + " bytes, not 4 a texel");
+                                          static_cast<std::size_t>(texture.height) * 4 *
+                                          (texture.cube ? 6U : 1U)) {
+      diagnostics.error("", 0, 0, "backend-texture",
+                        what + " has " + std::to_string(texture.rgba.size()) +
+                            " bytes, not 4 a texel" + (texture.cube ? " of six faces" : ""));
       ok = false;
     }
   }

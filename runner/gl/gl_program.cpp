@@ -28,6 +28,7 @@ Objects::~Objects() {
     for (int unit = 0; unit < kMaxTextureUnits; ++unit) {
       api_.ActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
       api_.BindTexture(GL_TEXTURE_2D, 0);
+      api_.BindTexture(GL_TEXTURE_CUBE_MAP, 0);
     }
     api_.ActiveTexture(GL_TEXTURE0);
     api_.DeleteTextures(n(textures_), textures_.data());

@@ -103,6 +103,33 @@ TEST(PortProof, MatrixAttributesAreFedAndTheirProductsChecked) {
   EXPECT_FALSE(verdicts[1].proven) << verdicts[1].reason;
 }
 
+// A samplerCube gets a generated cube map of its own unit: the port that looks it up along the
+// same direction is proven, one that flips the direction is not.
+TEST(PortProof, CubeMapsAreGeneratedAndTheirLookupsChecked) {
+  const auto vs = load("cube_map.vert", validator::Stage::Vertex);
+  const auto fs = load("cube_map.frag", validator::Stage::Fragment);
+  validator::PortOptions options;
+  options.target = validator::PortTarget::Glsl330;
+  Diagnostics diags;
+  const auto port = validator::port_program(vs, fs, options, diags);
+  ASSERT_TRUE(port) << diags.items().size();
+  std::string why;
+  const auto base = check::make_proof_case(vs, fs, *port, {}, why);
+  ASSERT_TRUE(base) << why;
+  ASSERT_EQ(base->original.textures.size(), 1U);
+  EXPECT_TRUE(base->original.textures[0].cube);
+  EXPECT_EQ(base->original.textures[0].rgba.size(), 8U * 8U * 4U * 6U);
+
+  std::vector<check::ProofCase> cases(2, *base);
+  cases[1].port.fragment_source = replaced(cases[1].port.fragment_source, "texture(u_Environment, ",
+                                           "texture(u_Environment, -");
+  const auto verdicts = check::prove(cases);
+  ASSERT_EQ(verdicts.size(), 2U);
+  EXPECT_TRUE(verdicts[0].proven) << verdicts[0].reason;
+  EXPECT_GT(verdicts[0].pixels, 3000U);
+  EXPECT_FALSE(verdicts[1].proven) << verdicts[1].reason;
+}
+
 // Two frames that differ in one pixel's coverage are not proven, whatever their colours.
 TEST(PortProof, CoverageMustBeExact) {
   runner::FrameResult a;

@@ -152,12 +152,51 @@ void main() { gl_FragColor = vec4(v_Picked, 1.0); }
   EXPECT_EQ(frame->pixel(200, 200), (std::array<float, 4>{0.25F, 0.5F, 0.75F, 1.0F}));
 }
 
+// A cube map's six faces, each one colour, in GL's order: a lookup along an axis reads its face.
+TEST_F(RunnerHostInputs, CubeMapFacesAreReadAlongTheirAxes) {
+  const char* fragment = R"(#version 100
+precision highp float;
+uniform samplerCube u_Sky;
+void main() {
+  gl_FragColor = gl_FragCoord.x < 200.0 ? textureCube(u_Sky, vec3(-1.0, 0.1, 0.1))
+                                        : textureCube(u_Sky, vec3(0.1, 0.1, 1.0));
+}
+)";
+  DrawRequest request = cube_request(fragment);
+  Texture sky;
+  sky.unit = 3;
+  sky.width = sky.height = 2;
+  sky.cube = true;
+  for (std::uint8_t face = 0; face < 6; ++face)
+    for (int texel = 0; texel < 4; ++texel)
+      for (std::uint8_t c : {static_cast<std::uint8_t>(face * 51), std::uint8_t{0},
+                             std::uint8_t{255}, std::uint8_t{255}})
+        sky.rgba.push_back(c);
+  request.textures.push_back(sky);
+  request.uniforms["u_Sky"] = UniformValue::of_ints(UniformValue::Type::SamplerCube, {3});
+  Diagnostics diagnostics;
+  const auto frame = backend_->draw(request, diagnostics);
+  ASSERT_TRUE(frame) << dump(diagnostics);
+  EXPECT_FALSE(diagnostics.has_errors()) << dump(diagnostics);
+  // Which face was read; llvmpipe's cube map path filters at 11 bits, not as exactly as its 2D.
+  EXPECT_NEAR(frame->pixel(150, 200)[0], 51.0F / 255.0F, 1.0 / 1024);   // -X, the second face
+  EXPECT_NEAR(frame->pixel(250, 200)[0], 204.0F / 255.0F, 1.0 / 1024);  // +Z, the fifth
+
+  // A cube map's unit does not serve a sampler2D, nor a 2D texture's a samplerCube.
+  request.textures[0].cube = false;
+  request.textures[0].rgba.resize(2 * 2 * 4);
+  Diagnostics refused;
+  EXPECT_FALSE(backend_->draw(request, refused));
+  EXPECT_TRUE(has(refused, Severity::Error, "backend-input-type", "unit 3 has no cube map bound"))
+      << dump(refused);
+}
+
 TEST_F(RunnerHostInputs, SamplerWithoutATextureOnItsUnitIsAnError) {
   DrawRequest request = textured_request(2);
   request.textures[0].unit = 5;
   Diagnostics diagnostics;
   EXPECT_FALSE(backend_->draw(request, diagnostics));
-  EXPECT_TRUE(has(diagnostics, Severity::Error, "backend-input-type", "unit 2 has no texture"))
+  EXPECT_TRUE(has(diagnostics, Severity::Error, "backend-input-type", "unit 2 has no 2D texture"))
       << dump(diagnostics);
 }
 
