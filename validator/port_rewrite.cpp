@@ -148,6 +148,7 @@ void move_global_initializers(const std::string& text, const std::vector<Token>&
       std::size_t name = equals;
       while (name > from && code[name - 1]->text == "]") {
         while (name > from && code[name - 1]->text != "[") --name;
+        if (name == from) break;  // a ']' with no '[' before it: no declarator name here
         --name;
       }
       if (name > from && code[name - 1]->kind == Token::Kind::Identifier) {
