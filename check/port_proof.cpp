@@ -117,15 +117,21 @@ std::optional<runner::UniformValue> uniform_value(const std::string& name, const
   return value;
 }
 
-// An attribute type's columns and rows (a vector: one column); none for a type nothing
-// generates values for (the integer attributes of GLSL ES 3.00).
+// An attribute type's columns and rows (a vector: one column), and whether it is an integer
+// type (GLSL ES 3.00's int, ivecN, uint, uvecN); none for a type nothing generates values for.
 struct AttributeShape {
   int columns = 0, rows = 0;
+  bool integer = false;
 };
 AttributeShape attribute_shape(const std::string& type) {
   if (type == "float") return {1, 1};
-  if (type.size() == 4 && type.starts_with("vec") && type[3] >= '2' && type[3] <= '4')
-    return {1, type[3] - '0'};
+  if (type == "int" || type == "uint") return {1, 1, true};
+  for (const char* prefix : {"vec", "ivec", "uvec"}) {
+    const std::string p(prefix);
+    if (type.size() == p.size() + 1 && type.starts_with(p) && type.back() >= '2' &&
+        type.back() <= '4')
+      return {1, type.back() - '0', p != "vec"};
+  }
   if (type.starts_with("mat") && type.size() >= 4 && type[3] >= '2' && type[3] <= '4') {
     const int columns = type[3] - '0';
     if (type.size() == 4) return {columns, columns};
@@ -300,20 +306,24 @@ std::optional<ProofCase> make_proof_case(const validator::SourceFile& vertex,
           why = fmt::format("attribute '{}' is {}: nothing generates its values", v.name, v.type);
           return std::nullopt;
         }
-        if (!position && shape.columns == 1 && shape.rows >= 2) {
+        if (!position && shape.columns == 1 && shape.rows >= 2 && !shape.integer) {
           request.attributes[v.name] = runner::MeshStream::Position;
           position = true;
           continue;
         }
         // Vectors in [0.05, 0.95]; a matrix the identity with each entry moved by at most 0.05,
-        // as a matrix uniform gets, so that what it transforms stays in range.
+        // as a matrix uniform gets, so that what it transforms stays in range; integers 0 to 3,
+        // as an integer uniform gets.
         runner::AttributeData data;
         data.components = shape.rows;
         data.columns = shape.columns;
+        data.integer = shape.integer;
         const std::size_t entries = static_cast<std::size_t>(shape.rows * shape.columns);
         for (std::size_t i = 0; i < request.mesh.positions.size() * entries; ++i) {
           const double r = unit(options.seed, v.name, i);
-          if (shape.columns == 1) {
+          if (shape.integer) {
+            data.values.push_back(static_cast<float>(static_cast<int>(r * 4)));
+          } else if (shape.columns == 1) {
             data.values.push_back(static_cast<float>(0.05 + 0.9 * r));
           } else {
             const std::size_t entry = i % entries;

@@ -5,8 +5,9 @@
 // type (floats in [0.05, 0.95], matrices the identity plus at most 0.05 per entry, ints 0 to 3,
 // bools 0 or 1), every sampler2D a generated RGBA8 texture and every samplerCube a generated
 // cube map (linear filter, repeat), the first vec2/vec3/vec4 attribute a grid mesh that covers
-// the viewport, every other vector attribute per-vertex values in [0.05, 0.95] and a matrix
-// attribute per vertex the identity plus at most 0.05 per entry. A lone shader is drawn with a generated partner (a vertex
+// the viewport, every other vector attribute per-vertex values in [0.05, 0.95], a matrix
+// attribute per vertex the identity plus at most 0.05 per entry, and an integer attribute whole
+// numbers 0 to 3. A lone shader is drawn with a generated partner (a vertex
 // shader that feeds each varying from per-vertex values, or a fragment shader that writes the
 // sum of the varyings), ported with it. Both draws run on llvmpipe with its mediump in fp32
 // (GALLIUM_OVERRIDE_CPU_CAPS=sse4.1), the original in a compatibility context and the port in
@@ -30,8 +31,8 @@ struct ProofOptions {
 };
 
 // What is drawn: the original program (lone shaders with their generated partner) and its
-// port, with one set of inputs. nullopt with `why` when no proof can be drawn (an integer
-// attribute, a 3D sampler: nothing generates those).
+// port, with one set of inputs. nullopt with `why` when no proof can be drawn (a 3D or shadow
+// sampler: nothing generates those).
 struct ProofCase {
   runner::DrawRequest original;  // sources: the ES 1.00 program
   runner::DrawRequest port;      // the same inputs, the ported sources

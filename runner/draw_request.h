@@ -23,11 +23,13 @@ enum class MeshStream { Position, Normal, Color, TexCoord };
 // Per-vertex values for an attribute that no mesh stream feeds: `components` floats (1 to 4)
 // per vertex of the mesh, in mesh order. A matrix attribute (matC or matCxR) has `columns`
 // columns of `components` rows each, column-major as glVertexAttribPointer reads them from its
-// consecutive locations: columns * components floats a vertex.
+// consecutive locations: columns * components floats a vertex. An integer attribute (int,
+// ivecN, uint, uvecN: GLSL ES 3.00) takes whole numbers, fed with glVertexAttribIPointer.
 struct AttributeData {
   int components = 4;
   std::vector<float> values;
   int columns = 1;
+  bool integer = false;
 };
 
 // A uniform's value as the host would pass it to glUniform*fv / glUniformMatrix*fv with

@@ -147,13 +147,26 @@ void missing(const std::string& kind, const std::string& name, Diagnostics& diag
       kind + " '" + name + "' is active in the linked program but no binding supplies it");
 }
 
-// An attribute type's columns and rows (a vector: one column); no columns for a type the
-// harness does not feed (the integer ones of GLSL ES 3.00).
+// An attribute type's columns and rows (a vector: one column), and whether it is an integer
+// type; no columns for a type the harness does not feed.
 struct AttributeShape {
   int columns = 0, rows = 0;
+  bool integer = false;
 };
 AttributeShape attribute_shape(GLenum type) {
   switch (type) {
+    case GL_INT:
+    case GL_UNSIGNED_INT:
+      return {1, 1, true};
+    case GL_INT_VEC2:
+    case GL_UNSIGNED_INT_VEC2:
+      return {1, 2, true};
+    case GL_INT_VEC3:
+    case GL_UNSIGNED_INT_VEC3:
+      return {1, 3, true};
+    case GL_INT_VEC4:
+    case GL_UNSIGNED_INT_VEC4:
+      return {1, 4, true};
     case GL_FLOAT:
       return {1, 1};
     case GL_FLOAT_VEC2:
@@ -202,8 +215,14 @@ bool bind_inputs(const Api& api, GLuint program, const DrawRequest& request,
     } else if (const auto shape = attribute_shape(input.type); shape.columns == 0) {
       diagnostics.error("", 0, 0, "backend-input-type",
                         "attribute '" + input.name +
-                            "' is of a type the harness does not feed (it feeds float, vecN "
-                            "and matrix attributes)");
+                            "' is of a type the harness does not feed (it feeds float, vecN, "
+                            "matrix and integer attributes)");
+      ok = false;
+    } else if (shape.integer != (!from_stream && data->second.integer)) {
+      diagnostics.error("", 0, 0, "backend-input-type",
+                        "attribute '" + input.name + "' is declared " +
+                            (shape.integer ? "an integer type" : "a float type") +
+                            " but supplied as " + (shape.integer ? "floats" : "integer values"));
       ok = false;
     } else if (from_stream ? shape.columns != 1
                            : shape.columns != data->second.columns ||

@@ -2,8 +2,12 @@
 // read back, then capture each vertex's outputs once in a rasterizer-discard pass.
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <vector>
 #include <set>
 
 #include "runner/gl/gl_backend.h"
@@ -128,6 +132,14 @@ bool validate(const DrawRequest& request, Diagnostics& diagnostics) {
                             std::to_string(data.components) +
                             " components (1..4 columns of 1..4, a matrix's of 2..4)");
       ok = false;
+    } else if (data.integer && (data.columns != 1 ||
+                                !std::all_of(data.values.begin(), data.values.end(), [](float v) {
+                                  return std::trunc(v) == v && std::fabs(v) < 0x1p31F;
+                                }))) {
+      diagnostics.error("", 0, 0, "backend-mesh",
+                        "integer attribute '" + name +
+                            "' has a value that is not a 32-bit whole number, or columns");
+      ok = false;
     }
   }
   ok = validate_textures(request, diagnostics) && ok;
@@ -147,10 +159,12 @@ struct VertexStream {
   const float* data = nullptr;
   int components = 3;
   int columns = 1;
+  bool integer = false;
 };
 VertexStream vertex_stream(const scene::Mesh& mesh, const BoundAttribute& attribute) {
   if (attribute.data != nullptr)
-    return {attribute.data->values.data(), attribute.data->components, attribute.data->columns};
+    return {attribute.data->values.data(), attribute.data->components, attribute.data->columns,
+            attribute.data->integer};
   switch (attribute.stream) {
     case MeshStream::Position:
       return {&mesh.positions[0].x, 3};
@@ -413,8 +427,16 @@ std::optional<FrameResult> draw(const Api& api, const DrawRequest& request,
   for (const BoundAttribute& attribute : attributes) {
     const VertexStream stream = vertex_stream(mesh, attribute);
     const std::size_t per_vertex = static_cast<std::size_t>(stream.components * stream.columns);
-    upload(api, objects, GL_ARRAY_BUFFER, stream.data,
-           mesh.positions.size() * per_vertex * sizeof(float));
+    const std::size_t count = mesh.positions.size() * per_vertex;
+    if (stream.integer) {
+      // Whole numbers, as 32-bit integers: the attribute reads them unconverted.
+      std::vector<std::int32_t> ints(stream.data, stream.data + count);
+      upload(api, objects, GL_ARRAY_BUFFER, ints.data(), count * sizeof(std::int32_t));
+      api.VertexAttribIPointer(attribute.location, stream.components, GL_INT, 0, nullptr);
+      api.EnableVertexAttribArray(attribute.location);
+      continue;
+    }
+    upload(api, objects, GL_ARRAY_BUFFER, stream.data, count * sizeof(float));
     // A matrix's columns at consecutive locations, interleaved a vertex at a time.
     const auto stride = static_cast<GLsizei>(stream.columns == 1 ? 0 : per_vertex * sizeof(float));
     for (int c = 0; c < stream.columns; ++c) {

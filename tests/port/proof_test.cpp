@@ -130,6 +130,33 @@ TEST(PortProof, CubeMapsAreGeneratedAndTheirLookupsChecked) {
   EXPECT_FALSE(verdicts[1].proven) << verdicts[1].reason;
 }
 
+// GLSL ES 3.00's integer attributes get whole numbers, fed unconverted: the port that reads
+// them as the source does is proven, one that swaps two of them is not.
+TEST(PortProof, IntegerAttributesAreFedWholeNumbers) {
+  const auto vs = load("integer_attribute.vert", validator::Stage::Vertex);
+  const auto fs = load("integer_attribute.frag", validator::Stage::Fragment);
+  validator::PortOptions options;
+  options.target = validator::PortTarget::Glsl330;
+  Diagnostics diags;
+  const auto port = validator::port_program(vs, fs, options, diags);
+  ASSERT_TRUE(port) << diags.items().size();
+  std::string why;
+  const auto base = check::make_proof_case(vs, fs, *port, {}, why);
+  ASSERT_TRUE(base) << why;
+  const auto& cell = base->original.attribute_data.at("a_Cell");
+  EXPECT_TRUE(cell.integer);
+  EXPECT_EQ(cell.components, 2);
+  EXPECT_TRUE(base->original.attribute_data.at("a_Layer").integer);
+
+  std::vector<check::ProofCase> cases(2, *base);
+  cases[1].port.vertex_source = replaced(cases[1].port.vertex_source, "a_Cell.x", "a_Cell.y");
+  const auto verdicts = check::prove(cases);
+  ASSERT_EQ(verdicts.size(), 2U);
+  EXPECT_TRUE(verdicts[0].proven) << verdicts[0].reason;
+  EXPECT_GT(verdicts[0].pixels, 3000U);
+  EXPECT_FALSE(verdicts[1].proven) << verdicts[1].reason;
+}
+
 // Two frames that differ in one pixel's coverage are not proven, whatever their colours.
 TEST(PortProof, CoverageMustBeExact) {
   runner::FrameResult a;
