@@ -11,7 +11,7 @@
 // shader that feeds each varying from per-vertex values, or a fragment shader that writes the
 // sum of the varyings), ported with it. Both draws run on llvmpipe with its mediump in fp32
 // (GALLIUM_OVERRIDE_CPU_CAPS=sse4.1), the original in a compatibility context and the port in
-// its target's (docs/port.md#proof-without-a-scene).
+// its target's (docs/port-proof.md#proof-without-a-scene).
 #pragma once
 
 #include <cstdint>
