@@ -15,26 +15,6 @@ namespace {
 using runner::UniformValue;
 using Type = UniformValue::Type;
 
-struct TypeName {
-  std::string_view glsl;
-  Type type;
-};
-constexpr std::array<TypeName, 15> kTypes{{{"float", Type::Float},
-                                           {"vec2", Type::Vec2},
-                                           {"vec3", Type::Vec3},
-                                           {"vec4", Type::Vec4},
-                                           {"mat2", Type::Mat2},
-                                           {"mat3", Type::Mat3},
-                                           {"mat4", Type::Mat4},
-                                           {"int", Type::Int},
-                                           {"ivec2", Type::IVec2},
-                                           {"ivec3", Type::IVec3},
-                                           {"ivec4", Type::IVec4},
-                                           {"bool", Type::Bool},
-                                           {"bvec2", Type::BVec2},
-                                           {"bvec3", Type::BVec3},
-                                           {"bvec4", Type::BVec4}}};
-
 bool is_bool_type(Type type) {
   return type == Type::Bool || type == Type::BVec2 || type == Type::BVec3 || type == Type::BVec4;
 }
@@ -46,13 +26,12 @@ std::optional<UniformValue> written_uniform(const scene::UniformLiteral& literal
   const auto open = type.find('[');
   const std::string element = type.substr(0, open);
   const int length = open == std::string::npos ? 0 : std::atoi(type.c_str() + open + 1);
-  const TypeName* found = nullptr;
-  for (const TypeName& t : kTypes) found = t.glsl == element ? &t : found;
-  if (found == nullptr) {
+  const auto found = runner::uniform_type_named(element);
+  if (!found || *found == Type::Sampler2D || *found == Type::SamplerCube) {
     why_not = fmt::format("[uniforms] sets values of the basic types, and it is {}", type);
     return std::nullopt;
   }
-  const auto per_element = static_cast<std::size_t>(runner::component_count(found->type));
+  const auto per_element = static_cast<std::size_t>(runner::component_count(*found));
   const std::size_t given = literal.values.size();
   const std::size_t most = per_element * static_cast<std::size_t>(length > 0 ? length : 1);
   if (given % per_element != 0 || given > most || (length == 0 && given != per_element)) {
@@ -63,15 +42,15 @@ std::optional<UniformValue> written_uniform(const scene::UniformLiteral& literal
                    : fmt::format("{}", per_element));
     return std::nullopt;
   }
-  const bool booleans = is_bool_type(found->type);
+  const bool booleans = is_bool_type(*found);
   if (booleans != literal.booleans) {
     why_not = fmt::format("[uniforms] gives it {}, and it is declared {}",
                           literal.booleans ? "booleans" : "numbers", type);
     return std::nullopt;
   }
-  if (!runner::is_integer_type(found->type)) {
+  if (!runner::is_integer_type(*found)) {
     UniformValue value;
-    value.type = found->type;
+    value.type = *found;
     for (const double v : literal.values) value.values.push_back(static_cast<float>(v));
     return value;
   }
@@ -86,7 +65,7 @@ std::optional<UniformValue> written_uniform(const scene::UniformLiteral& literal
     }
     ints.push_back(static_cast<std::int32_t>(v));
   }
-  return UniformValue::of_ints(found->type, std::move(ints));
+  return UniformValue::of_ints(*found, std::move(ints));
 }
 
 }  // namespace shadecheck::check

@@ -34,28 +34,6 @@ double unit(std::uint32_t seed, const std::string& name, std::size_t index) {
   return static_cast<double>(x >> 11) / 9007199254740992.0;
 }
 
-std::optional<Type> uniform_type(const std::string& base) {
-  static const std::map<std::string, Type> types = {{"float", Type::Float},
-                                                    {"vec2", Type::Vec2},
-                                                    {"vec3", Type::Vec3},
-                                                    {"vec4", Type::Vec4},
-                                                    {"mat2", Type::Mat2},
-                                                    {"mat3", Type::Mat3},
-                                                    {"mat4", Type::Mat4},
-                                                    {"int", Type::Int},
-                                                    {"ivec2", Type::IVec2},
-                                                    {"ivec3", Type::IVec3},
-                                                    {"ivec4", Type::IVec4},
-                                                    {"bool", Type::Bool},
-                                                    {"bvec2", Type::BVec2},
-                                                    {"bvec3", Type::BVec3},
-                                                    {"bvec4", Type::BVec4},
-                                                    {"sampler2D", Type::Sampler2D},
-                                                    {"samplerCube", Type::SamplerCube}};
-  const auto it = types.find(base);
-  return it == types.end() ? std::nullopt : std::optional(it->second);
-}
-
 // "float[4]" -> ("float", 4); "vec3" -> ("vec3", 1).
 std::pair<std::string, int> element_type(const std::string& type) {
   const auto open = type.find('[');
@@ -82,7 +60,7 @@ std::optional<runner::UniformValue> uniform_value(const std::string& name, const
                                                   std::uint32_t seed, int& next_unit,
                                                   std::vector<runner::Texture>& textures) {
   const auto [base, count] = element_type(type);
-  const auto t = uniform_type(base);
+  const auto t = runner::uniform_type_named(base);
   if (!t) return std::nullopt;
   runner::UniformValue value;
   value.type = *t;

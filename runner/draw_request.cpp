@@ -126,6 +126,14 @@ const char* type_name(UniformValue::Type type) {
   return "?";
 }
 
+std::optional<UniformValue::Type> uniform_type_named(std::string_view glsl) {
+  for (int t = 0; t <= static_cast<int>(UniformValue::Type::SamplerCube); ++t) {
+    const auto type = static_cast<UniformValue::Type>(t);
+    if (glsl == type_name(type)) return type;
+  }
+  return std::nullopt;
+}
+
 std::array<float, 4> FrameResult::pixel(int x, int y) const {
   const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
                          static_cast<std::size_t>(x)) *

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -54,7 +56,7 @@ struct UniformValue {
     BVec3,
     BVec4,
     Sampler2D,
-    SamplerCube
+    SamplerCube  // the last: uniform_type_named() walks the types up to it
   };
   Type type = Type::Float;
   std::vector<float> values;
@@ -79,6 +81,9 @@ int component_count(UniformValue::Type type);
 bool is_integer_type(UniformValue::Type type);
 // The type's GLSL spelling ("vec3", "bvec2", "sampler2D").
 const char* type_name(UniformValue::Type type);
+// The type a GLSL type name (`vec3`, `samplerCube`) names; nullopt for one the harness does
+// not set.
+std::optional<UniformValue::Type> uniform_type_named(std::string_view glsl);
 
 // A 2D texture bound to a unit, as the host uploads it with glTexImage2D(GL_RGBA,
 // GL_UNSIGNED_BYTE) and glTexParameteri: no mipmaps, so the minifying filter is the magnifying

@@ -75,86 +75,66 @@ TEST(PortProof, InputsComeFromTheSeed) {
   EXPECT_EQ(a->original.attribute_data.at("a_Color").components, 4);
 }
 
-// A matrix attribute gets a value at each of its columns' locations (the identity moved a
-// little, per vertex): the port that keeps the product is proven, one that transposes it is not.
-TEST(PortProof, MatrixAttributesAreFedAndTheirProductsChecked) {
-  const auto vs = load("matrix_attribute.vert", validator::Stage::Vertex);
-  const auto fs = load("matrix_attribute.frag", validator::Stage::Fragment);
+// The proof case of tests/port/inputs/STEM.vert and .frag, ported to GLSL 3.30.
+check::ProofCase glsl330_case(const std::string& stem) {
+  const auto vs = load(stem + ".vert", validator::Stage::Vertex);
+  const auto fs = load(stem + ".frag", validator::Stage::Fragment);
   validator::PortOptions options;
   options.target = validator::PortTarget::Glsl330;
   Diagnostics diags;
   const auto port = validator::port_program(vs, fs, options, diags);
-  ASSERT_TRUE(port) << diags.items().size();
+  EXPECT_TRUE(port) << stem << ": " << diags.items().size() << " diagnostics";
+  if (!port) return {};
   std::string why;
-  const auto base = check::make_proof_case(vs, fs, *port, {}, why);
-  ASSERT_TRUE(base) << why;
-  const auto& model = base->original.attribute_data.at("a_Model");
-  EXPECT_EQ(model.columns, 4);
-  EXPECT_EQ(model.components, 4);
-  EXPECT_EQ(base->original.attribute_data.at("a_Shear").columns, 2);
+  auto c = check::make_proof_case(vs, fs, *port, {}, why);
+  EXPECT_TRUE(c) << stem << ": " << why;
+  return c ? *c : check::ProofCase{};
+}
 
-  std::vector<check::ProofCase> cases(2, *base);
-  cases[1].port.vertex_source =
-      replaced(cases[1].port.vertex_source, "a_Shear * ", "transpose(a_Shear) * ");
+// `base` as ported must be proven, and with `from` made `to` in its port's vertex (or fragment)
+// shader must not.
+void expect_proven_until_altered(const check::ProofCase& base, bool vertex, const std::string& from,
+                                 const std::string& to) {
+  std::vector<check::ProofCase> cases(2, base);
+  std::string& source = vertex ? cases[1].port.vertex_source : cases[1].port.fragment_source;
+  source = replaced(source, from, to);
   const auto verdicts = check::prove(cases);
   ASSERT_EQ(verdicts.size(), 2U);
   EXPECT_TRUE(verdicts[0].proven) << verdicts[0].reason;
   EXPECT_GT(verdicts[0].pixels, 3000U);
   EXPECT_FALSE(verdicts[1].proven) << verdicts[1].reason;
+}
+
+// A matrix attribute gets a value at each of its columns' locations (the identity moved a
+// little, per vertex): the port that keeps the product is proven, one that transposes it is not.
+TEST(PortProof, MatrixAttributesAreFedAndTheirProductsChecked) {
+  const auto base = glsl330_case("matrix_attribute");
+  const auto& model = base.original.attribute_data.at("a_Model");
+  EXPECT_EQ(model.columns, 4);
+  EXPECT_EQ(model.components, 4);
+  EXPECT_EQ(base.original.attribute_data.at("a_Shear").columns, 2);
+  expect_proven_until_altered(base, true, "a_Shear * ", "transpose(a_Shear) * ");
 }
 
 // A samplerCube gets a generated cube map of its own unit: the port that looks it up along the
 // same direction is proven, one that flips the direction is not.
 TEST(PortProof, CubeMapsAreGeneratedAndTheirLookupsChecked) {
-  const auto vs = load("cube_map.vert", validator::Stage::Vertex);
-  const auto fs = load("cube_map.frag", validator::Stage::Fragment);
-  validator::PortOptions options;
-  options.target = validator::PortTarget::Glsl330;
-  Diagnostics diags;
-  const auto port = validator::port_program(vs, fs, options, diags);
-  ASSERT_TRUE(port) << diags.items().size();
-  std::string why;
-  const auto base = check::make_proof_case(vs, fs, *port, {}, why);
-  ASSERT_TRUE(base) << why;
-  ASSERT_EQ(base->original.textures.size(), 1U);
-  EXPECT_TRUE(base->original.textures[0].cube);
-  EXPECT_EQ(base->original.textures[0].rgba.size(), 8U * 8U * 4U * 6U);
-
-  std::vector<check::ProofCase> cases(2, *base);
-  cases[1].port.fragment_source = replaced(cases[1].port.fragment_source, "texture(u_Environment, ",
-                                           "texture(u_Environment, -");
-  const auto verdicts = check::prove(cases);
-  ASSERT_EQ(verdicts.size(), 2U);
-  EXPECT_TRUE(verdicts[0].proven) << verdicts[0].reason;
-  EXPECT_GT(verdicts[0].pixels, 3000U);
-  EXPECT_FALSE(verdicts[1].proven) << verdicts[1].reason;
+  const auto base = glsl330_case("cube_map");
+  ASSERT_EQ(base.original.textures.size(), 1U);
+  EXPECT_TRUE(base.original.textures[0].cube);
+  EXPECT_EQ(base.original.textures[0].rgba.size(), 8U * 8U * 4U * 6U);
+  expect_proven_until_altered(base, false, "texture(u_Environment, ", "texture(u_Environment, -");
 }
 
 // GLSL ES 3.00's integer attributes get whole numbers, fed unconverted: the port that reads
 // them as the source does is proven, one that swaps two of them is not.
 TEST(PortProof, IntegerAttributesAreFedWholeNumbers) {
-  const auto vs = load("integer_attribute.vert", validator::Stage::Vertex);
-  const auto fs = load("integer_attribute.frag", validator::Stage::Fragment);
-  validator::PortOptions options;
-  options.target = validator::PortTarget::Glsl330;
-  Diagnostics diags;
-  const auto port = validator::port_program(vs, fs, options, diags);
-  ASSERT_TRUE(port) << diags.items().size();
-  std::string why;
-  const auto base = check::make_proof_case(vs, fs, *port, {}, why);
-  ASSERT_TRUE(base) << why;
-  const auto& cell = base->original.attribute_data.at("a_Cell");
+  const auto base = glsl330_case("integer_attribute");
+  const auto& cell = base.original.attribute_data.at("a_Cell");
   EXPECT_TRUE(cell.integer);
   EXPECT_EQ(cell.components, 2);
-  EXPECT_TRUE(base->original.attribute_data.at("a_Layer").integer);
-
-  std::vector<check::ProofCase> cases(2, *base);
-  cases[1].port.vertex_source = replaced(cases[1].port.vertex_source, "a_Cell.x", "a_Cell.y");
-  const auto verdicts = check::prove(cases);
-  ASSERT_EQ(verdicts.size(), 2U);
-  EXPECT_TRUE(verdicts[0].proven) << verdicts[0].reason;
-  EXPECT_GT(verdicts[0].pixels, 3000U);
-  EXPECT_FALSE(verdicts[1].proven) << verdicts[1].reason;
+  EXPECT_TRUE(base.original.attribute_data.at("a_Layer").integer);
+  expect_proven_until_altered(base, true, "a_Cell.x", "a_Cell.y");
 }
 
 // Two frames that differ in one pixel's coverage are not proven, whatever their colours.
